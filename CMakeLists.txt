@@ -1,0 +1,90 @@
+cmake_minimum_required(VERSION 3.25)
+project(pedgait VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PEDGAIT_BUILD_TESTS "Build the tests" ON)
+option(PEDGAIT_BUILD_BENCH "Build the benchmarks" ON)
+option(PEDGAIT_BUILD_APP "Build the pedgait command-line tool" ON)
+option(PEDGAIT_BUILD_ODE "Build the ODE physics simulation" ON)
+option(PEDGAIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+add_library(pedgait_warnings INTERFACE)
+target_compile_options(pedgait_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(PEDGAIT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(yaml-cpp REQUIRED)
+
+# ---- core library: robot model, geometry, kinematics, gaits, planner (depends on yaml-cpp only)
+file(GLOB pedgait_core_sources CONFIGURE_DEPENDS src/core/*.cpp)
+add_library(pedgait ${pedgait_core_sources})
+add_library(pedgait::pedgait ALIAS pedgait)
+target_include_directories(pedgait PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(pedgait PRIVATE yaml-cpp $<BUILD_INTERFACE:pedgait_warnings>)
+set_target_properties(pedgait PROPERTIES EXPORT_NAME pedgait POSITION_INDEPENDENT_CODE ON)
+
+# ---- simulation library: scenarios, kinematic simulator, run log, metrics (depends on the core)
+find_package(nlohmann_json REQUIRED)
+file(GLOB pedgait_sim_sources CONFIGURE_DEPENDS src/sim/*.cpp)
+add_library(pedgait_sim ${pedgait_sim_sources})
+add_library(pedgait::sim ALIAS pedgait_sim)
+target_include_directories(pedgait_sim PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(pedgait_sim PUBLIC pedgait PRIVATE yaml-cpp nlohmann_json::nlohmann_json
+  $<BUILD_INTERFACE:pedgait_warnings>)
+set_target_properties(pedgait_sim PROPERTIES EXPORT_NAME sim POSITION_INDEPENDENT_CODE ON)
+
+# ---- optional parts, each depending on the core, never the reverse
+foreach(part baselines ode)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${part}/CMakeLists.txt)
+    add_subdirectory(src/${part})
+  endif()
+endforeach()
+
+if(PEDGAIT_BUILD_APP)
+  add_subdirectory(app)
+endif()
+
+if(PEDGAIT_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+  add_subdirectory(examples)
+endif()
+
+if(PEDGAIT_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()
+
+# ---- install: find_package(pedgait) gives pedgait::pedgait and pedgait::sim
+install(TARGETS pedgait pedgait_sim EXPORT pedgaitTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/pedgait DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES robots/chariot3.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/pedgait/robots)
+install(EXPORT pedgaitTargets NAMESPACE pedgait:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pedgait)
+configure_package_config_file(cmake/pedgaitConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/pedgaitConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pedgait)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/pedgaitConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pedgaitConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/pedgaitConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pedgait)

@@ -1,0 +1,62 @@
+#include "registry.hpp"
+
+#include <algorithm>
+#include <map>
+
+namespace pedgait::cli {
+namespace {
+
+// function-local statics: safe whatever the order of static initialisation
+std::map<std::string, GaitFactory>& gaits() {
+  static std::map<std::string, GaitFactory> m;
+  return m;
+}
+std::map<std::string, SimulatorFn>& simulators() {
+  static std::map<std::string, SimulatorFn> m;
+  return m;
+}
+std::vector<std::pair<int, CommandAdder>>& commands() {
+  static std::vector<std::pair<int, CommandAdder>> v;
+  return v;
+}
+
+}  // namespace
+
+Registration::Registration(std::string gait, GaitFactory factory) {
+  gaits()[std::move(gait)] = std::move(factory);
+}
+Registration::Registration(std::string simulator, SimulatorFn sim, bool) {
+  simulators()[std::move(simulator)] = std::move(sim);
+}
+Registration::Registration(int order, CommandAdder add_command) {
+  commands().emplace_back(order, std::move(add_command));
+}
+
+std::vector<std::string> gait_names() {
+  std::vector<std::string> names;
+  for (const auto& [name, f] : gaits()) names.push_back(name);
+  return names;
+}
+std::vector<std::string> simulator_names() {
+  std::vector<std::string> names;
+  for (const auto& [name, f] : simulators()) names.push_back(name);
+  return names;
+}
+std::unique_ptr<GaitPlanner> make_gait(const std::string& name, const Robot& robot,
+                                       const RunOptions& options) {
+  const auto it = gaits().find(name);
+  if (it == gaits().end()) return nullptr;
+  return it->second(robot, options);
+}
+const SimulatorFn* find_simulator(const std::string& name) {
+  const auto it = simulators().find(name);
+  return it == simulators().end() ? nullptr : &it->second;
+}
+void add_all_commands(CLI::App& app) {
+  auto& v = commands();
+  std::stable_sort(v.begin(), v.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [order, add] : v) add(app);
+}
+
+}  // namespace pedgait::cli

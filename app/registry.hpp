@@ -1,0 +1,49 @@
+// Registries of the command-line tool: subcommands, gaits and simulators. Each module adds its
+// own entries with a static Registration object, so the tool grows without editing main().
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pedgait/planner.hpp"
+#include "pedgait/sim/kinematic_sim.hpp"
+#include "pedgait/sim/run_log.hpp"
+#include "pedgait/sim/scenario.hpp"
+
+namespace pedgait::cli {
+
+// Options of a run that a gait or a simulator may read.
+struct RunOptions {
+  std::string terrain = "flat";  // flat | rough
+  std::uint64_t seed = 1;        // terrain seed
+  double bump_height = 0.03;     // rough terrain bump height [m]
+  double touchdown_depth = 0.03; // margin depth d [m] (physics simulation)
+  bool touchdown_from_contact = false;
+};
+
+using GaitFactory =
+    std::function<std::unique_ptr<GaitPlanner>(const Robot& robot, const RunOptions& options)>;
+using SimulatorFn = std::function<RunLog(GaitPlanner& planner, const Scenario& scenario,
+                                         const std::string& gait, const RunOptions& options,
+                                         const ProgressFn& progress)>;
+using CommandAdder = std::function<void(CLI::App& app)>;
+
+struct Registration {
+  Registration(std::string gait, GaitFactory factory);
+  Registration(std::string simulator, SimulatorFn sim, bool /*tag*/);
+  Registration(int order, CommandAdder add_command);
+};
+
+std::vector<std::string> gait_names();
+std::vector<std::string> simulator_names();
+// nullptr when the name is unknown
+std::unique_ptr<GaitPlanner> make_gait(const std::string& name, const Robot& robot,
+                                       const RunOptions& options);
+const SimulatorFn* find_simulator(const std::string& name);
+void add_all_commands(CLI::App& app);
+
+}  // namespace pedgait::cli

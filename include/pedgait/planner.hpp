@@ -1,0 +1,141 @@
+// The PEDM gait planner: built once from a validated configuration, then update() once per
+// gait cycle (spec §6). update() is noexcept and allocates nothing.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "pedgait/gait.hpp"
+#include "pedgait/kinematics.hpp"
+#include "pedgait/robot.hpp"
+#include "pedgait/vec2.hpp"
+#include "pedgait/workspace.hpp"
+
+namespace pedgait {
+
+enum class Phase : std::uint8_t { kSupport = 0, kLifting = 1, kSwinging = 2, kPlacing = 3 };
+const char* phase_name(Phase p);
+
+enum class Result : int {
+  kOk = 0,
+  kNonFiniteCommand = 1,  // the command had a NaN or infinity; the cycle was not executed
+};
+const char* result_name(Result r);
+
+// Events of one cycle, per leg (bit flags).
+enum EventBits : std::uint8_t {
+  kEventLift = 1,            // support -> lifting
+  kEventSwing = 2,           // lifting -> swinging (C_rt fixed)
+  kEventPlace = 4,           // swinging -> placing at the target
+  kEventForcedPlacing = 8,   // put down early by the lift rule, eq. (7)/(17)
+  kEventTouchdown = 16,      // placing -> support
+  kEventTouchdownNoContact = 32,  // reached the margin depth d without a contact report
+};
+
+// Why the limited twist is below the command (for reports).
+enum class LimitReason : std::uint8_t {
+  kNone = 0,
+  kAbsoluteBound = 1,   // robot's max speed / yaw rate
+  kWorkspace = 2,       // eqs. (12)-(13) / (20)-(21)
+};
+
+struct PlannerConfig {
+  Robot robot;
+  GaitSpec gait;
+  // Touchdown from the per-leg contact input instead of geometry: the placing foot keeps
+  // descending up to touchdown_depth below the nominal ground until contact is reported.
+  bool touchdown_from_contact = false;
+  double touchdown_depth = 0.03;  // margin depth d [m]
+  // Relative tolerance of the lift condition t_m <= t_r (spec §6 step 4).
+  double lift_tolerance = 1e-7;
+};
+
+// Throws ConfigError naming the field.
+void validate(const PlannerConfig& config);
+
+struct PlannerInput {
+  Twist command;                          // operator's command u = (v, w)
+  std::array<bool, kLegCount> contact{};  // per-leg touchdown flags (touchdown_from_contact)
+};
+
+struct LegOutput {
+  Phase phase = Phase::kSupport;
+  Vec3 foot;                        // foot target, body frame, z above ground [m]
+  double time_to_limit = 0;         // t_m [s] (support; +inf without limit)
+  double normalized_position = 0;   // l / l_max (support)
+  double l = 0, l_max = 0;          // [m]
+  double swing_speed_factor = 1;    // C_rt of the current/last return, eq. (14)
+  Vec2 target_landing_point;        // x_d [m]
+  JointAngles joints{};             // inverse kinematics of foot [rad]
+  bool joints_reachable = true;
+  std::uint8_t events = 0;          // EventBits of this cycle
+};
+
+struct PlannerOutput {
+  Result result = Result::kOk;
+  Twist limited;                    // u' executed during the cycle
+  double scale = 1;                 // s in u' = s u (after the absolute bound)
+  LimitReason limit_reason = LimitReason::kNone;
+  int limiting_leg = -1;            // the leg whose bound set s, or -1
+  int returning_group = -1;         // group in the air at the end of the cycle, or -1
+  std::array<LegOutput, kLegCount> legs;
+};
+
+// Interface of every gait planner (PEDM and the baselines), so that all tools run them alike.
+class GaitPlanner {
+ public:
+  virtual ~GaitPlanner() = default;
+  virtual Result update(const PlannerInput& in, PlannerOutput& out) noexcept = 0;
+  virtual void reset() noexcept = 0;
+  virtual const Robot& robot() const noexcept = 0;
+  virtual double cycle_time() const noexcept = 0;
+};
+
+class Planner final : public GaitPlanner {
+ public:
+  // Validates the configuration (throws ConfigError). Feet start at the reference points.
+  explicit Planner(const PlannerConfig& config);
+
+  Result update(const PlannerInput& in, PlannerOutput& out) noexcept override;
+  void reset() noexcept override;
+  const Robot& robot() const noexcept override { return config_.robot; }
+  double cycle_time() const noexcept override { return config_.robot.cycle_time; }
+  const PlannerConfig& config() const noexcept { return config_; }
+  const Sector& sector(int leg) const noexcept { return sectors_[leg]; }
+
+ private:
+  struct LegState {
+    Phase phase = Phase::kSupport;
+    Vec2 p;               // horizontal foot position, body frame [m]
+    double z = 0;         // height above ground [m]
+    double swing_factor = 1;  // C_rt
+  };
+  // per-cycle quantities of one leg, for the current command direction
+  struct LegGeometry {
+    Trajectory traj;
+    double rate = 0;      // dl/dt at the (bounded) command [m/s]
+    Vec2 target;          // x_d
+  };
+
+  double limit_scale(Twist u, int& limiting_leg) const noexcept;
+  bool lift_condition(Twist u_lim, int& first_group) const noexcept;
+  double complete_return_time() const noexcept;
+  double shortest_putdown_time() const noexcept;
+  double chain_step(int group, double t_prev, Twist u) const noexcept;
+  int order_support_groups(std::array<int, kLegCount>& order) const noexcept;
+  void advance_returning(double dt, Twist u, std::array<std::uint8_t, kLegCount>& events,
+                         const PlannerInput& in) noexcept;
+  void start_swing(int group) noexcept;
+  bool group_on_ground(int group) const noexcept;
+
+  PlannerConfig config_;
+  std::array<Sector, kLegCount> sectors_;
+  std::array<LegState, kLegCount> legs_;
+  std::array<LegGeometry, kLegCount> geo_;
+  FootMotion motion_;          // direction of the current command
+  Twist last_direction_{1, 0};  // last non-zero command (for l, l_max at rest)
+  int returning_group_ = -1;
+  double t_up_ = 0, t_down_ = 0;  // T_up, T_down [s]
+};
+
+}  // namespace pedgait

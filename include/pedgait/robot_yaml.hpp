@@ -1,0 +1,30 @@
+// Loading a robot from YAML (robots/chariot3.yaml is the reference file).
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "pedgait/robot.hpp"
+
+namespace pedgait {
+
+// Bad input in a file: the message reads "FILE:LINE: FIELD: what is wrong".
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string file, int line, std::string field, const std::string& what);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }  // 1-based; 0 when unknown
+  const std::string& field() const { return field_; }
+
+ private:
+  std::string file_;
+  int line_;
+  std::string field_;
+};
+
+// Reads and validates a robot file. Unknown keys are errors (a typo must not pass silently).
+Robot load_robot_yaml(const std::string& path);
+// Same, from YAML text; `name` is used in error messages.
+Robot parse_robot_yaml(const std::string& text, const std::string& name);
+
+}  // namespace pedgait

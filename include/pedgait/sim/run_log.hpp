@@ -1,0 +1,40 @@
+// A run: one record per planner cycle, and the log.csv writer (interfaces.md, "Run log").
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "pedgait/planner.hpp"
+
+namespace pedgait {
+
+struct CycleRecord {
+  double t = 0;        // end of the cycle [s]
+  Twist command;       // the operator's command of the cycle
+  PlannerOutput out;   // the planner's output (limited twist, legs, events)
+  Pose2 pose;          // body pose in the world at t
+  std::array<Vec2, kLegCount> foot_world{};  // horizontal foot target in the world at t
+  std::vector<double> extra;  // further columns (simulator-specific), see RunLog::extra_columns
+};
+
+struct RunLog {
+  std::string gait;
+  std::string scenario;
+  std::string simulator = "kinematic";
+  Robot robot;
+  std::vector<std::string> extra_columns;  // names of CycleRecord::extra, appended to log.csv
+  std::vector<CycleRecord> rows;
+};
+
+// The exact header line of log.csv (without the newline), then the extra columns.
+std::string log_header(const RunLog& log);
+// Writes log.csv: header, then one row per cycle, numbers in shortest round-trip form.
+void write_log_csv(std::ostream& out, const RunLog& log);
+// Reads a log.csv back (the standard columns; extra columns are kept in CycleRecord::extra).
+// Throws InputError naming the file, line and column for malformed input.
+RunLog read_log_csv(const std::string& path);
+// Shortest round-trip text of a double ("inf", "-inf", "nan" for the special values).
+std::string format_number(double x);
+
+}  // namespace pedgait

@@ -1,0 +1,95 @@
+// Plane vectors, twists and the exact rigid motion of the body (spec §1, §2).
+#pragma once
+
+#include <cmath>
+
+namespace pedgait {
+
+// A point or vector in the ground plane [m].
+struct Vec2 {
+  double x = 0.0;
+  double y = 0.0;
+
+  constexpr Vec2 operator+(Vec2 o) const { return {x + o.x, y + o.y}; }
+  constexpr Vec2 operator-(Vec2 o) const { return {x - o.x, y - o.y}; }
+  constexpr Vec2 operator*(double s) const { return {x * s, y * s}; }
+  constexpr Vec2 operator-() const { return {-x, -y}; }
+  constexpr bool operator==(const Vec2&) const = default;
+};
+
+constexpr double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
+constexpr double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
+inline double norm(Vec2 a) { return std::hypot(a.x, a.y); }
+constexpr double squared_norm(Vec2 a) { return a.x * a.x + a.y * a.y; }
+// Rotation of a by angle [rad], counter-clockwise.
+inline Vec2 rotate(Vec2 a, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {c * a.x - s * a.y, s * a.x + c * a.y};
+}
+
+// A point in 3-D [m]; for a foot target in the body frame, z is the height above the ground.
+struct Vec3 {
+  double x = 0.0;
+  double y = 0.0;
+  double z = 0.0;
+  constexpr bool operator==(const Vec3&) const = default;
+};
+
+// The body's velocity: forward speed v [m/s] along body x and yaw rate w [rad/s] (spec §1).
+struct Twist {
+  double v = 0.0;
+  double w = 0.0;
+  constexpr bool operator==(const Twist&) const = default;
+};
+
+// Pose of the body in the world: position [m] and heading [rad].
+struct Pose2 {
+  double x = 0.0;
+  double y = 0.0;
+  double yaw = 0.0;
+};
+
+// Displacement of the body over time tau under a constant twist, in the body frame at the start:
+// dtheta = w tau, dx = v tau sin(dtheta)/dtheta, dy = v tau (1 - cos(dtheta))/dtheta.
+// Written with the series near dtheta = 0 so that straight motion is exact.
+struct BodyDisplacement {
+  Vec2 translation;  // [m], start body frame
+  double rotation;   // [rad]
+};
+
+inline BodyDisplacement body_displacement(Twist u, double tau) {
+  const double th = u.w * tau;
+  const double d = u.v * tau;
+  double sinc, versc;  // sin(th)/th, (1 - cos th)/th
+  if (std::abs(th) < 1e-4) {
+    const double th2 = th * th;
+    sinc = 1.0 - th2 / 6.0 + th2 * th2 / 120.0;
+    versc = th / 2.0 - th * th2 / 24.0;
+  } else {
+    sinc = std::sin(th) / th;
+    versc = (1.0 - std::cos(th)) / th;
+  }
+  return {{d * sinc, d * versc}, th};
+}
+
+// Where a point fixed in the world, at p in the body frame, is in the body frame after the body
+// has moved for tau under twist u: p' = R(-dtheta) (p - translation) (spec §2, exact rigid motion).
+inline Vec2 world_fixed_point_after(Vec2 p, Twist u, double tau) {
+  const BodyDisplacement m = body_displacement(u, tau);
+  return rotate(p - m.translation, -m.rotation);
+}
+
+// The body pose after moving for tau under twist u from pose.
+inline Pose2 advance_pose(Pose2 pose, Twist u, double tau) {
+  const BodyDisplacement m = body_displacement(u, tau);
+  const Vec2 t = rotate(m.translation, pose.yaw);
+  return {pose.x + t.x, pose.y + t.y, pose.yaw + m.rotation};
+}
+
+// A body-frame point expressed in the world for the given body pose.
+inline Vec2 body_to_world(Pose2 pose, Vec2 p) {
+  const Vec2 r = rotate(p, pose.yaw);
+  return {pose.x + r.x, pose.y + r.y};
+}
+
+}  // namespace pedgait

@@ -1,0 +1,26 @@
+include(GoogleTest)
+
+# One test executable per test file; each file tests one source file.
+function(pedgait_add_tests dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+  foreach(src ${sources})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main pedgait_warnings)
+    target_compile_definitions(${name} PRIVATE PEDGAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120
+      PROPERTIES ENVIRONMENT "PEDGAIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
+endfunction()
+
+pedgait_add_tests(core pedgait::pedgait)
+pedgait_add_tests(sim pedgait::sim nlohmann_json::nlohmann_json)
+if(TARGET pedgait_baselines)
+  pedgait_add_tests(baselines pedgait_baselines pedgait::sim nlohmann_json::nlohmann_json)
+endif()
+if(TARGET pedgait_sim_ode)
+  pedgait_add_tests(ode pedgait_sim_ode pedgait::sim)
+endif()
+if(TARGET pedgait_cli)
+  pedgait_add_tests(app pedgait_cli)
+endif()
