@@ -1,0 +1,400 @@
+// Scenarios: reading and writing command tables (CSV) and scenario files (YAML), and the command
+// at a given time (interfaces.md, "Command table").
+#include "pedgait/sim/scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <istream>
+#include <optional>
+#include <ostream>
+#include <sstream>
+#include <string_view>
+#include <system_error>
+
+#include "pedgait/robot_yaml.hpp"
+
+namespace pedgait {
+
+namespace {
+
+constexpr std::array<const char*, 3> kColumns = {"t", "v", "w"};
+
+std::string_view trim(std::string_view s) {
+  const auto first = s.find_first_not_of(" \t\r\n");
+  if (first == std::string_view::npos) return {};
+  const auto last = s.find_last_not_of(" \t\r\n");
+  return s.substr(first, last - first + 1);
+}
+
+std::string file_stem(const std::string& file_name) {
+  return std::filesystem::path(file_name).stem().string();
+}
+
+// a whole string as a finite double; the message of what is wrong otherwise
+struct ParsedNumber {
+  double value = 0;
+  std::string error;  // empty on success
+};
+
+ParsedNumber parse_number(std::string_view text) {
+  const std::string_view s = trim(text);
+  if (s.empty()) return {0, "missing value"};
+  // from_chars takes no leading '+'; a sign followed by another sign stays an error
+  std::string_view digits = s;
+  if (digits.size() > 1 && digits.front() == '+' && digits[1] != '-' && digits[1] != '+') {
+    digits.remove_prefix(1);
+  }
+  double value = 0;
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+  if (ec == std::errc::result_out_of_range) return {0, "out of range '" + std::string(s) + "'"};
+  if (ec != std::errc() || end != digits.data() + digits.size()) {
+    return {0, "not a number '" + std::string(s) + "'"};
+  }
+  if (!std::isfinite(value)) return {0, "not finite '" + std::string(s) + "'"};
+  return {value, {}};
+}
+
+// splits a CSV line at commas (the table has no quoted fields)
+std::vector<std::string_view> split_fields(std::string_view line) {
+  std::vector<std::string_view> fields;
+  std::size_t start = 0;
+  while (true) {
+    const auto comma = line.find(',', start);
+    if (comma == std::string_view::npos) {
+      fields.push_back(trim(line.substr(start)));
+      return fields;
+    }
+    fields.push_back(trim(line.substr(start, comma - start)));
+    start = comma + 1;
+  }
+}
+
+// the check every table shares, whatever its source: times non-negative and non-decreasing.
+// Empty when row i is fine, else what is wrong with its time.
+std::string row_time_error(const std::vector<CommandBreakpoint>& table, std::size_t i) {
+  std::ostringstream msg;
+  if (table[i].t < 0) {
+    msg << "negative time " << table[i].t;
+  } else if (i > 0 && table[i].t < table[i - 1].t) {
+    msg << "time " << table[i].t << " is before the previous row's " << table[i - 1].t
+        << " (times must be non-decreasing)";
+  }
+  return msg.str();
+}
+
+std::string lowercase(std::string_view s) {
+  std::string l(s);
+  std::transform(l.begin(), l.end(), l.begin(), [](unsigned char c) { return std::tolower(c); });
+  return l;
+}
+
+// ---- YAML helpers
+
+int line_of(const YAML::Node& node) {
+  return node.Mark().line + 1;
+}
+
+class YamlReader {
+ public:
+  explicit YamlReader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& field,
+                         const std::string& what) const {
+    throw InputError(file_, node ? line_of(node) : 0, field, what);
+  }
+
+  double number(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) fail(node, field, "expected a number");
+    const std::string_view s = trim(node.Scalar());
+    const ParsedNumber n = parse_number(s);
+    if (n.error.empty()) return n.value;
+    // YAML spells the non-finite values .inf and .nan; name them as such
+    const std::string lower = lowercase(s);
+    if (lower == ".inf" || lower == "+.inf" || lower == "-.inf" || lower == ".nan") {
+      fail(node, field, "not finite '" + std::string(s) + "'");
+    }
+    fail(node, field, n.error);
+  }
+
+  std::string string(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) fail(node, field, "expected a string");
+    if (node.Scalar().empty()) fail(node, field, "empty string");
+    return node.Scalar();
+  }
+
+  std::uint64_t unsigned_integer(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) fail(node, field, "expected a non-negative integer");
+    const std::string_view s = trim(node.Scalar());
+    std::uint64_t value = 0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+    if (s.empty() || ec != std::errc() || end != s.data() + s.size()) {
+      fail(node, field, "not a non-negative integer '" + std::string(s) + "'");
+    }
+    return value;
+  }
+
+  // every key of a map must be one of `known`
+  template <std::size_t N>
+  void check_keys(const YAML::Node& map, const std::string& prefix,
+                  const std::array<const char*, N>& known) const {
+    for (const auto& kv : map) {
+      const std::string key = kv.first.Scalar();
+      if (std::find_if(known.begin(), known.end(), [&](const char* k) { return key == k; }) ==
+          known.end()) {
+        std::string list;
+        for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+        fail(kv.first, prefix + key, "unknown key (expected one of: " + list + ")");
+      }
+    }
+  }
+
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+};
+
+// one breakpoint, written as [t, v, w] or {t:, v:, w:}
+CommandBreakpoint read_breakpoint(const YamlReader& r, const YAML::Node& node,
+                                  const std::string& prefix) {
+  std::array<double, 3> values{};
+  if (node.IsSequence()) {
+    if (node.size() != 3) {
+      r.fail(node, prefix, "expected [t, v, w], found " + std::to_string(node.size()) + " values");
+    }
+    for (std::size_t c = 0; c < 3; ++c) values[c] = r.number(node[c], prefix + "." + kColumns[c]);
+  } else if (node.IsMap()) {
+    r.check_keys(node, prefix + ".", kColumns);
+    for (std::size_t c = 0; c < 3; ++c) {
+      const YAML::Node value = node[kColumns[c]];
+      if (!value) r.fail(node, prefix + "." + kColumns[c], "missing");
+      values[c] = r.number(value, prefix + "." + kColumns[c]);
+    }
+  } else {
+    r.fail(node, prefix, "expected [t, v, w] or {t:, v:, w:}");
+  }
+  return {values[0], values[1], values[2]};
+}
+
+std::vector<CommandBreakpoint> read_commands(const YamlReader& r, const YAML::Node& commands) {
+  if (!commands.IsSequence()) r.fail(commands, "commands", "expected a list of [t, v, w]");
+  if (commands.size() == 0) r.fail(commands, "commands", "no command rows");
+  std::vector<CommandBreakpoint> table;
+  table.reserve(commands.size());
+  for (std::size_t i = 0; i < commands.size(); ++i) {
+    const std::string prefix = "commands[" + std::to_string(i) + "]";
+    const YAML::Node row = commands[i];
+    table.push_back(read_breakpoint(r, row, prefix));
+    if (const std::string error = row_time_error(table, i); !error.empty()) {
+      r.fail(row.IsSequence() ? row[0] : row["t"], prefix + ".t", error);
+    }
+  }
+  return table;
+}
+
+RandomCommandOptions read_random_options(const YamlReader& r, const YAML::Node& node,
+                                         std::optional<double> duration) {
+  if (!node.IsMap()) r.fail(node, "random", "expected a map {seed:, duration:, ...}");
+  constexpr std::array<const char*, 6> known = {"seed",         "duration",    "max_speed",
+                                                "max_yaw_rate", "min_segment", "max_segment"};
+  r.check_keys(node, "random.", known);
+  RandomCommandOptions o;
+  if (node["seed"]) o.seed = r.unsigned_integer(node["seed"], "random.seed");
+  // the generated table lasts the scenario's duration unless random.duration says otherwise
+  if (duration) o.duration = *duration;
+  // every bound finite; the segment lengths and the duration positive
+  const auto positive = [&](const char* key, double& out, bool allow_zero) {
+    const YAML::Node value = node[key];
+    if (!value) return;
+    out = r.number(value, std::string("random.") + key);
+    if (allow_zero ? out < 0 : out <= 0) {
+      r.fail(value, std::string("random.") + key, allow_zero ? "must be >= 0" : "must be > 0");
+    }
+  };
+  positive("duration", o.duration, false);
+  positive("max_speed", o.max_speed, true);
+  positive("max_yaw_rate", o.max_yaw_rate, true);
+  positive("min_segment", o.min_segment, false);
+  positive("max_segment", o.max_segment, false);
+  if (o.max_segment < o.min_segment) {
+    const YAML::Node at = node["max_segment"] ? node["max_segment"] : node;
+    r.fail(at, "random.max_segment", "must be >= random.min_segment");
+  }
+  return o;
+}
+
+}  // namespace
+
+// binary search for the first row after t; the row before it holds or starts the ramp
+Twist command_at(const Scenario& s, double t) {
+  const auto& table = s.table;
+  if (table.empty()) return {};
+  const auto after = std::upper_bound(table.begin(), table.end(), t,
+                                      [](double x, const CommandBreakpoint& b) { return x < b.t; });
+  if (after == table.begin()) return {table.front().v, table.front().w};
+  if (after == table.end()) return {table.back().v, table.back().w};
+  const CommandBreakpoint& a = *(after - 1);
+  const CommandBreakpoint& b = *after;
+  // a.t <= t < b.t, so the span is positive
+  const double f = (t - a.t) / (b.t - a.t);
+  return {a.v + f * (b.v - a.v), a.w + f * (b.w - a.w)};
+}
+
+Scenario parse_command_table(std::istream& in, const std::string& file_name) {
+  Scenario s;
+  s.name = file_stem(file_name);
+  std::string line;
+  int line_number = 0;
+  bool have_header = false;
+  while (std::getline(in, line)) {
+    ++line_number;
+    const std::string_view content = trim(line);
+    if (content.empty() || content.front() == '#') continue;
+    const auto fields = split_fields(content);
+    // the header comes first: exactly t,v,w
+    if (!have_header) {
+      if (fields.size() != 3 || fields[0] != "t" || fields[1] != "v" || fields[2] != "w") {
+        throw InputError(file_name, line_number, "header",
+                         "expected 't,v,w', found '" + std::string(content) + "'");
+      }
+      have_header = true;
+      continue;
+    }
+    // one breakpoint per row
+    if (fields.size() != 3) {
+      const char* column = fields.size() < 3 ? kColumns[fields.size()] : "w";
+      throw InputError(file_name, line_number, column,
+                       "expected 3 fields t,v,w, found " + std::to_string(fields.size()));
+    }
+    std::array<double, 3> values{};
+    for (std::size_t c = 0; c < 3; ++c) {
+      const ParsedNumber n = parse_number(fields[c]);
+      if (!n.error.empty()) throw InputError(file_name, line_number, kColumns[c], n.error);
+      values[c] = n.value;
+    }
+    s.table.push_back({values[0], values[1], values[2]});
+    if (const std::string error = row_time_error(s.table, s.table.size() - 1); !error.empty()) {
+      throw InputError(file_name, line_number, "t", error);
+    }
+  }
+  if (in.bad()) throw InputError(file_name, line_number, "file", "read error");
+  if (!have_header) {
+    throw InputError(file_name, std::max(line_number, 1), "header", "missing header 't,v,w'");
+  }
+  if (s.table.empty()) throw InputError(file_name, line_number, "t", "no command rows");
+  // the run lasts until the last row's time
+  s.duration = s.table.back().t;
+  if (s.duration <= 0) {
+    throw InputError(file_name, line_number, "t",
+                     "the last row's time is the run's duration and must be > 0");
+  }
+  return s;
+}
+
+Scenario parse_scenario_yaml(const std::string& text, const std::string& file_name) {
+  const YamlReader r(file_name);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file_name, e.mark.line + 1, "yaml", e.msg);
+  }
+  if (!root.IsMap())
+    throw InputError(file_name, root ? line_of(root) : 1, "yaml", "expected a map");
+  constexpr std::array<const char*, 7> known = {"name", "duration", "commands", "table",
+                                                "gait", "robot",    "random"};
+  r.check_keys(root, "", known);
+
+  Scenario s;
+  s.name = file_stem(file_name);
+
+  // the run lasts `duration`, or until the last breakpoint
+  const YAML::Node duration = root["duration"];
+  std::optional<double> given_duration;
+  if (duration) {
+    given_duration = r.number(duration, "duration");
+    if (*given_duration <= 0) r.fail(duration, "duration", "must be > 0");
+  }
+
+  // the table: exactly one of commands, table, random
+  constexpr std::array<const char*, 3> sources = {"commands", "table", "random"};
+  const char* source = nullptr;
+  for (const char* key : sources) {
+    if (!root[key]) continue;
+    if (source) {
+      r.fail(root[key], key,
+             std::string("give only one of 'commands', 'table' and 'random' ('") + source +
+                 "' is given too)");
+    }
+    source = key;
+  }
+  if (!source) r.fail(root, "commands", "missing (give one of 'commands', 'table' and 'random')");
+  if (source == sources[0]) {
+    s.table = read_commands(r, root["commands"]);
+  } else if (source == sources[1]) {
+    // a CSV command table, relative to the YAML file; its errors name the CSV file
+    const YAML::Node table = root["table"];
+    const auto path = std::filesystem::path(file_name).parent_path() / r.string(table, "table");
+    std::ifstream in(path);
+    if (!in) r.fail(table, "table", "cannot open '" + path.string() + "'");
+    s.table = parse_command_table(in, path.string()).table;
+  } else {
+    // a generated table carries its seed in its name unless the file names it
+    const Scenario generated =
+        random_scenario(read_random_options(r, root["random"], given_duration));
+    s.table = generated.table;
+    s.name = generated.name;
+  }
+
+  // name, gait and robot are plain strings; the robot path is kept as written
+  if (root["name"]) s.name = r.string(root["name"], "name");
+  if (root["gait"]) s.gait = r.string(root["gait"], "gait");
+  if (root["robot"]) s.robot_file = r.string(root["robot"], "robot");
+
+  s.duration = given_duration.value_or(s.table.back().t);
+  if (s.duration <= 0) {
+    r.fail(root, "duration", "the last breakpoint's time must be > 0 (or give 'duration')");
+  }
+  return s;
+}
+
+Scenario load_scenario(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "file", "cannot open");
+  if (ext == ".yaml" || ext == ".yml") {
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parse_scenario_yaml(text.str(), path);
+  }
+  return parse_command_table(in, path);
+}
+
+void write_command_table(std::ostream& out, const Scenario& s) {
+  // shortest round-trip form: parse_command_table reads back the same doubles
+  const auto put = [&out](double x) {
+    std::array<char, 32> buf{};
+    const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), x);
+    out.write(buf.data(), ec == std::errc() ? end - buf.data() : 0);
+  };
+  out << "t,v,w\n";
+  for (const CommandBreakpoint& b : s.table) {
+    put(b.t);
+    out << ',';
+    put(b.v);
+    out << ',';
+    put(b.w);
+    out << '\n';
+  }
+}
+
+}  // namespace pedgait
