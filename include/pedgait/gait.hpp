@@ -19,7 +19,7 @@ enum class LimiterPolicy {
 
 struct GaitSpec {
   std::string_view name;
-  int group_count = 0;                       // number of groups
+  int group_count = 0;                        // number of groups
   std::array<int, kLegCount> group_of_leg{};  // group index of each leg
   LimiterPolicy limiter = LimiterPolicy::kEverySupportGroup;
 };

@@ -24,19 +24,19 @@ const char* result_name(Result r);
 
 // Events of one cycle, per leg (bit flags).
 enum EventBits : std::uint8_t {
-  kEventLift = 1,            // support -> lifting
-  kEventSwing = 2,           // lifting -> swinging (C_rt fixed)
-  kEventPlace = 4,           // swinging -> placing at the target
-  kEventForcedPlacing = 8,   // put down early by the lift rule, eq. (7)/(17)
-  kEventTouchdown = 16,      // placing -> support
+  kEventLift = 1,                 // support -> lifting
+  kEventSwing = 2,                // lifting -> swinging (C_rt fixed)
+  kEventPlace = 4,                // swinging -> placing at the target
+  kEventForcedPlacing = 8,        // put down early by the lift rule, eq. (7)/(17)
+  kEventTouchdown = 16,           // placing -> support
   kEventTouchdownNoContact = 32,  // reached the margin depth d without a contact report
 };
 
 // Why the limited twist is below the command (for reports).
 enum class LimitReason : std::uint8_t {
   kNone = 0,
-  kAbsoluteBound = 1,   // robot's max speed / yaw rate
-  kWorkspace = 2,       // eqs. (12)-(13) / (20)-(21)
+  kAbsoluteBound = 1,  // robot's max speed / yaw rate
+  kWorkspace = 2,      // eqs. (12)-(13) / (20)-(21)
 };
 
 struct PlannerConfig {
@@ -60,24 +60,24 @@ struct PlannerInput {
 
 struct LegOutput {
   Phase phase = Phase::kSupport;
-  Vec3 foot;                        // foot target, body frame, z above ground [m]
-  double time_to_limit = 0;         // t_m [s] (support; +inf without limit)
-  double normalized_position = 0;   // l / l_max (support)
-  double l = 0, l_max = 0;          // [m]
-  double swing_speed_factor = 1;    // C_rt of the current/last return, eq. (14)
-  Vec2 target_landing_point;        // x_d [m]
-  JointAngles joints{};             // inverse kinematics of foot [rad]
+  Vec3 foot;                       // foot target, body frame, z above ground [m]
+  double time_to_limit = 0;        // t_m [s] (support; +inf without limit)
+  double normalized_position = 0;  // l / l_max (support)
+  double l = 0, l_max = 0;         // [m]
+  double swing_speed_factor = 1;   // C_rt of the current/last return, eq. (14)
+  Vec2 target_landing_point;       // x_d [m]
+  JointAngles joints{};            // inverse kinematics of foot [rad]
   bool joints_reachable = true;
-  std::uint8_t events = 0;          // EventBits of this cycle
+  std::uint8_t events = 0;  // EventBits of this cycle
 };
 
 struct PlannerOutput {
   Result result = Result::kOk;
-  Twist limited;                    // u' executed during the cycle
-  double scale = 1;                 // s in u' = s u (after the absolute bound)
+  Twist limited;     // u' executed during the cycle
+  double scale = 1;  // s in u' = s u (after the absolute bound)
   LimitReason limit_reason = LimitReason::kNone;
-  int limiting_leg = -1;            // the leg whose bound set s, or -1
-  int returning_group = -1;         // group in the air at the end of the cycle, or -1
+  int limiting_leg = -1;     // the leg whose bound set s, or -1
+  int returning_group = -1;  // group in the air at the end of the cycle, or -1
   std::array<LegOutput, kLegCount> legs;
 };
 
@@ -106,35 +106,43 @@ class Planner final : public GaitPlanner {
  private:
   struct LegState {
     Phase phase = Phase::kSupport;
-    Vec2 p;               // horizontal foot position, body frame [m]
-    double z = 0;         // height above ground [m]
+    Vec2 p;                   // horizontal foot position, body frame [m]
+    double z = 0;             // height above ground [m]
     double swing_factor = 1;  // C_rt
   };
   // per-cycle quantities of one leg, for the current command direction
   struct LegGeometry {
-    Trajectory traj;
-    double rate = 0;      // dl/dt at the (bounded) command [m/s]
-    Vec2 target;          // x_d
+    Trajectory traj;  // of the support foot (valid for motion_)
+    bool valid = false;
+    double rate = 0;  // dl/dt at the (bounded) command [m/s], eq. (1)
+    Vec2 target;      // x_d
   };
 
-  double limit_scale(Twist u, int& limiting_leg) const noexcept;
-  bool lift_condition(Twist u_lim, int& first_group) const noexcept;
-  double complete_return_time() const noexcept;
-  double shortest_putdown_time() const noexcept;
-  double chain_step(int group, double t_prev, Twist u) const noexcept;
+  void update_geometry(Twist u, bool commanded) noexcept;
+  double remaining(int leg) const noexcept;
+  double time_to_limit(int leg, double s) const noexcept;
   int order_support_groups(std::array<int, kLegCount>& order) const noexcept;
-  void advance_returning(double dt, Twist u, std::array<std::uint8_t, kLegCount>& events,
-                         const PlannerInput& in) noexcept;
-  void start_swing(int group) noexcept;
+  double chain_step(int group, double t_prev, Twist u) const noexcept;
+  double shortest_putdown_time() const noexcept;
+  double complete_return_time() const noexcept;
+  double limit_scale(Twist u, int& limiting_leg) const noexcept;
+  bool lift_condition(Twist u_lim, double s) const noexcept;
+  void apply_lift_rule(PlannerOutput& out) noexcept;
+  void advance(double dt, Twist u, const PlannerInput& in, PlannerOutput& out) noexcept;
+  void start_swing(int group, PlannerOutput& out) noexcept;
   bool group_on_ground(int group) const noexcept;
+  void write_outputs(Twist u_lim, double s, PlannerOutput& out) noexcept;
 
   PlannerConfig config_;
   std::array<Sector, kLegCount> sectors_;
   std::array<LegState, kLegCount> legs_;
   std::array<LegGeometry, kLegCount> geo_;
-  FootMotion motion_;          // direction of the current command
+  FootMotion motion_;           // direction of the current command
   Twist last_direction_{1, 0};  // last non-zero command (for l, l_max at rest)
   int returning_group_ = -1;
+  bool has_geometry_ = false;
+  bool has_targets_ = false;
+  bool targets_commanded_ = false;
   double t_up_ = 0, t_down_ = 0;  // T_up, T_down [s]
 };
 

@@ -16,8 +16,8 @@ inline constexpr std::array<const char*, kLegCount> kLegNames = {"FL", "FR", "HL
 // Fan-shaped leg workspace A_i (spec §1.2). Angles are measured from the hip's lateral outward
 // direction, positive toward the leg's own end of the body.
 struct SectorSpec {
-  double inner_radius = 0.30;         // r_in [m]
-  double outer_radius = 0.60;         // r_out [m]
+  double inner_radius = 0.30;              // r_in [m]
+  double outer_radius = 0.60;              // r_out [m]
   double angle_min = -0.3490658503988659;  // phi_min [rad] (-20 deg)
   double angle_max = 1.0471975511965976;   // phi_max [rad] (60 deg)
 };
@@ -36,10 +36,10 @@ struct JointLimits {
 };
 
 struct LegSpec {
-  Vec2 base;              // b_i: hip position in the body frame [m]
-  SectorSpec workspace;   // A_i around b_i
-  double lateral_sign;    // +1 left leg (outward is +y), -1 right leg
-  double end_sign;        // +1 fore leg (its end is +x), -1 hind leg
+  Vec2 base;             // b_i: hip position in the body frame [m]
+  SectorSpec workspace;  // A_i around b_i
+  double lateral_sign;   // +1 left leg (outward is +y), -1 right leg
+  double end_sign;       // +1 fore leg (its end is +x), -1 hind leg
 };
 
 // Return motion of a leg (spec §3, Fig. 6).
@@ -72,13 +72,13 @@ struct Robot {
   WheelSpec wheels;
   ReturnSpec ret;
   ActuatorSpec actuators;
-  double hip_height = 0.30;        // hip above the ground [m]
-  double cycle_time = 0.030;       // gait processing cycle [s]
-  double hardware_cycle = 0.005;   // joint servo cycle [s]
-  double max_speed = 1.0;          // absolute bound on |v| [m/s]
-  double max_yaw_rate = 1.5;       // absolute bound on |w| [rad/s]
-  double mass = 65.0;              // total mass [kg]
-  Vec2 center_of_mass;             // projection of the centre of mass, body frame [m]
+  double hip_height = 0.30;       // hip above the ground [m]
+  double cycle_time = 0.030;      // gait processing cycle [s]
+  double hardware_cycle = 0.005;  // joint servo cycle [s]
+  double max_speed = 1.0;         // absolute bound on |v| [m/s]
+  double max_yaw_rate = 1.5;      // absolute bound on |w| [rad/s]
+  double mass = 65.0;             // total mass [kg]
+  Vec2 center_of_mass;            // projection of the centre of mass, body frame [m]
 
   // Wheel contact points in the body frame [m] (spec §1.1).
   std::array<Vec2, 2> wheel_contacts() const {

@@ -17,10 +17,18 @@ struct Vec2 {
   constexpr bool operator==(const Vec2&) const = default;
 };
 
-constexpr double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
-constexpr double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
-inline double norm(Vec2 a) { return std::hypot(a.x, a.y); }
-constexpr double squared_norm(Vec2 a) { return a.x * a.x + a.y * a.y; }
+constexpr double dot(Vec2 a, Vec2 b) {
+  return a.x * b.x + a.y * b.y;
+}
+constexpr double cross(Vec2 a, Vec2 b) {
+  return a.x * b.y - a.y * b.x;
+}
+inline double norm(Vec2 a) {
+  return std::hypot(a.x, a.y);
+}
+constexpr double squared_norm(Vec2 a) {
+  return a.x * a.x + a.y * a.y;
+}
 // Rotation of a by angle [rad], counter-clockwise.
 inline Vec2 rotate(Vec2 a, double angle) {
   const double c = std::cos(angle), s = std::sin(angle);

@@ -58,12 +58,12 @@ double foot_speed(const FootMotion& m, Twist u, Vec2 p);
 
 // The connected part of the foot's path inside the sector, through p (spec §2).
 struct Trajectory {
-  bool inside = false;    // p lies in the sector (within tolerance)
-  bool bounded = false;   // the path leaves the sector (there is a movable limit)
-  double l = 0;           // arc length from the entry point Q to p [m]
-  double l_max = 0;       // full length Q..R [m]
-  Vec2 entry;             // Q
-  Vec2 exit;              // R, the movable limit
+  bool inside = false;   // p lies in the sector (within tolerance)
+  bool bounded = false;  // the path leaves the sector (there is a movable limit)
+  double l = 0;          // arc length from the entry point Q to p [m]
+  double l_max = 0;      // full length Q..R [m]
+  Vec2 entry;            // Q
+  Vec2 exit;             // R, the movable limit
   double remaining() const { return l_max - l; }
 };
 

@@ -1,0 +1,286 @@
+// One planner cycle (spec §6): command, geometry, velocity limitation, predictions and lift
+// rule, phase transitions, advance, outputs.
+#include "pedgait/planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace pedgait {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
+const char* phase_name(Phase p) {
+  switch (p) {
+    case Phase::kSupport:
+      return "support";
+    case Phase::kLifting:
+      return "lifting";
+    case Phase::kSwinging:
+      return "swinging";
+    case Phase::kPlacing:
+      return "placing";
+  }
+  return "unknown";
+}
+
+const char* result_name(Result r) {
+  switch (r) {
+    case Result::kOk:
+      return "ok";
+    case Result::kNonFiniteCommand:
+      return "non-finite command";
+  }
+  return "unknown";
+}
+
+void validate(const PlannerConfig& config) {
+  validate(config.robot);
+  validate(config.gait);
+  if (!std::isfinite(config.touchdown_depth) || config.touchdown_depth < 0 ||
+      config.touchdown_depth >= config.robot.hip_height) {
+    throw ConfigError("touchdown_depth", "must be a finite number in [0, hip_height)");
+  }
+  if (!std::isfinite(config.lift_tolerance) || config.lift_tolerance < 0 ||
+      config.lift_tolerance > 1e-2) {
+    throw ConfigError("lift_tolerance", "must be a finite number in [0, 0.01]");
+  }
+}
+
+Planner::Planner(const PlannerConfig& config) : config_(config) {
+  validate(config_);
+  for (int i = 0; i < kLegCount; ++i) sectors_[i] = Sector(config_.robot.legs[i]);
+  t_up_ = config_.robot.ret.lift_height / config_.robot.ret.lift_speed;
+  t_down_ = config_.robot.ret.lift_height / config_.robot.ret.place_speed;
+  reset();
+}
+
+void Planner::reset() noexcept {
+  for (int i = 0; i < kLegCount; ++i) {
+    legs_[i] = LegState{Phase::kSupport, sectors_[i].reference_point(), 0.0, 1.0};
+  }
+  returning_group_ = -1;
+  last_direction_ = {1.0, 0.0};
+  motion_ = foot_motion(last_direction_);
+  has_geometry_ = false;
+  has_targets_ = false;
+}
+
+bool Planner::group_on_ground(int group) const noexcept {
+  for (int i = 0; i < kLegCount; ++i) {
+    if (config_.gait.group_of_leg[i] == group && legs_[i].phase != Phase::kSupport) return false;
+  }
+  return true;
+}
+
+// ---- geometry of the cycle (spec §6 step 2)
+
+void Planner::update_geometry(Twist u, bool commanded) noexcept {
+  const FootMotion m = foot_motion(commanded ? u : last_direction_);
+  const bool same = has_geometry_ && m.moving == motion_.moving && m.turning == motion_.turning &&
+                    m.centre == motion_.centre && m.angular_dir == motion_.angular_dir &&
+                    m.line_dir == motion_.line_dir;
+  // x_d depends only on the direction of motion: recompute when it changes (spec §2.1)
+  if (!same || !has_targets_ || commanded != targets_commanded_) {
+    for (int i = 0; i < kLegCount; ++i) {
+      geo_[i].target =
+          commanded ? target_landing_point(sectors_[i], m) : sectors_[i].reference_point();
+    }
+    has_targets_ = true;
+    targets_commanded_ = commanded;
+  }
+  // trajectories of the support feet; those of the last cycle's end still hold for the same
+  // direction
+  for (int i = 0; i < kLegCount; ++i) {
+    if (legs_[i].phase != Phase::kSupport) continue;
+    if (!same || !geo_[i].valid) {
+      geo_[i].traj = instantaneous_trajectory(sectors_[i], m, legs_[i].p);
+      geo_[i].valid = true;
+    }
+    geo_[i].rate = commanded ? foot_speed(m, u, legs_[i].p) : 0.0;
+  }
+  motion_ = m;
+  has_geometry_ = true;
+}
+
+double Planner::remaining(int leg) const noexcept {
+  const Trajectory& tr = geo_[leg].traj;
+  if (!tr.inside) return 0.0;
+  if (!tr.bounded) return kInf;
+  return std::max(0.0, tr.remaining());
+}
+
+// t_m of a support leg at scale s of the command, eq. (2)
+// A foot already at its limit has t_m = 0 whatever the scale, so that the lift rule can free it.
+double Planner::time_to_limit(int leg, double s) const noexcept {
+  const double rem = remaining(leg);
+  if (rem <= 1e-12 && geo_[leg].rate > 0) return 0.0;
+  const double rate = geo_[leg].rate * s;
+  if (rate <= 0 || rem == kInf) return kInf;
+  return rem / rate;
+}
+
+// Support groups ordered by increasing t_m (the order does not depend on the scale); returns
+// their number.
+int Planner::order_support_groups(std::array<int, kLegCount>& order) const noexcept {
+  std::array<double, kLegCount> key{};
+  int n = 0;
+  for (int g = 0; g < config_.gait.group_count; ++g) {
+    if (g == returning_group_) continue;
+    double k = kInf;
+    for (int i = 0; i < kLegCount; ++i) {
+      if (config_.gait.group_of_leg[i] == g) k = std::min(k, time_to_limit(i, 1.0));
+    }
+    // insertion keeps equal keys in group order: deterministic
+    int j = n++;
+    while (j > 0 && key[j - 1] > k) {
+      key[j] = key[j - 1];
+      order[j] = order[j - 1];
+      --j;
+    }
+    key[j] = k;
+    order[j] = g;
+  }
+  return n;
+}
+
+// One link of the return-time chain, eqs. (3) and (15): the group lifts after t_prev, from
+// where its feet will be then, and returns to its targets.
+double Planner::chain_step(int group, double t_prev, Twist u) const noexcept {
+  const ReturnSpec& r = config_.robot.ret;
+  double t = t_prev;
+  for (int i = 0; i < kLegCount; ++i) {
+    if (config_.gait.group_of_leg[i] != group) continue;
+    const Vec2 lift_off = world_fixed_point_after(legs_[i].p, u, t_prev);
+    t = std::max(t, t_prev + t_up_ + norm(geo_[i].target - lift_off) / r.swing_speed + t_down_);
+  }
+  return t;
+}
+
+// Shortest time to put the returning group down, eqs. (4), (5), (16).
+double Planner::shortest_putdown_time() const noexcept {
+  const ReturnSpec& r = config_.robot.ret;
+  double t = r.margin_time;
+  if (returning_group_ < 0) return t;
+  for (int i = 0; i < kLegCount; ++i) {
+    if (config_.gait.group_of_leg[i] != returning_group_) continue;
+    if (legs_[i].phase != Phase::kSupport) {
+      t = std::max(t, std::max(0.0, legs_[i].z) / r.place_speed + r.margin_time);
+    }
+  }
+  return t;
+}
+
+// Time to complete the present return, eqs. (9), (18).
+double Planner::complete_return_time() const noexcept {
+  const ReturnSpec& r = config_.robot.ret;
+  double t = r.margin_time;
+  if (returning_group_ < 0) return t;
+  for (int i = 0; i < kLegCount; ++i) {
+    if (config_.gait.group_of_leg[i] != returning_group_) continue;
+    const LegState& leg = legs_[i];
+    const double swing = norm(geo_[i].target - leg.p) / r.swing_speed;
+    double ti = r.margin_time;
+    switch (leg.phase) {
+      case Phase::kLifting:
+        ti = (r.lift_height - leg.z) / r.lift_speed + swing + t_down_ + r.margin_time;
+        break;
+      case Phase::kSwinging:
+        ti = swing + t_down_ + r.margin_time;
+        break;
+      case Phase::kPlacing:
+        ti = std::max(0.0, leg.z) / r.place_speed + r.margin_time;
+        break;
+      case Phase::kSupport:
+        break;
+    }
+    t = std::max(t, ti);
+  }
+  return t;
+}
+
+// ---- velocity limitation, eqs. (8)-(13) and (18)-(21), combined commands per spec §5.1
+
+double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
+  limiting_leg = -1;
+  const bool every = config_.gait.limiter == LimiterPolicy::kEverySupportGroup;
+  if (!every && returning_group_ < 0) return 1.0;  // four legs in support: no limitation
+
+  std::array<int, kLegCount> order{};
+  const int n = order_support_groups(order);
+  const double t0 = complete_return_time();
+
+  // eqs. (12), (20), (21): t_m >= t'_r(0) bounds s in closed form for the first support group
+  // and for the legs of the returning group already on the ground
+  double s = 1.0;
+  const auto bound = [&](int i, double t_prev) {
+    const double rate = geo_[i].rate;
+    if (rate <= 0 || t_prev <= 0) return;
+    const double b = remaining(i) / (rate * t_prev);
+    if (b < s) {
+      s = b;
+      limiting_leg = i;
+    }
+  };
+  for (int i = 0; i < kLegCount; ++i) {
+    const int g = config_.gait.group_of_leg[i];
+    if ((n > 0 && g == order[0]) || (g == returning_group_ && legs_[i].phase == Phase::kSupport)) {
+      bound(i, t0);
+    }
+  }
+  if (!every || n < 2) return s;
+
+  // creep, eq. (13): the later support groups; their predicted lift-off points depend on the
+  // limited speed itself (spec §4, convention), so bisect on s
+  const auto feasible = [&](double sc, int* failing) {
+    const Twist us{u.v * sc, u.w * sc};
+    double t = chain_step(order[0], t0, us);
+    for (int k = 1; k < n; ++k) {
+      for (int i = 0; i < kLegCount; ++i) {
+        if (config_.gait.group_of_leg[i] != order[k]) continue;
+        if (remaining(i) < sc * geo_[i].rate * t) {
+          if (failing) *failing = i;
+          return false;
+        }
+      }
+      if (k + 1 < n) t = chain_step(order[k], t, us);
+    }
+    return true;
+  };
+  int failing = -1;
+  if (feasible(s, &failing)) return s;
+  double lo = 0.0, hi = s;
+  for (int it = 0; it < 48; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    if (feasible(mid, nullptr)) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  limiting_leg = failing;
+  return lo;
+}
+
+// ---- lift rule, eqs. (7), (17)
+
+bool Planner::lift_condition(Twist u_lim, double s) const noexcept {
+  std::array<int, kLegCount> order{};
+  const int n = order_support_groups(order);
+  const double tol = config_.lift_tolerance;
+  double t = shortest_putdown_time();
+  for (int k = 0; k < n; ++k) {
+    double tm = kInf;
+    for (int i = 0; i < kLegCount; ++i) {
+      if (config_.gait.group_of_leg[i] == order[k]) tm = std::min(tm, time_to_limit(i, s));
+    }
+    if (tm <= t * (1 + tol) + 1e-12) return true;
+    if (k + 1 < n) t = chain_step(order[k], t, u_lim);
+  }
+  return false;
+}
+
+}  // namespace pedgait

@@ -1,0 +1,53 @@
+#include "pedgait/sim/kinematic_sim.hpp"
+
+#include <cmath>
+
+namespace pedgait {
+
+KinematicSimulator::KinematicSimulator(GaitPlanner& planner) : planner_(planner) {}
+
+const CycleRecord& KinematicSimulator::step(Twist u) {
+  const double dt = planner_.cycle_time();
+  // touchdown from geometry: a placing foot at or below the flat ground has touched it
+  for (int i = 0; i < kLegCount; ++i) {
+    const LegOutput& leg = record_.out.legs[i];
+    input_.contact[i] = cycle_ > 0 && leg.phase == Phase::kPlacing && leg.foot.z <= 0.0;
+  }
+  input_.command = u;
+  planner_.update(input_, record_.out);
+  // the body executes the limited twist exactly
+  pose_ = advance_pose(pose_, record_.out.limited, dt);
+  ++cycle_;
+  t_ = static_cast<double>(cycle_) * dt;
+  record_.t = t_;
+  record_.command = u;
+  record_.pose = pose_;
+  for (int i = 0; i < kLegCount; ++i) {
+    const Vec3& f = record_.out.legs[i].foot;
+    record_.foot_world[i] = body_to_world(pose_, {f.x, f.y});
+  }
+  return record_;
+}
+
+RunLog run_kinematic(GaitPlanner& planner, const Scenario& scenario, const std::string& gait_name,
+                     const ProgressFn& progress) {
+  RunLog log;
+  log.gait = gait_name;
+  log.scenario = scenario.name;
+  log.robot = planner.robot();
+  const double dt = planner.cycle_time();
+  const long cycles = std::lround(std::floor(scenario.duration / dt + 1e-9));
+  log.rows.reserve(static_cast<std::size_t>(cycles));
+  KinematicSimulator sim(planner);
+  for (long k = 0; k < cycles; ++k) {
+    // the command of the cycle is the one at its start
+    const double t0 = static_cast<double>(k) * dt;
+    log.rows.push_back(sim.step(command_at(scenario, t0)));
+    if (progress && (k % 256 == 0 || k + 1 == cycles)) {
+      progress(static_cast<double>(k + 1) / static_cast<double>(cycles));
+    }
+  }
+  return log;
+}
+
+}  // namespace pedgait
