@@ -140,12 +140,17 @@ class YamlReader {
     return value;
   }
 
-  // every key of a map must be one of `known`
+  // every key of a map must be one of `known`, and given once
   template <std::size_t N>
   void check_keys(const YAML::Node& map, const std::string& prefix,
                   const std::array<const char*, N>& known) const {
+    std::vector<std::string> seen;
     for (const auto& kv : map) {
       const std::string key = kv.first.Scalar();
+      if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
+        fail(kv.first, prefix + key, "duplicate key");
+      }
+      seen.push_back(key);
       if (std::find_if(known.begin(), known.end(), [&](const char* k) { return key == k; }) ==
           known.end()) {
         std::string list;
@@ -154,8 +159,6 @@ class YamlReader {
       }
     }
   }
-
-  const std::string& file() const { return file_; }
 
  private:
   std::string file_;
