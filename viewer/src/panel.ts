@@ -1,0 +1,112 @@
+// Side panel: the current cycle's twist and legs (also exposed as data attributes for tests and
+// scripts), the run's summary metrics, and the colour legend.
+
+import { LEG_NAMES, PHASE_NAMES } from "./data";
+import type { Frame } from "./data";
+import { PHASE_COLORS } from "./colors";
+
+const fmt = (x: number, digits = 3): string =>
+  Number.isNaN(x) ? "–" : x === Infinity ? "∞" : x === -Infinity ? "−∞" : x.toFixed(digits);
+
+export class StatePanel {
+  private readonly root: HTMLElement;
+  private readonly twist: HTMLElement;
+  private readonly cells: { phase: HTMLElement; lnorm: HTMLElement; tm: HTMLElement; crt: HTMLElement }[] = [];
+
+  constructor(parent: HTMLElement) {
+    this.root = document.createElement("section");
+    this.root.id = "state";
+    this.root.innerHTML = `<h2>Cycle</h2><div class="twist"></div>
+      <table><thead><tr><th>leg</th><th>phase</th><th>l/l<sub>max</sub></th><th>t<sub>m</sub> [s]</th><th>C<sub>rt</sub></th></tr></thead>
+      <tbody></tbody></table>`;
+    this.twist = this.root.querySelector(".twist") as HTMLElement;
+    const body = this.root.querySelector("tbody") as HTMLElement;
+    for (const leg of LEG_NAMES) {
+      const tr = document.createElement("tr");
+      tr.dataset["leg"] = leg;
+      tr.innerHTML = `<td>${leg}</td><td class="phase"></td><td class="lnorm"></td><td class="tm"></td><td class="crt"></td>`;
+      body.appendChild(tr);
+      this.cells.push({
+        phase: tr.querySelector(".phase") as HTMLElement,
+        lnorm: tr.querySelector(".lnorm") as HTMLElement,
+        tm: tr.querySelector(".tm") as HTMLElement,
+        crt: tr.querySelector(".crt") as HTMLElement,
+      });
+    }
+    parent.appendChild(this.root);
+  }
+
+  update(f: Frame, row: number): void {
+    const phases = f.legs.map((l) => PHASE_NAMES[l.phase] ?? "?");
+    this.root.dataset["row"] = String(row);
+    this.root.dataset["t"] = String(f.t);
+    this.root.dataset["phases"] = phases.join(",");
+    this.root.dataset["x"] = String(f.x);
+    this.root.dataset["y"] = String(f.y);
+    this.root.dataset["yaw"] = String(f.yaw);
+    this.root.dataset["v"] = String(f.v);
+    this.root.dataset["w"] = String(f.w);
+    const limited = Number.isNaN(f.scale) ? "" : ` (s = ${fmt(f.scale, 2)})`;
+    this.twist.innerHTML =
+      `t = ${fmt(f.t, 2)} s · row ${row + 1}<br>` +
+      `command v ${fmt(f.cmdV, 2)} m/s, ω ${fmt(f.cmdW, 2)} rad/s<br>` +
+      `limited v ${fmt(f.v, 2)} m/s, ω ${fmt(f.w, 2)} rad/s${limited}<br>` +
+      `pose (${fmt(f.x, 2)}, ${fmt(f.y, 2)}) m, ${fmt((f.yaw * 180) / Math.PI, 1)}°`;
+    f.legs.forEach((leg, i) => {
+      const c = this.cells[i];
+      if (c === undefined) return;
+      const name = phases[i] ?? "?";
+      c.phase.textContent = name;
+      c.phase.dataset["phase"] = name;
+      c.phase.style.color = PHASE_COLORS[leg.phase] ?? "";
+      c.lnorm.textContent = fmt(leg.lnorm, 2);
+      c.tm.textContent = fmt(leg.tm, 2);
+      c.crt.textContent = fmt(leg.crt, 2);
+    });
+  }
+}
+
+// The summary metrics, flattened: numbers, arrays of numbers (per leg), nested objects.
+export function metricsPanel(parent: HTMLElement, title: string, metrics: Record<string, unknown>): void {
+  const section = document.createElement("section");
+  section.id = "metrics";
+  section.innerHTML = `<h2>${escapeHtml(title)}</h2>`;
+  const table = document.createElement("table");
+  const add = (key: string, value: unknown): void => {
+    if (typeof value === "number") {
+      row(key, Number.isInteger(value) ? String(value) : value.toPrecision(4));
+    } else if (Array.isArray(value) && value.every((v) => typeof v === "number")) {
+      row(key, value.map((v: number) => (Number.isInteger(v) ? String(v) : v.toPrecision(3))).join(" · "));
+    } else if (Array.isArray(value)) {
+      row(key, `${value.length} entries`);
+    } else if (value !== null && typeof value === "object") {
+      for (const [k, v] of Object.entries(value as Record<string, unknown>)) add(`${key}.${k}`, v);
+    } else {
+      row(key, String(value));
+    }
+  };
+  const row = (key: string, text: string): void => {
+    const tr = document.createElement("tr");
+    tr.innerHTML = `<td>${escapeHtml(key)}</td><td>${escapeHtml(text)}</td>`;
+    table.appendChild(tr);
+  };
+  for (const [k, v] of Object.entries(metrics)) add(k, v);
+  section.appendChild(table);
+  parent.appendChild(section);
+}
+
+export function legendPanel(parent: HTMLElement): void {
+  const section = document.createElement("section");
+  section.id = "legend";
+  section.innerHTML =
+    "<h2>Legend</h2>" +
+    PHASE_NAMES.map(
+      (p, i) => `<span class="swatch" style="background:${PHASE_COLORS[i] ?? "#888"}"></span>${p} `,
+    ).join("") +
+    `<br><span class="swatch ring"></span>target landing point x<sub>d</sub>; line in the sector: instantaneous foot trajectory; blue: body path`;
+  parent.appendChild(section);
+}
+
+export function escapeHtml(s: string): string {
+  return s.replace(/[&<>"']/g, (c) => `&#${c.charCodeAt(0)};`);
+}

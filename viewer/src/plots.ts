@@ -1,0 +1,162 @@
+// Time-series plots under the scene (uPlot), all linked to one time cursor: command and limited
+// speed, command and limited yaw rate, support pattern, normalized foot positions, t_m per leg.
+
+import uPlot from "uplot";
+
+import { legColor } from "./colors";
+import { LEG_NAMES } from "./data";
+import type { Frame } from "./data";
+const TM_DISPLAY_MAX = 3; // [s]; larger t_m (and inf) are drawn at the top edge
+
+interface PlotSpec {
+  id: string;
+  title: string;
+  series: uPlot.Series[];
+  values: (f: Frame) => (number | null)[];
+  range?: [number, number];
+}
+
+const legSeries = (label: string, width = 1.5): uPlot.Series[] =>
+  LEG_NAMES.map((leg, i) => ({ label: `${leg} ${label}`, stroke: legColor(i), width }));
+
+const finiteOrNull = (x: number): number | null => (Number.isFinite(x) ? x : null);
+
+const PLOTS: PlotSpec[] = [
+  {
+    id: "speed",
+    title: "speed v [m/s]",
+    series: [
+      { label: "command", stroke: "#888", width: 1.5, dash: [6, 4] },
+      { label: "limited", stroke: "#1d4ed8", width: 2 },
+    ],
+    values: (f) => [f.cmdV, f.v],
+  },
+  {
+    id: "yaw",
+    title: "yaw rate ω [rad/s]",
+    series: [
+      { label: "command", stroke: "#888", width: 1.5, dash: [6, 4] },
+      { label: "limited", stroke: "#c2410c", width: 2 },
+    ],
+    values: (f) => [f.cmdW, f.w],
+  },
+  {
+    id: "support",
+    title: "support pattern (bar = foot on the ground)",
+    series: legSeries("support", 7),
+    values: (f) => f.legs.map((leg, i) => (leg.phase === 0 ? 4 - i : null)),
+    range: [0.4, 4.6],
+  },
+  {
+    id: "lnorm",
+    title: "normalized foot position l/l_max",
+    series: legSeries("l/lmax"),
+    values: (f) => f.legs.map((leg) => finiteOrNull(leg.lnorm)),
+    range: [0, 1.05],
+  },
+  {
+    id: "tm",
+    title: `time to the movable limit t_m [s] (clipped at ${TM_DISPLAY_MAX})`,
+    series: legSeries("t_m"),
+    values: (f) =>
+      f.legs.map((leg) =>
+        Number.isNaN(leg.tm) ? null : Math.min(leg.tm, TM_DISPLAY_MAX),
+      ),
+    range: [0, TM_DISPLAY_MAX * 1.02],
+  },
+];
+
+export class Plots {
+  private readonly plots: uPlot[] = [];
+  private readonly cursors: HTMLDivElement[] = [];
+  private time = 0;
+
+  constructor(
+    private readonly container: HTMLElement,
+    private readonly onSeek: (t: number) => void,
+  ) {
+    const sync = uPlot.sync("pedgait");
+    for (const spec of PLOTS) {
+      const box = document.createElement("div");
+      box.className = "plot";
+      box.dataset["plot"] = spec.id;
+      box.dataset["series"] = String(spec.series.length);
+      container.appendChild(box);
+      const plotScale: uPlot.Scale = spec.range === undefined ? {} : { range: spec.range };
+      const opts: uPlot.Options = {
+        title: spec.title,
+        width: 400,
+        height: 140,
+        scales: { x: { time: false }, y: plotScale },
+        series: [{ label: "t [s]" }, ...spec.series],
+        axes: [{}, { size: 44 }],
+        cursor: { sync: { key: sync.key }, drag: { x: false, y: false } },
+        legend: { live: true },
+      };
+      const plot = new uPlot(opts, [[], ...spec.series.map(() => [])], box);
+      const cursor = document.createElement("div");
+      cursor.className = "time-cursor";
+      plot.over.appendChild(cursor);
+      this.attachSeek(plot);
+      this.plots.push(plot);
+      this.cursors.push(cursor);
+    }
+    this.resize();
+    new ResizeObserver(() => this.resize()).observe(container);
+  }
+
+  // number of data series (without the time axis) of each plot
+  seriesCounts(): number[] {
+    return this.plots.map((p) => p.series.length - 1);
+  }
+
+  private attachSeek(plot: uPlot): void {
+    let dragging = false;
+    const seekAt = (e: MouseEvent): void => {
+      const rect = plot.over.getBoundingClientRect();
+      this.onSeek(plot.posToVal(e.clientX - rect.left, "x"));
+    };
+    plot.over.addEventListener("mousedown", (e) => {
+      dragging = true;
+      seekAt(e);
+    });
+    plot.over.addEventListener("mousemove", (e) => {
+      if (dragging && (e.buttons & 1) !== 0) seekAt(e);
+    });
+    window.addEventListener("mouseup", () => {
+      dragging = false;
+    });
+  }
+
+  private resize(): void {
+    const columns = this.container.clientWidth > 1100 ? 3 : this.container.clientWidth > 700 ? 2 : 1;
+    const width = Math.floor(this.container.clientWidth / columns) - 12;
+    for (const p of this.plots) p.setSize({ width: Math.max(200, width), height: 140 });
+    this.setTime(this.time);
+  }
+
+  setFrames(frames: readonly Frame[]): void {
+    const t = frames.map((f) => f.t);
+    PLOTS.forEach((spec, k) => {
+      const columns: (number | null)[][] = spec.series.map(() => new Array<number | null>(frames.length));
+      frames.forEach((f, i) => {
+        spec.values(f).forEach((value, s) => {
+          (columns[s] as (number | null)[])[i] = value;
+        });
+      });
+      (this.plots[k] as uPlot).setData([t, ...columns] as uPlot.AlignedData);
+    });
+    this.setTime(this.time);
+  }
+
+  // Move the time cursor to t [s].
+  setTime(t: number): void {
+    this.time = t;
+    this.plots.forEach((p, k) => {
+      const left = p.valToPos(t, "x");
+      const cursor = this.cursors[k] as HTMLDivElement;
+      cursor.style.display = Number.isFinite(left) ? "block" : "none";
+      cursor.style.transform = `translateX(${left}px)`;
+    });
+  }
+}

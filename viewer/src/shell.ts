@@ -1,0 +1,121 @@
+// What replay and live mode share: the scene, the plots, the side panel, and the page's
+// scripting hook `window.pedgait` (used by the end-to-end tests and for measurements).
+
+import type { Frame, RobotInfo } from "./data";
+import { legForwardKinematics } from "./geometry";
+import { legendPanel, StatePanel } from "./panel";
+import { Plots } from "./plots";
+import { RobotScene } from "./scene";
+
+export interface PedgaitHook {
+  mode: "replay" | "live";
+  readyMs: number; // time from navigation start to the first rendered frame [ms]
+  renderedFrames: number; // animation frames rendered so far
+  row: () => number;
+  seriesCounts: () => number[];
+  // largest distance [m] between the forward kinematics of the logged joint angles and the
+  // logged foot target, over the legs of the current frame (NaN without joint columns)
+  kinematicsError: () => number;
+  seek?: (t: number) => void;
+  play?: () => void;
+  pause?: () => void;
+  setSpeed?: (factor: number) => void;
+}
+
+declare global {
+  interface Window {
+    pedgait?: PedgaitHook;
+  }
+}
+
+export class Shell {
+  readonly scene: RobotScene;
+  readonly plots: Plots;
+  readonly panel: StatePanel;
+  readonly side: HTMLElement;
+  readonly bar: HTMLElement;
+  current: Frame | null = null;
+  currentRow = -1;
+  readonly hook: PedgaitHook;
+
+  constructor(
+    readonly robot: RobotInfo,
+    mode: "replay" | "live",
+    onSeek: (t: number) => void,
+  ) {
+    this.bar = document.getElementById("bar") as HTMLElement;
+    this.side = document.getElementById("side") as HTMLElement;
+    this.scene = new RobotScene(document.getElementById("view") as HTMLElement, robot);
+    this.plots = new Plots(document.getElementById("plots") as HTMLElement, onSeek);
+    this.panel = new StatePanel(this.side);
+    document.body.dataset["mode"] = mode;
+
+    const follow = document.createElement("label");
+    follow.innerHTML = `<input type="checkbox" id="follow" checked> follow`;
+    this.bar.appendChild(follow);
+    (follow.querySelector("input") as HTMLInputElement).addEventListener("change", (e) => {
+      this.scene.follow = (e.target as HTMLInputElement).checked;
+    });
+
+    this.hook = {
+      mode,
+      readyMs: Number.NaN,
+      renderedFrames: 0,
+      row: () => this.currentRow,
+      seriesCounts: () => this.plots.seriesCounts(),
+      kinematicsError: () => this.kinematicsError(),
+    };
+    window.pedgait = this.hook;
+  }
+
+  addLegend(): void {
+    legendPanel(this.side);
+  }
+
+  show(f: Frame, row: number, travelled: number, dirV: number, dirW: number): void {
+    this.current = f;
+    this.currentRow = row;
+    this.scene.setFrame(f, travelled, dirV, dirW);
+    this.panel.update(f, row);
+  }
+
+  // One animation frame: render, count, mark the page ready after the first.
+  render(): void {
+    this.scene.render();
+    ++this.hook.renderedFrames;
+    if (Number.isNaN(this.hook.readyMs) && this.current !== null) {
+      this.hook.readyMs = performance.now();
+      document.body.dataset["ready"] = "1";
+    }
+  }
+
+  private kinematicsError(): number {
+    const f = this.current;
+    if (f === null) return Number.NaN;
+    let worst = 0;
+    for (let i = 0; i < f.legs.length; ++i) {
+      const leg = f.legs[i];
+      const geometry = this.robot.legs[i];
+      if (leg === undefined || geometry === undefined || leg.q === null) return Number.NaN;
+      const foot = legForwardKinematics(this.robot, geometry, leg.q)[3] as [number, number, number];
+      worst = Math.max(worst, Math.hypot(foot[0] - leg.foot[0], foot[1] - leg.foot[1], foot[2] - leg.foot[2]));
+    }
+    return worst;
+  }
+}
+
+// Direction of the instantaneous trajectories (spec §2): the limited twist, else the command,
+// else the last non-zero one before.
+export class TrajectoryDirection {
+  v = 1;
+  w = 0;
+  update(f: Frame): void {
+    if (Math.hypot(f.v, f.w) > 1e-9) {
+      this.v = f.v;
+      this.w = f.w;
+    } else if (Math.hypot(f.cmdV, f.cmdW) > 1e-9) {
+      this.v = f.cmdV;
+      this.w = f.cmdW;
+    }
+  }
+}

@@ -1,0 +1,130 @@
+// Shared by the end-to-end tests: Debian's Chromium through playwright-core, and the runs to show.
+import { execFileSync, spawn } from "node:child_process";
+import fs from "node:fs";
+import net from "node:net";
+import os from "node:os";
+import path from "node:path";
+import { fileURLToPath } from "node:url";
+
+import { chromium } from "playwright-core";
+
+export const viewerDir = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
+export const repoDir = path.resolve(viewerDir, "..");
+export const artifactsDir = path.join(viewerDir, "test-artifacts");
+export const builtViewer = path.join(viewerDir, "dist", "index.html");
+export const pedgaitBin = process.env.PEDGAIT_BIN || "";
+
+const CHROMIUM = process.env.CHROMIUM || "/usr/bin/chromium";
+
+export async function launchBrowser() {
+  const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), "pedgait-chromium-"));
+  const context = await chromium.launchPersistentContext(userDataDir, {
+    executablePath: CHROMIUM,
+    headless: true,
+    viewport: { width: 1400, height: 900 },
+    args: [
+      "--headless",
+      "--no-sandbox",
+      "--disable-gpu",
+      "--disable-quic",
+      "--no-first-run",
+      "--disable-background-networking",
+      "--disable-component-update",
+      "--disable-sync",
+    ],
+  });
+  return {
+    context,
+    async close() {
+      await context.close();
+      fs.rmSync(userDataDir, { recursive: true, force: true });
+    },
+  };
+}
+
+// The page's console errors and uncaught exceptions, so that a test can fail on them.
+export function collectErrors(page) {
+  const errors = [];
+  page.on("pageerror", (e) => errors.push(String(e)));
+  page.on("console", (m) => {
+    if (m.type() === "error") errors.push(m.text());
+  });
+  return errors;
+}
+
+// The same injection as write_view_html in app/viewer.cpp, for runs made without the C++ tool.
+export function injectRun(template, summaryText, logText) {
+  const marker = '<script type="application/json" id="pedgait-data">null</script>';
+  const at = template.indexOf(marker);
+  if (at < 0) throw new Error("built viewer has no data marker");
+  const json = JSON.stringify({ summary: JSON.parse(summaryText), log_csv: logText }).replace(/</g, "\\u003c");
+  return (
+    template.slice(0, at) +
+    '<script type="application/json" id="pedgait-data">' + json + "</script>" +
+    template.slice(at + marker.length)
+  );
+}
+
+// A replay of paper-fig12 in dir: by the real tool when PEDGAIT_BIN is set, else the fixture.
+// Returns { dir, html, source }.
+export function makeReplay(dir, duration = 40) {
+  fs.rmSync(dir, { recursive: true, force: true });
+  const scenario = path.join(repoDir, "scenarios", "paper-fig12.yaml");
+  if (pedgaitBin) {
+    execFileSync(pedgaitBin, ["run", "--gait", "trot", "--scenario", scenario, "--out", dir], {
+      stdio: ["ignore", "inherit", "inherit"],
+    });
+    // view.html from `pedgait run` itself, else from `pedgait view` (the same C++ function)
+    if (!fs.existsSync(path.join(dir, "view.html"))) {
+      execFileSync(pedgaitBin, ["view", dir], { stdio: ["ignore", "inherit", "inherit"] });
+    }
+    return { dir, html: path.join(dir, "view.html"), source: "pedgait" };
+  }
+  execFileSync(process.execPath, [path.join(viewerDir, "tests", "make-fixture.mjs"), dir, String(duration)]);
+  const html = injectRun(
+    fs.readFileSync(builtViewer, "utf8"),
+    fs.readFileSync(path.join(dir, "summary.json"), "utf8"),
+    fs.readFileSync(path.join(dir, "log.csv"), "utf8"),
+  );
+  fs.writeFileSync(path.join(dir, "view.html"), html);
+  return { dir, html: path.join(dir, "view.html"), source: "fixture" };
+}
+
+// log.csv as { header: string[], rows: string[][] }
+export function readCsv(file) {
+  const lines = fs.readFileSync(file, "utf8").trim().split(/\r?\n/);
+  return { header: lines[0].split(","), rows: lines.slice(1).map((l) => l.split(",")) };
+}
+
+export function freePort() {
+  return new Promise((resolve, reject) => {
+    const server = net.createServer();
+    server.once("error", reject);
+    server.listen(0, "127.0.0.1", () => {
+      const { port } = server.address();
+      server.close(() => resolve(port));
+    });
+  });
+}
+
+// Starts `pedgait serve`, resolves once it answers /api/status.
+export async function startServe(args) {
+  const child = spawn(pedgaitBin, ["serve", ...args], { stdio: ["ignore", "pipe", "pipe"] });
+  let output = "";
+  child.stdout.on("data", (d) => (output += d));
+  child.stderr.on("data", (d) => (output += d));
+  const port = args[args.indexOf("--port") + 1];
+  const deadline = Date.now() + 10000;
+  while (Date.now() < deadline) {
+    if (child.exitCode !== null) throw new Error(`pedgait serve exited: ${output}`);
+    try {
+      const r = await fetch(`http://127.0.0.1:${port}/api/status`);
+      if (r.ok) return { child, url: `http://127.0.0.1:${port}/`, output: () => output };
+    } catch {
+      // not listening yet
+    }
+    await new Promise((r) => setTimeout(r, 100));
+  }
+  child.kill();
+  throw new Error(`pedgait serve did not answer on port ${port}: ${output}`);
+}
