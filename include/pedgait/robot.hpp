@@ -32,7 +32,7 @@ struct LegLinks {
 // Joint limits [rad] of hip yaw, hip pitch, knee (conventions in kinematics.hpp).
 struct JointLimits {
   std::array<double, 3> min = {-1.9198621771937625, -1.5707963267948966, -2.9670597283903604};
-  std::array<double, 3> max = {1.9198621771937625, 1.5707963267948966, -0.0872664625997165};
+  std::array<double, 3> max = {1.9198621771937625, 1.5707963267948966, -0.08726646259971647};
 };
 
 struct LegSpec {

@@ -1,8 +1,222 @@
 #include "pedgait/robot_yaml.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <numbers>
+#include <set>
+#include <sstream>
+
 namespace pedgait {
+
 InputError::InputError(std::string file, int line, std::string field, const std::string& what)
     : std::runtime_error(file + ":" + std::to_string(line) + ": " + field + ": " + what),
       file_(std::move(file)),
       line_(line),
       field_(std::move(field)) {}
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// Reads fields of one file, remembering the line of each so that a later validation error
+// can name it.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& field,
+                         const std::string& what) const {
+    throw InputError(file_, node.Mark().line + 1, field, what);
+  }
+
+  // a map whose keys must all be in `allowed`
+  void expect_map(const YAML::Node& node, const std::string& field,
+                  const std::set<std::string>& allowed) {
+    if (!node.IsMap()) fail(node, field.empty() ? "robot" : field, "must be a map");
+    lines_[field] = node.Mark().line + 1;
+    for (const auto& kv : node) {
+      const std::string key = kv.first.as<std::string>();
+      if (!allowed.count(key)) {
+        fail(kv.first, join(field, key), "unknown key (a typo?)");
+      }
+    }
+  }
+
+  double number(const YAML::Node& node, const std::string& field) {
+    lines_[field] = node.Mark().line + 1;
+    if (!node.IsScalar()) fail(node, field, "must be a number");
+    try {
+      const double x = node.as<double>();
+      if (!std::isfinite(x)) fail(node, field, "must be finite");
+      return x;
+    } catch (const YAML::BadConversion&) {
+      fail(node, field, "not a number '" + node.Scalar() + "'");
+    }
+  }
+
+  Vec2 pair(const YAML::Node& node, const std::string& field) {
+    if (!node.IsSequence() || node.size() != 2) fail(node, field, "must be a list of two numbers");
+    return {number(node[0], field), number(node[1], field)};
+  }
+
+  // optional fields: apply f when present
+  void optional(const YAML::Node& map, const std::string& parent, const char* key,
+                const std::function<void(const YAML::Node&, const std::string&)>& f) {
+    const YAML::Node n = map[key];
+    if (n) f(n, join(parent, key));
+  }
+
+  int line_of(std::string field) const {
+    // the field itself, else the shared workspace for a leg's, else its nearest parent
+    for (;;) {
+      if (auto it = lines_.find(field); it != lines_.end()) return it->second;
+      if (field.rfind("legs.", 0) == 0 && field.size() > 8 && field[7] == '.') {
+        const std::string shared = field.substr(8);
+        if (auto it = lines_.find(shared); it != lines_.end()) return it->second;
+      }
+      const auto dot = field.rfind('.');
+      if (dot == std::string::npos) return 0;
+      field.resize(dot);
+    }
+  }
+  const std::string& file() const { return file_; }
+
+  static std::string join(const std::string& a, const std::string& b) {
+    return a.empty() ? b : a + "." + b;
+  }
+
+ private:
+  std::string file_;
+  std::map<std::string, int> lines_;
+};
+
+void read_workspace(Reader& rd, const YAML::Node& n, const std::string& field, SectorSpec& w) {
+  rd.expect_map(n, field, {"inner_radius", "outer_radius", "angle_min_deg", "angle_max_deg"});
+  rd.optional(n, field, "inner_radius", [&](auto& x, auto& f) { w.inner_radius = rd.number(x, f); });
+  rd.optional(n, field, "outer_radius", [&](auto& x, auto& f) { w.outer_radius = rd.number(x, f); });
+  rd.optional(n, field, "angle_min_deg",
+              [&](auto& x, auto& f) { w.angle_min = rd.number(x, f) * kDeg; });
+  rd.optional(n, field, "angle_max_deg",
+              [&](auto& x, auto& f) { w.angle_max = rd.number(x, f) * kDeg; });
+}
+
+Robot read_robot(Reader& rd, const YAML::Node& root) {
+  Robot r = chariot3();
+  rd.expect_map(root, "",
+                {"name", "mass", "center_of_mass", "hip_height", "cycle_time", "hardware_cycle",
+                 "limits", "wheels", "links", "joint_limits_deg", "leg_bases", "workspace",
+                 "return", "actuators", "legs"});
+  rd.optional(root, "", "name", [&](auto& x, auto& f) {
+    if (!x.IsScalar()) rd.fail(x, f, "must be a string");
+    r.name = x.Scalar();
+  });
+  // plain numbers, one table
+  const std::pair<const char*, double*> scalars[] = {
+      {"mass", &r.mass}, {"hip_height", &r.hip_height}, {"cycle_time", &r.cycle_time},
+      {"hardware_cycle", &r.hardware_cycle}};
+  for (const auto& [key, dst] : scalars) {
+    rd.optional(root, "", key, [&, dst = dst](auto& x, auto& f) { *dst = rd.number(x, f); });
+  }
+  rd.optional(root, "", "center_of_mass",
+              [&](auto& x, auto& f) { r.center_of_mass = rd.pair(x, f); });
+  // groups of numbers
+  struct Group {
+    const char* name;
+    std::vector<std::pair<const char*, double*>> fields;
+  };
+  const Group groups[] = {
+      {"limits", {{"max_speed", &r.max_speed}, {"max_yaw_rate", &r.max_yaw_rate}}},
+      {"wheels", {{"diameter", &r.wheels.diameter}, {"tread", &r.wheels.tread}}},
+      {"links",
+       {{"hip_offset", &r.links.hip_offset}, {"thigh", &r.links.thigh}, {"shank", &r.links.shank}}},
+      {"return",
+       {{"lift_height", &r.ret.lift_height},
+        {"lift_speed", &r.ret.lift_speed},
+        {"swing_speed", &r.ret.swing_speed},
+        {"place_speed", &r.ret.place_speed},
+        {"margin_time", &r.ret.margin_time}}},
+      {"actuators",
+       {{"hip_yaw_power", &r.actuators.hip_yaw_power},
+        {"hip_pitch_power", &r.actuators.hip_pitch_power},
+        {"knee_power", &r.actuators.knee_power},
+        {"wheel_power", &r.actuators.wheel_power}}},
+  };
+  for (const Group& g : groups) {
+    const YAML::Node n = root[g.name];
+    if (!n) continue;
+    std::set<std::string> keys;
+    for (const auto& [k, d] : g.fields) keys.insert(k);
+    rd.expect_map(n, g.name, keys);
+    for (const auto& [k, d] : g.fields) {
+      rd.optional(n, g.name, k, [&, d = d](auto& x, auto& f) { *d = rd.number(x, f); });
+    }
+  }
+  rd.optional(root, "", "joint_limits_deg", [&](auto& n, auto& field) {
+    rd.expect_map(n, field, {"hip_yaw", "hip_pitch", "knee"});
+    const char* names[3] = {"hip_yaw", "hip_pitch", "knee"};
+    for (int j = 0; j < 3; ++j) {
+      rd.optional(n, field, names[j], [&](auto& x, auto& f) {
+        const Vec2 lim = rd.pair(x, f);
+        r.joint_limits.min[j] = lim.x * kDeg;
+        r.joint_limits.max[j] = lim.y * kDeg;
+      });
+    }
+  });
+  // symmetric layout, then per-leg overrides
+  double front_back = 0.92, left_right = 0.40;
+  rd.optional(root, "", "leg_bases", [&](auto& n, auto& field) {
+    rd.expect_map(n, field, {"front_back", "left_right"});
+    rd.optional(n, field, "front_back", [&](auto& x, auto& f) { front_back = rd.number(x, f); });
+    rd.optional(n, field, "left_right", [&](auto& x, auto& f) { left_right = rd.number(x, f); });
+  });
+  SectorSpec shared;
+  rd.optional(root, "", "workspace",
+              [&](auto& n, auto& field) { read_workspace(rd, n, field, shared); });
+  r.legs = symmetric_legs(front_back, left_right, shared);
+  rd.optional(root, "", "legs", [&](auto& n, auto& field) {
+    rd.expect_map(n, field, {"FL", "FR", "HL", "HR"});
+    for (int i = 0; i < kLegCount; ++i) {
+      rd.optional(n, field, kLegNames[i], [&](auto& leg, auto& lf) {
+        rd.expect_map(leg, lf, {"base", "workspace"});
+        rd.optional(leg, lf, "base", [&](auto& x, auto& f) { r.legs[i].base = rd.pair(x, f); });
+        rd.optional(leg, lf, "workspace",
+                    [&](auto& x, auto& f) { read_workspace(rd, x, f, r.legs[i].workspace); });
+      });
+    }
+  });
+  return r;
+}
+
+}  // namespace
+
+Robot parse_robot_yaml(const std::string& text, const std::string& name) {
+  Reader rd(name);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(name, e.mark.line + 1, "yaml", e.msg);
+  }
+  Robot r = read_robot(rd, root);
+  try {
+    validate(r);
+  } catch (const ConfigError& e) {
+    const std::string what = std::string(e.what()).substr(e.field().size() + 2);
+    throw InputError(name, rd.line_of(e.field()), e.field(), what);
+  }
+  return r;
+}
+
+Robot load_robot_yaml(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, "file", "cannot be opened");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_robot_yaml(ss.str(), path);
+}
+
 }  // namespace pedgait

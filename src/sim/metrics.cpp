@@ -1,0 +1,236 @@
+#include "pedgait/sim/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "pedgait/workspace.hpp"
+
+namespace pedgait {
+
+namespace {
+
+constexpr double kIncompleteReturn = 1e-3;  // [m] touchdown this far from x_d is incomplete
+constexpr double kViolation = 1e-6;         // [m] support foot this far outside is a violation
+
+double cycle_of(const RunLog& log) {
+  if (log.rows.size() >= 2) return log.rows[1].t - log.rows[0].t;
+  return log.rows.empty() ? log.robot.cycle_time : log.rows[0].t;
+}
+
+// signed distance from c to the boundary of the convex hull of pts (positive inside)
+double hull_margin(std::array<Vec2, kLegCount + 2>& pts, int n, Vec2 c) {
+  // at most six points: insertion sort by x, then y
+  for (int i = 1; i < n; ++i) {
+    const Vec2 p = pts[i];
+    int j = i;
+    for (; j > 0 && (pts[j - 1].x > p.x || (pts[j - 1].x == p.x && pts[j - 1].y > p.y)); --j) {
+      pts[j] = pts[j - 1];
+    }
+    pts[j] = p;
+  }
+  // Andrew's monotone chain, counter-clockwise
+  std::array<Vec2, 2 * (kLegCount + 2)> h{};
+  int k = 0;
+  for (int i = 0; i < n; ++i) {
+    while (k >= 2 && cross(h[k - 1] - h[k - 2], pts[i] - h[k - 2]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  for (int i = n - 2, lower = k + 1; i >= 0; --i) {
+    while (k >= lower && cross(h[k - 1] - h[k - 2], pts[i] - h[k - 2]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  const int m = k - 1;
+  if (m < 3) return -std::numeric_limits<double>::infinity();
+  double margin = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < m; ++i) {
+    const Vec2 a = h[i], b = h[i + 1];
+    margin = std::min(margin, cross(b - a, c - a) / norm(b - a));
+  }
+  return margin;
+}
+
+std::string legs_in_air(const CycleRecord& r) {
+  std::string s;
+  for (int i = 0; i < kLegCount; ++i) {
+    if (r.out.legs[i].phase != Phase::kSupport) s += std::string(s.empty() ? "" : ", ") + kLegNames[i];
+  }
+  return s;
+}
+
+// why the body stopped at row r: the support leg closest to its limit, and who was in the air
+StallInterval explain_stall(const CycleRecord& r) {
+  StallInterval st;
+  double best = -1;
+  for (int i = 0; i < kLegCount; ++i) {
+    const LegOutput& leg = r.out.legs[i];
+    if (leg.phase == Phase::kSupport && leg.normalized_position > best) {
+      best = leg.normalized_position;
+      st.leg = i;
+    }
+  }
+  const std::string air = legs_in_air(r);
+  if (st.leg >= 0 && best >= 0.98) {
+    st.reason = std::string("support leg ") + kLegNames[st.leg] +
+                " at its movable limit for the command (l/l_max = " +
+                std::to_string(best).substr(0, 5) + ")" +
+                (air.empty() ? " with all legs in support" : " while " + air + " return");
+  } else {
+    st.reason = air.empty() ? "limited with all legs in support" : "waiting for " + air + " to return";
+  }
+  return st;
+}
+
+}  // namespace
+
+double stability_margin(const Robot& robot, const PlannerOutput& out) {
+  std::array<Vec2, kLegCount + 2> pts{};
+  int n = 0;
+  for (const Vec2& w : robot.wheel_contacts()) pts[n++] = w;
+  for (const LegOutput& leg : out.legs) {
+    if (leg.phase == Phase::kSupport) pts[n++] = {leg.foot.x, leg.foot.y};
+  }
+  return hull_margin(pts, n, robot.center_of_mass);
+}
+
+double integral_speed(const RunLog& log, double t0, double t1, bool yaw) {
+  const double dt = cycle_of(log);
+  double sum = 0;
+  for (const CycleRecord& r : log.rows) {
+    // the twist of a row holds over (t - dt, t]
+    const double a = std::max(t0, r.t - dt), b = std::min(t1, r.t);
+    if (b > a) sum += std::abs(yaw ? r.out.limited.w : r.out.limited.v) * (b - a);
+  }
+  return sum;
+}
+
+RunMetrics compute_metrics(const RunLog& log) {
+  RunMetrics m;
+  if (log.rows.empty()) return m;
+  const double dt = cycle_of(log);
+  m.duration = log.rows.back().t;
+  std::array<Sector, kLegCount> sectors;
+  for (int i = 0; i < kLegCount; ++i) sectors[i] = Sector(log.robot.legs[i]);
+
+  std::array<double, kLegCount> first_lift{}, last_lift{}, support_between{};
+  std::array<double, kLegCount> support_total{}, stroke{}, stroke_sum{}, support_at_last_lift{};
+  std::array<int, kLegCount> strokes{};
+  std::array<bool, kLegCount> in_stance{};  // a stance that began with a touchdown in the run
+  std::array<Vec2, kLegCount> anchor{};     // world point of the present stance
+  first_lift.fill(-1);
+  double cmd_v_int = 0, margin_sum = 0;
+  m.min_stability_margin = std::numeric_limits<double>::infinity();
+  bool stalled = false;
+
+  for (std::size_t k = 0; k < log.rows.size(); ++k) {
+    const CycleRecord& r = log.rows[k];
+    const CycleRecord* prev = k > 0 ? &log.rows[k - 1] : nullptr;
+    const Twist u = r.out.limited;
+    m.distance += std::abs(u.v) * dt;
+    m.mean_speed += std::abs(u.v) * dt;
+    m.mean_yaw_rate += std::abs(u.w) * dt;
+    cmd_v_int += std::abs(r.command.v) * dt;
+    for (const LegOutput& leg : r.out.legs) {
+      if (leg.events & kEventForcedPlacing) ++m.forced_placings;
+    }
+
+    for (int i = 0; i < kLegCount; ++i) {
+      const LegOutput& leg = r.out.legs[i];
+      const Phase before = prev ? prev->out.legs[i].phase : Phase::kSupport;
+      const bool support = leg.phase == Phase::kSupport;
+      // lift-off: a stance ends
+      if (before == Phase::kSupport && leg.phase == Phase::kLifting) {
+        ++m.lifts[i];
+        if (first_lift[i] < 0) first_lift[i] = r.t;
+        last_lift[i] = r.t;
+        support_at_last_lift[i] = support_between[i];
+        if (in_stance[i]) {
+          stroke_sum[i] += stroke[i];
+          ++strokes[i];
+        }
+        in_stance[i] = false;
+      }
+      // touchdown: compare the landing point with the target of the last cycle in the air
+      if (prev && before != Phase::kSupport && support) {
+        const LegOutput& air = prev->out.legs[i];
+        if (norm(Vec2{air.foot.x, air.foot.y} - air.target_landing_point) > kIncompleteReturn) {
+          ++m.incomplete_returns;
+        }
+        in_stance[i] = true;
+        // the foot came down where it was placed (vertical placing) and moved since then
+        stroke[i] = norm(Vec2{leg.foot.x - air.foot.x, leg.foot.y - air.foot.y});
+        anchor[i] = r.foot_world[i];
+      }
+      if (support) {
+        support_total[i] += dt;
+        if (first_lift[i] >= 0) support_between[i] += dt;
+        if (!prev) anchor[i] = r.foot_world[i];
+        if (prev && before == Phase::kSupport) {
+          const Vec3& a = prev->out.legs[i].foot;
+          stroke[i] += norm(Vec2{leg.foot.x - a.x, leg.foot.y - a.y});
+        }
+        m.max_support_slip = std::max(m.max_support_slip, norm(r.foot_world[i] - anchor[i]));
+        // workspace violations and limit hits
+        const double out_by = sectors[i].distance_outside({leg.foot.x, leg.foot.y});
+        if (out_by > kViolation) {
+          ++m.workspace_violations;
+          m.max_violation = std::max(m.max_violation, out_by);
+        }
+        if (leg.time_to_limit <= 1e-9 && (u.v != 0 || u.w != 0)) ++m.limit_hits;
+      }
+    }
+    const double margin = stability_margin(log.robot, r.out);
+    m.min_stability_margin = std::min(m.min_stability_margin, margin);
+    margin_sum += margin;
+
+    // stall: limited twist under 1 % of a non-zero command
+    const bool cmd = r.command.v != 0 || r.command.w != 0;
+    const bool stall = cmd && std::abs(u.v) <= 0.01 * std::abs(r.command.v) &&
+                       std::abs(u.w) <= 0.01 * std::abs(r.command.w);
+    if (stall) {
+      m.stall_time += dt;
+      if (!stalled) {
+        StallInterval st = explain_stall(prev ? *prev : r);
+        st.start = r.t - dt;
+        m.stalls.push_back(st);
+      }
+      m.stalls.back().end = r.t;
+    }
+    stalled = stall;
+  }
+
+  for (int i = 0; i < kLegCount; ++i) {
+    const double span = last_lift[i] - first_lift[i];
+    // duty factor over whole gait cycles (first to last lift-off), else the run's support share
+    m.duty_factor[i] = (m.lifts[i] >= 2 && span > 0) ? support_at_last_lift[i] / span
+                                                      : support_total[i] / m.duration;
+    m.stride[i] = strokes[i] > 0 ? stroke_sum[i] / strokes[i] : 0.0;
+  }
+  const int lifts = m.lifts[0] + m.lifts[1] + m.lifts[2] + m.lifts[3];
+  m.lifts_per_metre = m.distance > 0 ? lifts / m.distance : 0.0;
+  m.mean_speed_ratio = cmd_v_int > 0 ? m.mean_speed / cmd_v_int : 0.0;
+  m.mean_speed /= m.duration;
+  m.mean_yaw_rate /= m.duration;
+  m.mean_stability_margin = margin_sum / static_cast<double>(log.rows.size());
+  return m;
+}
+
+Comparison compare_runs(const RunLog& a, const RunLog& b) {
+  Comparison c;
+  const auto ratio = [](double x, double y) { return y > 0 ? x / y : 0.0; };
+  // eq. (23): straight speed over 0-10 s and 15-33 s
+  c.k_s = ratio(integral_speed(a, 0, 10, false) + integral_speed(a, 15, 33, false),
+                integral_speed(b, 0, 10, false) + integral_speed(b, 15, 33, false));
+  // eq. (24): yaw rate over 10-15, 20-25, 30-33 s, weighted 5/13, 5/13, 3/13
+  const double windows[3][3] = {{10, 15, 5.0 / 13}, {20, 25, 5.0 / 13}, {30, 33, 3.0 / 13}};
+  for (const auto& w : windows) {
+    c.k_r += w[2] * ratio(integral_speed(a, w[0], w[1], true), integral_speed(b, w[0], w[1], true));
+  }
+  const double ta = a.rows.empty() ? 0 : a.rows.back().t, tb = b.rows.empty() ? 0 : b.rows.back().t;
+  c.mean_speed_ratio = ratio(integral_speed(a, 0, ta, false), integral_speed(b, 0, tb, false));
+  c.mean_yaw_ratio = ratio(integral_speed(a, 0, ta, true), integral_speed(b, 0, tb, true));
+  return c;
+}
+
+}  // namespace pedgait

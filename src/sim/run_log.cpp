@@ -1,0 +1,220 @@
+#include "pedgait/sim/run_log.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <ostream>
+#include <sstream>
+
+#include "pedgait/robot_yaml.hpp"
+
+namespace pedgait {
+
+std::string format_number(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  if (x == 0) return "0";  // also for -0
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, res.ptr);
+}
+
+namespace {
+
+// the planner's own columns after the standard ones (documented in interfaces.md terms as
+// "further columns"): joint angles, target landing points, C_rt, limiter scale
+std::vector<std::string> planner_columns() {
+  std::vector<std::string> c;
+  for (const char* leg : kLegNames) {
+    for (const char* q : {"_q1", "_q2", "_q3"}) c.push_back(std::string(leg) + q);
+  }
+  for (const char* leg : kLegNames) {
+    for (const char* q : {"_xdx", "_xdy"}) c.push_back(std::string(leg) + q);
+  }
+  for (const char* leg : kLegNames) c.push_back(std::string(leg) + "_crt");
+  c.push_back("scale");
+  return c;
+}
+
+std::vector<std::string> standard_columns() {
+  std::vector<std::string> c = {"t", "cmd_v", "cmd_w", "v", "w", "x", "y", "yaw"};
+  for (const char* leg : kLegNames) {
+    for (const char* f : {"_phase", "_x", "_y", "_z", "_lnorm", "_tm"}) {
+      c.push_back(std::string(leg) + f);
+    }
+  }
+  return c;
+}
+
+void put(std::string& line, double x) {
+  line += format_number(x);
+  line += ',';
+}
+
+}  // namespace
+
+std::string log_header(const RunLog& log) {
+  std::string h;
+  for (const auto& c : standard_columns()) h += c + ",";
+  for (const auto& c : planner_columns()) h += c + ",";
+  for (const auto& c : log.extra_columns) h += c + ",";
+  h.pop_back();
+  return h;
+}
+
+void write_log_csv(std::ostream& out, const RunLog& log) {
+  out << log_header(log) << '\n';
+  std::string line;
+  for (const CycleRecord& r : log.rows) {
+    line.clear();
+    put(line, r.t);
+    put(line, r.command.v);
+    put(line, r.command.w);
+    put(line, r.out.limited.v);
+    put(line, r.out.limited.w);
+    put(line, r.pose.x);
+    put(line, r.pose.y);
+    put(line, r.pose.yaw);
+    for (const LegOutput& leg : r.out.legs) {
+      line += phase_name(leg.phase);
+      line += ',';
+      put(line, leg.foot.x);
+      put(line, leg.foot.y);
+      put(line, leg.foot.z);
+      // l/l_max and t_m only for a support leg: empty in the air
+      if (leg.phase == Phase::kSupport) {
+        put(line, leg.normalized_position);
+        put(line, leg.time_to_limit);
+      } else {
+        line += ",,";
+      }
+    }
+    for (const LegOutput& leg : r.out.legs) {
+      for (double q : leg.joints) put(line, q);
+    }
+    for (const LegOutput& leg : r.out.legs) {
+      put(line, leg.target_landing_point.x);
+      put(line, leg.target_landing_point.y);
+    }
+    for (const LegOutput& leg : r.out.legs) put(line, leg.swing_speed_factor);
+    put(line, r.out.scale);
+    for (double e : r.extra) put(line, e);
+    line.back() = '\n';
+    out << line;
+  }
+}
+
+namespace {
+
+double parse_double(const std::string& s, const std::string& file, int line,
+                    const std::string& column) {
+  if (s == "inf") return INFINITY;
+  if (s == "-inf") return -INFINITY;
+  if (s == "nan") return NAN;
+  double x = 0;
+  const auto res = std::from_chars(s.data(), s.data() + s.size(), x);
+  if (res.ec != std::errc() || res.ptr != s.data() + s.size()) {
+    throw InputError(file, line, column, "not a number '" + s + "'");
+  }
+  return x;
+}
+
+Phase parse_phase(const std::string& s, const std::string& file, int line,
+                  const std::string& column) {
+  for (Phase p : {Phase::kSupport, Phase::kLifting, Phase::kSwinging, Phase::kPlacing}) {
+    if (s == phase_name(p)) return p;
+  }
+  throw InputError(file, line, column, "unknown phase '" + s + "'");
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> f;
+  std::string cur;
+  for (char ch : line) {
+    if (ch == ',') {
+      f.push_back(cur);
+      cur.clear();
+    } else if (ch != '\r') {
+      cur += ch;
+    }
+  }
+  f.push_back(cur);
+  return f;
+}
+
+}  // namespace
+
+RunLog read_log_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, "file", "cannot be opened");
+  RunLog log;
+  std::string text;
+  if (!std::getline(in, text)) throw InputError(path, 1, "header", "empty file");
+  const std::vector<std::string> header = split(text);
+  const std::vector<std::string> standard = standard_columns();
+  for (std::size_t k = 0; k < standard.size(); ++k) {
+    if (k >= header.size() || header[k] != standard[k]) {
+      throw InputError(path, 1, "header",
+                       "column " + std::to_string(k + 1) + " must be '" + standard[k] + "'");
+    }
+  }
+  // optional planner columns, by name
+  std::map<std::string, std::size_t> index;
+  for (std::size_t k = standard.size(); k < header.size(); ++k) index[header[k]] = k;
+  const std::vector<std::string> planner = planner_columns();
+  const bool has_planner = index.count(planner.front()) && index.count(planner.back());
+  std::size_t first_extra = standard.size() + (has_planner ? planner.size() : 0);
+  for (std::size_t k = first_extra; k < header.size(); ++k) log.extra_columns.push_back(header[k]);
+
+  int line_no = 1;
+  while (std::getline(in, text)) {
+    ++line_no;
+    if (text.empty()) continue;
+    const std::vector<std::string> f = split(text);
+    if (f.size() != header.size()) {
+      throw InputError(path, line_no, "row",
+                       "has " + std::to_string(f.size()) + " fields, the header has " +
+                           std::to_string(header.size()));
+    }
+    const auto num = [&](std::size_t k) { return parse_double(f[k], path, line_no, header[k]); };
+    CycleRecord r;
+    r.t = num(0);
+    r.command = {num(1), num(2)};
+    r.out.limited = {num(3), num(4)};
+    r.pose = {num(5), num(6), num(7)};
+    for (int i = 0; i < kLegCount; ++i) {
+      const std::size_t b = 8 + 6 * static_cast<std::size_t>(i);
+      LegOutput& leg = r.out.legs[i];
+      leg.phase = parse_phase(f[b], path, line_no, header[b]);
+      leg.foot = {num(b + 1), num(b + 2), num(b + 3)};
+      if (leg.phase == Phase::kSupport) {
+        leg.normalized_position = num(b + 4);
+        leg.time_to_limit = num(b + 5);
+      } else if (!f[b + 4].empty() || !f[b + 5].empty()) {
+        throw InputError(path, line_no, header[b + 4], "must be empty for a leg in the air");
+      }
+    }
+    if (has_planner) {
+      for (int i = 0; i < kLegCount; ++i) {
+        const std::string leg = kLegNames[i];
+        for (int j = 0; j < 3; ++j) {
+          r.out.legs[i].joints[j] = num(index.at(leg + "_q" + std::to_string(j + 1)));
+        }
+        r.out.legs[i].target_landing_point = {num(index.at(leg + "_xdx")),
+                                              num(index.at(leg + "_xdy"))};
+        r.out.legs[i].swing_speed_factor = num(index.at(leg + "_crt"));
+      }
+      r.out.scale = num(index.at("scale"));
+    }
+    for (std::size_t k = first_extra; k < header.size(); ++k) r.extra.push_back(num(k));
+    for (int i = 0; i < kLegCount; ++i) {
+      const Vec3& ft = r.out.legs[i].foot;
+      r.foot_world[i] = body_to_world(r.pose, {ft.x, ft.y});
+    }
+    log.rows.push_back(std::move(r));
+  }
+  return log;
+}
+
+}  // namespace pedgait
