@@ -1,0 +1,440 @@
+// pedgait serve: the planner and the kinematic simulation in real time (one planner cycle every
+// cycle_time), the viewer served on 127.0.0.1, commands from the page, the state streamed back
+// as Server-Sent Events (one log.csv row per cycle). The HTTP server is cpp-httplib.
+//
+// Safety: the robot is commanded to zero when no command came for command_timeout seconds, or
+// when no viewer is connected (spec: a stopped or disconnected client stops the robot).
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <csignal>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "pedgait/sim/kinematic_sim.hpp"
+#include "pedgait/sim/run_log.hpp"
+#include "registry.hpp"
+#include "run_support.hpp"
+#include "viewer.hpp"
+
+#if PEDGAIT_HAVE_HTTPLIB
+#include <httplib.h>
+#endif
+
+namespace pedgait::cli {
+namespace {
+
+struct ServeOptions {
+  std::string gait = "trot";
+  std::string sim = "kinematic";
+  std::string robot_file;  // empty: Chariot III
+  int port = 8080;
+  double duration = 0;           // [s] of serving; 0: until interrupted
+  double command_timeout = 0.5;  // [s] without a command -> command zero
+};
+
+using Clock = std::chrono::steady_clock;
+constexpr int kMaxStreams = 4;           // viewers at once (each holds a server thread)
+constexpr double kGaitSwitchWait = 3.0;  // [s] at most to come to rest before a gait switch
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_interrupt(int) {
+  g_interrupted = true;
+}
+
+// The live robot: a planner and its kinematic simulator, stepped by the real-time loop,
+// commanded and observed from the server's threads. All state behind one mutex.
+class LiveSession {
+ public:
+  LiveSession(const Robot& robot, const std::string& gait, double command_timeout)
+      : robot_(robot), timeout_(command_timeout) {
+    log_.robot = robot;
+    start_gait(gait);
+  }
+
+  // header of the streamed rows: the columns of log.csv
+  std::string header() const { return log_header(log_); }
+
+  void set_command(Twist u) {
+    std::lock_guard lock(mutex_);
+    requested_ = u;
+    last_command_ = Clock::now();
+    have_command_ = true;
+  }
+
+  bool request_gait(const std::string& name, std::string& error) {
+    std::unique_ptr<GaitPlanner> probe = make_gait(name, robot_, RunOptions{});
+    if (!probe) {
+      error = "unknown gait '" + name + "'";
+      return false;
+    }
+    std::lock_guard lock(mutex_);
+    if (name != gait_) {
+      pending_gait_ = name;
+      pending_since_ = Clock::now();
+    }
+    return true;
+  }
+
+  void stream_opened() {
+    std::lock_guard lock(mutex_);
+    ++streams_;
+  }
+  void stream_closed() {
+    std::lock_guard lock(mutex_);
+    --streams_;
+  }
+  int streams() const {
+    std::lock_guard lock(mutex_);
+    return streams_;
+  }
+
+  // One planner cycle.
+  void step() {
+    std::lock_guard lock(mutex_);
+    const Clock::time_point now = Clock::now();
+    // the command timeout: no fresh command, or nobody watching -> stop
+    const bool fresh = have_command_ && streams_ > 0 &&
+                       std::chrono::duration<double>(now - last_command_).count() <= timeout_;
+    timed_out_ = !fresh;
+    const Twist u = fresh && pending_gait_.empty() ? requested_ : Twist{};
+    const CycleRecord& rec = sim_->step(u);
+
+    // world time and pose continue across gait switches (each planner starts at its origin)
+    CycleRecord& r = log_.rows.front();
+    r = rec;
+    r.t = t_offset_ + rec.t;
+    const Vec2 p = body_to_world(pose_offset_, {rec.pose.x, rec.pose.y});
+    r.pose = {p.x, p.y, pose_offset_.yaw + rec.pose.yaw};
+    std::ostringstream text;
+    write_log_csv(text, log_);
+    const std::string csv = text.str();
+    const std::size_t row_start = csv.find('\n') + 1;
+    row_ = csv.substr(row_start, csv.size() - row_start - 1);
+    ++seq_;
+
+    // a requested gait switch: come to rest with every foot down, then a new planner
+    if (!pending_gait_.empty()) {
+      bool at_rest = r.out.limited == Twist{};
+      for (const LegOutput& leg : r.out.legs) at_rest = at_rest && leg.phase == Phase::kSupport;
+      if (at_rest ||
+          std::chrono::duration<double>(now - pending_since_).count() > kGaitSwitchWait) {
+        t_offset_ = r.t;
+        pose_offset_ = r.pose;
+        start_gait(pending_gait_);
+        pending_gait_.clear();
+      }
+    }
+    changed_.notify_all();
+  }
+
+  // Waits up to `timeout` for a cycle newer than `seq`; then row and gait hold it and seq is
+  // updated. False on timeout or when the session stops.
+  bool wait_row(std::uint64_t& seq, std::string& row, std::string& gait,
+                std::chrono::milliseconds timeout) {
+    std::unique_lock lock(mutex_);
+    const bool ready = changed_.wait_for(lock, timeout, [&] { return stopping_ || seq_ > seq; });
+    if (!ready || stopping_) return false;
+    seq = seq_;
+    row = row_;
+    gait = gait_;
+    return true;
+  }
+
+  void stop() {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+    changed_.notify_all();
+  }
+  bool stopping() const {
+    std::lock_guard lock(mutex_);
+    return stopping_;
+  }
+
+  nlohmann::json status() const {
+    std::lock_guard lock(mutex_);
+    const CycleRecord& r = log_.rows.front();
+    nlohmann::json phases = nlohmann::json::array();
+    for (const LegOutput& leg : r.out.legs) phases.push_back(phase_name(leg.phase));
+    nlohmann::json age = nullptr;
+    if (have_command_) age = std::chrono::duration<double>(Clock::now() - last_command_).count();
+    return {{"t", r.t},
+            {"cycles", seq_},
+            {"gait", gait_},
+            {"pending_gait", pending_gait_},
+            {"x", r.pose.x},
+            {"y", r.pose.y},
+            {"yaw", r.pose.yaw},
+            {"cmd_v", r.command.v},
+            {"cmd_w", r.command.w},
+            {"v", r.out.limited.v},
+            {"w", r.out.limited.w},
+            {"requested_v", requested_.v},
+            {"requested_w", requested_.w},
+            {"command_age", age},
+            {"command_timeout", timeout_},
+            {"timed_out", timed_out_},
+            {"streams", streams_},
+            {"phases", phases}};
+  }
+
+  std::string gait() const {
+    std::lock_guard lock(mutex_);
+    return gait_;
+  }
+
+ private:
+  // requires the lock (or the constructor)
+  void start_gait(const std::string& name) {
+    std::unique_ptr<GaitPlanner> planner = make_gait(name, robot_, RunOptions{});
+    if (!planner) throw std::runtime_error("--gait: unknown gait '" + name + "'");
+    sim_.reset();  // holds a reference to the planner
+    planner_ = std::move(planner);
+    sim_ = std::make_unique<KinematicSimulator>(*planner_);
+    gait_ = name;
+    log_.gait = name;
+    log_.rows.assign(1, sim_->last());
+    log_.rows.front().t = t_offset_;
+    log_.rows.front().pose = pose_offset_;
+  }
+
+  const Robot robot_;
+  const double timeout_;
+  mutable std::mutex mutex_;
+  std::condition_variable changed_;
+  std::unique_ptr<GaitPlanner> planner_;
+  std::unique_ptr<KinematicSimulator> sim_;
+  RunLog log_;             // one row: the latest cycle, in world time and pose
+  std::string row_;        // that row as CSV text
+  std::uint64_t seq_ = 0;  // cycles so far
+  std::string gait_;
+  std::string pending_gait_;
+  Clock::time_point pending_since_;
+  double t_offset_ = 0;
+  Pose2 pose_offset_;
+  Twist requested_;
+  Clock::time_point last_command_;
+  bool have_command_ = false;
+  bool timed_out_ = true;
+  int streams_ = 0;
+  bool stopping_ = false;
+};
+
+#if PEDGAIT_HAVE_HTTPLIB
+
+// A request from a page of this server only: Host is our loopback address (no DNS rebinding),
+// and a POST's Origin, when sent, is this server (no commands from other sites' pages).
+bool same_origin(const httplib::Request& req, int port) {
+  const std::string p = std::to_string(port);
+  const std::string host = req.get_header_value("Host");
+  if (host != "127.0.0.1:" + p && host != "localhost:" + p) return false;
+  if (req.method != "POST" || !req.has_header("Origin")) return true;
+  const std::string origin = req.get_header_value("Origin");
+  return origin == "http://127.0.0.1:" + p || origin == "http://localhost:" + p;
+}
+
+std::string page_html() {
+  const std::filesystem::path page = find_viewer_html();
+  std::ifstream in(page, std::ios::binary);
+  if (!page.empty() && in) {
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  return "<!doctype html><meta charset=utf-8><title>pedgait serve</title><p>" +
+         viewer_not_built_message() +
+         ".</p><p>The server runs: <a href=api/status>api/status</a>, api/stream, POST "
+         "api/command.</p>";
+}
+
+void add_routes(httplib::Server& svr, LiveSession& session, const nlohmann::json& info, int port) {
+  svr.set_pre_routing_handler([port](const httplib::Request& req, httplib::Response& res) {
+    if (same_origin(req, port)) return httplib::Server::HandlerResponse::Unhandled;
+    res.status = 403;
+    res.set_content("forbidden: not from this server's page\n", "text/plain");
+    return httplib::Server::HandlerResponse::Handled;
+  });
+  const std::string html = page_html();
+  svr.Get("/", [html](const httplib::Request&, httplib::Response& res) {
+    res.set_header("Cache-Control", "no-store");
+    res.set_content(html, "text/html; charset=utf-8");
+  });
+  svr.Get("/api/info", [info](const httplib::Request&, httplib::Response& res) {
+    res.set_content(info.dump(), "application/json");
+  });
+  svr.Get("/api/status", [&session](const httplib::Request&, httplib::Response& res) {
+    res.set_header("Cache-Control", "no-store");
+    res.set_content(session.status().dump(), "application/json");
+  });
+  svr.Post("/api/command", [&session](const httplib::Request& req, httplib::Response& res) {
+    const nlohmann::json body = nlohmann::json::parse(req.body, nullptr, false);
+    const bool ok = body.is_object() && body.contains("v") && body.contains("w") &&
+                    body["v"].is_number() && body["w"].is_number();
+    const Twist u = ok ? Twist{body["v"].get<double>(), body["w"].get<double>()} : Twist{};
+    if (!ok || !std::isfinite(u.v) || !std::isfinite(u.w)) {
+      res.status = 400;
+      res.set_content("expected {\"v\": number, \"w\": number}\n", "text/plain");
+      return;
+    }
+    session.set_command(u);
+    res.status = 204;
+  });
+  svr.Post("/api/gait", [&session](const httplib::Request& req, httplib::Response& res) {
+    const nlohmann::json body = nlohmann::json::parse(req.body, nullptr, false);
+    std::string error = "expected {\"gait\": name}";
+    if (body.is_object() && body.contains("gait") && body["gait"].is_string() &&
+        session.request_gait(body["gait"].get<std::string>(), error)) {
+      res.set_content(session.status().dump(), "application/json");
+      return;
+    }
+    res.status = 400;
+    res.set_content(error + "\n", "text/plain");
+  });
+  svr.Get("/api/stream", [&session](const httplib::Request&, httplib::Response& res) {
+    if (session.streams() >= kMaxStreams) {
+      res.status = 503;
+      res.set_content("too many viewers\n", "text/plain");
+      return;
+    }
+    session.stream_opened();
+    res.set_header("Cache-Control", "no-store");
+    auto seq = std::make_shared<std::uint64_t>(0);
+    auto sent_gait = std::make_shared<std::string>();
+    res.set_chunked_content_provider(
+        "text/event-stream",
+        [&session, seq, sent_gait](std::size_t, httplib::DataSink& sink) {
+          std::string row, gait;
+          if (!session.wait_row(*seq, row, gait, std::chrono::milliseconds(1000))) {
+            if (session.stopping()) {
+              sink.done();
+              return true;
+            }
+            static constexpr std::string_view ping = ": ping\n\n";
+            return sink.write(ping.data(), ping.size());
+          }
+          std::string message;
+          if (gait != *sent_gait) {
+            message += "event: gait\ndata: " + gait + "\n\n";
+            *sent_gait = gait;
+          }
+          message += "data: " + row + "\n\n";
+          // a failed write means the viewer is gone: the stream ends, the robot stops
+          return sink.write(message.data(), message.size());
+        },
+        [&session](bool) { session.stream_closed(); });
+  });
+}
+
+int serve(const ServeOptions& opt) {
+  if (opt.sim != "kinematic") {
+    std::cerr << "pedgait serve: --sim " << opt.sim
+              << " is not available live (the live loop steps the kinematic simulator; "
+                 "a physics simulator runs whole scenarios only: pedgait run --sim "
+              << opt.sim << ")\n";
+    return 2;
+  }
+  const Robot robot = load_robot_or_default(opt.robot_file);
+  LiveSession session(robot, opt.gait, opt.command_timeout);
+  const nlohmann::json info = {{"gait", opt.gait},
+                               {"gaits", gait_names()},
+                               {"simulator", opt.sim},
+                               {"cycle_time", robot.cycle_time},
+                               {"command_timeout", opt.command_timeout},
+                               {"header", session.header()},
+                               {"robot", robot_json(robot)}};
+
+  httplib::Server svr;
+  svr.new_task_queue = [] { return new httplib::ThreadPool(kMaxStreams + 4); };
+  add_routes(svr, session, info, opt.port);
+  if (!svr.bind_to_port("127.0.0.1", opt.port)) {
+    std::cerr << "pedgait serve: cannot listen on 127.0.0.1:" << opt.port
+              << " (in use? try --port)\n";
+    return 1;
+  }
+  std::thread server([&svr] { svr.listen_after_bind(); });
+  std::cout << "pedgait serve: http://127.0.0.1:" << opt.port << "/  (gait " << opt.gait
+            << ", kinematic simulation, " << robot.cycle_time * 1000 << " ms cycle; Ctrl-C to stop)"
+            << std::endl;
+  if (find_viewer_html().empty())
+    std::cerr << "pedgait serve: " << viewer_not_built_message() << '\n';
+
+  // the real-time loop: one cycle per period, never a burst to catch up after a delay
+  g_interrupted = false;
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  const auto period =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(robot.cycle_time));
+  const Clock::time_point start = Clock::now();
+  const Clock::time_point end = opt.duration > 0
+                                    ? start + std::chrono::duration_cast<Clock::duration>(
+                                                  std::chrono::duration<double>(opt.duration))
+                                    : Clock::time_point::max();
+  Clock::time_point next = start;
+  long late = 0;
+  while (!g_interrupted && Clock::now() < end) {
+    session.step();
+    next += period;
+    const Clock::time_point now = Clock::now();
+    if (now > next + period) {
+      ++late;
+      next = now;
+    }
+    std::this_thread::sleep_until(next);
+  }
+  session.stop();
+  svr.stop();
+  server.join();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  const nlohmann::json status = session.status();
+  std::cout << "pedgait serve: stopped after " << status["cycles"].get<std::uint64_t>()
+            << " cycles (" << late << " late)" << std::endl;
+  return 0;
+}
+
+#else
+
+int serve(const ServeOptions&) {
+  std::cerr << "pedgait serve: built without cpp-httplib (apt-get install libcpp-httplib-dev, "
+               "then reconfigure)\n";
+  return 2;
+}
+
+#endif
+
+const Registration serve_command(50, [](CLI::App& app) {
+  auto* sub = app.add_subcommand(
+      "serve", "Drive the robot live in the browser: planner and simulation in real time");
+  auto opt = std::make_shared<ServeOptions>();
+  sub->add_option("--gait", opt->gait, "Gait to start with")->capture_default_str();
+  sub->add_option("--sim", opt->sim, "Simulator (kinematic)")->capture_default_str();
+  sub->add_option("--port", opt->port, "Port on 127.0.0.1")
+      ->check(CLI::Range(1, 65535))
+      ->capture_default_str();
+  sub->add_option("--robot", opt->robot_file, "Robot YAML file (default: Chariot III)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--duration", opt->duration, "Stop after this many seconds (0: run until Ctrl-C)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--command-timeout", opt->command_timeout,
+                  "Seconds without a command before the robot is stopped")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->callback([opt] {
+    int code = 0;
+    try {
+      code = serve(*opt);
+    } catch (const std::exception& e) {
+      code = report_error(e);
+    }
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
+});
+
+}  // namespace
+}  // namespace pedgait::cli
