@@ -231,6 +231,23 @@ double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
       bound(i, t0);
     }
   }
+  // a returning foot that touches down within this cycle must not be carried past its limit
+  // in the rest of the cycle (it lands where it is: placing is vertical)
+  const double dt = config_.robot.cycle_time;
+  for (int i = 0; i < kLegCount; ++i) {
+    if (legs_[i].phase != Phase::kPlacing) continue;
+    const double touchdown = std::max(0.0, legs_[i].z) / config_.robot.ret.place_speed;
+    if (touchdown >= dt) continue;
+    const Trajectory tr = instantaneous_trajectory(sectors_[i], motion_, legs_[i].p);
+    const double rate = foot_speed(motion_, u, legs_[i].p);
+    if (rate <= 0 || (tr.inside && !tr.bounded)) continue;
+    const double rem = tr.inside ? std::max(0.0, tr.remaining()) : 0.0;
+    const double b = rem / (rate * (dt - touchdown));
+    if (b < s) {
+      s = b;
+      limiting_leg = i;
+    }
+  }
   if (!every || n < 2) return s;
 
   // creep, eq. (13): the later support groups; their predicted lift-off points depend on the

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <cstdio>
 #include <string>
 
 #include "pedgait/workspace.hpp"
@@ -59,8 +60,8 @@ std::string legs_in_air(const CycleRecord& r) {
   return s;
 }
 
-// why the body stopped at row r: the support leg closest to its limit, and who was in the air
-StallInterval explain_stall(const CycleRecord& r) {
+// why the body stopped at row r: a support leg at its movable limit, and who is in the air
+StallInterval explain_stall(const CycleRecord& r, const CycleRecord* prev) {
   StallInterval st;
   double best = -1;
   for (int i = 0; i < kLegCount; ++i) {
@@ -71,15 +72,40 @@ StallInterval explain_stall(const CycleRecord& r) {
     }
   }
   const std::string air = legs_in_air(r);
-  if (st.leg >= 0 && best >= 0.98) {
+  const std::string where = air.empty() ? " (all legs in support)" : " while " + air + " return";
+  if (st.leg >= 0 && best >= 0.9) {
+    const bool landed = prev && prev->out.legs[st.leg].phase != Phase::kSupport;
+    char ratio[16];
+    std::snprintf(ratio, sizeof ratio, "%.3f", best);
     st.reason = std::string("support leg ") + kLegNames[st.leg] +
-                " at its movable limit for the command (l/l_max = " +
-                std::to_string(best).substr(0, 5) + ")" +
-                (air.empty() ? " with all legs in support" : " while " + air + " return");
+                (landed ? " touched down at" : " is near") +
+                " its movable limit for the command (l/l_max = " + ratio + ")" + where;
   } else {
     st.reason = air.empty() ? "limited with all legs in support" : "waiting for " + air + " to return";
   }
   return st;
+}
+
+// intervals of rows where the limited twist is under `fraction` of a non-zero command
+void track_interval(bool slow, bool& was_slow, double t, double dt, double& total,
+                    std::vector<StallInterval>& list, const CycleRecord& r,
+                    const CycleRecord* prev) {
+  if (slow) {
+    total += dt;
+    if (!was_slow) {
+      StallInterval st = explain_stall(r, prev);
+      st.start = t - dt;
+      list.push_back(st);
+    }
+    list.back().end = t;
+  }
+  was_slow = slow;
+}
+
+bool below(const CycleRecord& r, double fraction) {
+  const bool cmd = r.command.v != 0 || r.command.w != 0;
+  return cmd && std::abs(r.out.limited.v) <= fraction * std::abs(r.command.v) &&
+         std::abs(r.out.limited.w) <= fraction * std::abs(r.command.w);
 }
 
 }  // namespace
@@ -121,7 +147,7 @@ RunMetrics compute_metrics(const RunLog& log) {
   first_lift.fill(-1);
   double cmd_v_int = 0, margin_sum = 0;
   m.min_stability_margin = std::numeric_limits<double>::infinity();
-  bool stalled = false;
+  bool stalled = false, slowed = false;
 
   for (std::size_t k = 0; k < log.rows.size(); ++k) {
     const CycleRecord& r = log.rows[k];
@@ -184,20 +210,9 @@ RunMetrics compute_metrics(const RunLog& log) {
     m.min_stability_margin = std::min(m.min_stability_margin, margin);
     margin_sum += margin;
 
-    // stall: limited twist under 1 % of a non-zero command
-    const bool cmd = r.command.v != 0 || r.command.w != 0;
-    const bool stall = cmd && std::abs(u.v) <= 0.01 * std::abs(r.command.v) &&
-                       std::abs(u.w) <= 0.01 * std::abs(r.command.w);
-    if (stall) {
-      m.stall_time += dt;
-      if (!stalled) {
-        StallInterval st = explain_stall(prev ? *prev : r);
-        st.start = r.t - dt;
-        m.stalls.push_back(st);
-      }
-      m.stalls.back().end = r.t;
-    }
-    stalled = stall;
+    // stall: limited twist under 1 % of a non-zero command; slow-down: under 10 %
+    track_interval(below(r, 0.01), stalled, r.t, dt, m.stall_time, m.stalls, r, prev);
+    track_interval(below(r, 0.10), slowed, r.t, dt, m.slow_time, m.slowdowns, r, prev);
   }
 
   for (int i = 0; i < kLegCount; ++i) {

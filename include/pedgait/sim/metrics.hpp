@@ -28,6 +28,8 @@ struct RunMetrics {
   int limit_hits = 0;             // cycles with a support foot at its movable limit while moving
   double stall_time = 0;          // [s] limited speed under 1 % of a non-zero command
   std::vector<StallInterval> stalls;
+  double slow_time = 0;           // [s] limited speed under 10 % of a non-zero command
+  std::vector<StallInterval> slowdowns;  // those intervals, with the reason at their start
   int incomplete_returns = 0;     // touchdowns more than 1 mm from the target
   int forced_placings = 0;
   int workspace_violations = 0;   // cycles x legs with a support foot outside its sector

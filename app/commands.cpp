@@ -1,0 +1,111 @@
+// The PEDM gaits, the kinematic simulator, and the commands run and compare (interfaces.md).
+#include <cstdio>
+#include <iostream>
+
+#include "pedgait/robot_yaml.hpp"
+#include "pedgait/sim/metrics.hpp"
+#include "registry.hpp"
+#include "run_support.hpp"
+
+namespace pedgait::cli {
+namespace {
+
+std::unique_ptr<GaitPlanner> make_pedm(const GaitSpec& gait, const Robot& robot,
+                                       const RunOptions& options) {
+  PlannerConfig config{robot, gait};
+  config.touchdown_from_contact = options.touchdown_from_contact;
+  config.touchdown_depth = options.touchdown_depth;
+  return std::make_unique<Planner>(config);
+}
+
+const Registration creep_gait_reg("creep", [](const Robot& r, const RunOptions& o) {
+  return make_pedm(creep_gait(), r, o);
+});
+const Registration trot_gait_reg("trot", [](const Robot& r, const RunOptions& o) {
+  return make_pedm(trot_gait(), r, o);
+});
+const Registration pace_gait_reg("pace", [](const Robot& r, const RunOptions& o) {
+  return make_pedm(pace_gait(), r, o);
+});
+
+const Registration kinematic_reg(
+    "kinematic",
+    [](GaitPlanner& planner, const Scenario& s, const std::string& gait, const RunOptions&,
+       const ProgressFn& progress) { return run_kinematic(planner, s, gait, progress); },
+    true);
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : "|") + n;
+  return s;
+}
+
+// pedgait run --gait G --scenario FILE [--robot FILE] [--sim S] [--out DIR]
+void add_run(CLI::App& app) {
+  auto rq = std::make_shared<RunRequest>();
+  auto* sub = app.add_subcommand("run", "simulate one gait on one scenario");
+  sub->add_option("--gait", rq->gait, "gait: " + joined(gait_names()))->required();
+  sub->add_option("--scenario", rq->scenario, "YAML scenario or CSV command table")->required();
+  sub->add_option("--robot", rq->robot, "YAML robot file (default: built-in Chariot III)");
+  sub->add_option("--sim", rq->simulator, "simulator: " + joined(simulator_names()))
+      ->capture_default_str();
+  sub->add_option("--out", rq->out, "output folder")->required();
+  sub->add_option("--terrain", rq->options.terrain, "flat|rough (physics simulation)")
+      ->capture_default_str();
+  sub->add_option("--seed", rq->options.seed, "terrain seed")->capture_default_str();
+  sub->add_option("--bump", rq->options.bump_height, "rough terrain bump height [m]")
+      ->capture_default_str();
+  sub->add_option("--touchdown-depth", rq->options.touchdown_depth,
+                  "margin depth d below the ground for touchdown from contact [m]")
+      ->capture_default_str();
+  sub->add_flag("--no-figures", [rq](std::int64_t) { rq->figures = false; }, "skip the figures");
+  sub->callback([rq] {
+    rq->options.touchdown_from_contact = rq->simulator != "kinematic";
+    try {
+      execute_run(*rq);
+    } catch (const std::exception& e) {
+      throw CLI::RuntimeError(report_error(e));
+    }
+  });
+}
+
+// pedgait compare A/ B/: eqs. (23), (24) and speed ratios of run A against run B
+void add_compare(CLI::App& app) {
+  auto dirs = std::make_shared<std::vector<std::string>>();
+  auto json = std::make_shared<bool>(false);
+  auto* sub = app.add_subcommand("compare", "K_s, K_r (eqs. 23, 24) of run A against run B");
+  sub->add_option("runs", *dirs, "two run folders A B (each with log.csv)")
+      ->required()
+      ->expected(2);
+  sub->add_flag("--json", *json, "print JSON");
+  sub->callback([dirs, json] {
+    try {
+      const RunLog a = read_log_csv((std::filesystem::path((*dirs)[0]) / "log.csv").string());
+      const RunLog b = read_log_csv((std::filesystem::path((*dirs)[1]) / "log.csv").string());
+      const Comparison c = compare_runs(a, b);
+      if (*json) {
+        nlohmann::json j = {{"a", (*dirs)[0]},           {"b", (*dirs)[1]},
+                            {"K_s", c.k_s},              {"K_r", c.k_r},
+                            {"mean_speed_ratio", c.mean_speed_ratio},
+                            {"mean_yaw_rate_ratio", c.mean_yaw_ratio}};
+        std::cout << j.dump(2) << '\n';
+      } else {
+        std::printf("A = %s, B = %s\n", (*dirs)[0].c_str(), (*dirs)[1].c_str());
+        std::printf("  K_s (eq. 23, straight speed 0-10 s, 15-33 s)        %.3f\n", c.k_s);
+        std::printf("  K_r (eq. 24, yaw rate 10-15, 20-25, 30-33 s)        %.3f\n", c.k_r);
+        std::printf("  mean |v'| A/B over the whole run                    %.3f\n",
+                    c.mean_speed_ratio);
+        std::printf("  mean |w'| A/B over the whole run                    %.3f\n",
+                    c.mean_yaw_ratio);
+      }
+    } catch (const std::exception& e) {
+      throw CLI::RuntimeError(report_error(e));
+    }
+  });
+}
+
+const Registration run_cmd(10, add_run);
+const Registration compare_cmd(20, add_compare);
+
+}  // namespace
+}  // namespace pedgait::cli

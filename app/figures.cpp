@@ -1,0 +1,159 @@
+#include "figures.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+
+namespace pedgait::cli {
+
+namespace fs = std::filesystem;
+
+std::vector<std::array<double, kLegCount>> normalized_positions(const RunLog& log) {
+  std::vector<std::array<double, kLegCount>> out(log.rows.size());
+  std::array<double, kLegCount> lift_norm{};
+  std::array<Vec2, kLegCount> lift_point{};
+  for (std::size_t k = 0; k < log.rows.size(); ++k) {
+    for (int i = 0; i < kLegCount; ++i) {
+      const LegOutput& leg = log.rows[k].out.legs[i];
+      const Vec2 p{leg.foot.x, leg.foot.y};
+      if (leg.phase == Phase::kSupport) {
+        out[k][i] = leg.normalized_position;
+        lift_norm[i] = leg.normalized_position;
+        lift_point[i] = p;
+        continue;
+      }
+      // in the air: falls from its lift-off value to 0 as the foot nears x_d
+      const double total = norm(lift_point[i] - leg.target_landing_point);
+      const double left = norm(p - leg.target_landing_point);
+      out[k][i] = total > 1e-9 ? lift_norm[i] * std::min(1.0, left / total) : 0.0;
+    }
+  }
+  return out;
+}
+
+namespace {
+
+void write_data(const RunLog& log, const fs::path& file) {
+  std::ofstream f(file);
+  f << "# t cmd_v v cmd_w w x y four_support";
+  for (const char* leg : kLegNames) f << ' ' << leg << "_support " << leg << "_lnorm " << leg << "_crt";
+  f << '\n';
+  const auto lnorm = normalized_positions(log);
+  for (std::size_t k = 0; k < log.rows.size(); ++k) {
+    const CycleRecord& r = log.rows[k];
+    bool four = true;
+    for (const LegOutput& leg : r.out.legs) four = four && leg.phase == Phase::kSupport;
+    f << format_number(r.t) << ' ' << format_number(r.command.v) << ' '
+      << format_number(r.out.limited.v) << ' ' << format_number(r.command.w) << ' '
+      << format_number(r.out.limited.w) << ' ' << format_number(r.pose.x) << ' '
+      << format_number(r.pose.y) << ' ' << (four ? 1 : 0);
+    for (int i = 0; i < kLegCount; ++i) {
+      const LegOutput& leg = r.out.legs[i];
+      f << ' ' << (leg.phase == Phase::kSupport ? 1 : 0) << ' ' << format_number(lnorm[k][i])
+        << ' ' << format_number(leg.swing_speed_factor);
+    }
+    f << '\n';
+  }
+}
+
+// the gnuplot script: one function per figure, drawn for both terminals
+std::string script(const RunLog& log, double dt) {
+  const std::string title = log.gait + " on " + log.scenario + " (" + log.simulator + ")";
+  std::string s;
+  s += "# drawn by pedgait; edit and run `gnuplot plot.gp` in this folder to restyle\n";
+  s += "dt = " + format_number(dt) + "\n";
+  s += "set datafile commentschars '#'\n";
+  s += "set grid\nset key outside right top\n";
+  s += "legname(i) = word('FL FR HL HR', i)\n";
+  s += "do for [ext in 'png svg'] {\n";
+  s += "  if (ext eq 'png') { set terminal pngcairo size 1200,420 font 'Sans,10' } else { set "
+       "terminal svg size 1200,420 font 'Sans,10' }\n";
+  // (a) velocity
+  s += "  set output 'velocity.'.ext\n";
+  s += "  set title '" + title + ": command and limited twist'\n";
+  s += "  set xlabel 't [s]'\n  set ylabel 'v [m/s]'\n  set y2label 'w [rad/s]'\n  set y2tics\n";
+  s += "  plot 'data.txt' u 1:2 w l lw 1 dt 2 lc rgb '#1f77b4' t 'command v', "
+       "'' u 1:3 w l lw 2 lc rgb '#1f77b4' t 'limited v', "
+       "'' u 1:4 axes x1y2 w l lw 1 dt 2 lc rgb '#d62728' t 'command w', "
+       "'' u 1:5 axes x1y2 w l lw 2 lc rgb '#d62728' t 'limited w'\n";
+  s += "  unset y2tics\n  unset y2label\n";
+  // (b) support pattern
+  s += "  set output 'support.'.ext\n";
+  s += "  set title '" + title + ": support pattern (bar: leg in support; shaded: four-leg support)'\n";
+  s += "  set ylabel ''\n  set yrange [0.4:4.6]\n  set ytics ('FL' 4, 'FR' 3, 'HL' 2, 'HR' 1)\n";
+  s += "  plot 'data.txt' u ($1-dt/2):($8>0 ? 2.5 : 1/0):($1-dt):1:(0.45):(4.55) w boxxyerror fs "
+       "solid 0.25 noborder lc rgb '#999999' t 'four-leg support', "
+       "for [i=1:4] '' u ($1-dt/2):(column(6+3*i)>0 ? 5-i : 1/0):($1-dt):1:(5-i-0.3):(5-i+0.3) "
+       "w boxxyerror fs solid 1.0 noborder lc rgb '#2a6fba' notitle\n";
+  s += "  set yrange [*:*]\n  set ytics autofreq\n";
+  // (c) normalized foot positions
+  s += "  set output 'foot.'.ext\n";
+  s += "  set title '" + title + ": normalized foot position l/l_max (support rises, return falls)'\n";
+  s += "  set yrange [-0.1:4.9]\n  set ytics ('HR' 0, 'HL' 1.25, 'FR' 2.5, 'FL' 3.75)\n";
+  s += "  plot for [i=1:4] 'data.txt' u 1:((4-i)*1.25 + column(7+3*i)) w l lw 1.5 t legname(i), "
+       "for [i=1:4] '' u 1:((4-i)*1.25 + column(8+3*i)) w l lw 1 dt 3 lc rgb '#555555' "
+       "t (i==1 ? 'C_{rt}' : '')\n";
+  s += "  set yrange [*:*]\n  set ytics autofreq\n";
+  // (d) body path
+  s += "  if (ext eq 'png') { set terminal pngcairo size 700,700 font 'Sans,10' } else { set "
+       "terminal svg size 700,700 font 'Sans,10' }\n";
+  s += "  set output 'path.'.ext\n";
+  s += "  set title '" + title + ": body path'\n";
+  s += "  set size ratio -1\n  set xlabel 'x [m]'\n  set ylabel 'y [m]'\n";
+  s += "  plot 'data.txt' u 6:7 w l lw 2 t 'path', '' every ::0::0 u 6:7 w p pt 7 ps 1.5 t 'start', "
+       "'' u 6:7 every ::" + std::to_string(log.rows.empty() ? 0 : log.rows.size() - 1) +
+       " w p pt 5 ps 1.5 t 'end'\n";
+  s += "  set size noratio\n";
+  // overview: a, b, c stacked like Figs. 11-12
+  s += "  if (ext eq 'png') { set terminal pngcairo size 1200,1100 font 'Sans,10' } else { set "
+       "terminal svg size 1200,1100 font 'Sans,10' }\n";
+  s += "  set output 'overview.'.ext\n";
+  s += "  set multiplot layout 4,1 title '" + title + "'\n";
+  s += "  set xlabel ''\n  set title 'speed'\n  set ylabel 'v [m/s]'\n";
+  s += "  plot 'data.txt' u 1:2 w l dt 2 lc rgb '#1f77b4' t 'command', '' u 1:3 w l lw 2 lc rgb "
+       "'#1f77b4' t 'limited'\n";
+  s += "  set title 'yaw rate'\n  set ylabel 'w [rad/s]'\n";
+  s += "  plot 'data.txt' u 1:4 w l dt 2 lc rgb '#d62728' t 'command', '' u 1:5 w l lw 2 lc rgb "
+       "'#d62728' t 'limited'\n";
+  s += "  set title 'support pattern'\n  set ylabel ''\n  set yrange [0.4:4.6]\n"
+       "  set ytics ('FL' 4, 'FR' 3, 'HL' 2, 'HR' 1)\n";
+  s += "  plot 'data.txt' u ($1-dt/2):($8>0 ? 2.5 : 1/0):($1-dt):1:(0.45):(4.55) w boxxyerror fs "
+       "solid 0.25 noborder lc rgb '#999999' t 'four legs', "
+       "for [i=1:4] '' u ($1-dt/2):(column(6+3*i)>0 ? 5-i : 1/0):($1-dt):1:(5-i-0.3):(5-i+0.3) "
+       "w boxxyerror fs solid 1.0 noborder lc rgb '#2a6fba' notitle\n";
+  s += "  set title 'normalized foot position'\n  set xlabel 't [s]'\n  set yrange [-0.1:4.9]\n"
+       "  set ytics ('HR' 0, 'HL' 1.25, 'FR' 2.5, 'FL' 3.75)\n";
+  s += "  plot for [i=1:4] 'data.txt' u 1:((4-i)*1.25 + column(7+3*i)) w l lw 1.5 t legname(i)\n";
+  s += "  unset multiplot\n  set yrange [*:*]\n  set ytics autofreq\n";
+  s += "}\n";
+  return s;
+}
+
+}  // namespace
+
+bool write_figures(const RunLog& log, const fs::path& dir, std::string& message) {
+  const fs::path fig = dir / "figures";
+  fs::create_directories(fig);
+  const double dt = log.rows.size() >= 2 ? log.rows[1].t - log.rows[0].t : log.robot.cycle_time;
+  write_data(log, fig / "data.txt");
+  {
+    std::ofstream f(fig / "plot.gp");
+    f << script(log, dt);
+  }
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    message = "gnuplot not found (apt-get install gnuplot-nox): figures skipped, data and script in " +
+              fig.string();
+    return false;
+  }
+  const std::string cmd = "cd '" + fig.string() + "' && gnuplot plot.gp 2> gnuplot.err";
+  if (std::system(cmd.c_str()) != 0) {
+    message = "gnuplot failed, see " + (fig / "gnuplot.err").string();
+    return false;
+  }
+  fs::remove(fig / "gnuplot.err");
+  message = "figures in " + fig.string();
+  return true;
+}
+
+}  // namespace pedgait::cli

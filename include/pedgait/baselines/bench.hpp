@@ -1,0 +1,115 @@
+// The side-by-side benchmark of gaits (`pedgait bench-gaits`, issue 4): every gait over the same
+// seeded random command sequences and the paper scenarios, one table row per gait and set.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pedgait/planner.hpp"
+#include "pedgait/sim/kinematic_sim.hpp"
+#include "pedgait/sim/run_log.hpp"
+#include "pedgait/sim/scenario.hpp"
+
+namespace pedgait::baselines {
+
+// Response of the executed twist to the command's changes. A change starts where the command
+// begins to move (a step, or a ramp, or a new slope); it asks for an answer when the executed
+// twist differs from the new command. The delay runs from the start of the cycle that first
+// sees the change to the end of the first cycle whose executed twist is closer to the command
+// than the twist before the change was (1 cycle: an answer in the same cycle). Distances weigh
+// v by the robot's max_speed and w by its max_yaw_rate.
+struct ResponseStats {
+  int changes = 0;         // changes that asked for an answer
+  int answered = 0;        // answered before the next change
+  double delay_sum = 0;    // [s] over the answered changes
+  double max_delay = 0;    // [s]
+  double mean_delay() const { return answered > 0 ? delay_sum / answered : 0.0; }
+};
+ResponseStats response_delays(const RunLog& log);
+
+// Stride use: per stance (touchdown to lift-off in the run), the foot's path in the body frame
+// over the mean full stroke l_max of the stance's moving cycles (finite t_m); pooled.
+struct StrideUse {
+  double stride_sum = 0;  // [m]
+  double stroke_sum = 0;  // [m] sum of the stances' mean l_max
+  int stances = 0;
+  double use() const { return stroke_sum > 0 ? stride_sum / stroke_sum : 0.0; }
+};
+StrideUse stride_use(const RunLog& log);
+
+// The numbers of one run that the table pools.
+struct RunSummary {
+  double duration = 0;                  // [s]
+  double cmd_speed = 0, speed = 0;      // integrals of |v| command / limited [m]
+  double cmd_yaw = 0, yaw = 0;          // integrals of |w| command / limited [rad]
+  ResponseStats response;
+  double stall_time = 0;                // [s]
+  int limit_hits = 0, workspace_violations = 0, incomplete_returns = 0;
+  double min_stability_margin = 0;      // [m]
+  int lifts = 0;
+  double distance = 0;                  // [m]
+  StrideUse stride;
+};
+RunSummary summarize_run(const RunLog& log);
+
+// One row of the table: one gait over one set of runs.
+struct BenchRow {
+  std::string gait;
+  int runs = 0;
+  double duration = 0;        // total [s]
+  double speed_fraction = 0;  // integral |v'| / integral |v_cmd|
+  double yaw_fraction = 0;    // integral |w'| / integral |w_cmd|
+  double mean_delay = 0;      // [s] mean response delay over answered changes
+  double max_delay = 0;       // [s]
+  int changes = 0, unanswered = 0;
+  double stall_time = 0;      // total [s]
+  int limit_hits = 0, workspace_violations = 0, incomplete_returns = 0;
+  double min_stability_margin = 0;  // [m] over all runs
+  double lifts_per_metre = 0;
+  double stride_use = 0;
+};
+BenchRow pool_runs(const std::string& gait, const std::vector<RunSummary>& runs);
+
+struct BenchSection {
+  std::string name;         // "random" or the scenario's name
+  std::string description;
+  std::vector<BenchRow> rows;  // in the order of BenchOptions::gaits
+};
+
+struct BenchTable {
+  int count = 0;
+  std::uint64_t seed = 0;
+  double duration = 0;  // [s] of each random sequence
+  std::vector<BenchSection> sections;
+};
+
+// Makes the planner of a gait by name (the CLI passes its registry); must be callable from two
+// threads at once.
+using GaitMaker = std::function<std::unique_ptr<GaitPlanner>(const std::string& gait)>;
+
+struct BenchOptions {
+  std::vector<std::string> gaits = {"creep",       "trot",         "pace",
+                                    "simple-trot", "intermittent-trot", "fixed-period"};
+  int count = 100;            // random sequences, seeds seed, seed + 1, ...
+  std::uint64_t seed = 1;
+  double duration = 60;       // [s] of each random sequence
+  std::vector<Scenario> scenarios;  // further sets of one run each (the paper scenarios)
+  int threads = 2;            // at most 2
+  GaitMaker make;
+  ProgressFn progress;        // called from the calling thread with the fraction done
+};
+
+// Runs every gait over the random set and each scenario with run_kinematic. Deterministic: the
+// result does not depend on the number of threads. Throws std::invalid_argument for an unknown
+// gait.
+BenchTable run_bench(const BenchOptions& options);
+
+void write_bench_markdown(std::ostream& out, const BenchTable& table);
+// One line per section and gait; header first.
+void write_bench_csv(std::ostream& out, const BenchTable& table);
+
+}  // namespace pedgait::baselines

@@ -1,0 +1,79 @@
+// The robot model and the ground in one ODE world, stepped at a fixed step. Holds the actuators
+// (PD joint servos with bounded torque, wheel velocity motors) and the sensors (joint angles,
+// contact forces, chassis pose). ODE stays behind this interface.
+#pragma once
+
+#include <array>
+#include <memory>
+
+#include "pedgait/kinematics.hpp"
+#include "pedgait/robot.hpp"
+#include "pedgait/sim_ode/model.hpp"
+#include "pedgait/sim_ode/terrain.hpp"
+#include "pedgait/vec2.hpp"
+
+namespace pedgait::ode {
+
+// Contact and solver settings of the world.
+struct WorldOptions {
+  double step = 0.001;           // physics step [s]
+  int solver_iterations = 30;    // iterations of ODE's QuickStep
+  double friction = 1.0;         // Coulomb friction coefficient, feet and wheels
+  double contact_stiffness = 5e5;  // ground contact spring [N/m]
+  double contact_damping = 4e3;    // ground contact damper [N s/m]
+  double gravity = 9.81;           // [m/s^2]
+};
+
+// Pose of the chassis: the body-frame origin (axle midpoint projected on the ground, spec §1.1)
+// in the world, and the chassis orientation.
+struct ChassisState {
+  Vec3 origin;     // axle midpoint minus the axle height along the chassis z axis [m]
+  Vec3 axle;       // axle midpoint [m]
+  double roll = 0;   // [rad], about body x
+  double pitch = 0;  // [rad], about body y, positive nose down
+  double yaw = 0;    // [rad] in (-pi, pi]
+  Vec3 velocity;   // of the axle midpoint [m/s]
+};
+
+class OdeWorld {
+ public:
+  // Builds the world: the ground, then the model in its initial stance, at rest.
+  OdeWorld(const Robot& robot, const ModelSpec& spec, const TerrainOptions& terrain,
+           const WorldOptions& options);
+  ~OdeWorld();
+  OdeWorld(const OdeWorld&) = delete;
+  OdeWorld& operator=(const OdeWorld&) = delete;
+
+  // PD servo of a leg for the next step: targets q [rad] and their rates qd [rad/s], clamped to
+  // the joint limits; the torque is bounded by the joint's max_torque.
+  void set_leg_servo(int leg, const JointAngles& q, const JointAngles& qd);
+  // Wheel motor speeds [rad/s], left and right; positive drives forward.
+  void set_wheel_speeds(double left, double right);
+  // One physics step of options().step.
+  void step();
+
+  // sensors, after the last step
+  JointAngles joint_angles(int leg) const;  // [rad], kinematics.hpp conventions
+  JointAngles joint_rates(int leg) const;   // [rad/s]
+  double wheel_speed(int side) const;       // [rad/s], side 0 left, 1 right
+  double foot_force(int leg) const;         // ground reaction on the foot [N]
+  double wheel_force(int side) const;       // ground reaction on a wheel [N]
+  Vec3 foot_centre(int leg) const;          // centre of the foot sphere, world [m]
+  ChassisState chassis() const;
+  // a joint's anchor and axis in the world, and the total mass of the bodies (for tests)
+  Vec3 joint_anchor(int leg, int joint) const;
+  Vec3 joint_axis(int leg, int joint) const;
+  double body_mass() const;  // [kg]
+  double ground_height(double x, double y) const;  // [m]
+
+  const WorldOptions& options() const { return options_; }
+  long steps() const { return steps_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  WorldOptions options_;
+  long steps_ = 0;
+};
+
+}  // namespace pedgait::ode
