@@ -13,11 +13,20 @@ interface PlotSpec {
   title: string;
   series: uPlot.Series[];
   values: (f: Frame) => (number | null)[];
-  range?: [number, number];
+  range?: [number, number] | uPlot.Range.Function;
+  yAxis?: uPlot.Axis;
 }
 
 const legSeries = (label: string, width = 1.5): uPlot.Series[] =>
   LEG_NAMES.map((leg, i) => ({ label: `${leg} ${label}`, stroke: legColor(i), width }));
+
+// auto range, but never narrower than +-0.1 around the data (a constant zero stays readable)
+const paddedRange: uPlot.Range.Function = (_u, min, max) => {
+  const lo = Math.min(min, max - 0.2, -0.1);
+  const hi = Math.max(max, min + 0.2, 0.1);
+  const pad = 0.08 * (hi - lo);
+  return [lo - pad, hi + pad];
+};
 
 const finiteOrNull = (x: number): number | null => (Number.isFinite(x) ? x : null);
 
@@ -30,6 +39,7 @@ const PLOTS: PlotSpec[] = [
       { label: "limited", stroke: "#1d4ed8", width: 2 },
     ],
     values: (f) => [f.cmdV, f.v],
+    range: paddedRange,
   },
   {
     id: "yaw",
@@ -39,6 +49,7 @@ const PLOTS: PlotSpec[] = [
       { label: "limited", stroke: "#c2410c", width: 2 },
     ],
     values: (f) => [f.cmdW, f.w],
+    range: paddedRange,
   },
   {
     id: "support",
@@ -46,6 +57,12 @@ const PLOTS: PlotSpec[] = [
     series: legSeries("support", 7),
     values: (f) => f.legs.map((leg, i) => (leg.phase === 0 ? 4 - i : null)),
     range: [0.4, 4.6],
+    // one row per leg, FL at the top
+    yAxis: {
+      size: 44,
+      splits: () => [1, 2, 3, 4],
+      values: (_u, splits) => splits.map((v) => LEG_NAMES[4 - v] ?? ""),
+    },
   },
   {
     id: "lnorm",
@@ -76,7 +93,7 @@ export class Plots {
     private readonly onSeek: (t: number) => void,
   ) {
     const sync = uPlot.sync("pedgait");
-    for (const spec of PLOTS) {
+    for (const [k, spec] of PLOTS.entries()) {
       const box = document.createElement("div");
       box.className = "plot";
       box.dataset["plot"] = spec.id;
@@ -89,9 +106,11 @@ export class Plots {
         height: 140,
         scales: { x: { time: false }, y: plotScale },
         series: [{ label: "t [s]" }, ...spec.series],
-        axes: [{}, { size: 44 }],
+        axes: [{}, spec.yAxis ?? { size: 44 }],
         cursor: { sync: { key: sync.key }, drag: { x: false, y: false } },
         legend: { live: true },
+        // the cursor follows the scale whenever the plot is redrawn (new data, resize)
+        hooks: { draw: [() => this.placeCursor(k)] },
       };
       const plot = new uPlot(opts, [[], ...spec.series.map(() => [])], box);
       const cursor = document.createElement("div");
@@ -152,11 +171,16 @@ export class Plots {
   // Move the time cursor to t [s].
   setTime(t: number): void {
     this.time = t;
-    this.plots.forEach((p, k) => {
-      const left = p.valToPos(t, "x");
-      const cursor = this.cursors[k] as HTMLDivElement;
-      cursor.style.display = Number.isFinite(left) ? "block" : "none";
-      cursor.style.transform = `translateX(${left}px)`;
-    });
+    for (let k = 0; k < this.plots.length; ++k) this.placeCursor(k);
+  }
+
+  private placeCursor(k: number): void {
+    const plot = this.plots[k];
+    const cursor = this.cursors[k];
+    if (plot === undefined || cursor === undefined) return;
+    const left = plot.valToPos(this.time, "x");
+    const inside = Number.isFinite(left) && left >= 0 && left <= plot.over.clientWidth;
+    cursor.style.display = inside ? "block" : "none";
+    cursor.style.transform = `translateX(${left}px)`;
   }
 }

@@ -3,7 +3,7 @@
 
 import { frameIndexAt, nextEventIndex } from "./data";
 import type { Frame, Summary } from "./data";
-import { metricsPanel } from "./panel";
+import { escapeHtml, metricsPanel } from "./panel";
 import { Shell, TrajectoryDirection } from "./shell";
 
 const SPEEDS = [0.25, 0.5, 1, 2, 4];
@@ -30,7 +30,7 @@ export function startReplay(summary: Summary, frames: Frame[]): void {
   const bar = shell.bar;
   bar.insertAdjacentHTML(
     "afterbegin",
-    `<span class="title">${summary.gait} · ${summary.scenario} · ${summary.simulator}</span>
+    `<span class="title">${escapeHtml(`${summary.gait} · ${summary.scenario} · ${summary.simulator}`)}</span>
      <button id="prev-event" title="previous phase change ([)">« event</button>
      <button id="prev-cycle" title="one cycle back (←)">◀</button>
      <button id="play" title="play/pause (space)">▶ play</button>

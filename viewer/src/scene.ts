@@ -39,13 +39,18 @@ export class RobotScene {
     (c) => new THREE.MeshStandardMaterial({ color: c, roughness: 0.5 }),
   );
   follow = true;
+  readonly software: boolean; // WebGL runs on a CPU rasteriser (SwiftShader, llvmpipe)
 
   constructor(
     private readonly container: HTMLElement,
     private readonly robot: RobotInfo,
   ) {
     THREE.Object3D.DEFAULT_UP.set(0, 0, 1);
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.software = softwareRenderer();
+    // multisampling halves the frame rate of a software rasteriser; ?aa=1 or ?aa=0 overrides
+    const aa = new URLSearchParams(location.search).get("aa");
+    const antialias = aa === null ? !this.software : aa !== "0";
+    this.renderer = new THREE.WebGLRenderer({ antialias, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
     this.renderer.setClearColor(0xf4f6f8);
     container.appendChild(this.renderer.domElement);
@@ -224,6 +229,16 @@ export class RobotScene {
     this.controls.update();
     this.renderer.render(this.scene, this.camera);
   }
+}
+
+// The WebGL renderer's name says whether it rasterises on the CPU.
+function softwareRenderer(): boolean {
+  const gl = document.createElement("canvas").getContext("webgl2");
+  if (gl === null) return true;
+  const info = gl.getExtension("WEBGL_debug_renderer_info");
+  const name = String(gl.getParameter(info === null ? gl.RENDERER : info.UNMASKED_RENDERER_WEBGL));
+  gl.getExtension("WEBGL_lose_context")?.loseContext();
+  return /swiftshader|llvmpipe|software/i.test(name);
 }
 
 // Orient a unit cylinder (along +z from the origin) from a to b.

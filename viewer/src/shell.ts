@@ -11,6 +11,7 @@ export interface PedgaitHook {
   mode: "replay" | "live";
   readyMs: number; // time from navigation start to the first rendered frame [ms]
   renderedFrames: number; // animation frames rendered so far
+  renderMs: number; // time spent in those frames' scene updates and rendering [ms]
   row: () => number;
   seriesCounts: () => number[];
   // largest distance [m] between the forward kinematics of the logged joint angles and the
@@ -49,6 +50,7 @@ export class Shell {
     this.plots = new Plots(document.getElementById("plots") as HTMLElement, onSeek);
     this.panel = new StatePanel(this.side);
     document.body.dataset["mode"] = mode;
+    document.body.dataset["renderer"] = this.scene.software ? "software" : "gpu";
 
     const follow = document.createElement("label");
     follow.innerHTML = `<input type="checkbox" id="follow" checked> follow`;
@@ -61,6 +63,7 @@ export class Shell {
       mode,
       readyMs: Number.NaN,
       renderedFrames: 0,
+      renderMs: 0,
       row: () => this.currentRow,
       seriesCounts: () => this.plots.seriesCounts(),
       kinematicsError: () => this.kinematicsError(),
@@ -73,15 +76,19 @@ export class Shell {
   }
 
   show(f: Frame, row: number, travelled: number, dirV: number, dirW: number): void {
+    const start = performance.now();
     this.current = f;
     this.currentRow = row;
     this.scene.setFrame(f, travelled, dirV, dirW);
     this.panel.update(f, row);
+    this.hook.renderMs += performance.now() - start;
   }
 
   // One animation frame: render, count, mark the page ready after the first.
   render(): void {
+    const start = performance.now();
     this.scene.render();
+    this.hook.renderMs += performance.now() - start;
     ++this.hook.renderedFrames;
     if (Number.isNaN(this.hook.readyMs) && this.current !== null) {
       this.hook.readyMs = performance.now();

@@ -91,13 +91,13 @@ test("scrubbing to a time shows the phases of that row of log.csv", async () => 
   // rows where the legs are in different phases: first lift, a swing, a placing, late in the run
   const pick = (pred) => log.rows.findIndex(pred);
   const picks = [
-    pick((r) => r[col("FL_phase")] === "lifting" || r[col("FR_phase")] === "lifting"),
+    pick((r) => phasesOf(r).includes("lifting") && Number(r[0]) > 5),
     pick((r) => phasesOf(r).includes("swinging") && Number(r[0]) > 12),
     pick((r) => phasesOf(r).includes("placing") && Number(r[0]) > 20),
     Math.floor(log.rows.length * 0.9),
   ];
   for (const k of picks) {
-    assert.ok(k > 0, "log.csv lacks the phases this test looks for");
+    assert.ok(k >= 0, "log.csv lacks the phases this test looks for");
     const row = log.rows[k];
     await page.locator("#scrub").fill(row[0]);
     const state = await shownState();
