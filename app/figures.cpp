@@ -84,8 +84,7 @@ std::string script(const RunLog& log, double dt) {
   s += "  set ylabel ''\n  set yrange [0.4:4.6]\n  set ytics ('FL' 4, 'FR' 3, 'HL' 2, 'HR' 1)\n";
   s += "  plot 'data.txt' u ($1-dt/2):($8>0 ? 2.5 : 1/0):($1-dt):1:(0.45):(4.55) w boxxyerror fs "
        "solid 0.25 noborder lc rgb '#999999' t 'four-leg support', "
-       "for [i=1:4] '' u ($1-dt/2):(column(6+3*i)>0 ? 5-i : 1/0):($1-dt):1:(5-i-0.3):(5-i+0.3) "
-       "w boxxyerror fs solid 1.0 noborder lc rgb '#2a6fba' notitle\n";
+       "for [i=1:4] '' u 1:(column(6+3*i)>0 ? 5-i : 1/0) w l lw 14 lc rgb '#2a6fba' notitle\n";
   s += "  set yrange [*:*]\n  set ytics autofreq\n";
   // (c) normalized foot positions
   s += "  set output 'foot.'.ext\n";
@@ -120,8 +119,7 @@ std::string script(const RunLog& log, double dt) {
        "  set ytics ('FL' 4, 'FR' 3, 'HL' 2, 'HR' 1)\n";
   s += "  plot 'data.txt' u ($1-dt/2):($8>0 ? 2.5 : 1/0):($1-dt):1:(0.45):(4.55) w boxxyerror fs "
        "solid 0.25 noborder lc rgb '#999999' t 'four legs', "
-       "for [i=1:4] '' u ($1-dt/2):(column(6+3*i)>0 ? 5-i : 1/0):($1-dt):1:(5-i-0.3):(5-i+0.3) "
-       "w boxxyerror fs solid 1.0 noborder lc rgb '#2a6fba' notitle\n";
+       "for [i=1:4] '' u 1:(column(6+3*i)>0 ? 5-i : 1/0) w l lw 14 lc rgb '#2a6fba' notitle\n";
   s += "  set title 'normalized foot position'\n  set xlabel 't [s]'\n  set yrange [-0.1:4.9]\n"
        "  set ytics ('HR' 0, 'HL' 1.25, 'FR' 2.5, 'FL' 3.75)\n";
   s += "  plot for [i=1:4] 'data.txt' u 1:((4-i)*1.25 + column(7+3*i)) w l lw 1.5 t legname(i)\n";

@@ -1,0 +1,236 @@
+// pedgait reproduce: the paper set (fig11 with trot; fig12 with creep, trot and pace; the
+// steady straight runs of Table 1), its figures and a Markdown report of metrics and ratios.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "figures.hpp"
+#include "pedgait/sim/metrics.hpp"
+#include "pedgait/workspace.hpp"
+#include "registry.hpp"
+#include "reproduce.hpp"
+#include "run_support.hpp"
+
+namespace pedgait::cli {
+
+namespace fs = std::filesystem;
+
+double straight_stroke_through_reference(const Robot& robot, int leg) {
+  const Sector s(robot.legs[leg]);
+  return instantaneous_trajectory(s, foot_motion({1.0, 0.0}), s.reference_point()).l_max;
+}
+
+double trot_speed_bound(const Robot& robot) {
+  // the shortest straight stroke L of the four legs over one return of the other pair
+  double stroke = INFINITY;
+  for (int i = 0; i < kLegCount; ++i) {
+    stroke = std::min(stroke, straight_stroke_through_reference(robot, i));
+  }
+  const ReturnSpec& r = robot.ret;
+  return stroke / (r.lift_height / r.lift_speed + stroke / r.swing_speed +
+                   r.lift_height / r.place_speed + r.margin_time);
+}
+
+std::vector<StrideSample> stride_samples(const RunLog& log, int leg) {
+  std::vector<StrideSample> out;
+  std::vector<double> lifts;
+  for (std::size_t k = 1; k < log.rows.size(); ++k) {
+    if (log.rows[k - 1].out.legs[leg].phase == Phase::kSupport &&
+        log.rows[k].out.legs[leg].phase == Phase::kLifting) {
+      lifts.push_back(static_cast<double>(k));
+    }
+  }
+  const double dt = log.robot.cycle_time;
+  for (std::size_t n = 1; n < lifts.size(); ++n) {
+    const auto a = static_cast<std::size_t>(lifts[n - 1]), b = static_cast<std::size_t>(lifts[n]);
+    StrideSample s;
+    s.start = log.rows[a].t - dt;
+    s.period = static_cast<double>(b - a) * dt;
+    double support = 0, returning = 0, dist = 0;
+    for (std::size_t k = a; k < b; ++k) {
+      const CycleRecord& r = log.rows[k];
+      if (r.out.legs[leg].phase == Phase::kSupport) support += dt;
+      bool air = false;
+      for (const LegOutput& l : r.out.legs) air = air || l.phase != Phase::kSupport;
+      if (air) returning += dt;
+      dist += std::abs(r.out.limited.v) * dt;
+    }
+    s.speed = dist / s.period;
+    s.duty_factor = support / s.period;
+    s.return_time = returning;
+    // eq. (22): beta = 0.5 T_r/(S/|v|) + 1.0 (S/|v| - T_r)/(S/|v|), S/|v| = the period
+    s.duty_factor_eq22 = 0.5 * returning / s.period + (s.period - returning) / s.period;
+    out.push_back(s);
+  }
+  return out;
+}
+
+namespace {
+
+std::string fmt(const char* f, double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, x);
+  return buf;
+}
+
+void metrics_table(std::ostream& md, const std::vector<std::pair<std::string, RunOutcome*>>& runs) {
+  md << "| run | mean speed [m/s] | of command | mean yaw rate [rad/s] | workspace violations | "
+        "limit hits | stall time [s] | under 10 % [s] | incomplete returns | lifts/m | "
+        "min margin [m] |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& [name, o] : runs) {
+    const RunMetrics& m = o->metrics;
+    md << "| " << name << " | " << fmt("%.3f", m.mean_speed) << " | "
+       << fmt("%.1f %%", 100 * m.mean_speed_ratio) << " | " << fmt("%.3f", m.mean_yaw_rate)
+       << " | " << m.workspace_violations << " | " << m.limit_hits << " | "
+       << fmt("%.2f", m.stall_time) << " | " << fmt("%.2f", m.slow_time) << " | "
+       << m.incomplete_returns << " | " << fmt("%.2f", m.lifts_per_metre) << " | "
+       << fmt("%.3f", m.min_stability_margin) << " |\n";
+  }
+}
+
+void stop_list(std::ostream& md, const std::string& name, const RunMetrics& m) {
+  if (m.slowdowns.empty()) {
+    md << "- **" << name << "**: the limited speed never fell under 10 % of the command.\n";
+    return;
+  }
+  for (const StallInterval& s : m.slowdowns) {
+    md << "- **" << name << "**, " << fmt("%.2f", s.start) << "–" << fmt("%.2f", s.end)
+       << " s: " << s.reason << ".\n";
+  }
+}
+
+double steady_speed(const RunLog& log, double from) {
+  const double end = log.rows.empty() ? 0 : log.rows.back().t;
+  return integral_speed(log, from, end, false) / (end - from);
+}
+
+}  // namespace
+
+int reproduce(const ReproduceOptions& opt) {
+  const fs::path dir = opt.out;
+  const fs::path scenarios = opt.scenarios.empty() ? source_dir() / "scenarios" : opt.scenarios;
+  fs::create_directories(dir);
+  const auto run = [&](const std::string& name, const std::string& gait, const std::string& sc) {
+    RunRequest rq;
+    rq.gait = gait;
+    rq.scenario = (scenarios / sc).string();
+    rq.robot = opt.robot;
+    rq.out = dir / name;
+    rq.quiet = true;
+    RunOutcome o = execute_run(rq);
+    std::printf("  %-14s %-6s %-18s mean speed %.3f m/s, violations %d, limit hits %d, "
+                "stall %.2f s\n",
+                name.c_str(), gait.c_str(), sc.c_str(), o.metrics.mean_speed,
+                o.metrics.workspace_violations, o.metrics.limit_hits, o.metrics.stall_time);
+    return o;
+  };
+  std::printf("pedgait reproduce -> %s\n", dir.string().c_str());
+  RunOutcome fig11 = run("fig11-trot", "trot", "paper-fig11.yaml");
+  RunOutcome creep = run("fig12-creep", "creep", "paper-fig12.yaml");
+  RunOutcome trot = run("fig12-trot", "trot", "paper-fig12.yaml");
+  RunOutcome pace = run("fig12-pace", "pace", "paper-fig12.yaml");
+  RunOutcome steady_creep = run("steady-creep", "creep", "straight-fast.yaml");
+  RunOutcome steady_trot = run("steady-trot", "trot", "straight-fast.yaml");
+
+  const Robot& robot = trot.log.robot;
+  const Comparison tc = compare_runs(trot.log, creep.log);
+  const Comparison pc = compare_runs(pace.log, creep.log);
+  const Comparison pt = compare_runs(pace.log, trot.log);
+  const double bound = trot_speed_bound(robot);
+  const double v_trot = steady_speed(steady_trot.log, 10), v_creep = steady_speed(steady_creep.log, 10);
+  double stroke = INFINITY;
+  for (int i = 0; i < kLegCount; ++i) stroke = std::min(stroke, straight_stroke_through_reference(robot, i));
+
+  std::ofstream md(dir / "reproduction.md");
+  md << "# Reproduction of the paper's results\n\n"
+     << "Regenerated by `pedgait reproduce --out " << dir.string()
+     << "`: every figure and number below comes from the runs in this folder (kinematic "
+        "simulation of " << robot.name << ", gait cycle " << fmt("%.0f", robot.cycle_time * 1000)
+     << " ms). Each run folder holds `log.csv`, `summary.json`, `figures/` and `view.html`.\n\n";
+
+  md << "## Speed against the creep gait (eqs. 23, 24)\n\n"
+     << "| runs | K_s (straight, 0–10 s and 15–33 s) | K_r (yaw rate, 10–15, 20–25, 30–33 s) | "
+        "mean speed ratio |\n|---|---|---|---|\n"
+     << "| trot / creep | " << fmt("%.2f", tc.k_s) << " | " << fmt("%.2f", tc.k_r) << " | "
+     << fmt("%.2f", tc.mean_speed_ratio) << " |\n"
+     << "| pace / creep | " << fmt("%.2f", pc.k_s) << " | " << fmt("%.2f", pc.k_r) << " | "
+     << fmt("%.2f", pc.mean_speed_ratio) << " |\n"
+     << "| pace / trot | " << fmt("%.2f", pt.k_s) << " | " << fmt("%.2f", pt.k_r) << " | "
+     << fmt("%.2f", pt.mean_speed_ratio) << " |\n\n"
+     << "Returning two legs at a time makes trot and pace about three times as fast as creep "
+        "on the same commands; pace's pairs are both-inner or both-outer legs when turning, so "
+        "each pair takes its own limit and pace turns a little faster than trot.\n\n";
+
+  md << "## Fig. 12: the same commands with creep, trot and pace\n\n";
+  metrics_table(md, {{"fig12 creep", &creep}, {"fig12 trot", &trot}, {"fig12 pace", &pace}});
+  md << "\nWhere the limited speed fell under 10 % of the command, and why (a stop that the "
+        "rules force after a sudden change of direction, spec §7, is reported, not hidden):\n\n";
+  stop_list(md, "creep", creep.metrics);
+  stop_list(md, "trot", trot.metrics);
+  stop_list(md, "pace", pace.metrics);
+  for (const auto& [name, label] : {std::pair{"fig12-trot", "Trot"}, std::pair{"fig12-pace", "Pace"},
+                                    std::pair{"fig12-creep", "Creep"}}) {
+    md << "\n### " << label << "\n\n![" << label << " on paper-fig12](" << name
+       << "/figures/overview.png)\n\n![" << label << " path](" << name
+       << "/figures/path.png)\n";
+  }
+
+  md << "\n## Fig. 11: trot under a slowly rising straight command\n\n"
+     << "![fig11 trot](fig11-trot/figures/overview.png)\n\n"
+     << "Duty factor of leg FL per gait cycle against the mean limited speed of that cycle, "
+        "measured, and eq. (22) with the measured stride period and return time:\n\n"
+     << "| cycle start [s] | mean limited speed [m/s] | period [s] | return time [s] | β "
+        "measured | β eq. (22) |\n|---|---|---|---|---|---|\n";
+  for (const StrideSample& s : stride_samples(fig11.log, 0)) {
+    md << "| " << fmt("%.2f", s.start) << " | " << fmt("%.3f", s.speed) << " | "
+       << fmt("%.2f", s.period) << " | " << fmt("%.2f", s.return_time) << " | "
+       << fmt("%.3f", s.duty_factor) << " | " << fmt("%.3f", s.duty_factor_eq22) << " |\n";
+  }
+  md << "\nAt low speed the trot is intermittent (β between 0.5 and 1, four-leg support between "
+        "the returns); β falls as the speed rises until it reaches 0.5, where a return ends just "
+        "as the other pair reaches its limit; beyond it the limited speed stays at "
+     << fmt("%.3f", steady_speed(fig11.log, 38)) << " m/s while the command keeps rising.\n\n";
+
+  md << "## Table 1: top speed of straight walking\n\n"
+     << "Straight command of 0.6 m/s (above every limit), mean limited speed after 10 s:\n\n"
+     << "| gait | limited speed [m/s] | min stability margin [m] |\n|---|---|---|\n"
+     << "| creep | " << fmt("%.4f", v_creep) << " | "
+     << fmt("%.3f", steady_creep.metrics.min_stability_margin) << " |\n"
+     << "| trot | " << fmt("%.4f", v_trot) << " | "
+     << fmt("%.3f", steady_trot.metrics.min_stability_margin) << " |\n\n"
+     << "Creep runs at " << fmt("%.2f", v_creep / v_trot)
+     << " of trot (one return moves the body L/3 instead of L). The bound that follows from "
+        "geometry: the shortest straight stroke through the reference point L = "
+     << fmt("%.4f", stroke) << " m over T_up + L/v_r + T_down + T_cr = "
+     << fmt("%.4f", stroke / bound) << " s gives " << fmt("%.4f", bound)
+     << " m/s; steady trot runs at " << fmt("%+.2f %%", 100 * (v_trot / bound - 1))
+     << " of it (the cycle in which the returning pair has landed and the next lifts runs at "
+        "the full command, since trot does not limit with four legs in support).\n";
+  md.close();
+  std::printf("report: %s\n", (dir / "reproduction.md").string().c_str());
+  return 0;
+}
+
+namespace {
+
+void add_reproduce(CLI::App& app) {
+  auto opt = std::make_shared<ReproduceOptions>();
+  auto* sub = app.add_subcommand("reproduce", "the paper's runs, figures and report");
+  sub->add_option("--out", opt->out, "output folder")->capture_default_str();
+  sub->add_option("--robot", opt->robot, "YAML robot file (default: built-in Chariot III)");
+  sub->add_option("--scenarios", opt->scenarios, "folder of the paper scenarios");
+  sub->callback([opt] {
+    try {
+      reproduce(*opt);
+    } catch (const std::exception& e) {
+      throw CLI::RuntimeError(report_error(e));
+    }
+  });
+}
+
+const Registration reproduce_cmd(30, add_reproduce);
+
+}  // namespace
+}  // namespace pedgait::cli
