@@ -121,10 +121,9 @@ void write_leg_outputs(const Robot& robot, const std::array<Sector, kLegCount>& 
       const double rate = foot_speed(mi, intended, leg.p);
       o.l = tr.l;
       o.l_max = tr.l_max;
-      o.normalized_position = !tr.inside                    ? 1.0
-                              : tr.bounded && tr.l_max > 0 ? tr.l / tr.l_max
-                                                           : 0.0;
-      o.time_to_limit = rem <= 1e-12 && rate > 0 ? 0.0 : (rate > 0 && rem < kInf ? rem / rate : kInf);
+      o.normalized_position = !tr.inside ? 1.0 : tr.bounded && tr.l_max > 0 ? tr.l / tr.l_max : 0.0;
+      o.time_to_limit =
+          rem <= 1e-12 && rate > 0 ? 0.0 : (rate > 0 && rem < kInf ? rem / rate : kInf);
     } else {
       o.l = o.l_max = 0;
       o.normalized_position = 0;

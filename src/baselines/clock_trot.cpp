@@ -110,7 +110,8 @@ void ClockTrot::advance_air_leg(int leg, Twist u, PlannerOutput& out) noexcept {
   const Vec2 d = reach - b.p;
   const double dist = norm(d);
   const double step = r.swing_speed * moving;
-  b.p = step >= dist ? reach : b.p + d * (step / dist);
+  // a straight swing may cut through the inner arc of the fan: the foot slides along it
+  b.p = step >= dist ? reach : nearest_point_in_sector(sectors_[leg], b.p + d * (step / dist));
   b.z = std::clamp(std::min({r.lift_speed * tau1, r.lift_height, r.place_speed * (air_ - tau1)}),
                    0.0, r.lift_height);
   // phase at the end of the cycle
@@ -167,9 +168,9 @@ Result ClockTrot::update(const PlannerInput& in, PlannerOutput& out) noexcept {
   out.limited = ul;
   out.scale = s_cap * stop.scale;
   out.limiting_leg = stop.leg;
-  out.limit_reason = stop.scale < 1                  ? LimitReason::kWorkspace
-                     : (s_cap < 1 || s_abs < 1)      ? LimitReason::kAbsoluteBound
-                                                     : LimitReason::kNone;
+  out.limit_reason = stop.scale < 1             ? LimitReason::kWorkspace
+                     : (s_cap < 1 || s_abs < 1) ? LimitReason::kAbsoluteBound
+                                                : LimitReason::kNone;
 
   // advance one cycle: support feet fixed in the world, the others along their return
   for (int i = 0; i < kLegCount; ++i) {

@@ -25,8 +25,8 @@ void validate(const IntermittentTrotConfig& c) {
     throw ConfigError("min_four_leg_time", "must be a finite number >= 0");
   }
   const ReturnSpec& r = c.robot.ret;
-  const double t_r = r.lift_height / r.lift_speed + c.stride / r.swing_speed +
-                     r.lift_height / r.place_speed;
+  const double t_r =
+      r.lift_height / r.lift_speed + c.stride / r.swing_speed + r.lift_height / r.place_speed;
   if (!std::isfinite(c.max_half_cycle) || c.max_half_cycle < t_r + c.min_four_leg_time) {
     throw ConfigError("max_half_cycle",
                       "must be finite and at least the return time plus min_four_leg_time");
@@ -40,12 +40,11 @@ IntermittentTrot::IntermittentTrot(const IntermittentTrotConfig& config) : confi
   validate(config_);
   for (int i = 0; i < kLegCount; ++i) sectors_[i] = Sector(config_.robot.legs[i]);
   const ReturnSpec& r = config_.robot.ret;
-  t_r_ = r.lift_height / r.lift_speed + config_.stride / r.swing_speed +
-         r.lift_height / r.place_speed;
+  t_r_ =
+      r.lift_height / r.lift_speed + config_.stride / r.swing_speed + r.lift_height / r.place_speed;
   // the fastest foot at which the half cycle still holds the shortest four-leg phase
-  r_cap_ = config_.max_foot_speed > 0
-               ? config_.max_foot_speed
-               : config_.stride / (t_r_ + 2 * config_.min_four_leg_time);
+  r_cap_ = config_.max_foot_speed > 0 ? config_.max_foot_speed
+                                      : config_.stride / (t_r_ + 2 * config_.min_four_leg_time);
   four_leg_cycles_ = config_.min_four_leg_time > 0
                          ? cycles_of(config_.min_four_leg_time, config_.robot.cycle_time)
                          : 0;
@@ -71,7 +70,8 @@ bool IntermittentTrot::decide(Twist command, PlannerOutput& out) noexcept {
   Twist u = command;
   const FootMotion m = foot_motion(u);
   double fastest = 0;  // [m/s] at the reference points
-  for (const Sector& s : sectors_) fastest = std::max(fastest, foot_speed(m, u, s.reference_point()));
+  for (const Sector& s : sectors_)
+    fastest = std::max(fastest, foot_speed(m, u, s.reference_point()));
   if (fastest > r_cap_) {
     const double k = r_cap_ / fastest;
     u = {u.v * k, u.w * k};
@@ -124,7 +124,8 @@ void IntermittentTrot::advance_air(double dt, PlannerOutput& out) noexcept {
         const Vec2 d = reach - b.p;
         const double need = norm(d) / r.swing_speed;
         if (need > tau) {
-          b.p = b.p + d * (tau / need);
+          // a straight swing may cut through the inner arc of the fan: the foot slides along it
+          b.p = nearest_point_in_sector(sectors_[i], b.p + d * (tau / need));
           tau = 0;
         } else {
           b.p = reach;
@@ -177,7 +178,8 @@ Result IntermittentTrot::update(const PlannerInput& in, PlannerOutput& out) noex
   out.limited = ul;
   out.scale = stop.scale;
   out.limiting_leg = stop.leg;
-  const bool below = std::abs(held_.v) < std::abs(command.v) || std::abs(held_.w) < std::abs(command.w);
+  const bool below =
+      std::abs(held_.v) < std::abs(command.v) || std::abs(held_.w) < std::abs(command.w);
   out.limit_reason = stop.scale < 1 ? LimitReason::kWorkspace
                      : below        ? LimitReason::kAbsoluteBound
                                     : LimitReason::kNone;

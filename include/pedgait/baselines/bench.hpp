@@ -17,16 +17,18 @@
 namespace pedgait::baselines {
 
 // Response of the executed twist to the command's changes. A change starts where the command
-// begins to move (a step, or a ramp, or a new slope); it asks for an answer when the executed
-// twist differs from the new command. The delay runs from the start of the cycle that first
-// sees the change to the end of the first cycle whose executed twist is closer to the command
-// than the twist before the change was (1 cycle: an answer in the same cycle). Distances weigh
-// v by the robot's max_speed and w by its max_yaw_rate.
+// begins to move (a step, a ramp, or a new slope). It asks for an answer when the executed twist
+// differs from the new command, unless the command only asks for more of what the twist already
+// falls short of, in the same direction (no gait can answer that). The twist answers in the
+// first cycle where it moves toward the command: its direction comes closer to the command's, or
+// its component along the command comes closer to the command's magnitude. The delay runs from
+// the start of the cycle that first sees the change to the end of that cycle (one cycle: an
+// answer in the same cycle). Twists are weighed by the robot's max_speed and max_yaw_rate.
 struct ResponseStats {
-  int changes = 0;         // changes that asked for an answer
-  int answered = 0;        // answered before the next change
-  double delay_sum = 0;    // [s] over the answered changes
-  double max_delay = 0;    // [s]
+  int changes = 0;       // changes that asked for an answer
+  int answered = 0;      // answered before the next change
+  double delay_sum = 0;  // [s] over the answered changes
+  double max_delay = 0;  // [s]
   double mean_delay() const { return answered > 0 ? delay_sum / answered : 0.0; }
 };
 ResponseStats response_delays(const RunLog& log);
@@ -43,15 +45,15 @@ StrideUse stride_use(const RunLog& log);
 
 // The numbers of one run that the table pools.
 struct RunSummary {
-  double duration = 0;                  // [s]
-  double cmd_speed = 0, speed = 0;      // integrals of |v| command / limited [m]
-  double cmd_yaw = 0, yaw = 0;          // integrals of |w| command / limited [rad]
+  double duration = 0;              // [s]
+  double cmd_speed = 0, speed = 0;  // integrals of |v| command / limited [m]
+  double cmd_yaw = 0, yaw = 0;      // integrals of |w| command / limited [rad]
   ResponseStats response;
-  double stall_time = 0;                // [s]
+  double stall_time = 0;  // [s]
   int limit_hits = 0, workspace_violations = 0, incomplete_returns = 0;
-  double min_stability_margin = 0;      // [m]
+  double min_stability_margin = 0;  // [m]
   int lifts = 0;
-  double distance = 0;                  // [m]
+  double distance = 0;  // [m]
   StrideUse stride;
 };
 RunSummary summarize_run(const RunLog& log);
@@ -66,7 +68,7 @@ struct BenchRow {
   double mean_delay = 0;      // [s] mean response delay over answered changes
   double max_delay = 0;       // [s]
   int changes = 0, unanswered = 0;
-  double stall_time = 0;      // total [s]
+  double stall_time = 0;  // total [s]
   int limit_hits = 0, workspace_violations = 0, incomplete_returns = 0;
   double min_stability_margin = 0;  // [m] over all runs
   double lifts_per_metre = 0;
@@ -75,7 +77,7 @@ struct BenchRow {
 BenchRow pool_runs(const std::string& gait, const std::vector<RunSummary>& runs);
 
 struct BenchSection {
-  std::string name;         // "random" or the scenario's name
+  std::string name;  // "random" or the scenario's name
   std::string description;
   std::vector<BenchRow> rows;  // in the order of BenchOptions::gaits
 };
@@ -92,15 +94,15 @@ struct BenchTable {
 using GaitMaker = std::function<std::unique_ptr<GaitPlanner>(const std::string& gait)>;
 
 struct BenchOptions {
-  std::vector<std::string> gaits = {"creep",       "trot",         "pace",
-                                    "simple-trot", "intermittent-trot", "fixed-period"};
-  int count = 100;            // random sequences, seeds seed, seed + 1, ...
+  std::vector<std::string> gaits = {
+      "creep", "trot", "pace", "simple-trot", "intermittent-trot", "fixed-period"};
+  int count = 100;  // random sequences, seeds seed, seed + 1, ...
   std::uint64_t seed = 1;
-  double duration = 60;       // [s] of each random sequence
+  double duration = 60;             // [s] of each random sequence
   std::vector<Scenario> scenarios;  // further sets of one run each (the paper scenarios)
-  int threads = 2;            // at most 2
+  int threads = 2;                  // at most 2
   GaitMaker make;
-  ProgressFn progress;        // called from the calling thread with the fraction done
+  ProgressFn progress;  // called from the calling thread with the fraction done
 };
 
 // Runs every gait over the random set and each scenario with run_kinematic. Deterministic: the

@@ -23,10 +23,10 @@ struct ClockTrotConfig {
   std::string name = "fixed-period";
   // each diagonal pair (A = {FL, HR}, B = {FR, HL}) lifts once per period T = stance + swing;
   // B half a period after A; both are rounded to whole planner cycles (T to an even number)
-  double stance_time = 1.8;  // T_st: touchdown to lift-off [s]
-  double swing_time = 1.8;   // T_sw: lift-off to touchdown [s]; T_up + T_down <= T_sw <= T_st
-  double max_speed = 0.3;    // static cap on |v| [m/s]
-  double max_yaw_rate = 0.3; // static cap on |w| [rad/s]
+  double stance_time = 1.8;   // T_st: touchdown to lift-off [s]
+  double swing_time = 1.8;    // T_sw: lift-off to touchdown [s]; T_up + T_down <= T_sw <= T_st
+  double max_speed = 0.3;     // static cap on |v| [m/s]
+  double max_yaw_rate = 0.3;  // static cap on |w| [rad/s]
   // true: the landing point follows the command every cycle (fixed-period); false: it is fixed
   // at lift-off from the command of that cycle (simple trot)
   bool retarget_every_cycle = true;
@@ -71,8 +71,8 @@ class ClockTrot final : public GaitPlanner {
   std::array<long, kLegCount> lift_cycle_{};  // cycle of the last lift-off per leg
   long cycle_ = 0;                            // planner cycles since reset
   long half_cycles_ = 1, air_cycles_ = 1;
-  double stance_ = 0, air_ = 0;                // the rounded times [s]
-  Twist last_direction_{1, 0};                 // last non-zero capped command
+  double stance_ = 0, air_ = 0;  // the rounded times [s]
+  Twist last_direction_{1, 0};   // last non-zero capped command
 };
 
 }  // namespace pedgait::baselines

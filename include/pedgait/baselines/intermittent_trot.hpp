@@ -39,9 +39,9 @@ class IntermittentTrot final : public GaitPlanner {
   const Robot& robot() const noexcept override { return config_.robot; }
   double cycle_time() const noexcept override { return config_.robot.cycle_time; }
   const IntermittentTrotConfig& config() const noexcept { return config_; }
-  double return_time() const noexcept { return t_r_; }        // nominal T_r [s]
-  double max_foot_speed() const noexcept { return r_cap_; }    // the cap in use [m/s]
-  Twist held_command() const noexcept { return held_; }        // twist taken at the last lift
+  double return_time() const noexcept { return t_r_; }       // nominal T_r [s]
+  double max_foot_speed() const noexcept { return r_cap_; }  // the cap in use [m/s]
+  Twist held_command() const noexcept { return held_; }      // twist taken at the last lift
 
  private:
   bool decide(Twist command, PlannerOutput& out) noexcept;
@@ -50,14 +50,14 @@ class IntermittentTrot final : public GaitPlanner {
   IntermittentTrotConfig config_;
   std::array<Sector, kLegCount> sectors_;
   std::array<BaselineLeg, kLegCount> legs_;
-  Twist held_;                   // the twist taken just before the last lift
-  Twist last_direction_{1, 0};   // last non-zero held twist
-  int next_pair_ = 0;            // the pair that lifts next
-  long since_lift_ = 0;          // cycles since the last lift
-  long since_touchdown_ = 0;     // cycles since the last pair touched down
-  long half_cycle_ = 0;          // cycles from the last lift to the next decision
-  long four_leg_cycles_ = 0;     // shortest four-leg support phase [cycles]
-  double t_r_ = 0, r_cap_ = 0;   // T_r [s], cap on the fastest foot speed [m/s]
+  Twist held_;                  // the twist taken just before the last lift
+  Twist last_direction_{1, 0};  // last non-zero held twist
+  int next_pair_ = 0;           // the pair that lifts next
+  long since_lift_ = 0;         // cycles since the last lift
+  long since_touchdown_ = 0;    // cycles since the last pair touched down
+  long half_cycle_ = 0;         // cycles from the last lift to the next decision
+  long four_leg_cycles_ = 0;    // shortest four-leg support phase [cycles]
+  double t_r_ = 0, r_cap_ = 0;  // T_r [s], cap on the fastest foot speed [m/s]
 };
 
 }  // namespace pedgait::baselines

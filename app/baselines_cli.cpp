@@ -1,0 +1,136 @@
+// The baseline gaits in the registry, and `pedgait bench-gaits` (issue 4).
+#ifdef HAVE_PEDGAIT_BASELINES
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "pedgait/baselines/baselines.hpp"
+#include "pedgait/baselines/bench.hpp"
+#include "registry.hpp"
+#include "run_support.hpp"
+
+namespace pedgait::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::unique_ptr<GaitPlanner> make(const std::string& name, const Robot& robot) {
+  return baselines::make_baseline(name, robot);
+}
+
+const Registration simple_trot_reg("simple-trot", [](const Robot& r, const RunOptions&) {
+  return make("simple-trot", r);
+});
+const Registration intermittent_trot_reg("intermittent-trot",
+                                         [](const Robot& r, const RunOptions&) {
+                                           return make("intermittent-trot", r);
+                                         });
+const Registration fixed_period_reg("fixed-period", [](const Robot& r, const RunOptions&) {
+  return make("fixed-period", r);
+});
+
+struct BenchRequest {
+  int count = 100;
+  std::uint64_t seed = 1;
+  double duration = 60;
+  std::string out = "bench-gaits";
+  std::string scenarios;  // folder of paper-fig11.yaml, paper-fig12.yaml
+  std::string robot;
+  std::vector<std::string> gaits;
+  int threads = 2;
+  bool sweep = false;
+};
+
+// writes one file of the table, or throws naming it
+template <typename Writer>
+void write_file(const fs::path& path, Writer&& write) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write " + path.string());
+  write(f);
+  if (!f) throw std::runtime_error("cannot write " + path.string());
+}
+
+void run_bench_command(const BenchRequest& rq) {
+  const Robot robot = load_robot_or_default(rq.robot);
+  baselines::BenchOptions o;
+  o.count = rq.count;
+  o.seed = rq.seed;
+  o.duration = rq.duration;
+  o.threads = rq.threads;
+  if (rq.sweep) {
+    o.gaits = baselines::sweep_gaits();
+  } else if (!rq.gaits.empty()) {
+    o.gaits = rq.gaits;
+  }
+  // registered gaits by name; a baseline with parameters ("simple-trot@3.2") directly
+  o.make = [&robot](const std::string& name) -> std::unique_ptr<GaitPlanner> {
+    if (name.find('@') != std::string::npos) return baselines::make_baseline(name, robot);
+    return make_gait(name, robot, RunOptions{});
+  };
+  // the paper scenarios (not in the sweep, which chooses parameters on the random set only)
+  if (!rq.sweep) {
+    const fs::path dir = rq.scenarios.empty() ? source_dir() / "scenarios" : fs::path(rq.scenarios);
+    for (const char* name : {"paper-fig11.yaml", "paper-fig12.yaml"}) {
+      o.scenarios.push_back(load_scenario((dir / name).string()));
+    }
+  }
+  o.progress = [](double f) {
+    std::fprintf(stderr, "\rbench-gaits: %3.0f %%", 100 * f);
+    if (f >= 1) std::fprintf(stderr, "\n");
+  };
+  const baselines::BenchTable table = baselines::run_bench(o);
+
+  baselines::write_bench_markdown(std::cout, table);
+  const fs::path out(rq.out);
+  fs::create_directories(out);
+  const std::string stem = rq.sweep ? "sweep" : "bench";
+  write_file(out / (stem + ".csv"), [&](std::ostream& f) { baselines::write_bench_csv(f, table); });
+  write_file(out / (stem + ".md"),
+             [&](std::ostream& f) { baselines::write_bench_markdown(f, table); });
+  std::cout << "wrote " << (out / (stem + ".csv")).string() << " and "
+            << (out / (stem + ".md")).string() << '\n';
+}
+
+// pedgait bench-gaits [--count N --seed S --duration D --out DIR --scenarios DIR]
+void add_bench(CLI::App& app) {
+  auto rq = std::make_shared<BenchRequest>();
+  auto* sub = app.add_subcommand(
+      "bench-gaits",
+      "every gait over the same seeded random commands and the paper scenarios: one table");
+  sub->add_option("--count", rq->count, "random command sequences")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--seed", rq->seed, "seed of the first sequence (then seed + 1, ...)")
+      ->capture_default_str();
+  sub->add_option("--duration", rq->duration, "length of each random sequence [s]")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--out", rq->out, "output folder (bench.csv, bench.md)")->capture_default_str();
+  sub->add_option("--scenarios", rq->scenarios,
+                  "folder of paper-fig11.yaml and paper-fig12.yaml (default: the source tree's)");
+  sub->add_option("--robot", rq->robot, "YAML robot file (default: built-in Chariot III)");
+  sub->add_option("--gaits", rq->gaits, "gaits to run (default: creep trot pace and the baselines)")
+      ->delimiter(',');
+  sub->add_option("--threads", rq->threads, "worker threads (1 or 2)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 2));
+  sub->add_flag(
+      "--sweep", rq->sweep,
+      "run the baselines' parameter grid on the random set instead (sweep.csv, sweep.md)");
+  sub->callback([rq] {
+    try {
+      run_bench_command(*rq);
+    } catch (const std::exception& e) {
+      throw CLI::RuntimeError(report_error(e));
+    }
+  });
+}
+
+const Registration bench_cmd(40, add_bench);
+
+}  // namespace
+}  // namespace pedgait::cli
+
+#endif  // HAVE_PEDGAIT_BASELINES

@@ -1,0 +1,155 @@
+// Running the benchmark over two threads at most, and writing its table.
+#include "pedgait/baselines/bench.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <iomanip>
+#include <mutex>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+namespace pedgait::baselines {
+
+namespace {
+
+// one simulation of the benchmark: a gait on a scenario
+struct Job {
+  int gait = 0;
+  int set = 0;       // 0: the random set, 1..: options.scenarios[set - 1]
+  int scenario = 0;  // index into the scenarios of the set
+};
+
+std::string fixed(double x, int digits) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << x;
+  return s.str();
+}
+
+}  // namespace
+
+BenchTable run_bench(const BenchOptions& o) {
+  if (!o.make) throw std::invalid_argument("run_bench: no gait factory");
+  if (o.count < 0) throw std::invalid_argument("run_bench: count must be >= 0");
+  // the planners are made up front, so that an unknown gait fails before any run
+  for (const std::string& g : o.gaits) {
+    if (!o.make(g)) throw std::invalid_argument("run_bench: unknown gait '" + g + "'");
+  }
+  // the same seeded random sequences for every gait
+  std::vector<std::vector<Scenario>> sets(1 + o.scenarios.size());
+  for (int k = 0; k < o.count; ++k) {
+    RandomCommandOptions rc;
+    rc.seed = o.seed + static_cast<std::uint64_t>(k);
+    rc.duration = o.duration;
+    sets[0].push_back(random_scenario(rc));
+  }
+  for (std::size_t s = 0; s < o.scenarios.size(); ++s) sets[s + 1].push_back(o.scenarios[s]);
+
+  std::vector<Job> jobs;
+  for (int g = 0; g < static_cast<int>(o.gaits.size()); ++g) {
+    for (int s = 0; s < static_cast<int>(sets.size()); ++s) {
+      for (int k = 0; k < static_cast<int>(sets[s].size()); ++k) jobs.push_back({g, s, k});
+    }
+  }
+  // each job writes its own slot: the result does not depend on the order of execution
+  std::vector<RunSummary> results(jobs.size());
+  std::atomic<std::size_t> next{0}, done{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  const auto work = [&](bool report) {
+    for (std::size_t j = next++; j < jobs.size(); j = next++) {
+      try {
+        const Job& job = jobs[j];
+        const std::unique_ptr<GaitPlanner> planner = o.make(o.gaits[job.gait]);
+        const RunLog log = run_kinematic(*planner, sets[job.set][job.scenario], o.gaits[job.gait]);
+        results[j] = summarize_run(log);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        next = jobs.size();
+      }
+      ++done;
+      if (report && o.progress) {
+        o.progress(static_cast<double>(done) / static_cast<double>(jobs.size()));
+      }
+    }
+  };
+  const int threads = std::clamp(o.threads, 1, 2);
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work, false);
+  // the calling thread works too, and reports the progress
+  work(true);
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  if (o.progress) o.progress(1.0);
+
+  // pool the runs per gait and set, in the order of the options
+  BenchTable table;
+  table.count = o.count;
+  table.seed = o.seed;
+  table.duration = o.duration;
+  for (int s = 0; s < static_cast<int>(sets.size()); ++s) {
+    BenchSection sec;
+    if (s == 0) {
+      sec.name = "random";
+      sec.description =
+          std::to_string(o.count) + " seeded random command sequences of " + fixed(o.duration, 0) +
+          " s (seeds " + std::to_string(o.seed) + " to " +
+          std::to_string(o.seed + static_cast<std::uint64_t>(std::max(0, o.count - 1))) + ")";
+    } else {
+      sec.name = sets[s][0].name;
+      sec.description =
+          "scenario " + sets[s][0].name + " (" + fixed(sets[s][0].duration, 0) + " s)";
+    }
+    for (int g = 0; g < static_cast<int>(o.gaits.size()); ++g) {
+      std::vector<RunSummary> runs;
+      for (std::size_t j = 0; j < jobs.size(); ++j) {
+        if (jobs[j].gait == g && jobs[j].set == s) runs.push_back(results[j]);
+      }
+      sec.rows.push_back(pool_runs(o.gaits[g], runs));
+    }
+    table.sections.push_back(std::move(sec));
+  }
+  return table;
+}
+
+void write_bench_markdown(std::ostream& out, const BenchTable& table) {
+  for (const BenchSection& sec : table.sections) {
+    out << "### " << sec.name << ": " << sec.description << "\n\n";
+    out << "| gait | speed / command | yaw rate / command | response delay mean / max [s] "
+           "| unanswered changes | stall time [s] | limit hits | workspace violations "
+           "| incomplete returns | min stability margin [m] | lifts per metre | stride use |\n";
+    out << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const BenchRow& r : sec.rows) {
+      out << "| " << r.gait << " | " << fixed(r.speed_fraction, 3) << " | "
+          << fixed(r.yaw_fraction, 3) << " | " << fixed(r.mean_delay, 3) << " / "
+          << fixed(r.max_delay, 2) << " | " << r.unanswered << " of " << r.changes << " | "
+          << fixed(r.stall_time, 2) << " | " << r.limit_hits << " | " << r.workspace_violations
+          << " | " << r.incomplete_returns << " | " << fixed(r.min_stability_margin, 3) << " | "
+          << fixed(r.lifts_per_metre, 2) << " | " << fixed(r.stride_use, 3) << " |\n";
+    }
+    out << "\n";
+  }
+}
+
+void write_bench_csv(std::ostream& out, const BenchTable& table) {
+  out << "set,gait,runs,duration,speed_fraction,yaw_fraction,mean_delay,max_delay,changes,"
+         "unanswered,stall_time,limit_hits,workspace_violations,incomplete_returns,"
+         "min_stability_margin,lifts_per_metre,stride_use\n";
+  for (const BenchSection& sec : table.sections) {
+    for (const BenchRow& r : sec.rows) {
+      out << sec.name << ',' << r.gait << ',' << r.runs << ',' << format_number(r.duration) << ','
+          << format_number(r.speed_fraction) << ',' << format_number(r.yaw_fraction) << ','
+          << format_number(r.mean_delay) << ',' << format_number(r.max_delay) << ',' << r.changes
+          << ',' << r.unanswered << ',' << format_number(r.stall_time) << ',' << r.limit_hits << ','
+          << r.workspace_violations << ',' << r.incomplete_returns << ','
+          << format_number(r.min_stability_margin) << ',' << format_number(r.lifts_per_metre) << ','
+          << format_number(r.stride_use) << '\n';
+    }
+  }
+}
+
+}  // namespace pedgait::baselines
