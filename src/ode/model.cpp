@@ -83,13 +83,9 @@ LegModel build_leg(const Robot& robot, const OdeModelParams& params, int i, cons
   const std::array<Vec3, 4> ends = {hip, pitch, knee, foot};
   for (int j = 0; j < 3; ++j) {
     leg.links[j] = {masses[j], ends[j], ends[j + 1]};
-    leg.joints[j] = {anchors[j],
-                     axes[j],
-                     q[j],
-                     robot.joint_limits.min[j],
-                     robot.joint_limits.max[j],
-                     torque[j],
-                     params.gains[j]};
+    leg.joints[j] = {
+        anchors[j], axes[j],        q[j], robot.joint_limits.min[j], robot.joint_limits.max[j],
+        torque[j],  params.gains[j]};
   }
   leg.foot_centre = foot;
   return leg;
@@ -103,6 +99,7 @@ ModelSpec build_model_spec(const Robot& robot, const OdeModelParams& params,
   const double radius = robot.wheels.diameter / 2;
   m.axle_height = radius;
   m.foot_radius = params.foot_radius;
+  m.link_radius = params.link_radius;
 
   // wheels on the axle, at the wheel contacts (spec §1.1)
   const std::array<Vec2, 2> contacts = robot.wheel_contacts();
@@ -132,8 +129,8 @@ ModelSpec build_model_spec(const Robot& robot, const OdeModelParams& params,
   }
   m.chassis_mass = robot.mass - parts;
   if (!(m.chassis_mass > 0)) {
-    throw ConfigError("mass", "the wheels and legs of the physics model (" +
-                                  std::to_string(parts) + " kg) leave no mass for the chassis");
+    throw ConfigError("mass", "the wheels and legs of the physics model (" + std::to_string(parts) +
+                                  " kg) leave no mass for the chassis");
   }
   m.chassis_com = {(robot.mass * robot.center_of_mass.x - moment.x) / m.chassis_mass,
                    (robot.mass * robot.center_of_mass.y - moment.y) / m.chassis_mass,

@@ -23,21 +23,21 @@ struct ServoGains {
 
 // Physical parameters that the robot file does not give. Defaults are for Chariot III.
 struct OdeModelParams {
-  double wheel_mass = 4.0;          // each wheel [kg]
-  double hip_yaw_link_mass = 0.6;   // hip-yaw offset link of one leg [kg]
-  double thigh_mass = 1.8;          // [kg]
-  double shank_mass = 1.0;          // including the foot [kg]
-  double foot_radius = 0.02;        // [m]; the foot point of the kinematics is the sphere's bottom
-  double wheel_width = 0.06;        // [m]
-  double link_radius = 0.03;        // radius of the links for their inertia [m]
-  double chassis_height = 0.12;     // [m]
-  double chassis_margin = 0.06;     // chassis box reaches this far beyond the hips [m]
-  double chassis_com_height = 0;    // chassis centre of mass above the axle [m]
+  double wheel_mass = 4.0;         // each wheel [kg]
+  double hip_yaw_link_mass = 0.6;  // hip-yaw offset link of one leg [kg]
+  double thigh_mass = 1.8;         // [kg]
+  double shank_mass = 1.0;         // including the foot [kg]
+  double foot_radius = 0.02;       // [m]; the foot point of the kinematics is the sphere's bottom
+  double wheel_width = 0.06;       // [m]
+  double link_radius = 0.03;       // radius of the links for their inertia [m]
+  double chassis_height = 0.12;    // [m]
+  double chassis_margin = 0.06;    // chassis box reaches this far beyond the hips [m]
+  double chassis_com_height = 0;   // chassis centre of mass above the axle [m]
   // joint speed at which an actuator gives its rated power: the torque bound is power / speed
   // (spec §1); 1 rad/s is about the fastest joint rate of a swing (v_r / leg reach)
   double nominal_joint_speed = 1.0;  // [rad/s]
   // wheel speed at which a wheel motor gives its rated power; 0: robot.max_speed / wheel radius
-  double nominal_wheel_speed = 0;    // [rad/s]
+  double nominal_wheel_speed = 0;  // [rad/s]
   std::array<ServoGains, 3> gains = {ServoGains{500, 12}, ServoGains{900, 15}, ServoGains{700, 10}};
 };
 
@@ -73,13 +73,14 @@ struct WheelModel {
 };
 
 struct ModelSpec {
-  double chassis_mass = 0;  // [kg]
-  Vec3 chassis_com;         // [m], B
-  Vec3 chassis_size;        // box, length x width x height [m]
-  Vec3 chassis_centre;      // centre of the box [m], B
+  double chassis_mass = 0;           // [kg]
+  Vec3 chassis_com;                  // [m], B
+  Vec3 chassis_size;                 // box, length x width x height [m]
+  Vec3 chassis_centre;               // centre of the box [m], B
   std::array<WheelModel, 2> wheels;  // left (+y), right (-y)
   std::array<LegModel, kLegCount> legs;
   double foot_radius = 0;  // [m]
+  double link_radius = 0;  // of the rods that give the links' inertia [m]
   double axle_height = 0;  // wheel axle above the ground [m] (the wheel radius)
 
   double total_mass() const;

@@ -15,13 +15,13 @@ TerrainKind terrain_kind(const std::string& name);
 
 struct TerrainOptions {
   TerrainKind kind = TerrainKind::kFlat;
-  std::uint64_t seed = 1;       // rough ground: the same seed gives the same ground everywhere
-  double bump_height = 0.03;    // highest bump [m]; bumps are 0.5 to 1 times this high
-  double bump_radius = 0.15;    // mean radius of a bump's base [m] (0.6 to 1.4 times this)
-  double bump_spacing = 0.5;    // one bump in each square cell of this side [m]
-  double extent = 48;           // side of the square height field, centred on the start [m]
+  std::uint64_t seed = 1;        // rough ground: the same seed gives the same ground everywhere
+  double bump_height = 0.03;     // highest bump [m]; bumps are 0.5 to 1 times this high
+  double bump_radius = 0.15;     // mean radius of a bump's base [m] (0.6 to 1.4 times this)
+  double bump_spacing = 0.5;     // one bump in each square cell of this side [m]
+  double extent = 48;            // side of the square height field, centred on the start [m]
   double sample_spacing = 0.04;  // grid step of the height field [m]
-  double flat_radius = 1.2;     // flat pad around the start, for a level initial stance [m]
+  double flat_radius = 1.2;      // flat pad around the start, for a level initial stance [m]
 };
 
 // The analytic ground height; the height field samples it on its grid.
@@ -45,8 +45,8 @@ class TerrainShape {
     double height = 0;    // [m]
   };
   TerrainOptions options_;
-  int cells_ = 0;  // cells along one side
-  int reach_ = 0;  // cells a bump can reach beyond its own
+  int cells_ = 0;            // cells along one side
+  int reach_ = 0;            // cells a bump can reach beyond its own
   std::vector<Bump> bumps_;  // one per cell (height 0 inside the flat pad)
 };
 

@@ -16,9 +16,9 @@ namespace pedgait::ode {
 
 // Contact and solver settings of the world.
 struct WorldOptions {
-  double step = 0.001;           // physics step [s]
-  int solver_iterations = 30;    // iterations of ODE's QuickStep
-  double friction = 1.0;         // Coulomb friction coefficient, feet and wheels
+  double step = 0.001;             // physics step [s]
+  int solver_iterations = 30;      // iterations of ODE's QuickStep
+  double friction = 1.0;           // Coulomb friction coefficient, feet and wheels
   double contact_stiffness = 5e5;  // ground contact spring [N/m]
   double contact_damping = 4e3;    // ground contact damper [N s/m]
   double gravity = 9.81;           // [m/s^2]
@@ -27,12 +27,12 @@ struct WorldOptions {
 // Pose of the chassis: the body-frame origin (axle midpoint projected on the ground, spec §1.1)
 // in the world, and the chassis orientation.
 struct ChassisState {
-  Vec3 origin;     // axle midpoint minus the axle height along the chassis z axis [m]
-  Vec3 axle;       // axle midpoint [m]
+  Vec3 origin;       // the axle midpoint projected vertically by the axle height [m]
+  Vec3 axle;         // axle midpoint [m]
   double roll = 0;   // [rad], about body x
   double pitch = 0;  // [rad], about body y, positive nose down
   double yaw = 0;    // [rad] in (-pi, pi]
-  Vec3 velocity;   // of the axle midpoint [m/s]
+  Vec3 velocity;     // of the axle midpoint [m/s]
 };
 
 class OdeWorld {
@@ -56,6 +56,7 @@ class OdeWorld {
   JointAngles joint_angles(int leg) const;  // [rad], kinematics.hpp conventions
   JointAngles joint_rates(int leg) const;   // [rad/s]
   double wheel_speed(int side) const;       // [rad/s], side 0 left, 1 right
+  double wheel_angle(int side) const;       // turned since the start, continuous [rad]
   double foot_force(int leg) const;         // ground reaction on the foot [N]
   double wheel_force(int side) const;       // ground reaction on a wheel [N]
   Vec3 foot_centre(int leg) const;          // centre of the foot sphere, world [m]
@@ -63,7 +64,7 @@ class OdeWorld {
   // a joint's anchor and axis in the world, and the total mass of the bodies (for tests)
   Vec3 joint_anchor(int leg, int joint) const;
   Vec3 joint_axis(int leg, int joint) const;
-  double body_mass() const;  // [kg]
+  double body_mass() const;                        // [kg]
   double ground_height(double x, double y) const;  // [m]
 
   const WorldOptions& options() const { return options_; }

@@ -1,0 +1,101 @@
+// Physics simulation of a gait in ODE (issue 3), controlled like the real robot: the planner every
+// gait cycle (30 ms), joint servo targets from the inverse kinematics of the planner's foot targets
+// interpolated every hardware cycle (5 ms), a PD joint servo with bounded torque, the wheels'
+// velocity motors from the limited twist, physics at a fixed step. Touchdown from contact: a
+// placing foot whose ground reaction exceeds a threshold is reported to the planner through
+// PlannerInput::contact (build the planner with PlannerConfig::touchdown_from_contact = true).
+//
+// Deterministic: single thread, fixed steps, no time-dependent state; the same options and
+// scenario give the same log.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pedgait/planner.hpp"
+#include "pedgait/sim/kinematic_sim.hpp"
+#include "pedgait/sim/run_log.hpp"
+#include "pedgait/sim/scenario.hpp"
+#include "pedgait/sim_ode/model.hpp"
+#include "pedgait/sim_ode/terrain.hpp"
+#include "pedgait/sim_ode/world.hpp"
+
+namespace pedgait::ode {
+
+struct OdeOptions {
+  OdeModelParams model;
+  TerrainOptions terrain;
+  WorldOptions world;
+  double contact_threshold = 15.0;  // ground reaction that counts as touchdown [N]
+  double settle_time = 0.5;         // standing still before t = 0 [s]
+  // support feet are set this far below the ground found at touchdown, so that the legs carry
+  // part of the weight and their feet grip [m]
+  double stance_press = 0.005;
+  // the wheel drives track the integrated command: set-point speed plus this gain times the
+  // angle lagging behind [1/s] (encoder feedback of a real wheel drive)
+  double wheel_position_gain = 20.0;
+};
+
+class OdeSimulator {
+ public:
+  // Builds the world with the feet at the planner's reset stance and lets it settle.
+  // Throws std::invalid_argument when the physics step does not divide the hardware cycle or
+  // the hardware cycle does not divide the gait cycle.
+  OdeSimulator(GaitPlanner& planner, const OdeOptions& options);
+  ~OdeSimulator();
+  OdeSimulator(const OdeSimulator&) = delete;
+  OdeSimulator& operator=(const OdeSimulator&) = delete;
+
+  // One gait cycle under command u; the record of the cycle (valid until the next step).
+  const CycleRecord& step(Twist u);
+  const CycleRecord& last() const { return record_; }
+  // measured pose of the body frame (yaw continuous), and the planner's model pose
+  Pose2 pose() const { return record_.pose; }
+  Pose2 planned_pose() const { return planned_; }
+  double time() const { return t_; }
+  const OdeWorld& world() const { return *world_; }
+  const ModelSpec& model() const { return spec_; }
+
+  // Names of CycleRecord::extra, in order.
+  static const std::vector<std::string>& extra_columns();
+
+ private:
+  double height_rule(int leg, Phase phase, double planner_z, double origin_z) const;
+  void measure(Pose2& pose);
+  void write_record(Twist u);
+
+  GaitPlanner& planner_;
+  OdeOptions options_;
+  Robot robot_;
+  ModelSpec spec_;
+  std::unique_ptr<OdeWorld> world_;
+  int hardware_cycles_ = 0;  // per gait cycle
+  int physics_steps_ = 0;    // per hardware cycle
+  PlannerInput input_;
+  CycleRecord record_;
+  Pose2 planned_;
+  double t_ = 0;
+  long cycle_ = 0;
+  double last_raw_yaw_ = 0;  // [rad], for a continuous yaw
+  // per leg: the servo loop's state
+  std::array<Phase, kLegCount> phase_{};          // planner phase of the present cycle
+  std::array<Vec3, kLegCount> planned_foot_{};    // planner's foot target of the last cycle, B
+  std::array<Vec3, kLegCount> commanded_{};       // foot point set-point, B [m]
+  std::array<JointAngles, kLegCount> q_set_{};    // joint set-point [rad]
+  std::array<bool, kLegCount> touched_{};         // contact sensed while placing
+  std::array<double, kLegCount> touch_height_{};  // foot height at that contact, B [m]
+  std::array<double, kLegCount> touch_ground_{};  // and the foot point's world z there [m]
+  std::array<double, kLegCount> ground_{};        // world z of the ground under a support foot
+  std::array<double, kLegCount> lift_base_{};     // set-point height when the leg lifted, B [m]
+  std::array<double, kLegCount> force_{};         // mean ground reaction, last hardware cycle [N]
+  std::array<double, 2> wheel_target_{};          // integrated wheel command [rad]
+};
+
+// Runs a scenario from t = 0 to its duration in the physics simulation, one record per cycle;
+// the log's simulator is "ode" and its extra columns are OdeSimulator::extra_columns().
+RunLog run_ode(GaitPlanner& planner, const Scenario& scenario, const std::string& gait_name,
+               const OdeOptions& options, const ProgressFn& progress = {});
+
+}  // namespace pedgait::ode

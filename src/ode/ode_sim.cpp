@@ -1,0 +1,252 @@
+#include "pedgait/sim_ode/ode_sim.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace pedgait::ode {
+
+namespace {
+
+// n such that n * small = large, or throw
+int whole_ratio(double large, double small, const char* what) {
+  const double r = large / small;
+  const long n = std::lround(r);
+  if (n < 1 || std::abs(r - static_cast<double>(n)) > 1e-6) {
+    throw std::invalid_argument(std::string(what) + " must be a whole multiple");
+  }
+  return static_cast<int>(n);
+}
+
+Vec3 lerp(Vec3 a, Vec3 b, double f) {
+  return {a.x + (b.x - a.x) * f, a.y + (b.y - a.y) * f, a.z + (b.z - a.z) * f};
+}
+
+// the angle a in (-pi, pi] nearest to a continuation of prev
+double unwrap(double prev_continuous, double prev_raw, double raw) {
+  double d = raw - prev_raw;
+  while (d > std::numbers::pi) d -= 2 * std::numbers::pi;
+  while (d < -std::numbers::pi) d += 2 * std::numbers::pi;
+  return prev_continuous + d;
+}
+
+}  // namespace
+
+const std::vector<std::string>& OdeSimulator::extra_columns() {
+  static const std::vector<std::string> columns = [] {
+    std::vector<std::string> c = {"roll",
+                                  "pitch",
+                                  "FL_force",
+                                  "FR_force",
+                                  "HL_force",
+                                  "HR_force",
+                                  "wheel_left_speed",
+                                  "wheel_right_speed",
+                                  "wheel_left_force",
+                                  "wheel_right_force",
+                                  "plan_x",
+                                  "plan_y",
+                                  "plan_yaw"};
+    // measured foot points: forward kinematics of the measured joint angles (body frame), and
+    // the foot sphere's centre in the world; then the sensed contact
+    for (const char* suffix : {"_mx", "_my", "_mz", "_wx", "_wy", "_wz", "_contact"}) {
+      for (const char* leg : kLegNames) c.push_back(std::string(leg) + suffix);
+    }
+    return c;
+  }();
+  return columns;
+}
+
+OdeSimulator::OdeSimulator(GaitPlanner& planner, const OdeOptions& options)
+    : planner_(planner), options_(options), robot_(planner.robot()) {
+  hardware_cycles_ =
+      whole_ratio(robot_.cycle_time, robot_.hardware_cycle, "cycle_time over hardware_cycle");
+  physics_steps_ =
+      whole_ratio(robot_.hardware_cycle, options.world.step, "hardware_cycle over physics step");
+  const std::array<Vec3, kLegCount> stance = reference_stance(robot_);
+  spec_ = build_model_spec(robot_, options.model, stance);
+  world_ = std::make_unique<OdeWorld>(robot_, spec_, options.terrain, options.world);
+  for (int i = 0; i < kLegCount; ++i) {
+    phase_[i] = Phase::kSupport;
+    planned_foot_[i] = stance[i];
+    commanded_[i] = stance[i];
+    q_set_[i] = foot_joint_angles(robot_, options.model, i, stance[i]);
+    record_.out.legs[i].foot = stance[i];
+  }
+
+  // stand still with the servos holding the stance
+  const long settle = std::lround(options.settle_time / options.world.step);
+  const JointAngles rest{};
+  for (long k = 0; k < settle; ++k) {
+    for (int i = 0; i < kLegCount; ++i) world_->set_leg_servo(i, q_set_[i], rest);
+    world_->step();
+  }
+  const ChassisState c = world_->chassis();
+  for (int i = 0; i < kLegCount; ++i) {
+    ground_[i] = world_->foot_centre(i).z - spec_.foot_radius;
+    commanded_[i].z = ground_[i] - c.origin.z;
+  }
+  for (int s = 0; s < 2; ++s) wheel_target_[s] = world_->wheel_angle(s);
+  last_raw_yaw_ = c.yaw;
+  record_.pose = {c.origin.x, c.origin.y, c.yaw};
+  planned_ = record_.pose;
+}
+
+OdeSimulator::~OdeSimulator() = default;
+
+// Height of a leg's set-point (B) for the planner's foot height planner_z [m]:
+// - support: on the ground found at touchdown (kept in the world, so that a tilted chassis is
+//   pushed back level), pressed by stance_press;
+// - lifting: from the support height, blended into the planner's rectangle by the lift height;
+// - placing after a sensed contact: held at the height of the contact;
+// - else the planner's height.
+double OdeSimulator::height_rule(int leg, Phase phase, double planner_z, double origin_z) const {
+  switch (phase) {
+    case Phase::kSupport:
+      return ground_[leg] - origin_z - options_.stance_press;
+    case Phase::kLifting:
+      return planner_z + lift_base_[leg] * (1 - std::min(1.0, planner_z / robot_.ret.lift_height));
+    case Phase::kPlacing:
+      return touched_[leg] ? touch_height_[leg] : planner_z;
+    case Phase::kSwinging:
+      break;
+  }
+  return planner_z;
+}
+
+const CycleRecord& OdeSimulator::step(Twist u) {
+  // touchdown input: a placing foot whose contact the servo loop sensed
+  for (int i = 0; i < kLegCount; ++i) {
+    input_.contact[i] = phase_[i] == Phase::kPlacing && touched_[i];
+  }
+  input_.command = u;
+  planner_.update(input_, record_.out);
+  const PlannerOutput& out = record_.out;
+
+  // phase changes: a touchdown fixes the ground under the foot, a lift its starting height
+  const double origin_z = world_->chassis().origin.z;
+  std::array<double, kLegCount> offset{};
+  for (int i = 0; i < kLegCount; ++i) {
+    const Phase now = out.legs[i].phase;
+    if (now == Phase::kSupport && phase_[i] != Phase::kSupport) {
+      ground_[i] = touched_[i] ? touch_ground_[i] : world_->foot_centre(i).z - spec_.foot_radius;
+    }
+    if (now != Phase::kSupport && phase_[i] == Phase::kSupport) lift_base_[i] = commanded_[i].z;
+    if (now != Phase::kPlacing) touched_[i] = false;
+    phase_[i] = now;
+    // the set-point starts where the last cycle left it: the rule's jump is faded out
+    offset[i] = commanded_[i].z - height_rule(i, now, planned_foot_[i].z, origin_z);
+  }
+
+  // wheels: v -+ w tread/2 over the wheel radius
+  const double radius = robot_.wheels.diameter / 2;
+  const double half_tread = robot_.wheels.tread / 2;
+  const std::array<double, 2> wheel = {(out.limited.v - out.limited.w * half_tread) / radius,
+                                       (out.limited.v + out.limited.w * half_tread) / radius};
+
+  // hardware cycles: set-points interpolated toward the cycle's targets, ramped per step
+  const double hw_dt = robot_.hardware_cycle;
+  const double h = options_.world.step;
+  std::array<JointAngles, kLegCount> q_next{}, qd{};
+  std::array<double, kLegCount> force_sum{};
+  for (int k = 1; k <= hardware_cycles_; ++k) {
+    const double f = static_cast<double>(k) / hardware_cycles_;
+    const double oz = world_->chassis().origin.z;
+    for (int i = 0; i < kLegCount; ++i) {
+      Vec3 p = lerp(planned_foot_[i], out.legs[i].foot, f);
+      p.z = height_rule(i, phase_[i], p.z, oz) + offset[i] * (1 - f);
+      commanded_[i] = p;
+      q_next[i] = foot_joint_angles(robot_, options_.model, i, p);
+      for (int j = 0; j < 3; ++j) qd[i][j] = (q_next[i][j] - q_set_[i][j]) / hw_dt;
+    }
+    force_sum.fill(0.0);
+    for (int s = 1; s <= physics_steps_; ++s) {
+      const double g = static_cast<double>(s) / physics_steps_;
+      for (int i = 0; i < kLegCount; ++i) {
+        JointAngles q;
+        for (int j = 0; j < 3; ++j) q[j] = q_set_[i][j] + (q_next[i][j] - q_set_[i][j]) * g;
+        world_->set_leg_servo(i, q, qd[i]);
+      }
+      // the wheel drives follow the integrated command
+      for (int w = 0; w < 2; ++w) wheel_target_[w] += wheel[w] * h;
+      world_->set_wheel_speeds(
+          wheel[0] + options_.wheel_position_gain * (wheel_target_[0] - world_->wheel_angle(0)),
+          wheel[1] + options_.wheel_position_gain * (wheel_target_[1] - world_->wheel_angle(1)));
+      world_->step();
+      for (int i = 0; i < kLegCount; ++i) force_sum[i] += world_->foot_force(i);
+    }
+    q_set_ = q_next;
+    // contact sensing at the hardware rate: the mean ground reaction of the hardware cycle
+    for (int i = 0; i < kLegCount; ++i) {
+      force_[i] = force_sum[i] / physics_steps_;
+      if (phase_[i] == Phase::kPlacing && !touched_[i] && force_[i] > options_.contact_threshold) {
+        touched_[i] = true;
+        touch_height_[i] = foot_point(robot_, options_.model, i, world_->joint_angles(i)).z;
+        touch_ground_[i] = world_->foot_centre(i).z - spec_.foot_radius;
+      }
+    }
+  }
+  planned_foot_ = {out.legs[0].foot, out.legs[1].foot, out.legs[2].foot, out.legs[3].foot};
+
+  ++cycle_;
+  t_ = static_cast<double>(cycle_) * robot_.cycle_time;
+  planned_ = advance_pose(planned_, out.limited, robot_.cycle_time);
+  write_record(u);
+  return record_;
+}
+
+void OdeSimulator::write_record(Twist u) {
+  const ChassisState c = world_->chassis();
+  const double yaw = unwrap(record_.pose.yaw, last_raw_yaw_, c.yaw);
+  last_raw_yaw_ = c.yaw;
+  record_.t = t_;
+  record_.command = u;
+  record_.pose = {c.origin.x, c.origin.y, yaw};
+  std::array<Vec3, kLegCount> measured{}, centre{};
+  for (int i = 0; i < kLegCount; ++i) {
+    measured[i] = foot_point(robot_, options_.model, i, world_->joint_angles(i));
+    centre[i] = world_->foot_centre(i);
+    record_.foot_world[i] = {centre[i].x, centre[i].y};
+  }
+  const double radius = robot_.wheels.diameter / 2;
+  std::vector<double>& e = record_.extra;
+  e.clear();
+  e.insert(e.end(),
+           {c.roll, c.pitch, force_[0], force_[1], force_[2], force_[3],
+            world_->wheel_speed(0) * radius, world_->wheel_speed(1) * radius,
+            world_->wheel_force(0), world_->wheel_force(1), planned_.x, planned_.y, planned_.yaw});
+  for (int i = 0; i < kLegCount; ++i) e.push_back(measured[i].x);
+  for (int i = 0; i < kLegCount; ++i) e.push_back(measured[i].y);
+  for (int i = 0; i < kLegCount; ++i) e.push_back(measured[i].z);
+  for (int i = 0; i < kLegCount; ++i) e.push_back(centre[i].x);
+  for (int i = 0; i < kLegCount; ++i) e.push_back(centre[i].y);
+  for (int i = 0; i < kLegCount; ++i) e.push_back(centre[i].z);
+  for (int i = 0; i < kLegCount; ++i) {
+    e.push_back(force_[i] > options_.contact_threshold ? 1.0 : 0.0);
+  }
+}
+
+RunLog run_ode(GaitPlanner& planner, const Scenario& scenario, const std::string& gait_name,
+               const OdeOptions& options, const ProgressFn& progress) {
+  RunLog log;
+  log.gait = gait_name;
+  log.scenario = scenario.name;
+  log.simulator = "ode";
+  log.robot = planner.robot();
+  log.extra_columns = OdeSimulator::extra_columns();
+  const double dt = planner.cycle_time();
+  const long cycles = std::lround(std::floor(scenario.duration / dt + 1e-9));
+  log.rows.reserve(static_cast<std::size_t>(cycles));
+  OdeSimulator sim(planner, options);
+  for (long k = 0; k < cycles; ++k) {
+    // the command of the cycle is the one at its start
+    const double t0 = static_cast<double>(k) * dt;
+    log.rows.push_back(sim.step(command_at(scenario, t0)));
+    if (progress && (k % 64 == 0 || k + 1 == cycles)) {
+      progress(static_cast<double>(k + 1) / static_cast<double>(cycles));
+    }
+  }
+  return log;
+}
+
+}  // namespace pedgait::ode

@@ -1,0 +1,360 @@
+#include "pedgait/sim_ode/world.hpp"
+
+#include <ode/ode.h>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <numbers>
+#include <vector>
+
+#include "vec3_ops.hpp"
+
+namespace pedgait::ode {
+
+namespace {
+
+constexpr int kSensors = kLegCount + 3;  // feet, two wheels, chassis
+constexpr int kChassisSensor = kLegCount + 2;
+constexpr int kContactsPerGeom = 4;
+constexpr int kMaxContacts = kSensors * kContactsPerGeom;
+
+void init_ode_once() {
+  static std::once_flag once;
+  std::call_once(once, [] { dInitODE2(0); });
+  dAllocateODEDataForThread(dAllocateMaskAll);
+}
+
+Vec3 to_vec3(const dReal* p) {
+  return {p[0], p[1], p[2]};
+}
+
+// mass of a solid rod of radius r from a to b, in world axes (bodies start unrotated)
+dMass rod_mass(double m, Vec3 a, Vec3 b, double r) {
+  const Vec3 d = b - a;
+  const double len = norm3(d);
+  const Vec3 u = len > 0 ? d * (1 / len) : Vec3{0, 0, 1};
+  const double across = m * (len * len / 12 + r * r / 4);
+  const double along = m * r * r / 2;
+  // I = across (E - u u^T) + along u u^T
+  const auto element = [&](double ui, double uj, bool diagonal) {
+    return across * ((diagonal ? 1.0 : 0.0) - ui * uj) + along * ui * uj;
+  };
+  dMass mass;
+  dMassSetParameters(&mass, m, 0, 0, 0, element(u.x, u.x, true), element(u.y, u.y, true),
+                     element(u.z, u.z, true), element(u.x, u.y, false), element(u.x, u.z, false),
+                     element(u.y, u.z, false));
+  return mass;
+}
+
+}  // namespace
+
+struct OdeWorld::Impl {
+  Robot robot;
+  ModelSpec spec;
+  TerrainShape shape;
+  WorldOptions options;
+  dWorldID world = nullptr;
+  dSpaceID space = nullptr;
+  dJointGroupID contacts = nullptr;
+  dGeomID plane = nullptr;
+  dGeomID field = nullptr;
+  dHeightfieldDataID field_data = nullptr;
+  std::vector<double> heights;  // the height field's samples (referenced by ODE)
+  dBodyID chassis = nullptr;
+  std::array<dBodyID, 2> wheels{};
+  std::array<std::array<dBodyID, 3>, kLegCount> links{};
+  std::array<std::array<dJointID, 3>, kLegCount> joints{};
+  std::array<dJointID, 2> axles{};
+  std::array<dGeomID, kSensors> geoms{};  // feet, wheels, chassis: the only colliding geoms
+  Vec3 axle_local;                        // axle midpoint in the chassis body's frame [m]
+  // contact feedback, sized once; owner[k] is the sensor of contact k
+  std::array<dJointFeedback, kMaxContacts> feedback{};
+  std::array<int, kMaxContacts> owner{};
+  std::array<double, kSensors> force{};
+  std::array<double, 2> wheel_angle{};      // continuous [rad]
+  std::array<double, 2> wheel_raw_angle{};  // ODE's hinge angle in (-pi, pi] [rad]
+  unsigned long rand_seed = 0;  // QuickStep's constraint reordering stream, kept per world
+  dSurfaceParameters surface{};
+
+  Impl(const Robot& r, const ModelSpec& s, const TerrainOptions& t, const WorldOptions& o)
+      : robot(r), spec(s), shape(t), options(o) {}
+
+  void build_ground();
+  void build_robot();
+  void collide(int& count);
+};
+
+void OdeWorld::Impl::build_ground() {
+  space = dSimpleSpaceCreate(nullptr);
+  plane = dCreatePlane(space, 0, 0, 1, 0);
+  if (shape.options().kind != TerrainKind::kRough) return;
+  // ODE's height field is y-up with local z along -world y after this rotation (x stays x)
+  heights = shape.sample_grid();
+  const int n = shape.samples();
+  const double extent = shape.options().extent;
+  field_data = dGeomHeightfieldDataCreate();
+  dGeomHeightfieldDataBuildDouble(field_data, heights.data(), 0, extent, extent, n, n, 1.0, 0.0,
+                                  0.5, 0);
+  dGeomHeightfieldDataSetBounds(field_data, 0.0, std::max(1e-3, shape.options().bump_height));
+  field = dCreateHeightfield(space, field_data, 1);
+  dMatrix3 rot;
+  dRFromAxisAndAngle(rot, 1, 0, 0, std::numbers::pi / 2);
+  dGeomSetRotation(field, rot);
+}
+
+void OdeWorld::Impl::build_robot() {
+  // chassis: box inertia about its centre of mass
+  chassis = dBodyCreate(world);
+  {
+    dMass m;
+    const Vec3 b = spec.chassis_size;
+    dMassSetBoxTotal(&m, spec.chassis_mass, b.x, b.y, b.z);
+    dBodySetMass(chassis, &m);
+    dBodySetPosition(chassis, spec.chassis_com.x, spec.chassis_com.y, spec.chassis_com.z);
+    dGeomID box = dCreateBox(nullptr, b.x, b.y, b.z);
+    dGeomSetBody(box, chassis);
+    dGeomSetOffsetWorldPosition(box, spec.chassis_centre.x, spec.chassis_centre.y,
+                                spec.chassis_centre.z);
+    geoms[kChassisSensor] = box;
+    axle_local = Vec3{0, 0, spec.axle_height} - spec.chassis_com;
+  }
+
+  // wheels: cylinders about the body y axis, on hinges with velocity motors
+  for (int s = 0; s < 2; ++s) {
+    const WheelModel& w = spec.wheels[s];
+    dBodyID body = dBodyCreate(world);
+    dMass m;
+    const double across = w.mass * (3 * w.radius * w.radius + w.width * w.width) / 12;
+    dMassSetParameters(&m, w.mass, 0, 0, 0, across, w.mass * w.radius * w.radius / 2, across, 0, 0,
+                       0);
+    dBodySetMass(body, &m);
+    dBodySetPosition(body, w.centre.x, w.centre.y, w.centre.z);
+    dGeomID cyl = dCreateCylinder(nullptr, w.radius, w.width);
+    dGeomSetBody(cyl, body);
+    dMatrix3 rot;
+    dRFromAxisAndAngle(rot, 1, 0, 0, std::numbers::pi / 2);
+    dGeomSetOffsetRotation(cyl, rot);
+    geoms[kLegCount + s] = cyl;
+    wheels[s] = body;
+    dJointID j = dJointCreateHinge(world, nullptr);
+    dJointAttach(j, body, chassis);
+    dJointSetHingeAnchor(j, w.centre.x, w.centre.y, w.centre.z);
+    dJointSetHingeAxis(j, 0, 1, 0);
+    dJointSetHingeParam(j, dParamFMax, w.max_torque);
+    dJointSetHingeParam(j, dParamVel, 0);
+    axles[s] = j;
+  }
+
+  // legs: yaw link, thigh, shank (with the foot sphere), each hinged to the previous body
+  for (int i = 0; i < kLegCount; ++i) {
+    const LegModel& leg = spec.legs[i];
+    dBodyID parent = chassis;
+    for (int k = 0; k < 3; ++k) {
+      const LinkModel& l = leg.links[k];
+      dBodyID body = dBodyCreate(world);
+      dMass m = rod_mass(l.mass, l.from, l.to, spec.link_radius);
+      dBodySetMass(body, &m);
+      const Vec3 mid = (l.from + l.to) * 0.5;
+      dBodySetPosition(body, mid.x, mid.y, mid.z);
+      links[i][k] = body;
+      const JointModel& jm = leg.joints[k];
+      dJointID j = dJointCreateHinge(world, nullptr);
+      dJointAttach(j, body, parent);
+      dJointSetHingeAnchor(j, jm.anchor.x, jm.anchor.y, jm.anchor.z);
+      dJointSetHingeAxis(j, jm.axis.x, jm.axis.y, jm.axis.z);
+      // hinge angles count from the initial stance: limits relative to q0
+      const double pi = std::numbers::pi;
+      dJointSetHingeParam(j, dParamLoStop, std::max(-pi, jm.min - jm.q0));
+      dJointSetHingeParam(j, dParamHiStop, std::min(pi, jm.max - jm.q0));
+      // the PD servo as an implicit velocity motor: the motor row's CFM 1/kd makes it a damper
+      // of gain kd toward the target velocity, and FMax bounds the torque
+      dJointSetHingeParam(j, dParamCFM, 1.0 / jm.gains.kd);
+      dJointSetHingeParam(j, dParamFMax, jm.max_torque);
+      dJointSetHingeParam(j, dParamVel, 0);
+      joints[i][k] = j;
+      parent = body;
+    }
+    dGeomID foot = dCreateSphere(nullptr, spec.foot_radius);
+    dGeomSetBody(foot, links[i][2]);
+    dGeomSetOffsetWorldPosition(foot, leg.foot_centre.x, leg.foot_centre.y, leg.foot_centre.z);
+    geoms[i] = foot;
+  }
+}
+
+// contacts of the robot's geoms with the ground, in a fixed order (deterministic)
+void OdeWorld::Impl::collide(int& count) {
+  count = 0;
+  std::array<dContactGeom, kContactsPerGeom> found{};
+  const double half = shape.options().extent / 2 - 0.5;
+  for (int g = 0; g < kSensors; ++g) {
+    const dReal* p = dGeomGetPosition(geoms[g]);
+    const bool on_field = field && std::abs(p[0]) < half && std::abs(p[1]) < half;
+    const int n = dCollide(geoms[g], on_field ? field : plane, kContactsPerGeom, found.data(),
+                           sizeof(dContactGeom));
+    for (int k = 0; k < n && count < kMaxContacts; ++k) {
+      dContact c{};
+      c.surface = surface;
+      c.geom = found[k];
+      dJointID j = dJointCreateContact(world, contacts, &c);
+      dJointAttach(j, dGeomGetBody(geoms[g]), nullptr);
+      dJointSetFeedback(j, &feedback[count]);
+      owner[count] = g;
+      ++count;
+    }
+  }
+}
+
+OdeWorld::OdeWorld(const Robot& robot, const ModelSpec& spec, const TerrainOptions& terrain,
+                   const WorldOptions& options)
+    : impl_(std::make_unique<Impl>(robot, spec, terrain, options)), options_(options) {
+  init_ode_once();
+  Impl& w = *impl_;
+  w.world = dWorldCreate();
+  dWorldSetGravity(w.world, 0, 0, -options.gravity);
+  dWorldSetQuickStepNumIterations(w.world, options.solver_iterations);
+  dWorldSetCFM(w.world, 1e-9);
+  dWorldSetERP(w.world, 0.2);
+  dWorldSetContactSurfaceLayer(w.world, 1e-4);
+  w.contacts = dJointGroupCreate(0);
+  // soft contact from a spring and a damper: ERP = h k / (h k + c), CFM = 1 / (h k + c)
+  const double hk = options.step * options.contact_stiffness;
+  w.surface.mode = dContactSoftERP | dContactSoftCFM | dContactApprox1;
+  w.surface.mu = options.friction;
+  w.surface.soft_erp = hk / (hk + options.contact_damping);
+  w.surface.soft_cfm = 1.0 / (hk + options.contact_damping);
+  w.build_ground();
+  w.build_robot();
+}
+
+OdeWorld::~OdeWorld() {
+  Impl& w = *impl_;
+  for (dGeomID g : w.geoms) dGeomDestroy(g);
+  dJointGroupDestroy(w.contacts);
+  dWorldDestroy(w.world);
+  dSpaceDestroy(w.space);
+  if (w.field_data) dGeomHeightfieldDataDestroy(w.field_data);
+}
+
+void OdeWorld::set_leg_servo(int leg, const JointAngles& q, const JointAngles& qd) {
+  Impl& w = *impl_;
+  const JointAngles now = joint_angles(leg);
+  for (int k = 0; k < 3; ++k) {
+    const JointModel& jm = w.spec.legs[leg].joints[k];
+    const double target = std::clamp(q[k], jm.min, jm.max);
+    // torque kd (vel - qd_now) = kp (q - q_now) + kd (qd - qd_now)
+    const double vel = qd[k] + jm.gains.kp / jm.gains.kd * (target - now[k]);
+    dJointSetHingeParam(w.joints[leg][k], dParamVel, vel);
+  }
+}
+
+void OdeWorld::set_wheel_speeds(double left, double right) {
+  dJointSetHingeParam(impl_->axles[0], dParamVel, left);
+  dJointSetHingeParam(impl_->axles[1], dParamVel, right);
+}
+
+void OdeWorld::step() {
+  Impl& w = *impl_;
+  int count = 0;
+  w.collide(count);
+  dRandSetSeed(w.rand_seed);
+  dWorldQuickStep(w.world, options_.step);
+  w.rand_seed = dRandGetSeed();
+  // ground reactions per sensor: the magnitude of the summed contact forces
+  std::array<Vec3, kSensors> sum{};
+  for (int k = 0; k < count; ++k) sum[w.owner[k]] = sum[w.owner[k]] + to_vec3(w.feedback[k].f1);
+  for (int g = 0; g < kSensors; ++g) w.force[g] = norm3(sum[g]);
+  // wheel angles, continued across ODE's wrap at +-pi
+  for (int s = 0; s < 2; ++s) {
+    const double raw = dJointGetHingeAngle(w.axles[s]);
+    w.wheel_angle[s] += std::remainder(raw - w.wheel_raw_angle[s], 2 * std::numbers::pi);
+    w.wheel_raw_angle[s] = raw;
+  }
+  dJointGroupEmpty(w.contacts);
+  ++steps_;
+}
+
+JointAngles OdeWorld::joint_angles(int leg) const {
+  JointAngles q{};
+  for (int k = 0; k < 3; ++k) {
+    q[k] = impl_->spec.legs[leg].joints[k].q0 + dJointGetHingeAngle(impl_->joints[leg][k]);
+  }
+  return q;
+}
+
+JointAngles OdeWorld::joint_rates(int leg) const {
+  JointAngles qd{};
+  for (int k = 0; k < 3; ++k) qd[k] = dJointGetHingeAngleRate(impl_->joints[leg][k]);
+  return qd;
+}
+
+double OdeWorld::wheel_speed(int side) const {
+  return dJointGetHingeAngleRate(impl_->axles[side]);
+}
+
+double OdeWorld::wheel_angle(int side) const {
+  return impl_->wheel_angle[side];
+}
+
+double OdeWorld::foot_force(int leg) const {
+  return impl_->force[leg];
+}
+
+double OdeWorld::wheel_force(int side) const {
+  return impl_->force[kLegCount + side];
+}
+
+Vec3 OdeWorld::foot_centre(int leg) const {
+  return to_vec3(dGeomGetPosition(impl_->geoms[leg]));
+}
+
+ChassisState OdeWorld::chassis() const {
+  const Impl& w = *impl_;
+  ChassisState s;
+  dVector3 axle, vel;
+  dBodyGetRelPointPos(w.chassis, w.axle_local.x, w.axle_local.y, w.axle_local.z, axle);
+  dBodyGetRelPointVel(w.chassis, w.axle_local.x, w.axle_local.y, w.axle_local.z, vel);
+  s.axle = to_vec3(axle);
+  s.velocity = to_vec3(vel);
+  s.origin = {axle[0], axle[1], axle[2] - w.spec.axle_height};
+  // z-y-x angles of the rotation matrix (ODE rows are 4 wide)
+  const dReal* r = dBodyGetRotation(w.chassis);
+  s.yaw = std::atan2(r[4], r[0]);
+  s.pitch = std::asin(std::clamp(-r[8], -1.0, 1.0));
+  s.roll = std::atan2(r[9], r[10]);
+  return s;
+}
+
+Vec3 OdeWorld::joint_anchor(int leg, int joint) const {
+  dVector3 a;
+  dJointGetHingeAnchor(impl_->joints[leg][joint], a);
+  return to_vec3(a);
+}
+
+Vec3 OdeWorld::joint_axis(int leg, int joint) const {
+  dVector3 a;
+  dJointGetHingeAxis(impl_->joints[leg][joint], a);
+  return to_vec3(a);
+}
+
+double OdeWorld::body_mass() const {
+  const Impl& w = *impl_;
+  double total = 0;
+  const auto add = [&](dBodyID b) {
+    dMass m;
+    dBodyGetMass(b, &m);
+    total += m.mass;
+  };
+  add(w.chassis);
+  for (dBodyID b : w.wheels) add(b);
+  for (const auto& leg : w.links) {
+    for (dBodyID b : leg) add(b);
+  }
+  return total;
+}
+
+double OdeWorld::ground_height(double x, double y) const {
+  return impl_->shape.height(x, y);
+}
+
+}  // namespace pedgait::ode
