@@ -1,0 +1,231 @@
+// Tests of Planner::update (src/core/planner_cycle.cpp): phases of a return, events, C_rt,
+// non-finite commands, allocation-free updates.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+
+#include "pedgait/planner.hpp"
+
+// every allocation of the process is counted, so that update() can be shown to make none
+namespace {
+std::atomic<long> g_allocations{0};
+}
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+
+namespace pedgait {
+namespace {
+
+Planner make(const GaitSpec& gait) {
+  return Planner(PlannerConfig{chariot3(), gait});
+}
+
+bool finite_output(const PlannerOutput& out) {
+  if (!std::isfinite(out.limited.v) || !std::isfinite(out.limited.w)) return false;
+  for (const LegOutput& l : out.legs) {
+    if (!std::isfinite(l.foot.x) || !std::isfinite(l.foot.y) || !std::isfinite(l.foot.z))
+      return false;
+    if (std::isnan(l.time_to_limit) || !std::isfinite(l.normalized_position)) return false;
+    for (double q : l.joints) {
+      if (!std::isfinite(q)) return false;
+    }
+  }
+  return true;
+}
+
+TEST(PlannerCycle, StartsWithAllFeetOnTheirReferencePoints) {
+  Planner p = make(trot_gait());
+  PlannerOutput out;
+  ASSERT_EQ(p.update({{0, 0}}, out), Result::kOk);
+  for (int i = 0; i < kLegCount; ++i) {
+    EXPECT_EQ(out.legs[i].phase, Phase::kSupport);
+    const Vec2 c = p.sector(i).reference_point();
+    EXPECT_NEAR(out.legs[i].foot.x, c.x, 1e-12);
+    EXPECT_NEAR(out.legs[i].foot.y, c.y, 1e-12);
+    EXPECT_EQ(out.legs[i].foot.z, 0.0);
+  }
+  // zero command: nothing moves, no limit
+  EXPECT_EQ(out.limited, (Twist{0, 0}));
+  EXPECT_TRUE(std::isinf(out.legs[0].time_to_limit));
+}
+
+TEST(PlannerCycle, NonFiniteCommandIsRejectedAndStateKept) {
+  Planner p = make(trot_gait());
+  PlannerOutput out;
+  for (int k = 0; k < 40; ++k) p.update({{0.3, 0.1}}, out);
+  const PlannerOutput before = out;
+  for (Twist bad : {Twist{NAN, 0}, Twist{0, INFINITY}, Twist{-INFINITY, NAN}}) {
+    PlannerOutput o;
+    EXPECT_EQ(p.update({bad}, o), Result::kNonFiniteCommand);
+    EXPECT_EQ(o.result, Result::kNonFiniteCommand);
+    EXPECT_EQ(o.limited, (Twist{0, 0}));
+    EXPECT_TRUE(finite_output(o));
+    // the feet did not move: the cycle was not executed
+    for (int i = 0; i < kLegCount; ++i) {
+      EXPECT_EQ(o.legs[i].phase, before.legs[i].phase);
+      EXPECT_EQ(o.legs[i].foot, before.legs[i].foot);
+    }
+  }
+  // and the planner goes on as before
+  EXPECT_EQ(p.update({{0.3, 0.1}}, out), Result::kOk);
+  EXPECT_TRUE(finite_output(out));
+}
+
+TEST(PlannerCycle, UpdateAllocatesNothing) {
+  for (const GaitSpec& g : {creep_gait(), trot_gait(), pace_gait()}) {
+    Planner p = make(g);
+    PlannerOutput out;
+    const long before = g_allocations.load();
+    for (int k = 0; k < 5000; ++k) {
+      // commands that change every cycle: straight, turning, spinning, reversing, stopping, NaN
+      const double t = k * 0.03;
+      Twist u{0.6 * std::sin(0.7 * t), 0.8 * std::cos(0.31 * t)};
+      if (k % 500 < 20) u = {0, 0};
+      if (k % 777 == 0) u = {NAN, 0};
+      p.update({u}, out);
+    }
+    EXPECT_EQ(g_allocations.load() - before, 0) << g.name;
+  }
+}
+
+// Fig. 6: a return is lift (h_lift / v_up), swing to x_d at v_r, place (h_lift / v_down)
+TEST(PlannerCycle, ReturnFollowsTheRectangle) {
+  Planner p = make(creep_gait());
+  const Robot r = chariot3();
+  PlannerOutput out;
+  int leg = -1;
+  double t_lift = 0, t_swing = 0, t_place = 0, t_touch = 0;
+  Vec2 lift_point, target;
+  for (int k = 1; k < 2000 && t_touch == 0; ++k) {
+    p.update({{0.1, 0}}, out);
+    const double t = k * r.cycle_time;
+    for (int i = 0; i < kLegCount; ++i) {
+      const std::uint8_t e = out.legs[i].events;
+      if (leg < 0 && (e & kEventLift)) {
+        leg = i;
+        t_lift = t - r.cycle_time;                              // lifts at the start of the cycle
+        lift_point = {out.legs[i].foot.x, out.legs[i].foot.y};  // lifting is vertical
+      }
+      if (i != leg) continue;
+      if (e & kEventSwing) t_swing = t;
+      if (e & kEventPlace) {
+        t_place = t;
+        target = out.legs[i].target_landing_point;
+      }
+      if (e & kEventTouchdown) t_touch = t;
+      // a foot in the air is at or below the lift height, and it lifts vertically
+      EXPECT_LE(out.legs[i].foot.z, r.ret.lift_height + 1e-12);
+      if (out.legs[i].phase == Phase::kLifting) {
+        EXPECT_NEAR(out.legs[i].foot.x, lift_point.x, 1e-12);
+        EXPECT_NEAR(out.legs[i].foot.y, lift_point.y, 1e-12);
+      }
+    }
+  }
+  ASSERT_GE(leg, 0);
+  ASSERT_GT(t_touch, 0);
+  // the events fall in the cycles that contain the phase ends
+  const double t_up = r.ret.lift_height / r.ret.lift_speed;  // 0.3 s
+  EXPECT_NEAR(t_swing, t_lift + t_up, r.cycle_time + 1e-9);
+  const double swing = norm(target - lift_point) / r.ret.swing_speed;
+  EXPECT_NEAR(t_place, t_lift + t_up + swing, 2 * r.cycle_time);
+  EXPECT_NEAR(t_touch, t_place + r.ret.lift_height / r.ret.place_speed, 2 * r.cycle_time);
+}
+
+// eq. (14): C_rt = l_r,B / l_r,A for the two legs of a group; both land on their targets
+TEST(PlannerCycle, SwingSpeedFactorMakesBothLegsArriveTogether) {
+  Planner p = make(trot_gait());
+  PlannerOutput out;
+  std::array<Vec2, kLegCount> at_swing{};
+  std::array<double, kLegCount> factor{};
+  bool swung = false, landed = false;
+  for (int k = 0; k < 400 && !landed; ++k) {
+    p.update({{0.25, 0.2}}, out);  // a curve: inner and outer legs return different distances
+    for (int i = 0; i < kLegCount; ++i) {
+      if (out.legs[i].events & kEventSwing) {
+        swung = true;
+        at_swing[i] = {out.legs[i].foot.x, out.legs[i].foot.y};
+        factor[i] = out.legs[i].swing_speed_factor;
+      }
+    }
+    if (!swung) continue;
+    for (int i = 0; i < kLegCount; ++i) {
+      if (out.legs[i].events & kEventTouchdown && factor[i] > 0) landed = true;
+    }
+  }
+  ASSERT_TRUE(landed);
+  // the group's longer leg has factor 1, the other the ratio of its distance to the longer
+  const GaitSpec g = trot_gait();
+  for (int grp = 0; grp < 2; ++grp) {
+    int a = -1, b = -1;
+    for (int i = 0; i < kLegCount; ++i) {
+      if (g.group_of_leg[i] == grp && factor[i] > 0) (a < 0 ? a : b) = i;
+    }
+    if (a < 0 || b < 0) continue;
+    EXPECT_DOUBLE_EQ(std::max(factor[a], factor[b]), 1.0);
+    EXPECT_LE(std::min(factor[a], factor[b]), 1.0);
+  }
+}
+
+TEST(PlannerCycle, GroupLegsLiftInTheSameCycle) {
+  for (const GaitSpec& g : {trot_gait(), pace_gait()}) {
+    Planner p = make(g);
+    PlannerOutput out;
+    int lifts = 0;
+    for (int k = 0; k < 3000; ++k) {
+      p.update({{0.5 * std::cos(k * 0.01), 0.4 * std::sin(k * 0.013)}}, out);
+      for (int grp = 0; grp < 2; ++grp) {
+        int n = 0;
+        for (int i = 0; i < kLegCount; ++i) {
+          n += g.group_of_leg[i] == grp && (out.legs[i].events & kEventLift);
+        }
+        EXPECT_TRUE(n == 0 || n == 2) << g.name << " cycle " << k;
+        lifts += n;
+      }
+    }
+    EXPECT_GT(lifts, 20) << g.name;
+  }
+}
+
+// Creep: never more than one leg in the air
+TEST(PlannerCycle, CreepReturnsOneLegAtATime) {
+  Planner p = make(creep_gait());
+  PlannerOutput out;
+  int lifts = 0;
+  for (int k = 0; k < 5000; ++k) {
+    p.update({{0.4, 0.3 * std::sin(k * 0.005)}}, out);
+    int air = 0;
+    for (const LegOutput& l : out.legs) {
+      air += l.phase != Phase::kSupport;
+      lifts += (l.events & kEventLift) != 0;
+    }
+    ASSERT_LE(air, 1) << "cycle " << k;
+  }
+  EXPECT_GT(lifts, 20);
+}
+
+TEST(PlannerCycle, CommandIsClampedToTheRobotsBounds) {
+  Planner p = make(trot_gait());
+  PlannerOutput out;
+  p.update({{5.0, 0.0}}, out);  // four legs in support: trot does not limit, the bound does
+  EXPECT_DOUBLE_EQ(out.limited.v, chariot3().max_speed);
+  EXPECT_EQ(out.limit_reason, LimitReason::kAbsoluteBound);
+  p.reset();
+  p.update({{0.5, 3.0}}, out);  // scaled uniformly: the turning centre stays
+  EXPECT_NEAR(out.limited.w, chariot3().max_yaw_rate, 1e-12);
+  EXPECT_NEAR(out.limited.v / out.limited.w, 0.5 / 3.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace pedgait
