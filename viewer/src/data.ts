@@ -171,3 +171,26 @@ export function nextEventIndex(frames: readonly Frame[], from: number, direction
   }
   return -1;
 }
+
+// The state between two cycles for smooth playback: pose, feet and joint angles linear in time,
+// phases and per-cycle values of the earlier cycle.
+export function interpolateFrames(a: Frame, b: Frame, alpha: number): Frame {
+  const mix = (x: number, y: number): number => x + (y - x) * alpha;
+  return {
+    ...a,
+    x: mix(a.x, b.x),
+    y: mix(a.y, b.y),
+    yaw: mix(a.yaw, b.yaw),
+    legs: a.legs.map((leg, i) => {
+      const next = b.legs[i] as LegFrame;
+      return {
+        ...leg,
+        foot: [mix(leg.foot[0], next.foot[0]), mix(leg.foot[1], next.foot[1]), mix(leg.foot[2], next.foot[2])],
+        q:
+          leg.q !== null && next.q !== null
+            ? [mix(leg.q[0], next.q[0]), mix(leg.q[1], next.q[1]), mix(leg.q[2], next.q[2])]
+            : leg.q,
+      };
+    }),
+  };
+}

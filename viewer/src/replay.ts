@@ -1,7 +1,7 @@
 // Replay of a finished run: play/pause, speed 0.25x-4x, scrubbing, step by cycle or to the next
 // phase change, all linked to the plots' time cursor.
 
-import { frameIndexAt, nextEventIndex } from "./data";
+import { frameIndexAt, interpolateFrames, nextEventIndex } from "./data";
 import type { Frame, Summary } from "./data";
 import { escapeHtml, metricsPanel } from "./panel";
 import { Shell, TrajectoryDirection } from "./shell";
@@ -78,11 +78,15 @@ export function startReplay(summary: Summary, frames: Frame[]): void {
   }
   function update(): void {
     const row = frameIndexAt(frames, time);
+    const f = frames[row] as Frame;
+    const next = frames[row + 1];
+    // between two cycles the scene moves smoothly; the panel shows the cycle
+    const drawn =
+      next !== undefined && time > f.t ? interpolateFrames(f, next, (time - f.t) / (next.t - f.t)) : f;
+    const [v, w] = directions[row] as readonly [number, number];
+    shell.show(f, row, row + 1, v, w, drawn);
     if (row !== shownRow) {
       shownRow = row;
-      const f = frames[row] as Frame;
-      const [v, w] = directions[row] as readonly [number, number];
-      shell.show(f, row, row + 1, v, w);
       scrub.value = String(f.t);
       clock.textContent = `${f.t.toFixed(2)} / ${last.t.toFixed(2)} s`;
     }

@@ -39,6 +39,7 @@ export class RobotScene {
     (c) => new THREE.MeshStandardMaterial({ color: c, roughness: 0.5 }),
   );
   follow = true;
+  private dirty = true; // something changed since the last render
   readonly software: boolean; // WebGL runs on a CPU rasteriser (SwiftShader, llvmpipe)
 
   constructor(
@@ -61,6 +62,9 @@ export class RobotScene {
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.target.set(0, 0, 0.2);
     this.controls.update();
+    this.controls.addEventListener("change", () => {
+      this.dirty = true;
+    });
 
     this.scene.add(new THREE.HemisphereLight(0xffffff, 0x667788, 2.2));
     const sun = new THREE.DirectionalLight(0xffffff, 1.6);
@@ -160,6 +164,7 @@ export class RobotScene {
     this.renderer.domElement.style.height = `${h}px`;
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
+    this.dirty = true;
   }
 
   // The whole body path (replay), or the path so far (live, appended frame by frame).
@@ -223,11 +228,16 @@ export class RobotScene {
       this.controls.target.add(delta);
     }
     this.lastRobotPosition.copy(this.robotGroup.position);
+    this.dirty = true;
   }
 
-  render(): void {
+  // Renders when something changed; returns whether it did (an idle page costs nothing).
+  render(): boolean {
     this.controls.update();
+    if (!this.dirty) return false;
+    this.dirty = false;
     this.renderer.render(this.scene, this.camera);
+    return true;
   }
 }
 

@@ -10,7 +10,7 @@ import { RobotScene } from "./scene";
 export interface PedgaitHook {
   mode: "replay" | "live";
   readyMs: number; // time from navigation start to the first rendered frame [ms]
-  renderedFrames: number; // animation frames rendered so far
+  renderedFrames: number; // animation frames rendered so far (an unchanged scene is not redrawn)
   renderMs: number; // time spent in those frames' scene updates and rendering [ms]
   row: () => number;
   seriesCounts: () => number[];
@@ -75,19 +75,21 @@ export class Shell {
     legendPanel(this.side);
   }
 
-  show(f: Frame, row: number, travelled: number, dirV: number, dirW: number): void {
+  // Show cycle `row` (frame f) in the panel and `drawn` (f, or a state between f and the next
+  // cycle) in the scene.
+  show(f: Frame, row: number, travelled: number, dirV: number, dirW: number, drawn: Frame = f): void {
     const start = performance.now();
+    if (row !== this.currentRow || f !== this.current) this.panel.update(f, row);
     this.current = f;
     this.currentRow = row;
-    this.scene.setFrame(f, travelled, dirV, dirW);
-    this.panel.update(f, row);
+    this.scene.setFrame(drawn, travelled, dirV, dirW);
     this.hook.renderMs += performance.now() - start;
   }
 
   // One animation frame: render, count, mark the page ready after the first.
   render(): void {
     const start = performance.now();
-    this.scene.render();
+    if (!this.scene.render()) return;
     this.hook.renderMs += performance.now() - start;
     ++this.hook.renderedFrames;
     if (Number.isNaN(this.hook.readyMs) && this.current !== null) {
