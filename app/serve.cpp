@@ -231,12 +231,12 @@ class LiveSession {
 // A request from a page of this server only: Host is our loopback address (no DNS rebinding),
 // and a POST's Origin, when sent, is this server (no commands from other sites' pages).
 bool same_origin(const httplib::Request& req, int port) {
-  const std::string p = std::to_string(port);
+  const std::string p = port == 80 ? "" : ":" + std::to_string(port);
   const std::string host = req.get_header_value("Host");
-  if (host != "127.0.0.1:" + p && host != "localhost:" + p) return false;
+  if (host != "127.0.0.1" + p && host != "localhost" + p) return false;
   if (req.method != "POST" || !req.has_header("Origin")) return true;
   const std::string origin = req.get_header_value("Origin");
-  return origin == "http://127.0.0.1:" + p || origin == "http://localhost:" + p;
+  return origin == "http://127.0.0.1" + p || origin == "http://localhost" + p;
 }
 
 std::string page_html() {
