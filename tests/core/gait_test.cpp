@@ -1,0 +1,134 @@
+// Tests of src/core/gait.cpp: the groups of creep, trot and pace (Table 2 of the paper, spec §5
+// rule 1), gait_by_name and validate().
+#include "pedgait/gait.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+#include <vector>
+
+namespace pedgait {
+namespace {
+
+constexpr int FL = static_cast<int>(LegId::FL), FR = static_cast<int>(LegId::FR),
+              HL = static_cast<int>(LegId::HL), HR = static_cast<int>(LegId::HR);
+
+// the legs of every group, as sets
+std::vector<std::set<int>> groups(const GaitSpec& g) {
+  std::vector<std::set<int>> out(g.group_count);
+  for (int i = 0; i < kLegCount; ++i) out.at(g.group_of_leg[i]).insert(i);
+  return out;
+}
+
+TEST(Gait, CreepReturnsOneLegAtATime) {
+  const GaitSpec g = creep_gait();
+  EXPECT_EQ(g.name, "creep");
+  EXPECT_EQ(g.group_count, 4);
+  // four groups of one leg each
+  for (const auto& s : groups(g)) EXPECT_EQ(s.size(), 1u);
+  // eqs. (8)-(13): every support leg is limited, always
+  EXPECT_EQ(g.limiter, LimiterPolicy::kEverySupportGroup);
+  EXPECT_NO_THROW(validate(g));
+}
+
+TEST(Gait, TrotPairsTheDiagonalLegs) {
+  // Table 2: A = {FL, HR}, B = {FR, HL}
+  const GaitSpec g = trot_gait();
+  EXPECT_EQ(g.name, "trot");
+  ASSERT_EQ(g.group_count, 2);
+  EXPECT_EQ(g.group_of_leg[FL], g.group_of_leg[HR]);
+  EXPECT_EQ(g.group_of_leg[FR], g.group_of_leg[HL]);
+  EXPECT_NE(g.group_of_leg[FL], g.group_of_leg[FR]);
+  const auto gs = groups(g);
+  EXPECT_EQ(gs[g.group_of_leg[FL]], (std::set<int>{FL, HR}));
+  EXPECT_EQ(gs[g.group_of_leg[FR]], (std::set<int>{FR, HL}));
+  // eqs. (18)-(21): limited only while a group returns
+  EXPECT_EQ(g.limiter, LimiterPolicy::kWhileReturning);
+  EXPECT_NO_THROW(validate(g));
+}
+
+TEST(Gait, PacePairsTheLegsOfOneSide) {
+  // Table 2: A = {FL, HL}, B = {FR, HR}
+  const GaitSpec g = pace_gait();
+  EXPECT_EQ(g.name, "pace");
+  ASSERT_EQ(g.group_count, 2);
+  const auto gs = groups(g);
+  EXPECT_EQ(gs[g.group_of_leg[FL]], (std::set<int>{FL, HL}));
+  EXPECT_EQ(gs[g.group_of_leg[FR]], (std::set<int>{FR, HR}));
+  EXPECT_NE(g.group_of_leg[FL], g.group_of_leg[FR]);
+  // the only difference between trot and pace is the grouping (spec §5 rule 1)
+  EXPECT_EQ(g.limiter, trot_gait().limiter);
+  EXPECT_NO_THROW(validate(g));
+}
+
+TEST(Gait, ByName) {
+  for (const char* name : {"creep", "trot", "pace"}) {
+    const auto g = gait_by_name(name);
+    ASSERT_TRUE(g.has_value()) << name;
+    EXPECT_EQ(g->name, name);
+  }
+  EXPECT_EQ(gait_by_name("trot")->group_of_leg, trot_gait().group_of_leg);
+  EXPECT_EQ(gait_by_name("pace")->group_of_leg, pace_gait().group_of_leg);
+  EXPECT_EQ(gait_by_name("creep")->group_of_leg, creep_gait().group_of_leg);
+  for (const char* name : {"", "Trot", "gallop", "trot ", "pac"}) {
+    EXPECT_FALSE(gait_by_name(name).has_value()) << "'" << name << "'";
+  }
+}
+
+TEST(Gait, ValidateAcceptsOtherPartitions) {
+  // three groups: {FL}, {FR}, {HL, HR}
+  GaitSpec g{"three", 3, {0, 1, 2, 2}, LimiterPolicy::kEverySupportGroup};
+  EXPECT_NO_THROW(validate(g));
+}
+
+struct BadGait {
+  const char* what;
+  GaitSpec gait;
+  const char* field;
+};
+
+class GaitValidateRejects : public ::testing::TestWithParam<BadGait> {};
+
+TEST_P(GaitValidateRejects, NamesTheField) {
+  try {
+    validate(GetParam().gait);
+    FAIL() << GetParam().what << ": accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), GetParam().field) << GetParam().what << ": " << e.what();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, GaitValidateRejects,
+                         ::testing::Values(
+                             // all four legs in one group would lift every leg at once
+                             BadGait{"one group",
+                                     {"x", 1, {0, 0, 0, 0}, LimiterPolicy::kWhileReturning},
+                                     "gait.group_count"},
+                             BadGait{"no groups",
+                                     {"x", 0, {0, 0, 0, 0}, LimiterPolicy::kWhileReturning},
+                                     "gait.group_count"},
+                             BadGait{"five groups",
+                                     {"x", 5, {0, 1, 2, 3}, LimiterPolicy::kWhileReturning},
+                                     "gait.group_count"},
+                             BadGait{"negative group",
+                                     {"x", 2, {0, 1, -1, 0}, LimiterPolicy::kWhileReturning},
+                                     "gait.group_of_leg.HL"},
+                             BadGait{"group past the count",
+                                     {"x", 2, {0, 1, 1, 2}, LimiterPolicy::kWhileReturning},
+                                     "gait.group_of_leg.HR"},
+                             BadGait{"empty group",
+                                     {"x", 2, {0, 0, 0, 0}, LimiterPolicy::kWhileReturning},
+                                     "gait.group_of_leg"},
+                             BadGait{"empty group among three",
+                                     {"x", 3, {0, 2, 0, 2}, LimiterPolicy::kEverySupportGroup},
+                                     "gait.group_of_leg"}),
+                         [](const ::testing::TestParamInfo<BadGait>& info) {
+                           std::string name;
+                           for (const char* c = info.param.what; *c; ++c)
+                             name += (*c == ' ') ? '_' : *c;
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace pedgait

@@ -1,0 +1,195 @@
+// Tests of src/core/robot.cpp: the Chariot III values (spec §1) and validate().
+#include "pedgait/robot.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cctype>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <numbers>
+#include <string>
+
+namespace pedgait {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+TEST(Chariot3, LegBasesAndSignsFollowSpecSection1) {
+  // bases (+-0.46, +-0.20): front-back 0.92, left-right 0.40; order FL, FR, HL, HR
+  const Robot r = chariot3();
+  const Vec2 bases[kLegCount] = {{0.46, 0.20}, {0.46, -0.20}, {-0.46, 0.20}, {-0.46, -0.20}};
+  const double lat[kLegCount] = {+1, -1, +1, -1}, end[kLegCount] = {+1, +1, -1, -1};
+  for (int i = 0; i < kLegCount; ++i) {
+    SCOPED_TRACE(kLegNames[i]);
+    EXPECT_DOUBLE_EQ(r.legs[i].base.x, bases[i].x);
+    EXPECT_DOUBLE_EQ(r.legs[i].base.y, bases[i].y);
+    EXPECT_EQ(r.legs[i].lateral_sign, lat[i]);
+    EXPECT_EQ(r.legs[i].end_sign, end[i]);
+    // workspace: radii 0.30 / 0.60, angles -20 .. 60 deg
+    EXPECT_DOUBLE_EQ(r.legs[i].workspace.inner_radius, 0.30);
+    EXPECT_DOUBLE_EQ(r.legs[i].workspace.outer_radius, 0.60);
+    EXPECT_DOUBLE_EQ(r.legs[i].workspace.angle_min, -20 * kDeg);
+    EXPECT_DOUBLE_EQ(r.legs[i].workspace.angle_max, 60 * kDeg);
+  }
+  EXPECT_EQ(std::string(kLegNames[0]) + kLegNames[1] + kLegNames[2] + kLegNames[3], "FLFRHLHR");
+}
+
+TEST(Chariot3, ScalarValuesFollowSpecSection1) {
+  const Robot r = chariot3();
+  EXPECT_EQ(r.name, "Chariot III");
+  EXPECT_DOUBLE_EQ(r.links.hip_offset, 0.08);
+  EXPECT_DOUBLE_EQ(r.links.thigh, 0.30);
+  EXPECT_DOUBLE_EQ(r.links.shank, 0.38);
+  EXPECT_DOUBLE_EQ(r.wheels.diameter, 0.6);
+  EXPECT_DOUBLE_EQ(r.wheels.tread, 0.58);
+  EXPECT_DOUBLE_EQ(r.ret.lift_height, 0.15);
+  EXPECT_DOUBLE_EQ(r.ret.lift_speed, 0.5);
+  EXPECT_DOUBLE_EQ(r.ret.swing_speed, 0.5);
+  EXPECT_DOUBLE_EQ(r.ret.place_speed, 0.5);
+  EXPECT_DOUBLE_EQ(r.ret.margin_time, 0.06);  // [convention] two cycles
+  EXPECT_DOUBLE_EQ(r.cycle_time, 0.030);
+  EXPECT_DOUBLE_EQ(r.hardware_cycle, 0.005);
+  EXPECT_DOUBLE_EQ(r.hip_height, 0.30);  // [convention] the wheel axle height
+  EXPECT_DOUBLE_EQ(r.mass, 65.0);
+  EXPECT_DOUBLE_EQ(r.actuators.hip_yaw_power, 40.0);
+  EXPECT_DOUBLE_EQ(r.actuators.hip_pitch_power, 60.0);
+  EXPECT_DOUBLE_EQ(r.actuators.knee_power, 60.0);
+  EXPECT_DOUBLE_EQ(r.actuators.wheel_power, 40.0);
+  // wheel contacts at (0, +-tread/2) = (0, +-0.29) (spec §1.1)
+  const auto w = r.wheel_contacts();
+  EXPECT_DOUBLE_EQ(w[0].x, 0.0);
+  EXPECT_DOUBLE_EQ(w[0].y, 0.29);
+  EXPECT_DOUBLE_EQ(w[1].x, 0.0);
+  EXPECT_DOUBLE_EQ(w[1].y, -0.29);
+}
+
+TEST(SymmetricLegs, PlacesTheBasesAtHalfTheDistances) {
+  SectorSpec w;
+  w.inner_radius = 0.2;
+  const auto legs = symmetric_legs(1.0, 0.5, w);
+  EXPECT_EQ(legs[0].base, (Vec2{0.5, 0.25}));
+  EXPECT_EQ(legs[1].base, (Vec2{0.5, -0.25}));
+  EXPECT_EQ(legs[2].base, (Vec2{-0.5, 0.25}));
+  EXPECT_EQ(legs[3].base, (Vec2{-0.5, -0.25}));
+  for (const LegSpec& l : legs) EXPECT_EQ(l.workspace.inner_radius, 0.2);
+}
+
+TEST(Validate, AcceptsChariot3) {
+  EXPECT_NO_THROW(validate(chariot3()));
+}
+
+struct BadValue {
+  const char* what;
+  std::function<void(Robot&)> change;
+  const char* field;  // the field the ConfigError must name
+};
+
+class ValidateRejects : public ::testing::TestWithParam<BadValue> {};
+
+TEST_P(ValidateRejects, NamesTheField) {
+  Robot r = chariot3();
+  GetParam().change(r);
+  try {
+    validate(r);
+    FAIL() << GetParam().what << ": accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), GetParam().field) << GetParam().what << ": " << e.what();
+    // the message starts with the field
+    EXPECT_EQ(std::string(e.what()).rfind(GetParam().field, 0), 0u) << e.what();
+  }
+}
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+INSTANTIATE_TEST_SUITE_P(
+    Table, ValidateRejects,
+    ::testing::Values(
+        BadValue{"inner radius == outer", [](Robot& r) { r.legs[0].workspace.inner_radius = 0.60; },
+                 "legs.FL.workspace.outer_radius"},
+        BadValue{"inner radius > outer (HR)",
+                 [](Robot& r) { r.legs[3].workspace.inner_radius = 0.70; },
+                 "legs.HR.workspace.outer_radius"},
+        BadValue{"negative inner radius", [](Robot& r) { r.legs[1].workspace.inner_radius = -0.1; },
+                 "legs.FR.workspace.inner_radius"},
+        BadValue{"empty angle range",
+                 [](Robot& r) { r.legs[2].workspace.angle_max = r.legs[2].workspace.angle_min; },
+                 "legs.HL.workspace.angle_max"},
+        BadValue{"reversed angle range",
+                 [](Robot& r) {
+                   r.legs[0].workspace.angle_min = 60 * kDeg;
+                   r.legs[0].workspace.angle_max = -20 * kDeg;
+                 },
+                 "legs.FL.workspace.angle_max"},
+        BadValue{"zero swing speed", [](Robot& r) { r.ret.swing_speed = 0; }, "return.swing_speed"},
+        BadValue{"negative lift speed", [](Robot& r) { r.ret.lift_speed = -0.5; },
+                 "return.lift_speed"},
+        BadValue{"zero place speed", [](Robot& r) { r.ret.place_speed = 0; }, "return.place_speed"},
+        BadValue{"NaN max speed", [](Robot& r) { r.max_speed = kNaN; }, "limits.max_speed"},
+        BadValue{"zero max yaw rate", [](Robot& r) { r.max_yaw_rate = 0; }, "limits.max_yaw_rate"},
+        BadValue{"zero cycle time", [](Robot& r) { r.cycle_time = 0; }, "cycle_time"},
+        BadValue{"hardware cycle longer than the gait cycle",
+                 [](Robot& r) { r.hardware_cycle = 0.05; }, "hardware_cycle"},
+        BadValue{"negative margin time", [](Robot& r) { r.ret.margin_time = -0.01; },
+                 "return.margin_time"},
+        BadValue{"lift height above the hip", [](Robot& r) { r.ret.lift_height = 0.35; },
+                 "return.lift_height"},
+        BadValue{"zero thigh", [](Robot& r) { r.links.thigh = 0; }, "links.thigh"},
+        BadValue{"zero tread", [](Robot& r) { r.wheels.tread = 0; }, "wheels.tread"},
+        BadValue{"zero mass", [](Robot& r) { r.mass = 0; }, "mass"},
+        BadValue{"infinite base", [](Robot& r) { r.legs[1].base.x = INFINITY; }, "legs.FR.base"},
+        BadValue{"lateral sign 0", [](Robot& r) { r.legs[2].lateral_sign = 0; },
+                 "legs.HL.lateral_sign"},
+        BadValue{"joint limits min > max",
+                 [](Robot& r) { r.joint_limits.min[2] = r.joint_limits.max[2] + 0.1; },
+                 "joint_limits.knee"},
+        // FL's base moved onto FR's, facing the same way as FR: the two sectors coincide
+        BadValue{"overlapping legs: FL onto FR", [](Robot& r) { r.legs[0] = r.legs[1]; },
+                 "legs.FL.workspace"},
+        // FL's hip moved back to (-0.20, 0.20): its phi = -20 deg corner at r = 0.6,
+        // (-0.405, 0.764), lies inside HL's sector (r = 0.567, phi = -5.6 deg about HL's hip)
+        BadValue{"overlapping legs: FL next to HL",
+                 [](Robot& r) {
+                   r.legs[0].base = {-0.20, 0.20};
+                 },
+                 "legs.FL.workspace"},
+        // shank 0.20: thigh + shank = 0.50 < the reach to the outer radius,
+        // sqrt((0.60 - 0.08)^2 + 0.30^2) = 0.600
+        BadValue{"unreachable workspace: short shank", [](Robot& r) { r.links.shank = 0.20; },
+                 "legs.FL.workspace"},
+        // hip-yaw limit +-10 deg: the sector's phi = 60 deg edge is beyond it
+        BadValue{"unreachable workspace: hip yaw limit",
+                 [](Robot& r) {
+                   r.joint_limits.min[0] = -10 * kDeg;
+                   r.joint_limits.max[0] = 10 * kDeg;
+                 },
+                 "legs.FL.workspace"}),
+    [](const ::testing::TestParamInfo<BadValue>& info) {
+      std::string name;
+      for (const char* c = info.param.what; *c; ++c) {
+        name += std::isalnum(static_cast<unsigned char>(*c)) ? *c : '_';
+      }
+      return name;
+    });
+
+TEST(Validate, MovingFLsHipOntoFRsKeepingItsOwnOrientationIsNoOverlap) {
+  // FL at (0.46, -0.20) still opens toward +y (lateral sign +1): directions 30..110 deg from +x,
+  // while FR opens toward -y (-110..-30 deg); they share only the hip point, which neither
+  // sector contains (r >= 0.30). So validate() must not report an overlap.
+  Robot r = chariot3();
+  r.legs[0].base = {0.46, -0.20};
+  EXPECT_NO_THROW(validate(r));
+}
+
+TEST(Validate, AcceptsAnotherConsistentRobot) {
+  // a larger, slower robot: everything positive, legs apart, workspace reachable
+  Robot r = chariot3();
+  r.name = "big";
+  r.legs = symmetric_legs(1.2, 0.5, SectorSpec{});
+  r.ret.swing_speed = 0.2;
+  r.cycle_time = 0.05;
+  EXPECT_NO_THROW(validate(r));
+}
+
+}  // namespace
+}  // namespace pedgait

@@ -1,0 +1,294 @@
+// Tests of src/core/robot_yaml.cpp: robots/chariot3.yaml, and errors naming file, line and field.
+#include "pedgait/robot_yaml.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+
+#include "pedgait/robot.hpp"
+
+namespace pedgait {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// a fresh directory for the files of one test
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = fs::temp_directory_path() / ("pedgait_robot_yaml_test_" + std::string(info->name()) +
+                                         "_" + std::to_string(::getpid()));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  std::string write(const std::string& name, const std::string& text) const {
+    const fs::path p = path_ / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p.string();
+  }
+
+ private:
+  fs::path path_;
+};
+
+// loads the file and returns the InputError it must throw
+InputError load_error(const std::string& path) {
+  try {
+    load_robot_yaml(path);
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << path << " was accepted";
+  return InputError("", -1, "", "");
+}
+
+void expect_error(const std::string& path, int line, const std::string& field) {
+  const InputError e = load_error(path);
+  EXPECT_EQ(e.file(), path);
+  EXPECT_EQ(e.line(), line) << e.what();
+  EXPECT_EQ(e.field(), field) << e.what();
+  // "FILE:LINE: FIELD: what is wrong"
+  const std::string prefix = path + ":" + std::to_string(line) + ": " + field + ": ";
+  EXPECT_EQ(std::string(e.what()).rfind(prefix, 0), 0u) << e.what();
+}
+
+TEST(RobotYaml, ShippedChariot3EqualsTheBuiltInRobotFieldByField) {
+  const Robot a = load_robot_yaml(std::string(PEDGAIT_SOURCE_DIR) + "/robots/chariot3.yaml");
+  const Robot b = chariot3();
+  EXPECT_EQ(a.name, b.name);
+  for (int i = 0; i < kLegCount; ++i) {
+    SCOPED_TRACE(kLegNames[i]);
+    EXPECT_DOUBLE_EQ(a.legs[i].base.x, b.legs[i].base.x);
+    EXPECT_DOUBLE_EQ(a.legs[i].base.y, b.legs[i].base.y);
+    EXPECT_EQ(a.legs[i].lateral_sign, b.legs[i].lateral_sign);
+    EXPECT_EQ(a.legs[i].end_sign, b.legs[i].end_sign);
+    EXPECT_DOUBLE_EQ(a.legs[i].workspace.inner_radius, b.legs[i].workspace.inner_radius);
+    EXPECT_DOUBLE_EQ(a.legs[i].workspace.outer_radius, b.legs[i].workspace.outer_radius);
+    // degrees in the file, radians in the model
+    EXPECT_DOUBLE_EQ(a.legs[i].workspace.angle_min, b.legs[i].workspace.angle_min);
+    EXPECT_DOUBLE_EQ(a.legs[i].workspace.angle_max, b.legs[i].workspace.angle_max);
+  }
+  EXPECT_DOUBLE_EQ(a.links.hip_offset, b.links.hip_offset);
+  EXPECT_DOUBLE_EQ(a.links.thigh, b.links.thigh);
+  EXPECT_DOUBLE_EQ(a.links.shank, b.links.shank);
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_DOUBLE_EQ(a.joint_limits.min[j], b.joint_limits.min[j]) << j;
+    EXPECT_DOUBLE_EQ(a.joint_limits.max[j], b.joint_limits.max[j]) << j;
+  }
+  EXPECT_DOUBLE_EQ(a.wheels.diameter, b.wheels.diameter);
+  EXPECT_DOUBLE_EQ(a.wheels.tread, b.wheels.tread);
+  EXPECT_DOUBLE_EQ(a.ret.lift_height, b.ret.lift_height);
+  EXPECT_DOUBLE_EQ(a.ret.lift_speed, b.ret.lift_speed);
+  EXPECT_DOUBLE_EQ(a.ret.swing_speed, b.ret.swing_speed);
+  EXPECT_DOUBLE_EQ(a.ret.place_speed, b.ret.place_speed);
+  EXPECT_DOUBLE_EQ(a.ret.margin_time, b.ret.margin_time);
+  EXPECT_DOUBLE_EQ(a.actuators.hip_yaw_power, b.actuators.hip_yaw_power);
+  EXPECT_DOUBLE_EQ(a.actuators.hip_pitch_power, b.actuators.hip_pitch_power);
+  EXPECT_DOUBLE_EQ(a.actuators.knee_power, b.actuators.knee_power);
+  EXPECT_DOUBLE_EQ(a.actuators.wheel_power, b.actuators.wheel_power);
+  EXPECT_DOUBLE_EQ(a.hip_height, b.hip_height);
+  EXPECT_DOUBLE_EQ(a.cycle_time, b.cycle_time);
+  EXPECT_DOUBLE_EQ(a.hardware_cycle, b.hardware_cycle);
+  EXPECT_DOUBLE_EQ(a.max_speed, b.max_speed);
+  EXPECT_DOUBLE_EQ(a.max_yaw_rate, b.max_yaw_rate);
+  EXPECT_DOUBLE_EQ(a.mass, b.mass);
+  EXPECT_DOUBLE_EQ(a.center_of_mass.x, b.center_of_mass.x);
+  EXPECT_DOUBLE_EQ(a.center_of_mass.y, b.center_of_mass.y);
+}
+
+TEST(RobotYaml, ValuesAreReadInTheirUnits) {
+  const Robot r = parse_robot_yaml(
+      "name: test\n"
+      "mass: 70\n"
+      "center_of_mass: [0.01, -0.02]\n"
+      "links: {shank: 0.40}\n"
+      "joint_limits_deg: {hip_yaw: [-100, 100]}\n"
+      "leg_bases: {front_back: 1.0, left_right: 0.5}\n"
+      "workspace: {angle_min_deg: -10, angle_max_deg: 50}\n"
+      "return: {swing_speed: 0.4}\n",
+      "inline.yaml");
+  EXPECT_EQ(r.name, "test");
+  EXPECT_DOUBLE_EQ(r.mass, 70);
+  EXPECT_DOUBLE_EQ(r.center_of_mass.x, 0.01);
+  EXPECT_DOUBLE_EQ(r.center_of_mass.y, -0.02);
+  EXPECT_DOUBLE_EQ(r.links.shank, 0.40);
+  EXPECT_DOUBLE_EQ(r.joint_limits.min[0], -100 * kDeg);
+  EXPECT_DOUBLE_EQ(r.joint_limits.max[0], 100 * kDeg);
+  // bases at half the distances
+  EXPECT_DOUBLE_EQ(r.legs[0].base.x, 0.5);
+  EXPECT_DOUBLE_EQ(r.legs[3].base.y, -0.25);
+  for (const LegSpec& leg : r.legs) {
+    EXPECT_DOUBLE_EQ(leg.workspace.angle_min, -10 * kDeg);
+    EXPECT_DOUBLE_EQ(leg.workspace.angle_max, 50 * kDeg);
+  }
+  EXPECT_DOUBLE_EQ(r.ret.swing_speed, 0.4);
+}
+
+TEST(RobotYaml, PerLegOverride) {
+  TempDir dir;
+  const std::string path = dir.write("legs.yaml",
+                                     "name: override\n"
+                                     "legs:\n"
+                                     "  FL:\n"
+                                     "    base: [0.50, 0.22]\n"
+                                     "    workspace: {inner_radius: 0.25}\n");
+  const Robot r = load_robot_yaml(path);
+  EXPECT_DOUBLE_EQ(r.legs[0].base.x, 0.50);
+  EXPECT_DOUBLE_EQ(r.legs[0].base.y, 0.22);
+  EXPECT_DOUBLE_EQ(r.legs[0].workspace.inner_radius, 0.25);
+  EXPECT_DOUBLE_EQ(r.legs[0].workspace.outer_radius, 0.60);
+  // the other legs keep the shared layout
+  EXPECT_DOUBLE_EQ(r.legs[1].base.x, 0.46);
+  EXPECT_DOUBLE_EQ(r.legs[1].base.y, -0.20);
+  EXPECT_DOUBLE_EQ(r.legs[1].workspace.inner_radius, 0.30);
+  EXPECT_EQ(r.legs[0].lateral_sign, 1);
+  EXPECT_EQ(r.legs[1].lateral_sign, -1);
+}
+
+TEST(RobotYamlErrors, UnknownKey) {
+  TempDir dir;
+  expect_error(dir.write("a.yaml",
+                         "name: test\n"
+                         "mass: 60\n"
+                         "wheels:\n"
+                         "  diameter: 0.6\n"
+                         "  treads: 0.58\n"),
+               5, "wheels.treads");
+  expect_error(dir.write("b.yaml",
+                         "name: test\n"
+                         "cycletime: 0.03\n"),
+               2, "cycletime");
+}
+
+TEST(RobotYamlErrors, UnknownKeyInAPerLegOverride) {
+  TempDir dir;
+  expect_error(dir.write("a.yaml",
+                         "legs:\n"
+                         "  FL:\n"
+                         "    bse: [0.5, 0.2]\n"),
+               3, "legs.FL.bse");
+  expect_error(dir.write("b.yaml",
+                         "legs:\n"
+                         "  FM: {base: [0.5, 0.2]}\n"),
+               2, "legs.FM");
+}
+
+TEST(RobotYamlErrors, NotANumber) {
+  TempDir dir;
+  expect_error(dir.write("a.yaml",
+                         "name: test\n"
+                         "mass: heavy\n"),
+               2, "mass");
+  expect_error(dir.write("b.yaml",
+                         "# comment\n"
+                         "return:\n"
+                         "  lift_height: 0.15\n"
+                         "  swing_speed: fast\n"),
+               4, "return.swing_speed");
+  expect_error(dir.write("c.yaml", "center_of_mass: [0.0, abc]\n"), 1, "center_of_mass");
+}
+
+TEST(RobotYamlErrors, InnerRadiusNotBelowOuterCarriesTheLineOfTheRadiusKey) {
+  TempDir dir;
+  // both radii in the file: the error names one of them and carries that key's line
+  const std::string both = dir.write("both.yaml",
+                                     "name: test\n"             // 1
+                                     "workspace:\n"             // 2
+                                     "  angle_min_deg: -20\n"   // 3
+                                     "  inner_radius: 0.7\n"    // 4
+                                     "  outer_radius: 0.6\n");  // 5
+  const InputError e = load_error(both);
+  EXPECT_EQ(e.file(), both);
+  const std::string f = e.field();
+  const bool inner = f.size() >= 12 && f.compare(f.size() - 12, 12, "inner_radius") == 0;
+  const bool outer = f.size() >= 12 && f.compare(f.size() - 12, 12, "outer_radius") == 0;
+  ASSERT_TRUE(inner || outer) << e.what();
+  EXPECT_EQ(e.line(), inner ? 4 : 5) << e.what();
+}
+
+TEST(RobotYamlErrors, InnerRadiusAboveTheDefaultOuterCarriesTheLineOfInnerRadius) {
+  // only inner_radius is in the file (0.7 > the default outer radius 0.6): the only key that can
+  // be at fault is inner_radius on line 4, so the error must point there
+  TempDir dir;
+  const std::string path = dir.write("inner.yaml",
+                                     "name: test\n"             // 1
+                                     "workspace:\n"             // 2
+                                     "  angle_min_deg: -20\n"   // 3
+                                     "  inner_radius: 0.7\n");  // 4
+  const InputError e = load_error(path);
+  EXPECT_EQ(e.line(), 4) << e.what();
+  EXPECT_NE(e.field().find("radius"), std::string::npos) << e.what();
+}
+
+TEST(RobotYamlErrors, PerLegOverrideThatBreaksTheWorkspace) {
+  TempDir dir;
+  // HR's own outer radius 0.25 below the shared inner radius 0.30: line 7, HR's field
+  expect_error(dir.write("a.yaml",
+                         "workspace:\n"                  // 1
+                         "  inner_radius: 0.30\n"        // 2
+                         "  outer_radius: 0.60\n"        // 3
+                         "legs:\n"                       // 4
+                         "  HR:\n"                       // 5
+                         "    workspace:\n"              // 6
+                         "      outer_radius: 0.25\n"),  // 7
+               7, "legs.HR.workspace.outer_radius");
+  // FR's own inner radius 0.65 above the shared outer radius 0.60: the field is FR's, the line
+  // that of one of the two radius keys in play (2 or 6)
+  const std::string b = dir.write("b.yaml",
+                                  "workspace:\n"                  // 1
+                                  "  outer_radius: 0.60\n"        // 2
+                                  "legs:\n"                       // 3
+                                  "  FR:\n"                       // 4
+                                  "    workspace:\n"              // 5
+                                  "      inner_radius: 0.65\n");  // 6
+  const InputError e = load_error(b);
+  EXPECT_EQ(e.field().rfind("legs.FR.workspace.", 0), 0u) << e.what();
+  EXPECT_TRUE(e.line() == 2 || e.line() == 6) << e.what();
+}
+
+TEST(RobotYamlErrors, ValidationErrorsCarryTheLineOfTheKey) {
+  TempDir dir;
+  expect_error(dir.write("a.yaml",
+                         "name: test\n"
+                         "hip_height: 0.30\n"
+                         "cycle_time: 0\n"),
+               3, "cycle_time");
+  expect_error(dir.write("b.yaml",
+                         "return:\n"
+                         "  lift_speed: 0.5\n"
+                         "  place_speed: -1\n"),
+               3, "return.place_speed");
+  // a lift height above the hip: the error names the lift height, on its line
+  expect_error(dir.write("c.yaml",
+                         "hip_height: 0.30\n"
+                         "return:\n"
+                         "  lift_height: 0.40\n"),
+               3, "return.lift_height");
+}
+
+TEST(RobotYamlErrors, MissingFileAndBrokenYaml) {
+  TempDir dir;
+  const std::string missing = (fs::temp_directory_path() / "pedgait_no_such_robot.yaml").string();
+  const InputError e = load_error(missing);
+  EXPECT_EQ(e.file(), missing);
+  EXPECT_EQ(e.line(), 0);
+  // an unclosed flow sequence on line 2
+  const InputError y = load_error(dir.write("broken.yaml",
+                                            "name: test\n"
+                                            "center_of_mass: [0.0, 0.0\n"));
+  EXPECT_GE(y.line(), 2) << y.what();
+  EXPECT_NE(std::string(y.what()).find("broken.yaml"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace pedgait
