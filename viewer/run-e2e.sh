@@ -8,7 +8,6 @@
 # tests run; without it the replay uses the fixture (tests/make-fixture.mjs) and those are skipped.
 # Screenshots go to viewer/test-artifacts/.
 set -euo pipefail
-cd "$(dirname "$0")"
 
 chromium_bin="${CHROMIUM:-/usr/bin/chromium}"
 if [[ ! -x "$chromium_bin" ]]; then
@@ -25,6 +24,7 @@ if [[ -n "${PEDGAIT_BIN:-}" ]]; then
 else
   echo "run-e2e.sh: PEDGAIT_BIN not set: replay tests use the fixture, serve/view tests are skipped"
 fi
+cd "$(dirname "$0")"
 
 npm ci --no-audit --no-fund
 npm run build
