@@ -14,17 +14,18 @@
 namespace pedgait::baselines {
 
 // Default parameters, chosen by the sweep of docs/baselines.md (`pedgait bench-gaits --sweep`).
-inline constexpr double kSimpleTrotPeriod = 3.6;   // [s]
-inline constexpr double kFixedPeriodStance = 1.8;  // [s]
-inline constexpr double kFixedPeriodSwing = 1.8;   // [s]
+inline constexpr double kSimpleTrotPeriod = 2.8;   // [s]
+inline constexpr double kFixedPeriodStance = 1.5;  // [s]
+inline constexpr double kFixedPeriodSwing = 1.5;   // [s]
 
 struct ClockTrotConfig {
   Robot robot;
   std::string name = "fixed-period";
   // each diagonal pair (A = {FL, HR}, B = {FR, HL}) lifts once per period T = stance + swing;
   // B half a period after A; both are rounded to whole planner cycles (T to an even number)
-  double stance_time = 1.8;   // T_st: touchdown to lift-off [s]
-  double swing_time = 1.8;    // T_sw: lift-off to touchdown [s]; T_up + T_down <= T_sw <= T_st
+  double stance_time = kFixedPeriodStance;  // T_st: touchdown to lift-off [s]
+  double swing_time =
+      kFixedPeriodSwing;      // T_sw: lift-off to touchdown [s]; T_up + T_down <= T_sw <= T_st
   double max_speed = 0.3;     // static cap on |v| [m/s]
   double max_yaw_rate = 0.3;  // static cap on |w| [rad/s]
   // true: the landing point follows the command every cycle (fixed-period); false: it is fixed

@@ -13,7 +13,7 @@
 namespace pedgait::baselines {
 
 // Default stride, chosen by the sweep of docs/baselines.md (`pedgait bench-gaits --sweep`).
-inline constexpr double kIntermittentStride = 0.5;  // [m]
+inline constexpr double kIntermittentStride = 0.45;  // [m]
 
 struct IntermittentTrotConfig {
   Robot robot;
