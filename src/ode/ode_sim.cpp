@@ -83,8 +83,8 @@ OdeSimulator::OdeSimulator(GaitPlanner& planner, const OdeOptions& options)
   }
   const ChassisState c = world_->chassis();
   for (int i = 0; i < kLegCount; ++i) {
-    ground_[i] = world_->foot_centre(i).z - spec_.foot_radius;
-    commanded_[i].z = ground_[i] - c.origin.z;
+    ground_[i] = level_height(i);
+    commanded_[i].z = height_rule(i, Phase::kSupport, 0.0);
   }
   for (int s = 0; s < 2; ++s) wheel_target_[s] = world_->wheel_angle(s);
   last_raw_yaw_ = c.yaw;
@@ -94,16 +94,24 @@ OdeSimulator::OdeSimulator(GaitPlanner& planner, const OdeOptions& options)
 
 OdeSimulator::~OdeSimulator() = default;
 
+// Height above the body frame's origin, in the level frame, of a leg's measured foot point:
+// the world's up direction in chassis axes dotted with the point (B).
+double OdeSimulator::level_height(int leg) const {
+  const Vec3 p = foot_point(robot_, options_.model, leg, world_->joint_angles(leg));
+  const Vec3 up = world_->chassis().up;
+  return up.x * p.x + up.y * p.y + up.z * p.z;
+}
+
 // Height of a leg's set-point (B) for the planner's foot height planner_z [m]:
-// - support: on the ground found at touchdown (kept in the world, so that a tilted chassis is
-//   pushed back level), pressed by stance_press;
+// - support: the level-frame height of the ground found at touchdown, set in B (so that a
+//   tilted chassis is pushed back upright), pressed by stance_press;
 // - lifting: from the support height, blended into the planner's rectangle by the lift height;
 // - placing after a sensed contact: held at the height of the contact;
 // - else the planner's height.
-double OdeSimulator::height_rule(int leg, Phase phase, double planner_z, double origin_z) const {
+double OdeSimulator::height_rule(int leg, Phase phase, double planner_z) const {
   switch (phase) {
     case Phase::kSupport:
-      return ground_[leg] - origin_z - options_.stance_press;
+      return ground_[leg] - options_.stance_press;
     case Phase::kLifting:
       return planner_z + lift_base_[leg] * (1 - std::min(1.0, planner_z / robot_.ret.lift_height));
     case Phase::kPlacing:
@@ -124,18 +132,17 @@ const CycleRecord& OdeSimulator::step(Twist u) {
   const PlannerOutput& out = record_.out;
 
   // phase changes: a touchdown fixes the ground under the foot, a lift its starting height
-  const double origin_z = world_->chassis().origin.z;
   std::array<double, kLegCount> offset{};
   for (int i = 0; i < kLegCount; ++i) {
     const Phase now = out.legs[i].phase;
     if (now == Phase::kSupport && phase_[i] != Phase::kSupport) {
-      ground_[i] = touched_[i] ? touch_ground_[i] : world_->foot_centre(i).z - spec_.foot_radius;
+      ground_[i] = touched_[i] ? touch_ground_[i] : level_height(i);
     }
     if (now != Phase::kSupport && phase_[i] == Phase::kSupport) lift_base_[i] = commanded_[i].z;
     if (now != Phase::kPlacing) touched_[i] = false;
     phase_[i] = now;
     // the set-point starts where the last cycle left it: the rule's jump is faded out
-    offset[i] = commanded_[i].z - height_rule(i, now, planned_foot_[i].z, origin_z);
+    offset[i] = commanded_[i].z - height_rule(i, now, planned_foot_[i].z);
   }
 
   // wheels: v -+ w tread/2 over the wheel radius
@@ -151,10 +158,9 @@ const CycleRecord& OdeSimulator::step(Twist u) {
   std::array<double, kLegCount> force_sum{};
   for (int k = 1; k <= hardware_cycles_; ++k) {
     const double f = static_cast<double>(k) / hardware_cycles_;
-    const double oz = world_->chassis().origin.z;
     for (int i = 0; i < kLegCount; ++i) {
       Vec3 p = lerp(planned_foot_[i], out.legs[i].foot, f);
-      p.z = height_rule(i, phase_[i], p.z, oz) + offset[i] * (1 - f);
+      p.z = height_rule(i, phase_[i], p.z) + offset[i] * (1 - f);
       commanded_[i] = p;
       q_next[i] = foot_joint_angles(robot_, options_.model, i, p);
       for (int j = 0; j < 3; ++j) qd[i][j] = (q_next[i][j] - q_set_[i][j]) / hw_dt;
@@ -182,7 +188,7 @@ const CycleRecord& OdeSimulator::step(Twist u) {
       if (phase_[i] == Phase::kPlacing && !touched_[i] && force_[i] > options_.contact_threshold) {
         touched_[i] = true;
         touch_height_[i] = foot_point(robot_, options_.model, i, world_->joint_angles(i)).z;
-        touch_ground_[i] = world_->foot_centre(i).z - spec_.foot_radius;
+        touch_ground_[i] = level_height(i);
       }
     }
   }

@@ -10,7 +10,7 @@ namespace pedgait::ode {
 TerrainKind terrain_kind(const std::string& name) {
   if (name == "flat") return TerrainKind::kFlat;
   if (name == "rough") return TerrainKind::kRough;
-  throw std::invalid_argument("terrain: unknown kind '" + name + "' (flat or rough)");
+  throw std::invalid_argument("--terrain: unknown terrain '" + name + "' (flat or rough)");
 }
 
 namespace {
@@ -35,7 +35,7 @@ TerrainShape::TerrainShape(const TerrainOptions& options) : options_(options) {
   if (!(options.extent > 0) || !(options.sample_spacing > 0) || !(options.bump_spacing > 0) ||
       !(options.bump_radius >= 0) || !(options.bump_height >= 0) ||
       !std::isfinite(options.bump_height)) {
-    throw std::invalid_argument("terrain: sizes must be positive and finite");
+    throw std::invalid_argument("terrain: sizes and the bump height must be finite and >= 0");
   }
   if (options.kind != TerrainKind::kRough) return;
   cells_ = static_cast<int>(std::ceil(options.extent / options.bump_spacing));

@@ -82,6 +82,8 @@ struct OdeWorld::Impl {
 
   void build_ground();
   void build_robot();
+  bool wheel_contact(int side, dContactGeom& contact) const;
+  void add_contact(const dContactGeom& found, int sensor, int& count);
   void collide(int& count);
 };
 
@@ -182,26 +184,78 @@ void OdeWorld::Impl::build_robot() {
   }
 }
 
-// contacts of the robot's geoms with the ground, in a fixed order (deterministic)
+// The deepest point of a wheel's rim below the ground, as one contact (a thin tyre): the lower
+// rim sampled every 4 degrees up to 72 degrees from the bottom, against the terrain's analytic
+// height (ODE's cylinder-height field collider loses contacts on bumps).
+bool OdeWorld::Impl::wheel_contact(int side, dContactGeom& contact) const {
+  const Vec3 c = to_vec3(dBodyGetPosition(wheels[side]));
+  dVector3 a;
+  dJointGetHingeAxis(axles[side], a);
+  const Vec3 axis{a[0], a[1], a[2]};
+  // "down" in the wheel's plane, and forward along it
+  Vec3 down = Vec3{0, 0, -1} - axis * (-axis.z);
+  const double len = norm3(down);
+  if (len < 1e-6) return false;  // wheel lying flat
+  down = down * (1 / len);
+  const Vec3 forward = cross3(down, axis);
+  const double r = spec.wheels[side].radius;
+  double deepest = 0;
+  Vec3 at{};
+  for (int k = -18; k <= 18; ++k) {
+    const double th = k * std::numbers::pi / 45;
+    const Vec3 p = c + (down * std::cos(th) + forward * std::sin(th)) * r;
+    const double depth = shape.height(p.x, p.y) - p.z;
+    if (depth > deepest) {
+      deepest = depth;
+      at = p;
+    }
+  }
+  if (deepest <= 0) return false;
+  // the terrain's normal by central differences
+  const double e = 1e-3;
+  const double gx = (shape.height(at.x + e, at.y) - shape.height(at.x - e, at.y)) / (2 * e);
+  const double gy = (shape.height(at.x, at.y + e) - shape.height(at.x, at.y - e)) / (2 * e);
+  const Vec3 n = Vec3{-gx, -gy, 1} * (1 / std::sqrt(gx * gx + gy * gy + 1));
+  contact = dContactGeom{};
+  contact.pos[0] = at.x;
+  contact.pos[1] = at.y;
+  contact.pos[2] = at.z;
+  contact.normal[0] = n.x;
+  contact.normal[1] = n.y;
+  contact.normal[2] = n.z;
+  contact.depth = deepest * n.z;
+  contact.g1 = geoms[kLegCount + side];
+  return true;
+}
+
+void OdeWorld::Impl::add_contact(const dContactGeom& found, int sensor, int& count) {
+  if (count >= kMaxContacts) return;
+  dContact c{};
+  c.surface = surface;
+  c.geom = found;
+  dJointID j = dJointCreateContact(world, contacts, &c);
+  dJointAttach(j, dGeomGetBody(geoms[sensor]), nullptr);
+  dJointSetFeedback(j, &feedback[count]);
+  owner[count] = sensor;
+  ++count;
+}
+
+// contacts of the robot with the ground, in a fixed order (deterministic)
 void OdeWorld::Impl::collide(int& count) {
   count = 0;
   std::array<dContactGeom, kContactsPerGeom> found{};
   const double half = shape.options().extent / 2 - 0.5;
   for (int g = 0; g < kSensors; ++g) {
+    if (g == kLegCount || g == kLegCount + 1) {
+      dContactGeom wheel{};
+      if (wheel_contact(g - kLegCount, wheel)) add_contact(wheel, g, count);
+      continue;
+    }
     const dReal* p = dGeomGetPosition(geoms[g]);
     const bool on_field = field && std::abs(p[0]) < half && std::abs(p[1]) < half;
     const int n = dCollide(geoms[g], on_field ? field : plane, kContactsPerGeom, found.data(),
                            sizeof(dContactGeom));
-    for (int k = 0; k < n && count < kMaxContacts; ++k) {
-      dContact c{};
-      c.surface = surface;
-      c.geom = found[k];
-      dJointID j = dJointCreateContact(world, contacts, &c);
-      dJointAttach(j, dGeomGetBody(geoms[g]), nullptr);
-      dJointSetFeedback(j, &feedback[count]);
-      owner[count] = g;
-      ++count;
-    }
+    for (int k = 0; k < n; ++k) add_contact(found[k], g, count);
   }
 }
 
@@ -322,6 +376,7 @@ ChassisState OdeWorld::chassis() const {
   s.yaw = std::atan2(r[4], r[0]);
   s.pitch = std::asin(std::clamp(-r[8], -1.0, 1.0));
   s.roll = std::atan2(r[9], r[10]);
+  s.up = {r[8], r[9], r[10]};
   return s;
 }
 

@@ -62,7 +62,8 @@ class OdeSimulator {
   static const std::vector<std::string>& extra_columns();
 
  private:
-  double height_rule(int leg, Phase phase, double planner_z, double origin_z) const;
+  double height_rule(int leg, Phase phase, double planner_z) const;
+  double level_height(int leg) const;
   void measure(Pose2& pose);
   void write_record(Twist u);
 
@@ -86,11 +87,13 @@ class OdeSimulator {
   std::array<JointAngles, kLegCount> q_set_{};    // joint set-point [rad]
   std::array<bool, kLegCount> touched_{};         // contact sensed while placing
   std::array<double, kLegCount> touch_height_{};  // foot height at that contact, B [m]
-  std::array<double, kLegCount> touch_ground_{};  // and the foot point's world z there [m]
-  std::array<double, kLegCount> ground_{};        // world z of the ground under a support foot
-  std::array<double, kLegCount> lift_base_{};     // set-point height when the leg lifted, B [m]
-  std::array<double, kLegCount> force_{};         // mean ground reaction, last hardware cycle [N]
-  std::array<double, 2> wheel_target_{};          // integrated wheel command [rad]
+  std::array<double, kLegCount> touch_ground_{};  // and its height in the level frame [m]
+  // ground under a support foot: height in the level frame (B turned upright about its
+  // origin: roll and pitch removed) [m]
+  std::array<double, kLegCount> ground_{};
+  std::array<double, kLegCount> lift_base_{};  // set-point height when the leg lifted, B [m]
+  std::array<double, kLegCount> force_{};      // mean ground reaction, last hardware cycle [N]
+  std::array<double, 2> wheel_target_{};       // integrated wheel command [rad]
 };
 
 // Runs a scenario from t = 0 to its duration in the physics simulation, one record per cycle;

@@ -33,6 +33,7 @@ struct ChassisState {
   double pitch = 0;  // [rad], about body y, positive nose down
   double yaw = 0;    // [rad] in (-pi, pi]
   Vec3 velocity;     // of the axle midpoint [m/s]
+  Vec3 up;           // the world's up direction in chassis axes (unit)
 };
 
 class OdeWorld {

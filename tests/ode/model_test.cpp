@@ -1,0 +1,193 @@
+// Tests of src/ode/model.cpp: masses, joint placement and axes, limits and torque bounds taken
+// from the robot (also from a robot YAML).
+#include "pedgait/sim_ode/model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "pedgait/robot_yaml.hpp"
+#include "pedgait/workspace.hpp"
+
+namespace pedgait::ode {
+namespace {
+
+double distance(Vec3 a, Vec3 b) {
+  return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) +
+                   (a.z - b.z) * (a.z - b.z));
+}
+
+// p rotated by angle about the axis through anchor (Rodrigues)
+Vec3 rotate_about(Vec3 p, Vec3 anchor, Vec3 axis, double angle) {
+  const Vec3 v{p.x - anchor.x, p.y - anchor.y, p.z - anchor.z};
+  const double c = std::cos(angle), s = std::sin(angle);
+  const double d = axis.x * v.x + axis.y * v.y + axis.z * v.z;
+  const Vec3 k{axis.y * v.z - axis.z * v.y, axis.z * v.x - axis.x * v.z,
+               axis.x * v.y - axis.y * v.x};
+  return {anchor.x + v.x * c + k.x * s + axis.x * d * (1 - c),
+          anchor.y + v.y * c + k.y * s + axis.y * d * (1 - c),
+          anchor.z + v.z * c + k.z * s + axis.z * d * (1 - c)};
+}
+
+std::string chariot_yaml() {
+  std::ifstream in(std::filesystem::path(PEDGAIT_SOURCE_DIR) / "robots" / "chariot3.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+TEST(OdeModel, MassesSumToTheRobotsMass) {
+  for (double mass : {65.0, 40.0, 120.0}) {
+    Robot r = chariot3();
+    r.mass = mass;
+    const ModelSpec m = build_model_spec(r, OdeModelParams{}, reference_stance(r));
+    EXPECT_NEAR(m.total_mass(), mass, 1e-9);
+    EXPECT_GT(m.chassis_mass, 0);
+    // the wheels and legs keep the masses of the parameters
+    EXPECT_DOUBLE_EQ(m.wheels[0].mass, OdeModelParams{}.wheel_mass);
+  }
+}
+
+TEST(OdeModel, TooLightARobotIsAConfigError) {
+  Robot r = chariot3();
+  r.mass = 10;  // less than the wheels and legs
+  try {
+    build_model_spec(r, OdeModelParams{}, reference_stance(r));
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "mass");
+  }
+}
+
+TEST(OdeModel, CentreOfMassProjectsOnTheRobots) {
+  Robot r = chariot3();
+  r.center_of_mass = {0.05, -0.02};
+  const ModelSpec m = build_model_spec(r, OdeModelParams{}, reference_stance(r));
+  double mx = m.chassis_mass * m.chassis_com.x, my = m.chassis_mass * m.chassis_com.y;
+  for (const WheelModel& w : m.wheels) {
+    mx += w.mass * w.centre.x;
+    my += w.mass * w.centre.y;
+  }
+  for (const LegModel& leg : m.legs) {
+    for (const LinkModel& l : leg.links) {
+      mx += l.mass * (l.from.x + l.to.x) / 2;
+      my += l.mass * (l.from.y + l.to.y) / 2;
+    }
+  }
+  EXPECT_NEAR(mx / r.mass, 0.05, 1e-9);
+  EXPECT_NEAR(my / r.mass, -0.02, 1e-9);
+}
+
+TEST(OdeModel, JointsSitAtTheHipsWithTheLinkLengths) {
+  const Robot r = chariot3();
+  const OdeModelParams p;
+  const std::array<Vec3, kLegCount> stance = reference_stance(r);
+  const ModelSpec m = build_model_spec(r, p, stance);
+  for (int i = 0; i < kLegCount; ++i) {
+    const LegModel& leg = m.legs[i];
+    // hip yaw on the leg base at hip height, vertical axis
+    EXPECT_NEAR(distance(leg.joints[0].anchor, {r.legs[i].base.x, r.legs[i].base.y, r.hip_height}),
+                0, 1e-12);
+    EXPECT_NEAR(std::abs(leg.joints[0].axis.z), 1, 1e-12);
+    // links: hip-yaw offset (horizontal), thigh, shank
+    EXPECT_NEAR(distance(leg.links[0].from, leg.links[0].to), r.links.hip_offset, 1e-12);
+    EXPECT_NEAR(leg.links[0].to.z, r.hip_height, 1e-12);
+    EXPECT_NEAR(distance(leg.links[1].from, leg.links[1].to), r.links.thigh, 1e-12);
+    EXPECT_NEAR(distance(leg.links[2].from, leg.links[2].to), r.links.shank, 1e-12);
+    // the chain ends at the foot sphere, whose bottom is the stance foot point
+    EXPECT_NEAR(distance(leg.foot_centre, leg.links[2].to), 0, 1e-12);
+    EXPECT_NEAR(leg.foot_centre.x, stance[i].x, 1e-9);
+    EXPECT_NEAR(leg.foot_centre.y, stance[i].y, 1e-9);
+    EXPECT_NEAR(leg.foot_centre.z - p.foot_radius, stance[i].z, 1e-9);
+    const Vec3 f = foot_point(r, p, i, {leg.joints[0].q0, leg.joints[1].q0, leg.joints[2].q0});
+    EXPECT_NEAR(distance(f, stance[i]), 0, 1e-9);
+  }
+}
+
+TEST(OdeModel, JointAxesTurnTheFootLikeTheKinematics) {
+  const Robot r = chariot3();
+  const OdeModelParams p;
+  const ModelSpec m = build_model_spec(r, p, reference_stance(r));
+  const double eps = 1e-3;
+  for (int i = 0; i < kLegCount; ++i) {
+    const LegModel& leg = m.legs[i];
+    const JointAngles q0{leg.joints[0].q0, leg.joints[1].q0, leg.joints[2].q0};
+    for (int j = 0; j < 3; ++j) {
+      // a positive turn about the joint's axis moves the foot as a larger joint angle does
+      const Vec3 turned =
+          rotate_about(leg.foot_centre, leg.joints[j].anchor, leg.joints[j].axis, eps);
+      JointAngles q = q0;
+      q[j] += eps;
+      const Vec3 expected = leg_forward_kinematics(r, i, q);
+      EXPECT_NEAR(distance(turned, expected), 0, 1e-9) << kLegNames[i] << " joint " << j;
+    }
+  }
+}
+
+TEST(OdeModel, LimitsAndTorquesComeFromTheRobotFile) {
+  // joint limits and actuator powers changed in the YAML reach the model
+  std::string yaml = chariot_yaml();
+  yaml = replaced(yaml, "knee: [-170, -5]", "knee: [-160, -10]");
+  yaml = replaced(yaml, "hip_yaw_power: 40", "hip_yaw_power: 30");
+  yaml = replaced(yaml, "hip_pitch_power: 60", "hip_pitch_power: 90");
+  yaml = replaced(yaml, "knee_power: 60", "knee_power: 75");
+  yaml = replaced(yaml, "wheel_power: 40", "wheel_power: 50");
+  const Robot r = parse_robot_yaml(yaml, "robot.yaml");
+  OdeModelParams p;
+  p.nominal_joint_speed = 1.5;
+  const ModelSpec m = build_model_spec(r, p, reference_stance(r));
+  const double deg = std::numbers::pi / 180;
+  for (const LegModel& leg : m.legs) {
+    EXPECT_NEAR(leg.joints[2].min, -160 * deg, 1e-12);
+    EXPECT_NEAR(leg.joints[2].max, -10 * deg, 1e-12);
+    EXPECT_NEAR(leg.joints[0].min, r.joint_limits.min[0], 1e-12);
+    EXPECT_NEAR(leg.joints[1].max, r.joint_limits.max[1], 1e-12);
+    // torque = power / nominal joint speed (spec §1)
+    EXPECT_NEAR(leg.joints[0].max_torque, 30 / 1.5, 1e-12);
+    EXPECT_NEAR(leg.joints[1].max_torque, 90 / 1.5, 1e-12);
+    EXPECT_NEAR(leg.joints[2].max_torque, 75 / 1.5, 1e-12);
+    for (const JointModel& j : leg.joints) {
+      EXPECT_GE(j.q0, j.min);
+      EXPECT_LE(j.q0, j.max);
+    }
+  }
+  // wheels: power over the speed of the robot's top speed
+  EXPECT_NEAR(m.wheels[0].max_torque, 50 / (r.max_speed / (r.wheels.diameter / 2)), 1e-12);
+}
+
+TEST(OdeModel, WheelsOnTheAxleAtTheTread) {
+  Robot r = chariot3();
+  r.wheels.tread = 0.5;
+  r.wheels.diameter = 0.5;
+  r.hip_height = 0.25;
+  const ModelSpec m = build_model_spec(r, OdeModelParams{}, reference_stance(r));
+  EXPECT_NEAR(m.wheels[0].centre.y, 0.25, 1e-12);
+  EXPECT_NEAR(m.wheels[1].centre.y, -0.25, 1e-12);
+  EXPECT_NEAR(m.wheels[0].centre.z, 0.25, 1e-12);
+  EXPECT_NEAR(m.wheels[0].radius, 0.25, 1e-12);
+  EXPECT_NEAR(m.axle_height, 0.25, 1e-12);
+}
+
+TEST(OdeModel, FootJointAnglesAreClampedToTheLimits) {
+  const Robot r = chariot3();
+  // far out of reach: the inverse kinematics saturates, the servo target stays within limits
+  const JointAngles q = foot_joint_angles(r, OdeModelParams{}, 0, {0.46, 3.0, -1.0});
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_GE(q[j], r.joint_limits.min[j]);
+    EXPECT_LE(q[j], r.joint_limits.max[j]);
+  }
+}
+
+}  // namespace
+}  // namespace pedgait::ode

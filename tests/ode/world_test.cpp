@@ -1,0 +1,155 @@
+// Tests of src/ode/world.cpp: the model in ODE (masses, joints where the model puts them), the
+// servos, the contact sensors and the wheel motors.
+#include "pedgait/sim_ode/world.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace pedgait::ode {
+namespace {
+
+double distance(Vec3 a, Vec3 b) {
+  return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) +
+                   (a.z - b.z) * (a.z - b.z));
+}
+
+struct Fixture {
+  Robot robot = chariot3();
+  OdeModelParams params;
+  std::array<Vec3, kLegCount> stance = reference_stance(robot);
+  ModelSpec spec = build_model_spec(robot, params, stance);
+
+  // holds the legs at the given foot points for `seconds`
+  void hold(OdeWorld& w, const std::array<Vec3, kLegCount>& feet, double seconds) const {
+    const long steps = std::lround(seconds / w.options().step);
+    for (long k = 0; k < steps; ++k) {
+      for (int i = 0; i < kLegCount; ++i) {
+        w.set_leg_servo(i, foot_joint_angles(robot, params, i, feet[i]), {});
+      }
+      w.step();
+    }
+  }
+};
+
+TEST(OdeWorld, BodiesWeighTheRobotsMass) {
+  Fixture f;
+  const OdeWorld w(f.robot, f.spec, TerrainOptions{}, WorldOptions{});
+  EXPECT_NEAR(w.body_mass(), f.robot.mass, 1e-9);
+}
+
+TEST(OdeWorld, JointsAndFeetWhereTheModelPutsThem) {
+  Fixture f;
+  const OdeWorld w(f.robot, f.spec, TerrainOptions{}, WorldOptions{});
+  for (int i = 0; i < kLegCount; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_NEAR(distance(w.joint_anchor(i, j), f.spec.legs[i].joints[j].anchor), 0, 1e-9);
+      EXPECT_NEAR(distance(w.joint_axis(i, j), f.spec.legs[i].joints[j].axis), 0, 1e-9);
+      EXPECT_NEAR(w.joint_angles(i)[j], f.spec.legs[i].joints[j].q0, 1e-12);
+    }
+    EXPECT_NEAR(distance(w.foot_centre(i), f.spec.legs[i].foot_centre), 0, 1e-9);
+  }
+  const ChassisState c = w.chassis();
+  EXPECT_NEAR(distance(c.origin, {0, 0, 0}), 0, 1e-12);
+  EXPECT_NEAR(c.roll, 0, 1e-12);
+  EXPECT_NEAR(c.pitch, 0, 1e-12);
+  EXPECT_NEAR(c.yaw, 0, 1e-12);
+}
+
+TEST(OdeWorld, StandsLevelWithTheWheelsCarryingWeight) {
+  Fixture f;
+  OdeWorld w(f.robot, f.spec, TerrainOptions{}, WorldOptions{});
+  // legs pressed 5 mm into the ground: they carry part of the weight
+  std::array<Vec3, kLegCount> pressed = f.stance;
+  for (Vec3& p : pressed) p.z = -0.005;
+  f.hold(w, pressed, 1.0);
+  const ChassisState c = w.chassis();
+  EXPECT_LT(std::abs(c.roll), 0.005);
+  EXPECT_LT(std::abs(c.pitch), 0.005);
+  EXPECT_NEAR(c.origin.z, 0, 0.01);
+  const double weight = f.robot.mass * w.options().gravity;
+  double legs = 0;
+  for (int i = 0; i < kLegCount; ++i) {
+    EXPECT_GT(w.foot_force(i), 5.0) << kLegNames[i];
+    legs += w.foot_force(i);
+  }
+  const double wheels = w.wheel_force(0) + w.wheel_force(1);
+  EXPECT_NEAR(legs + wheels, weight, 0.02 * weight);
+  EXPECT_GT(wheels, 0.5 * weight);
+  EXPECT_LT(wheels, 0.98 * weight);
+  // the measured joint angles put the feet where the sphere centres are
+  for (int i = 0; i < kLegCount; ++i) {
+    const Vec3 fk = leg_forward_kinematics(f.robot, i, w.joint_angles(i));
+    const Vec2 o{c.origin.x, c.origin.y};
+    const Vec3 centre = w.foot_centre(i);
+    EXPECT_NEAR(fk.x + o.x, centre.x, 2e-3);
+    EXPECT_NEAR(fk.y + o.y, centre.y, 2e-3);
+    EXPECT_NEAR(fk.z + c.origin.z, centre.z, 2e-3);
+  }
+}
+
+TEST(OdeWorld, ContactForceAppearsWhenAFootTouches) {
+  Fixture f;
+  OdeWorld w(f.robot, f.spec, TerrainOptions{}, WorldOptions{});
+  std::array<Vec3, kLegCount> feet = f.stance;
+  feet[0].z = 0.05;  // FL held in the air
+  f.hold(w, feet, 0.5);
+  EXPECT_EQ(w.foot_force(0), 0.0);
+  EXPECT_GT(w.foot_centre(0).z - f.params.foot_radius, 0.03);
+  // lowered below the ground: the servo presses it down, the ground pushes back
+  feet[0].z = -0.02;
+  f.hold(w, feet, 0.5);
+  EXPECT_GT(w.foot_force(0), 15.0);
+  EXPECT_NEAR(w.foot_centre(0).z - f.params.foot_radius, 0, 3e-3);
+}
+
+TEST(OdeWorld, ServoTorqueIsBounded) {
+  Fixture f;
+  OdeWorld w(f.robot, f.spec, TerrainOptions{}, WorldOptions{});
+  // a knee target far from the present angle: the joint moves no faster than its bounded
+  // torque allows against the shank's inertia, and it never passes its limit
+  JointAngles q = w.joint_angles(0);
+  const JointAngles start = q;
+  q[2] = f.robot.joint_limits.max[2] + 1.0;
+  for (int k = 0; k < 400; ++k) {
+    w.set_leg_servo(0, q, {});
+    for (int i = 1; i < kLegCount; ++i) {
+      w.set_leg_servo(i, foot_joint_angles(f.robot, f.params, i, f.stance[i]), {});
+    }
+    w.step();
+    EXPECT_LE(w.joint_angles(0)[2], f.robot.joint_limits.max[2] + 0.02);
+  }
+  EXPECT_GT(w.joint_angles(0)[2], start[2] + 0.1);
+}
+
+TEST(OdeWorld, WheelsTurnAtTheirMotorSpeed) {
+  Fixture f;
+  OdeWorld w(f.robot, f.spec, TerrainOptions{}, WorldOptions{});
+  const double speed = 0.5;  // [rad/s], forward
+  for (int k = 0; k < 1500; ++k) {
+    for (int i = 0; i < kLegCount; ++i) {
+      w.set_leg_servo(i, foot_joint_angles(f.robot, f.params, i, f.stance[i]), {});
+    }
+    w.set_wheel_speeds(speed, speed);
+    w.step();
+  }
+  EXPECT_NEAR(w.wheel_speed(0), speed, 0.05);
+  EXPECT_NEAR(w.wheel_speed(1), speed, 0.05);
+  EXPECT_GT(w.wheel_angle(0), 0.5);
+  EXPECT_GT(w.chassis().velocity.x, 0.0);
+}
+
+TEST(OdeWorld, RoughGroundUnderTheWorld) {
+  Fixture f;
+  TerrainOptions t;
+  t.kind = TerrainKind::kRough;
+  t.extent = 10;
+  t.bump_height = 0.04;
+  const OdeWorld w(f.robot, f.spec, t, WorldOptions{});
+  const TerrainShape shape(t);
+  for (double x : {-2.0, 0.3, 1.7, 3.1})
+    EXPECT_EQ(w.ground_height(x, 0.5 * x), shape.height(x, 0.5 * x));
+}
+
+}  // namespace
+}  // namespace pedgait::ode
