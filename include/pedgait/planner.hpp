@@ -127,7 +127,8 @@ class Planner final : public GaitPlanner {
   double complete_return_time() const noexcept;
   double limit_scale(Twist u, int& limiting_leg) const noexcept;
   bool lift_condition(Twist u_lim, double s) const noexcept;
-  void apply_lift_rule(PlannerOutput& out) noexcept;
+  bool apply_lift_rule(PlannerOutput& out) noexcept;
+  void lift_group(int group, PlannerOutput& out) noexcept;
   void advance(double dt, Twist u, const PlannerInput& in, PlannerOutput& out) noexcept;
   void start_swing(int group, PlannerOutput& out) noexcept;
   bool group_on_ground(int group) const noexcept;
@@ -140,6 +141,7 @@ class Planner final : public GaitPlanner {
   FootMotion motion_;           // direction of the current command
   Twist last_direction_{1, 0};  // last non-zero command (for l, l_max at rest)
   int returning_group_ = -1;
+  int pending_lift_group_ = -1;  // lifts once the group put down early has touched down
   bool has_geometry_ = false;
   bool has_targets_ = false;
   bool targets_commanded_ = false;

@@ -24,6 +24,9 @@ class Sector {
   Vec2 reference_point() const { return reference_; }
   // True when p lies in the closed sector, within tol [m].
   bool contains(Vec2 p, double tol = 0.0) const;
+  // The point of the sector nearest to p in polar terms about the base: the angle clamped to
+  // [phi_min, phi_max], then the radius to [r_in, r_out]; p itself when inside.
+  Vec2 clamp(Vec2 p) const;
   // Distance [m] by which p lies outside the sector (0 inside).
   double distance_outside(Vec2 p) const;
 
@@ -39,6 +42,7 @@ class Sector {
   // inward normals of the radial edges, so that contains() needs no trigonometry
   Vec2 n_min_, n_max_;
   Vec2 reference_;
+  double phi_min_ = 0, phi_max_ = 0;
 };
 
 // How a support foot moves in the body frame under a twist (spec §2).

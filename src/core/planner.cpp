@@ -63,6 +63,7 @@ void Planner::reset() noexcept {
     legs_[i] = LegState{Phase::kSupport, sectors_[i].reference_point(), 0.0, 1.0};
   }
   returning_group_ = -1;
+  pending_lift_group_ = -1;
   last_direction_ = {1.0, 0.0};
   motion_ = foot_motion(last_direction_);
   has_geometry_ = false;
@@ -251,31 +252,47 @@ double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
   if (!every || n < 2) return s;
 
   // creep, eq. (13): the later support groups; their predicted lift-off points depend on the
-  // limited speed itself (spec §4, convention), so bisect on s
-  const auto feasible = [&](double sc, int* failing) {
+  // limited speed itself (spec §4, convention), so solve for the largest feasible s
+  // slack(s) = min over the later groups of rem - s dl/dt t'_r(g-1) at s: feasible when >= 0,
+  // falling as s rises (the bound falls as s rises)
+  const auto slack = [&](double sc, int* failing) {
     const Twist us{u.v * sc, u.w * sc};
     double t = chain_step(order[0], t0, us);
+    double worst = kInf;
     for (int k = 1; k < n; ++k) {
       for (int i = 0; i < kLegCount; ++i) {
         if (config_.gait.group_of_leg[i] != order[k]) continue;
-        if (remaining(i) < sc * geo_[i].rate * t) {
+        const double sl = remaining(i) - sc * geo_[i].rate * t;
+        if (sl < worst) {
+          worst = sl;
           if (failing) *failing = i;
-          return false;
         }
       }
       if (k + 1 < n) t = chain_step(order[k], t, us);
     }
-    return true;
+    return worst;
   };
   int failing = -1;
-  if (feasible(s, &failing)) return s;
+  double g_hi = slack(s, &failing);
+  if (g_hi >= 0) return s;
+  // bracketed root of the slack (Illinois variant of regula falsi), keeping the feasible end
   double lo = 0.0, hi = s;
-  for (int it = 0; it < 48; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    if (feasible(mid, nullptr)) {
+  double g_lo = slack(lo, nullptr);
+  int side = 0;
+  for (int it = 0; it < 60 && hi - lo > 1e-12 * s; ++it) {
+    double mid = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+    if (!(mid > lo && mid < hi)) mid = 0.5 * (lo + hi);
+    const double g_mid = slack(mid, nullptr);
+    if (g_mid >= 0) {
       lo = mid;
+      g_lo = g_mid;
+      if (side == -1) g_hi *= 0.5;
+      side = -1;
     } else {
       hi = mid;
+      g_hi = g_mid;
+      if (side == 1) g_lo *= 0.5;
+      side = 1;
     }
   }
   limiting_leg = failing;

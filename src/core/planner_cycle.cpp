@@ -41,8 +41,8 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
 
   // 3. velocity limitation -> u'
   int limiting = -1;
-  const double s = commanded ? limit_scale(u, limiting) : 1.0;
-  const Twist ul{u.v * s, u.w * s};
+  double s = commanded ? limit_scale(u, limiting) : 1.0;
+  Twist ul{u.v * s, u.w * s};
   out.limited = ul;
   out.scale = s;
   out.limiting_leg = s < 1.0 ? limiting : -1;
@@ -50,8 +50,29 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
                      : s_abs < 1 ? LimitReason::kAbsoluteBound
                                  : LimitReason::kNone;
 
-  // 4.-5. predictions at u' and the lift rule
-  if (commanded && lift_condition(ul, s)) apply_lift_rule(out);
+  // 4.-5. predictions at u' and the lift rule; a group put down early is followed at once by
+  // the group that was first in line when that was decided (eq. (7), Table 2 rule 4)
+  bool lifted = false;
+  if (commanded && returning_group_ < 0 && pending_lift_group_ >= 0) {
+    lift_group(pending_lift_group_, out);
+    lifted = true;
+  } else if (commanded && lift_condition(ul, s)) {
+    lifted = apply_lift_rule(out);
+  }
+  pending_lift_group_ = returning_group_ < 0 ? -1 : pending_lift_group_;
+  if (lifted) {
+    // the body moves on the remaining support legs in this cycle: eq. (19) holds for them too
+    int limiting2 = -1;
+    const double s2 = limit_scale(u, limiting2);
+    if (s2 < s) {
+      s = s2;
+      out.limiting_leg = limiting2;
+      out.limit_reason = LimitReason::kWorkspace;
+      ul = {u.v * s, u.w * s};
+      out.limited = ul;
+      out.scale = s;
+    }
+  }
 
   // 6. advance one cycle
   advance(config_.robot.cycle_time, ul, in, out);
@@ -62,23 +83,29 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
   return out.result;
 }
 
-void Planner::apply_lift_rule(PlannerOutput& out) noexcept {
+void Planner::lift_group(int group, PlannerOutput& out) noexcept {
+  returning_group_ = group;
+  pending_lift_group_ = -1;
+  for (int i = 0; i < kLegCount; ++i) {
+    if (config_.gait.group_of_leg[i] != group) continue;
+    legs_[i].phase = Phase::kLifting;
+    legs_[i].z = 0;
+    legs_[i].swing_factor = 1.0;
+    geo_[i].valid = false;
+    out.legs[i].events |= kEventLift;
+  }
+}
+
+bool Planner::apply_lift_rule(PlannerOutput& out) noexcept {
+  std::array<int, kLegCount> order{};
+  order_support_groups(order);
   if (returning_group_ < 0) {
     // all legs in support: group 1 (the one holding the smallest t_m) lifts
-    std::array<int, kLegCount> order{};
-    order_support_groups(order);
-    returning_group_ = order[0];
-    for (int i = 0; i < kLegCount; ++i) {
-      if (config_.gait.group_of_leg[i] != returning_group_) continue;
-      legs_[i].phase = Phase::kLifting;
-      legs_[i].z = 0;
-      legs_[i].swing_factor = 1.0;
-      geo_[i].valid = false;
-      out.legs[i].events |= kEventLift;
-    }
-    return;
+    lift_group(order[0], out);
+    return true;
   }
-  // a group is returning: it is put down where it is first (eq. (7), Table 2 rule 4)
+  // a group is returning: it is put down where it is first, then group 1 lifts
+  pending_lift_group_ = order[0];
   for (int i = 0; i < kLegCount; ++i) {
     if (config_.gait.group_of_leg[i] != returning_group_) continue;
     if (legs_[i].phase == Phase::kLifting || legs_[i].phase == Phase::kSwinging) {
@@ -86,6 +113,7 @@ void Planner::apply_lift_rule(PlannerOutput& out) noexcept {
       out.legs[i].events |= kEventForcedPlacing;
     }
   }
+  return false;
 }
 
 // Lifting -> swinging together; eq. (14): the leg with the longer way swings at v_r, the
@@ -158,7 +186,9 @@ void Planner::advance(double dt, Twist u, const PlannerInput& in, PlannerOutput&
           leg.p = geo_[i].target;
           reached_target = true;
         } else {
-          leg.p = leg.p + d * (move / dist);
+          // straight toward x_d, kept inside the sector (its inner arc makes it non-convex), so
+          // that a foot put down short of its target still lands in its workspace
+          leg.p = sectors_[i].clamp(leg.p + d * (move / dist));
         }
       } else if (leg.phase == Phase::kPlacing) {
         leg.z = std::max(floor_z, leg.z - r.place_speed * step);

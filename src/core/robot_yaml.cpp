@@ -96,8 +96,10 @@ class Reader {
 
 void read_workspace(Reader& rd, const YAML::Node& n, const std::string& field, SectorSpec& w) {
   rd.expect_map(n, field, {"inner_radius", "outer_radius", "angle_min_deg", "angle_max_deg"});
-  rd.optional(n, field, "inner_radius", [&](auto& x, auto& f) { w.inner_radius = rd.number(x, f); });
-  rd.optional(n, field, "outer_radius", [&](auto& x, auto& f) { w.outer_radius = rd.number(x, f); });
+  rd.optional(n, field, "inner_radius",
+              [&](auto& x, auto& f) { w.inner_radius = rd.number(x, f); });
+  rd.optional(n, field, "outer_radius",
+              [&](auto& x, auto& f) { w.outer_radius = rd.number(x, f); });
   rd.optional(n, field, "angle_min_deg",
               [&](auto& x, auto& f) { w.angle_min = rd.number(x, f) * kDeg; });
   rd.optional(n, field, "angle_max_deg",
@@ -115,9 +117,10 @@ Robot read_robot(Reader& rd, const YAML::Node& root) {
     r.name = x.Scalar();
   });
   // plain numbers, one table
-  const std::pair<const char*, double*> scalars[] = {
-      {"mass", &r.mass}, {"hip_height", &r.hip_height}, {"cycle_time", &r.cycle_time},
-      {"hardware_cycle", &r.hardware_cycle}};
+  const std::pair<const char*, double*> scalars[] = {{"mass", &r.mass},
+                                                     {"hip_height", &r.hip_height},
+                                                     {"cycle_time", &r.cycle_time},
+                                                     {"hardware_cycle", &r.hardware_cycle}};
   for (const auto& [key, dst] : scalars) {
     rd.optional(root, "", key, [&, dst = dst](auto& x, auto& f) { *dst = rd.number(x, f); });
   }

@@ -43,6 +43,12 @@ bool Sector::contains(Vec2 p, double tol) const {
   return dot(n_min_, q) >= -tol && dot(n_max_, q) >= -tol;
 }
 
+Vec2 Sector::clamp(Vec2 p) const {
+  if (contains(p)) return p;
+  const double r = std::clamp(norm(p - base_), r_in_, r_out_);
+  return point_at(r, std::clamp(angle_of(p), phi_min_, phi_max_));
+}
+
 double Sector::distance_outside(Vec2 p) const {
   const Vec2 q = p - base_;
   const double r = norm(q);

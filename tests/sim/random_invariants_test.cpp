@@ -1,0 +1,137 @@
+// Randomised test of the planner in the kinematic simulator: seeded random command sequences
+// (steps, ramps, reversals, spins, values beyond the limits, now and then a NaN), with the
+// invariants of the gait checked every cycle. Count and seed: PEDGAIT_RANDOM_CYCLES (default
+// 1000000 per gait) and PEDGAIT_RANDOM_SEED (default 1).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "pedgait/sim/kinematic_sim.hpp"
+#include "pedgait/sim/scenario.hpp"
+#include "pedgait/workspace.hpp"
+
+namespace pedgait {
+namespace {
+
+long env_long(const char* name, long fallback) {
+  const char* s = std::getenv(name);
+  return s ? std::strtol(s, nullptr, 10) : fallback;
+}
+
+struct Failure {
+  long cycle;
+  std::string what;
+};
+
+class RandomCommands : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
+  const long cycles = env_long("PEDGAIT_RANDOM_CYCLES", 1000000);
+  const auto seed0 = static_cast<std::uint64_t>(env_long("PEDGAIT_RANDOM_SEED", 1));
+  const GaitSpec gait = *gait_by_name(GetParam());
+  Planner planner(PlannerConfig{chariot3(), gait});
+  std::array<Sector, kLegCount> sectors;
+  for (int i = 0; i < kLegCount; ++i) sectors[i] = planner.sector(i);
+
+  long done = 0, lifts = 0, rejected = 0;
+  std::uint64_t seq = 0;
+  std::vector<Failure> failures;
+  const auto fail = [&](const std::string& what) {
+    if (failures.size() < 10) failures.push_back({done, what});
+  };
+  while (done < cycles) {
+    // a new 60 s sequence from a fresh robot
+    RandomCommandOptions opt;
+    opt.seed = seed0 * 1000003 + seq++;
+    opt.duration = 60;
+    const Scenario sc = random_scenario(opt);
+    planner.reset();
+    KinematicSimulator sim(planner);
+    std::array<Phase, kLegCount> phase{};
+    std::array<Vec2, kLegCount> anchor{};
+    for (int i = 0; i < kLegCount; ++i) {
+      anchor[i] = planner.sector(i).reference_point();
+    }
+    for (long k = 0; k < 2000 && done < cycles; ++k, ++done) {
+      Twist u = command_at(sc, k * 0.03);
+      const bool inject_nan = (done % 10007) == 5000;
+      if (inject_nan) u.v = NAN;
+      const Pose2 pose_before = sim.pose();
+      const CycleRecord& r = sim.step(u);
+      const PlannerOutput& o = r.out;
+      if (inject_nan) {
+        ++rejected;
+        if (o.result != Result::kNonFiniteCommand) fail("NaN command not rejected");
+        if (sim.pose().x != pose_before.x || sim.pose().yaw != pose_before.yaw) {
+          fail("body moved on a rejected command");
+        }
+        continue;
+      }
+      if (o.result != Result::kOk) fail("result not ok");
+      const Twist ul = o.limited;
+      // |v'| <= |v|, |w'| <= |w|, same signs, same turning centre
+      if (!std::isfinite(ul.v) || !std::isfinite(ul.w)) fail("non-finite limited twist");
+      if (std::abs(ul.v) > std::abs(u.v) + 1e-12 || std::abs(ul.w) > std::abs(u.w) + 1e-12) {
+        fail("limited twist above the command");
+      }
+      if (ul.v * u.v < 0 || ul.w * u.w < 0) fail("limited twist changed sign");
+      if (std::abs(ul.v * u.w - ul.w * u.v) > 1e-9 * (1 + std::abs(u.v) + std::abs(u.w))) {
+        fail("turning centre changed");
+      }
+      // at most one group off the ground, and a group's legs lift in the same cycle
+      std::array<int, kLegCount> air{}, lifted{}, members{};
+      for (int i = 0; i < kLegCount; ++i) {
+        const LegOutput& leg = o.legs[i];
+        const int g = gait.group_of_leg[i];
+        ++members[g];
+        if (leg.phase != Phase::kSupport) ++air[g];
+        if (leg.events & kEventLift) ++lifted[g];
+        if (!std::isfinite(leg.foot.x) || !std::isfinite(leg.foot.y) ||
+            !std::isfinite(leg.foot.z) || std::isnan(leg.time_to_limit) ||
+            !std::isfinite(leg.normalized_position) || !std::isfinite(leg.swing_speed_factor)) {
+          fail("NaN in the output of leg " + std::string(kLegNames[i]));
+        }
+        for (double q : leg.joints) {
+          if (!std::isfinite(q)) fail("NaN joint angle");
+        }
+        if (!leg.joints_reachable) fail("unreachable foot target");
+        // no support foot outside its sector; support feet fixed in the world
+        if (leg.phase == Phase::kSupport) {
+          const double out_by = sectors[i].distance_outside({leg.foot.x, leg.foot.y});
+          if (out_by > 1e-9) {
+            fail(std::string("support foot ") + kLegNames[i] + " outside by " +
+                 std::to_string(out_by));
+          }
+          if (phase[i] != Phase::kSupport) {
+            anchor[i] = r.foot_world[i];  // touched down in this cycle
+          } else if (norm(r.foot_world[i] - anchor[i]) > 1e-9) {
+            fail(std::string("support foot ") + kLegNames[i] + " slid in the world");
+          }
+        }
+        phase[i] = leg.phase;
+      }
+      int groups_in_air = 0;
+      for (int g = 0; g < gait.group_count; ++g) {
+        groups_in_air += air[g] > 0;
+        if (lifted[g] != 0 && lifted[g] != members[g]) fail("a group lifted partly");
+        lifts += lifted[g] > 0;
+      }
+      if (groups_in_air > 1) fail("two groups off the ground");
+    }
+  }
+  for (const Failure& f : failures) ADD_FAILURE() << "cycle " << f.cycle << ": " << f.what;
+  EXPECT_TRUE(failures.empty());
+  // the test exercised the gait: it walked and saw rejected commands
+  EXPECT_EQ(done, cycles);
+  EXPECT_GT(lifts, cycles / 2000);
+  EXPECT_GT(rejected, 0);
+  std::printf("%s: %ld cycles, %ld group lifts, %ld rejected commands\n", GetParam(), done, lifts,
+              rejected);
+}
+
+INSTANTIATE_TEST_SUITE_P(Gaits, RandomCommands, ::testing::Values("creep", "trot", "pace"));
+
+}  // namespace
+}  // namespace pedgait
