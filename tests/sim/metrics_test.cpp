@@ -1,0 +1,327 @@
+// Tests of src/sim/metrics.cpp: stability_margin, compute_metrics, integral_speed and
+// compare_runs (eqs. (23), (24)) on small hand-made run logs with answers derived by hand.
+#include "pedgait/sim/metrics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <numbers>
+#include <string>
+
+namespace pedgait {
+namespace {
+
+// reference points of Chariot III: (+-(0.46 + 0.45 sin 20), +-(0.20 + 0.45 cos 20))
+//   = (+-0.613909, +-0.622862)
+const double kCx = 0.46 + 0.45 * std::sin(20 * std::numbers::pi / 180);
+const double kCy = 0.20 + 0.45 * std::cos(20 * std::numbers::pi / 180);
+const Vec2 kRef[kLegCount] = {{kCx, kCy}, {kCx, -kCy}, {-kCx, kCy}, {-kCx, -kCy}};
+
+PlannerOutput all_support_at(const Vec2 (&feet)[kLegCount]) {
+  PlannerOutput out;
+  for (int i = 0; i < kLegCount; ++i) {
+    out.legs[i].phase = Phase::kSupport;
+    out.legs[i].foot = {feet[i].x, feet[i].y, 0};
+  }
+  return out;
+}
+
+// ---- stability margin
+
+TEST(StabilityMargin, SquareOfFeetWithTheCentreOfMassInTheMiddle) {
+  // feet at (+-0.5, +-0.5); the wheels (0, +-0.29) lie inside the square, so the hull is the
+  // square and the margin is the distance to its sides, 0.5
+  const Robot robot = chariot3();
+  const Vec2 square[kLegCount] = {{0.5, 0.5}, {0.5, -0.5}, {-0.5, 0.5}, {-0.5, -0.5}};
+  EXPECT_NEAR(stability_margin(robot, all_support_at(square)), 0.5, 1e-12);
+  // centre of mass at (0.1, 0.05): nearest sides x = 0.5 at 0.4 (y = 0.5 is 0.45 away)
+  Robot shifted = robot;
+  shifted.center_of_mass = {0.1, 0.05};
+  EXPECT_NEAR(stability_margin(shifted, all_support_at(square)), 0.4, 1e-12);
+  // the reference points: a rectangle, margin min(0.613909, 0.622862)
+  EXPECT_NEAR(stability_margin(robot, all_support_at(kRef)), kCx, 1e-12);
+}
+
+TEST(StabilityMargin, DiagonalPairWithTheWheels) {
+  // trot support: FL (0.5, 0.5) and HR (-0.5, -0.5) with the wheels W+ (0, 0.29), W- (0, -0.29).
+  // The hull is the quadrilateral FL, W+, HR, W-. Distance of the origin to the side W- -> FL:
+  //   |cross(FL - W-, O - W-)| / |FL - W-| = |0.5 * 0.29 - 0.79 * 0| / sqrt(0.5^2 + 0.79^2)
+  //   = 0.145 / 0.934933 = 0.155091;
+  // to the side FL -> W+: 0.145 / sqrt(0.5^2 + 0.21^2) = 0.267370; the other two by symmetry.
+  const Robot robot = chariot3();
+  const Vec2 square[kLegCount] = {{0.5, 0.5}, {0.5, -0.5}, {-0.5, 0.5}, {-0.5, -0.5}};
+  PlannerOutput out = all_support_at(square);
+  out.legs[1].phase = Phase::kSwinging;
+  out.legs[2].phase = Phase::kLifting;
+  const double expected = 0.145 / std::sqrt(0.25 + 0.79 * 0.79);
+  EXPECT_NEAR(expected, 0.155091, 1e-6);
+  EXPECT_NEAR(stability_margin(robot, out), expected, 1e-12);
+  // a foot in the air does not count, wherever it is
+  out.legs[1].foot = {10, -10, 0.15};
+  EXPECT_NEAR(stability_margin(robot, out), expected, 1e-12);
+}
+
+TEST(StabilityMargin, CentreOfMassOutsideTheSupportIsNegative) {
+  // FL, FR at (0.5, +-0.5) with the wheels: a trapezoid with x in [0, 0.5]; the centre of mass
+  // at (-0.1, 0) lies 0.1 behind the wheel axle
+  Robot robot = chariot3();
+  robot.center_of_mass = {-0.1, 0};
+  const Vec2 square[kLegCount] = {{0.5, 0.5}, {0.5, -0.5}, {-0.5, 0.5}, {-0.5, -0.5}};
+  PlannerOutput out = all_support_at(square);
+  out.legs[2].phase = Phase::kPlacing;
+  out.legs[3].phase = Phase::kPlacing;
+  EXPECT_NEAR(stability_margin(robot, out), -0.1, 1e-12);
+  // no leg in support: the wheels alone support nothing
+  for (auto& leg : out.legs) leg.phase = Phase::kSwinging;
+  EXPECT_LT(stability_margin(chariot3(), out), 0.0);
+}
+
+// ---- hand-made runs
+
+// n rows at t = dt, 2 dt, ..., n dt, all legs in support at the reference points, command and
+// limited twist (0.3, 0), pose from the limited twist (straight along x); edit(k, row) changes
+// row k afterwards
+RunLog make_log(int n, double dt, const std::function<void(int, CycleRecord&)>& edit = {}) {
+  RunLog log;
+  log.robot = chariot3();
+  log.gait = "test";
+  double x = 0;
+  for (int k = 0; k < n; ++k) {
+    CycleRecord r;
+    r.t = dt * (k + 1);
+    r.command = {0.3, 0};
+    r.out = all_support_at(kRef);
+    r.out.limited = {0.3, 0};
+    for (auto& leg : r.out.legs) {
+      leg.normalized_position = 0.5;
+      leg.time_to_limit = 1.0;
+      leg.target_landing_point = {leg.foot.x, leg.foot.y};
+    }
+    if (edit) edit(k, r);
+    x += r.out.limited.v * dt;
+    r.pose = {x, 0, 0};
+    for (int i = 0; i < kLegCount; ++i) {
+      r.foot_world[i] = {x + r.out.legs[i].foot.x, r.out.legs[i].foot.y};
+    }
+    log.rows.push_back(r);
+  }
+  return log;
+}
+
+// dt = 1/16 s is exact in binary, so row boundaries fall exactly on the windows
+constexpr double kDt = 0.0625;
+
+TEST(ComputeMetrics, ConstantSpeedForTwoSeconds) {
+  // v' = 0.3 for 32 cycles of 1/16 s = 2 s: distance 0.6 m, mean speed 0.3 m/s
+  const RunMetrics m = compute_metrics(make_log(32, kDt));
+  EXPECT_DOUBLE_EQ(m.duration, 2.0);
+  EXPECT_NEAR(m.distance, 0.6, 1e-12);
+  EXPECT_NEAR(m.mean_speed, 0.3, 1e-12);
+  EXPECT_NEAR(m.mean_yaw_rate, 0.0, 1e-12);
+  EXPECT_NEAR(m.mean_speed_ratio, 1.0, 1e-12);
+  EXPECT_EQ(m.stall_time, 0.0);
+  EXPECT_TRUE(m.stalls.empty());
+  EXPECT_EQ(m.slow_time, 0.0);
+  EXPECT_EQ(m.limit_hits, 0);
+  EXPECT_EQ(m.workspace_violations, 0);
+  EXPECT_EQ(m.incomplete_returns, 0);
+  EXPECT_EQ(m.lifts_per_metre, 0.0);
+  for (int i = 0; i < kLegCount; ++i) {
+    EXPECT_EQ(m.lifts[i], 0);
+    EXPECT_NEAR(m.duty_factor[i], 1.0, 1e-12);  // always in support
+  }
+  // feet at the reference points all along: margin min(0.613909, 0.622862) = 0.613909
+  EXPECT_NEAR(m.min_stability_margin, kCx, 1e-12);
+  EXPECT_NEAR(m.mean_stability_margin, kCx, 1e-12);
+}
+
+TEST(ComputeMetrics, LimitedToHalfTheCommandWithYaw) {
+  // command (0.6, 0.4), limited (0.3, -0.2) for 16 cycles = 1 s: speed ratio 0.3 / 0.6 = 0.5,
+  // mean |w'| = 0.2
+  const RunMetrics m = compute_metrics(make_log(16, kDt, [](int, CycleRecord& r) {
+    r.command = {0.6, 0.4};
+    r.out.limited = {0.3, -0.2};
+  }));
+  EXPECT_NEAR(m.distance, 0.3, 1e-12);
+  EXPECT_NEAR(m.mean_speed_ratio, 0.5, 1e-12);
+  EXPECT_NEAR(m.mean_yaw_rate, 0.2, 1e-12);
+  EXPECT_EQ(m.stall_time, 0.0);  // half the command is no stall, nor a slow-down
+  EXPECT_EQ(m.slow_time, 0.0);
+}
+
+TEST(ComputeMetrics, StallOfThreeCyclesWithANonZeroCommand) {
+  // 32 cycles, command 0.3 except cycles 25-27 (command 0: standing still there is no stall).
+  //  - cycles 10, 11, 12: v' = 0 -> a stall of 3 dt = 0.1875 s from t = 10 dt = 0.625 s to
+  //    t = 13 dt = 0.8125 s; FR at its movable limit (l/l_max = 1, t_m = 0) names the leg
+  //  - cycle 20: v' = 0.02, under 10 % but over 1 % of 0.3: a slow-down, not a stall
+  //  - cycle 5: FL's t_m = 0 while moving: one limit hit
+  //  distance: 25 cycles at 0.3 and one at 0.02: (25 * 0.3 + 0.02) / 16 = 0.47
+  const RunMetrics m = compute_metrics(make_log(32, kDt, [](int k, CycleRecord& r) {
+    if (k >= 10 && k <= 12) {
+      r.out.limited = {0, 0};
+      r.out.legs[1].normalized_position = 1.0;
+      r.out.legs[1].time_to_limit = 0.0;
+    }
+    if (k == 20) r.out.limited = {0.02, 0};
+    if (k >= 25 && k <= 27) {
+      r.command = {0, 0};
+      r.out.limited = {0, 0};
+    }
+    if (k == 5) r.out.legs[0].time_to_limit = 0.0;
+  }));
+  EXPECT_NEAR(m.distance, 0.47, 1e-12);
+  EXPECT_NEAR(m.stall_time, 3 * kDt, 1e-12);
+  ASSERT_EQ(m.stalls.size(), 1u);
+  EXPECT_NEAR(m.stalls[0].start, 10 * kDt, 1e-12);
+  EXPECT_NEAR(m.stalls[0].end, 13 * kDt, 1e-12);
+  EXPECT_EQ(m.stalls[0].leg, 1);
+  EXPECT_NE(m.stalls[0].reason.find("FR"), std::string::npos) << m.stalls[0].reason;
+  // slow-downs: the stall and cycle 20
+  EXPECT_NEAR(m.slow_time, 4 * kDt, 1e-12);
+  ASSERT_EQ(m.slowdowns.size(), 2u);
+  EXPECT_NEAR(m.slowdowns[1].start, 20 * kDt, 1e-12);
+  EXPECT_NEAR(m.slowdowns[1].end, 21 * kDt, 1e-12);
+  // the stall at t = 0.8125 (FR at l/l_max = 1, t_m = 0) has v' = 0: no limit hit; cycle 5 has
+  EXPECT_EQ(m.limit_hits, 1);
+  // 0.47 m over 29 cycles with a command of 0.3: 0.47 / (29 * 0.3 / 16) = 0.864368
+  EXPECT_NEAR(m.mean_speed_ratio, 0.47 / (29 * 0.3 / 16), 1e-12);
+}
+
+TEST(ComputeMetrics, ASlowDownWithNoLegAtItsLimitNamesNoLeg) {
+  // every support foot at l/l_max = 0.5, far from its movable limit (t_m = 1 s): the interval's
+  // leg is "the support leg at its movable limit, or -1" (metrics.hpp) -> -1
+  const RunMetrics m = compute_metrics(make_log(8, kDt, [](int k, CycleRecord& r) {
+    if (k == 4) r.out.limited = {0.0, 0};
+  }));
+  ASSERT_EQ(m.stalls.size(), 1u);
+  EXPECT_EQ(m.stalls[0].leg, -1) << m.stalls[0].reason;
+}
+
+TEST(ComputeMetrics, SupportFootOutsideItsSectorIsAViolation) {
+  // cycle 7: FL at its hip + (0, 0.70): 0.10 beyond the outer radius (phi = 0 is in range);
+  // cycle 9: HR at its hip + (0, -0.25): 0.05 inside the inner radius.
+  // cycle 11: HL outside but in the air: not counted.
+  const RunMetrics m = compute_metrics(make_log(16, kDt, [](int k, CycleRecord& r) {
+    if (k == 7) r.out.legs[0].foot = {0.46, 0.90, 0};
+    if (k == 9) r.out.legs[3].foot = {-0.46, -0.45, 0};
+    if (k == 11) {
+      r.out.legs[2].phase = Phase::kSwinging;
+      r.out.legs[2].foot = {-2.0, 2.0, 0.15};
+    }
+  }));
+  EXPECT_EQ(m.workspace_violations, 2);
+  EXPECT_NEAR(m.max_violation, 0.10, 1e-12);
+}
+
+TEST(ComputeMetrics, DutyFactorFromAPhaseSequence) {
+  // FL repeats a 10-cycle pattern: 6 in support, lifting, swinging, swinging, placing.
+  // Over 40 cycles it lifts at cycles 6, 16, 26, 36 (4 lifts); between the first and the last
+  // lift-off (30 cycles) it is in support 3 x 6 = 18 cycles: beta = 18 / 30 = 0.6 = 6 / 10.
+  // The other legs never lift: beta = 1.
+  // Cycle 19 (the last one in the air before the touchdown at 20): FL is 2 mm from its target:
+  // one incomplete return, and it was a forced placing.
+  // Distance 40 * 0.3 / 16 = 0.75 m, so 4 / 0.75 = 5.333 lifts per metre.
+  const Phase pattern[10] = {Phase::kSupport,  Phase::kSupport, Phase::kSupport, Phase::kSupport,
+                             Phase::kSupport,  Phase::kSupport, Phase::kLifting, Phase::kSwinging,
+                             Phase::kSwinging, Phase::kPlacing};
+  const RunMetrics m = compute_metrics(make_log(40, kDt, [&](int k, CycleRecord& r) {
+    LegOutput& fl = r.out.legs[0];
+    fl.phase = pattern[k % 10];
+    if (fl.phase != Phase::kSupport) fl.foot.z = 0.1;
+    if (k == 19) {
+      fl.target_landing_point = {fl.foot.x + 0.002, fl.foot.y};
+      fl.events = kEventForcedPlacing;
+    }
+  }));
+  EXPECT_EQ(m.lifts[0], 4);
+  EXPECT_NEAR(m.duty_factor[0], 0.6, 1e-12);
+  for (int i = 1; i < kLegCount; ++i) {
+    EXPECT_EQ(m.lifts[i], 0);
+    EXPECT_NEAR(m.duty_factor[i], 1.0, 1e-12);
+  }
+  EXPECT_EQ(m.incomplete_returns, 1);
+  EXPECT_EQ(m.forced_placings, 1);
+  EXPECT_NEAR(m.distance, 0.75, 1e-12);
+  EXPECT_NEAR(m.lifts_per_metre, 4 / 0.75, 1e-12);
+}
+
+TEST(ComputeMetrics, EmptyLog) {
+  RunLog log;
+  log.robot = chariot3();
+  const RunMetrics m = compute_metrics(log);
+  EXPECT_EQ(m.duration, 0.0);
+  EXPECT_EQ(m.distance, 0.0);
+  EXPECT_TRUE(m.stalls.empty());
+}
+
+// ---- integral_speed
+
+TEST(IntegralSpeed, PartialCyclesAndAbsoluteValues) {
+  // v' = -2 and w' = -0.5 on every cycle of 1/8 s up to t = 1 s; each row's twist holds over
+  // (t - dt, t]
+  const RunLog log = make_log(8, 0.125, [](int, CycleRecord& r) { r.out.limited = {-2, -0.5}; });
+  EXPECT_NEAR(integral_speed(log, 0, 1, false), 2.0, 1e-12);
+  EXPECT_NEAR(integral_speed(log, 0, 1, true), 0.5, 1e-12);
+  // [0.1, 0.3] cuts two cycles: 2 * 0.2 = 0.4
+  EXPECT_NEAR(integral_speed(log, 0.1, 0.3, false), 0.4, 1e-12);
+  // beyond the run, and an empty window
+  EXPECT_EQ(integral_speed(log, 5, 6, false), 0.0);
+  EXPECT_EQ(integral_speed(log, 0.5, 0.5, false), 0.0);
+  // a window larger than the run holds only the run
+  EXPECT_NEAR(integral_speed(log, -1, 10, false), 2.0, 1e-12);
+}
+
+TEST(IntegralSpeed, FollowsAPiecewiseSpeed) {
+  // v' = 0.1 for t in (0, 0.5], 0.4 for t in (0.5, 1]: over [0.25, 0.75]: 0.1 * 0.25 + 0.4 * 0.25
+  const RunLog log = make_log(8, 0.125, [](int k, CycleRecord& r) {
+    r.out.limited = {k < 4 ? 0.1 : 0.4, 0};
+  });
+  EXPECT_NEAR(integral_speed(log, 0.25, 0.75, false), 0.125, 1e-12);
+}
+
+// ---- compare_runs, eqs. (23), (24)
+
+TEST(CompareRuns, ConstantSpeedsGiveTheSpeedRatio) {
+  // 35 s at 1/8 s: a at (0.3, 0.45), b at (0.1, 0.15): every window's ratio is 3, and the yaw
+  // weights 5/13 + 5/13 + 3/13 sum to 1, so K_s = K_r = 3
+  const RunLog a = make_log(280, 0.125, [](int, CycleRecord& r) { r.out.limited = {0.3, 0.45}; });
+  const RunLog b = make_log(280, 0.125, [](int, CycleRecord& r) { r.out.limited = {0.1, 0.15}; });
+  const Comparison c = compare_runs(a, b);
+  EXPECT_NEAR(c.k_s, 3.0, 1e-12);
+  EXPECT_NEAR(c.k_r, 3.0, 1e-12);
+  EXPECT_NEAR(c.mean_speed_ratio, 3.0, 1e-12);
+  EXPECT_NEAR(c.mean_yaw_ratio, 3.0, 1e-12);
+  // and the other way round
+  EXPECT_NEAR(compare_runs(b, a).k_s, 1.0 / 3, 1e-12);
+}
+
+TEST(CompareRuns, OnlyThePapersWindowsCount) {
+  // dt = 1/8 s, 280 cycles (35 s); row k (1-based) holds over ((k-1)/8, k/8].
+  // a: v' = 0.3, w' = 0.6 throughout.
+  // b: v' = 0.1 in the straight windows [0, 10] and [15, 33] (rows 1-80, 121-264), 1.0 outside;
+  //    w' = 0.2 in [10, 15] (rows 81-120), 0.4 in [20, 25] (161-200), 0.1 in [30, 33] (241-264),
+  //    0.5 elsewhere.
+  // K_s = (0.3 * 10 + 0.3 * 18) / (0.1 * 10 + 0.1 * 18) = 3
+  // K_r = 5/13 * 0.6/0.2 + 5/13 * 0.6/0.4 + 3/13 * 0.6/0.1 = (15 + 7.5 + 18) / 13 = 3.115385
+  // whole run: |v'| a 0.3 * 35 = 10.5, b 0.1 * 28 + 1.0 * 7 = 9.8 -> 1.071429;
+  //            |w'| a 0.6 * 35 = 21, b 0.2 * 5 + 0.4 * 5 + 0.1 * 3 + 0.5 * 22 = 14.3 -> 1.468531
+  const RunLog a = make_log(280, 0.125, [](int, CycleRecord& r) { r.out.limited = {0.3, 0.6}; });
+  const RunLog b = make_log(280, 0.125, [](int k0, CycleRecord& r) {
+    const int k = k0 + 1;
+    const bool straight = k <= 80 || (k >= 121 && k <= 264);
+    double w = 0.5;
+    if (k >= 81 && k <= 120) w = 0.2;
+    if (k >= 161 && k <= 200) w = 0.4;
+    if (k >= 241 && k <= 264) w = 0.1;
+    r.out.limited = {straight ? 0.1 : 1.0, w};
+  });
+  const Comparison c = compare_runs(a, b);
+  EXPECT_NEAR(c.k_s, 3.0, 1e-12);
+  EXPECT_NEAR(c.k_r, 40.5 / 13, 1e-12);
+  EXPECT_NEAR(c.mean_speed_ratio, 10.5 / 9.8, 1e-12);
+  EXPECT_NEAR(c.mean_yaw_ratio, 21 / 14.3, 1e-12);
+}
+
+}  // namespace
+}  // namespace pedgait

@@ -1,0 +1,386 @@
+// Tests of src/sim/run_log.cpp: the log.csv header (interfaces.md, "Run log"), format_number,
+// the writer and the reader, and errors naming file, line and column.
+#include "pedgait/sim/run_log.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "pedgait/robot_yaml.hpp"
+
+namespace pedgait {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// the standard columns, copied from interfaces.md (one line in the file)
+const std::string kStandardHeader =
+    "t,cmd_v,cmd_w,v,w,x,y,yaw,"
+    "FL_phase,FL_x,FL_y,FL_z,FL_lnorm,FL_tm,"
+    "FR_phase,FR_x,FR_y,FR_z,FR_lnorm,FR_tm,"
+    "HL_phase,HL_x,HL_y,HL_z,HL_lnorm,HL_tm,"
+    "HR_phase,HR_x,HR_y,HR_z,HR_lnorm,HR_tm";
+
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = fs::temp_directory_path() / ("pedgait_run_log_test_" + std::string(info->name()) + "_" +
+                                         std::to_string(::getpid()));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  std::string write(const std::string& name, const std::string& text) const {
+    const fs::path p = path_ / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p.string();
+  }
+
+ private:
+  fs::path path_;
+};
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s) {
+    if (c == sep) {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+std::string join(const std::vector<std::string>& f, char sep) {
+  std::string s;
+  for (std::size_t i = 0; i < f.size(); ++i) s += (i ? std::string(1, sep) : "") + f[i];
+  return s;
+}
+
+// a small log with awkward numbers: every leg's phase appears, FR in the air in row 2
+RunLog sample_log() {
+  RunLog log;
+  log.gait = "trot";
+  log.scenario = "unit";
+  log.robot = chariot3();
+  log.extra_columns = {"contact_force", "note"};
+  const Phase phases[3][kLegCount] = {
+      {Phase::kSupport, Phase::kSupport, Phase::kSupport, Phase::kSupport},
+      {Phase::kSupport, Phase::kLifting, Phase::kSwinging, Phase::kSupport},
+      {Phase::kPlacing, Phase::kSwinging, Phase::kSupport, Phase::kSupport}};
+  for (int k = 0; k < 3; ++k) {
+    CycleRecord r;
+    r.t = 0.03 * (k + 1);
+    r.command = {0.1 * (k + 1), -1.0 / 3};
+    r.out.limited = {0.1 + 0.2, 1e-300 * k};
+    r.out.scale = 2.0 / 3;
+    r.pose = {1.0 / 7, -2.5e-7, 3.141592653589793 * k};
+    for (int i = 0; i < kLegCount; ++i) {
+      LegOutput& leg = r.out.legs[i];
+      leg.phase = phases[k][i];
+      leg.foot = {0.6 + 0.01 * i + 1e-17 * k, -0.1 * i, leg.phase == Phase::kSupport ? 0 : 0.15};
+      leg.normalized_position = 0.1 * i + 1.0 / 3;
+      leg.time_to_limit = i == 3 ? kInf : 0.7 / (k + 1);
+      leg.joints = {0.1 * i, -0.2 * k, 1.0 / 9};
+      leg.target_landing_point = {0.88 + i, -0.62 * k};
+      leg.swing_speed_factor = 1.0 - 0.125 * i;
+    }
+    r.extra = {9.81 * k, -0.0};
+    log.rows.push_back(r);
+  }
+  return log;
+}
+
+std::string written(const RunLog& log) {
+  std::ostringstream out;
+  write_log_csv(out, log);
+  return out.str();
+}
+
+// ---- header
+
+TEST(RunLogHeader, StandardColumnsFirstExactlyAsInInterfacesMd) {
+  const RunLog log = sample_log();
+  const std::string h = log_header(log);
+  ASSERT_GE(h.size(), kStandardHeader.size());
+  EXPECT_EQ(h.substr(0, kStandardHeader.size()), kStandardHeader);
+  // further columns follow the standard ones after a comma; the extra columns come last
+  EXPECT_EQ(h[kStandardHeader.size()], ',');
+  const std::vector<std::string> cols = split(h, ',');
+  ASSERT_GE(cols.size(), 34u);
+  EXPECT_EQ(cols[cols.size() - 2], "contact_force");
+  EXPECT_EQ(cols.back(), "note");
+  // no duplicate column names
+  for (std::size_t i = 0; i < cols.size(); ++i) {
+    for (std::size_t j = i + 1; j < cols.size(); ++j) EXPECT_NE(cols[i], cols[j]);
+  }
+  // the file's first line is the header
+  const std::string text = written(log);
+  EXPECT_EQ(text.substr(0, text.find('\n')), h);
+}
+
+TEST(RunLogHeader, WithoutExtraColumnsTheHeaderEndsWithoutAComma) {
+  RunLog log = sample_log();
+  log.extra_columns.clear();
+  const std::string h = log_header(log);
+  EXPECT_EQ(h.substr(0, kStandardHeader.size()), kStandardHeader);
+  EXPECT_NE(h.back(), ',');
+}
+
+// ---- format_number
+
+TEST(FormatNumber, ShortestRoundTripForms) {
+  EXPECT_EQ(format_number(0.1), "0.1");
+  EXPECT_EQ(format_number(0.1 + 0.2), "0.30000000000000004");  // Python's repr
+  EXPECT_EQ(format_number(1.0 / 3), "0.3333333333333333");     // 16 digits suffice
+  EXPECT_EQ(std::strtod(format_number(1.0 / 3).c_str(), nullptr), 1.0 / 3);
+  EXPECT_EQ(format_number(3.0), "3");
+  EXPECT_EQ(format_number(-0.5), "-0.5");
+  EXPECT_EQ(format_number(0.0), "0");
+  EXPECT_EQ(format_number(-0.0), "0");
+  EXPECT_EQ(format_number(kInf), "inf");
+  EXPECT_EQ(format_number(-kInf), "-inf");
+  EXPECT_EQ(format_number(std::numeric_limits<double>::quiet_NaN()), "nan");
+  EXPECT_EQ(std::strtod(format_number(1e-300).c_str(), nullptr), 1e-300);
+  EXPECT_EQ(std::strtod(format_number(std::numeric_limits<double>::max()).c_str(), nullptr),
+            std::numeric_limits<double>::max());
+  EXPECT_EQ(std::strtod(format_number(std::numeric_limits<double>::denorm_min()).c_str(), nullptr),
+            std::numeric_limits<double>::denorm_min());
+}
+
+// significant digits of a decimal text ("0.00120" -> 2, "1.5e+21" -> 2)
+int significant_digits(const std::string& s) {
+  std::string digits;
+  for (char c : s) {
+    if (c == 'e' || c == 'E') break;
+    if (c >= '0' && c <= '9') digits += c;
+  }
+  const auto first = digits.find_first_not_of('0');
+  if (first == std::string::npos) return 0;
+  const auto last = digits.find_last_not_of('0');
+  return static_cast<int>(last - first + 1);
+}
+
+TEST(FormatNumber, RandomDoublesRoundTripWithNoDigitToSpare) {
+  std::mt19937_64 rng(42);
+  int checked = 0;
+  for (int n = 0; n < 20000; ++n) {
+    const std::uint64_t bits = rng();
+    double x;
+    std::memcpy(&x, &bits, sizeof x);
+    if (!std::isfinite(x)) continue;
+    const std::string s = format_number(x);
+    ASSERT_EQ(std::strtod(s.c_str(), nullptr), x) << s;
+    // shortest: one significant digit fewer does not round-trip. (A large integer is written in
+    // full, "218470626061754144", which is shorter in characters than any exponent form; its
+    // trailing digits are exact, not spare, so integers are left out of this check.)
+    const bool integer = s.find_first_of(".e") == std::string::npos;
+    const int digits = significant_digits(s);
+    if (digits >= 2 && !integer) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.*e", digits - 2, x);
+      EXPECT_NE(std::strtod(buf, nullptr), x) << s << " vs " << buf;
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 19000);
+}
+
+// ---- writer
+
+TEST(RunLogWriter, LegsInTheAirHaveEmptyLnormAndTm) {
+  const RunLog log = sample_log();
+  const std::vector<std::string> lines = split(written(log), '\n');
+  ASSERT_GE(lines.size(), 4u);
+  const std::vector<std::string> header = split(lines[0], ',');
+  const auto col = [&](const std::string& name) {
+    for (std::size_t k = 0; k < header.size(); ++k) {
+      if (header[k] == name) return k;
+    }
+    ADD_FAILURE() << "no column " << name;
+    return std::size_t{0};
+  };
+  // row 2 (file line 3): FR lifting, HL swinging; FL, HR support
+  const std::vector<std::string> row = split(lines[2], ',');
+  ASSERT_EQ(row.size(), header.size());
+  EXPECT_EQ(row[col("FR_phase")], "lifting");
+  EXPECT_EQ(row[col("FR_lnorm")], "");
+  EXPECT_EQ(row[col("FR_tm")], "");
+  EXPECT_EQ(row[col("HL_phase")], "swinging");
+  EXPECT_EQ(row[col("HL_lnorm")], "");
+  EXPECT_EQ(row[col("HL_tm")], "");
+  EXPECT_EQ(row[col("FL_phase")], "support");
+  // FL: l/l_max = 0 + 1/3, t_m = 0.7 / 2; HR: t_m = inf
+  EXPECT_EQ(row[col("FL_lnorm")], "0.3333333333333333");
+  EXPECT_EQ(row[col("FL_tm")], "0.35");
+  EXPECT_EQ(row[col("HR_tm")], "inf");
+  // row 3: FL placing
+  EXPECT_EQ(split(lines[3], ',')[col("FL_phase")], "placing");
+  EXPECT_EQ(split(lines[3], ',')[col("FL_lnorm")], "");
+  // standard values in their columns
+  EXPECT_EQ(row[col("t")], "0.06");
+  EXPECT_EQ(row[col("cmd_v")], "0.2");
+  EXPECT_EQ(row[col("v")], "0.30000000000000004");
+  EXPECT_EQ(row[col("FR_z")], "0.15");
+  // one line per row, and a final newline
+  EXPECT_EQ(lines.size(), 1 + log.rows.size() + 1);
+  EXPECT_EQ(lines.back(), "");
+}
+
+// ---- reader
+
+TEST(RunLogReader, WriteThenReadGivesBackTheSameValues) {
+  TempDir dir;
+  const RunLog log = sample_log();
+  const std::string path = dir.write("log.csv", written(log));
+  const RunLog back = read_log_csv(path);
+  ASSERT_EQ(back.rows.size(), log.rows.size());
+  EXPECT_EQ(back.extra_columns, log.extra_columns);
+  for (std::size_t k = 0; k < log.rows.size(); ++k) {
+    SCOPED_TRACE("row " + std::to_string(k));
+    const CycleRecord& a = log.rows[k];
+    const CycleRecord& b = back.rows[k];
+    EXPECT_EQ(b.t, a.t);
+    EXPECT_EQ(b.command, a.command);
+    EXPECT_EQ(b.out.limited, a.out.limited);
+    EXPECT_EQ(b.out.scale, a.out.scale);
+    EXPECT_EQ(b.pose.x, a.pose.x);
+    EXPECT_EQ(b.pose.y, a.pose.y);
+    EXPECT_EQ(b.pose.yaw, a.pose.yaw);
+    for (int i = 0; i < kLegCount; ++i) {
+      SCOPED_TRACE(kLegNames[i]);
+      const LegOutput& la = a.out.legs[i];
+      const LegOutput& lb = b.out.legs[i];
+      EXPECT_EQ(lb.phase, la.phase);
+      EXPECT_EQ(lb.foot, la.foot);
+      if (la.phase == Phase::kSupport) {
+        EXPECT_EQ(lb.normalized_position, la.normalized_position);
+        EXPECT_EQ(lb.time_to_limit, la.time_to_limit);
+      }
+      EXPECT_EQ(lb.joints, la.joints);
+      EXPECT_EQ(lb.target_landing_point, la.target_landing_point);
+      EXPECT_EQ(lb.swing_speed_factor, la.swing_speed_factor);
+      // the world foot from the pose: p_w = pose + R(yaw) p_b
+      const double c = std::cos(a.pose.yaw), s = std::sin(a.pose.yaw);
+      EXPECT_NEAR(b.foot_world[i].x, a.pose.x + c * la.foot.x - s * la.foot.y, 1e-12);
+      EXPECT_NEAR(b.foot_world[i].y, a.pose.y + s * la.foot.x + c * la.foot.y, 1e-12);
+    }
+    EXPECT_EQ(b.extra, a.extra);
+  }
+  // and writing what was read gives the same text
+  RunLog again = back;
+  EXPECT_EQ(written(again), written(log));
+}
+
+TEST(RunLogReader, StandardColumnsOnlyAreEnough) {
+  // a log written by another tool with just the standard columns and one row
+  TempDir dir;
+  const std::string path =
+      dir.write("log.csv", kStandardHeader + "\n" +
+                               "0.03,0.5,0,0.25,0,0.0075,0,0,"
+                               "support,0.7,0.6,0,0.5,1.25,lifting,0.7,-0.6,0.02,,,"
+                               "support,-0.5,0.6,0,0.25,inf,placing,-0.5,-0.6,0.1,,\n");
+  const RunLog log = read_log_csv(path);
+  ASSERT_EQ(log.rows.size(), 1u);
+  const CycleRecord& r = log.rows[0];
+  EXPECT_EQ(r.t, 0.03);
+  EXPECT_EQ(r.command.v, 0.5);
+  EXPECT_EQ(r.out.limited.v, 0.25);
+  EXPECT_EQ(r.pose.x, 0.0075);
+  EXPECT_EQ(r.out.legs[0].normalized_position, 0.5);
+  EXPECT_EQ(r.out.legs[0].time_to_limit, 1.25);
+  EXPECT_EQ(r.out.legs[1].phase, Phase::kLifting);
+  EXPECT_EQ(r.out.legs[1].foot.z, 0.02);
+  EXPECT_EQ(r.out.legs[2].time_to_limit, kInf);
+  EXPECT_EQ(r.out.legs[3].phase, Phase::kPlacing);
+  EXPECT_TRUE(log.extra_columns.empty());
+}
+
+// the sample log's text with field `column` of file line `line` (1-based) replaced
+std::string with_field(const std::string& column, int line, const std::string& value) {
+  std::vector<std::string> lines = split(written(sample_log()), '\n');
+  const std::vector<std::string> header = split(lines[0], ',');
+  std::vector<std::string> row = split(lines.at(line - 1), ',');
+  for (std::size_t k = 0; k < header.size(); ++k) {
+    if (header[k] == column) row[k] = value;
+  }
+  lines[line - 1] = join(row, ',');
+  return join(lines, '\n');
+}
+
+void expect_error(const std::string& path, int line, const std::string& column) {
+  try {
+    read_log_csv(path);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_EQ(e.line(), line) << e.what();
+    EXPECT_EQ(e.field(), column) << e.what();
+  }
+}
+
+TEST(RunLogReader, MalformedLogsNameLineAndColumn) {
+  TempDir dir;
+  expect_error(dir.write("a.csv", with_field("FL_x", 3, "abc")), 3, "FL_x");
+  expect_error(dir.write("b.csv", with_field("t", 2, "0.03s")), 2, "t");
+  expect_error(dir.write("c.csv", with_field("yaw", 4, "")), 4, "yaw");
+  expect_error(dir.write("d.csv", with_field("HL_phase", 2, "flying")), 2, "HL_phase");
+  // FR is lifting in file line 3: its l/l_max must be empty
+  expect_error(dir.write("e.csv", with_field("FR_lnorm", 3, "0.5")), 3, "FR_lnorm");
+  // a support leg needs its numbers
+  expect_error(dir.write("f.csv", with_field("HR_tm", 2, "")), 2, "HR_tm");
+  // an extra column must be numeric too
+  expect_error(dir.write("g.csv", with_field("contact_force", 4, "x")), 4, "contact_force");
+}
+
+TEST(RunLogReader, RowWithTheWrongNumberOfFields) {
+  TempDir dir;
+  std::vector<std::string> lines = split(written(sample_log()), '\n');
+  lines[2] += ",1";
+  expect_error(dir.write("a.csv", join(lines, '\n')), 3, "row");
+  lines = split(written(sample_log()), '\n');
+  lines[3] = lines[3].substr(0, lines[3].rfind(','));
+  expect_error(dir.write("b.csv", join(lines, '\n')), 4, "row");
+}
+
+TEST(RunLogReader, BadHeaderEmptyAndMissingFiles) {
+  TempDir dir;
+  // standard columns out of order
+  std::string text = written(sample_log());
+  const auto at = text.find("FL_y,FL_z");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 9, "FL_z,FL_y");
+  expect_error(dir.write("a.csv", text), 1, "header");
+  // a header missing the standard columns at the end
+  expect_error(dir.write("b.csv", "t,cmd_v,cmd_w\n0,0,0\n"), 1, "header");
+  expect_error(dir.write("c.csv", ""), 1, "header");
+  const std::string missing = (fs::temp_directory_path() / "pedgait_no_such_log.csv").string();
+  try {
+    read_log_csv(missing);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), missing);
+    EXPECT_EQ(e.line(), 0);
+  }
+}
+
+}  // namespace
+}  // namespace pedgait
