@@ -215,16 +215,22 @@ TEST(PlannerCycle, CreepReturnsOneLegAtATime) {
   EXPECT_GT(lifts, 20);
 }
 
+// Spec §6 step 1: the command is clamped to the robot's bounds by uniform scaling, so a command
+// beyond them acts exactly like the clamped one, turning centre included
 TEST(PlannerCycle, CommandIsClampedToTheRobotsBounds) {
-  Planner p = make(trot_gait());
-  PlannerOutput out;
-  p.update({{5.0, 0.0}}, out);  // four legs in support: trot does not limit, the bound does
-  EXPECT_DOUBLE_EQ(out.limited.v, chariot3().max_speed);
-  EXPECT_EQ(out.limit_reason, LimitReason::kAbsoluteBound);
-  p.reset();
-  p.update({{0.5, 3.0}}, out);  // scaled uniformly: the turning centre stays
-  EXPECT_NEAR(out.limited.w, chariot3().max_yaw_rate, 1e-12);
-  EXPECT_NEAR(out.limited.v / out.limited.w, 0.5 / 3.0, 1e-12);
+  const Robot r = chariot3();
+  for (const auto& [raw, clamped] : {std::pair{Twist{2.0, 0.0}, Twist{r.max_speed, 0.0}},
+                                     std::pair{Twist{0.5, 3.0}, Twist{0.25, r.max_yaw_rate}}}) {
+    Planner a = make(trot_gait()), b = make(trot_gait());
+    PlannerOutput oa, ob;
+    for (int k = 0; k < 200; ++k) {
+      a.update({raw}, oa);
+      b.update({clamped}, ob);
+      ASSERT_EQ(oa.limited, ob.limited) << "cycle " << k;
+      for (int i = 0; i < kLegCount; ++i) ASSERT_EQ(oa.legs[i].foot, ob.legs[i].foot);
+      EXPECT_NE(oa.limit_reason, LimitReason::kNone);
+    }
+  }
 }
 
 }  // namespace

@@ -47,30 +47,30 @@ TEST(Planner, ValidatesItsConfiguration) {
   EXPECT_THROW(Planner p(c), ConfigError);
 }
 
-// From rest with all feet at c, trot at 0.6 m/s straight (spec §5):
-// cycle 1: four legs in support, so no limitation (rule 5) and v' = 0.6. t_m of the hind legs
-//   (c - edge... for a hind leg moving toward its own end the exit is the outer circle):
-//   fore: (c - edge)/0.6, hind: (outer - c)/0.6. Eq. (17) with g = 2 lifts group A at once,
-//   since t_m(B) = (outer - c)/0.6 = 0.45 s < t_r(1) > 1 s.
-// cycle 2: A returns (lifting, h = 0.015). Eq. (18): t'_r(0) = (0.15 - 0.015)/0.5
-//   + |x_d - x|/0.5 + 0.3 + 0.06, largest for HR whose way is c - edge. Eq. (20): the speed is
-//   bounded by the support feet of B: FR has c - 0.018 - edge left, HL outer - (c + 0.018).
+// From rest with all feet at c, trot at 0.6 m/s straight (spec §5). t_m of the support feet:
+// fore legs (c - edge)/0.6, hind legs (outer - c)/0.6 = 0.45 s (a hind leg moving toward its own
+// end leaves through the outer circle).
+// cycle 1: four legs in support. Eq. (17) with g = 2 lifts group A = {FL, HR} at once, since
+//   t_m(B) = 0.45 s < t_r(1) > 1 s. The body then moves on B alone, so eq. (19) holds for B in
+//   this cycle: t'_r(0) = max over A of T_up + |x_d - x|/v_r + T_down + T_cr, largest for HR
+//   whose way back is c - edge; B's tightest foot is HL with outer - c to go.
+// cycle 2: A is lifting (h = 0.015 m): t'_r(0) = (0.15 - 0.015)/0.5 + (c - edge)/0.5 + 0.36;
+//   B's feet have moved by v'_1 dt.
 TEST(Planner, TrotLimiterMatchesEquations18To20) {
   const Line g;
   Planner p(PlannerConfig{chariot3(), trot_gait()});
   PlannerOutput out;
   p.update({{0.6, 0}}, out);
-  EXPECT_DOUBLE_EQ(out.limited.v, 0.6);
   EXPECT_TRUE(out.legs[0].events & kEventLift);  // FL
   EXPECT_TRUE(out.legs[3].events & kEventLift);  // HR
   EXPECT_FALSE(out.legs[1].events & kEventLift);
   EXPECT_FALSE(out.legs[2].events & kEventLift);
+  const double v1 = (g.outer - g.c) / (0.3 + (g.c - g.edge) / 0.5 + 0.3 + 0.06);
+  EXPECT_NEAR(out.limited.v, v1, 1e-9);
 
   p.update({{0.6, 0}}, out);
-  const double moved = 0.6 * kDt;
-  const double t_return_hr = (0.15 - 0.015) / 0.5 + (g.c - g.edge) / 0.5 + 0.3 + 0.06;
-  const double t_return_fl = (0.15 - 0.015) / 0.5 + (g.outer - g.c) / 0.5 + 0.3 + 0.06;
-  const double t0 = std::max(t_return_hr, t_return_fl);
+  const double moved = v1 * kDt;
+  const double t0 = (0.15 - 0.015) / 0.5 + (g.c - g.edge) / 0.5 + 0.3 + 0.06;
   const double rem_fr = (g.c - moved) - g.edge;
   const double rem_hl = g.outer - (g.c + moved);
   const double expected = std::min(rem_fr, rem_hl) / t0;
@@ -81,13 +81,31 @@ TEST(Planner, TrotLimiterMatchesEquations18To20) {
   EXPECT_NEAR(out.legs[2].time_to_limit, (rem_hl - expected * kDt) / expected, 1e-9);
 }
 
-// With four legs in support, trot and pace do not limit (only while a group returns)
+// With four legs in support and no lift in the cycle, trot and pace do not limit (rule 5):
+// a slow command gives an intermittent gait whose four-leg phases run at the full command
 TEST(Planner, TrotDoesNotLimitWithFourLegsInSupport) {
-  Planner p(PlannerConfig{chariot3(), pace_gait()});
-  PlannerOutput out;
-  p.update({{0.9, 0.4}}, out);
-  EXPECT_DOUBLE_EQ(out.scale, 1.0);
-  EXPECT_EQ(out.limited, (Twist{0.9, 0.4}));
+  for (const GaitSpec& gait : {trot_gait(), pace_gait()}) {
+    Planner p(PlannerConfig{chariot3(), gait});
+    PlannerOutput out;
+    int four = 0;
+    bool all_before = true;  // four legs in support at the start of the cycle
+    for (int k = 0; k < 700; ++k) {
+      p.update({{0.1, 0.05}}, out);
+      bool all = true, lift = false;
+      for (const LegOutput& l : out.legs) {
+        all = all && l.phase == Phase::kSupport;
+        lift = lift || (l.events & kEventLift);
+      }
+      const bool check = all_before && all && !lift;
+      all_before = all;
+      if (check) {
+        ++four;
+        EXPECT_EQ(out.scale, 1.0);
+        EXPECT_EQ(out.limited, (Twist{0.1, 0.05}));
+      }
+    }
+    EXPECT_GT(four, 50) << gait.name;
+  }
 }
 
 // Creep, eqs. (7)-(13): with no leg returning t'_r(0) = T_cr bounds leg 1 by
