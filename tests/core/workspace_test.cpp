@@ -702,6 +702,46 @@ TEST(TrajectoryProperties, RandomFeetAndTwistsAgreeWithTheBruteForceReference) {
   }
 }
 
+TEST(TrajectoryProperties, FeetOnTheBoundaryHaveNothingAheadOrNothingBehind) {
+  // a foot on one of the four boundary pieces (not at a corner): moving outward it is at its
+  // movable limit (l_max - l = 0), moving inward it is at its entry point (l = 0) (spec §2)
+  std::mt19937 rng(555);
+  std::uniform_int_distribution<int> leg_of(0, kLegCount - 1), piece_of(0, 3);
+  std::uniform_real_distribution<double> r(kRin + 0.01, kRout - 0.01),
+      phi(kPhiMin + 1 * kDeg, kPhiMax - 1 * kDeg), v(-1, 1), w(-1.5, 1.5);
+  int outward = 0, inward = 0;
+  for (int n = 0; n < 2000; ++n) {
+    const int leg = leg_of(rng), piece = piece_of(rng);
+    Vec2 p;
+    if (piece == 0) p = ref_point(leg, kRin, phi(rng));
+    if (piece == 1) p = ref_point(leg, kRout, phi(rng));
+    if (piece == 2) p = ref_point(leg, r(rng), kPhiMin);
+    if (piece == 3) p = ref_point(leg, r(rng), kPhiMax);
+    const Twist u{v(rng), n % 5 == 0 ? 0.0 : w(rng)};
+    const RefPath path = ref_path(u, p);
+    const bool ahead_in = ref_inside(leg, path.at(1e-6)),
+               behind_in = ref_inside(leg, path.at(-1e-6));
+    if (ahead_in == behind_in) continue;  // tangent to the boundary: neither case
+    const Trajectory tr = instantaneous_trajectory(sector_of(leg), foot_motion(u), p);
+    SCOPED_TRACE(std::string(kLegNames[leg]) + " piece " + std::to_string(piece) + " p=(" +
+                 std::to_string(p.x) + ", " + std::to_string(p.y) + ") u=(" + std::to_string(u.v) +
+                 ", " + std::to_string(u.w) + ")");
+    ASSERT_TRUE(tr.inside);
+    ASSERT_TRUE(tr.bounded);
+    if (!ahead_in) {
+      ++outward;
+      EXPECT_NEAR(tr.remaining(), 0.0, 1e-8);
+      EXPECT_NEAR(tr.l, ref_run_length(leg, path, -1), 1e-7);
+    } else {
+      ++inward;
+      EXPECT_NEAR(tr.l, 0.0, 1e-8);
+      EXPECT_NEAR(tr.l_max, ref_run_length(leg, path, +1), 1e-7);
+    }
+  }
+  EXPECT_GT(outward, 500);
+  EXPECT_GT(inward, 500);
+}
+
 TEST(TrajectoryProperties, MirroredFeetHaveTheSameStrokes) {
   // the foot velocity (-v + w p_y, -w p_x) (spec §2) mirrored about x (p_y -> -p_y) is that of
   // the twist (v, -w); mirrored about y (p_x -> -p_x) that of (-v, -w). With the twist mapped so,
