@@ -38,7 +38,8 @@ struct OdeModelParams {
   double nominal_joint_speed = 1.0;  // [rad/s]
   // wheel speed at which a wheel motor gives its rated power; 0: robot.max_speed / wheel radius
   double nominal_wheel_speed = 0;  // [rad/s]
-  std::array<ServoGains, 3> gains = {ServoGains{500, 12}, ServoGains{900, 15}, ServoGains{700, 10}};
+  std::array<ServoGains, 3> gains = {ServoGains{750, 18}, ServoGains{1350, 22.5},
+                                     ServoGains{1050, 15}};
 };
 
 // One hinge of a leg in the initial stance.

@@ -32,7 +32,7 @@ struct OdeOptions {
   double settle_time = 0.5;         // standing still before t = 0 [s]
   // support feet are set this far below the ground found at touchdown, so that the legs carry
   // part of the weight and their feet grip [m]
-  double stance_press = 0.005;
+  double stance_press = 0.01;
   // the wheel drives track the integrated command: set-point speed plus this gain times the
   // angle lagging behind [1/s] (encoder feedback of a real wheel drive)
   double wheel_position_gain = 20.0;
