@@ -23,6 +23,8 @@ target_include_directories(pedgait_sim_ode PUBLIC
 target_link_libraries(pedgait_sim_ode PUBLIC pedgait::sim
   PRIVATE PkgConfig::ODE $<BUILD_INTERFACE:pedgait_warnings>)
 set_target_properties(pedgait_sim_ode PROPERTIES EXPORT_NAME sim_ode POSITION_INDEPENDENT_CODE ON)
+# lets sources that are built with or without this target tell (bench/ode_bench.cpp)
+target_compile_definitions(pedgait_sim_ode INTERFACE PEDGAIT_HAVE_SIM_ODE=1)
 
 # long checks of issue 3 (full paper-fig12 runs, rough-ground seeds): label `long`
 if(PEDGAIT_BUILD_TESTS AND EXISTS ${PROJECT_SOURCE_DIR}/tests/ode/long/ode_long_test.cpp)

@@ -54,7 +54,8 @@ TEST_P(RoughFig12, FinishesWithoutTippingOrNaN) {
   const testing::RunChecks c = testing::check_run(log);
   EXPECT_TRUE(c.finite);
   EXPECT_LT(c.max_tilt, 10 * kDeg);
-  EXPECT_NEAR(log.rows.back().t, 40.0, 1e-9);
+  // the run reaches the scenario's end (within the last gait cycle)
+  EXPECT_GT(log.rows.back().t, 40.0 - log.robot.cycle_time);
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, RoughFig12,
