@@ -232,8 +232,9 @@ double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
       bound(i, t0);
     }
   }
-  // a returning foot that touches down within this cycle must not be carried past its limit
-  // in the rest of the cycle (it lands where it is: placing is vertical)
+  // a returning foot that touches down within this cycle (where it is: placing is vertical)
+  // is held like the feet of its group already down: it must not reach its limit before the
+  // group's return is complete, t'_r(0) from now
   const double dt = config_.robot.cycle_time;
   for (int i = 0; i < kLegCount; ++i) {
     if (legs_[i].phase != Phase::kPlacing) continue;
@@ -243,12 +244,13 @@ double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
     const double rate = foot_speed(motion_, u, legs_[i].p);
     if (rate <= 0 || (tr.inside && !tr.bounded)) continue;
     const double rem = tr.inside ? std::max(0.0, tr.remaining()) : 0.0;
-    const double b = rem / (rate * (dt - touchdown));
+    const double b = rem / (rate * std::max(t0 - touchdown, dt - touchdown));
     if (b < s) {
       s = b;
       limiting_leg = i;
     }
   }
+  if (s < 1e-9) s = 0.0;  // a speed of nanometres per second is a stop
   if (!every || n < 2) return s;
 
   // creep, eq. (13): the later support groups; their predicted lift-off points depend on the
@@ -296,7 +298,7 @@ double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
     }
   }
   limiting_leg = failing;
-  return lo;
+  return lo < 1e-9 ? 0.0 : lo;  // a speed of nanometres per second is a stop
 }
 
 // ---- lift rule, eqs. (7), (17)

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -70,18 +71,34 @@ class Reader {
     if (n) f(n, join(parent, key));
   }
 
-  int line_of(std::string field) const {
-    // the field itself, else the shared workspace for a leg's, else its nearest parent
-    for (;;) {
-      if (auto it = lines_.find(field); it != lines_.end()) return it->second;
-      if (field.rfind("legs.", 0) == 0 && field.size() > 8 && field[7] == '.') {
-        const std::string shared = field.substr(8);
-        if (auto it = lines_.find(shared); it != lines_.end()) return it->second;
+  // The line to blame for a field: the field itself; for a leg's field the shared one
+  // (legs.FL.workspace.x -> workspace.x); a field that was left at its default is wrong only
+  // through another key of its map, so the last key given there; else the map itself.
+  int line_of(const std::string& field) const {
+    for (const std::string& f : {field, shared_field(field)}) {
+      if (f.empty()) continue;
+      if (auto it = lines_.find(f); it != lines_.end()) return it->second;
+      const auto dot = f.rfind('.');
+      const std::string parent = dot == std::string::npos ? "" : f.substr(0, dot + 1);
+      int sibling = 0;
+      for (const auto& [name, line] : lines_) {
+        if (!parent.empty() && name.rfind(parent, 0) == 0 &&
+            name.find('.', parent.size()) == std::string::npos) {
+          sibling = std::max(sibling, line);
+        }
       }
-      const auto dot = field.rfind('.');
-      if (dot == std::string::npos) return 0;
-      field.resize(dot);
+      if (sibling > 0) return sibling;
     }
+    for (std::string f = field;;) {
+      if (auto it = lines_.find(f); it != lines_.end()) return it->second;
+      const auto dot = f.rfind('.');
+      if (dot == std::string::npos) return 0;
+      f.resize(dot);
+    }
+  }
+  static std::string shared_field(const std::string& field) {
+    if (field.rfind("legs.", 0) == 0 && field.size() > 8 && field[7] == '.') return field.substr(8);
+    return "";
   }
   const std::string& file() const { return file_; }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace pedgait {
@@ -21,6 +22,8 @@ Sector::Sector(const LegSpec& leg)
   const double orient = (cross(edge_min_, edge_max_) >= 0) ? 1.0 : -1.0;
   n_min_ = Vec2{-edge_min_.y, edge_min_.x} * orient;
   n_max_ = Vec2{edge_max_.y, -edge_max_.x} * orient;
+  phi_min_ = leg.workspace.angle_min;
+  phi_max_ = leg.workspace.angle_max;
   reference_ =
       point_at((r_in_ + r_out_) / 2, (leg.workspace.angle_min + leg.workspace.angle_max) / 2);
 }
@@ -50,9 +53,20 @@ Vec2 Sector::clamp(Vec2 p) const {
 }
 
 double Sector::distance_outside(Vec2 p) const {
+  if (contains(p)) return 0.0;
   const Vec2 q = p - base_;
   const double r = norm(q);
-  return std::max({0.0, r - r_out_, r_in_ - r, -dot(n_min_, q), -dot(n_max_, q)});
+  // nearest point: on an edge segment, or radially on an arc when p is within the angle range
+  double best = std::numeric_limits<double>::infinity();
+  for (Vec2 e : {edge_min_, edge_max_}) {
+    const double t = std::clamp(dot(q, e), r_in_, r_out_);
+    best = std::min(best, norm(q - e * t));
+  }
+  const double phi = angle_of(p);
+  if (phi >= phi_min_ && phi <= phi_max_) {
+    best = std::min(best, r > r_out_ ? r - r_out_ : r_in_ - r);
+  }
+  return best;
 }
 
 // ---- foot motion, eq. (1)
@@ -90,32 +104,33 @@ struct Crossings {
   void add(double x) { s[n++] = x; }
 };
 
-// The path of a foot: a circle about the turning centre or a line, parametrised by arc length.
+// The path of a foot: a circle about the turning centre or a line, parametrised by arc length
+// s from the foot in the direction of motion. On a circle of radius rho, with e the unit vector
+// from the centre to the foot and t the unit tangent of motion, the point at angle th = s/rho is
+//   x(th) = p + rho sin(th) t - 2 rho sin^2(th/2) e,
+// which stays exact for turning radii of kilometres (no large centre coordinates cancel).
 struct Path {
   const FootMotion& m;
   Vec2 p;             // the foot (arc length 0)
-  Vec2 rel;           // p - centre (turning)
+  Vec2 e, t;          // radial and tangent unit vectors at the foot (turning)
   double rho = 0;     // radius (turning)
   double period = 0;  // 2 pi rho (turning)
 
   Path(const FootMotion& motion, Vec2 foot) : m(motion), p(foot) {
     if (m.turning) {
-      rel = p - m.centre;
+      const Vec2 rel = p - m.centre;
       rho = norm(rel);
+      if (rho > 0) {
+        e = rel * (1.0 / rho);
+        t = Vec2{-e.y, e.x} * m.angular_dir;
+      }
       period = 2 * std::numbers::pi * rho;
     }
   }
   Vec2 at(double s) const {
     if (!m.turning) return p + m.line_dir * s;
-    return m.centre + rotate(rel, m.angular_dir * s / rho);
-  }
-  // forward arc length from the foot to the point x on the path
-  double arc_to(Vec2 x) const {
-    if (!m.turning) return dot(x - p, m.line_dir);
-    const Vec2 q = x - m.centre;
-    double th = std::atan2(cross(rel, q), dot(rel, q)) * m.angular_dir;
-    if (th < 0) th += 2 * std::numbers::pi;
-    return th * rho;
+    const double th = s / rho, half = std::sin(th / 2);
+    return p + t * (rho * std::sin(th)) - e * (2 * rho * half * half);
   }
 };
 
@@ -133,56 +148,71 @@ bool on_arc(const Sector& s, Vec2 x) {
   return s.contains(x, 1e-9);
 }
 
+// real roots of a2 x^2 + a1 x + a0 = 0, computed without cancellation; a root at infinity
+// (a2 = 0) is returned as +inf
+int solve_quadratic(double a2, double a1, double a0, double roots[2]) {
+  const double disc = a1 * a1 - 4 * a2 * a0;
+  if (disc < 0) return 0;
+  const double q = -0.5 * (a1 + std::copysign(std::sqrt(disc), a1));
+  if (q == 0) {
+    roots[0] = 0;  // a1 = a0 = 0 (with disc = 0): the double root 0
+    return a2 != 0 ? 1 : 0;
+  }
+  roots[0] = a2 != 0 ? q / a2 : std::numeric_limits<double>::infinity();
+  roots[1] = a0 / q;
+  return 2;
+}
+
+// turning: the circle condition written in tau = tan(th/2) (see Path), a quadratic with
+// coefficients of the size of the workspace whatever the radius; returns the arc lengths
+template <class Accept>
+void circle_crossings(const Path& path, double a2, double a1, double a0, Accept&& accept) {
+  double roots[2];
+  const int n = solve_quadratic(a2, a1, a0, roots);
+  for (int k = 0; k < n; ++k) accept(path.rho * 2 * std::atan(roots[k]));
+}
+
 // crossings of the path with the circle |x - b| = radius
 void cross_circle(const Sector& sec, const Path& path, double radius, Crossings& out) {
-  const Vec2 b = sec.base();
+  const Vec2 q = path.p - sec.base();
+  const double c0 = squared_norm(q) - radius * radius;
   if (!path.m.turning) {
-    const Vec2 q = path.p - b;
     const double qd = dot(q, path.m.line_dir);
-    const double disc = qd * qd - squared_norm(q) + radius * radius;
-    if (disc < 0) return;
-    const double root = std::sqrt(disc);
-    for (double s : {-qd - root, -qd + root}) {
-      if (on_arc(sec, path.p + path.m.line_dir * s)) out.add(s);
+    double roots[2];
+    const int n = solve_quadratic(1.0, 2 * qd, c0, roots);
+    for (int k = 0; k < n; ++k) {
+      if (on_arc(sec, path.at(roots[k]))) out.add(roots[k]);
     }
     return;
   }
-  const Vec2 o = path.m.centre;
-  const Vec2 ob = b - o;
-  const double d = norm(ob);
+  // |q + rho sin(th) t - rho (1 - cos th) e|^2 = radius^2 gives
+  // qt sin th + (rho - qe)(1 - cos th) + c0 / (2 rho) = 0
   const double rho = path.rho;
-  if (d == 0 || d > rho + radius || d < std::abs(rho - radius)) return;
-  const double a = (rho * rho - radius * radius + d * d) / (2 * d);
-  const double h = std::sqrt(std::max(0.0, rho * rho - a * a));
-  const Vec2 u = ob * (1.0 / d);
-  const Vec2 perp{-u.y, u.x};
-  for (double sign : {-1.0, 1.0}) {
-    const Vec2 x = o + u * a + perp * (sign * h);
-    if (on_arc(sec, x)) out.add(path.arc_to(x));
-  }
+  const double qt = dot(q, path.t), qe = dot(q, path.e);
+  const double k = c0 / (2 * rho);
+  circle_crossings(path, 2 * (rho - qe) + k, 2 * qt, k, [&](double s) {
+    if (on_arc(sec, path.at(s))) out.add(s);
+  });
 }
 
 // crossings of the path with a radial edge b + t e, t in [r_in, r_out]
 void cross_edge(const Sector& sec, const Path& path, Vec2 e, Crossings& out) {
   const Vec2 b = sec.base();
   const double lo = sec.inner_radius() - 1e-9, hi = sec.outer_radius() + 1e-9;
+  const auto accept = [&](double s) {
+    const double t = dot(path.at(s) - b, e);
+    if (t >= lo && t <= hi) out.add(s);
+  };
   if (!path.m.turning) {
     const Vec2 d = path.m.line_dir;
     const double den = cross(d, e);
-    if (den == 0) return;
-    const double s = cross(b - path.p, e) / den;
-    const double t = dot(path.p + d * s - b, e);
-    if (t >= lo && t <= hi) out.add(s);
+    if (den != 0) accept(cross(b - path.p, e) / den);
     return;
   }
-  const Vec2 bo = b - path.m.centre;
-  const double be = dot(e, bo);
-  const double disc = be * be - squared_norm(bo) + path.rho * path.rho;
-  if (disc < 0) return;
-  const double root = std::sqrt(disc);
-  for (double t : {-be - root, -be + root}) {
-    if (t >= lo && t <= hi) out.add(path.arc_to(b + e * t));
-  }
+  // cross(e, x - b) = 0 on the circle: n0 + rho sin th n1 - rho (1 - cos th) n2 = 0
+  const Vec2 q = path.p - b;
+  const double n0 = cross(e, q) / path.rho, n1 = cross(e, path.t), n2 = cross(e, path.e);
+  circle_crossings(path, n0 - 2 * n2, 2 * n1, n0, accept);
 }
 
 }  // namespace
@@ -208,9 +238,13 @@ Trajectory instantaneous_trajectory(const Sector& sec, const FootMotion& m, Vec2
   for (int k = 0; k < c.n; ++k) {
     const double s = c.s[k];
     if (m.turning) {
-      if (s > kOnFoot && s < path.period - kOnFoot) {
+      // s lies in [-period/2, period/2]: forward and backward distances around the circle
+      if (s > kOnFoot) {
         fwd[nf++] = s;
         bwd[nb++] = path.period - s;
+      } else if (s < -kOnFoot) {
+        fwd[nf++] = path.period + s;
+        bwd[nb++] = -s;
       }
     } else if (s > kOnFoot) {
       fwd[nf++] = s;

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "pedgait/workspace.hpp"
@@ -55,7 +55,8 @@ double hull_margin(std::array<Vec2, kLegCount + 2>& pts, int n, Vec2 c) {
 std::string legs_in_air(const CycleRecord& r) {
   std::string s;
   for (int i = 0; i < kLegCount; ++i) {
-    if (r.out.legs[i].phase != Phase::kSupport) s += std::string(s.empty() ? "" : ", ") + kLegNames[i];
+    if (r.out.legs[i].phase != Phase::kSupport)
+      s += std::string(s.empty() ? "" : ", ") + kLegNames[i];
   }
   return s;
 }
@@ -73,7 +74,8 @@ StallInterval explain_stall(const CycleRecord& r, const CycleRecord* prev) {
   }
   const std::string air = legs_in_air(r);
   const std::string where = air.empty() ? " (all legs in support)" : " while " + air + " return";
-  if (st.leg >= 0 && best >= 0.9) {
+  if (best < 0.9) st.leg = -1;  // no support leg is at its limit
+  if (st.leg >= 0) {
     const bool landed = prev && prev->out.legs[st.leg].phase != Phase::kSupport;
     char ratio[16];
     std::snprintf(ratio, sizeof ratio, "%.3f", best);
@@ -81,7 +83,8 @@ StallInterval explain_stall(const CycleRecord& r, const CycleRecord* prev) {
                 (landed ? " touched down at" : " is near") +
                 " its movable limit for the command (l/l_max = " + ratio + ")" + where;
   } else {
-    st.reason = air.empty() ? "limited with all legs in support" : "waiting for " + air + " to return";
+    st.reason =
+        air.empty() ? "limited with all legs in support" : "waiting for " + air + " to return";
   }
   return st;
 }
@@ -219,7 +222,7 @@ RunMetrics compute_metrics(const RunLog& log) {
     const double span = last_lift[i] - first_lift[i];
     // duty factor over whole gait cycles (first to last lift-off), else the run's support share
     m.duty_factor[i] = (m.lifts[i] >= 2 && span > 0) ? support_at_last_lift[i] / span
-                                                      : support_total[i] / m.duration;
+                                                     : support_total[i] / m.duration;
     m.stride[i] = strokes[i] > 0 ? stroke_sum[i] / strokes[i] : 0.0;
   }
   const int lifts = m.lifts[0] + m.lifts[1] + m.lifts[2] + m.lifts[3];
