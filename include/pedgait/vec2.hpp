@@ -24,7 +24,7 @@ constexpr double cross(Vec2 a, Vec2 b) {
   return a.x * b.y - a.y * b.x;
 }
 inline double norm(Vec2 a) {
-  return std::hypot(a.x, a.y);
+  return std::sqrt(a.x * a.x + a.y * a.y);
 }
 constexpr double squared_norm(Vec2 a) {
   return a.x * a.x + a.y * a.y;

@@ -229,11 +229,17 @@ void Planner::advance(double dt, Twist u, const PlannerInput& in, PlannerOutput&
     }
   }
 
-  // support feet stay fixed in the world: exact rigid motion of the body (spec §6 step 6)
+  // support feet stay fixed in the world: exact rigid motion of the body (spec §6 step 6).
+  // A foot that stood all cycle moved along its own trajectory, so l grows by the distance
+  // and l_max stays; one that touched down needs its trajectory anew.
   for (int i = 0; i < kLegCount; ++i) {
     if (legs_[i].phase != Phase::kSupport) continue;
+    if (since[i] == 0.0 && geo_[i].valid) {
+      geo_[i].traj.l += foot_speed(motion_, u, legs_[i].p) * dt;
+    } else {
+      geo_[i].valid = false;
+    }
     legs_[i].p = world_fixed_point_after(legs_[i].p, u, dt - since[i]);
-    geo_[i].valid = false;
   }
 }
 
@@ -249,7 +255,7 @@ void Planner::write_outputs(Twist u_lim, double s, PlannerOutput& out) noexcept 
     if (leg.phase == Phase::kSupport) {
       // the trajectory at the end of the cycle also serves the next cycle in the same direction
       LegGeometry& geo = geo_[i];
-      geo.traj = instantaneous_trajectory(sectors_[i], motion_, leg.p);
+      if (!geo.valid) geo.traj = instantaneous_trajectory(sectors_[i], motion_, leg.p);
       geo.valid = true;
       const double rate = foot_speed(motion_, u_lim, leg.p);
       const double rem = remaining(i);

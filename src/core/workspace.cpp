@@ -104,37 +104,52 @@ struct Crossings {
   void add(double x) { s[n++] = x; }
 };
 
-// The path of a foot: a circle about the turning centre or a line, parametrised by arc length
-// s from the foot in the direction of motion. On a circle of radius rho, with e the unit vector
-// from the centre to the foot and t the unit tangent of motion, the point at angle th = s/rho is
-//   x(th) = p + rho sin(th) t - 2 rho sin^2(th/2) e,
-// which stays exact for turning radii of kilometres (no large centre coordinates cancel).
+// The path of a foot: a circle about the turning centre or a line. Points are found by a
+// parameter u: the arc length on a line, tau = tan(th/2) on a circle (th = s / rho the angle
+// travelled, -pi < th <= pi). With e the unit vector from the centre to the foot and t the unit
+// tangent of motion,
+//   x(tau) = p + rho sin(th) t - rho (1 - cos th) e,
+//   sin th = 2 tau / (1 + tau^2), 1 - cos th = 2 tau^2 / (1 + tau^2),
+// which needs no trigonometry and stays exact for turning radii of kilometres (no large centre
+// coordinates cancel). tau = +-inf is the point opposite the foot.
 struct Path {
   const FootMotion& m;
-  Vec2 p;             // the foot (arc length 0)
-  Vec2 e, t;          // radial and tangent unit vectors at the foot (turning)
-  double rho = 0;     // radius (turning)
-  double period = 0;  // 2 pi rho (turning)
+  Vec2 p;          // the foot (u = 0)
+  Vec2 e, t;       // radial and tangent unit vectors at the foot (turning)
+  double rho = 0;  // radius (turning)
 
   Path(const FootMotion& motion, Vec2 foot) : m(motion), p(foot) {
     if (m.turning) {
       const Vec2 rel = p - m.centre;
-      rho = norm(rel);
+      rho = std::sqrt(squared_norm(rel));
       if (rho > 0) {
         e = rel * (1.0 / rho);
         t = Vec2{-e.y, e.x} * m.angular_dir;
       }
-      period = 2 * std::numbers::pi * rho;
     }
   }
-  Vec2 at(double s) const {
-    if (!m.turning) return p + m.line_dir * s;
-    const double th = s / rho, half = std::sin(th / 2);
-    return p + t * (rho * std::sin(th)) - e * (2 * rho * half * half);
+  Vec2 point(double u) const {
+    if (!m.turning) return p + m.line_dir * u;
+    if (std::isinf(u)) return p - e * (2 * rho);
+    const double k = 2 * rho / (1 + u * u);
+    return p + t * (k * u) - e * (k * u * u);
+  }
+  // arc length from the foot to u, forward (dir > 0) or backward (dir < 0)
+  double length(double u, double dir) const {
+    if (!m.turning) return std::abs(u);
+    const double th = 2 * std::atan(u);
+    const double away = dir * th;  // angle in the walking direction
+    return rho * (away >= 0 ? away : 2 * std::numbers::pi + away);
+  }
+  // a parameter strictly inside the arc walked from a to b in direction dir (+1: increasing u)
+  double between(double a, double b, double dir) const {
+    if (!m.turning) return 0.5 * (a + b);
+    const bool wraps = dir > 0 ? !(a < b) : !(b < a);
+    return wraps ? std::numeric_limits<double>::infinity() : 0.5 * (a + b);
   }
 };
 
-// at most eight values: insertion sort
+// at most eight values: insertion sort, ascending
 void insertion_sort(std::array<double, 8>& a, int n) {
   for (int k = 1; k < n; ++k) {
     const double x = a[k];
@@ -163,56 +178,44 @@ int solve_quadratic(double a2, double a1, double a0, double roots[2]) {
   return 2;
 }
 
-// turning: the circle condition written in tau = tan(th/2) (see Path), a quadratic with
-// coefficients of the size of the workspace whatever the radius; returns the arc lengths
-template <class Accept>
-void circle_crossings(const Path& path, double a2, double a1, double a0, Accept&& accept) {
-  double roots[2];
-  const int n = solve_quadratic(a2, a1, a0, roots);
-  for (int k = 0; k < n; ++k) accept(path.rho * 2 * std::atan(roots[k]));
-}
-
-// crossings of the path with the circle |x - b| = radius
+// crossings of the path with the circle |x - b| = radius, as path parameters
 void cross_circle(const Sector& sec, const Path& path, double radius, Crossings& out) {
   const Vec2 q = path.p - sec.base();
   const double c0 = squared_norm(q) - radius * radius;
+  double roots[2];
+  int n;
   if (!path.m.turning) {
-    const double qd = dot(q, path.m.line_dir);
-    double roots[2];
-    const int n = solve_quadratic(1.0, 2 * qd, c0, roots);
-    for (int k = 0; k < n; ++k) {
-      if (on_arc(sec, path.at(roots[k]))) out.add(roots[k]);
-    }
-    return;
+    n = solve_quadratic(1.0, 2 * dot(q, path.m.line_dir), c0, roots);
+  } else {
+    // |q + rho sin(th) t - rho (1 - cos th) e|^2 = radius^2 gives
+    // qt sin th + (rho - qe)(1 - cos th) + c0 / (2 rho) = 0, a quadratic in tau
+    const double rho = path.rho, k = c0 / (2 * rho);
+    n = solve_quadratic(2 * (rho - dot(q, path.e)) + k, 2 * dot(q, path.t), k, roots);
   }
-  // |q + rho sin(th) t - rho (1 - cos th) e|^2 = radius^2 gives
-  // qt sin th + (rho - qe)(1 - cos th) + c0 / (2 rho) = 0
-  const double rho = path.rho;
-  const double qt = dot(q, path.t), qe = dot(q, path.e);
-  const double k = c0 / (2 * rho);
-  circle_crossings(path, 2 * (rho - qe) + k, 2 * qt, k, [&](double s) {
-    if (on_arc(sec, path.at(s))) out.add(s);
-  });
+  for (int j = 0; j < n; ++j) {
+    if (on_arc(sec, path.point(roots[j]))) out.add(roots[j]);
+  }
 }
 
 // crossings of the path with a radial edge b + t e, t in [r_in, r_out]
 void cross_edge(const Sector& sec, const Path& path, Vec2 e, Crossings& out) {
   const Vec2 b = sec.base();
   const double lo = sec.inner_radius() - 1e-9, hi = sec.outer_radius() + 1e-9;
-  const auto accept = [&](double s) {
-    const double t = dot(path.at(s) - b, e);
-    if (t >= lo && t <= hi) out.add(s);
-  };
-  if (!path.m.turning) {
-    const Vec2 d = path.m.line_dir;
-    const double den = cross(d, e);
-    if (den != 0) accept(cross(b - path.p, e) / den);
-    return;
-  }
-  // cross(e, x - b) = 0 on the circle: n0 + rho sin th n1 - rho (1 - cos th) n2 = 0
   const Vec2 q = path.p - b;
-  const double n0 = cross(e, q) / path.rho, n1 = cross(e, path.t), n2 = cross(e, path.e);
-  circle_crossings(path, n0 - 2 * n2, 2 * n1, n0, accept);
+  double roots[2];
+  int n = 0;
+  if (!path.m.turning) {
+    const double den = cross(path.m.line_dir, e);
+    if (den != 0) roots[n++] = cross(-q, e) / den;
+  } else {
+    // cross(e, x - b) = 0 on the circle: n0 + rho sin th n1 - rho (1 - cos th) n2 = 0
+    const double n0 = cross(e, q) / path.rho, n1 = cross(e, path.t), n2 = cross(e, path.e);
+    n = solve_quadratic(n0 - 2 * n2, 2 * n1, n0, roots);
+  }
+  for (int j = 0; j < n; ++j) {
+    const double t = dot(path.point(roots[j]) - b, e);
+    if (t >= lo && t <= hi) out.add(roots[j]);
+  }
 }
 
 }  // namespace
@@ -232,69 +235,63 @@ Trajectory instantaneous_trajectory(const Sector& sec, const FootMotion& m, Vec2
   cross_edge(sec, path, sec.edge_min_dir(), c);
   cross_edge(sec, path, sec.edge_max_dir(), c);
 
-  // forward and backward distances to the crossings, without those at the foot itself
+  // order the crossings as met walking forward and backward from the foot, leaving out those
+  // at the foot itself (on a circle forward is tau rising to +inf, then from -inf to 0)
+  const double at_foot = m.turning ? kOnFoot / (2 * path.rho) : kOnFoot;
+  std::array<double, 8> pos{}, neg{};
+  int np = 0, nn = 0;
+  for (int k = 0; k < c.n; ++k) {
+    if (c.s[k] > at_foot) pos[np++] = c.s[k];
+    if (c.s[k] < -at_foot) neg[nn++] = c.s[k];
+  }
+  insertion_sort(pos, np);
+  insertion_sort(neg, nn);
   std::array<double, 8> fwd{}, bwd{};
   int nf = 0, nb = 0;
-  for (int k = 0; k < c.n; ++k) {
-    const double s = c.s[k];
-    if (m.turning) {
-      // s lies in [-period/2, period/2]: forward and backward distances around the circle
-      if (s > kOnFoot) {
-        fwd[nf++] = s;
-        bwd[nb++] = path.period - s;
-      } else if (s < -kOnFoot) {
-        fwd[nf++] = path.period + s;
-        bwd[nb++] = -s;
-      }
-    } else if (s > kOnFoot) {
-      fwd[nf++] = s;
-    } else if (s < -kOnFoot) {
-      bwd[nb++] = -s;
+  const auto push = [&](std::array<double, 8>& a, int& n, double u) {
+    // crossings at one point (a corner) count once, so that no interval is empty
+    if (n > 0 &&
+        squared_norm(path.point(u) - path.point(a[n - 1])) <= kSameCrossing * kSameCrossing) {
+      return;
     }
-  }
-  insertion_sort(fwd, nf);
-  insertion_sort(bwd, nb);
-  const auto dedupe = [](std::array<double, 8>& a, int& n) {
-    int w = 0;
-    for (int k = 0; k < n; ++k) {
-      if (w == 0 || a[k] - a[w - 1] > kSameCrossing) a[w++] = a[k];
-    }
-    n = w;
+    a[n++] = u;
   };
-  dedupe(fwd, nf);
-  dedupe(bwd, nb);
+  for (int k = 0; k < np; ++k) push(fwd, nf, pos[k]);
+  for (int k = nn - 1; k >= 0; --k) push(bwd, nb, neg[k]);
+  if (m.turning) {
+    for (int k = 0; k < nn; ++k) push(fwd, nf, neg[k]);
+    for (int k = np - 1; k >= 0; --k) push(bwd, nb, pos[k]);
+  }
 
   // walk the intervals between crossings until the first one that lies outside
-  const double end = m.turning ? path.period : 0.0;
-  const auto walk = [&](const std::array<double, 8>& a, int n, double dir, bool& closed) {
+  const auto walk = [&](const std::array<double, 8>& a, int n, double dir, double& at) {
     double prev = 0;
     for (int k = 0; k <= n; ++k) {
-      const double next = k < n ? a[k] : (m.turning ? end : prev + 1.0);
-      if (!sec.contains(path.at(dir * (prev + next) / 2))) {
-        closed = true;
-        return prev;
+      // after the last crossing: back to the foot on a circle, on to infinity on a line
+      const double next = k < n ? a[k] : (m.turning ? 0.0 : prev + dir);
+      if (!sec.contains(path.point(path.between(prev, next, dir)))) {
+        at = prev;
+        return true;
       }
-      if (k == n) break;
       prev = next;
     }
-    closed = !m.turning;
-    return prev;
+    return !m.turning;
   };
-  bool closed_fwd = false, closed_bwd = false;
-  const double to_exit = walk(fwd, nf, +1.0, closed_fwd);
-  const double from_entry = walk(bwd, nb, -1.0, closed_bwd);
+  double u_exit = 0, u_entry = 0;
+  const bool closed_fwd = walk(fwd, nf, +1.0, u_exit);
+  const bool closed_bwd = walk(bwd, nb, -1.0, u_entry);
   if (!closed_fwd || !closed_bwd) {
     // the whole circle lies inside: no movable limit (spec §2, special cases)
     tr.bounded = false;
     tr.l = 0;
-    tr.l_max = m.turning ? path.period : 0.0;
+    tr.l_max = m.turning ? 2 * std::numbers::pi * path.rho : 0.0;
     return tr;
   }
   tr.bounded = true;
-  tr.l = from_entry;
-  tr.l_max = from_entry + to_exit;
-  tr.entry = path.at(-from_entry);
-  tr.exit = path.at(to_exit);
+  tr.l = u_entry == 0 ? 0.0 : path.length(u_entry, -1.0);
+  tr.l_max = tr.l + (u_exit == 0 ? 0.0 : path.length(u_exit, +1.0));
+  tr.entry = path.point(u_entry);
+  tr.exit = path.point(u_exit);
   return tr;
 }
 
