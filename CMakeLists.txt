@@ -74,7 +74,17 @@ if(PEDGAIT_BUILD_BENCH)
 endif()
 
 # ---- install: find_package(pedgait) gives pedgait::pedgait and pedgait::sim
-install(TARGETS pedgait pedgait_sim EXPORT pedgaitTargets
+set(pedgait_installed pedgait pedgait_sim)
+set(PEDGAIT_EXPORT_ODE OFF)
+foreach(part pedgait_baselines pedgait_sim_ode)
+  if(TARGET ${part})
+    list(APPEND pedgait_installed ${part})
+  endif()
+endforeach()
+if(TARGET pedgait_sim_ode)
+  set(PEDGAIT_EXPORT_ODE ON)
+endif()
+install(TARGETS ${pedgait_installed} EXPORT pedgaitTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/pedgait DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -37,7 +37,8 @@ namespace {
 void write_data(const RunLog& log, const fs::path& file) {
   std::ofstream f(file);
   f << "# t cmd_v v cmd_w w x y four_support";
-  for (const char* leg : kLegNames) f << ' ' << leg << "_support " << leg << "_lnorm " << leg << "_crt";
+  for (const char* leg : kLegNames)
+    f << ' ' << leg << "_support " << leg << "_lnorm " << leg << "_crt";
   f << '\n';
   const auto lnorm = normalized_positions(log);
   for (std::size_t k = 0; k < log.rows.size(); ++k) {
@@ -50,8 +51,8 @@ void write_data(const RunLog& log, const fs::path& file) {
       << format_number(r.pose.y) << ' ' << (four ? 1 : 0);
     for (int i = 0; i < kLegCount; ++i) {
       const LegOutput& leg = r.out.legs[i];
-      f << ' ' << (leg.phase == Phase::kSupport ? 1 : 0) << ' ' << format_number(lnorm[k][i])
-        << ' ' << format_number(leg.swing_speed_factor);
+      f << ' ' << (leg.phase == Phase::kSupport ? 1 : 0) << ' ' << format_number(lnorm[k][i]) << ' '
+        << format_number(leg.swing_speed_factor);
     }
     f << '\n';
   }
@@ -80,7 +81,8 @@ std::string script(const RunLog& log, double dt) {
   s += "  unset y2tics\n  unset y2label\n";
   // (b) support pattern
   s += "  set output 'support.'.ext\n";
-  s += "  set title '" + title + ": support pattern (bar: leg in support; shaded: four-leg support)'\n";
+  s += "  set title '" + title +
+       ": support pattern (bar: leg in support; shaded: four-leg support)'\n";
   s += "  set ylabel ''\n  set yrange [0.4:4.6]\n  set ytics ('FL' 4, 'FR' 3, 'HL' 2, 'HR' 1)\n";
   s += "  plot 'data.txt' u ($1-dt/2):($8>0 ? 2.5 : 1/0):($1-dt):1:(0.45):(4.55) w boxxyerror fs "
        "solid 0.25 noborder lc rgb '#999999' t 'four-leg support', "
@@ -88,7 +90,8 @@ std::string script(const RunLog& log, double dt) {
   s += "  set yrange [*:*]\n  set ytics autofreq\n";
   // (c) normalized foot positions
   s += "  set output 'foot.'.ext\n";
-  s += "  set title '" + title + ": normalized foot position l/l_max (support rises, return falls)'\n";
+  s += "  set title '" + title +
+       ": normalized foot position l/l_max (support rises, return falls)'\n";
   s += "  set yrange [-0.1:4.9]\n  set ytics ('HR' 0, 'HL' 1.25, 'FR' 2.5, 'FL' 3.75)\n";
   s += "  plot for [i=1:4] 'data.txt' u 1:((4-i)*1.25 + column(7+3*i)) w l lw 1.5 t legname(i), "
        "for [i=1:4] '' u 1:((4-i)*1.25 + column(8+3*i)) w l lw 1 dt 3 lc rgb '#555555' "
@@ -100,9 +103,10 @@ std::string script(const RunLog& log, double dt) {
   s += "  set output 'path.'.ext\n";
   s += "  set title '" + title + ": body path'\n";
   s += "  set size ratio -1\n  set xlabel 'x [m]'\n  set ylabel 'y [m]'\n";
-  s += "  plot 'data.txt' u 6:7 w l lw 2 t 'path', '' every ::0::0 u 6:7 w p pt 7 ps 1.5 t 'start', "
-       "'' u 6:7 every ::" + std::to_string(log.rows.empty() ? 0 : log.rows.size() - 1) +
-       " w p pt 5 ps 1.5 t 'end'\n";
+  s +=
+      "  plot 'data.txt' u 6:7 w l lw 2 t 'path', '' every ::0::0 u 6:7 w p pt 7 ps 1.5 t 'start', "
+      "'' u 6:7 every ::" +
+      std::to_string(log.rows.empty() ? 0 : log.rows.size() - 1) + " w p pt 5 ps 1.5 t 'end'\n";
   s += "  set size noratio\n";
   // overview: a, b, c stacked like Figs. 11-12
   s += "  if (ext eq 'png') { set terminal pngcairo size 1200,1100 font 'Sans,10' } else { set "
@@ -140,8 +144,9 @@ bool write_figures(const RunLog& log, const fs::path& dir, std::string& message)
     f << script(log, dt);
   }
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
-    message = "gnuplot not found (apt-get install gnuplot-nox): figures skipped, data and script in " +
-              fig.string();
+    message =
+        "gnuplot not found (apt-get install gnuplot-nox): figures skipped, data and script in " +
+        fig.string();
     return false;
   }
   const std::string cmd = "cd '" + fig.string() + "' && gnuplot plot.gp 2> gnuplot.err";
@@ -151,6 +156,38 @@ bool write_figures(const RunLog& log, const fs::path& dir, std::string& message)
   }
   fs::remove(fig / "gnuplot.err");
   message = "figures in " + fig.string();
+  return true;
+}
+
+bool write_window_figure(const fs::path& run_dir, double t0, double t1, const fs::path& png,
+                         const std::string& title, std::string& message) {
+  const fs::path data = fs::absolute(run_dir / "figures" / "data.txt");
+  const fs::path script = fs::path(fs::absolute(png)).replace_extension(".gp");
+  {
+    std::ofstream f(script);
+    f << "set terminal pngcairo size 1100,700 font 'Sans,10'\n"
+      << "set output '" << fs::absolute(png).string() << "'\n"
+      << "set datafile commentschars '#'\nset grid\nset key outside right top\n"
+      << "set xrange [" << t0 << ":" << t1 << "]\n"
+      << "set multiplot layout 2,1 title '" << title << "'\n"
+      << "set ylabel 'v [m/s], w [rad/s]'\n"
+      << "plot '" << data.string() << "' u 1:2 w l dt 2 lc rgb '#1f77b4' t 'command v', "
+      << "'' u 1:3 w l lw 2 lc rgb '#1f77b4' t 'limited v', "
+      << "'' u 1:4 w l dt 2 lc rgb '#d62728' t 'command w', "
+      << "'' u 1:5 w l lw 2 lc rgb '#d62728' t 'limited w'\n"
+      << "set xlabel 't [s]'\nset ylabel 'l/l_{max} (offset per leg), C_{rt}'\n"
+      << "set yrange [-0.1:4.9]\nset ytics ('HR' 0, 'HL' 1.25, 'FR' 2.5, 'FL' 3.75)\n"
+      << "plot for [i=1:4] '" << data.string()
+      << "' u 1:((4-i)*1.25 + column(7+3*i)) w l lw 2 t word('FL FR HL HR', i), "
+      << "for [i=1:4] '' u 1:((4-i)*1.25 + column(8+3*i)) w l lw 1 dt 3 lc rgb '#555555' "
+      << "t (i==1 ? 'C_{rt}' : '')\n"
+      << "unset multiplot\n";
+  }
+  const std::string cmd = "gnuplot '" + script.string() + "' 2>/dev/null";
+  if (std::system(cmd.c_str()) != 0) {
+    message = "gnuplot failed on " + script.string();
+    return false;
+  }
   return true;
 }
 

@@ -12,8 +12,10 @@ namespace pedgait::cli {
 
 struct ReproduceOptions {
   std::filesystem::path out = "reproduction";
-  std::string robot;                  // empty: Chariot III
-  std::filesystem::path scenarios;    // empty: the source tree's scenarios/
+  std::filesystem::path report;     // empty: OUT/reproduction.md
+  int bench_count = 100;            // random sequences of the gait comparison (0: none)
+  std::string robot;                // empty: Chariot III
+  std::filesystem::path scenarios;  // empty: the source tree's scenarios/
 };
 int reproduce(const ReproduceOptions& options);
 
