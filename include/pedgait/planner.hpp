@@ -141,7 +141,7 @@ class Planner final : public GaitPlanner {
   FootMotion motion_;           // direction of the current command
   Twist last_direction_{1, 0};  // last non-zero command (for l, l_max at rest)
   int returning_group_ = -1;
-  int pending_lift_group_ = -1;  // lifts once the group put down early has touched down
+  bool lift_pending_ = false;  // a group lifts once the group put down early has touched down
   bool has_geometry_ = false;
   bool has_targets_ = false;
   bool targets_commanded_ = false;

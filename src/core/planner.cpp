@@ -63,7 +63,7 @@ void Planner::reset() noexcept {
     legs_[i] = LegState{Phase::kSupport, sectors_[i].reference_point(), 0.0, 1.0};
   }
   returning_group_ = -1;
-  pending_lift_group_ = -1;
+  lift_pending_ = false;
   last_direction_ = {1.0, 0.0};
   motion_ = foot_motion(last_direction_);
   has_geometry_ = false;

@@ -51,27 +51,30 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
                                  : LimitReason::kNone;
 
   // 4.-5. predictions at u' and the lift rule; a group put down early is followed at once by
-  // the group that was first in line when that was decided (eq. (7), Table 2 rule 4)
+  // the group first in line once it has touched down (eq. (7), Table 2 rule 4)
   bool lifted = false;
-  if (commanded && returning_group_ < 0 && pending_lift_group_ >= 0) {
-    lift_group(pending_lift_group_, out);
+  if (commanded && returning_group_ < 0 && lift_pending_) {
+    // the group first in line now (the command may have changed since the decision)
+    std::array<int, kLegCount> order{};
+    order_support_groups(order);
+    lift_group(order[0], out);
     lifted = true;
   } else if (commanded && lift_condition(ul, s)) {
     lifted = apply_lift_rule(out);
   }
-  pending_lift_group_ = returning_group_ < 0 ? -1 : pending_lift_group_;
+  lift_pending_ = lift_pending_ && returning_group_ >= 0;
   if (lifted) {
-    // the body moves on the remaining support legs in this cycle: eq. (19) holds for them too
+    // the body moves on the remaining support legs in this cycle: the limit is theirs (eq. (19)),
+    // no longer that of the legs just lifted
     int limiting2 = -1;
-    const double s2 = limit_scale(u, limiting2);
-    if (s2 < s) {
-      s = s2;
-      out.limiting_leg = limiting2;
-      out.limit_reason = LimitReason::kWorkspace;
-      ul = {u.v * s, u.w * s};
-      out.limited = ul;
-      out.scale = s;
-    }
+    s = limit_scale(u, limiting2);
+    ul = {u.v * s, u.w * s};
+    out.limited = ul;
+    out.scale = s;
+    out.limiting_leg = s < 1.0 ? limiting2 : -1;
+    out.limit_reason = s < 1.0     ? LimitReason::kWorkspace
+                       : s_abs < 1 ? LimitReason::kAbsoluteBound
+                                   : LimitReason::kNone;
   }
 
   // 6. advance one cycle
@@ -85,7 +88,7 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
 
 void Planner::lift_group(int group, PlannerOutput& out) noexcept {
   returning_group_ = group;
-  pending_lift_group_ = -1;
+  lift_pending_ = false;
   for (int i = 0; i < kLegCount; ++i) {
     if (config_.gait.group_of_leg[i] != group) continue;
     legs_[i].phase = Phase::kLifting;
@@ -105,7 +108,7 @@ bool Planner::apply_lift_rule(PlannerOutput& out) noexcept {
     return true;
   }
   // a group is returning: it is put down where it is first, then group 1 lifts
-  pending_lift_group_ = order[0];
+  lift_pending_ = true;
   for (int i = 0; i < kLegCount; ++i) {
     if (config_.gait.group_of_leg[i] != returning_group_) continue;
     if (legs_[i].phase == Phase::kLifting || legs_[i].phase == Phase::kSwinging) {

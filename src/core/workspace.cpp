@@ -63,7 +63,7 @@ double Sector::distance_outside(Vec2 p) const {
     best = std::min(best, norm(q - e * t));
   }
   const double phi = angle_of(p);
-  if (phi >= phi_min_ && phi <= phi_max_) {
+  if (phi >= phi_min_ && phi <= phi_max_ && (r > r_out_ || r < r_in_)) {
     best = std::min(best, r > r_out_ ? r - r_out_ : r_in_ - r);
   }
   return best;
