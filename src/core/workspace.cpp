@@ -63,8 +63,8 @@ double Sector::distance_outside(Vec2 p) const {
     best = std::min(best, norm(q - e * t));
   }
   const double phi = angle_of(p);
-  if (phi >= phi_min_ && phi <= phi_max_ && (r > r_out_ || r < r_in_)) {
-    best = std::min(best, r > r_out_ ? r - r_out_ : r_in_ - r);
+  if (phi >= phi_min_ && phi <= phi_max_) {
+    best = std::min(best, std::max({0.0, r - r_out_, r_in_ - r}));
   }
   return best;
 }
