@@ -58,7 +58,8 @@ void add_run(CLI::App& app) {
   sub->add_option("--touchdown-depth", rq->options.touchdown_depth,
                   "margin depth d below the ground for touchdown from contact [m]")
       ->capture_default_str();
-  sub->add_flag("--no-figures", [rq](std::int64_t) { rq->figures = false; }, "skip the figures");
+  sub->add_flag(
+      "--no-figures", [rq](std::int64_t) { rq->figures = false; }, "skip the figures");
   sub->callback([rq] {
     rq->options.touchdown_from_contact = rq->simulator != "kinematic";
     try {
@@ -84,8 +85,10 @@ void add_compare(CLI::App& app) {
       const RunLog b = read_log_csv((std::filesystem::path((*dirs)[1]) / "log.csv").string());
       const Comparison c = compare_runs(a, b);
       if (*json) {
-        nlohmann::json j = {{"a", (*dirs)[0]},           {"b", (*dirs)[1]},
-                            {"K_s", c.k_s},              {"K_r", c.k_r},
+        nlohmann::json j = {{"a", (*dirs)[0]},
+                            {"b", (*dirs)[1]},
+                            {"K_s", c.k_s},
+                            {"K_r", c.k_r},
                             {"mean_speed_ratio", c.mean_speed_ratio},
                             {"mean_yaw_rate_ratio", c.mean_yaw_ratio}};
         std::cout << j.dump(2) << '\n';

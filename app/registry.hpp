@@ -18,18 +18,18 @@ namespace pedgait::cli {
 
 // Options of a run that a gait or a simulator may read.
 struct RunOptions {
-  std::string terrain = "flat";  // flat | rough
-  std::uint64_t seed = 1;        // terrain seed
-  double bump_height = 0.03;     // rough terrain bump height [m]
-  double touchdown_depth = 0.03; // margin depth d [m] (physics simulation)
+  std::string terrain = "flat";   // flat | rough
+  std::uint64_t seed = 1;         // terrain seed
+  double bump_height = 0.03;      // rough terrain bump height [m]
+  double touchdown_depth = 0.03;  // margin depth d [m] (physics simulation)
   bool touchdown_from_contact = false;
 };
 
 using GaitFactory =
     std::function<std::unique_ptr<GaitPlanner>(const Robot& robot, const RunOptions& options)>;
-using SimulatorFn = std::function<RunLog(GaitPlanner& planner, const Scenario& scenario,
-                                         const std::string& gait, const RunOptions& options,
-                                         const ProgressFn& progress)>;
+using SimulatorFn =
+    std::function<RunLog(GaitPlanner& planner, const Scenario& scenario, const std::string& gait,
+                         const RunOptions& options, const ProgressFn& progress)>;
 using CommandAdder = std::function<void(CLI::App& app)>;
 
 struct Registration {

@@ -17,7 +17,9 @@ namespace pedgait::cli {
 
 namespace fs = std::filesystem;
 
-fs::path source_dir() { return fs::path(PEDGAIT_SOURCE_DIR); }
+fs::path source_dir() {
+  return fs::path(PEDGAIT_SOURCE_DIR);
+}
 
 Robot load_robot_or_default(const std::string& path) {
   return path.empty() ? chariot3() : load_robot_yaml(path);
@@ -43,17 +45,21 @@ nlohmann::json robot_json(const Robot& r) {
                     {"end_sign", l.end_sign},
                     {"reference_point", {s.reference_point().x, s.reference_point().y}}});
   }
-  return {{"name", r.name},
-          {"mass", r.mass},
-          {"hip_height", r.hip_height},
-          {"cycle_time", r.cycle_time},
-          {"links", {{"hip_offset", r.links.hip_offset}, {"thigh", r.links.thigh},
-                     {"shank", r.links.shank}}},
-          {"wheels", {{"diameter", r.wheels.diameter}, {"tread", r.wheels.tread}}},
-          {"return", {{"lift_height", r.ret.lift_height}, {"lift_speed", r.ret.lift_speed},
-                      {"swing_speed", r.ret.swing_speed}, {"place_speed", r.ret.place_speed},
-                      {"margin_time", r.ret.margin_time}}},
-          {"legs", legs}};
+  return {
+      {"name", r.name},
+      {"mass", r.mass},
+      {"hip_height", r.hip_height},
+      {"cycle_time", r.cycle_time},
+      {"links",
+       {{"hip_offset", r.links.hip_offset}, {"thigh", r.links.thigh}, {"shank", r.links.shank}}},
+      {"wheels", {{"diameter", r.wheels.diameter}, {"tread", r.wheels.tread}}},
+      {"return",
+       {{"lift_height", r.ret.lift_height},
+        {"lift_speed", r.ret.lift_speed},
+        {"swing_speed", r.ret.swing_speed},
+        {"place_speed", r.ret.place_speed},
+        {"margin_time", r.ret.margin_time}}},
+      {"legs", legs}};
 }
 
 nlohmann::json metrics_json(const RunMetrics& m) {
@@ -144,14 +150,13 @@ void print_summary(const RunOutcome& o, const std::string& notes) {
   std::printf(
       "  workspace violations %d, limit hits %d, stall time %.2f s, incomplete returns %d "
       "(forced placings %d), min stability margin %.3f m\n",
-      m.workspace_violations, m.limit_hits, m.stall_time, m.incomplete_returns,
-      m.forced_placings, m.min_stability_margin);
+      m.workspace_violations, m.limit_hits, m.stall_time, m.incomplete_returns, m.forced_placings,
+      m.min_stability_margin);
   for (const StallInterval& s : m.stalls) {
     std::printf("  stall %.2f-%.2f s: %s\n", s.start, s.end, s.reason.c_str());
   }
   for (const StallInterval& s : m.slowdowns) {
-    std::printf("  below 10 %% of the command %.2f-%.2f s: %s\n", s.start, s.end,
-                s.reason.c_str());
+    std::printf("  below 10 %% of the command %.2f-%.2f s: %s\n", s.start, s.end, s.reason.c_str());
   }
   std::printf("  wrote %s/{log.csv,summary.json}%s\n", o.dir.string().c_str(), notes.c_str());
 }
@@ -169,8 +174,7 @@ RunOutcome execute_run(const RunRequest& rq) {
   RunOutcome o;
   {
     Progress progress(rq.gait + " " + scenario.name, !rq.quiet);
-    o.log = (*sim)(*planner, scenario, rq.gait, rq.options,
-                   [&progress](double f) { progress(f); });
+    o.log = (*sim)(*planner, scenario, rq.gait, rq.options, [&progress](double f) { progress(f); });
   }
   o.metrics = compute_metrics(o.log);
   o.dir = rq.out;

@@ -13,13 +13,13 @@ namespace pedgait::cli {
 
 struct RunRequest {
   std::string gait = "trot";
-  std::string scenario;       // YAML or CSV file
-  std::string robot;          // YAML file; empty: built-in Chariot III
+  std::string scenario;  // YAML or CSV file
+  std::string robot;     // YAML file; empty: built-in Chariot III
   std::string simulator = "kinematic";
   std::filesystem::path out;  // output folder
   RunOptions options;
   bool figures = true;
-  bool quiet = false;         // no summary on stdout
+  bool quiet = false;  // no summary on stdout
 };
 
 struct RunOutcome {
