@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs what pedgait needs on Debian 12, as root: compilers and CMake, the libraries (yaml-cpp,
+# CLI11, nlohmann-json, ODE, cpp-httplib), GoogleTest and Google Benchmark, gnuplot for the
+# figures, Chromium for the viewer's browser tests, Node.js and npm when they are missing.
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config git
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libode-dev libcpp-httplib-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  gnuplot-nox
+)
+[[ "${PEDGAIT_NO_BROWSER:-0}" == 1 ]] || packages+=(chromium)
+command -v node >/dev/null 2>&1 || packages+=(nodejs)
+command -v npm >/dev/null 2>&1 || packages+=(npm)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  SUDO=""
+  [[ $(id -u) -eq 0 ]] || SUDO=sudo
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

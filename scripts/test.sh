@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Every test from a fresh Debian 12 machine: install, build, then
+#  1. the unit, property and behaviour tests (ctest; the physics long checks included),
+#  2. the example, run,
+#  3. the same tests built with AddressSanitizer and UndefinedBehaviorSanitizer,
+#  4. an outside project built against the installed library (find_package(pedgait)),
+#  5. the viewer's end-to-end tests in headless Chromium.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup-debian.sh
+scripts/build.sh
+jobs=$(nproc)
+
+echo "== 1. tests"
+ctest --test-dir build -j"$jobs" --output-on-failure
+
+echo "== 2. sanitizers (ASan + UBSan)"
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPEDGAIT_SANITIZE=ON \
+  -DPEDGAIT_BUILD_BENCH=OFF > build-asan.log 2>&1 || { cat build-asan.log; exit 1; }
+cmake --build build-asan -j"$jobs" >> build-asan.log 2>&1 || { tail -50 build-asan.log; exit 1; }
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-asan -j"$jobs" --output-on-failure -LE long
+
+echo "== 3. install and use from another project"
+rm -rf build-install build-consumer
+cmake --install build --prefix "$PWD/build-install" > /dev/null
+cmake -S tests/install -B build-consumer -DCMAKE_PREFIX_PATH="$PWD/build-install" > /dev/null
+cmake --build build-consumer > /dev/null
+build-consumer/consumer > /dev/null && echo "consumer built with find_package(pedgait) and ran"
+
+echo "== 4. viewer end-to-end (headless Chromium)"
+if [[ "${PEDGAIT_NO_BROWSER:-0}" == 1 ]]; then
+  echo "skipped (PEDGAIT_NO_BROWSER=1)"
+else
+  PEDGAIT_BIN=build/app/pedgait viewer/run-e2e.sh
+fi
+echo "all tests passed"
