@@ -1,5 +1,6 @@
 #include "run_support.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -164,12 +165,25 @@ void print_summary(const RunOutcome& o, const std::string& notes) {
 }  // namespace
 
 RunOutcome execute_run(const RunRequest& rq) {
+  // names first, then files
+  const auto known = [](const std::vector<std::string>& names) {
+    std::string s;
+    for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+    return s;
+  };
+  const SimulatorFn* sim = find_simulator(rq.simulator);
+  if (!sim) {
+    throw std::runtime_error("--sim: simulator '" + rq.simulator +
+                             "' is not available (built: " + known(simulator_names()) + ")");
+  }
+  const auto gaits = gait_names();
+  if (std::find(gaits.begin(), gaits.end(), rq.gait) == gaits.end()) {
+    throw std::runtime_error("--gait: unknown gait '" + rq.gait + "' (known: " + known(gaits) +
+                             ")");
+  }
   const Robot robot = load_robot_or_default(rq.robot);
   const Scenario scenario = load_scenario(rq.scenario);
   std::unique_ptr<GaitPlanner> planner = make_gait(rq.gait, robot, rq.options);
-  if (!planner) throw std::runtime_error("--gait: unknown gait '" + rq.gait + "'");
-  const SimulatorFn* sim = find_simulator(rq.simulator);
-  if (!sim) throw std::runtime_error("--sim: simulator '" + rq.simulator + "' is not available");
 
   RunOutcome o;
   {

@@ -96,6 +96,12 @@ class Reader {
       f.resize(dot);
     }
   }
+  bool has_prefix(const std::string& prefix) const {
+    for (const auto& [name, line] : lines_) {
+      if (name.rfind(prefix, 0) == 0) return true;
+    }
+    return false;
+  }
   static std::string shared_field(const std::string& field) {
     if (field.rfind("legs.", 0) == 0 && field.size() > 8 && field[7] == '.') return field.substr(8);
     return "";
@@ -226,7 +232,11 @@ Robot parse_robot_yaml(const std::string& text, const std::string& name) {
     validate(r);
   } catch (const ConfigError& e) {
     const std::string what = std::string(e.what()).substr(e.field().size() + 2);
-    throw InputError(name, rd.line_of(e.field()), e.field(), what);
+    // a leg's value that comes from the shared section is named as written in the file
+    std::string field = e.field();
+    const std::string shared = Reader::shared_field(field);
+    if (!shared.empty() && !rd.has_prefix(field.substr(0, 7))) field = shared;
+    throw InputError(name, rd.line_of(e.field()), field, what);
   }
   return r;
 }
