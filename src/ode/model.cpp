@@ -25,11 +25,13 @@ std::array<double, 3> joint_torque_bounds(const Robot& robot, const OdeModelPara
   return {a.hip_yaw_power / w, a.hip_pitch_power / w, a.knee_power / w};
 }
 
-double wheel_torque_bound(const Robot& robot, const OdeModelParams& params) {
+double nominal_wheel_speed(const Robot& robot, const OdeModelParams& params) {
   const double radius = robot.wheels.diameter / 2;
-  const double w =
-      params.nominal_wheel_speed > 0 ? params.nominal_wheel_speed : robot.max_speed / radius;
-  return robot.actuators.wheel_power / w;
+  return params.nominal_wheel_speed > 0 ? params.nominal_wheel_speed : robot.max_speed / radius;
+}
+
+double wheel_torque_bound(const Robot& robot, const OdeModelParams& params) {
+  return robot.actuators.wheel_power / nominal_wheel_speed(robot, params);
 }
 
 JointAngles foot_joint_angles(const Robot& robot, const OdeModelParams& params, int leg,
@@ -104,8 +106,14 @@ ModelSpec build_model_spec(const Robot& robot, const OdeModelParams& params,
   // wheels on the axle, at the wheel contacts (spec §1.1)
   const std::array<Vec2, 2> contacts = robot.wheel_contacts();
   for (int s = 0; s < 2; ++s) {
-    m.wheels[s] = {params.wheel_mass, radius, params.wheel_width,
-                   Vec3{contacts[s].x, contacts[s].y, radius}, wheel_torque_bound(robot, params)};
+    WheelModel& w = m.wheels[s];
+    w = {params.wheel_mass, radius, params.wheel_width, Vec3{contacts[s].x, contacts[s].y, radius},
+         wheel_torque_bound(robot, params)};
+    // linear torque-speed curve through (nominal speed, max_torque)
+    if (params.wheel_no_load_factor > 1) {
+      w.no_load_speed = params.wheel_no_load_factor * nominal_wheel_speed(robot, params);
+      w.stall_torque = w.max_torque / (1 - 1 / params.wheel_no_load_factor);
+    }
   }
 
   // legs in the stance

@@ -267,6 +267,7 @@ OdeWorld::OdeWorld(const Robot& robot, const ModelSpec& spec, const TerrainOptio
   w.world = dWorldCreate();
   dWorldSetGravity(w.world, 0, 0, -options.gravity);
   dWorldSetQuickStepNumIterations(w.world, options.solver_iterations);
+  dWorldSetQuickStepW(w.world, options.solver_sor);
   dWorldSetCFM(w.world, 1e-9);
   dWorldSetERP(w.world, 0.2);
   dWorldSetContactSurfaceLayer(w.world, 1e-4);
@@ -303,8 +304,17 @@ void OdeWorld::set_leg_servo(int leg, const JointAngles& q, const JointAngles& q
 }
 
 void OdeWorld::set_wheel_speeds(double left, double right) {
-  dJointSetHingeParam(impl_->axles[0], dParamVel, left);
-  dJointSetHingeParam(impl_->axles[1], dParamVel, right);
+  Impl& w = *impl_;
+  const std::array<double, 2> speed = {left, right};
+  for (int s = 0; s < 2; ++s) {
+    const WheelModel& m = w.spec.wheels[s];
+    dJointSetHingeParam(w.axles[s], dParamVel, speed[s]);
+    if (m.no_load_speed <= 0) continue;
+    // the motor's torque-speed curve at the present speed
+    const double rate = std::abs(dJointGetHingeAngleRate(w.axles[s]));
+    dJointSetHingeParam(w.axles[s], dParamFMax,
+                        std::max(0.0, m.stall_torque * (1 - rate / m.no_load_speed)));
+  }
 }
 
 void OdeWorld::step() {

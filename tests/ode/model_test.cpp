@@ -163,7 +163,16 @@ TEST(OdeModel, LimitsAndTorquesComeFromTheRobotFile) {
     }
   }
   // wheels: power over the speed of the robot's top speed
-  EXPECT_NEAR(m.wheels[0].max_torque, 50 / (r.max_speed / (r.wheels.diameter / 2)), 1e-12);
+  const double nominal = r.max_speed / (r.wheels.diameter / 2);
+  EXPECT_NEAR(m.wheels[0].max_torque, 50 / nominal, 1e-12);
+  // DC motor curve: peak power at the nominal speed, half the no-load speed
+  EXPECT_NEAR(m.wheels[0].no_load_speed, 2 * nominal, 1e-12);
+  EXPECT_NEAR(m.wheels[0].stall_torque, 2 * 50 / nominal, 1e-12);
+  const double w = nominal;
+  EXPECT_NEAR(m.wheels[0].stall_torque * (1 - w / m.wheels[0].no_load_speed) * w, 50, 1e-9);
+  p.wheel_no_load_factor = 0;  // a constant bound
+  const ModelSpec flat = build_model_spec(r, p, reference_stance(r));
+  EXPECT_EQ(flat.wheels[1].no_load_speed, 0);
 }
 
 TEST(OdeModel, WheelsOnTheAxleAtTheTread) {

@@ -80,13 +80,19 @@ TEST(OdeWorld, StandsLevelWithTheWheelsCarryingWeight) {
   EXPECT_GT(wheels, 0.2 * weight);
   EXPECT_LT(wheels, 0.95 * weight);
   // the measured joint angles put the feet where the sphere centres are
+  // (the body frame turned by the chassis' yaw, pitch, roll: z-y-x); within 2.5 mm: the hinges
+  // of the loaded legs give about 2 mm under QuickStep's 30 iterations
+  const double cy = std::cos(c.yaw), sy = std::sin(c.yaw), cp = std::cos(c.pitch),
+               sp = std::sin(c.pitch), cr = std::cos(c.roll), sr = std::sin(c.roll);
   for (int i = 0; i < kLegCount; ++i) {
-    const Vec3 fk = leg_forward_kinematics(f.robot, i, w.joint_angles(i));
-    const Vec2 o{c.origin.x, c.origin.y};
+    const Vec3 b = leg_forward_kinematics(f.robot, i, w.joint_angles(i));
+    const Vec3 fk{cy * cp * b.x + (cy * sp * sr - sy * cr) * b.y + (cy * sp * cr + sy * sr) * b.z,
+                  sy * cp * b.x + (sy * sp * sr + cy * cr) * b.y + (sy * sp * cr - cy * sr) * b.z,
+                  -sp * b.x + cp * sr * b.y + cp * cr * b.z};
     const Vec3 centre = w.foot_centre(i);
-    EXPECT_NEAR(fk.x + o.x, centre.x, 2e-3);
-    EXPECT_NEAR(fk.y + o.y, centre.y, 2e-3);
-    EXPECT_NEAR(fk.z + c.origin.z, centre.z, 2e-3);
+    EXPECT_NEAR(fk.x + c.origin.x, centre.x, 2.5e-3);
+    EXPECT_NEAR(fk.y + c.origin.y, centre.y, 2.5e-3);
+    EXPECT_NEAR(fk.z + c.origin.z, centre.z, 2.5e-3);
   }
 }
 

@@ -38,6 +38,11 @@ struct OdeModelParams {
   double nominal_joint_speed = 1.0;  // [rad/s]
   // wheel speed at which a wheel motor gives its rated power; 0: robot.max_speed / wheel radius
   double nominal_wheel_speed = 0;  // [rad/s]
+  // wheel drive = DC motor and gear: torque falls linearly from the stall torque to zero at the
+  // no-load speed; the gear puts the motor's peak power (at half its no-load speed) at the
+  // nominal wheel speed, so no-load speed = this factor x nominal speed (2: peak power there);
+  // 0: a constant bound of power / nominal speed
+  double wheel_no_load_factor = 2.0;
   std::array<ServoGains, 3> gains = {ServoGains{750, 18}, ServoGains{1350, 22.5},
                                      ServoGains{1050, 15}};
 };
@@ -70,7 +75,11 @@ struct WheelModel {
   double radius = 0;      // [m]
   double width = 0;       // [m]
   Vec3 centre;            // [m], B
-  double max_torque = 0;  // [N m]
+  double max_torque = 0;  // at the nominal wheel speed: power / speed [N m]
+  // DC motor curve: |torque| <= stall_torque (1 - |speed| / no_load_speed); no_load_speed 0:
+  // a constant max_torque
+  double stall_torque = 0;   // [N m]
+  double no_load_speed = 0;  // [rad/s]
 };
 
 struct ModelSpec {
@@ -89,8 +98,10 @@ struct ModelSpec {
 
 // Torque bounds [N m] of hip yaw, hip pitch, knee from the actuator powers (spec §1).
 std::array<double, 3> joint_torque_bounds(const Robot& robot, const OdeModelParams& params);
-// Torque bound [N m] of a wheel motor.
+// Torque bound [N m] of a wheel motor at its nominal speed (power / speed).
 double wheel_torque_bound(const Robot& robot, const OdeModelParams& params);
+// Nominal wheel speed [rad/s]: params.nominal_wheel_speed, else robot.max_speed / wheel radius.
+double nominal_wheel_speed(const Robot& robot, const OdeModelParams& params);
 
 // Joint angles that put the foot point (sphere bottom) at `foot` (B, z above ground), clamped to
 // the joint limits.

@@ -18,6 +18,7 @@ namespace pedgait::ode {
 struct WorldOptions {
   double step = 0.001;             // physics step [s]
   int solver_iterations = 30;      // iterations of ODE's QuickStep
+  double solver_sor = 1.3;         // QuickStep's successive over-relaxation factor (ODE's default)
   double friction = 1.0;           // Coulomb friction coefficient, feet and wheels
   double contact_stiffness = 5e5;  // ground contact spring [N/m]
   double contact_damping = 4e3;    // ground contact damper [N s/m]

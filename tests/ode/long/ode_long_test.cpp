@@ -25,10 +25,11 @@ RunLog run(const std::string& gait, const OdeOptions& options) {
 
 class FlatFig12 : public ::testing::TestWithParam<std::string> {};
 
-// The slip bound: 2 cm per stance (issue 3) holds for the stances between command steps; at the
-// steps of paper-fig12 (straight to spin at 10 s, the turns at 20 and 30 s) the 65 kg body cannot
-// follow the planner's instant change of twist with 40 W wheel drives, and a few stances slip up
-// to about 5 cm (docs/physics.md). Checked: at most 6 cm anywhere, 2 cm for 90 % of the stances.
+// Issue 3's bounds, except slip: 2 cm per stance holds for the stances between command steps; at
+// the steps of paper-fig12 (straight to spin at 10 s, the twist jumps after returns) the 65 kg
+// body cannot follow the planner's instant change of twist with 40 W wheel drives, an unloaded
+// foot is dragged, and one or two stances per run slip up to about 3 cm (docs/physics.md).
+// Checked: at most 4 cm anywhere, 2 cm for 95 % of the stances.
 TEST_P(FlatFig12, FinishesUprightOnItsPathWithFeetInPlace) {
   const testing::RunChecks c = testing::check_run(run(GetParam(), OdeOptions{}));
   EXPECT_TRUE(c.finite);
@@ -36,9 +37,9 @@ TEST_P(FlatFig12, FinishesUprightOnItsPathWithFeetInPlace) {
   EXPECT_LT(c.end_error, 0.05 * c.path_length);
   EXPECT_EQ(c.touchdowns_without_contact, 0);
   EXPECT_EQ(c.touchdowns + c.in_the_air_at_end, c.lifts);
-  EXPECT_LT(c.max_slip, 0.06);
-  EXPECT_GE(testing::share_below(c.slips, 0.02), 0.9);
-  EXPECT_LT(c.max_outside, 0.02);
+  EXPECT_LT(c.max_slip, 0.04);
+  EXPECT_GE(testing::share_below(c.slips, 0.02), 0.95);
+  EXPECT_LT(c.max_outside, 0.01);
 }
 
 INSTANTIATE_TEST_SUITE_P(Gaits, FlatFig12, ::testing::Values("trot", "pace"));
