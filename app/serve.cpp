@@ -1,6 +1,7 @@
-// pedgait serve: the planner and the kinematic simulation in real time (one planner cycle every
-// cycle_time), the viewer served on 127.0.0.1, commands from the page, the state streamed back
-// as Server-Sent Events (one log.csv row per cycle). The HTTP server is cpp-httplib.
+// pedgait serve: the planner and a simulation (kinematic, or the ODE physics when built) in real
+// time (one planner cycle every cycle_time), the viewer served on 127.0.0.1, commands from the
+// page, the state streamed back as Server-Sent Events (one log.csv row per cycle). The HTTP server
+// is cpp-httplib.
 //
 // Safety: the robot is commanded to zero when no command came for command_timeout seconds, or
 // when no viewer is connected (spec: a stopped or disconnected client stops the robot).
@@ -16,12 +17,17 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "pedgait/sim/kinematic_sim.hpp"
 #include "pedgait/sim/run_log.hpp"
 #include "registry.hpp"
 #include "run_support.hpp"
 #include "viewer.hpp"
+
+#ifdef HAVE_PEDGAIT_SIM_ODE
+#include "pedgait/sim_ode/ode_sim.hpp"
+#endif
 
 #if PEDGAIT_HAVE_HTTPLIB
 #include <httplib.h>
@@ -48,13 +54,101 @@ extern "C" void on_interrupt(int) {
   g_interrupted = true;
 }
 
-// The live robot: a planner and its kinematic simulator, stepped by the real-time loop,
-// commanded and observed from the server's threads. All state behind one mutex.
+// A simulator as the live loop steps it: one planner cycle per step, in the simulator's own
+// frame and time (both start at zero when it is built).
+class LiveSimulator {
+ public:
+  virtual ~LiveSimulator() = default;
+  // One planner cycle under command u; the record of the cycle (valid until the next step).
+  virtual const CycleRecord& step(Twist u) = 0;
+  // The record of the last cycle; before the first step, the state the simulator starts in.
+  virtual const CycleRecord& last() const = 0;
+};
+
+class LiveKinematic final : public LiveSimulator {
+ public:
+  explicit LiveKinematic(GaitPlanner& planner) : sim_(planner) {}
+  const CycleRecord& step(Twist u) override { return sim_.step(u); }
+  const CycleRecord& last() const override { return sim_.last(); }
+
+ private:
+  KinematicSimulator sim_;
+};
+
+#ifdef HAVE_PEDGAIT_SIM_ODE
+// The physics simulation on flat ground with its default options (as `pedgait run --sim ode`).
+// Building it settles the robot for OdeOptions::settle_time of physics (about 25 ms here).
+class LiveOde final : public LiveSimulator {
+ public:
+  explicit LiveOde(GaitPlanner& planner) : sim_(planner, ode::OdeOptions{}) {}
+  const CycleRecord& step(Twist u) override { return sim_.step(u); }
+  const CycleRecord& last() const override { return sim_.last(); }
+
+ private:
+  ode::OdeSimulator sim_;
+};
+#endif
+
+// The simulators the live loop can step, in this build.
+std::vector<std::string> live_simulator_names() {
+#ifdef HAVE_PEDGAIT_SIM_ODE
+  return {"kinematic", "ode"};
+#else
+  return {"kinematic"};
+#endif
+}
+
+std::string joined_names(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+// Empty when `sim` can run live, else the reason.
+std::string check_live_simulator(const std::string& sim) {
+  for (const std::string& n : live_simulator_names())
+    if (n == sim) return {};
+  if (sim == "ode")
+    return "--sim ode: this build has no physics simulator (ODE was not found when it was "
+           "configured; apt-get install libode-dev, then reconfigure); available: " +
+           joined_names(live_simulator_names());
+  return "--sim: unknown simulator '" + sim +
+         "' (available: " + joined_names(live_simulator_names()) + ")";
+}
+
+// The planner's options for a simulator: the physics simulation senses touchdown from contact.
+RunOptions planner_options(const std::string& sim) {
+  RunOptions options;
+  options.touchdown_from_contact = sim != "kinematic";
+  return options;
+}
+
+std::unique_ptr<LiveSimulator> make_live_simulator(const std::string& sim, GaitPlanner& planner) {
+  if (sim == "kinematic") return std::make_unique<LiveKinematic>(planner);
+#ifdef HAVE_PEDGAIT_SIM_ODE
+  if (sim == "ode") return std::make_unique<LiveOde>(planner);
+#endif
+  throw std::runtime_error(check_live_simulator(sim));
+}
+
+// The simulator's further columns of log.csv (CycleRecord::extra).
+std::vector<std::string> live_extra_columns([[maybe_unused]] const std::string& sim) {
+#ifdef HAVE_PEDGAIT_SIM_ODE
+  if (sim == "ode") return ode::OdeSimulator::extra_columns();
+#endif
+  return {};
+}
+
+// The live robot: a planner and its simulator, stepped by the real-time loop, commanded and
+// observed from the server's threads. All state behind one mutex.
 class LiveSession {
  public:
-  LiveSession(const Robot& robot, const std::string& gait, double command_timeout)
-      : robot_(robot), timeout_(command_timeout) {
+  LiveSession(const Robot& robot, const std::string& gait, const std::string& sim,
+              double command_timeout)
+      : robot_(robot), sim_name_(sim), timeout_(command_timeout) {
     log_.robot = robot;
+    log_.simulator = sim;
+    log_.extra_columns = live_extra_columns(sim);
     start_gait(gait);
   }
 
@@ -69,7 +163,7 @@ class LiveSession {
   }
 
   bool request_gait(const std::string& name, std::string& error) {
-    std::unique_ptr<GaitPlanner> probe = make_gait(name, robot_, RunOptions{});
+    std::unique_ptr<GaitPlanner> probe = make_gait(name, robot_, planner_options(sim_name_));
     if (!probe) {
       error = "unknown gait '" + name + "'";
       return false;
@@ -106,12 +200,13 @@ class LiveSession {
     const Twist u = fresh && pending_gait_.empty() ? requested_ : Twist{};
     const CycleRecord& rec = sim_->step(u);
 
-    // world time and pose continue across gait switches (each planner starts at its origin)
+    // world time and pose continue across gait switches (each simulator starts at its origin)
     CycleRecord& r = log_.rows.front();
     r = rec;
     r.t = t_offset_ + rec.t;
     const Vec2 p = body_to_world(pose_offset_, {rec.pose.x, rec.pose.y});
     r.pose = {p.x, p.y, pose_offset_.yaw + rec.pose.yaw};
+    for (Vec2& foot : r.foot_world) foot = body_to_world(pose_offset_, foot);
     std::ostringstream text;
     write_log_csv(text, log_);
     const std::string csv = text.str();
@@ -126,9 +221,15 @@ class LiveSession {
       if (at_rest ||
           std::chrono::duration<double>(now - pending_since_).count() > kGaitSwitchWait) {
         t_offset_ = r.t;
-        pose_offset_ = r.pose;
-        start_gait(pending_gait_);
+        const Pose2 at = r.pose;
+        start_gait(pending_gait_, at);
         pending_gait_.clear();
+        ++restarts_;
+        std::cout << "pedgait serve: gait " << gait_ << ", new planner and " << sim_name_
+                  << " simulation from x " << at.x << " m, y " << at.y << " m, yaw " << at.yaw
+                  << " rad (feet back at the reference points"
+                  << (sim_name_ == "ode" ? "; physics world rebuilt, robot settled again" : "")
+                  << ")" << std::endl;
       }
     }
     changed_.notify_all();
@@ -168,6 +269,8 @@ class LiveSession {
             {"cycles", seq_},
             {"gait", gait_},
             {"pending_gait", pending_gait_},
+            {"simulator", sim_name_},
+            {"restarts", restarts_},
             {"x", r.pose.x},
             {"y", r.pose.y},
             {"yaw", r.pose.yaw},
@@ -190,32 +293,41 @@ class LiveSession {
   }
 
  private:
-  // requires the lock (or the constructor)
-  void start_gait(const std::string& name) {
-    std::unique_ptr<GaitPlanner> planner = make_gait(name, robot_, RunOptions{});
+  // A new planner and simulator for gait `name`, placed so that the simulator's starting pose
+  // is the world pose `at` (the physics settles the robot a little off its own origin).
+  // Requires the lock (or the constructor).
+  void start_gait(const std::string& name, Pose2 at = {}) {
+    std::unique_ptr<GaitPlanner> planner = make_gait(name, robot_, planner_options(sim_name_));
     if (!planner) throw std::runtime_error("--gait: unknown gait '" + name + "'");
     sim_.reset();  // holds a reference to the planner
     planner_ = std::move(planner);
-    sim_ = std::make_unique<KinematicSimulator>(*planner_);
+    sim_ = make_live_simulator(sim_name_, *planner_);
     gait_ = name;
     log_.gait = name;
+    const Pose2 start = sim_->last().pose;
+    pose_offset_.yaw = at.yaw - start.yaw;
+    const Vec2 turned = rotate({start.x, start.y}, pose_offset_.yaw);
+    pose_offset_.x = at.x - turned.x;
+    pose_offset_.y = at.y - turned.y;
     log_.rows.assign(1, sim_->last());
     log_.rows.front().t = t_offset_;
-    log_.rows.front().pose = pose_offset_;
+    log_.rows.front().pose = at;
   }
 
   const Robot robot_;
+  const std::string sim_name_;
   const double timeout_;
   mutable std::mutex mutex_;
   std::condition_variable changed_;
   std::unique_ptr<GaitPlanner> planner_;
-  std::unique_ptr<KinematicSimulator> sim_;
+  std::unique_ptr<LiveSimulator> sim_;
   RunLog log_;             // one row: the latest cycle, in world time and pose
   std::string row_;        // that row as CSV text
   std::uint64_t seq_ = 0;  // cycles so far
   std::string gait_;
   std::string pending_gait_;
   Clock::time_point pending_since_;
+  int restarts_ = 0;  // gait switches so far (each a new planner and simulator)
   double t_offset_ = 0;
   Pose2 pose_offset_;
   Twist requested_;
@@ -332,15 +444,12 @@ void add_routes(httplib::Server& svr, LiveSession& session, const nlohmann::json
 }
 
 int serve(const ServeOptions& opt) {
-  if (opt.sim != "kinematic") {
-    std::cerr << "pedgait serve: --sim " << opt.sim
-              << " is not available live (the live loop steps the kinematic simulator; "
-                 "a physics simulator runs whole scenarios only: pedgait run --sim "
-              << opt.sim << ")\n";
+  if (const std::string error = check_live_simulator(opt.sim); !error.empty()) {
+    std::cerr << "pedgait serve: " << error << '\n';
     return 2;
   }
   const Robot robot = load_robot_or_default(opt.robot_file);
-  LiveSession session(robot, opt.gait, opt.command_timeout);
+  LiveSession session(robot, opt.gait, opt.sim, opt.command_timeout);
   const nlohmann::json info = {{"gait", opt.gait},
                                {"gaits", gait_names()},
                                {"simulator", opt.sim},
@@ -358,8 +467,8 @@ int serve(const ServeOptions& opt) {
     return 1;
   }
   std::thread server([&svr] { svr.listen_after_bind(); });
-  std::cout << "pedgait serve: http://127.0.0.1:" << opt.port << "/  (gait " << opt.gait
-            << ", kinematic simulation, " << robot.cycle_time * 1000 << " ms cycle; Ctrl-C to stop)"
+  std::cout << "pedgait serve: http://127.0.0.1:" << opt.port << "/  (gait " << opt.gait << ", "
+            << opt.sim << " simulation, " << robot.cycle_time * 1000 << " ms cycle; Ctrl-C to stop)"
             << std::endl;
   if (find_viewer_html().empty())
     std::cerr << "pedgait serve: " << viewer_not_built_message() << '\n';
@@ -413,7 +522,8 @@ const Registration serve_command(50, [](CLI::App& app) {
       "serve", "Drive the robot live in the browser: planner and simulation in real time");
   auto opt = std::make_shared<ServeOptions>();
   sub->add_option("--gait", opt->gait, "Gait to start with")->capture_default_str();
-  sub->add_option("--sim", opt->sim, "Simulator (kinematic)")->capture_default_str();
+  sub->add_option("--sim", opt->sim, "Simulator: " + joined_names(live_simulator_names()))
+      ->capture_default_str();
   sub->add_option("--port", opt->port, "Port on 127.0.0.1")
       ->check(CLI::Range(1, 65535))
       ->capture_default_str();
