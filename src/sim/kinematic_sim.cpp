@@ -18,7 +18,11 @@ const CycleRecord& KinematicSimulator::step(Twist u) {
   // the body executes the limited twist exactly
   pose_ = advance_pose(pose_, record_.out.limited, dt);
   ++cycle_;
-  t_ = static_cast<double>(cycle_) * dt;
+  // time as a whole number of microseconds over 1e6 where the cycle allows, so that it prints
+  // as 15.15 rather than 15.149999999999999
+  const double dt_us = std::round(dt * 1e6);
+  t_ = std::abs(dt_us - dt * 1e6) < 1e-6 ? static_cast<double>(cycle_) * dt_us / 1e6
+                                         : static_cast<double>(cycle_) * dt;
   record_.t = t_;
   record_.command = u;
   record_.pose = pose_;
