@@ -132,7 +132,7 @@ class Planner final : public GaitPlanner {
   void advance(double dt, Twist u, const PlannerInput& in, PlannerOutput& out) noexcept;
   void start_swing(int group, PlannerOutput& out) noexcept;
   bool group_on_ground(int group) const noexcept;
-  void write_outputs(Twist u_lim, double s, PlannerOutput& out) noexcept;
+  void write_outputs(Twist u_lim, PlannerOutput& out) noexcept;
 
   PlannerConfig config_;
   std::array<Sector, kLegCount> sectors_;

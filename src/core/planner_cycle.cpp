@@ -22,7 +22,7 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
     out.limited = {};
     out.scale = 0;
     out.limit_reason = LimitReason::kNone;
-    write_outputs({}, 0.0, out);
+    write_outputs({}, out);
     return out.result;
   }
   // clamp to the robot's absolute bounds, scaling uniformly to keep the turning centre
@@ -40,15 +40,20 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
   update_geometry(u, commanded);
 
   // 3. velocity limitation -> u'
-  int limiting = -1;
-  double s = commanded ? limit_scale(u, limiting) : 1.0;
-  Twist ul{u.v * s, u.w * s};
-  out.limited = ul;
-  out.scale = s;
-  out.limiting_leg = s < 1.0 ? limiting : -1;
-  out.limit_reason = s < 1.0     ? LimitReason::kWorkspace
-                     : s_abs < 1 ? LimitReason::kAbsoluteBound
-                                 : LimitReason::kNone;
+  double s = 1.0;
+  Twist ul = u;
+  const auto limit = [&] {
+    int limiting = -1;
+    s = commanded ? limit_scale(u, limiting) : 1.0;
+    ul = {u.v * s, u.w * s};
+    out.limited = ul;
+    out.scale = s;
+    out.limiting_leg = s < 1.0 ? limiting : -1;
+    out.limit_reason = s < 1.0     ? LimitReason::kWorkspace
+                       : s_abs < 1 ? LimitReason::kAbsoluteBound
+                                   : LimitReason::kNone;
+  };
+  limit();
 
   // 4.-5. predictions at u' and the lift rule; a group put down early is followed at once by
   // the group first in line once it has touched down (eq. (7), Table 2 rule 4)
@@ -63,25 +68,15 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
     lifted = apply_lift_rule(out);
   }
   lift_pending_ = lift_pending_ && returning_group_ >= 0;
-  if (lifted) {
-    // the body moves on the remaining support legs in this cycle: the limit is theirs (eq. (19)),
-    // no longer that of the legs just lifted
-    int limiting2 = -1;
-    s = limit_scale(u, limiting2);
-    ul = {u.v * s, u.w * s};
-    out.limited = ul;
-    out.scale = s;
-    out.limiting_leg = s < 1.0 ? limiting2 : -1;
-    out.limit_reason = s < 1.0     ? LimitReason::kWorkspace
-                       : s_abs < 1 ? LimitReason::kAbsoluteBound
-                                   : LimitReason::kNone;
-  }
+  // the body moves on the remaining support legs in this cycle: the limit is theirs (eq. (19)),
+  // no longer that of the legs just lifted
+  if (lifted) limit();
 
   // 6. advance one cycle
   advance(config_.robot.cycle_time, ul, in, out);
 
   // 7. outputs
-  write_outputs(ul, s, out);
+  write_outputs(ul, out);
   out.result = Result::kOk;
   return out.result;
 }
@@ -246,7 +241,7 @@ void Planner::advance(double dt, Twist u, const PlannerInput& in, PlannerOutput&
   }
 }
 
-void Planner::write_outputs(Twist u_lim, double s, PlannerOutput& out) noexcept {
+void Planner::write_outputs(Twist u_lim, PlannerOutput& out) noexcept {
   out.returning_group = returning_group_;
   for (int i = 0; i < kLegCount; ++i) {
     const LegState& leg = legs_[i];
@@ -278,7 +273,6 @@ void Planner::write_outputs(Twist u_lim, double s, PlannerOutput& out) noexcept 
     o.joints = ik.q;
     o.joints_reachable = ik.reachable;
   }
-  (void)s;
 }
 
 }  // namespace pedgait
