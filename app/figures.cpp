@@ -58,7 +58,27 @@ void write_data(const RunLog& log, const fs::path& file) {
   }
 }
 
-// the gnuplot script: one function per figure, drawn for both terminals
+// panels drawn both on their own and in the overview
+const std::string kSupportPanel =
+    "  set ylabel ''\n  set yrange [0.4:4.6]\n  set ytics ('FL' 4, 'FR' 3, 'HL' 2, 'HR' 1)\n"
+    "  plot 'data.txt' u ($1-dt/2):($8>0 ? 2.5 : 1/0):($1-dt):1:(0.45):(4.55) w boxxyerror fs "
+    "solid 0.25 noborder lc rgb '#999999' t 'four-leg support', "
+    "for [i=1:4] '' u 1:(column(6+3*i)>0 ? 5-i : 1/0) w l lw 14 lc rgb '#2a6fba' notitle\n"
+    "  set yrange [*:*]\n  set ytics autofreq\n";
+const std::string kFootPanel =
+    "  set yrange [-0.1:4.9]\n  set ytics ('HR' 0, 'HL' 1.25, 'FR' 2.5, 'FL' 3.75)\n"
+    "  plot for [i=1:4] 'data.txt' u 1:((4-i)*1.25 + column(7+3*i)) w l lw 1.5 t legname(i), "
+    "for [i=1:4] '' u 1:((4-i)*1.25 + column(8+3*i)) w l lw 1 dt 3 lc rgb '#555555' "
+    "t (i==1 ? 'C_{rt}' : '')\n"
+    "  set yrange [*:*]\n  set ytics autofreq\n";
+
+std::string terminal(int w, int h) {
+  const std::string size = std::to_string(w) + "," + std::to_string(h);
+  return "  if (ext eq 'png') { set terminal pngcairo size " + size +
+         " font 'Sans,10' } else { set terminal svg size " + size + " font 'Sans,10' }\n";
+}
+
+// the gnuplot script: each figure drawn for both terminals
 std::string script(const RunLog& log, double dt) {
   const std::string title = log.gait + " on " + log.scenario + " (" + log.simulator + ")";
   std::string s;
@@ -68,8 +88,7 @@ std::string script(const RunLog& log, double dt) {
   s += "set grid\nset key outside right top\n";
   s += "legname(i) = word('FL FR HL HR', i)\n";
   s += "do for [ext in 'png svg'] {\n";
-  s += "  if (ext eq 'png') { set terminal pngcairo size 1200,420 font 'Sans,10' } else { set "
-       "terminal svg size 1200,420 font 'Sans,10' }\n";
+  s += terminal(1200, 420);
   // (a) velocity
   s += "  set output 'velocity.'.ext\n";
   s += "  set title '" + title + ": command and limited twist'\n";
@@ -83,23 +102,14 @@ std::string script(const RunLog& log, double dt) {
   s += "  set output 'support.'.ext\n";
   s += "  set title '" + title +
        ": support pattern (bar: leg in support; shaded: four-leg support)'\n";
-  s += "  set ylabel ''\n  set yrange [0.4:4.6]\n  set ytics ('FL' 4, 'FR' 3, 'HL' 2, 'HR' 1)\n";
-  s += "  plot 'data.txt' u ($1-dt/2):($8>0 ? 2.5 : 1/0):($1-dt):1:(0.45):(4.55) w boxxyerror fs "
-       "solid 0.25 noborder lc rgb '#999999' t 'four-leg support', "
-       "for [i=1:4] '' u 1:(column(6+3*i)>0 ? 5-i : 1/0) w l lw 14 lc rgb '#2a6fba' notitle\n";
-  s += "  set yrange [*:*]\n  set ytics autofreq\n";
+  s += kSupportPanel;
   // (c) normalized foot positions
   s += "  set output 'foot.'.ext\n";
   s += "  set title '" + title +
        ": normalized foot position l/l_max (support rises, return falls)'\n";
-  s += "  set yrange [-0.1:4.9]\n  set ytics ('HR' 0, 'HL' 1.25, 'FR' 2.5, 'FL' 3.75)\n";
-  s += "  plot for [i=1:4] 'data.txt' u 1:((4-i)*1.25 + column(7+3*i)) w l lw 1.5 t legname(i), "
-       "for [i=1:4] '' u 1:((4-i)*1.25 + column(8+3*i)) w l lw 1 dt 3 lc rgb '#555555' "
-       "t (i==1 ? 'C_{rt}' : '')\n";
-  s += "  set yrange [*:*]\n  set ytics autofreq\n";
+  s += kFootPanel;
   // (d) body path
-  s += "  if (ext eq 'png') { set terminal pngcairo size 700,700 font 'Sans,10' } else { set "
-       "terminal svg size 700,700 font 'Sans,10' }\n";
+  s += terminal(700, 700);
   s += "  set output 'path.'.ext\n";
   s += "  set title '" + title + ": body path'\n";
   s += "  set size ratio -1\n  set xlabel 'x [m]'\n  set ylabel 'y [m]'\n";
@@ -108,9 +118,8 @@ std::string script(const RunLog& log, double dt) {
       "'' u 6:7 every ::" +
       std::to_string(log.rows.empty() ? 0 : log.rows.size() - 1) + " w p pt 5 ps 1.5 t 'end'\n";
   s += "  set size noratio\n";
-  // overview: a, b, c stacked like Figs. 11-12
-  s += "  if (ext eq 'png') { set terminal pngcairo size 1200,1100 font 'Sans,10' } else { set "
-       "terminal svg size 1200,1100 font 'Sans,10' }\n";
+  // overview: speed, yaw rate, b and c stacked like Figs. 11-12
+  s += terminal(1200, 1100);
   s += "  set output 'overview.'.ext\n";
   s += "  set multiplot layout 4,1 title '" + title + "'\n";
   s += "  set xlabel ''\n  set title 'speed'\n  set ylabel 'v [m/s]'\n";
@@ -119,15 +128,9 @@ std::string script(const RunLog& log, double dt) {
   s += "  set title 'yaw rate'\n  set ylabel 'w [rad/s]'\n";
   s += "  plot 'data.txt' u 1:4 w l dt 2 lc rgb '#d62728' t 'command', '' u 1:5 w l lw 2 lc rgb "
        "'#d62728' t 'limited'\n";
-  s += "  set title 'support pattern'\n  set ylabel ''\n  set yrange [0.4:4.6]\n"
-       "  set ytics ('FL' 4, 'FR' 3, 'HL' 2, 'HR' 1)\n";
-  s += "  plot 'data.txt' u ($1-dt/2):($8>0 ? 2.5 : 1/0):($1-dt):1:(0.45):(4.55) w boxxyerror fs "
-       "solid 0.25 noborder lc rgb '#999999' t 'four legs', "
-       "for [i=1:4] '' u 1:(column(6+3*i)>0 ? 5-i : 1/0) w l lw 14 lc rgb '#2a6fba' notitle\n";
-  s += "  set title 'normalized foot position'\n  set xlabel 't [s]'\n  set yrange [-0.1:4.9]\n"
-       "  set ytics ('HR' 0, 'HL' 1.25, 'FR' 2.5, 'FL' 3.75)\n";
-  s += "  plot for [i=1:4] 'data.txt' u 1:((4-i)*1.25 + column(7+3*i)) w l lw 1.5 t legname(i)\n";
-  s += "  unset multiplot\n  set yrange [*:*]\n  set ytics autofreq\n";
+  s += "  set title 'support pattern'\n" + kSupportPanel;
+  s += "  set title 'normalized foot position'\n  set xlabel 't [s]'\n" + kFootPanel;
+  s += "  unset multiplot\n";
   s += "}\n";
   return s;
 }
