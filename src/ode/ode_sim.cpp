@@ -4,6 +4,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "vec3_ops.hpp"
+
 namespace pedgait::ode {
 
 namespace {
@@ -48,8 +50,9 @@ const std::vector<std::string>& OdeSimulator::extra_columns() {
                                   "plan_y",
                                   "plan_yaw"};
     // measured foot points: forward kinematics of the measured joint angles (body frame), and
-    // the foot sphere's centre in the world; then the sensed contact
-    for (const char* suffix : {"_mx", "_my", "_mz", "_wx", "_wy", "_wz", "_contact"}) {
+    // the foot sphere's centre in the world; then the sensed contact, and how far the foot has
+    // slid on the ground since its stance began
+    for (const char* suffix : {"_mx", "_my", "_mz", "_wx", "_wy", "_wz", "_contact", "_slip"}) {
       for (const char* leg : kLegNames) c.push_back(std::string(leg) + suffix);
     }
     return c;
@@ -137,6 +140,7 @@ const CycleRecord& OdeSimulator::step(Twist u) {
     const Phase now = out.legs[i].phase;
     if (now == Phase::kSupport && phase_[i] != Phase::kSupport) {
       ground_[i] = touched_[i] ? touch_ground_[i] : level_height(i);
+      slid_[i] = {};
     }
     if (now != Phase::kSupport && phase_[i] == Phase::kSupport) lift_base_[i] = commanded_[i].z;
     if (now != Phase::kPlacing) touched_[i] = false;
@@ -179,7 +183,10 @@ const CycleRecord& OdeSimulator::step(Twist u) {
           wheel[0] + options_.wheel_position_gain * (wheel_target_[0] - world_->wheel_angle(0)),
           wheel[1] + options_.wheel_position_gain * (wheel_target_[1] - world_->wheel_angle(1)));
       world_->step();
-      for (int i = 0; i < kLegCount; ++i) force_sum[i] += world_->foot_force(i);
+      for (int i = 0; i < kLegCount; ++i) {
+        force_sum[i] += world_->foot_force(i);
+        if (phase_[i] == Phase::kSupport) slid_[i] = slid_[i] + world_->foot_slip_velocity(i) * h;
+      }
     }
     q_set_ = q_next;
     // contact sensing at the hardware rate: the mean ground reaction of the hardware cycle
@@ -230,6 +237,7 @@ void OdeSimulator::write_record(Twist u) {
   for (int i = 0; i < kLegCount; ++i) {
     e.push_back(force_[i] > options_.contact_threshold ? 1.0 : 0.0);
   }
+  for (int i = 0; i < kLegCount; ++i) e.push_back(norm3(slid_[i]));
 }
 
 RunLog run_ode(GaitPlanner& planner, const Scenario& scenario, const std::string& gait_name,

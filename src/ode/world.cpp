@@ -72,6 +72,9 @@ struct OdeWorld::Impl {
   std::array<dJointFeedback, kMaxContacts> feedback{};
   std::array<int, kMaxContacts> owner{};
   std::array<double, kSensors> force{};
+  std::array<Vec3, kLegCount> foot_normal{};  // ground normal of the foot's deepest contact
+  std::array<bool, kLegCount> foot_touching{};
+  std::array<Vec3, kLegCount> slip_velocity{};
   std::array<double, 2> wheel_angle{};      // continuous [rad]
   std::array<double, 2> wheel_raw_angle{};  // ODE's hinge angle in (-pi, pi] [rad]
   unsigned long rand_seed = 0;  // QuickStep's constraint reordering stream, kept per world
@@ -255,6 +258,15 @@ void OdeWorld::Impl::collide(int& count) {
     const bool on_field = field && std::abs(p[0]) < half && std::abs(p[1]) < half;
     const int n = dCollide(geoms[g], on_field ? field : plane, kContactsPerGeom, found.data(),
                            sizeof(dContactGeom));
+    if (g < kLegCount) {
+      foot_touching[g] = n > 0;
+      double deepest = -1;
+      for (int k = 0; k < n; ++k) {
+        if (found[k].depth <= deepest) continue;
+        deepest = found[k].depth;
+        foot_normal[g] = to_vec3(found[k].normal);
+      }
+    }
     for (int k = 0; k < n; ++k) add_contact(found[k], g, count);
   }
 }
@@ -328,6 +340,17 @@ void OdeWorld::step() {
   std::array<Vec3, kSensors> sum{};
   for (int k = 0; k < count; ++k) sum[w.owner[k]] = sum[w.owner[k]] + to_vec3(w.feedback[k].f1);
   for (int g = 0; g < kSensors; ++g) w.force[g] = norm3(sum[g]);
+  // sliding at the feet: the shank's velocity at the sphere's point along the contact normal
+  for (int i = 0; i < kLegCount; ++i) {
+    w.slip_velocity[i] = {};
+    if (!w.foot_touching[i]) continue;
+    const Vec3 n = w.foot_normal[i];
+    const Vec3 at = to_vec3(dGeomGetPosition(w.geoms[i])) - n * w.spec.foot_radius;
+    dVector3 v;
+    dBodyGetPointVel(w.links[i][2], at.x, at.y, at.z, v);
+    const Vec3 vel = to_vec3(v);
+    w.slip_velocity[i] = vel - n * dot3(vel, n);
+  }
   // wheel angles, continued across ODE's wrap at +-pi
   for (int s = 0; s < 2; ++s) {
     const double raw = dJointGetHingeAngle(w.axles[s]);
@@ -370,6 +393,10 @@ double OdeWorld::wheel_force(int side) const {
 
 Vec3 OdeWorld::foot_centre(int leg) const {
   return to_vec3(dGeomGetPosition(impl_->geoms[leg]));
+}
+
+Vec3 OdeWorld::foot_slip_velocity(int leg) const {
+  return impl_->slip_velocity[leg];
 }
 
 ChassisState OdeWorld::chassis() const {

@@ -111,6 +111,53 @@ TEST(OdeWorld, ContactForceAppearsWhenAFootTouches) {
   EXPECT_NEAR(w.foot_centre(0).z - f.params.foot_radius, 0, 3e-3);
 }
 
+// A foot held still in a body that stands still does not slide; a foot in the air has no
+// sliding velocity; a foot held fixed in the chassis while the wheels drive the robot forward
+// slides at the chassis' velocity (the foot moves with the body, the ground does not).
+TEST(OdeWorld, FootSlipVelocityIsTheFootsSliding) {
+  Fixture f;
+  OdeWorld w(f.robot, f.spec, TerrainOptions{}, WorldOptions{});
+  std::array<Vec3, kLegCount> feet = f.stance;
+  feet[0].z = 0.05;  // FL held in the air
+  f.hold(w, feet, 0.5);
+  const auto length = [](Vec3 v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); };
+  EXPECT_EQ(length(w.foot_slip_velocity(0)), 0.0);
+  for (int i = 1; i < kLegCount; ++i) EXPECT_LT(length(w.foot_slip_velocity(i)), 2e-3) << i;
+
+  // FR, HL, HR touching lightly and held in B while the wheels roll the robot forward: over the
+  // steps in contact, the integral of the sliding velocity is the foot's own displacement (the
+  // foot turns with the chassis, which barely turns: no rolling)
+  for (int i = 1; i < kLegCount; ++i) feet[i].z = 0.0;
+  std::array<Vec3, kLegCount> slid{}, moved{};
+  std::array<int, kLegCount> touching{};
+  const double h = w.options().step;
+  for (int k = 0; k < 1500; ++k) {
+    for (int i = 0; i < kLegCount; ++i) {
+      w.set_leg_servo(i, foot_joint_angles(f.robot, f.params, i, feet[i]), {});
+    }
+    w.set_wheel_speeds(1.0, 1.0);
+    std::array<Vec3, kLegCount> before{};
+    for (int i = 0; i < kLegCount; ++i) before[i] = w.foot_centre(i);
+    w.step();
+    if (k < 500) continue;  // under way
+    for (int i = 1; i < kLegCount; ++i) {
+      const Vec3 v = w.foot_slip_velocity(i);
+      if (length(v) == 0) continue;  // not touching
+      EXPECT_NEAR(v.z, 0.0, 1e-12);   // tangential to the flat ground
+      ++touching[i];
+      const Vec3 c = w.foot_centre(i);
+      slid[i] = {slid[i].x + v.x * h, slid[i].y + v.y * h, 0};
+      moved[i] = {moved[i].x + c.x - before[i].x, moved[i].y + c.y - before[i].y, 0};
+    }
+  }
+  for (int i = 1; i < kLegCount; ++i) {
+    ASSERT_GT(touching[i], 500) << i;
+    EXPECT_GT(moved[i].x, 0.05) << i;
+    EXPECT_NEAR(slid[i].x, moved[i].x, 0.1 * moved[i].x) << i;
+    EXPECT_NEAR(slid[i].y, moved[i].y, 0.1 * moved[i].x) << i;
+  }
+}
+
 TEST(OdeWorld, ServoTorqueIsBounded) {
   Fixture f;
   OdeWorld w(f.robot, f.spec, TerrainOptions{}, WorldOptions{});

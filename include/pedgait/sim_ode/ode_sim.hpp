@@ -93,6 +93,9 @@ class OdeSimulator {
   std::array<double, kLegCount> ground_{};
   std::array<double, kLegCount> lift_base_{};  // set-point height when the leg lifted, B [m]
   std::array<double, kLegCount> force_{};      // mean ground reaction, last hardware cycle [N]
+  // sliding of a support foot on the ground since its stance began: the integral of
+  // OdeWorld::foot_slip_velocity, world [m]
+  std::array<Vec3, kLegCount> slid_{};
   std::array<double, 2> wheel_target_{};       // integrated wheel command [rad]
 };
 

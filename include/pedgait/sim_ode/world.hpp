@@ -62,6 +62,11 @@ class OdeWorld {
   double foot_force(int leg) const;         // ground reaction on the foot [N]
   double wheel_force(int side) const;       // ground reaction on a wheel [N]
   Vec3 foot_centre(int leg) const;          // centre of the foot sphere, world [m]
+  // Sliding velocity of a foot on the ground: the velocity of the foot's material point at its
+  // contact (the sphere's point along the ground normal) minus its normal part, world [m/s];
+  // zero when the foot did not touch the ground in the last step. A sphere that rolls without
+  // sliding moves its centre but has none.
+  Vec3 foot_slip_velocity(int leg) const;
   ChassisState chassis() const;
   // a joint's anchor and axis in the world, and the total mass of the bodies (for tests)
   Vec3 joint_anchor(int leg, int joint) const;
