@@ -344,7 +344,8 @@ void OdeWorld::step() {
   for (int i = 0; i < kLegCount; ++i) {
     w.slip_velocity[i] = {};
     if (!w.foot_touching[i]) continue;
-    const Vec3 n = w.foot_normal[i];
+    // the ground's normal, upward (ODE's points into the first geom, the foot)
+    const Vec3 n = w.foot_normal[i].z < 0 ? w.foot_normal[i] * -1.0 : w.foot_normal[i];
     const Vec3 at = to_vec3(dGeomGetPosition(w.geoms[i])) - n * w.spec.foot_radius;
     dVector3 v;
     dBodyGetPointVel(w.links[i][2], at.x, at.y, at.z, v);
