@@ -58,6 +58,11 @@ void add_run(CLI::App& app) {
   sub->add_option("--touchdown-depth", rq->options.touchdown_depth,
                   "margin depth d below the ground for touchdown from contact [m]")
       ->capture_default_str();
+  sub->add_option("--solver-iterations", rq->options.solver_iterations,
+                  "physics solver iterations per step: fewer run faster, feet slip more "
+                  "(docs/physics.md)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   sub->add_flag(
       "--no-figures", [rq](std::int64_t) { rq->figures = false; }, "skip the figures");
   sub->callback([rq] {

@@ -13,6 +13,7 @@ ode::OdeOptions ode_options(const RunOptions& options) {
   o.terrain.kind = ode::terrain_kind(options.terrain);
   o.terrain.seed = options.seed;
   o.terrain.bump_height = options.bump_height;
+  o.world.solver_iterations = options.solver_iterations;
   return o;
 }
 

@@ -39,6 +39,7 @@ void BM_OdeFig12Trot(benchmark::State& state) {
   const Scenario s = fig12();
   OdeOptions o;
   o.terrain.kind = state.range(0) ? TerrainKind::kRough : TerrainKind::kFlat;
+  o.world.solver_iterations = static_cast<int>(state.range(1));
   for (auto _ : state) {
     Planner p = trot_planner();
     benchmark::DoNotOptimize(run_ode(p, s, "trot", o));
@@ -46,13 +47,22 @@ void BM_OdeFig12Trot(benchmark::State& state) {
   state.counters["real_time_factor"] = benchmark::Counter(
       s.duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_OdeFig12Trot)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+// arguments: rough ground (0/1), solver iterations
+BENCHMARK(BM_OdeFig12Trot)
+    ->ArgNames({"rough", "iterations"})
+    ->Args({0, 30})
+    ->Args({1, 30})
+    ->Args({0, 10})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // one physics step of the robot walking (trot, straight): collisions, servos, QuickStep
 void BM_OdePhysicsStep(benchmark::State& state) {
   Planner p = trot_planner();
-  OdeSimulator sim(p, OdeOptions{});
-  const long per_cycle = std::lround(p.cycle_time() / OdeOptions{}.world.step);
+  OdeOptions o;
+  o.world.solver_iterations = static_cast<int>(state.range(0));
+  OdeSimulator sim(p, o);
+  const long per_cycle = std::lround(p.cycle_time() / o.world.step);
   for (auto _ : state) {
     benchmark::DoNotOptimize(sim.step({0.5, 0.0}));
   }
@@ -62,7 +72,12 @@ void BM_OdePhysicsStep(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations() * per_cycle) * 1e-6,
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_OdePhysicsStep)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_OdePhysicsStep)
+    ->ArgName("iterations")
+    ->Arg(30)
+    ->Arg(10)
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace pedgait::ode

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <mutex>
 #include <numbers>
+#include <stdexcept>
 #include <vector>
 
 #include "vec3_ops.hpp"
@@ -274,6 +275,12 @@ void OdeWorld::Impl::collide(int& count) {
 OdeWorld::OdeWorld(const Robot& robot, const ModelSpec& spec, const TerrainOptions& terrain,
                    const WorldOptions& options)
     : impl_(std::make_unique<Impl>(robot, spec, terrain, options)), options_(options) {
+  if (!(options.step > 0) || !std::isfinite(options.step)) {
+    throw std::invalid_argument("physics step must be a positive number of seconds");
+  }
+  if (options.solver_iterations < 1) {
+    throw std::invalid_argument("solver_iterations must be at least 1");
+  }
   init_ode_once();
   Impl& w = *impl_;
   w.world = dWorldCreate();

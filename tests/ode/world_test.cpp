@@ -158,6 +158,18 @@ TEST(OdeWorld, FootSlipVelocityIsTheFootsSliding) {
   }
 }
 
+TEST(OdeWorld, RejectsABadStepOrIterationCount) {
+  Fixture f;
+  WorldOptions o;
+  o.solver_iterations = 0;
+  EXPECT_THROW(OdeWorld(f.robot, f.spec, TerrainOptions{}, o), std::invalid_argument);
+  o = WorldOptions{};
+  o.step = 0;
+  EXPECT_THROW(OdeWorld(f.robot, f.spec, TerrainOptions{}, o), std::invalid_argument);
+  o.step = std::nan("");
+  EXPECT_THROW(OdeWorld(f.robot, f.spec, TerrainOptions{}, o), std::invalid_argument);
+}
+
 TEST(OdeWorld, ServoTorqueIsBounded) {
   Fixture f;
   OdeWorld w(f.robot, f.spec, TerrainOptions{}, WorldOptions{});
