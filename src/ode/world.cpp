@@ -205,9 +205,17 @@ bool OdeWorld::Impl::wheel_contact(int side, dContactGeom& contact) const {
   const double r = spec.wheels[side].radius;
   double deepest = 0;
   Vec3 at{};
-  for (int k = -18; k <= 18; ++k) {
-    const double th = k * std::numbers::pi / 45;
-    const Vec3 p = c + (down * std::cos(th) + forward * std::sin(th)) * r;
+  // cos and sin of the sampling angles, once
+  static const auto rim = [] {
+    std::array<std::array<double, 2>, 37> t{};
+    for (int k = -18; k <= 18; ++k) {
+      const double th = k * std::numbers::pi / 45;
+      t[k + 18] = {std::cos(th), std::sin(th)};
+    }
+    return t;
+  }();
+  for (const auto& [cos_th, sin_th] : rim) {
+    const Vec3 p = c + (down * cos_th + forward * sin_th) * r;
     const double depth = shape.height(p.x, p.y) - p.z;
     if (depth > deepest) {
       deepest = depth;
