@@ -102,6 +102,21 @@ double stance_fit_scale(const Robot& robot, Twist direction, double stance_time,
   return lo;
 }
 
+bool reject_non_finite(const PlannerInput& in, const Robot& robot,
+                       const std::array<Sector, kLegCount>& sectors,
+                       const std::array<BaselineLeg, kLegCount>& legs, Twist direction,
+                       PlannerOutput& out) noexcept {
+  for (auto& leg : out.legs) leg.events = 0;
+  out.limiting_leg = -1;
+  if (std::isfinite(in.command.v) && std::isfinite(in.command.w)) return false;
+  out.result = Result::kNonFiniteCommand;
+  out.limited = {};
+  out.scale = 0;
+  out.limit_reason = LimitReason::kNone;
+  write_leg_outputs(robot, sectors, legs, direction, {}, out);
+  return true;
+}
+
 void write_leg_outputs(const Robot& robot, const std::array<Sector, kLegCount>& sectors,
                        const std::array<BaselineLeg, kLegCount>& legs, Twist direction,
                        Twist intended, PlannerOutput& out) noexcept {

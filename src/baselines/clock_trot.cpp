@@ -132,15 +132,8 @@ void ClockTrot::advance_air_leg(int leg, Twist u, PlannerOutput& out) noexcept {
 }
 
 Result ClockTrot::update(const PlannerInput& in, PlannerOutput& out) noexcept {
-  for (auto& leg : out.legs) leg.events = 0;
-  out.limiting_leg = -1;
   // read the command every cycle: reject non-finite values, keep the state as it is
-  if (!std::isfinite(in.command.v) || !std::isfinite(in.command.w)) {
-    out.result = Result::kNonFiniteCommand;
-    out.limited = {};
-    out.scale = 0;
-    out.limit_reason = LimitReason::kNone;
-    write_leg_outputs(config_.robot, sectors_, legs_, last_direction_, {}, out);
+  if (reject_non_finite(in, config_.robot, sectors_, legs_, last_direction_, out)) {
     return out.result;
   }
   // the robot's absolute bounds, then the static caps, each scaling uniformly

@@ -149,15 +149,8 @@ void IntermittentTrot::advance_air(double dt, PlannerOutput& out) noexcept {
 }
 
 Result IntermittentTrot::update(const PlannerInput& in, PlannerOutput& out) noexcept {
-  for (auto& leg : out.legs) leg.events = 0;
-  out.limiting_leg = -1;
   // reject non-finite commands, keep the state as it is
-  if (!std::isfinite(in.command.v) || !std::isfinite(in.command.w)) {
-    out.result = Result::kNonFiniteCommand;
-    out.limited = {};
-    out.scale = 0;
-    out.limit_reason = LimitReason::kNone;
-    write_leg_outputs(config_.robot, sectors_, legs_, last_direction_, {}, out);
+  if (reject_non_finite(in, config_.robot, sectors_, legs_, last_direction_, out)) {
     return out.result;
   }
   Twist command = in.command;

@@ -53,6 +53,14 @@ void write_leg_outputs(const Robot& robot, const std::array<Sector, kLegCount>& 
                        const std::array<BaselineLeg, kLegCount>& legs, Twist direction,
                        Twist intended, PlannerOutput& out) noexcept;
 
+// The start of a baseline's cycle: clears the events, and rejects a non-finite command (the
+// outputs of a stopped robot in the present state, result kNonFiniteCommand; the state is kept).
+// Returns true when the command was rejected.
+bool reject_non_finite(const PlannerInput& in, const Robot& robot,
+                       const std::array<Sector, kLegCount>& sectors,
+                       const std::array<BaselineLeg, kLegCount>& legs, Twist direction,
+                       PlannerOutput& out) noexcept;
+
 // Scales u uniformly (keeping the turning centre) so that |v| <= max_v and |w| <= max_w;
 // returns the scale.
 double cap_twist(Twist& u, double max_v, double max_w) noexcept;
