@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "pedgait/gait.hpp"
 #include "pedgait/sim/kinematic_sim.hpp"
@@ -136,6 +137,25 @@ TEST(IntermittentTrot, NoSupportFootLeavesItsSector) {
   const RunMetrics m = compute_metrics(log);
   EXPECT_EQ(m.workspace_violations, 0);
   EXPECT_LE(m.max_violation, 1e-9);
+}
+
+TEST(IntermittentTrot, NonFiniteCommandIsRejectedAndChangesNothing) {
+  IntermittentTrot planner(default_config());
+  PlannerInput in;
+  PlannerOutput out;
+  in.command = {0.2, 0};
+  for (int k = 0; k < 20; ++k) planner.update(in, out);  // under way, a pair in the air
+  const PlannerOutput before = out;
+  in.command = {0, std::numeric_limits<double>::infinity()};
+  EXPECT_EQ(planner.update(in, out), Result::kNonFiniteCommand);
+  EXPECT_EQ(out.limited, Twist{});
+  for (int i = 0; i < kLegCount; ++i) {
+    EXPECT_EQ(out.legs[i].foot, before.legs[i].foot);
+    EXPECT_EQ(out.legs[i].phase, before.legs[i].phase);
+  }
+  // the next finite command goes on from the same state
+  in.command = {0.2, 0};
+  EXPECT_EQ(planner.update(in, out), Result::kOk);
 }
 
 TEST(IntermittentTrot, ValidateNamesTheField) {
