@@ -25,11 +25,10 @@ RunLog run(const std::string& gait, const OdeOptions& options) {
 
 class FlatFig12 : public ::testing::TestWithParam<std::string> {};
 
-// Issue 3's bounds, except slip: 2 cm per stance holds for the stances between command steps; at
-// the steps of paper-fig12 (straight to spin at 10 s, the twist jumps after returns) the 65 kg
-// body cannot follow the planner's instant change of twist with 40 W wheel drives, an unloaded
-// foot is dragged, and one or two stances per run slip up to about 3 cm (docs/physics.md).
-// Checked: at most 4 cm anywhere, 2 cm for 95 % of the stances.
+// Issue 3's bounds, except slip: 2 cm per stance holds for every stance of pace and for all but
+// one of trot, which slides 2.7 cm at the command step of 10 s (straight to spin: the planner's
+// twist jumps in one cycle, the 65 kg body on 40 W wheels cannot follow, an unloaded hind foot is
+// dragged; docs/physics.md). Checked: at most 4 cm anywhere, 2 cm for 95 % of the stances.
 TEST_P(FlatFig12, FinishesUprightOnItsPathWithFeetInPlace) {
   const testing::RunChecks c = testing::check_run(run(GetParam(), OdeOptions{}));
   EXPECT_TRUE(c.finite);
