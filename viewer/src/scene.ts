@@ -36,7 +36,7 @@ export class RobotScene {
   private pathCount = 0;
   private readonly lastRobotPosition = new THREE.Vector3();
   private readonly phaseMaterials = PHASE_COLORS.map(
-    (c) => new THREE.MeshStandardMaterial({ color: c, roughness: 0.5 }),
+    (c) => new THREE.MeshLambertMaterial({ color: c }),
   );
   follow = true;
   private dirty = true; // something changed since the last render
@@ -100,14 +100,14 @@ export class RobotScene {
     const width = Math.max(...ys) - Math.min(...ys) + 0.08;
     const body = new THREE.Mesh(
       new THREE.BoxGeometry(length, width, 0.1),
-      new THREE.MeshStandardMaterial({ color: 0x5b6b7a, roughness: 0.6 }),
+      new THREE.MeshLambertMaterial({ color: 0x5b6b7a }),
     );
     body.position.set((Math.max(...xs) + Math.min(...xs)) / 2, 0, r.hip_height + 0.05);
     this.robotGroup.add(body);
 
     // wheels on the axle at the body origin; wheel axis along y
     const wheelGeometry = new THREE.CylinderGeometry(r.wheels.diameter / 2, r.wheels.diameter / 2, 0.07, 32);
-    const wheelMaterial = new THREE.MeshStandardMaterial({ color: 0x222428, roughness: 0.9 });
+    const wheelMaterial = new THREE.MeshLambertMaterial({ color: 0x222428 });
     for (const side of [1, -1]) {
       const wheel = new THREE.Mesh(wheelGeometry, wheelMaterial);
       wheel.position.set(0, (side * r.wheels.tread) / 2, r.wheels.diameter / 2);
@@ -120,7 +120,7 @@ export class RobotScene {
     segmentGeometry.translate(0, 0, 0.5);
     const footGeometry = new THREE.SphereGeometry(0.035, 16, 12);
     r.legs.forEach((leg, i) => {
-      const legMaterial = new THREE.MeshStandardMaterial({ color: legColor(i), roughness: 0.5 });
+      const legMaterial = new THREE.MeshLambertMaterial({ color: legColor(i) });
       const segments = [0, 1, 2].map(() => new THREE.Mesh(segmentGeometry, legMaterial));
       const foot = new THREE.Mesh(footGeometry, this.phaseMaterials[0]);
       this.robotGroup.add(...segments, foot);

@@ -16,7 +16,8 @@ export const pedgaitBin = process.env.PEDGAIT_BIN || "";
 
 const CHROMIUM = process.env.CHROMIUM || "/usr/bin/chromium";
 
-export async function launchBrowser() {
+// extraArgs: more Chromium switches (tests/measure.mjs --uncapped lifts the 60 Hz frame cap)
+export async function launchBrowser(extraArgs = []) {
   const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), "pedgait-chromium-"));
   const context = await chromium.launchPersistentContext(userDataDir, {
     executablePath: CHROMIUM,
@@ -31,6 +32,7 @@ export async function launchBrowser() {
       "--disable-background-networking",
       "--disable-component-update",
       "--disable-sync",
+      ...extraArgs,
     ],
   });
   return {

@@ -1,19 +1,23 @@
 // Measurements for docs/viewer.md (not a test): time to open the replay of a 40 s run, and the
 // frame rate while it plays, in headless Chromium (software rendering: --disable-gpu).
 //
-// usage: [PEDGAIT_BIN=.../pedgait] node tests/measure.mjs [SECONDS_OF_PLAYBACK]
+// usage: [PEDGAIT_BIN=.../pedgait] node tests/measure.mjs [SECONDS_OF_PLAYBACK] [--uncapped]
+// --uncapped: without Chromium's 60 Hz frame cap (and vsync), to see how many frames per second
+// the page could render, not only whether it keeps up with the display.
 import fs from "node:fs";
 import path from "node:path";
 import { pathToFileURL } from "node:url";
 
 import { artifactsDir, launchBrowser, makeReplay } from "./helpers.mjs";
 
-const seconds = Number(process.argv[2] ?? 10);
+const args = process.argv.slice(2);
+const uncapped = args.includes("--uncapped");
+const seconds = Number(args.find((a) => !a.startsWith("--")) ?? 10);
 fs.mkdirSync(artifactsDir, { recursive: true });
 const replay = makeReplay(path.join(artifactsDir, "measure-40s"));
 const rows = fs.readFileSync(path.join(replay.dir, "log.csv"), "utf8").trim().split("\n").length - 1;
 const size = fs.statSync(replay.html).size;
-const browser = await launchBrowser();
+const browser = await launchBrowser(uncapped ? ["--disable-frame-rate-limit", "--disable-gpu-vsync"] : []);
 const results = [];
 for (let run = 0; run < 3; ++run) {
   const page = await browser.context.newPage();
@@ -40,7 +44,10 @@ for (let run = 0; run < 3; ++run) {
   await page.close();
 }
 await browser.close();
-console.log(`replay of ${rows} rows (${replay.source}), view.html ${(size / 1e6).toFixed(2)} MB`);
+console.log(
+  `replay of ${rows} rows (${replay.source}), view.html ${(size / 1e6).toFixed(2)} MB` +
+    (uncapped ? ", frame rate uncapped" : ""),
+);
 for (const r of results) {
   console.log(
     `open: ${r.wall} ms to ready (navigation start to first frame ${r.ready.toFixed(0)} ms); ` +
