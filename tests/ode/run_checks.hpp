@@ -13,9 +13,9 @@
 namespace pedgait::ode::testing {
 
 struct RunChecks {
-  double max_tilt = 0;        // largest |roll| or |pitch| [rad]
-  double end_error = 0;       // measured end position from the planned one [m]
-  double path_length = 0;     // length of the planned path [m]
+  double max_tilt = 0;     // largest |roll| or |pitch| [rad]
+  double end_error = 0;    // measured end position from the planned one [m]
+  double path_length = 0;  // length of the planned path [m]
   // per stance: the largest distance the foot has slid on the ground since the stance began (the
   // log's *_slip, integrated from the contact's sliding velocity) [m]
   std::vector<double> slips;

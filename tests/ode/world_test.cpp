@@ -143,7 +143,7 @@ TEST(OdeWorld, FootSlipVelocityIsTheFootsSliding) {
     for (int i = 1; i < kLegCount; ++i) {
       const Vec3 v = w.foot_slip_velocity(i);
       if (length(v) == 0) continue;  // not touching
-      EXPECT_NEAR(v.z, 0.0, 1e-12);   // tangential to the flat ground
+      EXPECT_NEAR(v.z, 0.0, 1e-12);  // tangential to the flat ground
       ++touching[i];
       const Vec3 c = w.foot_centre(i);
       slid[i] = {slid[i].x + v.x * h, slid[i].y + v.y * h, 0};

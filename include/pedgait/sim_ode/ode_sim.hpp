@@ -96,7 +96,7 @@ class OdeSimulator {
   // sliding of a support foot on the ground since its stance began: the integral of
   // OdeWorld::foot_slip_velocity, world [m]
   std::array<Vec3, kLegCount> slid_{};
-  std::array<double, 2> wheel_target_{};       // integrated wheel command [rad]
+  std::array<double, 2> wheel_target_{};  // integrated wheel command [rad]
 };
 
 // Runs a scenario from t = 0 to its duration in the physics simulation, one record per cycle;
