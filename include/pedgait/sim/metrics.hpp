@@ -16,24 +16,24 @@ struct StallInterval {
 };
 
 struct RunMetrics {
-  double duration = 0;                      // [s]
+  double duration = 0;                          // [s]
   std::array<double, kLegCount> duty_factor{};  // beta per leg (support time / cycle time)
   std::array<double, kLegCount> stride{};       // mean support stroke per leg [m]
   std::array<int, kLegCount> lifts{};
-  double distance = 0;                      // path length [m]
-  double mean_speed = 0;                    // mean |v'| [m/s]
-  double mean_yaw_rate = 0;                 // mean |w'| [rad/s]
-  double mean_speed_ratio = 0;              // |v'| integral over |v| integral
+  double distance = 0;          // path length [m]
+  double mean_speed = 0;        // mean |v'| [m/s]
+  double mean_yaw_rate = 0;     // mean |w'| [rad/s]
+  double mean_speed_ratio = 0;  // |v'| integral over |v| integral
   double lifts_per_metre = 0;
-  int limit_hits = 0;             // cycles with a support foot at its movable limit while moving
-  double stall_time = 0;          // [s] limited speed under 1 % of a non-zero command
+  int limit_hits = 0;     // cycles with a support foot at its movable limit while moving
+  double stall_time = 0;  // [s] limited speed under 1 % of a non-zero command
   std::vector<StallInterval> stalls;
-  double slow_time = 0;           // [s] limited speed under 10 % of a non-zero command
+  double slow_time = 0;                  // [s] limited speed under 10 % of a non-zero command
   std::vector<StallInterval> slowdowns;  // those intervals, with the reason at their start
-  int incomplete_returns = 0;     // touchdowns more than 1 mm from the target
+  int incomplete_returns = 0;            // touchdowns more than 1 mm from the target
   int forced_placings = 0;
-  int workspace_violations = 0;   // cycles x legs with a support foot outside its sector
-  double max_violation = 0;       // [m]
+  int workspace_violations = 0;      // cycles x legs with a support foot outside its sector
+  double max_violation = 0;          // [m]
   double min_stability_margin = 0;   // [m]
   double mean_stability_margin = 0;  // [m]
   double max_support_slip = 0;       // [m] largest drift of a support foot in the world
@@ -49,8 +49,8 @@ double stability_margin(const Robot& robot, const PlannerOutput& out);
 struct Comparison {
   double k_s = 0;  // eq. (23): straight speed, 0-10 s and 15-33 s
   double k_r = 0;  // eq. (24): yaw rate, 10-15, 20-25, 30-33 s weighted 5/13, 5/13, 3/13
-  double mean_speed_ratio = 0;    // mean |v'| a / b over the whole run
-  double mean_yaw_ratio = 0;      // mean |w'| a / b
+  double mean_speed_ratio = 0;  // mean |v'| a / b over the whole run
+  double mean_yaw_ratio = 0;    // mean |w'| a / b
 };
 Comparison compare_runs(const RunLog& a, const RunLog& b);
 

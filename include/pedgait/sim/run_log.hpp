@@ -10,10 +10,10 @@
 namespace pedgait {
 
 struct CycleRecord {
-  double t = 0;        // end of the cycle [s]
-  Twist command;       // the operator's command of the cycle
-  PlannerOutput out;   // the planner's output (limited twist, legs, events)
-  Pose2 pose;          // body pose in the world at t
+  double t = 0;                              // end of the cycle [s]
+  Twist command;                             // the operator's command of the cycle
+  PlannerOutput out;                         // the planner's output (limited twist, legs, events)
+  Pose2 pose;                                // body pose in the world at t
   std::array<Vec2, kLegCount> foot_world{};  // horizontal foot target in the world at t
   std::vector<double> extra;  // further columns (simulator-specific), see RunLog::extra_columns
 };

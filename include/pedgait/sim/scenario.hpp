@@ -19,8 +19,8 @@ struct CommandBreakpoint {
 
 struct Scenario {
   std::string name;
-  double duration = 0;  // [s]; the run lasts this long
-  std::vector<CommandBreakpoint> table;  // times non-decreasing; linear between rows
+  double duration = 0;                    // [s]; the run lasts this long
+  std::vector<CommandBreakpoint> table;   // times non-decreasing; linear between rows
   std::optional<std::string> gait;        // optional default gait of the scenario
   std::optional<std::string> robot_file;  // optional robot file (relative to the scenario)
 };
