@@ -121,6 +121,8 @@ std::string script(const RunLog& log, double dt) {
   // overview: speed, yaw rate, b and c stacked like Figs. 11-12
   s += terminal(1200, 1100);
   s += "  set output 'overview.'.ext\n";
+  // the same plot width in every panel, so that their time axes line up
+  s += "  set lmargin at screen 0.07\n  set rmargin at screen 0.85\n";
   s += "  set multiplot layout 4,1 title '" + title + "'\n";
   s += "  set xlabel ''\n  set title 'speed'\n  set ylabel 'v [m/s]'\n";
   s += "  plot 'data.txt' u 1:2 w l dt 2 lc rgb '#1f77b4' t 'command', '' u 1:3 w l lw 2 lc rgb "
@@ -131,6 +133,7 @@ std::string script(const RunLog& log, double dt) {
   s += "  set title 'support pattern'\n" + kSupportPanel;
   s += "  set title 'normalized foot position'\n  set xlabel 't [s]'\n" + kFootPanel;
   s += "  unset multiplot\n";
+  s += "  unset lmargin\n  unset rmargin\n";
   s += "}\n";
   return s;
 }
