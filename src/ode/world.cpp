@@ -73,8 +73,8 @@ struct OdeWorld::Impl {
   std::array<dJointFeedback, kMaxContacts> feedback{};
   std::array<int, kMaxContacts> owner{};
   std::array<double, kSensors> force{};
-  std::array<Vec3, kLegCount> foot_normal{};  // ground normal of the foot's deepest contact
-  std::array<bool, kLegCount> foot_touching{};
+  // ground normal of each foot's deepest contact in the last step, zero where it had none
+  std::array<Vec3, kLegCount> foot_normal{};
   std::array<Vec3, kLegCount> slip_velocity{};
   std::array<double, 2> wheel_angle{};      // continuous [rad]
   std::array<double, 2> wheel_raw_angle{};  // ODE's hinge angle in (-pi, pi] [rad]
@@ -268,7 +268,7 @@ void OdeWorld::Impl::collide(int& count) {
     const int n = dCollide(geoms[g], on_field ? field : plane, kContactsPerGeom, found.data(),
                            sizeof(dContactGeom));
     if (g < kLegCount) {
-      foot_touching[g] = n > 0;
+      foot_normal[g] = {};
       double deepest = -1;
       for (int k = 0; k < n; ++k) {
         if (found[k].depth <= deepest) continue;
@@ -358,9 +358,10 @@ void OdeWorld::step() {
   // sliding at the feet: the shank's velocity at the sphere's point along the contact normal
   for (int i = 0; i < kLegCount; ++i) {
     w.slip_velocity[i] = {};
-    if (!w.foot_touching[i]) continue;
+    const Vec3 normal = w.foot_normal[i];
+    if (dot3(normal, normal) == 0) continue;  // not touching
     // the ground's normal, upward (ODE's points into the first geom, the foot)
-    const Vec3 n = w.foot_normal[i].z < 0 ? w.foot_normal[i] * -1.0 : w.foot_normal[i];
+    const Vec3 n = normal.z < 0 ? normal * -1.0 : normal;
     const Vec3 at = to_vec3(dGeomGetPosition(w.geoms[i])) - n * w.spec.foot_radius;
     dVector3 v;
     dBodyGetPointVel(w.links[i][2], at.x, at.y, at.z, v);
