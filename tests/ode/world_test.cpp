@@ -20,15 +20,27 @@ struct Fixture {
   std::array<Vec3, kLegCount> stance = reference_stance(robot);
   ModelSpec spec = build_model_spec(robot, params, stance);
 
+  // sets every leg's servo to hold its foot at the given point
+  void servo(OdeWorld& w, const std::array<Vec3, kLegCount>& feet) const {
+    for (int i = 0; i < kLegCount; ++i) {
+      w.set_leg_servo(i, foot_joint_angles(robot, params, i, feet[i]), {});
+    }
+  }
   // holds the legs at the given foot points for `seconds`
   void hold(OdeWorld& w, const std::array<Vec3, kLegCount>& feet, double seconds) const {
     const long steps = std::lround(seconds / w.options().step);
     for (long k = 0; k < steps; ++k) {
-      for (int i = 0; i < kLegCount; ++i) {
-        w.set_leg_servo(i, foot_joint_angles(robot, params, i, feet[i]), {});
-      }
+      servo(w, feet);
       w.step();
     }
+  }
+  // stands for 0.5 s with FL held 5 cm in the air, the other feet on their stance points;
+  // returns the feet held
+  std::array<Vec3, kLegCount> stand_with_fl_raised(OdeWorld& w) const {
+    std::array<Vec3, kLegCount> feet = stance;
+    feet[0].z = 0.05;
+    hold(w, feet, 0.5);
+    return feet;
   }
 };
 
@@ -99,9 +111,7 @@ TEST(OdeWorld, StandsLevelWithTheWheelsCarryingWeight) {
 TEST(OdeWorld, ContactForceAppearsWhenAFootTouches) {
   Fixture f;
   OdeWorld w(f.robot, f.spec, TerrainOptions{}, WorldOptions{});
-  std::array<Vec3, kLegCount> feet = f.stance;
-  feet[0].z = 0.05;  // FL held in the air
-  f.hold(w, feet, 0.5);
+  std::array<Vec3, kLegCount> feet = f.stand_with_fl_raised(w);
   EXPECT_EQ(w.foot_force(0), 0.0);
   EXPECT_GT(w.foot_centre(0).z - f.params.foot_radius, 0.03);
   // lowered below the ground: the servo presses it down, the ground pushes back
@@ -117,10 +127,8 @@ TEST(OdeWorld, ContactForceAppearsWhenAFootTouches) {
 TEST(OdeWorld, FootSlipVelocityIsTheFootsSliding) {
   Fixture f;
   OdeWorld w(f.robot, f.spec, TerrainOptions{}, WorldOptions{});
-  std::array<Vec3, kLegCount> feet = f.stance;
-  feet[0].z = 0.05;  // FL held in the air
-  f.hold(w, feet, 0.5);
-  const auto length = [](Vec3 v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); };
+  std::array<Vec3, kLegCount> feet = f.stand_with_fl_raised(w);
+  const auto length = [](Vec3 v) { return distance(v, {}); };
   EXPECT_EQ(length(w.foot_slip_velocity(0)), 0.0);
   for (int i = 1; i < kLegCount; ++i) EXPECT_LT(length(w.foot_slip_velocity(i)), 2e-3) << i;
 
@@ -132,9 +140,7 @@ TEST(OdeWorld, FootSlipVelocityIsTheFootsSliding) {
   std::array<int, kLegCount> touching{};
   const double h = w.options().step;
   for (int k = 0; k < 1500; ++k) {
-    for (int i = 0; i < kLegCount; ++i) {
-      w.set_leg_servo(i, foot_joint_angles(f.robot, f.params, i, feet[i]), {});
-    }
+    f.servo(w, feet);
     w.set_wheel_speeds(1.0, 1.0);
     std::array<Vec3, kLegCount> before{};
     for (int i = 0; i < kLegCount; ++i) before[i] = w.foot_centre(i);
@@ -197,9 +203,7 @@ TEST(OdeWorld, WheelsTurnAtTheirMotorSpeed) {
   std::array<Vec3, kLegCount> feet = f.stance;
   for (Vec3& p : feet) p.z = 0.01;
   for (int k = 0; k < 800; ++k) {
-    for (int i = 0; i < kLegCount; ++i) {
-      w.set_leg_servo(i, foot_joint_angles(f.robot, f.params, i, feet[i]), {});
-    }
+    f.servo(w, feet);
     w.set_wheel_speeds(speed, speed);
     w.step();
   }
