@@ -48,6 +48,12 @@ void validate(const PlannerConfig& config) {
       config.lift_tolerance > 1e-2) {
     throw ConfigError("lift_tolerance", "must be a finite number in [0, 0.01]");
   }
+  if (!std::isfinite(config.max_acceleration) || config.max_acceleration < 0) {
+    throw ConfigError("max_acceleration", "must be a finite number >= 0 (0: no bound)");
+  }
+  if (!std::isfinite(config.max_yaw_acceleration) || config.max_yaw_acceleration < 0) {
+    throw ConfigError("max_yaw_acceleration", "must be a finite number >= 0 (0: no bound)");
+  }
 }
 
 Planner::Planner(const PlannerConfig& config) : config_(config) {
@@ -68,6 +74,8 @@ void Planner::reset() noexcept {
   motion_ = foot_motion(last_direction_);
   has_geometry_ = false;
   has_targets_ = false;
+  shaped_ = {};
+  executed_ = {};
 }
 
 bool Planner::group_on_ground(int group) const noexcept {
@@ -204,6 +212,20 @@ double Planner::complete_return_time() const noexcept {
 }
 
 // ---- velocity limitation, eqs. (8)-(13) and (18)-(21), combined commands per spec §5.1
+
+// The largest s at which u' = s u grows from the last cycle's u' by no more than the
+// acceleration bounds allow in one cycle (per component, in magnitude; falls are not bounded).
+double Planner::rise_scale(Twist u) const noexcept {
+  const double dt = config_.robot.cycle_time;
+  double s = 1.0;
+  const auto bound = [&](double now, double last, double rate) {
+    if (rate <= 0 || now == 0) return;
+    s = std::min(s, (std::abs(last) + rate * dt) / std::abs(now));
+  };
+  bound(u.v, executed_.v, config_.max_acceleration);
+  bound(u.w, executed_.w, config_.max_yaw_acceleration);
+  return s;
+}
 
 double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
   limiting_leg = -1;

@@ -2,10 +2,12 @@
 // non-finite commands, allocation-free updates.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <new>
+#include <tuple>
 
 #include "pedgait/planner.hpp"
 
@@ -229,6 +231,59 @@ TEST(PlannerCycle, CommandIsClampedToTheRobotsBounds) {
       ASSERT_EQ(oa.limited, ob.limited) << "cycle " << k;
       for (int i = 0; i < kLegCount; ++i) ASSERT_EQ(oa.legs[i].foot, ob.legs[i].foot);
       EXPECT_NE(oa.limit_reason, LimitReason::kNone);
+    }
+  }
+}
+
+// PlannerConfig::max_acceleration / max_yaw_acceleration: a step of the command becomes a ramp of
+// bound x cycle time per cycle, up and down. 0.15 m/s and 0.1 rad/s are far below the workspace
+// limit of Chariot III (about 0.32 m/s straight), so the ramp alone shapes u'.
+// Straight: a = 0.5 m/s^2 -> 0.015 m/s per 30 ms cycle, 0.15 m/s after 10 cycles; the step back
+// to rest ramps down the same way. Spin: 1 rad/s^2 -> 0.03 rad/s per cycle, 0.1 rad/s after 4
+// cycles (3 x 0.03 = 0.09, then the last 0.01).
+TEST(PlannerCycle, AccelerationBoundsTurnStepsIntoRamps) {
+  PlannerConfig c{chariot3(), trot_gait()};
+  c.max_acceleration = 0.5;
+  c.max_yaw_acceleration = 1.0;
+  Planner p(c);
+  PlannerOutput out;
+  for (int k = 1; k <= 14; ++k) {
+    p.update({{0.15, 0}}, out);
+    EXPECT_NEAR(out.limited.v, std::min(0.015 * k, 0.15), 1e-12) << "cycle " << k;
+    EXPECT_EQ(out.limited.w, 0);
+    EXPECT_EQ(out.limit_reason, k < 10 ? LimitReason::kAcceleration : LimitReason::kNone);
+  }
+  for (int k = 1; k <= 12; ++k) {
+    p.update({{0, 0}}, out);
+    EXPECT_NEAR(out.limited.v, std::max(0.15 - 0.015 * k, 0.0), 1e-12) << "cycle " << k;
+  }
+  for (int k = 1; k <= 6; ++k) {
+    p.update({{0, 0.1}}, out);
+    EXPECT_EQ(out.limited.v, 0);
+    EXPECT_NEAR(out.limited.w, std::min(0.03 * k, 0.1), 1e-12) << "cycle " << k;
+  }
+  // a NaN command leaves the ramp where it was
+  p.update({{NAN, 0}}, out);
+  p.update({{0, 0}}, out);
+  EXPECT_NEAR(out.limited.w, 0.07, 1e-12);
+  // without bounds the same step is taken at once
+  Planner q = make(trot_gait());
+  q.update({{0.15, 0}}, out);
+  EXPECT_EQ(out.limited.v, 0.15);
+}
+
+TEST(PlannerCycle, AccelerationBoundsAreValidated) {
+  for (auto [a, alpha, field] : {std::tuple{-1.0, 0.0, "max_acceleration"},
+                                 std::tuple{std::nan(""), 0.0, "max_acceleration"},
+                                 std::tuple{1.0, HUGE_VAL, "max_yaw_acceleration"}}) {
+    PlannerConfig c{chariot3(), trot_gait()};
+    c.max_acceleration = a;
+    c.max_yaw_acceleration = alpha;
+    try {
+      Planner p(c);
+      ADD_FAILURE() << "accepted " << a << ", " << alpha;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.field(), field);
     }
   }
 }

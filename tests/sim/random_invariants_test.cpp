@@ -1,11 +1,14 @@
 // Randomised test of the planner in the kinematic simulator: seeded random command sequences
 // (steps, ramps, reversals, spins, values beyond the limits, now and then a NaN), with the
-// invariants of the gait checked every cycle. Count and seed: PEDGAIT_RANDOM_CYCLES (default
-// 1000000 per gait) and PEDGAIT_RANDOM_SEED (default 1).
+// invariants of the gait checked every cycle; each gait as in the paper and with the optional
+// acceleration bounds (PlannerConfig::max_acceleration). Count and seed: PEDGAIT_RANDOM_CYCLES
+// (default 1000000 per case) and PEDGAIT_RANDOM_SEED (default 1).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <ostream>
 #include <string>
 
 #include "pedgait/sim/kinematic_sim.hpp"
@@ -25,13 +28,33 @@ struct Failure {
   std::string what;
 };
 
-class RandomCommands : public ::testing::TestWithParam<const char*> {};
+// x moved toward target by at most step
+double toward(double x, double target, double step) {
+  return x + std::clamp(target - x, -step, step);
+}
+
+struct Case {
+  const char* gait;
+  double accel, yaw_accel;  // PlannerConfig bounds, 0: none
+};
+
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.gait << " (accelerations " << c.accel << " m/s^2, " << c.yaw_accel << " rad/s^2)";
+}
+
+class RandomCommands : public ::testing::TestWithParam<Case> {};
 
 TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
   const long cycles = env_long("PEDGAIT_RANDOM_CYCLES", 1000000);
   const auto seed0 = static_cast<std::uint64_t>(env_long("PEDGAIT_RANDOM_SEED", 1));
-  const GaitSpec gait = *gait_by_name(GetParam());
-  Planner planner(PlannerConfig{chariot3(), gait});
+  const Case tc = GetParam();
+  const GaitSpec gait = *gait_by_name(tc.gait);
+  PlannerConfig config{chariot3(), gait};
+  config.max_acceleration = tc.accel;
+  config.max_yaw_acceleration = tc.yaw_accel;
+  const bool bounded = tc.accel > 0;
+  const double dt = config.robot.cycle_time;
+  Planner planner(config);
   std::array<Sector, kLegCount> sectors;
   for (int i = 0; i < kLegCount; ++i) sectors[i] = planner.sector(i);
 
@@ -49,6 +72,7 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
     const Scenario sc = random_scenario(opt);
     planner.reset();
     KinematicSimulator sim(planner);
+    Twist shaped{}, last{};  // the command slewed at the bounds; u' of the cycle before
     std::array<Phase, kLegCount> phase{};
     std::array<Vec2, kLegCount> anchor{};
     for (int i = 0; i < kLegCount; ++i) {
@@ -71,6 +95,21 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
       }
       if (o.result != Result::kOk) fail("result not ok");
       const Twist ul = o.limited;
+      if (bounded) {
+        // the reference is the command clamped to the robot's bounds (uniformly), then slewed
+        const Robot& rb = config.robot;
+        const double s_abs =
+            std::min({1.0, rb.max_speed / std::abs(u.v), rb.max_yaw_rate / std::abs(u.w)});
+        shaped = {toward(shaped.v, u.v * s_abs, tc.accel * dt),
+                  toward(shaped.w, u.w * s_abs, tc.yaw_accel * dt)};
+        // u' grows by at most the bound in a cycle (it may fall at once)
+        if (std::abs(ul.v) > std::abs(last.v) + tc.accel * dt + 1e-12 ||
+            std::abs(ul.w) > std::abs(last.w) + tc.yaw_accel * dt + 1e-12) {
+          fail("limited twist rose faster than the acceleration bounds");
+        }
+        last = ul;
+        u = shaped;
+      }
       // |v'| <= |v|, |w'| <= |w|, same signs, same turning centre
       if (!std::isfinite(ul.v) || !std::isfinite(ul.w)) fail("non-finite limited twist");
       if (std::abs(ul.v) > std::abs(u.v) + 1e-12 || std::abs(ul.w) > std::abs(u.w) + 1e-12) {
@@ -127,11 +166,18 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
   EXPECT_EQ(done, cycles);
   EXPECT_GT(lifts, cycles / 2000);
   EXPECT_GT(rejected, 0);
-  std::printf("%s: %ld cycles, %ld group lifts, %ld rejected commands\n", GetParam(), done, lifts,
-              rejected);
+  std::printf("%s%s: %ld cycles, %ld group lifts, %ld rejected commands\n", tc.gait,
+              bounded ? " (acceleration bounds)" : "", done, lifts, rejected);
 }
 
-INSTANTIATE_TEST_SUITE_P(Gaits, RandomCommands, ::testing::Values("creep", "trot", "pace"));
+INSTANTIATE_TEST_SUITE_P(Gaits, RandomCommands,
+                         ::testing::Values(Case{"creep", 0, 0}, Case{"trot", 0, 0},
+                                           Case{"pace", 0, 0}, Case{"creep", 1, 2},
+                                           Case{"trot", 1, 2}, Case{"pace", 0.5, 1}),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return std::string(info.param.gait) +
+                                  (info.param.accel > 0 ? "_accel_bounded" : "");
+                         });
 
 }  // namespace
 }  // namespace pedgait
