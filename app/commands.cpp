@@ -1,4 +1,5 @@
 // The PEDM gaits, the kinematic simulator, and the commands run and compare (interfaces.md).
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -15,6 +16,8 @@ std::unique_ptr<GaitPlanner> make_pedm(const GaitSpec& gait, const Robot& robot,
   PlannerConfig config{robot, gait};
   config.touchdown_from_contact = options.touchdown_from_contact;
   config.touchdown_depth = options.touchdown_depth;
+  config.max_acceleration = std::max(0.0, options.max_acceleration);
+  config.max_yaw_acceleration = std::max(0.0, options.max_yaw_acceleration);
   return std::make_unique<Planner>(config);
 }
 
@@ -63,10 +66,18 @@ void add_run(CLI::App& app) {
                   "(docs/physics.md)")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
+  sub->add_option("--max-acceleration", rq->options.max_acceleration,
+                  "bound on the planner's speed change [m/s^2]; 0: none (default: 0 with "
+                  "--sim kinematic, the paper's planner; 1 with --sim ode, docs/physics.md)")
+      ->check(CLI::Range(0.0, 100.0));
+  sub->add_option("--max-yaw-acceleration", rq->options.max_yaw_acceleration,
+                  "bound on the planner's yaw-rate change [rad/s^2]; 0: none (default: 0 "
+                  "kinematic, 2 ode)")
+      ->check(CLI::Range(0.0, 100.0));
   sub->add_flag(
       "--no-figures", [rq](std::int64_t) { rq->figures = false; }, "skip the figures");
   sub->callback([rq] {
-    rq->options.touchdown_from_contact = rq->simulator != "kinematic";
+    apply_simulator_defaults(rq->options, rq->simulator);
     try {
       execute_run(*rq);
     } catch (const std::exception& e) {

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <map>
 
+#ifdef HAVE_PEDGAIT_SIM_ODE
+#include "pedgait/sim_ode/ode_sim.hpp"
+#endif
+
 namespace pedgait::cli {
 namespace {
 
@@ -47,6 +51,16 @@ std::unique_ptr<GaitPlanner> make_gait(const std::string& name, const Robot& rob
   const auto it = gaits().find(name);
   if (it == gaits().end()) return nullptr;
   return it->second(robot, options);
+}
+void apply_simulator_defaults(RunOptions& options, const std::string& simulator) {
+  const bool physics = simulator != "kinematic";
+  options.touchdown_from_contact = physics;
+  double a = 0, alpha = 0;
+#ifdef HAVE_PEDGAIT_SIM_ODE
+  if (physics) a = ode::kDriveAcceleration, alpha = ode::kDriveYawAcceleration;
+#endif
+  if (options.max_acceleration < 0) options.max_acceleration = a;
+  if (options.max_yaw_acceleration < 0) options.max_yaw_acceleration = alpha;
 }
 const SimulatorFn* find_simulator(const std::string& name) {
   const auto it = simulators().find(name);

@@ -24,7 +24,15 @@ struct RunOptions {
   double touchdown_depth = 0.03;  // margin depth d [m] (physics simulation)
   int solver_iterations = 30;     // ODE QuickStep iterations per physics step
   bool touchdown_from_contact = false;
+  // PlannerConfig::max_acceleration, max_yaw_acceleration; negative: the simulator's default
+  double max_acceleration = -1;      // [m/s^2]
+  double max_yaw_acceleration = -1;  // [rad/s^2]
 };
+
+// The planner options that go with a simulator: the physics simulation senses touchdown from
+// contact and bounds the accelerations by what its drives follow (docs/physics.md); the
+// kinematic simulator runs the paper's planner (no bounds). Bounds set by the user are kept.
+void apply_simulator_defaults(RunOptions& options, const std::string& simulator);
 
 using GaitFactory =
     std::function<std::unique_ptr<GaitPlanner>(const Robot& robot, const RunOptions& options)>;

@@ -116,10 +116,10 @@ std::string check_live_simulator(const std::string& sim) {
          "' (available: " + joined_names(live_simulator_names()) + ")";
 }
 
-// The planner's options for a simulator: the physics simulation senses touchdown from contact.
+// The planner's options for a simulator (apply_simulator_defaults).
 RunOptions planner_options(const std::string& sim) {
   RunOptions options;
-  options.touchdown_from_contact = sim != "kinematic";
+  apply_simulator_defaults(options, sim);
   return options;
 }
 

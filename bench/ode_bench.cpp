@@ -29,9 +29,7 @@ Scenario fig12() {
 }
 
 Planner trot_planner() {
-  PlannerConfig c{chariot3(), trot_gait()};
-  c.touchdown_from_contact = true;
-  return Planner(c);
+  return Planner(physics_planner_config(chariot3(), trot_gait()));
 }
 
 // one whole 40 s run (world built and settled inside): simulated seconds per wall second

@@ -1,5 +1,6 @@
 #include "pedgait/sim_ode/ode_sim.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -34,6 +35,14 @@ double unwrap(double prev_continuous, double prev_raw, double raw) {
 
 }  // namespace
 
+PlannerConfig physics_planner_config(const Robot& robot, const GaitSpec& gait) {
+  PlannerConfig c{robot, gait};
+  c.touchdown_from_contact = true;
+  c.max_acceleration = kDriveAcceleration;
+  c.max_yaw_acceleration = kDriveYawAcceleration;
+  return c;
+}
+
 const std::vector<std::string>& OdeSimulator::extra_columns() {
   static const std::vector<std::string> columns = [] {
     std::vector<std::string> c = {"roll",
@@ -62,6 +71,12 @@ const std::vector<std::string>& OdeSimulator::extra_columns() {
 
 OdeSimulator::OdeSimulator(GaitPlanner& planner, const OdeOptions& options)
     : planner_(planner), options_(options), robot_(planner.robot()) {
+  if (!(options.stance_force >= 0) || !(options.stance_force_gain >= 0) ||
+      !(options.stance_trim_max >= 0) ||
+      !std::isfinite(options.stance_force + options.stance_force_gain + options.stance_trim_max)) {
+    throw std::invalid_argument(
+        "stance_force, stance_force_gain and stance_trim_max must be finite and >= 0");
+  }
   hardware_cycles_ =
       whole_ratio(robot_.cycle_time, robot_.hardware_cycle, "cycle_time over hardware_cycle");
   physics_steps_ =
@@ -107,14 +122,15 @@ double OdeSimulator::level_height(int leg) const {
 
 // Height of a leg's set-point (B) for the planner's foot height planner_z [m]:
 // - support: the level-frame height of the ground found at touchdown, set in B (so that a
-//   tilted chassis is pushed back upright), pressed by stance_press;
+//   tilted chassis is pushed back upright), pressed by stance_press and trimmed by the load
+//   regulation;
 // - lifting: from the support height, blended into the planner's rectangle by the lift height;
 // - placing after a sensed contact: held at the height of the contact;
 // - else the planner's height.
 double OdeSimulator::height_rule(int leg, Phase phase, double planner_z) const {
   switch (phase) {
     case Phase::kSupport:
-      return ground_[leg] - options_.stance_press;
+      return ground_[leg] - options_.stance_press + trim_[leg];
     case Phase::kLifting:
       return planner_z + lift_base_[leg] * (1 - std::min(1.0, planner_z / robot_.ret.lift_height));
     case Phase::kPlacing:
@@ -141,6 +157,7 @@ const CycleRecord& OdeSimulator::step(Twist u) {
     if (now == Phase::kSupport && phase_[i] != Phase::kSupport) {
       ground_[i] = touched_[i] ? touch_ground_[i] : level_height(i);
       slid_[i] = {};
+      trim_[i] = 0;
     }
     if (now != Phase::kSupport && phase_[i] == Phase::kSupport) lift_base_[i] = commanded_[i].z;
     if (now != Phase::kPlacing) touched_[i] = false;
@@ -192,6 +209,11 @@ const CycleRecord& OdeSimulator::step(Twist u) {
     // contact sensing at the hardware rate: the mean ground reaction of the hardware cycle
     for (int i = 0; i < kLegCount; ++i) {
       force_[i] = force_sum[i] / physics_steps_;
+      // load regulation of a support foot (its set-point for the next hardware cycle)
+      if (options_.stance_force > 0 && phase_[i] == Phase::kSupport) {
+        const double up = options_.stance_force_gain * (force_[i] - options_.stance_force) * hw_dt;
+        trim_[i] = std::clamp(trim_[i] + up, -options_.stance_trim_max, options_.stance_trim_max);
+      }
       if (phase_[i] == Phase::kPlacing && !touched_[i] && force_[i] > options_.contact_threshold) {
         touched_[i] = true;
         touch_height_[i] = foot_point(robot_, options_.model, i, world_->joint_angles(i)).z;

@@ -25,10 +25,7 @@ Scenario fig12(double duration) {
 }
 
 Planner contact_planner(const std::string& gait) {
-  PlannerConfig c{chariot3(), *gait_by_name(gait)};
-  c.touchdown_from_contact = true;
-  c.touchdown_depth = 0.03;
-  return Planner(c);
+  return Planner(physics_planner_config(chariot3(), *gait_by_name(gait)));
 }
 
 RunLog run(const std::string& gait, double duration, const OdeOptions& options = {}) {
@@ -97,7 +94,9 @@ TEST(OdeSim, WithoutContactTheFootGoesDownToTheMarginDepth) {
       if (leg.phase == Phase::kPlacing) lowest = std::min(lowest, leg.foot.z);
     }
   }
-  EXPECT_LT(lowest, -0.02);
+  // the last placing cycle ends within one cycle's descent (0.5 m/s x 30 ms) above -d = -3 cm
+  const Robot r = chariot3();
+  EXPECT_LE(lowest, -0.03 + r.ret.place_speed * r.cycle_time + 1e-9);
 }
 
 TEST(OdeSim, SameScenarioGivesTheSameLog) {

@@ -33,10 +33,27 @@ struct OdeOptions {
   // support feet are set this far below the ground found at touchdown, so that the legs carry
   // part of the weight and their feet grip [m]
   double stance_press = 0.01;
+  // load regulation of the support feet: every hardware cycle a support foot's set-point moves
+  // up by stance_force_gain x (its ground reaction - stance_force) x the cycle, at most
+  // stance_trim_max either way from the pressed height, so that a foot the body unloads is
+  // pressed down again and a foot that would lift a wheel gives way (docs/physics.md);
+  // stance_force 0: fixed press
+  double stance_force = 80.0;       // [N]
+  double stance_force_gain = 1e-3;  // [m/(N s)]
+  double stance_trim_max = 0.01;    // [m]
   // the wheel drives track the integrated command: set-point speed plus this gain times the
   // angle lagging behind [1/s] (encoder feedback of a real wheel drive)
   double wheel_position_gain = 20.0;
 };
+
+// The acceleration bounds the planner gets in the physics simulation: what the drives of a 65 kg
+// leg-wheel robot can follow without unloading a support foot (docs/physics.md).
+inline constexpr double kDriveAcceleration = 1.0;     // [m/s^2]
+inline constexpr double kDriveYawAcceleration = 2.0;  // [rad/s^2]
+
+// A planner configuration for the physics simulation: touchdown from contact (margin depth d =
+// touchdown_depth) and the drives' acceleration bounds.
+PlannerConfig physics_planner_config(const Robot& robot, const GaitSpec& gait);
 
 class OdeSimulator {
  public:
@@ -91,6 +108,7 @@ class OdeSimulator {
   // ground under a support foot: height in the level frame (B turned upright about its
   // origin: roll and pitch removed) [m]
   std::array<double, kLegCount> ground_{};
+  std::array<double, kLegCount> trim_{};
   std::array<double, kLegCount> lift_base_{};  // set-point height when the leg lifted, B [m]
   std::array<double, kLegCount> force_{};      // mean ground reaction, last hardware cycle [N]
   // sliding of a support foot on the ground since its stance began: the integral of

@@ -17,18 +17,14 @@ constexpr double kDeg = std::numbers::pi / 180;
 RunLog run(const std::string& gait, const OdeOptions& options) {
   const Scenario s =
       load_scenario(std::filesystem::path(PEDGAIT_SOURCE_DIR) / "scenarios/paper-fig12.yaml");
-  PlannerConfig c{chariot3(), *gait_by_name(gait)};
-  c.touchdown_from_contact = true;
-  Planner p(c);
+  Planner p(physics_planner_config(chariot3(), *gait_by_name(gait)));
   return run_ode(p, s, gait, options);
 }
 
 class FlatFig12 : public ::testing::TestWithParam<std::string> {};
 
-// Issue 3's bounds, except slip: 2 cm per stance holds for every stance of pace and for all but
-// one of trot, which slides 2.7 cm at the command step of 10 s (straight to spin: the planner's
-// twist jumps in one cycle, the 65 kg body on 40 W wheels cannot follow, an unloaded hind foot is
-// dragged; docs/physics.md). Checked: at most 4 cm anywhere, 2 cm for 95 % of the stances.
+// Issue 3's bounds on flat ground, with the planner of the physics simulation (acceleration
+// bounds of the drives) and the load-regulated support feet (docs/physics.md).
 TEST_P(FlatFig12, FinishesUprightOnItsPathWithFeetInPlace) {
   const testing::RunChecks c = testing::check_run(run(GetParam(), OdeOptions{}));
   EXPECT_TRUE(c.finite);
@@ -36,8 +32,7 @@ TEST_P(FlatFig12, FinishesUprightOnItsPathWithFeetInPlace) {
   EXPECT_LT(c.end_error, 0.05 * c.path_length);
   EXPECT_EQ(c.touchdowns_without_contact, 0);
   EXPECT_EQ(c.touchdowns + c.in_the_air_at_end, c.lifts);
-  EXPECT_LT(c.max_slip, 0.04);
-  EXPECT_GE(testing::share_below(c.slips, 0.02), 0.95);
+  EXPECT_LT(c.max_slip, 0.02);
   EXPECT_LT(c.max_outside, 0.01);
 }
 
