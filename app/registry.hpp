@@ -22,7 +22,7 @@ struct RunOptions {
   std::uint64_t seed = 1;         // terrain seed
   double bump_height = 0.03;      // rough terrain bump height [m]
   double touchdown_depth = 0.03;  // margin depth d [m] (physics simulation)
-  int solver_iterations = 30;     // ODE QuickStep iterations per physics step
+  int solver_iterations = 10;     // ODE QuickStep iterations per physics step
   bool touchdown_from_contact = false;
   // PlannerConfig::max_acceleration, max_yaw_acceleration; negative: the simulator's default
   double max_acceleration = -1;      // [m/s^2]

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 namespace pedgait::ode {
 namespace {
@@ -68,9 +69,14 @@ TEST(OdeWorld, JointsAndFeetWhereTheModelPutsThem) {
   EXPECT_NEAR(c.yaw, 0, 1e-12);
 }
 
-TEST(OdeWorld, StandsLevelWithTheWheelsCarryingWeight) {
+// the default solver (10 iterations) and a converged one (30)
+class StandingWorld : public ::testing::TestWithParam<int> {};
+
+TEST_P(StandingWorld, StandsLevelWithTheWheelsCarryingWeight) {
   Fixture f;
-  OdeWorld w(f.robot, f.spec, TerrainOptions{}, WorldOptions{});
+  WorldOptions options;
+  if (GetParam() > 0) options.solver_iterations = GetParam();
+  OdeWorld w(f.robot, f.spec, TerrainOptions{}, options);
   // legs pressed 5 mm into the ground: they carry part of the weight
   std::array<Vec3, kLegCount> pressed = f.stance;
   for (Vec3& p : pressed) p.z = -0.005;
@@ -92,8 +98,9 @@ TEST(OdeWorld, StandsLevelWithTheWheelsCarryingWeight) {
   EXPECT_GT(wheels, 0.2 * weight);
   EXPECT_LT(wheels, 0.95 * weight);
   // the measured joint angles put the feet where the sphere centres are
-  // (the body frame turned by the chassis' yaw, pitch, roll: z-y-x); within 2.5 mm: the hinges
-  // of the loaded legs give about 2 mm under QuickStep's 30 iterations
+  // (the body frame turned by the chassis' yaw, pitch, roll: z-y-x); the hinges of the loaded
+  // legs give a little under an iterative solver: about 2 mm after 30 iterations, 3 mm after 10
+  const double give = w.options().solver_iterations >= 30 ? 2.5e-3 : 3.5e-3;
   const double cy = std::cos(c.yaw), sy = std::sin(c.yaw), cp = std::cos(c.pitch),
                sp = std::sin(c.pitch), cr = std::cos(c.roll), sr = std::sin(c.roll);
   for (int i = 0; i < kLegCount; ++i) {
@@ -102,11 +109,17 @@ TEST(OdeWorld, StandsLevelWithTheWheelsCarryingWeight) {
                   sy * cp * b.x + (sy * sp * sr + cy * cr) * b.y + (sy * sp * cr - cy * sr) * b.z,
                   -sp * b.x + cp * sr * b.y + cp * cr * b.z};
     const Vec3 centre = w.foot_centre(i);
-    EXPECT_NEAR(fk.x + c.origin.x, centre.x, 2.5e-3);
-    EXPECT_NEAR(fk.y + c.origin.y, centre.y, 2.5e-3);
-    EXPECT_NEAR(fk.z + c.origin.z, centre.z, 2.5e-3);
+    EXPECT_NEAR(fk.x + c.origin.x, centre.x, give);
+    EXPECT_NEAR(fk.y + c.origin.y, centre.y, give);
+    EXPECT_NEAR(fk.z + c.origin.z, centre.z, give);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Solver, StandingWorld, ::testing::Values(0, 30),
+                         [](const ::testing::TestParamInfo<int>& info) {
+                           return info.param ? std::to_string(info.param) + "_iterations"
+                                             : std::string("default_iterations");
+                         });
 
 TEST(OdeWorld, ContactForceAppearsWhenAFootTouches) {
   Fixture f;

@@ -17,7 +17,7 @@ namespace pedgait::ode {
 // Contact and solver settings of the world.
 struct WorldOptions {
   double step = 0.001;             // physics step [s]
-  int solver_iterations = 30;      // iterations of ODE's QuickStep
+  int solver_iterations = 10;      // iterations of ODE's QuickStep (docs/physics.md: convergence)
   double solver_sor = 1.3;         // QuickStep's successive over-relaxation factor (ODE's default)
   double friction = 1.0;           // Coulomb friction coefficient, feet and wheels
   double contact_stiffness = 5e5;  // ground contact spring [N/m]
