@@ -48,9 +48,9 @@ void BM_OdeFig12Trot(benchmark::State& state) {
 // arguments: rough ground (0/1), solver iterations
 BENCHMARK(BM_OdeFig12Trot)
     ->ArgNames({"rough", "iterations"})
-    ->Args({0, 30})
-    ->Args({1, 30})
     ->Args({0, 10})
+    ->Args({1, 10})
+    ->Args({0, 30})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
@@ -72,8 +72,8 @@ void BM_OdePhysicsStep(benchmark::State& state) {
 }
 BENCHMARK(BM_OdePhysicsStep)
     ->ArgName("iterations")
-    ->Arg(30)
     ->Arg(10)
+    ->Arg(30)
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime();
 

@@ -81,7 +81,7 @@ struct LegOutput {
 struct PlannerOutput {
   Result result = Result::kOk;
   Twist limited;     // u' executed during the cycle
-  double scale = 1;  // s in u' = s u (after the absolute bound)
+  double scale = 1;  // s in u' = s u (u: the command after the absolute bound and any slew)
   LimitReason limit_reason = LimitReason::kNone;
   int limiting_leg = -1;     // the leg whose bound set s, or -1
   int returning_group = -1;  // group in the air at the end of the cycle, or -1
