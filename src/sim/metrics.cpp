@@ -82,6 +82,8 @@ StallInterval explain_stall(const CycleRecord& r, const CycleRecord* prev) {
     st.reason = std::string("support leg ") + kLegNames[st.leg] +
                 (landed ? " touched down at" : " is near") +
                 " its movable limit for the command (l/l_max = " + ratio + ")" + where;
+  } else if (r.out.limit_reason == LimitReason::kAcceleration) {
+    st.reason = "speeding up at the planner's acceleration bounds" + where;
   } else {
     st.reason =
         air.empty() ? "limited with all legs in support" : "waiting for " + air + " to return";

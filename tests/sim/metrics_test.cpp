@@ -198,6 +198,20 @@ TEST(ComputeMetrics, ASlowDownWithNoLegAtItsLimitNamesNoLeg) {
   EXPECT_EQ(m.stalls[0].leg, -1) << m.stalls[0].reason;
 }
 
+TEST(ComputeMetrics, ASlowStartAtTheAccelerationBoundsSaysSo) {
+  // the first two cycles ramp up (the planner reports kAcceleration), no leg near its limit
+  const RunMetrics m = compute_metrics(make_log(8, kDt, [](int k, CycleRecord& r) {
+    if (k < 2) {
+      r.out.limited = {0.0, 0};
+      r.out.limit_reason = LimitReason::kAcceleration;
+    }
+  }));
+  ASSERT_EQ(m.stalls.size(), 1u);
+  EXPECT_EQ(m.stalls[0].leg, -1);
+  EXPECT_NE(m.stalls[0].reason.find("acceleration bounds"), std::string::npos)
+      << m.stalls[0].reason;
+}
+
 TEST(ComputeMetrics, SupportFootOutsideItsSectorIsAViolation) {
   // cycle 7: FL at its hip + (0, 0.70): 0.10 beyond the outer radius (phi = 0 is in range);
   // cycle 9: HR at its hip + (0, -0.25): 0.05 inside the inner radius.
