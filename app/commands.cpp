@@ -66,17 +66,25 @@ void add_run(CLI::App& app) {
                   "(docs/physics.md)")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
-  sub->add_option("--max-acceleration", rq->options.max_acceleration,
-                  "bound on the planner's speed change [m/s^2]; 0: none (default: 0 with "
-                  "--sim kinematic, the paper's planner; 1 with --sim ode, docs/physics.md)")
-      ->check(CLI::Range(0.0, 100.0));
-  sub->add_option("--max-yaw-acceleration", rq->options.max_yaw_acceleration,
-                  "bound on the planner's yaw-rate change [rad/s^2]; 0: none (default: 0 "
-                  "kinematic, 2 ode)")
-      ->check(CLI::Range(0.0, 100.0));
+  auto* accel =
+      sub->add_option("--max-acceleration", rq->options.max_acceleration,
+                      "bound on the planner's speed change [m/s^2]; 0: none (default: 0 with "
+                      "--sim kinematic, the paper's planner; 1 with --sim ode, docs/physics.md)")
+          ->check(CLI::Range(0.0, 100.0));
+  auto* yaw_accel =
+      sub->add_option("--max-yaw-acceleration", rq->options.max_yaw_acceleration,
+                      "bound on the planner's yaw-rate change [rad/s^2]; 0: none (default: 0 "
+                      "kinematic, 2 ode)")
+          ->check(CLI::Range(0.0, 100.0));
   sub->add_flag(
       "--no-figures", [rq](std::int64_t) { rq->figures = false; }, "skip the figures");
-  sub->callback([rq] {
+  sub->callback([rq, accel, yaw_accel] {
+    const bool pedm = rq->gait == "creep" || rq->gait == "trot" || rq->gait == "pace";
+    if (!pedm && (accel->count() > 0 || yaw_accel->count() > 0)) {
+      throw CLI::ValidationError(
+          "--max-acceleration, --max-yaw-acceleration",
+          "apply to the PEDM gaits (creep, trot, pace) only, not to '" + rq->gait + "'");
+    }
     apply_simulator_defaults(rq->options, rq->simulator);
     try {
       execute_run(*rq);
