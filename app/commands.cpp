@@ -16,8 +16,9 @@ std::unique_ptr<GaitPlanner> make_pedm(const GaitSpec& gait, const Robot& robot,
   PlannerConfig config{robot, gait};
   config.touchdown_from_contact = options.touchdown_from_contact;
   config.touchdown_depth = options.touchdown_depth;
-  config.max_acceleration = std::max(0.0, options.max_acceleration);
-  config.max_yaw_acceleration = std::max(0.0, options.max_yaw_acceleration);
+  // negative: no default was applied (no bound); anything else, NaN included, is validated
+  config.max_acceleration = options.max_acceleration < 0 ? 0 : options.max_acceleration;
+  config.max_yaw_acceleration = options.max_yaw_acceleration < 0 ? 0 : options.max_yaw_acceleration;
   return std::make_unique<Planner>(config);
 }
 

@@ -32,12 +32,12 @@ enum EventBits : std::uint8_t {
   kEventTouchdownNoContact = 32,  // reached the margin depth d without a contact report
 };
 
-// Why the limited twist is below the command (for reports).
+// Why the limited twist differs from the command (for reports).
 enum class LimitReason : std::uint8_t {
   kNone = 0,
   kAbsoluteBound = 1,  // robot's max speed / yaw rate
   kWorkspace = 2,      // eqs. (12)-(13) / (20)-(21)
-  kAcceleration = 3,   // PlannerConfig::max_acceleration / max_yaw_acceleration
+  kAcceleration = 3,   // ramping toward the command at PlannerConfig::max_acceleration etc.
 };
 
 struct PlannerConfig {
@@ -49,10 +49,13 @@ struct PlannerConfig {
   double touchdown_depth = 0.03;  // margin depth d [m]
   // Relative tolerance of the lift condition t_m <= t_r (spec §6 step 4).
   double lift_tolerance = 1e-7;
-  // Bounds on how fast the executed twist may grow, for a robot whose drives cannot follow a step
-  // (0: none, the paper's planner, where accelerations are ignored). With a bound, the command is
-  // slewed toward the operator's at that rate, and the limited twist u' = s u rises no faster than
-  // it; u' still falls at once when the workspace limit asks for it.
+  // Bounds on how fast the executed twist may change, for a robot whose drives cannot follow a step
+  // (0: none, the paper's planner, where accelerations are ignored). With a bound, each cycle the
+  // command is moved from the last cycle's u' toward the operator's, along the straight line
+  // between them in (v, w), by at most the bound x cycle time in each component (so a start from
+  // rest keeps the command's turning centre); the workspace limit then scales it as before, so
+  // u' rises no faster than the bounds but still falls at once when the workspace asks for it.
+  // A bound of 0 leaves that component unbounded.
   double max_acceleration = 0;      // [m/s^2]
   double max_yaw_acceleration = 0;  // [rad/s^2]
 };
@@ -133,7 +136,7 @@ class Planner final : public GaitPlanner {
   double shortest_putdown_time() const noexcept;
   double complete_return_time() const noexcept;
   double limit_scale(Twist u, int& limiting_leg) const noexcept;
-  double rise_scale(Twist u) const noexcept;
+  Twist slew_command(Twist wanted) const noexcept;
   bool lift_condition(Twist u_lim, double s) const noexcept;
   bool apply_lift_rule(PlannerOutput& out) noexcept;
   void lift_group(int group, PlannerOutput& out) noexcept;
@@ -154,8 +157,7 @@ class Planner final : public GaitPlanner {
   bool has_targets_ = false;
   bool targets_commanded_ = false;
   double t_up_ = 0, t_down_ = 0;  // T_up, T_down [s]
-  Twist shaped_{};                // the command slewed at the acceleration bounds
-  Twist executed_{};              // u' of the last cycle
+  Twist executed_{};              // u' of the last cycle (zero after a rejected command)
 };
 
 }  // namespace pedgait

@@ -74,7 +74,6 @@ void Planner::reset() noexcept {
   motion_ = foot_motion(last_direction_);
   has_geometry_ = false;
   has_targets_ = false;
-  shaped_ = {};
   executed_ = {};
 }
 
@@ -213,18 +212,19 @@ double Planner::complete_return_time() const noexcept {
 
 // ---- velocity limitation, eqs. (8)-(13) and (18)-(21), combined commands per spec §5.1
 
-// The largest s at which u' = s u grows from the last cycle's u' by no more than the
-// acceleration bounds allow in one cycle (per component, in magnitude; falls are not bounded).
-double Planner::rise_scale(Twist u) const noexcept {
+// The command for this cycle under the acceleration bounds: from the last cycle's u' toward
+// `wanted` on the straight line in (v, w), by at most bound x dt in each bounded component.
+Twist Planner::slew_command(Twist wanted) const noexcept {
   const double dt = config_.robot.cycle_time;
-  double s = 1.0;
-  const auto bound = [&](double now, double last, double rate) {
-    if (rate <= 0 || now == 0) return;
-    s = std::min(s, (std::abs(last) + rate * dt) / std::abs(now));
+  const Twist d{wanted.v - executed_.v, wanted.w - executed_.w};
+  double f = 1.0;
+  const auto bound = [&](double change, double rate) {
+    if (rate > 0 && std::abs(change) > rate * dt) f = std::min(f, rate * dt / std::abs(change));
   };
-  bound(u.v, executed_.v, config_.max_acceleration);
-  bound(u.w, executed_.w, config_.max_yaw_acceleration);
-  return s;
+  bound(d.v, config_.max_acceleration);
+  bound(d.w, config_.max_yaw_acceleration);
+  if (f >= 1.0) return wanted;  // reached within the cycle: exactly the command
+  return {executed_.v + f * d.v, executed_.w + f * d.w};
 }
 
 double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {

@@ -11,11 +11,6 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kReached = 1e-12;  // [m] a swing this close to its target has arrived
 
-// x moved toward target by at most step (step 0: no bound, x becomes target)
-double slew(double x, double target, double step) {
-  if (step <= 0) return target;
-  return x + std::clamp(target - x, -step, step);
-}
 }  // namespace
 
 Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
@@ -28,6 +23,7 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
     out.limited = {};
     out.scale = 0;
     out.limit_reason = LimitReason::kNone;
+    executed_ = {};  // the robot holds still in this cycle: a ramp starts again from rest
     write_outputs({}, out);
     return out.result;
   }
@@ -39,14 +35,9 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
     s_abs = std::min(s_abs, config_.robot.max_yaw_rate / std::abs(u.w));
   }
   u = {u.v * s_abs, u.w * s_abs};
-  const double dt = config_.robot.cycle_time;
-  const bool bounded = config_.max_acceleration > 0 || config_.max_yaw_acceleration > 0;
   const Twist wanted = u;
-  if (bounded) {
-    shaped_ = {slew(shaped_.v, u.v, config_.max_acceleration * dt),
-               slew(shaped_.w, u.w, config_.max_yaw_acceleration * dt)};
-    u = shaped_;
-  }
+  if (config_.max_acceleration > 0 || config_.max_yaw_acceleration > 0) u = slew_command(u);
+  const bool slewed = u.v != wanted.v || u.w != wanted.w;
   const bool commanded = u.v != 0 || u.w != 0;
   if (commanded) last_direction_ = u;
 
@@ -59,16 +50,11 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
   const auto limit = [&] {
     int limiting = -1;
     s = commanded ? limit_scale(u, limiting) : 1.0;
-    const double s_rise = bounded && commanded ? rise_scale(u) : 1.0;
-    const bool rising = s_rise < s;
-    s = std::min(s, s_rise);
     ul = {u.v * s, u.w * s};
     out.limited = ul;
     out.scale = s;
-    out.limiting_leg = s < 1.0 && !rising ? limiting : -1;
-    const bool slewed = u.v != wanted.v || u.w != wanted.w;
-    out.limit_reason = rising      ? LimitReason::kAcceleration
-                       : s < 1.0   ? LimitReason::kWorkspace
+    out.limiting_leg = s < 1.0 ? limiting : -1;
+    out.limit_reason = s < 1.0     ? LimitReason::kWorkspace
                        : slewed    ? LimitReason::kAcceleration
                        : s_abs < 1 ? LimitReason::kAbsoluteBound
                                    : LimitReason::kNone;
@@ -93,7 +79,7 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
   if (lifted) limit();
 
   // 6. advance one cycle
-  advance(dt, ul, in, out);
+  advance(config_.robot.cycle_time, ul, in, out);
   executed_ = ul;
 
   // 7. outputs

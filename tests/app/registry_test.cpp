@@ -27,7 +27,7 @@ TEST(SimulatorDefaults, ThePhysicsSimulationSensesContactAndBoundsAccelerations)
 
 TEST(SimulatorDefaults, BoundsSetByTheUserAreKept) {
   RunOptions o;
-  o.max_acceleration = 0;  // the paper's planner on the physics simulation
+  o.max_acceleration = 0;  // no bound on the speed, the default one on the yaw rate
   apply_simulator_defaults(o, "ode");
   EXPECT_EQ(o.max_acceleration, 0.0);
   EXPECT_EQ(o.max_yaw_acceleration, 2.0);
@@ -51,6 +51,26 @@ TEST(RunCommand, NegativeBoundsAreRefused) {
   EXPECT_THROW(
       app.parse("run --gait trot --scenario none.yaml --out none --max-acceleration -1", false),
       CLI::ValidationError);
+}
+
+TEST(RunCommand, ANonFiniteBoundIsAnErrorNamingTheField) {
+  CLI::App app;
+  add_all_commands(app);
+  const std::string scenario = std::string(PEDGAIT_SOURCE_DIR) + "/scenarios/paper-fig12.yaml";
+  const std::string out = ::testing::TempDir() + "pedgait_registry_test_nan";
+  // the run reports the error on stderr and exits non-zero
+  ::testing::internal::CaptureStderr();
+  try {
+    app.parse("run --gait trot --no-figures --scenario " + scenario + " --out " + out +
+                  " --max-acceleration nan",
+              false);
+    ::testing::internal::GetCapturedStderr();
+    FAIL() << "accepted a NaN acceleration bound";
+  } catch (const CLI::Error& e) {
+    const std::string err = ::testing::internal::GetCapturedStderr();
+    EXPECT_NE(e.get_exit_code(), 0);
+    EXPECT_NE(err.find("max_acceleration"), std::string::npos) << err;
+  }
 }
 
 }  // namespace

@@ -87,18 +87,25 @@ TEST(PlannerCycle, NonFiniteCommandIsRejectedAndStateKept) {
 
 TEST(PlannerCycle, UpdateAllocatesNothing) {
   for (const GaitSpec& g : {creep_gait(), trot_gait(), pace_gait()}) {
-    Planner p = make(g);
-    PlannerOutput out;
-    const long before = g_allocations.load();
-    for (int k = 0; k < 5000; ++k) {
-      // commands that change every cycle: straight, turning, spinning, reversing, stopping, NaN
-      const double t = k * 0.03;
-      Twist u{0.6 * std::sin(0.7 * t), 0.8 * std::cos(0.31 * t)};
-      if (k % 500 < 20) u = {0, 0};
-      if (k % 777 == 0) u = {NAN, 0};
-      p.update({u}, out);
+    Planner plain = make(g);
+    PlannerConfig c{chariot3(), g};
+    c.max_acceleration = 1;
+    c.max_yaw_acceleration = 2;
+    Planner bounded(c);
+    for (Planner* pp : {&plain, &bounded}) {
+      Planner& p = *pp;
+      PlannerOutput out;
+      const long before = g_allocations.load();
+      for (int k = 0; k < 5000; ++k) {
+        // commands that change every cycle: straight, turning, spinning, reversing, stopping, NaN
+        const double t = k * 0.03;
+        Twist u{0.6 * std::sin(0.7 * t), 0.8 * std::cos(0.31 * t)};
+        if (k % 500 < 20) u = {0, 0};
+        if (k % 777 == 0) u = {NAN, 0};
+        p.update({u}, out);
+      }
+      EXPECT_EQ(g_allocations.load() - before, 0) << g.name;
     }
-    EXPECT_EQ(g_allocations.load() - before, 0) << g.name;
   }
 }
 
@@ -262,14 +269,66 @@ TEST(PlannerCycle, AccelerationBoundsTurnStepsIntoRamps) {
     EXPECT_EQ(out.limited.v, 0);
     EXPECT_NEAR(out.limited.w, std::min(0.03 * k, 0.1), 1e-12) << "cycle " << k;
   }
-  // a NaN command leaves the ramp where it was
+  // a rejected (NaN) command is a cycle at rest: the ramp starts again from zero
   p.update({{NAN, 0}}, out);
-  p.update({{0, 0}}, out);
-  EXPECT_NEAR(out.limited.w, 0.07, 1e-12);
+  EXPECT_EQ(out.limited, (Twist{0, 0}));
+  p.update({{0, 0.1}}, out);
+  EXPECT_NEAR(out.limited.w, 0.03, 1e-12);
+  // and so does a reset
+  p.reset();
+  p.update({{0.15, 0}}, out);
+  EXPECT_NEAR(out.limited.v, 0.015, 1e-12);
   // without bounds the same step is taken at once
   Planner q = make(trot_gait());
   q.update({{0.15, 0}}, out);
   EXPECT_EQ(out.limited.v, 0.15);
+}
+
+// From rest toward (0.3 m/s, 0.5 rad/s) with 1 m/s^2 and 2 rad/s^2: the command is approached on
+// the straight line from zero, by the tighter of 0.03 / 0.3 = 0.1 and 0.06 / 0.5 = 0.12 of the way
+// per cycle, so u' = (0.03 k, 0.05 k): the command's turning centre (radius 0.6 m) all along.
+TEST(PlannerCycle, AccelerationBoundsKeepTheTurningCentreFromRest) {
+  PlannerConfig c{chariot3(), trot_gait()};
+  c.max_acceleration = 1;
+  c.max_yaw_acceleration = 2;
+  Planner p(c);
+  PlannerOutput out;
+  for (int k = 1; k <= 3; ++k) {
+    p.update({{0.3, 0.5}}, out);
+    EXPECT_NEAR(out.limited.v, 0.03 * k, 1e-12);
+    EXPECT_NEAR(out.limited.w, 0.05 * k, 1e-12);
+  }
+  for (int k = 4; k <= 40; ++k) {
+    p.update({{0.3, 0.5}}, out);
+    EXPECT_NEAR(out.limited.v, 0.6 * out.limited.w, 1e-12) << "cycle " << k;
+  }
+}
+
+// A stop after a stretch held at the workspace limit: the ramp down starts from the twist being
+// executed, in the first cycle (not from the command the limit held it under).
+TEST(PlannerCycle, AStopUnderTheBoundsStartsAtOnce) {
+  PlannerConfig c{chariot3(), trot_gait()};
+  c.max_acceleration = 1;
+  c.max_yaw_acceleration = 2;
+  Planner p(c);
+  PlannerOutput out;
+  bool limited = false;
+  for (int k = 0; k < 200; ++k) {
+    p.update({{1.0, 0}}, out);
+    limited = limited || out.limit_reason == LimitReason::kWorkspace;
+  }
+  ASSERT_TRUE(limited) << "1 m/s is above Chariot III's trot limit";
+  ASSERT_LT(out.limited.v, 0.5);
+  double last = out.limited.v;
+  int cycles = 0;
+  while (last > 0 && cycles < 100) {
+    p.update({{0, 0}}, out);
+    ++cycles;
+    EXPECT_LE(out.limited.v, std::max(0.0, last - 0.03) + 1e-12) << "cycle " << cycles;
+    last = out.limited.v;
+  }
+  EXPECT_EQ(last, 0.0);
+  EXPECT_LE(cycles, 17);  // 0.5 m/s at 0.03 per cycle
 }
 
 TEST(PlannerCycle, AccelerationBoundsAreValidated) {

@@ -102,11 +102,4 @@ inline RunChecks check_run(const RunLog& log) {
   return c;
 }
 
-// Share of the stances that slipped less than `bound` [m].
-inline double share_below(const std::vector<double>& slips, double bound) {
-  if (slips.empty()) return 1.0;
-  const auto n = std::count_if(slips.begin(), slips.end(), [&](double s) { return s < bound; });
-  return static_cast<double>(n) / static_cast<double>(slips.size());
-}
-
 }  // namespace pedgait::ode::testing

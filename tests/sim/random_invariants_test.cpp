@@ -28,11 +28,6 @@ struct Failure {
   std::string what;
 };
 
-// x moved toward target by at most step
-double toward(double x, double target, double step) {
-  return x + std::clamp(target - x, -step, step);
-}
-
 struct Case {
   const char* gait;
   double accel, yaw_accel;  // PlannerConfig bounds, 0: none
@@ -72,7 +67,7 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
     const Scenario sc = random_scenario(opt);
     planner.reset();
     KinematicSimulator sim(planner);
-    Twist shaped{}, last{};  // the command slewed at the bounds; u' of the cycle before
+    Twist last{};  // u' of the cycle before (zero after a rejected command: the robot held still)
     std::array<Phase, kLegCount> phase{};
     std::array<Vec2, kLegCount> anchor{};
     for (int i = 0; i < kLegCount; ++i) {
@@ -91,33 +86,45 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
         if (sim.pose().x != pose_before.x || sim.pose().yaw != pose_before.yaw) {
           fail("body moved on a rejected command");
         }
+        last = {};
         continue;
       }
       if (o.result != Result::kOk) fail("result not ok");
       const Twist ul = o.limited;
+      if (!std::isfinite(ul.v) || !std::isfinite(ul.w)) fail("non-finite limited twist");
       if (bounded) {
-        // the reference is the command clamped to the robot's bounds (uniformly), then slewed
-        const Robot& rb = config.robot;
-        const double s_abs =
-            std::min({1.0, rb.max_speed / std::abs(u.v), rb.max_yaw_rate / std::abs(u.w)});
-        shaped = {toward(shaped.v, u.v * s_abs, tc.accel * dt),
-                  toward(shaped.w, u.w * s_abs, tc.yaw_accel * dt)};
-        // u' grows by at most the bound in a cycle (it may fall at once)
+        // step of u' from the last cycle, in units of the bound x dt (the larger component)
+        const double step = std::max(std::abs(ul.v - last.v) / (tc.accel * dt),
+                                     std::abs(ul.w - last.w) / (tc.yaw_accel * dt));
+        // u' grows by at most the bound in a cycle; it may fall at once, for the workspace only
         if (std::abs(ul.v) > std::abs(last.v) + tc.accel * dt + 1e-12 ||
             std::abs(ul.w) > std::abs(last.w) + tc.yaw_accel * dt + 1e-12) {
           fail("limited twist rose faster than the acceleration bounds");
         }
+        if (o.limit_reason != LimitReason::kWorkspace && step > 1 + 1e-9) {
+          fail("limited twist jumped without a workspace limit");
+        }
+        // ramping: a whole step toward the command each cycle (never held back)
+        if (o.limit_reason == LimitReason::kAcceleration && step < 1 - 1e-9) {
+          fail("ramp slower than the acceleration bounds");
+        }
+        // not ramping and not limited: exactly the (absolutely bounded) command
+        const Robot& rb = config.robot;
+        const double s_abs =
+            std::min({1.0, rb.max_speed / std::abs(u.v), rb.max_yaw_rate / std::abs(u.w)});
+        if (o.limit_reason == LimitReason::kNone && (ul.v != u.v * s_abs || ul.w != u.w * s_abs)) {
+          fail("limited twist differs from the command without a reason");
+        }
         last = ul;
-        u = shaped;
-      }
-      // |v'| <= |v|, |w'| <= |w|, same signs, same turning centre
-      if (!std::isfinite(ul.v) || !std::isfinite(ul.w)) fail("non-finite limited twist");
-      if (std::abs(ul.v) > std::abs(u.v) + 1e-12 || std::abs(ul.w) > std::abs(u.w) + 1e-12) {
-        fail("limited twist above the command");
-      }
-      if (ul.v * u.v < 0 || ul.w * u.w < 0) fail("limited twist changed sign");
-      if (std::abs(ul.v * u.w - ul.w * u.v) > 1e-9 * (1 + std::abs(u.v) + std::abs(u.w))) {
-        fail("turning centre changed");
+      } else {
+        // |v'| <= |v|, |w'| <= |w|, same signs, same turning centre
+        if (std::abs(ul.v) > std::abs(u.v) + 1e-12 || std::abs(ul.w) > std::abs(u.w) + 1e-12) {
+          fail("limited twist above the command");
+        }
+        if (ul.v * u.v < 0 || ul.w * u.w < 0) fail("limited twist changed sign");
+        if (std::abs(ul.v * u.w - ul.w * u.v) > 1e-9 * (1 + std::abs(u.v) + std::abs(u.w))) {
+          fail("turning centre changed");
+        }
       }
       // at most one group off the ground, and a group's legs lift in the same cycle
       std::array<int, kLegCount> air{}, lifted{}, members{};

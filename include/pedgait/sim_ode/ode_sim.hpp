@@ -3,7 +3,8 @@
 // interpolated every hardware cycle (5 ms), a PD joint servo with bounded torque, the wheels'
 // velocity motors from the limited twist, physics at a fixed step. Touchdown from contact: a
 // placing foot whose ground reaction exceeds a threshold is reported to the planner through
-// PlannerInput::contact (build the planner with PlannerConfig::touchdown_from_contact = true).
+// PlannerInput::contact. Build the planner with physics_planner_config() (touchdown from contact
+// and the drives' acceleration bounds).
 //
 // Deterministic: single thread, fixed steps, no time-dependent state; the same options and
 // scenario give the same log.
