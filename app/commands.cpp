@@ -68,9 +68,10 @@ void add_run(CLI::App& app) {
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   auto* accel =
-      sub->add_option("--max-acceleration", rq->options.max_acceleration,
-                      "bound on the planner's speed change [m/s^2]; 0: none (default: 0 with "
-                      "--sim kinematic, the paper's planner; 1 with --sim ode, docs/physics.md)")
+      sub->add_option(
+             "--max-acceleration", rq->options.max_acceleration,
+             "bound on the planner's speed change [m/s^2]; 0: none of its own (default: 0 with "
+             "--sim kinematic, the paper's planner; 1 with --sim ode, docs/physics.md)")
           ->check(CLI::Range(0.0, 100.0));
   auto* yaw_accel =
       sub->add_option("--max-yaw-acceleration", rq->options.max_yaw_acceleration,

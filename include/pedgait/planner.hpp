@@ -55,7 +55,8 @@ struct PlannerConfig {
   // between them in (v, w), by at most the bound x cycle time in each component (so a start from
   // rest keeps the command's turning centre); the workspace limit then scales it as before, so
   // u' rises no faster than the bounds but still falls at once when the workspace asks for it.
-  // A bound of 0 leaves that component unbounded.
+  // A bound of 0 leaves that component unbounded by itself; while the other one ramps, it moves
+  // along the same line, at the pace the bounded component sets.
   double max_acceleration = 0;      // [m/s^2]
   double max_yaw_acceleration = 0;  // [rad/s^2]
 };

@@ -27,7 +27,7 @@ TEST(SimulatorDefaults, ThePhysicsSimulationSensesContactAndBoundsAccelerations)
 
 TEST(SimulatorDefaults, BoundsSetByTheUserAreKept) {
   RunOptions o;
-  o.max_acceleration = 0;  // no bound on the speed, the default one on the yaw rate
+  o.max_acceleration = 0;  // the yaw rate's bound alone paces the ramp
   apply_simulator_defaults(o, "ode");
   EXPECT_EQ(o.max_acceleration, 0.0);
   EXPECT_EQ(o.max_yaw_acceleration, 2.0);

@@ -47,7 +47,7 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
   PlannerConfig config{chariot3(), gait};
   config.max_acceleration = tc.accel;
   config.max_yaw_acceleration = tc.yaw_accel;
-  const bool bounded = tc.accel > 0;
+  const bool bounded = tc.accel > 0 || tc.yaw_accel > 0;
   const double dt = config.robot.cycle_time;
   Planner planner(config);
   std::array<Sector, kLegCount> sectors;
@@ -93,26 +93,43 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
       const Twist ul = o.limited;
       if (!std::isfinite(ul.v) || !std::isfinite(ul.w)) fail("non-finite limited twist");
       if (bounded) {
-        // step of u' from the last cycle, in units of the bound x dt (the larger component)
-        const double step = std::max(std::abs(ul.v - last.v) / (tc.accel * dt),
-                                     std::abs(ul.w - last.w) / (tc.yaw_accel * dt));
-        // u' grows by at most the bound in a cycle; it may fall at once, for the workspace only
-        if (std::abs(ul.v) > std::abs(last.v) + tc.accel * dt + 1e-12 ||
-            std::abs(ul.w) > std::abs(last.w) + tc.yaw_accel * dt + 1e-12) {
-          fail("limited twist rose faster than the acceleration bounds");
+        // the (absolutely bounded) command the planner ramps toward
+        const Robot& rb = config.robot;
+        const double s_abs =
+            std::min({1.0, rb.max_speed / std::abs(u.v), rb.max_yaw_rate / std::abs(u.w)});
+        const Twist wanted{u.v * s_abs, u.w * s_abs};
+        // step of u' from the last cycle in units of bound x dt, the larger bounded component
+        // (a bound of 0 leaves its component free)
+        const auto units = [&](double change, double rate) {
+          return rate > 0 ? std::abs(change) / (rate * dt) : 0.0;
+        };
+        const double step =
+            std::max(units(ul.v - last.v, tc.accel), units(ul.w - last.w, tc.yaw_accel));
+        // u' grows by at most the bound in a cycle, and keeps its sign unless it passes through
+        // the band the bound allows around zero; it may fall at once, for the workspace only
+        const auto within = [&](double now, double before, double rate) {
+          return rate <= 0 || (now <= std::max(0.0, before + rate * dt) + 1e-12 &&
+                               now >= std::min(0.0, before - rate * dt) - 1e-12);
+        };
+        if (!within(ul.v, last.v, tc.accel) || !within(ul.w, last.w, tc.yaw_accel)) {
+          fail("limited twist left the band the acceleration bounds allow");
         }
         if (o.limit_reason != LimitReason::kWorkspace && step > 1 + 1e-9) {
           fail("limited twist jumped without a workspace limit");
         }
-        // ramping: a whole step toward the command each cycle (never held back)
-        if (o.limit_reason == LimitReason::kAcceleration && step < 1 - 1e-9) {
-          fail("ramp slower than the acceleration bounds");
+        if (o.limit_reason == LimitReason::kAcceleration) {
+          // ramping: a whole step each cycle (never held back), straight toward the command
+          if (step < 1 - 1e-9) fail("ramp slower than the acceleration bounds");
+          const Twist d{ul.v - last.v, ul.w - last.w}, e{wanted.v - last.v, wanted.w - last.w};
+          const double size = std::hypot(d.v, d.w) * std::hypot(e.v, e.w);
+          if (std::abs(d.v * e.w - d.w * e.v) > 1e-9 * size || d.v * e.v + d.w * e.w < 0) {
+            fail("ramp not on the line toward the command");
+          }
         }
         // not ramping and not limited: exactly the (absolutely bounded) command
-        const Robot& rb = config.robot;
-        const double s_abs =
-            std::min({1.0, rb.max_speed / std::abs(u.v), rb.max_yaw_rate / std::abs(u.w)});
-        if (o.limit_reason == LimitReason::kNone && (ul.v != u.v * s_abs || ul.w != u.w * s_abs)) {
+        if ((o.limit_reason == LimitReason::kNone ||
+             o.limit_reason == LimitReason::kAbsoluteBound) &&
+            (ul.v != wanted.v || ul.w != wanted.w)) {
           fail("limited twist differs from the command without a reason");
         }
         last = ul;
@@ -180,10 +197,14 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
 INSTANTIATE_TEST_SUITE_P(Gaits, RandomCommands,
                          ::testing::Values(Case{"creep", 0, 0}, Case{"trot", 0, 0},
                                            Case{"pace", 0, 0}, Case{"creep", 1, 2},
-                                           Case{"trot", 1, 2}, Case{"pace", 0.5, 1}),
+                                           Case{"trot", 1, 2}, Case{"pace", 0.5, 1},
+                                           Case{"trot", 0, 2}),
                          [](const ::testing::TestParamInfo<Case>& info) {
-                           return std::string(info.param.gait) +
-                                  (info.param.accel > 0 ? "_accel_bounded" : "");
+                           const Case& c = info.param;
+                           return std::string(c.gait) + (c.accel > 0 && c.yaw_accel > 0
+                                                             ? "_accel_bounded"
+                                                         : c.yaw_accel > 0 ? "_yaw_accel_bounded"
+                                                                           : "");
                          });
 
 }  // namespace
