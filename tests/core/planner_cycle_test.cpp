@@ -34,6 +34,14 @@ Planner make(const GaitSpec& gait) {
   return Planner(PlannerConfig{chariot3(), gait});
 }
 
+// Chariot III with acceleration bounds a [m/s^2] and alpha [rad/s^2]
+PlannerConfig bounded_config(const GaitSpec& gait, double a, double alpha) {
+  PlannerConfig c{chariot3(), gait};
+  c.max_acceleration = a;
+  c.max_yaw_acceleration = alpha;
+  return c;
+}
+
 bool finite_output(const PlannerOutput& out) {
   if (!std::isfinite(out.limited.v) || !std::isfinite(out.limited.w)) return false;
   for (const LegOutput& l : out.legs) {
@@ -88,10 +96,7 @@ TEST(PlannerCycle, NonFiniteCommandIsRejectedAndStateKept) {
 TEST(PlannerCycle, UpdateAllocatesNothing) {
   for (const GaitSpec& g : {creep_gait(), trot_gait(), pace_gait()}) {
     Planner plain = make(g);
-    PlannerConfig c{chariot3(), g};
-    c.max_acceleration = 1;
-    c.max_yaw_acceleration = 2;
-    Planner bounded(c);
+    Planner bounded(bounded_config(g, 1, 2));
     for (Planner* pp : {&plain, &bounded}) {
       Planner& p = *pp;
       PlannerOutput out;
@@ -249,10 +254,7 @@ TEST(PlannerCycle, CommandIsClampedToTheRobotsBounds) {
 // to rest ramps down the same way. Spin: 1 rad/s^2 -> 0.03 rad/s per cycle, 0.1 rad/s after 4
 // cycles (3 x 0.03 = 0.09, then the last 0.01).
 TEST(PlannerCycle, AccelerationBoundsTurnStepsIntoRamps) {
-  PlannerConfig c{chariot3(), trot_gait()};
-  c.max_acceleration = 0.5;
-  c.max_yaw_acceleration = 1.0;
-  Planner p(c);
+  Planner p(bounded_config(trot_gait(), 0.5, 1.0));
   PlannerOutput out;
   for (int k = 1; k <= 14; ++k) {
     p.update({{0.15, 0}}, out);
@@ -288,10 +290,7 @@ TEST(PlannerCycle, AccelerationBoundsTurnStepsIntoRamps) {
 // the straight line from zero, by the tighter of 0.03 / 0.3 = 0.1 and 0.06 / 0.5 = 0.12 of the way
 // per cycle, so u' = (0.03 k, 0.05 k): the command's turning centre (radius 0.6 m) all along.
 TEST(PlannerCycle, AccelerationBoundsKeepTheTurningCentreFromRest) {
-  PlannerConfig c{chariot3(), trot_gait()};
-  c.max_acceleration = 1;
-  c.max_yaw_acceleration = 2;
-  Planner p(c);
+  Planner p(bounded_config(trot_gait(), 1, 2));
   PlannerOutput out;
   for (int k = 1; k <= 3; ++k) {
     p.update({{0.3, 0.5}}, out);
@@ -307,10 +306,7 @@ TEST(PlannerCycle, AccelerationBoundsKeepTheTurningCentreFromRest) {
 // A stop after a stretch held at the workspace limit: the ramp down starts from the twist being
 // executed, in the first cycle (not from the command the limit held it under).
 TEST(PlannerCycle, AStopUnderTheBoundsStartsAtOnce) {
-  PlannerConfig c{chariot3(), trot_gait()};
-  c.max_acceleration = 1;
-  c.max_yaw_acceleration = 2;
-  Planner p(c);
+  Planner p(bounded_config(trot_gait(), 1, 2));
   PlannerOutput out;
   bool limited = false;
   for (int k = 0; k < 200; ++k) {
@@ -335,11 +331,8 @@ TEST(PlannerCycle, AccelerationBoundsAreValidated) {
   for (auto [a, alpha, field] : {std::tuple{-1.0, 0.0, "max_acceleration"},
                                  std::tuple{std::nan(""), 0.0, "max_acceleration"},
                                  std::tuple{1.0, HUGE_VAL, "max_yaw_acceleration"}}) {
-    PlannerConfig c{chariot3(), trot_gait()};
-    c.max_acceleration = a;
-    c.max_yaw_acceleration = alpha;
     try {
-      Planner p(c);
+      Planner p(bounded_config(trot_gait(), a, alpha));
       ADD_FAILURE() << "accepted " << a << ", " << alpha;
     } catch (const ConfigError& e) {
       EXPECT_EQ(e.field(), field);
