@@ -4,12 +4,26 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 namespace pedgait::cli {
 namespace {
 
+// options after apply_simulator_defaults for a simulator
+RunOptions defaults_for(const std::string& simulator, RunOptions o = {}) {
+  apply_simulator_defaults(o, simulator);
+  return o;
+}
+
+// parses a command line of the tool (its registered commands run as they do from main)
+void parse(const std::string& line) {
+  CLI::App app;
+  add_all_commands(app);
+  app.parse(line, false);
+}
+
 TEST(SimulatorDefaults, TheKinematicSimulatorRunsThePapersPlanner) {
-  RunOptions o;
-  apply_simulator_defaults(o, "kinematic");
+  const RunOptions o = defaults_for("kinematic");
   EXPECT_FALSE(o.touchdown_from_contact);
   EXPECT_EQ(o.max_acceleration, 0.0);
   EXPECT_EQ(o.max_yaw_acceleration, 0.0);
@@ -18,27 +32,24 @@ TEST(SimulatorDefaults, TheKinematicSimulatorRunsThePapersPlanner) {
 #ifdef HAVE_PEDGAIT_SIM_ODE
 // docs/physics.md: 1 m/s^2 and 2 rad/s^2, what the drives follow without unloading a foot
 TEST(SimulatorDefaults, ThePhysicsSimulationSensesContactAndBoundsAccelerations) {
-  RunOptions o;
-  apply_simulator_defaults(o, "ode");
+  const RunOptions o = defaults_for("ode");
   EXPECT_TRUE(o.touchdown_from_contact);
   EXPECT_EQ(o.max_acceleration, 1.0);
   EXPECT_EQ(o.max_yaw_acceleration, 2.0);
 }
 
 TEST(SimulatorDefaults, BoundsSetByTheUserAreKept) {
-  RunOptions o;
-  o.max_acceleration = 0;  // the yaw rate's bound alone paces the ramp
-  apply_simulator_defaults(o, "ode");
+  RunOptions set;
+  set.max_acceleration = 0;  // the yaw rate's bound alone paces the ramp
+  const RunOptions o = defaults_for("ode", set);
   EXPECT_EQ(o.max_acceleration, 0.0);
   EXPECT_EQ(o.max_yaw_acceleration, 2.0);
 }
 #endif
 
 TEST(RunCommand, AccelerationBoundsAreRefusedForABaselineGait) {
-  CLI::App app;
-  add_all_commands(app);
   try {
-    app.parse("run --gait simple-trot --scenario none.yaml --out none --max-acceleration 1", false);
+    parse("run --gait simple-trot --scenario none.yaml --out none --max-acceleration 1");
     FAIL() << "accepted --max-acceleration for a baseline gait";
   } catch (const CLI::ValidationError& e) {
     EXPECT_NE(std::string(e.what()).find("PEDM gaits"), std::string::npos) << e.what();
@@ -46,24 +57,18 @@ TEST(RunCommand, AccelerationBoundsAreRefusedForABaselineGait) {
 }
 
 TEST(RunCommand, NegativeBoundsAreRefused) {
-  CLI::App app;
-  add_all_commands(app);
-  EXPECT_THROW(
-      app.parse("run --gait trot --scenario none.yaml --out none --max-acceleration -1", false),
-      CLI::ValidationError);
+  EXPECT_THROW(parse("run --gait trot --scenario none.yaml --out none --max-acceleration -1"),
+               CLI::ValidationError);
 }
 
 TEST(RunCommand, ANonFiniteBoundIsAnErrorNamingTheField) {
-  CLI::App app;
-  add_all_commands(app);
   const std::string scenario = std::string(PEDGAIT_SOURCE_DIR) + "/scenarios/paper-fig12.yaml";
   const std::string out = ::testing::TempDir() + "pedgait_registry_test_nan";
   // the run reports the error on stderr and exits non-zero
   ::testing::internal::CaptureStderr();
   try {
-    app.parse("run --gait trot --no-figures --scenario " + scenario + " --out " + out +
-                  " --max-acceleration nan",
-              false);
+    parse("run --gait trot --no-figures --scenario " + scenario + " --out " + out +
+          " --max-acceleration nan");
     ::testing::internal::GetCapturedStderr();
     FAIL() << "accepted a NaN acceleration bound";
   } catch (const CLI::Error& e) {
