@@ -1,5 +1,4 @@
 // The PEDM gaits, the kinematic simulator, and the commands run and compare (interfaces.md).
-#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -81,7 +80,7 @@ void add_run(CLI::App& app) {
   sub->add_flag(
       "--no-figures", [rq](std::int64_t) { rq->figures = false; }, "skip the figures");
   sub->callback([rq, accel, yaw_accel] {
-    const bool pedm = rq->gait == "creep" || rq->gait == "trot" || rq->gait == "pace";
+    const bool pedm = gait_by_name(rq->gait).has_value();  // the PEDM gaits of the core
     if (!pedm && (accel->count() > 0 || yaw_accel->count() > 0)) {
       throw CLI::ValidationError(
           "--max-acceleration, --max-yaw-acceleration",

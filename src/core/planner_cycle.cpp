@@ -10,7 +10,6 @@ namespace pedgait {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kReached = 1e-12;  // [m] a swing this close to its target has arrived
-
 }  // namespace
 
 Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
