@@ -1,0 +1,68 @@
+// Golden hashes of the paper's runs (the set `pedgait reproduce` makes, kinematic simulation,
+// the paper's rules): the whole log.csv of each run, hashed with 64-bit FNV-1a. The values were
+// captured from the code that reproduced the paper's figures and numbers; a change of any digit
+// in any cycle of these runs fails here. They guard against drift, not correctness: the paper
+// behaviour tests (paper_behaviour_test.cpp) check the numbers themselves.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <sstream>
+#include <string>
+
+#include "pedgait/sim/kinematic_sim.hpp"
+#include "pedgait/sim/scenario.hpp"
+
+namespace pedgait {
+namespace {
+
+std::uint64_t fnv1a(const std::string& s) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+std::string log_text(const std::string& gait, const std::string& scenario) {
+  Planner p(PlannerConfig{chariot3(), *gait_by_name(gait)});
+  const Scenario sc = load_scenario(std::string(PEDGAIT_SOURCE_DIR) + "/scenarios/" + scenario);
+  std::ostringstream out;
+  write_log_csv(out, run_kinematic(p, sc, gait));
+  return out.str();
+}
+
+struct Golden {
+  const char* gait;
+  const char* scenario;
+  std::uint64_t hash;
+};
+
+class PaperRuns : public ::testing::TestWithParam<Golden> {};
+
+TEST_P(PaperRuns, LogIsUnchanged) {
+  const Golden g = GetParam();
+  const std::string text = log_text(g.gait, g.scenario);
+  EXPECT_GT(text.size(), 100000u);
+  EXPECT_EQ(fnv1a(text), g.hash) << g.gait << " on " << g.scenario << ": got 0x" << std::hex
+                                 << fnv1a(text);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Reproduction, PaperRuns,
+    ::testing::Values(Golden{"trot", "paper-fig11.yaml", 0x7416f10abfd12da1ull},
+                      Golden{"creep", "paper-fig12.yaml", 0x7977b09ad56a21caull},
+                      Golden{"trot", "paper-fig12.yaml", 0x417619fd4033de14ull},
+                      Golden{"pace", "paper-fig12.yaml", 0x9a9ae79c275856aeull},
+                      Golden{"creep", "straight-fast.yaml", 0xc612bf335110d16eull},
+                      Golden{"trot", "straight-fast.yaml", 0xa610e39042ff615cull}),
+    [](const ::testing::TestParamInfo<Golden>& info) {
+      std::string s = std::string(info.param.gait) + "_" + info.param.scenario;
+      for (char& c : s) {
+        if (c == '-' || c == '.') c = '_';
+      }
+      return s;
+    });
+
+}  // namespace
+}  // namespace pedgait
