@@ -30,6 +30,8 @@ enum EventBits : std::uint8_t {
   kEventForcedPlacing = 8,        // put down early by the lift rule, eq. (7)/(17)
   kEventTouchdown = 16,           // placing -> support
   kEventTouchdownNoContact = 32,  // reached the margin depth d without a contact report
+  kEventSwingTimeout = 64,        // swinging -> placing short of the target: the swing reached
+                                  // its time bound (the target moved with the command)
 };
 
 // Why the limited twist differs from the command (for reports).
@@ -59,6 +61,10 @@ struct PlannerConfig {
   // along the same line, at the pace the bounded component sets.
   double max_acceleration = 0;      // [m/s^2]
   double max_yaw_acceleration = 0;  // [rad/s^2]
+  // Longest swing phase [s]; a group still swinging then is put down where it is (its return is
+  // incomplete). 0: the time the longest straight swing inside a sector takes at v_r, which a
+  // swing toward a target that does not move never reaches (docs/algorithm.md, "Bounded returns").
+  double max_swing_time = 0;
 };
 
 // Throws ConfigError naming the field.
@@ -113,6 +119,12 @@ class Planner final : public GaitPlanner {
   double cycle_time() const noexcept override { return config_.robot.cycle_time; }
   const PlannerConfig& config() const noexcept { return config_; }
   const Sector& sector(int leg) const noexcept { return sectors_[leg]; }
+  // Longest swing phase [s] (PlannerConfig::max_swing_time or its automatic value).
+  double swing_time_bound() const noexcept { return swing_bound_; }
+  // Longest return, from lift-off to touchdown [s]: T_up + the swing bound + the longest descent
+  // (h_lift / v_down, plus d / v_down with touchdown from contact). Every return ends within it,
+  // whatever the command does (cycles with a rejected command are not executed and not counted).
+  double return_time_bound() const noexcept;
 
  private:
   struct LegState {
@@ -136,12 +148,16 @@ class Planner final : public GaitPlanner {
   double chain_step(int group, double t_prev, Twist u) const noexcept;
   double shortest_putdown_time() const noexcept;
   double complete_return_time() const noexcept;
+  double placing_touchdown_time(int leg) const noexcept;
+  double cycle_cap(Twist u, double s, int& limiting_leg) const noexcept;
+  double gait_limit_scale(Twist u, int& limiting_leg) const noexcept;
   double limit_scale(Twist u, int& limiting_leg) const noexcept;
   Twist slew_command(Twist wanted) const noexcept;
   bool lift_condition(Twist u_lim, double s) const noexcept;
   bool apply_lift_rule(PlannerOutput& out) noexcept;
   void lift_group(int group, PlannerOutput& out) noexcept;
-  void advance(double dt, Twist u, const PlannerInput& in, PlannerOutput& out) noexcept;
+  bool touchdown_from_contact(const PlannerInput& in, PlannerOutput& out) noexcept;
+  void advance(double dt, Twist u, PlannerOutput& out) noexcept;
   void start_swing(int group, PlannerOutput& out) noexcept;
   bool group_on_ground(int group) const noexcept;
   void write_outputs(Twist u_lim, PlannerOutput& out) noexcept;
@@ -158,6 +174,8 @@ class Planner final : public GaitPlanner {
   bool has_targets_ = false;
   bool targets_commanded_ = false;
   double t_up_ = 0, t_down_ = 0;  // T_up, T_down [s]
+  double swing_bound_ = 0;        // longest swing phase [s]
+  double swing_elapsed_ = 0;      // time the returning group has been swinging [s]
   Twist executed_{};              // u' of the last cycle (zero after a rejected command)
 };
 

@@ -30,6 +30,9 @@ class Sector {
   // Distance [m] by which p lies outside the sector (0 inside).
   double distance_outside(Vec2 p) const;
 
+  // The greatest distance between two points of the sector [m]: the longest straight swing.
+  double diameter() const;
+
   // Unit vectors along the two radial edges (angle_min, angle_max) in the body frame.
   Vec2 edge_min_dir() const { return edge_min_; }
   Vec2 edge_max_dir() const { return edge_max_; }
@@ -54,7 +57,8 @@ struct FootMotion {
   Vec2 line_dir;           // unit direction of travel when straight: (-sign v, 0)
 };
 
-// Direction of foot motion for twist u. A turning radius above 1e6 m counts as straight.
+// Direction of foot motion for twist u. A turning radius above 1e12 m counts as straight
+// (over a metre of travel such a circle departs from its tangent by less than a picometre).
 FootMotion foot_motion(Twist u);
 
 // Foot speed along its trajectory, eq. (1): |v| straight, rho |w| turning [m/s].

@@ -54,6 +54,9 @@ void validate(const PlannerConfig& config) {
   if (!std::isfinite(config.max_yaw_acceleration) || config.max_yaw_acceleration < 0) {
     throw ConfigError("max_yaw_acceleration", "must be a finite number >= 0 (0: no bound)");
   }
+  if (!std::isfinite(config.max_swing_time) || config.max_swing_time < 0) {
+    throw ConfigError("max_swing_time", "must be a finite number >= 0 (0: automatic)");
+  }
 }
 
 Planner::Planner(const PlannerConfig& config) : config_(config) {
@@ -61,7 +64,17 @@ Planner::Planner(const PlannerConfig& config) : config_(config) {
   for (int i = 0; i < kLegCount; ++i) sectors_[i] = Sector(config_.robot.legs[i]);
   t_up_ = config_.robot.ret.lift_height / config_.robot.ret.lift_speed;
   t_down_ = config_.robot.ret.lift_height / config_.robot.ret.place_speed;
+  // the longest straight swing inside a sector, at v_r (docs/algorithm.md, "Bounded returns")
+  double longest = 0;
+  for (const Sector& s : sectors_) longest = std::max(longest, s.diameter());
+  swing_bound_ = config_.max_swing_time > 0 ? config_.max_swing_time
+                                            : longest / config_.robot.ret.swing_speed;
   reset();
+}
+
+double Planner::return_time_bound() const noexcept {
+  const double depth = config_.touchdown_from_contact ? config_.touchdown_depth : 0.0;
+  return t_up_ + swing_bound_ + t_down_ + depth / config_.robot.ret.place_speed;
 }
 
 void Planner::reset() noexcept {
@@ -70,6 +83,7 @@ void Planner::reset() noexcept {
   }
   returning_group_ = -1;
   lift_pending_ = false;
+  swing_elapsed_ = 0;
   last_direction_ = {1.0, 0.0};
   motion_ = foot_motion(last_direction_);
   has_geometry_ = false;
@@ -227,8 +241,54 @@ Twist Planner::slew_command(Twist wanted) const noexcept {
   return {executed_.v + f * d.v, executed_.w + f * d.w};
 }
 
+// Time from the start of the cycle at which a placing foot reaches the lowest point of its
+// descent and stands by geometry (the ground, or touchdown_depth below it when touchdown comes
+// from contact) [s].
+double Planner::placing_touchdown_time(int leg) const noexcept {
+  const double floor_z = config_.touchdown_from_contact ? -config_.touchdown_depth : 0.0;
+  return std::max(0.0, legs_[leg].z - floor_z) / config_.robot.ret.place_speed;
+}
+
+// The guarantee of the cycle, whatever the gait's rules predicted: no foot that stands during
+// any part of this cycle may pass its movable limit before the cycle ends. A support foot moves
+// s dl/dt dt along its trajectory, which lies inside its sector up to the limit, so
+// s <= (l_max - l) / (dl/dt dt); a placing foot that reaches the ground within the cycle stands
+// for the rest of it (docs/algorithm.md, "The guarantee in every mode").
+double Planner::cycle_cap(Twist u, double s, int& limiting_leg) const noexcept {
+  const double dt = config_.robot.cycle_time;
+  for (int i = 0; i < kLegCount; ++i) {
+    double standing = 0, rate = 0, rem = 0;
+    if (legs_[i].phase == Phase::kSupport) {
+      standing = dt;
+      rate = geo_[i].rate;
+      rem = remaining(i);
+    } else if (legs_[i].phase == Phase::kPlacing) {
+      standing = dt - placing_touchdown_time(i);
+      if (standing <= 0) continue;
+      const Trajectory tr = instantaneous_trajectory(sectors_[i], motion_, legs_[i].p);
+      rate = foot_speed(motion_, u, legs_[i].p);
+      rem = !tr.inside ? 0.0 : tr.bounded ? std::max(0.0, tr.remaining()) : kInf;
+    } else {
+      continue;
+    }
+    if (rate <= 0 || rem == kInf) continue;
+    const double b = rem / (rate * standing);
+    if (b < s) {
+      s = b;
+      limiting_leg = i;
+    }
+  }
+  return s < 1e-9 ? 0.0 : s;  // a speed of nanometres per second is a stop
+}
+
 double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
   limiting_leg = -1;
+  const double s = gait_limit_scale(u, limiting_leg);
+  return cycle_cap(u, s, limiting_leg);
+}
+
+// The limit of the gait's rules: eqs. (12), (13) for creep, (20), (21) for trot and pace.
+double Planner::gait_limit_scale(Twist u, int& limiting_leg) const noexcept {
   const bool every = config_.gait.limiter == LimiterPolicy::kEverySupportGroup;
   if (!every && returning_group_ < 0) return 1.0;  // four legs in support: no limitation
 
@@ -260,7 +320,7 @@ double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
   const double dt = config_.robot.cycle_time;
   for (int i = 0; i < kLegCount; ++i) {
     if (legs_[i].phase != Phase::kPlacing) continue;
-    const double touchdown = std::max(0.0, legs_[i].z) / config_.robot.ret.place_speed;
+    const double touchdown = placing_touchdown_time(i);
     if (touchdown >= dt) continue;
     const Trajectory tr = instantaneous_trajectory(sectors_[i], motion_, legs_[i].p);
     const double rate = foot_speed(motion_, u, legs_[i].p);

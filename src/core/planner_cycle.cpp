@@ -34,6 +34,10 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
     s_abs = std::min(s_abs, config_.robot.max_yaw_rate / std::abs(u.w));
   }
   u = {u.v * s_abs, u.w * s_abs};
+  // a contact reported by the robot ends the placing phase before anything is planned, so that
+  // the limiter of this cycle holds the foot like every other support foot (docs/algorithm.md,
+  // "The guarantee in every mode")
+  const bool landed = config_.touchdown_from_contact && touchdown_from_contact(in, out);
   const Twist wanted = u;
   if (config_.max_acceleration > 0 || config_.max_yaw_acceleration > 0) u = slew_command(u);
   const bool slewed = u.v != wanted.v || u.w != wanted.w;
@@ -62,8 +66,11 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
 
   // 4.-5. predictions at u' and the lift rule; a group put down early is followed at once by
   // the group first in line once it has touched down (eq. (7), Table 2 rule 4)
+  // a foot that touched down from contact stands for the cycle at least: no lift in this one
   bool lifted = false;
-  if (commanded && returning_group_ < 0 && lift_pending_) {
+  if (landed) {
+    // the lift decision waits for the next cycle, when the new support is established
+  } else if (commanded && returning_group_ < 0 && lift_pending_) {
     // the group first in line now (the command may have changed since the decision)
     std::array<int, kLegCount> order{};
     order_support_groups(order);
@@ -78,13 +85,30 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
   if (lifted) limit();
 
   // 6. advance one cycle
-  advance(config_.robot.cycle_time, ul, in, out);
+  advance(config_.robot.cycle_time, ul, out);
   executed_ = ul;
 
   // 7. outputs
   write_outputs(ul, out);
   out.result = Result::kOk;
   return out.result;
+}
+
+// Touchdown from contact: a placing foot reported on the ground stands from the start of the
+// cycle where it is (placing is vertical, so where it was put down). A report while lifting or
+// swinging is not a touchdown: the foot is on its way up or across at lift height.
+bool Planner::touchdown_from_contact(const PlannerInput& in, PlannerOutput& out) noexcept {
+  bool any = false;
+  for (int i = 0; i < kLegCount; ++i) {
+    if (legs_[i].phase != Phase::kPlacing || !in.contact[i]) continue;
+    legs_[i].phase = Phase::kSupport;
+    legs_[i].z = 0;
+    geo_[i].valid = false;
+    out.legs[i].events |= kEventTouchdown;
+    any = true;
+  }
+  if (returning_group_ >= 0 && group_on_ground(returning_group_)) returning_group_ = -1;
+  return any;
 }
 
 void Planner::lift_group(int group, PlannerOutput& out) noexcept {
@@ -136,30 +160,28 @@ void Planner::start_swing(int group, PlannerOutput& out) noexcept {
     legs_[i].swing_factor = longest > 0 ? norm(geo_[i].target - legs_[i].p) / longest : 1.0;
     out.legs[i].events |= kEventSwing;
   }
+  swing_elapsed_ = 0;
 }
 
-void Planner::advance(double dt, Twist u, const PlannerInput& in, PlannerOutput& out) noexcept {
+void Planner::advance(double dt, Twist u, PlannerOutput& out) noexcept {
   const ReturnSpec& r = config_.robot.ret;
   const bool contact_mode = config_.touchdown_from_contact;
   const double floor_z = contact_mode ? -config_.touchdown_depth : 0.0;
   // time within the cycle from which each foot stands on the ground (-1: in the air)
   std::array<double, kLegCount> since{};
-  for (int i = 0; i < kLegCount; ++i) {
-    since[i] = legs_[i].phase == Phase::kSupport ? 0.0 : -1.0;
-    // a contact reported by the simulator ends the placing phase (touchdown from contact)
-    if (contact_mode && legs_[i].phase == Phase::kPlacing && in.contact[i]) {
-      legs_[i].phase = Phase::kSupport;
-      legs_[i].z = 0;
-      since[i] = 0.0;
-      out.legs[i].events |= kEventTouchdown;
-    }
-  }
+  for (int i = 0; i < kLegCount; ++i) since[i] = legs_[i].phase == Phase::kSupport ? 0.0 : -1.0;
 
   const int g = returning_group_;
   double tau = 0;
   for (int iter = 0; g >= 0 && tau < dt && iter < 16; ++iter) {
-    // time to the next event of the group's feet in the air
+    // time to the next event of the group's feet in the air: a phase ends, or the swing reaches
+    // its time bound
     double step = dt - tau;
+    bool swinging = false;
+    for (int i = 0; i < kLegCount; ++i) {
+      swinging = swinging || (config_.gait.group_of_leg[i] == g && legs_[i].phase == Phase::kSwinging);
+    }
+    if (swinging) step = std::min(step, std::max(0.0, swing_bound_ - swing_elapsed_));
     for (int i = 0; i < kLegCount; ++i) {
       if (config_.gait.group_of_leg[i] != g) continue;
       const LegState& leg = legs_[i];
@@ -199,6 +221,7 @@ void Planner::advance(double dt, Twist u, const PlannerInput& in, PlannerOutput&
       }
     }
     tau = std::min(dt, tau + step);
+    if (swinging) swing_elapsed_ += step;
     // transitions at the event: lifting -> swinging together (Table 2, rule 2)
     bool lifted = false;
     for (int i = 0; i < kLegCount; ++i) {
@@ -213,6 +236,15 @@ void Planner::advance(double dt, Twist u, const PlannerInput& in, PlannerOutput&
       if (config_.gait.group_of_leg[i] == g && legs_[i].phase == Phase::kSwinging) {
         legs_[i].phase = Phase::kPlacing;
         out.legs[i].events |= kEventPlace;
+      }
+    }
+    // a swing still short of its target at its time bound ends where it is: the target moved
+    // with the command, and a foot that chases it could stay in the air for ever
+    const bool timed_out = swinging && !reached_target && swing_elapsed_ >= swing_bound_ - 1e-12;
+    for (int i = 0; i < kLegCount && timed_out; ++i) {
+      if (config_.gait.group_of_leg[i] == g && legs_[i].phase == Phase::kSwinging) {
+        legs_[i].phase = Phase::kPlacing;
+        out.legs[i].events |= kEventSwingTimeout;
       }
     }
     // placing -> support: each foot's own touchdown

@@ -69,13 +69,25 @@ double Sector::distance_outside(Vec2 p) const {
   return best;
 }
 
+// The farthest pairs lie on the convex hull: the outer arc and the two inner corners. Two points
+// of the outer arc are at most 2 r_out sin(dphi/2) apart (2 r_out once the arc spans half a
+// turn); an inner corner is farthest from the outer arc's far end, by the law of cosines.
+double Sector::diameter() const {
+  const double span = std::abs(phi_max_ - phi_min_);
+  if (span >= std::numbers::pi) return 2 * r_out_;
+  const double arc = 2 * r_out_ * std::sin(span / 2);
+  const double corner =
+      std::sqrt(std::max(0.0, r_in_ * r_in_ + r_out_ * r_out_ - 2 * r_in_ * r_out_ * std::cos(span)));
+  return std::max(arc, corner);
+}
+
 // ---- foot motion, eq. (1)
 
 FootMotion foot_motion(Twist u) {
   FootMotion m;
   if (u.v == 0 && u.w == 0) return m;
   m.moving = true;
-  if (u.w != 0 && std::abs(u.v / u.w) <= 1e6) {
+  if (u.w != 0 && std::abs(u.v / u.w) <= 1e12) {
     m.turning = true;
     m.centre = {0.0, u.v / u.w};
     m.angular_dir = u.w > 0 ? -1.0 : 1.0;

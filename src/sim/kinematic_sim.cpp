@@ -7,12 +7,18 @@ namespace pedgait {
 KinematicSimulator::KinematicSimulator(GaitPlanner& planner) : planner_(planner) {}
 
 const CycleRecord& KinematicSimulator::step(Twist u) {
-  const double dt = planner_.cycle_time();
   // touchdown from geometry: a placing foot at or below the flat ground has touched it
+  std::array<bool, kLegCount> contact{};
   for (int i = 0; i < kLegCount; ++i) {
     const LegOutput& leg = record_.out.legs[i];
-    input_.contact[i] = cycle_ > 0 && leg.phase == Phase::kPlacing && leg.foot.z <= 0.0;
+    contact[i] = cycle_ > 0 && leg.phase == Phase::kPlacing && leg.foot.z <= 0.0;
   }
+  return step(u, contact);
+}
+
+const CycleRecord& KinematicSimulator::step(Twist u, const std::array<bool, kLegCount>& contact) {
+  const double dt = planner_.cycle_time();
+  input_.contact = contact;
   input_.command = u;
   planner_.update(input_, record_.out);
   // the body executes the limited twist exactly

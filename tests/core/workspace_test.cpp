@@ -313,13 +313,14 @@ TEST(FootMotion, DirectionOfTheSupportFootOpposesTheBody) {
 }
 
 TEST(FootMotion, AVeryLargeTurningRadiusCountsAsStraight) {
-  // v/w = 0.3 / 1e-8 = 3e7 m > 1e6 m: straight
-  const FootMotion m = foot_motion({0.3, 1e-8});
+  // v/w = 0.3 / 1e-13 = 3e12 m > 1e12 m: straight
+  const FootMotion m = foot_motion({0.3, 1e-13});
   EXPECT_TRUE(m.moving);
   EXPECT_FALSE(m.turning);
   EXPECT_EQ(m.line_dir, (Vec2{-1, 0}));
-  // 0.3 / 1e-6 = 3e5 m: still a circle
-  EXPECT_TRUE(foot_motion({0.3, 1e-6}).turning);
+  // 0.3 / 1e-8 = 3e7 m: still a circle (the body turns by it: treating it as straight would put
+  // a support foot nanometres off its predicted path within a stroke)
+  EXPECT_TRUE(foot_motion({0.3, 1e-8}).turning);
 }
 
 TEST(FootSpeed, StraightIsSpeedAndTurningIsRadiusTimesYawRate) {
@@ -606,11 +607,17 @@ TEST(Trajectory, ZeroTwistHasNoLimit) {
 TEST(Trajectory, VeryLargeRadiusMatchesTheStraightStroke) {
   const Sector fl = sector_of(0);
   const Vec2 c = fl.reference_point();
-  // radius 3e7 m: treated as straight, exactly the line
-  Trajectory tr = instantaneous_trajectory(fl, foot_motion({0.3, 1e-8}), c);
+  // radius 3e12 m: treated as straight, exactly the line
+  Trajectory tr = instantaneous_trajectory(fl, foot_motion({0.3, 1e-13}), c);
   ASSERT_TRUE(tr.bounded);
   EXPECT_NEAR(tr.l_max, kStroke, kTol);
   EXPECT_NEAR(tr.l, kUOuter - kCOffX, kTol);
+  // radius 3e7 m: a circle; the sagitta over the stroke is L^2 / (8 R) ~ 1e-9 m, and where the
+  // circle meets the slanted edges moves by about that over the edges' slope: well under 1e-7
+  tr = instantaneous_trajectory(fl, foot_motion({0.3, 1e-8}), c);
+  ASSERT_TRUE(tr.bounded);
+  EXPECT_NEAR(tr.l_max, kStroke, 1e-7);
+  EXPECT_NEAR(tr.l, kUOuter - kCOffX, 1e-7);
   // radius 1e5 m: a circle; the sagitta over the stroke is L^2 / (8 R) = 4e-7 m, so l and l_max
   // differ from the line's by well under 1e-5
   tr = instantaneous_trajectory(fl, foot_motion({0.3, 3e-6}), c);

@@ -15,7 +15,11 @@ class KinematicSimulator {
   explicit KinematicSimulator(GaitPlanner& planner);
 
   // One planner cycle under command u; the record of the cycle (valid until the next step).
+  // Touchdown flags from geometry: a placing foot at or below the flat ground.
   const CycleRecord& step(Twist u);
+  // The same with the per-leg contact flags given (a sensor model of the caller's: late, early,
+  // stuck or noisy reports; they matter only with PlannerConfig::touchdown_from_contact).
+  const CycleRecord& step(Twist u, const std::array<bool, kLegCount>& contact);
   const CycleRecord& last() const { return record_; }
   Pose2 pose() const { return pose_; }
   double time() const { return t_; }

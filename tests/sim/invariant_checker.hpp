@@ -1,0 +1,189 @@
+// The planner's invariants, checked cycle by cycle on the records of the kinematic simulator:
+// shared by the random invariant tests, the oscillating-command tests and the fuzz target.
+//  - every output finite, every foot target reachable;
+//  - no support foot outside its sector, support feet fixed in the world;
+//  - the legs of a group lift together, at most one group off the ground;
+//  - no return longer than Planner::return_time_bound() (counted in executed cycles);
+//  - u' within the command (no bounds) or within the band the acceleration bounds allow.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "pedgait/planner.hpp"
+#include "pedgait/sim/run_log.hpp"
+#include "pedgait/workspace.hpp"
+
+namespace pedgait::testing_support {
+
+class InvariantChecker {
+ public:
+  explicit InvariantChecker(const Planner& planner)
+      : config_(planner.config()), bound_(planner.return_time_bound()) {
+    for (int i = 0; i < kLegCount; ++i) sectors_[i] = planner.sector(i);
+    restart(planner);
+  }
+
+  // A fresh robot (after Planner::reset()).
+  void restart(const Planner& planner) {
+    last_ = {};
+    for (int i = 0; i < kLegCount; ++i) {
+      phase_[i] = Phase::kSupport;
+      anchor_[i] = planner.sector(i).reference_point();
+      air_cycles_[i] = 0;
+    }
+  }
+
+  // One cycle: the command given, the record the simulator returned.
+  void check(Twist u, const CycleRecord& r) {
+    ++cycles_;
+    const PlannerOutput& o = r.out;
+    if (!std::isfinite(u.v) || !std::isfinite(u.w)) {
+      ++rejected_;
+      if (o.result != Result::kNonFiniteCommand) fail("non-finite command not rejected");
+      if (o.limited.v != 0 || o.limited.w != 0) fail("body moved on a rejected command");
+      last_ = {};
+      return;
+    }
+    if (o.result != Result::kOk) fail("result not ok for a finite command");
+    check_twist(u, o);
+    const double dt = config_.robot.cycle_time;
+    std::array<int, kLegCount> air{}, lifted{}, members{};
+    for (int i = 0; i < kLegCount; ++i) {
+      const LegOutput& leg = o.legs[i];
+      const int g = config_.gait.group_of_leg[i];
+      ++members[g];
+      if (leg.phase != Phase::kSupport) ++air[g];
+      if (leg.events & kEventLift) ++lifted[g];
+      if (leg.events & kEventSwingTimeout) ++swing_timeouts_;
+      if ((leg.events & kEventTouchdown) && (leg.events & kEventLift)) {
+        fail(std::string("leg ") + kLegNames[i] + " lifted in the cycle it touched down");
+      }
+      if (!std::isfinite(leg.foot.x) || !std::isfinite(leg.foot.y) || !std::isfinite(leg.foot.z) ||
+          std::isnan(leg.time_to_limit) || !std::isfinite(leg.normalized_position) ||
+          !std::isfinite(leg.swing_speed_factor) || !std::isfinite(leg.target_landing_point.x) ||
+          !std::isfinite(leg.target_landing_point.y)) {
+        fail("NaN in the output of leg " + std::string(kLegNames[i]));
+      }
+      for (double q : leg.joints) {
+        if (!std::isfinite(q)) fail("NaN joint angle");
+      }
+      if (!leg.joints_reachable) fail("unreachable foot target");
+      if (leg.phase == Phase::kSupport) {
+        const double out_by = sectors_[i].distance_outside({leg.foot.x, leg.foot.y});
+        max_outside_ = std::max(max_outside_, out_by);
+        if (out_by > 1e-9) {
+          fail(std::string("support foot ") + kLegNames[i] + " outside by " +
+               std::to_string(out_by*1e9) + " nm");
+        }
+        if (phase_[i] != Phase::kSupport) {
+          anchor_[i] = r.foot_world[i];  // touched down in this cycle
+          air_cycles_[i] = 0;
+        } else if (norm(r.foot_world[i] - anchor_[i]) > 1e-9) {
+          fail(std::string("support foot ") + kLegNames[i] + " slid in the world");
+        }
+      } else {
+        ++air_cycles_[i];
+        longest_return_ = std::max(longest_return_, air_cycles_[i] * dt);
+        // the cycles a leg ends in the air: fewer than the return lasts (it lifted at the start
+        // of the first, it touches down within the one after the last)
+        if (air_cycles_[i] * dt > bound_ + 1e-9) {
+          fail(std::string("return of ") + kLegNames[i] + " longer than the bound " +
+               std::to_string(bound_) + " s");
+        }
+      }
+      phase_[i] = leg.phase;
+    }
+    int groups_in_air = 0;
+    for (int g = 0; g < config_.gait.group_count; ++g) {
+      groups_in_air += air[g] > 0;
+      if (lifted[g] != 0 && lifted[g] != members[g]) fail("a group lifted partly");
+      lifts_ += lifted[g] > 0;
+    }
+    if (groups_in_air > 1) fail("two groups off the ground");
+  }
+
+  const std::vector<std::string>& failures() const { return failures_; }
+  long cycles() const { return cycles_; }
+  long lifts() const { return lifts_; }
+  long rejected() const { return rejected_; }
+  long swing_timeouts() const { return swing_timeouts_; }
+  double longest_return() const { return longest_return_; }  // [s] in whole cycles
+  double return_bound() const { return bound_; }
+
+ private:
+  void fail(const std::string& what) {
+    if (failures_.size() < 10) failures_.push_back("cycle " + std::to_string(cycles_) + ": " + what);
+  }
+
+  void check_twist(Twist u, const PlannerOutput& o) {
+    const Twist ul = o.limited;
+    if (!std::isfinite(ul.v) || !std::isfinite(ul.w)) fail("non-finite limited twist");
+    const double dt = config_.robot.cycle_time;
+    const double a = config_.max_acceleration, b = config_.max_yaw_acceleration;
+    if (a > 0 || b > 0) {
+      // u' grows by at most the bound in a cycle, and keeps its sign unless it passes through the
+      // band the bound allows around zero; it may fall at once, for the workspace only
+      const auto within = [&](double now, double before, double rate) {
+        return rate <= 0 || (now <= std::max(0.0, before + rate * dt) + 1e-12 &&
+                             now >= std::min(0.0, before - rate * dt) - 1e-12);
+      };
+      if (!within(ul.v, last_.v, a) || !within(ul.w, last_.w, b)) {
+        fail("limited twist left the band the acceleration bounds allow");
+      }
+      // the (absolutely bounded) command the planner ramps toward
+      const Robot& rb = config_.robot;
+      const double s_abs =
+          std::min({1.0, rb.max_speed / std::abs(u.v), rb.max_yaw_rate / std::abs(u.w)});
+      const Twist wanted{u.v * s_abs, u.w * s_abs};
+      // step of u' from the last cycle in units of bound x dt, the larger bounded component
+      const auto units = [&](double change, double rate) {
+        return rate > 0 ? std::abs(change) / (rate * dt) : 0.0;
+      };
+      const double step = std::max(units(ul.v - last_.v, a), units(ul.w - last_.w, b));
+      if (o.limit_reason != LimitReason::kWorkspace && step > 1 + 1e-9) {
+        fail("limited twist jumped without a workspace limit");
+      }
+      if (o.limit_reason == LimitReason::kAcceleration) {
+        // ramping: a whole step each cycle (never held back), straight toward the command
+        if (step < 1 - 1e-9) fail("ramp slower than the acceleration bounds");
+        const Twist d{ul.v - last_.v, ul.w - last_.w}, e{wanted.v - last_.v, wanted.w - last_.w};
+        const double size = std::hypot(d.v, d.w) * std::hypot(e.v, e.w);
+        if (std::abs(d.v * e.w - d.w * e.v) > 1e-9 * size || d.v * e.v + d.w * e.w < 0) {
+          fail("ramp not on the line toward the command");
+        }
+      }
+      // not ramping and not limited: exactly the (absolutely bounded) command
+      if ((o.limit_reason == LimitReason::kNone || o.limit_reason == LimitReason::kAbsoluteBound) &&
+          (ul.v != wanted.v || ul.w != wanted.w)) {
+        fail("limited twist differs from the command without a reason");
+      }
+    } else {
+      // |v'| <= |v|, |w'| <= |w|, same signs, same turning centre
+      if (std::abs(ul.v) > std::abs(u.v) + 1e-12 || std::abs(ul.w) > std::abs(u.w) + 1e-12) {
+        fail("limited twist above the command");
+      }
+      if (ul.v * u.v < 0 || ul.w * u.w < 0) fail("limited twist changed sign");
+      if (std::abs(ul.v * u.w - ul.w * u.v) > 1e-9 * (1 + std::abs(u.v) + std::abs(u.w))) {
+        fail("turning centre changed");
+      }
+    }
+    last_ = ul;
+  }
+
+  PlannerConfig config_;
+  double bound_;
+  std::array<Sector, kLegCount> sectors_;
+  std::array<Phase, kLegCount> phase_{};
+  std::array<Vec2, kLegCount> anchor_{};
+  std::array<long, kLegCount> air_cycles_{};
+  Twist last_{};
+  long cycles_ = 0, lifts_ = 0, rejected_ = 0, swing_timeouts_ = 0;
+  double longest_return_ = 0, max_outside_ = 0;
+  std::vector<std::string> failures_;
+};
+
+}  // namespace pedgait::testing_support
