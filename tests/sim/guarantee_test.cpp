@@ -1,0 +1,160 @@
+// The planner's promise under commands that attack it (docs/algorithm.md, "The guarantee in
+// every mode" and "Bounded returns"): the case that carried a foot out of its sector with
+// touchdown from contact, command reversals that kept a pair in the air, commands that
+// oscillate at every period from 1 to 60 cycles, and a new random command every cycle; each in
+// every gait, with touchdown from geometry and from contact, with and without acceleration
+// bounds. The invariants are those of invariant_checker.hpp.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "contact_sensors.hpp"
+#include "invariant_checker.hpp"
+#include "pedgait/sim/kinematic_sim.hpp"
+
+namespace pedgait {
+namespace {
+
+using testing_support::ContactSensors;
+using testing_support::InvariantChecker;
+
+struct Mode {
+  bool contact;
+  bool accel;
+};
+
+PlannerConfig config_for(const std::string& gait, Mode mode) {
+  PlannerConfig c{chariot3(), *gait_by_name(gait)};
+  c.touchdown_from_contact = mode.contact;
+  if (mode.accel) {
+    c.max_acceleration = 1;
+    c.max_yaw_acceleration = 2;
+  }
+  return c;
+}
+
+std::string describe(const std::string& gait, Mode m) {
+  return gait + (m.contact ? ", touchdown from contact" : ", touchdown from geometry") +
+         (m.accel ? ", acceleration bounds" : "");
+}
+
+constexpr Mode kModes[] = {{false, false}, {false, true}, {true, false}, {true, true}};
+const char* const kGaits[] = {"creep", "trot", "pace"};
+
+// The attack's minimal case: trot, contact reported on every leg in every cycle (a sensor stuck
+// on, or ground higher than expected); spin left and right, then straight back. The foot being
+// put down lands at once, at its target for the spin, which is at its movable limit for the
+// straight command.
+TEST(Guarantee, StuckOnContactAfterSpinsKeepsEveryFootInItsSector) {
+  for (bool accel : {false, true}) {
+    PlannerConfig config = config_for("trot", {true, accel});
+    Planner planner(config);
+    InvariantChecker check(planner);
+    KinematicSimulator sim(planner);
+    std::array<bool, kLegCount> on{};
+    on.fill(true);
+    const auto run = [&](int cycles, Twist u) {
+      for (int k = 0; k < cycles; ++k) check.check(u, sim.step(u, on));
+    };
+    run(4, {0, 1.5});
+    run(1, {0, -1.5});
+    run(2, {0, 1.5});
+    run(23, {0, -1.5});
+    run(400, {-0.624, 0});
+    for (const std::string& f : check.failures()) ADD_FAILURE() << f;
+    EXPECT_GT(check.lifts(), 5);
+    // the robot went on: it covered ground after the spins
+    EXPECT_LT(sim.pose().x, -0.5);
+  }
+}
+
+// Reversals of +-0.3 m/s every 0.48 s (16 cycles): the targets jump from one end of the sectors
+// to the other before a swing can reach them. Every return ends within the bound (the paper's
+// rules still lift a pair again soon after it lands at one end: where the feet stand after such
+// a reversal is the matter of the planner's improved rules, not of this bound).
+TEST(Guarantee, ReversalsEvery16CyclesEndEveryReturnWithinTheBound) {
+  for (const char* gait : kGaits) {
+    for (Mode mode : kModes) {
+      Planner planner(config_for(gait, mode));
+      InvariantChecker check(planner);
+      KinematicSimulator sim(planner);
+      for (long k = 0; k < 2000; ++k) {
+        const Twist u{(k / 16) % 2 == 0 ? 0.3 : -0.3, 0};
+        check.check(u, sim.step(u));
+      }
+      const std::string what = describe(gait, mode);
+      for (const std::string& f : check.failures()) ADD_FAILURE() << what << ": " << f;
+      EXPECT_LE(check.longest_return(), planner.return_time_bound()) << what;
+      EXPECT_GT(check.lifts(), 20) << what;
+    }
+  }
+}
+
+// Commands that flip every h cycles, h = 1 ... 60, in four shapes (straight, spin, and two
+// curves), in every gait and mode.
+TEST(Guarantee, CommandsOscillatingAtEveryPeriodKeepEveryInvariant) {
+  const Twist shapes[][2] = {{{0.3, 0}, {-0.3, 0}},
+                             {{0, 1.0}, {0, -1.0}},
+                             {{0.3, 0.8}, {0.3, -0.8}},
+                             {{0.4, 0.5}, {-0.4, 0.5}}};
+  for (const char* gait : kGaits) {
+    for (Mode mode : kModes) {
+      PlannerConfig config = config_for(gait, mode);
+      Planner planner(config);
+      InvariantChecker check(planner);
+      long lifts = 0;
+      for (const auto& shape : shapes) {
+        for (int h = 1; h <= 60; ++h) {
+          planner.reset();
+          check.restart(planner);
+          KinematicSimulator sim(planner);
+          const long before = check.lifts();
+          for (long k = 0; k < 1000; ++k) {
+            const Twist u = shape[(k / h) % 2];
+            check.check(u, sim.step(u));
+          }
+          lifts += check.lifts() > before;
+        }
+      }
+      const std::string what = describe(gait, mode);
+      for (const std::string& f : check.failures()) ADD_FAILURE() << what << ": " << f;
+      EXPECT_LE(check.longest_return(), planner.return_time_bound()) << what;
+      EXPECT_EQ(lifts, 4 * 60) << what << ": every run walked";
+    }
+  }
+}
+
+// A new random command every cycle (noise over the whole range, beyond the absolute bounds),
+// with random contact sensors in the contact mode.
+TEST(Guarantee, ANewRandomCommandEveryCycleKeepsEveryInvariant) {
+  for (const char* gait : kGaits) {
+    for (Mode mode : kModes) {
+      PlannerConfig config = config_for(gait, mode);
+      Planner planner(config);
+      InvariantChecker check(planner);
+      std::mt19937_64 rng(11);
+      std::uniform_real_distribution<double> v(-1.2, 1.2), w(-2.0, 2.0);
+      ContactSensors sensors;
+      for (int run = 0; run < 50; ++run) {
+        planner.reset();
+        check.restart(planner);
+        sensors.draw(rng, config.robot.ret.lift_height, config.touchdown_depth);
+        KinematicSimulator sim(planner);
+        for (long k = 0; k < 2000; ++k) {
+          const Twist u{v(rng), w(rng)};
+          check.check(u, mode.contact ? sim.step(u, sensors.flags(sim.last().out, rng))
+                                      : sim.step(u));
+        }
+      }
+      const std::string what = describe(gait, mode);
+      for (const std::string& f : check.failures()) ADD_FAILURE() << what << ": " << f;
+      EXPECT_LE(check.longest_return(), planner.return_time_bound()) << what;
+      EXPECT_GT(check.lifts(), 200) << what;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pedgait
