@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <new>
+#include <numbers>
 #include <tuple>
 
 #include "pedgait/planner.hpp"
@@ -338,6 +339,107 @@ TEST(PlannerCycle, AccelerationBoundsAreValidated) {
       EXPECT_EQ(e.field(), field);
     }
   }
+}
+
+}  // namespace
+}  // namespace pedgait
+
+namespace pedgait {
+namespace {
+
+// The bound of a return by hand for Chariot III: T_up = 0.15 / 0.5 = 0.3 s, the longest swing
+// 2 x 0.6 sin 40 deg / 0.5 = 1.5427 s, T_down = 0.3 s; with touchdown from contact the foot may
+// go on down to d = 0.03 m below the ground: 0.06 s more.
+TEST(PlannerCycle, ReturnTimeBoundByHand) {
+  const double swing = 2 * 0.6 * std::sin(40 * std::numbers::pi / 180) / 0.5;
+  Planner p = make(trot_gait());
+  EXPECT_NEAR(p.swing_time_bound(), swing, 1e-12);
+  EXPECT_NEAR(p.return_time_bound(), 0.3 + swing + 0.3, 1e-12);
+  PlannerConfig c{chariot3(), trot_gait()};
+  c.touchdown_from_contact = true;
+  EXPECT_NEAR(Planner(c).return_time_bound(), 0.3 + swing + 0.3 + 0.06, 1e-12);
+  c.max_swing_time = 0.5;
+  EXPECT_NEAR(Planner(c).return_time_bound(), 0.3 + 0.5 + 0.3 + 0.06, 1e-12);
+  c.max_swing_time = -1;
+  EXPECT_THROW(Planner{c}, ConfigError);
+}
+
+// A swing that has not reached its target at the swing bound is put down where it is: with a
+// bound of 0.12 s (four cycles) and a straight trot at 0.3 m/s the first swing (a few tenths of
+// a metre, most of a second at v_r) stops after 0.12 s of swinging, at most 0.06 m from where it
+// began, and the foot lands there, 0.3 s later.
+TEST(PlannerCycle, ASwingEndsWhereItIsAtItsTimeBound) {
+  PlannerConfig c{chariot3(), trot_gait()};
+  c.max_swing_time = 0.12;
+  Planner p(c);
+  PlannerOutput out;
+  int leg = -1;
+  double t_swing = -1, t_timeout = -1, t_touch = -1, factor = 0;
+  Vec2 at_swing, at_timeout;
+  for (int k = 1; k < 400 && t_touch < 0; ++k) {
+    p.update({{0.3, 0}}, out);
+    const double t = k * 0.03;
+    for (int i = 0; i < kLegCount && leg < 0; ++i) {
+      if (out.legs[i].events & kEventSwing) leg = i;
+    }
+    if (leg < 0) continue;
+    const LegOutput& l = out.legs[leg];
+    if (t_swing < 0 && (l.events & kEventSwing)) {
+      t_swing = t;
+      at_swing = {l.foot.x, l.foot.y};
+    }
+    if (l.events & kEventSwingTimeout) {
+      t_timeout = t;
+      at_timeout = {l.foot.x, l.foot.y};
+      EXPECT_EQ(l.phase, Phase::kPlacing);
+      EXPECT_GT(norm(at_timeout - l.target_landing_point), 0.1);  // clearly short of it
+      factor = l.swing_speed_factor;
+    }
+    if (t_timeout > 0 && (l.events & kEventTouchdown)) {
+      t_touch = t;
+      EXPECT_NEAR(l.foot.x, at_timeout.x, 0.3 * 0.03 + 1e-12);  // it moved with the body since
+    }
+  }
+  ASSERT_GE(leg, 0);
+  ASSERT_GT(t_timeout, 0);
+  // events fall within cycles: the time-out 0.12 s of swinging after the swing began
+  EXPECT_NEAR(t_timeout - t_swing, 0.12, 0.03 + 1e-9);
+  EXPECT_NEAR(t_touch - t_timeout, 0.3, 0.03 + 1e-9);
+  // in the body frame the foot swung straight at C_rt v_r, for less than 0.12 s after the end of
+  // the cycle in which its swing began
+  EXPECT_GT(factor, 0.0);
+  EXPECT_GT(norm(at_timeout - at_swing), 0.0);
+  EXPECT_LE(norm(at_timeout - at_swing), factor * 0.5 * 0.12 + 1e-9);
+}
+
+// Touchdown from contact: a placing foot reported on the ground stands from the start of the
+// cycle (it does not move in the world during the cycle), and no group lifts in that cycle.
+TEST(PlannerCycle, AContactTouchdownStandsFromTheStartOfTheCycle) {
+  PlannerConfig c{chariot3(), trot_gait()};
+  c.touchdown_from_contact = true;
+  Planner p(c);
+  PlannerInput in;
+  in.command = {0.3, 0.0};
+  PlannerOutput out;
+  int leg = -1;
+  for (int k = 0; k < 400 && leg < 0; ++k) {
+    p.update(in, out);
+    for (int i = 0; i < kLegCount; ++i) {
+      if (out.legs[i].phase == Phase::kPlacing && out.legs[i].foot.z < 0.1) leg = i;
+    }
+  }
+  ASSERT_GE(leg, 0);
+  const Vec3 before = out.legs[leg].foot;
+  in.contact[leg] = true;
+  p.update(in, out);
+  const LegOutput& l = out.legs[leg];
+  EXPECT_EQ(l.phase, Phase::kSupport);
+  EXPECT_TRUE(l.events & kEventTouchdown);
+  EXPECT_FALSE(l.events & kEventTouchdownNoContact);
+  // standing all cycle: the body moved under it by v' dt
+  EXPECT_NEAR(l.foot.x, before.x - out.limited.v * 0.03, 1e-12);
+  EXPECT_EQ(l.foot.z, 0.0);
+  for (const LegOutput& o : out.legs) EXPECT_FALSE(o.events & kEventLift);
 }
 
 }  // namespace

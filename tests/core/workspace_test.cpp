@@ -288,6 +288,38 @@ TEST(Sector, DistanceOutsideIsTheEuclideanDistanceBeyondACorner) {
 
 // ---- foot_motion and foot_speed, eq. (1)
 
+// The diameter by hand for Chariot III (80 deg between the edges): the chord between the outer
+// corners, 2 x 0.6 sin 40 deg = 0.77135 m, beats an inner corner to the far outer corner,
+// sqrt(0.3^2 + 0.6^2 - 2 x 0.18 cos 80 deg) = 0.62251 m; and against brute force over points
+// sampled on the boundary of random sectors.
+TEST(Sector, DiameterIsTheLongestChord) {
+  EXPECT_NEAR(sector_of(0).diameter(), 2 * 0.6 * std::sin(40 * kDeg), 1e-12);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (int n = 0; n < 200; ++n) {
+    LegSpec leg{{0.3, 0.2}, {}, 1, 1};
+    leg.workspace.inner_radius = 0.05 + 0.4 * unit(rng);
+    leg.workspace.outer_radius = leg.workspace.inner_radius + 0.05 + 0.5 * unit(rng);
+    leg.workspace.angle_min = -kPi / 2 + kPi * 0.5 * unit(rng);
+    leg.workspace.angle_max = leg.workspace.angle_min + 0.1 + 3.0 * unit(rng);
+    const Sector s(leg);
+    std::vector<Vec2> pts;
+    const SectorSpec& w = leg.workspace;
+    for (int k = 0; k <= 400; ++k) {
+      const double phi = w.angle_min + (w.angle_max - w.angle_min) * k / 400.0;
+      pts.push_back(s.point_at(w.inner_radius, phi));
+      pts.push_back(s.point_at(w.outer_radius, phi));
+    }
+    double best = 0;
+    for (const Vec2& a : pts) {
+      for (const Vec2& b : pts) best = std::max(best, norm(a - b));
+    }
+    // the samples fall short of the true extremes by at most the sampling step's sagitta
+    EXPECT_GE(s.diameter(), best - 1e-9) << n;
+    EXPECT_LE(s.diameter(), best + 1e-4) << n;
+  }
+}
+
 TEST(FootMotion, DirectionOfTheSupportFootOpposesTheBody) {
   // straight forward: the foot moves along -x
   FootMotion m = foot_motion({0.4, 0});
