@@ -121,14 +121,16 @@ void write_bench_markdown(std::ostream& out, const BenchTable& table) {
     out << "### " << sec.name << ": " << sec.description << "\n\n";
     out << "| gait | speed / command | yaw rate / command | response delay mean / max [s] "
            "| unanswered changes | stall time [s] | limit hits | workspace violations "
-           "| incomplete returns | min stability margin [m] | lifts per metre | stride use |\n";
-    out << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+           "| incomplete returns | longest return [s] | time with a group in the air "
+           "| min stability margin [m] | lifts per metre | stride use |\n";
+    out << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const BenchRow& r : sec.rows) {
       out << "| " << r.gait << " | " << fixed(r.speed_fraction, 3) << " | "
           << fixed(r.yaw_fraction, 3) << " | " << fixed(r.mean_delay, 3) << " / "
           << fixed(r.max_delay, 2) << " | " << r.unanswered << " of " << r.changes << " | "
           << fixed(r.stall_time, 2) << " | " << r.limit_hits << " | " << r.workspace_violations
-          << " | " << r.incomplete_returns << " | " << fixed(r.min_stability_margin, 3) << " | "
+          << " | " << r.incomplete_returns << " | " << fixed(r.longest_return, 2) << " | "
+          << fixed(100 * r.air_fraction, 1) << " % | " << fixed(r.min_stability_margin, 3) << " | "
           << fixed(r.lifts_per_metre, 2) << " | " << fixed(r.stride_use, 3) << " |\n";
     }
     out << "\n";
@@ -138,7 +140,7 @@ void write_bench_markdown(std::ostream& out, const BenchTable& table) {
 void write_bench_csv(std::ostream& out, const BenchTable& table) {
   out << "set,gait,runs,duration,speed_fraction,yaw_fraction,mean_delay,max_delay,changes,"
          "unanswered,stall_time,limit_hits,workspace_violations,incomplete_returns,"
-         "min_stability_margin,lifts_per_metre,stride_use\n";
+         "min_stability_margin,lifts_per_metre,stride_use,longest_return,air_fraction\n";
   for (const BenchSection& sec : table.sections) {
     for (const BenchRow& r : sec.rows) {
       out << sec.name << ',' << r.gait << ',' << r.runs << ',' << format_number(r.duration) << ','
@@ -147,7 +149,8 @@ void write_bench_csv(std::ostream& out, const BenchTable& table) {
           << ',' << r.unanswered << ',' << format_number(r.stall_time) << ',' << r.limit_hits << ','
           << r.workspace_violations << ',' << r.incomplete_returns << ','
           << format_number(r.min_stability_margin) << ',' << format_number(r.lifts_per_metre) << ','
-          << format_number(r.stride_use) << '\n';
+          << format_number(r.stride_use) << ',' << format_number(r.longest_return) << ','
+          << format_number(r.air_fraction) << '\n';
     }
   }
 }

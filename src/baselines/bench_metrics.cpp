@@ -135,6 +135,8 @@ RunSummary summarize_run(const RunLog& log) {
   s.limit_hits = m.limit_hits;
   s.workspace_violations = m.workspace_violations;
   s.incomplete_returns = m.incomplete_returns;
+  s.longest_return = m.longest_return;
+  s.air_time = m.air_time;
   s.min_stability_margin = m.min_stability_margin;
   for (int l : m.lifts) s.lifts += l;
   s.distance = m.distance;
@@ -163,12 +165,15 @@ BenchRow pool_runs(const std::string& gait, const std::vector<RunSummary>& runs)
     row.limit_hits += s.limit_hits;
     row.workspace_violations += s.workspace_violations;
     row.incomplete_returns += s.incomplete_returns;
+    row.longest_return = std::max(row.longest_return, s.longest_return);
+    row.air_fraction += s.air_time;
     row.min_stability_margin = std::min(row.min_stability_margin, s.min_stability_margin);
     lifts += s.lifts;
     distance += s.distance;
     stride += s.stride.stride_sum;
     stroke += s.stride.stroke_sum;
   }
+  row.air_fraction = row.duration > 0 ? row.air_fraction / row.duration : 0.0;
   row.speed_fraction = cmd_v > 0 ? v / cmd_v : 0.0;
   row.yaw_fraction = cmd_w > 0 ? w / cmd_w : 0.0;
   row.mean_delay = answered > 0 ? delay / answered : 0.0;

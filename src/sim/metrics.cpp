@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <string>
@@ -149,6 +150,8 @@ RunMetrics compute_metrics(const RunLog& log) {
   std::array<int, kLegCount> strokes{};
   std::array<bool, kLegCount> in_stance{};  // a stance that began with a touchdown in the run
   std::array<Vec2, kLegCount> anchor{};     // world point of the present stance
+  std::array<double, kLegCount> airborne{};  // [s] the present return so far
+  std::array<std::uint8_t, kLegCount> return_events{};  // events of the present return
   first_lift.fill(-1);
   double cmd_v_int = 0, margin_sum = 0;
   m.min_stability_margin = std::numeric_limits<double>::infinity();
@@ -162,9 +165,12 @@ RunMetrics compute_metrics(const RunLog& log) {
     m.mean_speed += std::abs(u.v) * dt;
     m.mean_yaw_rate += std::abs(u.w) * dt;
     cmd_v_int += std::abs(r.command.v) * dt;
+    bool any_in_air = false;
     for (const LegOutput& leg : r.out.legs) {
       if (leg.events & kEventForcedPlacing) ++m.forced_placings;
+      any_in_air = any_in_air || leg.phase != Phase::kSupport;
     }
+    if (any_in_air) m.air_time += dt;
 
     for (int i = 0; i < kLegCount; ++i) {
       const LegOutput& leg = r.out.legs[i];
@@ -182,15 +188,40 @@ RunMetrics compute_metrics(const RunLog& log) {
         }
         in_stance[i] = false;
       }
+      // the length of the present return, in whole cycles off the ground
+      if (!support) {
+        airborne[i] += dt;
+        return_events[i] |= leg.events;
+        if (airborne[i] > m.longest_return) {
+          m.longest_return = airborne[i];
+          m.longest_return_leg = i;
+          m.longest_return_end = r.t;
+        }
+      } else {
+        if (airborne[i] > 0 && airborne[i] >= m.longest_return && m.longest_return_leg == i) {
+          m.longest_return_end = r.t;
+        }
+        airborne[i] = 0;
+      }
       // touchdown: compare the landing point with the target of the last cycle in the air
       if (prev && before != Phase::kSupport && support) {
-        const LegOutput& air = prev->out.legs[i];
-        if (norm(Vec2{air.foot.x, air.foot.y} - air.target_landing_point) > kIncompleteReturn) {
+        const LegOutput& in_air = prev->out.legs[i];
+        if (norm(Vec2{in_air.foot.x, in_air.foot.y} - in_air.target_landing_point) >
+            kIncompleteReturn) {
           ++m.incomplete_returns;
+          const std::uint8_t e = return_events[i] | leg.events;
+          if (e & kEventSwingTimeout) {
+            ++m.incomplete_swing_bound;
+          } else if (e & kEventForcedPlacing) {
+            ++m.incomplete_forced;
+          } else {
+            ++m.incomplete_target_moved;
+          }
         }
+        return_events[i] = 0;
         in_stance[i] = true;
         // the foot came down where it was placed (vertical placing) and moved since then
-        stroke[i] = norm(Vec2{leg.foot.x - air.foot.x, leg.foot.y - air.foot.y});
+        stroke[i] = norm(Vec2{leg.foot.x - in_air.foot.x, leg.foot.y - in_air.foot.y});
         anchor[i] = r.foot_world[i];
       }
       if (support) {

@@ -73,7 +73,7 @@ TEST(BenchWriters, CsvHasAHeaderAndALinePerRowMarkdownATablePerSection) {
   int lines = 0;
   while (std::getline(csv, line)) {
     ++lines;
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 16) << line;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 18) << line;
   }
   EXPECT_EQ(lines, 6);
   std::ostringstream md;

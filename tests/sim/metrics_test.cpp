@@ -339,3 +339,53 @@ TEST(CompareRuns, OnlyThePapersWindowsCount) {
 
 }  // namespace
 }  // namespace pedgait
+
+namespace pedgait {
+namespace {
+
+// A hand-made run of 12 cycles (dt = 0.03 s): FL off the ground in rows 2-6 (5 cycles, its
+// swing ended at the swing bound in row 4, landing 0.1 m short of its target), HR off the ground
+// in rows 4-5 (2 cycles, put down early, landing on its target). Longest return 5 x 0.03 =
+// 0.15 s (FL, touched down in row 7, which ends at t = 0.21 s); a group in the air in rows 2-6:
+// 0.15 s; one incomplete return, at the swing bound.
+TEST(RunMetrics, LongestReturnAirTimeAndTheReasonOfAnIncompleteReturn) {
+  RunLog log;
+  log.robot = chariot3();
+  for (int k = 0; k < 12; ++k) {
+    CycleRecord r;
+    r.t = 0.03 * (k + 1);
+    r.command = {0.1, 0};
+    r.out = all_support_at(kRef);
+    r.out.limited = {0.1, 0};
+    for (int i = 0; i < kLegCount; ++i) r.foot_world[i] = kRef[i];
+    if (k >= 1 && k <= 5) {
+      LegOutput& fl = r.out.legs[0];
+      fl.phase = k == 1 ? Phase::kLifting : k <= 3 ? Phase::kSwinging : Phase::kPlacing;
+      fl.target_landing_point = {kRef[0].x + 0.1, kRef[0].y};
+      if (k == 1) fl.events = kEventLift;
+      if (k == 3) fl.events = kEventSwingTimeout;
+    }
+    if (k == 6) r.out.legs[0].events = kEventTouchdown;
+    if (k >= 3 && k <= 4) {
+      LegOutput& hr = r.out.legs[3];
+      hr.phase = k == 3 ? Phase::kLifting : Phase::kPlacing;
+      hr.target_landing_point = kRef[3];
+      if (k == 3) hr.events = kEventLift;
+      if (k == 4) hr.events = kEventForcedPlacing;
+    }
+    log.rows.push_back(r);
+  }
+  const RunMetrics m = compute_metrics(log);
+  EXPECT_NEAR(m.longest_return, 0.15, 1e-12);
+  EXPECT_EQ(m.longest_return_leg, 0);
+  EXPECT_NEAR(m.longest_return_end, 0.21, 1e-12);
+  EXPECT_NEAR(m.air_time, 0.15, 1e-12);
+  EXPECT_EQ(m.incomplete_returns, 1);
+  EXPECT_EQ(m.incomplete_swing_bound, 1);
+  EXPECT_EQ(m.incomplete_forced, 0);
+  EXPECT_EQ(m.incomplete_target_moved, 0);
+  EXPECT_EQ(m.forced_placings, 1);
+}
+
+}  // namespace
+}  // namespace pedgait

@@ -31,7 +31,14 @@ struct RunMetrics {
   double slow_time = 0;                  // [s] limited speed under 10 % of a non-zero command
   std::vector<StallInterval> slowdowns;  // those intervals, with the reason at their start
   int incomplete_returns = 0;            // touchdowns more than 1 mm from the target
+  // ... by reason: put down early by the lift rule (eq. (7), (17)); the swing reached its time
+  // bound (Planner::swing_time_bound); the target moved after the swing began (Fig. 14)
+  int incomplete_forced = 0, incomplete_swing_bound = 0, incomplete_target_moved = 0;
   int forced_placings = 0;
+  double longest_return = 0;    // [s] the longest a leg stayed off the ground (whole cycles)
+  int longest_return_leg = -1;  // its leg
+  double longest_return_end = 0;  // [s] when it touched down (or the run ended)
+  double air_time = 0;            // [s] time with a group (any leg) off the ground
   int workspace_violations = 0;      // cycles x legs with a support foot outside its sector
   double max_violation = 0;          // [m]
   double min_stability_margin = 0;   // [m]
