@@ -3,8 +3,9 @@
 #  1. the unit, property and behaviour tests (ctest; the physics long checks included),
 #  2. the example, run,
 #  3. the same tests built with AddressSanitizer and UndefinedBehaviorSanitizer,
-#  4. an outside project built against the installed library (find_package(pedgait)),
-#  5. the viewer's end-to-end tests in headless Chromium.
+#  4. the fuzz targets, each run for a bounded time (scripts/fuzz.sh),
+#  5. an outside project built against the installed library (find_package(pedgait)),
+#  6. the viewer's end-to-end tests in headless Chromium.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup-debian.sh
@@ -21,14 +22,17 @@ cmake --build build-asan -j"$jobs" >> build-asan.log 2>&1 || { tail -50 build-as
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan -j"$jobs" --output-on-failure -LE long
 
-echo "== 3. install and use from another project"
+echo "== 3. fuzz targets (libFuzzer, bounded time each; scripts/fuzz.sh)"
+PEDGAIT_FUZZ_SECONDS=${PEDGAIT_FUZZ_SECONDS:-60} scripts/fuzz.sh
+
+echo "== 4. install and use from another project"
 rm -rf build-install build-consumer
 cmake --install build --prefix "$PWD/build-install" > /dev/null
 cmake -S tests/install -B build-consumer -DCMAKE_PREFIX_PATH="$PWD/build-install" > /dev/null
 cmake --build build-consumer > /dev/null
 build-consumer/consumer > /dev/null && echo "consumer built with find_package(pedgait) and ran"
 
-echo "== 4. viewer end-to-end (headless Chromium)"
+echo "== 5. viewer end-to-end (headless Chromium)"
 if [[ "${PEDGAIT_NO_BROWSER:-0}" == 1 ]]; then
   echo "skipped (PEDGAIT_NO_BROWSER=1)"
 else
