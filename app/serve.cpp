@@ -1,7 +1,8 @@
 // pedgait serve: the planner and a simulation (kinematic, or the ODE physics when built) in real
 // time (one planner cycle every cycle_time), the viewer served on 127.0.0.1, commands from the
 // page, the state streamed back as Server-Sent Events (one log.csv row per cycle). The HTTP server
-// is cpp-httplib.
+// is cpp-httplib behind a gate that slow, large or foreign requests cannot get past
+// (guarded_server.hpp).
 //
 // Safety: the robot is commanded to zero when no command came for command_timeout seconds, or
 // when no viewer is connected (spec: a stopped or disconnected client stops the robot).
@@ -14,6 +15,7 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -30,7 +32,7 @@
 #endif
 
 #if PEDGAIT_HAVE_HTTPLIB
-#include <httplib.h>
+#include "guarded_server.hpp"
 #endif
 
 namespace pedgait::cli {
@@ -340,15 +342,30 @@ class LiveSession {
 
 #if PEDGAIT_HAVE_HTTPLIB
 
-// A request from a page of this server only: Host is our loopback address (no DNS rebinding),
-// and a POST's Origin, when sent, is this server (no commands from other sites' pages).
-bool same_origin(const httplib::Request& req, int port) {
+// A request from a page of this server only: Host is our loopback address (no DNS rebinding); an
+// Origin, when sent (other sites' pages send theirs, on every method and on the event stream), is
+// this server; and a browser's Sec-Fetch-Site, when sent for the API, says it comes from this
+// server's page or from the user (an <img> or <script> of another site sends no Origin).
+std::optional<Refusal> foreign_request(const RequestHead& head, int port) {
   const std::string p = port == 80 ? "" : ":" + std::to_string(port);
-  const std::string host = req.get_header_value("Host");
-  if (host != "127.0.0.1" + p && host != "localhost" + p) return false;
-  if (req.method != "POST" || !req.has_header("Origin")) return true;
-  const std::string origin = req.get_header_value("Origin");
-  return origin == "http://127.0.0.1" + p || origin == "http://localhost" + p;
+  const std::string* host = head.header("host");
+  if (!host || (*host != "127.0.0.1" + p && *host != "localhost" + p))
+    return Refusal{403, "forbidden: Host is not this server\n"};
+  const std::string* origin = head.header("origin");
+  if (origin && *origin != "http://127.0.0.1" + p && *origin != "http://localhost" + p)
+    return Refusal{403, "forbidden: not from this server's page\n"};
+  const std::string* site = head.header("sec-fetch-site");
+  if (site && head.path.starts_with("/api/") && *site != "same-origin" && *site != "none")
+    return Refusal{403, "forbidden: not from this server's page\n"};
+  return std::nullopt;
+}
+
+// The worker threads by path: the operator's commands and status never wait behind a page
+// download or the event streams (each of which holds its worker while it lasts).
+std::vector<LaneSpec> serve_lanes() {
+  return {{"control", {"/api/command", "/api/gait", "/api/status"}, 2, 32, false, "server busy\n"},
+          {"stream", {"/api/stream"}, kMaxStreams, 0, true, "too many viewers\n"},
+          {"page", {}, 2, 16, false, "server busy\n"}};
 }
 
 std::string page_html() {
@@ -365,13 +382,7 @@ std::string page_html() {
          "api/command.</p>";
 }
 
-void add_routes(httplib::Server& svr, LiveSession& session, const nlohmann::json& info, int port) {
-  svr.set_pre_routing_handler([port](const httplib::Request& req, httplib::Response& res) {
-    if (same_origin(req, port)) return httplib::Server::HandlerResponse::Unhandled;
-    res.status = 403;
-    res.set_content("forbidden: not from this server's page\n", "text/plain");
-    return httplib::Server::HandlerResponse::Handled;
-  });
+void add_routes(httplib::Server& svr, LiveSession& session, const nlohmann::json& info) {
   const std::string html = page_html();
   svr.Get("/", [html](const httplib::Request&, httplib::Response& res) {
     res.set_header("Cache-Control", "no-store");
@@ -458,10 +469,11 @@ int serve(const ServeOptions& opt) {
                                {"header", session.header()},
                                {"robot", robot_json(robot)}};
 
-  httplib::Server svr;
-  svr.new_task_queue = [] { return new httplib::ThreadPool(kMaxStreams + 4); };
-  add_routes(svr, session, info, opt.port);
-  if (!svr.bind_to_port("127.0.0.1", opt.port)) {
+  const int port = opt.port;
+  GuardedServer svr(ServerLimits{}, serve_lanes(),
+                    [port](const RequestHead& head) { return foreign_request(head, port); });
+  add_routes(svr, session, info);
+  if (!svr.bind_with_backlog("127.0.0.1", opt.port)) {
     std::cerr << "pedgait serve: cannot listen on 127.0.0.1:" << opt.port
               << " (in use? try --port)\n";
     return 1;
@@ -499,6 +511,7 @@ int serve(const ServeOptions& opt) {
   session.stop();
   svr.stop();
   server.join();
+  svr.shutdown();
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   const nlohmann::json status = session.status();

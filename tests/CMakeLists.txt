@@ -24,3 +24,16 @@ endif()
 if(TARGET pedgait_cli)
   pedgait_add_tests(app pedgait_cli)
 endif()
+
+# `pedgait serve` under the attacks of issue 11 (tests/app/serve_test.mjs: node's test runner, no
+# npm packages), when the tool has the server and node is installed
+find_program(PEDGAIT_NODE node)
+if(TARGET pedgait_tool AND PEDGAIT_NODE)
+  get_target_property(cli_definitions pedgait_cli INTERFACE_COMPILE_DEFINITIONS)
+  if("PEDGAIT_HAVE_HTTPLIB=1" IN_LIST cli_definitions)
+    add_test(NAME serve_attacks
+      COMMAND ${PEDGAIT_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/app/serve_test.mjs)
+    set_tests_properties(serve_attacks PROPERTIES LABELS serve TIMEOUT 180
+      ENVIRONMENT "PEDGAIT_BIN=$<TARGET_FILE:pedgait_tool>;PEDGAIT_SANITIZED=$<BOOL:${PEDGAIT_SANITIZE}>")
+  endif()
+endif()

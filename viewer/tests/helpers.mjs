@@ -1,18 +1,21 @@
 // Shared by the end-to-end tests: Debian's Chromium through playwright-core, and the runs to show.
-import { execFileSync, spawn } from "node:child_process";
+import { execFileSync } from "node:child_process";
 import fs from "node:fs";
-import net from "node:net";
 import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 
 import { chromium } from "playwright-core";
 
+import { pedgaitBin } from "./serve-helpers.mjs";
+
+// `pedgait serve` for the live tests (no browser needed there)
+export { freePort, pedgaitBin, startServe } from "./serve-helpers.mjs";
+
 export const viewerDir = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
 export const repoDir = path.resolve(viewerDir, "..");
 export const artifactsDir = path.join(viewerDir, "test-artifacts");
 export const builtViewer = path.join(viewerDir, "dist", "index.html");
-export const pedgaitBin = process.env.PEDGAIT_BIN || "";
 
 const CHROMIUM = process.env.CHROMIUM || "/usr/bin/chromium";
 
@@ -96,37 +99,4 @@ export function makeReplay(dir, duration = 40) {
 export function readCsv(file) {
   const lines = fs.readFileSync(file, "utf8").trim().split(/\r?\n/);
   return { header: lines[0].split(","), rows: lines.slice(1).map((l) => l.split(",")) };
-}
-
-export function freePort() {
-  return new Promise((resolve, reject) => {
-    const server = net.createServer();
-    server.once("error", reject);
-    server.listen(0, "127.0.0.1", () => {
-      const { port } = server.address();
-      server.close(() => resolve(port));
-    });
-  });
-}
-
-// Starts `pedgait serve`, resolves once it answers /api/status.
-export async function startServe(args) {
-  const child = spawn(pedgaitBin, ["serve", ...args], { stdio: ["ignore", "pipe", "pipe"] });
-  let output = "";
-  child.stdout.on("data", (d) => (output += d));
-  child.stderr.on("data", (d) => (output += d));
-  const port = args[args.indexOf("--port") + 1];
-  const deadline = Date.now() + 10000;
-  while (Date.now() < deadline) {
-    if (child.exitCode !== null) throw new Error(`pedgait serve exited: ${output}`);
-    try {
-      const r = await fetch(`http://127.0.0.1:${port}/api/status`);
-      if (r.ok) return { child, url: `http://127.0.0.1:${port}/`, output: () => output };
-    } catch {
-      // not listening yet
-    }
-    await new Promise((r) => setTimeout(r, 100));
-  }
-  child.kill();
-  throw new Error(`pedgait serve did not answer on port ${port}: ${output}`);
 }

@@ -1,0 +1,117 @@
+// An HTTP server for a page on the loopback interface that slow, oversized, compressed or foreign
+// requests cannot take away from its operator. cpp-httplib parses, routes and writes the
+// responses; this class decides which connections reach its handlers, and when:
+//
+// - one gate thread reads every connection's request, without blocking and without a worker:
+//   the request line and headers (at most max_head_bytes), then the body its Content-Length
+//   declares. The whole request must arrive within request_timeout of its first byte (a byte now
+//   and then does not extend it); an idle connection waits keep_alive_timeout for its next one.
+// - the checks come before a byte of the body is read: the admission callback (Host, Origin),
+//   then a body larger than max_body_bytes (413), one without Content-Length or in chunks (411),
+//   a compressed one (415). Bodies are never decompressed.
+// - only a complete, admitted request goes to a worker, of the lane its path belongs to, so that
+//   the short requests of one lane (commands, status) never wait behind another's page downloads
+//   or event streams. A lane whose workers are busy and whose queue is full answers 503 at once.
+// - at most max_connections are open; a new one beyond replaces the connection that has waited
+//   longest for a request (idle or incomplete), so a crowd of slow clients cannot lock out a
+//   quick one.
+// - a response must be written within response_timeout; an event stream's message within
+//   stream_stall_timeout, through a send buffer of stream_send_buffer bytes, and a viewer that
+//   has not read stream_unread_bytes of what it was sent (its advertised TCP window closed by as
+//   much) is dropped.
+#pragma once
+
+#if PEDGAIT_HAVE_HTTPLIB
+
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <httplib.h>
+
+namespace pedgait::cli {
+
+struct ServerLimits {
+  int max_connections = 64;             // open at once, waiting for a request or being served
+  double request_timeout = 2.0;         // [s] from a request's first byte to its last (head, body)
+  double keep_alive_timeout = 5.0;      // [s] a connection waits for a request's first byte
+  int keep_alive_max = 100;             // requests on one connection
+  std::size_t max_head_bytes = 16384;   // request line and headers
+  std::size_t max_body_bytes = 4096;    // declared Content-Length
+  double response_timeout = 5.0;        // [s] to write one response (not an event stream)
+  double stream_stall_timeout = 1.0;    // [s] an event stream's message may wait to be sent
+  std::size_t stream_unread_bytes = 32768;  // sent to a viewer and not read by it, at most
+  int stream_send_buffer = 16384;       // [bytes] SO_SNDBUF of an event stream's connection
+  double refusal_linger = 1.0;          // [s] a refused connection's input is drained, then closed
+  std::size_t refusal_drain_bytes = 1 << 20;  // at most this much of it
+};
+
+// The request line and headers of a request, as the gate parsed them.
+struct RequestHead {
+  std::string method;
+  std::string target;  // as sent
+  std::string path;    // target up to '?'
+  std::vector<std::pair<std::string, std::string>> headers;  // names in lower case
+
+  // The value of header `lower_name`, or null when absent.
+  const std::string* header(std::string_view lower_name) const;
+};
+
+// Why a request is answered by the gate instead of a handler.
+struct Refusal {
+  int status;
+  std::string message;  // the plain-text body
+};
+
+// The application's check of a request's head (Host, Origin, ...): a refusal, or none to admit.
+using Admission = std::function<std::optional<Refusal>(const RequestHead&)>;
+
+// The worker threads that serve a set of paths.
+struct LaneSpec {
+  std::string name;
+  std::vector<std::string> paths;  // exact paths; empty: every path no other lane has
+  int workers = 1;
+  int queue = 16;  // complete requests that may wait for a worker; beyond: 503
+  bool event_stream = false;  // its responses are event streams (written message by message)
+  std::string busy_message = "server busy\n";
+};
+
+class GuardedServer : public httplib::Server {
+ public:
+  GuardedServer(const ServerLimits& limits, std::vector<LaneSpec> lanes, Admission admit);
+  ~GuardedServer() override;
+  GuardedServer(const GuardedServer&) = delete;
+  GuardedServer& operator=(const GuardedServer&) = delete;
+
+  // bind_to_port, then a listen backlog of `backlog` (httplib's is 5).
+  bool bind_with_backlog(const std::string& host, int port, int backlog = 128);
+
+  // After listen_after_bind has returned (stop()): closes every connection, joins the threads.
+  // Called by the destructor too.
+  void shutdown();
+
+  class Impl;
+
+ private:
+  // httplib's accept loop hands each new connection here, on its own thread: to the gate.
+  bool process_and_close_socket(socket_t sock) override;
+
+  // One request of a connection whose bytes are all in `stream` (httplib's parser and router).
+  friend class Impl;
+  bool serve_request(httplib::Stream& stream, bool last, bool& client_closes);
+
+  std::unique_ptr<Impl> impl_;
+};
+
+// Parses a request head (up to and including the blank line); a refusal (400) when it is not
+// HTTP/1.x as this server reads it: CRLF line ends, no folded lines, a path without escapes.
+std::optional<Refusal> parse_request_head(std::string_view text, RequestHead& head);
+
+}  // namespace pedgait::cli
+
+#endif
