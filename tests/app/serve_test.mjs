@@ -249,6 +249,9 @@ test("slow clients do not hold up commands and status", { skip }, async (t) => {
   // a viewer, so that the commands drive the robot
   const viewer = streamClient(true);
   await waitForStatus((s) => s.streams === 1, "viewer connected", 3000);
+  // for comparison, the same without an attack
+  const calm = await operator(performance.now() + 3000, 0.1);
+  assert.deepEqual(calm.failures, []);
 
   const phaseMs = 8000;
   const until = performance.now() + phaseMs;
@@ -272,6 +275,8 @@ test("slow clients do not hold up commands and status", { skip }, async (t) => {
   quiet.forEach((c) => c.end());
   viewer.end();
 
+  t.diagnostic(`command latency without attack: ${describe(calm.latencies.command)}`);
+  t.diagnostic(`status latency without attack: ${describe(calm.latencies.status)}`);
   t.diagnostic(`command latency under attack: ${describe(latencies.command)}`);
   t.diagnostic(`status latency under attack: ${describe(latencies.status)}`);
   t.diagnostic(`slow-header clients closed by the server after ${describe(headerLifetimes)}`);
