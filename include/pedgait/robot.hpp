@@ -104,7 +104,17 @@ Robot chariot3();
 std::array<LegSpec, kLegCount> symmetric_legs(double front_back, double left_right,
                                               const SectorSpec& workspace);
 
-// Checks every value; throws ConfigError naming the first wrong field.
+// Checks every value; throws ConfigError naming the first wrong field. Every number must lie
+// within bounds far outside any leg-wheel robot that keep all derived geometry finite: lengths
+// 1 mm to 1 km (coordinates and the centre of mass within +-1 km, the inner radius may be 0),
+// speeds and yaw rates 0.001 to 1000 (m/s, rad/s), cycle_time 0.1 ms to 10 s, hardware_cycle
+// 0.01 ms to cycle_time, margin_time 0 to 1000 s, mass 1 g to 1000 t, powers 1 mW to 10 MW,
+// joint limits and sector angles within +-360 degrees. The name must be valid UTF-8 without
+// control characters.
 void validate(const Robot& robot);
+
+// Empty when `text` is valid UTF-8 without control characters; else what is wrong with it
+// ("is not valid UTF-8"). For names that end up in logs, JSON and one-line messages.
+std::string text_problem(const std::string& text);
 
 }  // namespace pedgait

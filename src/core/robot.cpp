@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 #include "pedgait/kinematics.hpp"
 #include "pedgait/workspace.hpp"
@@ -26,9 +27,6 @@ namespace {
 void require(bool ok, const std::string& field, const std::string& message) {
   if (!ok) throw ConfigError(field, message);
 }
-void require_positive(double x, const std::string& field) {
-  require(std::isfinite(x) && x > 0, field, "must be a positive finite number");
-}
 
 std::string leg_field(int i, const char* what) {
   return std::string("legs.") + kLegNames[i] + "." + what;
@@ -47,46 +45,117 @@ void for_sector_samples(const Sector& s, const SectorSpec& w, F&& f) {
   }
 }
 
+// Bounds on every number of a robot. They are far outside any leg-wheel robot and keep every
+// quantity derived from them finite: products and squares of lengths stay below 1e6 m^2, a
+// length over a speed below 1e6 s, and the reach, sector and return computations cannot
+// overflow or divide by a number near zero (a thigh of 1e200 m would make the inverse
+// kinematics NaN and pass every comparison).
+constexpr double kMinLength = 1e-3, kMaxLength = 1e3;  // [m]
+constexpr double kMinSpeed = 1e-3, kMaxSpeed = 1e3;    // [m/s], [rad/s]
+constexpr double kMinCycle = 1e-4, kMaxCycle = 10;     // cycle times [s]
+constexpr double kMaxMarginTime = 1e3;                 // [s]
+constexpr double kMinMass = 1e-3, kMaxMass = 1e6;      // [kg]
+constexpr double kMinPower = 1e-3, kMaxPower = 1e7;    // [W]
+constexpr double kMaxAngle = 2 * std::numbers::pi;     // joint limits and sector angles [rad]
+
+struct Bounded {
+  double value;
+  const char* field;
+  double min, max;  // closed range
+  const char* unit;
+};
+
+void require_within(const Bounded& b) {
+  if (std::isfinite(b.value) && b.value >= b.min && b.value <= b.max) return;
+  std::ostringstream msg;
+  msg << "must be a number from " << b.min << " to " << b.max << " " << b.unit;
+  if (std::isfinite(b.value)) msg << " (is " << b.value << ")";
+  throw ConfigError(b.field, msg.str());
+}
+
+bool is_valid_utf8(const std::string& s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    int extra = 0;
+    unsigned lowest = 0;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if ((c & 0xE0) == 0xC0) {
+      extra = 1, lowest = 0x80;
+    } else if ((c & 0xF0) == 0xE0) {
+      extra = 2, lowest = 0x800;
+    } else if ((c & 0xF8) == 0xF0) {
+      extra = 3, lowest = 0x10000;
+    } else {
+      return false;
+    }
+    if (i + extra >= s.size()) return false;  // cut short
+    unsigned code = c & (0x3F >> extra);
+    for (int k = 1; k <= extra; ++k) {
+      const auto d = static_cast<unsigned char>(s[i + k]);
+      if ((d & 0xC0) != 0x80) return false;
+      code = (code << 6) | (d & 0x3F);
+    }
+    // no overlong forms, no surrogates, nothing beyond U+10FFFF
+    if (code < lowest || (code >= 0xD800 && code <= 0xDFFF) || code > 0x10FFFF) return false;
+    i += extra + 1;
+  }
+  return true;
+}
+
 }  // namespace
+
+std::string text_problem(const std::string& text) {
+  if (!is_valid_utf8(text)) return "is not valid UTF-8";
+  for (const char ch : text) {
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7F) return "contains a control character";
+  }
+  return "";
+}
 
 void validate(const Robot& robot) {
   require(!robot.name.empty(), "name", "must not be empty");
+  if (const std::string problem = text_problem(robot.name); !problem.empty()) {
+    throw ConfigError("name", problem);
+  }
   // scalar parameters: one table, one check
-  const std::pair<double, const char*> positives[] = {
-      {robot.links.hip_offset, "links.hip_offset"},
-      {robot.links.thigh, "links.thigh"},
-      {robot.links.shank, "links.shank"},
-      {robot.wheels.diameter, "wheels.diameter"},
-      {robot.wheels.tread, "wheels.tread"},
-      {robot.ret.lift_height, "return.lift_height"},
-      {robot.ret.lift_speed, "return.lift_speed"},
-      {robot.ret.swing_speed, "return.swing_speed"},
-      {robot.ret.place_speed, "return.place_speed"},
-      {robot.hip_height, "hip_height"},
-      {robot.cycle_time, "cycle_time"},
-      {robot.hardware_cycle, "hardware_cycle"},
-      {robot.max_speed, "limits.max_speed"},
-      {robot.max_yaw_rate, "limits.max_yaw_rate"},
-      {robot.mass, "mass"},
-      {robot.actuators.hip_yaw_power, "actuators.hip_yaw_power"},
-      {robot.actuators.hip_pitch_power, "actuators.hip_pitch_power"},
-      {robot.actuators.knee_power, "actuators.knee_power"},
-      {robot.actuators.wheel_power, "actuators.wheel_power"},
+  const Bounded scalars[] = {
+      {robot.links.hip_offset, "links.hip_offset", kMinLength, kMaxLength, "m"},
+      {robot.links.thigh, "links.thigh", kMinLength, kMaxLength, "m"},
+      {robot.links.shank, "links.shank", kMinLength, kMaxLength, "m"},
+      {robot.wheels.diameter, "wheels.diameter", kMinLength, kMaxLength, "m"},
+      {robot.wheels.tread, "wheels.tread", kMinLength, kMaxLength, "m"},
+      {robot.ret.lift_height, "return.lift_height", kMinLength, kMaxLength, "m"},
+      {robot.ret.lift_speed, "return.lift_speed", kMinSpeed, kMaxSpeed, "m/s"},
+      {robot.ret.swing_speed, "return.swing_speed", kMinSpeed, kMaxSpeed, "m/s"},
+      {robot.ret.place_speed, "return.place_speed", kMinSpeed, kMaxSpeed, "m/s"},
+      {robot.ret.margin_time, "return.margin_time", 0, kMaxMarginTime, "s"},
+      {robot.hip_height, "hip_height", kMinLength, kMaxLength, "m"},
+      {robot.cycle_time, "cycle_time", kMinCycle, kMaxCycle, "s"},
+      {robot.hardware_cycle, "hardware_cycle", kMinCycle / 10, kMaxCycle, "s"},
+      {robot.max_speed, "limits.max_speed", kMinSpeed, kMaxSpeed, "m/s"},
+      {robot.max_yaw_rate, "limits.max_yaw_rate", kMinSpeed, kMaxSpeed, "rad/s"},
+      {robot.mass, "mass", kMinMass, kMaxMass, "kg"},
+      {robot.actuators.hip_yaw_power, "actuators.hip_yaw_power", kMinPower, kMaxPower, "W"},
+      {robot.actuators.hip_pitch_power, "actuators.hip_pitch_power", kMinPower, kMaxPower, "W"},
+      {robot.actuators.knee_power, "actuators.knee_power", kMinPower, kMaxPower, "W"},
+      {robot.actuators.wheel_power, "actuators.wheel_power", kMinPower, kMaxPower, "W"},
+      {robot.center_of_mass.x, "center_of_mass", -kMaxLength, kMaxLength, "m"},
+      {robot.center_of_mass.y, "center_of_mass", -kMaxLength, kMaxLength, "m"},
   };
-  for (const auto& [value, field] : positives) require_positive(value, field);
-  require(std::isfinite(robot.ret.margin_time) && robot.ret.margin_time >= 0, "return.margin_time",
-          "must be a finite number >= 0");
+  for (const Bounded& b : scalars) require_within(b);
   require(robot.hardware_cycle <= robot.cycle_time, "hardware_cycle", "must not exceed cycle_time");
   require(robot.ret.lift_height < robot.hip_height, "return.lift_height",
           "must be below hip_height");
-  require(std::isfinite(robot.center_of_mass.x) && std::isfinite(robot.center_of_mass.y),
-          "center_of_mass", "must be finite");
   for (int j = 0; j < 3; ++j) {
     static const char* names[3] = {"joint_limits.hip_yaw", "joint_limits.hip_pitch",
                                    "joint_limits.knee"};
-    require(std::isfinite(robot.joint_limits.min[j]) && std::isfinite(robot.joint_limits.max[j]) &&
-                robot.joint_limits.min[j] < robot.joint_limits.max[j],
-            names[j], "needs finite limits with min < max");
+    require_within({robot.joint_limits.min[j], names[j], -kMaxAngle, kMaxAngle, "rad"});
+    require_within({robot.joint_limits.max[j], names[j], -kMaxAngle, kMaxAngle, "rad"});
+    require(robot.joint_limits.min[j] < robot.joint_limits.max[j], names[j],
+            "needs limits with min < max");
   }
 
   // each leg's workspace
@@ -94,17 +163,23 @@ void validate(const Robot& robot) {
   for (int i = 0; i < kLegCount; ++i) {
     const LegSpec& leg = robot.legs[i];
     const SectorSpec& w = leg.workspace;
-    require(std::isfinite(leg.base.x) && std::isfinite(leg.base.y), leg_field(i, "base"),
-            "must be finite");
+    for (const double c : {leg.base.x, leg.base.y}) {
+      require_within({c, leg_field(i, "base").c_str(), -kMaxLength, kMaxLength, "m"});
+    }
     require(std::abs(leg.lateral_sign) == 1, leg_field(i, "lateral_sign"), "must be +1 or -1");
     require(std::abs(leg.end_sign) == 1, leg_field(i, "end_sign"), "must be +1 or -1");
-    require(std::isfinite(w.inner_radius) && w.inner_radius >= 0,
-            leg_field(i, "workspace.inner_radius"), "must be a finite number >= 0");
-    require(std::isfinite(w.outer_radius) && w.outer_radius > w.inner_radius,
-            leg_field(i, "workspace.outer_radius"),
+    require_within({w.inner_radius, leg_field(i, "workspace.inner_radius").c_str(), 0, kMaxLength,
+                    "m"});
+    require_within({w.outer_radius, leg_field(i, "workspace.outer_radius").c_str(), 0, kMaxLength,
+                    "m"});
+    require(w.outer_radius > w.inner_radius, leg_field(i, "workspace.outer_radius"),
             "must be greater than the inner radius (inner radius >= outer radius)");
-    require(std::isfinite(w.angle_min) && std::isfinite(w.angle_max) && w.angle_max > w.angle_min,
-            leg_field(i, "workspace.angle_max"), "must exceed angle_min (empty angle range)");
+    require_within({w.angle_min, leg_field(i, "workspace.angle_min").c_str(), -kMaxAngle,
+                    kMaxAngle, "rad"});
+    require_within({w.angle_max, leg_field(i, "workspace.angle_max").c_str(), -kMaxAngle,
+                    kMaxAngle, "rad"});
+    require(w.angle_max > w.angle_min, leg_field(i, "workspace.angle_max"),
+            "must exceed angle_min (empty angle range)");
     require(w.angle_max - w.angle_min <= std::numbers::pi, leg_field(i, "workspace.angle_max"),
             "the angle range may span at most 180 degrees");
     sectors[i] = Sector(leg);
@@ -130,7 +205,11 @@ void validate(const Robot& robot) {
     Vec2 bad;
     for (double z : {0.0, robot.ret.lift_height}) {
       for_sector_samples(sectors[i], robot.legs[i].workspace, [&](Vec2 p) {
-        if (!leg_inverse_kinematics(robot, i, {p.x, p.y, z}).reachable) {
+        // a joint angle that is not finite is not reachable, whatever the comparisons said
+        const IkResult ik = leg_inverse_kinematics(robot, i, {p.x, p.y, z});
+        const bool finite = std::isfinite(ik.q[0]) && std::isfinite(ik.q[1]) &&
+                            std::isfinite(ik.q[2]) && std::isfinite(p.x) && std::isfinite(p.y);
+        if (!ik.reachable || !finite) {
           ok = false;
           bad = p;
         }

@@ -138,6 +138,49 @@ INSTANTIATE_TEST_SUITE_P(
         BadValue{"zero tread", [](Robot& r) { r.wheels.tread = 0; }, "wheels.tread"},
         BadValue{"zero mass", [](Robot& r) { r.mass = 0; }, "mass"},
         BadValue{"infinite base", [](Robot& r) { r.legs[1].base.x = INFINITY; }, "legs.FR.base"},
+        // issue 9: numbers that pass every comparison but make the geometry non-finite. A thigh
+        // and shank of 1e200 m square to infinity in the reach (d^2 = r^2 + z^2 is finite, but
+        // thigh^2 + d^2 - shank^2 is inf - inf = NaN), so the joint angles are NaN.
+        BadValue{"thigh and shank 1e200",
+                 [](Robot& r) { r.links.thigh = r.links.shank = 1e200; }, "links.thigh"},
+        // 2e154 squared is 4e308, above the largest double (1.8e308)
+        BadValue{"shank whose square overflows", [](Robot& r) { r.links.shank = 2e154; },
+                 "links.shank"},
+        BadValue{"hip offset beyond 1 km", [](Robot& r) { r.links.hip_offset = 1000.5; },
+                 "links.hip_offset"},
+        // 0.15 m over 1e-320 m/s overflows the lift time to infinity
+        BadValue{"subnormal lift speed", [](Robot& r) { r.ret.lift_speed = 1e-320; },
+                 "return.lift_speed"},
+        BadValue{"swing speed beyond 1000 m/s", [](Robot& r) { r.ret.swing_speed = 1e300; },
+                 "return.swing_speed"},
+        BadValue{"huge max speed", [](Robot& r) { r.max_speed = 1e308; }, "limits.max_speed"},
+        BadValue{"huge margin time", [](Robot& r) { r.ret.margin_time = 1e300; },
+                 "return.margin_time"},
+        // 1e-7 s cycles: 3e8 cycles for a 30 s run
+        BadValue{"cycle time below 0.1 ms",
+                 [](Robot& r) { r.cycle_time = r.hardware_cycle = 1e-7; }, "cycle_time"},
+        BadValue{"cycle time above 10 s", [](Robot& r) { r.cycle_time = 11; }, "cycle_time"},
+        BadValue{"huge mass", [](Robot& r) { r.mass = 1e200; }, "mass"},
+        BadValue{"huge centre of mass", [](Robot& r) { r.center_of_mass.y = -1e200; },
+                 "center_of_mass"},
+        BadValue{"huge base", [](Robot& r) { r.legs[3].base.y = 1e200; }, "legs.HR.base"},
+        BadValue{"huge outer radius", [](Robot& r) { r.legs[2].workspace.outer_radius = 1e200; },
+                 "legs.HL.workspace.outer_radius"},
+        BadValue{"huge angle", [](Robot& r) { r.legs[1].workspace.angle_min = -1e200; },
+                 "legs.FR.workspace.angle_min"},
+        BadValue{"huge joint limit", [](Robot& r) { r.joint_limits.max[1] = 1e200; },
+                 "joint_limits.hip_pitch"},
+        BadValue{"huge actuator power", [](Robot& r) { r.actuators.knee_power = 1e200; },
+                 "actuators.knee_power"},
+        BadValue{"name with a byte that is not UTF-8", [](Robot& r) { r.name = "bad\xff"; },
+                 "name"},
+        // 0xC3 0xA9 is a valid e-acute; 0xC3 alone is cut short
+        BadValue{"name cut short in a UTF-8 sequence", [](Robot& r) { r.name = "caf\xc3"; },
+                 "name"},
+        // an overlong form of '/' (0xC0 0xAF) is not valid UTF-8
+        BadValue{"name with an overlong UTF-8 form", [](Robot& r) { r.name = "a\xc0\xaf" "b"; },
+                 "name"},
+        BadValue{"name with a newline", [](Robot& r) { r.name = "two\nlines"; }, "name"},
         BadValue{"lateral sign 0", [](Robot& r) { r.legs[2].lateral_sign = 0; },
                  "legs.HL.lateral_sign"},
         BadValue{"joint limits min > max",
@@ -179,6 +222,41 @@ TEST(Validate, MovingFLsHipOntoFRsKeepingItsOwnOrientationIsNoOverlap) {
   Robot r = chariot3();
   r.legs[0].base = {0.46, -0.20};
   EXPECT_NO_THROW(validate(r));
+}
+
+TEST(Validate, AcceptsValuesAtTheBounds) {
+  // the ends of the ranges stated in robot.hpp are inside them
+  Robot r = chariot3();
+  r.max_speed = 1000;
+  r.max_yaw_rate = 0.001;
+  r.ret.margin_time = 0;
+  r.ret.swing_speed = 1000;
+  r.cycle_time = 1e-4;
+  r.hardware_cycle = 1e-5;
+  r.mass = 1e6;
+  r.center_of_mass = {-1000, 1000};
+  r.name = "Chariot III \xc3\xa9t\xc3\xa9 \xf0\x9f\xa6\xbf";  // UTF-8 of 2 and 4 bytes
+  EXPECT_NO_THROW(validate(r));
+}
+
+TEST(Validate, TheMessageStatesTheRangeAndTheValue) {
+  Robot r = chariot3();
+  r.links.thigh = 1e200;
+  try {
+    validate(r);
+    FAIL() << "accepted a thigh of 1e200 m";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "links.thigh: must be a number from 0.001 to 1000 m (is 1e+200)");
+  }
+}
+
+TEST(TextProblem, NamesWhatIsWrong) {
+  EXPECT_EQ(text_problem("Chariot III"), "");
+  EXPECT_EQ(text_problem("\xe2\x82\xac"), "");  // the euro sign
+  EXPECT_EQ(text_problem("\xed\xa0\x80"), "is not valid UTF-8");  // a surrogate, U+D800
+  EXPECT_EQ(text_problem("\xf4\x90\x80\x80"), "is not valid UTF-8");  // U+110000
+  EXPECT_EQ(text_problem("\x80"), "is not valid UTF-8");  // a continuation byte alone
+  EXPECT_EQ(text_problem("tab\there"), "contains a control character");
 }
 
 TEST(Validate, AcceptsAnotherConsistentRobot) {

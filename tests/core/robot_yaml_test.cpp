@@ -276,6 +276,23 @@ TEST(RobotYamlErrors, ValidationErrorsCarryTheLineOfTheKey) {
                3, "return.lift_height");
 }
 
+TEST(RobotYamlErrors, LengthsThatMakeTheGeometryNonFiniteAreRefusedOnTheirLine) {
+  // issue 9: thigh and shank of 1e200 m passed validation and gave NaN joint angles
+  TempDir dir;
+  expect_error(dir.write("huge.yaml",
+                         "links:\n"
+                         "  thigh: 1e200\n"
+                         "  shank: 1e200\n"),
+               2, "links.thigh");
+  expect_error(dir.write("fast.yaml",
+                         "name: test\n"
+                         "limits:\n"
+                         "  max_speed: 1e308\n"),
+               3, "limits.max_speed");
+  expect_error(dir.write("fine.yaml", "cycle_time: 1e-7\nhardware_cycle: 1e-7\n"), 1,
+               "cycle_time");
+}
+
 TEST(RobotYamlErrors, MissingFileAndBrokenYaml) {
   TempDir dir;
   const std::string missing = (fs::temp_directory_path() / "pedgait_no_such_robot.yaml").string();
