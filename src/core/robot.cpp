@@ -168,16 +168,16 @@ void validate(const Robot& robot) {
     }
     require(std::abs(leg.lateral_sign) == 1, leg_field(i, "lateral_sign"), "must be +1 or -1");
     require(std::abs(leg.end_sign) == 1, leg_field(i, "end_sign"), "must be +1 or -1");
-    require_within({w.inner_radius, leg_field(i, "workspace.inner_radius").c_str(), 0, kMaxLength,
-                    "m"});
-    require_within({w.outer_radius, leg_field(i, "workspace.outer_radius").c_str(), 0, kMaxLength,
-                    "m"});
+    require_within(
+        {w.inner_radius, leg_field(i, "workspace.inner_radius").c_str(), 0, kMaxLength, "m"});
+    require_within(
+        {w.outer_radius, leg_field(i, "workspace.outer_radius").c_str(), 0, kMaxLength, "m"});
     require(w.outer_radius > w.inner_radius, leg_field(i, "workspace.outer_radius"),
             "must be greater than the inner radius (inner radius >= outer radius)");
-    require_within({w.angle_min, leg_field(i, "workspace.angle_min").c_str(), -kMaxAngle,
-                    kMaxAngle, "rad"});
-    require_within({w.angle_max, leg_field(i, "workspace.angle_max").c_str(), -kMaxAngle,
-                    kMaxAngle, "rad"});
+    require_within(
+        {w.angle_min, leg_field(i, "workspace.angle_min").c_str(), -kMaxAngle, kMaxAngle, "rad"});
+    require_within(
+        {w.angle_max, leg_field(i, "workspace.angle_max").c_str(), -kMaxAngle, kMaxAngle, "rad"});
     require(w.angle_max > w.angle_min, leg_field(i, "workspace.angle_max"),
             "must exceed angle_min (empty angle range)");
     require(w.angle_max - w.angle_min <= std::numbers::pi, leg_field(i, "workspace.angle_max"),

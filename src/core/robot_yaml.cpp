@@ -13,8 +13,48 @@
 
 namespace pedgait {
 
+namespace {
+
+// The message on one line whatever the input: control characters and bytes that are not UTF-8
+// (from a file name or a value quoted from the file) written as \n, \xNN; a message longer
+// than a line cut short.
+std::string one_line(const std::string& text) {
+  constexpr std::size_t kMaxLength = 400;
+  std::string out;
+  const auto hex = [&out](unsigned char c) {
+    constexpr char digits[] = "0123456789abcdef";
+    out += "\\x";
+    out += digits[c >> 4];
+    out += digits[c & 15];
+  };
+  std::size_t i = 0;
+  while (i < text.size() && out.size() < kMaxLength) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c == '\n') {
+      out += "\\n", ++i;
+    } else if (c < 0x20 || c == 0x7F) {
+      hex(c), ++i;
+    } else if (c < 0x80) {
+      out += static_cast<char>(c), ++i;
+    } else {
+      // a whole UTF-8 sequence as it is, a stray byte as \xNN
+      const int n = (c & 0xE0) == 0xC0 ? 2 : (c & 0xF0) == 0xE0 ? 3 : (c & 0xF8) == 0xF0 ? 4 : 1;
+      const std::string seq = text.substr(i, static_cast<std::size_t>(n));
+      if (n > 1 && seq.size() == static_cast<std::size_t>(n) && text_problem(seq).empty()) {
+        out += seq, i += static_cast<std::size_t>(n);
+      } else {
+        hex(c), ++i;
+      }
+    }
+  }
+  if (i < text.size()) out += "...";
+  return out;
+}
+
+}  // namespace
+
 InputError::InputError(std::string file, int line, std::string field, const std::string& what)
-    : std::runtime_error(file + ":" + std::to_string(line) + ": " + field + ": " + what),
+    : std::runtime_error(one_line(file + ":" + std::to_string(line) + ": " + field + ": " + what)),
       file_(std::move(file)),
       line_(line),
       field_(std::move(field)) {}
@@ -34,16 +74,23 @@ class Reader {
     throw InputError(file_, node.Mark().line + 1, field, what);
   }
 
-  // a map whose keys must all be in `allowed`
+  // a map whose keys must all be plain names in `allowed`, each given once
   void expect_map(const YAML::Node& node, const std::string& field,
                   const std::set<std::string>& allowed) {
-    if (!node.IsMap()) fail(node, field.empty() ? "robot" : field, "must be a map");
+    const std::string name = field.empty() ? "robot" : field;
+    if (!node.IsMap()) fail(node, name, "must be a map");
     lines_[field] = node.Mark().line + 1;
+    std::set<std::string> seen;
     for (const auto& kv : node) {
-      const std::string key = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) {
+        fail(kv.first, name, "a key must be a plain name, not a list, a map or empty");
+      }
+      const std::string& key = kv.first.Scalar();
       if (!allowed.count(key)) {
         fail(kv.first, join(field, key), "unknown key (a typo?)");
       }
+      // YAML would keep the first of two equal keys and drop the second without a word
+      if (!seen.insert(key).second) fail(kv.first, join(field, key), "duplicate key");
     }
   }
 
@@ -137,6 +184,9 @@ Robot read_robot(Reader& rd, const YAML::Node& root) {
                  "return", "actuators", "legs"});
   rd.optional(root, "", "name", [&](auto& x, auto& f) {
     if (!x.IsScalar()) rd.fail(x, f, "must be a string");
+    if (const std::string problem = text_problem(x.Scalar()); !problem.empty()) {
+      rd.fail(x, f, problem);
+    }
     r.name = x.Scalar();
   });
   // plain numbers, one table
@@ -221,13 +271,24 @@ Robot read_robot(Reader& rd, const YAML::Node& root) {
 
 Robot parse_robot_yaml(const std::string& text, const std::string& name) {
   Reader rd(name);
-  YAML::Node root;
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::Load(text);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(name, e.mark.line + 1, "yaml", e.msg);
+    throw InputError(name, e.mark.line + 1, "yaml", "not valid YAML (" + e.msg + ")");
   }
-  Robot r = read_robot(rd, root);
+  if (documents.size() > 1) {
+    throw InputError(name, documents[1].Mark().line + 1, "yaml",
+                     "a second YAML document (a robot file holds one; '---' starts another)");
+  }
+  const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
+  Robot r;
+  try {
+    r = read_robot(rd, root);
+  } catch (const YAML::Exception& e) {
+    // a shape of YAML the reader does not expect: the line, in our words
+    throw InputError(name, e.mark.line + 1, "yaml", "cannot be read as a robot file");
+  }
   try {
     validate(r);
   } catch (const ConfigError& e) {

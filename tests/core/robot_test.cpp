@@ -252,10 +252,10 @@ TEST(Validate, TheMessageStatesTheRangeAndTheValue) {
 
 TEST(TextProblem, NamesWhatIsWrong) {
   EXPECT_EQ(text_problem("Chariot III"), "");
-  EXPECT_EQ(text_problem("\xe2\x82\xac"), "");  // the euro sign
-  EXPECT_EQ(text_problem("\xed\xa0\x80"), "is not valid UTF-8");  // a surrogate, U+D800
+  EXPECT_EQ(text_problem("\xe2\x82\xac"), "");                        // the euro sign
+  EXPECT_EQ(text_problem("\xed\xa0\x80"), "is not valid UTF-8");      // a surrogate, U+D800
   EXPECT_EQ(text_problem("\xf4\x90\x80\x80"), "is not valid UTF-8");  // U+110000
-  EXPECT_EQ(text_problem("\x80"), "is not valid UTF-8");  // a continuation byte alone
+  EXPECT_EQ(text_problem("\x80"), "is not valid UTF-8");              // a continuation byte alone
   EXPECT_EQ(text_problem("tab\there"), "contains a control character");
 }
 

@@ -289,8 +289,39 @@ TEST(RobotYamlErrors, LengthsThatMakeTheGeometryNonFiniteAreRefusedOnTheirLine) 
                          "limits:\n"
                          "  max_speed: 1e308\n"),
                3, "limits.max_speed");
-  expect_error(dir.write("fine.yaml", "cycle_time: 1e-7\nhardware_cycle: 1e-7\n"), 1,
-               "cycle_time");
+  expect_error(dir.write("fine.yaml", "cycle_time: 1e-7\nhardware_cycle: 1e-7\n"), 1, "cycle_time");
+}
+
+TEST(RobotYamlErrors, KeysOfAnyNodeTypeDuplicatesAndASecondDocument) {
+  // issue 11: `{a: 1}: 2` gave yaml-cpp's "bad conversion"; a duplicate key kept the first
+  // value silently; a second document was ignored
+  TempDir dir;
+  expect_error(dir.write("map_key.yaml", "{a: 1}: 2\n"), 1, "robot");
+  expect_error(dir.write("list_key.yaml", "name: x\nlinks:\n  [thigh]: 0.3\n"), 3, "links");
+  expect_error(dir.write("null_key.yaml", "mass: 60\n~: 1\n"), 2, "robot");
+  expect_error(dir.write("dup.yaml", "mass: 60\nhip_height: 0.3\nmass: 70\n"), 3, "mass");
+  expect_error(dir.write("dup_nested.yaml", "links:\n  thigh: 0.3\n  thigh: 0.31\n"), 3,
+               "links.thigh");
+  expect_error(dir.write("two.yaml", "mass: 60\n---\nmass: 70\n"), 3, "yaml");
+  const InputError e = load_error(dir.write("map_key2.yaml", "{a: 1}: 2\n"));
+  EXPECT_EQ(std::string(e.what()).find("conversion"), std::string::npos) << e.what();
+}
+
+TEST(RobotYamlErrors, ANameThatIsNotUtf8IsRefusedOnItsLine) {
+  TempDir dir;
+  expect_error(dir.write("name.yaml", "mass: 60\nname: Chariot\xff\n"), 2, "name");
+  expect_error(dir.write("name2.yaml", "name: \"a\\tb\"\n"), 1, "name");
+}
+
+TEST(InputErrorMessage, IsOneLineWhateverTheInput) {
+  // a value quoted from a file may hold a newline or a stray byte; the message stays one line
+  const InputError e("dir/a\nb.csv", 2, "v", "not a number '1\n2\xff'");
+  EXPECT_STREQ(e.what(), "dir/a\\nb.csv:2: v: not a number '1\\n2\\xff'");
+  const InputError utf8("a.yaml", 1, "name", "caf\xc3\xa9");
+  EXPECT_STREQ(utf8.what(), "a.yaml:1: name: caf\xc3\xa9");
+  const InputError long_one("a.csv", 1, "t", std::string(5000, 'x'));
+  EXPECT_LT(std::string(long_one.what()).size(), 420u);
+  EXPECT_EQ(std::string(long_one.what()).substr(std::string(long_one.what()).size() - 3), "...");
 }
 
 TEST(RobotYamlErrors, MissingFileAndBrokenYaml) {
