@@ -271,7 +271,8 @@ RunLog run_ode(GaitPlanner& planner, const Scenario& scenario, const std::string
   log.robot = planner.robot();
   log.extra_columns = OdeSimulator::extra_columns();
   const double dt = planner.cycle_time();
-  const long cycles = std::lround(std::floor(scenario.duration / dt + 1e-9));
+  // at most kMaxRunCycles (an InputError naming the scenario's duration otherwise)
+  const long cycles = run_cycles(scenario, dt);
   log.rows.reserve(static_cast<std::size_t>(cycles));
   OdeSimulator sim(planner, options);
   for (long k = 0; k < cycles; ++k) {

@@ -40,7 +40,8 @@ RunLog run_kinematic(GaitPlanner& planner, const Scenario& scenario, const std::
   log.scenario = scenario.name;
   log.robot = planner.robot();
   const double dt = planner.cycle_time();
-  const long cycles = std::lround(std::floor(scenario.duration / dt + 1e-9));
+  // at most kMaxRunCycles (an InputError naming the scenario's duration otherwise)
+  const long cycles = run_cycles(scenario, dt);
   log.rows.reserve(static_cast<std::size_t>(cycles));
   KinematicSimulator sim(planner);
   for (long k = 0; k < cycles; ++k) {

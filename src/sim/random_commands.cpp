@@ -43,25 +43,23 @@ double to_grid(double x, double bound) {
   return std::clamp(std::trunc(x * 1000) / 1000, -bound, bound);
 }
 
-// a bound on the table's size, so that a huge duration cannot exhaust memory
-constexpr double kMaxSegments = 1e6;
-
 enum class Segment { kStep, kRamp, kHold, kReversal, kSpin, kCurve, kStop, kBeyond, kCount };
 
 }  // namespace
 
 Scenario random_scenario(const RandomCommandOptions& o) {
-  if (!(std::isfinite(o.duration) && o.duration > 0)) {
-    throw std::invalid_argument("random_scenario: duration must be finite and > 0");
+  if (!(std::isfinite(o.duration) && o.duration > 0 && o.duration <= kMaxScenarioDuration)) {
+    throw std::invalid_argument("random_scenario: duration must be > 0 and at most 86400 s");
   }
-  if (!(std::isfinite(o.max_speed) && o.max_speed >= 0 && std::isfinite(o.max_yaw_rate) &&
-        o.max_yaw_rate >= 0)) {
-    throw std::invalid_argument("random_scenario: max_speed and max_yaw_rate must be finite, >= 0");
+  // bounded so that the draws (lo + (hi - lo) u with hi - lo = 2 max) stay finite
+  if (!(o.max_speed >= 0 && o.max_speed <= kMaxRandomCommand && o.max_yaw_rate >= 0 &&
+        o.max_yaw_rate <= kMaxRandomCommand)) {
+    throw std::invalid_argument("random_scenario: max_speed and max_yaw_rate must be 0 to 1000");
   }
   if (!(std::isfinite(o.max_segment) && o.min_segment > 0 && o.min_segment <= o.max_segment)) {
     throw std::invalid_argument("random_scenario: need 0 < min_segment <= max_segment");
   }
-  if (o.duration / o.min_segment > kMaxSegments) {
+  if (o.duration / o.min_segment > kMaxRandomSegments) {
     throw std::invalid_argument("random_scenario: duration / min_segment is too large");
   }
 

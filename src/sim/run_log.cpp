@@ -5,6 +5,7 @@
 #include <fstream>
 #include <map>
 #include <ostream>
+#include <set>
 #include <sstream>
 
 #include "pedgait/robot_yaml.hpp"
@@ -162,8 +163,25 @@ RunLog read_log_csv(const std::string& path) {
   // optional planner columns, by name
   std::map<std::string, std::size_t> index;
   for (std::size_t k = standard.size(); k < header.size(); ++k) index[header[k]] = k;
+  // the planner's columns: all of them or none
   const std::vector<std::string> planner = planner_columns();
-  const bool has_planner = index.count(planner.front()) && index.count(planner.back());
+  std::size_t planner_found = 0;
+  for (const std::string& c : planner) planner_found += index.count(c);
+  const bool has_planner = planner_found == planner.size();
+  if (planner_found > 0 && !has_planner) {
+    for (const std::string& c : planner) {
+      if (!index.count(c)) {
+        throw InputError(path, 1, "header",
+                         "column '" + c + "' is missing (the planner's columns come all or none)");
+      }
+    }
+  }
+  std::set<std::string> names;
+  for (const std::string& c : header) {
+    if (!names.insert(c).second) {
+      throw InputError(path, 1, "header", "column '" + c + "' is given twice");
+    }
+  }
   std::size_t first_extra = standard.size() + (has_planner ? planner.size() : 0);
   for (std::size_t k = first_extra; k < header.size(); ++k) log.extra_columns.push_back(header[k]);
 
@@ -180,8 +198,18 @@ RunLog read_log_csv(const std::string& path) {
     const auto num = [&](std::size_t k) { return parse_double(f[k], path, line_no, header[k]); };
     CycleRecord r;
     r.t = num(0);
+    // one row per cycle: times finite and increasing, the executed twist finite
+    if (!std::isfinite(r.t)) throw InputError(path, line_no, "t", "not finite");
+    if (!log.rows.empty() && !(r.t > log.rows.back().t)) {
+      throw InputError(path, line_no, "t",
+                       "time " + format_number(r.t) + " is not after the previous row's " +
+                           format_number(log.rows.back().t));
+    }
     r.command = {num(1), num(2)};
     r.out.limited = {num(3), num(4)};
+    for (const std::size_t k : {3, 4}) {
+      if (!std::isfinite(num(k))) throw InputError(path, line_no, header[k], "not finite");
+    }
     r.pose = {num(5), num(6), num(7)};
     for (int i = 0; i < kLegCount; ++i) {
       const std::size_t b = 8 + 6 * static_cast<std::size_t>(i);

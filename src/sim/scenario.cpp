@@ -82,6 +82,8 @@ std::string row_time_error(const std::vector<CommandBreakpoint>& table, std::siz
   std::ostringstream msg;
   if (table[i].t < 0) {
     msg << "negative time " << table[i].t;
+  } else if (table[i].t > kMaxScenarioDuration) {
+    msg << "time " << table[i].t << " is beyond the longest run, 86400 s (a day)";
   } else if (i > 0 && table[i].t < table[i - 1].t) {
     msg << "time " << table[i].t << " is before the previous row's " << table[i - 1].t
         << " (times must be non-decreasing)";
@@ -126,6 +128,9 @@ class YamlReader {
   std::string string(const YAML::Node& node, const std::string& field) const {
     if (!node.IsScalar()) fail(node, field, "expected a string");
     if (node.Scalar().empty()) fail(node, field, "empty string");
+    if (const std::string problem = text_problem(node.Scalar()); !problem.empty()) {
+      fail(node, field, problem);
+    }
     return node.Scalar();
   }
 
@@ -140,12 +145,16 @@ class YamlReader {
     return value;
   }
 
-  // every key of a map must be one of `known`, and given once
+  // every key of a map must be a plain name, one of `known`, and given once
   template <std::size_t N>
   void check_keys(const YAML::Node& map, const std::string& prefix,
                   const std::array<const char*, N>& known) const {
     std::vector<std::string> seen;
     for (const auto& kv : map) {
+      if (!kv.first.IsScalar()) {
+        const std::string at = prefix.empty() ? "scenario" : prefix.substr(0, prefix.size() - 1);
+        fail(kv.first, at, "a key must be a plain name, not a list, a map or empty");
+      }
       const std::string key = kv.first.Scalar();
       if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
         fail(kv.first, prefix + key, "duplicate key");
@@ -202,6 +211,21 @@ std::vector<CommandBreakpoint> read_commands(const YamlReader& r, const YAML::No
   return table;
 }
 
+// the one YAML document of a file; a second one is refused rather than ignored
+YAML::Node load_one_document(const std::string& text, const std::string& file_name) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file_name, e.mark.line + 1, "yaml", "not valid YAML (" + e.msg + ")");
+  }
+  if (documents.size() > 1) {
+    throw InputError(file_name, line_of(documents[1]), "yaml",
+                     "a second YAML document (a file holds one; '---' starts another)");
+  }
+  return documents.empty() ? YAML::Node() : documents.front();
+}
+
 RandomCommandOptions read_random_options(const YamlReader& r, const YAML::Node& node,
                                          std::optional<double> duration) {
   if (!node.IsMap()) r.fail(node, "random", "expected a map {seed:, duration:, ...}");
@@ -226,11 +250,37 @@ RandomCommandOptions read_random_options(const YamlReader& r, const YAML::Node& 
   positive("max_yaw_rate", o.max_yaw_rate, true);
   positive("min_segment", o.min_segment, false);
   positive("max_segment", o.max_segment, false);
+  // the bounds of random_scenario, each named by its key (or the map when left at its default)
+  const auto at = [&](const char* key) { return node[key] ? node[key] : node; };
+  if (o.duration > kMaxScenarioDuration) {
+    r.fail(node["duration"] ? node["duration"] : node, "random.duration",
+           "must be at most 86400 s (a day)");
+  }
+  for (const char* key : {"max_speed", "max_yaw_rate"}) {
+    const double value = std::string(key) == "max_speed" ? o.max_speed : o.max_yaw_rate;
+    if (value > kMaxRandomCommand) r.fail(at(key), std::string("random.") + key, "must be <= 1000");
+  }
   if (o.max_segment < o.min_segment) {
-    const YAML::Node at = node["max_segment"] ? node["max_segment"] : node;
-    r.fail(at, "random.max_segment", "must be >= random.min_segment");
+    r.fail(at("max_segment"), "random.max_segment", "must be >= random.min_segment");
+  }
+  if (o.duration / o.min_segment > kMaxRandomSegments) {
+    r.fail(at("min_segment"), "random.min_segment",
+           "too short for the duration (at most 1e6 segments: min_segment >= duration / 1e6)");
   }
   return o;
+}
+
+}  // namespace
+
+namespace {
+
+// x between a and b at the fraction f in [0, 1]. The difference form a + f (b - a) is the one
+// of every run so far; where b - a overflows (rows of 1e308 and -1e308) the weighted form
+// a (1 - f) + b f, whose terms are each at most the larger of |a| and |b|, stays finite.
+double interpolate(double a, double b, double f) {
+  const double span = b - a;
+  if (std::isfinite(span)) return a + f * span;
+  return a * (1 - f) + b * f;
 }
 
 }  // namespace
@@ -245,9 +295,9 @@ Twist command_at(const Scenario& s, double t) {
   if (after == table.end()) return {table.back().v, table.back().w};
   const CommandBreakpoint& a = *(after - 1);
   const CommandBreakpoint& b = *after;
-  // a.t <= t < b.t, so the span is positive
-  const double f = (t - a.t) / (b.t - a.t);
-  return {a.v + f * (b.v - a.v), a.w + f * (b.w - a.w)};
+  // a.t <= t < b.t, so the span is positive and f lies in [0, 1)
+  const double f = std::clamp((t - a.t) / (b.t - a.t), 0.0, 1.0);
+  return {interpolate(a.v, b.v, f), interpolate(a.w, b.w, f)};
 }
 
 Scenario parse_command_table(std::istream& in, const std::string& file_name) {
@@ -255,6 +305,7 @@ Scenario parse_command_table(std::istream& in, const std::string& file_name) {
   s.name = file_stem(file_name);
   std::string line;
   int line_number = 0;
+  int last_row_line = 0;
   bool have_header = false;
   while (std::getline(in, line)) {
     ++line_number;
@@ -263,9 +314,10 @@ Scenario parse_command_table(std::istream& in, const std::string& file_name) {
     const auto fields = split_fields(content);
     // the header comes first: exactly t,v,w
     if (!have_header) {
+      // the line itself is not repeated: the file may be anything but a command table
       if (fields.size() != 3 || fields[0] != "t" || fields[1] != "v" || fields[2] != "w") {
         throw InputError(file_name, line_number, "header",
-                         "expected 't,v,w', found '" + std::string(content) + "'");
+                         "not a command table: expected the header 't,v,w' as its first line");
       }
       have_header = true;
       continue;
@@ -283,6 +335,7 @@ Scenario parse_command_table(std::istream& in, const std::string& file_name) {
       values[c] = n.value;
     }
     s.table.push_back({values[0], values[1], values[2]});
+    last_row_line = line_number;
     if (const std::string error = row_time_error(s.table, s.table.size() - 1); !error.empty()) {
       throw InputError(file_name, line_number, "t", error);
     }
@@ -294,6 +347,8 @@ Scenario parse_command_table(std::istream& in, const std::string& file_name) {
   if (s.table.empty()) throw InputError(file_name, line_number, "t", "no command rows");
   // the run lasts until the last row's time
   s.duration = s.table.back().t;
+  s.file = file_name;
+  s.duration_source = {file_name, last_row_line, "t"};
   if (s.duration <= 0) {
     throw InputError(file_name, line_number, "t",
                      "the last row's time is the run's duration and must be > 0");
@@ -301,14 +356,9 @@ Scenario parse_command_table(std::istream& in, const std::string& file_name) {
   return s;
 }
 
-Scenario parse_scenario_yaml(const std::string& text, const std::string& file_name) {
-  const YamlReader r(file_name);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(file_name, e.mark.line + 1, "yaml", e.msg);
-  }
+namespace {
+
+Scenario read_scenario(const YamlReader& r, const YAML::Node& root, const std::string& file_name) {
   if (!root.IsMap())
     throw InputError(file_name, root ? line_of(root) : 1, "yaml", "expected a map");
   constexpr std::array<const char*, 7> known = {"name", "duration", "commands", "table",
@@ -317,6 +367,7 @@ Scenario parse_scenario_yaml(const std::string& text, const std::string& file_na
 
   Scenario s;
   s.name = file_stem(file_name);
+  s.file = file_name;
 
   // the run lasts `duration`, or until the last breakpoint
   const YAML::Node duration = root["duration"];
@@ -324,11 +375,15 @@ Scenario parse_scenario_yaml(const std::string& text, const std::string& file_na
   if (duration) {
     given_duration = r.number(duration, "duration");
     if (*given_duration <= 0) r.fail(duration, "duration", "must be > 0");
+    if (*given_duration > kMaxScenarioDuration) {
+      r.fail(duration, "duration", "must be at most 86400 s (a day)");
+    }
   }
 
   // the table: exactly one of commands, table, random
   constexpr std::array<const char*, 3> sources = {"commands", "table", "random"};
   const char* source = nullptr;
+  SourceLine table_duration_source;
   for (const char* key : sources) {
     if (!root[key]) continue;
     if (source) {
@@ -347,7 +402,9 @@ Scenario parse_scenario_yaml(const std::string& text, const std::string& file_na
     const auto path = std::filesystem::path(file_name).parent_path() / r.string(table, "table");
     std::ifstream in(path);
     if (!in) r.fail(table, "table", "cannot open '" + path.string() + "'");
-    s.table = parse_command_table(in, path.string()).table;
+    Scenario csv = parse_command_table(in, path.string());
+    s.table = std::move(csv.table);
+    table_duration_source = csv.duration_source;
   } else {
     // a generated table carries its seed in its name unless the file names it
     const Scenario generated =
@@ -358,14 +415,47 @@ Scenario parse_scenario_yaml(const std::string& text, const std::string& file_na
 
   // name, gait and robot are plain strings; the robot path is kept as written
   if (root["name"]) s.name = r.string(root["name"], "name");
-  if (root["gait"]) s.gait = r.string(root["gait"], "gait");
-  if (root["robot"]) s.robot_file = r.string(root["robot"], "robot");
+  if (root["gait"]) {
+    s.gait = r.string(root["gait"], "gait");
+    s.gait_source = {file_name, line_of(root["gait"]), "gait"};
+  }
+  if (root["robot"]) {
+    s.robot_file = r.string(root["robot"], "robot");
+    s.robot_source = {file_name, line_of(root["robot"]), "robot"};
+  }
 
   s.duration = given_duration.value_or(s.table.back().t);
+  if (duration) {
+    s.duration_source = {file_name, line_of(duration), "duration"};
+  } else if (source == sources[0]) {
+    const YAML::Node last = root["commands"][root["commands"].size() - 1];
+    s.duration_source = {file_name, line_of(last),
+                         "commands[" + std::to_string(s.table.size() - 1) + "].t"};
+  } else if (source == sources[1]) {
+    s.duration_source = table_duration_source;
+  } else {
+    const YAML::Node random = root["random"];
+    s.duration_source = {file_name, line_of(random["duration"] ? random["duration"] : random),
+                         "random.duration"};
+  }
+
   if (s.duration <= 0) {
     r.fail(root, "duration", "the last breakpoint's time must be > 0 (or give 'duration')");
   }
   return s;
+}
+
+}  // namespace
+
+Scenario parse_scenario_yaml(const std::string& text, const std::string& file_name) {
+  const YamlReader r(file_name);
+  const YAML::Node root = load_one_document(text, file_name);
+  try {
+    return read_scenario(r, root, file_name);
+  } catch (const YAML::Exception& e) {
+    // a shape of YAML the reader does not expect: the line, in our words
+    throw InputError(file_name, e.mark.line + 1, "yaml", "cannot be read as a scenario");
+  }
 }
 
 Scenario load_scenario(const std::string& path) {
@@ -380,6 +470,26 @@ Scenario load_scenario(const std::string& path) {
     return parse_scenario_yaml(text.str(), path);
   }
   return parse_command_table(in, path);
+}
+
+long run_cycles(const Scenario& s, double cycle_time) {
+  const double cycles = std::floor(s.duration / cycle_time + 1e-9);
+  if (!(cycles <= static_cast<double>(kMaxRunCycles))) {
+    std::ostringstream msg;
+    msg << "a run of " << s.duration << " s at a cycle time of " << cycle_time << " s has "
+        << cycles << " cycles, more than the " << kMaxRunCycles << " one run may have";
+    const SourceLine& at = s.duration_source;
+    throw InputError(at.file.empty() ? s.file : at.file, at.line,
+                     at.field.empty() ? "duration" : at.field, msg.str());
+  }
+  return std::max(0L, std::lround(cycles));
+}
+
+std::string scenario_robot_path(const Scenario& s) {
+  if (!s.robot_file) return {};
+  const std::filesystem::path robot(*s.robot_file);
+  if (robot.is_absolute() || s.file.empty()) return robot.string();
+  return (std::filesystem::path(s.file).parent_path() / robot).string();
 }
 
 void write_command_table(std::ostream& out, const Scenario& s) {

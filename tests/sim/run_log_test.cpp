@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -349,6 +350,43 @@ TEST(RunLogReader, MalformedLogsNameLineAndColumn) {
   expect_error(dir.write("f.csv", with_field("HR_tm", 2, "")), 2, "HR_tm");
   // an extra column must be numeric too
   expect_error(dir.write("g.csv", with_field("contact_force", 4, "x")), 4, "contact_force");
+}
+
+TEST(RunLogReader, TimesFiniteAndIncreasingTheTwistFinite) {
+  // issue 11: compare gave K_s = 0 for a log whose times were NaN
+  TempDir dir;
+  expect_error(dir.write("a.csv", with_field("t", 3, "nan")), 3, "t");
+  expect_error(dir.write("b.csv", with_field("t", 2, "inf")), 2, "t");
+  // row 2 at t = 0.06 after row 1's 0.06: not after it
+  expect_error(dir.write("c.csv", with_field("t", 2, "0.06")), 3, "t");
+  expect_error(dir.write("d.csv", with_field("t", 4, "0.01")), 4, "t");
+  expect_error(dir.write("e.csv", with_field("v", 3, "nan")), 3, "v");
+  expect_error(dir.write("f.csv", with_field("w", 2, "-inf")), 2, "w");
+}
+
+TEST(RunLogReader, ThePlannersColumnsComeAllOrNone) {
+  // issue 11: a log missing FL_q2 but keeping FL_q1 and scale gave std::map::at's text
+  TempDir dir;
+  std::vector<std::string> lines = split(written(sample_log()), '\n');
+  const std::vector<std::string> header = split(lines[0], ',');
+  const auto drop = std::find(header.begin(), header.end(), "FL_q2") - header.begin();
+  for (std::string& line : lines) {
+    if (line.empty()) continue;
+    std::vector<std::string> f = split(line, ',');
+    f.erase(f.begin() + drop);
+    line = join(f, ',');
+  }
+  const std::string path = dir.write("a.csv", join(lines, '\n'));
+  expect_error(path, 1, "header");
+  try {
+    read_log_csv(path);
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'FL_q2' is missing"), std::string::npos) << e.what();
+  }
+  // a column given twice
+  std::string twice = written(sample_log());
+  twice.replace(twice.find("note"), 4, "contact_force");
+  expect_error(dir.write("b.csv", twice), 1, "header");
 }
 
 TEST(RunLogReader, RowWithTheWrongNumberOfFields) {

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -116,6 +117,26 @@ TEST(CommandAt, OneRowHoldsEverywhere) {
   for (double t : {-1.0, 0.0, 3.0, 10.0}) EXPECT_EQ(command_at(s, t), (Twist{0.25, -0.5}));
 }
 
+TEST(CommandAt, RowsAtTheEndsOfTheDoublesInterpolateFinitely) {
+  // issue 9: rows 0,1e308,-1e308 and 2,-1e308,1e308: b - a overflows to -inf, a + f (b - a)
+  // was infinite and every cycle was rejected. Halfway the command is 0; a quarter of the way
+  // it is 1e308 * 0.75 - 1e308 * 0.25 = 5e307.
+  const Scenario s = table_of({{0, 1e308, -1e308}, {2, -1e308, 1e308}});
+  EXPECT_EQ(command_at(s, 1), (Twist{0, 0}));
+  const Twist quarter = command_at(s, 0.5);
+  EXPECT_DOUBLE_EQ(quarter.v, 5e307);
+  EXPECT_DOUBLE_EQ(quarter.w, -5e307);
+  for (double t = 0; t <= 2; t += 0.03) {
+    const Twist c = command_at(s, t);
+    EXPECT_TRUE(std::isfinite(c.v) && std::isfinite(c.w)) << "t = " << t;
+    EXPECT_LE(std::abs(c.v), 1e308) << "t = " << t;
+  }
+  // the largest doubles of opposite signs
+  const double big = std::numeric_limits<double>::max();
+  const Scenario extreme = table_of({{0, big, -big}, {1, -big, big}});
+  EXPECT_TRUE(std::isfinite(command_at(extreme, 0.3).v));
+}
+
 TEST(CommandAt, EmptyTableIsRest) {
   EXPECT_EQ(command_at(Scenario{}, 1), (Twist{0, 0}));
 }
@@ -169,10 +190,10 @@ TEST(ParseCommandTable, ErrorsNameFileLineAndField) {
   const BadInput cases[] = {
       {"", 1, "header", "missing header"},
       {"# only a comment\n", 1, "header", "missing header"},
-      {"t,v\n0,0\n", 1, "header", "expected 't,v,w'"},
-      {"# c\n\nt,v,x\n0,0,0\n", 3, "header", "expected 't,v,w'"},
-      {"v,t,w\n", 1, "header", "found 'v,t,w'"},
-      {"0,0.5,0\n", 1, "header", "expected 't,v,w'"},
+      {"t,v\n0,0\n", 1, "header", "not a command table: expected the header 't,v,w'"},
+      {"# c\n\nt,v,x\n0,0,0\n", 3, "header", "expected the header 't,v,w'"},
+      {"v,t,w\n", 1, "header", "not a command table"},
+      {"0,0.5,0\n", 1, "header", "expected the header 't,v,w'"},
       {"t,v,w\n", 1, "t", "no command rows"},
       {"t,v,w\n# c\n", 2, "t", "no command rows"},
       {"t,v,w\n0,0.5,0\n1,abc,0\n", 3, "v", "not a number 'abc'"},
@@ -190,6 +211,9 @@ TEST(ParseCommandTable, ErrorsNameFileLineAndField) {
       {"t,v,w\n-1,0,0\n1,0,0\n", 2, "t", "negative time"},
       {"t,v,w\n1,0,0\n\n# back in time\n0.5,0,0\n", 5, "t", "before the previous row"},
       {"t,v,w\n0,0.5,0\n", 2, "t", "must be > 0"},
+      // issue 11: a row at 1e7 s asked for 3e8 cycles; a day is the longest run
+      {"t,v,w\n0,0.5,0\n1e7,0,0\n", 3, "t", "beyond the longest run, 86400 s"},
+      {"t,v,w\n0,0.5,0\n86400.001,0,0\n", 3, "t", "beyond the longest run"},
   };
   for (const BadInput& c : cases) {
     expect_input_error([&] { parse_csv(c.text, "dir/bad.csv"); }, "dir/bad.csv", c);
@@ -218,12 +242,12 @@ TEST(WriteCommandTable, ParseOfWriteReproducesTheTable) {
                                {0, 2.0 / 3.0, std::nextafter(0.1, 1.0)},
                                {1e-300, -12345.678901234567, 5e-324},
                                {0.1 + 0.2, 1.7976931348623157e308, -2.2250738585072014e-308},
-                               {2.5e10, 0, 0}});
+                               {86400, 0, 0}});
   std::ostringstream out;
   write_command_table(out, s);
   const Scenario back = parse_csv(out.str(), "back.csv");
   expect_same_table(back, s);
-  EXPECT_EQ(back.duration, 2.5e10);
+  EXPECT_EQ(back.duration, 86400);
 }
 
 // ---- YAML scenario
@@ -323,6 +347,26 @@ TEST(ParseScenarioYaml, ErrorsNameFileLineAndField) {
        "must be >= random.min_segment"},
       {"random: 5\n", 1, "random", "expected a map"},
       {"- 1\n- 2\n", 1, "yaml", "expected a map"},
+      // issue 11: keys of any node type, a second document, the bounds of a run
+      {"{a: 1}: 2\ncommands: [[0, 1, 0], [1, 1, 0]]\n", 1, "scenario",
+       "a key must be a plain name"},
+      {"commands: [[0, 1, 0], [1, 1, 0]]\n[x]: 1\n", 2, "scenario", "a key must be a plain name"},
+      {"random:\n  ? [seed]\n  : 1\n", 2, "random", "a key must be a plain name"},
+      {"commands: [[0, 1, 0], [1, 1, 0]]\n---\ncommands: [[0, 2, 0], [1, 2, 0]]\n", 3, "yaml",
+       "a second YAML document"},
+      {"duration: 1e9\ncommands: [[0, 1, 0]]\n", 1, "duration", "at most 86400 s"},
+      {"commands:\n  - [0, 1, 0]\n  - [1e7, 1, 0]\n", 3, "commands[1].t", "beyond the longest run"},
+      {"random: {duration: 1e6}\n", 1, "random.duration", "at most 86400 s"},
+      {"duration: 1e6\nrandom: {seed: 2}\n", 1, "duration", "at most 86400 s"},
+      {"random:\n  duration: 10\n  min_segment: 1e-9\n  max_segment: 1\n", 3, "random.min_segment",
+       "too short for the duration"},
+      {"random:\n  max_speed: 1e308\n", 2, "random.max_speed", "must be <= 1000"},
+      {"random:\n  seed: 4\n  max_yaw_rate: 1001\n", 3, "random.max_yaw_rate", "must be <= 1000"},
+      // a raw byte 0xFF (the YAML escape \xff in quotes would be the valid character U+00FF)
+      {"name: a\xff"
+       "b\ncommands: [[0, 1, 0], [1, 1, 0]]\n",
+       1, "name", "not valid UTF-8"},
+      {"name: \"two\\nlines\"\ncommands: [[0, 1, 0], [1, 1, 0]]\n", 1, "name", "control character"},
       {"commands: [[0, 1, 0]\nname: x\n", 2, "yaml", ""},
   };
   for (const BadInput& c : cases) {
@@ -347,6 +391,57 @@ TEST(ParseScenarioYaml, TableErrorsNameTheTableFile) {
   expect_input_error([&] { load_scenario(yaml); }, csv, {"", 3, "w", "not a number 'oops'"});
   const std::string missing = dir.write("m.yaml", "# header\n\ntable: nowhere.csv\n");
   expect_input_error([&] { load_scenario(missing); }, missing, {"", 3, "table", "cannot open"});
+}
+
+// ---- where values were written, the length of a run, the scenario's robot file
+
+TEST(ScenarioSources, DurationComesFromTheKeyTheLastRowOrTheTable) {
+  const Scenario given =
+      parse_scenario_yaml("name: a\nduration: 30\ncommands: [[0, 1, 0]]\n", "d/a.yaml");
+  EXPECT_EQ(given.duration_source.line, 2);
+  EXPECT_EQ(given.duration_source.field, "duration");
+  const Scenario rows =
+      parse_scenario_yaml("commands:\n  - [0, 1, 0]\n\n  - [5, 1, 0]\n", "d/b.yaml");
+  EXPECT_EQ(rows.duration_source.line, 4);
+  EXPECT_EQ(rows.duration_source.field, "commands[1].t");
+  const Scenario csv = parse_csv("t,v,w\n0,1,0\n# c\n7,1,0\n", "d/c.csv");
+  EXPECT_EQ(csv.duration_source.file, "d/c.csv");
+  EXPECT_EQ(csv.duration_source.line, 4);
+  EXPECT_EQ(csv.duration_source.field, "t");
+}
+
+TEST(RunCycles, CountsTheCyclesAndRefusesTooManyNamingTheDuration) {
+  const Scenario s =
+      parse_scenario_yaml("name: a\nduration: 30\ncommands: [[0, 1, 0]]\n", "d/a.yaml");
+  EXPECT_EQ(run_cycles(s, 0.03), 1000);
+  // 30 s at 1e-4 s is 300000 cycles, within the bound of 1e6; at 1e-5 s 3e6 are too many
+  EXPECT_EQ(run_cycles(s, 1e-4), 300000);
+  try {
+    run_cycles(s, 1e-5);
+    FAIL() << "accepted 3e6 cycles";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "d/a.yaml");
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_EQ(e.field(), "duration");
+  }
+  // a day at 30 ms is 2.88e6 cycles
+  const Scenario day = parse_csv("t,v,w\n0,1,0\n86400,1,0\n", "d/day.csv");
+  EXPECT_THROW(run_cycles(day, 0.03), InputError);
+}
+
+TEST(ScenarioRobotPath, IsRelativeToTheScenarioFile) {
+  const Scenario s = parse_scenario_yaml(
+      "robot: ../robots/mine.yaml\ngait: pace\ncommands: [[0, 1, 0], [1, 1, 0]]\n",
+      "dir/scen/a.yaml");
+  EXPECT_EQ(scenario_robot_path(s), "dir/scen/../robots/mine.yaml");
+  EXPECT_EQ(s.robot_source.line, 1);
+  EXPECT_EQ(s.gait_source.line, 2);
+  EXPECT_EQ(*s.gait, "pace");
+  const Scenario absolute =
+      parse_scenario_yaml("robot: /r/x.yaml\ncommands: [[0, 1, 0], [1, 1, 0]]\n", "d/a.yaml");
+  EXPECT_EQ(scenario_robot_path(absolute), "/r/x.yaml");
+  const Scenario none = parse_scenario_yaml("commands: [[0, 1, 0], [1, 1, 0]]\n", "d/a.yaml");
+  EXPECT_EQ(scenario_robot_path(none), "");
 }
 
 // ---- load_scenario

@@ -17,13 +17,38 @@ struct CommandBreakpoint {
   double w = 0;  // [rad/s]
 };
 
+// The longest run a scenario may ask for [s] (a day): a duration, a row's time or a random
+// table beyond it is an input error, not an allocation that fails.
+inline constexpr double kMaxScenarioDuration = 86400;
+// The most planner cycles one run may have (about 8 h at 30 ms); the log of a run is kept in
+// memory, a few hundred bytes per cycle.
+inline constexpr long kMaxRunCycles = 1'000'000;
+
+// Where a value of a scenario was written, for errors found after reading (line 0: unknown).
+struct SourceLine {
+  std::string file;
+  int line = 0;
+  std::string field;
+};
+
 struct Scenario {
   std::string name;
   double duration = 0;                    // [s]; the run lasts this long
   std::vector<CommandBreakpoint> table;   // times non-decreasing; linear between rows
   std::optional<std::string> gait;        // optional default gait of the scenario
   std::optional<std::string> robot_file;  // optional robot file (relative to the scenario)
+  std::string file;                       // the file it was read from (empty: made in code)
+  SourceLine duration_source;             // where the duration comes from
+  SourceLine gait_source, robot_source;   // where gait and robot_file were written
 };
+
+// The number of planner cycles of a run of the scenario at this cycle time; throws InputError
+// naming where the duration was written when it exceeds kMaxRunCycles.
+long run_cycles(const Scenario& s, double cycle_time);
+
+// The robot file of a scenario resolved against the scenario file's folder (absolute paths as
+// they are); empty when the scenario names none.
+std::string scenario_robot_path(const Scenario& s);
 
 // The command at time t: linear between rows, a step where two rows share t (the later row
 // holds from t on), the first row before it, the last row after it.
@@ -48,6 +73,10 @@ struct RandomCommandOptions {
   double min_segment = 0.5;   // shortest hold or ramp [s]
   double max_segment = 6.0;   // longest [s]
 };
+// Bounds of the options: |v| and |w| drawn up to at most 1000 (m/s, rad/s); the duration at
+// most kMaxScenarioDuration; at most this many segments (duration / min_segment).
+inline constexpr double kMaxRandomCommand = 1000;
+inline constexpr double kMaxRandomSegments = 1e6;
 Scenario random_scenario(const RandomCommandOptions& options);
 
 }  // namespace pedgait
