@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "flag_checks.hpp"
 #include "pedgait/robot_yaml.hpp"
 #include "pedgait/sim/metrics.hpp"
 #include "registry.hpp"
@@ -37,6 +38,22 @@ const Registration kinematic_reg(
        const ProgressFn& progress) { return run_kinematic(planner, s, gait, progress); },
     true);
 
+// compare_runs integrates the windows of eqs. (23), (24), 0-33 s: a log must cover them
+void check_comparable(const RunLog& log, const std::string& path) {
+  constexpr double kWindowsEnd = 33;
+  if (log.rows.size() < 2) {
+    throw InputError(path, 1, "t",
+                     "has " + std::to_string(log.rows.size()) +
+                         " rows: compare needs a run that covers 0-33 s (eqs. 23, 24)");
+  }
+  if (log.rows.back().t < kWindowsEnd) {
+    // the writer puts the header on line 1 and one row per line after it
+    throw InputError(path, static_cast<int>(log.rows.size()) + 1, "t",
+                     "the run ends at " + format_number(log.rows.back().t) +
+                         " s, before 33 s, the end of the windows of eqs. (23), (24)");
+  }
+}
+
 std::string joined(const std::vector<std::string>& names) {
   std::string s;
   for (const auto& n : names) s += (s.empty() ? "" : "|") + n;
@@ -47,19 +64,27 @@ std::string joined(const std::vector<std::string>& names) {
 void add_run(CLI::App& app) {
   auto rq = std::make_shared<RunRequest>();
   auto* sub = app.add_subcommand("run", "simulate one gait on one scenario");
-  sub->add_option("--gait", rq->gait, "gait: " + joined(gait_names()))->required();
+  sub->add_option("--gait", rq->gait,
+                  "gait: " + joined(gait_names()) + " (default: the scenario's 'gait:')");
   sub->add_option("--scenario", rq->scenario, "YAML scenario or CSV command table")->required();
-  sub->add_option("--robot", rq->robot, "YAML robot file (default: built-in Chariot III)");
+  sub->add_option("--robot", rq->robot,
+                  "YAML robot file (default: the scenario's 'robot:', else the built-in Chariot "
+                  "III)");
   sub->add_option("--sim", rq->simulator, "simulator: " + joined(simulator_names()))
       ->capture_default_str();
   sub->add_option("--out", rq->out, "output folder")->required();
   sub->add_option("--terrain", rq->options.terrain, "flat|rough (physics simulation)")
+      ->check(CLI::IsMember({"flat", "rough"}))
       ->capture_default_str();
-  sub->add_option("--seed", rq->options.seed, "terrain seed")->capture_default_str();
+  sub->add_option("--seed", rq->options.seed, "terrain seed")
+      ->check(unsigned_decimal())
+      ->capture_default_str();
   sub->add_option("--bump", rq->options.bump_height, "rough terrain bump height [m]")
+      ->check(finite_range(0.0, 1.0, "m"))
       ->capture_default_str();
   sub->add_option("--touchdown-depth", rq->options.touchdown_depth,
                   "margin depth d below the ground for touchdown from contact [m]")
+      ->check(finite_range(0.0, 0.5, "m"))
       ->capture_default_str();
   sub->add_option("--solver-iterations", rq->options.solver_iterations,
                   "physics solver iterations per step: fewer run faster, feet slip more "
@@ -71,17 +96,19 @@ void add_run(CLI::App& app) {
              "--max-acceleration", rq->options.max_acceleration,
              "bound on the planner's speed change [m/s^2]; 0: none of its own (default: 0 with "
              "--sim kinematic, the paper's planner; 1 with --sim ode, docs/physics.md)")
-          ->check(CLI::Range(0.0, 100.0));
+          ->check(finite_range(0.0, 100.0, "m/s^2"));
   auto* yaw_accel =
       sub->add_option("--max-yaw-acceleration", rq->options.max_yaw_acceleration,
                       "bound on the planner's yaw-rate change [rad/s^2]; 0: none (default: 0 "
                       "kinematic, 2 ode)")
-          ->check(CLI::Range(0.0, 100.0));
+          ->check(finite_range(0.0, 100.0, "rad/s^2"));
   sub->add_flag(
       "--no-figures", [rq](std::int64_t) { rq->figures = false; }, "skip the figures");
   sub->callback([rq, accel, yaw_accel] {
-    const bool pedm = gait_by_name(rq->gait).has_value();  // the PEDM gaits of the core
-    if (!pedm && (accel->count() > 0 || yaw_accel->count() > 0)) {
+    // the PEDM gaits of the core; a gait named by the scenario is checked by execute_run
+    rq->acceleration_bounds_given = accel->count() > 0 || yaw_accel->count() > 0;
+    const bool pedm = rq->gait.empty() || gait_by_name(rq->gait).has_value();
+    if (!pedm && rq->acceleration_bounds_given) {
       throw CLI::ValidationError(
           "--max-acceleration, --max-yaw-acceleration",
           "apply to the PEDM gaits (creep, trot, pace) only, not to '" + rq->gait + "'");
@@ -106,8 +133,12 @@ void add_compare(CLI::App& app) {
   sub->add_flag("--json", *json, "print JSON");
   sub->callback([dirs, json] {
     try {
-      const RunLog a = read_log_csv((std::filesystem::path((*dirs)[0]) / "log.csv").string());
-      const RunLog b = read_log_csv((std::filesystem::path((*dirs)[1]) / "log.csv").string());
+      const std::string path_a = (std::filesystem::path((*dirs)[0]) / "log.csv").string();
+      const std::string path_b = (std::filesystem::path((*dirs)[1]) / "log.csv").string();
+      const RunLog a = read_log_csv(path_a);
+      const RunLog b = read_log_csv(path_b);
+      check_comparable(a, path_a);
+      check_comparable(b, path_b);
       const Comparison c = compare_runs(a, b);
       if (*json) {
         nlohmann::json j = {{"a", (*dirs)[0]},
@@ -116,7 +147,7 @@ void add_compare(CLI::App& app) {
                             {"K_r", c.k_r},
                             {"mean_speed_ratio", c.mean_speed_ratio},
                             {"mean_yaw_rate_ratio", c.mean_yaw_ratio}};
-        std::cout << j.dump(2) << '\n';
+        std::cout << dump_json(j) << '\n';
       } else {
         std::printf("A = %s, B = %s\n", (*dirs)[0].c_str(), (*dirs)[1].c_str());
         std::printf("  K_s (eq. 23, straight speed 0-10 s, 15-33 s)        %.3f\n", c.k_s);

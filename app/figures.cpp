@@ -4,6 +4,9 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <ostream>
+
+#include "output_files.hpp"
 
 namespace pedgait::cli {
 
@@ -34,8 +37,7 @@ std::vector<std::array<double, kLegCount>> normalized_positions(const RunLog& lo
 
 namespace {
 
-void write_data(const RunLog& log, const fs::path& file) {
-  std::ofstream f(file);
+void write_data(const RunLog& log, std::ostream& f) {
   f << "# t cmd_v v cmd_w w x y four_support";
   for (const char* leg : kLegNames)
     f << ' ' << leg << "_support " << leg << "_lnorm " << leg << "_crt";
@@ -140,29 +142,62 @@ std::string script(const RunLog& log, double dt) {
 
 }  // namespace
 
-bool write_figures(const RunLog& log, const fs::path& dir, std::string& message) {
+FiguresResult write_figures(const RunLog& log, const fs::path& dir, std::string& message) {
   const fs::path fig = dir / "figures";
-  fs::create_directories(fig);
+  const fs::path staged = temporary_path(fig);
+  std::error_code ec;
+  fs::remove_all(staged, ec);
+  fs::create_directories(staged, ec);
+  const auto failed = [&](const std::string& what) {
+    fs::remove_all(staged, ec);
+    message = what;
+    return FiguresResult::kFailed;
+  };
+  if (ec) return failed(fig.string() + ": cannot be written (" + ec.message() + ")");
   const double dt = log.rows.size() >= 2 ? log.rows[1].t - log.rows[0].t : log.robot.cycle_time;
-  write_data(log, fig / "data.txt");
-  {
-    std::ofstream f(fig / "plot.gp");
-    f << script(log, dt);
+  try {
+    write_file_atomically(staged / "data.txt", [&](std::ostream& f) { write_data(log, f); });
+    write_file_atomically(staged / "plot.gp", [&](std::ostream& f) { f << script(log, dt); });
+  } catch (const std::runtime_error& e) {
+    return failed(e.what());
   }
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    try {
+      replace_dir(staged, fig);
+    } catch (const std::runtime_error& e) {
+      return failed(e.what());
+    }
     message =
         "gnuplot not found (apt-get install gnuplot-nox): figures skipped, data and script in " +
         fig.string();
-    return false;
+    return FiguresResult::kNoGnuplot;
   }
-  const std::string cmd = "cd '" + fig.string() + "' && gnuplot plot.gp 2> gnuplot.err";
+  // the folder in single quotes for the shell, a quote in it as '\''
+  std::string quoted;
+  for (const char ch : staged.string())
+    quoted += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  const std::string cmd = "cd '" + quoted + "' && gnuplot plot.gp 2> gnuplot.err";
   if (std::system(cmd.c_str()) != 0) {
-    message = "gnuplot failed, see " + (fig / "gnuplot.err").string();
-    return false;
+    return failed(fig.string() + ": gnuplot failed: figures not written");
   }
-  fs::remove(fig / "gnuplot.err");
+  // gnuplot does not always fail on a full disk: every figure must be there and not empty
+  for (const char* name : {"velocity", "support", "foot", "path", "overview"}) {
+    for (const char* ext : {".png", ".svg"}) {
+      const fs::path file = staged / (std::string(name) + ext);
+      if (!fs::is_regular_file(file, ec) || fs::file_size(file, ec) == 0 || ec) {
+        return failed((fig / file.filename()).string() +
+                      ": not written by gnuplot (a full disk?): figures not written");
+      }
+    }
+  }
+  fs::remove(staged / "gnuplot.err", ec);
+  try {
+    replace_dir(staged, fig);
+  } catch (const std::runtime_error& e) {
+    return failed(e.what());
+  }
   message = "figures in " + fig.string();
-  return true;
+  return FiguresResult::kWritten;
 }
 
 bool write_window_figure(const fs::path& run_dir, double t0, double t1, const fs::path& png,

@@ -8,9 +8,14 @@
 
 namespace pedgait::cli {
 
+enum class FiguresResult { kWritten, kNoGnuplot, kFailed };
+
 // Writes DIR/figures/{velocity,support,foot,path,overview}.{png,svg} and the data and script
-// that drew them. Returns false with a message when gnuplot is missing or fails.
-bool write_figures(const RunLog& log, const std::filesystem::path& dir, std::string& message);
+// that drew them, all in a folder next to DIR/figures that replaces it once complete. kNoGnuplot
+// when gnuplot is missing (DIR/figures then holds the data and the script), kFailed when a
+// write or gnuplot fails (DIR/figures is left as it was); the message says which.
+FiguresResult write_figures(const RunLog& log, const std::filesystem::path& dir,
+                            std::string& message);
 
 // A close-up of a run's figure data (written by write_figures) over [t0, t1]: command and limited
 // twist above, normalized foot positions with C_rt below (like Fig. 14 of the paper).

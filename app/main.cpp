@@ -1,12 +1,23 @@
 // pedgait: plan, simulate and compare gaits of leg-wheel robots (interfaces.md).
 #include <CLI/CLI.hpp>
+#include <exception>
 
 #include "registry.hpp"
+#include "run_support.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"pedgait: predictive event-driven gait planning for leg-wheel robots"};
   app.require_subcommand(1);
-  pedgait::cli::add_all_commands(app);
-  CLI11_PARSE(app, argc, argv);
+  // a command-line error on one line, naming the flag, like every other error of the tool
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "pedgait: " + std::string(e.what()) + " (see --help)\n";
+  });
+  try {
+    pedgait::cli::add_all_commands(app);
+    CLI11_PARSE(app, argc, argv);
+  } catch (const std::exception& e) {
+    // the commands report their own errors; this is the last resort for anything else
+    return pedgait::cli::report_error(e);
+  }
   return 0;
 }

@@ -5,8 +5,11 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <new>
+#include <system_error>
 
 #include "figures.hpp"
+#include "output_files.hpp"
 #include "pedgait/robot_yaml.hpp"
 #include "pedgait/sim/scenario.hpp"
 #if __has_include("viewer.hpp")
@@ -27,8 +30,33 @@ Robot load_robot_or_default(const std::string& path) {
 }
 
 int report_error(const std::exception& e) {
-  std::cerr << "pedgait: " << e.what() << '\n';
+  // the project's own messages (InputError and ConfigError are runtime errors) as they are;
+  // a library's exception text never reaches the user: a message of our own instead
+  std::string message;
+  if (const auto* fs_error = dynamic_cast<const fs::filesystem_error*>(&e)) {
+    message =
+        fs_error->path1().string() + ": cannot be accessed (" + fs_error->code().message() + ")";
+  } else if (dynamic_cast<const std::bad_alloc*>(&e) != nullptr) {
+    message = "out of memory";
+  } else if (dynamic_cast<const std::runtime_error*>(&e) != nullptr &&
+             dynamic_cast<const std::system_error*>(&e) == nullptr) {
+    message = e.what();
+  } else {
+    message = "internal error (a bug: please report it with the command line that gave it)";
+  }
+  std::cerr << "pedgait: " << message << '\n';
   return 2;
+}
+
+int count_rejected_cycles(const RunLog& log) {
+  int n = 0;
+  for (const CycleRecord& r : log.rows) n += r.out.result != Result::kOk ? 1 : 0;
+  return n;
+}
+
+std::string dump_json(const nlohmann::json& j) {
+  // a byte that is not UTF-8 (a file name, say) becomes U+FFFD: the dump cannot fail half-way
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 nlohmann::json robot_json(const Robot& r) {
@@ -107,6 +135,7 @@ nlohmann::json summary_json(const RunLog& log, const RunMetrics& m) {
           {"duration", m.duration},
           {"cycle_time", log.robot.cycle_time},
           {"cycles", log.rows.size()},
+          {"rejected_cycles", count_rejected_cycles(log)},
           {"robot", robot_json(log.robot)},
           {"metrics", metrics_json(m)}};
 }
@@ -159,65 +188,134 @@ void print_summary(const RunOutcome& o, const std::string& notes) {
   for (const StallInterval& s : m.slowdowns) {
     std::printf("  below 10 %% of the command %.2f-%.2f s: %s\n", s.start, s.end, s.reason.c_str());
   }
+  if (const int rejected = count_rejected_cycles(o.log); rejected > 0) {
+    std::printf(
+        "  rejected cycles %d of %zu (a command that is not finite: the robot held still)\n",
+        rejected, o.log.rows.size());
+  }
   std::printf("  wrote %s/{log.csv,summary.json}%s\n", o.dir.string().c_str(), notes.c_str());
 }
 
 }  // namespace
 
-RunOutcome execute_run(const RunRequest& rq) {
-  // names first, then files
-  const auto known = [](const std::vector<std::string>& names) {
-    std::string s;
-    for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
-    return s;
+std::string known_names(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+namespace {
+
+// the gait of a run: the command line's, else the scenario's; checked against the registry
+std::string resolve_gait(const RunRequest& rq, const Scenario& scenario) {
+  const auto gaits = gait_names();
+  const auto known = [&](const std::string& g) {
+    return std::find(gaits.begin(), gaits.end(), g) != gaits.end();
   };
+  if (!rq.gait.empty()) {
+    if (!known(rq.gait)) {
+      throw std::runtime_error("--gait: unknown gait '" + rq.gait +
+                               "' (known: " + known_names(gaits) + ")");
+    }
+    return rq.gait;
+  }
+  if (!scenario.gait) {
+    throw std::runtime_error("--gait: required (the scenario " + rq.scenario +
+                             " names no gait: give --gait or 'gait:' in the scenario)");
+  }
+  if (!known(*scenario.gait)) {
+    const SourceLine& at = scenario.gait_source;
+    throw InputError(at.file, at.line, "gait",
+                     "unknown gait '" + *scenario.gait + "' (known: " + known_names(gaits) + ")");
+  }
+  return *scenario.gait;
+}
+
+// the robot of a run: --robot, else the scenario's robot file, else Chariot III
+Robot resolve_robot(const RunRequest& rq, const Scenario& scenario) {
+  if (!rq.robot.empty()) return load_robot_yaml(rq.robot);
+  const std::string path = scenario_robot_path(scenario);
+  if (path.empty()) return chariot3();
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) {
+    const SourceLine& at = scenario.robot_source;
+    throw InputError(
+        at.file, at.line, "robot",
+        "cannot open the robot file '" + path + "' (relative to the scenario's folder)");
+  }
+  return load_robot_yaml(path);
+}
+
+}  // namespace
+
+RunOutcome execute_run(const RunRequest& rq) {
+  // names first, then files, then the output folder: all before the run
   const SimulatorFn* sim = find_simulator(rq.simulator);
   if (!sim) {
     throw std::runtime_error("--sim: simulator '" + rq.simulator +
-                             "' is not available (built: " + known(simulator_names()) + ")");
+                             "' is not available (built: " + known_names(simulator_names()) + ")");
   }
-  const auto gaits = gait_names();
-  if (std::find(gaits.begin(), gaits.end(), rq.gait) == gaits.end()) {
-    throw std::runtime_error("--gait: unknown gait '" + rq.gait + "' (known: " + known(gaits) +
-                             ")");
-  }
-  const Robot robot = load_robot_or_default(rq.robot);
   const Scenario scenario = load_scenario(rq.scenario);
-  std::unique_ptr<GaitPlanner> planner = make_gait(rq.gait, robot, rq.options);
+  const std::string gait = resolve_gait(rq, scenario);
+  if (rq.acceleration_bounds_given && !gait_by_name(gait)) {
+    throw std::runtime_error(
+        "--max-acceleration, --max-yaw-acceleration: apply to the PEDM gaits (creep, trot, pace) "
+        "only, not to '" +
+        gait + "'");
+  }
+  const Robot robot = resolve_robot(rq, scenario);
+  run_cycles(scenario, robot.cycle_time);  // a run too long for memory is an input error
+  prepare_output_dir(rq.out, "--out");
+  std::unique_ptr<GaitPlanner> planner = make_gait(gait, robot, rq.options);
 
   RunOutcome o;
   {
-    Progress progress(rq.gait + " " + scenario.name, !rq.quiet);
-    o.log = (*sim)(*planner, scenario, rq.gait, rq.options, [&progress](double f) { progress(f); });
+    Progress progress(gait + " " + scenario.name, !rq.quiet);
+    o.log = (*sim)(*planner, scenario, gait, rq.options, [&progress](double f) { progress(f); });
+  }
+  // a run in which the planner rejected every cycle did not run
+  if (const int rejected = count_rejected_cycles(o.log);
+      !o.log.rows.empty() && rejected == static_cast<int>(o.log.rows.size())) {
+    throw std::runtime_error(rq.scenario + ": every cycle of the run (" + std::to_string(rejected) +
+                             ") was rejected: the command was not finite; nothing written");
   }
   o.metrics = compute_metrics(o.log);
   o.dir = rq.out;
-  fs::create_directories(o.dir);
-  {
-    std::ofstream f(o.dir / "log.csv");
-    write_log_csv(f, o.log);
-    if (!f) throw std::runtime_error((o.dir / "log.csv").string() + ": cannot be written");
-  }
-  {
-    std::ofstream f(o.dir / "summary.json");
-    f << summary_json(o.log, o.metrics).dump(2) << '\n';
-  }
+  write_file_atomically(o.dir / "log.csv", [&](std::ostream& f) { write_log_csv(f, o.log); });
+  const std::string summary = dump_json(summary_json(o.log, o.metrics));
+  write_file_atomically(o.dir / "summary.json", [&](std::ostream& f) { f << summary << '\n'; });
   std::string notes;
+  std::string failures;  // outputs that could not be written; the run is then an error
   if (rq.figures) {
     std::string msg;
-    notes += write_figures(o.log, o.dir, msg) ? ", figures/" : "";
-    if (notes.empty()) std::fprintf(stderr, "pedgait: %s\n", msg.c_str());
+    switch (write_figures(o.log, o.dir, msg)) {
+      case FiguresResult::kWritten:
+        notes += ", figures/";
+        break;
+      case FiguresResult::kNoGnuplot:
+        std::fprintf(stderr, "pedgait: %s\n", msg.c_str());
+        break;
+      case FiguresResult::kFailed:
+        failures = msg;
+        break;
+    }
   }
 #ifdef PEDGAIT_HAVE_VIEWER
-  {
+  if (failures.empty()) {
     std::string msg;
     if (write_view_html(o.dir, msg)) {
       notes += ", view.html";
-    } else if (!rq.quiet) {
-      std::fprintf(stderr, "pedgait: %s\n", msg.c_str());
+    } else if (find_viewer_html().empty()) {
+      if (!rq.quiet) std::fprintf(stderr, "pedgait: %s\n", msg.c_str());
+    } else {
+      failures = msg;
     }
   }
 #endif
+  if (!failures.empty()) {
+    throw std::runtime_error(failures + " (" + (o.dir / "log.csv").string() +
+                             " and summary.json were written)");
+  }
   if (!rq.quiet) print_summary(o, notes);
   return o;
 }

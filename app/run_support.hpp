@@ -12,14 +12,15 @@
 namespace pedgait::cli {
 
 struct RunRequest {
-  std::string gait = "trot";
+  std::string gait;      // empty: the scenario's gait
   std::string scenario;  // YAML or CSV file
-  std::string robot;     // YAML file; empty: built-in Chariot III
+  std::string robot;     // YAML file; empty: the scenario's robot file, else Chariot III
   std::string simulator = "kinematic";
   std::filesystem::path out;  // output folder
   RunOptions options;
   bool figures = true;
-  bool quiet = false;  // no summary on stdout
+  bool quiet = false;                      // no summary on stdout
+  bool acceleration_bounds_given = false;  // --max-acceleration or --max-yaw-acceleration set
 };
 
 struct RunOutcome {
@@ -42,7 +43,18 @@ nlohmann::json summary_json(const RunLog& log, const RunMetrics& m);
 // The root of the source tree (for scenarios/ and viewer/), from PEDGAIT_SOURCE_DIR.
 std::filesystem::path source_dir();
 
-// Prints "pedgait: <message>" on stderr for any exception and returns the exit code.
+// Prints "pedgait: <message>" on stderr and returns the exit code: the project's own messages
+// (runtime errors: InputError, ConfigError, ...) as they are, a library's exception text never
+// (a message of our own instead: "out of memory", "internal error ...").
 int report_error(const std::exception& e);
+
+// Cycles of the run whose command the planner rejected (not finite).
+int count_rejected_cycles(const RunLog& log);
+
+// JSON text that cannot fail half-way: bytes that are not UTF-8 become U+FFFD.
+std::string dump_json(const nlohmann::json& j);
+
+// "a, b, c"
+std::string known_names(const std::vector<std::string>& names);
 
 }  // namespace pedgait::cli

@@ -7,6 +7,7 @@
 #include <memory>
 #include <sstream>
 
+#include "output_files.hpp"
 #include "registry.hpp"
 
 namespace pedgait::cli {
@@ -89,20 +90,22 @@ bool write_view_html(const std::filesystem::path& run_dir, std::string& message)
   try {
     summary = nlohmann::json::parse(summary_text);
   } catch (const nlohmann::json::parse_error& e) {
-    message = (run_dir / "summary.json").string() + ": " + e.what();
+    message = (run_dir / "summary.json").string() + ": not valid JSON at byte " +
+              std::to_string(e.byte) + " (written by `pedgait run`?)";
     return false;
   }
 
   // build the page: everything before the marker, the data element, everything after it
   const nlohmann::json run = {{"summary", std::move(summary)}, {"log_csv", std::move(log_text)}};
   const std::filesystem::path out_path = run_dir / "view.html";
-  std::ofstream out(out_path, std::ios::binary);
-  out.write(html.data(), static_cast<std::streamsize>(at));
-  out << kDataOpen << json_for_script(run) << "</script>";
-  out << std::string_view(html).substr(at + kDataMarker.size());
-  out.close();
-  if (!out) {
-    message = "cannot write " + out_path.string();
+  try {
+    write_file_atomically(out_path, [&](std::ostream& out) {
+      out.write(html.data(), static_cast<std::streamsize>(at));
+      out << kDataOpen << json_for_script(run) << "</script>";
+      out << std::string_view(html).substr(at + kDataMarker.size());
+    });
+  } catch (const std::runtime_error& e) {
+    message = e.what();
     return false;
   }
   message = "wrote " + out_path.string();

@@ -61,20 +61,35 @@ TEST(RunCommand, NegativeBoundsAreRefused) {
                CLI::ValidationError);
 }
 
-TEST(RunCommand, ANonFiniteBoundIsAnErrorNamingTheField) {
-  const std::string scenario = std::string(PEDGAIT_SOURCE_DIR) + "/scenarios/paper-fig12.yaml";
-  const std::string out = ::testing::TempDir() + "pedgait_registry_test_nan";
-  // the run reports the error on stderr and exits non-zero
-  ::testing::internal::CaptureStderr();
-  try {
-    parse("run --gait trot --no-figures --scenario " + scenario + " --out " + out +
-          " --max-acceleration nan");
-    ::testing::internal::GetCapturedStderr();
-    FAIL() << "accepted a NaN acceleration bound";
-  } catch (const CLI::Error& e) {
-    const std::string err = ::testing::internal::GetCapturedStderr();
-    EXPECT_NE(e.get_exit_code(), 0);
-    EXPECT_NE(err.find("max_acceleration"), std::string::npos) << err;
+TEST(RunCommand, ANonFiniteBoundIsAnErrorNamingTheFlag) {
+  // CLI11's Range lets NaN through (both comparisons are false); the flag's own check does not
+  for (const char* flag : {"--max-acceleration", "--max-yaw-acceleration"}) {
+    try {
+      parse(std::string("run --gait trot --scenario none.yaml --out none ") + flag + " nan");
+      FAIL() << "accepted a NaN " << flag;
+    } catch (const CLI::ValidationError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what.rfind(flag, 0), 0u) << what;
+      EXPECT_NE(what.find("must be a number from 0 to 100"), std::string::npos) << what;
+    }
+  }
+}
+
+TEST(RunCommand, FlagNumbersAreCheckedNamingTheFlag) {
+  // issue 11: --seed -1 became 2^64 - 1; --bump's error named an internal field
+  const std::pair<const char*, const char*> cases[] = {
+      {"--seed -1", "--seed"},          {"--seed 1.5", "--seed"},
+      {"--bump nan", "--bump"},         {"--bump -0.01", "--bump"},
+      {"--bump 1e300", "--bump"},       {"--touchdown-depth inf", "--touchdown-depth"},
+      {"--terrain hilly", "--terrain"}, {"--solver-iterations 0", "--solver-iterations"},
+  };
+  for (const auto& [args, flag] : cases) {
+    try {
+      parse(std::string("run --gait trot --scenario none.yaml --out none ") + args);
+      FAIL() << "accepted " << args;
+    } catch (const CLI::ValidationError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(flag, 0), 0u) << args << ": " << e.what();
+    }
   }
 }
 

@@ -1,0 +1,31 @@
+// Output files that are complete or absent: each is written under a temporary name in its own
+// folder and renamed once written and closed, so that a full disk, a killed run or a failed
+// write never leaves a truncated log.csv or summary.json behind (issue 11).
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <iosfwd>
+#include <string>
+
+namespace pedgait::cli {
+
+// Writes `path` with `write`; throws std::runtime_error "PATH: cannot be written (reason)" when
+// any write, the flush, the close or the rename fails. The temporary file is removed on every
+// failure, and a file already at `path` is kept until the new one replaces it.
+void write_file_atomically(const std::filesystem::path& path,
+                           const std::function<void(std::ostream&)>& write);
+
+// The temporary name next to `path` that write_file_atomically uses (".NAME.tmp-PID").
+std::filesystem::path temporary_path(const std::filesystem::path& path);
+
+// Checks an output folder before any work: creates it (and its parents) and makes sure a file
+// can be created in it. Throws std::runtime_error naming the flag ("--out: ...") when the path
+// is a file, cannot be created or is not writable.
+void prepare_output_dir(const std::filesystem::path& dir, const std::string& flag);
+
+// Replaces the folder `dir` by `staged` (a complete folder written next to it): the old folder
+// is removed only once the new one is complete. Throws std::runtime_error naming `dir`.
+void replace_dir(const std::filesystem::path& staged, const std::filesystem::path& dir);
+
+}  // namespace pedgait::cli

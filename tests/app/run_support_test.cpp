@@ -1,0 +1,262 @@
+// Tests of app/run_support.cpp and app/output_files.cpp: what a run takes from its scenario,
+// the checks before a run, outputs that are complete or absent, and errors in the project's
+// words (issues 9 and 11).
+#include "run_support.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/mount.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "output_files.hpp"
+#include "pedgait/robot_yaml.hpp"
+
+namespace pedgait::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// a fresh folder for the files of one test
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = fs::temp_directory_path() / ("pedgait_run_support_test_" + std::string(info->name()) +
+                                         "_" + std::to_string(::getpid()));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  fs::path path() const { return path_; }
+  std::string write(const std::string& name, const std::string& text) const {
+    const fs::path p = path_ / name;
+    fs::create_directories(p.parent_path());
+    std::ofstream(p, std::ios::binary) << text;
+    return p.string();
+  }
+
+ private:
+  fs::path path_;
+};
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+RunRequest request(const std::string& scenario, const fs::path& out) {
+  RunRequest rq;
+  rq.scenario = scenario;
+  rq.out = out;
+  rq.figures = false;
+  rq.quiet = true;
+  return rq;
+}
+
+// the message of the error a run throws
+std::string run_error(const RunRequest& rq) {
+  try {
+    execute_run(rq);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "the run of " << rq.scenario << " succeeded";
+  return "";
+}
+
+const char* const kShortCommands = "commands: [[0, 0.1, 0], [0.6, 0.1, 0]]\n";
+
+// ---- what a run takes from its scenario
+
+TEST(ScenarioSettings, TheScenariosGaitAndRobotAreUsed) {
+  const TempDir dir;
+  dir.write("robots/light.yaml", "name: Light\nmass: 40\n");
+  const std::string scenario = dir.write(
+      "scen/a.yaml", std::string("gait: pace\nrobot: ../robots/light.yaml\n") + kShortCommands);
+  const RunOutcome o = execute_run(request(scenario, dir.path() / "out"));
+  EXPECT_EQ(o.log.gait, "pace");
+  EXPECT_EQ(o.log.robot.name, "Light");
+  EXPECT_EQ(o.log.robot.mass, 40);
+  // 0.6 s at 30 ms
+  EXPECT_EQ(o.log.rows.size(), 20u);
+}
+
+TEST(ScenarioSettings, TheCommandLineOverridesThem) {
+  const TempDir dir;
+  dir.write("light.yaml", "name: Light\n");
+  const std::string other = dir.write("other.yaml", "name: Other\n");
+  const std::string scenario =
+      dir.write("a.yaml", std::string("gait: pace\nrobot: light.yaml\n") + kShortCommands);
+  RunRequest rq = request(scenario, dir.path() / "out");
+  rq.gait = "creep";
+  rq.robot = other;
+  const RunOutcome o = execute_run(rq);
+  EXPECT_EQ(o.log.gait, "creep");
+  EXPECT_EQ(o.log.robot.name, "Other");
+}
+
+TEST(ScenarioSettings, AMissingRobotFileIsAnErrorOnTheScenariosLine) {
+  const TempDir dir;
+  const std::string scenario = dir.write(
+      "a.yaml", std::string("name: x\ngait: trot\nrobot: missing.yaml\n") + kShortCommands);
+  const std::string what = run_error(request(scenario, dir.path() / "out"));
+  EXPECT_EQ(what.rfind(scenario + ":3: robot: cannot open the robot file", 0), 0u) << what;
+  EXPECT_FALSE(fs::exists(dir.path() / "out"));
+}
+
+TEST(ScenarioSettings, AnUnknownGaitOfTheScenarioIsAnErrorOnItsLine) {
+  const TempDir dir;
+  const std::string scenario = dir.write("a.yaml", std::string("gait: gallop\n") + kShortCommands);
+  const std::string what = run_error(request(scenario, dir.path() / "out"));
+  EXPECT_EQ(what.rfind(scenario + ":1: gait: unknown gait 'gallop'", 0), 0u) << what;
+}
+
+TEST(ScenarioSettings, WithoutAGaitAnywhereTheFlagIsNamed) {
+  const TempDir dir;
+  const std::string scenario = dir.write("a.yaml", kShortCommands);
+  const std::string what = run_error(request(scenario, dir.path() / "out"));
+  EXPECT_EQ(what.rfind("--gait: required", 0), 0u) << what;
+}
+
+// ---- checks before the run
+
+TEST(RunChecks, TooManyCyclesIsAnErrorNamingTheDuration) {
+  // 200 s at a cycle of 1e-4 s: 2e6 cycles, above kMaxRunCycles (1e6)
+  const TempDir dir;
+  const std::string robot = dir.write("fast.yaml", "cycle_time: 1e-4\nhardware_cycle: 1e-4\n");
+  const std::string scenario =
+      dir.write("a.yaml", "gait: trot\nduration: 200\ncommands: [[0, 0.1, 0]]\n");
+  RunRequest rq = request(scenario, dir.path() / "out");
+  rq.robot = robot;
+  const std::string what = run_error(rq);
+  EXPECT_EQ(what.rfind(scenario + ":2: duration: a run of 200 s", 0), 0u) << what;
+}
+
+TEST(RunChecks, AnOutputPathThatIsAFileIsRefusedBeforeTheRun) {
+  const TempDir dir;
+  const std::string scenario = dir.write("a.yaml", std::string("gait: trot\n") + kShortCommands);
+  const std::string file = dir.write("taken", "x");
+  EXPECT_EQ(run_error(request(scenario, file)), "--out: '" + file + "' is not a folder");
+  EXPECT_EQ(read(file), "x");
+  // a folder below a file cannot be created
+  const std::string below = run_error(request(scenario, fs::path(file) / "run"));
+  EXPECT_EQ(below.rfind("--out: '" + file + "/run' cannot be created", 0), 0u) << below;
+}
+
+TEST(RunChecks, AnUnwritableOutputFolderIsRefusedBeforeTheRun) {
+  // /proc accepts no new files, not even from root
+  const TempDir dir;
+  const std::string scenario = dir.write("a.yaml", std::string("gait: trot\n") + kShortCommands);
+  const std::string what = run_error(request(scenario, "/proc/self"));
+  EXPECT_EQ(what.rfind("--out: '/proc/self' is not writable", 0), 0u) << what;
+}
+
+// ---- outputs complete or absent
+
+TEST(Outputs, ARunWritesTheLogAndASummaryOfValidJsonAndNoTemporaryFile) {
+  const TempDir dir;
+  const std::string scenario = dir.write("a.yaml", std::string("gait: trot\n") + kShortCommands);
+  execute_run(request(scenario, dir.path() / "out"));
+  const nlohmann::json summary = nlohmann::json::parse(read(dir.path() / "out" / "summary.json"));
+  EXPECT_EQ(summary["cycles"], 20);
+  EXPECT_EQ(summary["rejected_cycles"], 0);
+  EXPECT_EQ(read(dir.path() / "out" / "log.csv").find("t,cmd_v,cmd_w,v,w,x,y,yaw,"), 0u);
+  for (const auto& entry : fs::directory_iterator(dir.path() / "out")) {
+    EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
+  }
+}
+
+TEST(Outputs, ANameThatIsNotUtf8StillGivesAWholeSummary) {
+  // a CSV file whose name has the byte 0xFF: the scenario's name comes from it
+  const TempDir dir;
+  const std::string scenario = dir.write("bad\xff.csv", "t,v,w\n0,0.1,0\n0.3,0.1,0\n");
+  RunRequest rq = request(scenario, dir.path() / "out");
+  rq.gait = "trot";
+  execute_run(rq);
+  const nlohmann::json summary = nlohmann::json::parse(read(dir.path() / "out" / "summary.json"));
+  // U+FFFD in place of the byte
+  EXPECT_EQ(summary["scenario"], "bad\xef\xbf\xbd");
+}
+
+TEST(Outputs, AFailedWriteLeavesNeitherTheFileNorATemporary) {
+  const TempDir dir;
+  const fs::path target = dir.path() / "x.txt";
+  EXPECT_THROW(write_file_atomically(target,
+                                     [](std::ostream& out) {
+                                       out << "half";
+                                       throw std::runtime_error("stop");
+                                     }),
+               std::runtime_error);
+  EXPECT_FALSE(fs::exists(target));
+  EXPECT_FALSE(fs::exists(temporary_path(target)));
+  // a file already there is kept until a new one is complete
+  std::ofstream(target) << "old";
+  EXPECT_THROW(write_file_atomically(target, [](std::ostream&) { throw std::runtime_error("x"); }),
+               std::runtime_error);
+  EXPECT_EQ(read(target), "old");
+  write_file_atomically(target, [](std::ostream& out) { out << "new"; });
+  EXPECT_EQ(read(target), "new");
+}
+
+// A full disk: a tmpfs of 200 kB (mounting needs root; skipped otherwise). The run's log of 40 s
+// is about 1.5 MB: the run is an error naming log.csv, and no file is left half written.
+TEST(Outputs, AFullDiskIsAnErrorAndLeavesNoPartialFile) {
+  const TempDir dir;
+  const fs::path mnt = dir.path() / "small";
+  fs::create_directories(mnt);
+  if (::mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=200k") != 0) {
+    GTEST_SKIP() << "cannot mount a tmpfs here (not root?)";
+  }
+  const std::string scenario =
+      dir.write("a.yaml", "gait: trot\nduration: 40\ncommands: [[0, 0.3, 0]]\n");
+  const std::string what = run_error(request(scenario, mnt / "run"));
+  EXPECT_EQ(what,
+            (mnt / "run" / "log.csv").string() + ": cannot be written (No space left on device)");
+  std::vector<std::string> left;
+  for (const auto& entry : fs::directory_iterator(mnt / "run")) {
+    left.push_back(entry.path().filename().string());
+  }
+  EXPECT_TRUE(left.empty()) << left.front();
+  ::umount(mnt.c_str());
+}
+
+// ---- errors in the project's words
+
+TEST(ReportError, ALibrarysTextNeverReachesTheUser) {
+  const auto reported = [](const std::exception& e) {
+    ::testing::internal::CaptureStderr();
+    const int code = report_error(e);
+    EXPECT_NE(code, 0);
+    return ::testing::internal::GetCapturedStderr();
+  };
+  EXPECT_EQ(reported(InputError("a.yaml", 3, "mass", "must be > 0")),
+            "pedgait: a.yaml:3: mass: must be > 0\n");
+  EXPECT_EQ(reported(std::bad_alloc()), "pedgait: out of memory\n");
+  const std::string at = reported(std::out_of_range("map::at"));
+  EXPECT_EQ(at.find("map::at"), std::string::npos) << at;
+  EXPECT_EQ(at.rfind("pedgait: internal error", 0), 0u) << at;
+  const std::string fs_error =
+      reported(fs::filesystem_error("filesystem error: cannot create directories", fs::path("/x/y"),
+                                    std::make_error_code(std::errc::permission_denied)));
+  EXPECT_EQ(fs_error, "pedgait: /x/y: cannot be accessed (Permission denied)\n");
+}
+
+TEST(RejectedCycles, AreCounted) {
+  RunLog log;
+  log.rows.resize(5);
+  log.rows[1].out.result = Result::kNonFiniteCommand;
+  log.rows[4].out.result = Result::kNonFiniteCommand;
+  EXPECT_EQ(count_rejected_cycles(log), 2);
+}
+
+}  // namespace
+}  // namespace pedgait::cli
