@@ -158,3 +158,41 @@ TEST(Guarantee, ANewRandomCommandEveryCycleKeepsEveryInvariant) {
 
 }  // namespace
 }  // namespace pedgait
+
+namespace pedgait {
+namespace {
+
+// A margin T_cr of zero (allowed: the robot file may say so) leaves the gait's rules no time
+// between a return and the limit; the cycle's cap alone then keeps the feet inside.
+TEST(Guarantee, ZeroMarginTimeKeepsEveryInvariant) {
+  for (const char* gait : {"creep", "trot", "pace"}) {
+    for (bool contact : {false, true}) {
+      PlannerConfig config{chariot3(), *gait_by_name(gait)};
+      config.robot.ret.margin_time = 0;
+      config.touchdown_from_contact = contact;
+      Planner planner(config);
+      testing_support::InvariantChecker check(planner);
+      std::mt19937_64 rng(3);
+      std::uniform_real_distribution<double> v(-0.8, 0.8), w(-1.6, 1.6);
+      testing_support::ContactSensors sensors;
+      for (int run = 0; run < 20; ++run) {
+        planner.reset();
+        check.restart(planner);
+        sensors.draw(rng, config.robot.ret.lift_height, config.touchdown_depth);
+        KinematicSimulator sim(planner);
+        Twist u{v(rng), w(rng)};
+        for (long k = 0; k < 2000; ++k) {
+          if (k % 40 == 0) u = {v(rng), w(rng)};  // a new command every 1.2 s
+          check.check(u, contact ? sim.step(u, sensors.flags(sim.last().out, rng)) : sim.step(u));
+        }
+      }
+      for (const std::string& f : check.failures()) {
+        ADD_FAILURE() << gait << (contact ? " contact" : "") << ": " << f;
+      }
+      EXPECT_GT(check.lifts(), 100) << gait;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pedgait
