@@ -104,6 +104,10 @@ void add_run(CLI::App& app) {
           ->check(finite_range(0.0, 100.0, "rad/s^2"));
   sub->add_flag(
       "--no-figures", [rq](std::int64_t) { rq->figures = false; }, "skip the figures");
+  sub->add_flag(
+      "--strict", [rq](std::int64_t) { rq->strict = true; },
+      "exit non-zero when the run breaks a check of its simulator (physics: tilt, path, stuck, "
+      "slip, foot depth, sectors; all written to summary.json)");
   sub->callback([rq, accel, yaw_accel] {
     // the PEDM gaits of the core; a gait named by the scenario is checked by execute_run
     rq->acceleration_bounds_given = accel->count() > 0 || yaw_accel->count() > 0;

@@ -137,6 +137,8 @@ nlohmann::json metrics_json(const RunMetrics& m) {
 }
 
 nlohmann::json summary_json(const RunLog& log, const RunMetrics& m) {
+  nlohmann::json checks = nlohmann::json::object();
+  for (const auto& [name, value] : log.simulator_checks) checks[name] = value;
   return {{"gait", log.gait},
           {"scenario", log.scenario},
           {"simulator", log.simulator},
@@ -145,7 +147,9 @@ nlohmann::json summary_json(const RunLog& log, const RunMetrics& m) {
           {"cycles", log.rows.size()},
           {"rejected_cycles", count_rejected_cycles(log)},
           {"robot", robot_json(log.robot)},
-          {"metrics", metrics_json(m)}};
+          {"metrics", metrics_json(m)},
+          {"simulator_checks", checks},
+          {"problems", log.problems}};
 }
 
 namespace {
@@ -210,6 +214,7 @@ void print_summary(const RunOutcome& o, const std::string& notes) {
         "  rejected cycles %d of %zu (a command that is not finite: the robot held still)\n",
         rejected, o.log.rows.size());
   }
+  for (const std::string& p : o.log.problems) std::printf("  problem: %s\n", p.c_str());
   std::printf("  wrote %s/{log.csv,summary.json}%s\n", o.dir.string().c_str(), notes.c_str());
 }
 
@@ -334,6 +339,12 @@ RunOutcome execute_run(const RunRequest& rq) {
                              " and summary.json were written)");
   }
   if (!rq.quiet) print_summary(o, notes);
+  if (rq.strict && !o.log.problems.empty()) {
+    throw std::runtime_error("--strict: the " + o.log.simulator + " run broke " +
+                             std::to_string(o.log.problems.size()) +
+                             " of its checks, first: " + o.log.problems.front() + " (see " +
+                             (o.dir / "summary.json").string() + ")");
+  }
   return o;
 }
 

@@ -21,6 +21,7 @@ struct RunRequest {
   bool figures = true;
   bool quiet = false;                      // no summary on stdout
   bool acceleration_bounds_given = false;  // --max-acceleration or --max-yaw-acceleration set
+  bool strict = false;  // --strict: a run that breaks its simulator's checks is an error
 };
 
 struct RunOutcome {

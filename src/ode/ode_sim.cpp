@@ -1,5 +1,7 @@
 #include "pedgait/sim_ode/ode_sim.hpp"
 
+#include "pedgait/sim_ode/checks.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -64,6 +66,8 @@ const std::vector<std::string>& OdeSimulator::extra_columns() {
     for (const char* suffix : {"_mx", "_my", "_mz", "_wx", "_wy", "_wz", "_contact", "_slip"}) {
       for (const char* leg : kLegNames) c.push_back(std::string(leg) + suffix);
     }
+    // how deep the foot sphere is in the ground under its centre [m]
+    for (const char* leg : kLegNames) c.push_back(std::string(leg) + "_pen");
     return c;
   }();
   return columns;
@@ -260,6 +264,10 @@ void OdeSimulator::write_record(Twist u) {
     e.push_back(force_[i] > options_.contact_threshold ? 1.0 : 0.0);
   }
   for (int i = 0; i < kLegCount; ++i) e.push_back(norm3(slid_[i]));
+  for (int i = 0; i < kLegCount; ++i) {
+    const double bottom = centre[i].z - options_.model.foot_radius;
+    e.push_back(std::max(0.0, world_->ground_height(centre[i].x, centre[i].y) - bottom));
+  }
 }
 
 RunLog run_ode(GaitPlanner& planner, const Scenario& scenario, const std::string& gait_name,
@@ -283,6 +291,20 @@ RunLog run_ode(GaitPlanner& planner, const Scenario& scenario, const std::string
       progress(static_cast<double>(k + 1) / static_cast<double>(cycles));
     }
   }
+  // what the run must show to be trusted, and what it broke (docs/physics.md)
+  const PhysicsChecks c = check_physics_run(log);
+  log.simulator_checks = {{"max_tilt", c.max_tilt},
+                          {"end_error", c.end_error},
+                          {"max_path_error", c.max_path_error},
+                          {"path_length", c.path_length},
+                          {"stuck_at", c.stuck_at},
+                          {"max_slip", c.max_slip},
+                          {"max_drift", c.max_drift},
+                          {"max_penetration", c.max_penetration},
+                          {"max_outside", c.max_outside},
+                          {"stances", static_cast<double>(c.slips.size())},
+                          {"touchdowns_without_contact", c.touchdowns_without_contact}};
+  log.problems = physics_problems(c);
   return log;
 }
 

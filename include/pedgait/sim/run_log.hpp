@@ -3,6 +3,7 @@
 
 #include <iosfwd>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pedgait/planner.hpp"
@@ -25,6 +26,10 @@ struct RunLog {
   Robot robot;
   std::vector<std::string> extra_columns;  // names of CycleRecord::extra, appended to log.csv
   std::vector<CycleRecord> rows;
+  // what the simulator measured of its own trust (name, value; e.g. slip per stance in the
+  // physics simulation) and each limit the run broke, in words (summary.json)
+  std::vector<std::pair<std::string, double>> simulator_checks;
+  std::vector<std::string> problems;
 };
 
 // The exact header line of log.csv (without the newline), then the extra columns.
