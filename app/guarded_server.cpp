@@ -24,6 +24,7 @@
 #include <cstring>
 #include <deque>
 #include <mutex>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -87,6 +88,12 @@ std::string refusal_response(const Refusal& r) {
 // Best effort, never blocks: the refusals are small enough for any socket buffer.
 void send_now(int fd, std::string_view bytes) {
   (void)::send(fd, bytes.data(), bytes.size(), MSG_DONTWAIT | MSG_NOSIGNAL);
+}
+
+std::string number_text(double x) {
+  std::ostringstream text;
+  text << x;
+  return text.str();
 }
 
 Refusal bad_request(const std::string& why) {
@@ -184,10 +191,13 @@ std::string address_text(const sockaddr_storage& addr, int& port) {
 // received by the gate already, and the socket for the response, written against a deadline.
 class ConnectionStream final : public httplib::Stream {
  public:
-  ConnectionStream(Connection& connection, const ServerLimits& limits)
+  ConnectionStream(Connection& connection, const ServerLimits& limits, const Notice& notice)
       : c_(connection),
+        limits_(limits),
+        notice_(notice),
         stall_(seconds(limits.stream_stall_timeout)),
         unread_limit_(limits.stream_unread_bytes),
+        unread_timeout_(seconds(limits.stream_unread_timeout)),
         response_deadline_(Clock::now() + seconds(limits.response_timeout)) {}
 
   bool is_readable() const override { return taken_ < c_.request_size; }
@@ -210,15 +220,18 @@ class ConnectionStream final : public httplib::Stream {
         sent += static_cast<std::size_t>(n);
       } else if (n < 0 && errno == EINTR) {
         continue;
-      } else if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK) && wait_writable(deadline)) {
-        continue;
+      } else if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
+        if (wait_writable(deadline)) continue;
+        drop("a message could not be sent for " + number_text(limits_.stream_stall_timeout) + " s");
+        return -1;
       } else {
-        failed_ = true;  // the client is gone, or does not read
+        failed_ = true;  // the client is gone
         return -1;
       }
     }
     if (c_.event_stream && !peer_keeps_up()) {
-      failed_ = true;
+      drop("it has left more than " + number_text(limits_.stream_unread_bytes / 1024.0) +
+           " KB unread for " + number_text(limits_.stream_unread_timeout) + " s");
       return -1;
     }
     return static_cast<ssize_t>(size);
@@ -248,13 +261,30 @@ class ConnectionStream final : public httplib::Stream {
   }
 
   // An event stream's viewer reads what it is sent: what it holds unread (how far its advertised
-  // window has closed since its widest) and what waits here stay within unread_limit_.
+  // window has closed since its widest) and what waits here exceed unread_limit_ for no longer
+  // than unread_timeout_ (a busy browser falls behind for a moment).
   bool peer_keeps_up() {
     const std::optional<std::uint32_t> window = peer_receive_window(c_.fd);
     if (!window) return true;  // the kernel does not tell: the stall timeout alone
     widest_window_ = std::max(widest_window_, *window);
     const std::size_t unread = widest_window_ - *window + queued_bytes(c_.fd);
-    return unread <= unread_limit_;
+    const Clock::time_point now = Clock::now();
+    if (unread <= unread_limit_) {
+      behind_since_ = Clock::time_point::max();
+      return true;
+    }
+    if (behind_since_ == Clock::time_point::max()) behind_since_ = now;
+    return now - behind_since_ <= unread_timeout_;
+  }
+
+  // Ends a response the client does not take; an event stream's end is told to the operator.
+  void drop(const std::string& why) {
+    failed_ = true;
+    if (!c_.event_stream || !notice_) return;
+    std::string ip;
+    int port = 0;
+    get_remote_ip_and_port(ip, port);
+    notice_("event stream to " + ip + ":" + std::to_string(port) + " dropped: " + why);
   }
 
   bool wait_writable(Clock::time_point deadline) const {
@@ -267,8 +297,12 @@ class ConnectionStream final : public httplib::Stream {
   }
 
   Connection& c_;
+  const ServerLimits& limits_;
+  const Notice& notice_;
   const Clock::duration stall_;
   const std::size_t unread_limit_;
+  const Clock::duration unread_timeout_;
+  Clock::time_point behind_since_ = Clock::time_point::max();  // more than unread_limit_ behind
   const Clock::time_point response_deadline_;
   std::uint32_t widest_window_ = 0;  // the peer's advertised window at its widest [bytes]
   std::size_t taken_ = 0;
@@ -441,8 +475,12 @@ class Gate {
 class GuardedServer::Impl {
  public:
   Impl(GuardedServer& server, const ServerLimits& limits, std::vector<LaneSpec> lanes,
-       Admission admit)
-      : server_(server), limits_(limits), admit_(std::move(admit)), gate_(limits, *this) {
+       Admission admit, Notice notice)
+      : server_(server),
+        limits_(limits),
+        admit_(std::move(admit)),
+        notice_(std::move(notice)),
+        gate_(limits, *this) {
     for (LaneSpec& spec : lanes) lanes_.push_back(std::make_unique<Lane>(std::move(spec), *this));
     for (auto& lane : lanes_) lane->start();
     gate_.start();
@@ -495,7 +533,7 @@ class GuardedServer::Impl {
     std::size_t taken = 0;
     bool failed = true;
     try {
-      ConnectionStream stream(*c, limits_);
+      ConnectionStream stream(*c, limits_, notice_);
       ok = server_.serve_request(stream, last, client_closes);
       taken = stream.taken();
       failed = stream.failed();
@@ -516,6 +554,7 @@ class GuardedServer::Impl {
   GuardedServer& server_;
   const ServerLimits limits_;
   const Admission admit_;
+  const Notice notice_;
   std::vector<std::unique_ptr<Lane>> lanes_;
   Gate gate_;
   std::atomic<int> in_service_{0};  // connections queued in a lane or being served
@@ -735,7 +774,9 @@ Gate::Next Gate::on_input(std::unique_ptr<Connection>& c, Clock::time_point now)
       if (received) continue;
       return Next::kKeep;  // more of the body to come
     }
-    // complete: to a worker of its lane
+    // complete: to a worker of its lane, unless the client leaves its answers unread (pipelined
+    // requests, its window closed): the worker's write would have to wait for it
+    if (queued_bytes(c->fd) > limits_.unread_answer_bytes) return Next::kClose;
     Lane& lane = *c->lane;
     if (impl_.hand_on(lane, c)) return Next::kHandedOn;
     return refuse(*c, {503, lane.spec().busy_message}, now);
@@ -781,12 +822,13 @@ void Gate::run() {
 }  // namespace
 
 GuardedServer::GuardedServer(const ServerLimits& limits, std::vector<LaneSpec> lanes,
-                             Admission admit) {
+                             Admission admit, Notice notice) {
   new_task_queue = [] { return new InlineQueue; };
   set_keep_alive_max_count(static_cast<std::size_t>(limits.keep_alive_max));
   set_keep_alive_timeout(static_cast<time_t>(std::ceil(limits.keep_alive_timeout)));
   set_payload_max_length(limits.max_body_bytes);
-  impl_ = std::make_unique<Impl>(*this, limits, std::move(lanes), std::move(admit));
+  impl_ = std::make_unique<Impl>(*this, limits, std::move(lanes), std::move(admit),
+                                 std::move(notice));
 }
 
 GuardedServer::~GuardedServer() {
@@ -799,6 +841,11 @@ void GuardedServer::shutdown() {
 
 bool GuardedServer::bind_with_backlog(const std::string& host, int port, int backlog) {
   if (!bind_to_port(host, port)) return false;
+  // what a client may have sent and the gate not read yet, in the kernel (inherited by every
+  // connection; Linux's default grows to tcp_rmem's maximum, 32 MB here)
+  const int receive_buffer = static_cast<int>(4 * (impl_->limits().max_head_bytes +
+                                                   impl_->limits().max_body_bytes));
+  ::setsockopt(svr_sock_, SOL_SOCKET, SO_RCVBUF, &receive_buffer, sizeof receive_buffer);
   // httplib listens with a backlog of 5: a burst of connections would wait for SYN retries
   return ::listen(svr_sock_, backlog) == 0;
 }

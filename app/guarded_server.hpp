@@ -15,10 +15,12 @@
 // - at most max_connections are open; a new one beyond replaces the connection that has waited
 //   longest for a request (idle or incomplete), so a crowd of slow clients cannot lock out a
 //   quick one.
+// - a request is handed on only while the client takes its answers (unread_answer_bytes), so
+//   that a worker's write of a small answer never waits for a client that does not read;
 // - a response must be written within response_timeout; an event stream's message within
 //   stream_stall_timeout, through a send buffer of stream_send_buffer bytes, and a viewer that
-//   has not read stream_unread_bytes of what it was sent (its advertised TCP window closed by as
-//   much) is dropped.
+//   stays more than stream_unread_bytes behind (what it was sent and has not read: its advertised
+//   TCP window closed by as much) for stream_unread_timeout is dropped.
 #pragma once
 
 #if PEDGAIT_HAVE_HTTPLIB
@@ -44,8 +46,11 @@ struct ServerLimits {
   std::size_t max_head_bytes = 16384;   // request line and headers
   std::size_t max_body_bytes = 4096;    // declared Content-Length
   double response_timeout = 5.0;        // [s] to write one response (not an event stream)
-  double stream_stall_timeout = 1.0;    // [s] an event stream's message may wait to be sent
-  std::size_t stream_unread_bytes = 32768;  // sent to a viewer and not read by it, at most
+  std::size_t unread_answer_bytes = 8192;  // of answers queued here, not taken by the client, at
+                                           // most when its next request is handed on; else closed
+  double stream_stall_timeout = 2.0;    // [s] an event stream's message may wait to be sent
+  std::size_t stream_unread_bytes = 16384;  // sent to a viewer and not read by it, at most for
+  double stream_unread_timeout = 3.0;       // [s]
   int stream_send_buffer = 16384;       // [bytes] SO_SNDBUF of an event stream's connection
   double refusal_linger = 1.0;          // [s] a refused connection's input is drained, then closed
   std::size_t refusal_drain_bytes = 1 << 20;  // at most this much of it
@@ -71,6 +76,9 @@ struct Refusal {
 // The application's check of a request's head (Host, Origin, ...): a refusal, or none to admit.
 using Admission = std::function<std::optional<Refusal>(const RequestHead&)>;
 
+// What the server tells its operator (a viewer dropped, and why).
+using Notice = std::function<void(const std::string&)>;
+
 // The worker threads that serve a set of paths.
 struct LaneSpec {
   std::string name;
@@ -83,7 +91,8 @@ struct LaneSpec {
 
 class GuardedServer : public httplib::Server {
  public:
-  GuardedServer(const ServerLimits& limits, std::vector<LaneSpec> lanes, Admission admit);
+  GuardedServer(const ServerLimits& limits, std::vector<LaneSpec> lanes, Admission admit,
+                Notice notice = {});
   ~GuardedServer() override;
   GuardedServer(const GuardedServer&) = delete;
   GuardedServer& operator=(const GuardedServer&) = delete;

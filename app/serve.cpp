@@ -470,8 +470,10 @@ int serve(const ServeOptions& opt) {
                                {"robot", robot_json(robot)}};
 
   const int port = opt.port;
-  GuardedServer svr(ServerLimits{}, serve_lanes(),
-                    [port](const RequestHead& head) { return foreign_request(head, port); });
+  GuardedServer svr(
+      ServerLimits{}, serve_lanes(),
+      [port](const RequestHead& head) { return foreign_request(head, port); },
+      [](const std::string& notice) { std::cout << "pedgait serve: " << notice << std::endl; });
   add_routes(svr, session, info);
   if (!svr.bind_with_backlog("127.0.0.1", opt.port)) {
     std::cerr << "pedgait serve: cannot listen on 127.0.0.1:" << opt.port

@@ -311,6 +311,40 @@ test("a crowd beyond the connection cap does not lock out the operator", { skip 
   assert.ok(Math.max(...latencies.command, ...latencies.status) < 1000);
 });
 
+test("clients that leave their answers unread do not hold up the operator", { skip }, async (t) => {
+  // two clients pipelining status requests and reading none of the answers: once their side
+  // holds no more, a worker would wait on them; the gate closes them instead
+  const request = head("GET /api/status HTTP/1.1");
+  const until = performance.now() + 4000;
+  const readers = [0, 1].map(() => {
+    const sock = net.connect({ host: HOST, port });
+    const client = { sent: 0, closed: false, sock };
+    const push = () => {
+      while (performance.now() < until && !sock.destroyed) {
+        client.sent += 1;
+        if (!sock.write(request.repeat(100))) return sock.once("drain", push);
+      }
+    };
+    sock.on("connect", () => {
+      sock.pause();
+      push();
+    });
+    sock.on("error", () => undefined);
+    sock.on("close", () => (client.closed = true));
+    return client;
+  });
+  await sleep(300);
+  const { latencies, failures } = await operator(until, 0);
+  readers.forEach((c) => c.sock.resume());  // read, to see the server's close
+  for (let i = 0; i < 60 && !readers.every((c) => c.closed); ++i) await sleep(50);
+  readers.forEach((c) => c.sock.destroy());
+  t.diagnostic(`requests pipelined: ${readers.map((c) => c.sent * 100).join(", ")}; closed by the server: ${readers.map((c) => c.closed).join(", ")}`);
+  t.diagnostic(`command latency: ${describe(latencies.command)}; status: ${describe(latencies.status)}`);
+  assert.deepEqual(failures, []);
+  assert.ok(Math.max(...latencies.command, ...latencies.status) < 1000);
+  assert.ok(readers.every((c) => c.closed), "the server closed the clients that do not read");
+});
+
 test("an oversized body is refused before it is read", { skip }, async (t) => {
   const before = memory();
   // 300 MB declared: 413 without waiting for the body, then the server closes while it is pushed
