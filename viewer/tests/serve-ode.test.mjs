@@ -38,7 +38,7 @@ before(async () => {
   if (skip) return;
   fs.mkdirSync(artifactsDir, { recursive: true });
   const port = await freePort();
-  server = await startServe(["--sim", "ode", "--gait", "trot", "--port", String(port), "--duration", "20"]);
+  server = await startServe(["--sim", "ode", "--gait", "trot", "--port", String(port), "--duration", "60"]);
   base = server.url;
   browser = await launchBrowser();
 });
