@@ -25,52 +25,35 @@
 
 #if PEDGAIT_HAVE_HTTPLIB
 
+#include <httplib.h>
+
 #include <cstddef>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
-#include <string_view>
-#include <utility>
 #include <vector>
 
-#include <httplib.h>
+#include "request_head.hpp"
 
 namespace pedgait::cli {
 
 struct ServerLimits {
-  int max_connections = 64;             // open at once, waiting for a request or being served
-  double request_timeout = 2.0;         // [s] from a request's first byte to its last (head, body)
-  double keep_alive_timeout = 5.0;      // [s] a connection waits for a request's first byte
-  int keep_alive_max = 100;             // requests on one connection
-  std::size_t max_head_bytes = 16384;   // request line and headers
-  std::size_t max_body_bytes = 4096;    // declared Content-Length
-  double response_timeout = 5.0;        // [s] to write one response (not an event stream)
-  std::size_t unread_answer_bytes = 8192;  // of answers queued here, not taken by the client, at
-                                           // most when its next request is handed on; else closed
-  double stream_stall_timeout = 2.0;    // [s] an event stream's message may wait to be sent
+  int max_connections = 64;            // open at once, waiting for a request or being served
+  double request_timeout = 2.0;        // [s] from a request's first byte to its last (head, body)
+  double keep_alive_timeout = 5.0;     // [s] a connection waits for a request's first byte
+  int keep_alive_max = 100;            // requests on one connection
+  std::size_t max_head_bytes = 16384;  // request line and headers
+  std::size_t max_body_bytes = 4096;   // declared Content-Length
+  double response_timeout = 5.0;       // [s] to write one response (not an event stream)
+  std::size_t unread_answer_bytes = 8192;   // of answers queued here, not taken by the client, at
+                                            // most when its next request is handed on; else closed
+  double stream_stall_timeout = 2.0;        // [s] an event stream's message may wait to be sent
   std::size_t stream_unread_bytes = 16384;  // sent to a viewer and not read by it, at most for
   double stream_unread_timeout = 3.0;       // [s]
-  int stream_send_buffer = 16384;       // [bytes] SO_SNDBUF of an event stream's connection
-  double refusal_linger = 1.0;          // [s] a refused connection's input is drained, then closed
+  int stream_send_buffer = 16384;           // [bytes] SO_SNDBUF of an event stream's connection
+  double refusal_linger = 1.0;  // [s] a refused connection's input is drained, then closed
   std::size_t refusal_drain_bytes = 1 << 20;  // at most this much of it
-};
-
-// The request line and headers of a request, as the gate parsed them.
-struct RequestHead {
-  std::string method;
-  std::string target;  // as sent
-  std::string path;    // target up to '?'
-  std::vector<std::pair<std::string, std::string>> headers;  // names in lower case
-
-  // The value of header `lower_name`, or null when absent.
-  const std::string* header(std::string_view lower_name) const;
-};
-
-// Why a request is answered by the gate instead of a handler.
-struct Refusal {
-  int status;
-  std::string message;  // the plain-text body
 };
 
 // The application's check of a request's head (Host, Origin, ...): a refusal, or none to admit.
@@ -84,7 +67,7 @@ struct LaneSpec {
   std::string name;
   std::vector<std::string> paths;  // exact paths; empty: every path no other lane has
   int workers = 1;
-  int queue = 16;  // complete requests that may wait for a worker; beyond: 503
+  int queue = 16;             // complete requests that may wait for a worker; beyond: 503
   bool event_stream = false;  // its responses are event streams (written message by message)
   std::string busy_message = "server busy\n";
 };
@@ -116,10 +99,6 @@ class GuardedServer : public httplib::Server {
 
   std::unique_ptr<Impl> impl_;
 };
-
-// Parses a request head (up to and including the blank line); a refusal (400) when it is not
-// HTTP/1.x as this server reads it: CRLF line ends, no folded lines, a path without escapes.
-std::optional<Refusal> parse_request_head(std::string_view text, RequestHead& head);
 
 }  // namespace pedgait::cli
 

@@ -1,0 +1,51 @@
+// A request's line and headers as the gate of `pedgait serve` reads them (guarded_server.hpp),
+// the checks of its body's headers, and the gate's refusals.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace pedgait::cli {
+
+// The request line and headers of a request, as the gate parsed them.
+struct RequestHead {
+  std::string method;
+  std::string target;                                        // as sent
+  std::string path;                                          // target up to '?'
+  std::vector<std::pair<std::string, std::string>> headers;  // names in lower case
+
+  // The value of header `lower_name`, or null when absent.
+  const std::string* header(std::string_view lower_name) const;
+};
+
+// Why a request is answered by the gate instead of a handler.
+struct Refusal {
+  int status;
+  std::string message;  // the plain-text body
+};
+
+// Parses a request head (up to and including the blank line); a refusal (400) when it is not
+// HTTP/1.x as this server reads it: CRLF line ends, no folded lines, a path without escapes,
+// Host, Origin and the body's headers at most once.
+std::optional<Refusal> parse_request_head(std::string_view text, RequestHead& head);
+
+// How much body follows a head.
+struct BodyPlan {
+  std::size_t bytes = 0;
+  bool send_continue = false;  // the client waits for "100 Continue" (Expect)
+};
+
+// The checks of a head's body headers, before any of the body is read: no Transfer-Encoding
+// (411), no Content-Encoding but identity (415), a Content-Length of at most max_body_bytes (413),
+// one for every method whose body httplib reads (411), none for the others (400).
+std::optional<Refusal> plan_body(const RequestHead& head, std::size_t max_body_bytes,
+                                 BodyPlan& plan);
+
+// The whole HTTP/1.1 answer of a refusal, closing the connection.
+std::string refusal_response(const Refusal& refusal);
+
+}  // namespace pedgait::cli
