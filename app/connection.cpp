@@ -52,7 +52,7 @@ class ConnectionStream final : public httplib::Stream {
         stall_(seconds(limits.stream_stall_timeout)),
         unread_limit_(limits.stream_unread_bytes),
         unread_timeout_(seconds(limits.stream_unread_timeout)),
-        response_deadline_(Clock::now() + seconds(limits.response_timeout)) {}
+        response_timeout_(seconds(limits.response_timeout)) {}
 
   bool is_readable() const override { return taken_ < c_.request_size; }
   bool is_writable() const override { return wait_writable(write_deadline()); }
@@ -109,9 +109,13 @@ class ConnectionStream final : public httplib::Stream {
   bool failed() const { return failed_; }
 
  private:
-  // an event stream's message may wait stall_ to be sent; any other response has its deadline
+  // an event stream's message may wait stall_ to be sent; any other answer has response_timeout_
+  // from its first write
   Clock::time_point write_deadline() const {
-    return c_.event_stream ? Clock::now() + stall_ : response_deadline_;
+    if (c_.event_stream) return Clock::now() + stall_;
+    if (response_deadline_ == Clock::time_point::min())
+      response_deadline_ = Clock::now() + response_timeout_;
+    return response_deadline_;
   }
 
   // An event stream's viewer reads what it is sent: what it holds unread (how far its advertised
@@ -157,7 +161,10 @@ class ConnectionStream final : public httplib::Stream {
   const std::size_t unread_limit_;
   const Clock::duration unread_timeout_;
   Clock::time_point behind_since_ = Clock::time_point::max();  // more than unread_limit_ behind
-  const Clock::time_point response_deadline_;
+  const Clock::duration response_timeout_;
+  // from the first write: making the answer (httplib compresses the page, seconds under load)
+  // does not count
+  mutable Clock::time_point response_deadline_ = Clock::time_point::min();
   std::uint32_t widest_window_ = 0;  // the peer's advertised window at its widest [bytes]
   std::size_t taken_ = 0;
   bool failed_ = false;

@@ -45,7 +45,7 @@ struct ServerLimits {
   int keep_alive_max = 100;            // requests on one connection
   std::size_t max_head_bytes = 16384;  // request line and headers
   std::size_t max_body_bytes = 4096;   // declared Content-Length
-  double response_timeout = 5.0;       // [s] to write one response (not an event stream)
+  double response_timeout = 5.0;       // [s] to write one answer, from its first write
   std::size_t unread_answer_bytes = 8192;   // of answers queued here, not taken by the client, at
                                             // most when its next request is handed on; else closed
   double stream_stall_timeout = 2.0;        // [s] an event stream's message may wait to be sent
