@@ -269,9 +269,13 @@ test("slow clients do not hold up commands and status", { skip }, async (t) => {
   const quiet = Array.from({ length: 30 }, () => silent(crowd));
 
   await sleep(300);  // the attack under way
+  const startCycles = (await status()).cycles;
+  const startMs = performance.now();
   const { latencies, failures } = await operator(until, 0.1);
   await Promise.all(attackers);
   const driven = await status();
+  // the real-time loop runs on its own thread: one cycle every 30 ms, attack or not
+  const cycleRate = (driven.cycles - startCycles) / ((performance.now() - startMs) / 30);
   quiet.forEach((c) => c.end());
   viewer.end();
 
@@ -283,7 +287,9 @@ test("slow clients do not hold up commands and status", { skip }, async (t) => {
   t.diagnostic(`slow-body clients closed by the server after ${describe(bodyLifetimes)}`);
   t.diagnostic(`silent connections closed by the server: ${crowd.closed} of 30`);
   t.diagnostic(`memory: ${JSON.stringify(memory())} MB`);
+  t.diagnostic(`planner cycles during the attack: ${(100 * cycleRate).toFixed(1)} % of one per 30 ms`);
   assert.deepEqual(failures, []);
+  assert.ok(cycleRate > 0.5, `planner cycles at ${cycleRate} of their rate`);
   assert.ok(latencies.command.length > 50, `only ${latencies.command.length} commands answered`);
   assert.ok(Math.max(...latencies.command) < 1000, `command latency ${describe(latencies.command)}`);
   assert.ok(Math.max(...latencies.status) < 1000, `status latency ${describe(latencies.status)}`);
