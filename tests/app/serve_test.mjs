@@ -269,9 +269,13 @@ test("slow clients do not hold up commands and status", { skip }, async (t) => {
   const quiet = Array.from({ length: 30 }, () => silent(crowd));
 
   await sleep(300);  // the attack under way
+  const startCycles = (await status()).cycles;
+  const startMs = performance.now();
   const { latencies, failures } = await operator(until, 0.1);
   await Promise.all(attackers);
   const driven = await status();
+  // the real-time loop runs on its own thread: one cycle every 30 ms, attack or not
+  const cycleRate = (driven.cycles - startCycles) / ((performance.now() - startMs) / 30);
   quiet.forEach((c) => c.end());
   viewer.end();
 
@@ -283,7 +287,9 @@ test("slow clients do not hold up commands and status", { skip }, async (t) => {
   t.diagnostic(`slow-body clients closed by the server after ${describe(bodyLifetimes)}`);
   t.diagnostic(`silent connections closed by the server: ${crowd.closed} of 30`);
   t.diagnostic(`memory: ${JSON.stringify(memory())} MB`);
+  t.diagnostic(`planner cycles during the attack: ${(100 * cycleRate).toFixed(1)} % of one per 30 ms`);
   assert.deepEqual(failures, []);
+  assert.ok(cycleRate > 0.5, `planner cycles at ${cycleRate} of their rate`);
   assert.ok(latencies.command.length > 50, `only ${latencies.command.length} commands answered`);
   assert.ok(Math.max(...latencies.command) < 1000, `command latency ${describe(latencies.command)}`);
   assert.ok(Math.max(...latencies.status) < 1000, `status latency ${describe(latencies.status)}`);
@@ -309,6 +315,40 @@ test("a crowd beyond the connection cap does not lock out the operator", { skip 
   assert.deepEqual(failures, []);
   assert.ok(closedByServer >= 150 - 64, `only ${closedByServer} of the crowd were closed`);
   assert.ok(Math.max(...latencies.command, ...latencies.status) < 1000);
+});
+
+test("clients that leave their answers unread do not hold up the operator", { skip }, async (t) => {
+  // two clients pipelining status requests and reading none of the answers: once their side
+  // holds no more, a worker would wait on them; the gate closes them instead
+  const request = head("GET /api/status HTTP/1.1");
+  const until = performance.now() + 4000;
+  const readers = [0, 1].map(() => {
+    const sock = net.connect({ host: HOST, port });
+    const client = { sent: 0, closed: false, sock };
+    const push = () => {
+      while (performance.now() < until && !sock.destroyed) {
+        client.sent += 1;
+        if (!sock.write(request.repeat(100))) return sock.once("drain", push);
+      }
+    };
+    sock.on("connect", () => {
+      sock.pause();
+      push();
+    });
+    sock.on("error", () => undefined);
+    sock.on("close", () => (client.closed = true));
+    return client;
+  });
+  await sleep(300);
+  const { latencies, failures } = await operator(until, 0);
+  readers.forEach((c) => c.sock.resume());  // read, to see the server's close
+  for (let i = 0; i < 60 && !readers.every((c) => c.closed); ++i) await sleep(50);
+  readers.forEach((c) => c.sock.destroy());
+  t.diagnostic(`requests pipelined: ${readers.map((c) => c.sent * 100).join(", ")}; closed by the server: ${readers.map((c) => c.closed).join(", ")}`);
+  t.diagnostic(`command latency: ${describe(latencies.command)}; status: ${describe(latencies.status)}`);
+  assert.deepEqual(failures, []);
+  assert.ok(Math.max(...latencies.command, ...latencies.status) < 1000);
+  assert.ok(readers.every((c) => c.closed), "the server closed the clients that do not read");
 });
 
 test("an oversized body is refused before it is read", { skip }, async (t) => {
