@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <string>
 
 namespace pedgait::cli {
@@ -92,6 +94,27 @@ TEST(RunCommand, FlagNumbersAreCheckedNamingTheFlag) {
     }
   }
 }
+
+#ifdef HAVE_PEDGAIT_SIM_ODE
+// issue 11: --bump 0.05 ran and a support foot slid 34 cm without a word; bumps higher than the
+// touchdown depth d (0.03 m by default) are refused before the simulation, naming the flag
+TEST(RunCommand, BumpsHigherThanTheTouchdownDepthAreRefused) {
+  const std::string base = std::string("run --gait trot --scenario ") + PEDGAIT_SOURCE_DIR +
+                           "/scenarios/paper-fig12.yaml --sim ode --terrain rough --out " +
+                           ::testing::TempDir() + "pedgait-bump ";
+  ::testing::internal::CaptureStderr();
+  EXPECT_THROW(parse(base + "--bump 0.05"), CLI::RuntimeError);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("--bump"), std::string::npos) << err;
+  EXPECT_NE(err.find("touchdown depth d = 0.03 m"), std::string::npos) << err;
+  // with a deeper touchdown the same bumps are within the limit: a short run (0.3 s) goes
+  const std::string table = ::testing::TempDir() + "pedgait-bump.csv";
+  std::ofstream(table) << "t,v,w\n0,0.1,0\n0.3,0.1,0\n";
+  EXPECT_NO_THROW(parse("run --gait trot --scenario " + table +
+                        " --sim ode --terrain rough --bump 0.05 --touchdown-depth 0.06 --strict "
+                        "--no-figures --out " + ::testing::TempDir() + "pedgait-bump"));
+}
+#endif
 
 }  // namespace
 }  // namespace pedgait::cli
