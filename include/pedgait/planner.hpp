@@ -98,6 +98,25 @@ struct PlannerOutput {
   std::array<LegOutput, kLegCount> legs;
 };
 
+// The planner's state: everything update() changes, as plain data (model and state apart: the
+// configuration is the model). A tool or a test reads it with Planner::state() and starts a
+// planner from a chosen state with Planner::set_state() instead of stepping toward it.
+struct PlannerLegState {
+  Phase phase = Phase::kSupport;
+  Vec2 foot;                       // horizontal foot position, body frame [m]
+  double height = 0;               // foot height above the ground [m] (0 in support)
+  double swing_speed_factor = 1;   // C_rt of the current/last return, eq. (14)
+};
+
+struct PlannerState {
+  std::array<PlannerLegState, kLegCount> legs;
+  int returning_group = -1;      // the group with legs off the ground, or -1
+  bool lift_pending = false;     // the group first in line lifts once that group is down
+  double swing_elapsed = 0;      // [s] the returning group's swing so far
+  Twist executed;                // u' of the last cycle (the ramp's start under acceleration bounds)
+  Twist last_direction{1, 0};    // the last non-zero command (l, l_max at rest)
+};
+
 // Interface of every gait planner (PEDM and the baselines), so that all tools run them alike.
 class GaitPlanner {
  public:
@@ -119,6 +138,11 @@ class Planner final : public GaitPlanner {
   double cycle_time() const noexcept override { return config_.robot.cycle_time; }
   const PlannerConfig& config() const noexcept { return config_; }
   const Sector& sector(int leg) const noexcept { return sectors_[leg]; }
+  // The present state, and a validated replacement of it: throws ConfigError naming the field
+  // ("state.legs.FL.foot") for a state the planner cannot be in (a foot outside its sector, legs
+  // of two groups off the ground, a height that does not fit the phase, a non-finite number).
+  PlannerState state() const noexcept;
+  void set_state(const PlannerState& state);
   // Longest swing phase [s] (PlannerConfig::max_swing_time or its automatic value).
   double swing_time_bound() const noexcept { return swing_bound_; }
   // Longest return, from lift-off to touchdown [s]: T_up + the swing bound + the longest descent

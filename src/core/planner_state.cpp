@@ -1,0 +1,117 @@
+// Planner::state and Planner::set_state: the planner's state as plain data, read and replaced
+// (model and state apart; docs/algorithm.md, "One cycle").
+#include <cmath>
+#include <string>
+
+#include "pedgait/planner.hpp"
+
+namespace pedgait {
+
+PlannerState Planner::state() const noexcept {
+  PlannerState s;
+  for (int i = 0; i < kLegCount; ++i) {
+    s.legs[i] = {legs_[i].phase, legs_[i].p, legs_[i].z, legs_[i].swing_factor};
+  }
+  s.returning_group = returning_group_;
+  s.lift_pending = lift_pending_;
+  s.swing_elapsed = swing_elapsed_;
+  s.executed = executed_;
+  s.last_direction = last_direction_;
+  return s;
+}
+
+namespace {
+
+void require(bool ok, const std::string& field, const std::string& what) {
+  if (!ok) throw ConfigError("state." + field, what);
+}
+
+bool finite(Twist u) {
+  return std::isfinite(u.v) && std::isfinite(u.w);
+}
+
+}  // namespace
+
+void Planner::set_state(const PlannerState& s) {
+  const ReturnSpec& r = config_.robot.ret;
+  const double floor_z = config_.touchdown_from_contact ? -config_.touchdown_depth : 0.0;
+  const int groups = config_.gait.group_count;
+  require(s.returning_group >= -1 && s.returning_group < groups, "returning_group",
+          "must be -1 (none) or a group of the gait (0 to " + std::to_string(groups - 1) + ")");
+  bool in_air = false, lifting = false, other = false;
+  for (int i = 0; i < kLegCount; ++i) {
+    const PlannerLegState& leg = s.legs[i];
+    const std::string f = std::string("legs.") + kLegNames[i] + ".";
+    const int g = config_.gait.group_of_leg[i];
+    require(leg.phase == Phase::kSupport || leg.phase == Phase::kLifting ||
+                leg.phase == Phase::kSwinging || leg.phase == Phase::kPlacing,
+            f + "phase", "is not a phase");
+    require(std::isfinite(leg.foot.x) && std::isfinite(leg.foot.y), f + "foot",
+            "must be finite");
+    require(sectors_[i].contains(leg.foot, 1e-9), f + "foot", "lies outside the leg's sector");
+    require(std::isfinite(leg.swing_speed_factor) && leg.swing_speed_factor >= 0 &&
+                leg.swing_speed_factor <= 1,
+            f + "swing_speed_factor", "must be in [0, 1]");
+    require(std::isfinite(leg.height), f + "height", "must be finite");
+    switch (leg.phase) {
+      case Phase::kSupport:
+        require(leg.height == 0, f + "height", "must be 0 in support");
+        break;
+      case Phase::kLifting:
+        require(leg.height >= 0 && leg.height < r.lift_height, f + "height",
+                "must be in [0, lift height) while lifting");
+        break;
+      case Phase::kSwinging:
+        require(leg.height == r.lift_height, f + "height", "must be the lift height while swinging");
+        break;
+      case Phase::kPlacing:
+        require(leg.height > floor_z && leg.height <= r.lift_height, f + "height",
+                "must be in (lowest touchdown, lift height] while placing");
+        break;
+    }
+    if (leg.phase == Phase::kSupport) continue;
+    in_air = true;
+    require(g == s.returning_group, f + "phase",
+            "a leg off the ground must belong to the returning group");
+    (leg.phase == Phase::kLifting ? lifting : other) = true;
+  }
+  require(in_air == (s.returning_group >= 0), "returning_group",
+          in_air ? "must name the group off the ground" : "must be -1 with every leg in support");
+  // a group lifts together and leaves lifting together (Table 2, rule 2)
+  require(!(lifting && other), "legs", "a lifting group's legs must all be lifting");
+  if (lifting) {
+    for (int i = 0; i < kLegCount; ++i) {
+      require(config_.gait.group_of_leg[i] != s.returning_group ||
+                  s.legs[i].phase == Phase::kLifting,
+              std::string("legs.") + kLegNames[i] + ".phase",
+              "a lifting group's legs must all be lifting");
+    }
+  }
+  require(!s.lift_pending || s.returning_group >= 0, "lift_pending",
+          "needs a returning group to wait for");
+  require(std::isfinite(s.swing_elapsed) && s.swing_elapsed >= 0 &&
+              s.swing_elapsed <= swing_bound_,
+          "swing_elapsed", "must be in [0, the swing time bound]");
+  require(finite(s.executed) && std::abs(s.executed.v) <= config_.robot.max_speed &&
+              std::abs(s.executed.w) <= config_.robot.max_yaw_rate,
+          "executed", "must be finite and within the robot's absolute bounds");
+  require(finite(s.last_direction) && (s.last_direction.v != 0 || s.last_direction.w != 0),
+          "last_direction", "must be finite and non-zero");
+
+  for (int i = 0; i < kLegCount; ++i) {
+    const PlannerLegState& leg = s.legs[i];
+    legs_[i] = LegState{leg.phase, leg.foot, leg.height, leg.swing_speed_factor};
+    geo_[i].valid = false;
+  }
+  returning_group_ = s.returning_group;
+  lift_pending_ = s.lift_pending;
+  swing_elapsed_ = s.swing_elapsed;
+  executed_ = s.executed;
+  last_direction_ = s.last_direction;
+  // the geometry of the cycle is computed anew from the state
+  motion_ = foot_motion(last_direction_);
+  has_geometry_ = false;
+  has_targets_ = false;
+}
+
+}  // namespace pedgait

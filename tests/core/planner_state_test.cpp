@@ -1,0 +1,145 @@
+// Tests of Planner::state and Planner::set_state (src/core/planner_state.cpp): a planner started
+// from another's state goes on as that one does; states the planner cannot be in are refused,
+// naming the field.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "pedgait/planner.hpp"
+
+namespace pedgait {
+namespace {
+
+void expect_same(const PlannerOutput& a, const PlannerOutput& b, int k) {
+  ASSERT_EQ(a.result, b.result) << "cycle " << k;
+  EXPECT_NEAR(a.limited.v, b.limited.v, 1e-9) << "cycle " << k;
+  EXPECT_NEAR(a.limited.w, b.limited.w, 1e-9) << "cycle " << k;
+  for (int i = 0; i < kLegCount; ++i) {
+    ASSERT_EQ(a.legs[i].phase, b.legs[i].phase) << "cycle " << k << " leg " << kLegNames[i];
+    EXPECT_NEAR(a.legs[i].foot.x, b.legs[i].foot.x, 1e-9) << "cycle " << k;
+    EXPECT_NEAR(a.legs[i].foot.y, b.legs[i].foot.y, 1e-9) << "cycle " << k;
+    EXPECT_NEAR(a.legs[i].foot.z, b.legs[i].foot.z, 1e-9) << "cycle " << k;
+  }
+}
+
+// Run a planner 1000 cycles on random commands, copy its state into a fresh planner at every
+// 97th cycle (in any phase), and run both on: they agree on every later cycle, in every gait and
+// mode.
+TEST(PlannerState, APlannerStartedFromAStateGoesOnAsTheOriginal) {
+  for (const char* gait : {"creep", "trot", "pace"}) {
+    for (bool contact : {false, true}) {
+      PlannerConfig c{chariot3(), *gait_by_name(gait)};
+      c.touchdown_from_contact = contact;
+      c.max_acceleration = contact ? 1.0 : 0.0;
+      c.max_yaw_acceleration = contact ? 2.0 : 0.0;
+      Planner a(c);
+      std::mt19937_64 rng(21);
+      std::uniform_real_distribution<double> v(-0.6, 0.6), w(-1.2, 1.2), unit(0, 1);
+      PlannerInput in;
+      PlannerOutput oa, ob;
+      Twist u{0.3, 0};
+      for (int k = 0; k < 1000; ++k) {
+        if (k % 30 == 0) u = {v(rng), w(rng)};
+        in.command = u;
+        for (bool& f : in.contact) f = unit(rng) < 0.3;
+        a.update(in, oa);
+        if (k % 97 != 50) continue;
+        Planner b(c);
+        b.set_state(a.state());
+        const PlannerState sa = a.state(), sb = b.state();
+        EXPECT_EQ(sb.returning_group, sa.returning_group);
+        EXPECT_EQ(sb.lift_pending, sa.lift_pending);
+        for (int i = 0; i < kLegCount; ++i) EXPECT_EQ(sb.legs[i].foot, sa.legs[i].foot);
+        // both go on for 300 cycles under the same inputs
+        Planner a2 = a;
+        std::mt19937_64 rng2(k);
+        for (int j = 0; j < 300; ++j) {
+          if (j % 25 == 0) u = {v(rng2), w(rng2)};
+          in.command = u;
+          for (bool& f : in.contact) f = unit(rng2) < 0.3;
+          a2.update(in, oa);
+          b.update(in, ob);
+          expect_same(oa, ob, j);
+          if (::testing::Test::HasFailure()) return;
+        }
+      }
+    }
+  }
+}
+
+TEST(PlannerState, StatesThePlannerCannotBeInAreRefusedNamingTheField) {
+  Planner p(PlannerConfig{chariot3(), trot_gait()});
+  const PlannerState good = p.state();
+  EXPECT_NO_THROW(p.set_state(good));
+  const auto refused = [&](auto edit, const std::string& field) {
+    PlannerState s = good;
+    edit(s);
+    try {
+      p.set_state(s);
+      ADD_FAILURE() << "accepted a state with a wrong " << field;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.field(), field) << e.what();
+    }
+  };
+  // FL's sector reaches at most 0.6 m from its hip at (0.46, 0.20)
+  refused([](PlannerState& s) { s.legs[0].foot = {0.46, 0.20 + 0.61}; }, "state.legs.FL.foot");
+  refused([](PlannerState& s) { s.legs[1].foot.x = NAN; }, "state.legs.FR.foot");
+  refused([](PlannerState& s) { s.legs[2].height = 0.01; }, "state.legs.HL.height");
+  refused([](PlannerState& s) { s.legs[3].swing_speed_factor = 1.5; },
+          "state.legs.HR.swing_speed_factor");
+  // FL off the ground but no returning group; a returning group with every leg down; FL
+  // (group A) and FR (group B) both in the air
+  refused([](PlannerState& s) {
+    s.legs[0].phase = Phase::kSwinging;
+    s.legs[0].height = 0.15;
+  }, "state.legs.FL.phase");
+  refused([](PlannerState& s) { s.returning_group = 1; }, "state.returning_group");
+  refused([](PlannerState& s) { s.returning_group = 2; }, "state.returning_group");
+  refused([](PlannerState& s) {
+    s.returning_group = 0;
+    s.legs[0].phase = Phase::kSwinging;
+    s.legs[0].height = 0.15;
+    s.legs[1].phase = Phase::kSwinging;
+    s.legs[1].height = 0.15;
+  }, "state.legs.FR.phase");
+  // a lifting group whose other leg is already swinging
+  refused([](PlannerState& s) {
+    s.returning_group = 0;
+    s.legs[0].phase = Phase::kLifting;
+    s.legs[0].height = 0.05;
+    s.legs[3].phase = Phase::kSwinging;
+    s.legs[3].height = 0.15;
+  }, "state.legs");
+  refused([](PlannerState& s) { s.lift_pending = true; }, "state.lift_pending");
+  refused([](PlannerState& s) { s.executed = {2.0, 0}; }, "state.executed");
+  refused([](PlannerState& s) { s.last_direction = {0, 0}; }, "state.last_direction");
+  refused([](PlannerState& s) { s.swing_elapsed = -1; }, "state.swing_elapsed");
+  // a refused state leaves the planner as it was
+  EXPECT_EQ(p.state().legs[0].foot, good.legs[0].foot);
+}
+
+// A state set by hand: FL and HR swinging toward their targets from the middle of their sectors,
+// with the body going straight; the pair lands, and the planner goes on from there.
+TEST(PlannerState, AHandMadeStateIsWhereThePlannerStarts) {
+  Planner p(PlannerConfig{chariot3(), trot_gait()});
+  PlannerState s = p.state();
+  s.returning_group = trot_gait().group_of_leg[0];
+  for (int i : {0, 3}) {
+    s.legs[i].phase = Phase::kSwinging;
+    s.legs[i].height = 0.15;
+  }
+  p.set_state(s);
+  PlannerOutput out;
+  p.update({{0.2, 0}}, out);
+  EXPECT_EQ(out.legs[0].phase, Phase::kSwinging);
+  EXPECT_EQ(out.legs[0].foot.z, 0.15);
+  EXPECT_EQ(out.returning_group, s.returning_group);
+  int k = 0;
+  while (out.legs[0].phase != Phase::kSupport && k++ < 200) p.update({{0.2, 0}}, out);
+  EXPECT_LT(k, 200);
+}
+
+}  // namespace
+}  // namespace pedgait
