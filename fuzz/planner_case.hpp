@@ -53,9 +53,9 @@ inline std::string run_planner_case(const std::uint8_t* data, std::size_t size) 
     const auto raw_w = static_cast<std::uint16_t>(data[at + 3] | (data[at + 4] << 8));
     // a held command for a few cycles, so that the robot walks between the changes
     const int repeat = 1 + (tag >> 5);
-    const Twist u{command_value(tag, raw_v, config.robot.max_speed),
-                  command_value(static_cast<std::uint8_t>(tag >> 2), raw_w,
-                                config.robot.max_yaw_rate)};
+    const Twist u{
+        command_value(tag, raw_v, config.robot.max_speed),
+        command_value(static_cast<std::uint8_t>(tag >> 2), raw_w, config.robot.max_yaw_rate)};
     std::array<bool, kLegCount> contact{};
     for (int i = 0; i < kLegCount; ++i) contact[i] = (raw_w >> (12 + i)) & 1;
     for (int k = 0; k < repeat; ++k) {

@@ -1,5 +1,5 @@
 // The PEDM gait planner: built once from a validated configuration, then update() once per
-// gait cycle (spec §6). update() is noexcept and allocates nothing.
+// gait cycle (algorithm.md §6). update() is noexcept and allocates nothing.
 #pragma once
 
 #include <array>
@@ -49,7 +49,7 @@ struct PlannerConfig {
   // descending up to touchdown_depth below the nominal ground until contact is reported.
   bool touchdown_from_contact = false;
   double touchdown_depth = 0.03;  // margin depth d [m]
-  // Relative tolerance of the lift condition t_m <= t_r (spec §6 step 4).
+  // Relative tolerance of the lift condition t_m <= t_r (algorithm.md §6 step 4).
   double lift_tolerance = 1e-7;
   // Bounds on how fast the executed twist may change, for a robot whose drives cannot follow a step
   // (0: none, the paper's planner, where accelerations are ignored). With a bound, each cycle the
@@ -103,18 +103,18 @@ struct PlannerOutput {
 // planner from a chosen state with Planner::set_state() instead of stepping toward it.
 struct PlannerLegState {
   Phase phase = Phase::kSupport;
-  Vec2 foot;                       // horizontal foot position, body frame [m]
-  double height = 0;               // foot height above the ground [m] (0 in support)
-  double swing_speed_factor = 1;   // C_rt of the current/last return, eq. (14)
+  Vec2 foot;                      // horizontal foot position, body frame [m]
+  double height = 0;              // foot height above the ground [m] (0 in support)
+  double swing_speed_factor = 1;  // C_rt of the current/last return, eq. (14)
 };
 
 struct PlannerState {
   std::array<PlannerLegState, kLegCount> legs;
-  int returning_group = -1;      // the group with legs off the ground, or -1
-  bool lift_pending = false;     // the group first in line lifts once that group is down
-  double swing_elapsed = 0;      // [s] the returning group's swing so far
-  Twist executed;                // u' of the last cycle (the ramp's start under acceleration bounds)
-  Twist last_direction{1, 0};    // the last non-zero command (l, l_max at rest)
+  int returning_group = -1;    // the group with legs off the ground, or -1
+  bool lift_pending = false;   // the group first in line lifts once that group is down
+  double swing_elapsed = 0;    // [s] the returning group's swing so far
+  Twist executed;              // u' of the last cycle (the ramp's start under acceleration bounds)
+  Twist last_direction{1, 0};  // the last non-zero command (l, l_max at rest)
 };
 
 // Interface of every gait planner (PEDM and the baselines), so that all tools run them alike.

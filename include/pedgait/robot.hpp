@@ -1,4 +1,4 @@
-// The leg-wheel robot model: leg bases, workspaces, wheels, return parameters (spec §1).
+// The leg-wheel robot model: leg bases, workspaces, wheels, return parameters (algorithm.md §1).
 #pragma once
 
 #include <array>
@@ -13,8 +13,8 @@ inline constexpr int kLegCount = 4;
 enum class LegId : int { FL = 0, FR = 1, HL = 2, HR = 3 };
 inline constexpr std::array<const char*, kLegCount> kLegNames = {"FL", "FR", "HL", "HR"};
 
-// Fan-shaped leg workspace A_i (spec §1.2). Angles are measured from the hip's lateral outward
-// direction, positive toward the leg's own end of the body.
+// Fan-shaped leg workspace A_i (algorithm.md §1.2). Angles are measured from the hip's lateral
+// outward direction, positive toward the leg's own end of the body.
 struct SectorSpec {
   double inner_radius = 0.30;              // r_in [m]
   double outer_radius = 0.60;              // r_out [m]
@@ -42,7 +42,7 @@ struct LegSpec {
   double end_sign;       // +1 fore leg (its end is +x), -1 hind leg
 };
 
-// Return motion of a leg (spec §3, Fig. 6).
+// Return motion of a leg (algorithm.md §3, Fig. 6).
 struct ReturnSpec {
   double lift_height = 0.15;  // h_lift [m]
   double lift_speed = 0.5;    // v_up [m/s]
@@ -56,7 +56,7 @@ struct WheelSpec {
   double tread = 0.58;    // distance between the wheels [m]
 };
 
-// Actuator powers [W] (spec §1), used by the physics simulation to bound joint torques.
+// Actuator powers [W] (algorithm.md §1), used by the physics simulation to bound joint torques.
 struct ActuatorSpec {
   double hip_yaw_power = 40.0;
   double hip_pitch_power = 60.0;
@@ -80,7 +80,7 @@ struct Robot {
   double mass = 65.0;             // total mass [kg]
   Vec2 center_of_mass;            // projection of the centre of mass, body frame [m]
 
-  // Wheel contact points in the body frame [m] (spec §1.1).
+  // Wheel contact points in the body frame [m] (algorithm.md §1.1).
   std::array<Vec2, 2> wheel_contacts() const {
     return {Vec2{0.0, wheels.tread / 2}, Vec2{0.0, -wheels.tread / 2}};
   }

@@ -1,4 +1,4 @@
-// Plane vectors, twists and the exact rigid motion of the body (spec §1, §2).
+// Plane vectors, twists and the exact rigid motion of the body (algorithm.md §1, §2).
 #pragma once
 
 #include <cmath>
@@ -43,7 +43,7 @@ struct Vec3 {
   constexpr bool operator==(const Vec3&) const = default;
 };
 
-// The body's velocity: forward speed v [m/s] along body x and yaw rate w [rad/s] (spec §1).
+// The body's velocity: forward speed v [m/s] along body x and yaw rate w [rad/s] (algorithm.md §1).
 struct Twist {
   double v = 0.0;
   double w = 0.0;
@@ -81,7 +81,8 @@ inline BodyDisplacement body_displacement(Twist u, double tau) {
 }
 
 // Where a point fixed in the world, at p in the body frame, is in the body frame after the body
-// has moved for tau under twist u: p' = R(-dtheta) (p - translation) (spec §2, exact rigid motion).
+// has moved for tau under twist u: p' = R(-dtheta) (p - translation) (algorithm.md §2, exact rigid
+// motion).
 inline Vec2 world_fixed_point_after(Vec2 p, Twist u, double tau) {
   const BodyDisplacement m = body_displacement(u, tau);
   return rotate(p - m.translation, -m.rotation);

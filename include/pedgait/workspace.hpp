@@ -1,5 +1,5 @@
 // Leg workspace geometry: the instantaneous foot trajectory, l, l_max and the target landing
-// point (spec §1.2, §2, §2.1; Fig. 4 of the paper).
+// point (algorithm.md §1.2, §2, §2.1; Fig. 4 of the paper).
 #pragma once
 
 #include "pedgait/robot.hpp"
@@ -48,7 +48,7 @@ class Sector {
   double phi_min_ = 0, phi_max_ = 0;
 };
 
-// How a support foot moves in the body frame under a twist (spec §2).
+// How a support foot moves in the body frame under a twist (algorithm.md §2).
 struct FootMotion {
   bool moving = false;     // false for a zero twist
   bool turning = false;    // circle about centre, else straight line
@@ -64,7 +64,7 @@ FootMotion foot_motion(Twist u);
 // Foot speed along its trajectory, eq. (1): |v| straight, rho |w| turning [m/s].
 double foot_speed(const FootMotion& m, Twist u, Vec2 p);
 
-// The connected part of the foot's path inside the sector, through p (spec §2).
+// The connected part of the foot's path inside the sector, through p (algorithm.md §2).
 struct Trajectory {
   bool inside = false;   // p lies in the sector (within tolerance)
   bool bounded = false;  // the path leaves the sector (there is a movable limit)
@@ -78,7 +78,7 @@ struct Trajectory {
 // Instantaneous foot trajectory of a foot at p moving as m inside sector s.
 Trajectory instantaneous_trajectory(const Sector& s, const FootMotion& m, Vec2 p);
 
-// Target landing point x_d (spec §2.1): entry point of the trajectory through c_i;
+// Target landing point x_d (algorithm.md §2.1): entry point of the trajectory through c_i;
 // c_i itself for a zero twist or a path with no entry point.
 Vec2 target_landing_point(const Sector& s, const FootMotion& m);
 

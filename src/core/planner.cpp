@@ -1,4 +1,4 @@
-// One planner cycle (spec §6): command, geometry, velocity limitation, predictions and lift
+// One planner cycle (algorithm.md §6): command, geometry, velocity limitation, predictions and lift
 // rule, phase transitions, advance, outputs.
 #include "pedgait/planner.hpp"
 
@@ -67,8 +67,8 @@ Planner::Planner(const PlannerConfig& config) : config_(config) {
   // the longest straight swing inside a sector, at v_r (docs/algorithm.md, "Bounded returns")
   double longest = 0;
   for (const Sector& s : sectors_) longest = std::max(longest, s.diameter());
-  swing_bound_ = config_.max_swing_time > 0 ? config_.max_swing_time
-                                            : longest / config_.robot.ret.swing_speed;
+  swing_bound_ =
+      config_.max_swing_time > 0 ? config_.max_swing_time : longest / config_.robot.ret.swing_speed;
   reset();
 }
 
@@ -98,14 +98,14 @@ bool Planner::group_on_ground(int group) const noexcept {
   return true;
 }
 
-// ---- geometry of the cycle (spec §6 step 2)
+// ---- geometry of the cycle (algorithm.md §6 step 2)
 
 void Planner::update_geometry(Twist u, bool commanded) noexcept {
   const FootMotion m = foot_motion(commanded ? u : last_direction_);
   const bool same = has_geometry_ && m.moving == motion_.moving && m.turning == motion_.turning &&
                     m.centre == motion_.centre && m.angular_dir == motion_.angular_dir &&
                     m.line_dir == motion_.line_dir;
-  // x_d depends only on the direction of motion: recompute when it changes (spec §2.1)
+  // x_d depends only on the direction of motion: recompute when it changes (algorithm.md §2.1)
   if (!same || !has_targets_ || commanded != targets_commanded_) {
     for (int i = 0; i < kLegCount; ++i) {
       geo_[i].target =
@@ -224,7 +224,7 @@ double Planner::complete_return_time() const noexcept {
   return t;
 }
 
-// ---- velocity limitation, eqs. (8)-(13) and (18)-(21), combined commands per spec §5.1
+// ---- velocity limitation, eqs. (8)-(13) and (18)-(21), combined commands per algorithm.md §5.1
 
 // The command for this cycle under the acceleration bounds: from the last cycle's u' toward
 // `wanted` on the straight line in (v, w), by at most bound x dt in each bounded component.
@@ -336,7 +336,7 @@ double Planner::gait_limit_scale(Twist u, int& limiting_leg) const noexcept {
   if (!every || n < 2) return s;
 
   // creep, eq. (13): the later support groups; their predicted lift-off points depend on the
-  // limited speed itself (spec §4, convention), so solve for the largest feasible s
+  // limited speed itself (algorithm.md §4, convention), so solve for the largest feasible s
   // slack(s) = min over the later groups of rem - s dl/dt t'_r(g-1) at s: feasible when >= 0,
   // falling as s rises (the bound falls as s rises)
   const auto slack = [&](double sc, int* failing) {

@@ -179,7 +179,8 @@ void Planner::advance(double dt, Twist u, PlannerOutput& out) noexcept {
     double step = dt - tau;
     bool swinging = false;
     for (int i = 0; i < kLegCount; ++i) {
-      swinging = swinging || (config_.gait.group_of_leg[i] == g && legs_[i].phase == Phase::kSwinging);
+      swinging =
+          swinging || (config_.gait.group_of_leg[i] == g && legs_[i].phase == Phase::kSwinging);
     }
     if (swinging) step = std::min(step, std::max(0.0, swing_bound_ - swing_elapsed_));
     for (int i = 0; i < kLegCount; ++i) {
@@ -265,7 +266,7 @@ void Planner::advance(double dt, Twist u, PlannerOutput& out) noexcept {
     }
   }
 
-  // support feet stay fixed in the world: exact rigid motion of the body (spec §6 step 6).
+  // support feet stay fixed in the world: exact rigid motion of the body (algorithm.md §6 step 6).
   // A foot that stood all cycle moved along its own trajectory, so l grows by the distance
   // and l_max stays; one that touched down needs its trajectory anew.
   for (int i = 0; i < kLegCount; ++i) {

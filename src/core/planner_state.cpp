@@ -46,8 +46,7 @@ void Planner::set_state(const PlannerState& s) {
     require(leg.phase == Phase::kSupport || leg.phase == Phase::kLifting ||
                 leg.phase == Phase::kSwinging || leg.phase == Phase::kPlacing,
             f + "phase", "is not a phase");
-    require(std::isfinite(leg.foot.x) && std::isfinite(leg.foot.y), f + "foot",
-            "must be finite");
+    require(std::isfinite(leg.foot.x) && std::isfinite(leg.foot.y), f + "foot", "must be finite");
     require(sectors_[i].contains(leg.foot, 1e-9), f + "foot", "lies outside the leg's sector");
     require(std::isfinite(leg.swing_speed_factor) && leg.swing_speed_factor >= 0 &&
                 leg.swing_speed_factor <= 1,
@@ -62,7 +61,8 @@ void Planner::set_state(const PlannerState& s) {
                 "must be in [0, lift height) while lifting");
         break;
       case Phase::kSwinging:
-        require(leg.height == r.lift_height, f + "height", "must be the lift height while swinging");
+        require(leg.height == r.lift_height, f + "height",
+                "must be the lift height while swinging");
         break;
       case Phase::kPlacing:
         require(leg.height > floor_z && leg.height <= r.lift_height, f + "height",
@@ -81,16 +81,15 @@ void Planner::set_state(const PlannerState& s) {
   require(!(lifting && other), "legs", "a lifting group's legs must all be lifting");
   if (lifting) {
     for (int i = 0; i < kLegCount; ++i) {
-      require(config_.gait.group_of_leg[i] != s.returning_group ||
-                  s.legs[i].phase == Phase::kLifting,
-              std::string("legs.") + kLegNames[i] + ".phase",
-              "a lifting group's legs must all be lifting");
+      require(
+          config_.gait.group_of_leg[i] != s.returning_group || s.legs[i].phase == Phase::kLifting,
+          std::string("legs.") + kLegNames[i] + ".phase",
+          "a lifting group's legs must all be lifting");
     }
   }
   require(!s.lift_pending || s.returning_group >= 0, "lift_pending",
           "needs a returning group to wait for");
-  require(std::isfinite(s.swing_elapsed) && s.swing_elapsed >= 0 &&
-              s.swing_elapsed <= swing_bound_,
+  require(std::isfinite(s.swing_elapsed) && s.swing_elapsed >= 0 && s.swing_elapsed <= swing_bound_,
           "swing_elapsed", "must be in [0, the swing time bound]");
   require(finite(s.executed) && std::abs(s.executed.v) <= config_.robot.max_speed &&
               std::abs(s.executed.w) <= config_.robot.max_yaw_rate,

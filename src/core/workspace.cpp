@@ -76,8 +76,8 @@ double Sector::diameter() const {
   const double span = std::abs(phi_max_ - phi_min_);
   if (span >= std::numbers::pi) return 2 * r_out_;
   const double arc = 2 * r_out_ * std::sin(span / 2);
-  const double corner =
-      std::sqrt(std::max(0.0, r_in_ * r_in_ + r_out_ * r_out_ - 2 * r_in_ * r_out_ * std::cos(span)));
+  const double corner = std::sqrt(
+      std::max(0.0, r_in_ * r_in_ + r_out_ * r_out_ - 2 * r_in_ * r_out_ * std::cos(span)));
   return std::max(arc, corner);
 }
 
@@ -293,7 +293,7 @@ Trajectory instantaneous_trajectory(const Sector& sec, const FootMotion& m, Vec2
   const bool closed_fwd = walk(fwd, nf, +1.0, u_exit);
   const bool closed_bwd = walk(bwd, nb, -1.0, u_entry);
   if (!closed_fwd || !closed_bwd) {
-    // the whole circle lies inside: no movable limit (spec §2, special cases)
+    // the whole circle lies inside: no movable limit (algorithm.md §2, special cases)
     tr.bounded = false;
     tr.l = 0;
     tr.l_max = m.turning ? 2 * std::numbers::pi * path.rho : 0.0;

@@ -122,9 +122,9 @@ std::vector<std::string> physics_problems(const PhysicsChecks& c, const PhysicsL
                        c.end_error, allowed));
   }
   if (c.stuck_at >= 0) {
-    p.push_back(format("the body got stuck: from %.2f s to %.2f s", c.stuck_at,
-                       c.stuck_at + kStuckWindow) +
-                format(" it moved %.2f m of a planned %.2f m", c.stuck_moved, c.stuck_planned));
+    p.push_back(
+        format("the body got stuck: from %.2f s to %.2f s", c.stuck_at, c.stuck_at + kStuckWindow) +
+        format(" it moved %.2f m of a planned %.2f m", c.stuck_moved, c.stuck_planned));
   }
   if (c.max_slip > limits.max_slip) {
     long n = 0;

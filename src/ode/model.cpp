@@ -19,7 +19,7 @@ double ModelSpec::total_mass() const {
 }
 
 std::array<double, 3> joint_torque_bounds(const Robot& robot, const OdeModelParams& params) {
-  // rated power at the nominal joint speed: torque = power / speed (spec §1)
+  // rated power at the nominal joint speed: torque = power / speed (algorithm.md §1)
   const ActuatorSpec& a = robot.actuators;
   const double w = params.nominal_joint_speed;
   return {a.hip_yaw_power / w, a.hip_pitch_power / w, a.knee_power / w};
@@ -103,7 +103,7 @@ ModelSpec build_model_spec(const Robot& robot, const OdeModelParams& params,
   m.foot_radius = params.foot_radius;
   m.link_radius = params.link_radius;
 
-  // wheels on the axle, at the wheel contacts (spec §1.1)
+  // wheels on the axle, at the wheel contacts (algorithm.md §1.1)
   const std::array<Vec2, 2> contacts = robot.wheel_contacts();
   for (int s = 0; s < 2; ++s) {
     WheelModel& w = m.wheels[s];

@@ -1,12 +1,11 @@
 #include "pedgait/sim_ode/ode_sim.hpp"
 
-#include "pedgait/sim_ode/checks.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 
+#include "pedgait/sim_ode/checks.hpp"
 #include "vec3_ops.hpp"
 
 namespace pedgait::ode {

@@ -148,8 +148,8 @@ RunMetrics compute_metrics(const RunLog& log) {
   std::array<double, kLegCount> first_lift{}, last_lift{}, support_between{};
   std::array<double, kLegCount> support_total{}, stroke{}, stroke_sum{}, support_at_last_lift{};
   std::array<int, kLegCount> strokes{};
-  std::array<bool, kLegCount> in_stance{};  // a stance that began with a touchdown in the run
-  std::array<Vec2, kLegCount> anchor{};     // world point of the present stance
+  std::array<bool, kLegCount> in_stance{};   // a stance that began with a touchdown in the run
+  std::array<Vec2, kLegCount> anchor{};      // world point of the present stance
   std::array<double, kLegCount> airborne{};  // [s] the present return so far
   std::array<std::uint8_t, kLegCount> return_events{};  // events of the present return
   first_lift.fill(-1);

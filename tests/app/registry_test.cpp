@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-
 #include <string>
 
 namespace pedgait::cli {
@@ -112,7 +111,8 @@ TEST(RunCommand, BumpsHigherThanTheTouchdownDepthAreRefused) {
   std::ofstream(table) << "t,v,w\n0,0.1,0\n0.3,0.1,0\n";
   EXPECT_NO_THROW(parse("run --gait trot --scenario " + table +
                         " --sim ode --terrain rough --bump 0.05 --touchdown-depth 0.06 --strict "
-                        "--no-figures --out " + ::testing::TempDir() + "pedgait-bump"));
+                        "--no-figures --out " +
+                        ::testing::TempDir() + "pedgait-bump"));
 }
 #endif
 

@@ -1,5 +1,5 @@
-// Tests of src/core/gait.cpp: the groups of creep, trot and pace (Table 2 of the paper, spec §5
-// rule 1), gait_by_name and validate().
+// Tests of src/core/gait.cpp: the groups of creep, trot and pace (Table 2 of the paper,
+// algorithm.md §5 rule 1), gait_by_name and validate().
 #include "pedgait/gait.hpp"
 
 #include <gtest/gtest.h>
@@ -57,7 +57,7 @@ TEST(Gait, PacePairsTheLegsOfOneSide) {
   EXPECT_EQ(gs[g.group_of_leg[FL]], (std::set<int>{FL, HL}));
   EXPECT_EQ(gs[g.group_of_leg[FR]], (std::set<int>{FR, HR}));
   EXPECT_NE(g.group_of_leg[FL], g.group_of_leg[FR]);
-  // the only difference between trot and pace is the grouping (spec §5 rule 1)
+  // the only difference between trot and pace is the grouping (algorithm.md §5 rule 1)
   EXPECT_EQ(g.limiter, trot_gait().limiter);
   EXPECT_NO_THROW(validate(g));
 }

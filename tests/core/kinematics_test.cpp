@@ -15,7 +15,8 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 
-// Chariot III: hips at (+-0.46, +-0.20), hip height 0.30, links 0.08 / 0.30 / 0.38 (spec §1).
+// Chariot III: hips at (+-0.46, +-0.20), hip height 0.30, links 0.08 / 0.30 / 0.38 (algorithm.md
+// §1).
 struct LegFrame {
   Vec2 base;
   double lat;  // +1 left (outward +y), -1 right
@@ -26,7 +27,7 @@ constexpr LegFrame kFrames[kLegCount] = {{{0.46, 0.20}, +1, +1},
                                          {{-0.46, 0.20}, +1, -1},
                                          {{-0.46, -0.20}, -1, -1}};
 
-// the horizontal point at distance r and workspace angle phi from leg's hip (spec §1.2)
+// the horizontal point at distance r and workspace angle phi from leg's hip (algorithm.md §1.2)
 Vec3 foot_at(int leg, double r, double phi, double z) {
   const LegFrame& f = kFrames[leg];
   return {f.base.x + f.end * r * std::sin(phi), f.base.y + f.lat * r * std::cos(phi), z};

@@ -91,27 +91,33 @@ TEST(PlannerState, StatesThePlannerCannotBeInAreRefusedNamingTheField) {
           "state.legs.HR.swing_speed_factor");
   // FL off the ground but no returning group; a returning group with every leg down; FL
   // (group A) and FR (group B) both in the air
-  refused([](PlannerState& s) {
-    s.legs[0].phase = Phase::kSwinging;
-    s.legs[0].height = 0.15;
-  }, "state.legs.FL.phase");
+  refused(
+      [](PlannerState& s) {
+        s.legs[0].phase = Phase::kSwinging;
+        s.legs[0].height = 0.15;
+      },
+      "state.legs.FL.phase");
   refused([](PlannerState& s) { s.returning_group = 1; }, "state.returning_group");
   refused([](PlannerState& s) { s.returning_group = 2; }, "state.returning_group");
-  refused([](PlannerState& s) {
-    s.returning_group = 0;
-    s.legs[0].phase = Phase::kSwinging;
-    s.legs[0].height = 0.15;
-    s.legs[1].phase = Phase::kSwinging;
-    s.legs[1].height = 0.15;
-  }, "state.legs.FR.phase");
+  refused(
+      [](PlannerState& s) {
+        s.returning_group = 0;
+        s.legs[0].phase = Phase::kSwinging;
+        s.legs[0].height = 0.15;
+        s.legs[1].phase = Phase::kSwinging;
+        s.legs[1].height = 0.15;
+      },
+      "state.legs.FR.phase");
   // a lifting group whose other leg is already swinging
-  refused([](PlannerState& s) {
-    s.returning_group = 0;
-    s.legs[0].phase = Phase::kLifting;
-    s.legs[0].height = 0.05;
-    s.legs[3].phase = Phase::kSwinging;
-    s.legs[3].height = 0.15;
-  }, "state.legs");
+  refused(
+      [](PlannerState& s) {
+        s.returning_group = 0;
+        s.legs[0].phase = Phase::kLifting;
+        s.legs[0].height = 0.05;
+        s.legs[3].phase = Phase::kSwinging;
+        s.legs[3].height = 0.15;
+      },
+      "state.legs");
   refused([](PlannerState& s) { s.lift_pending = true; }, "state.lift_pending");
   refused([](PlannerState& s) { s.executed = {2.0, 0}; }, "state.executed");
   refused([](PlannerState& s) { s.last_direction = {0, 0}; }, "state.last_direction");

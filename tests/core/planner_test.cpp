@@ -1,5 +1,5 @@
 // Tests of the planner's predictions, lift rule and velocity limiter (src/core/planner.cpp),
-// against values derived by hand from the geometry of spec §1 and the equations of §4-§5.
+// against values derived by hand from the geometry of algorithm.md §1 and the equations of §4-§5.
 #include "pedgait/planner.hpp"
 
 #include <gtest/gtest.h>
@@ -47,10 +47,10 @@ TEST(Planner, ValidatesItsConfiguration) {
   EXPECT_THROW(Planner p(c), ConfigError);
 }
 
-// From rest with all feet at c, trot at 0.6 m/s straight (spec §5). t_m of the support feet:
-// fore legs (c - edge)/0.6, hind legs (outer - c)/0.6 = 0.45 s (a hind leg moving toward its own
-// end leaves through the outer circle).
-// cycle 1: four legs in support. Eq. (17) with g = 2 lifts group A = {FL, HR} at once, since
+// From rest with all feet at c, trot at 0.6 m/s straight (algorithm.md §5). t_m of the support
+// feet: fore legs (c - edge)/0.6, hind legs (outer - c)/0.6 = 0.45 s (a hind leg moving toward its
+// own end leaves through the outer circle). cycle 1: four legs in support. Eq. (17) with g = 2
+// lifts group A = {FL, HR} at once, since
 //   t_m(B) = 0.45 s < t_r(1) > 1 s. The body then moves on B alone, so eq. (19) holds for B in
 //   this cycle: t'_r(0) = max over A of T_up + |x_d - x|/v_r + T_down + T_cr, largest for HR
 //   whose way back is c - edge; B's tightest foot is HL with outer - c to go.

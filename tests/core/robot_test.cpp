@@ -1,4 +1,4 @@
-// Tests of src/core/robot.cpp: the Chariot III values (spec §1) and validate().
+// Tests of src/core/robot.cpp: the Chariot III values (algorithm.md §1) and validate().
 #include "pedgait/robot.hpp"
 
 #include <gtest/gtest.h>
@@ -56,7 +56,7 @@ TEST(Chariot3, ScalarValuesFollowSpecSection1) {
   EXPECT_DOUBLE_EQ(r.actuators.hip_pitch_power, 60.0);
   EXPECT_DOUBLE_EQ(r.actuators.knee_power, 60.0);
   EXPECT_DOUBLE_EQ(r.actuators.wheel_power, 40.0);
-  // wheel contacts at (0, +-tread/2) = (0, +-0.29) (spec §1.1)
+  // wheel contacts at (0, +-tread/2) = (0, +-0.29) (algorithm.md §1.1)
   const auto w = r.wheel_contacts();
   EXPECT_DOUBLE_EQ(w[0].x, 0.0);
   EXPECT_DOUBLE_EQ(w[0].y, 0.29);

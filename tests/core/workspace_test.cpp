@@ -1,5 +1,5 @@
 // Tests of src/core/workspace.cpp: the sector A_i, the instantaneous foot trajectory (l, l_max,
-// entry Q, exit R), foot_speed and the target landing point (spec §1.2, §2, §2.1).
+// entry Q, exit R), foot_speed and the target landing point (algorithm.md §1.2, §2, §2.1).
 //
 // Expected values come from hand derivations (written above each test) or from an independent
 // brute-force reference (a polar containment test and a march-and-bisect along the foot's path),
@@ -24,14 +24,15 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 
-// Chariot III (spec §1): every sector has r in [0.30, 0.60], phi in [-20 deg, 60 deg].
+// Chariot III (algorithm.md §1): every sector has r in [0.30, 0.60], phi in [-20 deg, 60 deg].
 constexpr double kRin = 0.30;
 constexpr double kRout = 0.60;
 constexpr double kPhiMin = -20 * kDeg;
 constexpr double kPhiMax = 60 * kDeg;
 
-// Hips (spec §1.1) and the signs of the angle convention (§1.2): phi = 0 along the lateral outward
-// direction (lat: +1 left, -1 right), positive toward the leg's own end (end: +1 fore, -1 hind).
+// Hips (algorithm.md §1.1) and the signs of the angle convention (§1.2): phi = 0 along the lateral
+// outward direction (lat: +1 left, -1 right), positive toward the leg's own end (end: +1 fore, -1
+// hind).
 struct LegFrame {
   Vec2 base;
   double lat;
@@ -85,7 +86,8 @@ double ref_boundary_distance(int leg, Vec2 p) {
        dist_to_segment(p, ref_point(leg, kRin, kPhiMax), ref_point(leg, kRout, kPhiMax))});
 }
 
-// ---- independent reference of the foot path (spec §2): a support foot moves opposite to the body
+// ---- independent reference of the foot path (algorithm.md §2): a support foot moves opposite to
+// the body
 
 struct RefPath {
   bool turning = false;
@@ -159,7 +161,7 @@ constexpr double kTol = 1e-9;
 // ---- Sector
 
 TEST(Sector, ReferencePointsOfAllFourLegsAreMirrorImages) {
-  // c of FL is (0.613909, 0.622862) (derivation above); the others by mirroring (spec §1.2)
+  // c of FL is (0.613909, 0.622862) (derivation above); the others by mirroring (algorithm.md §1.2)
   const Vec2 c_fl{0.46 + kCOffX, 0.20 + kD};
   EXPECT_NEAR(c_fl.x, 0.613909, 1e-6);
   EXPECT_NEAR(c_fl.y, 0.622862, 1e-6);
@@ -610,7 +612,7 @@ TEST(Trajectory, CurveEntersOnTheOuterAndLeavesOnTheInnerCircle) {
   EXPECT_NEAR(tr.exit.y, r.y, kTol);
   EXPECT_NEAR(tr.l, l, kTol);
   EXPECT_NEAR(tr.l_max, l_max, kTol);
-  // scaling the twist keeps the turning centre, hence the trajectory (spec §5.1)
+  // scaling the twist keeps the turning centre, hence the trajectory (algorithm.md §5.1)
   const Trajectory scaled = instantaneous_trajectory(fl, foot_motion({0.09, 0.15}), c);
   EXPECT_NEAR(scaled.l, l, kTol);
   EXPECT_NEAR(scaled.l_max, l_max, kTol);
@@ -743,7 +745,7 @@ TEST(TrajectoryProperties, RandomFeetAndTwistsAgreeWithTheBruteForceReference) {
 
 TEST(TrajectoryProperties, FeetOnTheBoundaryHaveNothingAheadOrNothingBehind) {
   // a foot on one of the four boundary pieces (not at a corner): moving outward it is at its
-  // movable limit (l_max - l = 0), moving inward it is at its entry point (l = 0) (spec §2)
+  // movable limit (l_max - l = 0), moving inward it is at its entry point (l = 0) (algorithm.md §2)
   std::mt19937 rng(555);
   std::uniform_int_distribution<int> leg_of(0, kLegCount - 1), piece_of(0, 3);
   std::uniform_real_distribution<double> r(kRin + 0.01, kRout - 0.01),
@@ -782,9 +784,9 @@ TEST(TrajectoryProperties, FeetOnTheBoundaryHaveNothingAheadOrNothingBehind) {
 }
 
 TEST(TrajectoryProperties, MirroredFeetHaveTheSameStrokes) {
-  // the foot velocity (-v + w p_y, -w p_x) (spec §2) mirrored about x (p_y -> -p_y) is that of
-  // the twist (v, -w); mirrored about y (p_x -> -p_x) that of (-v, -w). With the twist mapped so,
-  // the mirrored foot runs along the mirrored path in the same sense: the same l and l_max.
+  // the foot velocity (-v + w p_y, -w p_x) (algorithm.md §2) mirrored about x (p_y -> -p_y) is that
+  // of the twist (v, -w); mirrored about y (p_x -> -p_x) that of (-v, -w). With the twist mapped
+  // so, the mirrored foot runs along the mirrored path in the same sense: the same l and l_max.
   std::mt19937 rng(77);
   std::uniform_real_distribution<double> r(kRin, kRout), phi(kPhiMin, kPhiMax), v(-1, 1),
       w(-1.5, 1.5);
@@ -804,7 +806,7 @@ TEST(TrajectoryProperties, MirroredFeetHaveTheSameStrokes) {
   }
 }
 
-// ---- target landing point, spec §2.1
+// ---- target landing point, algorithm.md §2.1
 
 TEST(TargetLandingPoint, StraightForwardIsTheForeMostPointOnTheLineThroughC) {
   // entry of the line y = c_y for forward motion: (0.46 + 0.425662, 0.622862) = (0.885662, ...)
@@ -843,7 +845,8 @@ TEST(TargetLandingPoint, SpinIsTheEntryOnThePhiMaxEdge) {
 }
 
 TEST(TargetLandingPoint, RandomTwistsGiveBoundaryPointsFromWhichTheFootReachesC) {
-  // after touchdown at x_d under the same twist, the support foot passes through c (spec §2.1)
+  // after touchdown at x_d under the same twist, the support foot passes through c (algorithm.md
+  // §2.1)
   std::mt19937 rng(99);
   std::uniform_real_distribution<double> v(-1, 1), w(-1.5, 1.5);
   for (int n = 0; n < 400; ++n) {

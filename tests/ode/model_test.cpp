@@ -153,7 +153,7 @@ TEST(OdeModel, LimitsAndTorquesComeFromTheRobotFile) {
     EXPECT_NEAR(leg.joints[2].max, -10 * deg, 1e-12);
     EXPECT_NEAR(leg.joints[0].min, r.joint_limits.min[0], 1e-12);
     EXPECT_NEAR(leg.joints[1].max, r.joint_limits.max[1], 1e-12);
-    // torque = power / nominal joint speed (spec §1)
+    // torque = power / nominal joint speed (algorithm.md §1)
     EXPECT_NEAR(leg.joints[0].max_torque, 30 / 1.5, 1e-12);
     EXPECT_NEAR(leg.joints[1].max_torque, 90 / 1.5, 1e-12);
     EXPECT_NEAR(leg.joints[2].max_torque, 75 / 1.5, 1e-12);

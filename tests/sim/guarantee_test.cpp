@@ -144,8 +144,8 @@ TEST(Guarantee, ANewRandomCommandEveryCycleKeepsEveryInvariant) {
         KinematicSimulator sim(planner);
         for (long k = 0; k < 2000; ++k) {
           const Twist u{v(rng), w(rng)};
-          check.check(u, mode.contact ? sim.step(u, sensors.flags(sim.last().out, rng))
-                                      : sim.step(u));
+          check.check(u,
+                      mode.contact ? sim.step(u, sensors.flags(sim.last().out, rng)) : sim.step(u));
         }
       }
       const std::string what = describe(gait, mode);

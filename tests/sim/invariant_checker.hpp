@@ -77,7 +77,7 @@ class InvariantChecker {
         max_outside_ = std::max(max_outside_, out_by);
         if (out_by > 1e-9) {
           fail(std::string("support foot ") + kLegNames[i] + " outside by " +
-               std::to_string(out_by*1e9) + " nm");
+               std::to_string(out_by * 1e9) + " nm");
         }
         if (phase_[i] != Phase::kSupport) {
           anchor_[i] = r.foot_world[i];  // touched down in this cycle
@@ -116,7 +116,8 @@ class InvariantChecker {
 
  private:
   void fail(const std::string& what) {
-    if (failures_.size() < 10) failures_.push_back("cycle " + std::to_string(cycles_) + ": " + what);
+    if (failures_.size() < 10)
+      failures_.push_back("cycle " + std::to_string(cycles_) + ": " + what);
   }
 
   void check_twist(Twist u, const PlannerOutput& o) {

@@ -1,5 +1,5 @@
-// The behaviour the paper reports (spec §7), checked on the scenario files: Fig. 12 with creep,
-// trot and pace; Table 1 (creep about a third of trot); Fig. 11 (beta falls to 0.5, then the
+// The behaviour the paper reports (algorithm.md §7), checked on the scenario files: Fig. 12 with
+// creep, trot and pace; Table 1 (creep about a third of trot); Fig. 11 (beta falls to 0.5, then the
 // speed stays constant); steady trot against the speed bound derived by hand from geometry.
 #include <gtest/gtest.h>
 
@@ -62,7 +62,7 @@ TEST(PaperFig12, StopsAreReportedWithAReason) {
   EXPECT_NEAR(total, m.stall_time, 1e-9);
 }
 
-// The straight stroke through the reference point, by hand (spec §1.2): the line at lateral
+// The straight stroke through the reference point, by hand (algorithm.md §1.2): the line at lateral
 // distance d = 0.45 cos 20 from the hip enters through the outer circle at sqrt(0.6^2 - d^2)
 // ahead of the hip and leaves through the phi_min edge at d tan 20 behind it (mirrored for
 // every leg, so the four strokes are equal).

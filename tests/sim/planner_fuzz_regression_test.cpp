@@ -15,7 +15,8 @@ namespace pedgait {
 namespace {
 
 TEST(PlannerFuzzCorpus, EveryInputKeepsEveryInvariant) {
-  const std::filesystem::path dir = std::filesystem::path(PEDGAIT_SOURCE_DIR) / "fuzz/corpus/planner";
+  const std::filesystem::path dir =
+      std::filesystem::path(PEDGAIT_SOURCE_DIR) / "fuzz/corpus/planner";
   int n = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     std::ifstream in(entry.path(), std::ios::binary);

@@ -71,7 +71,8 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
     for (long k = 0; k < 2000 && done < cycles; ++k, ++done) {
       Twist u = command_at(sc, static_cast<double>(k) * 0.03);
       if ((done % 10007) == 5000) u.v = NAN;
-      const CycleRecord& r = tc.contact ? sim.step(u, sensors.flags(sim.last().out, rng)) : sim.step(u);
+      const CycleRecord& r =
+          tc.contact ? sim.step(u, sensors.flags(sim.last().out, rng)) : sim.step(u);
       check.check(u, r);
     }
   }
@@ -81,12 +82,13 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
   EXPECT_EQ(check.cycles(), cycles);
   EXPECT_GT(check.lifts(), cycles / 2000);
   EXPECT_GT(check.rejected(), 0);
-  std::printf("%s%s%s: %ld cycles, %ld group lifts, %ld rejected commands, %ld swing time-outs, "
-              "longest return %.2f s (bound %.3f s)\n",
-              tc.gait, tc.contact ? " (contact)" : "",
-              tc.accel > 0 || tc.yaw_accel > 0 ? " (acceleration bounds)" : "", check.cycles(),
-              check.lifts(), check.rejected(), check.swing_timeouts(), check.longest_return(),
-              check.return_bound());
+  std::printf(
+      "%s%s%s: %ld cycles, %ld group lifts, %ld rejected commands, %ld swing time-outs, "
+      "longest return %.2f s (bound %.3f s)\n",
+      tc.gait, tc.contact ? " (contact)" : "",
+      tc.accel > 0 || tc.yaw_accel > 0 ? " (acceleration bounds)" : "", check.cycles(),
+      check.lifts(), check.rejected(), check.swing_timeouts(), check.longest_return(),
+      check.return_bound());
 }
 
 std::string case_name(const ::testing::TestParamInfo<Case>& info) {
@@ -97,16 +99,15 @@ std::string case_name(const ::testing::TestParamInfo<Case>& info) {
                                          : "");
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Gaits, RandomCommands,
-    ::testing::Values(Case{"creep", false, 0, 0}, Case{"trot", false, 0, 0},
-                      Case{"pace", false, 0, 0}, Case{"creep", false, 1, 2},
-                      Case{"trot", false, 1, 2}, Case{"pace", false, 0.5, 1},
-                      Case{"trot", false, 0, 2}, Case{"creep", true, 0, 0},
-                      Case{"trot", true, 0, 0}, Case{"pace", true, 0, 0},
-                      Case{"creep", true, 1, 2}, Case{"trot", true, 1, 2},
-                      Case{"pace", true, 0.5, 1}),
-    case_name);
+INSTANTIATE_TEST_SUITE_P(Gaits, RandomCommands,
+                         ::testing::Values(Case{"creep", false, 0, 0}, Case{"trot", false, 0, 0},
+                                           Case{"pace", false, 0, 0}, Case{"creep", false, 1, 2},
+                                           Case{"trot", false, 1, 2}, Case{"pace", false, 0.5, 1},
+                                           Case{"trot", false, 0, 2}, Case{"creep", true, 0, 0},
+                                           Case{"trot", true, 0, 0}, Case{"pace", true, 0, 0},
+                                           Case{"creep", true, 1, 2}, Case{"trot", true, 1, 2},
+                                           Case{"pace", true, 0.5, 1}),
+                         case_name);
 
 }  // namespace
 }  // namespace pedgait

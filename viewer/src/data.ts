@@ -5,7 +5,7 @@ export const LEG_NAMES = ["FL", "FR", "HL", "HR"] as const;
 export const PHASE_NAMES = ["support", "lifting", "swinging", "placing"] as const;
 export type PhaseName = (typeof PHASE_NAMES)[number];
 
-// One leg's workspace and mounting, body frame [m], angles [rad] (spec §1.2).
+// One leg's workspace and mounting, body frame [m], angles [rad] (algorithm.md §1.2).
 export interface LegGeometry {
   name: string;
   base: [number, number];

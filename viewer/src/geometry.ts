@@ -1,5 +1,5 @@
-// Geometry of the robot in the body frame: workspace sectors (spec §1.2), instantaneous foot
-// trajectories (spec §2) and the leg's forward/inverse kinematics (include/pedgait/kinematics.hpp).
+// Geometry of the robot in the body frame: workspace sectors (algorithm.md §1.2), instantaneous foot
+// trajectories (algorithm.md §2) and the leg's forward/inverse kinematics (include/pedgait/kinematics.hpp).
 
 import type { LegGeometry, RobotInfo } from "./data";
 
@@ -41,7 +41,7 @@ export function sectorOutline(leg: LegGeometry, segments = 48): Vec2[] {
   return pts;
 }
 
-// Path of a support foot at p under twist (v, w), spec §2: the circle about O = (0, v/w) or the
+// Path of a support foot at p under twist (v, w), algorithm.md §2: the circle about O = (0, v/w) or the
 // line parallel to x. Returns the connected part inside the sector through p, in the direction of
 // motion (entry point first), sampled every `step` metres; empty for a zero twist or p outside.
 export function footTrajectory(

@@ -1,6 +1,6 @@
 // The 3-D view: ground, body path, and the robot (body, wheels, legs, feet) with its four
 // workspaces, target landing points and instantaneous foot trajectories in the body frame.
-// World and body frames are z-up as in spec §1.1.
+// World and body frames are z-up as in algorithm.md §1.1.
 
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";

@@ -113,7 +113,7 @@ export class Shell {
   }
 }
 
-// Direction of the instantaneous trajectories (spec §2): the limited twist, else the command,
+// Direction of the instantaneous trajectories (algorithm.md §2): the limited twist, else the command,
 // else the last non-zero one before.
 export class TrajectoryDirection {
   v = 1;

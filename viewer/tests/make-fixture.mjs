@@ -1,7 +1,7 @@
 // Writes a sample run (log.csv + summary.json in the format of interfaces.md and the run
 // command's extra columns) for the viewer's tests, without the C++ tool.
 //
-// The motion is a simplified trot on the Chariot III geometry of spec §1: support feet fixed in
+// The motion is a simplified trot on the Chariot III geometry of algorithm.md §1: support feet fixed in
 // the world, a group lifts when a support foot nears its movable limit, returns along the
 // rectangle of Fig. 6 to the entry point of the trajectory through the reference point, and the
 // body speed is scaled down while a group returns (the idea of eqs. (19)-(21), not their exact
@@ -37,7 +37,7 @@ const ret = { h_lift: 0.15, v_up: 0.5, v_r: 0.5, v_down: 0.5, t_cr: 0.06 };
 const dt = 0.03;
 const groupOf = [0, 1, 1, 0]; // trot: A = {FL, HR}, B = {FR, HL}
 
-// the paper-fig12 command of spec §7 as breakpoints (t, v, w)
+// the paper-fig12 command of algorithm.md §7 as breakpoints (t, v, w)
 const table = [
   [0, 0, 0], [1, 0.5, 0], [10, 0.5, 0], [10, 0, -0.5], [15, 0, -0.5], [15, 0.5, 0],
   [20, 0.5, 0], [20, 0.5, 0.3], [25, 0.5, 0.3], [25, 0.5, 0], [30, 0.5, 0], [30, 0.5, -0.3],

@@ -1,6 +1,6 @@
 // What every baseline gait shares: the state of a leg, the stop-at-edge rule of a robot whose
 // planner does not know the workspace, the stance of a clock gait (landing point and speed caps)
-// and the planner outputs (spec §8; workspace geometry of spec §2).
+// and the planner outputs (algorithm.md §8; workspace geometry of algorithm.md §2).
 #pragma once
 
 #include <array>

@@ -51,8 +51,8 @@ struct RunSummary {
   ResponseStats response;
   double stall_time = 0;  // [s]
   int limit_hits = 0, workspace_violations = 0, incomplete_returns = 0;
-  double longest_return = 0;  // [s] the longest a leg stayed off the ground
-  double air_time = 0;        // [s] time with a group off the ground
+  double longest_return = 0;        // [s] the longest a leg stayed off the ground
+  double air_time = 0;              // [s] time with a group off the ground
   double min_stability_margin = 0;  // [m]
   int lifts = 0;
   double distance = 0;  // [m]
@@ -72,8 +72,8 @@ struct BenchRow {
   int changes = 0, unanswered = 0;
   double stall_time = 0;  // total [s]
   int limit_hits = 0, workspace_violations = 0, incomplete_returns = 0;
-  double longest_return = 0;  // [s] over all runs
-  double air_fraction = 0;    // share of the time with a group off the ground
+  double longest_return = 0;        // [s] over all runs
+  double air_fraction = 0;          // share of the time with a group off the ground
   double min_stability_margin = 0;  // [m] over all runs
   double lifts_per_metre = 0;
   double stride_use = 0;

@@ -1,5 +1,5 @@
-// Fixed-period trots driven by a phase clock: the simple trot of the paper (spec §8) and the
-// scheme of common open-source quadruped controllers (fixed stance and swing times, landing
+// Fixed-period trots driven by a phase clock: the simple trot of the paper (algorithm.md §8) and
+// the scheme of common open-source quadruped controllers (fixed stance and swing times, landing
 // point from Raibert's rule, static caps on speed and yaw rate).
 #pragma once
 
@@ -41,8 +41,8 @@ void validate(const ClockTrotConfig& config);
 // time (stance_fit_scale), within the robot's absolute bounds.
 Twist derived_caps(const Robot& robot, double stance_time, double swing_time);
 
-// Simple trot (spec §8): duty factor 0.5 with the given period, landing point fixed at lift-off,
-// a static cap on |v| only (|w| is bounded only by the robot).
+// Simple trot (algorithm.md §8): duty factor 0.5 with the given period, landing point fixed at
+// lift-off, a static cap on |v| only (|w| is bounded only by the robot).
 ClockTrotConfig simple_trot_config(const Robot& robot, double period = kSimpleTrotPeriod);
 // Fixed-period open-source scheme: the given stance and swing times, landing point recomputed
 // every cycle, static caps on |v| and |w|.

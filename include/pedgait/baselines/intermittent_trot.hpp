@@ -1,5 +1,5 @@
-// The intermittent trot (Yoneda, Iiyama, Hirose, JRSJ 14(6), 1996; spec §8): the diagonal pairs
-// return one after the other with a four-leg support phase between their returns, and a new
+// The intermittent trot (Yoneda, Iiyama, Hirose, JRSJ 14(6), 1996; algorithm.md §8): the diagonal
+// pairs return one after the other with a four-leg support phase between their returns, and a new
 // command is taken only just before a pair lifts; the body keeps that twist until the next lift.
 #pragma once
 

@@ -35,10 +35,10 @@ struct RunMetrics {
   // bound (Planner::swing_time_bound); the target moved after the swing began (Fig. 14)
   int incomplete_forced = 0, incomplete_swing_bound = 0, incomplete_target_moved = 0;
   int forced_placings = 0;
-  double longest_return = 0;    // [s] the longest a leg stayed off the ground (whole cycles)
-  int longest_return_leg = -1;  // its leg
-  double longest_return_end = 0;  // [s] when it touched down (or the run ended)
-  double air_time = 0;            // [s] time with a group (any leg) off the ground
+  double longest_return = 0;         // [s] the longest a leg stayed off the ground (whole cycles)
+  int longest_return_leg = -1;       // its leg
+  double longest_return_end = 0;     // [s] when it touched down (or the run ended)
+  double air_time = 0;               // [s] time with a group (any leg) off the ground
   int workspace_violations = 0;      // cycles x legs with a support foot outside its sector
   double max_violation = 0;          // [m]
   double min_stability_margin = 0;   // [m]

@@ -55,7 +55,6 @@ inline constexpr double kStuckFraction = 0.25;  // of the planned displacement
 PhysicsChecks check_physics_run(const RunLog& log);
 
 // One line per broken limit, saying what and by how much; empty when the run is within them.
-std::vector<std::string> physics_problems(const PhysicsChecks& c,
-                                          const PhysicsLimits& limits = {});
+std::vector<std::string> physics_problems(const PhysicsChecks& c, const PhysicsLimits& limits = {});
 
 }  // namespace pedgait::ode

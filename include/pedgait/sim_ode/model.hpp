@@ -2,9 +2,9 @@
 // on hinges, four legs of three hinges (hip yaw, hip pitch, knee) ending in spherical feet. Pure
 // data, no ODE types: the world (world.hpp) instantiates it.
 //
-// Frames: the model is described in the body frame B at the initial stance (spec §1.1: origin at
-// the midpoint of the wheel axle projected on the ground, x forward, y left, z up), which is also
-// the world frame at t = 0.
+// Frames: the model is described in the body frame B at the initial stance (algorithm.md §1.1:
+// origin at the midpoint of the wheel axle projected on the ground, x forward, y left, z up), which
+// is also the world frame at t = 0.
 #pragma once
 
 #include <array>
@@ -34,7 +34,7 @@ struct OdeModelParams {
   double chassis_margin = 0.06;    // chassis box reaches this far beyond the hips [m]
   double chassis_com_height = 0;   // chassis centre of mass above the axle [m]
   // joint speed at which an actuator gives its rated power: the torque bound is power / speed
-  // (spec §1); 1 rad/s is about the fastest joint rate of a swing (v_r / leg reach)
+  // (algorithm.md §1); 1 rad/s is about the fastest joint rate of a swing (v_r / leg reach)
   double nominal_joint_speed = 1.0;  // [rad/s]
   // wheel speed at which a wheel motor gives its rated power; 0: robot.max_speed / wheel radius
   double nominal_wheel_speed = 0;  // [rad/s]
@@ -96,7 +96,7 @@ struct ModelSpec {
   double total_mass() const;
 };
 
-// Torque bounds [N m] of hip yaw, hip pitch, knee from the actuator powers (spec §1).
+// Torque bounds [N m] of hip yaw, hip pitch, knee from the actuator powers (algorithm.md §1).
 std::array<double, 3> joint_torque_bounds(const Robot& robot, const OdeModelParams& params);
 // Torque bound [N m] of a wheel motor at its nominal speed (power / speed).
 double wheel_torque_bound(const Robot& robot, const OdeModelParams& params);

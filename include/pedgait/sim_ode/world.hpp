@@ -25,8 +25,8 @@ struct WorldOptions {
   double gravity = 9.81;           // [m/s^2]
 };
 
-// Pose of the chassis: the body-frame origin (axle midpoint projected on the ground, spec §1.1)
-// in the world, and the chassis orientation.
+// Pose of the chassis: the body-frame origin (axle midpoint projected on the ground, algorithm.md
+// §1.1) in the world, and the chassis orientation.
 struct ChassisState {
   Vec3 origin;       // the axle midpoint projected vertically by the axle height [m]
   Vec3 axle;         // axle midpoint [m]
