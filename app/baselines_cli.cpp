@@ -6,6 +6,8 @@
 #include <fstream>
 #include <iostream>
 
+#include "flag_checks.hpp"
+#include "output_files.hpp"
 #include "pedgait/baselines/baselines.hpp"
 #include "pedgait/baselines/bench.hpp"
 #include "registry.hpp"
@@ -43,17 +45,10 @@ struct BenchRequest {
   bool sweep = false;
 };
 
-// writes one file of the table, or throws naming it
-template <typename Writer>
-void write_file(const fs::path& path, Writer&& write) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write " + path.string());
-  write(f);
-  if (!f) throw std::runtime_error("cannot write " + path.string());
-}
-
 void run_bench_command(const BenchRequest& rq) {
   const Robot robot = load_robot_or_default(rq.robot);
+  const fs::path out(rq.out);
+  prepare_output_dir(out, "--out");
   baselines::BenchOptions o;
   o.count = rq.count;
   o.seed = rq.seed;
@@ -83,12 +78,11 @@ void run_bench_command(const BenchRequest& rq) {
   const baselines::BenchTable table = baselines::run_bench(o);
 
   baselines::write_bench_markdown(std::cout, table);
-  const fs::path out(rq.out);
-  fs::create_directories(out);
   const std::string stem = rq.sweep ? "sweep" : "bench";
-  write_file(out / (stem + ".csv"), [&](std::ostream& f) { baselines::write_bench_csv(f, table); });
-  write_file(out / (stem + ".md"),
-             [&](std::ostream& f) { baselines::write_bench_markdown(f, table); });
+  write_file_atomically(out / (stem + ".csv"),
+                        [&](std::ostream& f) { baselines::write_bench_csv(f, table); });
+  write_file_atomically(out / (stem + ".md"),
+                        [&](std::ostream& f) { baselines::write_bench_markdown(f, table); });
   std::cout << "wrote " << (out / (stem + ".csv")).string() << " and "
             << (out / (stem + ".md")).string() << '\n';
 }
@@ -101,12 +95,13 @@ void add_bench(CLI::App& app) {
       "every gait over the same seeded random commands and the paper scenarios: one table");
   sub->add_option("--count", rq->count, "random command sequences")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 1000000));
   sub->add_option("--seed", rq->seed, "seed of the first sequence (then seed + 1, ...)")
+      ->check(unsigned_decimal())
       ->capture_default_str();
   sub->add_option("--duration", rq->duration, "length of each random sequence [s]")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(finite_range(0.001, kMaxScenarioDuration, "s"));
   sub->add_option("--out", rq->out, "output folder (bench.csv, bench.md)")->capture_default_str();
   sub->add_option("--scenarios", rq->scenarios,
                   "folder of paper-fig11.yaml and paper-fig12.yaml (default: the source tree's)");
