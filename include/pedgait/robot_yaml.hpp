@@ -22,6 +22,11 @@ class InputError : public std::runtime_error {
   std::string field_;
 };
 
+// The readers take a file's one YAML document; a second one is an error, not ignored. Returns the
+// 1-based line where a second document starts ('---'), 0 when there is none. Throws InputError
+// (field "yaml") when the text is not valid YAML.
+int second_yaml_document_line(const std::string& text, const std::string& name);
+
 // Reads and validates a robot file. Unknown keys are errors (a typo must not pass silently).
 Robot load_robot_yaml(const std::string& path);
 // Same, from YAML text; `name` is used in error messages.

@@ -1,5 +1,6 @@
 #include "pedgait/robot_yaml.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -269,19 +270,59 @@ Robot read_robot(Reader& rd, const YAML::Node& root) {
 
 }  // namespace
 
-Robot parse_robot_yaml(const std::string& text, const std::string& name) {
-  Reader rd(name);
-  std::vector<YAML::Node> documents;
+namespace {
+
+// Sees the documents of a YAML stream go by, keeping where each starts.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+}  // namespace
+
+int second_yaml_document_line(const std::string& text, const std::string& name) {
+  // YAML::LoadAll is not used: on some malformed text (a leading ',') the parser hands out one
+  // empty document after another without reading on, and LoadAll never returns
+  std::istringstream in(text);
+  DocumentStarts documents;
   try {
-    documents = YAML::LoadAll(text);
+    YAML::Parser parser(in);
+    while (documents.starts.size() < 2 && parser.HandleNextDocument(documents)) {
+      const auto& s = documents.starts;
+      if (s.size() == 2 && s[1].pos <= s[0].pos) {
+        throw InputError(name, s[0].line + 1, "yaml", "not valid YAML (the parser stops here)");
+      }
+    }
   } catch (const YAML::Exception& e) {
     throw InputError(name, e.mark.line + 1, "yaml", "not valid YAML (" + e.msg + ")");
   }
-  if (documents.size() > 1) {
-    throw InputError(name, documents[1].Mark().line + 1, "yaml",
+  return documents.starts.size() >= 2 ? documents.starts[1].line + 1 : 0;
+}
+
+Robot parse_robot_yaml(const std::string& text, const std::string& name) {
+  Reader rd(name);
+  if (const int line = second_yaml_document_line(text, name); line > 0) {
+    throw InputError(name, line, "yaml",
                      "a second YAML document (a robot file holds one; '---' starts another)");
   }
-  const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(name, e.mark.line + 1, "yaml", "not valid YAML (" + e.msg + ")");
+  }
   Robot r;
   try {
     r = read_robot(rd, root);

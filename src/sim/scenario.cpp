@@ -213,17 +213,15 @@ std::vector<CommandBreakpoint> read_commands(const YamlReader& r, const YAML::No
 
 // the one YAML document of a file; a second one is refused rather than ignored
 YAML::Node load_one_document(const std::string& text, const std::string& file_name) {
-  std::vector<YAML::Node> documents;
+  if (const int line = second_yaml_document_line(text, file_name); line > 0) {
+    throw InputError(file_name, line, "yaml",
+                     "a second YAML document (a scenario holds one; '---' starts another)");
+  }
   try {
-    documents = YAML::LoadAll(text);
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(file_name, e.mark.line + 1, "yaml", "not valid YAML (" + e.msg + ")");
   }
-  if (documents.size() > 1) {
-    throw InputError(file_name, line_of(documents[1]), "yaml",
-                     "a second YAML document (a file holds one; '---' starts another)");
-  }
-  return documents.empty() ? YAML::Node() : documents.front();
 }
 
 RandomCommandOptions read_random_options(const YamlReader& r, const YAML::Node& node,

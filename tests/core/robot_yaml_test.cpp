@@ -302,7 +302,11 @@ TEST(RobotYamlErrors, KeysOfAnyNodeTypeDuplicatesAndASecondDocument) {
   expect_error(dir.write("dup.yaml", "mass: 60\nhip_height: 0.3\nmass: 70\n"), 3, "mass");
   expect_error(dir.write("dup_nested.yaml", "links:\n  thigh: 0.3\n  thigh: 0.31\n"), 3,
                "links.thigh");
-  expect_error(dir.write("two.yaml", "mass: 60\n---\nmass: 70\n"), 3, "yaml");
+  // the line of the '---' that starts the second document
+  expect_error(dir.write("two.yaml", "mass: 60\n---\nmass: 70\n"), 2, "yaml");
+  expect_error(dir.write("two_empty.yaml", "mass: 60\nhip_height: 0.3\n---\n"), 3, "yaml");
+  // found by fuzzing: the parser handed out empty documents for ever (YAML::LoadAll hung)
+  expect_error(dir.write("stuck.yaml", ",ass\nma\x86\x86\x86\x1c\n"), 1, "yaml");
   const InputError e = load_error(dir.write("map_key2.yaml", "{a: 1}: 2\n"));
   EXPECT_EQ(std::string(e.what()).find("conversion"), std::string::npos) << e.what();
 }

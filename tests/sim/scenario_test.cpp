@@ -352,7 +352,7 @@ TEST(ParseScenarioYaml, ErrorsNameFileLineAndField) {
        "a key must be a plain name"},
       {"commands: [[0, 1, 0], [1, 1, 0]]\n[x]: 1\n", 2, "scenario", "a key must be a plain name"},
       {"random:\n  ? [seed]\n  : 1\n", 2, "random", "a key must be a plain name"},
-      {"commands: [[0, 1, 0], [1, 1, 0]]\n---\ncommands: [[0, 2, 0], [1, 2, 0]]\n", 3, "yaml",
+      {"commands: [[0, 1, 0], [1, 1, 0]]\n---\ncommands: [[0, 2, 0], [1, 2, 0]]\n", 2, "yaml",
        "a second YAML document"},
       {"duration: 1e9\ncommands: [[0, 1, 0]]\n", 1, "duration", "at most 86400 s"},
       {"commands:\n  - [0, 1, 0]\n  - [1e7, 1, 0]\n", 3, "commands[1].t", "beyond the longest run"},
