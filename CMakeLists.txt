@@ -13,6 +13,7 @@ option(PEDGAIT_BUILD_BENCH "Build the benchmarks" ON)
 option(PEDGAIT_BUILD_APP "Build the pedgait command-line tool" ON)
 option(PEDGAIT_BUILD_ODE "Build the ODE physics simulation" ON)
 option(PEDGAIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PEDGAIT_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; instruments everything)" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -21,6 +22,15 @@ add_library(pedgait_warnings INTERFACE)
 target_compile_options(pedgait_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(PEDGAIT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(PEDGAIT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PEDGAIT_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -57,6 +67,10 @@ endforeach()
 
 if(PEDGAIT_BUILD_APP)
   add_subdirectory(app)
+endif()
+
+if(PEDGAIT_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(PEDGAIT_BUILD_TESTS)

@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # Installs what pedgait needs on Debian 12, as root: compilers and CMake, the libraries (yaml-cpp,
 # CLI11, nlohmann-json, ODE, cpp-httplib), GoogleTest and Google Benchmark, gnuplot for the
-# figures, Chromium for the viewer's browser tests, Node.js and npm when they are missing.
+# figures, clang-14 with libFuzzer for the fuzz targets, Chromium for the viewer's browser
+# tests, Node.js and npm when they are missing.
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libode-dev libcpp-httplib-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  clang-14 libclang-rt-14-dev
 )
 [[ "${PEDGAIT_NO_BROWSER:-0}" == 1 ]] || packages+=(chromium)
 command -v node >/dev/null 2>&1 || packages+=(nodejs)

@@ -4,7 +4,8 @@
 #  2. the example, run,
 #  3. the same tests built with AddressSanitizer and UndefinedBehaviorSanitizer,
 #  4. an outside project built against the installed library (find_package(pedgait)),
-#  5. the viewer's end-to-end tests in headless Chromium.
+#  5. the readers of robot files, scenarios, command tables and run logs fuzzed (scripts/fuzz.sh),
+#  6. the viewer's end-to-end tests in headless Chromium.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup-debian.sh
@@ -28,7 +29,10 @@ cmake -S tests/install -B build-consumer -DCMAKE_PREFIX_PATH="$PWD/build-install
 cmake --build build-consumer > /dev/null
 build-consumer/consumer > /dev/null && echo "consumer built with find_package(pedgait) and ran"
 
-echo "== 4. viewer end-to-end (headless Chromium)"
+echo "== 4. fuzzing the readers of outside input (libFuzzer, 20 s each)"
+scripts/fuzz.sh 20
+
+echo "== 5. viewer end-to-end (headless Chromium)"
 if [[ "${PEDGAIT_NO_BROWSER:-0}" == 1 ]]; then
   echo "skipped (PEDGAIT_NO_BROWSER=1)"
 else

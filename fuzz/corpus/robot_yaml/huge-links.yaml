@@ -1,0 +1,3 @@
+links:
+  thigh: 1e200
+  shank: 1e200

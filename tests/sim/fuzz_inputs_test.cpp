@@ -1,0 +1,92 @@
+// The fuzz corpora and the inputs fuzzing found (fuzz/corpus/*, fuzz/regressions/*): each file
+// through its reader must load or give an InputError, never crash, hang or throw anything else.
+// The fuzz targets (fuzz/) run the same readers under libFuzzer; this keeps their findings.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "pedgait/robot_yaml.hpp"
+#include "pedgait/sim/run_log.hpp"
+#include "pedgait/sim/scenario.hpp"
+
+namespace pedgait {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kFuzzDir = fs::path(PEDGAIT_SOURCE_DIR) / "fuzz";
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// each reader of outside input, by the name of its folder
+const std::map<std::string, std::function<void(const fs::path&)>>& readers() {
+  static const std::map<std::string, std::function<void(const fs::path&)>> m = {
+      {"robot_yaml", [](const fs::path& p) { parse_robot_yaml(read(p), p.string()); }},
+      {"scenario_yaml",
+       [](const fs::path& p) {
+         const Scenario s = parse_scenario_yaml(read(p), p.string());
+         for (int k = 0; k <= 16; ++k) {
+           const Twist c = command_at(s, s.duration * k / 16);
+           EXPECT_TRUE(std::isfinite(c.v) && std::isfinite(c.w)) << p;
+         }
+       }},
+      {"command_table",
+       [](const fs::path& p) {
+         std::istringstream in(read(p));
+         const Scenario s = parse_command_table(in, p.string());
+         for (int k = 0; k <= 16; ++k) {
+           const Twist c = command_at(s, s.duration * k / 16);
+           EXPECT_TRUE(std::isfinite(c.v) && std::isfinite(c.w)) << p;
+         }
+       }},
+      {"run_log", [](const fs::path& p) { read_log_csv(p.string()); }},
+  };
+  return m;
+}
+
+// every file of fuzz/<set>/<reader>/ through its reader; the number of files read
+int read_all(const std::string& set) {
+  int files = 0;
+  for (const auto& [name, reader] : readers()) {
+    const fs::path dir = kFuzzDir / set / name;
+    if (!fs::is_directory(dir)) continue;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      if (!entry.is_regular_file()) continue;
+      ++files;
+      try {
+        reader(entry.path());
+      } catch (const InputError& e) {
+        // a clean error: one line naming the file
+        const std::string what = e.what();
+        EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+        EXPECT_EQ(what.rfind(entry.path().string(), 0), 0u) << what;
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << entry.path() << ": not an InputError: " << e.what();
+      }
+    }
+  }
+  return files;
+}
+
+TEST(FuzzInputs, EveryCorpusFileLoadsOrIsAnInputError) {
+  EXPECT_GE(read_all("corpus"), 4);
+}
+
+TEST(FuzzInputs, EveryInputFuzzingFoundLoadsOrIsAnInputError) {
+  EXPECT_GE(read_all("regressions"), 1);
+}
+
+}  // namespace
+}  // namespace pedgait
