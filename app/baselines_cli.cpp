@@ -1,6 +1,7 @@
 // The baseline gaits in the registry, and `pedgait bench-gaits` (issue 4).
 #ifdef HAVE_PEDGAIT_BASELINES
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -58,6 +59,15 @@ void run_bench_command(const BenchRequest& rq) {
     o.gaits = baselines::sweep_gaits();
   } else if (!rq.gaits.empty()) {
     o.gaits = rq.gaits;
+  }
+  // every gait by a registered name or a baseline with parameters, checked before the runs
+  const auto registered = gait_names();
+  for (const std::string& g : o.gaits) {
+    if (g.find('@') == std::string::npos &&
+        std::find(registered.begin(), registered.end(), g) == registered.end()) {
+      throw std::runtime_error("--gaits: unknown gait '" + g +
+                               "' (known: " + known_names(registered) + ")");
+    }
   }
   // registered gaits by name; a baseline with parameters ("simple-trot@3.2") directly
   o.make = [&robot](const std::string& name) -> std::unique_ptr<GaitPlanner> {

@@ -38,8 +38,10 @@ int report_error(const std::exception& e) {
         fs_error->path1().string() + ": cannot be accessed (" + fs_error->code().message() + ")";
   } else if (dynamic_cast<const std::bad_alloc*>(&e) != nullptr) {
     message = "out of memory";
-  } else if (dynamic_cast<const std::runtime_error*>(&e) != nullptr &&
-             dynamic_cast<const std::system_error*>(&e) == nullptr) {
+  } else if ((dynamic_cast<const std::runtime_error*>(&e) != nullptr &&
+              dynamic_cast<const std::system_error*>(&e) == nullptr) ||
+             dynamic_cast<const std::invalid_argument*>(&e) != nullptr) {
+    // the project's checks throw runtime errors and, for options, invalid_argument
     message = e.what();
   } else {
     message = "internal error (a bug: please report it with the command line that gave it)";

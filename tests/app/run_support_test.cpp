@@ -241,6 +241,9 @@ TEST(ReportError, ALibrarysTextNeverReachesTheUser) {
   EXPECT_EQ(reported(InputError("a.yaml", 3, "mass", "must be > 0")),
             "pedgait: a.yaml:3: mass: must be > 0\n");
   EXPECT_EQ(reported(std::bad_alloc()), "pedgait: out of memory\n");
+  // the project's option checks throw invalid_argument with their own message
+  EXPECT_EQ(reported(std::invalid_argument("--terrain: unknown terrain 'x' (flat or rough)")),
+            "pedgait: --terrain: unknown terrain 'x' (flat or rough)\n");
   const std::string at = reported(std::out_of_range("map::at"));
   EXPECT_EQ(at.find("map::at"), std::string::npos) << at;
   EXPECT_EQ(at.rfind("pedgait: internal error", 0), 0u) << at;
