@@ -253,6 +253,41 @@ TEST(ReportError, ALibrarysTextNeverReachesTheUser) {
   EXPECT_EQ(fs_error, "pedgait: /x/y: cannot be accessed (Permission denied)\n");
 }
 
+// a simulator of this test only: the kinematic one, with the planner's result of chosen cycles
+// replaced by a rejection (what a command that is not finite gives, planner.hpp)
+int g_rejected_every = 0;  // every n-th cycle rejected; 1: all
+const Registration rejecting_sim(
+    "rejecting-test",
+    [](GaitPlanner& planner, const Scenario& s, const std::string& gait, const RunOptions&,
+       const ProgressFn&) {
+      RunLog log = run_kinematic(planner, s, gait);
+      for (std::size_t k = 0; k < log.rows.size(); ++k) {
+        if (k % static_cast<std::size_t>(g_rejected_every) == 0) {
+          log.rows[k].out.result = Result::kNonFiniteCommand;
+        }
+      }
+      return log;
+    },
+    true);
+
+TEST(RejectedCycles, ARunWithEveryCycleRejectedIsAnErrorAndWritesNothing) {
+  const TempDir dir;
+  const std::string scenario = dir.write("a.yaml", std::string("gait: trot\n") + kShortCommands);
+  RunRequest rq = request(scenario, dir.path() / "out");
+  rq.simulator = "rejecting-test";
+  g_rejected_every = 1;
+  const std::string what = run_error(rq);
+  EXPECT_EQ(what, scenario +
+                      ": every cycle of the run (20) was rejected: the command was not "
+                      "finite; nothing written");
+  EXPECT_FALSE(fs::exists(dir.path() / "out" / "log.csv"));
+  // every second cycle of 20: 10 rejected, counted in the summary
+  g_rejected_every = 2;
+  execute_run(rq);
+  const nlohmann::json summary = nlohmann::json::parse(read(dir.path() / "out" / "summary.json"));
+  EXPECT_EQ(summary["rejected_cycles"], 10);
+}
+
 TEST(RejectedCycles, AreCounted) {
   RunLog log;
   log.rows.resize(5);

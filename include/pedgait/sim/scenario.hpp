@@ -20,8 +20,8 @@ struct CommandBreakpoint {
 // The longest run a scenario may ask for [s] (a day): a duration, a row's time or a random
 // table beyond it is an input error, not an allocation that fails.
 inline constexpr double kMaxScenarioDuration = 86400;
-// The most planner cycles one run may have (about 8 h at 30 ms); the log of a run is kept in
-// memory, a few hundred bytes per cycle.
+// The most planner cycles one run may have (about 8 h at 30 ms): a run's log is kept in memory,
+// 664 bytes per cycle (sizeof(CycleRecord) on x86-64), so 1e6 cycles take about 0.7 GB.
 inline constexpr long kMaxRunCycles = 1'000'000;
 
 // Where a value of a scenario was written, for errors found after reading (line 0: unknown).
