@@ -1,6 +1,6 @@
 # libFuzzer targets of the readers of outside input (issue 11), built with -DPEDGAIT_FUZZ=ON and
 # clang (scripts/fuzz.sh). Each links the instrumented core and simulation libraries.
-foreach(target fuzz_robot_yaml fuzz_scenario_yaml fuzz_command_table fuzz_run_log)
+foreach(target fuzz_robot_yaml fuzz_robot_run fuzz_scenario_yaml fuzz_command_table fuzz_run_log)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE pedgait::sim pedgait_warnings)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer)

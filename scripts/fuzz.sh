@@ -10,7 +10,7 @@ seconds=${1:-20}
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DPEDGAIT_FUZZ=ON -DPEDGAIT_BUILD_TESTS=OFF -DPEDGAIT_BUILD_APP=OFF -DPEDGAIT_BUILD_ODE=OFF \
   -DPEDGAIT_BUILD_BENCH=OFF > build-fuzz.log 2>&1 || { cat build-fuzz.log; exit 1; }
-targets=(robot_yaml scenario_yaml command_table run_log)
+targets=(robot_yaml robot_run scenario_yaml command_table run_log)
 cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/#/fuzz_}" >> build-fuzz.log 2>&1 ||
   { tail -50 build-fuzz.log; exit 1; }
 for t in "${targets[@]}"; do

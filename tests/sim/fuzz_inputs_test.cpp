@@ -12,7 +12,9 @@
 #include <sstream>
 #include <string>
 
+#include "pedgait/planner.hpp"
 #include "pedgait/robot_yaml.hpp"
+#include "pedgait/sim/kinematic_sim.hpp"
 #include "pedgait/sim/run_log.hpp"
 #include "pedgait/sim/scenario.hpp"
 
@@ -34,6 +36,20 @@ std::string read(const fs::path& p) {
 const std::map<std::string, std::function<void(const fs::path&)>>& readers() {
   static const std::map<std::string, std::function<void(const fs::path&)>> m = {
       {"robot_yaml", [](const fs::path& p) { parse_robot_yaml(read(p), p.string()); }},
+      {"robot_run",
+       [](const fs::path& p) {
+         // as fuzz_robot_run, shorter: 100 cycles of a curve; every output finite
+         const Robot robot = parse_robot_yaml(read(p), p.string());
+         Planner planner({robot, trot_gait()});
+         KinematicSimulator sim(planner);
+         for (int k = 0; k < 100; ++k) {
+           const PlannerOutput& out = sim.step({0.4, 0.3}).out;
+           EXPECT_TRUE(std::isfinite(out.limited.v) && std::isfinite(out.limited.w)) << p;
+           for (const LegOutput& leg : out.legs) {
+             for (double q : leg.joints) EXPECT_TRUE(std::isfinite(q)) << p;
+           }
+         }
+       }},
       {"scenario_yaml",
        [](const fs::path& p) {
          const Scenario s = parse_scenario_yaml(read(p), p.string());
