@@ -13,7 +13,7 @@ option(PEDGAIT_BUILD_BENCH "Build the benchmarks" ON)
 option(PEDGAIT_BUILD_APP "Build the pedgait command-line tool" ON)
 option(PEDGAIT_BUILD_ODE "Build the ODE physics simulation" ON)
 option(PEDGAIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(PEDGAIT_FUZZ "Build the libFuzzer targets in fuzz/ (clang; everything instrumented)" OFF)
+option(PEDGAIT_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; instruments everything)" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -26,6 +26,9 @@ if(PEDGAIT_SANITIZE)
 endif()
 
 if(PEDGAIT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PEDGAIT_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -66,15 +69,15 @@ if(PEDGAIT_BUILD_APP)
   add_subdirectory(app)
 endif()
 
+if(PEDGAIT_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
 if(PEDGAIT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
   add_subdirectory(examples)
-endif()
-
-if(PEDGAIT_FUZZ)
-  add_subdirectory(fuzz)
 endif()
 
 if(PEDGAIT_BUILD_BENCH)

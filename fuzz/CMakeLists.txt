@@ -1,11 +1,9 @@
-# libFuzzer targets, built only with -DPEDGAIT_FUZZ=ON and clang (scripts/fuzz.sh):
-#   CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -DPEDGAIT_FUZZ=ON
-# Each target's corpus is fuzz/corpus/<name>; the inputs that once broke something are kept there
-# too, and the regression tests replay them in the ordinary build.
-function(pedgait_add_fuzzer name)
-  add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE ${ARGN})
-  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
-endfunction()
-
-pedgait_add_fuzzer(planner_fuzz pedgait::sim)
+# libFuzzer targets of the readers of outside input (issue 11), built with -DPEDGAIT_FUZZ=ON and
+# clang (scripts/fuzz.sh). Each links the instrumented core and simulation libraries.
+foreach(target fuzz_robot_yaml fuzz_robot_run fuzz_scenario_yaml fuzz_command_table fuzz_run_log
+    fuzz_planner)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE pedgait::sim pedgait_warnings)
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach()

@@ -3,7 +3,7 @@
 // 16-bit values over and beyond the robot's range, or a NaN, an infinity or a huge number) and
 // four contact flags. The invariants of tests/sim/invariant_checker.hpp are checked every cycle;
 // the first broken one is returned as text (empty: all held). Used by the libFuzzer target
-// (planner_fuzz.cpp) and by the regression test that replays the corpus
+// (fuzz_planner.cpp) and by the regression test that replays the corpus
 // (tests/sim/planner_fuzz_regression_test.cpp).
 #pragma once
 

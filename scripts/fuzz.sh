@@ -1,25 +1,25 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (clang-14, AddressSanitizer and UndefinedBehaviorSanitizer) in
-# build-fuzz/ and runs each for a bounded time (PEDGAIT_FUZZ_SECONDS, default 60) on a copy of its
-# corpus in fuzz/corpus/<name>. A crash stops the script; the input is left in build-fuzz/ and,
-# once fixed, belongs in the corpus (the regression tests replay it).
+# Fuzzes the planner in every mode (fuzz/planner_case.hpp) and the readers of outside input
+# (fuzz/: robot file, YAML scenario, CSV command table, run
+# log) with libFuzzer and clang-14, each for SECONDS (default 20), from the corpora in
+# fuzz/corpus/. New inputs go to build-fuzz/corpus/ (not into the repository); a crash, a hang
+# (5 s) or a leak stops with the input in build-fuzz/ and a non-zero exit. Keep such an input
+# in fuzz/regressions/<target>/ once fixed: tests/sim/fuzz_inputs_test.cpp reads it every run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds=${PEDGAIT_FUZZ_SECONDS:-60}
-jobs=$(nproc)
-CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DPEDGAIT_FUZZ=ON -DPEDGAIT_BUILD_TESTS=OFF -DPEDGAIT_BUILD_APP=OFF -DPEDGAIT_BUILD_BENCH=OFF \
-  -DPEDGAIT_BUILD_ODE=OFF > build-fuzz.log 2>&1 || { cat build-fuzz.log; exit 1; }
-cmake --build build-fuzz -j"$jobs" >> build-fuzz.log 2>&1 || { tail -50 build-fuzz.log; exit 1; }
-for corpus in fuzz/corpus/*/; do
-  name=$(basename "$corpus")
-  target="build-fuzz/fuzz/${name}_fuzz"
-  [[ -x "$target" ]] || { echo "no fuzz target for corpus $name"; exit 1; }
-  work=$(mktemp -d)
-  cp "$corpus"* "$work"/
-  (cd build-fuzz && "../$target" -max_total_time="$seconds" -print_final_stats=1 "$work" \
-    > "fuzz-$name.log" 2>&1) || { tail -40 "build-fuzz/fuzz-$name.log"; exit 1; }
-  echo "fuzz $name: $(grep -o 'stat::number_of_executed_units: *[0-9]*' "build-fuzz/fuzz-$name.log" \
-    | grep -o '[0-9]*$') inputs in ${seconds} s, no failure"
-  rm -rf "$work"
+seconds=${1:-20}
+cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DPEDGAIT_FUZZ=ON -DPEDGAIT_BUILD_TESTS=OFF -DPEDGAIT_BUILD_APP=OFF -DPEDGAIT_BUILD_ODE=OFF \
+  -DPEDGAIT_BUILD_BENCH=OFF > build-fuzz.log 2>&1 || { cat build-fuzz.log; exit 1; }
+targets=(robot_yaml robot_run scenario_yaml command_table run_log planner)
+cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/#/fuzz_}" >> build-fuzz.log 2>&1 ||
+  { tail -50 build-fuzz.log; exit 1; }
+for t in "${targets[@]}"; do
+  mkdir -p "build-fuzz/corpus/$t"
+  build-fuzz/fuzz/fuzz_"$t" -max_total_time="$seconds" -max_len=4096 -timeout=5 \
+    -rss_limit_mb=2048 -artifact_prefix="build-fuzz/$t-" -print_final_stats=1 \
+    "build-fuzz/corpus/$t" "fuzz/corpus/$t" > "build-fuzz/$t.log" 2>&1 ||
+    { tail -40 "build-fuzz/$t.log"; echo "fuzz_$t failed: input in build-fuzz/$t-*"; exit 1; }
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "build-fuzz/$t.log" | grep -o '[0-9]*$')
+  echo "fuzz_$t: ${runs:-?} inputs in ${seconds} s, no crash"
 done

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Installs what pedgait needs on Debian 12, as root: compilers and CMake, the libraries (yaml-cpp,
 # CLI11, nlohmann-json, ODE, cpp-httplib), GoogleTest and Google Benchmark, gnuplot for the
-# figures, clang-14 and its libFuzzer runtime for the fuzz targets, Chromium for the viewer's
-# browser tests, Node.js and npm when they are missing.
+# figures, clang-14 with libFuzzer for the fuzz targets, Chromium for the viewer's browser
+# tests, Node.js and npm when they are missing.
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config git

@@ -241,6 +241,9 @@ TEST(ReportError, ALibrarysTextNeverReachesTheUser) {
   EXPECT_EQ(reported(InputError("a.yaml", 3, "mass", "must be > 0")),
             "pedgait: a.yaml:3: mass: must be > 0\n");
   EXPECT_EQ(reported(std::bad_alloc()), "pedgait: out of memory\n");
+  // the project's option checks throw invalid_argument with their own message
+  EXPECT_EQ(reported(std::invalid_argument("--terrain: unknown terrain 'x' (flat or rough)")),
+            "pedgait: --terrain: unknown terrain 'x' (flat or rough)\n");
   const std::string at = reported(std::out_of_range("map::at"));
   EXPECT_EQ(at.find("map::at"), std::string::npos) << at;
   EXPECT_EQ(at.rfind("pedgait: internal error", 0), 0u) << at;
@@ -248,6 +251,41 @@ TEST(ReportError, ALibrarysTextNeverReachesTheUser) {
       reported(fs::filesystem_error("filesystem error: cannot create directories", fs::path("/x/y"),
                                     std::make_error_code(std::errc::permission_denied)));
   EXPECT_EQ(fs_error, "pedgait: /x/y: cannot be accessed (Permission denied)\n");
+}
+
+// a simulator of this test only: the kinematic one, with the planner's result of chosen cycles
+// replaced by a rejection (what a command that is not finite gives, planner.hpp)
+int g_rejected_every = 0;  // every n-th cycle rejected; 1: all
+const Registration rejecting_sim(
+    "rejecting-test",
+    [](GaitPlanner& planner, const Scenario& s, const std::string& gait, const RunOptions&,
+       const ProgressFn&) {
+      RunLog log = run_kinematic(planner, s, gait);
+      for (std::size_t k = 0; k < log.rows.size(); ++k) {
+        if (k % static_cast<std::size_t>(g_rejected_every) == 0) {
+          log.rows[k].out.result = Result::kNonFiniteCommand;
+        }
+      }
+      return log;
+    },
+    true);
+
+TEST(RejectedCycles, ARunWithEveryCycleRejectedIsAnErrorAndWritesNothing) {
+  const TempDir dir;
+  const std::string scenario = dir.write("a.yaml", std::string("gait: trot\n") + kShortCommands);
+  RunRequest rq = request(scenario, dir.path() / "out");
+  rq.simulator = "rejecting-test";
+  g_rejected_every = 1;
+  const std::string what = run_error(rq);
+  EXPECT_EQ(what, scenario +
+                      ": every cycle of the run (20) was rejected: the command was not "
+                      "finite; nothing written");
+  EXPECT_FALSE(fs::exists(dir.path() / "out" / "log.csv"));
+  // every second cycle of 20: 10 rejected, counted in the summary
+  g_rejected_every = 2;
+  execute_run(rq);
+  const nlohmann::json summary = nlohmann::json::parse(read(dir.path() / "out" / "summary.json"));
+  EXPECT_EQ(summary["rejected_cycles"], 10);
 }
 
 TEST(RejectedCycles, AreCounted) {
