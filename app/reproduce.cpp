@@ -205,7 +205,8 @@ int reproduce(const ReproduceOptions& opt) {
   md << "## Fig. 12: the same commands with creep, trot and pace\n\n";
   metrics_table(md, {{"fig12 creep", &creep}, {"fig12 trot", &trot}, {"fig12 pace", &pace}});
   md << "\nWhere the limited speed fell under 10 % of the command, and why (a stop that the "
-        "rules force after a sudden change of direction, algorithm.md §7, is reported, not hidden):\n\n";
+        "rules force after a sudden change of direction, algorithm.md §7, is reported, not "
+        "hidden):\n\n";
   stop_list(md, "creep", creep.metrics);
   stop_list(md, "trot", trot.metrics);
   stop_list(md, "pace", pace.metrics);

@@ -197,14 +197,16 @@ void print_summary(const RunOutcome& o, const std::string& notes) {
       m.workspace_violations, m.limit_hits, m.stall_time, m.incomplete_returns, m.forced_placings,
       m.min_stability_margin);
   if (m.incomplete_returns > 0) {
-    std::printf("  incomplete returns: %d put down early, %d at the swing time bound, %d after the "
-                "target moved\n",
-                m.incomplete_forced, m.incomplete_swing_bound, m.incomplete_target_moved);
+    std::printf(
+        "  incomplete returns: %d put down early, %d at the swing time bound, %d after the "
+        "target moved\n",
+        m.incomplete_forced, m.incomplete_swing_bound, m.incomplete_target_moved);
   }
-  std::printf("  longest return %.2f s (%s, touched down at %.2f s), a group in the air %.1f %% of "
-              "the time\n",
-              m.longest_return, m.longest_return_leg >= 0 ? kLegNames[m.longest_return_leg] : "-",
-              m.longest_return_end, m.duration > 0 ? 100 * m.air_time / m.duration : 0.0);
+  std::printf(
+      "  longest return %.2f s (%s, touched down at %.2f s), a group in the air %.1f %% of "
+      "the time\n",
+      m.longest_return, m.longest_return_leg >= 0 ? kLegNames[m.longest_return_leg] : "-",
+      m.longest_return_end, m.duration > 0 ? 100 * m.air_time / m.duration : 0.0);
   for (const StallInterval& s : m.stalls) {
     std::printf("  stall %.2f-%.2f s: %s\n", s.start, s.end, s.reason.c_str());
   }

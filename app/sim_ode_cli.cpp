@@ -24,11 +24,11 @@ ode::OdeOptions ode_options(const RunOptions& options) {
 void check_terrain(const RunOptions& options) {
   if (options.terrain != "rough" || options.bump_height <= options.touchdown_depth) return;
   throw CLI::ValidationError(
-      "--bump", "a bump height of " + format_number(options.bump_height) +
-                    " m is more than the touchdown depth d = " +
-                    format_number(options.touchdown_depth) +
-                    " m (--touchdown-depth): with the wheels on a bump a foot in a hollow would "
-                    "not reach the ground; at most d");
+      "--bump",
+      "a bump height of " + format_number(options.bump_height) +
+          " m is more than the touchdown depth d = " + format_number(options.touchdown_depth) +
+          " m (--touchdown-depth): with the wheels on a bump a foot in a hollow would "
+          "not reach the ground; at most d");
 }
 
 const Registration ode_reg("ode",
