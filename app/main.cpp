@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <exception>
 
+#include "cli_errors.hpp"
 #include "registry.hpp"
 #include "run_support.hpp"
 
@@ -9,9 +10,8 @@ int main(int argc, char** argv) {
   CLI::App app{"pedgait: predictive event-driven gait planning for leg-wheel robots"};
   app.require_subcommand(1);
   // a command-line error on one line, naming the flag, like every other error of the tool
-  app.failure_message([](const CLI::App*, const CLI::Error& e) {
-    return "pedgait: " + std::string(e.what()) + " (see --help)\n";
-  });
+  app.failure_message(
+      [](const CLI::App*, const CLI::Error& e) { return pedgait::cli::command_line_message(e); });
   try {
     pedgait::cli::add_all_commands(app);
     CLI11_PARSE(app, argc, argv);

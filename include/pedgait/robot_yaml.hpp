@@ -27,6 +27,10 @@ class InputError : public std::runtime_error {
 // (field "yaml") when the text is not valid YAML.
 int second_yaml_document_line(const std::string& text, const std::string& name);
 
+// What is wrong with YAML text, in the project's words, from the parser's message and the
+// 0-based column where it stopped: "not valid YAML at column 12: a list '[ ... ]' is not closed".
+std::string yaml_syntax_message(const std::string& parser_message, int column);
+
 // Reads and validates a robot file. Unknown keys are errors (a typo must not pass silently).
 Robot load_robot_yaml(const std::string& path);
 // Same, from YAML text; `name` is used in error messages.

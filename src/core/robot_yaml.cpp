@@ -292,6 +292,25 @@ class DocumentStarts : public YAML::EventHandler {
 
 }  // namespace
 
+std::string yaml_syntax_message(const std::string& m, int column) {
+  const auto has = [&](const char* w) { return m.find(w) != std::string::npos; };
+  const char* what = has("sequence flow")     ? "a list '[ ... ]' is not closed"
+                     : has("map flow")        ? "a mapping '{ ... }' is not closed"
+                     : has("end of sequence") ? "a list is not closed"
+                     : has("end of map")      ? "a mapping is not closed"
+                     : has("tab")             ? "a tab where indentation is expected (use spaces)"
+                     : has("escape")          ? "an unknown escape in a quoted string"
+                     : has("quote") || has("EOF")    ? "a quoted string or a block is not closed"
+                     : has("block entry")            ? "a list entry '-' where none can stand"
+                     : has("map value")              ? "a ':' where no value can stand"
+                     : has("key")                    ? "a key where none can stand"
+                     : has("anchor") || has("alias") ? "an anchor or alias that is not valid"
+                     : has("tag")                    ? "a tag that is not valid"
+                     : has("directive")              ? "a directive that is not valid"
+                                                     : "the text does not parse";
+  return "not valid YAML at column " + std::to_string(column + 1) + ": " + what;
+}
+
 int second_yaml_document_line(const std::string& text, const std::string& name) {
   // YAML::LoadAll is not used: on some malformed text (a leading ',') the parser hands out one
   // empty document after another without reading on, and LoadAll never returns
@@ -306,7 +325,7 @@ int second_yaml_document_line(const std::string& text, const std::string& name) 
       }
     }
   } catch (const YAML::Exception& e) {
-    throw InputError(name, e.mark.line + 1, "yaml", "not valid YAML (" + e.msg + ")");
+    throw InputError(name, e.mark.line + 1, "yaml", yaml_syntax_message(e.msg, e.mark.column));
   }
   return documents.starts.size() >= 2 ? documents.starts[1].line + 1 : 0;
 }
@@ -321,7 +340,7 @@ Robot parse_robot_yaml(const std::string& text, const std::string& name) {
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(name, e.mark.line + 1, "yaml", "not valid YAML (" + e.msg + ")");
+    throw InputError(name, e.mark.line + 1, "yaml", yaml_syntax_message(e.msg, e.mark.column));
   }
   Robot r;
   try {

@@ -220,7 +220,7 @@ YAML::Node load_one_document(const std::string& text, const std::string& file_na
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(file_name, e.mark.line + 1, "yaml", "not valid YAML (" + e.msg + ")");
+    throw InputError(file_name, e.mark.line + 1, "yaml", yaml_syntax_message(e.msg, e.mark.column));
   }
 }
 

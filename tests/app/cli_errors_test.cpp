@@ -1,0 +1,48 @@
+// Tests of app/cli_errors.cpp: command-line errors in the tool's words, one line naming the flag,
+// none of the parser library's phrasing.
+#include "cli_errors.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "registry.hpp"
+
+namespace pedgait::cli {
+namespace {
+
+std::string message_of(const std::string& line) {
+  CLI::App app;
+  app.require_subcommand(1);
+  add_all_commands(app);
+  try {
+    app.parse(line, false);
+  } catch (const CLI::ParseError& e) {
+    return command_line_message(e);
+  }
+  return "";
+}
+
+TEST(CommandLineMessages, NameTheFlagInTheToolsWords) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"run --gait trot --scenario s.yaml --out o --foo", "pedgait: unknown argument: --foo"},
+      {"run --gait trot --scenario s.yaml --out o --terrain hilly",
+       "pedgait: --terrain: 'hilly' is not one of flat, rough"},
+      {"", "pedgait: name a command: run, compare, reproduce, bench-gaits, serve or view"},
+      {"run --gait trot --scenario", "pedgait: --scenario: needs a value"},
+      {"run --gait trot --scenario s.yaml", "pedgait: --out: required"},
+      {"compare a", "pedgait: runs: needs at least 2 values, got 1"},
+      {"compare a b c", "pedgait: runs: takes at most 2 values, got 3"},
+  };
+  for (const auto& [line, expected] : cases) {
+    const std::string m = message_of(line);
+    EXPECT_EQ(m, std::string(expected) + " (see --help)\n") << line;
+    for (const char* library : {"The following", "is required", "required but", "not in {",
+                                "Could not convert", "A subcommand"}) {
+      EXPECT_EQ(m.find(library), std::string::npos) << line << ": " << m;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pedgait::cli
