@@ -10,11 +10,12 @@ target_link_libraries(pedgait_cli PUBLIC pedgait::sim CLI11::CLI11 nlohmann_json
 target_compile_definitions(pedgait_cli PUBLIC
   PEDGAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PEDGAIT_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/pedgait")
-foreach(part pedgait_baselines pedgait_sim_ode)
-  if(TARGET ${part})
-    target_link_libraries(pedgait_cli PUBLIC ${part})
+# one macro per optional part, the name the part's own target gives (PEDGAIT_HAVE_SIM_ODE)
+foreach(part baselines sim_ode)
+  if(TARGET pedgait_${part})
+    target_link_libraries(pedgait_cli PUBLIC pedgait_${part})
     string(TOUPPER ${part} upper)
-    target_compile_definitions(pedgait_cli PUBLIC HAVE_${upper}=1)
+    target_compile_definitions(pedgait_cli PUBLIC PEDGAIT_HAVE_${upper}=1)
   endif()
 endforeach()
 

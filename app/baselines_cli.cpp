@@ -1,5 +1,5 @@
 // The baseline gaits in the registry, and `pedgait bench-gaits` (issue 4).
-#ifdef HAVE_PEDGAIT_BASELINES
+#ifdef PEDGAIT_HAVE_BASELINES
 
 #include <algorithm>
 #include <cstdio>
@@ -138,4 +138,4 @@ const Registration bench_cmd(40, add_bench);
 }  // namespace
 }  // namespace pedgait::cli
 
-#endif  // HAVE_PEDGAIT_BASELINES
+#endif  // PEDGAIT_HAVE_BASELINES

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <map>
 
-#ifdef HAVE_PEDGAIT_SIM_ODE
+#ifdef PEDGAIT_HAVE_SIM_ODE
 #include "pedgait/sim_ode/ode_sim.hpp"
 #endif
 
@@ -56,7 +56,7 @@ void apply_simulator_defaults(RunOptions& options, const std::string& simulator)
   const bool physics = simulator != "kinematic";
   options.touchdown_from_contact = physics;
   double a = 0, alpha = 0;
-#ifdef HAVE_PEDGAIT_SIM_ODE
+#ifdef PEDGAIT_HAVE_SIM_ODE
   if (physics) a = ode::kDriveAcceleration, alpha = ode::kDriveYawAcceleration;
 #endif
   if (options.max_acceleration < 0) options.max_acceleration = a;

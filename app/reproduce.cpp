@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "figures.hpp"
-#ifdef HAVE_PEDGAIT_BASELINES
+#ifdef PEDGAIT_HAVE_BASELINES
 #include "pedgait/baselines/bench.hpp"
 #endif
 #include "output_files.hpp"
@@ -251,7 +251,7 @@ int reproduce(const ReproduceOptions& opt) {
     md << "No return of the trot run landed short of its target"
        << (msg.empty() ? "" : " (" + msg + ")") << ".\n\n";
   }
-#ifdef HAVE_PEDGAIT_BASELINES
+#ifdef PEDGAIT_HAVE_BASELINES
   if (opt.bench_count > 0) {
     baselines::BenchOptions bo;
     bo.count = opt.bench_count;

@@ -27,7 +27,7 @@
 #include "run_support.hpp"
 #include "viewer.hpp"
 
-#ifdef HAVE_PEDGAIT_SIM_ODE
+#ifdef PEDGAIT_HAVE_SIM_ODE
 #include "pedgait/sim_ode/ode_sim.hpp"
 #endif
 
@@ -77,7 +77,7 @@ class LiveKinematic final : public LiveSimulator {
   KinematicSimulator sim_;
 };
 
-#ifdef HAVE_PEDGAIT_SIM_ODE
+#ifdef PEDGAIT_HAVE_SIM_ODE
 // The physics simulation on flat ground with its default options (as `pedgait run --sim ode`).
 // Building it settles the robot for OdeOptions::settle_time of physics (about 25 ms here).
 class LiveOde final : public LiveSimulator {
@@ -93,7 +93,7 @@ class LiveOde final : public LiveSimulator {
 
 // The simulators the live loop can step, in this build.
 std::vector<std::string> live_simulator_names() {
-#ifdef HAVE_PEDGAIT_SIM_ODE
+#ifdef PEDGAIT_HAVE_SIM_ODE
   return {"kinematic", "ode"};
 #else
   return {"kinematic"};
@@ -127,7 +127,7 @@ RunOptions planner_options(const std::string& sim) {
 
 std::unique_ptr<LiveSimulator> make_live_simulator(const std::string& sim, GaitPlanner& planner) {
   if (sim == "kinematic") return std::make_unique<LiveKinematic>(planner);
-#ifdef HAVE_PEDGAIT_SIM_ODE
+#ifdef PEDGAIT_HAVE_SIM_ODE
   if (sim == "ode") return std::make_unique<LiveOde>(planner);
 #endif
   throw std::runtime_error(check_live_simulator(sim));
@@ -135,7 +135,7 @@ std::unique_ptr<LiveSimulator> make_live_simulator(const std::string& sim, GaitP
 
 // The simulator's further columns of log.csv (CycleRecord::extra).
 std::vector<std::string> live_extra_columns([[maybe_unused]] const std::string& sim) {
-#ifdef HAVE_PEDGAIT_SIM_ODE
+#ifdef PEDGAIT_HAVE_SIM_ODE
   if (sim == "ode") return ode::OdeSimulator::extra_columns();
 #endif
   return {};

@@ -1,5 +1,5 @@
 // The ODE physics simulation in the registry: `pedgait run --sim ode` (issue 3).
-#ifdef HAVE_PEDGAIT_SIM_ODE
+#ifdef PEDGAIT_HAVE_SIM_ODE
 
 #include "pedgait/sim_ode/ode_sim.hpp"
 #include "registry.hpp"
@@ -43,4 +43,4 @@ const Registration ode_reg("ode",
 }  // namespace
 }  // namespace pedgait::cli
 
-#endif  // HAVE_PEDGAIT_SIM_ODE
+#endif  // PEDGAIT_HAVE_SIM_ODE

@@ -38,8 +38,8 @@ struct JointLimits {
 struct LegSpec {
   Vec2 base;             // b_i: hip position in the body frame [m]
   SectorSpec workspace;  // A_i around b_i
-  double lateral_sign;   // +1 left leg (outward is +y), -1 right leg
-  double end_sign;       // +1 fore leg (its end is +x), -1 hind leg
+  double lateral_sign = 1;  // +1 left leg (outward is +y), -1 right leg
+  double end_sign = 1;      // +1 fore leg (its end is +x), -1 hind leg
 };
 
 // Return motion of a leg (algorithm.md §3, Fig. 6).

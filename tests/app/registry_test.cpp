@@ -30,7 +30,7 @@ TEST(SimulatorDefaults, TheKinematicSimulatorRunsThePapersPlanner) {
   EXPECT_EQ(o.max_yaw_acceleration, 0.0);
 }
 
-#ifdef HAVE_PEDGAIT_SIM_ODE
+#ifdef PEDGAIT_HAVE_SIM_ODE
 // docs/physics.md: 1 m/s^2 and 2 rad/s^2, what the drives follow without unloading a foot
 TEST(SimulatorDefaults, ThePhysicsSimulationSensesContactAndBoundsAccelerations) {
   const RunOptions o = defaults_for("ode");
@@ -94,7 +94,7 @@ TEST(RunCommand, FlagNumbersAreCheckedNamingTheFlag) {
   }
 }
 
-#ifdef HAVE_PEDGAIT_SIM_ODE
+#ifdef PEDGAIT_HAVE_SIM_ODE
 // issue 11: --bump 0.05 ran and a support foot slid 34 cm without a word; bumps higher than the
 // touchdown depth d (0.03 m by default) are refused before the simulation, naming the flag
 TEST(RunCommand, BumpsHigherThanTheTouchdownDepthAreRefused) {

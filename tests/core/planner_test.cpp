@@ -135,14 +135,18 @@ TEST(Planner, CreepLiftsTheLegClosestToItsLimit) {
 TEST(Planner, LimitingKeepsTheTurningCentre) {
   Planner p(PlannerConfig{chariot3(), trot_gait()});
   PlannerOutput out;
+  int limited = 0;
   for (int k = 0; k < 300; ++k) {
     p.update({{0.5, 0.3}}, out);
     if (out.scale < 1) {
+      ++limited;
       EXPECT_NEAR(out.limited.v * 0.3, out.limited.w * 0.5, 1e-12);
       EXPECT_GE(out.limited.v, 0);
       EXPECT_GE(out.limited.w, 0);
     }
   }
+  // 0.5 m/s is above what trot sustains (0.32 m/s straight): the limit must have acted
+  EXPECT_GT(limited, 30);
 }
 
 // Spec §2, special case: a foot at its movable limit has t_m = 0, and the lift rule frees it

@@ -1,7 +1,9 @@
 // Golden hashes of the paper's runs (the set `pedgait reproduce` makes, kinematic simulation,
-// the paper's rules): the whole log.csv of each run, hashed with 64-bit FNV-1a. The values were
-// captured from the code that reproduced the paper's figures and numbers; a change of any digit
-// in any cycle of these runs fails here. They guard against drift, not correctness: the paper
+// the paper's rules) and of runs on seeded random commands: the whole log.csv of each run, hashed
+// with 64-bit FNV-1a. The paper runs' values were captured from the code that reproduced the
+// paper's figures and numbers, the random runs' after the guarantee in every mode and bounded
+// returns (docs/algorithm.md §10, §11); a change of any digit in any cycle of these runs fails
+// here. They guard against drift, not correctness: the paper
 // behaviour tests (paper_behaviour_test.cpp) check the numbers themselves.
 #include <gtest/gtest.h>
 
@@ -63,6 +65,40 @@ INSTANTIATE_TEST_SUITE_P(
       }
       return s;
     });
+
+// Seeded random commands (random_commands.cpp, 60 s each): the paper's rules under steps, ramps,
+// reversals and spins, including the swings that end at their time bound.
+struct GoldenRandom {
+  const char* gait;
+  std::uint64_t seed;
+  std::uint64_t hash;
+};
+
+class RandomRuns : public ::testing::TestWithParam<GoldenRandom> {};
+
+TEST_P(RandomRuns, LogIsUnchanged) {
+  const GoldenRandom g = GetParam();
+  RandomCommandOptions opt;
+  opt.seed = g.seed;
+  opt.duration = 60;
+  Planner p(PlannerConfig{chariot3(), *gait_by_name(g.gait)});
+  std::ostringstream out;
+  write_log_csv(out, run_kinematic(p, random_scenario(opt), g.gait));
+  EXPECT_EQ(fnv1a(out.str()), g.hash)
+      << g.gait << " seed " << g.seed << ": got 0x" << std::hex << fnv1a(out.str());
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, RandomRuns,
+                         ::testing::Values(GoldenRandom{"creep", 1, 0x5b1107613379bfbdull},
+                                           GoldenRandom{"trot", 1, 0x7918c3f32d9a99d4ull},
+                                           GoldenRandom{"pace", 1, 0xdfd537dd47d6b2eeull},
+                                           GoldenRandom{"creep", 2, 0xc2be09a9f14084e5ull},
+                                           GoldenRandom{"trot", 2, 0x8aaf2c520d78aef7ull},
+                                           GoldenRandom{"pace", 2, 0x990157974f4d183cull}),
+                         [](const ::testing::TestParamInfo<GoldenRandom>& info) {
+                           return std::string(info.param.gait) + "_seed" +
+                                  std::to_string(info.param.seed);
+                         });
 
 }  // namespace
 }  // namespace pedgait
