@@ -11,20 +11,15 @@
 #include <sstream>
 #include <string>
 
+#include "fnv1a.hpp"
 #include "pedgait/sim/kinematic_sim.hpp"
 #include "pedgait/sim/scenario.hpp"
 
 namespace pedgait {
 namespace {
 
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
+// FNV-1a of the written text: a change anywhere in it changes it
+using testing_support::fnv1a;
 
 std::string log_text(const std::string& gait, const std::string& scenario) {
   Planner p(PlannerConfig{chariot3(), *gait_by_name(gait)});

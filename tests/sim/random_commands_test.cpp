@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "fnv1a.hpp"
 #include "pedgait/sim/scenario.hpp"
 
 namespace pedgait {
@@ -24,15 +25,8 @@ std::string written(const Scenario& s) {
   return out.str();
 }
 
-// FNV-1a of the written table: a change anywhere in the sequence changes it
-std::uint64_t fnv1a(const std::string& text) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 0x100000001b3ull;
-  }
-  return h;
-}
+// FNV-1a of the written text: a change anywhere in it changes it
+using testing_support::fnv1a;
 
 TEST(RandomScenario, SameOptionsSameTable) {
   for (std::uint64_t seed : {0ull, 1ull, 7ull, 123456789ull}) {
