@@ -1,10 +1,12 @@
 // A gait as data: a partition of the legs into groups that return together, and a limiter
-// policy (Table 2 of the paper). Creep, trot and pace are three values of one engine.
+// policy (Table 2 of the paper; algorithm.md §7). Creep, trot, pace, tripod and wave are values
+// of one engine; a gait file gives any other.
 #pragma once
 
-#include <array>
 #include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "pedgait/robot.hpp"
 
@@ -16,22 +18,61 @@ enum class LimiterPolicy {
   // trot/pace, eqs. (18)-(21): only while a group returns, the support group against it
   kWhileReturning,
 };
+// "every-support-group" or "while-returning"
+const char* limiter_name(LimiterPolicy p);
+
+// Smallest distance [m] by which the centre of mass must lie inside the support polygon of the
+// feet that stay down (at their reference points) and the wheels while a group is lifted.
+inline constexpr double kDefaultStabilityMargin = 0.02;
 
 struct GaitSpec {
-  std::string_view name;
-  int group_count = 0;                        // number of groups
-  std::array<int, kLegCount> group_of_leg{};  // group index of each leg
+  std::string name;
+  int leg_count = 0;                  // legs of the robot it was made for
+  int group_count = 0;                // number of groups
+  LegArray<int> group_of_leg{};       // group index of each leg (the first leg_count)
   LimiterPolicy limiter = LimiterPolicy::kEverySupportGroup;
+  double min_stability_margin = kDefaultStabilityMargin;  // [m]
+
+  LegMask group_legs(int group) const {
+    LegMask m = 0;
+    for (int i = 0; i < leg_count; ++i) {
+      if (group_of_leg[i] == group) m |= leg_bit(i);
+    }
+    return m;
+  }
 };
 
+// Built-in gaits of Chariot III's four legs, in the order FL, FR, HL, HR.
 GaitSpec creep_gait();  // four groups of one leg
 GaitSpec trot_gait();   // A = {FL, HR}, B = {FR, HL}
 GaitSpec pace_gait();   // A = {FL, HL}, B = {FR, HR}
 
-// "creep", "trot" or "pace"; nullopt for any other name.
+// The gaits built in for a robot: creep, trot and pace for four legs; tripod and wave for six.
+// The groups come from the legs' places (left or right of the body, front to back), so they
+// fit any leg order. Empty for other leg counts.
+std::vector<std::string> builtin_gait_names(const Robot& robot);
+// The built-in gait of that name for the robot, or nullopt.
+std::optional<GaitSpec> builtin_gait(std::string_view name, const Robot& robot);
+// For Chariot III's leg order: "creep", "trot" or "pace"; nullopt for any other name.
 std::optional<GaitSpec> gait_by_name(std::string_view name);
 
 // Throws ConfigError unless every group is non-empty and every leg has a valid group.
 void validate(const GaitSpec& gait);
+// Also checks the gait against the robot: its leg count, and for every group the stability
+// margin of the support left when it is lifted (field "gait.groups.N", the margin in the message).
+void validate(const GaitSpec& gait, const Robot& robot);
+
+// Signed distance [m] from the centre of mass to the edge of the support polygon (convex hull
+// of the other legs' reference points and the wheel contacts) while `lifted` is in the air:
+// positive inside, negative outside, -infinity with fewer than three points.
+double stability_margin(const Robot& robot, LegMask lifted);
+
+// A gait file: name, groups by leg names, limiter (algorithm.md §7). Throws InputError naming
+// the file, line and field.
+GaitSpec parse_gait_yaml(const std::string& text, const std::string& file_name,
+                         const Robot& robot);
+GaitSpec load_gait_yaml(const std::string& path, const Robot& robot);
+// A built-in name or a file path (anything ending in .yaml/.yml or containing '/').
+GaitSpec resolve_gait(const std::string& name_or_file, const Robot& robot);
 
 }  // namespace pedgait

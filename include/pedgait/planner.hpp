@@ -6,41 +6,13 @@
 #include <cstdint>
 
 #include "pedgait/gait.hpp"
+#include "pedgait/gait_planner.hpp"
 #include "pedgait/kinematics.hpp"
 #include "pedgait/robot.hpp"
 #include "pedgait/vec2.hpp"
 #include "pedgait/workspace.hpp"
 
 namespace pedgait {
-
-enum class Phase : std::uint8_t { kSupport = 0, kLifting = 1, kSwinging = 2, kPlacing = 3 };
-const char* phase_name(Phase p);
-
-enum class Result : int {
-  kOk = 0,
-  kNonFiniteCommand = 1,  // the command had a NaN or infinity; the cycle was not executed
-};
-const char* result_name(Result r);
-
-// Events of one cycle, per leg (bit flags).
-enum EventBits : std::uint8_t {
-  kEventLift = 1,                 // support -> lifting
-  kEventSwing = 2,                // lifting -> swinging (C_rt fixed)
-  kEventPlace = 4,                // swinging -> placing at the target
-  kEventForcedPlacing = 8,        // put down early by the lift rule, eq. (7)/(17)
-  kEventTouchdown = 16,           // placing -> support
-  kEventTouchdownNoContact = 32,  // reached the margin depth d without a contact report
-  kEventSwingTimeout = 64,        // swinging -> placing short of the target: the swing reached
-                                  // its time bound (the target moved with the command)
-};
-
-// Why the limited twist differs from the command (for reports).
-enum class LimitReason : std::uint8_t {
-  kNone = 0,
-  kAbsoluteBound = 1,  // robot's max speed / yaw rate
-  kWorkspace = 2,      // eqs. (12)-(13) / (20)-(21)
-  kAcceleration = 3,   // ramping toward the command at PlannerConfig::max_acceleration etc.
-};
 
 struct PlannerConfig {
   Robot robot;
@@ -70,34 +42,6 @@ struct PlannerConfig {
 // Throws ConfigError naming the field.
 void validate(const PlannerConfig& config);
 
-struct PlannerInput {
-  Twist command;                          // operator's command u = (v, w)
-  std::array<bool, kLegCount> contact{};  // per-leg touchdown flags (touchdown_from_contact)
-};
-
-struct LegOutput {
-  Phase phase = Phase::kSupport;
-  Vec3 foot;                       // foot target, body frame, z above ground [m]
-  double time_to_limit = 0;        // t_m [s] (support; +inf without limit)
-  double normalized_position = 0;  // l / l_max (support)
-  double l = 0, l_max = 0;         // [m]
-  double swing_speed_factor = 1;   // C_rt of the current/last return, eq. (14)
-  Vec2 target_landing_point;       // x_d [m]
-  JointAngles joints{};            // inverse kinematics of foot [rad]
-  bool joints_reachable = true;
-  std::uint8_t events = 0;  // EventBits of this cycle
-};
-
-struct PlannerOutput {
-  Result result = Result::kOk;
-  Twist limited;     // u' executed during the cycle
-  double scale = 1;  // s in u' = s u (u: the command after the absolute bound and any slew)
-  LimitReason limit_reason = LimitReason::kNone;
-  int limiting_leg = -1;     // the leg whose bound set s, or -1
-  int returning_group = -1;  // group in the air at the end of the cycle, or -1
-  std::array<LegOutput, kLegCount> legs;
-};
-
 // The planner's state: everything update() changes, as plain data (model and state apart: the
 // configuration is the model). A tool or a test reads it with Planner::state() and starts a
 // planner from a chosen state with Planner::set_state() instead of stepping toward it.
@@ -109,22 +53,15 @@ struct PlannerLegState {
 };
 
 struct PlannerState {
-  std::array<PlannerLegState, kLegCount> legs;
-  int returning_group = -1;    // the group with legs off the ground, or -1
-  bool lift_pending = false;   // the group first in line lifts once that group is down
-  double swing_elapsed = 0;    // [s] the returning group's swing so far
+  int leg_count = 0;                  // the first leg_count entries of `legs` are the robot's
+  LegArray<PlannerLegState> legs;
+  // The legs of the return in progress (lifted together; some may already be down again), or
+  // none. With a fixed gait they are one of its groups.
+  LegMask returning = 0;
+  bool lift_pending = false;   // the group first in line lifts once the returning legs are down
+  double swing_elapsed = 0;    // [s] the return's swing so far
   Twist executed;              // u' of the last cycle (the ramp's start under acceleration bounds)
   Twist last_direction{1, 0};  // the last non-zero command (l, l_max at rest)
-};
-
-// Interface of every gait planner (PEDM and the baselines), so that all tools run them alike.
-class GaitPlanner {
- public:
-  virtual ~GaitPlanner() = default;
-  virtual Result update(const PlannerInput& in, PlannerOutput& out) noexcept = 0;
-  virtual void reset() noexcept = 0;
-  virtual const Robot& robot() const noexcept = 0;
-  virtual double cycle_time() const noexcept = 0;
 };
 
 class Planner final : public GaitPlanner {
@@ -137,12 +74,22 @@ class Planner final : public GaitPlanner {
   const Robot& robot() const noexcept override { return config_.robot; }
   double cycle_time() const noexcept override { return config_.robot.cycle_time; }
   const PlannerConfig& config() const noexcept { return config_; }
+  // The gait in force (it changes when a requested gait takes effect).
+  const GaitSpec& gait() const noexcept { return config_.gait; }
+  int leg_count() const noexcept { return n_; }
   const Sector& sector(int leg) const noexcept { return sectors_[leg]; }
   // The present state, and a validated replacement of it: throws ConfigError naming the field
   // ("state.legs.FL.foot") for a state the planner cannot be in (a foot outside its sector, legs
-  // of two groups off the ground, a height that does not fit the phase, a non-finite number).
+  // off the ground that are not one returning group, a height that does not fit the phase, a
+  // non-finite number).
   PlannerState state() const noexcept;
   void set_state(const PlannerState& state);
+  // Asks for another gait on the running planner (algorithm.md §8, gait changes): it takes effect
+  // at the start of the first cycle with no leg in the air, the feet where they are. A second
+  // request before then replaces the first. Throws ConfigError for a gait that does not fit the
+  // robot (validate(gait, robot)). Not for the real-time thread: it copies the gait.
+  void request_gait(const GaitSpec& gait);
+  bool gait_change_pending() const noexcept { return gait_pending_; }
   // Longest swing phase [s] (PlannerConfig::max_swing_time or its automatic value).
   double swing_time_bound() const noexcept { return swing_bound_; }
   // Longest return, from lift-off to touchdown [s]: T_up + the swing bound + the longest descent
@@ -165,35 +112,42 @@ class Planner final : public GaitPlanner {
     Vec2 target;      // x_d
   };
 
+  // cycle (planner_cycle.cpp)
   void update_geometry(Twist u, bool commanded) noexcept;
+  bool touchdown_from_contact(const PlannerInput& in, PlannerOutput& out) noexcept;
+  bool apply_pending_gait() noexcept;
+  void write_outputs(Twist u_lim, PlannerOutput& out) noexcept;
+  // return-time chain (planner_chain.cpp)
   double remaining(int leg) const noexcept;
   double time_to_limit(int leg, double s) const noexcept;
-  int order_support_groups(std::array<int, kLegCount>& order) const noexcept;
+  int order_support_groups(LegArray<int>& order) const noexcept;
   double chain_step(int group, double t_prev, Twist u) const noexcept;
   double shortest_putdown_time() const noexcept;
   double complete_return_time() const noexcept;
   double placing_touchdown_time(int leg) const noexcept;
+  bool lift_condition(Twist u_lim, double s) const noexcept;
+  // velocity limitation (planner_limiter.cpp)
   double cycle_cap(Twist u, double s, int& limiting_leg) const noexcept;
   double gait_limit_scale(Twist u, int& limiting_leg) const noexcept;
   double limit_scale(Twist u, int& limiting_leg) const noexcept;
   Twist slew_command(Twist wanted) const noexcept;
-  bool lift_condition(Twist u_lim, double s) const noexcept;
+  // return phases (planner_return.cpp)
   bool apply_lift_rule(PlannerOutput& out) noexcept;
   void lift_group(int group, PlannerOutput& out) noexcept;
-  bool touchdown_from_contact(const PlannerInput& in, PlannerOutput& out) noexcept;
   void advance(double dt, Twist u, PlannerOutput& out) noexcept;
-  void start_swing(int group, PlannerOutput& out) noexcept;
-  bool group_on_ground(int group) const noexcept;
-  void write_outputs(Twist u_lim, PlannerOutput& out) noexcept;
+  void start_swing(PlannerOutput& out) noexcept;
+  bool returning_on_ground() const noexcept;
+  int returning_group() const noexcept;
 
   PlannerConfig config_;
-  std::array<Sector, kLegCount> sectors_;
-  std::array<LegState, kLegCount> legs_;
-  std::array<LegGeometry, kLegCount> geo_;
+  int n_ = 0;  // legs
+  LegArray<Sector> sectors_;
+  LegArray<LegState> legs_;
+  LegArray<LegGeometry> geo_;
   FootMotion motion_;           // direction of the current command
   Twist last_direction_{1, 0};  // last non-zero command (for l, l_max at rest)
-  int returning_group_ = -1;
-  bool lift_pending_ = false;  // a group lifts once the group put down early has touched down
+  LegMask returning_ = 0;       // legs of the return in progress
+  bool lift_pending_ = false;   // a group lifts once the group put down early has touched down
   bool has_geometry_ = false;
   bool has_targets_ = false;
   bool targets_commanded_ = false;
@@ -201,6 +155,8 @@ class Planner final : public GaitPlanner {
   double swing_bound_ = 0;        // longest swing phase [s]
   double swing_elapsed_ = 0;      // time the returning group has been swinging [s]
   Twist executed_{};              // u' of the last cycle (zero after a rejected command)
+  GaitSpec pending_gait_;         // requested, not yet in force
+  bool gait_pending_ = false;
 };
 
 }  // namespace pedgait

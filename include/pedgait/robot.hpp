@@ -2,16 +2,27 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "pedgait/vec2.hpp"
 
 namespace pedgait {
 
-inline constexpr int kLegCount = 4;
-enum class LegId : int { FL = 0, FR = 1, HL = 2, HR = 3 };
-inline constexpr std::array<const char*, kLegCount> kLegNames = {"FL", "FR", "HL", "HR"};
+// A robot has 2 to kMaxLegs legs, numbered in the order of its file. Everything per leg on the
+// real-time path is held in fixed-capacity arrays of kMaxLegs, so that a planner for any robot
+// allocates nothing after construction.
+inline constexpr int kMinLegs = 2;
+inline constexpr int kMaxLegs = 8;
+template <class T>
+using LegArray = std::array<T, kMaxLegs>;
+// A set of legs: bit i is leg i.
+using LegMask = std::uint32_t;
+inline constexpr bool has_leg(LegMask m, int leg) { return (m >> leg) & 1u; }
+inline constexpr LegMask leg_bit(int leg) { return LegMask{1} << leg; }
 
 // Fan-shaped leg workspace A_i (algorithm.md §1.2). Angles are measured from the hip's lateral
 // outward direction, positive toward the leg's own end of the body.
@@ -36,6 +47,7 @@ struct JointLimits {
 };
 
 struct LegSpec {
+  std::string name;      // names the leg everywhere downstream (log columns, messages)
   Vec2 base;             // b_i: hip position in the body frame [m]
   SectorSpec workspace;  // A_i around b_i
   double lateral_sign = 1;  // +1 left leg (outward is +y), -1 right leg
@@ -51,9 +63,12 @@ struct ReturnSpec {
   double margin_time = 0.06;  // T_cr [s]
 };
 
+// Two driven wheels on one axle across the body, or none (a walker).
 struct WheelSpec {
+  bool present = true;
   double diameter = 0.6;  // [m]
   double tread = 0.58;    // distance between the wheels [m]
+  double axle_x = 0.0;    // x of the axle in the body frame [m]
 };
 
 // Actuator powers [W] (algorithm.md §1), used by the physics simulation to bound joint torques.
@@ -66,7 +81,7 @@ struct ActuatorSpec {
 
 struct Robot {
   std::string name = "Chariot III";
-  std::array<LegSpec, kLegCount> legs;
+  std::vector<LegSpec> legs;  // 2 to kMaxLegs legs
   LegLinks links;
   JointLimits joint_limits;
   WheelSpec wheels;
@@ -80,9 +95,14 @@ struct Robot {
   double mass = 65.0;             // total mass [kg]
   Vec2 center_of_mass;            // projection of the centre of mass, body frame [m]
 
-  // Wheel contact points in the body frame [m] (algorithm.md §1.1).
+  int leg_count() const { return static_cast<int>(legs.size()); }
+  std::vector<std::string> leg_names() const;
+  // The leg of that name, or -1.
+  int leg_index(std::string_view leg_name) const;
+  int wheel_count() const { return wheels.present ? 2 : 0; }
+  // Wheel contact points in the body frame [m] (algorithm.md §1.1); the first wheel_count() count.
   std::array<Vec2, 2> wheel_contacts() const {
-    return {Vec2{0.0, wheels.tread / 2}, Vec2{0.0, -wheels.tread / 2}};
+    return {Vec2{wheels.axle_x, wheels.tread / 2}, Vec2{wheels.axle_x, -wheels.tread / 2}};
   }
 };
 
@@ -100,9 +120,18 @@ class ConfigError : public std::runtime_error {
 // Chariot III, the robot of the paper; the same values as robots/chariot3.yaml.
 Robot chariot3();
 
-// Symmetric leg layout: bases at (+-front_back/2, +-left_right/2), one workspace for all legs.
-std::array<LegSpec, kLegCount> symmetric_legs(double front_back, double left_right,
-                                              const SectorSpec& workspace);
+// Symmetric four-leg layout FL, FR, HL, HR: bases at (+-front_back/2, +-left_right/2), one
+// workspace for all legs.
+std::vector<LegSpec> symmetric_legs(double front_back, double left_right,
+                                    const SectorSpec& workspace);
+
+// A leg given as the leg-list form of a robot file gives it: the hip b_i and an annular sector
+// whose angles [rad] are measured counter-clockwise from the body's +x axis, running
+// counter-clockwise from `from` to `to`. The sector is stored in the convention of SectorSpec
+// (about the hip's lateral outward direction), with the signs chosen from the hip and the sector
+// (algorithm.md §1.2).
+LegSpec leg_from_absolute_sector(std::string name, Vec2 hip, double inner_radius,
+                                 double outer_radius, double from, double to);
 
 // Checks every value; throws ConfigError naming the first wrong field. Every number must lie
 // within bounds far outside any leg-wheel robot that keep all derived geometry finite: lengths

@@ -19,12 +19,12 @@ double remaining_stroke(const Trajectory& tr) noexcept {
 }
 }  // namespace
 
-EdgeStop edge_stop(const std::array<Sector, kLegCount>& sectors,
-                   const std::array<BaselineLeg, kLegCount>& legs, Twist u, double dt) noexcept {
+EdgeStop edge_stop(const LegArray<Sector>& sectors, const LegArray<BaselineLeg>& legs,
+                   int leg_count, Twist u, double dt) noexcept {
   EdgeStop stop;
   const FootMotion m = foot_motion(u);
   if (!m.moving) return stop;
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < leg_count; ++i) {
     if (legs[i].phase != Phase::kSupport) continue;
     // uniform scaling keeps the path, and the rigid motion moves the foot s * rate * dt along it
     const double move = foot_speed(m, u, legs[i].p) * dt;
@@ -36,6 +36,21 @@ EdgeStop edge_stop(const std::array<Sector, kLegCount>& sectors,
     }
   }
   return stop;
+}
+
+GaitSpec alternating_pairs(const Robot& robot, const GaitSpec& gait) {
+  std::optional<GaitSpec> g = gait;
+  if (gait.leg_count == 0) g = builtin_gait(robot.leg_count() == 6 ? "tripod" : "trot", robot);
+  if (!g) {
+    throw ConfigError("gait", "a baseline trot needs two groups of legs that alternate; robot " +
+                                  robot.name + " has no built-in trot or tripod");
+  }
+  validate(*g, robot);
+  if (g->group_count != 2) {
+    throw ConfigError("gait", "a baseline trot alternates two groups; gait " + g->name +
+                                  " has " + std::to_string(g->group_count));
+  }
+  return *g;
 }
 
 Vec2 nearest_point_in_sector(const Sector& s, Vec2 p) noexcept {
@@ -103,8 +118,8 @@ double stance_fit_scale(const Robot& robot, Twist direction, double stance_time,
 }
 
 bool reject_non_finite(const PlannerInput& in, const Robot& robot,
-                       const std::array<Sector, kLegCount>& sectors,
-                       const std::array<BaselineLeg, kLegCount>& legs, Twist direction,
+                       const LegArray<Sector>& sectors,
+                       const LegArray<BaselineLeg>& legs, Twist direction,
                        PlannerOutput& out) noexcept {
   for (auto& leg : out.legs) leg.events = 0;
   out.limiting_leg = -1;
@@ -117,12 +132,13 @@ bool reject_non_finite(const PlannerInput& in, const Robot& robot,
   return true;
 }
 
-void write_leg_outputs(const Robot& robot, const std::array<Sector, kLegCount>& sectors,
-                       const std::array<BaselineLeg, kLegCount>& legs, Twist direction,
+void write_leg_outputs(const Robot& robot, const LegArray<Sector>& sectors,
+                       const LegArray<BaselineLeg>& legs, Twist direction,
                        Twist intended, PlannerOutput& out) noexcept {
   const FootMotion m = foot_motion(direction);
   const FootMotion mi = foot_motion(intended);
-  for (int i = 0; i < kLegCount; ++i) {
+  out.leg_count = robot.leg_count();
+  for (int i = 0; i < robot.leg_count(); ++i) {
     const BaselineLeg& leg = legs[i];
     LegOutput& o = out.legs[i];
     o.phase = leg.phase;

@@ -84,7 +84,7 @@ ResponseStats response_delays(const RunLog& log) {
 
 StrideUse stride_use(const RunLog& log) {
   StrideUse su;
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < log.robot.leg_count(); ++i) {
     bool in_stance = false;
     double stride = 0, lmax_sum = 0;
     int lmax_rows = 0;

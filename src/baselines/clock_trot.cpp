@@ -9,15 +9,11 @@ namespace pedgait::baselines {
 namespace {
 constexpr double kTimeTol = 1e-9;  // [s] phase boundaries this close count as reached
 
-// the pair of each leg, as in trot_gait(): A = {FL, HR} (0), B = {FR, HL} (1)
-constexpr std::array<int, kLegCount> kPairOfLeg = {0, 1, 1, 0};
-int pair_of(int leg) {
-  return kPairOfLeg[leg];
-}
 }  // namespace
 
 void validate(const ClockTrotConfig& c) {
   validate(c.robot);
+  alternating_pairs(c.robot, c.gait);
   const double t_up = c.robot.ret.lift_height / c.robot.ret.lift_speed;
   const double t_down = c.robot.ret.lift_height / c.robot.ret.place_speed;
   if (!std::isfinite(c.swing_time) || c.swing_time < t_up + t_down) {
@@ -68,7 +64,8 @@ ClockTrotConfig fixed_period_config(const Robot& robot, double stance_time, doub
 
 ClockTrot::ClockTrot(const ClockTrotConfig& config) : config_(config) {
   validate(config_);
-  for (int i = 0; i < kLegCount; ++i) sectors_[i] = Sector(config_.robot.legs[i]);
+  config_.gait = alternating_pairs(config_.robot, config_.gait);
+  for (int i = 0; i < config_.robot.leg_count(); ++i) sectors_[i] = Sector(config_.robot.legs[i]);
   // the clock in whole cycles: half a period between lifts, the air time within it
   const double dt = config_.robot.cycle_time;
   half_cycles_ = std::max(1L, std::lround((config_.stance_time + config_.swing_time) / (2 * dt)));
@@ -79,7 +76,7 @@ ClockTrot::ClockTrot(const ClockTrotConfig& config) : config_(config) {
 }
 
 void ClockTrot::reset() noexcept {
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < config_.robot.leg_count(); ++i) {
     const Vec2 c = sectors_[i].reference_point();
     legs_[i] = BaselineLeg{Phase::kSupport, c, 0.0, c};
     lift_cycle_[i] = -1;
@@ -145,8 +142,8 @@ Result ClockTrot::update(const PlannerInput& in, PlannerOutput& out) noexcept {
   // the phase clock: a pair lifts every half period, alternately A and B, whatever the command
   if (cycle_ % half_cycles_ == 0) {
     const int pair = static_cast<int>((cycle_ / half_cycles_) % 2);
-    for (int i = 0; i < kLegCount; ++i) {
-      if (pair_of(i) != pair || legs_[i].phase != Phase::kSupport) continue;
+    for (int i = 0; i < config_.robot.leg_count(); ++i) {
+      if (config_.gait.group_of_leg[i] != pair || legs_[i].phase != Phase::kSupport) continue;
       legs_[i].phase = Phase::kLifting;
       legs_[i].target = landing_point(i, u);
       lift_cycle_[i] = cycle_;
@@ -156,7 +153,7 @@ Result ClockTrot::update(const PlannerInput& in, PlannerOutput& out) noexcept {
 
   // stop at the edge: the body moves only as far as the support feet can go
   const double dt = config_.robot.cycle_time;
-  const EdgeStop stop = edge_stop(sectors_, legs_, u, dt);
+  const EdgeStop stop = edge_stop(sectors_, legs_, config_.robot.leg_count(), u, dt);
   const Twist ul{u.v * stop.scale, u.w * stop.scale};
   out.limited = ul;
   out.scale = s_cap * stop.scale;
@@ -166,7 +163,7 @@ Result ClockTrot::update(const PlannerInput& in, PlannerOutput& out) noexcept {
                                                 : LimitReason::kNone;
 
   // advance one cycle: support feet fixed in the world, the others along their return
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < config_.robot.leg_count(); ++i) {
     if (legs_[i].phase == Phase::kSupport) {
       legs_[i].p = world_fixed_point_after(legs_[i].p, ul, dt);
       legs_[i].target = landing_point(i, u);
@@ -178,8 +175,8 @@ Result ClockTrot::update(const PlannerInput& in, PlannerOutput& out) noexcept {
 
   write_leg_outputs(config_.robot, sectors_, legs_, last_direction_, u, out);
   out.returning_group = -1;
-  for (int i = 0; i < kLegCount; ++i) {
-    if (legs_[i].phase != Phase::kSupport) out.returning_group = pair_of(i);
+  for (int i = 0; i < config_.robot.leg_count(); ++i) {
+    if (legs_[i].phase != Phase::kSupport) out.returning_group = config_.gait.group_of_leg[i];
   }
   out.result = Result::kOk;
   return out.result;

@@ -7,8 +7,6 @@
 namespace pedgait::baselines {
 
 namespace {
-// the pair of each leg, as in trot_gait(): A = {FL, HR} (0), B = {FR, HL} (1)
-constexpr std::array<int, kLegCount> kPairOfLeg = {0, 1, 1, 0};
 constexpr long kNever = std::numeric_limits<long>::max() / 2;  // cycles: "long ago"
 
 long cycles_of(double t, double dt) {
@@ -18,6 +16,7 @@ long cycles_of(double t, double dt) {
 
 void validate(const IntermittentTrotConfig& c) {
   validate(c.robot);
+  alternating_pairs(c.robot, c.gait);
   if (!std::isfinite(c.stride) || c.stride <= 0) {
     throw ConfigError("stride", "must be a finite number > 0");
   }
@@ -38,7 +37,8 @@ void validate(const IntermittentTrotConfig& c) {
 
 IntermittentTrot::IntermittentTrot(const IntermittentTrotConfig& config) : config_(config) {
   validate(config_);
-  for (int i = 0; i < kLegCount; ++i) sectors_[i] = Sector(config_.robot.legs[i]);
+  config_.gait = alternating_pairs(config_.robot, config_.gait);
+  for (int i = 0; i < config_.robot.leg_count(); ++i) sectors_[i] = Sector(config_.robot.legs[i]);
   const ReturnSpec& r = config_.robot.ret;
   t_r_ =
       r.lift_height / r.lift_speed + config_.stride / r.swing_speed + r.lift_height / r.place_speed;
@@ -52,7 +52,7 @@ IntermittentTrot::IntermittentTrot(const IntermittentTrotConfig& config) : confi
 }
 
 void IntermittentTrot::reset() noexcept {
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < config_.robot.leg_count(); ++i) {
     const Vec2 c = sectors_[i].reference_point();
     legs_[i] = BaselineLeg{Phase::kSupport, c, 0.0, c};
   }
@@ -89,8 +89,8 @@ bool IntermittentTrot::decide(Twist command, PlannerOutput& out) noexcept {
                                 t_r_ + config_.min_four_leg_time, config_.max_half_cycle);
   half_cycle_ = cycles_of(t_h, dt);
   const double stance = 2 * static_cast<double>(half_cycle_) * dt - t_r_;
-  for (int i = 0; i < kLegCount; ++i) {
-    if (kPairOfLeg[i] != next_pair_) continue;
+  for (int i = 0; i < config_.robot.leg_count(); ++i) {
+    if (config_.gait.group_of_leg[i] != next_pair_) continue;
     legs_[i].phase = Phase::kLifting;
     legs_[i].target = stance_landing_point(sectors_[i].reference_point(), u, stance);
     out.legs[i].events |= kEventLift;
@@ -104,7 +104,7 @@ bool IntermittentTrot::decide(Twist command, PlannerOutput& out) noexcept {
 // point, put down at v_down; each foot places and touches down on its own.
 void IntermittentTrot::advance_air(double dt, PlannerOutput& out) noexcept {
   const ReturnSpec& r = config_.robot.ret;
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < config_.robot.leg_count(); ++i) {
     BaselineLeg& b = legs_[i];
     double tau = dt;
     for (int iter = 0; iter < 4 && tau > 0 && b.phase != Phase::kSupport; ++iter) {
@@ -166,7 +166,7 @@ Result IntermittentTrot::update(const PlannerInput& in, PlannerOutput& out) noex
   }
 
   // stop at the edge under the held twist
-  const EdgeStop stop = edge_stop(sectors_, legs_, held_, dt);
+  const EdgeStop stop = edge_stop(sectors_, legs_, config_.robot.leg_count(), held_, dt);
   const Twist ul{held_.v * stop.scale, held_.w * stop.scale};
   out.limited = ul;
   out.scale = stop.scale;
@@ -186,11 +186,11 @@ Result IntermittentTrot::update(const PlannerInput& in, PlannerOutput& out) noex
   // the clocks of the decision rule
   bool touchdown = false, still_in_air = false;
   out.returning_group = -1;
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < config_.robot.leg_count(); ++i) {
     touchdown = touchdown || (out.legs[i].events & kEventTouchdown);
     if (legs_[i].phase != Phase::kSupport) {
       still_in_air = true;
-      out.returning_group = kPairOfLeg[i];
+      out.returning_group = config_.gait.group_of_leg[i];
     }
   }
   if (since_lift_ < kNever) ++since_lift_;

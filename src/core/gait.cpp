@@ -1,18 +1,102 @@
 #include "pedgait/gait.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <string>
+
+#include "pedgait/support.hpp"
+#include "pedgait/workspace.hpp"
 
 namespace pedgait {
 
+const char* limiter_name(LimiterPolicy p) {
+  return p == LimiterPolicy::kEverySupportGroup ? "every-support-group" : "while-returning";
+}
+
+namespace {
+
+GaitSpec make_gait(std::string name, int legs, std::initializer_list<int> groups,
+                   LimiterPolicy limiter) {
+  GaitSpec g;
+  g.name = std::move(name);
+  g.leg_count = legs;
+  int i = 0;
+  for (const int x : groups) {
+    g.group_of_leg[i++] = x;
+    g.group_count = std::max(g.group_count, x + 1);
+  }
+  g.limiter = limiter;
+  return g;
+}
+
+// The legs on each side of the body, front to back (the side of a leg is that of its hip, or of
+// its reference point for a hip on the centre line). Empty sides when the legs do not split into
+// two sides of `per_side` legs each.
+struct Sides {
+  std::vector<int> left, right;
+};
+Sides split_sides(const Robot& robot, int per_side) {
+  Sides s;
+  for (int i = 0; i < robot.leg_count(); ++i) {
+    const double y = robot.legs[i].base.y != 0 ? robot.legs[i].base.y
+                                               : Sector(robot.legs[i]).reference_point().y;
+    (y > 0 ? s.left : s.right).push_back(i);
+  }
+  if (static_cast<int>(s.left.size()) != per_side || static_cast<int>(s.right.size()) != per_side) {
+    return {};
+  }
+  const auto front_first = [&](int a, int b) { return robot.legs[a].base.x > robot.legs[b].base.x; };
+  std::stable_sort(s.left.begin(), s.left.end(), front_first);
+  std::stable_sort(s.right.begin(), s.right.end(), front_first);
+  return s;
+}
+
+// A gait of one leg per group, in the legs' order.
+GaitSpec one_leg_per_group(std::string name, int legs) {
+  GaitSpec g;
+  g.name = std::move(name);
+  g.leg_count = legs;
+  g.group_count = legs;
+  for (int i = 0; i < legs; ++i) g.group_of_leg[i] = i;
+  g.limiter = LimiterPolicy::kEverySupportGroup;
+  return g;
+}
+
+// Two groups; `in_first(side, rank)` tells whether the leg of that side (0 left, 1 right) and
+// rank from the front goes with the group of the first leg's pair.
+template <class F>
+std::optional<GaitSpec> two_groups(std::string name, const Robot& robot, int per_side,
+                                   F in_first) {
+  const Sides s = split_sides(robot, per_side);
+  if (s.left.empty()) return std::nullopt;
+  GaitSpec g;
+  g.name = std::move(name);
+  g.leg_count = robot.leg_count();
+  g.group_count = 2;
+  g.limiter = LimiterPolicy::kWhileReturning;
+  for (int k = 0; k < per_side; ++k) {
+    g.group_of_leg[s.left[k]] = in_first(0, k) ? 0 : 1;
+    g.group_of_leg[s.right[k]] = in_first(1, k) ? 0 : 1;
+  }
+  // group 0 is the one of the first leg, so that the numbering follows the file
+  if (g.group_of_leg[0] != 0) {
+    for (int i = 0; i < g.leg_count; ++i) g.group_of_leg[i] = 1 - g.group_of_leg[i];
+  }
+  return g;
+}
+
+}  // namespace
+
 GaitSpec creep_gait() {
-  return {"creep", 4, {0, 1, 2, 3}, LimiterPolicy::kEverySupportGroup};
+  return make_gait("creep", 4, {0, 1, 2, 3}, LimiterPolicy::kEverySupportGroup);
 }
 // Table 2, rule 1: trot pairs the diagonal legs, pace the legs of one side
 GaitSpec trot_gait() {
-  return {"trot", 2, {0, 1, 1, 0}, LimiterPolicy::kWhileReturning};
+  return make_gait("trot", 4, {0, 1, 1, 0}, LimiterPolicy::kWhileReturning);
 }
 GaitSpec pace_gait() {
-  return {"pace", 2, {0, 1, 0, 1}, LimiterPolicy::kWhileReturning};
+  return make_gait("pace", 4, {0, 1, 0, 1}, LimiterPolicy::kWhileReturning);
 }
 
 std::optional<GaitSpec> gait_by_name(std::string_view name) {
@@ -22,24 +106,104 @@ std::optional<GaitSpec> gait_by_name(std::string_view name) {
   return std::nullopt;
 }
 
-void validate(const GaitSpec& gait) {
-  if (gait.group_count < 2 || gait.group_count > kLegCount) {
-    throw ConfigError("gait.group_count",
-                      "must be between 2 and 4, got " + std::to_string(gait.group_count));
+std::optional<GaitSpec> builtin_gait(std::string_view name, const Robot& robot) {
+  const int n = robot.leg_count();
+  if (n == 4) {
+    if (name == "creep") return one_leg_per_group("creep", 4);
+    // diagonal pairs: front-left with hind-right
+    if (name == "trot") return two_groups("trot", robot, 2, [](int side, int k) { return side == k; });
+    if (name == "pace") return two_groups("pace", robot, 2, [](int side, int) { return side == 0; });
   }
-  std::array<int, kLegCount> members{};
-  for (int i = 0; i < kLegCount; ++i) {
+  if (n == 6) {
+    // alternating tripods: the front and hind legs of one side with the middle leg of the other
+    if (name == "tripod") {
+      return two_groups("tripod", robot, 3, [](int side, int k) { return (side + k) % 2 == 0; });
+    }
+    if (name == "wave") return one_leg_per_group("wave", 6);
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> builtin_gait_names(const Robot& robot) {
+  std::vector<std::string> names;
+  for (const char* n : {"creep", "trot", "pace", "tripod", "wave"}) {
+    if (builtin_gait(n, robot)) names.emplace_back(n);
+  }
+  return names;
+}
+
+double stability_margin(const Robot& robot, LegMask lifted) {
+  SupportPoints pts{};
+  int n = 0;
+  const auto wheels = robot.wheel_contacts();
+  for (int k = 0; k < robot.wheel_count(); ++k) pts[n++] = wheels[k];
+  for (int i = 0; i < robot.leg_count(); ++i) {
+    if (!has_leg(lifted, i)) pts[n++] = Sector(robot.legs[i]).reference_point();
+  }
+  return hull_margin(pts, n, robot.center_of_mass);
+}
+
+void validate(const GaitSpec& gait) {
+  if (gait.leg_count < kMinLegs || gait.leg_count > kMaxLegs) {
+    throw ConfigError("gait.legs", "a gait is for 2 to " + std::to_string(kMaxLegs) +
+                                       " legs, not " + std::to_string(gait.leg_count));
+  }
+  if (gait.group_count < 2 || gait.group_count > gait.leg_count) {
+    throw ConfigError("gait.groups", "needs 2 to " + std::to_string(gait.leg_count) +
+                                         " groups, got " + std::to_string(gait.group_count));
+  }
+  LegArray<int> members{};
+  for (int i = 0; i < gait.leg_count; ++i) {
     const int g = gait.group_of_leg[i];
     if (g < 0 || g >= gait.group_count) {
-      throw ConfigError(std::string("gait.group_of_leg.") + kLegNames[i],
+      throw ConfigError("gait.group_of_leg." + std::to_string(i + 1),
                         "group " + std::to_string(g) + " does not exist");
     }
     ++members[g];
   }
   for (int g = 0; g < gait.group_count; ++g) {
     if (members[g] == 0) {
-      throw ConfigError("gait.group_of_leg", "group " + std::to_string(g) + " has no leg");
+      throw ConfigError("gait.groups." + std::to_string(g + 1), "has no leg");
     }
+  }
+  if (!std::isfinite(gait.min_stability_margin) || gait.min_stability_margin < 0 ||
+      gait.min_stability_margin > 1e3) {
+    throw ConfigError("gait.min_stability_margin", "must be a number from 0 to 1000 m");
+  }
+  if (!gait.name.empty() && !text_problem(gait.name).empty()) {
+    throw ConfigError("gait.name", text_problem(gait.name));
+  }
+}
+
+void validate(const GaitSpec& gait, const Robot& robot) {
+  validate(gait);
+  if (gait.leg_count != robot.leg_count()) {
+    throw ConfigError("gait", "is for " + std::to_string(gait.leg_count) + " legs; the robot " +
+                                  robot.name + " has " + std::to_string(robot.leg_count()));
+  }
+  for (int g = 0; g < gait.group_count; ++g) {
+    const LegMask lifted = gait.group_legs(g);
+    const double margin = stability_margin(robot, lifted);
+    if (margin >= gait.min_stability_margin) continue;
+    std::string legs;
+    for (int i = 0; i < robot.leg_count(); ++i) {
+      if (has_leg(lifted, i)) legs += (legs.empty() ? "" : ", ") + robot.legs[i].name;
+    }
+    char buf[160];
+    if (std::isfinite(margin)) {
+      std::snprintf(buf, sizeof buf, "%s by %.3f m", margin >= 0 ? "inside" : "outside",
+                    std::abs(margin));
+    } else {
+      std::snprintf(buf, sizeof buf, "with no support polygon (fewer than three points)");
+    }
+    char need[64];
+    std::snprintf(need, sizeof need, "%.3f m", gait.min_stability_margin);
+    throw ConfigError("gait.groups." + std::to_string(g + 1),
+                      "lifting {" + legs + "} leaves the centre of mass " + buf +
+                          " of the support polygon of the other feet" +
+                          (robot.wheel_count() > 0 ? " and the wheels" : "") +
+                          " (at their reference points); the gait needs a stability margin of " +
+                          need + " (not statically stable)");
   }
 }
 

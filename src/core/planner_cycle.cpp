@@ -1,4 +1,5 @@
-// Planner::update and the phase machine of a return (Fig. 6; Table 2, rules 2 and 3).
+// Planner::update, one cycle (algorithm.md §6): command, geometry, velocity limitation,
+// predictions and lift rule, phase transitions, advance, outputs.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,12 +10,43 @@ namespace pedgait {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kReached = 1e-12;  // [m] a swing this close to its target has arrived
 }  // namespace
+
+// ---- geometry of the cycle (algorithm.md §6 step 2)
+
+void Planner::update_geometry(Twist u, bool commanded) noexcept {
+  const FootMotion m = foot_motion(commanded ? u : last_direction_);
+  const bool same = has_geometry_ && m.moving == motion_.moving && m.turning == motion_.turning &&
+                    m.centre == motion_.centre && m.angular_dir == motion_.angular_dir &&
+                    m.line_dir == motion_.line_dir;
+  // x_d depends only on the direction of motion: recompute when it changes (algorithm.md §2.1)
+  if (!same || !has_targets_ || commanded != targets_commanded_) {
+    for (int i = 0; i < n_; ++i) {
+      geo_[i].target =
+          commanded ? target_landing_point(sectors_[i], m) : sectors_[i].reference_point();
+    }
+    has_targets_ = true;
+    targets_commanded_ = commanded;
+  }
+  // trajectories of the support feet; those of the last cycle's end still hold for the same
+  // direction
+  for (int i = 0; i < n_; ++i) {
+    if (legs_[i].phase != Phase::kSupport) continue;
+    if (!same || !geo_[i].valid) {
+      geo_[i].traj = instantaneous_trajectory(sectors_[i], m, legs_[i].p);
+      geo_[i].valid = true;
+    }
+    geo_[i].rate = commanded ? foot_speed(m, u, legs_[i].p) : 0.0;
+  }
+  motion_ = m;
+  has_geometry_ = true;
+}
 
 Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
   for (auto& leg : out.legs) leg.events = 0;
   out.limiting_leg = -1;
+  out.gait_changed = false;
+  out.leg_count = n_;
 
   // 1. read the command: reject non-finite values, keep the state as it is
   if (!std::isfinite(in.command.v) || !std::isfinite(in.command.w)) {
@@ -38,6 +70,8 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
   // the limiter of this cycle holds the foot like every other support foot (docs/algorithm.md,
   // "The guarantee in every mode")
   const bool landed = config_.touchdown_from_contact && touchdown_from_contact(in, out);
+  // a requested gait takes over once no leg is in the air (algorithm.md §8)
+  if (gait_pending_ && returning_ == 0) out.gait_changed = apply_pending_gait();
   const Twist wanted = u;
   if (config_.max_acceleration > 0 || config_.max_yaw_acceleration > 0) u = slew_command(u);
   const bool slewed = u.v != wanted.v || u.w != wanted.w;
@@ -70,16 +104,16 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
   bool lifted = false;
   if (landed) {
     // the lift decision waits for the next cycle, when the new support is established
-  } else if (commanded && returning_group_ < 0 && lift_pending_) {
+  } else if (commanded && returning_ == 0 && lift_pending_) {
     // the group first in line now (the command may have changed since the decision)
-    std::array<int, kLegCount> order{};
+    LegArray<int> order{};
     order_support_groups(order);
     lift_group(order[0], out);
     lifted = true;
   } else if (commanded && lift_condition(ul, s)) {
     lifted = apply_lift_rule(out);
   }
-  lift_pending_ = lift_pending_ && returning_group_ >= 0;
+  lift_pending_ = lift_pending_ && returning_ != 0;
   // the body moves on the remaining support legs in this cycle: the limit is theirs (eq. (19)),
   // no longer that of the legs just lifted
   if (lifted) limit();
@@ -99,7 +133,7 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
 // swinging is not a touchdown: the foot is on its way up or across at lift height.
 bool Planner::touchdown_from_contact(const PlannerInput& in, PlannerOutput& out) noexcept {
   bool any = false;
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < n_; ++i) {
     if (legs_[i].phase != Phase::kPlacing || !in.contact[i]) continue;
     legs_[i].phase = Phase::kSupport;
     legs_[i].z = 0;
@@ -107,182 +141,22 @@ bool Planner::touchdown_from_contact(const PlannerInput& in, PlannerOutput& out)
     out.legs[i].events |= kEventTouchdown;
     any = true;
   }
-  if (returning_group_ >= 0 && group_on_ground(returning_group_)) returning_group_ = -1;
+  if (returning_ != 0 && returning_on_ground()) returning_ = 0;
   return any;
 }
 
-void Planner::lift_group(int group, PlannerOutput& out) noexcept {
-  returning_group_ = group;
-  lift_pending_ = false;
-  for (int i = 0; i < kLegCount; ++i) {
-    if (config_.gait.group_of_leg[i] != group) continue;
-    legs_[i].phase = Phase::kLifting;
-    legs_[i].z = 0;
-    legs_[i].swing_factor = 1.0;
-    geo_[i].valid = false;
-    out.legs[i].events |= kEventLift;
-  }
-}
-
-bool Planner::apply_lift_rule(PlannerOutput& out) noexcept {
-  std::array<int, kLegCount> order{};
-  order_support_groups(order);
-  if (returning_group_ < 0) {
-    // all legs in support: group 1 (the one holding the smallest t_m) lifts
-    lift_group(order[0], out);
-    return true;
-  }
-  // a group is returning: it is put down where it is first, then group 1 lifts
-  lift_pending_ = true;
-  for (int i = 0; i < kLegCount; ++i) {
-    if (config_.gait.group_of_leg[i] != returning_group_) continue;
-    if (legs_[i].phase == Phase::kLifting || legs_[i].phase == Phase::kSwinging) {
-      legs_[i].phase = Phase::kPlacing;
-      out.legs[i].events |= kEventForcedPlacing;
-    }
-  }
-  return false;
-}
-
-// Lifting -> swinging together; eq. (14): the leg with the longer way swings at v_r, the
-// others at C_rt v_r with C_rt = l_r / l_r,max, so that they arrive together.
-void Planner::start_swing(int group, PlannerOutput& out) noexcept {
-  double longest = 0;
-  for (int i = 0; i < kLegCount; ++i) {
-    if (config_.gait.group_of_leg[i] == group && legs_[i].phase == Phase::kLifting) {
-      longest = std::max(longest, norm(geo_[i].target - legs_[i].p));
-    }
-  }
-  for (int i = 0; i < kLegCount; ++i) {
-    if (config_.gait.group_of_leg[i] != group || legs_[i].phase != Phase::kLifting) continue;
-    legs_[i].phase = Phase::kSwinging;
-    legs_[i].z = config_.robot.ret.lift_height;
-    legs_[i].swing_factor = longest > 0 ? norm(geo_[i].target - legs_[i].p) / longest : 1.0;
-    out.legs[i].events |= kEventSwing;
-  }
-  swing_elapsed_ = 0;
-}
-
-void Planner::advance(double dt, Twist u, PlannerOutput& out) noexcept {
-  const ReturnSpec& r = config_.robot.ret;
-  const bool contact_mode = config_.touchdown_from_contact;
-  const double floor_z = contact_mode ? -config_.touchdown_depth : 0.0;
-  // time within the cycle from which each foot stands on the ground (-1: in the air)
-  std::array<double, kLegCount> since{};
-  for (int i = 0; i < kLegCount; ++i) since[i] = legs_[i].phase == Phase::kSupport ? 0.0 : -1.0;
-
-  const int g = returning_group_;
-  double tau = 0;
-  for (int iter = 0; g >= 0 && tau < dt && iter < 16; ++iter) {
-    // time to the next event of the group's feet in the air: a phase ends, or the swing reaches
-    // its time bound
-    double step = dt - tau;
-    bool swinging = false;
-    for (int i = 0; i < kLegCount; ++i) {
-      swinging =
-          swinging || (config_.gait.group_of_leg[i] == g && legs_[i].phase == Phase::kSwinging);
-    }
-    if (swinging) step = std::min(step, std::max(0.0, swing_bound_ - swing_elapsed_));
-    for (int i = 0; i < kLegCount; ++i) {
-      if (config_.gait.group_of_leg[i] != g) continue;
-      const LegState& leg = legs_[i];
-      double e = kInf;
-      if (leg.phase == Phase::kLifting) {
-        e = (r.lift_height - leg.z) / r.lift_speed;
-      } else if (leg.phase == Phase::kSwinging) {
-        const double dist = norm(geo_[i].target - leg.p);
-        const double speed = leg.swing_factor * r.swing_speed;
-        e = dist <= kReached ? 0.0 : (speed > 0 ? dist / speed : kInf);
-      } else if (leg.phase == Phase::kPlacing) {
-        e = (leg.z - floor_z) / r.place_speed;
-      }
-      step = std::min(step, std::max(0.0, e));
-    }
-    // move the feet in the air along their rectangle (Fig. 6)
-    bool reached_target = false;
-    for (int i = 0; i < kLegCount; ++i) {
-      if (config_.gait.group_of_leg[i] != g) continue;
-      LegState& leg = legs_[i];
-      if (leg.phase == Phase::kLifting) {
-        leg.z = std::min(r.lift_height, leg.z + r.lift_speed * step);
-      } else if (leg.phase == Phase::kSwinging) {
-        const Vec2 d = geo_[i].target - leg.p;
-        const double dist = norm(d);
-        const double move = leg.swing_factor * r.swing_speed * step;
-        if (move >= dist - kReached) {
-          leg.p = geo_[i].target;
-          reached_target = true;
-        } else {
-          // straight toward x_d, kept inside the sector (its inner arc makes it non-convex), so
-          // that a foot put down short of its target still lands in its workspace
-          leg.p = sectors_[i].clamp(leg.p + d * (move / dist));
-        }
-      } else if (leg.phase == Phase::kPlacing) {
-        leg.z = std::max(floor_z, leg.z - r.place_speed * step);
-      }
-    }
-    tau = std::min(dt, tau + step);
-    if (swinging) swing_elapsed_ += step;
-    // transitions at the event: lifting -> swinging together (Table 2, rule 2)
-    bool lifted = false;
-    for (int i = 0; i < kLegCount; ++i) {
-      if (config_.gait.group_of_leg[i] == g && legs_[i].phase == Phase::kLifting &&
-          legs_[i].z >= r.lift_height - kReached) {
-        lifted = true;
-      }
-    }
-    if (lifted) start_swing(g, out);
-    // swinging -> placing together when the first foot reaches its target [convention]
-    for (int i = 0; i < kLegCount && reached_target; ++i) {
-      if (config_.gait.group_of_leg[i] == g && legs_[i].phase == Phase::kSwinging) {
-        legs_[i].phase = Phase::kPlacing;
-        out.legs[i].events |= kEventPlace;
-      }
-    }
-    // a swing still short of its target at its time bound ends where it is: the target moved
-    // with the command, and a foot that chases it could stay in the air for ever
-    const bool timed_out = swinging && !reached_target && swing_elapsed_ >= swing_bound_ - 1e-12;
-    for (int i = 0; i < kLegCount && timed_out; ++i) {
-      if (config_.gait.group_of_leg[i] == g && legs_[i].phase == Phase::kSwinging) {
-        legs_[i].phase = Phase::kPlacing;
-        out.legs[i].events |= kEventSwingTimeout;
-      }
-    }
-    // placing -> support: each foot's own touchdown
-    for (int i = 0; i < kLegCount; ++i) {
-      LegState& leg = legs_[i];
-      if (config_.gait.group_of_leg[i] != g || leg.phase != Phase::kPlacing) continue;
-      if (leg.z <= floor_z + kReached) {
-        if (contact_mode) out.legs[i].events |= kEventTouchdownNoContact;
-        leg.phase = Phase::kSupport;
-        leg.z = 0;
-        since[i] = tau;
-        out.legs[i].events |= kEventTouchdown;
-      }
-    }
-    if (group_on_ground(g)) {
-      returning_group_ = -1;
-      break;
-    }
-  }
-
-  // support feet stay fixed in the world: exact rigid motion of the body (algorithm.md §6 step 6).
-  // A foot that stood all cycle moved along its own trajectory, so l grows by the distance
-  // and l_max stays; one that touched down needs its trajectory anew.
-  for (int i = 0; i < kLegCount; ++i) {
-    if (legs_[i].phase != Phase::kSupport) continue;
-    if (since[i] == 0.0 && geo_[i].valid) {
-      geo_[i].traj.l += foot_speed(motion_, u, legs_[i].p) * dt;
-    } else {
-      geo_[i].valid = false;
-    }
-    legs_[i].p = world_fixed_point_after(legs_[i].p, u, dt - since[i]);
-  }
+// The requested gait replaces the one in force; the feet stay where they are. Swapping keeps the
+// cycle free of allocation (the old gait waits in pending_gait_ until the next request).
+bool Planner::apply_pending_gait() noexcept {
+  std::swap(config_.gait, pending_gait_);
+  gait_pending_ = false;
+  return true;
 }
 
 void Planner::write_outputs(Twist u_lim, PlannerOutput& out) noexcept {
-  out.returning_group = returning_group_;
-  for (int i = 0; i < kLegCount; ++i) {
+  out.returning_group = returning_group();
+  out.leg_count = n_;
+  for (int i = 0; i < n_; ++i) {
     const LegState& leg = legs_[i];
     LegOutput& o = out.legs[i];
     o.phase = leg.phase;

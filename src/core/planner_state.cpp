@@ -9,10 +9,11 @@ namespace pedgait {
 
 PlannerState Planner::state() const noexcept {
   PlannerState s;
-  for (int i = 0; i < kLegCount; ++i) {
+  s.leg_count = n_;
+  for (int i = 0; i < n_; ++i) {
     s.legs[i] = {legs_[i].phase, legs_[i].p, legs_[i].z, legs_[i].swing_factor};
   }
-  s.returning_group = returning_group_;
+  s.returning = returning_;
   s.lift_pending = lift_pending_;
   s.swing_elapsed = swing_elapsed_;
   s.executed = executed_;
@@ -35,14 +36,17 @@ bool finite(Twist u) {
 void Planner::set_state(const PlannerState& s) {
   const ReturnSpec& r = config_.robot.ret;
   const double floor_z = config_.touchdown_from_contact ? -config_.touchdown_depth : 0.0;
-  const int groups = config_.gait.group_count;
-  require(s.returning_group >= -1 && s.returning_group < groups, "returning_group",
-          "must be -1 (none) or a group of the gait (0 to " + std::to_string(groups - 1) + ")");
+  require(s.leg_count == n_, "leg_count",
+          "must be the robot's " + std::to_string(n_) + " legs, not " + std::to_string(s.leg_count));
+  bool is_group = s.returning == 0;
+  for (int g = 0; g < config_.gait.group_count; ++g) {
+    is_group = is_group || config_.gait.group_legs(g) == s.returning;
+  }
+  require(is_group, "returning", "must be no leg or the legs of one group of the gait");
   bool in_air = false, lifting = false, other = false;
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < n_; ++i) {
     const PlannerLegState& leg = s.legs[i];
-    const std::string f = std::string("legs.") + kLegNames[i] + ".";
-    const int g = config_.gait.group_of_leg[i];
+    const std::string f = "legs." + config_.robot.legs[i].name + ".";
     require(leg.phase == Phase::kSupport || leg.phase == Phase::kLifting ||
                 leg.phase == Phase::kSwinging || leg.phase == Phase::kPlacing,
             f + "phase", "is not a phase");
@@ -71,23 +75,22 @@ void Planner::set_state(const PlannerState& s) {
     }
     if (leg.phase == Phase::kSupport) continue;
     in_air = true;
-    require(g == s.returning_group, f + "phase",
-            "a leg off the ground must belong to the returning group");
+    require(has_leg(s.returning, i), f + "phase",
+            "a leg off the ground must be one of the returning legs");
     (leg.phase == Phase::kLifting ? lifting : other) = true;
   }
-  require(in_air == (s.returning_group >= 0), "returning_group",
-          in_air ? "must name the group off the ground" : "must be -1 with every leg in support");
+  require(in_air == (s.returning != 0), "returning",
+          in_air ? "must hold the legs off the ground" : "must be empty with every leg in support");
   // a group lifts together and leaves lifting together (Table 2, rule 2)
   require(!(lifting && other), "legs", "a lifting group's legs must all be lifting");
   if (lifting) {
-    for (int i = 0; i < kLegCount; ++i) {
-      require(
-          config_.gait.group_of_leg[i] != s.returning_group || s.legs[i].phase == Phase::kLifting,
-          std::string("legs.") + kLegNames[i] + ".phase",
-          "a lifting group's legs must all be lifting");
+    for (int i = 0; i < n_; ++i) {
+      require(!has_leg(s.returning, i) || s.legs[i].phase == Phase::kLifting,
+              "legs." + config_.robot.legs[i].name + ".phase",
+              "a lifting group's legs must all be lifting");
     }
   }
-  require(!s.lift_pending || s.returning_group >= 0, "lift_pending",
+  require(!s.lift_pending || s.returning != 0, "lift_pending",
           "needs a returning group to wait for");
   require(std::isfinite(s.swing_elapsed) && s.swing_elapsed >= 0 && s.swing_elapsed <= swing_bound_,
           "swing_elapsed", "must be in [0, the swing time bound]");
@@ -97,12 +100,12 @@ void Planner::set_state(const PlannerState& s) {
   require(finite(s.last_direction) && (s.last_direction.v != 0 || s.last_direction.w != 0),
           "last_direction", "must be finite and non-zero");
 
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < n_; ++i) {
     const PlannerLegState& leg = s.legs[i];
     legs_[i] = LegState{leg.phase, leg.foot, leg.height, leg.swing_speed_factor};
     geo_[i].valid = false;
   }
-  returning_group_ = s.returning_group;
+  returning_ = s.returning;
   lift_pending_ = s.lift_pending;
   swing_elapsed_ = s.swing_elapsed;
   executed_ = s.executed;

@@ -9,11 +9,57 @@
 
 namespace pedgait {
 
-std::array<LegSpec, kLegCount> symmetric_legs(double front_back, double left_right,
-                                              const SectorSpec& workspace) {
+std::vector<LegSpec> symmetric_legs(double front_back, double left_right,
+                                    const SectorSpec& workspace) {
   const double hx = front_back / 2, hy = left_right / 2;
-  return {LegSpec{{hx, hy}, workspace, +1, +1}, LegSpec{{hx, -hy}, workspace, -1, +1},
-          LegSpec{{-hx, hy}, workspace, +1, -1}, LegSpec{{-hx, -hy}, workspace, -1, -1}};
+  return {LegSpec{"FL", {hx, hy}, workspace, +1, +1}, LegSpec{"FR", {hx, -hy}, workspace, -1, +1},
+          LegSpec{"HL", {-hx, hy}, workspace, +1, -1},
+          LegSpec{"HR", {-hx, -hy}, workspace, -1, -1}};
+}
+
+// In the sector's own convention a direction at angle phi from the hip's lateral outward axis
+// is (end sin phi, lat cos phi); the body-frame angle theta of that direction is, in degrees,
+// 90 - phi (lat = end = +1), phi - 90 (lat = -1, end = +1) ... in short phi = lat*90 - theta when
+// lat * end = +1 (phi falls as theta rises) and theta - lat*90 else. Working in degrees keeps a
+// file's whole degrees exact, so a robot written in either form has the same sectors.
+LegSpec leg_from_absolute_sector(std::string name, Vec2 hip, double inner_radius,
+                                 double outer_radius, double from, double to) {
+  LegSpec leg;
+  leg.name = std::move(name);
+  leg.base = hip;
+  leg.workspace.inner_radius = inner_radius;
+  leg.workspace.outer_radius = outer_radius;
+  double span = to - from;  // counter-clockwise from `from` to `to`, in (0, 360]
+  while (span <= 0) span += 360;
+  while (span > 360) span -= 360;
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  const double mid = (from + span / 2) * kDeg;
+  const double side = std::sin(mid);
+  leg.lateral_sign = std::abs(side) > 1e-9 ? (side > 0 ? 1.0 : -1.0) : (hip.y >= 0 ? 1.0 : -1.0);
+  leg.end_sign = hip.x >= 0 ? 1.0 : -1.0;
+  const bool falling = leg.lateral_sign * leg.end_sign > 0;
+  double phi = falling ? leg.lateral_sign * 90 - from : from - leg.lateral_sign * 90;
+  // phi of `from`, and the sector's far end, placed about the lateral axis (phi = 0)
+  const double lo0 = falling ? phi - span : phi;
+  const double centre = lo0 + span / 2;
+  const double shift = 360 * std::round(centre / 360);
+  const double lo = lo0 - shift;
+  leg.workspace.angle_min = lo * kDeg;
+  leg.workspace.angle_max = (lo + span) * kDeg;
+  return leg;
+}
+
+std::vector<std::string> Robot::leg_names() const {
+  std::vector<std::string> names;
+  for (const LegSpec& leg : legs) names.push_back(leg.name);
+  return names;
+}
+
+int Robot::leg_index(std::string_view leg_name) const {
+  for (int i = 0; i < leg_count(); ++i) {
+    if (legs[i].name == leg_name) return i;
+  }
+  return -1;
 }
 
 Robot chariot3() {
@@ -28,8 +74,8 @@ void require(bool ok, const std::string& field, const std::string& message) {
   if (!ok) throw ConfigError(field, message);
 }
 
-std::string leg_field(int i, const char* what) {
-  return std::string("legs.") + kLegNames[i] + "." + what;
+std::string leg_field(const Robot& r, int i, const char* what) {
+  return "legs." + r.legs[i].name + "." + what;
 }
 
 // grid of points covering a sector, for the overlap and reach checks
@@ -125,8 +171,6 @@ void validate(const Robot& robot) {
       {robot.links.hip_offset, "links.hip_offset", kMinLength, kMaxLength, "m"},
       {robot.links.thigh, "links.thigh", kMinLength, kMaxLength, "m"},
       {robot.links.shank, "links.shank", kMinLength, kMaxLength, "m"},
-      {robot.wheels.diameter, "wheels.diameter", kMinLength, kMaxLength, "m"},
-      {robot.wheels.tread, "wheels.tread", kMinLength, kMaxLength, "m"},
       {robot.ret.lift_height, "return.lift_height", kMinLength, kMaxLength, "m"},
       {robot.ret.lift_speed, "return.lift_speed", kMinSpeed, kMaxSpeed, "m/s"},
       {robot.ret.swing_speed, "return.swing_speed", kMinSpeed, kMaxSpeed, "m/s"},
@@ -146,6 +190,14 @@ void validate(const Robot& robot) {
       {robot.center_of_mass.y, "center_of_mass", -kMaxLength, kMaxLength, "m"},
   };
   for (const Bounded& b : scalars) require_within(b);
+  if (robot.wheels.present) {
+    const Bounded wheels[] = {
+        {robot.wheels.diameter, "wheels.diameter", kMinLength, kMaxLength, "m"},
+        {robot.wheels.tread, "wheels.tread", kMinLength, kMaxLength, "m"},
+        {robot.wheels.axle_x, "wheels.axle_x", -kMaxLength, kMaxLength, "m"},
+    };
+    for (const Bounded& b : wheels) require_within(b);
+  }
   require(robot.hardware_cycle <= robot.cycle_time, "hardware_cycle", "must not exceed cycle_time");
   require(robot.ret.lift_height < robot.hip_height, "return.lift_height",
           "must be below hip_height");
@@ -158,49 +210,70 @@ void validate(const Robot& robot) {
             "needs limits with min < max");
   }
 
+  const int n = robot.leg_count();
+  require(n >= kMinLegs && n <= kMaxLegs, "legs",
+          "a robot has " + std::to_string(kMinLegs) + " to " + std::to_string(kMaxLegs) +
+              " legs, not " + std::to_string(n));
+  // names: they become log columns (NAME_x) and JSON keys
+  for (int i = 0; i < n; ++i) {
+    const std::string& name = robot.legs[i].name;
+    const std::string field = "legs." + std::to_string(i + 1) + ".name";
+    require(!name.empty() && name.size() <= 16, field, "must have 1 to 16 characters");
+    for (const char c : name) {
+      const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+                      c == '_' || c == '-';
+      require(ok, field, "'" + (text_problem(name).empty() ? name : std::string("?")) +
+                             "' may hold only letters, digits, '_' and '-' (it names log columns)");
+    }
+    for (int j = 0; j < i; ++j) {
+      require(robot.legs[j].name != name, field,
+              "'" + name + "' is the name of leg " + std::to_string(j + 1) + " too (duplicate)");
+    }
+  }
+
   // each leg's workspace
-  std::array<Sector, kLegCount> sectors;
-  for (int i = 0; i < kLegCount; ++i) {
+  std::vector<Sector> sectors(n);
+  for (int i = 0; i < n; ++i) {
     const LegSpec& leg = robot.legs[i];
     const SectorSpec& w = leg.workspace;
     for (const double c : {leg.base.x, leg.base.y}) {
-      require_within({c, leg_field(i, "base").c_str(), -kMaxLength, kMaxLength, "m"});
+      require_within({c, leg_field(robot, i, "base").c_str(), -kMaxLength, kMaxLength, "m"});
     }
-    require(std::abs(leg.lateral_sign) == 1, leg_field(i, "lateral_sign"), "must be +1 or -1");
-    require(std::abs(leg.end_sign) == 1, leg_field(i, "end_sign"), "must be +1 or -1");
+    require(std::abs(leg.lateral_sign) == 1, leg_field(robot, i, "lateral_sign"), "must be +1 or -1");
+    require(std::abs(leg.end_sign) == 1, leg_field(robot, i, "end_sign"), "must be +1 or -1");
     require_within(
-        {w.inner_radius, leg_field(i, "workspace.inner_radius").c_str(), 0, kMaxLength, "m"});
+        {w.inner_radius, leg_field(robot, i, "workspace.inner_radius").c_str(), 0, kMaxLength, "m"});
     require_within(
-        {w.outer_radius, leg_field(i, "workspace.outer_radius").c_str(), 0, kMaxLength, "m"});
-    require(w.outer_radius > w.inner_radius, leg_field(i, "workspace.outer_radius"),
+        {w.outer_radius, leg_field(robot, i, "workspace.outer_radius").c_str(), 0, kMaxLength, "m"});
+    require(w.outer_radius > w.inner_radius, leg_field(robot, i, "workspace.outer_radius"),
             "must be greater than the inner radius (inner radius >= outer radius)");
     require_within(
-        {w.angle_min, leg_field(i, "workspace.angle_min").c_str(), -kMaxAngle, kMaxAngle, "rad"});
+        {w.angle_min, leg_field(robot, i, "workspace.angle_min").c_str(), -kMaxAngle, kMaxAngle, "rad"});
     require_within(
-        {w.angle_max, leg_field(i, "workspace.angle_max").c_str(), -kMaxAngle, kMaxAngle, "rad"});
-    require(w.angle_max > w.angle_min, leg_field(i, "workspace.angle_max"),
+        {w.angle_max, leg_field(robot, i, "workspace.angle_max").c_str(), -kMaxAngle, kMaxAngle, "rad"});
+    require(w.angle_max > w.angle_min, leg_field(robot, i, "workspace.angle_max"),
             "must exceed angle_min (empty angle range)");
-    require(w.angle_max - w.angle_min <= std::numbers::pi, leg_field(i, "workspace.angle_max"),
+    require(w.angle_max - w.angle_min <= std::numbers::pi, leg_field(robot, i, "workspace.angle_max"),
             "the angle range may span at most 180 degrees");
     sectors[i] = Sector(leg);
   }
 
   // legs must not share ground: sample each sector against the others (with a 1 mm tolerance)
-  for (int i = 0; i < kLegCount; ++i) {
-    for (int j = 0; j < kLegCount; ++j) {
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
       if (i == j) continue;
       bool overlap = false;
       for_sector_samples(sectors[i], robot.legs[i].workspace, [&](Vec2 p) {
         if (sectors[j].contains(p, -1e-3)) overlap = true;
         return !overlap;
       });
-      require(!overlap, leg_field(i, "workspace"),
-              std::string("overlaps the workspace of leg ") + kLegNames[j] + " (overlapping legs)");
+      require(!overlap, leg_field(robot, i, "workspace"),
+              "overlaps the workspace of leg " + robot.legs[j].name + " (overlapping legs)");
     }
   }
 
   // the whole workspace must be reachable on the ground and at the lift height
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < n; ++i) {
     bool ok = true;
     Vec2 bad;
     for (double z : {0.0, robot.ret.lift_height}) {
@@ -216,7 +289,7 @@ void validate(const Robot& robot) {
         return ok;
       });
     }
-    require(ok, leg_field(i, "workspace"),
+    require(ok, leg_field(robot, i, "workspace"),
             "not reachable by the leg (links and joint limits) at (" + std::to_string(bad.x) +
                 ", " + std::to_string(bad.y) + ")");
   }

@@ -256,8 +256,8 @@ Robot read_robot(Reader& rd, const YAML::Node& root) {
   r.legs = symmetric_legs(front_back, left_right, shared);
   rd.optional(root, "", "legs", [&](auto& n, auto& field) {
     rd.expect_map(n, field, {"FL", "FR", "HL", "HR"});
-    for (int i = 0; i < kLegCount; ++i) {
-      rd.optional(n, field, kLegNames[i], [&](auto& leg, auto& lf) {
+    for (int i = 0; i < r.leg_count(); ++i) {
+      rd.optional(n, field, r.legs[i].name.c_str(), [&](auto& leg, auto& lf) {
         rd.expect_map(leg, lf, {"base", "workspace"});
         rd.optional(leg, lf, "base", [&](auto& x, auto& f) { r.legs[i].base = rd.pair(x, f); });
         rd.optional(leg, lf, "workspace",

@@ -8,15 +8,15 @@ KinematicSimulator::KinematicSimulator(GaitPlanner& planner) : planner_(planner)
 
 const CycleRecord& KinematicSimulator::step(Twist u) {
   // touchdown from geometry: a placing foot at or below the flat ground has touched it
-  std::array<bool, kLegCount> contact{};
-  for (int i = 0; i < kLegCount; ++i) {
+  LegArray<bool> contact{};
+  for (int i = 0; i < planner_.robot().leg_count(); ++i) {
     const LegOutput& leg = record_.out.legs[i];
     contact[i] = cycle_ > 0 && leg.phase == Phase::kPlacing && leg.foot.z <= 0.0;
   }
   return step(u, contact);
 }
 
-const CycleRecord& KinematicSimulator::step(Twist u, const std::array<bool, kLegCount>& contact) {
+const CycleRecord& KinematicSimulator::step(Twist u, const LegArray<bool>& contact) {
   const double dt = planner_.cycle_time();
   input_.contact = contact;
   input_.command = u;
@@ -32,7 +32,7 @@ const CycleRecord& KinematicSimulator::step(Twist u, const std::array<bool, kLeg
   record_.t = t_;
   record_.command = u;
   record_.pose = pose_;
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < record_.out.leg_count; ++i) {
     const Vec3& f = record_.out.legs[i].foot;
     record_.foot_world[i] = body_to_world(pose_, {f.x, f.y});
   }

@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 
+#include "pedgait/support.hpp"
 #include "pedgait/workspace.hpp"
 
 namespace pedgait {
@@ -21,66 +22,33 @@ double cycle_of(const RunLog& log) {
   return log.rows.empty() ? log.robot.cycle_time : log.rows[0].t;
 }
 
-// signed distance from c to the boundary of the convex hull of pts (positive inside)
-double hull_margin(std::array<Vec2, kLegCount + 2>& pts, int n, Vec2 c) {
-  // at most six points: insertion sort by x, then y
-  for (int i = 1; i < n; ++i) {
-    const Vec2 p = pts[i];
-    int j = i;
-    for (; j > 0 && (pts[j - 1].x > p.x || (pts[j - 1].x == p.x && pts[j - 1].y > p.y)); --j) {
-      pts[j] = pts[j - 1];
-    }
-    pts[j] = p;
-  }
-  // Andrew's monotone chain, counter-clockwise
-  std::array<Vec2, 2 * (kLegCount + 2)> h{};
-  int k = 0;
-  for (int i = 0; i < n; ++i) {
-    while (k >= 2 && cross(h[k - 1] - h[k - 2], pts[i] - h[k - 2]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  for (int i = n - 2, lower = k + 1; i >= 0; --i) {
-    while (k >= lower && cross(h[k - 1] - h[k - 2], pts[i] - h[k - 2]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  const int m = k - 1;
-  if (m < 3) return -std::numeric_limits<double>::infinity();
-  double margin = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < m; ++i) {
-    const Vec2 a = h[i], b = h[i + 1];
-    margin = std::min(margin, cross(b - a, c - a) / norm(b - a));
-  }
-  return margin;
-}
-
-std::string legs_in_air(const CycleRecord& r) {
+std::string legs_in_air(const Robot& robot, const CycleRecord& r) {
   std::string s;
-  for (int i = 0; i < kLegCount; ++i) {
-    if (r.out.legs[i].phase != Phase::kSupport)
-      s += std::string(s.empty() ? "" : ", ") + kLegNames[i];
+  for (int i = 0; i < robot.leg_count(); ++i) {
+    if (r.out.legs[i].phase != Phase::kSupport) s += (s.empty() ? "" : ", ") + robot.legs[i].name;
   }
   return s;
 }
 
 // why the body stopped at row r: a support leg at its movable limit, and who is in the air
-StallInterval explain_stall(const CycleRecord& r, const CycleRecord* prev) {
+StallInterval explain_stall(const Robot& robot, const CycleRecord& r, const CycleRecord* prev) {
   StallInterval st;
   double best = -1;
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < robot.leg_count(); ++i) {
     const LegOutput& leg = r.out.legs[i];
     if (leg.phase == Phase::kSupport && leg.normalized_position > best) {
       best = leg.normalized_position;
       st.leg = i;
     }
   }
-  const std::string air = legs_in_air(r);
+  const std::string air = legs_in_air(robot, r);
   const std::string where = air.empty() ? " (all legs in support)" : " while " + air + " return";
   if (best < 0.9) st.leg = -1;  // no support leg is at its limit
   if (st.leg >= 0) {
     const bool landed = prev && prev->out.legs[st.leg].phase != Phase::kSupport;
     char ratio[16];
     std::snprintf(ratio, sizeof ratio, "%.3f", best);
-    st.reason = std::string("support leg ") + kLegNames[st.leg] +
+    st.reason = "support leg " + robot.legs[st.leg].name +
                 (landed ? " touched down at" : " is near") +
                 " its movable limit for the command (l/l_max = " + ratio + ")" + where;
   } else if (r.out.limit_reason == LimitReason::kAcceleration) {
@@ -94,12 +62,12 @@ StallInterval explain_stall(const CycleRecord& r, const CycleRecord* prev) {
 
 // intervals of rows where the limited twist is under `fraction` of a non-zero command
 void track_interval(bool slow, bool& was_slow, double t, double dt, double& total,
-                    std::vector<StallInterval>& list, const CycleRecord& r,
+                    std::vector<StallInterval>& list, const Robot& robot, const CycleRecord& r,
                     const CycleRecord* prev) {
   if (slow) {
     total += dt;
     if (!was_slow) {
-      StallInterval st = explain_stall(r, prev);
+      StallInterval st = explain_stall(robot, r, prev);
       st.start = t - dt;
       list.push_back(st);
     }
@@ -117,10 +85,12 @@ bool below(const CycleRecord& r, double fraction) {
 }  // namespace
 
 double stability_margin(const Robot& robot, const PlannerOutput& out) {
-  std::array<Vec2, kLegCount + 2> pts{};
+  SupportPoints pts{};
   int n = 0;
-  for (const Vec2& w : robot.wheel_contacts()) pts[n++] = w;
-  for (const LegOutput& leg : out.legs) {
+  const auto wheels = robot.wheel_contacts();
+  for (int k = 0; k < robot.wheel_count(); ++k) pts[n++] = wheels[k];
+  for (int i = 0; i < robot.leg_count(); ++i) {
+    const LegOutput& leg = out.legs[i];
     if (leg.phase == Phase::kSupport) pts[n++] = {leg.foot.x, leg.foot.y};
   }
   return hull_margin(pts, n, robot.center_of_mass);
@@ -142,16 +112,20 @@ RunMetrics compute_metrics(const RunLog& log) {
   if (log.rows.empty()) return m;
   const double dt = cycle_of(log);
   m.duration = log.rows.back().t;
-  std::array<Sector, kLegCount> sectors;
-  for (int i = 0; i < kLegCount; ++i) sectors[i] = Sector(log.robot.legs[i]);
+  const int n = log.robot.leg_count();
+  m.duty_factor.assign(n, 0.0);
+  m.stride.assign(n, 0.0);
+  m.lifts.assign(n, 0);
+  LegArray<Sector> sectors;
+  for (int i = 0; i < n; ++i) sectors[i] = Sector(log.robot.legs[i]);
 
-  std::array<double, kLegCount> first_lift{}, last_lift{}, support_between{};
-  std::array<double, kLegCount> support_total{}, stroke{}, stroke_sum{}, support_at_last_lift{};
-  std::array<int, kLegCount> strokes{};
-  std::array<bool, kLegCount> in_stance{};   // a stance that began with a touchdown in the run
-  std::array<Vec2, kLegCount> anchor{};      // world point of the present stance
-  std::array<double, kLegCount> airborne{};  // [s] the present return so far
-  std::array<std::uint8_t, kLegCount> return_events{};  // events of the present return
+  LegArray<double> first_lift{}, last_lift{}, support_between{};
+  LegArray<double> support_total{}, stroke{}, stroke_sum{}, support_at_last_lift{};
+  LegArray<int> strokes{};
+  LegArray<bool> in_stance{};   // a stance that began with a touchdown in the run
+  LegArray<Vec2> anchor{};      // world point of the present stance
+  LegArray<double> airborne{};  // [s] the present return so far
+  LegArray<std::uint8_t> return_events{};  // events of the present return
   first_lift.fill(-1);
   double cmd_v_int = 0, margin_sum = 0;
   m.min_stability_margin = std::numeric_limits<double>::infinity();
@@ -166,13 +140,14 @@ RunMetrics compute_metrics(const RunLog& log) {
     m.mean_yaw_rate += std::abs(u.w) * dt;
     cmd_v_int += std::abs(r.command.v) * dt;
     bool any_in_air = false;
-    for (const LegOutput& leg : r.out.legs) {
+    for (int i = 0; i < n; ++i) {
+      const LegOutput& leg = r.out.legs[i];
       if (leg.events & kEventForcedPlacing) ++m.forced_placings;
       any_in_air = any_in_air || leg.phase != Phase::kSupport;
     }
     if (any_in_air) m.air_time += dt;
 
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < n; ++i) {
       const LegOutput& leg = r.out.legs[i];
       const Phase before = prev ? prev->out.legs[i].phase : Phase::kSupport;
       const bool support = leg.phase == Phase::kSupport;
@@ -247,18 +222,19 @@ RunMetrics compute_metrics(const RunLog& log) {
     margin_sum += margin;
 
     // stall: limited twist under 1 % of a non-zero command; slow-down: under 10 %
-    track_interval(below(r, 0.01), stalled, r.t, dt, m.stall_time, m.stalls, r, prev);
-    track_interval(below(r, 0.10), slowed, r.t, dt, m.slow_time, m.slowdowns, r, prev);
+    track_interval(below(r, 0.01), stalled, r.t, dt, m.stall_time, m.stalls, log.robot, r, prev);
+    track_interval(below(r, 0.10), slowed, r.t, dt, m.slow_time, m.slowdowns, log.robot, r, prev);
   }
 
-  for (int i = 0; i < kLegCount; ++i) {
+  int lifts = 0;
+  for (int i = 0; i < n; ++i) {
+    lifts += m.lifts[i];
     const double span = last_lift[i] - first_lift[i];
     // duty factor over whole gait cycles (first to last lift-off), else the run's support share
     m.duty_factor[i] = (m.lifts[i] >= 2 && span > 0) ? support_at_last_lift[i] / span
                                                      : support_total[i] / m.duration;
     m.stride[i] = strokes[i] > 0 ? stroke_sum[i] / strokes[i] : 0.0;
   }
-  const int lifts = m.lifts[0] + m.lifts[1] + m.lifts[2] + m.lifts[3];
   m.lifts_per_metre = m.distance > 0 ? lifts / m.distance : 0.0;
   m.mean_speed_ratio = cmd_v_int > 0 ? m.mean_speed / cmd_v_int : 0.0;
   m.mean_speed /= m.duration;

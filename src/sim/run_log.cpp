@@ -6,6 +6,7 @@
 #include <map>
 #include <ostream>
 #include <set>
+#include <span>
 #include <sstream>
 
 #include "pedgait/robot_yaml.hpp"
@@ -25,25 +26,26 @@ namespace {
 
 // the planner's own columns after the standard ones (documented in interfaces.md terms as
 // "further columns"): joint angles, target landing points, C_rt, limiter scale
-std::vector<std::string> planner_columns() {
+std::vector<std::string> planner_columns(const std::vector<std::string>& legs) {
   std::vector<std::string> c;
-  for (const char* leg : kLegNames) {
-    for (const char* q : {"_q1", "_q2", "_q3"}) c.push_back(std::string(leg) + q);
+  for (const std::string& leg : legs) {
+    for (const char* q : {"_q1", "_q2", "_q3"}) c.push_back(leg + q);
   }
-  for (const char* leg : kLegNames) {
-    for (const char* q : {"_xdx", "_xdy"}) c.push_back(std::string(leg) + q);
+  for (const std::string& leg : legs) {
+    for (const char* q : {"_xdx", "_xdy"}) c.push_back(leg + q);
   }
-  for (const char* leg : kLegNames) c.push_back(std::string(leg) + "_crt");
+  for (const std::string& leg : legs) c.push_back(leg + "_crt");
   c.push_back("scale");
   return c;
 }
 
-std::vector<std::string> standard_columns() {
+constexpr int kBodyColumns = 8;  // t, cmd_v, cmd_w, v, w, x, y, yaw
+constexpr const char* kLegFields[] = {"_phase", "_x", "_y", "_z", "_lnorm", "_tm"};
+
+std::vector<std::string> standard_columns(const std::vector<std::string>& legs) {
   std::vector<std::string> c = {"t", "cmd_v", "cmd_w", "v", "w", "x", "y", "yaw"};
-  for (const char* leg : kLegNames) {
-    for (const char* f : {"_phase", "_x", "_y", "_z", "_lnorm", "_tm"}) {
-      c.push_back(std::string(leg) + f);
-    }
+  for (const std::string& leg : legs) {
+    for (const char* f : kLegFields) c.push_back(leg + f);
   }
   return c;
 }
@@ -57,8 +59,9 @@ void put(std::string& line, double x) {
 
 std::string log_header(const RunLog& log) {
   std::string h;
-  for (const auto& c : standard_columns()) h += c + ",";
-  for (const auto& c : planner_columns()) h += c + ",";
+  const std::vector<std::string> legs = log.robot.leg_names();
+  for (const auto& c : standard_columns(legs)) h += c + ",";
+  for (const auto& c : planner_columns(legs)) h += c + ",";
   for (const auto& c : log.extra_columns) h += c + ",";
   h.pop_back();
   return h;
@@ -67,7 +70,9 @@ std::string log_header(const RunLog& log) {
 void write_log_csv(std::ostream& out, const RunLog& log) {
   out << log_header(log) << '\n';
   std::string line;
+  const int n = log.robot.leg_count();
   for (const CycleRecord& r : log.rows) {
+    const LegOutput* legs = r.out.legs.data();
     line.clear();
     put(line, r.t);
     put(line, r.command.v);
@@ -77,7 +82,7 @@ void write_log_csv(std::ostream& out, const RunLog& log) {
     put(line, r.pose.x);
     put(line, r.pose.y);
     put(line, r.pose.yaw);
-    for (const LegOutput& leg : r.out.legs) {
+    for (const LegOutput& leg : std::span(legs, n)) {
       line += phase_name(leg.phase);
       line += ',';
       put(line, leg.foot.x);
@@ -91,14 +96,14 @@ void write_log_csv(std::ostream& out, const RunLog& log) {
         line += ",,";
       }
     }
-    for (const LegOutput& leg : r.out.legs) {
+    for (const LegOutput& leg : std::span(legs, n)) {
       for (double q : leg.joints) put(line, q);
     }
-    for (const LegOutput& leg : r.out.legs) {
+    for (const LegOutput& leg : std::span(legs, n)) {
       put(line, leg.target_landing_point.x);
       put(line, leg.target_landing_point.y);
     }
-    for (const LegOutput& leg : r.out.legs) put(line, leg.swing_speed_factor);
+    for (const LegOutput& leg : std::span(legs, n)) put(line, leg.swing_speed_factor);
     put(line, r.out.scale);
     for (double e : r.extra) put(line, e);
     line.back() = '\n';
@@ -153,7 +158,31 @@ RunLog read_log_csv(const std::string& path) {
   std::string text;
   if (!std::getline(in, text)) throw InputError(path, 1, "header", "empty file");
   const std::vector<std::string> header = split(text);
-  const std::vector<std::string> standard = standard_columns();
+  // the legs, from their columns: NAME_phase, NAME_x, ... after the body's
+  std::vector<std::string> leg_names;
+  for (std::size_t k = kBodyColumns; k < header.size(); k += 6) {
+    const std::string& c = header[k];
+    const std::string suffix = kLegFields[0];
+    if (c.size() <= suffix.size() || c.compare(c.size() - suffix.size(), suffix.size(), suffix)) {
+      break;
+    }
+    leg_names.push_back(c.substr(0, c.size() - suffix.size()));
+  }
+  if (leg_names.size() < static_cast<std::size_t>(kMinLegs) ||
+      leg_names.size() > static_cast<std::size_t>(kMaxLegs)) {
+    throw InputError(path, 1, "header",
+                     "needs the columns of 2 to 8 legs (NAME_phase, NAME_x, NAME_y, NAME_z, "
+                     "NAME_lnorm, NAME_tm) after t,cmd_v,cmd_w,v,w,x,y,yaw; found " +
+                         std::to_string(leg_names.size()));
+  }
+  // Chariot III's legs when the names are its; else legs known by name only
+  log.robot = chariot3();
+  if (log.robot.leg_names() != leg_names) {
+    log.robot.legs.resize(leg_names.size());
+    for (std::size_t i = 0; i < leg_names.size(); ++i) log.robot.legs[i].name = leg_names[i];
+  }
+  const int n_legs = static_cast<int>(leg_names.size());
+  const std::vector<std::string> standard = standard_columns(leg_names);
   for (std::size_t k = 0; k < standard.size(); ++k) {
     if (k >= header.size() || header[k] != standard[k]) {
       throw InputError(path, 1, "header",
@@ -164,7 +193,7 @@ RunLog read_log_csv(const std::string& path) {
   std::map<std::string, std::size_t> index;
   for (std::size_t k = standard.size(); k < header.size(); ++k) index[header[k]] = k;
   // the planner's columns: all of them or none
-  const std::vector<std::string> planner = planner_columns();
+  const std::vector<std::string> planner = planner_columns(leg_names);
   std::size_t planner_found = 0;
   for (const std::string& c : planner) planner_found += index.count(c);
   const bool has_planner = planner_found == planner.size();
@@ -211,7 +240,8 @@ RunLog read_log_csv(const std::string& path) {
       if (!std::isfinite(num(k))) throw InputError(path, line_no, header[k], "not finite");
     }
     r.pose = {num(5), num(6), num(7)};
-    for (int i = 0; i < kLegCount; ++i) {
+    r.out.leg_count = n_legs;
+    for (int i = 0; i < n_legs; ++i) {
       const std::size_t b = 8 + 6 * static_cast<std::size_t>(i);
       LegOutput& leg = r.out.legs[i];
       leg.phase = parse_phase(f[b], path, line_no, header[b]);
@@ -224,8 +254,8 @@ RunLog read_log_csv(const std::string& path) {
       }
     }
     if (has_planner) {
-      for (int i = 0; i < kLegCount; ++i) {
-        const std::string leg = kLegNames[i];
+      for (int i = 0; i < n_legs; ++i) {
+        const std::string& leg = leg_names[i];
         for (int j = 0; j < 3; ++j) {
           r.out.legs[i].joints[j] = num(index.at(leg + "_q" + std::to_string(j + 1)));
         }
@@ -236,7 +266,7 @@ RunLog read_log_csv(const std::string& path) {
       r.out.scale = num(index.at("scale"));
     }
     for (std::size_t k = first_extra; k < header.size(); ++k) r.extra.push_back(num(k));
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < n_legs; ++i) {
       const Vec3& ft = r.out.legs[i].foot;
       r.foot_world[i] = body_to_world(r.pose, {ft.x, ft.y});
     }

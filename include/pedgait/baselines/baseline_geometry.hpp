@@ -5,7 +5,8 @@
 
 #include <array>
 
-#include "pedgait/planner.hpp"
+#include "pedgait/gait.hpp"
+#include "pedgait/gait_planner.hpp"
 #include "pedgait/robot.hpp"
 #include "pedgait/vec2.hpp"
 #include "pedgait/workspace.hpp"
@@ -27,8 +28,8 @@ struct EdgeStop {
   double scale = 1;
   int leg = -1;
 };
-EdgeStop edge_stop(const std::array<Sector, kLegCount>& sectors,
-                   const std::array<BaselineLeg, kLegCount>& legs, Twist u, double dt) noexcept;
+EdgeStop edge_stop(const LegArray<Sector>& sectors, const LegArray<BaselineLeg>& legs,
+                   int leg_count, Twist u, double dt) noexcept;
 
 // The point of the closed sector nearest to p: where a leg that cannot reach p puts its foot.
 Vec2 nearest_point_in_sector(const Sector& s, Vec2 p) noexcept;
@@ -49,17 +50,22 @@ double stance_fit_scale(const Robot& robot, Twist direction, double stance_time,
 // Fills the planner outputs of a baseline: phases, foot targets (z), x_d, joint angles, and for
 // support legs l, l_max, l / l_max along the trajectory of `direction` and t_m at the twist
 // `intended` (what the body would do without the stop-at-edge rule).
-void write_leg_outputs(const Robot& robot, const std::array<Sector, kLegCount>& sectors,
-                       const std::array<BaselineLeg, kLegCount>& legs, Twist direction,
+void write_leg_outputs(const Robot& robot, const LegArray<Sector>& sectors,
+                       const LegArray<BaselineLeg>& legs, Twist direction,
                        Twist intended, PlannerOutput& out) noexcept;
 
 // The start of a baseline's cycle: clears the events, and rejects a non-finite command (the
 // outputs of a stopped robot in the present state, result kNonFiniteCommand; the state is kept).
 // Returns true when the command was rejected.
 bool reject_non_finite(const PlannerInput& in, const Robot& robot,
-                       const std::array<Sector, kLegCount>& sectors,
-                       const std::array<BaselineLeg, kLegCount>& legs, Twist direction,
+                       const LegArray<Sector>& sectors,
+                       const LegArray<BaselineLeg>& legs, Twist direction,
                        PlannerOutput& out) noexcept;
+
+// The two groups that alternate in a baseline trot: the robot's built-in trot (four legs) or
+// tripod (six legs) when `gait` is unset (no legs), else `gait`, which must have two groups and
+// fit the robot. Throws ConfigError.
+GaitSpec alternating_pairs(const Robot& robot, const GaitSpec& gait);
 
 // Scales u uniformly (keeping the turning centre) so that |v| <= max_v and |w| <= max_w;
 // returns the scale.

@@ -7,7 +7,8 @@
 #include <string_view>
 #include <vector>
 
-#include "pedgait/planner.hpp"
+#include "pedgait/gait.hpp"
+#include "pedgait/gait_planner.hpp"
 #include "pedgait/robot.hpp"
 
 namespace pedgait::baselines {

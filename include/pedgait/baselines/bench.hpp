@@ -9,7 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "pedgait/planner.hpp"
+#include "pedgait/gait.hpp"
+#include "pedgait/gait_planner.hpp"
 #include "pedgait/sim/kinematic_sim.hpp"
 #include "pedgait/sim/run_log.hpp"
 #include "pedgait/sim/scenario.hpp"

@@ -7,7 +7,8 @@
 #include <string>
 
 #include "pedgait/baselines/baseline_geometry.hpp"
-#include "pedgait/planner.hpp"
+#include "pedgait/gait.hpp"
+#include "pedgait/gait_planner.hpp"
 #include "pedgait/robot.hpp"
 #include "pedgait/workspace.hpp"
 
@@ -20,6 +21,9 @@ inline constexpr double kFixedPeriodSwing = 1.5;   // [s]
 
 struct ClockTrotConfig {
   Robot robot;
+  // the two groups that alternate; unset (no legs): the robot's trot or tripod
+  // (alternating_pairs)
+  GaitSpec gait;
   std::string name = "fixed-period";
   // each diagonal pair (A = {FL, HR}, B = {FR, HL}) lifts once per period T = stance + swing;
   // B half a period after A; both are rounded to whole planner cycles (T to an even number)
@@ -67,9 +71,9 @@ class ClockTrot final : public GaitPlanner {
   void advance_air_leg(int leg, Twist u, PlannerOutput& out) noexcept;
 
   ClockTrotConfig config_;
-  std::array<Sector, kLegCount> sectors_;
-  std::array<BaselineLeg, kLegCount> legs_;
-  std::array<long, kLegCount> lift_cycle_{};  // cycle of the last lift-off per leg
+  LegArray<Sector> sectors_;
+  LegArray<BaselineLeg> legs_;
+  LegArray<long> lift_cycle_{};  // cycle of the last lift-off per leg
   long cycle_ = 0;                            // planner cycles since reset
   long half_cycles_ = 1, air_cycles_ = 1;
   double stance_ = 0, air_ = 0;  // the rounded times [s]

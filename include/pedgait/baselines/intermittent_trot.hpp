@@ -6,7 +6,8 @@
 #include <array>
 
 #include "pedgait/baselines/baseline_geometry.hpp"
-#include "pedgait/planner.hpp"
+#include "pedgait/gait.hpp"
+#include "pedgait/gait_planner.hpp"
 #include "pedgait/robot.hpp"
 #include "pedgait/workspace.hpp"
 
@@ -17,6 +18,9 @@ inline constexpr double kIntermittentStride = 0.45;  // [m]
 
 struct IntermittentTrotConfig {
   Robot robot;
+  // the two groups that alternate; unset (no legs): the robot's trot or tripod
+  // (alternating_pairs)
+  GaitSpec gait;
   // nominal stroke S of the fastest support foot per stance [m]; with the nominal return time
   // T_r = T_up + S / v_r + T_down it fixes the half cycle T_h = (S / r + T_r) / 2 at foot speed r
   double stride = kIntermittentStride;
@@ -48,8 +52,8 @@ class IntermittentTrot final : public GaitPlanner {
   void advance_air(double dt, PlannerOutput& out) noexcept;
 
   IntermittentTrotConfig config_;
-  std::array<Sector, kLegCount> sectors_;
-  std::array<BaselineLeg, kLegCount> legs_;
+  LegArray<Sector> sectors_;
+  LegArray<BaselineLeg> legs_;
   Twist held_;                  // the twist taken just before the last lift
   Twist last_direction_{1, 0};  // last non-zero held twist
   int next_pair_ = 0;           // the pair that lifts next

@@ -19,7 +19,7 @@ class KinematicSimulator {
   const CycleRecord& step(Twist u);
   // The same with the per-leg contact flags given (a sensor model of the caller's: late, early,
   // stuck or noisy reports; they matter only with PlannerConfig::touchdown_from_contact).
-  const CycleRecord& step(Twist u, const std::array<bool, kLegCount>& contact);
+  const CycleRecord& step(Twist u, const LegArray<bool>& contact);
   const CycleRecord& last() const { return record_; }
   Pose2 pose() const { return pose_; }
   double time() const { return t_; }

@@ -17,9 +17,10 @@ struct StallInterval {
 
 struct RunMetrics {
   double duration = 0;                          // [s]
-  std::array<double, kLegCount> duty_factor{};  // beta per leg (support time / cycle time)
-  std::array<double, kLegCount> stride{};       // mean support stroke per leg [m]
-  std::array<int, kLegCount> lifts{};
+  // per leg, in the robot's order
+  std::vector<double> duty_factor;  // beta per leg (support time / cycle time)
+  std::vector<double> stride;       // mean support stroke per leg [m]
+  std::vector<int> lifts;
   double distance = 0;          // path length [m]
   double mean_speed = 0;        // mean |v'| [m/s]
   double mean_yaw_rate = 0;     // mean |w'| [rad/s]

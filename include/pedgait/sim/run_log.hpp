@@ -15,7 +15,7 @@ struct CycleRecord {
   Twist command;                             // the operator's command of the cycle
   PlannerOutput out;                         // the planner's output (limited twist, legs, events)
   Pose2 pose;                                // body pose in the world at t
-  std::array<Vec2, kLegCount> foot_world{};  // horizontal foot target in the world at t
+  LegArray<Vec2> foot_world{};  // horizontal foot target in the world at t (the robot's legs)
   std::vector<double> extra;  // further columns (simulator-specific), see RunLog::extra_columns
 };
 
@@ -36,7 +36,9 @@ struct RunLog {
 std::string log_header(const RunLog& log);
 // Writes log.csv: header, then one row per cycle, numbers in shortest round-trip form.
 void write_log_csv(std::ostream& out, const RunLog& log);
-// Reads a log.csv back (the standard columns; extra columns are kept in CycleRecord::extra).
+// Reads a log.csv back (the standard columns; extra columns are kept in CycleRecord::extra). The
+// legs are those of the columns; RunLog::robot is Chariot III when they are its legs, else a
+// robot known only by its legs' names.
 // Throws InputError naming the file, line and column for malformed input.
 RunLog read_log_csv(const std::string& path);
 // Shortest round-trip text of a double ("inf", "-inf", "nan" for the special values).

@@ -1,0 +1,166 @@
+// Velocity limitation (algorithm.md §5, §10): the acceleration ramp, the gait's limit of eqs.
+// (8)-(13) and (18)-(21), and the cycle's cap that keeps every standing foot inside its sector.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "pedgait/planner.hpp"
+
+namespace pedgait {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
+// ---- velocity limitation, eqs. (8)-(13) and (18)-(21), combined commands per algorithm.md §5.1
+
+// The command for this cycle under the acceleration bounds: from the last cycle's u' toward
+// `wanted` on the straight line in (v, w), by at most bound x dt in each bounded component.
+Twist Planner::slew_command(Twist wanted) const noexcept {
+  const double dt = config_.robot.cycle_time;
+  const Twist d{wanted.v - executed_.v, wanted.w - executed_.w};
+  double f = 1.0;
+  const auto bound = [&](double change, double rate) {
+    if (rate > 0 && std::abs(change) > rate * dt) f = std::min(f, rate * dt / std::abs(change));
+  };
+  bound(d.v, config_.max_acceleration);
+  bound(d.w, config_.max_yaw_acceleration);
+  if (f >= 1.0) return wanted;  // reached within the cycle: exactly the command
+  return {executed_.v + f * d.v, executed_.w + f * d.w};
+}
+
+// The guarantee of the cycle, whatever the gait's rules predicted: no foot that stands during
+// any part of this cycle may pass its movable limit before the cycle ends. A support foot moves
+// s dl/dt dt along its trajectory, which lies inside its sector up to the limit, so
+// s <= (l_max - l) / (dl/dt dt); a placing foot that reaches the ground within the cycle stands
+// for the rest of it (docs/algorithm.md, "The guarantee in every mode").
+double Planner::cycle_cap(Twist u, double s, int& limiting_leg) const noexcept {
+  const double dt = config_.robot.cycle_time;
+  for (int i = 0; i < n_; ++i) {
+    double standing = 0, rate = 0, rem = 0;
+    if (legs_[i].phase == Phase::kSupport) {
+      standing = dt;
+      rate = geo_[i].rate;
+      rem = remaining(i);
+    } else if (legs_[i].phase == Phase::kPlacing) {
+      standing = dt - placing_touchdown_time(i);
+      if (standing <= 0) continue;
+      const Trajectory tr = instantaneous_trajectory(sectors_[i], motion_, legs_[i].p);
+      rate = foot_speed(motion_, u, legs_[i].p);
+      rem = !tr.inside ? 0.0 : tr.bounded ? std::max(0.0, tr.remaining()) : kInf;
+    } else {
+      continue;
+    }
+    if (rate <= 0 || rem == kInf) continue;
+    const double b = rem / (rate * standing);
+    if (b < s) {
+      s = b;
+      limiting_leg = i;
+    }
+  }
+  return s < 1e-9 ? 0.0 : s;  // a speed of nanometres per second is a stop
+}
+
+double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
+  limiting_leg = -1;
+  const double s = gait_limit_scale(u, limiting_leg);
+  return cycle_cap(u, s, limiting_leg);
+}
+
+// The limit of the gait's rules: eqs. (12), (13) for creep, (20), (21) for trot and pace.
+double Planner::gait_limit_scale(Twist u, int& limiting_leg) const noexcept {
+  const bool every = config_.gait.limiter == LimiterPolicy::kEverySupportGroup;
+  if (!every && returning_ == 0) return 1.0;  // every leg in support: no limitation
+
+  LegArray<int> order{};
+  const int n = order_support_groups(order);
+  const double t0 = complete_return_time();
+
+  // eqs. (12), (20), (21): t_m >= t'_r(0) bounds s in closed form for the first support group
+  // and for the legs of the returning group already on the ground
+  double s = 1.0;
+  const auto bound = [&](int i, double t_prev) {
+    const double rate = geo_[i].rate;
+    if (rate <= 0 || t_prev <= 0) return;
+    const double b = remaining(i) / (rate * t_prev);
+    if (b < s) {
+      s = b;
+      limiting_leg = i;
+    }
+  };
+  for (int i = 0; i < n_; ++i) {
+    const int g = config_.gait.group_of_leg[i];
+    if ((n > 0 && g == order[0]) || (has_leg(returning_, i) && legs_[i].phase == Phase::kSupport)) {
+      bound(i, t0);
+    }
+  }
+  // a returning foot that touches down within this cycle (where it is: placing is vertical)
+  // is held like the feet of its group already down: it must not reach its limit before the
+  // group's return is complete, t'_r(0) from now
+  const double dt = config_.robot.cycle_time;
+  for (int i = 0; i < n_; ++i) {
+    if (legs_[i].phase != Phase::kPlacing) continue;
+    const double touchdown = placing_touchdown_time(i);
+    if (touchdown >= dt) continue;
+    const Trajectory tr = instantaneous_trajectory(sectors_[i], motion_, legs_[i].p);
+    const double rate = foot_speed(motion_, u, legs_[i].p);
+    if (rate <= 0 || (tr.inside && !tr.bounded)) continue;
+    const double rem = tr.inside ? std::max(0.0, tr.remaining()) : 0.0;
+    const double b = rem / (rate * std::max(t0 - touchdown, dt - touchdown));
+    if (b < s) {
+      s = b;
+      limiting_leg = i;
+    }
+  }
+  if (s < 1e-9) s = 0.0;  // a speed of nanometres per second is a stop
+  if (!every || n < 2) return s;
+
+  // creep, eq. (13): the later support groups; their predicted lift-off points depend on the
+  // limited speed itself (algorithm.md §4, convention), so solve for the largest feasible s
+  // slack(s) = min over the later groups of rem - s dl/dt t'_r(g-1) at s: feasible when >= 0,
+  // falling as s rises (the bound falls as s rises)
+  const auto slack = [&](double sc, int* failing) {
+    const Twist us{u.v * sc, u.w * sc};
+    double t = chain_step(order[0], t0, us);
+    double worst = kInf;
+    for (int k = 1; k < n; ++k) {
+      for (int i = 0; i < n_; ++i) {
+        if (config_.gait.group_of_leg[i] != order[k]) continue;
+        const double sl = remaining(i) - sc * geo_[i].rate * t;
+        if (sl < worst) {
+          worst = sl;
+          if (failing) *failing = i;
+        }
+      }
+      if (k + 1 < n) t = chain_step(order[k], t, us);
+    }
+    return worst;
+  };
+  int failing = -1;
+  double g_hi = slack(s, &failing);
+  if (g_hi >= 0) return s;
+  // bracketed root of the slack (Illinois variant of regula falsi), keeping the feasible end
+  double lo = 0.0, hi = s;
+  double g_lo = slack(lo, nullptr);
+  int side = 0;
+  for (int it = 0; it < 60 && hi - lo > 1e-12 * s; ++it) {
+    double mid = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+    if (!(mid > lo && mid < hi)) mid = 0.5 * (lo + hi);
+    const double g_mid = slack(mid, nullptr);
+    if (g_mid >= 0) {
+      lo = mid;
+      g_lo = g_mid;
+      if (side == -1) g_hi *= 0.5;
+      side = -1;
+    } else {
+      hi = mid;
+      g_hi = g_mid;
+      if (side == 1) g_lo *= 0.5;
+      side = 1;
+    }
+  }
+  limiting_leg = failing;
+  return lo < 1e-9 ? 0.0 : lo;  // a speed of nanometres per second is a stop
+}
+
+}  // namespace pedgait

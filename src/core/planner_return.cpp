@@ -1,0 +1,185 @@
+// The phases of a return (Fig. 6; Table 2, rules 2 and 3; algorithm.md §3, §6 step 6): lifting a
+// group, the lift rule's early put-down, the swing at C_rt v_r, touchdown, and the motion of the
+// support feet over one cycle.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "pedgait/planner.hpp"
+
+namespace pedgait {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kReached = 1e-12;  // [m] a swing this close to its target has arrived
+}  // namespace
+
+void Planner::lift_group(int group, PlannerOutput& out) noexcept {
+  returning_ = config_.gait.group_legs(group);
+  lift_pending_ = false;
+  for (int i = 0; i < n_; ++i) {
+    if (!has_leg(returning_, i)) continue;
+    legs_[i].phase = Phase::kLifting;
+    legs_[i].z = 0;
+    legs_[i].swing_factor = 1.0;
+    geo_[i].valid = false;
+    out.legs[i].events |= kEventLift;
+  }
+}
+
+bool Planner::apply_lift_rule(PlannerOutput& out) noexcept {
+  LegArray<int> order{};
+  order_support_groups(order);
+  if (returning_ == 0) {
+    // all legs in support: group 1 (the one holding the smallest t_m) lifts
+    lift_group(order[0], out);
+    return true;
+  }
+  // a group is returning: it is put down where it is first, then group 1 lifts
+  lift_pending_ = true;
+  for (int i = 0; i < n_; ++i) {
+    if (!has_leg(returning_, i)) continue;
+    if (legs_[i].phase == Phase::kLifting || legs_[i].phase == Phase::kSwinging) {
+      legs_[i].phase = Phase::kPlacing;
+      out.legs[i].events |= kEventForcedPlacing;
+    }
+  }
+  return false;
+}
+
+// Lifting -> swinging together; eq. (14): the leg with the longer way swings at v_r, the
+// others at C_rt v_r with C_rt = l_r / l_r,max, so that they arrive together.
+void Planner::start_swing(PlannerOutput& out) noexcept {
+  double longest = 0;
+  for (int i = 0; i < n_; ++i) {
+    if (has_leg(returning_, i) && legs_[i].phase == Phase::kLifting) {
+      longest = std::max(longest, norm(geo_[i].target - legs_[i].p));
+    }
+  }
+  for (int i = 0; i < n_; ++i) {
+    if (!has_leg(returning_, i) || legs_[i].phase != Phase::kLifting) continue;
+    legs_[i].phase = Phase::kSwinging;
+    legs_[i].z = config_.robot.ret.lift_height;
+    legs_[i].swing_factor = longest > 0 ? norm(geo_[i].target - legs_[i].p) / longest : 1.0;
+    out.legs[i].events |= kEventSwing;
+  }
+  swing_elapsed_ = 0;
+}
+
+void Planner::advance(double dt, Twist u, PlannerOutput& out) noexcept {
+  const ReturnSpec& r = config_.robot.ret;
+  const bool contact_mode = config_.touchdown_from_contact;
+  const double floor_z = contact_mode ? -config_.touchdown_depth : 0.0;
+  // time within the cycle from which each foot stands on the ground (-1: in the air)
+  LegArray<double> since{};
+  for (int i = 0; i < n_; ++i) since[i] = legs_[i].phase == Phase::kSupport ? 0.0 : -1.0;
+
+  const LegMask g = returning_;
+  double tau = 0;
+  for (int iter = 0; g != 0 && tau < dt && iter < 16; ++iter) {
+    // time to the next event of the group's feet in the air: a phase ends, or the swing reaches
+    // its time bound
+    double step = dt - tau;
+    bool swinging = false;
+    for (int i = 0; i < n_; ++i) {
+      swinging = swinging || (has_leg(g, i) && legs_[i].phase == Phase::kSwinging);
+    }
+    if (swinging) step = std::min(step, std::max(0.0, swing_bound_ - swing_elapsed_));
+    for (int i = 0; i < n_; ++i) {
+      if (!has_leg(g, i)) continue;
+      const LegState& leg = legs_[i];
+      double e = kInf;
+      if (leg.phase == Phase::kLifting) {
+        e = (r.lift_height - leg.z) / r.lift_speed;
+      } else if (leg.phase == Phase::kSwinging) {
+        const double dist = norm(geo_[i].target - leg.p);
+        const double speed = leg.swing_factor * r.swing_speed;
+        e = dist <= kReached ? 0.0 : (speed > 0 ? dist / speed : kInf);
+      } else if (leg.phase == Phase::kPlacing) {
+        e = (leg.z - floor_z) / r.place_speed;
+      }
+      step = std::min(step, std::max(0.0, e));
+    }
+    // move the feet in the air along their rectangle (Fig. 6)
+    bool reached_target = false;
+    for (int i = 0; i < n_; ++i) {
+      if (!has_leg(g, i)) continue;
+      LegState& leg = legs_[i];
+      if (leg.phase == Phase::kLifting) {
+        leg.z = std::min(r.lift_height, leg.z + r.lift_speed * step);
+      } else if (leg.phase == Phase::kSwinging) {
+        const Vec2 d = geo_[i].target - leg.p;
+        const double dist = norm(d);
+        const double move = leg.swing_factor * r.swing_speed * step;
+        if (move >= dist - kReached) {
+          leg.p = geo_[i].target;
+          reached_target = true;
+        } else {
+          // straight toward x_d, kept inside the sector (its inner arc makes it non-convex), so
+          // that a foot put down short of its target still lands in its workspace
+          leg.p = sectors_[i].clamp(leg.p + d * (move / dist));
+        }
+      } else if (leg.phase == Phase::kPlacing) {
+        leg.z = std::max(floor_z, leg.z - r.place_speed * step);
+      }
+    }
+    tau = std::min(dt, tau + step);
+    if (swinging) swing_elapsed_ += step;
+    // transitions at the event: lifting -> swinging together (Table 2, rule 2)
+    bool lifted = false;
+    for (int i = 0; i < n_; ++i) {
+      if (has_leg(g, i) && legs_[i].phase == Phase::kLifting &&
+          legs_[i].z >= r.lift_height - kReached) {
+        lifted = true;
+      }
+    }
+    if (lifted) start_swing(out);
+    // swinging -> placing together when the first foot reaches its target [convention]
+    for (int i = 0; i < n_ && reached_target; ++i) {
+      if (has_leg(g, i) && legs_[i].phase == Phase::kSwinging) {
+        legs_[i].phase = Phase::kPlacing;
+        out.legs[i].events |= kEventPlace;
+      }
+    }
+    // a swing still short of its target at its time bound ends where it is: the target moved
+    // with the command, and a foot that chases it could stay in the air for ever
+    const bool timed_out = swinging && !reached_target && swing_elapsed_ >= swing_bound_ - 1e-12;
+    for (int i = 0; i < n_ && timed_out; ++i) {
+      if (has_leg(g, i) && legs_[i].phase == Phase::kSwinging) {
+        legs_[i].phase = Phase::kPlacing;
+        out.legs[i].events |= kEventSwingTimeout;
+      }
+    }
+    // placing -> support: each foot's own touchdown
+    for (int i = 0; i < n_; ++i) {
+      LegState& leg = legs_[i];
+      if (!has_leg(g, i) || leg.phase != Phase::kPlacing) continue;
+      if (leg.z <= floor_z + kReached) {
+        if (contact_mode) out.legs[i].events |= kEventTouchdownNoContact;
+        leg.phase = Phase::kSupport;
+        leg.z = 0;
+        since[i] = tau;
+        out.legs[i].events |= kEventTouchdown;
+      }
+    }
+    if (returning_on_ground()) {
+      returning_ = 0;
+      break;
+    }
+  }
+
+  // support feet stay fixed in the world: exact rigid motion of the body (algorithm.md §6 step 6).
+  // A foot that stood all cycle moved along its own trajectory, so l grows by the distance
+  // and l_max stays; one that touched down needs its trajectory anew.
+  for (int i = 0; i < n_; ++i) {
+    if (legs_[i].phase != Phase::kSupport) continue;
+    if (since[i] == 0.0 && geo_[i].valid) {
+      geo_[i].traj.l += foot_speed(motion_, u, legs_[i].p) * dt;
+    } else {
+      geo_[i].valid = false;
+    }
+    legs_[i].p = world_fixed_point_after(legs_[i].p, u, dt - since[i]);
+  }
+}
+
+}  // namespace pedgait
