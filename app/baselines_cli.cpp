@@ -61,7 +61,7 @@ void run_bench_command(const BenchRequest& rq) {
     o.gaits = rq.gaits;
   }
   // every gait by a registered name or a baseline with parameters, checked before the runs
-  const auto registered = gait_names();
+  const auto registered = gait_names(robot);
   for (const std::string& g : o.gaits) {
     if (g.find('@') == std::string::npos &&
         std::find(registered.begin(), registered.end(), g) == registered.end()) {

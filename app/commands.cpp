@@ -11,27 +11,6 @@
 namespace pedgait::cli {
 namespace {
 
-std::unique_ptr<GaitPlanner> make_pedm(const GaitSpec& gait, const Robot& robot,
-                                       const RunOptions& options) {
-  PlannerConfig config{robot, gait};
-  config.touchdown_from_contact = options.touchdown_from_contact;
-  config.touchdown_depth = options.touchdown_depth;
-  // negative: no default was applied (no bound); anything else, NaN included, is validated
-  config.max_acceleration = options.max_acceleration < 0 ? 0 : options.max_acceleration;
-  config.max_yaw_acceleration = options.max_yaw_acceleration < 0 ? 0 : options.max_yaw_acceleration;
-  return std::make_unique<Planner>(config);
-}
-
-const Registration creep_gait_reg("creep", [](const Robot& r, const RunOptions& o) {
-  return make_pedm(creep_gait(), r, o);
-});
-const Registration trot_gait_reg("trot", [](const Robot& r, const RunOptions& o) {
-  return make_pedm(trot_gait(), r, o);
-});
-const Registration pace_gait_reg("pace", [](const Robot& r, const RunOptions& o) {
-  return make_pedm(pace_gait(), r, o);
-});
-
 const Registration kinematic_reg(
     "kinematic",
     [](GaitPlanner& planner, const Scenario& s, const std::string& gait, const RunOptions&,
@@ -65,7 +44,9 @@ void add_run(CLI::App& app) {
   auto rq = std::make_shared<RunRequest>();
   auto* sub = app.add_subcommand("run", "simulate one gait on one scenario");
   sub->add_option("--gait", rq->gait,
-                  "gait: " + joined(gait_names()) + " (default: the scenario's 'gait:')");
+                  "gait: " + joined(gait_names(chariot3())) +
+                      ", a gait built in for the robot, or a gait file (default: the scenario's "
+                      "'gait:')");
   sub->add_option("--scenario", rq->scenario, "YAML scenario or CSV command table")->required();
   sub->add_option("--robot", rq->robot,
                   "YAML robot file (default: the scenario's 'robot:', else the built-in Chariot "
@@ -111,11 +92,11 @@ void add_run(CLI::App& app) {
   sub->callback([rq, accel, yaw_accel] {
     // the PEDM gaits of the core; a gait named by the scenario is checked by execute_run
     rq->acceleration_bounds_given = accel->count() > 0 || yaw_accel->count() > 0;
-    const bool pedm = rq->gait.empty() || gait_by_name(rq->gait).has_value();
+    const bool pedm = rq->gait.empty() || !is_registered_gait(rq->gait);
     if (!pedm && rq->acceleration_bounds_given) {
       throw CLI::ValidationError(
           "--max-acceleration, --max-yaw-acceleration",
-          "apply to the PEDM gaits (creep, trot, pace) only, not to '" + rq->gait + "'");
+          "apply to the PEDM gaits (built in or from a file) only, not to '" + rq->gait + "'");
     }
     apply_simulator_defaults(rq->options, rq->simulator);
     try {

@@ -12,12 +12,13 @@ namespace pedgait::cli {
 
 namespace fs = std::filesystem;
 
-std::vector<std::array<double, kLegCount>> normalized_positions(const RunLog& log) {
-  std::vector<std::array<double, kLegCount>> out(log.rows.size());
-  std::array<double, kLegCount> lift_norm{};
-  std::array<Vec2, kLegCount> lift_point{};
+std::vector<LegArray<double>> normalized_positions(const RunLog& log) {
+  std::vector<LegArray<double>> out(log.rows.size());
+  LegArray<double> lift_norm{};
+  LegArray<Vec2> lift_point{};
+  const int n = log.robot.leg_count();
   for (std::size_t k = 0; k < log.rows.size(); ++k) {
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < n; ++i) {
       const LegOutput& leg = log.rows[k].out.legs[i];
       const Vec2 p{leg.foot.x, leg.foot.y};
       if (leg.phase == Phase::kSupport) {
@@ -38,20 +39,21 @@ std::vector<std::array<double, kLegCount>> normalized_positions(const RunLog& lo
 namespace {
 
 void write_data(const RunLog& log, std::ostream& f) {
-  f << "# t cmd_v v cmd_w w x y four_support";
-  for (const char* leg : kLegNames)
+  f << "# t cmd_v v cmd_w w x y all_support";
+  for (const std::string& leg : log.robot.leg_names())
     f << ' ' << leg << "_support " << leg << "_lnorm " << leg << "_crt";
   f << '\n';
   const auto lnorm = normalized_positions(log);
+  const int n = log.robot.leg_count();
   for (std::size_t k = 0; k < log.rows.size(); ++k) {
     const CycleRecord& r = log.rows[k];
     bool four = true;
-    for (const LegOutput& leg : r.out.legs) four = four && leg.phase == Phase::kSupport;
+    for (int i = 0; i < n; ++i) four = four && r.out.legs[i].phase == Phase::kSupport;
     f << format_number(r.t) << ' ' << format_number(r.command.v) << ' '
       << format_number(r.out.limited.v) << ' ' << format_number(r.command.w) << ' '
       << format_number(r.out.limited.w) << ' ' << format_number(r.pose.x) << ' '
       << format_number(r.pose.y) << ' ' << (four ? 1 : 0);
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < n; ++i) {
       const LegOutput& leg = r.out.legs[i];
       f << ' ' << (leg.phase == Phase::kSupport ? 1 : 0) << ' ' << format_number(lnorm[k][i]) << ' '
         << format_number(leg.swing_speed_factor);
@@ -60,19 +62,48 @@ void write_data(const RunLog& log, std::ostream& f) {
   }
 }
 
-// panels drawn both on their own and in the overview
-const std::string kSupportPanel =
-    "  set ylabel ''\n  set yrange [0.4:4.6]\n  set ytics ('FL' 4, 'FR' 3, 'HL' 2, 'HR' 1)\n"
-    "  plot 'data.txt' u ($1-dt/2):($8>0 ? 2.5 : 1/0):($1-dt):1:(0.45):(4.55) w boxxyerror fs "
-    "solid 0.25 noborder lc rgb '#999999' t 'four-leg support', "
-    "for [i=1:4] '' u 1:(column(6+3*i)>0 ? 5-i : 1/0) w l lw 14 lc rgb '#2a6fba' notitle\n"
-    "  set yrange [*:*]\n  set ytics autofreq\n";
-const std::string kFootPanel =
-    "  set yrange [-0.1:4.9]\n  set ytics ('HR' 0, 'HL' 1.25, 'FR' 2.5, 'FL' 3.75)\n"
-    "  plot for [i=1:4] 'data.txt' u 1:((4-i)*1.25 + column(7+3*i)) w l lw 1.5 t legname(i), "
-    "for [i=1:4] '' u 1:((4-i)*1.25 + column(8+3*i)) w l lw 1 dt 3 lc rgb '#555555' "
-    "t (i==1 ? 'C_{rt}' : '')\n"
-    "  set yrange [*:*]\n  set ytics autofreq\n";
+// panels drawn both on their own and in the overview: one row per leg, the first leg on top
+std::string num(double x) {
+  return format_number(x);
+}
+const char* count_word(int n) {
+  static const char* words[] = {"zero", "one", "two",   "three", "four",
+                                "five", "six", "seven", "eight"};
+  return n >= 0 && n <= 8 ? words[n] : "all";
+}
+std::string support_panel(const std::vector<std::string>& legs) {
+  const int n = static_cast<int>(legs.size());
+  std::string tics;
+  for (int i = 0; i < n; ++i) tics += (i ? ", '" : "'") + legs[i] + "' " + num(n - i);
+  const std::string ns = std::to_string(n);
+  return "  set ylabel ''\n  set yrange [0.4:" + num(n + 0.6) + "]\n  set ytics (" + tics +
+         ")\n  plot 'data.txt' u ($1-dt/2):($8>0 ? " + num((n + 1) / 2.0) +
+         " : 1/0):($1-dt):1:(0.45):(" + num(n + 0.55) +
+         ") w boxxyerror fs solid 0.25 noborder lc rgb '#999999' t '" + count_word(n) +
+         "-leg support', for [i=1:" + ns + "] '' u 1:(column(6+3*i)>0 ? " + std::to_string(n + 1) +
+         "-i : 1/0) w l lw 14 lc rgb '#2a6fba' notitle\n  set yrange [*:*]\n  set ytics "
+         "autofreq\n";
+}
+std::string foot_panel(const std::vector<std::string>& legs, const std::string& data = "data.txt",
+                       const char* lw = "1.5") {
+  const int n = static_cast<int>(legs.size());
+  std::string tics;
+  for (int i = n - 1; i >= 0; --i) {
+    tics += (i < n - 1 ? ", '" : "'") + legs[i] + "' " + num((n - 1 - i) * 1.25);
+  }
+  const std::string ns = std::to_string(n);
+  return "  set yrange [-0.1:" + num((n - 1) * 1.25 + 1.15) + "]\n  set ytics (" + tics +
+         ")\n  plot for [i=1:" + ns + "] '" + data + "' u 1:((" + ns +
+         "-i)*1.25 + column(7+3*i)) w l lw " + lw + " t legname(i), for [i=1:" + ns +
+         "] '' u 1:((" + ns +
+         "-i)*1.25 + column(8+3*i)) w l lw 1 dt 3 lc rgb '#555555' t (i==1 ? 'C_{rt}' : '')\n"
+         "  set yrange [*:*]\n  set ytics autofreq\n";
+}
+std::string legname_words(const std::vector<std::string>& legs) {
+  std::string s;
+  for (const std::string& l : legs) s += (s.empty() ? "" : " ") + l;
+  return s;
+}
 
 std::string terminal(int w, int h) {
   const std::string size = std::to_string(w) + "," + std::to_string(h);
@@ -88,7 +119,9 @@ std::string script(const RunLog& log, double dt) {
   s += "dt = " + format_number(dt) + "\n";
   s += "set datafile commentschars '#'\n";
   s += "set grid\nset key outside right top\n";
-  s += "legname(i) = word('FL FR HL HR', i)\n";
+  const std::vector<std::string> legs = log.robot.leg_names();
+  const std::string kSupportPanel = support_panel(legs), kFootPanel = foot_panel(legs);
+  s += "legname(i) = word('" + legname_words(legs) + "', i)\n";
   s += "do for [ext in 'png svg'] {\n";
   s += terminal(1200, 420);
   // (a) velocity
@@ -103,7 +136,8 @@ std::string script(const RunLog& log, double dt) {
   // (b) support pattern
   s += "  set output 'support.'.ext\n";
   s += "  set title '" + title +
-       ": support pattern (bar: leg in support; shaded: four-leg support)'\n";
+       ": support pattern (bar: leg in support; shaded: " + count_word(log.robot.leg_count()) +
+       "-leg support)'\n";
   s += kSupportPanel;
   // (c) normalized foot positions
   s += "  set output 'foot.'.ext\n";
@@ -200,8 +234,9 @@ FiguresResult write_figures(const RunLog& log, const fs::path& dir, std::string&
   return FiguresResult::kWritten;
 }
 
-bool write_window_figure(const fs::path& run_dir, double t0, double t1, const fs::path& png,
-                         const std::string& title, std::string& message) {
+bool write_window_figure(const fs::path& run_dir, const std::vector<std::string>& legs, double t0,
+                         double t1, const fs::path& png, const std::string& title,
+                         std::string& message) {
   const fs::path data = fs::absolute(run_dir / "figures" / "data.txt");
   const fs::path script = fs::path(fs::absolute(png)).replace_extension(".gp");
   {
@@ -217,12 +252,8 @@ bool write_window_figure(const fs::path& run_dir, double t0, double t1, const fs
       << "'' u 1:4 w l dt 2 lc rgb '#d62728' t 'command w', "
       << "'' u 1:5 w l lw 2 lc rgb '#d62728' t 'limited w'\n"
       << "set xlabel 't [s]'\nset ylabel 'l/l_{max} (offset per leg), C_{rt}'\n"
-      << "set yrange [-0.1:4.9]\nset ytics ('HR' 0, 'HL' 1.25, 'FR' 2.5, 'FL' 3.75)\n"
-      << "plot for [i=1:4] '" << data.string()
-      << "' u 1:((4-i)*1.25 + column(7+3*i)) w l lw 2 t word('FL FR HL HR', i), "
-      << "for [i=1:4] '' u 1:((4-i)*1.25 + column(8+3*i)) w l lw 1 dt 3 lc rgb '#555555' "
-      << "t (i==1 ? 'C_{rt}' : '')\n"
-      << "unset multiplot\n";
+      << "legname(i) = word('" << legname_words(legs) << "', i)\n"
+      << foot_panel(legs, data.string(), "2") << "unset multiplot\n";
   }
   const std::string cmd = "gnuplot '" + script.string() + "' 2>/dev/null";
   if (std::system(cmd.c_str()) != 0) {

@@ -19,12 +19,12 @@ FiguresResult write_figures(const RunLog& log, const std::filesystem::path& dir,
 
 // A close-up of a run's figure data (written by write_figures) over [t0, t1]: command and limited
 // twist above, normalized foot positions with C_rt below (like Fig. 14 of the paper).
-bool write_window_figure(const std::filesystem::path& run_dir, double t0, double t1,
-                         const std::filesystem::path& png, const std::string& title,
-                         std::string& message);
+bool write_window_figure(const std::filesystem::path& run_dir, const std::vector<std::string>& legs,
+                         double t0, double t1, const std::filesystem::path& png,
+                         const std::string& title, std::string& message);
 
 // Normalized foot position per row and leg for the figures: l/l_max in support, and in the
 // air the lift-off value scaled by the share of the swing still to go (falls to 0 at x_d).
-std::vector<std::array<double, kLegCount>> normalized_positions(const RunLog& log);
+std::vector<LegArray<double>> normalized_positions(const RunLog& log);
 
 }  // namespace pedgait::cli

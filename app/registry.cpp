@@ -36,10 +36,23 @@ Registration::Registration(int order, CommandAdder add_command) {
   commands().emplace_back(order, std::move(add_command));
 }
 
-std::vector<std::string> gait_names() {
-  std::vector<std::string> names;
+std::vector<std::string> gait_names(const Robot& robot) {
+  std::vector<std::string> names = builtin_gait_names(robot);
   for (const auto& [name, f] : gaits()) names.push_back(name);
   return names;
+}
+bool is_registered_gait(const std::string& name) {
+  return gaits().count(name) > 0;
+}
+std::unique_ptr<GaitPlanner> make_pedm(const GaitSpec& gait, const Robot& robot,
+                                       const RunOptions& options) {
+  PlannerConfig config{robot, gait};
+  config.touchdown_from_contact = options.touchdown_from_contact;
+  config.touchdown_depth = options.touchdown_depth;
+  // negative: no default was applied (no bound); anything else, NaN included, is validated
+  config.max_acceleration = options.max_acceleration < 0 ? 0 : options.max_acceleration;
+  config.max_yaw_acceleration = options.max_yaw_acceleration < 0 ? 0 : options.max_yaw_acceleration;
+  return std::make_unique<Planner>(config);
 }
 std::vector<std::string> simulator_names() {
   std::vector<std::string> names;
@@ -49,7 +62,7 @@ std::vector<std::string> simulator_names() {
 std::unique_ptr<GaitPlanner> make_gait(const std::string& name, const Robot& robot,
                                        const RunOptions& options) {
   const auto it = gaits().find(name);
-  if (it == gaits().end()) return nullptr;
+  if (it == gaits().end()) return make_pedm(resolve_gait(name, robot), robot, options);
   return it->second(robot, options);
 }
 void apply_simulator_defaults(RunOptions& options, const std::string& simulator) {

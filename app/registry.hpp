@@ -47,10 +47,18 @@ struct Registration {
   Registration(int order, CommandAdder add_command);
 };
 
-std::vector<std::string> gait_names();
+// The gaits of a run: the PEDM gaits built in for the robot (creep, trot, pace for four legs;
+// tripod, wave for six), then the registered planners (the baselines), then any gait file.
+std::vector<std::string> gait_names(const Robot& robot);
+// Names registered by a module (the baselines), not PEDM gaits.
+bool is_registered_gait(const std::string& name);
 std::vector<std::string> simulator_names();
-// nullptr when the name is unknown
+// The planner of a gait: a registered name, else a PEDM gait by built-in name or gait file
+// (resolve_gait). Throws ConfigError or InputError for an unknown name or a bad gait file.
 std::unique_ptr<GaitPlanner> make_gait(const std::string& name, const Robot& robot,
+                                       const RunOptions& options);
+// The PEDM planner of a gait with a run's options.
+std::unique_ptr<GaitPlanner> make_pedm(const GaitSpec& gait, const Robot& robot,
                                        const RunOptions& options);
 const SimulatorFn* find_simulator(const std::string& name);
 void add_all_commands(CLI::App& app);

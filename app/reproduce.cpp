@@ -29,7 +29,7 @@ double straight_stroke_through_reference(const Robot& robot, int leg) {
 double trot_speed_bound(const Robot& robot) {
   // the shortest straight stroke L of the four legs over one return of the other pair
   double stroke = INFINITY;
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < robot.leg_count(); ++i) {
     stroke = std::min(stroke, straight_stroke_through_reference(robot, i));
   }
   const ReturnSpec& r = robot.ret;
@@ -150,7 +150,7 @@ int reproduce(const ReproduceOptions& opt) {
   const double v_trot = steady_speed(steady_trot.log, 10),
                v_creep = steady_speed(steady_creep.log, 10);
   double stroke = INFINITY;
-  for (int i = 0; i < kLegCount; ++i)
+  for (int i = 0; i < robot.leg_count(); ++i)
     stroke = std::min(stroke, straight_stroke_through_reference(robot, i));
 
   // links from the report to the run folders
@@ -161,7 +161,7 @@ int reproduce(const ReproduceOptions& opt) {
   double short_t = -1, short_by = 0;
   std::string short_leg;
   for (std::size_t k = 1; k < trot.log.rows.size() && short_t < 0; ++k) {
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < robot.leg_count(); ++i) {
       const LegOutput& a = trot.log.rows[k - 1].out.legs[i];
       if (a.phase == Phase::kSupport || trot.log.rows[k].out.legs[i].phase != Phase::kSupport) {
         continue;
@@ -170,16 +170,16 @@ int reproduce(const ReproduceOptions& opt) {
       if (miss > 1e-3 && trot.log.rows[k].t > 17) {
         short_t = trot.log.rows[k].t;
         short_by = miss;
-        short_leg = kLegNames[i];
+        short_leg = robot.legs[i].name;
         break;
       }
     }
   }
   std::string msg;
-  const bool fig14 =
-      short_t > 0 &&
-      write_window_figure(dir / "fig12-trot", short_t - 2.5, short_t + 1.0, dir / "fig14-trot.png",
-                          "trot: a command change during a swing (cf. Fig. 14)", msg);
+  const bool fig14 = short_t > 0 && write_window_figure(
+                                        dir / "fig12-trot", robot.leg_names(), short_t - 2.5,
+                                        short_t + 1.0, dir / "fig14-trot.png",
+                                        "trot: a command change during a swing (cf. Fig. 14)", msg);
 
   std::ostringstream md;
   md << "# Reproduction of the paper's results\n\n"

@@ -63,10 +63,9 @@ std::string dump_json(const nlohmann::json& j) {
 
 nlohmann::json robot_json(const Robot& r) {
   nlohmann::json legs = nlohmann::json::array();
-  for (int i = 0; i < kLegCount; ++i) {
-    const LegSpec& l = r.legs[i];
+  for (const LegSpec& l : r.legs) {
     const Sector s(l);
-    legs.push_back({{"name", kLegNames[i]},
+    legs.push_back({{"name", l.name},
                     {"base", {l.base.x, l.base.y}},
                     {"inner_radius", l.workspace.inner_radius},
                     {"outer_radius", l.workspace.outer_radius},
@@ -76,6 +75,12 @@ nlohmann::json robot_json(const Robot& r) {
                     {"end_sign", l.end_sign},
                     {"reference_point", {s.reference_point().x, s.reference_point().y}}});
   }
+  // no wheels: {"present": false}; the axle's x only where it is not under the centre
+  nlohmann::json wheels = {{"present", false}};
+  if (r.wheels.present) {
+    wheels = {{"diameter", r.wheels.diameter}, {"tread", r.wheels.tread}};
+    if (r.wheels.axle_x != 0) wheels["axle_x"] = r.wheels.axle_x;
+  }
   return {
       {"name", r.name},
       {"mass", r.mass},
@@ -83,7 +88,7 @@ nlohmann::json robot_json(const Robot& r) {
       {"cycle_time", r.cycle_time},
       {"links",
        {{"hip_offset", r.links.hip_offset}, {"thigh", r.links.thigh}, {"shank", r.links.shank}}},
-      {"wheels", {{"diameter", r.wheels.diameter}, {"tread", r.wheels.tread}}},
+      {"wheels", wheels},
       {"return",
        {{"lift_height", r.ret.lift_height},
         {"lift_speed", r.ret.lift_speed},
@@ -93,19 +98,18 @@ nlohmann::json robot_json(const Robot& r) {
       {"legs", legs}};
 }
 
-nlohmann::json metrics_json(const RunMetrics& m) {
+nlohmann::json metrics_json(const RunMetrics& m, const Robot& robot) {
+  const auto leg_name = [&](int i) { return i >= 0 ? robot.legs[i].name : std::string(); };
   nlohmann::json per_leg = nlohmann::json::object();
-  for (int i = 0; i < kLegCount; ++i) {
-    per_leg[kLegNames[i]] = {
+  for (int i = 0; i < robot.leg_count() && i < static_cast<int>(m.lifts.size()); ++i) {
+    per_leg[robot.legs[i].name] = {
         {"duty_factor", m.duty_factor[i]}, {"stride", m.stride[i]}, {"lifts", m.lifts[i]}};
   }
-  const auto intervals = [](const std::vector<StallInterval>& list) {
+  const auto intervals = [&](const std::vector<StallInterval>& list) {
     nlohmann::json a = nlohmann::json::array();
     for (const StallInterval& s : list) {
-      a.push_back({{"start", s.start},
-                   {"end", s.end},
-                   {"leg", s.leg >= 0 ? kLegNames[s.leg] : ""},
-                   {"reason", s.reason}});
+      a.push_back(
+          {{"start", s.start}, {"end", s.end}, {"leg", leg_name(s.leg)}, {"reason", s.reason}});
     }
     return a;
   };
@@ -126,7 +130,7 @@ nlohmann::json metrics_json(const RunMetrics& m) {
             {"swing_time_bound", m.incomplete_swing_bound},
             {"target_moved", m.incomplete_target_moved}}},
           {"longest_return", m.longest_return},
-          {"longest_return_leg", m.longest_return_leg >= 0 ? kLegNames[m.longest_return_leg] : ""},
+          {"longest_return_leg", leg_name(m.longest_return_leg)},
           {"longest_return_end", m.longest_return_end},
           {"air_time", m.air_time},
           {"forced_placings", m.forced_placings},
@@ -149,7 +153,7 @@ nlohmann::json summary_json(const RunLog& log, const RunMetrics& m) {
           {"cycles", log.rows.size()},
           {"rejected_cycles", count_rejected_cycles(log)},
           {"robot", robot_json(log.robot)},
-          {"metrics", metrics_json(m)},
+          {"metrics", metrics_json(m, log.robot)},
           {"simulator_checks", checks},
           {"problems", log.problems}};
 }
@@ -205,7 +209,8 @@ void print_summary(const RunOutcome& o, const std::string& notes) {
   std::printf(
       "  longest return %.2f s (%s, touched down at %.2f s), a group in the air %.1f %% of "
       "the time\n",
-      m.longest_return, m.longest_return_leg >= 0 ? kLegNames[m.longest_return_leg] : "-",
+      m.longest_return,
+      m.longest_return_leg >= 0 ? o.log.robot.legs[m.longest_return_leg].name.c_str() : "-",
       m.longest_return_end, m.duration > 0 ? 100 * m.air_time / m.duration : 0.0);
   for (const StallInterval& s : m.stalls) {
     std::printf("  stall %.2f-%.2f s: %s\n", s.start, s.end, s.reason.c_str());
@@ -232,29 +237,48 @@ std::string known_names(const std::vector<std::string>& names) {
 
 namespace {
 
-// the gait of a run: the command line's, else the scenario's; checked against the registry
-std::string resolve_gait(const RunRequest& rq, const Scenario& scenario) {
-  const auto gaits = gait_names();
-  const auto known = [&](const std::string& g) {
-    return std::find(gaits.begin(), gaits.end(), g) != gaits.end();
+// a gait file named by a scenario is relative to the scenario's folder
+std::string scenario_gait_path(const Scenario& scenario, const std::string& gait) {
+  const bool file =
+      gait.find('/') != std::string::npos || gait.ends_with(".yaml") || gait.ends_with(".yml");
+  if (!file || fs::path(gait).is_absolute() || scenario.gait_source.file.empty()) return gait;
+  return (fs::path(scenario.gait_source.file).parent_path() / gait).string();
+}
+
+// the gait of a run: the command line's, else the scenario's: a registered planner (the
+// baselines), a PEDM gait built in for the robot, or a gait file
+struct RunGait {
+  std::string name;  // as the run names it: the registered name or the PEDM gait's name
+  std::unique_ptr<GaitPlanner> planner;
+};
+RunGait resolve_run_gait(const RunRequest& rq, const Scenario& scenario, const Robot& robot) {
+  const auto make = [&](const std::string& g) -> RunGait {
+    if (is_registered_gait(g)) return {g, make_gait(g, robot, rq.options)};
+    const GaitSpec spec = resolve_gait(g, robot);
+    return {spec.name, make_pedm(spec, robot, rq.options)};
   };
   if (!rq.gait.empty()) {
-    if (!known(rq.gait)) {
-      throw std::runtime_error("--gait: unknown gait '" + rq.gait +
-                               "' (known: " + known_names(gaits) + ")");
+    try {
+      return make(rq.gait);
+    } catch (const ConfigError& e) {
+      if (e.field() != "gait") throw;
+      throw std::runtime_error("--gait: " + std::string(e.what()).substr(6) +
+                               "; registered: " + known_names(gait_names(robot)));
     }
-    return rq.gait;
   }
   if (!scenario.gait) {
     throw std::runtime_error("--gait: required (the scenario " + rq.scenario +
                              " names no gait: give --gait or 'gait:' in the scenario)");
   }
-  if (!known(*scenario.gait)) {
+  try {
+    return make(scenario_gait_path(scenario, *scenario.gait));
+  } catch (const ConfigError& e) {
     const SourceLine& at = scenario.gait_source;
-    throw InputError(at.file, at.line, "gait",
-                     "unknown gait '" + *scenario.gait + "' (known: " + known_names(gaits) + ")");
+    throw InputError(
+        at.file, at.line, "gait",
+        std::string(e.what()).substr(e.field().size() + 2) +
+            (e.field() == "gait" ? "; registered: " + known_names(gait_names(robot)) : ""));
   }
-  return *scenario.gait;
 }
 
 // the robot of a run: --robot, else the scenario's robot file, else Chariot III
@@ -282,17 +306,18 @@ RunOutcome execute_run(const RunRequest& rq) {
                              "' is not available (built: " + known_names(simulator_names()) + ")");
   }
   const Scenario scenario = load_scenario(rq.scenario);
-  const std::string gait = resolve_gait(rq, scenario);
-  if (rq.acceleration_bounds_given && !gait_by_name(gait)) {
+  const Robot robot = resolve_robot(rq, scenario);
+  RunGait run_gait = resolve_run_gait(rq, scenario, robot);
+  const std::string& gait = run_gait.name;
+  if (rq.acceleration_bounds_given && is_registered_gait(gait)) {
     throw std::runtime_error(
-        "--max-acceleration, --max-yaw-acceleration: apply to the PEDM gaits (creep, trot, pace) "
-        "only, not to '" +
+        "--max-acceleration, --max-yaw-acceleration: apply to the PEDM gaits (built in or from a "
+        "file) only, not to '" +
         gait + "'");
   }
-  const Robot robot = resolve_robot(rq, scenario);
   run_cycles(scenario, robot.cycle_time);  // a run too long for memory is an input error
   prepare_output_dir(rq.out, "--out");
-  std::unique_ptr<GaitPlanner> planner = make_gait(gait, robot, rq.options);
+  std::unique_ptr<GaitPlanner> planner = std::move(run_gait.planner);
 
   RunOutcome o;
   {

@@ -38,7 +38,7 @@ RunOutcome execute_run(const RunRequest& request);
 Robot load_robot_or_default(const std::string& path);
 
 nlohmann::json robot_json(const Robot& robot);
-nlohmann::json metrics_json(const RunMetrics& m);
+nlohmann::json metrics_json(const RunMetrics& m, const Robot& robot);
 nlohmann::json summary_json(const RunLog& log, const RunMetrics& m);
 
 // The root of the source tree (for scenarios/ and viewer/), from PEDGAIT_SOURCE_DIR.

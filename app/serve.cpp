@@ -462,7 +462,7 @@ int serve(const ServeOptions& opt) {
   const Robot robot = load_robot_or_default(opt.robot_file);
   LiveSession session(robot, opt.gait, opt.sim, opt.command_timeout);
   const nlohmann::json info = {{"gait", opt.gait},
-                               {"gaits", gait_names()},
+                               {"gaits", gait_names(robot)},
                                {"simulator", opt.sim},
                                {"cycle_time", robot.cycle_time},
                                {"command_timeout", opt.command_timeout},

@@ -14,9 +14,11 @@
 #include <string>
 
 #include "../tests/sim/invariant_checker.hpp"
+#include "chariot_legs.hpp"
 #include "pedgait/sim/kinematic_sim.hpp"
 
 namespace pedgait::fuzzing {
+using namespace pedgait::testing_support;  // Chariot III's legs by name
 
 inline double command_value(std::uint8_t tag, std::uint16_t raw, double range) {
   switch (tag % 16) {
@@ -56,8 +58,8 @@ inline std::string run_planner_case(const std::uint8_t* data, std::size_t size) 
     const Twist u{
         command_value(tag, raw_v, config.robot.max_speed),
         command_value(static_cast<std::uint8_t>(tag >> 2), raw_w, config.robot.max_yaw_rate)};
-    std::array<bool, kLegCount> contact{};
-    for (int i = 0; i < kLegCount; ++i) contact[i] = (raw_w >> (12 + i)) & 1;
+    LegArray<bool> contact{};
+    for (int i = 0; i < kChariotLegs; ++i) contact[i] = (raw_w >> (12 + i)) & 1;
     for (int k = 0; k < repeat; ++k) {
       check.check(u, sim.step(u, contact));
       if (!check.failures().empty()) return check.failures().front();

@@ -41,8 +41,8 @@ enum class LimitReason : std::uint8_t {
 };
 
 struct PlannerInput {
-  Twist command;              // operator's command u = (v, w)
-  LegArray<bool> contact{};   // per-leg touchdown flags (touchdown_from_contact)
+  Twist command;             // operator's command u = (v, w)
+  LegArray<bool> contact{};  // per-leg touchdown flags (touchdown_from_contact)
 };
 
 struct LegOutput {
@@ -63,8 +63,8 @@ struct PlannerOutput {
   Twist limited;     // u' executed during the cycle
   double scale = 1;  // s in u' = s u (u: the command after the absolute bound and any slew)
   LimitReason limit_reason = LimitReason::kNone;
-  int limiting_leg = -1;     // the leg whose bound set s, or -1
-  int returning_group = -1;  // group in the air at the end of the cycle, or -1
+  int limiting_leg = -1;      // the leg whose bound set s, or -1
+  int returning_group = -1;   // group in the air at the end of the cycle, or -1
   bool gait_changed = false;  // a requested gait took effect at the start of this cycle
   int leg_count = 0;          // legs of the robot: the first leg_count entries of `legs`
   LegArray<LegOutput> legs;

@@ -53,12 +53,13 @@ struct PlannerLegState {
 };
 
 struct PlannerState {
-  int leg_count = 0;                  // the first leg_count entries of `legs` are the robot's
+  int leg_count = 0;  // the first leg_count entries of `legs` are the robot's
   LegArray<PlannerLegState> legs;
   // The legs of the return in progress (lifted together; some may already be down again), or
   // none. With a fixed gait they are one of its groups.
   LegMask returning = 0;
-  bool lift_pending = false;   // the group first in line lifts once the returning legs are down
+  // the group first in line lifts at the next commanded cycle with no leg in the air
+  bool lift_pending = false;
   double swing_elapsed = 0;    // [s] the return's swing so far
   Twist executed;              // u' of the last cycle (the ramp's start under acceleration bounds)
   Twist last_direction{1, 0};  // the last non-zero command (l, l_max at rest)

@@ -36,8 +36,9 @@ bool finite(Twist u) {
 void Planner::set_state(const PlannerState& s) {
   const ReturnSpec& r = config_.robot.ret;
   const double floor_z = config_.touchdown_from_contact ? -config_.touchdown_depth : 0.0;
-  require(s.leg_count == n_, "leg_count",
-          "must be the robot's " + std::to_string(n_) + " legs, not " + std::to_string(s.leg_count));
+  require(
+      s.leg_count == n_, "leg_count",
+      "must be the robot's " + std::to_string(n_) + " legs, not " + std::to_string(s.leg_count));
   bool is_group = s.returning == 0;
   for (int g = 0; g < config_.gait.group_count; ++g) {
     is_group = is_group || config_.gait.group_legs(g) == s.returning;
@@ -90,8 +91,6 @@ void Planner::set_state(const PlannerState& s) {
               "a lifting group's legs must all be lifting");
     }
   }
-  require(!s.lift_pending || s.returning != 0, "lift_pending",
-          "needs a returning group to wait for");
   require(std::isfinite(s.swing_elapsed) && s.swing_elapsed >= 0 && s.swing_elapsed <= swing_bound_,
           "swing_elapsed", "must be in [0, the swing time bound]");
   require(finite(s.executed) && std::abs(s.executed.v) <= config_.robot.max_speed &&

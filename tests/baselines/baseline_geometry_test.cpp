@@ -7,24 +7,27 @@
 #include <cmath>
 #include <random>
 
+#include "chariot_legs.hpp"
+
 namespace pedgait::baselines {
+using namespace pedgait::testing_support;  // Chariot III's legs by name
 namespace {
 
-std::array<Sector, kLegCount> sectors_of(const Robot& r) {
-  std::array<Sector, kLegCount> s;
-  for (int i = 0; i < kLegCount; ++i) s[i] = Sector(r.legs[i]);
+LegArray<Sector> sectors_of(const Robot& r) {
+  LegArray<Sector> s;
+  for (int i = 0; i < kChariotLegs; ++i) s[i] = Sector(r.legs[i]);
   return s;
 }
 
-std::array<BaselineLeg, kLegCount> legs_at_reference(const std::array<Sector, kLegCount>& s) {
-  std::array<BaselineLeg, kLegCount> legs;
-  for (int i = 0; i < kLegCount; ++i) legs[i] = {Phase::kSupport, s[i].reference_point(), 0, {}};
+LegArray<BaselineLeg> legs_at_reference(const LegArray<Sector>& s) {
+  LegArray<BaselineLeg> legs;
+  for (int i = 0; i < kChariotLegs; ++i) legs[i] = {Phase::kSupport, s[i].reference_point(), 0, {}};
   return legs;
 }
 
 TEST(EdgeStop, FarFromTheEdgeTheBodyMovesFreely) {
   const auto s = sectors_of(chariot3());
-  const EdgeStop stop = edge_stop(s, legs_at_reference(s), {0.3, 0.1}, 0.03);
+  const EdgeStop stop = edge_stop(s, legs_at_reference(s), kChariotLegs, {0.3, 0.1}, 0.03);
   EXPECT_EQ(stop.scale, 1.0);
   EXPECT_EQ(stop.leg, -1);
 }
@@ -36,14 +39,14 @@ TEST(EdgeStop, TheFootJustReachesTheEdge) {
   // put FL 5 mm before its movable limit: a cycle at 0.5 m/s would carry it 15 mm
   const Trajectory tr = instantaneous_trajectory(s[0], foot_motion(u), legs[0].p);
   legs[0].p = tr.exit + Vec2{0.005, 0};
-  const EdgeStop stop = edge_stop(s, legs, u, 0.03);
+  const EdgeStop stop = edge_stop(s, legs, kChariotLegs, u, 0.03);
   EXPECT_EQ(stop.leg, 0);
   EXPECT_NEAR(stop.scale, 0.005 / 0.015, 1e-9);
   const Vec2 after = world_fixed_point_after(legs[0].p, {u.v * stop.scale, 0}, 0.03);
   EXPECT_NEAR(norm(after - tr.exit), 0.0, 1e-9);
   // at the edge the body stops
   legs[0].p = after;
-  EXPECT_NEAR(edge_stop(s, legs, u, 0.03).scale, 0.0, 1e-6);
+  EXPECT_NEAR(edge_stop(s, legs, kChariotLegs, u, 0.03).scale, 0.0, 1e-6);
 }
 
 TEST(EdgeStop, FeetInTheAirDoNotStopTheBody) {
@@ -51,7 +54,7 @@ TEST(EdgeStop, FeetInTheAirDoNotStopTheBody) {
   auto legs = legs_at_reference(s);
   legs[0].p = instantaneous_trajectory(s[0], foot_motion({0.5, 0}), legs[0].p).exit;
   legs[0].phase = Phase::kSwinging;
-  EXPECT_EQ(edge_stop(s, legs, {0.5, 0}, 0.03).scale, 1.0);
+  EXPECT_EQ(edge_stop(s, legs, kChariotLegs, {0.5, 0}, 0.03).scale, 1.0);
 }
 
 // random feet and twists: under the scaled twist no support foot leaves its sector
@@ -61,17 +64,17 @@ TEST(EdgeStop, NoSupportFootLeavesItsSector) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> unit(0, 1);
   for (int trial = 0; trial < 2000; ++trial) {
-    std::array<BaselineLeg, kLegCount> legs;
-    for (int i = 0; i < kLegCount; ++i) {
+    LegArray<BaselineLeg> legs;
+    for (int i = 0; i < kChariotLegs; ++i) {
       const double r = 0.3 + 0.3 * unit(rng), phi = -0.349 + 1.396 * unit(rng);
       legs[i] = {Phase::kSupport, s[i].point_at(r, phi), 0, {}};
     }
     const Twist u{2 * unit(rng) - 1, 3 * unit(rng) - 1.5};
     const double dt = 0.03 + 0.3 * unit(rng);
-    const EdgeStop stop = edge_stop(s, legs, u, dt);
+    const EdgeStop stop = edge_stop(s, legs, kChariotLegs, u, dt);
     ASSERT_GE(stop.scale, 0.0);
     ASSERT_LE(stop.scale, 1.0);
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < kChariotLegs; ++i) {
       const Vec2 after =
           world_fixed_point_after(legs[i].p, {u.v * stop.scale, u.w * stop.scale}, dt);
       ASSERT_LE(s[i].distance_outside(after), 1e-9) << "trial " << trial << " leg " << i;

@@ -7,18 +7,20 @@
 #include <cmath>
 #include <vector>
 
+#include "chariot_legs.hpp"
 #include "pedgait/gait.hpp"
 #include "pedgait/sim/kinematic_sim.hpp"
 #include "pedgait/sim/metrics.hpp"
 
 namespace pedgait::baselines {
+using namespace pedgait::testing_support;  // Chariot III's legs by name
 namespace {
 
 // (cycle index, leg) of every lift-off in a run
 std::vector<std::pair<long, int>> lifts_of(const RunLog& log) {
   std::vector<std::pair<long, int>> lifts;
   for (std::size_t k = 0; k < log.rows.size(); ++k) {
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < kChariotLegs; ++i) {
       if (log.rows[k].out.legs[i].events & kEventLift) lifts.emplace_back(static_cast<long>(k), i);
     }
   }
@@ -65,7 +67,7 @@ TEST(ClockTrot, SimpleTrotHasDutyFactorOneHalf) {
   ClockTrot planner(simple_trot_config(chariot3(), 3.0));
   EXPECT_EQ(planner.air_cycles() * 2, planner.period_cycles());
   const RunMetrics m = compute_metrics(run_kinematic(planner, constant({0.1, 0}, 30), "simple"));
-  for (int i = 0; i < kLegCount; ++i) EXPECT_NEAR(m.duty_factor[i], 0.5, 0.02) << i;
+  for (int i = 0; i < kChariotLegs; ++i) EXPECT_NEAR(m.duty_factor[i], 0.5, 0.02) << i;
 }
 
 TEST(ClockTrot, FixedPeriodLandsHalfTheStanceAheadOfTheReferencePoint) {
@@ -80,7 +82,7 @@ TEST(ClockTrot, FixedPeriodLandsHalfTheStanceAheadOfTheReferencePoint) {
   const double settled = 2 * static_cast<double>(planner.period_cycles()) * chariot3().cycle_time;
   int touchdowns = 0;
   for (std::size_t k = 1; k < log.rows.size(); ++k) {
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < kChariotLegs; ++i) {
       if (!(log.rows[k].out.legs[i].events & kEventTouchdown) || log.rows[k].t < settled) continue;
       const Vec2 c = Sector(chariot3().legs[i]).reference_point();
       const Vec2 expected = stance_landing_point(c, u, stance);
@@ -126,7 +128,7 @@ TEST(ClockTrot, NoSupportFootLeavesItsSector) {
     for (std::uint64_t seed = 1; seed <= 4; ++seed) {
       const RunLog log = run_kinematic(planner, random_commands(seed), config.name);
       for (const CycleRecord& r : log.rows) {
-        for (int i = 0; i < kLegCount; ++i) {
+        for (int i = 0; i < kChariotLegs; ++i) {
           if (r.out.legs[i].phase != Phase::kSupport) continue;
           const Vec3 f = r.out.legs[i].foot;
           ASSERT_LE(Sector(robot.legs[i]).distance_outside({f.x, f.y}), 1e-9)
@@ -154,7 +156,7 @@ TEST(ClockTrot, NonFiniteCommandIsRejectedAndChangesNothing) {
   in.command = {std::nan(""), 0};
   EXPECT_EQ(planner.update(in, out), Result::kNonFiniteCommand);
   EXPECT_EQ(out.limited, Twist{});
-  for (int i = 0; i < kLegCount; ++i) EXPECT_EQ(out.legs[i].foot, before.legs[i].foot);
+  for (int i = 0; i < kChariotLegs; ++i) EXPECT_EQ(out.legs[i].foot, before.legs[i].foot);
 }
 
 TEST(ClockTrot, ValidateNamesTheField) {

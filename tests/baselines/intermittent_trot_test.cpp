@@ -7,11 +7,13 @@
 #include <cmath>
 #include <limits>
 
+#include "chariot_legs.hpp"
 #include "pedgait/gait.hpp"
 #include "pedgait/sim/kinematic_sim.hpp"
 #include "pedgait/sim/metrics.hpp"
 
 namespace pedgait::baselines {
+using namespace pedgait::testing_support;  // Chariot III's legs by name
 namespace {
 
 IntermittentTrotConfig default_config() {
@@ -43,7 +45,7 @@ TEST(IntermittentTrot, FourLegSupportBetweenTheReturnsOfThePairs) {
     for (std::size_t k = 0; k < log.rows.size(); ++k) {
       const PlannerOutput& out = log.rows[k].out;
       int pair = -1, air = 0;
-      for (int i = 0; i < kLegCount; ++i) {
+      for (int i = 0; i < kChariotLegs; ++i) {
         if (out.legs[i].events & kEventLift) pair = trot_gait().group_of_leg[i];
         if (out.legs[i].phase != Phase::kSupport) ++air;
       }
@@ -149,7 +151,7 @@ TEST(IntermittentTrot, NonFiniteCommandIsRejectedAndChangesNothing) {
   in.command = {0, std::numeric_limits<double>::infinity()};
   EXPECT_EQ(planner.update(in, out), Result::kNonFiniteCommand);
   EXPECT_EQ(out.limited, Twist{});
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < kChariotLegs; ++i) {
     EXPECT_EQ(out.legs[i].foot, before.legs[i].foot);
     EXPECT_EQ(out.legs[i].phase, before.legs[i].phase);
   }

@@ -8,16 +8,16 @@
 #include <string>
 #include <vector>
 
-namespace pedgait {
-namespace {
+#include "chariot_legs.hpp"
 
-constexpr int FL = static_cast<int>(LegId::FL), FR = static_cast<int>(LegId::FR),
-              HL = static_cast<int>(LegId::HL), HR = static_cast<int>(LegId::HR);
+namespace pedgait {
+using namespace pedgait::testing_support;  // Chariot III's legs by name
+namespace {
 
 // the legs of every group, as sets
 std::vector<std::set<int>> groups(const GaitSpec& g) {
   std::vector<std::set<int>> out(g.group_count);
-  for (int i = 0; i < kLegCount; ++i) out.at(g.group_of_leg[i]).insert(i);
+  for (int i = 0; i < kChariotLegs; ++i) out.at(g.group_of_leg[i]).insert(i);
   return out;
 }
 
@@ -78,7 +78,7 @@ TEST(Gait, ByName) {
 
 TEST(Gait, ValidateAcceptsOtherPartitions) {
   // three groups: {FL}, {FR}, {HL, HR}
-  GaitSpec g{"three", 3, {0, 1, 2, 2}, LimiterPolicy::kEverySupportGroup};
+  GaitSpec g{"three", 4, 3, {0, 1, 2, 2}, LimiterPolicy::kEverySupportGroup};
   EXPECT_NO_THROW(validate(g));
 }
 
@@ -99,36 +99,34 @@ TEST_P(GaitValidateRejects, NamesTheField) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Table, GaitValidateRejects,
-                         ::testing::Values(
-                             // all four legs in one group would lift every leg at once
-                             BadGait{"one group",
-                                     {"x", 1, {0, 0, 0, 0}, LimiterPolicy::kWhileReturning},
-                                     "gait.group_count"},
-                             BadGait{"no groups",
-                                     {"x", 0, {0, 0, 0, 0}, LimiterPolicy::kWhileReturning},
-                                     "gait.group_count"},
-                             BadGait{"five groups",
-                                     {"x", 5, {0, 1, 2, 3}, LimiterPolicy::kWhileReturning},
-                                     "gait.group_count"},
-                             BadGait{"negative group",
-                                     {"x", 2, {0, 1, -1, 0}, LimiterPolicy::kWhileReturning},
-                                     "gait.group_of_leg.HL"},
-                             BadGait{"group past the count",
-                                     {"x", 2, {0, 1, 1, 2}, LimiterPolicy::kWhileReturning},
-                                     "gait.group_of_leg.HR"},
-                             BadGait{"empty group",
-                                     {"x", 2, {0, 0, 0, 0}, LimiterPolicy::kWhileReturning},
-                                     "gait.group_of_leg"},
-                             BadGait{"empty group among three",
-                                     {"x", 3, {0, 2, 0, 2}, LimiterPolicy::kEverySupportGroup},
-                                     "gait.group_of_leg"}),
-                         [](const ::testing::TestParamInfo<BadGait>& info) {
-                           std::string name;
-                           for (const char* c = info.param.what; *c; ++c)
-                             name += (*c == ' ') ? '_' : *c;
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Table, GaitValidateRejects,
+    ::testing::Values(
+        // all four legs in one group would lift every leg at once
+        BadGait{
+            "one group", {"x", 4, 1, {0, 0, 0, 0}, LimiterPolicy::kWhileReturning}, "gait.groups"},
+        BadGait{
+            "no groups", {"x", 4, 0, {0, 0, 0, 0}, LimiterPolicy::kWhileReturning}, "gait.groups"},
+        BadGait{"five groups",
+                {"x", 4, 5, {0, 1, 2, 3}, LimiterPolicy::kWhileReturning},
+                "gait.groups"},
+        BadGait{"negative group",
+                {"x", 4, 2, {0, 1, -1, 0}, LimiterPolicy::kWhileReturning},
+                "gait.group_of_leg.3"},
+        BadGait{"group past the count",
+                {"x", 4, 2, {0, 1, 1, 2}, LimiterPolicy::kWhileReturning},
+                "gait.group_of_leg.4"},
+        BadGait{"empty group",
+                {"x", 4, 2, {0, 0, 0, 0}, LimiterPolicy::kWhileReturning},
+                "gait.groups.2"},
+        BadGait{"empty group among three",
+                {"x", 4, 3, {0, 2, 0, 2}, LimiterPolicy::kEverySupportGroup},
+                "gait.groups.2"}),
+    [](const ::testing::TestParamInfo<BadGait>& info) {
+      std::string name;
+      for (const char* c = info.param.what; *c; ++c) name += (*c == ' ') ? '_' : *c;
+      return name;
+    });
 
 }  // namespace
 }  // namespace pedgait

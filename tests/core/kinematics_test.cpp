@@ -7,9 +7,11 @@
 #include <cmath>
 #include <numbers>
 
+#include "chariot_legs.hpp"
 #include "pedgait/robot.hpp"
 
 namespace pedgait {
+using namespace pedgait::testing_support;  // Chariot III's legs by name
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -22,10 +24,10 @@ struct LegFrame {
   double lat;  // +1 left (outward +y), -1 right
   double end;  // +1 fore (own end +x), -1 hind
 };
-constexpr LegFrame kFrames[kLegCount] = {{{0.46, 0.20}, +1, +1},
-                                         {{0.46, -0.20}, -1, +1},
-                                         {{-0.46, 0.20}, +1, -1},
-                                         {{-0.46, -0.20}, -1, -1}};
+constexpr LegFrame kFrames[kChariotLegs] = {{{0.46, 0.20}, +1, +1},
+                                            {{0.46, -0.20}, -1, +1},
+                                            {{-0.46, 0.20}, +1, -1},
+                                            {{-0.46, -0.20}, -1, -1}};
 
 // the horizontal point at distance r and workspace angle phi from leg's hip (algorithm.md §1.2)
 Vec3 foot_at(int leg, double r, double phi, double z) {
@@ -62,10 +64,10 @@ TEST(InverseKinematics, HandDerivedFootStraightOutFromTheHip) {
 TEST(InverseKinematics, HipYawFollowsTheWorkspaceAngleOnEveryLeg) {
   // q[0] is the workspace angle phi of the foot (kinematics.hpp): phi = 35 deg on every leg
   const Robot robot = chariot3();
-  for (int leg = 0; leg < kLegCount; ++leg) {
+  for (int leg = 0; leg < kChariotLegs; ++leg) {
     const IkResult ik = leg_inverse_kinematics(robot, leg, foot_at(leg, 0.45, 35 * kDeg, 0));
-    EXPECT_TRUE(ik.reachable) << kLegNames[leg];
-    EXPECT_NEAR(ik.q[0], 35 * kDeg, 1e-12) << kLegNames[leg];
+    EXPECT_TRUE(ik.reachable) << kChariotLegNames[leg];
+    EXPECT_NEAR(ik.q[0], 35 * kDeg, 1e-12) << kChariotLegNames[leg];
   }
 }
 
@@ -87,13 +89,13 @@ TEST(InverseKinematics, ThenForwardReturnsTheFootOverEverySector) {
   const Robot robot = chariot3();
   const double a = robot.links.thigh, b = robot.links.shank;
   int checked = 0;
-  for (int leg = 0; leg < kLegCount; ++leg) {
+  for (int leg = 0; leg < kChariotLegs; ++leg) {
     for (double z : {0.0, 0.15}) {
       for (int i = 0; i <= 12; ++i) {
         for (int j = 0; j <= 16; ++j) {
           const double r = 0.30 + 0.30 * i / 12, phi = (-20 + 80.0 * j / 16) * kDeg;
           const Vec3 foot = foot_at(leg, r, phi, z);
-          SCOPED_TRACE(std::string(kLegNames[leg]) + " r=" + std::to_string(r) +
+          SCOPED_TRACE(std::string(kChariotLegNames[leg]) + " r=" + std::to_string(r) +
                        " phi=" + std::to_string(phi) + " z=" + std::to_string(z));
           const IkResult ik = leg_inverse_kinematics(robot, leg, foot);
           ASSERT_TRUE(ik.reachable);

@@ -10,6 +10,7 @@
 #include <numbers>
 #include <tuple>
 
+#include "chariot_legs.hpp"
 #include "pedgait/planner.hpp"
 
 // every allocation of the process is counted, so that update() can be shown to make none
@@ -29,6 +30,7 @@ void operator delete(void* p, std::size_t) noexcept {
 }
 
 namespace pedgait {
+using namespace pedgait::testing_support;  // Chariot III's legs by name
 namespace {
 
 Planner make(const GaitSpec& gait) {
@@ -60,7 +62,7 @@ TEST(PlannerCycle, StartsWithAllFeetOnTheirReferencePoints) {
   Planner p = make(trot_gait());
   PlannerOutput out;
   ASSERT_EQ(p.update({{0, 0}}, out), Result::kOk);
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < kChariotLegs; ++i) {
     EXPECT_EQ(out.legs[i].phase, Phase::kSupport);
     const Vec2 c = p.sector(i).reference_point();
     EXPECT_NEAR(out.legs[i].foot.x, c.x, 1e-12);
@@ -84,7 +86,7 @@ TEST(PlannerCycle, NonFiniteCommandIsRejectedAndStateKept) {
     EXPECT_EQ(o.limited, (Twist{0, 0}));
     EXPECT_TRUE(finite_output(o));
     // the feet did not move: the cycle was not executed
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < kChariotLegs; ++i) {
       EXPECT_EQ(o.legs[i].phase, before.legs[i].phase);
       EXPECT_EQ(o.legs[i].foot, before.legs[i].foot);
     }
@@ -126,7 +128,7 @@ TEST(PlannerCycle, ReturnFollowsTheRectangle) {
   for (int k = 1; k < 2000 && t_touch == 0; ++k) {
     p.update({{0.1, 0}}, out);
     const double t = k * r.cycle_time;
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < kChariotLegs; ++i) {
       const std::uint8_t e = out.legs[i].events;
       if (leg < 0 && (e & kEventLift)) {
         leg = i;
@@ -162,12 +164,12 @@ TEST(PlannerCycle, ReturnFollowsTheRectangle) {
 TEST(PlannerCycle, SwingSpeedFactorMakesBothLegsArriveTogether) {
   Planner p = make(trot_gait());
   PlannerOutput out;
-  std::array<Vec2, kLegCount> at_swing{};
-  std::array<double, kLegCount> factor{};
+  LegArray<Vec2> at_swing{};
+  LegArray<double> factor{};
   bool swung = false, landed = false;
   for (int k = 0; k < 400 && !landed; ++k) {
     p.update({{0.25, 0.2}}, out);  // a curve: inner and outer legs return different distances
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < kChariotLegs; ++i) {
       if (out.legs[i].events & kEventSwing) {
         swung = true;
         at_swing[i] = {out.legs[i].foot.x, out.legs[i].foot.y};
@@ -175,7 +177,7 @@ TEST(PlannerCycle, SwingSpeedFactorMakesBothLegsArriveTogether) {
       }
     }
     if (!swung) continue;
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < kChariotLegs; ++i) {
       if (out.legs[i].events & kEventTouchdown && factor[i] > 0) landed = true;
     }
   }
@@ -184,7 +186,7 @@ TEST(PlannerCycle, SwingSpeedFactorMakesBothLegsArriveTogether) {
   const GaitSpec g = trot_gait();
   for (int grp = 0; grp < 2; ++grp) {
     int a = -1, b = -1;
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < kChariotLegs; ++i) {
       if (g.group_of_leg[i] == grp && factor[i] > 0) (a < 0 ? a : b) = i;
     }
     if (a < 0 || b < 0) continue;
@@ -202,7 +204,7 @@ TEST(PlannerCycle, GroupLegsLiftInTheSameCycle) {
       p.update({{0.5 * std::cos(k * 0.01), 0.4 * std::sin(k * 0.013)}}, out);
       for (int grp = 0; grp < 2; ++grp) {
         int n = 0;
-        for (int i = 0; i < kLegCount; ++i) {
+        for (int i = 0; i < kChariotLegs; ++i) {
           n += g.group_of_leg[i] == grp && (out.legs[i].events & kEventLift);
         }
         EXPECT_TRUE(n == 0 || n == 2) << g.name << " cycle " << k;
@@ -242,7 +244,7 @@ TEST(PlannerCycle, CommandIsClampedToTheRobotsBounds) {
       a.update({raw}, oa);
       b.update({clamped}, ob);
       ASSERT_EQ(oa.limited, ob.limited) << "cycle " << k;
-      for (int i = 0; i < kLegCount; ++i) ASSERT_EQ(oa.legs[i].foot, ob.legs[i].foot);
+      for (int i = 0; i < kChariotLegs; ++i) ASSERT_EQ(oa.legs[i].foot, ob.legs[i].foot);
       EXPECT_NE(oa.limit_reason, LimitReason::kNone);
     }
   }
@@ -379,7 +381,7 @@ TEST(PlannerCycle, ASwingEndsWhereItIsAtItsTimeBound) {
   for (int k = 1; k < 400 && t_touch < 0; ++k) {
     p.update({{0.3, 0}}, out);
     const double t = k * 0.03;
-    for (int i = 0; i < kLegCount && leg < 0; ++i) {
+    for (int i = 0; i < kChariotLegs && leg < 0; ++i) {
       if (out.legs[i].events & kEventSwing) leg = i;
     }
     if (leg < 0) continue;
@@ -424,7 +426,7 @@ TEST(PlannerCycle, AContactTouchdownStandsFromTheStartOfTheCycle) {
   int leg = -1;
   for (int k = 0; k < 400 && leg < 0; ++k) {
     p.update(in, out);
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < kChariotLegs; ++i) {
       if (out.legs[i].phase == Phase::kPlacing && out.legs[i].foot.z < 0.1) leg = i;
     }
   }

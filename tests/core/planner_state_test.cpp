@@ -7,17 +7,19 @@
 #include <random>
 #include <string>
 
+#include "chariot_legs.hpp"
 #include "pedgait/planner.hpp"
 
 namespace pedgait {
+using namespace pedgait::testing_support;  // Chariot III's legs by name
 namespace {
 
 void expect_same(const PlannerOutput& a, const PlannerOutput& b, int k) {
   ASSERT_EQ(a.result, b.result) << "cycle " << k;
   EXPECT_NEAR(a.limited.v, b.limited.v, 1e-9) << "cycle " << k;
   EXPECT_NEAR(a.limited.w, b.limited.w, 1e-9) << "cycle " << k;
-  for (int i = 0; i < kLegCount; ++i) {
-    ASSERT_EQ(a.legs[i].phase, b.legs[i].phase) << "cycle " << k << " leg " << kLegNames[i];
+  for (int i = 0; i < kChariotLegs; ++i) {
+    ASSERT_EQ(a.legs[i].phase, b.legs[i].phase) << "cycle " << k << " leg " << kChariotLegNames[i];
     EXPECT_NEAR(a.legs[i].foot.x, b.legs[i].foot.x, 1e-9) << "cycle " << k;
     EXPECT_NEAR(a.legs[i].foot.y, b.legs[i].foot.y, 1e-9) << "cycle " << k;
     EXPECT_NEAR(a.legs[i].foot.z, b.legs[i].foot.z, 1e-9) << "cycle " << k;
@@ -43,15 +45,15 @@ TEST(PlannerState, APlannerStartedFromAStateGoesOnAsTheOriginal) {
       for (int k = 0; k < 1000; ++k) {
         if (k % 30 == 0) u = {v(rng), w(rng)};
         in.command = u;
-        for (bool& f : in.contact) f = unit(rng) < 0.3;
+        for (int i = 0; i < kChariotLegs; ++i) in.contact[i] = unit(rng) < 0.3;
         a.update(in, oa);
         if (k % 97 != 50) continue;
         Planner b(c);
         b.set_state(a.state());
         const PlannerState sa = a.state(), sb = b.state();
-        EXPECT_EQ(sb.returning_group, sa.returning_group);
+        EXPECT_EQ(sb.returning, sa.returning);
         EXPECT_EQ(sb.lift_pending, sa.lift_pending);
-        for (int i = 0; i < kLegCount; ++i) EXPECT_EQ(sb.legs[i].foot, sa.legs[i].foot);
+        for (int i = 0; i < kChariotLegs; ++i) EXPECT_EQ(sb.legs[i].foot, sa.legs[i].foot);
         // both go on for 300 cycles under the same inputs
         Planner a2 = a;
         std::mt19937_64 rng2(k);
@@ -97,11 +99,12 @@ TEST(PlannerState, StatesThePlannerCannotBeInAreRefusedNamingTheField) {
         s.legs[0].height = 0.15;
       },
       "state.legs.FL.phase");
-  refused([](PlannerState& s) { s.returning_group = 1; }, "state.returning_group");
-  refused([](PlannerState& s) { s.returning_group = 2; }, "state.returning_group");
+  // group B = {FR, HL} returning with every leg down; {FL, FR}, legs of no trot group
+  refused([](PlannerState& s) { s.returning = leg_bit(FR) | leg_bit(HL); }, "state.returning");
+  refused([](PlannerState& s) { s.returning = leg_bit(FL) | leg_bit(FR); }, "state.returning");
   refused(
       [](PlannerState& s) {
-        s.returning_group = 0;
+        s.returning = leg_bit(FL) | leg_bit(HR);
         s.legs[0].phase = Phase::kSwinging;
         s.legs[0].height = 0.15;
         s.legs[1].phase = Phase::kSwinging;
@@ -111,14 +114,13 @@ TEST(PlannerState, StatesThePlannerCannotBeInAreRefusedNamingTheField) {
   // a lifting group whose other leg is already swinging
   refused(
       [](PlannerState& s) {
-        s.returning_group = 0;
+        s.returning = leg_bit(FL) | leg_bit(HR);
         s.legs[0].phase = Phase::kLifting;
         s.legs[0].height = 0.05;
         s.legs[3].phase = Phase::kSwinging;
         s.legs[3].height = 0.15;
       },
       "state.legs");
-  refused([](PlannerState& s) { s.lift_pending = true; }, "state.lift_pending");
   refused([](PlannerState& s) { s.executed = {2.0, 0}; }, "state.executed");
   refused([](PlannerState& s) { s.last_direction = {0, 0}; }, "state.last_direction");
   refused([](PlannerState& s) { s.swing_elapsed = -1; }, "state.swing_elapsed");
@@ -131,7 +133,7 @@ TEST(PlannerState, StatesThePlannerCannotBeInAreRefusedNamingTheField) {
 TEST(PlannerState, AHandMadeStateIsWhereThePlannerStarts) {
   Planner p(PlannerConfig{chariot3(), trot_gait()});
   PlannerState s = p.state();
-  s.returning_group = trot_gait().group_of_leg[0];
+  s.returning = trot_gait().group_legs(trot_gait().group_of_leg[0]);
   for (int i : {0, 3}) {
     s.legs[i].phase = Phase::kSwinging;
     s.legs[i].height = 0.15;
@@ -141,7 +143,7 @@ TEST(PlannerState, AHandMadeStateIsWhereThePlannerStarts) {
   p.update({{0.2, 0}}, out);
   EXPECT_EQ(out.legs[0].phase, Phase::kSwinging);
   EXPECT_EQ(out.legs[0].foot.z, 0.15);
-  EXPECT_EQ(out.returning_group, s.returning_group);
+  EXPECT_EQ(out.returning_group, trot_gait().group_of_leg[0]);
   int k = 0;
   while (out.legs[0].phase != Phase::kSupport && k++ < 200) p.update({{0.2, 0}}, out);
   EXPECT_LT(k, 200);

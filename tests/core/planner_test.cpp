@@ -7,7 +7,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "chariot_legs.hpp"
+
 namespace pedgait {
+using namespace pedgait::testing_support;  // Chariot III's legs by name
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
@@ -120,7 +123,7 @@ TEST(Planner, CreepLiftsTheLegClosestToItsLimit) {
   // among equals; creep lifts one leg, at the latest when its t_m reaches T_cr
   int lifted = -1;
   for (int k = 0; k < 100 && lifted < 0; ++k) {
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < kChariotLegs; ++i) {
       if (out.legs[i].events & kEventLift) lifted = i;
     }
     if (lifted < 0) p.update({{0.6, 0}}, out);

@@ -10,7 +10,10 @@
 #include <numbers>
 #include <string>
 
+#include "chariot_legs.hpp"
+
 namespace pedgait {
+using namespace pedgait::testing_support;  // Chariot III's legs by name
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -18,10 +21,10 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 TEST(Chariot3, LegBasesAndSignsFollowSpecSection1) {
   // bases (+-0.46, +-0.20): front-back 0.92, left-right 0.40; order FL, FR, HL, HR
   const Robot r = chariot3();
-  const Vec2 bases[kLegCount] = {{0.46, 0.20}, {0.46, -0.20}, {-0.46, 0.20}, {-0.46, -0.20}};
-  const double lat[kLegCount] = {+1, -1, +1, -1}, end[kLegCount] = {+1, +1, -1, -1};
-  for (int i = 0; i < kLegCount; ++i) {
-    SCOPED_TRACE(kLegNames[i]);
+  const Vec2 bases[kChariotLegs] = {{0.46, 0.20}, {0.46, -0.20}, {-0.46, 0.20}, {-0.46, -0.20}};
+  const double lat[kChariotLegs] = {+1, -1, +1, -1}, end[kChariotLegs] = {+1, +1, -1, -1};
+  for (int i = 0; i < kChariotLegs; ++i) {
+    SCOPED_TRACE(kChariotLegNames[i]);
     EXPECT_DOUBLE_EQ(r.legs[i].base.x, bases[i].x);
     EXPECT_DOUBLE_EQ(r.legs[i].base.y, bases[i].y);
     EXPECT_EQ(r.legs[i].lateral_sign, lat[i]);
@@ -32,7 +35,9 @@ TEST(Chariot3, LegBasesAndSignsFollowSpecSection1) {
     EXPECT_DOUBLE_EQ(r.legs[i].workspace.angle_min, -20 * kDeg);
     EXPECT_DOUBLE_EQ(r.legs[i].workspace.angle_max, 60 * kDeg);
   }
-  EXPECT_EQ(std::string(kLegNames[0]) + kLegNames[1] + kLegNames[2] + kLegNames[3], "FLFRHLHR");
+  EXPECT_EQ(std::string(kChariotLegNames[0]) + kChariotLegNames[1] + kChariotLegNames[2] +
+                kChariotLegNames[3],
+            "FLFRHLHR");
 }
 
 TEST(Chariot3, ScalarValuesFollowSpecSection1) {
@@ -187,7 +192,11 @@ INSTANTIATE_TEST_SUITE_P(
                  [](Robot& r) { r.joint_limits.min[2] = r.joint_limits.max[2] + 0.1; },
                  "joint_limits.knee"},
         // FL's base moved onto FR's, facing the same way as FR: the two sectors coincide
-        BadValue{"overlapping legs: FL onto FR", [](Robot& r) { r.legs[0] = r.legs[1]; },
+        BadValue{"overlapping legs: FL onto FR",
+                 [](Robot& r) {
+                   r.legs[0] = r.legs[1];
+                   r.legs[0].name = "FL";
+                 },
                  "legs.FL.workspace"},
         // FL's hip moved back to (-0.20, 0.20): its phi = -20 deg corner at r = 0.6,
         // (-0.405, 0.764), lies inside HL's sector (r = 0.567, phi = -5.6 deg about HL's hip)

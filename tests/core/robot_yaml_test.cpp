@@ -10,9 +10,11 @@
 #include <numbers>
 #include <string>
 
+#include "chariot_legs.hpp"
 #include "pedgait/robot.hpp"
 
 namespace pedgait {
+using namespace pedgait::testing_support;  // Chariot III's legs by name
 namespace {
 
 namespace fs = std::filesystem;
@@ -66,8 +68,8 @@ TEST(RobotYaml, ShippedChariot3EqualsTheBuiltInRobotFieldByField) {
   const Robot a = load_robot_yaml(std::string(PEDGAIT_SOURCE_DIR) + "/robots/chariot3.yaml");
   const Robot b = chariot3();
   EXPECT_EQ(a.name, b.name);
-  for (int i = 0; i < kLegCount; ++i) {
-    SCOPED_TRACE(kLegNames[i]);
+  for (int i = 0; i < kChariotLegs; ++i) {
+    SCOPED_TRACE(kChariotLegNames[i]);
     EXPECT_DOUBLE_EQ(a.legs[i].base.x, b.legs[i].base.x);
     EXPECT_DOUBLE_EQ(a.legs[i].base.y, b.legs[i].base.y);
     EXPECT_EQ(a.legs[i].lateral_sign, b.legs[i].lateral_sign);

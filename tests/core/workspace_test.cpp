@@ -15,10 +15,12 @@
 #include <random>
 #include <string>
 
+#include "chariot_legs.hpp"
 #include "pedgait/robot.hpp"
 #include "pedgait/vec2.hpp"
 
 namespace pedgait {
+using namespace pedgait::testing_support;  // Chariot III's legs by name
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -38,10 +40,10 @@ struct LegFrame {
   double lat;
   double end;
 };
-constexpr LegFrame kFrames[kLegCount] = {{{0.46, 0.20}, +1, +1},
-                                         {{0.46, -0.20}, -1, +1},
-                                         {{-0.46, 0.20}, +1, -1},
-                                         {{-0.46, -0.20}, -1, -1}};
+constexpr LegFrame kFrames[kChariotLegs] = {{{0.46, 0.20}, +1, +1},
+                                            {{0.46, -0.20}, -1, +1},
+                                            {{-0.46, 0.20}, +1, -1},
+                                            {{-0.46, -0.20}, -1, -1}};
 
 // mirror of an FL point onto leg i: about the x axis for right legs, the y axis for hind legs
 Vec2 mirror_from_fl(int leg, Vec2 p) {
@@ -165,8 +167,8 @@ TEST(Sector, ReferencePointsOfAllFourLegsAreMirrorImages) {
   const Vec2 c_fl{0.46 + kCOffX, 0.20 + kD};
   EXPECT_NEAR(c_fl.x, 0.613909, 1e-6);
   EXPECT_NEAR(c_fl.y, 0.622862, 1e-6);
-  for (int leg = 0; leg < kLegCount; ++leg) {
-    SCOPED_TRACE(kLegNames[leg]);
+  for (int leg = 0; leg < kChariotLegs; ++leg) {
+    SCOPED_TRACE(kChariotLegNames[leg]);
     const Sector s = sector_of(leg);
     const Vec2 expected = mirror_from_fl(leg, c_fl);
     EXPECT_NEAR(s.reference_point().x, expected.x, kTol);
@@ -190,14 +192,15 @@ TEST(Sector, PointAtFollowsTheAngleConvention) {
   EXPECT_NEAR(sector_of(3).point_at(r, kPi / 2).x, -0.96, kTol);
   EXPECT_NEAR(sector_of(3).point_at(r, 0).y, -0.70, kTol);
   // a grid of (r, phi) on every leg: the mirror image of FL's point
-  for (int leg = 0; leg < kLegCount; ++leg) {
+  for (int leg = 0; leg < kChariotLegs; ++leg) {
     const Sector s = sector_of(leg);
     for (double rr : {0.3, 0.41, 0.6}) {
       for (double phi : {-20.0, 0.0, 33.0, 60.0}) {
         const Vec2 expected = mirror_from_fl(leg, ref_point(0, rr, phi * kDeg));
-        EXPECT_NEAR(s.point_at(rr, phi * kDeg).x, expected.x, kTol) << kLegNames[leg];
-        EXPECT_NEAR(s.point_at(rr, phi * kDeg).y, expected.y, kTol) << kLegNames[leg];
-        EXPECT_NEAR(s.angle_of(s.point_at(rr, phi * kDeg)), phi * kDeg, kTol) << kLegNames[leg];
+        EXPECT_NEAR(s.point_at(rr, phi * kDeg).x, expected.x, kTol) << kChariotLegNames[leg];
+        EXPECT_NEAR(s.point_at(rr, phi * kDeg).y, expected.y, kTol) << kChariotLegNames[leg];
+        EXPECT_NEAR(s.angle_of(s.point_at(rr, phi * kDeg)), phi * kDeg, kTol)
+            << kChariotLegNames[leg];
       }
     }
   }
@@ -231,7 +234,7 @@ TEST(Sector, ContainsHandPickedPoints) {
 TEST(Sector, ContainsAgreesWithThePolarDefinitionOnEveryLeg) {
   std::mt19937 rng(1234);
   std::uniform_real_distribution<double> ux(-1.3, 1.3), uy(-1.1, 1.1);
-  for (int leg = 0; leg < kLegCount; ++leg) {
+  for (int leg = 0; leg < kChariotLegs; ++leg) {
     const Sector s = sector_of(leg);
     int inside = 0;
     for (int k = 0; k < 20000; ++k) {
@@ -239,18 +242,19 @@ TEST(Sector, ContainsAgreesWithThePolarDefinitionOnEveryLeg) {
       if (ref_boundary_distance(leg, p) < 1e-9) continue;  // too close to call
       const bool expected = ref_inside(leg, p);
       inside += expected;
-      ASSERT_EQ(s.contains(p), expected) << kLegNames[leg] << " at (" << p.x << ", " << p.y << ")";
+      ASSERT_EQ(s.contains(p), expected)
+          << kChariotLegNames[leg] << " at (" << p.x << ", " << p.y << ")";
       // mirror symmetry: leg's answer at the mirror of p equals FL's answer at p
       const Vec2 q = mirror_from_fl(leg, p);
-      ASSERT_EQ(s.contains(q), sector_of(0).contains(p)) << kLegNames[leg];
+      ASSERT_EQ(s.contains(q), sector_of(0).contains(p)) << kChariotLegNames[leg];
     }
     EXPECT_GT(inside, 100);  // the sample did reach the sector
   }
 }
 
 TEST(Sector, DistanceOutsideOfHandPickedPoints) {
-  for (int leg = 0; leg < kLegCount; ++leg) {
-    SCOPED_TRACE(kLegNames[leg]);
+  for (int leg = 0; leg < kChariotLegs; ++leg) {
+    SCOPED_TRACE(kChariotLegNames[leg]);
     const Sector s = sector_of(leg);
     // inside: 0
     EXPECT_EQ(s.distance_outside(ref_point(leg, 0.45, 20 * kDeg)), 0.0);
@@ -299,7 +303,7 @@ TEST(Sector, DiameterIsTheLongestChord) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> unit(0, 1);
   for (int n = 0; n < 200; ++n) {
-    LegSpec leg{{0.3, 0.2}, {}, 1, 1};
+    LegSpec leg{"L", {0.3, 0.2}, {}, 1, 1};
     leg.workspace.inner_radius = 0.05 + 0.4 * unit(rng);
     leg.workspace.outer_radius = leg.workspace.inner_radius + 0.05 + 0.5 * unit(rng);
     leg.workspace.angle_min = -kPi / 2 + kPi * 0.5 * unit(rng);
@@ -399,8 +403,8 @@ TEST(Trajectory, StraightStrokeIsTheSameOnEveryLegByMirrorSymmetry) {
   // hind legs: the mirror about y reverses the motion: forward on HL is backward on FL, where
   // the foot at c has l = u_c - u_min = 0.153909 + 0.153909 = 0.307818.
   const double forward_l = kUOuter - kCOffX, backward_l = kCOffX - kUMin;
-  for (int leg = 0; leg < kLegCount; ++leg) {
-    SCOPED_TRACE(kLegNames[leg]);
+  for (int leg = 0; leg < kChariotLegs; ++leg) {
+    SCOPED_TRACE(kChariotLegNames[leg]);
     const Sector s = sector_of(leg);
     const Trajectory tr = instantaneous_trajectory(s, foot_motion({0.3, 0}), s.reference_point());
     ASSERT_TRUE(tr.bounded);
@@ -675,7 +679,7 @@ struct RandomCase {
 };
 
 RandomCase random_case(std::mt19937& rng) {
-  std::uniform_int_distribution<int> leg(0, kLegCount - 1), kind(0, 9);
+  std::uniform_int_distribution<int> leg(0, kChariotLegs - 1), kind(0, 9);
   std::uniform_real_distribution<double> r(kRin, kRout), phi(kPhiMin, kPhiMax), v(-1, 1),
       w(-1.5, 1.5);
   RandomCase rc;
@@ -694,9 +698,9 @@ TEST(TrajectoryProperties, RandomFeetAndTwistsAgreeWithTheBruteForceReference) {
   for (int n = 0; n < count; ++n) {
     const RandomCase rc = random_case(rng);
     const Sector s = sector_of(rc.leg);
-    const std::string where = std::string(kLegNames[rc.leg]) + " p=(" + std::to_string(rc.p.x) +
-                              ", " + std::to_string(rc.p.y) + ") u=(" + std::to_string(rc.u.v) +
-                              ", " + std::to_string(rc.u.w) + ")";
+    const std::string where = std::string(kChariotLegNames[rc.leg]) + " p=(" +
+                              std::to_string(rc.p.x) + ", " + std::to_string(rc.p.y) + ") u=(" +
+                              std::to_string(rc.u.v) + ", " + std::to_string(rc.u.w) + ")";
     SCOPED_TRACE(where);
     const FootMotion m = foot_motion(rc.u);
     const Trajectory tr = instantaneous_trajectory(s, m, rc.p);
@@ -747,7 +751,7 @@ TEST(TrajectoryProperties, FeetOnTheBoundaryHaveNothingAheadOrNothingBehind) {
   // a foot on one of the four boundary pieces (not at a corner): moving outward it is at its
   // movable limit (l_max - l = 0), moving inward it is at its entry point (l = 0) (algorithm.md §2)
   std::mt19937 rng(555);
-  std::uniform_int_distribution<int> leg_of(0, kLegCount - 1), piece_of(0, 3);
+  std::uniform_int_distribution<int> leg_of(0, kChariotLegs - 1), piece_of(0, 3);
   std::uniform_real_distribution<double> r(kRin + 0.01, kRout - 0.01),
       phi(kPhiMin + 1 * kDeg, kPhiMax - 1 * kDeg), v(-1, 1), w(-1.5, 1.5);
   int outward = 0, inward = 0;
@@ -764,7 +768,7 @@ TEST(TrajectoryProperties, FeetOnTheBoundaryHaveNothingAheadOrNothingBehind) {
                behind_in = ref_inside(leg, path.at(-1e-6));
     if (ahead_in == behind_in) continue;  // tangent to the boundary: neither case
     const Trajectory tr = instantaneous_trajectory(sector_of(leg), foot_motion(u), p);
-    SCOPED_TRACE(std::string(kLegNames[leg]) + " piece " + std::to_string(piece) + " p=(" +
+    SCOPED_TRACE(std::string(kChariotLegNames[leg]) + " piece " + std::to_string(piece) + " p=(" +
                  std::to_string(p.x) + ", " + std::to_string(p.y) + ") u=(" + std::to_string(u.v) +
                  ", " + std::to_string(u.w) + ")");
     ASSERT_TRUE(tr.inside);
@@ -795,11 +799,11 @@ TEST(TrajectoryProperties, MirroredFeetHaveTheSameStrokes) {
     const Vec2 p = ref_point(0, r(rng), phi(rng));
     const Twist u{v(rng), w(rng)};
     const Trajectory a = instantaneous_trajectory(fl, foot_motion(u), p);
-    for (int leg = 1; leg < kLegCount; ++leg) {
+    for (int leg = 1; leg < kChariotLegs; ++leg) {
       const Twist um{u.v * kFrames[leg].end, u.w * kFrames[leg].lat * kFrames[leg].end};
       const Trajectory b =
           instantaneous_trajectory(sector_of(leg), foot_motion(um), mirror_from_fl(leg, p));
-      SCOPED_TRACE(kLegNames[leg]);
+      SCOPED_TRACE(kChariotLegNames[leg]);
       EXPECT_NEAR(b.l_max, a.l_max, 1e-9);
       EXPECT_NEAR(b.l, a.l, 1e-9);
     }
@@ -810,8 +814,8 @@ TEST(TrajectoryProperties, MirroredFeetHaveTheSameStrokes) {
 
 TEST(TargetLandingPoint, StraightForwardIsTheForeMostPointOnTheLineThroughC) {
   // entry of the line y = c_y for forward motion: (0.46 + 0.425662, 0.622862) = (0.885662, ...)
-  for (int leg = 0; leg < kLegCount; ++leg) {
-    SCOPED_TRACE(kLegNames[leg]);
+  for (int leg = 0; leg < kChariotLegs; ++leg) {
+    SCOPED_TRACE(kChariotLegNames[leg]);
     const Sector s = sector_of(leg);
     const Vec2 c = s.reference_point();
     const Vec2 xd = target_landing_point(s, foot_motion({0.4, 0}));
@@ -830,7 +834,7 @@ TEST(TargetLandingPoint, StraightForwardIsTheForeMostPointOnTheLineThroughC) {
 }
 
 TEST(TargetLandingPoint, ZeroTwistGivesTheReferencePoint) {
-  for (int leg = 0; leg < kLegCount; ++leg) {
+  for (int leg = 0; leg < kChariotLegs; ++leg) {
     const Sector s = sector_of(leg);
     EXPECT_EQ(target_landing_point(s, foot_motion({0, 0})), s.reference_point());
   }
@@ -851,7 +855,7 @@ TEST(TargetLandingPoint, RandomTwistsGiveBoundaryPointsFromWhichTheFootReachesC)
   std::uniform_real_distribution<double> v(-1, 1), w(-1.5, 1.5);
   for (int n = 0; n < 400; ++n) {
     const Twist u{v(rng), w(rng)};
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < kChariotLegs; ++leg) {
       const Sector s = sector_of(leg);
       const Vec2 c = s.reference_point();
       const Vec2 xd = target_landing_point(s, foot_motion(u));
@@ -861,7 +865,7 @@ TEST(TargetLandingPoint, RandomTwistsGiveBoundaryPointsFromWhichTheFootReachesC)
       const RefPath path = ref_path(u, c);
       const double behind = ref_run_length(leg, path, -1);
       EXPECT_NEAR(norm(path.at(-behind) - xd), 0.0, 1e-7)
-          << kLegNames[leg] << " u=(" << u.v << ", " << u.w << ")";
+          << kChariotLegNames[leg] << " u=(" << u.v << ", " << u.w << ")";
     }
   }
 }

@@ -15,11 +15,13 @@ enum class Sensor : std::uint8_t { kOnTime, kEarly, kLate, kStuckOff, kStuckOn, 
 
 class ContactSensors {
  public:
+  explicit ContactSensors(int legs) : legs_(legs) {}
+
   // A new random sensor for every leg (and new heights), drawn from rng.
   void draw(std::mt19937_64& rng, double lift_height, double depth) {
     std::uniform_int_distribution<int> kind(0, static_cast<int>(Sensor::kCount) - 1);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < legs_; ++i) {
       sensor_[i] = static_cast<Sensor>(kind(rng));
       // the height at which the foot meets the ground: above it, on it, or below (within d)
       height_[i] = sensor_[i] == Sensor::kEarly  ? unit(rng) * lift_height
@@ -30,10 +32,10 @@ class ContactSensors {
   }
 
   // The flags for the next cycle, from the planner's output of the last one.
-  std::array<bool, kLegCount> flags(const PlannerOutput& last, std::mt19937_64& rng) const {
-    std::array<bool, kLegCount> c{};
+  LegArray<bool> flags(const PlannerOutput& last, std::mt19937_64& rng) const {
+    LegArray<bool> c{};
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < legs_; ++i) {
       const LegOutput& leg = last.legs[i];
       const bool down = leg.phase != Phase::kSupport && leg.foot.z <= height_[i];
       switch (sensor_[i]) {
@@ -60,9 +62,10 @@ class ContactSensors {
   Sensor sensor(int leg) const { return sensor_[leg]; }
 
  private:
-  std::array<Sensor, kLegCount> sensor_{};
-  std::array<double, kLegCount> height_{};
-  std::array<double, kLegCount> noise_{};
+  int legs_;
+  LegArray<Sensor> sensor_{};
+  LegArray<double> height_{};
+  LegArray<double> noise_{};
 };
 
 }  // namespace pedgait::testing_support

@@ -10,11 +10,13 @@
 #include <random>
 #include <string>
 
+#include "chariot_legs.hpp"
 #include "contact_sensors.hpp"
 #include "invariant_checker.hpp"
 #include "pedgait/sim/kinematic_sim.hpp"
 
 namespace pedgait {
+using namespace pedgait::testing_support;  // Chariot III's legs by name
 namespace {
 
 using testing_support::ContactSensors;
@@ -53,7 +55,7 @@ TEST(Guarantee, StuckOnContactAfterSpinsKeepsEveryFootInItsSector) {
     Planner planner(config);
     InvariantChecker check(planner);
     KinematicSimulator sim(planner);
-    std::array<bool, kLegCount> on{};
+    LegArray<bool> on{};
     on.fill(true);
     const auto run = [&](int cycles, Twist u) {
       for (int k = 0; k < cycles; ++k) check.check(u, sim.step(u, on));
@@ -136,7 +138,7 @@ TEST(Guarantee, ANewRandomCommandEveryCycleKeepsEveryInvariant) {
       InvariantChecker check(planner);
       std::mt19937_64 rng(11);
       std::uniform_real_distribution<double> v(-1.2, 1.2), w(-2.0, 2.0);
-      ContactSensors sensors;
+      ContactSensors sensors(kChariotLegs);
       for (int run = 0; run < 50; ++run) {
         planner.reset();
         check.restart(planner);
@@ -174,7 +176,7 @@ TEST(Guarantee, ZeroMarginTimeKeepsEveryInvariant) {
       testing_support::InvariantChecker check(planner);
       std::mt19937_64 rng(3);
       std::uniform_real_distribution<double> v(-0.8, 0.8), w(-1.6, 1.6);
-      testing_support::ContactSensors sensors;
+      testing_support::ContactSensors sensors(kChariotLegs);
       for (int run = 0; run < 20; ++run) {
         planner.reset();
         check.restart(planner);

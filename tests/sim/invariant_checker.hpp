@@ -2,7 +2,9 @@
 // shared by the random invariant tests, the oscillating-command tests and the fuzz target.
 //  - every output finite, every foot target reachable;
 //  - no support foot outside its sector, support feet fixed in the world;
-//  - the legs of a group lift together, at most one group off the ground;
+//  - the legs of a group lift together, at most one group off the ground (of the gait in force:
+//    it may change during a run);
+//  - the centre of mass inside the support polygon of the support feet and the wheels;
 //  - no return longer than Planner::return_time_bound() (counted in executed cycles);
 //  - u' within the command (no bounds) or within the band the acceleration bounds allow.
 #pragma once
@@ -14,6 +16,7 @@
 #include <vector>
 
 #include "pedgait/planner.hpp"
+#include "pedgait/sim/metrics.hpp"
 #include "pedgait/sim/run_log.hpp"
 #include "pedgait/workspace.hpp"
 
@@ -22,15 +25,18 @@ namespace pedgait::testing_support {
 class InvariantChecker {
  public:
   explicit InvariantChecker(const Planner& planner)
-      : config_(planner.config()), bound_(planner.return_time_bound()) {
-    for (int i = 0; i < kLegCount; ++i) sectors_[i] = planner.sector(i);
+      : planner_(planner),
+        config_(planner.config()),
+        n_(planner.leg_count()),
+        bound_(planner.return_time_bound()) {
+    for (int i = 0; i < n_; ++i) sectors_[i] = planner.sector(i);
     restart(planner);
   }
 
   // A fresh robot (after Planner::reset()).
   void restart(const Planner& planner) {
     last_ = {};
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < n_; ++i) {
       phase_[i] = Phase::kSupport;
       anchor_[i] = planner.sector(i).reference_point();
       air_cycles_[i] = 0;
@@ -51,22 +57,24 @@ class InvariantChecker {
     if (o.result != Result::kOk) fail("result not ok for a finite command");
     check_twist(u, o);
     const double dt = config_.robot.cycle_time;
-    std::array<int, kLegCount> air{}, lifted{}, members{};
-    for (int i = 0; i < kLegCount; ++i) {
+    const GaitSpec& gait = planner_.gait();
+    if (o.leg_count != n_) fail("output for " + std::to_string(o.leg_count) + " legs");
+    LegArray<int> air{}, lifted{}, members{};
+    for (int i = 0; i < n_; ++i) {
       const LegOutput& leg = o.legs[i];
-      const int g = config_.gait.group_of_leg[i];
+      const int g = gait.group_of_leg[i];
       ++members[g];
       if (leg.phase != Phase::kSupport) ++air[g];
       if (leg.events & kEventLift) ++lifted[g];
       if (leg.events & kEventSwingTimeout) ++swing_timeouts_;
       if ((leg.events & kEventTouchdown) && (leg.events & kEventLift)) {
-        fail(std::string("leg ") + kLegNames[i] + " lifted in the cycle it touched down");
+        fail("leg " + name(i) + " lifted in the cycle it touched down");
       }
       if (!std::isfinite(leg.foot.x) || !std::isfinite(leg.foot.y) || !std::isfinite(leg.foot.z) ||
           std::isnan(leg.time_to_limit) || !std::isfinite(leg.normalized_position) ||
           !std::isfinite(leg.swing_speed_factor) || !std::isfinite(leg.target_landing_point.x) ||
           !std::isfinite(leg.target_landing_point.y)) {
-        fail("NaN in the output of leg " + std::string(kLegNames[i]));
+        fail("NaN in the output of leg " + name(i));
       }
       for (double q : leg.joints) {
         if (!std::isfinite(q)) fail("NaN joint angle");
@@ -76,14 +84,13 @@ class InvariantChecker {
         const double out_by = sectors_[i].distance_outside({leg.foot.x, leg.foot.y});
         max_outside_ = std::max(max_outside_, out_by);
         if (out_by > 1e-9) {
-          fail(std::string("support foot ") + kLegNames[i] + " outside by " +
-               std::to_string(out_by * 1e9) + " nm");
+          fail("support foot " + name(i) + " outside by " + std::to_string(out_by * 1e9) + " nm");
         }
         if (phase_[i] != Phase::kSupport) {
           anchor_[i] = r.foot_world[i];  // touched down in this cycle
           air_cycles_[i] = 0;
         } else if (norm(r.foot_world[i] - anchor_[i]) > 1e-9) {
-          fail(std::string("support foot ") + kLegNames[i] + " slid in the world");
+          fail("support foot " + name(i) + " slid in the world");
         }
       } else {
         ++air_cycles_[i];
@@ -91,20 +98,26 @@ class InvariantChecker {
         // the cycles a leg ends in the air: fewer than the return lasts (it lifted at the start
         // of the first, it touches down within the one after the last)
         if (air_cycles_[i] * dt > bound_ + 1e-9) {
-          fail(std::string("return of ") + kLegNames[i] + " longer than the bound " +
-               std::to_string(bound_) + " s");
+          fail("return of " + name(i) + " longer than the bound " + std::to_string(bound_) + " s");
         }
       }
       phase_[i] = leg.phase;
     }
     int groups_in_air = 0;
-    for (int g = 0; g < config_.gait.group_count; ++g) {
+    for (int g = 0; g < gait.group_count; ++g) {
       groups_in_air += air[g] > 0;
       if (lifted[g] != 0 && lifted[g] != members[g]) fail("a group lifted partly");
       lifts_ += lifted[g] > 0;
     }
     if (groups_in_air > 1) fail("two groups off the ground");
+    const double margin = stability_margin(config_.robot, o);
+    min_margin_ = std::min(min_margin_, margin);
+    if (!(margin > 0))
+      fail("centre of mass outside the support polygon by " + std::to_string(-margin) + " m");
   }
+
+  // [m] the smallest static stability margin seen
+  double min_stability_margin() const { return min_margin_; }
 
   const std::vector<std::string>& failures() const { return failures_; }
   long cycles() const { return cycles_; }
@@ -175,12 +188,17 @@ class InvariantChecker {
     last_ = ul;
   }
 
+  std::string name(int leg) const { return config_.robot.legs[leg].name; }
+
+  const Planner& planner_;
   PlannerConfig config_;
+  int n_;
   double bound_;
-  std::array<Sector, kLegCount> sectors_;
-  std::array<Phase, kLegCount> phase_{};
-  std::array<Vec2, kLegCount> anchor_{};
-  std::array<long, kLegCount> air_cycles_{};
+  double min_margin_ = 1e300;
+  LegArray<Sector> sectors_;
+  LegArray<Phase> phase_{};
+  LegArray<Vec2> anchor_{};
+  LegArray<long> air_cycles_{};
   Twist last_{};
   long cycles_ = 0, lifts_ = 0, rejected_ = 0, swing_timeouts_ = 0;
   double longest_return_ = 0, max_outside_ = 0;

@@ -8,7 +8,10 @@
 #include <numbers>
 #include <sstream>
 
+#include "chariot_legs.hpp"
+
 namespace pedgait {
+using namespace pedgait::testing_support;  // Chariot III's legs by name
 namespace {
 
 TEST(KinematicSim, BodyExecutesTheLimitedTwistExactly) {
@@ -45,12 +48,12 @@ TEST(KinematicSim, CircleOfConstantTwistClosesOnItself) {
 TEST(KinematicSim, SupportFeetStayFixedInTheWorld) {
   Planner p(PlannerConfig{chariot3(), pace_gait()});
   KinematicSimulator sim(p);
-  std::array<Vec2, kLegCount> anchor{};
-  std::array<Phase, kLegCount> phase{};
-  for (int i = 0; i < kLegCount; ++i) anchor[i] = p.sector(i).reference_point();
+  LegArray<Vec2> anchor{};
+  LegArray<Phase> phase{};
+  for (int i = 0; i < kChariotLegs; ++i) anchor[i] = p.sector(i).reference_point();
   for (int k = 0; k < 1500; ++k) {
     const CycleRecord& r = sim.step({0.4 * std::cos(k * 0.004), 0.5 * std::sin(k * 0.006)});
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < kChariotLegs; ++i) {
       if (r.out.legs[i].phase == Phase::kSupport) {
         if (phase[i] != Phase::kSupport) anchor[i] = r.foot_world[i];
         ASSERT_NEAR(norm(r.foot_world[i] - anchor[i]), 0.0, 1e-9) << "cycle " << k;

@@ -9,18 +9,21 @@
 #include <numbers>
 #include <string>
 
+#include "chariot_legs.hpp"
+
 namespace pedgait {
+using namespace pedgait::testing_support;  // Chariot III's legs by name
 namespace {
 
 // reference points of Chariot III: (+-(0.46 + 0.45 sin 20), +-(0.20 + 0.45 cos 20))
 //   = (+-0.613909, +-0.622862)
 const double kCx = 0.46 + 0.45 * std::sin(20 * std::numbers::pi / 180);
 const double kCy = 0.20 + 0.45 * std::cos(20 * std::numbers::pi / 180);
-const Vec2 kRef[kLegCount] = {{kCx, kCy}, {kCx, -kCy}, {-kCx, kCy}, {-kCx, -kCy}};
+const Vec2 kRef[kChariotLegs] = {{kCx, kCy}, {kCx, -kCy}, {-kCx, kCy}, {-kCx, -kCy}};
 
-PlannerOutput all_support_at(const Vec2 (&feet)[kLegCount]) {
+PlannerOutput all_support_at(const Vec2 (&feet)[kChariotLegs]) {
   PlannerOutput out;
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < kChariotLegs; ++i) {
     out.legs[i].phase = Phase::kSupport;
     out.legs[i].foot = {feet[i].x, feet[i].y, 0};
   }
@@ -33,7 +36,7 @@ TEST(StabilityMargin, SquareOfFeetWithTheCentreOfMassInTheMiddle) {
   // feet at (+-0.5, +-0.5); the wheels (0, +-0.29) lie inside the square, so the hull is the
   // square and the margin is the distance to its sides, 0.5
   const Robot robot = chariot3();
-  const Vec2 square[kLegCount] = {{0.5, 0.5}, {0.5, -0.5}, {-0.5, 0.5}, {-0.5, -0.5}};
+  const Vec2 square[kChariotLegs] = {{0.5, 0.5}, {0.5, -0.5}, {-0.5, 0.5}, {-0.5, -0.5}};
   EXPECT_NEAR(stability_margin(robot, all_support_at(square)), 0.5, 1e-12);
   // centre of mass at (0.1, 0.05): nearest sides x = 0.5 at 0.4 (y = 0.5 is 0.45 away)
   Robot shifted = robot;
@@ -50,7 +53,7 @@ TEST(StabilityMargin, DiagonalPairWithTheWheels) {
   //   = 0.145 / 0.934933 = 0.155091;
   // to the side FL -> W+: 0.145 / sqrt(0.5^2 + 0.21^2) = 0.267370; the other two by symmetry.
   const Robot robot = chariot3();
-  const Vec2 square[kLegCount] = {{0.5, 0.5}, {0.5, -0.5}, {-0.5, 0.5}, {-0.5, -0.5}};
+  const Vec2 square[kChariotLegs] = {{0.5, 0.5}, {0.5, -0.5}, {-0.5, 0.5}, {-0.5, -0.5}};
   PlannerOutput out = all_support_at(square);
   out.legs[1].phase = Phase::kSwinging;
   out.legs[2].phase = Phase::kLifting;
@@ -67,7 +70,7 @@ TEST(StabilityMargin, CentreOfMassOutsideTheSupportIsNegative) {
   // at (-0.1, 0) lies 0.1 behind the wheel axle
   Robot robot = chariot3();
   robot.center_of_mass = {-0.1, 0};
-  const Vec2 square[kLegCount] = {{0.5, 0.5}, {0.5, -0.5}, {-0.5, 0.5}, {-0.5, -0.5}};
+  const Vec2 square[kChariotLegs] = {{0.5, 0.5}, {0.5, -0.5}, {-0.5, 0.5}, {-0.5, -0.5}};
   PlannerOutput out = all_support_at(square);
   out.legs[2].phase = Phase::kPlacing;
   out.legs[3].phase = Phase::kPlacing;
@@ -101,7 +104,7 @@ RunLog make_log(int n, double dt, const std::function<void(int, CycleRecord&)>& 
     if (edit) edit(k, r);
     x += r.out.limited.v * dt;
     r.pose = {x, 0, 0};
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < kChariotLegs; ++i) {
       r.foot_world[i] = {x + r.out.legs[i].foot.x, r.out.legs[i].foot.y};
     }
     log.rows.push_back(r);
@@ -127,7 +130,7 @@ TEST(ComputeMetrics, ConstantSpeedForTwoSeconds) {
   EXPECT_EQ(m.workspace_violations, 0);
   EXPECT_EQ(m.incomplete_returns, 0);
   EXPECT_EQ(m.lifts_per_metre, 0.0);
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < kChariotLegs; ++i) {
     EXPECT_EQ(m.lifts[i], 0);
     EXPECT_NEAR(m.duty_factor[i], 1.0, 1e-12);  // always in support
   }
@@ -250,7 +253,7 @@ TEST(ComputeMetrics, DutyFactorFromAPhaseSequence) {
   }));
   EXPECT_EQ(m.lifts[0], 4);
   EXPECT_NEAR(m.duty_factor[0], 0.6, 1e-12);
-  for (int i = 1; i < kLegCount; ++i) {
+  for (int i = 1; i < kChariotLegs; ++i) {
     EXPECT_EQ(m.lifts[i], 0);
     EXPECT_NEAR(m.duty_factor[i], 1.0, 1e-12);
   }
@@ -357,7 +360,7 @@ TEST(RunMetrics, LongestReturnAirTimeAndTheReasonOfAnIncompleteReturn) {
     r.command = {0.1, 0};
     r.out = all_support_at(kRef);
     r.out.limited = {0.1, 0};
-    for (int i = 0; i < kLegCount; ++i) r.foot_world[i] = kRef[i];
+    for (int i = 0; i < kChariotLegs; ++i) r.foot_world[i] = kRef[i];
     if (k >= 1 && k <= 5) {
       LegOutput& fl = r.out.legs[0];
       fl.phase = k == 1 ? Phase::kLifting : k <= 3 ? Phase::kSwinging : Phase::kPlacing;

@@ -7,11 +7,13 @@
 #include <numbers>
 #include <string>
 
+#include "chariot_legs.hpp"
 #include "pedgait/sim/kinematic_sim.hpp"
 #include "pedgait/sim/metrics.hpp"
 #include "pedgait/sim/scenario.hpp"
 
 namespace pedgait {
+using namespace pedgait::testing_support;  // Chariot III's legs by name
 namespace {
 
 RunLog run(const std::string& gait, const std::string& scenario) {
@@ -124,7 +126,7 @@ TEST(PaperFig11, DutyFactorFallsToOneHalfThenSpeedIsConstant) {
   double top = 0, bottom = 1;
   for (std::size_t k = 1; k < log.rows.size(); ++k) {
     if (log.rows[k].t < 30) continue;
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < kChariotLegs; ++i) {
       const LegOutput& prev = log.rows[k - 1].out.legs[i];
       const LegOutput& now = log.rows[k].out.legs[i];
       if (prev.phase == Phase::kSupport && now.phase == Phase::kLifting) {

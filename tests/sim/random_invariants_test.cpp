@@ -54,7 +54,7 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
   Planner planner(config);
   InvariantChecker check(planner);
   std::mt19937_64 rng(seed0 * 7919 + (tc.contact ? 1 : 0));
-  ContactSensors sensors;
+  ContactSensors sensors(config.robot.leg_count());
 
   long done = 0;
   std::uint64_t seq = 0;

@@ -18,9 +18,11 @@
 #include <string>
 #include <vector>
 
+#include "chariot_legs.hpp"
 #include "pedgait/robot_yaml.hpp"
 
 namespace pedgait {
+using namespace pedgait::testing_support;  // Chariot III's legs by name
 namespace {
 
 namespace fs = std::filesystem;
@@ -83,7 +85,7 @@ RunLog sample_log() {
   log.scenario = "unit";
   log.robot = chariot3();
   log.extra_columns = {"contact_force", "note"};
-  const Phase phases[3][kLegCount] = {
+  const Phase phases[3][kChariotLegs] = {
       {Phase::kSupport, Phase::kSupport, Phase::kSupport, Phase::kSupport},
       {Phase::kSupport, Phase::kLifting, Phase::kSwinging, Phase::kSupport},
       {Phase::kPlacing, Phase::kSwinging, Phase::kSupport, Phase::kSupport}};
@@ -94,7 +96,7 @@ RunLog sample_log() {
     r.out.limited = {0.1 + 0.2, 1e-300 * k};
     r.out.scale = 2.0 / 3;
     r.pose = {1.0 / 7, -2.5e-7, 3.141592653589793 * k};
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < kChariotLegs; ++i) {
       LegOutput& leg = r.out.legs[i];
       leg.phase = phases[k][i];
       leg.foot = {0.6 + 0.01 * i + 1e-17 * k, -0.1 * i, leg.phase == Phase::kSupport ? 0 : 0.15};
@@ -266,8 +268,8 @@ TEST(RunLogReader, WriteThenReadGivesBackTheSameValues) {
     EXPECT_EQ(b.pose.x, a.pose.x);
     EXPECT_EQ(b.pose.y, a.pose.y);
     EXPECT_EQ(b.pose.yaw, a.pose.yaw);
-    for (int i = 0; i < kLegCount; ++i) {
-      SCOPED_TRACE(kLegNames[i]);
+    for (int i = 0; i < kChariotLegs; ++i) {
+      SCOPED_TRACE(kChariotLegNames[i]);
       const LegOutput& la = a.out.legs[i];
       const LegOutput& lb = b.out.legs[i];
       EXPECT_EQ(lb.phase, la.phase);
