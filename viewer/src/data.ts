@@ -1,30 +1,10 @@
 // The run's data: robot geometry (summary.json "robot"), summary, and one frame per planner
 // cycle parsed from log.csv rows (interfaces.md "Run log" plus the run command's extra columns).
 
-export const LEG_NAMES = ["FL", "FR", "HL", "HR"] as const;
+import type { RobotInfo } from "./robot";
+
 export const PHASE_NAMES = ["support", "lifting", "swinging", "placing"] as const;
 export type PhaseName = (typeof PHASE_NAMES)[number];
-
-// One leg's workspace and mounting, body frame [m], angles [rad] (algorithm.md §1.2).
-export interface LegGeometry {
-  name: string;
-  base: [number, number];
-  inner_radius: number;
-  outer_radius: number;
-  angle_min: number;
-  angle_max: number;
-  lateral_sign: number; // +1 left leg, -1 right leg
-  end_sign: number; // +1 fore leg, -1 hind leg
-  reference_point: [number, number];
-}
-
-export interface RobotInfo {
-  name: string;
-  hip_height: number;
-  links: { hip_offset: number; thigh: number; shank: number };
-  wheels: { diameter: number; tread: number };
-  legs: LegGeometry[];
-}
 
 export interface Summary {
   gait: string;
@@ -56,7 +36,8 @@ export interface Frame {
   y: number;
   yaw: number; // [rad]
   scale: number; // s in u' = s u (NaN when not logged)
-  legs: LegFrame[];
+  gait: string | null; // the gait in force in the cycle (null when not logged)
+  legs: LegFrame[]; // in the order of robot.legs
 }
 
 // Number as written by the C++ side ("inf", "-inf", "nan", "" for an empty cell).
@@ -69,75 +50,111 @@ export function parseNumber(cell: string | undefined): number {
 
 export class LogParseError extends Error {}
 
-// Column positions of a log.csv header, so that rows can be parsed one at a time (live mode
-// streams rows with the same header).
+// The columns every log has, before the legs' (interfaces.md "Run log").
+const BODY_COLUMNS = ["t", "cmd_v", "cmd_w", "v", "w", "x", "y", "yaw"] as const;
+// Each leg's columns, `<name>_<column>`: required, then optional (joint angles, target landing
+// point x_d, swing speed factor C_rt).
+const LEG_COLUMNS = ["phase", "x", "y", "z", "lnorm", "tm"] as const;
+const LEG_EXTRA_COLUMNS = ["q1", "q2", "q3", "xdx", "xdy", "crt"] as const;
+type LegColumn = (typeof LEG_COLUMNS)[number] | (typeof LEG_EXTRA_COLUMNS)[number];
+
+// Where the legs and the columns come from, for the messages.
+export interface Sources {
+  robot: string; // "summary.json"
+  log: string; // "log.csv"
+}
+
+// Column positions of a log.csv header, found by name for the legs of the robot (in its order),
+// so that rows can be parsed one at a time (live mode streams rows with the same header).
 export class RowParser {
-  private readonly col: Map<string, number>;
+  private readonly body: Record<(typeof BODY_COLUMNS)[number] | "scale" | "gait", number>;
+  private readonly legs: Record<LegColumn, number>[]; // -1: not in the header
 
-  constructor(header: string) {
-    this.col = new Map(header.trim().split(",").map((name, i) => [name.trim(), i]));
-    for (const name of ["t", "cmd_v", "cmd_w", "v", "w", "x", "y", "yaw"]) this.require(name);
-    for (const leg of LEG_NAMES) {
-      for (const c of ["phase", "x", "y", "z", "lnorm", "tm"]) this.require(`${leg}_${c}`);
+  constructor(
+    header: string,
+    private readonly legNames: readonly string[],
+    private readonly sources: Sources = { robot: "summary.json", log: "log.csv" },
+  ) {
+    const names = header.trim().split(",").map((name) => name.trim());
+    const col = new Map(names.map((name, i) => [name, i]));
+    const require = (name: string): number => {
+      const i = col.get(name);
+      if (i === undefined) throw new LogParseError(`${sources.log}: header has no column "${name}"`);
+      return i;
+    };
+    // the legs of the header are the prefixes of its *_phase columns
+    const logLegs = names.filter((n) => n.endsWith("_phase")).map((n) => n.slice(0, -"_phase".length));
+    const missing = legNames.filter((n) => !logLegs.includes(n));
+    const extra = logLegs.filter((n) => !legNames.includes(n));
+    if (missing.length > 0 || extra.length > 0) {
+      const list = (xs: readonly string[]): string => (xs.length === 0 ? "none" : xs.join(", "));
+      const details = [
+        missing.length > 0 ? `${sources.log} has no columns for ${list(missing)}` : "",
+        extra.length > 0 ? `${sources.robot} names no leg ${list(extra)}` : "",
+      ].filter((d) => d !== "");
+      throw new LogParseError(
+        `The legs of ${sources.robot} (${list(legNames)}) and of ${sources.log} (${list(logLegs)}) disagree: ` +
+          `${details.join("; ")}. Were they written by the same run?`,
+      );
     }
-  }
-
-  private require(name: string): void {
-    if (!this.col.has(name)) throw new LogParseError(`log.csv: header has no column "${name}"`);
-  }
-
-  private index(name: string): number {
-    return this.col.get(name) ?? -1;
+    const body = Object.fromEntries(BODY_COLUMNS.map((c) => [c, require(c)]));
+    this.body = { ...body, scale: col.get("scale") ?? -1, gait: col.get("gait") ?? -1 } as RowParser["body"];
+    this.legs = legNames.map((leg) => {
+      const required = LEG_COLUMNS.map((c) => [c, require(`${leg}_${c}`)]);
+      const optional = LEG_EXTRA_COLUMNS.map((c) => [c, col.get(`${leg}_${c}`) ?? -1]);
+      return Object.fromEntries([...required, ...optional]) as Record<LegColumn, number>;
+    });
   }
 
   parse(line: string, lineNumber: number): Frame {
     const cells = line.split(",");
-    const num = (name: string): number => {
-      const i = this.index(name);
-      return i < 0 ? Number.NaN : parseNumber(cells[i]);
-    };
-    const legs = LEG_NAMES.map((leg): LegFrame => {
-      const phaseText = cells[this.index(`${leg}_phase`)] ?? "";
+    const num = (i: number): number => (i < 0 ? Number.NaN : parseNumber(cells[i]));
+    const legs = this.legs.map((c, k): LegFrame => {
+      const phaseText = cells[c.phase] ?? "";
       const phase = PHASE_NAMES.indexOf(phaseText as PhaseName);
       if (phase < 0) {
-        throw new LogParseError(`log.csv:${lineNumber}: ${leg}_phase: unknown phase "${phaseText}"`);
+        const leg = this.legNames[k] ?? "";
+        throw new LogParseError(`${this.sources.log}:${lineNumber}: ${leg}_phase: unknown phase "${phaseText}"`);
       }
-      const q: [number, number, number] = [num(`${leg}_q1`), num(`${leg}_q2`), num(`${leg}_q3`)];
-      const xd: [number, number] = [num(`${leg}_xdx`), num(`${leg}_xdy`)];
+      const q: [number, number, number] = [num(c.q1), num(c.q2), num(c.q3)];
+      const xd: [number, number] = [num(c.xdx), num(c.xdy)];
       return {
         phase,
-        foot: [num(`${leg}_x`), num(`${leg}_y`), num(`${leg}_z`)],
-        lnorm: num(`${leg}_lnorm`),
-        tm: num(`${leg}_tm`),
+        foot: [num(c.x), num(c.y), num(c.z)],
+        lnorm: num(c.lnorm),
+        tm: num(c.tm),
         q: q.every(Number.isFinite) ? q : null,
         xd: xd.every(Number.isFinite) ? xd : null,
-        crt: num(`${leg}_crt`),
+        crt: num(c.crt),
       };
     });
+    const gaitText = this.body.gait < 0 ? "" : (cells[this.body.gait] ?? "").trim();
+    const b = this.body;
     const frame: Frame = {
-      t: num("t"),
-      cmdV: num("cmd_v"),
-      cmdW: num("cmd_w"),
-      v: num("v"),
-      w: num("w"),
-      x: num("x"),
-      y: num("y"),
-      yaw: num("yaw"),
-      scale: num("scale"),
+      t: num(b.t),
+      cmdV: num(b.cmd_v),
+      cmdW: num(b.cmd_w),
+      v: num(b.v),
+      w: num(b.w),
+      x: num(b.x),
+      y: num(b.y),
+      yaw: num(b.yaw),
+      scale: num(b.scale),
+      gait: gaitText === "" ? null : gaitText,
       legs,
     };
     if (![frame.t, frame.v, frame.w, frame.x, frame.y, frame.yaw].every(Number.isFinite)) {
-      throw new LogParseError(`log.csv:${lineNumber}: non-numeric time, twist or pose`);
+      throw new LogParseError(`${this.sources.log}:${lineNumber}: non-numeric time, twist or pose`);
     }
     return frame;
   }
 }
 
-export function parseLog(text: string): Frame[] {
+export function parseLog(text: string, legNames: readonly string[]): Frame[] {
   const lines = text.split(/\r?\n/);
   const header = lines[0];
   if (header === undefined || header.trim() === "") throw new LogParseError("log.csv is empty");
-  const parser = new RowParser(header);
+  const parser = new RowParser(header, legNames);
   const frames: Frame[] = [];
   for (let i = 1; i < lines.length; ++i) {
     const line = lines[i];

@@ -1,7 +1,7 @@
 // Geometry of the robot in the body frame: workspace sectors (algorithm.md §1.2), instantaneous foot
 // trajectories (algorithm.md §2) and the leg's forward/inverse kinematics (include/pedgait/kinematics.hpp).
 
-import type { LegGeometry, RobotInfo } from "./data";
+import type { LegGeometry, RobotInfo } from "./robot";
 
 export type Vec2 = [number, number];
 export type Vec3 = [number, number, number];

@@ -3,8 +3,9 @@
 // gamepad. The server stops the robot when the commands stop coming (command timeout).
 
 import { RowParser } from "./data";
-import type { Frame, RobotInfo } from "./data";
+import type { Frame } from "./data";
 import { escapeHtml } from "./panel";
+import { parseRobot } from "./robot";
 import { Shell, TrajectoryDirection } from "./shell";
 
 interface LiveInfo {
@@ -14,7 +15,7 @@ interface LiveInfo {
   cycle_time: number;
   command_timeout: number;
   header: string;
-  robot: RobotInfo;
+  robot: unknown; // checked by parseRobot
 }
 
 const KEEP_FRAMES = 4000; // frames kept for the plots (2 min at 30 ms)
@@ -33,10 +34,15 @@ export async function startLive(): Promise<void> {
   const response = await fetch("api/info");
   if (!response.ok) throw new Error(`pedgait serve: GET api/info answered ${response.status}`);
   const info = (await response.json()) as LiveInfo;
-  const parser = new RowParser(info.header);
+  const robot = parseRobot(info.robot, "api/info");
+  const parser = new RowParser(
+    info.header,
+    robot.legs.map((leg) => leg.name),
+    { robot: "api/info", log: "api/stream" },
+  );
   const frames: Frame[] = [];
   const dir = new TrajectoryDirection();
-  const shell = new Shell(info.robot, "live", () => undefined);
+  const shell = new Shell(robot, "live", () => undefined);
   document.title = `pedgait serve · ${info.gait}`;
 
   shell.bar.insertAdjacentHTML(

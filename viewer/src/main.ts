@@ -5,13 +5,23 @@ import "uplot/dist/uPlot.min.css";
 import "./style.css";
 
 import { parseLog } from "./data";
-import type { Summary } from "./data";
+import type { Frame, Summary } from "./data";
 import { startLive } from "./live";
 import { startReplay } from "./replay";
+import { parseRobot } from "./robot";
 
 interface EmbeddedRun {
-  summary: Summary;
+  summary: Omit<Summary, "robot"> & { robot: unknown }; // the robot is checked by parseRobot
   log_csv: string;
+}
+
+// The run's robot checked, its log parsed for the robot's legs; throws a message naming the file.
+function readRun(run: EmbeddedRun): [Summary, Frame[]] {
+  if (typeof run.summary !== "object" || run.summary === null) throw new Error("summary.json: not an object");
+  if (typeof run.log_csv !== "string") throw new Error("log.csv: missing");
+  const robot = parseRobot(run.summary.robot, "summary.json");
+  const frames = parseLog(run.log_csv, robot.legs.map((leg) => leg.name));
+  return [{ ...run.summary, robot }, frames];
 }
 
 function fail(message: string): void {
@@ -25,7 +35,7 @@ async function main(): Promise<void> {
   const element = document.getElementById("pedgait-data");
   const run = JSON.parse(element?.textContent ?? "null") as EmbeddedRun | null;
   if (run !== null) {
-    startReplay(run.summary, parseLog(run.log_csv));
+    startReplay(...readRun(run));
   } else if (location.protocol === "http:" || location.protocol === "https:") {
     await startLive();
   } else {

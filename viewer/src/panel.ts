@@ -1,7 +1,7 @@
-// Side panel: the current cycle's twist and legs (also exposed as data attributes for tests and
-// scripts), the run's summary metrics, and the colour legend.
+// Side panel: the current cycle's gait, twist and legs (also exposed as data attributes for tests
+// and scripts), the run's summary metrics, and the colour legend.
 
-import { LEG_NAMES, PHASE_NAMES } from "./data";
+import { PHASE_NAMES } from "./data";
 import type { Frame } from "./data";
 import { PHASE_COLORS } from "./colors";
 
@@ -13,7 +13,7 @@ export class StatePanel {
   private readonly twist: HTMLElement;
   private readonly cells: { phase: HTMLElement; lnorm: HTMLElement; tm: HTMLElement; crt: HTMLElement }[] = [];
 
-  constructor(parent: HTMLElement) {
+  constructor(parent: HTMLElement, legNames: readonly string[]) {
     this.root = document.createElement("section");
     this.root.id = "state";
     this.root.innerHTML = `<h2>Cycle</h2><div class="twist"></div>
@@ -21,10 +21,10 @@ export class StatePanel {
       <tbody></tbody></table>`;
     this.twist = this.root.querySelector(".twist") as HTMLElement;
     const body = this.root.querySelector("tbody") as HTMLElement;
-    for (const leg of LEG_NAMES) {
+    for (const leg of legNames) {
       const tr = document.createElement("tr");
       tr.dataset["leg"] = leg;
-      tr.innerHTML = `<td>${leg}</td><td class="phase"></td><td class="lnorm"></td><td class="tm"></td><td class="crt"></td>`;
+      tr.innerHTML = `<td>${escapeHtml(leg)}</td><td class="phase"></td><td class="lnorm"></td><td class="tm"></td><td class="crt"></td>`;
       body.appendChild(tr);
       this.cells.push({
         phase: tr.querySelector(".phase") as HTMLElement,
@@ -46,8 +46,13 @@ export class StatePanel {
     this.root.dataset["yaw"] = String(f.yaw);
     this.root.dataset["v"] = String(f.v);
     this.root.dataset["w"] = String(f.w);
+    // the gait in force, when the log has a gait column
+    if (f.gait === null) delete this.root.dataset["gait"];
+    else this.root.dataset["gait"] = f.gait;
+    const gait = f.gait === null ? "" : `gait <b class="gait">${escapeHtml(f.gait)}</b><br>`;
     const limited = Number.isNaN(f.scale) ? "" : ` (s = ${fmt(f.scale, 2)})`;
     this.twist.innerHTML =
+      gait +
       `t = ${fmt(f.t, 2)} s · row ${row + 1}<br>` +
       `command v ${fmt(f.cmdV, 2)} m/s, ω ${fmt(f.cmdW, 2)} rad/s<br>` +
       `limited v ${fmt(f.v, 2)} m/s, ω ${fmt(f.w, 2)} rad/s${limited}<br>` +

@@ -4,8 +4,8 @@
 import uPlot from "uplot";
 
 import { legColor } from "./colors";
-import { LEG_NAMES } from "./data";
 import type { Frame } from "./data";
+
 const TM_DISPLAY_MAX = 3; // [s]; larger t_m (and inf) are drawn at the top edge
 
 interface PlotSpec {
@@ -15,10 +15,10 @@ interface PlotSpec {
   values: (f: Frame) => (number | null)[];
   range?: [number, number] | uPlot.Range.Function;
   yAxis?: uPlot.Axis;
+  height: number; // [px]
 }
 
-const legSeries = (label: string, width = 1.5): uPlot.Series[] =>
-  LEG_NAMES.map((leg, i) => ({ label: `${leg} ${label}`, stroke: legColor(i), width }));
+const PLOT_HEIGHT = 140; // [px]
 
 // auto range, but never narrower than +-0.1 around the data (a constant zero stays readable)
 const paddedRange: uPlot.Range.Function = (_u, min, max) => {
@@ -30,70 +30,85 @@ const paddedRange: uPlot.Range.Function = (_u, min, max) => {
 
 const finiteOrNull = (x: number): number | null => (Number.isFinite(x) ? x : null);
 
-const PLOTS: PlotSpec[] = [
-  {
-    id: "speed",
-    title: "speed v [m/s]",
-    series: [
-      { label: "command", stroke: "#888", width: 1.5, dash: [6, 4] },
-      { label: "limited", stroke: "#1d4ed8", width: 2 },
-    ],
-    values: (f) => [f.cmdV, f.v],
-    range: paddedRange,
-  },
-  {
-    id: "yaw",
-    title: "yaw rate ω [rad/s]",
-    series: [
-      { label: "command", stroke: "#888", width: 1.5, dash: [6, 4] },
-      { label: "limited", stroke: "#c2410c", width: 2 },
-    ],
-    values: (f) => [f.cmdW, f.w],
-    range: paddedRange,
-  },
-  {
-    id: "support",
-    title: "support pattern (bar = foot on the ground)",
-    series: legSeries("support", 7),
-    values: (f) => f.legs.map((leg, i) => (leg.phase === 0 ? 4 - i : null)),
-    range: [0.4, 4.6],
-    // one row per leg, FL at the top
-    yAxis: {
-      size: 44,
-      splits: () => [1, 2, 3, 4],
-      values: (_u, splits) => splits.map((v) => LEG_NAMES[4 - v] ?? ""),
+// The plots of a robot whose legs are named legNames (the order of robot.legs).
+function plotSpecs(legNames: readonly string[]): PlotSpec[] {
+  const n = legNames.length;
+  const legSeries = (label: string, width = 1.5): uPlot.Series[] =>
+    legNames.map((leg, i) => ({ label: `${leg} ${label}`, stroke: legColor(i), width }));
+  // the support pattern keeps 18 px per leg from five legs on (four fit the common height)
+  const supportHeight = Math.max(PLOT_HEIGHT, 68 + 18 * n);
+  // the row labels are the leg names: room for the longest (about 7 px a character)
+  const supportAxisSize = Math.max(44, 16 + 7 * Math.max(...legNames.map((l) => l.length)));
+  return [
+    {
+      id: "speed",
+      title: "speed v [m/s]",
+      series: [
+        { label: "command", stroke: "#888", width: 1.5, dash: [6, 4] },
+        { label: "limited", stroke: "#1d4ed8", width: 2 },
+      ],
+      values: (f) => [f.cmdV, f.v],
+      range: paddedRange,
+      height: PLOT_HEIGHT,
     },
-  },
-  {
-    id: "lnorm",
-    title: "normalized foot position l/l_max",
-    series: legSeries("l/lmax"),
-    values: (f) => f.legs.map((leg) => finiteOrNull(leg.lnorm)),
-    range: [0, 1.05],
-  },
-  {
-    id: "tm",
-    title: `time to the movable limit t_m [s] (clipped at ${TM_DISPLAY_MAX})`,
-    series: legSeries("t_m"),
-    values: (f) =>
-      f.legs.map((leg) =>
-        Number.isNaN(leg.tm) ? null : Math.min(leg.tm, TM_DISPLAY_MAX),
-      ),
-    range: [0, TM_DISPLAY_MAX * 1.02],
-  },
-];
+    {
+      id: "yaw",
+      title: "yaw rate ω [rad/s]",
+      series: [
+        { label: "command", stroke: "#888", width: 1.5, dash: [6, 4] },
+        { label: "limited", stroke: "#c2410c", width: 2 },
+      ],
+      values: (f) => [f.cmdW, f.w],
+      range: paddedRange,
+      height: PLOT_HEIGHT,
+    },
+    {
+      id: "support",
+      title: "support pattern (bar = foot on the ground)",
+      series: legSeries("support", 7),
+      // one row per leg, the first leg of robot.legs at the top (row n), the last at the bottom (row 1)
+      values: (f) => f.legs.map((leg, i) => (leg.phase === 0 ? n - i : null)),
+      range: [0.4, n + 0.6],
+      yAxis: {
+        size: supportAxisSize,
+        splits: () => legNames.map((_, i) => i + 1),
+        values: (_u, splits) => splits.map((v) => legNames[n - v] ?? ""),
+      },
+      height: supportHeight,
+    },
+    {
+      id: "lnorm",
+      title: "normalized foot position l/l_max",
+      series: legSeries("l/lmax"),
+      values: (f) => f.legs.map((leg) => finiteOrNull(leg.lnorm)),
+      range: [0, 1.05],
+      height: PLOT_HEIGHT,
+    },
+    {
+      id: "tm",
+      title: `time to the movable limit t_m [s] (clipped at ${TM_DISPLAY_MAX})`,
+      series: legSeries("t_m"),
+      values: (f) => f.legs.map((leg) => (Number.isNaN(leg.tm) ? null : Math.min(leg.tm, TM_DISPLAY_MAX))),
+      range: [0, TM_DISPLAY_MAX * 1.02],
+      height: PLOT_HEIGHT,
+    },
+  ];
+}
 
 export class Plots {
+  private readonly specs: PlotSpec[];
   private readonly plots: uPlot[] = [];
   private readonly cursors: HTMLDivElement[] = [];
   private time = 0;
 
   constructor(
     private readonly container: HTMLElement,
+    legNames: readonly string[],
     private readonly onSeek: (t: number) => void,
   ) {
+    this.specs = plotSpecs(legNames);
     const sync = uPlot.sync("pedgait");
-    for (const [k, spec] of PLOTS.entries()) {
+    for (const [k, spec] of this.specs.entries()) {
       const box = document.createElement("div");
       box.className = "plot";
       box.dataset["plot"] = spec.id;
@@ -103,7 +118,7 @@ export class Plots {
       const opts: uPlot.Options = {
         title: spec.title,
         width: 400,
-        height: 140,
+        height: spec.height,
         scales: { x: { time: false }, y: plotScale },
         series: [{ label: "t [s]" }, ...spec.series],
         axes: [{}, spec.yAxis ?? { size: 44 }],
@@ -150,13 +165,13 @@ export class Plots {
   private resize(): void {
     const columns = this.container.clientWidth > 1100 ? 3 : this.container.clientWidth > 700 ? 2 : 1;
     const width = Math.floor(this.container.clientWidth / columns) - 12;
-    for (const p of this.plots) p.setSize({ width: Math.max(200, width), height: 140 });
+    this.plots.forEach((p, k) => p.setSize({ width: Math.max(200, width), height: this.specs[k]?.height ?? PLOT_HEIGHT }));
     this.setTime(this.time);
   }
 
   setFrames(frames: readonly Frame[]): void {
     const t = frames.map((f) => f.t);
-    PLOTS.forEach((spec, k) => {
+    this.specs.forEach((spec, k) => {
       const columns: (number | null)[][] = spec.series.map(() => new Array<number | null>(frames.length));
       frames.forEach((f, i) => {
         spec.values(f).forEach((value, s) => {

@@ -1,17 +1,30 @@
-// The 3-D view: ground, body path, and the robot (body, wheels, legs, feet) with its four
-// workspaces, target landing points and instantaneous foot trajectories in the body frame.
-// World and body frames are z-up as in algorithm.md §1.1.
+// The 3-D view: ground, body path, and the robot (body, wheels if it has them, legs, feet) with
+// one workspace per leg, target landing points and instantaneous foot trajectories in the body
+// frame. World and body frames are z-up as in algorithm.md §1.1.
 
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 
 import { legColor, PHASE_COLORS, phaseColor } from "./colors";
-import type { Frame, RobotInfo } from "./data";
+import type { Frame } from "./data";
 import { footTrajectory, legForwardKinematics, legInverseKinematics, sectorOutline } from "./geometry";
 import type { Vec3 } from "./geometry";
+import type { RobotInfo } from "./robot";
 
 const MAX_TRAJ_POINTS = 1300;
 const MAX_PATH_POINTS = 200000;
+// The first camera frames a robot that reaches this far from the body origin (hip to the far edge
+// of its sector: Chariot III 1.10 m); a larger robot moves it back in proportion [m].
+const FRAMED_RADIUS = 1.2;
+
+// What the scene shows, by kind (the names of its objects), for tests and scripts.
+export interface SceneContents {
+  legs: string[]; // leg names with a drawn leg (hip offset, thigh, shank)
+  feet: string[]; // leg names with a foot
+  sectors: string[]; // leg names with a workspace outline on the ground
+  wheels: number;
+  feetInView: string[]; // leg names whose foot lies inside the camera's picture
+}
 
 interface LegView {
   segments: THREE.Mesh[]; // hip offset, thigh, shank
@@ -58,7 +71,9 @@ export class RobotScene {
 
     this.camera = new THREE.PerspectiveCamera(45, 1, 0.05, 500);
     this.camera.up.set(0, 0, 1);
-    this.camera.position.set(-1.5, -1.7, 1.2);
+    const reach = Math.max(...robot.legs.map((l) => Math.hypot(l.base[0], l.base[1]) + l.outer_radius));
+    const fit = Math.max(1, reach / FRAMED_RADIUS);
+    this.camera.position.set(-1.5 * fit, -1.7 * fit, 1.2 * fit);
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.target.set(0, 0, 0.2);
     this.controls.update();
@@ -102,17 +117,21 @@ export class RobotScene {
       new THREE.BoxGeometry(length, width, 0.1),
       new THREE.MeshLambertMaterial({ color: 0x5b6b7a }),
     );
-    body.position.set((Math.max(...xs) + Math.min(...xs)) / 2, 0, r.hip_height + 0.05);
+    body.position.set((Math.max(...xs) + Math.min(...xs)) / 2, (Math.max(...ys) + Math.min(...ys)) / 2, r.hip_height + 0.05);
     this.robotGroup.add(body);
 
-    // wheels on the axle at the body origin; wheel axis along y
-    const wheelGeometry = new THREE.CylinderGeometry(r.wheels.diameter / 2, r.wheels.diameter / 2, 0.07, 32);
-    const wheelMaterial = new THREE.MeshLambertMaterial({ color: 0x222428 });
-    for (const side of [1, -1]) {
-      const wheel = new THREE.Mesh(wheelGeometry, wheelMaterial);
-      wheel.position.set(0, (side * r.wheels.tread) / 2, r.wheels.diameter / 2);
-      this.robotGroup.add(wheel);
-      this.wheels.push(wheel);
+    // wheels, if any, on the axle at x = axle_x (0: the body origin); wheel axis along y
+    if (r.wheels !== null) {
+      const { diameter, tread, axle_x } = r.wheels;
+      const wheelGeometry = new THREE.CylinderGeometry(diameter / 2, diameter / 2, 0.07, 32);
+      const wheelMaterial = new THREE.MeshLambertMaterial({ color: 0x222428 });
+      for (const side of [1, -1]) {
+        const wheel = new THREE.Mesh(wheelGeometry, wheelMaterial);
+        wheel.name = "wheel";
+        wheel.position.set(axle_x, (side * tread) / 2, diameter / 2);
+        this.robotGroup.add(wheel);
+        this.wheels.push(wheel);
+      }
     }
 
     const segmentGeometry = new THREE.CylinderGeometry(0.018, 0.018, 1, 10);
@@ -122,7 +141,9 @@ export class RobotScene {
     r.legs.forEach((leg, i) => {
       const legMaterial = new THREE.MeshLambertMaterial({ color: legColor(i) });
       const segments = [0, 1, 2].map(() => new THREE.Mesh(segmentGeometry, legMaterial));
+      for (const segment of segments) segment.name = `leg:${leg.name}`;
       const foot = new THREE.Mesh(footGeometry, this.phaseMaterials[0]);
+      foot.name = `foot:${leg.name}`;
       this.robotGroup.add(...segments, foot);
 
       const outline = sectorOutline(leg);
@@ -136,6 +157,7 @@ export class RobotScene {
         new THREE.BufferGeometry().setFromPoints(outline.map(([x, y]) => new THREE.Vector3(x, y, 0.003))),
         new THREE.LineBasicMaterial({ color: legColor(i) }),
       );
+      border.name = `sector:${leg.name}`;
       const reference = new THREE.Mesh(
         new THREE.CircleGeometry(0.012, 12),
         new THREE.MeshBasicMaterial({ color: legColor(i) }),
@@ -154,6 +176,32 @@ export class RobotScene {
       this.robotGroup.add(sectorFill, border, reference, target, trajectory);
       this.legs.push({ segments, foot, sectorFill, target, trajectory, trajectoryPositions });
     });
+  }
+
+  // The scene's objects by kind, read from the scene graph itself.
+  contents(): SceneContents {
+    const named = (kind: string): string[] => {
+      const names: string[] = [];
+      this.robotGroup.traverse((o) => {
+        if (o.name.startsWith(`${kind}:`) && o.visible) names.push(o.name.slice(kind.length + 1));
+      });
+      return [...new Set(names)];
+    };
+    this.robotGroup.updateMatrixWorld(true);
+    this.camera.updateMatrixWorld(true);
+    const feetInView = this.legs
+      .filter((view) => {
+        const p = view.foot.getWorldPosition(new THREE.Vector3()).project(this.camera);
+        return Math.abs(p.x) <= 1 && Math.abs(p.y) <= 1 && p.z >= -1 && p.z <= 1;
+      })
+      .map((view) => view.foot.name.slice("foot:".length));
+    return {
+      legs: named("leg"),
+      feet: named("foot"),
+      sectors: named("sector"),
+      wheels: this.wheels.length,
+      feetInView,
+    };
   }
 
   resize(): void {

@@ -1,11 +1,13 @@
 // What replay and live mode share: the scene, the plots, the side panel, and the page's
 // scripting hook `window.pedgait` (used by the end-to-end tests and for measurements).
 
-import type { Frame, RobotInfo } from "./data";
+import type { Frame } from "./data";
 import { legForwardKinematics } from "./geometry";
 import { legendPanel, StatePanel } from "./panel";
 import { Plots } from "./plots";
+import type { RobotInfo } from "./robot";
 import { RobotScene } from "./scene";
+import type { SceneContents } from "./scene";
 
 export interface PedgaitHook {
   mode: "replay" | "live";
@@ -17,6 +19,8 @@ export interface PedgaitHook {
   // largest distance [m] between the forward kinematics of the logged joint angles and the
   // logged foot target, over the legs of the current frame (NaN without joint columns)
   kinematicsError: () => number;
+  // the legs, feet, workspaces and wheels in the 3-D scene (its objects, by leg name)
+  sceneContents: () => SceneContents;
   seek?: (t: number) => void;
   play?: () => void;
   pause?: () => void;
@@ -47,8 +51,9 @@ export class Shell {
     this.bar = document.getElementById("bar") as HTMLElement;
     this.side = document.getElementById("side") as HTMLElement;
     this.scene = new RobotScene(document.getElementById("view") as HTMLElement, robot);
-    this.plots = new Plots(document.getElementById("plots") as HTMLElement, onSeek);
-    this.panel = new StatePanel(this.side);
+    const legNames = robot.legs.map((leg) => leg.name);
+    this.plots = new Plots(document.getElementById("plots") as HTMLElement, legNames, onSeek);
+    this.panel = new StatePanel(this.side, legNames);
     document.body.dataset["mode"] = mode;
     document.body.dataset["renderer"] = this.scene.software ? "software" : "gpu";
 
@@ -67,6 +72,7 @@ export class Shell {
       row: () => this.currentRow,
       seriesCounts: () => this.plots.seriesCounts(),
       kinematicsError: () => this.kinematicsError(),
+      sceneContents: () => this.scene.contents(),
     };
     window.pedgait = this.hook;
   }
