@@ -22,7 +22,7 @@ export interface SceneContents {
   legs: string[]; // leg names with a drawn leg (hip offset, thigh, shank)
   feet: string[]; // leg names with a foot
   sectors: string[]; // leg names with a workspace outline on the ground
-  wheels: number;
+  wheels: [number, number][]; // centre of each wheel, body frame (x, y) [m]
   feetInView: string[]; // leg names whose foot lies inside the camera's picture
 }
 
@@ -199,7 +199,7 @@ export class RobotScene {
       legs: named("leg"),
       feet: named("foot"),
       sectors: named("sector"),
-      wheels: this.wheels.length,
+      wheels: this.wheels.map((w) => [w.position.x, w.position.y]),
       feetInView,
     };
   }

@@ -85,14 +85,22 @@ export function makeReplay(dir, duration = 40) {
     }
     return { dir, html: path.join(dir, "view.html"), source: "pedgait" };
   }
-  execFileSync(process.execPath, [path.join(viewerDir, "tests", "make-fixture.mjs"), dir, String(duration)]);
-  const html = injectRun(
-    fs.readFileSync(builtViewer, "utf8"),
-    fs.readFileSync(path.join(dir, "summary.json"), "utf8"),
-    fs.readFileSync(path.join(dir, "log.csv"), "utf8"),
-  );
+  return { ...makeFixtureReplay(dir, [String(duration)]), source: "fixture" };
+}
+
+// A replay of tests/make-fixture.mjs run with `args` (duration, --robot, ...) in dir. `edit`
+// may change the run before it goes into the page: it gets and returns { summary, log } (the
+// parsed summary.json, the text of log.csv); dir keeps the files as written. Returns { dir, html }.
+export function makeFixtureReplay(dir, args = [], edit = (run) => run) {
+  fs.rmSync(dir, { recursive: true, force: true });
+  execFileSync(process.execPath, [path.join(viewerDir, "tests", "make-fixture.mjs"), dir, ...args]);
+  const run = edit({
+    summary: JSON.parse(fs.readFileSync(path.join(dir, "summary.json"), "utf8")),
+    log: fs.readFileSync(path.join(dir, "log.csv"), "utf8"),
+  });
+  const html = injectRun(fs.readFileSync(builtViewer, "utf8"), JSON.stringify(run.summary), run.log);
   fs.writeFileSync(path.join(dir, "view.html"), html);
-  return { dir, html: path.join(dir, "view.html"), source: "fixture" };
+  return { dir, html: path.join(dir, "view.html") };
 }
 
 // log.csv as { header: string[], rows: string[][] }

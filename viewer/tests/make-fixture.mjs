@@ -1,41 +1,96 @@
 // Writes a sample run (log.csv + summary.json in the format of interfaces.md and the run
 // command's extra columns) for the viewer's tests, without the C++ tool.
 //
-// The motion is a simplified trot on the Chariot III geometry of algorithm.md §1: support feet fixed in
-// the world, a group lifts when a support foot nears its movable limit, returns along the
-// rectangle of Fig. 6 to the entry point of the trajectory through the reference point, and the
-// body speed is scaled down while a group returns (the idea of eqs. (19)-(21), not their exact
-// form). It is a stand-in for the viewer only: geometry and columns are right, the gait is not
-// the planner's.
+// The motion is a simplified gait of alternating groups (trot on four legs, tripod on six):
+// support feet fixed in the world, a group lifts when a support foot nears its movable limit,
+// returns along the rectangle of Fig. 6 to the entry point of the trajectory through the
+// reference point, and the body speed is scaled down while a group returns so that no support
+// foot reaches its limit (the idea of eqs. (19)-(21), not their exact form). It is a stand-in for
+// the viewer only: geometry and columns are right, the gait is not the planner's. The script
+// checks that every support foot stays inside its sector.
 //
-// usage: node make-fixture.mjs OUT_DIR [DURATION_S]
+// usage: node make-fixture.mjs OUT_DIR [DURATION_S] [--robot chariot3|hexapod|octopod]
+//                              [--no-wheels] [--gait-column]
+//   chariot3  the four legs of Chariot III (algorithm.md §1), trot; the default
+//   hexapod   six legs L1, R1, L2, R2, L3, R3 (hips at x = 0.6, 0, -0.6, y = ±0.25), two wheels
+//             on an axle at x = -0.3; tripod, and creep (one leg at a time) from t = 20 s
+//   octopod   eight legs L1 .. R4 (hips at x = 0.9, 0.3, -0.3, -0.9, y = ±0.25), tripod-like
+//             alternation (L1, R2, L3, R4 / R1, L2, R3, L4), no wheels
+//   --no-wheels    summary.json says "wheels": {"present": false}
+//   --gait-column  log.csv ends with a gait column (the gait in force in each cycle)
 import fs from "node:fs";
 import path from "node:path";
+import { parseArgs } from "node:util";
 
 const DEG = Math.PI / 180;
-const robot = {
-  name: "Chariot III",
-  hip_height: 0.3,
-  links: { hip_offset: 0.08, thigh: 0.3, shank: 0.38 },
-  wheels: { diameter: 0.6, tread: 0.58 },
-  legs: [
-    ["FL", 0.46, 0.2, 1, 1],
-    ["FR", 0.46, -0.2, -1, 1],
-    ["HL", -0.46, 0.2, 1, -1],
-    ["HR", -0.46, -0.2, -1, -1],
-  ].map(([name, bx, by, lat, end]) => {
-    const rin = 0.3, rout = 0.6, amin = -20 * DEG, amax = 60 * DEG;
-    const rm = (rin + rout) / 2, am = (amin + amax) / 2;
-    return {
-      name, base: [bx, by], inner_radius: rin, outer_radius: rout, angle_min: amin,
-      angle_max: amax, lateral_sign: lat, end_sign: end,
-      reference_point: [bx + rm * end * Math.sin(am), by + rm * lat * Math.cos(am)],
-    };
-  }),
+
+// A leg of hip (bx, by), sector radii [rin, rout] and angles [amin, amax] (degrees), reference
+// point at the middle of the sector.
+function makeLeg(name, bx, by, lat, end, rin = 0.3, rout = 0.6, aminDeg = -20, amaxDeg = 60) {
+  const amin = aminDeg * DEG, amax = amaxDeg * DEG;
+  const rm = (rin + rout) / 2, am = (amin + amax) / 2;
+  return {
+    name, base: [bx, by], inner_radius: rin, outer_radius: rout, angle_min: amin,
+    angle_max: amax, lateral_sign: lat, end_sign: end,
+    reference_point: [bx + rm * end * Math.sin(am), by + rm * lat * Math.cos(am)],
+  };
+}
+
+// Legs in rows from the front (x of each row), left then right, named L1, R1, L2, R2, ...:
+// the front row's sectors lean forward, the hind row's backward, the middle rows' are symmetric.
+function rowsOfLegs(xs, y) {
+  return xs.flatMap((x, k) => {
+    const last = k === xs.length - 1;
+    const [end, amin, amax] = k === 0 ? [1, -20, 60] : last ? [-1, -20, 60] : [1, -30, 30];
+    return [makeLeg(`L${k + 1}`, x, y, 1, end, 0.3, 0.6, amin, amax), makeLeg(`R${k + 1}`, x, -y, -1, end, 0.3, 0.6, amin, amax)];
+  });
+}
+
+const links = { hip_offset: 0.08, thigh: 0.3, shank: 0.38 };
+// per robot: the robot of summary.json, and the gaits in force from a time on (groupOf: the
+// group of each leg, in the order of the legs)
+const ROBOTS = {
+  chariot3: {
+    robot: {
+      name: "Chariot III",
+      hip_height: 0.3,
+      links,
+      wheels: { diameter: 0.6, tread: 0.58 },
+      legs: [
+        ["FL", 0.46, 0.2, 1, 1],
+        ["FR", 0.46, -0.2, -1, 1],
+        ["HL", -0.46, 0.2, 1, -1],
+        ["HR", -0.46, -0.2, -1, -1],
+      ].map(([name, bx, by, lat, end]) => makeLeg(name, bx, by, lat, end)),
+    },
+    gaits: [{ from: 0, name: "trot", groupOf: [0, 1, 1, 0] }], // A = {FL, HR}, B = {FR, HL}
+  },
+  hexapod: {
+    robot: {
+      name: "Hexapod (viewer fixture)",
+      hip_height: 0.3,
+      links,
+      wheels: { diameter: 0.36, tread: 0.5, axle_x: -0.3 },
+      legs: rowsOfLegs([0.6, 0, -0.6], 0.25),
+    },
+    gaits: [
+      { from: 0, name: "tripod", groupOf: [0, 1, 1, 0, 0, 1] }, // A = {L1, R2, L3}, B = {R1, L2, R3}
+      { from: 20, name: "creep", groupOf: [0, 1, 2, 3, 4, 5] }, // one leg at a time
+    ],
+  },
+  octopod: {
+    robot: {
+      name: "Octopod (viewer fixture)",
+      hip_height: 0.3,
+      links,
+      wheels: { present: false },
+      legs: rowsOfLegs([0.9, 0.3, -0.3, -0.9], 0.25),
+    },
+    gaits: [{ from: 0, name: "alternating", groupOf: [0, 1, 1, 0, 0, 1, 1, 0] }],
+  },
 };
 const ret = { h_lift: 0.15, v_up: 0.5, v_r: 0.5, v_down: 0.5, t_cr: 0.06 };
 const dt = 0.03;
-const groupOf = [0, 1, 1, 0]; // trot: A = {FL, HR}, B = {FR, HL}
 
 // the paper-fig12 command of algorithm.md §7 as breakpoints (t, v, w)
 const table = [
@@ -91,7 +146,7 @@ function walk(leg, u, p, dir) {
   }
   return { len: Infinity, end: q };
 }
-function ik(leg, f) {
+function ik(robot, leg, f) {
   const { hip_offset: l0, thigh: l1, shank: l2 } = robot.links;
   const dx = f[0] - leg.base[0], dy = f[1] - leg.base[1];
   const q0 = Math.atan2(leg.end_sign * dx, leg.lateral_sign * dy);
@@ -103,7 +158,9 @@ function ik(leg, f) {
 }
 const num = (x) => (Number.isFinite(x) ? String(Number(x.toPrecision(9))) : x > 0 ? "inf" : "nan");
 
-function simulate(duration) {
+function simulate(robot, gaits, duration) {
+  let gait = gaits[0];
+  let groupOf = gait.groupOf;
   const legs = robot.legs.map((leg) => ({
     phase: "support", p: [...leg.reference_point], z: 0, crt: 1, target: [...leg.reference_point],
   }));
@@ -119,8 +176,9 @@ function simulate(duration) {
       legs[i].target = walk(leg, dir, leg.reference_point, -1).end;
     });
     // speed scale while a group returns: support feet must not reach their limit first
-    let s = 1;
-    if (returning >= 0) {
+    const limitScale = () => {
+      if (returning < 0) return 1;
+      let scale = 1;
       const left = Math.max(...legs.map((L, i) => groupOf[i] !== returning ? 0 :
         (L.phase === "placing" ? 0 : (ret.h_lift - L.z) / ret.v_up +
           Math.hypot(L.target[0] - L.p[0], L.target[1] - L.p[1]) / ret.v_r) +
@@ -128,12 +186,12 @@ function simulate(duration) {
       robot.legs.forEach((leg, i) => {
         if (legs[i].phase !== "support") return;
         const sp = footSpeed(cmd, legs[i].p);
-        if (sp > 1e-9) s = Math.min(s, walk(leg, cmd, legs[i].p, 1).len / (left * sp));
+        if (sp > 1e-9) scale = Math.min(scale, walk(leg, cmd, legs[i].p, 1).len / (left * sp));
       });
-    }
-    const u = { v: s * cmd.v, w: s * cmd.w };
-    // support feet and lift rule
-    const stats = robot.legs.map((leg, i) => {
+      return scale;
+    };
+    // support feet: l/l_max and t_m under the twist u
+    const supportStats = (u) => robot.legs.map((leg, i) => {
       if (legs[i].phase !== "support") return { lnorm: NaN, tm: NaN };
       const fw = walk(leg, dir, legs[i].p, 1).len, bw = walk(leg, dir, legs[i].p, -1).len;
       const sp = footSpeed(u, legs[i].p);
@@ -142,12 +200,25 @@ function simulate(duration) {
         tm: sp > 1e-9 && Number.isFinite(fw) ? fw / sp : Infinity,
       };
     });
+    let s = limitScale();
+    let u = { v: s * cmd.v, w: s * cmd.w };
+    let stats = supportStats(u);
+    // a gait change waits until every foot is down
+    const nextGait = gaits.find((g) => g.from > gait.from && g.from <= t - dt + 1e-9);
+    if (returning < 0 && nextGait !== undefined) {
+      gait = nextGait;
+      groupOf = gait.groupOf;
+    }
+    // lift rule; after a lift the cycle is limited again for the feet left in support
     if (returning < 0) {
       let first = -1;
       stats.forEach((st, i) => { if (st.tm <= tReturn && (first < 0 || st.tm < stats[first].tm)) first = i; });
       if (first >= 0) {
         returning = groupOf[first];
         legs.forEach((L, i) => { if (groupOf[i] === returning) L.phase = "lifting"; });
+        s = limitScale();
+        u = { v: s * cmd.v, w: s * cmd.w };
+        stats = supportStats(u);
       }
     }
     // advance one cycle
@@ -188,7 +259,12 @@ function simulate(duration) {
       y: pose.y + Math.sin(pose.yaw) * tx + Math.cos(pose.yaw) * ty,
       yaw: pose.yaw + th,
     };
-    rows.push({ t, cmd, u, s, pose, legs: legs.map((L, i) => ({
+    robot.legs.forEach((leg, i) => {
+      if (legs[i].phase === "support" && !inSector(leg, legs[i].p, 1e-6)) {
+        throw new Error(`fixture: at t = ${t.toFixed(2)} s support foot ${leg.name} left its sector`);
+      }
+    });
+    rows.push({ t, cmd, u, s, pose, gait: gait.name, legs: legs.map((L, i) => ({
       phase: L.phase, p: [...L.p], z: L.z, crt: L.crt, target: [...L.target],
       lnorm: L.phase === "support" ? stats[i].lnorm : NaN, tm: L.phase === "support" ? stats[i].tm : NaN,
     })) });
@@ -196,8 +272,8 @@ function simulate(duration) {
   return rows;
 }
 
-function writeRun(dir, duration) {
-  const rows = simulate(duration);
+function writeRun(dir, duration, { robot, gaits }, gaitColumn) {
+  const rows = simulate(robot, gaits, duration);
   const names = robot.legs.map((l) => l.name);
   const header = ["t", "cmd_v", "cmd_w", "v", "w", "x", "y", "yaw"];
   for (const n of names) header.push(...["phase", "x", "y", "z", "lnorm", "tm"].map((c) => `${n}_${c}`));
@@ -205,6 +281,7 @@ function writeRun(dir, duration) {
   for (const n of names) header.push(`${n}_xdx`, `${n}_xdy`);
   for (const n of names) header.push(`${n}_crt`);
   header.push("scale");
+  if (gaitColumn) header.push("gait");
   const lines = [header.join(",")];
   for (const r of rows) {
     const f = [r.t, r.cmd.v, r.cmd.w, r.u.v, r.u.w, r.pose.x, r.pose.y, r.pose.yaw].map(num);
@@ -212,10 +289,11 @@ function writeRun(dir, duration) {
       f.push(L.phase, num(L.p[0]), num(L.p[1]), num(L.z),
         L.phase === "support" ? num(L.lnorm) : "", L.phase === "support" ? num(L.tm) : "");
     });
-    r.legs.forEach((L, i) => f.push(...ik(robot.legs[i], [L.p[0], L.p[1], L.z]).map(num)));
+    r.legs.forEach((L, i) => f.push(...ik(robot, robot.legs[i], [L.p[0], L.p[1], L.z]).map(num)));
     r.legs.forEach((L) => f.push(num(L.target[0]), num(L.target[1])));
     r.legs.forEach((L) => f.push(num(L.crt)));
     f.push(num(r.s));
+    if (gaitColumn) f.push(r.gait);
     lines.push(f.join(","));
   }
   fs.mkdirSync(dir, { recursive: true });
@@ -223,13 +301,13 @@ function writeRun(dir, duration) {
   const lifts = names.map((_, i) => rows.filter((r, k) => k > 0 && r.legs[i].phase === "lifting" &&
     rows[k - 1].legs[i].phase === "support").length);
   const summary = {
-    gait: "trot", scenario: "paper-fig12 (viewer fixture)", simulator: "fixture",
+    gait: gaits[0].name, scenario: "paper-fig12 (viewer fixture)", simulator: "fixture",
     duration, cycle_time: dt,
     metrics: {
       distance: rows.reduce((a, r) => a + Math.abs(r.u.v) * dt, 0),
       mean_speed: rows.reduce((a, r) => a + Math.abs(r.u.v), 0) / rows.length,
       mean_yaw_rate: rows.reduce((a, r) => a + Math.abs(r.u.w), 0) / rows.length,
-      lifts_FL: lifts[0], lifts_FR: lifts[1], lifts_HL: lifts[2], lifts_HR: lifts[3],
+      ...Object.fromEntries(names.map((n, i) => [`lifts_${n}`, lifts[i]])),
     },
     robot,
   };
@@ -237,10 +315,28 @@ function writeRun(dir, duration) {
   return rows.length;
 }
 
-const outDir = process.argv[2];
-if (!outDir) {
-  console.error("usage: node make-fixture.mjs OUT_DIR [DURATION_S]");
+const USAGE =
+  "usage: node make-fixture.mjs OUT_DIR [DURATION_S] [--robot chariot3|hexapod|octopod] [--no-wheels] [--gait-column]";
+let args;
+try {
+  args = parseArgs({
+    allowPositionals: true,
+    options: {
+      robot: { type: "string", default: "chariot3" },
+      "no-wheels": { type: "boolean", default: false },
+      "gait-column": { type: "boolean", default: false },
+    },
+  });
+} catch (e) {
+  console.error(`${e.message}\n${USAGE}`);
   process.exit(2);
 }
-const n = writeRun(outDir, Number(process.argv[3] ?? 40));
+const [outDir, durationText = "40"] = args.positionals;
+const choice = ROBOTS[args.values.robot];
+if (!outDir || choice === undefined || args.positionals.length > 2) {
+  console.error(USAGE);
+  process.exit(2);
+}
+const spec = args.values["no-wheels"] ? { ...choice, robot: { ...choice.robot, wheels: { present: false } } } : choice;
+const n = writeRun(outDir, Number(durationText), spec, args.values["gait-column"]);
 console.log(`wrote ${n} rows to ${path.join(outDir, "log.csv")}`);

@@ -68,6 +68,22 @@ test("the 3-D scene is rendered (canvas not blank)", async () => {
   assert.ok(stats.colours > 20, `only ${stats.colours} colours`);
 });
 
+test("the scene has the four legs of summary.json, their feet and workspaces, and two wheels", async () => {
+  const summary = JSON.parse(fs.readFileSync(path.join(replay.dir, "summary.json"), "utf8"));
+  const names = summary.robot.legs.map((l) => l.name);
+  assert.deepEqual(names, ["FL", "FR", "HL", "HR"]);
+  const scene = await page.evaluate(() => window.pedgait.sceneContents());
+  assert.deepEqual(scene.legs, names);
+  assert.deepEqual(scene.feet, names);
+  assert.deepEqual(scene.sectors, names);
+  assert.deepEqual(scene.feetInView, names);
+  // on the axle at the body origin (no axle_x in the file)
+  const half = summary.robot.wheels.tread / 2;
+  assert.deepEqual(scene.wheels, [[0, half], [0, -half]]);
+  const panel = await page.$$eval("#state tbody tr", (rows) => rows.map((tr) => tr.dataset.leg));
+  assert.deepEqual(panel, names);
+});
+
 test("the plots have the expected series and are drawn", async () => {
   const counts = await page.evaluate(() => window.pedgait.seriesCounts());
   // speed (command, limited), yaw rate (command, limited), support, l/l_max, t_m (one per leg)
@@ -105,6 +121,8 @@ test("scrubbing to a time shows the phases of that row of log.csv", async () => 
     assert.equal(state.phases, phasesOf(row), `phases at t = ${row[0]}`);
     const cells = await page.$$eval("#state td.phase", (tds) => tds.map((td) => td.dataset.phase).join(","));
     assert.equal(cells, phasesOf(row));
+    // the gait of the row when the log has a gait column, else none
+    assert.equal(state.gait, col("gait") < 0 ? undefined : row[col("gait")]);
   }
   // one cycle on with the keyboard
   const before = Number((await shownState()).row);
