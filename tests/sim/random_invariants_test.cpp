@@ -7,6 +7,7 @@
 // PEDGAIT_RANDOM_SEED (default 1).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -34,11 +35,15 @@ struct Case {
   const char* gait;
   bool contact;             // touchdown from contact (random sensors), else from geometry
   double accel, yaw_accel;  // PlannerConfig bounds, 0: none
+  // a request for a random built-in gait of the robot (the gait in force included) every 0.3 to
+  // 6 s, at any phase of the return
+  bool switches = false;
 };
 
 void PrintTo(const Case& c, std::ostream* os) {
   *os << c.gait << (c.contact ? ", touchdown from contact" : ", touchdown from geometry")
-      << " (accelerations " << c.accel << " m/s^2, " << c.yaw_accel << " rad/s^2)";
+      << " (accelerations " << c.accel << " m/s^2, " << c.yaw_accel << " rad/s^2)"
+      << (c.switches ? ", random gait changes" : "");
 }
 
 class RandomCommands : public ::testing::TestWithParam<Case> {};
@@ -55,6 +60,13 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
   InvariantChecker check(planner);
   std::mt19937_64 rng(seed0 * 7919 + (tc.contact ? 1 : 0));
   ContactSensors sensors(config.robot.leg_count());
+  const std::vector<std::string> gaits = builtin_gait_names(config.robot);
+  std::uniform_int_distribution<std::size_t> pick(0, gaits.size() - 1);
+  std::uniform_int_distribution<long> hold(10, 200);  // cycles between requests
+  std::mt19937_64 gait_rng(seed0 * 31 + 7);  // its own stream: the other cases keep theirs
+  long next_request = hold(gait_rng), requests = 0, changes = 0, waited = 0, longest_wait = 0;
+  const long wait_bound =
+      static_cast<long>(std::ceil(planner.return_time_bound() / config.robot.cycle_time)) + 1;
 
   long done = 0;
   std::uint64_t seq = 0;
@@ -66,14 +78,32 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
     const Scenario sc = random_scenario(opt);
     planner.reset();
     check.restart(planner);
+    waited = 0;
     sensors.draw(rng, config.robot.ret.lift_height, config.touchdown_depth);
     KinematicSimulator sim(planner);
     for (long k = 0; k < 2000 && done < cycles; ++k, ++done) {
       Twist u = command_at(sc, static_cast<double>(k) * 0.03);
       if ((done % 10007) == 5000) u.v = NAN;
+      if (tc.switches && done == next_request) {
+        planner.request_gait(*builtin_gait(gaits[pick(gait_rng)], config.robot));
+        next_request = done + hold(gait_rng);
+        ++requests;
+      }
+      const bool pending = planner.gait_change_pending();
       const CycleRecord& r =
           tc.contact ? sim.step(u, sensors.flags(sim.last().out, rng)) : sim.step(u);
       check.check(u, r);
+      // a requested gait takes over within one return time (counted in executed cycles)
+      if (pending && r.out.result == Result::kOk) ++waited;
+      if (r.out.gait_changed) {
+        ++changes;
+        longest_wait = std::max(longest_wait, waited);
+        waited = 0;
+      }
+      if (planner.gait_change_pending() && waited > wait_bound) {
+        ADD_FAILURE() << "gait change still pending after " << waited << " cycles";
+        waited = 0;
+      }
     }
   }
   for (const std::string& f : check.failures()) ADD_FAILURE() << f;
@@ -82,6 +112,11 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
   EXPECT_EQ(check.cycles(), cycles);
   EXPECT_GT(check.lifts(), cycles / 2000);
   EXPECT_GT(check.rejected(), 0);
+  if (tc.switches) {
+    EXPECT_GT(changes, requests / 2) << requests << " requests";
+    std::printf("%ld gait requests, %ld changes, longest wait %ld cycles (bound %ld)\n",
+                requests, changes, longest_wait, wait_bound);
+  }
   std::printf(
       "%s%s%s: %ld cycles, %ld group lifts, %ld rejected commands, %ld swing time-outs, "
       "longest return %.2f s (bound %.3f s)\n",
@@ -93,7 +128,7 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
 
 std::string case_name(const ::testing::TestParamInfo<Case>& info) {
   const Case& c = info.param;
-  return std::string(c.gait) + (c.contact ? "_contact" : "") +
+  return std::string(c.gait) + (c.switches ? "_switching" : "") + (c.contact ? "_contact" : "") +
          (c.accel > 0 && c.yaw_accel > 0 ? "_accel_bounded"
           : c.yaw_accel > 0              ? "_yaw_accel_bounded"
                                          : "");
@@ -106,7 +141,11 @@ INSTANTIATE_TEST_SUITE_P(Gaits, RandomCommands,
                                            Case{"trot", false, 0, 2}, Case{"creep", true, 0, 0},
                                            Case{"trot", true, 0, 0}, Case{"pace", true, 0, 0},
                                            Case{"creep", true, 1, 2}, Case{"trot", true, 1, 2},
-                                           Case{"pace", true, 0.5, 1}),
+                                           Case{"pace", true, 0.5, 1},
+                                           Case{"creep", false, 0, 0, true},
+                                           Case{"trot", true, 0, 0, true},
+                                           Case{"pace", false, 1, 2, true},
+                                           Case{"trot", true, 0.5, 1, true}),
                          case_name);
 
 }  // namespace
