@@ -69,10 +69,15 @@ void run_bench_command(const BenchRequest& rq) {
                                "' (known: " + known_names(registered) + ")");
     }
   }
+  // the kinematic simulator, and the planner options that go with it
+  const SimulatorInfo& sim = require_simulator("kinematic");
+  RunOptions options;
+  apply_planner_options(options, sim);
+  o.simulator = [&sim, &options](const Robot& r) { return sim.make(r, options); };
   // registered gaits by name; a baseline with parameters ("simple-trot@3.2") directly
-  o.make = [&robot](const std::string& name) -> std::unique_ptr<GaitPlanner> {
+  o.make = [&robot, &options](const std::string& name) -> std::unique_ptr<GaitPlanner> {
     if (name.find('@') != std::string::npos) return baselines::make_baseline(name, robot);
-    return make_gait(name, robot, RunOptions{});
+    return make_gait(name, robot, options);
   };
   // the paper scenarios (not in the sweep, which chooses parameters on the random set only)
   if (!rq.sweep) {

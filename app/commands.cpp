@@ -1,9 +1,11 @@
 // The PEDM gaits, the kinematic simulator, and the commands run and compare (interfaces.md).
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
 #include "flag_checks.hpp"
 #include "pedgait/robot_yaml.hpp"
+#include "pedgait/sim/kinematic_sim.hpp"
 #include "pedgait/sim/metrics.hpp"
 #include "registry.hpp"
 #include "run_support.hpp"
@@ -32,11 +34,15 @@ const Registration pace_gait_reg("pace", [](const Robot& r, const RunOptions& o)
   return make_pedm(pace_gait(), r, o);
 });
 
-const Registration kinematic_reg(
-    "kinematic",
-    [](GaitPlanner& planner, const Scenario& s, const std::string& gait, const RunOptions&,
-       const ProgressFn& progress) { return run_kinematic(planner, s, gait, progress); },
-    true);
+// the paper's planner (no touchdown from contact, no acceleration bounds); no options of its own
+SimulatorInfo kinematic_info() {
+  SimulatorInfo s;
+  s.make = [](const Robot& robot, const RunOptions&) -> std::unique_ptr<Simulator> {
+    return std::make_unique<KinematicSimulator>(robot);
+  };
+  return s;
+}
+const Registration kinematic_reg("kinematic", kinematic_info());
 
 // compare_runs integrates the windows of eqs. (23), (24), 0-33 s: a log must cover them
 void check_comparable(const RunLog& log, const std::string& path) {
@@ -54,10 +60,32 @@ void check_comparable(const RunLog& log, const std::string& path) {
   }
 }
 
-std::string joined(const std::vector<std::string>& names) {
+std::string joined(const std::vector<std::string>& names, const char* separator = "|") {
   std::string s;
-  for (const auto& n : names) s += (s.empty() ? "" : "|") + n;
+  for (const auto& n : names) s += (s.empty() ? "" : separator) + n;
   return s;
+}
+
+// A flag that other simulators read but the run's does not is an error naming the flag, not an
+// option silently ignored.
+void check_simulator_flags(const CLI::App& sub, const std::string& simulator) {
+  const SimulatorInfo* chosen = find_simulator(simulator);
+  if (!chosen) return;  // unknown: execute_run says so
+  const auto reads = [](const SimulatorInfo& info, const std::string& flag) {
+    return std::find(info.options.begin(), info.options.end(), flag) != info.options.end();
+  };
+  for (const std::string& name : simulator_names()) {
+    for (const std::string& flag : find_simulator(name)->options) {
+      const CLI::Option* given = sub.get_option_no_throw(flag);
+      if (reads(*chosen, flag) || !given || given->count() == 0) continue;
+      std::vector<std::string> readers;
+      for (const std::string& other : simulator_names()) {
+        if (reads(*find_simulator(other), flag)) readers.push_back("--sim " + other);
+      }
+      throw CLI::ValidationError(flag, "applies to " + joined(readers, ", ") +
+                                           " only, not to the " + simulator + " simulator");
+    }
+  }
 }
 
 // pedgait run --gait G --scenario FILE [--robot FILE] [--sim S] [--out DIR]
@@ -108,7 +136,7 @@ void add_run(CLI::App& app) {
       "--strict", [rq](std::int64_t) { rq->strict = true; },
       "exit non-zero when the run breaks a check of its simulator (physics: tilt, path, stuck, "
       "slip, foot depth, sectors; all written to summary.json)");
-  sub->callback([rq, accel, yaw_accel] {
+  sub->callback([rq, sub, accel, yaw_accel] {
     // the PEDM gaits of the core; a gait named by the scenario is checked by execute_run
     rq->acceleration_bounds_given = accel->count() > 0 || yaw_accel->count() > 0;
     const bool pedm = rq->gait.empty() || gait_by_name(rq->gait).has_value();
@@ -117,7 +145,7 @@ void add_run(CLI::App& app) {
           "--max-acceleration, --max-yaw-acceleration",
           "apply to the PEDM gaits (creep, trot, pace) only, not to '" + rq->gait + "'");
     }
-    apply_simulator_defaults(rq->options, rq->simulator);
+    check_simulator_flags(*sub, rq->simulator);
     try {
       execute_run(*rq);
     } catch (const std::exception& e) {

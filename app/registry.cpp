@@ -2,10 +2,7 @@
 
 #include <algorithm>
 #include <map>
-
-#ifdef PEDGAIT_HAVE_SIM_ODE
-#include "pedgait/sim_ode/ode_sim.hpp"
-#endif
+#include <stdexcept>
 
 namespace pedgait::cli {
 namespace {
@@ -15,8 +12,8 @@ std::map<std::string, GaitFactory>& gaits() {
   static std::map<std::string, GaitFactory> m;
   return m;
 }
-std::map<std::string, SimulatorFn>& simulators() {
-  static std::map<std::string, SimulatorFn> m;
+std::map<std::string, SimulatorInfo>& simulators() {
+  static std::map<std::string, SimulatorInfo> m;
   return m;
 }
 std::vector<std::pair<int, CommandAdder>>& commands() {
@@ -29,8 +26,8 @@ std::vector<std::pair<int, CommandAdder>>& commands() {
 Registration::Registration(std::string gait, GaitFactory factory) {
   gaits()[std::move(gait)] = std::move(factory);
 }
-Registration::Registration(std::string simulator, SimulatorFn sim, bool) {
-  simulators()[std::move(simulator)] = std::move(sim);
+Registration::Registration(std::string simulator, SimulatorInfo info) {
+  simulators()[std::move(simulator)] = std::move(info);
 }
 Registration::Registration(int order, CommandAdder add_command) {
   commands().emplace_back(order, std::move(add_command));
@@ -43,7 +40,9 @@ std::vector<std::string> gait_names() {
 }
 std::vector<std::string> simulator_names() {
   std::vector<std::string> names;
-  for (const auto& [name, f] : simulators()) names.push_back(name);
+  for (const auto& [name, info] : simulators()) {
+    if (info.missing.empty()) names.push_back(name);
+  }
   return names;
 }
 std::unique_ptr<GaitPlanner> make_gait(const std::string& name, const Robot& robot,
@@ -52,19 +51,29 @@ std::unique_ptr<GaitPlanner> make_gait(const std::string& name, const Robot& rob
   if (it == gaits().end()) return nullptr;
   return it->second(robot, options);
 }
-void apply_simulator_defaults(RunOptions& options, const std::string& simulator) {
-  const bool physics = simulator != "kinematic";
-  options.touchdown_from_contact = physics;
-  double a = 0, alpha = 0;
-#ifdef PEDGAIT_HAVE_SIM_ODE
-  if (physics) a = ode::kDriveAcceleration, alpha = ode::kDriveYawAcceleration;
-#endif
-  if (options.max_acceleration < 0) options.max_acceleration = a;
-  if (options.max_yaw_acceleration < 0) options.max_yaw_acceleration = alpha;
-}
-const SimulatorFn* find_simulator(const std::string& name) {
+const SimulatorInfo* find_simulator(const std::string& name) {
   const auto it = simulators().find(name);
   return it == simulators().end() ? nullptr : &it->second;
+}
+const SimulatorInfo& require_simulator(const std::string& name) {
+  std::string available;
+  for (const std::string& n : simulator_names()) available += (available.empty() ? "" : ", ") + n;
+  const SimulatorInfo* info = find_simulator(name);
+  if (!info) {
+    throw std::runtime_error("--sim: unknown simulator '" + name + "' (available: " + available +
+                             ")");
+  }
+  if (!info->missing.empty()) {
+    throw std::runtime_error("--sim " + name + ": " + info->missing + "; available: " + available);
+  }
+  return *info;
+}
+void apply_planner_options(RunOptions& options, const SimulatorInfo& simulator) {
+  options.touchdown_from_contact = simulator.touchdown_from_contact;
+  if (options.max_acceleration < 0) options.max_acceleration = simulator.max_acceleration;
+  if (options.max_yaw_acceleration < 0) {
+    options.max_yaw_acceleration = simulator.max_yaw_acceleration;
+  }
 }
 void add_all_commands(CLI::App& app) {
   auto& v = commands();

@@ -10,49 +10,67 @@
 #include <vector>
 
 #include "pedgait/planner.hpp"
-#include "pedgait/sim/kinematic_sim.hpp"
 #include "pedgait/sim/run_log.hpp"
 #include "pedgait/sim/scenario.hpp"
+#include "pedgait/sim/simulator.hpp"
 
 namespace pedgait::cli {
 
 // Options of a run that a gait or a simulator may read.
 struct RunOptions {
-  std::string terrain = "flat";   // flat | rough
-  std::uint64_t seed = 1;         // terrain seed
-  double bump_height = 0.03;      // rough terrain bump height [m]
-  double touchdown_depth = 0.03;  // margin depth d [m] (physics simulation)
-  int solver_iterations = 10;     // ODE QuickStep iterations per physics step
-  bool touchdown_from_contact = false;
+  std::string terrain = "flat";         // flat | rough
+  std::uint64_t seed = 1;               // terrain seed
+  double bump_height = 0.03;            // rough terrain bump height [m]
+  double touchdown_depth = 0.03;        // margin depth d [m] (physics simulation)
+  int solver_iterations = 10;           // ODE QuickStep iterations per physics step
+  bool touchdown_from_contact = false;  // set from the simulator (apply_planner_options)
   // PlannerConfig::max_acceleration, max_yaw_acceleration; negative: the simulator's default
   double max_acceleration = -1;      // [m/s^2]
   double max_yaw_acceleration = -1;  // [rad/s^2]
 };
 
-// The planner options that go with a simulator: the physics simulation senses touchdown from
-// contact and bounds the accelerations by what its drives follow (docs/physics.md); the
-// kinematic simulator runs the paper's planner (no bounds). Bounds set by the user are kept.
-void apply_simulator_defaults(RunOptions& options, const std::string& simulator);
-
 using GaitFactory =
     std::function<std::unique_ptr<GaitPlanner>(const Robot& robot, const RunOptions& options)>;
-using SimulatorFn =
-    std::function<RunLog(GaitPlanner& planner, const Scenario& scenario, const std::string& gait,
-                         const RunOptions& options, const ProgressFn& progress)>;
+// Builds a simulator for a planner's robot; throws for options it cannot honour.
+using SimulatorFactory =
+    std::function<std::unique_ptr<Simulator>(const Robot& robot, const RunOptions& options)>;
 using CommandAdder = std::function<void(CLI::App& app)>;
+
+// A simulator of the tool and what goes with it, as data: the commands read these fields, never
+// the simulator's name.
+struct SimulatorInfo {
+  // The planner options that go with it (apply_planner_options): touchdown from its contact
+  // sensors, and the acceleration bounds its drives follow (0: none, the paper's planner).
+  bool touchdown_from_contact = false;
+  double max_acceleration = 0;      // [m/s^2]
+  double max_yaw_acceleration = 0;  // [rad/s^2]
+  // The flags of `run` it reads beyond those of every run ("--terrain", ...); a flag that only
+  // other simulators read is refused with it.
+  std::vector<std::string> options;
+  SimulatorFactory make;
+  // Why this build cannot run it (a part that was not built); empty when it can.
+  std::string missing;
+};
 
 struct Registration {
   Registration(std::string gait, GaitFactory factory);
-  Registration(std::string simulator, SimulatorFn sim, bool /*tag*/);
+  Registration(std::string simulator, SimulatorInfo info);
   Registration(int order, CommandAdder add_command);
 };
 
 std::vector<std::string> gait_names();
+// the simulators this build can run
 std::vector<std::string> simulator_names();
 // nullptr when the name is unknown
 std::unique_ptr<GaitPlanner> make_gait(const std::string& name, const Robot& robot,
                                        const RunOptions& options);
-const SimulatorFn* find_simulator(const std::string& name);
+// nullptr when the name is unknown (an entry whose `missing` says why it cannot run is found)
+const SimulatorInfo* find_simulator(const std::string& name);
+// The simulator that this build can run by that name; else throws std::runtime_error saying
+// "--sim: unknown simulator 'x' (available: kinematic, ode)" or why it is missing.
+const SimulatorInfo& require_simulator(const std::string& name);
+// The planner options that go with a simulator; bounds set by the user (not negative) are kept.
+void apply_planner_options(RunOptions& options, const SimulatorInfo& simulator);
 void add_all_commands(CLI::App& app);
 
 }  // namespace pedgait::cli

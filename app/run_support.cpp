@@ -276,11 +276,9 @@ Robot resolve_robot(const RunRequest& rq, const Scenario& scenario) {
 
 RunOutcome execute_run(const RunRequest& rq) {
   // names first, then files, then the output folder: all before the run
-  const SimulatorFn* sim = find_simulator(rq.simulator);
-  if (!sim) {
-    throw std::runtime_error("--sim: simulator '" + rq.simulator +
-                             "' is not available (built: " + known_names(simulator_names()) + ")");
-  }
+  const SimulatorInfo& sim = require_simulator(rq.simulator);
+  RunOptions options = rq.options;
+  apply_planner_options(options, sim);
   const Scenario scenario = load_scenario(rq.scenario);
   const std::string gait = resolve_gait(rq, scenario);
   if (rq.acceleration_bounds_given && !gait_by_name(gait)) {
@@ -292,12 +290,14 @@ RunOutcome execute_run(const RunRequest& rq) {
   const Robot robot = resolve_robot(rq, scenario);
   run_cycles(scenario, robot.cycle_time);  // a run too long for memory is an input error
   prepare_output_dir(rq.out, "--out");
-  std::unique_ptr<GaitPlanner> planner = make_gait(gait, robot, rq.options);
+  std::unique_ptr<GaitPlanner> planner = make_gait(gait, robot, options);
+  std::unique_ptr<Simulator> simulator = sim.make(planner->robot(), options);
 
   RunOutcome o;
   {
     Progress progress(gait + " " + scenario.name, !rq.quiet);
-    o.log = (*sim)(*planner, scenario, gait, rq.options, [&progress](double f) { progress(f); });
+    o.log = run_simulation(*planner, *simulator, scenario, gait,
+                           [&progress](double f) { progress(f); });
   }
   // a run in which the planner rejected every cycle did not run
   if (const int rejected = count_rejected_cycles(o.log);

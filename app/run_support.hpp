@@ -17,7 +17,7 @@ struct RunRequest {
   std::string robot;     // YAML file; empty: the scenario's robot file, else Chariot III
   std::string simulator = "kinematic";
   std::filesystem::path out;  // output folder
-  RunOptions options;
+  RunOptions options;         // the simulator's planner options are applied to these
   bool figures = true;
   bool quiet = false;                      // no summary on stdout
   bool acceleration_bounds_given = false;  // --max-acceleration or --max-yaw-acceleration set

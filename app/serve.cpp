@@ -19,17 +19,14 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
-#include "pedgait/sim/kinematic_sim.hpp"
 #include "pedgait/sim/run_log.hpp"
+#include "pedgait/sim/simulator.hpp"
 #include "registry.hpp"
 #include "run_support.hpp"
 #include "viewer.hpp"
-
-#ifdef PEDGAIT_HAVE_SIM_ODE
-#include "pedgait/sim_ode/ode_sim.hpp"
-#endif
 
 #if PEDGAIT_HAVE_HTTPLIB
 #include "guarded_server.hpp"
@@ -56,106 +53,28 @@ extern "C" void on_interrupt(int) {
   g_interrupted = true;
 }
 
-// A simulator as the live loop steps it: one planner cycle per step, in the simulator's own
-// frame and time (both start at zero when it is built).
-class LiveSimulator {
- public:
-  virtual ~LiveSimulator() = default;
-  // One planner cycle under command u; the record of the cycle (valid until the next step).
-  virtual const CycleRecord& step(Twist u) = 0;
-  // The record of the last cycle; before the first step, the state the simulator starts in.
-  virtual const CycleRecord& last() const = 0;
-};
-
-class LiveKinematic final : public LiveSimulator {
- public:
-  explicit LiveKinematic(GaitPlanner& planner) : sim_(planner) {}
-  const CycleRecord& step(Twist u) override { return sim_.step(u); }
-  const CycleRecord& last() const override { return sim_.last(); }
-
- private:
-  KinematicSimulator sim_;
-};
-
-#ifdef PEDGAIT_HAVE_SIM_ODE
-// The physics simulation on flat ground with its default options (as `pedgait run --sim ode`).
-// Building it settles the robot for OdeOptions::settle_time of physics (about 25 ms here).
-class LiveOde final : public LiveSimulator {
- public:
-  explicit LiveOde(GaitPlanner& planner) : sim_(planner, ode::OdeOptions{}) {}
-  const CycleRecord& step(Twist u) override { return sim_.step(u); }
-  const CycleRecord& last() const override { return sim_.last(); }
-
- private:
-  ode::OdeSimulator sim_;
-};
-#endif
-
-// The simulators the live loop can step, in this build.
-std::vector<std::string> live_simulator_names() {
-#ifdef PEDGAIT_HAVE_SIM_ODE
-  return {"kinematic", "ode"};
-#else
-  return {"kinematic"};
-#endif
-}
-
-std::string joined_names(const std::vector<std::string>& names) {
-  std::string s;
-  for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
-  return s;
-}
-
-// Empty when `sim` can run live, else the reason.
-std::string check_live_simulator(const std::string& sim) {
-  for (const std::string& n : live_simulator_names())
-    if (n == sim) return {};
-  if (sim == "ode")
-    return "--sim ode: this build has no physics simulator (ODE was not found when it was "
-           "configured; apt-get install libode-dev, then reconfigure); available: " +
-           joined_names(live_simulator_names());
-  return "--sim: unknown simulator '" + sim +
-         "' (available: " + joined_names(live_simulator_names()) + ")";
-}
-
-// The planner's options for a simulator (apply_simulator_defaults).
-RunOptions planner_options(const std::string& sim) {
-  RunOptions options;
-  apply_simulator_defaults(options, sim);
-  return options;
-}
-
-std::unique_ptr<LiveSimulator> make_live_simulator(const std::string& sim, GaitPlanner& planner) {
-  if (sim == "kinematic") return std::make_unique<LiveKinematic>(planner);
-#ifdef PEDGAIT_HAVE_SIM_ODE
-  if (sim == "ode") return std::make_unique<LiveOde>(planner);
-#endif
-  throw std::runtime_error(check_live_simulator(sim));
-}
-
-// The simulator's further columns of log.csv (CycleRecord::extra).
-std::vector<std::string> live_extra_columns([[maybe_unused]] const std::string& sim) {
-#ifdef PEDGAIT_HAVE_SIM_ODE
-  if (sim == "ode") return ode::OdeSimulator::extra_columns();
-#endif
-  return {};
-}
-
-// The live robot: a planner and its simulator, stepped by the real-time loop, commanded and
-// observed from the server's threads. All state behind one mutex.
+// The live robot: a planner and its simulator (from the registry), stepped by the real-time
+// loop, commanded and observed from the server's threads. The loop's thread alone touches the
+// planner, the simulator and the text of the rows; what the server's threads read or write sits
+// behind one mutex, held only for a bounded copy (a command, the latest cycle's output, a pointer
+// to its row's text): neither a physics step nor a row's text is made under it.
 class LiveSession {
  public:
   LiveSession(const Robot& robot, const std::string& gait, const std::string& sim,
               double command_timeout)
-      : robot_(robot), sim_name_(sim), timeout_(command_timeout) {
+      : robot_(robot), sim_name_(sim), sim_(require_simulator(sim)), timeout_(command_timeout) {
+    apply_planner_options(options_, sim_);
     log_.robot = robot;
     log_.simulator = sim;
-    log_.extra_columns = live_extra_columns(sim);
     start_gait(gait);
+    log_.extra_columns = simulator_->extra_columns();
+    header_ = log_header(log_);
+    gait_ = gait;
+    publish_start();
   }
 
   // header of the streamed rows: the columns of log.csv
-  std::string header() const { return log_header(log_); }
+  const std::string& header() const { return header_; }
 
   void set_command(Twist u) {
     std::lock_guard lock(mutex_);
@@ -165,7 +84,7 @@ class LiveSession {
   }
 
   bool request_gait(const std::string& name, std::string& error) {
-    std::unique_ptr<GaitPlanner> probe = make_gait(name, robot_, planner_options(sim_name_));
+    std::unique_ptr<GaitPlanner> probe = make_gait(name, robot_, options_);
     if (!probe) {
       error = "unknown gait '" + name + "'";
       return false;
@@ -191,18 +110,27 @@ class LiveSession {
     return streams_;
   }
 
-  // One planner cycle.
+  // One planner cycle (the real-time loop's thread only).
   void step() {
-    std::lock_guard lock(mutex_);
+    // what the cycle needs from the server's threads
     const Clock::time_point now = Clock::now();
-    // the command timeout: no fresh command, or nobody watching -> stop
-    const bool fresh = have_command_ && streams_ > 0 &&
-                       std::chrono::duration<double>(now - last_command_).count() <= timeout_;
-    timed_out_ = !fresh;
-    const Twist u = fresh && pending_gait_.empty() ? requested_ : Twist{};
-    const CycleRecord& rec = sim_->step(u);
+    Twist u;
+    bool switching = false;
+    Clock::time_point pending_since;
+    {
+      std::lock_guard lock(mutex_);
+      // the command timeout: no fresh command, or nobody watching -> stop
+      const bool fresh = have_command_ && streams_ > 0 &&
+                         std::chrono::duration<double>(now - last_command_).count() <= timeout_;
+      timed_out_ = !fresh;
+      switching = !pending_gait_.empty();
+      u = fresh && !switching ? requested_ : Twist{};
+      pending_since = pending_since_;
+    }
 
-    // world time and pose continue across gait switches (each simulator starts at its origin)
+    // the cycle, in world time and pose: both continue across gait switches (each simulator
+    // starts at its origin); then its row of log.csv
+    const CycleRecord& rec = loop_->step(u);
     CycleRecord& r = log_.rows.front();
     r = rec;
     r.t = t_offset_ + rec.t;
@@ -213,33 +141,50 @@ class LiveSession {
     write_log_csv(text, log_);
     const std::string csv = text.str();
     const std::size_t row_start = csv.find('\n') + 1;
-    row_ = csv.substr(row_start, csv.size() - row_start - 1);
-    ++seq_;
+    auto row =
+        std::make_shared<const std::string>(csv.substr(row_start, csv.size() - row_start - 1));
 
-    // a requested gait switch: come to rest with every foot down, then a new planner
-    if (!pending_gait_.empty()) {
-      bool at_rest = r.out.limited == Twist{};
-      for (const LegOutput& leg : r.out.legs) at_rest = at_rest && leg.phase == Phase::kSupport;
-      if (at_rest ||
-          std::chrono::duration<double>(now - pending_since_).count() > kGaitSwitchWait) {
-        t_offset_ = r.t;
-        const Pose2 at = r.pose;
-        start_gait(pending_gait_, at);
-        pending_gait_.clear();
-        ++restarts_;
-        std::cout << "pedgait serve: gait " << gait_ << ", new planner and " << sim_name_
-                  << " simulation from x " << at.x << " m, y " << at.y << " m, yaw " << at.yaw
-                  << " rad (feet back at the reference points"
-                  << (sim_name_ == "ode" ? "; physics world rebuilt, robot settled again" : "")
-                  << ")" << std::endl;
-      }
+    // publish it: the old row's text is freed after the lock
+    std::shared_ptr<const std::string> old_row;
+    {
+      std::lock_guard lock(mutex_);
+      old_row = std::exchange(row_, std::move(row));
+      latest_ = {r.t, r.command, r.out, r.pose};
+      ++seq_;
     }
     changed_.notify_all();
+
+    // a requested gait switch: come to rest with every foot down, then a new planner
+    if (!switching) return;
+    bool at_rest = r.out.limited == Twist{};
+    for (const LegOutput& leg : r.out.legs) at_rest = at_rest && leg.phase == Phase::kSupport;
+    if (!at_rest && std::chrono::duration<double>(now - pending_since).count() <= kGaitSwitchWait) {
+      return;
+    }
+    std::string name;
+    {
+      std::lock_guard lock(mutex_);
+      name = pending_gait_;
+    }
+    t_offset_ = r.t;
+    const Pose2 at = r.pose;
+    start_gait(name, at);  // outside the lock: a physics simulator settles its new robot here
+    {
+      std::lock_guard lock(mutex_);
+      gait_ = name;
+      if (pending_gait_ == name) pending_gait_.clear();  // else a newer request waits
+      ++restarts_;
+    }
+    publish_start();
+    std::cout << "pedgait serve: gait " << name << ", new planner and " << sim_name_
+              << " simulation from x " << at.x << " m, y " << at.y << " m, yaw " << at.yaw
+              << " rad (feet back at the reference points, the simulator started anew)"
+              << std::endl;
   }
 
   // Waits up to `timeout` for a cycle newer than `seq`; then row and gait hold it and seq is
   // updated. False on timeout or when the session stops.
-  bool wait_row(std::uint64_t& seq, std::string& row, std::string& gait,
+  bool wait_row(std::uint64_t& seq, std::shared_ptr<const std::string>& row, std::string& gait,
                 std::chrono::milliseconds timeout) {
     std::unique_lock lock(mutex_);
     const bool ready = changed_.wait_for(lock, timeout, [&] { return stopping_ || seq_ > seq; });
@@ -261,18 +206,37 @@ class LiveSession {
   }
 
   nlohmann::json status() const {
-    std::lock_guard lock(mutex_);
-    const CycleRecord& r = log_.rows.front();
+    // a copy under the lock, the JSON after it
+    Latest r;
+    std::uint64_t cycles = 0;
+    std::string gait, pending_gait;
+    int restarts = 0, streams = 0;
+    Twist requested;
+    bool have_command = false, timed_out = false;
+    Clock::time_point last_command;
+    {
+      std::lock_guard lock(mutex_);
+      r = latest_;
+      cycles = seq_;
+      gait = gait_;
+      pending_gait = pending_gait_;
+      restarts = restarts_;
+      streams = streams_;
+      requested = requested_;
+      have_command = have_command_;
+      timed_out = timed_out_;
+      last_command = last_command_;
+    }
     nlohmann::json phases = nlohmann::json::array();
     for (const LegOutput& leg : r.out.legs) phases.push_back(phase_name(leg.phase));
     nlohmann::json age = nullptr;
-    if (have_command_) age = std::chrono::duration<double>(Clock::now() - last_command_).count();
+    if (have_command) age = std::chrono::duration<double>(Clock::now() - last_command).count();
     return {{"t", r.t},
-            {"cycles", seq_},
-            {"gait", gait_},
-            {"pending_gait", pending_gait_},
+            {"cycles", cycles},
+            {"gait", gait},
+            {"pending_gait", pending_gait},
             {"simulator", sim_name_},
-            {"restarts", restarts_},
+            {"restarts", restarts},
             {"x", r.pose.x},
             {"y", r.pose.y},
             {"yaw", r.pose.yaw},
@@ -280,58 +244,78 @@ class LiveSession {
             {"cmd_w", r.command.w},
             {"v", r.out.limited.v},
             {"w", r.out.limited.w},
-            {"requested_v", requested_.v},
-            {"requested_w", requested_.w},
+            {"requested_v", requested.v},
+            {"requested_w", requested.w},
             {"command_age", age},
             {"command_timeout", timeout_},
-            {"timed_out", timed_out_},
-            {"streams", streams_},
+            {"timed_out", timed_out},
+            {"streams", streams},
             {"phases", phases}};
   }
 
-  std::string gait() const {
-    std::lock_guard lock(mutex_);
-    return gait_;
-  }
-
  private:
+  // The latest cycle as the server's threads see it: fixed size, copied under the lock.
+  struct Latest {
+    double t = 0;
+    Twist command;
+    PlannerOutput out;
+    Pose2 pose;
+  };
+
   // A new planner and simulator for gait `name`, placed so that the simulator's starting pose
   // is the world pose `at` (the physics settles the robot a little off its own origin).
-  // Requires the lock (or the constructor).
+  // The loop's thread (or the constructor) only.
   void start_gait(const std::string& name, Pose2 at = {}) {
-    std::unique_ptr<GaitPlanner> planner = make_gait(name, robot_, planner_options(sim_name_));
+    std::unique_ptr<GaitPlanner> planner = make_gait(name, robot_, options_);
     if (!planner) throw std::runtime_error("--gait: unknown gait '" + name + "'");
-    sim_.reset();  // holds a reference to the planner
+    loop_.reset();  // holds references to the planner and the simulator
+    simulator_.reset();
     planner_ = std::move(planner);
-    sim_ = make_live_simulator(sim_name_, *planner_);
-    gait_ = name;
+    simulator_ = sim_.make(planner_->robot(), options_);
+    loop_ = std::make_unique<RunLoop>(*planner_, *simulator_);
     log_.gait = name;
-    const Pose2 start = sim_->last().pose;
+    const Pose2 start = loop_->last().pose;
     pose_offset_.yaw = at.yaw - start.yaw;
     const Vec2 turned = rotate({start.x, start.y}, pose_offset_.yaw);
     pose_offset_.x = at.x - turned.x;
     pose_offset_.y = at.y - turned.y;
-    log_.rows.assign(1, sim_->last());
+    log_.rows.assign(1, loop_->last());
     log_.rows.front().t = t_offset_;
     log_.rows.front().pose = at;
   }
 
+  // the state a new planner and simulator start in, for status
+  void publish_start() {
+    const CycleRecord& r = log_.rows.front();
+    std::lock_guard lock(mutex_);
+    latest_ = {r.t, r.command, r.out, r.pose};
+  }
+
   const Robot robot_;
   const std::string sim_name_;
+  const SimulatorInfo& sim_;
   const double timeout_;
+  RunOptions options_;  // the planner's and the simulator's (set in the constructor)
+  std::string header_;  // set in the constructor
+
+  // the loop's thread only
+  std::unique_ptr<GaitPlanner> planner_;
+  std::unique_ptr<Simulator> simulator_;
+  std::unique_ptr<RunLoop> loop_;
+  RunLog log_;  // one row: the latest cycle, in world time and pose
+  double t_offset_ = 0;
+  Pose2 pose_offset_;
+
+  // shared with the server's threads, behind mutex_
   mutable std::mutex mutex_;
   std::condition_variable changed_;
-  std::unique_ptr<GaitPlanner> planner_;
-  std::unique_ptr<LiveSimulator> sim_;
-  RunLog log_;             // one row: the latest cycle, in world time and pose
-  std::string row_;        // that row as CSV text
-  std::uint64_t seq_ = 0;  // cycles so far
+  Latest latest_;
+  std::shared_ptr<const std::string> row_;  // the latest cycle's row of log.csv
+  std::uint64_t seq_ = 0;                   // cycles so far
   std::string gait_;
   std::string pending_gait_;
   Clock::time_point pending_since_;
   int restarts_ = 0;  // gait switches so far (each a new planner and simulator)
-  double t_offset_ = 0;
-  Pose2 pose_offset_;
   Twist requested_;
   Clock::time_point last_command_;
   bool have_command_ = false;
@@ -432,7 +416,8 @@ void add_routes(httplib::Server& svr, LiveSession& session, const nlohmann::json
     res.set_chunked_content_provider(
         "text/event-stream",
         [&session, seq, sent_gait](std::size_t, httplib::DataSink& sink) {
-          std::string row, gait;
+          std::shared_ptr<const std::string> row;
+          std::string gait;
           if (!session.wait_row(*seq, row, gait, std::chrono::milliseconds(1000))) {
             if (session.stopping()) {
               sink.done();
@@ -446,7 +431,7 @@ void add_routes(httplib::Server& svr, LiveSession& session, const nlohmann::json
             message += "event: gait\ndata: " + gait + "\n\n";
             *sent_gait = gait;
           }
-          message += "data: " + row + "\n\n";
+          message += "data: " + *row + "\n\n";
           // a failed write means the viewer is gone: the stream ends, the robot stops
           return sink.write(message.data(), message.size());
         },
@@ -455,8 +440,10 @@ void add_routes(httplib::Server& svr, LiveSession& session, const nlohmann::json
 }
 
 int serve(const ServeOptions& opt) {
-  if (const std::string error = check_live_simulator(opt.sim); !error.empty()) {
-    std::cerr << "pedgait serve: " << error << '\n';
+  try {
+    require_simulator(opt.sim);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "pedgait serve: " << e.what() << '\n';
     return 2;
   }
   const Robot robot = load_robot_or_default(opt.robot_file);
@@ -537,7 +524,7 @@ const Registration serve_command(50, [](CLI::App& app) {
       "serve", "Drive the robot live in the browser: planner and simulation in real time");
   auto opt = std::make_shared<ServeOptions>();
   sub->add_option("--gait", opt->gait, "Gait to start with")->capture_default_str();
-  sub->add_option("--sim", opt->sim, "Simulator: " + joined_names(live_simulator_names()))
+  sub->add_option("--sim", opt->sim, "Simulator: " + known_names(simulator_names()))
       ->capture_default_str();
   sub->add_option("--port", opt->port, "Port on 127.0.0.1")
       ->check(CLI::Range(1, 65535))

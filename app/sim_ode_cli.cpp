@@ -1,11 +1,14 @@
-// The ODE physics simulation in the registry: `pedgait run --sim ode` (issue 3).
-#ifdef PEDGAIT_HAVE_SIM_ODE
-
-#include "pedgait/sim_ode/ode_sim.hpp"
+// The ODE physics simulation in the registry: `pedgait run --sim ode` (issue 3), `serve --sim ode`.
 #include "registry.hpp"
+
+#ifdef PEDGAIT_HAVE_SIM_ODE
+#include "pedgait/sim_ode/ode_sim.hpp"
+#endif
 
 namespace pedgait::cli {
 namespace {
+
+#ifdef PEDGAIT_HAVE_SIM_ODE
 
 // the run's options in the physics simulation's terms
 ode::OdeOptions ode_options(const RunOptions& options) {
@@ -31,16 +34,34 @@ void check_terrain(const RunOptions& options) {
           "not reach the ground; at most d");
 }
 
-const Registration ode_reg("ode",
-                           SimulatorFn{[](GaitPlanner& planner, const Scenario& s,
-                                          const std::string& gait, const RunOptions& options,
-                                          const ProgressFn& progress) {
-                             check_terrain(options);
-                             return ode::run_ode(planner, s, gait, ode_options(options), progress);
-                           }},
-                           true);
+// touchdown from contact, the bounds of the drives of a 65 kg robot (docs/physics.md), the
+// ground and the solver
+SimulatorInfo ode_info() {
+  SimulatorInfo s;
+  s.touchdown_from_contact = true;
+  s.max_acceleration = ode::kDriveAcceleration;
+  s.max_yaw_acceleration = ode::kDriveYawAcceleration;
+  s.options = {"--terrain", "--seed", "--bump", "--touchdown-depth", "--solver-iterations"};
+  s.make = [](const Robot& robot, const RunOptions& options) -> std::unique_ptr<Simulator> {
+    check_terrain(options);
+    return std::make_unique<ode::OdeSimulator>(robot, ode_options(options));
+  };
+  return s;
+}
+
+#else
+
+SimulatorInfo ode_info() {
+  SimulatorInfo s;
+  s.missing =
+      "this build has no physics simulator (ODE was not found when it was configured; apt-get "
+      "install libode-dev, then reconfigure)";
+  return s;
+}
+
+#endif  // PEDGAIT_HAVE_SIM_ODE
+
+const Registration ode_reg("ode", ode_info());
 
 }  // namespace
 }  // namespace pedgait::cli
-
-#endif  // PEDGAIT_HAVE_SIM_ODE

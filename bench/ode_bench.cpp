@@ -59,10 +59,11 @@ void BM_OdePhysicsStep(benchmark::State& state) {
   Planner p = trot_planner();
   OdeOptions o;
   o.world.solver_iterations = static_cast<int>(state.range(0));
-  OdeSimulator sim(p, o);
+  OdeSimulator sim(p.robot(), o);
+  RunLoop loop(p, sim);
   const long per_cycle = std::lround(p.cycle_time() / o.world.step);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(sim.step({0.5, 0.0}));
+    benchmark::DoNotOptimize(loop.step({0.5, 0.0}));
   }
   // each iteration is one gait cycle of per_cycle physics steps
   state.SetItemsProcessed(state.iterations() * per_cycle);

@@ -35,7 +35,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   pedgait::fuzz::accept_or_input_error([&] {
     const pedgait::Robot robot = pedgait::parse_robot_yaml(text, "fuzz.yaml");
     pedgait::Planner planner({robot, pedgait::trot_gait()});
-    pedgait::KinematicSimulator sim(planner);
+    pedgait::KinematicSimulator kinematic(planner.robot());
+    pedgait::RunLoop sim(planner, kinematic);
     const int cycles = static_cast<int>(4.0 / robot.cycle_time);
     for (int k = 0; k < cycles && k < 4000; ++k) {
       // a curve, a spin, then straight beyond the limits

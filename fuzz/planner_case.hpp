@@ -46,7 +46,8 @@ inline std::string run_planner_case(const std::uint8_t* data, std::size_t size) 
   }
   Planner planner(config);
   testing_support::InvariantChecker check(planner);
-  KinematicSimulator sim(planner);
+  KinematicSimulator kinematic(planner.robot());
+  RunLoop sim(planner, kinematic);
   for (std::size_t at = 2; at + 5 <= size; at += 5) {
     const std::uint8_t tag = data[at];
     const auto raw_v = static_cast<std::uint16_t>(data[at + 1] | (data[at + 2] << 8));

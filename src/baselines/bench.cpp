@@ -64,7 +64,11 @@ BenchTable run_bench(const BenchOptions& o) {
       try {
         const Job& job = jobs[j];
         const std::unique_ptr<GaitPlanner> planner = o.make(o.gaits[job.gait]);
-        const RunLog log = run_kinematic(*planner, sets[job.set][job.scenario], o.gaits[job.gait]);
+        const std::unique_ptr<Simulator> sim =
+            o.simulator ? o.simulator(planner->robot())
+                        : std::make_unique<KinematicSimulator>(planner->robot());
+        const RunLog log =
+            run_simulation(*planner, *sim, sets[job.set][job.scenario], o.gaits[job.gait]);
         results[j] = summarize_run(log);
       } catch (...) {
         const std::lock_guard<std::mutex> lock(failure_mutex);

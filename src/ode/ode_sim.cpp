@@ -44,7 +44,7 @@ PlannerConfig physics_planner_config(const Robot& robot, const GaitSpec& gait) {
   return c;
 }
 
-const std::vector<std::string>& OdeSimulator::extra_columns() {
+const std::vector<std::string>& OdeSimulator::columns() {
   static const std::vector<std::string> columns = [] {
     std::vector<std::string> c = {"roll",
                                   "pitch",
@@ -72,8 +72,8 @@ const std::vector<std::string>& OdeSimulator::extra_columns() {
   return columns;
 }
 
-OdeSimulator::OdeSimulator(GaitPlanner& planner, const OdeOptions& options)
-    : planner_(planner), options_(options), robot_(planner.robot()) {
+OdeSimulator::OdeSimulator(const Robot& robot, const OdeOptions& options)
+    : options_(options), robot_(robot) {
   if (!(options.stance_force >= 0) || !(options.stance_force_gain >= 0) ||
       !(options.stance_trim_max >= 0) ||
       !std::isfinite(options.stance_force + options.stance_force_gain + options.stance_trim_max)) {
@@ -92,7 +92,6 @@ OdeSimulator::OdeSimulator(GaitPlanner& planner, const OdeOptions& options)
     planned_foot_[i] = stance[i];
     commanded_[i] = stance[i];
     q_set_[i] = foot_joint_angles(robot_, options.model, i, stance[i]);
-    record_.out.legs[i].foot = stance[i];
   }
 
   // stand still with the servos holding the stance
@@ -109,8 +108,9 @@ OdeSimulator::OdeSimulator(GaitPlanner& planner, const OdeOptions& options)
   }
   for (int s = 0; s < 2; ++s) wheel_target_[s] = world_->wheel_angle(s);
   last_raw_yaw_ = c.yaw;
-  record_.pose = {c.origin.x, c.origin.y, c.yaw};
-  planned_ = record_.pose;
+  start_ = {c.origin.x, c.origin.y, c.yaw};
+  pose_ = start_;
+  planned_ = start_;
 }
 
 OdeSimulator::~OdeSimulator() = default;
@@ -144,15 +144,14 @@ double OdeSimulator::height_rule(int leg, Phase phase, double planner_z) const {
   return planner_z;
 }
 
-const CycleRecord& OdeSimulator::step(Twist u) {
+ContactFlags OdeSimulator::contacts() const {
   // touchdown input: a placing foot whose contact the servo loop sensed
-  for (int i = 0; i < kLegCount; ++i) {
-    input_.contact[i] = phase_[i] == Phase::kPlacing && touched_[i];
-  }
-  input_.command = u;
-  planner_.update(input_, record_.out);
-  const PlannerOutput& out = record_.out;
+  ContactFlags contact{};
+  for (int i = 0; i < kLegCount; ++i) contact[i] = phase_[i] == Phase::kPlacing && touched_[i];
+  return contact;
+}
 
+void OdeSimulator::step(const PlannerOutput& out, CycleRecord& at_end) {
   // phase changes: a touchdown fixes the ground under the foot, a lift its starting height
   std::array<double, kLegCount> offset{};
   for (int i = 0; i < kLegCount; ++i) {
@@ -229,25 +228,24 @@ const CycleRecord& OdeSimulator::step(Twist u) {
   ++cycle_;
   t_ = static_cast<double>(cycle_) * robot_.cycle_time;
   planned_ = advance_pose(planned_, out.limited, robot_.cycle_time);
-  write_record(u);
-  return record_;
+  write_record(at_end);
 }
 
-void OdeSimulator::write_record(Twist u) {
+void OdeSimulator::write_record(CycleRecord& at_end) {
   const ChassisState c = world_->chassis();
-  const double yaw = unwrap(record_.pose.yaw, last_raw_yaw_, c.yaw);
+  const double yaw = unwrap(pose_.yaw, last_raw_yaw_, c.yaw);
   last_raw_yaw_ = c.yaw;
-  record_.t = t_;
-  record_.command = u;
-  record_.pose = {c.origin.x, c.origin.y, yaw};
+  pose_ = {c.origin.x, c.origin.y, yaw};
+  at_end.t = t_;
+  at_end.pose = pose_;
   std::array<Vec3, kLegCount> measured{}, centre{};
   for (int i = 0; i < kLegCount; ++i) {
     measured[i] = foot_point(robot_, options_.model, i, world_->joint_angles(i));
     centre[i] = world_->foot_centre(i);
-    record_.foot_world[i] = {centre[i].x, centre[i].y};
+    at_end.foot_world[i] = {centre[i].x, centre[i].y};
   }
   const double radius = robot_.wheels.diameter / 2;
-  std::vector<double>& e = record_.extra;
+  std::vector<double>& e = at_end.extra;
   e.clear();
   e.insert(e.end(),
            {c.roll, c.pitch, force_[0], force_[1], force_[2], force_[3],
@@ -269,27 +267,7 @@ void OdeSimulator::write_record(Twist u) {
   }
 }
 
-RunLog run_ode(GaitPlanner& planner, const Scenario& scenario, const std::string& gait_name,
-               const OdeOptions& options, const ProgressFn& progress) {
-  RunLog log;
-  log.gait = gait_name;
-  log.scenario = scenario.name;
-  log.simulator = "ode";
-  log.robot = planner.robot();
-  log.extra_columns = OdeSimulator::extra_columns();
-  const double dt = planner.cycle_time();
-  // at most kMaxRunCycles (an InputError naming the scenario's duration otherwise)
-  const long cycles = run_cycles(scenario, dt);
-  log.rows.reserve(static_cast<std::size_t>(cycles));
-  OdeSimulator sim(planner, options);
-  for (long k = 0; k < cycles; ++k) {
-    // the command of the cycle is the one at its start
-    const double t0 = static_cast<double>(k) * dt;
-    log.rows.push_back(sim.step(command_at(scenario, t0)));
-    if (progress && (k % 64 == 0 || k + 1 == cycles)) {
-      progress(static_cast<double>(k + 1) / static_cast<double>(cycles));
-    }
-  }
+void OdeSimulator::check_run(RunLog& log) const {
   // what the run must show to be trusted, and what it broke (docs/physics.md)
   const PhysicsChecks c = check_physics_run(log);
   log.simulator_checks = {{"max_tilt", c.max_tilt},
@@ -304,7 +282,12 @@ RunLog run_ode(GaitPlanner& planner, const Scenario& scenario, const std::string
                           {"stances", static_cast<double>(c.slips.size())},
                           {"touchdowns_without_contact", c.touchdowns_without_contact}};
   log.problems = physics_problems(c);
-  return log;
+}
+
+RunLog run_ode(GaitPlanner& planner, const Scenario& scenario, const std::string& gait_name,
+               const OdeOptions& options, const ProgressFn& progress) {
+  OdeSimulator sim(planner.robot(), options);
+  return run_simulation(planner, sim, scenario, gait_name, progress);
 }
 
 }  // namespace pedgait::ode

@@ -1,20 +1,87 @@
-// Tests of the planner options that go with a simulator (app/registry.cpp) and of the run
-// command's check of them (app/commands.cpp).
+// Tests of the registry (app/registry.cpp): the simulators by name with what goes with them as
+// data, the planner options they bring, and the run command's check of them (app/commands.cpp).
 #include "registry.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <stdexcept>
 #include <string>
+
+#ifdef PEDGAIT_HAVE_SIM_ODE
+#include "pedgait/sim_ode/ode_sim.hpp"
+#endif
 
 namespace pedgait::cli {
 namespace {
 
-// options after apply_simulator_defaults for a simulator
+// options after the planner options of a registered simulator
 RunOptions defaults_for(const std::string& simulator, RunOptions o = {}) {
-  apply_simulator_defaults(o, simulator);
+  apply_planner_options(o, require_simulator(simulator));
   return o;
 }
+
+// the message of require_simulator for a name
+std::string refusal(const std::string& name) {
+  try {
+    require_simulator(name);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+bool listed(const std::string& name) {
+  const std::vector<std::string> names = simulator_names();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+TEST(Simulators, TheKinematicOneIsFoundByNameWithItsOptionsAsData) {
+  const SimulatorInfo* k = find_simulator("kinematic");
+  ASSERT_NE(k, nullptr);
+  EXPECT_TRUE(listed("kinematic"));
+  EXPECT_TRUE(k->missing.empty());
+  EXPECT_FALSE(k->touchdown_from_contact);
+  EXPECT_EQ(k->max_acceleration, 0.0);
+  EXPECT_EQ(k->max_yaw_acceleration, 0.0);
+  EXPECT_TRUE(k->options.empty());
+  ASSERT_TRUE(k->make);
+  const std::unique_ptr<Simulator> sim = k->make(chariot3(), RunOptions{});
+  ASSERT_NE(sim, nullptr);
+  EXPECT_EQ(sim->name(), "kinematic");
+  EXPECT_TRUE(sim->extra_columns().empty());
+}
+
+#ifdef PEDGAIT_HAVE_SIM_ODE
+TEST(Simulators, ThePhysicsOneIsFoundByNameWithItsOptionsAsData) {
+  const SimulatorInfo* o = find_simulator("ode");
+  ASSERT_NE(o, nullptr);
+  EXPECT_TRUE(listed("ode"));
+  EXPECT_TRUE(o->missing.empty());
+  EXPECT_TRUE(o->touchdown_from_contact);
+  EXPECT_EQ(o->max_acceleration, 1.0);
+  EXPECT_EQ(o->max_yaw_acceleration, 2.0);
+  const std::vector<std::string> flags = {"--terrain", "--seed", "--bump", "--touchdown-depth",
+                                          "--solver-iterations"};
+  EXPECT_EQ(o->options, flags);
+  ASSERT_TRUE(o->make);
+  const std::unique_ptr<Simulator> sim = o->make(chariot3(), RunOptions{});
+  ASSERT_NE(sim, nullptr);
+  EXPECT_EQ(sim->name(), "ode");
+  EXPECT_EQ(sim->extra_columns(), ode::OdeSimulator::columns());
+  EXPECT_EQ(refusal("warp"), "--sim: unknown simulator 'warp' (available: kinematic, ode)");
+}
+#else
+TEST(Simulators, ThePhysicsOneSaysWhyThisBuildLacksIt) {
+  const SimulatorInfo* o = find_simulator("ode");
+  ASSERT_NE(o, nullptr);
+  EXPECT_FALSE(listed("ode"));
+  EXPECT_NE(o->missing.find("libode-dev"), std::string::npos);
+  EXPECT_EQ(refusal("ode").rfind("--sim ode: this build has no physics simulator", 0), 0u);
+  EXPECT_EQ(refusal("warp"), "--sim: unknown simulator 'warp' (available: kinematic)");
+}
+#endif
 
 // parses a command line of the tool (its registered commands run as they do from main)
 void parse(const std::string& line) {
@@ -56,6 +123,23 @@ TEST(RunCommand, AccelerationBoundsAreRefusedForABaselineGait) {
     EXPECT_NE(std::string(e.what()).find("PEDM gaits"), std::string::npos) << e.what();
   }
 }
+
+#ifdef PEDGAIT_HAVE_SIM_ODE
+// the physics simulation's flags would be ignored by the kinematic one: refused, naming the flag
+TEST(RunCommand, FlagsOfAnotherSimulatorAreRefusedNamingTheFlag) {
+  for (const char* args : {"--terrain rough", "--seed 4", "--bump 0.01", "--touchdown-depth 0.02",
+                           "--solver-iterations 20"}) {
+    try {
+      parse(std::string("run --gait trot --scenario none.yaml --out none ") + args);
+      FAIL() << "accepted " << args << " with the kinematic simulator";
+    } catch (const CLI::ValidationError& e) {
+      const std::string what = e.what();
+      const std::string flag = std::string(args).substr(0, std::string(args).find(' '));
+      EXPECT_EQ(what, flag + ": applies to --sim ode only, not to the kinematic simulator") << args;
+    }
+  }
+}
+#endif
 
 TEST(RunCommand, NegativeBoundsAreRefused) {
   EXPECT_THROW(parse("run --gait trot --scenario none.yaml --out none --max-acceleration -1"),

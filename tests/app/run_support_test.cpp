@@ -7,6 +7,7 @@
 #include <sys/mount.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -253,28 +254,37 @@ TEST(ReportError, ALibrarysTextNeverReachesTheUser) {
   EXPECT_EQ(fs_error, "pedgait: /x/y: cannot be accessed (Permission denied)\n");
 }
 
-// a simulator of this test only: the kinematic one, with the planner's result of chosen cycles
-// replaced by a rejection (what a command that is not finite gives, planner.hpp)
+// a gait of this test only: trot, with the command of chosen cycles replaced by one that is not
+// finite, which the planner rejects (planner.hpp)
 int g_rejected_every = 0;  // every n-th cycle rejected; 1: all
-const Registration rejecting_sim(
-    "rejecting-test",
-    [](GaitPlanner& planner, const Scenario& s, const std::string& gait, const RunOptions&,
-       const ProgressFn&) {
-      RunLog log = run_kinematic(planner, s, gait);
-      for (std::size_t k = 0; k < log.rows.size(); ++k) {
-        if (k % static_cast<std::size_t>(g_rejected_every) == 0) {
-          log.rows[k].out.result = Result::kNonFiniteCommand;
-        }
-      }
-      return log;
-    },
-    true);
+class RejectingTrot final : public GaitPlanner {
+ public:
+  explicit RejectingTrot(const Robot& robot) : trot_(PlannerConfig{robot, trot_gait()}) {}
+  Result update(const PlannerInput& in, PlannerOutput& out) noexcept override {
+    PlannerInput given = in;
+    if (cycle_++ % g_rejected_every == 0) given.command.v = NAN;
+    return trot_.update(given, out);
+  }
+  void reset() noexcept override {
+    trot_.reset();
+    cycle_ = 0;
+  }
+  const Robot& robot() const noexcept override { return trot_.robot(); }
+  double cycle_time() const noexcept override { return trot_.cycle_time(); }
+
+ private:
+  Planner trot_;
+  long cycle_ = 0;
+};
+const Registration rejecting_gait("rejecting-test", [](const Robot& robot, const RunOptions&) {
+  return std::unique_ptr<GaitPlanner>(std::make_unique<RejectingTrot>(robot));
+});
 
 TEST(RejectedCycles, ARunWithEveryCycleRejectedIsAnErrorAndWritesNothing) {
   const TempDir dir;
   const std::string scenario = dir.write("a.yaml", std::string("gait: trot\n") + kShortCommands);
   RunRequest rq = request(scenario, dir.path() / "out");
-  rq.simulator = "rejecting-test";
+  rq.gait = "rejecting-test";
   g_rejected_every = 1;
   const std::string what = run_error(rq);
   EXPECT_EQ(what, scenario +

@@ -18,7 +18,7 @@ RunLog make_log(Edit edit) {
   RunLog log;
   log.simulator = "ode";
   log.robot = chariot3();
-  log.extra_columns = OdeSimulator::extra_columns();
+  log.extra_columns = OdeSimulator::columns();
   const auto col = [&](const std::string& n) {
     for (std::size_t c = 0; c < log.extra_columns.size(); ++c) {
       if (log.extra_columns[c] == n) return static_cast<int>(c);

@@ -132,7 +132,7 @@ TEST(OdeSim, LogCarriesTheExtraColumns) {
   const RunLog& log = flat_trot();
   EXPECT_EQ(log.simulator, "ode");
   ASSERT_FALSE(log.rows.empty());
-  EXPECT_EQ(log.extra_columns, OdeSimulator::extra_columns());
+  EXPECT_EQ(log.extra_columns, OdeSimulator::columns());
   for (const CycleRecord& r : log.rows) ASSERT_EQ(r.extra.size(), log.extra_columns.size());
   const std::vector<std::string> first = {
       "roll",     "pitch",    "FL_force",         "FR_force",
@@ -153,7 +153,7 @@ TEST(OdeSim, StepsThatDoNotDivideTheCyclesAreRejected) {
   Planner p = contact_planner("trot");
   OdeOptions o;
   o.world.step = 0.0007;
-  EXPECT_THROW(OdeSimulator(p, o), std::invalid_argument);
+  EXPECT_THROW(OdeSimulator(p.robot(), o), std::invalid_argument);
 }
 
 }  // namespace

@@ -41,7 +41,8 @@ const std::map<std::string, std::function<void(const fs::path&)>>& readers() {
          // as fuzz_robot_run, shorter: 100 cycles of a curve; every output finite
          const Robot robot = parse_robot_yaml(read(p), p.string());
          Planner planner({robot, trot_gait()});
-         KinematicSimulator sim(planner);
+         KinematicSimulator kinematic(planner.robot());
+         RunLoop sim(planner, kinematic);
          for (int k = 0; k < 100; ++k) {
            const PlannerOutput& out = sim.step({0.4, 0.3}).out;
            EXPECT_TRUE(std::isfinite(out.limited.v) && std::isfinite(out.limited.w)) << p;

@@ -52,7 +52,8 @@ TEST(Guarantee, StuckOnContactAfterSpinsKeepsEveryFootInItsSector) {
     PlannerConfig config = config_for("trot", {true, accel});
     Planner planner(config);
     InvariantChecker check(planner);
-    KinematicSimulator sim(planner);
+    KinematicSimulator kinematic(planner.robot());
+    RunLoop sim(planner, kinematic);
     std::array<bool, kLegCount> on{};
     on.fill(true);
     const auto run = [&](int cycles, Twist u) {
@@ -66,7 +67,7 @@ TEST(Guarantee, StuckOnContactAfterSpinsKeepsEveryFootInItsSector) {
     for (const std::string& f : check.failures()) ADD_FAILURE() << f;
     EXPECT_GT(check.lifts(), 5);
     // the robot went on: it covered ground after the spins
-    EXPECT_LT(sim.pose().x, -0.5);
+    EXPECT_LT(sim.last().pose.x, -0.5);
   }
 }
 
@@ -79,7 +80,8 @@ TEST(Guarantee, ReversalsEvery16CyclesEndEveryReturnWithinTheBound) {
     for (Mode mode : kModes) {
       Planner planner(config_for(gait, mode));
       InvariantChecker check(planner);
-      KinematicSimulator sim(planner);
+      KinematicSimulator kinematic(planner.robot());
+      RunLoop sim(planner, kinematic);
       for (long k = 0; k < 2000; ++k) {
         const Twist u{(k / 16) % 2 == 0 ? 0.3 : -0.3, 0};
         check.check(u, sim.step(u));
@@ -109,7 +111,8 @@ TEST(Guarantee, CommandsOscillatingAtEveryPeriodKeepEveryInvariant) {
         for (int h = 1; h <= 60; ++h) {
           planner.reset();
           check.restart(planner);
-          KinematicSimulator sim(planner);
+          KinematicSimulator kinematic(planner.robot());
+          RunLoop sim(planner, kinematic);
           const long before = check.lifts();
           for (long k = 0; k < 1000; ++k) {
             const Twist u = shape[(k / h) % 2];
@@ -141,7 +144,8 @@ TEST(Guarantee, ANewRandomCommandEveryCycleKeepsEveryInvariant) {
         planner.reset();
         check.restart(planner);
         sensors.draw(rng, config.robot.ret.lift_height, config.touchdown_depth);
-        KinematicSimulator sim(planner);
+        KinematicSimulator kinematic(planner.robot());
+        RunLoop sim(planner, kinematic);
         for (long k = 0; k < 2000; ++k) {
           const Twist u{v(rng), w(rng)};
           check.check(u,
@@ -179,7 +183,8 @@ TEST(Guarantee, ZeroMarginTimeKeepsEveryInvariant) {
         planner.reset();
         check.restart(planner);
         sensors.draw(rng, config.robot.ret.lift_height, config.touchdown_depth);
-        KinematicSimulator sim(planner);
+        KinematicSimulator kinematic(planner.robot());
+        RunLoop sim(planner, kinematic);
         Twist u{v(rng), w(rng)};
         for (long k = 0; k < 2000; ++k) {
           if (k % 40 == 0) u = {v(rng), w(rng)};  // a new command every 1.2 s

@@ -1,5 +1,5 @@
 // Tests of the kinematic simulator (src/sim/kinematic_sim.cpp): exact body motion, feet fixed
-// in the world, byte-identical logs.
+// in the world, touchdown from geometry, byte-identical logs.
 #include "pedgait/sim/kinematic_sim.hpp"
 
 #include <gtest/gtest.h>
@@ -13,7 +13,8 @@ namespace {
 
 TEST(KinematicSim, BodyExecutesTheLimitedTwistExactly) {
   Planner p(PlannerConfig{chariot3(), trot_gait()});
-  KinematicSimulator sim(p);
+  KinematicSimulator kinematic(p.robot());
+  RunLoop sim(p, kinematic);
   // pure spin at a yaw rate trot holds without limiting for the first cycle: the position
   // stays, the heading grows by w' dt each cycle
   double yaw = 0;
@@ -44,7 +45,8 @@ TEST(KinematicSim, CircleOfConstantTwistClosesOnItself) {
 
 TEST(KinematicSim, SupportFeetStayFixedInTheWorld) {
   Planner p(PlannerConfig{chariot3(), pace_gait()});
-  KinematicSimulator sim(p);
+  KinematicSimulator kinematic(p.robot());
+  RunLoop sim(p, kinematic);
   std::array<Vec2, kLegCount> anchor{};
   std::array<Phase, kLegCount> phase{};
   for (int i = 0; i < kLegCount; ++i) anchor[i] = p.sector(i).reference_point();
@@ -58,6 +60,27 @@ TEST(KinematicSim, SupportFeetStayFixedInTheWorld) {
       phase[i] = r.out.legs[i].phase;
     }
   }
+}
+
+// touchdown from geometry: a placing foot at or below the flat ground, reported for the next cycle
+TEST(KinematicSim, APlacingFootAtTheGroundIsReportedAsContact) {
+  KinematicSimulator sim(chariot3());
+  EXPECT_EQ(sim.contacts(), ContactFlags{});  // nothing before the first cycle
+  PlannerOutput out;
+  out.legs[0].phase = Phase::kPlacing;  // FL at the ground
+  out.legs[0].foot.z = 0;
+  out.legs[1].phase = Phase::kPlacing;  // FR 1 cm above it
+  out.legs[1].foot.z = 0.01;
+  out.legs[2].phase = Phase::kSupport;  // HL standing (already down: no touchdown)
+  out.legs[3].phase = Phase::kPlacing;  // HR below it (the margin depth)
+  out.legs[3].foot.z = -0.02;
+  CycleRecord at_end;
+  sim.step(out, at_end);
+  ContactFlags want{};
+  want[0] = true, want[3] = true;
+  EXPECT_EQ(sim.contacts(), want);
+  EXPECT_EQ(at_end.t, 0.03);
+  EXPECT_TRUE(at_end.extra.empty());
 }
 
 TEST(KinematicSim, SameInputsGiveAByteIdenticalLog) {

@@ -67,7 +67,8 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
     planner.reset();
     check.restart(planner);
     sensors.draw(rng, config.robot.ret.lift_height, config.touchdown_depth);
-    KinematicSimulator sim(planner);
+    KinematicSimulator kinematic(planner.robot());
+    RunLoop sim(planner, kinematic);
     for (long k = 0; k < 2000 && done < cycles; ++k, ++done) {
       Twist u = command_at(sc, static_cast<double>(k) * 0.03);
       if ((done % 10007) == 5000) u.v = NAN;

@@ -96,6 +96,9 @@ struct BenchTable {
 // Makes the planner of a gait by name (the CLI passes its registry); must be callable from two
 // threads at once.
 using GaitMaker = std::function<std::unique_ptr<GaitPlanner>(const std::string& gait)>;
+// Makes the simulator of a run for its planner's robot (the CLI passes its registry's); must be
+// callable from two threads at once.
+using SimulatorMaker = std::function<std::unique_ptr<Simulator>(const Robot& robot)>;
 
 struct BenchOptions {
   std::vector<std::string> gaits = {
@@ -106,10 +109,11 @@ struct BenchOptions {
   std::vector<Scenario> scenarios;  // further sets of one run each (the paper scenarios)
   int threads = 2;                  // at most 2
   GaitMaker make;
-  ProgressFn progress;  // called from the calling thread with the fraction done
+  SimulatorMaker simulator;  // empty: the kinematic simulator
+  ProgressFn progress;       // called from the calling thread with the fraction done
 };
 
-// Runs every gait over the random set and each scenario with run_kinematic. Deterministic: the
+// Runs every gait over the random set and each scenario with run_simulation. Deterministic: the
 // result does not depend on the number of threads. Throws std::invalid_argument for an unknown
 // gait.
 BenchTable run_bench(const BenchOptions& options);

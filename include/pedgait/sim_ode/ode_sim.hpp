@@ -3,8 +3,8 @@
 // interpolated every hardware cycle (5 ms), a PD joint servo with bounded torque, the wheels'
 // velocity motors from the limited twist, physics at a fixed step. Touchdown from contact: a
 // placing foot whose ground reaction exceeds a threshold is reported to the planner through
-// PlannerInput::contact. Build the planner with physics_planner_config() (touchdown from contact
-// and the drives' acceleration bounds).
+// Simulator::contacts() (PlannerInput::contact). Build the planner with physics_planner_config()
+// (touchdown from contact and the drives' acceleration bounds) and step both with a RunLoop.
 //
 // Deterministic: single thread, fixed steps, no time-dependent state; the same options and
 // scenario give the same log.
@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "pedgait/planner.hpp"
-#include "pedgait/sim/kinematic_sim.hpp"
 #include "pedgait/sim/run_log.hpp"
 #include "pedgait/sim/scenario.hpp"
+#include "pedgait/sim/simulator.hpp"
 #include "pedgait/sim_ode/model.hpp"
 #include "pedgait/sim_ode/terrain.hpp"
 #include "pedgait/sim_ode/world.hpp"
@@ -56,44 +56,51 @@ inline constexpr double kDriveYawAcceleration = 2.0;  // [rad/s^2]
 // touchdown_depth) and the drives' acceleration bounds.
 PlannerConfig physics_planner_config(const Robot& robot, const GaitSpec& gait);
 
-class OdeSimulator {
+class OdeSimulator final : public Simulator {
  public:
-  // Builds the world with the feet at the planner's reset stance and lets it settle.
-  // Throws std::invalid_argument when the physics step does not divide the hardware cycle or
-  // the hardware cycle does not divide the gait cycle.
-  OdeSimulator(GaitPlanner& planner, const OdeOptions& options);
-  ~OdeSimulator();
+  // Builds the world for the planner's robot with the feet at the planner's reset stance and
+  // lets it settle. Throws std::invalid_argument when the physics step does not divide the
+  // hardware cycle or the hardware cycle does not divide the gait cycle.
+  OdeSimulator(const Robot& robot, const OdeOptions& options);
+  ~OdeSimulator() override;
   OdeSimulator(const OdeSimulator&) = delete;
   OdeSimulator& operator=(const OdeSimulator&) = delete;
 
-  // One gait cycle under command u; the record of the cycle (valid until the next step).
-  const CycleRecord& step(Twist u);
-  const CycleRecord& last() const { return record_; }
+  std::string name() const override { return "ode"; }
+  std::vector<std::string> extra_columns() const override { return columns(); }
+  // where the robot settled
+  Pose2 start_pose() const override { return start_; }
+  // a placing foot whose contact the servo loop sensed
+  ContactFlags contacts() const override;
+  // One gait cycle of the planner's output: servo and wheel set-points every hardware cycle,
+  // physics steps between them; at_end gets the measured pose and feet and the extra columns.
+  void step(const PlannerOutput& out, CycleRecord& at_end) override;
+  // the checks of docs/physics.md on the run's log (check_physics_run, physics_problems)
+  void check_run(RunLog& log) const override;
+
   // measured pose of the body frame (yaw continuous), and the planner's model pose
-  Pose2 pose() const { return record_.pose; }
+  Pose2 pose() const { return pose_; }
   Pose2 planned_pose() const { return planned_; }
   double time() const { return t_; }
   const OdeWorld& world() const { return *world_; }
   const ModelSpec& model() const { return spec_; }
 
-  // Names of CycleRecord::extra, in order.
-  static const std::vector<std::string>& extra_columns();
+  // Names of CycleRecord::extra, in order (extra_columns()).
+  static const std::vector<std::string>& columns();
 
  private:
   double height_rule(int leg, Phase phase, double planner_z) const;
   double level_height(int leg) const;
-  void measure(Pose2& pose);
-  void write_record(Twist u);
+  void write_record(CycleRecord& at_end);
 
-  GaitPlanner& planner_;
   OdeOptions options_;
   Robot robot_;
   ModelSpec spec_;
   std::unique_ptr<OdeWorld> world_;
   int hardware_cycles_ = 0;  // per gait cycle
   int physics_steps_ = 0;    // per hardware cycle
-  PlannerInput input_;
-  CycleRecord record_;
+  Pose2 start_;              // measured pose after settling
+  Pose2 pose_;               // measured pose at the end of the last cycle
   Pose2 planned_;
   double t_ = 0;
   long cycle_ = 0;
@@ -118,8 +125,8 @@ class OdeSimulator {
   std::array<double, 2> wheel_target_{};  // integrated wheel command [rad]
 };
 
-// Runs a scenario from t = 0 to its duration in the physics simulation, one record per cycle;
-// the log's simulator is "ode" and its extra columns are OdeSimulator::extra_columns().
+// Runs a scenario from t = 0 to its duration in the physics simulation (run_simulation with an
+// OdeSimulator); the log's simulator is "ode", its extra columns OdeSimulator::columns().
 RunLog run_ode(GaitPlanner& planner, const Scenario& scenario, const std::string& gait_name,
                const OdeOptions& options, const ProgressFn& progress = {});
 
