@@ -251,11 +251,12 @@ struct RunGait {
   std::string name;  // as the run names it: the registered name or the PEDM gait's name
   std::unique_ptr<GaitPlanner> planner;
 };
-RunGait resolve_run_gait(const RunRequest& rq, const Scenario& scenario, const Robot& robot) {
+RunGait resolve_run_gait(const RunRequest& rq, const RunOptions& options, const Scenario& scenario,
+                         const Robot& robot) {
   const auto make = [&](const std::string& g) -> RunGait {
-    if (is_registered_gait(g)) return {g, make_gait(g, robot, rq.options)};
+    if (is_registered_gait(g)) return {g, make_gait(g, robot, options)};
     const GaitSpec spec = resolve_gait(g, robot);
-    return {spec.name, make_pedm(spec, robot, rq.options)};
+    return {spec.name, make_pedm(spec, robot, options)};
   };
   if (!rq.gait.empty()) {
     try {
@@ -300,14 +301,12 @@ Robot resolve_robot(const RunRequest& rq, const Scenario& scenario) {
 
 RunOutcome execute_run(const RunRequest& rq) {
   // names first, then files, then the output folder: all before the run
-  const SimulatorFn* sim = find_simulator(rq.simulator);
-  if (!sim) {
-    throw std::runtime_error("--sim: simulator '" + rq.simulator +
-                             "' is not available (built: " + known_names(simulator_names()) + ")");
-  }
+  const SimulatorInfo& sim = require_simulator(rq.simulator);
+  RunOptions options = rq.options;
+  apply_planner_options(options, sim);
   const Scenario scenario = load_scenario(rq.scenario);
   const Robot robot = resolve_robot(rq, scenario);
-  RunGait run_gait = resolve_run_gait(rq, scenario, robot);
+  RunGait run_gait = resolve_run_gait(rq, options, scenario, robot);
   const std::string& gait = run_gait.name;
   if (rq.acceleration_bounds_given && is_registered_gait(gait)) {
     throw std::runtime_error(
@@ -318,11 +317,13 @@ RunOutcome execute_run(const RunRequest& rq) {
   run_cycles(scenario, robot.cycle_time);  // a run too long for memory is an input error
   prepare_output_dir(rq.out, "--out");
   std::unique_ptr<GaitPlanner> planner = std::move(run_gait.planner);
+  std::unique_ptr<Simulator> simulator = sim.make(planner->robot(), options);
 
   RunOutcome o;
   {
     Progress progress(gait + " " + scenario.name, !rq.quiet);
-    o.log = (*sim)(*planner, scenario, gait, rq.options, [&progress](double f) { progress(f); });
+    o.log = run_simulation(*planner, *simulator, scenario, gait,
+                           [&progress](double f) { progress(f); });
   }
   // a run in which the planner rejected every cycle did not run
   if (const int rejected = count_rejected_cycles(o.log);
