@@ -237,14 +237,6 @@ std::string known_names(const std::vector<std::string>& names) {
 
 namespace {
 
-// a gait file named by a scenario is relative to the scenario's folder
-std::string scenario_gait_path(const Scenario& scenario, const std::string& gait) {
-  const bool file =
-      gait.find('/') != std::string::npos || gait.ends_with(".yaml") || gait.ends_with(".yml");
-  if (!file || fs::path(gait).is_absolute() || scenario.gait_source.file.empty()) return gait;
-  return (fs::path(scenario.gait_source.file).parent_path() / gait).string();
-}
-
 // the gait of a run: the command line's, else the scenario's: a registered planner (the
 // baselines), a PEDM gait built in for the robot, or a gait file
 struct RunGait {

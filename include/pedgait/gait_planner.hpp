@@ -4,12 +4,16 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
+#include <string_view>
 
 #include "pedgait/kinematics.hpp"
 #include "pedgait/robot.hpp"
 #include "pedgait/vec2.hpp"
 
 namespace pedgait {
+
+struct GaitSpec;
 
 enum class Phase : std::uint8_t { kSupport = 0, kLifting = 1, kSwinging = 2, kPlacing = 3 };
 const char* phase_name(Phase p);
@@ -78,6 +82,17 @@ class GaitPlanner {
   virtual void reset() noexcept = 0;
   virtual const Robot& robot() const noexcept = 0;
   virtual double cycle_time() const noexcept = 0;
+  // The gait in force (it may change during a run; the log names it per cycle).
+  virtual std::string_view gait_name() const noexcept = 0;
+  // Asks for another gait, which takes effect once no leg is in the air (algorithm.md §8).
+  // Throws ConfigError: for a gait that does not fit the robot, or from a planner that cannot
+  // change its gait (the baselines).
+  virtual bool changes_gait() const noexcept { return false; }
+  virtual void request_gait(const GaitSpec& gait) {
+    (void)gait;
+    throw ConfigError("gait",
+                      "the " + std::string(gait_name()) + " planner cannot change its gait");
+  }
 };
 
 }  // namespace pedgait

@@ -68,6 +68,7 @@ struct PlannerState {
 class Planner final : public GaitPlanner {
  public:
   // Validates the configuration (throws ConfigError). Feet start at the reference points.
+  // reset() puts them back there and drops a requested gait; the gait in force stays.
   explicit Planner(const PlannerConfig& config);
 
   Result update(const PlannerInput& in, PlannerOutput& out) noexcept override;
@@ -89,7 +90,9 @@ class Planner final : public GaitPlanner {
   // at the start of the first cycle with no leg in the air, the feet where they are. A second
   // request before then replaces the first. Throws ConfigError for a gait that does not fit the
   // robot (validate(gait, robot)). Not for the real-time thread: it copies the gait.
-  void request_gait(const GaitSpec& gait);
+  void request_gait(const GaitSpec& gait) override;
+  bool changes_gait() const noexcept override { return true; }
+  std::string_view gait_name() const noexcept override { return config_.gait.name; }
   bool gait_change_pending() const noexcept { return gait_pending_; }
   // Longest swing phase [s] (PlannerConfig::max_swing_time or its automatic value).
   double swing_time_bound() const noexcept { return swing_bound_; }

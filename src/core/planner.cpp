@@ -82,6 +82,7 @@ void Planner::reset() noexcept {
   }
   returning_ = 0;
   lift_pending_ = false;
+  gait_pending_ = false;
   swing_elapsed_ = 0;
   last_direction_ = {1.0, 0.0};
   motion_ = foot_motion(last_direction_);

@@ -1,5 +1,6 @@
 #include "pedgait/sim/run_log.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -63,6 +64,7 @@ std::string log_header(const RunLog& log) {
   for (const auto& c : standard_columns(legs)) h += c + ",";
   for (const auto& c : planner_columns(legs)) h += c + ",";
   for (const auto& c : log.extra_columns) h += c + ",";
+  if (!log.gaits.empty()) h += "gait,";
   h.pop_back();
   return h;
 }
@@ -106,6 +108,10 @@ void write_log_csv(std::ostream& out, const RunLog& log) {
     for (const LegOutput& leg : std::span(legs, n)) put(line, leg.swing_speed_factor);
     put(line, r.out.scale);
     for (double e : r.extra) put(line, e);
+    if (!log.gaits.empty()) {
+      line += log.gaits[static_cast<std::size_t>(r.gait)];
+      line += ',';
+    }
     line.back() = '\n';
     out << line;
   }
@@ -212,9 +218,13 @@ RunLog read_log_csv(const std::string& path) {
     }
   }
   std::size_t first_extra = standard.size() + (has_planner ? planner.size() : 0);
-  for (std::size_t k = first_extra; k < header.size(); ++k) log.extra_columns.push_back(header[k]);
+  // the gait of each cycle, by name, in the last column
+  const bool has_gait = header.size() > first_extra && header.back() == "gait";
+  const std::size_t end_extra = header.size() - (has_gait ? 1 : 0);
+  for (std::size_t k = first_extra; k < end_extra; ++k) log.extra_columns.push_back(header[k]);
 
   int line_no = 1;
+  int current_gait = 0;
   while (std::getline(in, text)) {
     ++line_no;
     if (text.empty()) continue;
@@ -265,7 +275,19 @@ RunLog read_log_csv(const std::string& path) {
       }
       r.out.scale = num(index.at("scale"));
     }
-    for (std::size_t k = first_extra; k < header.size(); ++k) r.extra.push_back(num(k));
+    for (std::size_t k = first_extra; k < end_extra; ++k) r.extra.push_back(num(k));
+    if (has_gait) {
+      const std::string& g = f.back();
+      if (g.empty() || !text_problem(g).empty()) {
+        throw InputError(path, line_no, "gait", "must name the gait of the cycle");
+      }
+      if (log.gaits.empty() || log.gaits[static_cast<std::size_t>(current_gait)] != g) {
+        const auto it = std::find(log.gaits.begin(), log.gaits.end(), g);
+        current_gait = static_cast<int>(it - log.gaits.begin());
+        if (it == log.gaits.end()) log.gaits.push_back(g);
+      }
+      r.gait = current_gait;
+    }
     for (int i = 0; i < n_legs; ++i) {
       const Vec3& ft = r.out.legs[i].foot;
       r.foot_world[i] = body_to_world(r.pose, {ft.x, ft.y});

@@ -490,6 +490,13 @@ std::string scenario_robot_path(const Scenario& s) {
   return (std::filesystem::path(s.file).parent_path() / robot).string();
 }
 
+std::string scenario_gait_path(const Scenario& s, const std::string& gait) {
+  const bool file = gait.find('/') != std::string::npos || gait.ends_with(".yaml") ||
+                    gait.ends_with(".yml");
+  if (!file || std::filesystem::path(gait).is_absolute() || s.file.empty()) return gait;
+  return (std::filesystem::path(s.file).parent_path() / gait).string();
+}
+
 void write_command_table(std::ostream& out, const Scenario& s) {
   // shortest round-trip form: parse_command_table reads back the same doubles
   const auto put = [&out](double x) {

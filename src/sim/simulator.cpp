@@ -1,5 +1,9 @@
 #include "pedgait/sim/simulator.hpp"
 
+#include <algorithm>
+
+#include "pedgait/robot_yaml.hpp"
+
 namespace pedgait {
 
 RunLoop::RunLoop(GaitPlanner& planner, Simulator& simulator)
@@ -28,8 +32,28 @@ const CycleRecord& RunLoop::cycle(Twist u) {
   return record_;
 }
 
+std::vector<TimedGait> resolve_gait_changes(const Scenario& scenario, const Robot& robot) {
+  std::vector<TimedGait> out;
+  for (const GaitChange& c : scenario.gait_changes) {
+    try {
+      out.push_back({c.t, resolve_gait(scenario_gait_path(scenario, c.gait), robot)});
+    } catch (const ConfigError& e) {
+      throw InputError(c.source.file, c.source.line,
+                       c.source.field.empty() ? "gait" : c.source.field,
+                       std::string(e.what()).substr(e.field().size() + 2));
+    }
+  }
+  return out;
+}
+
 RunLog run_simulation(GaitPlanner& planner, Simulator& simulator, const Scenario& scenario,
                       const std::string& gait_name, const ProgressFn& progress) {
+  const std::vector<TimedGait> changes = resolve_gait_changes(scenario, planner.robot());
+  if (!changes.empty() && !planner.changes_gait()) {
+    const SourceLine& at = scenario.gait_changes.front().source;
+    throw InputError(at.file, at.line, "gait",
+                     "the " + std::string(planner.gait_name()) + " planner cannot change its gait");
+  }
   RunLog log;
   log.gait = gait_name;
   log.scenario = scenario.name;
@@ -40,11 +64,24 @@ RunLog run_simulation(GaitPlanner& planner, Simulator& simulator, const Scenario
   // at most kMaxRunCycles (an InputError naming the scenario's duration otherwise)
   const long cycles = run_cycles(scenario, dt);
   log.rows.reserve(static_cast<std::size_t>(cycles));
+  int current = 0;  // index of the gait in force in log.gaits
   RunLoop loop(planner, simulator);
+  std::size_t next_change = 0;
   for (long k = 0; k < cycles; ++k) {
-    // the command of the cycle is the one at its start
+    // the command of the cycle is the one at its start, and so is a gait change
     const double t0 = static_cast<double>(k) * dt;
+    for (; next_change < changes.size() && changes[next_change].t <= t0 + 1e-9; ++next_change) {
+      planner.request_gait(changes[next_change].gait);
+    }
     log.rows.push_back(loop.step(command_at(scenario, t0)));
+    // the gait in force in the cycle, by name
+    const std::string_view g = planner.gait_name();
+    if (log.gaits.empty() || log.gaits[static_cast<std::size_t>(current)] != g) {
+      const auto it = std::find(log.gaits.begin(), log.gaits.end(), g);
+      current = static_cast<int>(it - log.gaits.begin());
+      if (it == log.gaits.end()) log.gaits.emplace_back(g);
+    }
+    log.rows.back().gait = current;
     if (progress && (k % 64 == 0 || k + 1 == cycles)) {
       progress(static_cast<double>(k + 1) / static_cast<double>(cycles));
     }

@@ -271,6 +271,7 @@ class RejectingTrot final : public GaitPlanner {
   }
   const Robot& robot() const noexcept override { return trot_.robot(); }
   double cycle_time() const noexcept override { return trot_.cycle_time(); }
+  std::string_view gait_name() const noexcept override { return "rejecting-trot"; }
 
  private:
   Planner trot_;

@@ -1,9 +1,9 @@
 // Golden hashes of the paper's runs (the set `pedgait reproduce` makes, kinematic simulation,
 // the paper's rules) and of runs on seeded random commands: the whole log.csv of each run, hashed
-// with 64-bit FNV-1a. The paper runs' values were captured from the code that reproduced the
-// paper's figures and numbers, the random runs' after the guarantee in every mode and bounded
-// returns (docs/algorithm.md §10, §11); a change of any digit in any cycle of these runs fails
-// here. They guard against drift, not correctness: the paper
+// with 64-bit FNV-1a, without the gait column added at its end since. The paper runs' values were
+// captured from the code that reproduced the paper's figures and numbers, the random runs' after
+// the guarantee in every mode and bounded returns (docs/algorithm.md §10, §11); a change of any
+// digit in any cycle of these runs fails here. They guard against drift, not correctness: the paper
 // behaviour tests (paper_behaviour_test.cpp) check the numbers themselves.
 #include <gtest/gtest.h>
 
@@ -21,12 +21,31 @@ namespace {
 // FNV-1a of the written text: a change anywhere in it changes it
 using testing_support::fnv1a;
 
+// The log as it was written before it had a gait column: every line of `text` ends with
+// ",gait" (the header) or ",NAME" (a row, the gait in force); they are checked and cut, so that
+// the rest is hashed against the values captured before the column existed.
+std::string without_gait_column(const std::string& text, const std::string& gait) {
+  std::string out;
+  std::size_t pos = 0;
+  bool header = true;
+  while (pos < text.size()) {
+    const std::size_t end = text.find('\n', pos);
+    const std::string line = text.substr(pos, end - pos);
+    const std::string tail = "," + (header ? std::string("gait") : gait);
+    EXPECT_TRUE(line.size() > tail.size() && line.ends_with(tail)) << line.substr(0, 80);
+    out += line.substr(0, line.size() - tail.size()) + "\n";
+    header = false;
+    pos = end + 1;
+  }
+  return out;
+}
+
 std::string log_text(const std::string& gait, const std::string& scenario) {
   Planner p(PlannerConfig{chariot3(), *gait_by_name(gait)});
   const Scenario sc = load_scenario(std::string(PEDGAIT_SOURCE_DIR) + "/scenarios/" + scenario);
   std::ostringstream out;
   write_log_csv(out, run_kinematic(p, sc, gait));
-  return out.str();
+  return without_gait_column(out.str(), gait);
 }
 
 struct Golden {
@@ -79,8 +98,9 @@ TEST_P(RandomRuns, LogIsUnchanged) {
   Planner p(PlannerConfig{chariot3(), *gait_by_name(g.gait)});
   std::ostringstream out;
   write_log_csv(out, run_kinematic(p, random_scenario(opt), g.gait));
-  EXPECT_EQ(fnv1a(out.str()), g.hash)
-      << g.gait << " seed " << g.seed << ": got 0x" << std::hex << fnv1a(out.str());
+  const std::string text = without_gait_column(out.str(), g.gait);
+  EXPECT_EQ(fnv1a(text), g.hash) << g.gait << " seed " << g.seed << ": got 0x" << std::hex
+                                 << fnv1a(text);
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, RandomRuns,

@@ -26,6 +26,7 @@ class FakePlanner final : public GaitPlanner {
   void reset() noexcept override { inputs.clear(); }
   const Robot& robot() const noexcept override { return robot_; }
   double cycle_time() const noexcept override { return robot_.cycle_time; }  // 0.03 s
+  std::string_view gait_name() const noexcept override { return "fake"; }
 
   std::vector<PlannerInput> inputs;  // one per cycle
 
@@ -162,7 +163,7 @@ TEST(RunSimulation, RowsCarryThePoseAndTheExtraColumnsNamedAndInOrder) {
   EXPECT_EQ(progress.back(), 1.0);
 
   // log.csv: the extra columns last in the header; each row starts with t, the command, the
-  // limited twist and the pose, and ends with the extra values
+  // limited twist and the pose, and ends with the extra values, then the planner's gait
   std::ostringstream csv;
   write_log_csv(csv, log);
   std::istringstream lines(csv.str());
@@ -171,13 +172,13 @@ TEST(RunSimulation, RowsCarryThePoseAndTheExtraColumnsNamedAndInOrder) {
   std::getline(lines, row1);
   std::getline(lines, row2);
   std::getline(lines, row3);
-  const std::string tail = ",fake_step,fake_v";
+  const std::string tail = ",fake_step,fake_v,gait";
   ASSERT_GT(header.size(), tail.size());
   EXPECT_EQ(header.substr(header.size() - tail.size()), tail);
   EXPECT_EQ(row1.rfind("0.25,0.2,0.4,0.1,0.2,3,-1,0.25,placing,", 0), 0u) << row1;
   EXPECT_EQ(row3.rfind("0.75,-0.6,0.8,-0.3,0.4,5,-3,0.75,placing,", 0), 0u) << row3;
-  EXPECT_EQ(row1.substr(row1.size() - 6), ",1,0.1") << row1;
-  EXPECT_EQ(row3.substr(row3.size() - 7), ",3,-0.3") << row3;
+  EXPECT_EQ(row1.substr(row1.size() - 11), ",1,0.1,fake") << row1;
+  EXPECT_EQ(row3.substr(row3.size() - 12), ",3,-0.3,fake") << row3;
 }
 
 }  // namespace

@@ -61,6 +61,7 @@ class ClockTrot final : public GaitPlanner {
   void reset() noexcept override;
   const Robot& robot() const noexcept override { return config_.robot; }
   double cycle_time() const noexcept override { return config_.robot.cycle_time; }
+  std::string_view gait_name() const noexcept override { return config_.name; }
   const ClockTrotConfig& config() const noexcept { return config_; }
   // the clock in planner cycles: period, half period (lift to lift), air time
   long period_cycles() const noexcept { return 2 * half_cycles_; }

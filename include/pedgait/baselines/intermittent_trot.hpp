@@ -42,6 +42,7 @@ class IntermittentTrot final : public GaitPlanner {
   void reset() noexcept override;
   const Robot& robot() const noexcept override { return config_.robot; }
   double cycle_time() const noexcept override { return config_.robot.cycle_time; }
+  std::string_view gait_name() const noexcept override { return "intermittent-trot"; }
   const IntermittentTrotConfig& config() const noexcept { return config_; }
   double return_time() const noexcept { return t_r_; }       // nominal T_r [s]
   double max_foot_speed() const noexcept { return r_cap_; }  // the cap in use [m/s]

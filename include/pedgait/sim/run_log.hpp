@@ -17,6 +17,7 @@ struct CycleRecord {
   Pose2 pose;                                // body pose in the world at t
   LegArray<Vec2> foot_world{};  // horizontal foot target in the world at t (the robot's legs)
   std::vector<double> extra;  // further columns (simulator-specific), see RunLog::extra_columns
+  int gait = 0;               // the gait in force in the cycle: an index into RunLog::gaits
 };
 
 struct RunLog {
@@ -25,6 +26,9 @@ struct RunLog {
   std::string simulator = "kinematic";
   Robot robot;
   std::vector<std::string> extra_columns;  // names of CycleRecord::extra, appended to log.csv
+  // The gaits of the run in the order they came into force; log.csv's last column, `gait`,
+  // names each cycle's (no column when empty).
+  std::vector<std::string> gaits;
   std::vector<CycleRecord> rows;
   // what the simulator measured of its own trust (name, value; e.g. slip per stance in the
   // physics simulation) and each limit the run broke, in words (summary.json)

@@ -31,6 +31,15 @@ struct SourceLine {
   std::string field;
 };
 
+// A change of gait during a run (a command table's fourth column, a scenario command's `gait`):
+// from time t on the gait named, a built-in name or a gait file (relative to the scenario's
+// folder). The planner makes it once no leg is in the air (algorithm.md §8).
+struct GaitChange {
+  double t = 0;  // [s]
+  std::string gait;
+  SourceLine source;  // where it was written
+};
+
 struct Scenario {
   std::string name;
   double duration = 0;                    // [s]; the run lasts this long
@@ -40,6 +49,7 @@ struct Scenario {
   std::string file;                       // the file it was read from (empty: made in code)
   SourceLine duration_source;             // where the duration comes from
   SourceLine gait_source, robot_source;   // where gait and robot_file were written
+  std::vector<GaitChange> gait_changes;   // in time order
 };
 
 // The number of planner cycles of a run of the scenario at this cycle time; throws InputError
@@ -53,6 +63,10 @@ std::string scenario_robot_path(const Scenario& s);
 // The command at time t: linear between rows, a step where two rows share t (the later row
 // holds from t on), the first row before it, the last row after it.
 Twist command_at(const Scenario& s, double t);
+
+// A gait file named by a scenario (its `gait:` or a change), resolved against the scenario's
+// folder; a built-in name or an absolute path as it is.
+std::string scenario_gait_path(const Scenario& s, const std::string& gait);
 
 // Reads a YAML scenario (.yaml/.yml) or a CSV command table (anything else). Throws InputError
 // naming the file, the line and the field.

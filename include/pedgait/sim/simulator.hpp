@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "pedgait/gait.hpp"
 #include "pedgait/planner.hpp"
 #include "pedgait/sim/run_log.hpp"
 #include "pedgait/sim/scenario.hpp"
@@ -71,9 +72,20 @@ class RunLoop {
 // Called now and then during a run with the fraction done (0..1).
 using ProgressFn = std::function<void(double fraction)>;
 
+// The gait changes of a scenario resolved for the robot (built-in names and gait files), in time
+// order. Throws InputError naming where a change was written when its gait is unknown or does
+// not fit the robot.
+struct TimedGait {
+  double t = 0;
+  GaitSpec gait;
+};
+std::vector<TimedGait> resolve_gait_changes(const Scenario& scenario, const Robot& robot);
+
 // Runs a scenario from t = 0 to its duration, one record per cycle, the command of each cycle
-// the scenario's at its start; then the simulator's checks of the run. Throws InputError when
-// the scenario is longer than kMaxRunCycles.
+// the scenario's at its start, each of its gait changes requested at the first cycle that starts
+// at or after its time; then the simulator's checks of the run. Throws InputError when the
+// scenario is longer than kMaxRunCycles or a gait change does not resolve, and ConfigError when
+// the planner cannot change its gait.
 RunLog run_simulation(GaitPlanner& planner, Simulator& simulator, const Scenario& scenario,
                       const std::string& gait_name, const ProgressFn& progress = {});
 
