@@ -43,7 +43,8 @@ add_library(pedgait::pedgait ALIAS pedgait)
 target_include_directories(pedgait PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(pedgait PRIVATE yaml-cpp $<BUILD_INTERFACE:pedgait_warnings>)
+# yaml-cpp is public: include/pedgait/yaml_reader.hpp takes and returns YAML::Node
+target_link_libraries(pedgait PUBLIC yaml-cpp PRIVATE $<BUILD_INTERFACE:pedgait_warnings>)
 set_target_properties(pedgait PROPERTIES EXPORT_NAME pedgait POSITION_INDEPENDENT_CODE ON)
 
 # ---- simulation library: scenarios, kinematic simulator, run log, metrics (depends on the core)

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "pedgait/errors.hpp"
 #include "pedgait/vec2.hpp"
 
 namespace pedgait {
@@ -84,17 +85,6 @@ struct Robot {
   std::array<Vec2, 2> wheel_contacts() const {
     return {Vec2{0.0, wheels.tread / 2}, Vec2{0.0, -wheels.tread / 2}};
   }
-};
-
-// Error in a robot or planner configuration; `field` names the offending value ("legs.FL.base").
-class ConfigError : public std::runtime_error {
- public:
-  ConfigError(std::string field, const std::string& message)
-      : std::runtime_error(field + ": " + message), field_(std::move(field)) {}
-  const std::string& field() const { return field_; }
-
- private:
-  std::string field_;
 };
 
 // Chariot III, the robot of the paper; the same values as robots/chariot3.yaml.

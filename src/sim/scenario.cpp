@@ -18,7 +18,8 @@
 #include <string_view>
 #include <system_error>
 
-#include "pedgait/robot_yaml.hpp"
+#include "pedgait/errors.hpp"
+#include "pedgait/yaml_reader.hpp"
 
 namespace pedgait {
 
@@ -91,90 +92,8 @@ std::string row_time_error(const std::vector<CommandBreakpoint>& table, std::siz
   return msg.str();
 }
 
-std::string lowercase(std::string_view s) {
-  std::string l(s);
-  std::transform(l.begin(), l.end(), l.begin(), [](unsigned char c) { return std::tolower(c); });
-  return l;
-}
-
-// ---- YAML helpers
-
-int line_of(const YAML::Node& node) {
-  return node.Mark().line + 1;
-}
-
-class YamlReader {
- public:
-  explicit YamlReader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& field,
-                         const std::string& what) const {
-    throw InputError(file_, node ? line_of(node) : 0, field, what);
-  }
-
-  double number(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) fail(node, field, "expected a number");
-    const std::string_view s = trim(node.Scalar());
-    const ParsedNumber n = parse_number(s);
-    if (n.error.empty()) return n.value;
-    // YAML spells the non-finite values .inf and .nan; name them as such
-    const std::string lower = lowercase(s);
-    if (lower == ".inf" || lower == "+.inf" || lower == "-.inf" || lower == ".nan") {
-      fail(node, field, "not finite '" + std::string(s) + "'");
-    }
-    fail(node, field, n.error);
-  }
-
-  std::string string(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) fail(node, field, "expected a string");
-    if (node.Scalar().empty()) fail(node, field, "empty string");
-    if (const std::string problem = text_problem(node.Scalar()); !problem.empty()) {
-      fail(node, field, problem);
-    }
-    return node.Scalar();
-  }
-
-  std::uint64_t unsigned_integer(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) fail(node, field, "expected a non-negative integer");
-    const std::string_view s = trim(node.Scalar());
-    std::uint64_t value = 0;
-    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
-    if (s.empty() || ec != std::errc() || end != s.data() + s.size()) {
-      fail(node, field, "not a non-negative integer '" + std::string(s) + "'");
-    }
-    return value;
-  }
-
-  // every key of a map must be a plain name, one of `known`, and given once
-  template <std::size_t N>
-  void check_keys(const YAML::Node& map, const std::string& prefix,
-                  const std::array<const char*, N>& known) const {
-    std::vector<std::string> seen;
-    for (const auto& kv : map) {
-      if (!kv.first.IsScalar()) {
-        const std::string at = prefix.empty() ? "scenario" : prefix.substr(0, prefix.size() - 1);
-        fail(kv.first, at, "a key must be a plain name, not a list, a map or empty");
-      }
-      const std::string key = kv.first.Scalar();
-      if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
-        fail(kv.first, prefix + key, "duplicate key");
-      }
-      seen.push_back(key);
-      if (std::find_if(known.begin(), known.end(), [&](const char* k) { return key == k; }) ==
-          known.end()) {
-        std::string list;
-        for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-        fail(kv.first, prefix + key, "unknown key (expected one of: " + list + ")");
-      }
-    }
-  }
-
- private:
-  std::string file_;
-};
-
 // one breakpoint, written as [t, v, w] or {t:, v:, w:}
-CommandBreakpoint read_breakpoint(const YamlReader& r, const YAML::Node& node,
+CommandBreakpoint read_breakpoint(YamlReader& r, const YAML::Node& node,
                                   const std::string& prefix) {
   std::array<double, 3> values{};
   if (node.IsSequence()) {
@@ -183,7 +102,7 @@ CommandBreakpoint read_breakpoint(const YamlReader& r, const YAML::Node& node,
     }
     for (std::size_t c = 0; c < 3; ++c) values[c] = r.number(node[c], prefix + "." + kColumns[c]);
   } else if (node.IsMap()) {
-    r.check_keys(node, prefix + ".", kColumns);
+    r.check_keys(node, prefix, {kColumns.begin(), kColumns.end()});
     for (std::size_t c = 0; c < 3; ++c) {
       const YAML::Node value = node[kColumns[c]];
       if (!value) r.fail(node, prefix + "." + kColumns[c], "missing");
@@ -195,7 +114,7 @@ CommandBreakpoint read_breakpoint(const YamlReader& r, const YAML::Node& node,
   return {values[0], values[1], values[2]};
 }
 
-std::vector<CommandBreakpoint> read_commands(const YamlReader& r, const YAML::Node& commands) {
+std::vector<CommandBreakpoint> read_commands(YamlReader& r, const YAML::Node& commands) {
   if (!commands.IsSequence()) r.fail(commands, "commands", "expected a list of [t, v, w]");
   if (commands.size() == 0) r.fail(commands, "commands", "no command rows");
   std::vector<CommandBreakpoint> table;
@@ -211,52 +130,35 @@ std::vector<CommandBreakpoint> read_commands(const YamlReader& r, const YAML::No
   return table;
 }
 
-// the one YAML document of a file; a second one is refused rather than ignored
-YAML::Node load_one_document(const std::string& text, const std::string& file_name) {
-  if (const int line = second_yaml_document_line(text, file_name); line > 0) {
-    throw InputError(file_name, line, "yaml",
-                     "a second YAML document (a scenario holds one; '---' starts another)");
-  }
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(file_name, e.mark.line + 1, "yaml", yaml_syntax_message(e.msg, e.mark.column));
-  }
-}
-
-RandomCommandOptions read_random_options(const YamlReader& r, const YAML::Node& node,
+RandomCommandOptions read_random_options(YamlReader& r, const YAML::Node& node,
                                          std::optional<double> duration) {
   if (!node.IsMap()) r.fail(node, "random", "expected a map {seed:, duration:, ...}");
-  constexpr std::array<const char*, 6> known = {"seed",         "duration",    "max_speed",
-                                                "max_yaw_rate", "min_segment", "max_segment"};
-  r.check_keys(node, "random.", known);
+  r.check_keys(node, "random",
+               {"seed", "duration", "max_speed", "max_yaw_rate", "min_segment", "max_segment"});
   RandomCommandOptions o;
   if (node["seed"]) o.seed = r.unsigned_integer(node["seed"], "random.seed");
   // the generated table lasts the scenario's duration unless random.duration says otherwise
   if (duration) o.duration = *duration;
-  // every bound finite; the segment lengths and the duration positive
-  const auto positive = [&](const char* key, double& out, bool allow_zero) {
-    const YAML::Node value = node[key];
-    if (!value) return;
-    out = r.number(value, std::string("random.") + key);
-    if (allow_zero ? out < 0 : out <= 0) {
-      r.fail(value, std::string("random.") + key, allow_zero ? "must be >= 0" : "must be > 0");
-    }
-  };
-  positive("duration", o.duration, false);
-  positive("max_speed", o.max_speed, true);
-  positive("max_yaw_rate", o.max_yaw_rate, true);
-  positive("min_segment", o.min_segment, false);
-  positive("max_segment", o.max_segment, false);
+  // every bound finite; the segment lengths and the duration positive, |v| and |w| drawn up to
+  // at most kMaxRandomCommand
+  const NumberBounds positive{.greater_than = 0};
+  const NumberBounds command{.at_least = 0, .at_most = kMaxRandomCommand};
+  const struct {
+    const char* key;
+    double* value;
+    NumberBounds bounds;
+  } values[] = {{"duration", &o.duration, positive},
+                {"max_speed", &o.max_speed, command},
+                {"max_yaw_rate", &o.max_yaw_rate, command},
+                {"min_segment", &o.min_segment, positive},
+                {"max_segment", &o.max_segment, positive}};
+  for (const auto& v : values) {
+    if (node[v.key]) *v.value = r.number(node[v.key], std::string("random.") + v.key, v.bounds);
+  }
   // the bounds of random_scenario, each named by its key (or the map when left at its default)
   const auto at = [&](const char* key) { return node[key] ? node[key] : node; };
   if (o.duration > kMaxScenarioDuration) {
-    r.fail(node["duration"] ? node["duration"] : node, "random.duration",
-           "must be at most 86400 s (a day)");
-  }
-  for (const char* key : {"max_speed", "max_yaw_rate"}) {
-    const double value = std::string(key) == "max_speed" ? o.max_speed : o.max_yaw_rate;
-    if (value > kMaxRandomCommand) r.fail(at(key), std::string("random.") + key, "must be <= 1000");
+    r.fail(at("duration"), "random.duration", "must be at most 86400 s (a day)");
   }
   if (o.max_segment < o.min_segment) {
     r.fail(at("max_segment"), "random.max_segment", "must be >= random.min_segment");
@@ -356,12 +258,12 @@ Scenario parse_command_table(std::istream& in, const std::string& file_name) {
 
 namespace {
 
-Scenario read_scenario(const YamlReader& r, const YAML::Node& root, const std::string& file_name) {
-  if (!root.IsMap())
-    throw InputError(file_name, root ? line_of(root) : 1, "yaml", "expected a map");
-  constexpr std::array<const char*, 7> known = {"name", "duration", "commands", "table",
-                                                "gait", "robot",    "random"};
-  r.check_keys(root, "", known);
+Scenario read_scenario(YamlReader& r, const YAML::Node& root, const std::string& file_name) {
+  // an empty file or one of comments only has no line of its own: its first
+  if (!root.IsMap()) {
+    throw InputError(file_name, std::max(root.Mark().line + 1, 1), "yaml", "expected a map");
+  }
+  r.check_keys(root, "", {"name", "duration", "commands", "table", "gait", "robot", "random"});
 
   Scenario s;
   s.name = file_stem(file_name);
@@ -371,8 +273,7 @@ Scenario read_scenario(const YamlReader& r, const YAML::Node& root, const std::s
   const YAML::Node duration = root["duration"];
   std::optional<double> given_duration;
   if (duration) {
-    given_duration = r.number(duration, "duration");
-    if (*given_duration <= 0) r.fail(duration, "duration", "must be > 0");
+    given_duration = r.number(duration, "duration", {.greater_than = 0});
     if (*given_duration > kMaxScenarioDuration) {
       r.fail(duration, "duration", "must be at most 86400 s (a day)");
     }
@@ -415,26 +316,25 @@ Scenario read_scenario(const YamlReader& r, const YAML::Node& root, const std::s
   if (root["name"]) s.name = r.string(root["name"], "name");
   if (root["gait"]) {
     s.gait = r.string(root["gait"], "gait");
-    s.gait_source = {file_name, line_of(root["gait"]), "gait"};
+    s.gait_source = {file_name, r.line("gait"), "gait"};
   }
   if (root["robot"]) {
     s.robot_file = r.string(root["robot"], "robot");
-    s.robot_source = {file_name, line_of(root["robot"]), "robot"};
+    s.robot_source = {file_name, r.line("robot"), "robot"};
   }
 
   s.duration = given_duration.value_or(s.table.back().t);
   if (duration) {
-    s.duration_source = {file_name, line_of(duration), "duration"};
+    s.duration_source = {file_name, r.line("duration"), "duration"};
   } else if (source == sources[0]) {
-    const YAML::Node last = root["commands"][root["commands"].size() - 1];
-    s.duration_source = {file_name, line_of(last),
-                         "commands[" + std::to_string(s.table.size() - 1) + "].t"};
+    const std::string last = "commands[" + std::to_string(s.table.size() - 1) + "].t";
+    s.duration_source = {file_name, r.line(last), last};
   } else if (source == sources[1]) {
     s.duration_source = table_duration_source;
   } else {
-    const YAML::Node random = root["random"];
-    s.duration_source = {file_name, line_of(random["duration"] ? random["duration"] : random),
-                         "random.duration"};
+    // the key when given, else the map
+    const int line = r.line("random.duration");
+    s.duration_source = {file_name, line > 0 ? line : r.line("random"), "random.duration"};
   }
 
   if (s.duration <= 0) {
@@ -446,8 +346,8 @@ Scenario read_scenario(const YamlReader& r, const YAML::Node& root, const std::s
 }  // namespace
 
 Scenario parse_scenario_yaml(const std::string& text, const std::string& file_name) {
-  const YamlReader r(file_name);
   const YAML::Node root = load_one_document(text, file_name);
+  YamlReader r(file_name, "scenario");
   try {
     return read_scenario(r, root, file_name);
   } catch (const YAML::Exception& e) {

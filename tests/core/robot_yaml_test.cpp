@@ -195,7 +195,8 @@ TEST(RobotYamlErrors, NotANumber) {
                          "  lift_height: 0.15\n"
                          "  swing_speed: fast\n"),
                4, "return.swing_speed");
-  expect_error(dir.write("c.yaml", "center_of_mass: [0.0, abc]\n"), 1, "center_of_mass");
+  // the entry of a list is named by its index
+  expect_error(dir.write("c.yaml", "center_of_mass: [0.0, abc]\n"), 1, "center_of_mass[1]");
 }
 
 TEST(RobotYamlErrors, InnerRadiusNotBelowOuterCarriesTheLineOfTheRadiusKey) {

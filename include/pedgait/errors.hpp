@@ -1,0 +1,37 @@
+// The errors of the library: a wrong configuration value, and bad input in a file.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace pedgait {
+
+// Error in a robot or planner configuration; `field` names the offending value ("legs.FL.base").
+class ConfigError : public std::runtime_error {
+ public:
+  ConfigError(std::string field, const std::string& message)
+      : std::runtime_error(field + ": " + message), field_(std::move(field)) {}
+  const std::string& field() const { return field_; }
+
+ private:
+  std::string field_;
+};
+
+// Bad input in a file: the message reads "FILE:LINE: FIELD: what is wrong", on one line whatever
+// the input (control characters and bytes that are not UTF-8 written as \n, \xNN; a message
+// longer than a line cut short).
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string file, int line, std::string field, const std::string& what);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }  // 1-based; 0 when unknown
+  const std::string& field() const { return field_; }
+
+ private:
+  std::string file_;
+  int line_;
+  std::string field_;
+};
+
+}  // namespace pedgait

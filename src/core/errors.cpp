@@ -1,0 +1,54 @@
+// The errors of the library (errors.hpp): an InputError's message on one line.
+#include "pedgait/errors.hpp"
+
+#include "pedgait/robot.hpp"
+
+namespace pedgait {
+
+namespace {
+
+// The message on one line whatever the input: control characters and bytes that are not UTF-8
+// (from a file name or a value quoted from the file) written as \n, \xNN; a message longer
+// than a line cut short.
+std::string one_line(const std::string& text) {
+  constexpr std::size_t kMaxLength = 400;
+  std::string out;
+  const auto hex = [&out](unsigned char c) {
+    constexpr char digits[] = "0123456789abcdef";
+    out += "\\x";
+    out += digits[c >> 4];
+    out += digits[c & 15];
+  };
+  std::size_t i = 0;
+  while (i < text.size() && out.size() < kMaxLength) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c == '\n') {
+      out += "\\n", ++i;
+    } else if (c < 0x20 || c == 0x7F) {
+      hex(c), ++i;
+    } else if (c < 0x80) {
+      out += static_cast<char>(c), ++i;
+    } else {
+      // a whole UTF-8 sequence as it is, a stray byte as \xNN
+      const int n = (c & 0xE0) == 0xC0 ? 2 : (c & 0xF0) == 0xE0 ? 3 : (c & 0xF8) == 0xF0 ? 4 : 1;
+      const std::string seq = text.substr(i, static_cast<std::size_t>(n));
+      if (n > 1 && seq.size() == static_cast<std::size_t>(n) && text_problem(seq).empty()) {
+        out += seq, i += static_cast<std::size_t>(n);
+      } else {
+        hex(c), ++i;
+      }
+    }
+  }
+  if (i < text.size()) out += "...";
+  return out;
+}
+
+}  // namespace
+
+InputError::InputError(std::string file, int line, std::string field, const std::string& what)
+    : std::runtime_error(one_line(file + ":" + std::to_string(line) + ": " + field + ": " + what)),
+      file_(std::move(file)),
+      line_(line),
+      field_(std::move(field)) {}
+
+}  // namespace pedgait

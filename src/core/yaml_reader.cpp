@@ -1,0 +1,341 @@
+// Reading the YAML input files (yaml_reader.hpp): one document, checked values, their lines.
+#include "pedgait/yaml_reader.hpp"
+
+#include <yaml-cpp/eventhandler.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <string_view>
+#include <system_error>
+
+#include "pedgait/robot.hpp"
+
+namespace pedgait {
+
+namespace {
+
+std::string_view trim(std::string_view s) {
+  const auto first = s.find_first_not_of(" \t\r\n");
+  if (first == std::string_view::npos) return {};
+  const auto last = s.find_last_not_of(" \t\r\n");
+  return s.substr(first, last - first + 1);
+}
+
+// the shortest text that reads back as x ("0.5", "1000", "1e-07")
+std::string shortest(double x) {
+  std::array<char, 32> buf{};
+  const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), x);
+  return ec == std::errc() ? std::string(buf.data(), end) : std::string("?");
+}
+
+// A whole scalar as a whole number of type T in decimal; the message of what is wrong otherwise.
+template <typename T>
+std::string parse_integer(std::string_view s, T& value, const char* kind) {
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  if (ec == std::errc::result_out_of_range && end == s.data() + s.size()) {
+    return "out of range '" + std::string(s) + "'";
+  }
+  if (s.empty() || ec != std::errc() || end != s.data() + s.size()) {
+    return std::string("not ") + kind + " '" + std::string(s) + "'";
+  }
+  return "";
+}
+
+// Sees the events of a YAML stream go by: where each document starts, and the first key given
+// twice in one map of the first document, named by its path. Events, not nodes: an alias is one
+// event however large the node it names, so the check takes time in proportion to the text.
+class DocumentCheck : public YAML::EventHandler {
+ public:
+  struct Duplicate {
+    int line = 0;
+    std::string field;
+  };
+  std::vector<YAML::Mark> starts;
+  std::optional<Duplicate> duplicate;
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    starts.push_back(mark);
+    frames_.clear();
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { begin_node(nullptr, mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { begin_node(nullptr, mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string& value) override {
+    begin_node(&value, mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    std::string name = begin_node(nullptr, mark);
+    open(false, std::move(name));
+  }
+  void OnSequenceEnd() override { frames_.pop_back(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    std::string name = begin_node(nullptr, mark);
+    open(true, std::move(name));
+  }
+  void OnMapEnd() override { frames_.pop_back(); }
+
+ private:
+  // an open map or list: its own part of the path ("links", "[2]"), and where it stands
+  struct Frame {
+    bool is_map = false;
+    std::string name;
+    std::set<std::string> keys;  // of a map, so far
+    bool at_key = true;          // of a map: the next node is a key (else its value)
+    std::string value_name;      // of a map: the part of the path of the value to come
+    std::size_t index = 0;       // of a list: the next entry
+  };
+
+  // A node starts inside the innermost open map or list: check it when it is a key, and return
+  // its own part of the path.
+  std::string begin_node(const std::string* scalar, const YAML::Mark& mark) {
+    if (frames_.empty()) return "";
+    Frame& f = frames_.back();
+    if (!f.is_map) return "[" + std::to_string(f.index++) + "]";
+    if (!f.at_key) {
+      f.at_key = true;
+      return f.value_name;
+    }
+    f.at_key = false;
+    // a key that is not a plain name has no path; check_keys refuses it
+    f.value_name = "." + (scalar ? *scalar : std::string("?"));
+    if (scalar && !f.keys.insert(*scalar).second && !duplicate && starts.size() == 1) {
+      duplicate = Duplicate{mark.line + 1, YamlReader::join(path(), *scalar)};
+    }
+    return "?";
+  }
+
+  void open(bool is_map, std::string name) {
+    frames_.emplace_back();
+    frames_.back().is_map = is_map;
+    frames_.back().name = std::move(name);
+  }
+
+  // the path of the innermost open map or list: the parts of the open ones in a row
+  std::string path() const {
+    std::string p;
+    for (const Frame& f : frames_) p += f.name;
+    return p.empty() || p.front() != '.' ? p : p.substr(1);
+  }
+
+  std::vector<Frame> frames_;
+};
+
+}  // namespace
+
+std::string yaml_syntax_message(const std::string& m, int column) {
+  const auto has = [&](const char* w) { return m.find(w) != std::string::npos; };
+  const char* what = has("sequence flow")     ? "a list '[ ... ]' is not closed"
+                     : has("map flow")        ? "a mapping '{ ... }' is not closed"
+                     : has("end of sequence") ? "a list is not closed"
+                     : has("end of map")      ? "a mapping is not closed"
+                     : has("tab")             ? "a tab where indentation is expected (use spaces)"
+                     : has("escape")          ? "an unknown escape in a quoted string"
+                     : has("quote") || has("EOF")    ? "a quoted string or a block is not closed"
+                     : has("block entry")            ? "a list entry '-' where none can stand"
+                     : has("map value")              ? "a ':' where no value can stand"
+                     : has("key")                    ? "a key where none can stand"
+                     : has("anchor") || has("alias") ? "an anchor or alias that is not valid"
+                     : has("tag")                    ? "a tag that is not valid"
+                     : has("directive")              ? "a directive that is not valid"
+                                                     : "the text does not parse";
+  return "not valid YAML at column " + std::to_string(column + 1) + ": " + what;
+}
+
+YAML::Node load_one_document(const std::string& text, const std::string& file_name) {
+  const auto syntax_error = [&](const YAML::Exception& e) {
+    return InputError(file_name, e.mark.line + 1, "yaml",
+                      yaml_syntax_message(e.msg, e.mark.column));
+  };
+  // the events of the first two documents. YAML::LoadAll is not used: on some malformed text (a
+  // leading ',') the parser hands out one empty document after another without reading on, and
+  // LoadAll never returns
+  std::istringstream in(text);
+  DocumentCheck check;
+  try {
+    YAML::Parser parser(in);
+    while (check.starts.size() < 2 && parser.HandleNextDocument(check)) {
+      const auto& s = check.starts;
+      if (s.size() == 2 && s[1].pos <= s[0].pos) {
+        throw InputError(file_name, s[0].line + 1, "yaml",
+                         "not valid YAML (the parser stops here)");
+      }
+    }
+  } catch (const YAML::Exception& e) {
+    throw syntax_error(e);
+  }
+  if (check.starts.size() >= 2) {
+    throw InputError(file_name, check.starts[1].line + 1, "yaml",
+                     "a second YAML document (a file holds one; '---' starts another)");
+  }
+  if (check.duplicate)
+    throw InputError(file_name, check.duplicate->line, check.duplicate->field, "duplicate key");
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw syntax_error(e);
+  }
+}
+
+YamlReader::YamlReader(std::string file, std::string document)
+    : file_(std::move(file)), document_(std::move(document)) {}
+
+void YamlReader::fail(const YAML::Node& node, const std::string& field,
+                      const std::string& message) const {
+  const int line = node.IsDefined() ? std::max(node.Mark().line + 1, 0) : 0;
+  throw InputError(file_, line, field, message);
+}
+
+void YamlReader::remember(const YAML::Node& node, const std::string& field) {
+  if (node.IsDefined() && !node.Mark().is_null()) lines_[field] = node.Mark().line + 1;
+}
+
+int YamlReader::line(const std::string& field) const {
+  const auto it = lines_.find(field);
+  return it == lines_.end() ? 0 : it->second;
+}
+
+std::string YamlReader::join(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+std::string YamlReader::entry(const std::string& list, std::size_t index) {
+  return list + "[" + std::to_string(index) + "]";
+}
+
+void YamlReader::check_keys(const YAML::Node& map, const std::string& field,
+                            const std::vector<std::string>& known) {
+  const std::string name = field.empty() ? document_ : field;
+  if (!map.IsMap()) fail(map, name, "expected a map");
+  remember(map, field);
+  for (const auto& kv : map) {
+    if (!kv.first.IsScalar()) {
+      fail(kv.first, name, "a key must be a plain name, not a list, a map or empty");
+    }
+    const std::string& key = kv.first.Scalar();
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      std::string list;
+      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+      fail(kv.first, join(field, key), "unknown key (expected one of: " + list + ")");
+    }
+  }
+}
+
+double YamlReader::number(const YAML::Node& node, const std::string& field,
+                          const NumberBounds& bounds) {
+  if (!node.IsScalar()) fail(node, field, "expected a number");
+  remember(node, field);
+  const std::string_view s = trim(node.Scalar());
+  if (s.empty()) fail(node, field, "missing value");
+  // YAML spells the non-finite values .inf and .nan; from_chars reads inf and nan
+  std::string lower(s);
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (lower == ".inf" || lower == "+.inf" || lower == "-.inf" || lower == ".nan") {
+    fail(node, field, "not finite '" + std::string(s) + "'");
+  }
+  // from_chars takes no leading '+'; a sign followed by another sign stays an error
+  std::string_view digits = s;
+  if (digits.size() > 1 && digits.front() == '+' && digits[1] != '-' && digits[1] != '+') {
+    digits.remove_prefix(1);
+  }
+  double x = 0;
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), x);
+  if (ec == std::errc::result_out_of_range)
+    fail(node, field, "out of range '" + std::string(s) + "'");
+  if (ec != std::errc() || end != digits.data() + digits.size()) {
+    fail(node, field, "not a number '" + std::string(s) + "'");
+  }
+  if (!std::isfinite(x)) fail(node, field, "not finite '" + std::string(s) + "'");
+  // the bounds, each side as the message says it
+  if (bounds.greater_than && !(x > *bounds.greater_than)) {
+    fail(node, field, "must be > " + shortest(*bounds.greater_than));
+  }
+  if (bounds.at_least && !(x >= *bounds.at_least)) {
+    fail(node, field, "must be >= " + shortest(*bounds.at_least));
+  }
+  if (bounds.less_than && !(x < *bounds.less_than)) {
+    fail(node, field, "must be < " + shortest(*bounds.less_than));
+  }
+  if (bounds.at_most && !(x <= *bounds.at_most)) {
+    fail(node, field, "must be <= " + shortest(*bounds.at_most));
+  }
+  return x;
+}
+
+std::int64_t YamlReader::integer(const YAML::Node& node, const std::string& field) {
+  if (!node.IsScalar()) fail(node, field, "expected an integer");
+  remember(node, field);
+  std::int64_t value = 0;
+  const std::string error = parse_integer(trim(node.Scalar()), value, "an integer");
+  if (!error.empty()) fail(node, field, error);
+  return value;
+}
+
+std::uint64_t YamlReader::unsigned_integer(const YAML::Node& node, const std::string& field) {
+  if (!node.IsScalar()) fail(node, field, "expected a non-negative integer");
+  remember(node, field);
+  std::uint64_t value = 0;
+  const std::string error = parse_integer(trim(node.Scalar()), value, "a non-negative integer");
+  if (!error.empty()) fail(node, field, error);
+  return value;
+}
+
+bool YamlReader::boolean(const YAML::Node& node, const std::string& field) {
+  if (!node.IsScalar()) fail(node, field, "expected true or false");
+  remember(node, field);
+  const std::string& s = node.Scalar();
+  if (s == "true" || s == "True" || s == "TRUE") return true;
+  if (s == "false" || s == "False" || s == "FALSE") return false;
+  fail(node, field, "expected true or false, not '" + s + "'");
+}
+
+std::string YamlReader::string(const YAML::Node& node, const std::string& field) {
+  if (!node.IsScalar()) fail(node, field, "expected a string");
+  remember(node, field);
+  if (node.Scalar().empty()) fail(node, field, "empty string");
+  if (const std::string problem = text_problem(node.Scalar()); !problem.empty()) {
+    fail(node, field, problem);
+  }
+  return node.Scalar();
+}
+
+std::vector<double> YamlReader::numbers(const YAML::Node& node, const std::string& field,
+                                        std::size_t count) {
+  const std::string expected = "expected a list of " + std::to_string(count) + " numbers";
+  if (!node.IsSequence()) fail(node, field, expected);
+  remember(node, field);
+  if (node.size() != count) fail(node, field, expected + ", found " + std::to_string(node.size()));
+  std::vector<double> values;
+  values.reserve(count);
+  for (std::size_t i = 0; i < count; ++i) values.push_back(number(node[i], entry(field, i)));
+  return values;
+}
+
+std::vector<std::string> YamlReader::strings(const YAML::Node& node, const std::string& field) {
+  if (!node.IsSequence()) fail(node, field, "expected a list of strings");
+  remember(node, field);
+  std::vector<std::string> values;
+  values.reserve(node.size());
+  for (std::size_t i = 0; i < node.size(); ++i) values.push_back(string(node[i], entry(field, i)));
+  return values;
+}
+
+std::vector<std::vector<std::string>> YamlReader::string_lists(const YAML::Node& node,
+                                                               const std::string& field) {
+  if (!node.IsSequence()) fail(node, field, "expected a list of lists, like [[a, b], [c]]");
+  remember(node, field);
+  std::vector<std::vector<std::string>> values;
+  values.reserve(node.size());
+  for (std::size_t i = 0; i < node.size(); ++i) values.push_back(strings(node[i], entry(field, i)));
+  return values;
+}
+
+}  // namespace pedgait
