@@ -37,6 +37,8 @@ struct NumberBounds {
 // Reads the values of one file. Fields are named by their path: map keys joined with '.', list
 // entries as [i] ("legs.FL.base", "groups[1][0]"); the line of every field read is remembered,
 // so that an error found later (validating the whole robot) can name it.
+// Every accessor refuses a node that is not there ("missing", on line 0: check for a required
+// key yourself to name the line of its map).
 class YamlReader {
  public:
   // `file` names the file in every error; `document` names the whole document as a field, for
@@ -45,13 +47,15 @@ class YamlReader {
 
   const std::string& file() const { return file_; }
 
-  // Throws InputError(file, the node's line (0 when the node has none), field, message).
+  // Throws InputError(file, the node's line, field, message). An empty value (null) is named on
+  // the line of its key when check_keys has seen it; a node that is not there on line 0.
   [[noreturn]] void fail(const YAML::Node& node, const std::string& field,
                          const std::string& message) const;
 
   // A map whose keys are all plain names among `known`: "expected a map", "a key must be a plain
   // name, not a list, a map or empty", "unknown key (expected one of: a, b)". `field` is the
-  // map's path ("" for the top level). Keys given twice are refused by load_one_document.
+  // map's path ("" for the top level). Keys given twice are refused by load_one_document. The
+  // line of each key is remembered (until its value is read).
   void check_keys(const YAML::Node& map, const std::string& field,
                   const std::vector<std::string>& known);
 
@@ -88,6 +92,8 @@ class YamlReader {
 
  private:
   void remember(const YAML::Node& node, const std::string& field);
+  // "missing" (line 0) for a node that is not there
+  void require_present(const YAML::Node& node, const std::string& field) const;
 
   std::string file_;
   std::string document_;

@@ -189,8 +189,21 @@ YamlReader::YamlReader(std::string file, std::string document)
 
 void YamlReader::fail(const YAML::Node& node, const std::string& field,
                       const std::string& message) const {
-  const int line = node.IsDefined() ? std::max(node.Mark().line + 1, 0) : 0;
+  // an empty value is null, and yaml-cpp marks it where the parser went on (often the next
+  // line): the line of its key, when known, names it better. A node without a mark is the empty
+  // document: the file's first line.
+  const auto key = lines_.find(field);
+  int line = 0;
+  if (node.IsDefined() && (!node.IsNull() || key == lines_.end())) {
+    line = std::max(node.Mark().line + 1, 1);
+  } else if (key != lines_.end()) {
+    line = key->second;
+  }
   throw InputError(file_, line, field, message);
+}
+
+void YamlReader::require_present(const YAML::Node& node, const std::string& field) const {
+  if (!node.IsDefined()) fail(node, field, "missing");
 }
 
 void YamlReader::remember(const YAML::Node& node, const std::string& field) {
@@ -213,6 +226,7 @@ std::string YamlReader::entry(const std::string& list, std::size_t index) {
 void YamlReader::check_keys(const YAML::Node& map, const std::string& field,
                             const std::vector<std::string>& known) {
   const std::string name = field.empty() ? document_ : field;
+  require_present(map, name);
   if (!map.IsMap()) fail(map, name, "expected a map");
   remember(map, field);
   for (const auto& kv : map) {
@@ -225,11 +239,14 @@ void YamlReader::check_keys(const YAML::Node& map, const std::string& field,
       for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
       fail(kv.first, join(field, key), "unknown key (expected one of: " + list + ")");
     }
+    // the key's line until its value is read
+    remember(kv.first, join(field, key));
   }
 }
 
 double YamlReader::number(const YAML::Node& node, const std::string& field,
                           const NumberBounds& bounds) {
+  require_present(node, field);
   if (!node.IsScalar()) fail(node, field, "expected a number");
   remember(node, field);
   const std::string_view s = trim(node.Scalar());
@@ -271,6 +288,7 @@ double YamlReader::number(const YAML::Node& node, const std::string& field,
 }
 
 std::int64_t YamlReader::integer(const YAML::Node& node, const std::string& field) {
+  require_present(node, field);
   if (!node.IsScalar()) fail(node, field, "expected an integer");
   remember(node, field);
   std::int64_t value = 0;
@@ -280,6 +298,8 @@ std::int64_t YamlReader::integer(const YAML::Node& node, const std::string& fiel
 }
 
 std::uint64_t YamlReader::unsigned_integer(const YAML::Node& node, const std::string& field) {
+  require_present(node, field);
+  require_present(node, field);
   if (!node.IsScalar()) fail(node, field, "expected a non-negative integer");
   remember(node, field);
   std::uint64_t value = 0;
@@ -289,6 +309,7 @@ std::uint64_t YamlReader::unsigned_integer(const YAML::Node& node, const std::st
 }
 
 bool YamlReader::boolean(const YAML::Node& node, const std::string& field) {
+  require_present(node, field);
   if (!node.IsScalar()) fail(node, field, "expected true or false");
   remember(node, field);
   const std::string& s = node.Scalar();
@@ -298,6 +319,7 @@ bool YamlReader::boolean(const YAML::Node& node, const std::string& field) {
 }
 
 std::string YamlReader::string(const YAML::Node& node, const std::string& field) {
+  require_present(node, field);
   if (!node.IsScalar()) fail(node, field, "expected a string");
   remember(node, field);
   if (node.Scalar().empty()) fail(node, field, "empty string");
@@ -309,6 +331,7 @@ std::string YamlReader::string(const YAML::Node& node, const std::string& field)
 
 std::vector<double> YamlReader::numbers(const YAML::Node& node, const std::string& field,
                                         std::size_t count) {
+  require_present(node, field);
   const std::string expected = "expected a list of " + std::to_string(count) + " numbers";
   if (!node.IsSequence()) fail(node, field, expected);
   remember(node, field);
@@ -320,6 +343,7 @@ std::vector<double> YamlReader::numbers(const YAML::Node& node, const std::strin
 }
 
 std::vector<std::string> YamlReader::strings(const YAML::Node& node, const std::string& field) {
+  require_present(node, field);
   if (!node.IsSequence()) fail(node, field, "expected a list of strings");
   remember(node, field);
   std::vector<std::string> values;
@@ -330,6 +354,7 @@ std::vector<std::string> YamlReader::strings(const YAML::Node& node, const std::
 
 std::vector<std::vector<std::string>> YamlReader::string_lists(const YAML::Node& node,
                                                                const std::string& field) {
+  require_present(node, field);
   if (!node.IsSequence()) fail(node, field, "expected a list of lists, like [[a, b], [c]]");
   remember(node, field);
   std::vector<std::vector<std::string>> values;

@@ -368,6 +368,12 @@ TEST(ParseScenarioYaml, ErrorsNameFileLineAndField) {
        1, "name", "not valid UTF-8"},
       {"name: \"two\\nlines\"\ncommands: [[0, 1, 0], [1, 1, 0]]\n", 1, "name", "control character"},
       {"commands: [[0, 1, 0]\nname: x\n", 2, "yaml", ""},
+      // an empty value is named on the line of its key (yaml-cpp marks it on the next line)
+      {"commands:\nname: x\n", 1, "commands", "expected a list"},
+      {"random:\n\nname: x\n", 1, "random", "expected a map"},
+      // an empty file has no line of its own: the first
+      {"", 1, "yaml", "expected a map"},
+      {"# nothing\n", 1, "yaml", "expected a map"},
   };
   for (const BadInput& c : cases) {
     expect_input_error([&] { parse_scenario_yaml(c.text, "dir/bad.yaml"); }, "dir/bad.yaml", c);
