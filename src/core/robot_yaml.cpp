@@ -37,6 +37,22 @@ std::string shared_field(const std::string& field) {
   return "";
 }
 
+// The file's name of a model's field: angles are written in degrees there
+// (joint_limits.knee -> joint_limits_deg.knee, workspace.angle_min -> workspace.angle_min_deg).
+std::string file_field(const std::string& field) {
+  const std::string joint_limits = "joint_limits.";
+  if (field.rfind(joint_limits, 0) == 0) {
+    return "joint_limits_deg." + field.substr(joint_limits.size());
+  }
+  for (const std::string angle : {".angle_min", ".angle_max"}) {
+    if (field.size() >= angle.size() &&
+        field.compare(field.size() - angle.size(), angle.size(), angle) == 0) {
+      return field + "_deg";
+    }
+  }
+  return field;
+}
+
 bool has_prefix(const std::map<std::string, int>& lines, const std::string& prefix) {
   for (const auto& [name, line] : lines) {
     if (name.rfind(prefix, 0) == 0) return true;
@@ -181,11 +197,13 @@ Robot parse_robot_yaml(const std::string& text, const std::string& name) {
     validate(r);
   } catch (const ConfigError& e) {
     const std::string what = std::string(e.what()).substr(e.field().size() + 2);
-    // a leg's value that comes from the shared section is named as written in the file
-    std::string field = e.field();
+    // named as written in the file: angles in degrees, a leg's value that comes from the shared
+    // section by the shared key
+    const std::string written = file_field(e.field());
+    std::string field = written;
     const std::string shared = shared_field(field);
     if (!shared.empty() && !has_prefix(rd.lines(), field.substr(0, 7))) field = shared;
-    throw InputError(name, line_of(rd.lines(), e.field()), field, what);
+    throw InputError(name, line_of(rd.lines(), written), field, what);
   }
   return r;
 }

@@ -277,6 +277,29 @@ TEST(RobotYamlErrors, ValidationErrorsCarryTheLineOfTheKey) {
                3, "return.lift_height");
 }
 
+TEST(RobotYamlErrors, AnglesAreNamedAsWrittenInDegreesOnTheirLine) {
+  // the model holds radians under other names (joint_limits.knee, workspace.angle_max); the
+  // error names the key of the file, on its line (joint limits were on line 0)
+  TempDir dir;
+  expect_error(dir.write("joints.yaml",
+                         "name: test\n"              // 1
+                         "joint_limits_deg:\n"       // 2
+                         "  hip_yaw: [-100, 100]\n"  // 3
+                         "  knee: [10, -5]\n"),      // 4
+               4, "joint_limits_deg.knee");
+  expect_error(dir.write("angles.yaml",
+                         "workspace:\n"             // 1
+                         "  angle_min_deg: 50\n"    // 2
+                         "  angle_max_deg: 10\n"),  // 3
+               3, "workspace.angle_max_deg");
+  expect_error(dir.write("leg_angle.yaml",
+                         "legs:\n"                                  // 1
+                         "  FL:\n"                                  // 2
+                         "    base: [0.46, 0.20]\n"                 // 3
+                         "    workspace: {angle_max_deg: -30}\n"),  // 4
+               4, "legs.FL.workspace.angle_max_deg");
+}
+
 TEST(RobotYamlErrors, LengthsThatMakeTheGeometryNonFiniteAreRefusedOnTheirLine) {
   // issue 9: thigh and shank of 1e200 m passed validation and gave NaN joint angles
   TempDir dir;
