@@ -5,7 +5,8 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "pedgait/robot_yaml.hpp"
+#include "pedgait/errors.hpp"
+#include "pedgait/sim/scenario.hpp"
 
 namespace pedgait::fuzz {
 
@@ -25,6 +26,17 @@ inline void require_finite(double x, const char* what) {
     std::fprintf(stderr, "not finite: %s\n", what);
     std::abort();
   }
+}
+
+// What a scenario that loads (YAML or CSV) must give: a finite command at 65 times from 0 to its
+// duration, and a run length at 30 ms that is counted or refused with an InputError.
+inline void check_scenario(const Scenario& s) {
+  for (int k = 0; k <= 64; ++k) {
+    const Twist c = command_at(s, s.duration * k / 64);
+    require_finite(c.v, "command v");
+    require_finite(c.w, "command w");
+  }
+  run_cycles(s, 0.03);
 }
 
 }  // namespace pedgait::fuzz

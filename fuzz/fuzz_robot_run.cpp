@@ -7,6 +7,7 @@
 
 #include "fuzz_input.hpp"
 #include "pedgait/planner.hpp"
+#include "pedgait/robot_yaml.hpp"
 #include "pedgait/sim/kinematic_sim.hpp"
 
 namespace {

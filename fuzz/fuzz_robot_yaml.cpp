@@ -5,6 +5,7 @@
 
 #include "fuzz_input.hpp"
 #include "pedgait/kinematics.hpp"
+#include "pedgait/robot_yaml.hpp"
 #include "pedgait/workspace.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

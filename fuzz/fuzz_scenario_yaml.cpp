@@ -11,13 +11,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   pedgait::fuzz::accept_or_input_error([&] {
     // the file's folder holds no tables: a `table:` key names a file that is not there
-    const pedgait::Scenario s = pedgait::parse_scenario_yaml(text, "/nonexistent/fuzz.yaml");
-    for (int k = 0; k <= 64; ++k) {
-      const pedgait::Twist c = pedgait::command_at(s, s.duration * k / 64);
-      pedgait::fuzz::require_finite(c.v, "command v");
-      pedgait::fuzz::require_finite(c.w, "command w");
-    }
-    pedgait::run_cycles(s, 0.03);
+    pedgait::fuzz::check_scenario(pedgait::parse_scenario_yaml(text, "/nonexistent/fuzz.yaml"));
   });
   return 0;
 }

@@ -7,6 +7,8 @@ function(pedgait_add_tests dir)
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main pedgait_warnings)
+    # helpers shared by the tests of every folder (temp_file.hpp)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${name} PRIVATE PEDGAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120
       PROPERTIES ENVIRONMENT "PEDGAIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")

@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 #include <sys/mount.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -14,37 +13,13 @@
 #include <string>
 
 #include "output_files.hpp"
-#include "pedgait/robot_yaml.hpp"
+#include "pedgait/errors.hpp"
+#include "temp_file.hpp"
 
 namespace pedgait::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-// a fresh folder for the files of one test
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("pedgait_run_support_test_" + std::string(info->name()) +
-                                         "_" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  fs::path path() const { return path_; }
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path p = path_ / name;
-    fs::create_directories(p.parent_path());
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
-  }
-
- private:
-  fs::path path_;
-};
 
 std::string read(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -2,44 +2,20 @@
 #include "pedgait/robot_yaml.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <string>
 
 #include "pedgait/robot.hpp"
+#include "temp_file.hpp"
 
 namespace pedgait {
 namespace {
 
 namespace fs = std::filesystem;
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-// a fresh directory for the files of one test
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("pedgait_robot_yaml_test_" + std::string(info->name()) +
-                                         "_" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path p = path_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
-  }
-
- private:
-  fs::path path_;
-};
 
 // loads the file and returns the InputError it must throw
 InputError load_error(const std::string& path) {

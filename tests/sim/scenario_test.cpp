@@ -3,7 +3,6 @@
 #include "pedgait/sim/scenario.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -14,7 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "pedgait/robot_yaml.hpp"
+#include "pedgait/errors.hpp"
+#include "temp_file.hpp"
 
 namespace pedgait {
 namespace {
@@ -46,32 +46,6 @@ void expect_same_table(const Scenario& a, const Scenario& b) {
     EXPECT_EQ(std::signbit(a.table[i].w), std::signbit(b.table[i].w));
   }
 }
-
-// a fresh directory under the system temp dir for the files of one test
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("pedgait_scenario_test_" + std::string(info->test_suite_name()) + "_" + info->name() +
-             "_" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  std::string write(const std::string& relative, const std::string& text) const {
-    const fs::path p = path_ / relative;
-    fs::create_directories(p.parent_path());
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
-  }
-
- private:
-  fs::path path_;
-};
 
 // ---- command_at
 
