@@ -1,6 +1,7 @@
 // Reading the YAML input files (yaml_reader.hpp): one document, checked values, their lines.
 #include "pedgait/yaml_reader.hpp"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 
 #include <algorithm>
@@ -151,6 +152,12 @@ std::string yaml_syntax_message(const std::string& m, int column) {
 
 YAML::Node load_one_document(const std::string& text, const std::string& file_name) {
   const auto syntax_error = [&](const YAML::Exception& e) {
+    // the parser stops at a depth of lists and maps with the message "bad file"
+    if (const auto* deep = dynamic_cast<const YAML::DeepRecursion*>(&e)) {
+      return InputError(file_name, e.mark.line + 1, "yaml",
+                        "not valid YAML: lists and maps nested more than " +
+                            std::to_string(deep->depth()) + " deep");
+    }
     return InputError(file_name, e.mark.line + 1, "yaml",
                       yaml_syntax_message(e.msg, e.mark.column));
   };

@@ -126,6 +126,9 @@ TEST(LoadOneDocument, SyntaxErrorsInTheProjectsWords) {
   EXPECT_NE(std::string(e.what()).find("is not closed"), std::string::npos) << e.what();
   // a tab where indentation is expected, on line 2
   expect_error([] { load("a:\n\tb: 1\n"); }, 2, "yaml", "not valid YAML");
+  // lists nested deeper than the parser goes
+  expect_error([] { load("a: " + std::string(600, '[') + std::string(600, ']') + "\n"); }, 1,
+               "yaml", "nested more than 500 deep");
   // found by fuzzing: the parser handed out empty documents for ever
   expect_error([] { load(",ass\nma\x86\x86\x86\x1c\n"); }, 1, "yaml", "not valid YAML");
 }
