@@ -84,7 +84,7 @@ class DocumentCheck : public YAML::EventHandler {
   void OnMapEnd() override { frames_.pop_back(); }
 
  private:
-  // an open map or list: its own part of the path ("links", "[2]"), and where it stands
+  // an open map or list: its own part of the path (".links", "[2]"), and where it stands
   struct Frame {
     bool is_map = false;
     std::string name;
@@ -182,8 +182,9 @@ YAML::Node load_one_document(const std::string& text, const std::string& file_na
     throw InputError(file_name, check.starts[1].line + 1, "yaml",
                      "a second YAML document (a file holds one; '---' starts another)");
   }
-  if (check.duplicate)
+  if (check.duplicate) {
     throw InputError(file_name, check.duplicate->line, check.duplicate->field, "duplicate key");
+  }
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
