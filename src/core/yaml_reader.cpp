@@ -8,12 +8,12 @@
 #include <array>
 #include <cctype>
 #include <charconv>
-#include <cmath>
 #include <set>
 #include <sstream>
 #include <string_view>
 #include <system_error>
 
+#include "pedgait/number_text.hpp"
 #include "pedgait/robot.hpp"
 
 namespace pedgait {
@@ -257,28 +257,17 @@ double YamlReader::number(const YAML::Node& node, const std::string& field,
   require_present(node, field);
   if (!node.IsScalar()) fail(node, field, "expected a number");
   remember(node, field);
+  // YAML spells the non-finite values .inf and .nan; name them as such
   const std::string_view s = trim(node.Scalar());
-  if (s.empty()) fail(node, field, "missing value");
-  // YAML spells the non-finite values .inf and .nan; from_chars reads inf and nan
   std::string lower(s);
   std::transform(lower.begin(), lower.end(), lower.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (lower == ".inf" || lower == "+.inf" || lower == "-.inf" || lower == ".nan") {
     fail(node, field, "not finite '" + std::string(s) + "'");
   }
-  // from_chars takes no leading '+'; a sign followed by another sign stays an error
-  std::string_view digits = s;
-  if (digits.size() > 1 && digits.front() == '+' && digits[1] != '-' && digits[1] != '+') {
-    digits.remove_prefix(1);
-  }
-  double x = 0;
-  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), x);
-  if (ec == std::errc::result_out_of_range)
-    fail(node, field, "out of range '" + std::string(s) + "'");
-  if (ec != std::errc() || end != digits.data() + digits.size()) {
-    fail(node, field, "not a number '" + std::string(s) + "'");
-  }
-  if (!std::isfinite(x)) fail(node, field, "not finite '" + std::string(s) + "'");
+  const ParsedNumber parsed = parse_number(s);
+  if (!parsed.error.empty()) fail(node, field, parsed.error);
+  const double x = parsed.value;
   // the bounds, each side as the message says it
   if (bounds.greater_than && !(x > *bounds.greater_than)) {
     fail(node, field, "must be > " + shortest(*bounds.greater_than));

@@ -19,6 +19,7 @@
 #include <system_error>
 
 #include "pedgait/errors.hpp"
+#include "pedgait/number_text.hpp"
 #include "pedgait/yaml_reader.hpp"
 
 namespace pedgait {
@@ -36,30 +37,6 @@ std::string_view trim(std::string_view s) {
 
 std::string file_stem(const std::string& file_name) {
   return std::filesystem::path(file_name).stem().string();
-}
-
-// a whole string as a finite double; the message of what is wrong otherwise
-struct ParsedNumber {
-  double value = 0;
-  std::string error;  // empty on success
-};
-
-ParsedNumber parse_number(std::string_view text) {
-  const std::string_view s = trim(text);
-  if (s.empty()) return {0, "missing value"};
-  // from_chars takes no leading '+'; a sign followed by another sign stays an error
-  std::string_view digits = s;
-  if (digits.size() > 1 && digits.front() == '+' && digits[1] != '-' && digits[1] != '+') {
-    digits.remove_prefix(1);
-  }
-  double value = 0;
-  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-  if (ec == std::errc::result_out_of_range) return {0, "out of range '" + std::string(s) + "'"};
-  if (ec != std::errc() || end != digits.data() + digits.size()) {
-    return {0, "not a number '" + std::string(s) + "'"};
-  }
-  if (!std::isfinite(value)) return {0, "not finite '" + std::string(s) + "'"};
-  return {value, {}};
 }
 
 // splits a CSV line at commas (the table has no quoted fields)
