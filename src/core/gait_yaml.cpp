@@ -2,28 +2,15 @@
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
-#include <map>
-#include <set>
 #include <sstream>
 
 #include "pedgait/gait.hpp"
 #include "pedgait/robot_yaml.hpp"
+#include "pedgait/yaml_reader.hpp"
 
 namespace pedgait {
 
 namespace {
-
-struct GaitReader {
-  std::string file;
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& field,
-                         const std::string& what) const {
-    throw InputError(file, node.Mark().line + 1, field, what);
-  }
-  std::string scalar(const YAML::Node& node, const std::string& field, const char* what) const {
-    if (!node.IsScalar()) fail(node, field, std::string("must be ") + what);
-    return node.Scalar();
-  }
-};
 
 std::string known_legs(const Robot& robot) {
   std::string s;
@@ -34,38 +21,17 @@ std::string known_legs(const Robot& robot) {
 }  // namespace
 
 GaitSpec parse_gait_yaml(const std::string& text, const std::string& file, const Robot& robot) {
-  if (const int line = second_yaml_document_line(text, file); line > 0) {
-    throw InputError(file, line, "yaml",
-                     "a second YAML document (a gait file holds one; '---' starts another)");
-  }
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(file, e.mark.line + 1, "yaml", yaml_syntax_message(e.msg, e.mark.column));
-  }
-  const GaitReader rd{file};
-  if (!root.IsMap()) rd.fail(root, "gait", "must be a map with name, groups and limiter");
-  const std::set<std::string> allowed = {"name", "groups", "limiter", "min_stability_margin"};
-  std::set<std::string> seen;
-  for (const auto& kv : root) {
-    if (!kv.first.IsScalar()) rd.fail(kv.first, "gait", "a key must be a plain name");
-    const std::string& key = kv.first.Scalar();
-    if (!allowed.count(key)) {
-      rd.fail(kv.first, key, "unknown key (expected name, groups, limiter, min_stability_margin)");
-    }
-    if (!seen.insert(key).second) rd.fail(kv.first, key, "duplicate key");
-  }
+  const YAML::Node root = load_one_document(text, file);
+  YamlReader rd(file, "gait");
+  rd.check_keys(root, "", {"name", "groups", "limiter", "min_stability_margin"});
   for (const char* key : {"name", "groups", "limiter"}) {
-    if (!root[key]) rd.fail(root, key, "is missing");
+    if (!root[key]) rd.fail(root, key, "missing (a gait file names its name, groups and limiter)");
   }
   GaitSpec g;
   g.leg_count = robot.leg_count();
-  g.name = rd.scalar(root["name"], "name", "a name");
-  if (g.name.empty()) rd.fail(root["name"], "name", "must not be empty");
-  if (const std::string p = text_problem(g.name); !p.empty()) rd.fail(root["name"], "name", p);
+  g.name = rd.string(root["name"], "name");
 
-  const std::string limiter = rd.scalar(root["limiter"], "limiter", "a word");
+  const std::string limiter = rd.string(root["limiter"], "limiter");
   if (limiter == "while-returning") {
     g.limiter = LimiterPolicy::kWhileReturning;
   } else if (limiter == "every-support-group") {
@@ -75,46 +41,33 @@ GaitSpec parse_gait_yaml(const std::string& text, const std::string& file, const
             "'" + limiter + "' is not a policy (while-returning or every-support-group)");
   }
   if (const YAML::Node m = root["min_stability_margin"]) {
-    rd.scalar(m, "min_stability_margin", "a number [m]");
-    try {
-      g.min_stability_margin = m.as<double>();
-    } catch (const YAML::BadConversion&) {
-      rd.fail(m, "min_stability_margin", "not a number '" + m.Scalar() + "'");
-    }
-    if (!(g.min_stability_margin >= 0 && g.min_stability_margin <= 1e3)) {
-      rd.fail(m, "min_stability_margin", "must be a number from 0 to 1000 m");
-    }
+    g.min_stability_margin =
+        rd.number(m, "min_stability_margin", {.at_least = 0.0, .at_most = 1000.0});
   }
 
   const YAML::Node groups = root["groups"];
-  if (!groups.IsSequence() || groups.size() < 2) {
-    rd.fail(groups, "groups", "must be a list of at least two groups, each a list of leg names");
-  }
-  if (groups.size() > static_cast<std::size_t>(robot.leg_count())) {
+  const std::vector<std::vector<std::string>> names = rd.string_lists(groups, "groups");
+  if (names.size() < 2) rd.fail(groups, "groups", "needs at least two groups");
+  if (names.size() > static_cast<std::size_t>(robot.leg_count())) {
     rd.fail(groups, "groups",
-            "has " + std::to_string(groups.size()) + " groups; the robot has " +
+            "has " + std::to_string(names.size()) + " groups; the robot has " +
                 std::to_string(robot.leg_count()) + " legs");
   }
-  LegArray<int> group_line{};
   g.group_of_leg.fill(-1);
-  g.group_count = static_cast<int>(groups.size());
-  for (std::size_t k = 0; k < groups.size(); ++k) {
-    const std::string field = "groups." + std::to_string(k + 1);
-    const YAML::Node grp = groups[k];
-    group_line[k] = grp.Mark().line + 1;
-    if (!grp.IsSequence() || grp.size() == 0) {
-      rd.fail(grp, field, "must be a non-empty list of leg names");
-    }
-    for (const YAML::Node& leg : grp) {
-      const std::string name = rd.scalar(leg, field, "a leg name");
+  g.group_count = static_cast<int>(names.size());
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const std::string field = YamlReader::entry("groups", k);
+    if (names[k].empty()) rd.fail(groups[k], field, "must name at least one leg");
+    for (std::size_t j = 0; j < names[k].size(); ++j) {
+      const std::string& name = names[k][j];
       const int i = robot.leg_index(name);
       if (i < 0) {
-        rd.fail(leg, field,
-                "unknown leg '" + name + "' (the legs of " + robot.name + ": " + known_legs(robot) +
-                    ")");
+        rd.fail(groups[k][j], YamlReader::entry(field, j),
+                "unknown leg '" + name + "' (the legs of " + robot.name + ": " +
+                    known_legs(robot) + ")");
       }
       if (g.group_of_leg[i] >= 0) {
-        rd.fail(leg, field,
+        rd.fail(groups[k][j], YamlReader::entry(field, j),
                 "leg " + name + " is in group " + std::to_string(g.group_of_leg[i] + 1) +
                     " already (a leg returns with one group)");
       }
@@ -129,12 +82,16 @@ GaitSpec parse_gait_yaml(const std::string& text, const std::string& file, const
   try {
     validate(g, robot);
   } catch (const ConfigError& e) {
+    // "gait.groups.2" (1-based) is the file's groups[1]
     const std::string what = std::string(e.what()).substr(e.field().size() + 2);
     std::string field = e.field().rfind("gait.", 0) == 0 ? e.field().substr(5) : e.field();
-    int line = root.Mark().line + 1;
+    int line = rd.line("groups");
     if (field.rfind("groups.", 0) == 0) {
       const int k = std::atoi(field.c_str() + 7) - 1;
-      if (k >= 0 && k < g.group_count) line = group_line[k];
+      if (k >= 0 && k < g.group_count) {
+        field = YamlReader::entry("groups", static_cast<std::size_t>(k));
+        if (const int l = rd.line(YamlReader::entry(field, 0)); l > 0) line = l;
+      }
     }
     throw InputError(file, line, field, what);
   }

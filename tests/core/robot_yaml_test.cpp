@@ -2,16 +2,15 @@
 #include "pedgait/robot_yaml.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <string>
 
 #include "chariot_legs.hpp"
 #include "pedgait/robot.hpp"
+#include "temp_file.hpp"
 
 namespace pedgait {
 using namespace pedgait::testing_support;  // Chariot III's legs by name
@@ -19,29 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-// a fresh directory for the files of one test
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("pedgait_robot_yaml_test_" + std::string(info->name()) +
-                                         "_" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path p = path_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
-  }
-
- private:
-  fs::path path_;
-};
 
 // loads the file and returns the InputError it must throw
 InputError load_error(const std::string& path) {
@@ -197,7 +173,8 @@ TEST(RobotYamlErrors, NotANumber) {
                          "  lift_height: 0.15\n"
                          "  swing_speed: fast\n"),
                4, "return.swing_speed");
-  expect_error(dir.write("c.yaml", "center_of_mass: [0.0, abc]\n"), 1, "center_of_mass");
+  // the entry of a list is named by its index
+  expect_error(dir.write("c.yaml", "center_of_mass: [0.0, abc]\n"), 1, "center_of_mass[1]");
 }
 
 TEST(RobotYamlErrors, InnerRadiusNotBelowOuterCarriesTheLineOfTheRadiusKey) {
@@ -276,6 +253,29 @@ TEST(RobotYamlErrors, ValidationErrorsCarryTheLineOfTheKey) {
                          "return:\n"
                          "  lift_height: 0.40\n"),
                3, "return.lift_height");
+}
+
+TEST(RobotYamlErrors, AnglesAreNamedAsWrittenInDegreesOnTheirLine) {
+  // the model holds radians under other names (joint_limits.knee, workspace.angle_max); the
+  // error names the key of the file, on its line (joint limits were on line 0)
+  TempDir dir;
+  expect_error(dir.write("joints.yaml",
+                         "name: test\n"              // 1
+                         "joint_limits_deg:\n"       // 2
+                         "  hip_yaw: [-100, 100]\n"  // 3
+                         "  knee: [10, -5]\n"),      // 4
+               4, "joint_limits_deg.knee");
+  expect_error(dir.write("angles.yaml",
+                         "workspace:\n"             // 1
+                         "  angle_min_deg: 50\n"    // 2
+                         "  angle_max_deg: 10\n"),  // 3
+               3, "workspace.angle_max_deg");
+  expect_error(dir.write("leg_angle.yaml",
+                         "legs:\n"                                  // 1
+                         "  FL:\n"                                  // 2
+                         "    base: [0.46, 0.20]\n"                 // 3
+                         "    workspace: {angle_max_deg: -30}\n"),  // 4
+               4, "legs.FL.workspace.angle_max_deg");
 }
 
 TEST(RobotYamlErrors, LengthsThatMakeTheGeometryNonFiniteAreRefusedOnTheirLine) {

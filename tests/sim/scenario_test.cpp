@@ -3,7 +3,6 @@
 #include "pedgait/sim/scenario.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -14,7 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "pedgait/robot_yaml.hpp"
+#include "pedgait/errors.hpp"
+#include "temp_file.hpp"
 
 namespace pedgait {
 namespace {
@@ -46,32 +46,6 @@ void expect_same_table(const Scenario& a, const Scenario& b) {
     EXPECT_EQ(std::signbit(a.table[i].w), std::signbit(b.table[i].w));
   }
 }
-
-// a fresh directory under the system temp dir for the files of one test
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("pedgait_scenario_test_" + std::string(info->test_suite_name()) + "_" + info->name() +
-             "_" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  std::string write(const std::string& relative, const std::string& text) const {
-    const fs::path p = path_ / relative;
-    fs::create_directories(p.parent_path());
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
-  }
-
- private:
-  fs::path path_;
-};
 
 // ---- command_at
 
@@ -368,6 +342,12 @@ TEST(ParseScenarioYaml, ErrorsNameFileLineAndField) {
        1, "name", "not valid UTF-8"},
       {"name: \"two\\nlines\"\ncommands: [[0, 1, 0], [1, 1, 0]]\n", 1, "name", "control character"},
       {"commands: [[0, 1, 0]\nname: x\n", 2, "yaml", ""},
+      // an empty value is named on the line of its key (yaml-cpp marks it on the next line)
+      {"commands:\nname: x\n", 1, "commands", "expected a list"},
+      {"random:\n\nname: x\n", 1, "random", "expected a map"},
+      // an empty file has no line of its own: the first
+      {"", 1, "yaml", "expected a map"},
+      {"# nothing\n", 1, "yaml", "expected a map"},
   };
   for (const BadInput& c : cases) {
     expect_input_error([&] { parse_scenario_yaml(c.text, "dir/bad.yaml"); }, "dir/bad.yaml", c);
