@@ -192,9 +192,16 @@ void print_summary(const RunOutcome& o, const std::string& notes) {
               m.distance);
   std::printf("  mean speed %.3f m/s (%.1f %% of the command), mean |yaw rate| %.3f rad/s\n",
               m.mean_speed, 100 * m.mean_speed_ratio, m.mean_yaw_rate);
-  std::printf("  duty factor FL %.3f FR %.3f HL %.3f HR %.3f, lifts per metre %.2f\n",
-              m.duty_factor[0], m.duty_factor[1], m.duty_factor[2], m.duty_factor[3],
-              m.lifts_per_metre);
+  std::printf("  duty factor");
+  for (std::size_t i = 0; i < m.duty_factor.size(); ++i) {
+    std::printf(" %s %.3f", o.log.robot.legs[i].name.c_str(), m.duty_factor[i]);
+  }
+  std::printf(", lifts per metre %.2f\n", m.lifts_per_metre);
+  if (o.log.gaits.size() > 1) {
+    std::string gaits;
+    for (const std::string& g : o.log.gaits) gaits += (gaits.empty() ? "" : ", ") + g;
+    std::printf("  gaits in force: %s\n", gaits.c_str());
+  }
   std::printf(
       "  workspace violations %d, limit hits %d, stall time %.2f s, incomplete returns %d "
       "(forced placings %d), min stability margin %.3f m\n",

@@ -96,6 +96,71 @@ void read_workspace(YamlReader& rd, const YAML::Node& n, const std::string& fiel
            [&](auto& x, auto& f) { w.angle_max = rd.number(x, f) * kDeg; });
 }
 
+// The leg list: each leg's name, hip and sector, angles counter-clockwise from the body's +x
+// axis, the sector running counter-clockwise from from_deg to to_deg (algorithm.md §1.2).
+std::vector<LegSpec> read_leg_list(YamlReader& rd, const YAML::Node& list) {
+  std::vector<LegSpec> legs;
+  if (list.size() < static_cast<std::size_t>(kMinLegs) ||
+      list.size() > static_cast<std::size_t>(kMaxLegs)) {
+    rd.fail(list, "legs",
+            "a robot has " + std::to_string(kMinLegs) + " to " + std::to_string(kMaxLegs) +
+                " legs, the list has " + std::to_string(list.size()));
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node leg = list[i];
+    const std::string f = YamlReader::entry("legs", i);
+    rd.check_keys(leg, f, {"name", "hip", "sector"});
+    for (const char* key : {"name", "hip", "sector"}) {
+      if (!leg[key]) rd.fail(leg, YamlReader::join(f, key), "missing (a leg has name, hip, sector)");
+    }
+    const std::string name = rd.string(leg["name"], YamlReader::join(f, "name"));
+    const Vec2 hip = vec2_of(rd, leg["hip"], YamlReader::join(f, "hip"));
+    const YAML::Node s = leg["sector"];
+    const std::string sf = YamlReader::join(f, "sector");
+    rd.check_keys(s, sf, {"inner_radius", "outer_radius", "from_deg", "to_deg"});
+    double v[4] = {};
+    const char* keys[4] = {"inner_radius", "outer_radius", "from_deg", "to_deg"};
+    for (int k = 0; k < 4; ++k) {
+      if (!s[keys[k]]) rd.fail(s, YamlReader::join(sf, keys[k]), "missing");
+      v[k] = rd.number(s[keys[k]], YamlReader::join(sf, keys[k]));
+    }
+    for (int k = 2; k < 4; ++k) {
+      if (std::abs(v[k]) > 360) {
+        rd.fail(s[keys[k]], YamlReader::join(sf, keys[k]), "must be within -360 to 360 degrees");
+      }
+    }
+    if (v[2] == v[3]) {
+      rd.fail(s["to_deg"], YamlReader::join(sf, "to_deg"),
+              "must differ from from_deg (the sector runs counter-clockwise from from_deg)");
+    }
+    legs.push_back(leg_from_absolute_sector(name, hip, v[0], v[1], v[2], v[3]));
+  }
+  return legs;
+}
+
+// A validation error's field of a robot given as a leg list, as the file spells it:
+// legs.L1.base -> legs[0].hip, legs.L1.workspace.inner_radius -> legs[0].sector.inner_radius,
+// the sector's angles and the whole sector -> legs[0].sector, legs.3.name -> legs[2].name.
+std::string leg_list_field(const Robot& r, const std::string& field) {
+  if (field.rfind("legs.", 0) != 0) return field;
+  const std::string rest = field.substr(5);
+  const auto dot = rest.find('.');
+  const std::string key = rest.substr(0, dot);
+  const std::string tail = dot == std::string::npos ? "" : rest.substr(dot + 1);
+  int i = r.leg_index(key);
+  if (i < 0 && !key.empty() && std::all_of(key.begin(), key.end(), ::isdigit)) {
+    i = std::atoi(key.c_str()) - 1;
+  }
+  if (i < 0) return field;
+  const std::string leg = YamlReader::entry("legs", static_cast<std::size_t>(i));
+  if (tail == "base") return leg + ".hip";
+  if (tail == "workspace.inner_radius" || tail == "workspace.outer_radius") {
+    return leg + ".sector." + tail.substr(10);
+  }
+  if (tail.rfind("workspace", 0) == 0) return leg + ".sector";
+  return tail.empty() ? leg : leg + "." + tail;
+}
+
 Robot read_robot(YamlReader& rd, const YAML::Node& root) {
   Robot r = chariot3();
   rd.check_keys(root, "",
@@ -120,7 +185,10 @@ Robot read_robot(YamlReader& rd, const YAML::Node& root) {
   };
   const Group groups[] = {
       {"limits", {{"max_speed", &r.max_speed}, {"max_yaw_rate", &r.max_yaw_rate}}},
-      {"wheels", {{"diameter", &r.wheels.diameter}, {"tread", &r.wheels.tread}}},
+      {"wheels",
+       {{"diameter", &r.wheels.diameter},
+        {"tread", &r.wheels.tread},
+        {"axle_x", &r.wheels.axle_x}}},
       {"links",
        {{"hip_offset", &r.links.hip_offset}, {"thigh", &r.links.thigh}, {"shank", &r.links.shank}}},
       {"return",
@@ -135,9 +203,13 @@ Robot read_robot(YamlReader& rd, const YAML::Node& root) {
         {"knee_power", &r.actuators.knee_power},
         {"wheel_power", &r.actuators.wheel_power}}},
   };
+  // `wheels: none`: a walker
+  if (const YAML::Node w = root["wheels"]; w && w.IsScalar() && w.Scalar() == "none") {
+    r.wheels.present = false;
+  }
   for (const Group& g : groups) {
     const YAML::Node n = root[g.name];
-    if (!n) continue;
+    if (!n || (std::string(g.name) == "wheels" && !r.wheels.present)) continue;
     std::vector<std::string> keys;
     for (const auto& [k, d] : g.fields) keys.push_back(k);
     rd.check_keys(n, g.name, keys);
@@ -167,6 +239,17 @@ Robot read_robot(YamlReader& rd, const YAML::Node& root) {
   optional(root, "", "workspace",
            [&](auto& n, auto& field) { read_workspace(rd, n, field, shared); });
   r.legs = symmetric_legs(front_back, left_right, shared);
+  // the leg list: any legs, each with its hip and sector; not with the symmetric layout
+  if (const YAML::Node list = root["legs"]; list && list.IsSequence()) {
+    for (const char* key : {"leg_bases", "workspace"}) {
+      if (root[key]) {
+        rd.fail(root[key], key,
+                "not with a leg list: 'legs' gives each leg's hip and sector (remove this key)");
+      }
+    }
+    r.legs = read_leg_list(rd, list);
+    return r;
+  }
   optional(root, "", "legs", [&](auto& n, auto& field) {
     rd.check_keys(n, field, {"FL", "FR", "HL", "HR"});
     for (int i = 0; i < r.leg_count(); ++i) {
@@ -199,7 +282,9 @@ Robot parse_robot_yaml(const std::string& text, const std::string& name) {
     const std::string what = std::string(e.what()).substr(e.field().size() + 2);
     // named as written in the file: angles in degrees, a leg's value that comes from the shared
     // section by the shared key
-    const std::string written = file_field(e.field());
+    const bool leg_list = root["legs"] && root["legs"].IsSequence();
+    const std::string written =
+        leg_list ? leg_list_field(r, e.field()) : file_field(e.field());
     std::string field = written;
     const std::string shared = shared_field(field);
     if (!shared.empty() && !has_prefix(rd.lines(), field.substr(0, 7))) field = shared;
