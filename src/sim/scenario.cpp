@@ -20,6 +20,7 @@
 
 #include "pedgait/errors.hpp"
 #include "pedgait/number_text.hpp"
+#include "pedgait/robot.hpp"
 #include "pedgait/yaml_reader.hpp"
 
 namespace pedgait {
@@ -69,29 +70,40 @@ std::string row_time_error(const std::vector<CommandBreakpoint>& table, std::siz
   return msg.str();
 }
 
-// one breakpoint, written as [t, v, w] or {t:, v:, w:}
-CommandBreakpoint read_breakpoint(YamlReader& r, const YAML::Node& node,
-                                  const std::string& prefix) {
+// one breakpoint, written as [t, v, w] or {t:, v:, w:}, optionally with a gait change: [t, v, w,
+// gait] or {t:, v:, w:, gait:}
+CommandBreakpoint read_breakpoint(YamlReader& r, const YAML::Node& node, const std::string& prefix,
+                                  std::vector<GaitChange>& changes) {
   std::array<double, 3> values{};
+  YAML::Node gait;
   if (node.IsSequence()) {
-    if (node.size() != 3) {
-      r.fail(node, prefix, "expected [t, v, w], found " + std::to_string(node.size()) + " values");
+    if (node.size() != 3 && node.size() != 4) {
+      r.fail(node, prefix,
+             "expected [t, v, w] or [t, v, w, gait], found " + std::to_string(node.size()) +
+                 " values");
     }
     for (std::size_t c = 0; c < 3; ++c) values[c] = r.number(node[c], prefix + "." + kColumns[c]);
+    if (node.size() == 4) gait = node[3];
   } else if (node.IsMap()) {
-    r.check_keys(node, prefix, {kColumns.begin(), kColumns.end()});
+    r.check_keys(node, prefix, {"t", "v", "w", "gait"});
     for (std::size_t c = 0; c < 3; ++c) {
       const YAML::Node value = node[kColumns[c]];
       if (!value) r.fail(node, prefix + "." + kColumns[c], "missing");
       values[c] = r.number(value, prefix + "." + kColumns[c]);
     }
+    gait = node["gait"];
   } else {
     r.fail(node, prefix, "expected [t, v, w] or {t:, v:, w:}");
+  }
+  if (gait) {
+    const std::string field = prefix + ".gait";
+    changes.push_back({values[0], r.string(gait, field), {r.file(), r.line(field), field}});
   }
   return {values[0], values[1], values[2]};
 }
 
-std::vector<CommandBreakpoint> read_commands(YamlReader& r, const YAML::Node& commands) {
+std::vector<CommandBreakpoint> read_commands(YamlReader& r, const YAML::Node& commands,
+                                             std::vector<GaitChange>& changes) {
   if (!commands.IsSequence()) r.fail(commands, "commands", "expected a list of [t, v, w]");
   if (commands.size() == 0) r.fail(commands, "commands", "no command rows");
   std::vector<CommandBreakpoint> table;
@@ -99,7 +111,7 @@ std::vector<CommandBreakpoint> read_commands(YamlReader& r, const YAML::Node& co
   for (std::size_t i = 0; i < commands.size(); ++i) {
     const std::string prefix = "commands[" + std::to_string(i) + "]";
     const YAML::Node row = commands[i];
-    table.push_back(read_breakpoint(r, row, prefix));
+    table.push_back(read_breakpoint(r, row, prefix, changes));
     if (const std::string error = row_time_error(table, i); !error.empty()) {
       r.fail(row.IsSequence() ? row[0] : row["t"], prefix + ".t", error);
     }
@@ -184,26 +196,32 @@ Scenario parse_command_table(std::istream& in, const std::string& file_name) {
   int line_number = 0;
   int last_row_line = 0;
   bool have_header = false;
+  std::size_t columns = 3;
   while (std::getline(in, line)) {
     ++line_number;
     const std::string_view content = trim(line);
     if (content.empty() || content.front() == '#') continue;
     const auto fields = split_fields(content);
-    // the header comes first: exactly t,v,w
+    // the header comes first: exactly t,v,w, or t,v,w,gait
     if (!have_header) {
       // the line itself is not repeated: the file may be anything but a command table
-      if (fields.size() != 3 || fields[0] != "t" || fields[1] != "v" || fields[2] != "w") {
+      const bool three = fields.size() >= 3 && fields[0] == "t" && fields[1] == "v" && fields[2] == "w";
+      if (!three || fields.size() > 4 || (fields.size() == 4 && fields[3] != "gait")) {
         throw InputError(file_name, line_number, "header",
-                         "not a command table: expected the header 't,v,w' as its first line");
+                         "not a command table: expected the header 't,v,w' or 't,v,w,gait' as its "
+                         "first line");
       }
+      columns = fields.size();
       have_header = true;
       continue;
     }
     // one breakpoint per row
-    if (fields.size() != 3) {
-      const char* column = fields.size() < 3 ? kColumns[fields.size()] : "w";
+    if (fields.size() != columns) {
+      const char* column = fields.size() < 3 ? kColumns[fields.size()] : columns == 4 ? "gait" : "w";
       throw InputError(file_name, line_number, column,
-                       "expected 3 fields t,v,w, found " + std::to_string(fields.size()));
+                       "expected " + std::to_string(columns) + " fields " +
+                           (columns == 4 ? "t,v,w,gait" : "t,v,w") + ", found " +
+                           std::to_string(fields.size()));
     }
     std::array<double, 3> values{};
     for (std::size_t c = 0; c < 3; ++c) {
@@ -212,6 +230,14 @@ Scenario parse_command_table(std::istream& in, const std::string& file_name) {
       values[c] = n.value;
     }
     s.table.push_back({values[0], values[1], values[2]});
+    // a gait named in the fourth column takes over from this row's time; empty: no change
+    if (columns == 4 && !trim(fields[3]).empty()) {
+      const std::string gait(trim(fields[3]));
+      if (const std::string problem = text_problem(gait); !problem.empty()) {
+        throw InputError(file_name, line_number, "gait", problem);
+      }
+      s.gait_changes.push_back({values[0], gait, {file_name, line_number, "gait"}});
+    }
     last_row_line = line_number;
     if (const std::string error = row_time_error(s.table, s.table.size() - 1); !error.empty()) {
       throw InputError(file_name, line_number, "t", error);
@@ -271,7 +297,7 @@ Scenario read_scenario(YamlReader& r, const YAML::Node& root, const std::string&
   }
   if (!source) r.fail(root, "commands", "missing (give one of 'commands', 'table' and 'random')");
   if (source == sources[0]) {
-    s.table = read_commands(r, root["commands"]);
+    s.table = read_commands(r, root["commands"], s.gait_changes);
   } else if (source == sources[1]) {
     // a CSV command table, relative to the YAML file; its errors name the CSV file
     const YAML::Node table = root["table"];
@@ -280,6 +306,7 @@ Scenario read_scenario(YamlReader& r, const YAML::Node& root, const std::string&
     if (!in) r.fail(table, "table", "cannot open '" + path.string() + "'");
     Scenario csv = parse_command_table(in, path.string());
     s.table = std::move(csv.table);
+    s.gait_changes = std::move(csv.gait_changes);
     table_duration_source = csv.duration_source;
   } else {
     // a generated table carries its seed in its name unless the file names it
@@ -381,13 +408,22 @@ void write_command_table(std::ostream& out, const Scenario& s) {
     const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), x);
     out.write(buf.data(), ec == std::errc() ? end - buf.data() : 0);
   };
-  out << "t,v,w\n";
+  // gait changes in a fourth column, on the rows they came from (the first rows of their times)
+  const bool gaits = !s.gait_changes.empty();
+  out << (gaits ? "t,v,w,gait\n" : "t,v,w\n");
+  std::size_t next = 0;
   for (const CommandBreakpoint& b : s.table) {
     put(b.t);
     out << ',';
     put(b.v);
     out << ',';
     put(b.w);
+    if (gaits) {
+      out << ',';
+      if (next < s.gait_changes.size() && s.gait_changes[next].t == b.t) {
+        out << s.gait_changes[next++].gait;
+      }
+    }
     out << '\n';
   }
 }
