@@ -68,6 +68,7 @@ class LiveSession {
     log_.simulator = sim;
     start_gait(gait);
     log_.extra_columns = simulator_->extra_columns();
+    log_.gaits = {std::string(planner_->gait_name())};
     header_ = log_header(log_);
     gait_ = gait;
     publish_start();
@@ -83,16 +84,35 @@ class LiveSession {
     have_command_ = true;
   }
 
+  // A PEDM gait (built in for the robot) is taken over by the running planner once no leg is in
+  // the air, the robot moving on (algorithm.md §8); a switch to or from a baseline brings the
+  // robot to rest and starts a new planner and simulator.
   bool request_gait(const std::string& name, std::string& error) {
-    std::unique_ptr<GaitPlanner> probe = make_gait(name, robot_, options_);
-    if (!probe) {
-      error = "unknown gait '" + name + "'";
+    std::optional<GaitSpec> spec;
+    try {
+      if (is_registered_gait(name)) {
+        make_gait(name, robot_, options_);  // the baseline can drive this robot
+      } else {
+        spec = builtin_gait(name, robot_);
+        if (!spec) throw ConfigError("gait", "unknown gait '" + name + "'");
+        validate(*spec, robot_);
+      }
+    } catch (const std::exception& e) {
+      error = std::string(e.what()).rfind("gait: ", 0) == 0 ? std::string(e.what()).substr(6)
+                                                            : std::string(e.what());
       return false;
     }
     std::lock_guard lock(mutex_);
+    handed_over_ = false;  // a newer request replaces one handed over (the planner's too)
     if (name != gait_) {
       pending_gait_ = name;
+      pending_spec_ = std::move(spec);
       pending_since_ = Clock::now();
+    } else {
+      pending_gait_.clear();  // back to the gait in force
+      pending_spec_.reset();
+      if (planner_changes_gait_) pending_spec_ = builtin_gait(name, robot_);
+      if (pending_spec_) pending_gait_ = name;
     }
     return true;
   }
@@ -116,6 +136,7 @@ class LiveSession {
     const Clock::time_point now = Clock::now();
     Twist u;
     bool switching = false;
+    std::optional<GaitSpec> handover;  // a gait the running planner takes over
     Clock::time_point pending_since;
     {
       std::lock_guard lock(mutex_);
@@ -123,16 +144,39 @@ class LiveSession {
       const bool fresh = have_command_ && streams_ > 0 &&
                          std::chrono::duration<double>(now - last_command_).count() <= timeout_;
       timed_out_ = !fresh;
-      switching = !pending_gait_.empty();
+      // a PEDM gait for a PEDM planner: handed over, the robot keeps moving
+      if (!pending_gait_.empty() && pending_spec_ && planner_->changes_gait()) {
+        handover = std::move(pending_spec_);
+        pending_spec_.reset();
+        handed_over_ = true;
+      }
+      switching = !pending_gait_.empty() && !handed_over_;
       u = fresh && !switching ? requested_ : Twist{};
       pending_since = pending_since_;
     }
+    if (handover) planner_->request_gait(*handover);
 
     // the cycle, in world time and pose: both continue across gait switches (each simulator
     // starts at its origin); then its row of log.csv
     const CycleRecord& rec = loop_->step(u);
     CycleRecord& r = log_.rows.front();
     r = rec;
+    // the gait in force in the cycle (the log's gait column); a gait handed over is done with
+    // once the planner has made the change
+    const bool changed = log_.gaits.front() != planner_->gait_name();
+    if (changed) log_.gaits.front() = std::string(planner_->gait_name());
+    if (changed || handover) {
+      std::lock_guard lock(mutex_);
+      gait_ = log_.gaits.front();
+      changes_ += changed ? 1 : 0;
+    }
+    if (!planner_->gait_change_pending()) {
+      std::lock_guard lock(mutex_);
+      if (handed_over_ && !pending_spec_) {
+        pending_gait_.clear();
+        handed_over_ = false;
+      }
+    }
     r.t = t_offset_ + rec.t;
     const Vec2 p = body_to_world(pose_offset_, {rec.pose.x, rec.pose.y});
     r.pose = {p.x, p.y, pose_offset_.yaw + rec.pose.yaw};
@@ -154,7 +198,7 @@ class LiveSession {
     }
     changed_.notify_all();
 
-    // a requested gait switch: come to rest with every foot down, then a new planner
+    // a switch to or from a baseline: come to rest with every foot down, then a new planner
     if (!switching) return;
     bool at_rest = r.out.limited == Twist{};
     for (const LegOutput& leg : r.out.legs) at_rest = at_rest && leg.phase == Phase::kSupport;
@@ -172,7 +216,10 @@ class LiveSession {
     {
       std::lock_guard lock(mutex_);
       gait_ = name;
-      if (pending_gait_ == name) pending_gait_.clear();  // else a newer request waits
+      if (pending_gait_ == name) {  // else a newer request waits
+        pending_gait_.clear();
+        pending_spec_.reset();
+      }
       ++restarts_;
     }
     publish_start();
@@ -210,7 +257,7 @@ class LiveSession {
     Latest r;
     std::uint64_t cycles = 0;
     std::string gait, pending_gait;
-    int restarts = 0, streams = 0;
+    int restarts = 0, streams = 0, changes = 0;
     Twist requested;
     bool have_command = false, timed_out = false;
     Clock::time_point last_command;
@@ -221,6 +268,7 @@ class LiveSession {
       gait = gait_;
       pending_gait = pending_gait_;
       restarts = restarts_;
+      changes = changes_;
       streams = streams_;
       requested = requested_;
       have_command = have_command_;
@@ -228,7 +276,7 @@ class LiveSession {
       last_command = last_command_;
     }
     nlohmann::json phases = nlohmann::json::array();
-    for (const LegOutput& leg : r.out.legs) phases.push_back(phase_name(leg.phase));
+    for (int i = 0; i < r.out.leg_count; ++i) phases.push_back(phase_name(r.out.legs[i].phase));
     nlohmann::json age = nullptr;
     if (have_command) age = std::chrono::duration<double>(Clock::now() - last_command).count();
     return {{"t", r.t},
@@ -237,6 +285,7 @@ class LiveSession {
             {"pending_gait", pending_gait},
             {"simulator", sim_name_},
             {"restarts", restarts},
+            {"gait_changes", changes},
             {"x", r.pose.x},
             {"y", r.pose.y},
             {"yaw", r.pose.yaw},
@@ -273,7 +322,12 @@ class LiveSession {
     planner_ = std::move(planner);
     simulator_ = sim_.make(planner_->robot(), options_);
     loop_ = std::make_unique<RunLoop>(*planner_, *simulator_);
+    {
+      std::lock_guard lock(mutex_);
+      planner_changes_gait_ = planner_->changes_gait();
+    }
     log_.gait = name;
+    if (!log_.gaits.empty()) log_.gaits.front() = std::string(planner_->gait_name());
     const Pose2 start = loop_->last().pose;
     pose_offset_.yaw = at.yaw - start.yaw;
     const Vec2 turned = rotate({start.x, start.y}, pose_offset_.yaw);
@@ -315,7 +369,11 @@ class LiveSession {
   std::string gait_;
   std::string pending_gait_;
   Clock::time_point pending_since_;
-  int restarts_ = 0;  // gait switches so far (each a new planner and simulator)
+  std::optional<GaitSpec> pending_spec_;  // the pending gait when the planner can take it over
+  int restarts_ = 0;  // gait switches with a new planner and simulator (to or from a baseline)
+  int changes_ = 0;   // gait changes the running planner made
+  bool handed_over_ = false;  // the pending gait was given to the running planner
+  bool planner_changes_gait_ = false;  // the running planner changes gaits itself
   Twist requested_;
   Clock::time_point last_command_;
   bool have_command_ = false;

@@ -3,7 +3,7 @@
 # body's forward (+x) axis, each sector running counter-clockwise from from_deg to to_deg.
 # Built-in gaits: tripod ({L1, R2, L3} and {R1, L2, R3} in turn) and wave (one leg at a time).
 name: Hexapod walker
-mass: 60.0
+mass: 65.0
 center_of_mass: [0.0, 0.0]
 hip_height: 0.30
 cycle_time: 0.030
@@ -35,6 +35,6 @@ return:
   margin_time: 0.06
 actuators:
   hip_yaw_power: 40
-  hip_pitch_power: 60
+  hip_pitch_power: 150   # the legs alone carry the body: a stronger hip pitch (docs/physics.md)
   knee_power: 60
   wheel_power: 40

@@ -1,9 +1,9 @@
-# A six-legged leg-wheel robot: three legs a side and two driven wheels on an axle 0.3 m ahead of the centre.
+# A six-legged leg-wheel robot: three legs a side and two driven wheels on one axle across the middle.
 # Legs L1, R1 (front), L2, R2 (middle), L3, R3 (hind); sector angles counter-clockwise from the
 # body's forward (+x) axis, each sector running counter-clockwise from from_deg to to_deg.
 # Built-in gaits: tripod ({L1, R2, L3} and {R1, L2, R3} in turn) and wave (one leg at a time).
 name: Hexapod wheeled
-mass: 80.0
+mass: 65.0
 center_of_mass: [0.0, 0.0]
 hip_height: 0.30
 cycle_time: 0.030
@@ -11,7 +11,7 @@ hardware_cycle: 0.005
 limits:
   max_speed: 1.0
   max_yaw_rate: 1.0
-wheels: {diameter: 0.6, tread: 0.58, axle_x: 0.3}
+wheels: {diameter: 0.6, tread: 0.58}
 links:
   hip_offset: 0.08
   thigh: 0.30

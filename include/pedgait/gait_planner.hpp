@@ -88,6 +88,8 @@ class GaitPlanner {
   // Throws ConfigError: for a gait that does not fit the robot, or from a planner that cannot
   // change its gait (the baselines).
   virtual bool changes_gait() const noexcept { return false; }
+  // A requested gait waits for the legs to come down.
+  virtual bool gait_change_pending() const noexcept { return false; }
   virtual void request_gait(const GaitSpec& gait) {
     (void)gait;
     throw ConfigError("gait",

@@ -93,7 +93,7 @@ class Planner final : public GaitPlanner {
   void request_gait(const GaitSpec& gait) override;
   bool changes_gait() const noexcept override { return true; }
   std::string_view gait_name() const noexcept override { return config_.gait.name; }
-  bool gait_change_pending() const noexcept { return gait_pending_; }
+  bool gait_change_pending() const noexcept override { return gait_pending_; }
   // Longest swing phase [s] (PlannerConfig::max_swing_time or its automatic value).
   double swing_time_bound() const noexcept { return swing_bound_; }
   // Longest return, from lift-off to touchdown [s]: T_up + the swing bound + the longest descent

@@ -116,7 +116,7 @@ std::vector<LegSpec> symmetric_legs(double front_back, double left_right,
                                     const SectorSpec& workspace);
 
 // A leg given as the leg-list form of a robot file gives it: the hip b_i and an annular sector
-// whose angles [rad] are measured counter-clockwise from the body's +x axis, running
+// whose angles [degrees] are measured counter-clockwise from the body's +x axis, running
 // counter-clockwise from `from` to `to`. The sector is stored in the convention of SectorSpec
 // (about the hip's lateral outward direction), with the signs chosen from the hip and the sector
 // (algorithm.md §1.2).
