@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
+#include <vector>
 
 #include "pedgait/workspace.hpp"
 
@@ -33,10 +34,13 @@ PhysicsChecks check_physics_run(const RunLog& log) {
   PhysicsChecks c;
   const int roll = column(log, "roll"), pitch = column(log, "pitch");
   const int px = column(log, "plan_x"), py = column(log, "plan_y");
-  std::array<int, kLegCount> mx{}, my{}, wx{}, wy{}, sl{}, pen{};
-  std::array<Sector, kLegCount> sectors;
-  for (int i = 0; i < kLegCount; ++i) {
-    const std::string n = kLegNames[i];
+  // the per-leg columns, by the legs' names
+  const int legs = log.robot.leg_count();
+  const auto per_leg = static_cast<std::size_t>(legs);
+  std::vector<int> mx(per_leg), my(per_leg), wx(per_leg), wy(per_leg), sl(per_leg), pen(per_leg);
+  std::vector<Sector> sectors(per_leg);
+  for (int i = 0; i < legs; ++i) {
+    const std::string& n = log.robot.legs[i].name;
     mx[i] = column(log, n + "_mx");
     my[i] = column(log, n + "_my");
     wx[i] = column(log, n + "_wx");
@@ -47,9 +51,9 @@ PhysicsChecks check_physics_run(const RunLog& log) {
   }
   const double dt = log.robot.cycle_time;
   const auto window = static_cast<std::size_t>(std::lround(kStuckWindow / dt));
-  std::array<bool, kLegCount> stance{};
-  std::array<Vec2, kLegCount> anchor{};
-  std::array<double, kLegCount> drift{}, slip{};
+  std::vector<bool> stance(per_leg);
+  std::vector<Vec2> anchor(per_leg);
+  std::vector<double> drift(per_leg), slip(per_leg);
   for (std::size_t k = 0; k < log.rows.size(); ++k) {
     const CycleRecord& r = log.rows[k];
     for (double e : r.extra) c.finite = c.finite && std::isfinite(e);
@@ -69,7 +73,7 @@ PhysicsChecks check_physics_run(const RunLog& log) {
         c.stuck_planned = planned;
       }
     }
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < legs; ++i) {
       const LegOutput& leg = r.out.legs[i];
       if (leg.events & kEventLift) ++c.lifts;
       if (leg.events & kEventTouchdown) ++c.touchdowns;
@@ -90,7 +94,7 @@ PhysicsChecks check_physics_run(const RunLog& log) {
       stance[i] = support;
     }
   }
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < legs; ++i) {
     if (stance[i]) {
       c.slips.push_back(slip[i]);
       c.drifts.push_back(drift[i]);

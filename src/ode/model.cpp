@@ -51,9 +51,9 @@ Vec3 foot_point(const Robot& robot, const OdeModelParams& params, int leg, const
   return c;
 }
 
-std::array<Vec3, kLegCount> reference_stance(const Robot& robot) {
-  std::array<Vec3, kLegCount> stance{};
-  for (int i = 0; i < kLegCount; ++i) {
+LegArray<Vec3> reference_stance(const Robot& robot) {
+  LegArray<Vec3> stance{};
+  for (int i = 0; i < robot.leg_count(); ++i) {
     const Vec2 c = Sector(robot.legs[i]).reference_point();
     stance[i] = {c.x, c.y, 0.0};
   }
@@ -96,16 +96,19 @@ LegModel build_leg(const Robot& robot, const OdeModelParams& params, int i, cons
 }  // namespace
 
 ModelSpec build_model_spec(const Robot& robot, const OdeModelParams& params,
-                           const std::array<Vec3, kLegCount>& stance) {
+                           const LegArray<Vec3>& stance) {
   ModelSpec m;
-  const double radius = robot.wheels.diameter / 2;
+  // without wheels the legs alone carry the body: no axle
+  const double radius = robot.wheels.present ? robot.wheels.diameter / 2 : 0.0;
   m.axle_height = radius;
+  m.origin_height = robot.wheels.present ? radius : robot.hip_height;
   m.foot_radius = params.foot_radius;
   m.link_radius = params.link_radius;
 
   // wheels on the axle, at the wheel contacts (algorithm.md §1.1)
   const std::array<Vec2, 2> contacts = robot.wheel_contacts();
-  for (int s = 0; s < 2; ++s) {
+  m.wheels.resize(static_cast<std::size_t>(robot.wheel_count()));
+  for (int s = 0; s < robot.wheel_count(); ++s) {
     WheelModel& w = m.wheels[s];
     w = {params.wheel_mass, radius, params.wheel_width, Vec3{contacts[s].x, contacts[s].y, radius},
          wheel_torque_bound(robot, params)};
@@ -117,8 +120,8 @@ ModelSpec build_model_spec(const Robot& robot, const OdeModelParams& params,
   }
 
   // legs in the stance
-  for (int i = 0; i < kLegCount; ++i) {
-    m.legs[i] = build_leg(robot, params, i, foot_joint_angles(robot, params, i, stance[i]));
+  for (int i = 0; i < robot.leg_count(); ++i) {
+    m.legs.push_back(build_leg(robot, params, i, foot_joint_angles(robot, params, i, stance[i])));
   }
 
   // the chassis takes the rest of the mass, its centre placed so that the whole robot's centre
@@ -140,9 +143,10 @@ ModelSpec build_model_spec(const Robot& robot, const OdeModelParams& params,
     throw ConfigError("mass", "the wheels and legs of the physics model (" + std::to_string(parts) +
                                   " kg) leave no mass for the chassis");
   }
+  // its height: at the axle, or without wheels at the hips (plus chassis_com_height)
   m.chassis_com = {(robot.mass * robot.center_of_mass.x - moment.x) / m.chassis_mass,
                    (robot.mass * robot.center_of_mass.y - moment.y) / m.chassis_mass,
-                   radius + params.chassis_com_height};
+                   m.origin_height + params.chassis_com_height};
 
   // the chassis box spans the hips
   double reach_x = 0, reach_y = 0;

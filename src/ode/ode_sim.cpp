@@ -44,36 +44,33 @@ PlannerConfig physics_planner_config(const Robot& robot, const GaitSpec& gait) {
   return c;
 }
 
-const std::vector<std::string>& OdeSimulator::extra_columns() {
-  static const std::vector<std::string> columns = [] {
-    std::vector<std::string> c = {"roll",
-                                  "pitch",
-                                  "FL_force",
-                                  "FR_force",
-                                  "HL_force",
-                                  "HR_force",
-                                  "wheel_left_speed",
-                                  "wheel_right_speed",
-                                  "wheel_left_force",
-                                  "wheel_right_force",
-                                  "plan_x",
-                                  "plan_y",
-                                  "plan_yaw"};
-    // measured foot points: forward kinematics of the measured joint angles (body frame), and
-    // the foot sphere's centre in the world; then the sensed contact, and how far the foot has
-    // slid on the ground since its stance began
-    for (const char* suffix : {"_mx", "_my", "_mz", "_wx", "_wy", "_wz", "_contact", "_slip"}) {
-      for (const char* leg : kLegNames) c.push_back(std::string(leg) + suffix);
+std::vector<std::string> OdeSimulator::extra_columns(const Robot& robot) {
+  std::vector<std::string> c = {"roll", "pitch"};
+  for (const LegSpec& leg : robot.legs) c.push_back(leg.name + "_force");
+  if (robot.wheels.present) {
+    for (const char* w :
+         {"wheel_left_speed", "wheel_right_speed", "wheel_left_force", "wheel_right_force"}) {
+      c.emplace_back(w);
     }
-    // how deep the foot sphere is in the ground under its centre [m]
-    for (const char* leg : kLegNames) c.push_back(std::string(leg) + "_pen");
-    return c;
-  }();
-  return columns;
+  }
+  for (const char* p : {"plan_x", "plan_y", "plan_yaw"}) c.emplace_back(p);
+  // measured foot points: forward kinematics of the measured joint angles (body frame), and
+  // the foot sphere's centre in the world; then the sensed contact, and how far the foot has
+  // slid on the ground since its stance began
+  for (const char* suffix : {"_mx", "_my", "_mz", "_wx", "_wy", "_wz", "_contact", "_slip"}) {
+    for (const LegSpec& leg : robot.legs) c.push_back(leg.name + suffix);
+  }
+  // how deep the foot sphere is in the ground under its centre [m]
+  for (const LegSpec& leg : robot.legs) c.push_back(leg.name + "_pen");
+  return c;
 }
 
 OdeSimulator::OdeSimulator(GaitPlanner& planner, const OdeOptions& options)
-    : planner_(planner), options_(options), robot_(planner.robot()) {
+    : planner_(planner),
+      options_(options),
+      robot_(planner.robot()),
+      legs_(robot_.leg_count()),
+      wheels_(robot_.wheels.present) {
   if (!(options.stance_force >= 0) || !(options.stance_force_gain >= 0) ||
       !(options.stance_trim_max >= 0) ||
       !std::isfinite(options.stance_force + options.stance_force_gain + options.stance_trim_max)) {
@@ -84,10 +81,11 @@ OdeSimulator::OdeSimulator(GaitPlanner& planner, const OdeOptions& options)
       whole_ratio(robot_.cycle_time, robot_.hardware_cycle, "cycle_time over hardware_cycle");
   physics_steps_ =
       whole_ratio(robot_.hardware_cycle, options.world.step, "hardware_cycle over physics step");
-  const std::array<Vec3, kLegCount> stance = reference_stance(robot_);
+  const LegArray<Vec3> stance = reference_stance(robot_);
   spec_ = build_model_spec(robot_, options.model, stance);
   world_ = std::make_unique<OdeWorld>(robot_, spec_, options.terrain, options.world);
-  for (int i = 0; i < kLegCount; ++i) {
+  record_.out.leg_count = legs_;
+  for (int i = 0; i < legs_; ++i) {
     phase_[i] = Phase::kSupport;
     planned_foot_[i] = stance[i];
     commanded_[i] = stance[i];
@@ -99,15 +97,15 @@ OdeSimulator::OdeSimulator(GaitPlanner& planner, const OdeOptions& options)
   const long settle = std::lround(options.settle_time / options.world.step);
   const JointAngles rest{};
   for (long k = 0; k < settle; ++k) {
-    for (int i = 0; i < kLegCount; ++i) world_->set_leg_servo(i, q_set_[i], rest);
+    for (int i = 0; i < legs_; ++i) world_->set_leg_servo(i, q_set_[i], rest);
     world_->step();
   }
   const ChassisState c = world_->chassis();
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < legs_; ++i) {
     ground_[i] = level_height(i);
     commanded_[i].z = height_rule(i, Phase::kSupport, 0.0);
   }
-  for (int s = 0; s < 2; ++s) wheel_target_[s] = world_->wheel_angle(s);
+  for (int s = 0; s < world_->wheel_count(); ++s) wheel_target_[s] = world_->wheel_angle(s);
   last_raw_yaw_ = c.yaw;
   record_.pose = {c.origin.x, c.origin.y, c.yaw};
   planned_ = record_.pose;
@@ -124,16 +122,19 @@ double OdeSimulator::level_height(int leg) const {
 }
 
 // Height of a leg's set-point (B) for the planner's foot height planner_z [m]:
-// - support: the level-frame height of the ground found at touchdown, set in B (so that a
-//   tilted chassis is pushed back upright), pressed by stance_press and trimmed by the load
-//   regulation;
+// - support, with wheels: the level-frame height of the ground found at touchdown, set in B (so
+//   that a tilted chassis is pushed back upright), pressed by stance_press and trimmed by the load
+//   regulation; the wheels hold the body at its height;
+// - support, without wheels: the planner's ground. The legs alone hold the body up, and each
+//   one gives a little under its load: a set-point at the height where the foot touched would
+//   let the body sink by that give at every step;
 // - lifting: from the support height, blended into the planner's rectangle by the lift height;
 // - placing after a sensed contact: held at the height of the contact;
 // - else the planner's height.
 double OdeSimulator::height_rule(int leg, Phase phase, double planner_z) const {
   switch (phase) {
     case Phase::kSupport:
-      return ground_[leg] - options_.stance_press + trim_[leg];
+      return wheels_ ? ground_[leg] - options_.stance_press + trim_[leg] : planner_z;
     case Phase::kLifting:
       return planner_z + lift_base_[leg] * (1 - std::min(1.0, planner_z / robot_.ret.lift_height));
     case Phase::kPlacing:
@@ -146,7 +147,7 @@ double OdeSimulator::height_rule(int leg, Phase phase, double planner_z) const {
 
 const CycleRecord& OdeSimulator::step(Twist u) {
   // touchdown input: a placing foot whose contact the servo loop sensed
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < legs_; ++i) {
     input_.contact[i] = phase_[i] == Phase::kPlacing && touched_[i];
   }
   input_.command = u;
@@ -154,8 +155,8 @@ const CycleRecord& OdeSimulator::step(Twist u) {
   const PlannerOutput& out = record_.out;
 
   // phase changes: a touchdown fixes the ground under the foot, a lift its starting height
-  std::array<double, kLegCount> offset{};
-  for (int i = 0; i < kLegCount; ++i) {
+  LegArray<double> offset{};
+  for (int i = 0; i < legs_; ++i) {
     const Phase now = out.legs[i].phase;
     if (now == Phase::kSupport && phase_[i] != Phase::kSupport) {
       ground_[i] = touched_[i] ? touch_ground_[i] : level_height(i);
@@ -169,20 +170,24 @@ const CycleRecord& OdeSimulator::step(Twist u) {
     offset[i] = commanded_[i].z - height_rule(i, now, planned_foot_[i].z);
   }
 
-  // wheels: v -+ w tread/2 over the wheel radius
-  const double radius = robot_.wheels.diameter / 2;
-  const double half_tread = robot_.wheels.tread / 2;
-  const std::array<double, 2> wheel = {(out.limited.v - out.limited.w * half_tread) / radius,
-                                       (out.limited.v + out.limited.w * half_tread) / radius};
+  // wheels: v -+ w tread/2 over the wheel radius (the forward speed of the body at the wheel,
+  // wherever the axle is along x)
+  std::array<double, 2> wheel{};
+  if (wheels_) {
+    const double radius = robot_.wheels.diameter / 2;
+    const double half_tread = robot_.wheels.tread / 2;
+    wheel = {(out.limited.v - out.limited.w * half_tread) / radius,
+             (out.limited.v + out.limited.w * half_tread) / radius};
+  }
 
   // hardware cycles: set-points interpolated toward the cycle's targets, ramped per step
   const double hw_dt = robot_.hardware_cycle;
   const double h = options_.world.step;
-  std::array<JointAngles, kLegCount> q_next{}, qd{};
-  std::array<double, kLegCount> force_sum{};
+  LegArray<JointAngles> q_next{}, qd{};
+  LegArray<double> force_sum{};
   for (int k = 1; k <= hardware_cycles_; ++k) {
     const double f = static_cast<double>(k) / hardware_cycles_;
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < legs_; ++i) {
       Vec3 p = lerp(planned_foot_[i], out.legs[i].foot, f);
       p.z = height_rule(i, phase_[i], p.z) + offset[i] * (1 - f);
       commanded_[i] = p;
@@ -192,28 +197,30 @@ const CycleRecord& OdeSimulator::step(Twist u) {
     force_sum.fill(0.0);
     for (int s = 1; s <= physics_steps_; ++s) {
       const double g = static_cast<double>(s) / physics_steps_;
-      for (int i = 0; i < kLegCount; ++i) {
+      for (int i = 0; i < legs_; ++i) {
         JointAngles q;
         for (int j = 0; j < 3; ++j) q[j] = q_set_[i][j] + (q_next[i][j] - q_set_[i][j]) * g;
         world_->set_leg_servo(i, q, qd[i]);
       }
       // the wheel drives follow the integrated command
-      for (int w = 0; w < 2; ++w) wheel_target_[w] += wheel[w] * h;
-      world_->set_wheel_speeds(
-          wheel[0] + options_.wheel_position_gain * (wheel_target_[0] - world_->wheel_angle(0)),
-          wheel[1] + options_.wheel_position_gain * (wheel_target_[1] - world_->wheel_angle(1)));
+      if (wheels_) {
+        for (int w = 0; w < 2; ++w) wheel_target_[w] += wheel[w] * h;
+        world_->set_wheel_speeds(
+            wheel[0] + options_.wheel_position_gain * (wheel_target_[0] - world_->wheel_angle(0)),
+            wheel[1] + options_.wheel_position_gain * (wheel_target_[1] - world_->wheel_angle(1)));
+      }
       world_->step();
-      for (int i = 0; i < kLegCount; ++i) {
+      for (int i = 0; i < legs_; ++i) {
         force_sum[i] += world_->foot_force(i);
         if (phase_[i] == Phase::kSupport) slid_[i] = slid_[i] + world_->foot_slip_velocity(i) * h;
       }
     }
     q_set_ = q_next;
     // contact sensing at the hardware rate: the mean ground reaction of the hardware cycle
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < legs_; ++i) {
       force_[i] = force_sum[i] / physics_steps_;
       // load regulation of a support foot (its set-point for the next hardware cycle)
-      if (options_.stance_force > 0 && phase_[i] == Phase::kSupport) {
+      if (wheels_ && options_.stance_force > 0 && phase_[i] == Phase::kSupport) {
         const double up = options_.stance_force_gain * (force_[i] - options_.stance_force) * hw_dt;
         trim_[i] = std::clamp(trim_[i] + up, -options_.stance_trim_max, options_.stance_trim_max);
       }
@@ -224,7 +231,7 @@ const CycleRecord& OdeSimulator::step(Twist u) {
       }
     }
   }
-  planned_foot_ = {out.legs[0].foot, out.legs[1].foot, out.legs[2].foot, out.legs[3].foot};
+  for (int i = 0; i < legs_; ++i) planned_foot_[i] = out.legs[i].foot;
 
   ++cycle_;
   t_ = static_cast<double>(cycle_) * robot_.cycle_time;
@@ -240,30 +247,34 @@ void OdeSimulator::write_record(Twist u) {
   record_.t = t_;
   record_.command = u;
   record_.pose = {c.origin.x, c.origin.y, yaw};
-  std::array<Vec3, kLegCount> measured{}, centre{};
-  for (int i = 0; i < kLegCount; ++i) {
+  LegArray<Vec3> measured{}, centre{};
+  for (int i = 0; i < legs_; ++i) {
     measured[i] = foot_point(robot_, options_.model, i, world_->joint_angles(i));
     centre[i] = world_->foot_centre(i);
     record_.foot_world[i] = {centre[i].x, centre[i].y};
   }
-  const double radius = robot_.wheels.diameter / 2;
+  // in the order of extra_columns(robot)
   std::vector<double>& e = record_.extra;
   e.clear();
-  e.insert(e.end(),
-           {c.roll, c.pitch, force_[0], force_[1], force_[2], force_[3],
-            world_->wheel_speed(0) * radius, world_->wheel_speed(1) * radius,
-            world_->wheel_force(0), world_->wheel_force(1), planned_.x, planned_.y, planned_.yaw});
-  for (int i = 0; i < kLegCount; ++i) e.push_back(measured[i].x);
-  for (int i = 0; i < kLegCount; ++i) e.push_back(measured[i].y);
-  for (int i = 0; i < kLegCount; ++i) e.push_back(measured[i].z);
-  for (int i = 0; i < kLegCount; ++i) e.push_back(centre[i].x);
-  for (int i = 0; i < kLegCount; ++i) e.push_back(centre[i].y);
-  for (int i = 0; i < kLegCount; ++i) e.push_back(centre[i].z);
-  for (int i = 0; i < kLegCount; ++i) {
+  e.insert(e.end(), {c.roll, c.pitch});
+  for (int i = 0; i < legs_; ++i) e.push_back(force_[i]);
+  if (wheels_) {
+    const double radius = robot_.wheels.diameter / 2;
+    e.insert(e.end(), {world_->wheel_speed(0) * radius, world_->wheel_speed(1) * radius,
+                       world_->wheel_force(0), world_->wheel_force(1)});
+  }
+  e.insert(e.end(), {planned_.x, planned_.y, planned_.yaw});
+  for (int i = 0; i < legs_; ++i) e.push_back(measured[i].x);
+  for (int i = 0; i < legs_; ++i) e.push_back(measured[i].y);
+  for (int i = 0; i < legs_; ++i) e.push_back(measured[i].z);
+  for (int i = 0; i < legs_; ++i) e.push_back(centre[i].x);
+  for (int i = 0; i < legs_; ++i) e.push_back(centre[i].y);
+  for (int i = 0; i < legs_; ++i) e.push_back(centre[i].z);
+  for (int i = 0; i < legs_; ++i) {
     e.push_back(force_[i] > options_.contact_threshold ? 1.0 : 0.0);
   }
-  for (int i = 0; i < kLegCount; ++i) e.push_back(norm3(slid_[i]));
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < legs_; ++i) e.push_back(norm3(slid_[i]));
+  for (int i = 0; i < legs_; ++i) {
     const double bottom = centre[i].z - options_.model.foot_radius;
     e.push_back(std::max(0.0, world_->ground_height(centre[i].x, centre[i].y) - bottom));
   }
@@ -276,7 +287,7 @@ RunLog run_ode(GaitPlanner& planner, const Scenario& scenario, const std::string
   log.scenario = scenario.name;
   log.simulator = "ode";
   log.robot = planner.robot();
-  log.extra_columns = OdeSimulator::extra_columns();
+  log.extra_columns = OdeSimulator::extra_columns(log.robot);
   const double dt = planner.cycle_time();
   // at most kMaxRunCycles (an InputError naming the scenario's duration otherwise)
   const long cycles = run_cycles(scenario, dt);

@@ -15,10 +15,7 @@ namespace pedgait::ode {
 
 namespace {
 
-constexpr int kSensors = kLegCount + 3;  // feet, two wheels, chassis
-constexpr int kChassisSensor = kLegCount + 2;
 constexpr int kContactsPerGeom = 4;
-constexpr int kMaxContacts = kSensors * kContactsPerGeom;
 
 void init_ode_once() {
   static std::once_flag once;
@@ -62,27 +59,55 @@ struct OdeWorld::Impl {
   dGeomID field = nullptr;
   dHeightfieldDataID field_data = nullptr;
   std::vector<double> heights;  // the height field's samples (referenced by ODE)
+  // sensors, numbered: the feet 0 .. legs - 1, then the wheels, then the chassis
+  int legs = 0;
+  int wheel_count = 0;
+  int chassis_sensor = 0;
+  int sensors = 0;
+  int max_contacts = 0;
   dBodyID chassis = nullptr;
-  std::array<dBodyID, 2> wheels{};
-  std::array<std::array<dBodyID, 3>, kLegCount> links{};
-  std::array<std::array<dJointID, 3>, kLegCount> joints{};
-  std::array<dJointID, 2> axles{};
-  std::array<dGeomID, kSensors> geoms{};  // feet, wheels, chassis: the only colliding geoms
-  Vec3 axle_local;                        // axle midpoint in the chassis body's frame [m]
-  // contact feedback, sized once; owner[k] is the sensor of contact k
-  std::array<dJointFeedback, kMaxContacts> feedback{};
-  std::array<int, kMaxContacts> owner{};
-  std::array<double, kSensors> force{};
+  std::vector<dBodyID> wheels;
+  std::vector<std::array<dBodyID, 3>> links;
+  std::vector<std::array<dJointID, 3>> joints;
+  std::vector<dJointID> axles;
+  std::vector<dGeomID> geoms;  // feet, wheels, chassis: the only colliding geoms
+  Vec3 origin_local;           // chassis point above the body frame's origin, chassis frame [m]
+  // contact feedback, sized once (ODE keeps pointers into it); owner[k] is the sensor of contact k
+  std::vector<dJointFeedback> feedback;
+  std::vector<int> owner;
+  std::vector<double> force;
+  std::vector<Vec3> force_sum;  // per sensor, within a step
   // ground normal of each foot's deepest contact in the last step, zero where it had none
-  std::array<Vec3, kLegCount> foot_normal{};
-  std::array<Vec3, kLegCount> slip_velocity{};
-  std::array<double, 2> wheel_angle{};      // continuous [rad]
-  std::array<double, 2> wheel_raw_angle{};  // ODE's hinge angle in (-pi, pi] [rad]
-  unsigned long rand_seed = 0;  // QuickStep's constraint reordering stream, kept per world
+  std::vector<Vec3> foot_normal;
+  std::vector<Vec3> slip_velocity;
+  std::vector<double> wheel_angle;      // continuous [rad]
+  std::vector<double> wheel_raw_angle;  // ODE's hinge angle in (-pi, pi] [rad]
+  unsigned long rand_seed = 0;          // QuickStep's constraint reordering stream, kept per world
   dSurfaceParameters surface{};
 
   Impl(const Robot& r, const ModelSpec& s, const TerrainOptions& t, const WorldOptions& o)
-      : robot(r), spec(s), shape(t), options(o) {}
+      : robot(r),
+        spec(s),
+        shape(t),
+        options(o),
+        legs(static_cast<int>(s.legs.size())),
+        wheel_count(static_cast<int>(s.wheels.size())),
+        chassis_sensor(legs + wheel_count),
+        sensors(legs + wheel_count + 1),
+        max_contacts(sensors * kContactsPerGeom),
+        wheels(s.wheels.size()),
+        links(s.legs.size()),
+        joints(s.legs.size()),
+        axles(s.wheels.size()),
+        geoms(static_cast<std::size_t>(sensors)),
+        feedback(static_cast<std::size_t>(max_contacts)),
+        owner(static_cast<std::size_t>(max_contacts)),
+        force(static_cast<std::size_t>(sensors)),
+        force_sum(static_cast<std::size_t>(sensors)),
+        foot_normal(s.legs.size()),
+        slip_velocity(s.legs.size()),
+        wheel_angle(s.wheels.size()),
+        wheel_raw_angle(s.wheels.size()) {}
 
   void build_ground();
   void build_robot();
@@ -122,12 +147,12 @@ void OdeWorld::Impl::build_robot() {
     dGeomSetBody(box, chassis);
     dGeomSetOffsetWorldPosition(box, spec.chassis_centre.x, spec.chassis_centre.y,
                                 spec.chassis_centre.z);
-    geoms[kChassisSensor] = box;
-    axle_local = Vec3{0, 0, spec.axle_height} - spec.chassis_com;
+    geoms[chassis_sensor] = box;
+    origin_local = Vec3{0, 0, spec.origin_height} - spec.chassis_com;
   }
 
   // wheels: cylinders about the body y axis, on hinges with velocity motors
-  for (int s = 0; s < 2; ++s) {
+  for (int s = 0; s < wheel_count; ++s) {
     const WheelModel& w = spec.wheels[s];
     dBodyID body = dBodyCreate(world);
     dMass m;
@@ -141,7 +166,7 @@ void OdeWorld::Impl::build_robot() {
     dMatrix3 rot;
     dRFromAxisAndAngle(rot, 1, 0, 0, std::numbers::pi / 2);
     dGeomSetOffsetRotation(cyl, rot);
-    geoms[kLegCount + s] = cyl;
+    geoms[legs + s] = cyl;
     wheels[s] = body;
     dJointID j = dJointCreateHinge(world, nullptr);
     dJointAttach(j, body, chassis);
@@ -153,7 +178,7 @@ void OdeWorld::Impl::build_robot() {
   }
 
   // legs: yaw link, thigh, shank (with the foot sphere), each hinged to the previous body
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < legs; ++i) {
     const LegModel& leg = spec.legs[i];
     dBodyID parent = chassis;
     for (int k = 0; k < 3; ++k) {
@@ -236,12 +261,12 @@ bool OdeWorld::Impl::wheel_contact(int side, dContactGeom& contact) const {
   contact.normal[1] = n.y;
   contact.normal[2] = n.z;
   contact.depth = deepest * n.z;
-  contact.g1 = geoms[kLegCount + side];
+  contact.g1 = geoms[legs + side];
   return true;
 }
 
 void OdeWorld::Impl::add_contact(const dContactGeom& found, int sensor, int& count) {
-  if (count >= kMaxContacts) return;
+  if (count >= max_contacts) return;
   dContact c{};
   c.surface = surface;
   c.geom = found;
@@ -257,17 +282,17 @@ void OdeWorld::Impl::collide(int& count) {
   count = 0;
   std::array<dContactGeom, kContactsPerGeom> found{};
   const double half = shape.options().extent / 2 - 0.5;
-  for (int g = 0; g < kSensors; ++g) {
-    if (g == kLegCount || g == kLegCount + 1) {
+  for (int g = 0; g < sensors; ++g) {
+    if (g >= legs && g < chassis_sensor) {
       dContactGeom wheel{};
-      if (wheel_contact(g - kLegCount, wheel)) add_contact(wheel, g, count);
+      if (wheel_contact(g - legs, wheel)) add_contact(wheel, g, count);
       continue;
     }
     const dReal* p = dGeomGetPosition(geoms[g]);
     const bool on_field = field && std::abs(p[0]) < half && std::abs(p[1]) < half;
     const int n = dCollide(geoms[g], on_field ? field : plane, kContactsPerGeom, found.data(),
                            sizeof(dContactGeom));
-    if (g < kLegCount) {
+    if (g < legs) {
       foot_normal[g] = {};
       double deepest = -1;
       for (int k = 0; k < n; ++k) {
@@ -333,7 +358,7 @@ void OdeWorld::set_leg_servo(int leg, const JointAngles& q, const JointAngles& q
 void OdeWorld::set_wheel_speeds(double left, double right) {
   Impl& w = *impl_;
   const std::array<double, 2> speed = {left, right};
-  for (int s = 0; s < 2; ++s) {
+  for (int s = 0; s < w.wheel_count; ++s) {
     const WheelModel& m = w.spec.wheels[s];
     dJointSetHingeParam(w.axles[s], dParamVel, speed[s]);
     if (m.no_load_speed <= 0) continue;
@@ -352,11 +377,12 @@ void OdeWorld::step() {
   dWorldQuickStep(w.world, options_.step);
   w.rand_seed = dRandGetSeed();
   // ground reactions per sensor: the magnitude of the summed contact forces
-  std::array<Vec3, kSensors> sum{};
+  std::vector<Vec3>& sum = w.force_sum;
+  std::fill(sum.begin(), sum.end(), Vec3{});
   for (int k = 0; k < count; ++k) sum[w.owner[k]] = sum[w.owner[k]] + to_vec3(w.feedback[k].f1);
-  for (int g = 0; g < kSensors; ++g) w.force[g] = norm3(sum[g]);
+  for (int g = 0; g < w.sensors; ++g) w.force[g] = norm3(sum[g]);
   // sliding at the feet: the shank's velocity at the sphere's point along the contact normal
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < w.legs; ++i) {
     w.slip_velocity[i] = {};
     const Vec3 normal = w.foot_normal[i];
     if (dot3(normal, normal) == 0) continue;  // not touching
@@ -369,7 +395,7 @@ void OdeWorld::step() {
     w.slip_velocity[i] = vel - n * dot3(vel, n);
   }
   // wheel angles, continued across ODE's wrap at +-pi
-  for (int s = 0; s < 2; ++s) {
+  for (int s = 0; s < w.wheel_count; ++s) {
     const double raw = dJointGetHingeAngle(w.axles[s]);
     w.wheel_angle[s] += std::remainder(raw - w.wheel_raw_angle[s], 2 * std::numbers::pi);
     w.wheel_raw_angle[s] = raw;
@@ -405,7 +431,7 @@ double OdeWorld::foot_force(int leg) const {
 }
 
 double OdeWorld::wheel_force(int side) const {
-  return impl_->force[kLegCount + side];
+  return impl_->force[impl_->legs + side];
 }
 
 Vec3 OdeWorld::foot_centre(int leg) const {
@@ -419,12 +445,12 @@ Vec3 OdeWorld::foot_slip_velocity(int leg) const {
 ChassisState OdeWorld::chassis() const {
   const Impl& w = *impl_;
   ChassisState s;
-  dVector3 axle, vel;
-  dBodyGetRelPointPos(w.chassis, w.axle_local.x, w.axle_local.y, w.axle_local.z, axle);
-  dBodyGetRelPointVel(w.chassis, w.axle_local.x, w.axle_local.y, w.axle_local.z, vel);
-  s.axle = to_vec3(axle);
+  dVector3 point, vel;
+  dBodyGetRelPointPos(w.chassis, w.origin_local.x, w.origin_local.y, w.origin_local.z, point);
+  dBodyGetRelPointVel(w.chassis, w.origin_local.x, w.origin_local.y, w.origin_local.z, vel);
+  s.point = to_vec3(point);
   s.velocity = to_vec3(vel);
-  s.origin = {axle[0], axle[1], axle[2] - w.spec.axle_height};
+  s.origin = {point[0], point[1], point[2] - w.spec.origin_height};
   // z-y-x angles of the rotation matrix (ODE rows are 4 wide)
   const dReal* r = dBodyGetRotation(w.chassis);
   s.yaw = std::atan2(r[4], r[0]);
@@ -462,8 +488,26 @@ double OdeWorld::body_mass() const {
   return total;
 }
 
+int OdeWorld::body_count() const {
+  const Impl& w = *impl_;
+  int n = w.chassis ? 1 : 0;
+  for (dBodyID b : w.wheels) n += b ? 1 : 0;
+  for (const auto& leg : w.links) {
+    for (dBodyID b : leg) n += b ? 1 : 0;
+  }
+  return n;
+}
+
 double OdeWorld::ground_height(double x, double y) const {
   return impl_->shape.height(x, y);
+}
+
+int OdeWorld::leg_count() const {
+  return impl_->legs;
+}
+
+int OdeWorld::wheel_count() const {
+  return impl_->wheel_count;
 }
 
 }  // namespace pedgait::ode

@@ -18,7 +18,7 @@ RunLog make_log(Edit edit) {
   RunLog log;
   log.simulator = "ode";
   log.robot = chariot3();
-  log.extra_columns = OdeSimulator::extra_columns();
+  log.extra_columns = OdeSimulator::extra_columns(log.robot);
   const auto col = [&](const std::string& n) {
     for (std::size_t c = 0; c < log.extra_columns.size(); ++c) {
       if (log.extra_columns[c] == n) return static_cast<int>(c);
@@ -31,11 +31,11 @@ RunLog make_log(Edit edit) {
     r.extra.assign(log.extra_columns.size(), 0.0);
     r.extra[col("plan_x")] = 0.2 * r.t;
     r.pose = {0.2 * r.t, 0, 0};
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < log.robot.leg_count(); ++i) {
       r.out.legs[i].phase = Phase::kSupport;
       const Vec2 c = Sector(log.robot.legs[i]).reference_point();
-      r.extra[col(std::string(kLegNames[i]) + "_mx")] = c.x;
-      r.extra[col(std::string(kLegNames[i]) + "_my")] = c.y;
+      r.extra[col(log.robot.legs[i].name + "_mx")] = c.x;
+      r.extra[col(log.robot.legs[i].name + "_my")] = c.y;
     }
     edit(k, r, col);
     log.rows.push_back(r);

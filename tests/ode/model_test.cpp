@@ -92,9 +92,9 @@ TEST(OdeModel, CentreOfMassProjectsOnTheRobots) {
 TEST(OdeModel, JointsSitAtTheHipsWithTheLinkLengths) {
   const Robot r = chariot3();
   const OdeModelParams p;
-  const std::array<Vec3, kLegCount> stance = reference_stance(r);
+  const LegArray<Vec3> stance = reference_stance(r);
   const ModelSpec m = build_model_spec(r, p, stance);
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < r.leg_count(); ++i) {
     const LegModel& leg = m.legs[i];
     // hip yaw on the leg base at hip height, vertical axis
     EXPECT_NEAR(distance(leg.joints[0].anchor, {r.legs[i].base.x, r.legs[i].base.y, r.hip_height}),
@@ -120,7 +120,7 @@ TEST(OdeModel, JointAxesTurnTheFootLikeTheKinematics) {
   const OdeModelParams p;
   const ModelSpec m = build_model_spec(r, p, reference_stance(r));
   const double eps = 1e-3;
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < r.leg_count(); ++i) {
     const LegModel& leg = m.legs[i];
     const JointAngles q0{leg.joints[0].q0, leg.joints[1].q0, leg.joints[2].q0};
     for (int j = 0; j < 3; ++j) {
@@ -130,7 +130,7 @@ TEST(OdeModel, JointAxesTurnTheFootLikeTheKinematics) {
       JointAngles q = q0;
       q[j] += eps;
       const Vec3 expected = leg_forward_kinematics(r, i, q);
-      EXPECT_NEAR(distance(turned, expected), 0, 1e-9) << kLegNames[i] << " joint " << j;
+      EXPECT_NEAR(distance(turned, expected), 0, 1e-9) << r.legs[i].name << " joint " << j;
     }
   }
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 
@@ -69,13 +70,13 @@ TEST(OdeSim, EveryReturnEndsWithATouchdownFromContact) {
   // at each touchdown the foot is on the ground, and it came down before the margin depth
   const int wz = testing::column(log, "FL_wz");
   for (std::size_t k = 1; k < log.rows.size(); ++k) {
-    for (int i = 0; i < kLegCount; ++i) {
+    for (int i = 0; i < log.robot.leg_count(); ++i) {
       if (!(log.rows[k].out.legs[i].events & kEventTouchdown)) continue;
       const LegOutput& before = log.rows[k - 1].out.legs[i];
       EXPECT_EQ(before.phase, Phase::kPlacing);
       EXPECT_GT(before.foot.z, -0.03);
       const double foot_bottom = log.rows[k].extra[wz + i] - OdeModelParams{}.foot_radius;
-      EXPECT_NEAR(foot_bottom, 0.0, 0.005) << kLegNames[i] << " at " << log.rows[k].t;
+      EXPECT_NEAR(foot_bottom, 0.0, 0.005) << log.robot.legs[i].name << " at " << log.rows[k].t;
     }
   }
 }
@@ -90,7 +91,7 @@ TEST(OdeSim, WithoutContactTheFootGoesDownToTheMarginDepth) {
   EXPECT_EQ(c.touchdowns_without_contact, c.touchdowns);
   double lowest = 0;
   for (const CycleRecord& r : log.rows) {
-    for (const LegOutput& leg : r.out.legs) {
+    for (const LegOutput& leg : std::span(r.out.legs.data(), r.out.leg_count)) {
       if (leg.phase == Phase::kPlacing) lowest = std::min(lowest, leg.foot.z);
     }
   }
@@ -132,7 +133,7 @@ TEST(OdeSim, LogCarriesTheExtraColumns) {
   const RunLog& log = flat_trot();
   EXPECT_EQ(log.simulator, "ode");
   ASSERT_FALSE(log.rows.empty());
-  EXPECT_EQ(log.extra_columns, OdeSimulator::extra_columns());
+  EXPECT_EQ(log.extra_columns, OdeSimulator::extra_columns(log.robot));
   for (const CycleRecord& r : log.rows) ASSERT_EQ(r.extra.size(), log.extra_columns.size());
   const std::vector<std::string> first = {
       "roll",     "pitch",    "FL_force",         "FR_force",

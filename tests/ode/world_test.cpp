@@ -18,17 +18,17 @@ double distance(Vec3 a, Vec3 b) {
 struct Fixture {
   Robot robot = chariot3();
   OdeModelParams params;
-  std::array<Vec3, kLegCount> stance = reference_stance(robot);
+  LegArray<Vec3> stance = reference_stance(robot);
   ModelSpec spec = build_model_spec(robot, params, stance);
 
   // sets every leg's servo to hold its foot at the given point
-  void servo(OdeWorld& w, const std::array<Vec3, kLegCount>& feet) const {
-    for (int i = 0; i < kLegCount; ++i) {
+  void servo(OdeWorld& w, const LegArray<Vec3>& feet) const {
+    for (int i = 0; i < robot.leg_count(); ++i) {
       w.set_leg_servo(i, foot_joint_angles(robot, params, i, feet[i]), {});
     }
   }
   // holds the legs at the given foot points for `seconds`
-  void hold(OdeWorld& w, const std::array<Vec3, kLegCount>& feet, double seconds) const {
+  void hold(OdeWorld& w, const LegArray<Vec3>& feet, double seconds) const {
     const long steps = std::lround(seconds / w.options().step);
     for (long k = 0; k < steps; ++k) {
       servo(w, feet);
@@ -37,8 +37,8 @@ struct Fixture {
   }
   // stands for 0.5 s with FL held 5 cm in the air, the other feet on their stance points;
   // returns the feet held
-  std::array<Vec3, kLegCount> stand_with_fl_raised(OdeWorld& w) const {
-    std::array<Vec3, kLegCount> feet = stance;
+  LegArray<Vec3> stand_with_fl_raised(OdeWorld& w) const {
+    LegArray<Vec3> feet = stance;
     feet[0].z = 0.05;
     hold(w, feet, 0.5);
     return feet;
@@ -54,7 +54,7 @@ TEST(OdeWorld, BodiesWeighTheRobotsMass) {
 TEST(OdeWorld, JointsAndFeetWhereTheModelPutsThem) {
   Fixture f;
   const OdeWorld w(f.robot, f.spec, TerrainOptions{}, WorldOptions{});
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < f.robot.leg_count(); ++i) {
     for (int j = 0; j < 3; ++j) {
       EXPECT_NEAR(distance(w.joint_anchor(i, j), f.spec.legs[i].joints[j].anchor), 0, 1e-9);
       EXPECT_NEAR(distance(w.joint_axis(i, j), f.spec.legs[i].joints[j].axis), 0, 1e-9);
@@ -78,7 +78,7 @@ TEST_P(StandingWorld, StandsLevelWithTheWheelsCarryingWeight) {
   if (GetParam() > 0) options.solver_iterations = GetParam();
   OdeWorld w(f.robot, f.spec, TerrainOptions{}, options);
   // legs pressed 5 mm into the ground: they carry part of the weight
-  std::array<Vec3, kLegCount> pressed = f.stance;
+  LegArray<Vec3> pressed = f.stance;
   for (Vec3& p : pressed) p.z = -0.005;
   f.hold(w, pressed, 1.0);
   const ChassisState c = w.chassis();
@@ -87,8 +87,8 @@ TEST_P(StandingWorld, StandsLevelWithTheWheelsCarryingWeight) {
   EXPECT_NEAR(c.origin.z, 0, 0.01);
   const double weight = f.robot.mass * w.options().gravity;
   double legs = 0;
-  for (int i = 0; i < kLegCount; ++i) {
-    EXPECT_GT(w.foot_force(i), 5.0) << kLegNames[i];
+  for (int i = 0; i < f.robot.leg_count(); ++i) {
+    EXPECT_GT(w.foot_force(i), 5.0) << f.robot.legs[i].name;
     legs += w.foot_force(i);
   }
   const double wheels = w.wheel_force(0) + w.wheel_force(1);
@@ -103,7 +103,7 @@ TEST_P(StandingWorld, StandsLevelWithTheWheelsCarryingWeight) {
   const double give = w.options().solver_iterations >= 30 ? 2.5e-3 : 3.5e-3;
   const double cy = std::cos(c.yaw), sy = std::sin(c.yaw), cp = std::cos(c.pitch),
                sp = std::sin(c.pitch), cr = std::cos(c.roll), sr = std::sin(c.roll);
-  for (int i = 0; i < kLegCount; ++i) {
+  for (int i = 0; i < f.robot.leg_count(); ++i) {
     const Vec3 b = leg_forward_kinematics(f.robot, i, w.joint_angles(i));
     const Vec3 fk{cy * cp * b.x + (cy * sp * sr - sy * cr) * b.y + (cy * sp * cr + sy * sr) * b.z,
                   sy * cp * b.x + (sy * sp * sr + cy * cr) * b.y + (sy * sp * cr - cy * sr) * b.z,
@@ -124,7 +124,7 @@ INSTANTIATE_TEST_SUITE_P(Solver, StandingWorld, ::testing::Values(0, 30),
 TEST(OdeWorld, ContactForceAppearsWhenAFootTouches) {
   Fixture f;
   OdeWorld w(f.robot, f.spec, TerrainOptions{}, WorldOptions{});
-  std::array<Vec3, kLegCount> feet = f.stand_with_fl_raised(w);
+  LegArray<Vec3> feet = f.stand_with_fl_raised(w);
   EXPECT_EQ(w.foot_force(0), 0.0);
   EXPECT_GT(w.foot_centre(0).z - f.params.foot_radius, 0.03);
   // lowered below the ground: the servo presses it down, the ground pushes back
@@ -140,26 +140,27 @@ TEST(OdeWorld, ContactForceAppearsWhenAFootTouches) {
 TEST(OdeWorld, FootSlipVelocityIsTheFootsSliding) {
   Fixture f;
   OdeWorld w(f.robot, f.spec, TerrainOptions{}, WorldOptions{});
-  std::array<Vec3, kLegCount> feet = f.stand_with_fl_raised(w);
+  LegArray<Vec3> feet = f.stand_with_fl_raised(w);
   const auto length = [](Vec3 v) { return distance(v, {}); };
   EXPECT_EQ(length(w.foot_slip_velocity(0)), 0.0);
-  for (int i = 1; i < kLegCount; ++i) EXPECT_LT(length(w.foot_slip_velocity(i)), 2e-3) << i;
+  for (int i = 1; i < f.robot.leg_count(); ++i)
+    EXPECT_LT(length(w.foot_slip_velocity(i)), 2e-3) << i;
 
   // FR, HL, HR touching lightly and held in B while the wheels roll the robot forward: over the
   // steps in contact, the integral of the sliding velocity is the foot's own displacement (the
   // foot turns with the chassis, which barely turns: no rolling)
-  for (int i = 1; i < kLegCount; ++i) feet[i].z = 0.0;
-  std::array<Vec3, kLegCount> slid{}, moved{};
-  std::array<int, kLegCount> touching{};
+  for (int i = 1; i < f.robot.leg_count(); ++i) feet[i].z = 0.0;
+  LegArray<Vec3> slid{}, moved{};
+  LegArray<int> touching{};
   const double h = w.options().step;
   for (int k = 0; k < 1500; ++k) {
     f.servo(w, feet);
     w.set_wheel_speeds(1.0, 1.0);
-    std::array<Vec3, kLegCount> before{};
-    for (int i = 0; i < kLegCount; ++i) before[i] = w.foot_centre(i);
+    LegArray<Vec3> before{};
+    for (int i = 0; i < f.robot.leg_count(); ++i) before[i] = w.foot_centre(i);
     w.step();
     if (k < 500) continue;  // under way
-    for (int i = 1; i < kLegCount; ++i) {
+    for (int i = 1; i < f.robot.leg_count(); ++i) {
       const Vec3 v = w.foot_slip_velocity(i);
       if (length(v) == 0) continue;  // not touching
       EXPECT_NEAR(v.z, 0.0, 1e-12);  // tangential to the flat ground
@@ -169,7 +170,7 @@ TEST(OdeWorld, FootSlipVelocityIsTheFootsSliding) {
       moved[i] = {moved[i].x + c.x - before[i].x, moved[i].y + c.y - before[i].y, 0};
     }
   }
-  for (int i = 1; i < kLegCount; ++i) {
+  for (int i = 1; i < f.robot.leg_count(); ++i) {
     ASSERT_GT(touching[i], 500) << i;
     EXPECT_GT(moved[i].x, 0.05) << i;
     EXPECT_NEAR(slid[i].x, moved[i].x, 0.1 * moved[i].x) << i;
@@ -199,7 +200,7 @@ TEST(OdeWorld, ServoTorqueIsBounded) {
   q[2] = f.robot.joint_limits.max[2] + 1.0;
   for (int k = 0; k < 400; ++k) {
     w.set_leg_servo(0, q, {});
-    for (int i = 1; i < kLegCount; ++i) {
+    for (int i = 1; i < f.robot.leg_count(); ++i) {
       w.set_leg_servo(i, foot_joint_angles(f.robot, f.params, i, f.stance[i]), {});
     }
     w.step();
@@ -213,7 +214,7 @@ TEST(OdeWorld, WheelsTurnAtTheirMotorSpeed) {
   OdeWorld w(f.robot, f.spec, TerrainOptions{}, WorldOptions{});
   const double speed = 0.5;  // [rad/s], forward
   // feet just off the ground: the robot rolls on its wheels
-  std::array<Vec3, kLegCount> feet = f.stance;
+  LegArray<Vec3> feet = f.stance;
   for (Vec3& p : feet) p.z = 0.01;
   for (int k = 0; k < 800; ++k) {
     f.servo(w, feet);

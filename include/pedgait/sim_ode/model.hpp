@@ -1,13 +1,14 @@
 // The physical model of the leg-wheel robot, built from the Robot (issue 3): a chassis, two wheels
-// on hinges, four legs of three hinges (hip yaw, hip pitch, knee) ending in spherical feet. Pure
-// data, no ODE types: the world (world.hpp) instantiates it.
+// on hinges or none, the robot's 2 to kMaxLegs legs of three hinges (hip yaw, hip pitch, knee)
+// ending in spherical feet. Pure data, no ODE types: the world (world.hpp) instantiates it.
 //
 // Frames: the model is described in the body frame B at the initial stance (algorithm.md §1.1:
-// origin at the midpoint of the wheel axle projected on the ground, x forward, y left, z up), which
-// is also the world frame at t = 0.
+// origin on the ground under the body's centre, the wheel axle at x = robot.wheels.axle_x, x
+// forward, y left, z up), which is also the world frame at t = 0.
 #pragma once
 
 #include <array>
+#include <vector>
 
 #include "pedgait/kinematics.hpp"
 #include "pedgait/robot.hpp"
@@ -32,7 +33,8 @@ struct OdeModelParams {
   double link_radius = 0.03;       // radius of the links for their inertia [m]
   double chassis_height = 0.12;    // [m]
   double chassis_margin = 0.06;    // chassis box reaches this far beyond the hips [m]
-  double chassis_com_height = 0;   // chassis centre of mass above the axle [m]
+  // chassis centre of mass above the wheel axle, or without wheels above the hip height [m]
+  double chassis_com_height = 0;
   // joint speed at which an actuator gives its rated power: the torque bound is power / speed
   // (algorithm.md §1); 1 rad/s is about the fastest joint rate of a swing (v_r / leg reach)
   double nominal_joint_speed = 1.0;  // [rad/s]
@@ -83,15 +85,19 @@ struct WheelModel {
 };
 
 struct ModelSpec {
-  double chassis_mass = 0;           // [kg]
-  Vec3 chassis_com;                  // [m], B
-  Vec3 chassis_size;                 // box, length x width x height [m]
-  Vec3 chassis_centre;               // centre of the box [m], B
-  std::array<WheelModel, 2> wheels;  // left (+y), right (-y)
-  std::array<LegModel, kLegCount> legs;
-  double foot_radius = 0;  // [m]
-  double link_radius = 0;  // of the rods that give the links' inertia [m]
-  double axle_height = 0;  // wheel axle above the ground [m] (the wheel radius)
+  double chassis_mass = 0;         // [kg]
+  Vec3 chassis_com;                // [m], B
+  Vec3 chassis_size;               // box, length x width x height [m]
+  Vec3 chassis_centre;             // centre of the box [m], B
+  std::vector<WheelModel> wheels;  // left (+y), right (-y); none for a walker
+  std::vector<LegModel> legs;      // one per leg of the robot, in its order
+  double foot_radius = 0;          // [m]
+  double link_radius = 0;          // of the rods that give the links' inertia [m]
+  double axle_height = 0;  // wheel axle above the ground [m] (the wheel radius; 0 without wheels)
+  // The measured pose: the chassis point (0, 0, origin_height) of B at the initial stance,
+  // projected vertically by origin_height, is the body frame's origin. The axle height with
+  // wheels (the axle's midpoint for an axle at x = 0), the hip height without [m].
+  double origin_height = 0;
 
   double total_mass() const;
 };
@@ -112,10 +118,12 @@ Vec3 foot_point(const Robot& robot, const OdeModelParams& params, int leg, const
 // The model of `robot` with its feet at `stance` (B, z above ground). The chassis takes the mass
 // that the wheels and legs leave, placed so that the whole robot's centre of mass projects on
 // robot.center_of_mass. Throws ConfigError when the parts weigh more than the robot.
+// `stance` holds the first robot.leg_count() feet.
 ModelSpec build_model_spec(const Robot& robot, const OdeModelParams& params,
-                           const std::array<Vec3, kLegCount>& stance);
+                           const LegArray<Vec3>& stance);
 
-// The stance of the planner after reset(): every foot at its sector's reference point.
-std::array<Vec3, kLegCount> reference_stance(const Robot& robot);
+// The stance of the planner after reset(): every foot at its sector's reference point (the
+// first robot.leg_count() entries).
+LegArray<Vec3> reference_stance(const Robot& robot);
 
 }  // namespace pedgait::ode

@@ -1,7 +1,8 @@
 // Physics simulation of a gait in ODE (issue 3), controlled like the real robot: the planner every
 // gait cycle (30 ms), joint servo targets from the inverse kinematics of the planner's foot targets
 // interpolated every hardware cycle (5 ms), a PD joint servo with bounded torque, the wheels'
-// velocity motors from the limited twist, physics at a fixed step. Touchdown from contact: a
+// velocity motors from the limited twist (a robot without wheels walks on its legs alone),
+// physics at a fixed step. Any robot of 2 to kMaxLegs legs. Touchdown from contact: a
 // placing foot whose ground reaction exceeds a threshold is reported to the planner through
 // PlannerInput::contact. Build the planner with physics_planner_config() (touchdown from contact
 // and the drives' acceleration bounds).
@@ -31,13 +32,15 @@ struct OdeOptions {
   WorldOptions world;
   double contact_threshold = 15.0;  // ground reaction that counts as touchdown [N]
   double settle_time = 0.5;         // standing still before t = 0 [s]
-  // support feet are set this far below the ground found at touchdown, so that the legs carry
-  // part of the weight and their feet grip [m]
+  // With wheels, support feet are set this far below the ground found at touchdown, so that the
+  // legs carry part of the weight and their feet grip [m]. (Without wheels the legs carry the
+  // whole weight and hold the body at the hip height: support feet at the planner's ground, no
+  // press and no load regulation, docs/physics.md.)
   double stance_press = 0.01;
-  // load regulation of the support feet: every hardware cycle a support foot's set-point moves
-  // up by stance_force_gain x (its ground reaction - stance_force) x the cycle, at most
-  // stance_trim_max either way from the pressed height, so that a foot the body unloads is
-  // pressed down again and a foot that would lift a wheel gives way (docs/physics.md);
+  // load regulation of the support feet (with wheels): every hardware cycle a support foot's
+  // set-point moves up by stance_force_gain x (its ground reaction - stance_force) x the cycle,
+  // at most stance_trim_max either way from the pressed height, so that a foot the body unloads
+  // is pressed down again and a foot that would lift a wheel gives way (docs/physics.md);
   // stance_force 0: fixed press
   double stance_force = 80.0;       // [N]
   double stance_force_gain = 1e-3;  // [m/(N s)]
@@ -76,8 +79,10 @@ class OdeSimulator {
   const OdeWorld& world() const { return *world_; }
   const ModelSpec& model() const { return spec_; }
 
-  // Names of CycleRecord::extra, in order.
-  static const std::vector<std::string>& extra_columns();
+  // Names of CycleRecord::extra, in order, for the robot's legs and wheels: roll, pitch, the
+  // feet's forces, the wheels' speeds and forces (none without wheels), the planner's pose, then
+  // the per-leg columns (docs/physics.md, "Log columns").
+  static std::vector<std::string> extra_columns(const Robot& robot);
 
  private:
   double height_rule(int leg, Phase phase, double planner_z) const;
@@ -98,28 +103,30 @@ class OdeSimulator {
   double t_ = 0;
   long cycle_ = 0;
   double last_raw_yaw_ = 0;  // [rad], for a continuous yaw
+  int legs_ = 0;             // the robot's legs: the first legs_ entries of the arrays below
+  bool wheels_ = false;      // the robot has its two wheels
   // per leg: the servo loop's state
-  std::array<Phase, kLegCount> phase_{};          // planner phase of the present cycle
-  std::array<Vec3, kLegCount> planned_foot_{};    // planner's foot target of the last cycle, B
-  std::array<Vec3, kLegCount> commanded_{};       // foot point set-point, B [m]
-  std::array<JointAngles, kLegCount> q_set_{};    // joint set-point [rad]
-  std::array<bool, kLegCount> touched_{};         // contact sensed while placing
-  std::array<double, kLegCount> touch_height_{};  // foot height at that contact, B [m]
-  std::array<double, kLegCount> touch_ground_{};  // and its height in the level frame [m]
+  LegArray<Phase> phase_{};          // planner phase of the present cycle
+  LegArray<Vec3> planned_foot_{};    // planner's foot target of the last cycle, B
+  LegArray<Vec3> commanded_{};       // foot point set-point, B [m]
+  LegArray<JointAngles> q_set_{};    // joint set-point [rad]
+  LegArray<bool> touched_{};         // contact sensed while placing
+  LegArray<double> touch_height_{};  // foot height at that contact, B [m]
+  LegArray<double> touch_ground_{};  // and its height in the level frame [m]
   // ground under a support foot: height in the level frame (B turned upright about its
   // origin: roll and pitch removed) [m]
-  std::array<double, kLegCount> ground_{};
-  std::array<double, kLegCount> trim_{};
-  std::array<double, kLegCount> lift_base_{};  // set-point height when the leg lifted, B [m]
-  std::array<double, kLegCount> force_{};      // mean ground reaction, last hardware cycle [N]
+  LegArray<double> ground_{};
+  LegArray<double> trim_{};
+  LegArray<double> lift_base_{};  // set-point height when the leg lifted, B [m]
+  LegArray<double> force_{};      // mean ground reaction, last hardware cycle [N]
   // sliding of a support foot on the ground since its stance began: the integral of
   // OdeWorld::foot_slip_velocity, world [m]
-  std::array<Vec3, kLegCount> slid_{};
+  LegArray<Vec3> slid_{};
   std::array<double, 2> wheel_target_{};  // integrated wheel command [rad]
 };
 
 // Runs a scenario from t = 0 to its duration in the physics simulation, one record per cycle;
-// the log's simulator is "ode" and its extra columns are OdeSimulator::extra_columns().
+// the log's simulator is "ode" and its extra columns are OdeSimulator::extra_columns(robot).
 RunLog run_ode(GaitPlanner& planner, const Scenario& scenario, const std::string& gait_name,
                const OdeOptions& options, const ProgressFn& progress = {});
 

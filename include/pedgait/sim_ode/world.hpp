@@ -1,6 +1,7 @@
 // The robot model and the ground in one ODE world, stepped at a fixed step. Holds the actuators
-// (PD joint servos with bounded torque, wheel velocity motors) and the sensors (joint angles,
-// contact forces, chassis pose). ODE stays behind this interface.
+// (PD joint servos with bounded torque, wheel velocity motors when the robot has wheels) and the
+// sensors (joint angles, contact forces, chassis pose). ODE stays behind this interface. Legs are
+// numbered as in the robot, 0 .. leg_count() - 1.
 #pragma once
 
 #include <array>
@@ -25,15 +26,16 @@ struct WorldOptions {
   double gravity = 9.81;           // [m/s^2]
 };
 
-// Pose of the chassis: the body-frame origin (axle midpoint projected on the ground, algorithm.md
+// Pose of the chassis: the body-frame origin (on the ground under the body's centre, algorithm.md
 // §1.1) in the world, and the chassis orientation.
 struct ChassisState {
-  Vec3 origin;       // the axle midpoint projected vertically by the axle height [m]
-  Vec3 axle;         // axle midpoint [m]
+  Vec3 origin;       // `point` projected vertically by ModelSpec::origin_height [m]
+  Vec3 point;        // the chassis point above the origin: the axle midpoint, or the hips' centre
+                     // without wheels (ModelSpec::origin_height) [m]
   double roll = 0;   // [rad], about body x
   double pitch = 0;  // [rad], about body y, positive nose down
   double yaw = 0;    // [rad] in (-pi, pi]
-  Vec3 velocity;     // of the axle midpoint [m/s]
+  Vec3 velocity;     // of `point` [m/s]
   Vec3 up;           // the world's up direction in chassis axes (unit)
 };
 
@@ -49,7 +51,7 @@ class OdeWorld {
   // PD servo of a leg for the next step: targets q [rad] and their rates qd [rad/s], clamped to
   // the joint limits; the torque is bounded by the joint's max_torque.
   void set_leg_servo(int leg, const JointAngles& q, const JointAngles& qd);
-  // Wheel motor speeds [rad/s], left and right; positive drives forward.
+  // Wheel motor speeds [rad/s], left and right; positive drives forward. No effect without wheels.
   void set_wheel_speeds(double left, double right);
   // One physics step of options().step.
   void step();
@@ -57,11 +59,12 @@ class OdeWorld {
   // sensors, after the last step
   JointAngles joint_angles(int leg) const;  // [rad], kinematics.hpp conventions
   JointAngles joint_rates(int leg) const;   // [rad/s]
-  double wheel_speed(int side) const;       // [rad/s], side 0 left, 1 right
-  double wheel_angle(int side) const;       // turned since the start, continuous [rad]
-  double foot_force(int leg) const;         // ground reaction on the foot [N]
-  double wheel_force(int side) const;       // ground reaction on a wheel [N]
-  Vec3 foot_centre(int leg) const;          // centre of the foot sphere, world [m]
+  // the wheels, side 0 left, 1 right (side < wheel_count())
+  double wheel_speed(int side) const;  // [rad/s]
+  double wheel_angle(int side) const;  // turned since the start, continuous [rad]
+  double wheel_force(int side) const;  // ground reaction on a wheel [N]
+  double foot_force(int leg) const;    // ground reaction on the foot [N]
+  Vec3 foot_centre(int leg) const;     // centre of the foot sphere, world [m]
   // Sliding velocity of a foot on the ground: the velocity of the foot's material point at its
   // contact (the sphere's point along the ground normal) minus its normal part, world [m/s];
   // zero when the foot did not touch the ground in the last step. A sphere that rolls without
@@ -72,7 +75,10 @@ class OdeWorld {
   Vec3 joint_anchor(int leg, int joint) const;
   Vec3 joint_axis(int leg, int joint) const;
   double body_mass() const;                        // [kg]
+  int body_count() const;                          // chassis, wheels and links
   double ground_height(double x, double y) const;  // [m]
+  int leg_count() const;
+  int wheel_count() const;  // 2, or 0 for a walker
 
   const WorldOptions& options() const { return options_; }
   long steps() const { return steps_; }
