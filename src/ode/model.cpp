@@ -85,9 +85,12 @@ LegModel build_leg(const Robot& robot, const OdeModelParams& params, int i, cons
   const std::array<Vec3, 4> ends = {hip, pitch, knee, foot};
   for (int j = 0; j < 3; ++j) {
     leg.links[j] = {masses[j], ends[j], ends[j + 1]};
+    // gains scaled with the torque bound (exactly the given gains at gains_torque)
+    const double scale = torque[j] / params.gains_torque[j];
+    const ServoGains gains{params.gains[j].kp * scale, params.gains[j].kd * scale};
     leg.joints[j] = {
-        anchors[j], axes[j],        q[j], robot.joint_limits.min[j], robot.joint_limits.max[j],
-        torque[j],  params.gains[j]};
+        anchors[j], axes[j], q[j], robot.joint_limits.min[j], robot.joint_limits.max[j],
+        torque[j],  gains};
   }
   leg.foot_centre = foot;
   return leg;

@@ -70,12 +70,17 @@ OdeSimulator::OdeSimulator(GaitPlanner& planner, const OdeOptions& options)
       options_(options),
       robot_(planner.robot()),
       legs_(robot_.leg_count()),
-      wheels_(robot_.wheels.present) {
+      wheels_(robot_.wheels.present),
+      holds_load_(!wheels_ && options.load_feedforward_time > 0),
+      stance_force_(options.stance_force * (4.0 / legs_)) {
   if (!(options.stance_force >= 0) || !(options.stance_force_gain >= 0) ||
       !(options.stance_trim_max >= 0) ||
       !std::isfinite(options.stance_force + options.stance_force_gain + options.stance_trim_max)) {
     throw std::invalid_argument(
         "stance_force, stance_force_gain and stance_trim_max must be finite and >= 0");
+  }
+  if (!(options.load_feedforward_time >= 0) || !std::isfinite(options.load_feedforward_time)) {
+    throw std::invalid_argument("load_feedforward_time must be finite and >= 0");
   }
   hardware_cycles_ =
       whole_ratio(robot_.cycle_time, robot_.hardware_cycle, "cycle_time over hardware_cycle");
@@ -145,6 +150,25 @@ double OdeSimulator::height_rule(int leg, Phase phase, double planner_z) const {
   return planner_z;
 }
 
+// Without wheels: moves a support leg's joint set-point q by the servo's give under the load its
+// foot carries, so that the PD servo holds that load at q: a vertical ground reaction f on the
+// foot point p(q) loads joint j with f dp_z/dq_j, which a servo of stiffness kp_j resists only
+// f (dp_z/dq_j) / kp_j away from its set-point (B's z taken for the vertical: the body stays
+// within a few degrees of level). The torque bound of the joint is unchanged.
+void OdeSimulator::hold_load(int leg, JointAngles& q) const {
+  if (!holds_load_ || !(load_[leg] > 0)) return;
+  constexpr double kDelta = 1e-6;  // [rad], for dp_z/dq by differences
+  const double z0 = foot_point(robot_, options_.model, leg, q).z;
+  JointAngles give{};
+  for (int j = 0; j < 3; ++j) {
+    JointAngles turned = q;
+    turned[j] += kDelta;
+    const double dz_dq = (foot_point(robot_, options_.model, leg, turned).z - z0) / kDelta;
+    give[j] = load_[leg] * dz_dq / spec_.legs[leg].joints[j].gains.kp;
+  }
+  for (int j = 0; j < 3; ++j) q[j] -= give[j];
+}
+
 const CycleRecord& OdeSimulator::step(Twist u) {
   // touchdown input: a placing foot whose contact the servo loop sensed
   for (int i = 0; i < legs_; ++i) {
@@ -162,6 +186,7 @@ const CycleRecord& OdeSimulator::step(Twist u) {
       ground_[i] = touched_[i] ? touch_ground_[i] : level_height(i);
       slid_[i] = {};
       trim_[i] = 0;
+      load_[i] = 0;
     }
     if (now != Phase::kSupport && phase_[i] == Phase::kSupport) lift_base_[i] = commanded_[i].z;
     if (now != Phase::kPlacing) touched_[i] = false;
@@ -184,7 +209,7 @@ const CycleRecord& OdeSimulator::step(Twist u) {
   const double hw_dt = robot_.hardware_cycle;
   const double h = options_.world.step;
   LegArray<JointAngles> q_next{}, qd{};
-  LegArray<double> force_sum{};
+  LegArray<double> force_sum{}, vertical_sum{};
   for (int k = 1; k <= hardware_cycles_; ++k) {
     const double f = static_cast<double>(k) / hardware_cycles_;
     for (int i = 0; i < legs_; ++i) {
@@ -192,9 +217,11 @@ const CycleRecord& OdeSimulator::step(Twist u) {
       p.z = height_rule(i, phase_[i], p.z) + offset[i] * (1 - f);
       commanded_[i] = p;
       q_next[i] = foot_joint_angles(robot_, options_.model, i, p);
+      if (phase_[i] == Phase::kSupport) hold_load(i, q_next[i]);
       for (int j = 0; j < 3; ++j) qd[i][j] = (q_next[i][j] - q_set_[i][j]) / hw_dt;
     }
     force_sum.fill(0.0);
+    vertical_sum.fill(0.0);
     for (int s = 1; s <= physics_steps_; ++s) {
       const double g = static_cast<double>(s) / physics_steps_;
       for (int i = 0; i < legs_; ++i) {
@@ -212,6 +239,7 @@ const CycleRecord& OdeSimulator::step(Twist u) {
       world_->step();
       for (int i = 0; i < legs_; ++i) {
         force_sum[i] += world_->foot_force(i);
+        vertical_sum[i] += world_->foot_reaction(i).z;
         if (phase_[i] == Phase::kSupport) slid_[i] = slid_[i] + world_->foot_slip_velocity(i) * h;
       }
     }
@@ -219,9 +247,14 @@ const CycleRecord& OdeSimulator::step(Twist u) {
     // contact sensing at the hardware rate: the mean ground reaction of the hardware cycle
     for (int i = 0; i < legs_; ++i) {
       force_[i] = force_sum[i] / physics_steps_;
+      // the load a support foot carries, filtered, for hold_load
+      if (holds_load_ && phase_[i] == Phase::kSupport) {
+        const double a = std::min(1.0, hw_dt / options_.load_feedforward_time);
+        load_[i] += (vertical_sum[i] / physics_steps_ - load_[i]) * a;
+      }
       // load regulation of a support foot (its set-point for the next hardware cycle)
-      if (wheels_ && options_.stance_force > 0 && phase_[i] == Phase::kSupport) {
-        const double up = options_.stance_force_gain * (force_[i] - options_.stance_force) * hw_dt;
+      if (wheels_ && stance_force_ > 0 && phase_[i] == Phase::kSupport) {
+        const double up = options_.stance_force_gain * (force_[i] - stance_force_) * hw_dt;
         trim_[i] = std::clamp(trim_[i] + up, -options_.stance_trim_max, options_.stance_trim_max);
       }
       if (phase_[i] == Phase::kPlacing && !touched_[i] && force_[i] > options_.contact_threshold) {

@@ -307,7 +307,10 @@ void OdeWorld::Impl::collide(int& count) {
 
 OdeWorld::OdeWorld(const Robot& robot, const ModelSpec& spec, const TerrainOptions& terrain,
                    const WorldOptions& options)
-    : impl_(std::make_unique<Impl>(robot, spec, terrain, options)), options_(options) {
+    : impl_(std::make_unique<Impl>(robot, spec, terrain, options)),
+      options_(options),
+      direct_(options.solver == WorldSolver::kDirect ||
+              (options.solver == WorldSolver::kAuto && spec.wheels.empty())) {
   if (!(options.step > 0) || !std::isfinite(options.step)) {
     throw std::invalid_argument("physics step must be a positive number of seconds");
   }
@@ -374,7 +377,11 @@ void OdeWorld::step() {
   int count = 0;
   w.collide(count);
   dRandSetSeed(w.rand_seed);
-  dWorldQuickStep(w.world, options_.step);
+  if (direct_) {
+    dWorldStep(w.world, options_.step);
+  } else {
+    dWorldQuickStep(w.world, options_.step);
+  }
   w.rand_seed = dRandGetSeed();
   // ground reactions per sensor: the magnitude of the summed contact forces
   std::vector<Vec3>& sum = w.force_sum;
@@ -428,6 +435,10 @@ double OdeWorld::wheel_angle(int side) const {
 
 double OdeWorld::foot_force(int leg) const {
   return impl_->force[leg];
+}
+
+Vec3 OdeWorld::foot_reaction(int leg) const {
+  return impl_->force_sum[leg];
 }
 
 double OdeWorld::wheel_force(int side) const {

@@ -47,6 +47,10 @@ struct OdeModelParams {
   double wheel_no_load_factor = 2.0;
   std::array<ServoGains, 3> gains = {ServoGains{750, 18}, ServoGains{1350, 22.5},
                                      ServoGains{1050, 15}};
+  // the joint torque bounds [N m] the gains are for (Chariot III's: hip yaw, hip pitch, knee); a
+  // joint of another torque bound gets the gains scaled by its bound over this one, so that every
+  // servo saturates at the same angle error (a stronger drive holds its larger load as stiffly)
+  std::array<double, 3> gains_torque = {40, 60, 60};
 };
 
 // One hinge of a leg in the initial stance.

@@ -38,16 +38,24 @@ struct OdeOptions {
   // press and no load regulation, docs/physics.md.)
   double stance_press = 0.01;
   // load regulation of the support feet (with wheels): every hardware cycle a support foot's
-  // set-point moves up by stance_force_gain x (its ground reaction - stance_force) x the cycle,
+  // set-point moves up by stance_force_gain x (its ground reaction - the target) x the cycle,
   // at most stance_trim_max either way from the pressed height, so that a foot the body unloads
-  // is pressed down again and a foot that would lift a wheel gives way (docs/physics.md);
-  // stance_force 0: fixed press
+  // is pressed down again and a foot that would lift a wheel gives way (docs/physics.md). The
+  // target is stance_force for four legs, stance_force x 4 / n for n legs (the legs together
+  // carry the same share of the weight); stance_force 0: fixed press
   double stance_force = 80.0;       // [N]
   double stance_force_gain = 1e-3;  // [m/(N s)]
   double stance_trim_max = 0.01;    // [m]
   // the wheel drives track the integrated command: set-point speed plus this gain times the
   // angle lagging behind [1/s] (encoder feedback of a real wheel drive)
   double wheel_position_gain = 20.0;
+  // Without wheels the legs carry the whole weight, 3 to 6 times the load of a leg-wheel robot's
+  // legs, and a PD servo gives under it (about 1 cm at the foot), which splays a gripping foot
+  // outward: friction then holds a third of the load sideways and the feet slide. So the support
+  // legs of a walker hold the load their foot sensors measure: its vertical ground reaction,
+  // filtered with this time constant, moves the servo's set-point by the give it would cause
+  // (docs/physics.md) [s]; 0: off. (A robot with wheels does without.)
+  double load_feedforward_time = 0.04;
 };
 
 // The acceleration bounds the planner gets in the physics simulation: what the drives of a 65 kg
@@ -87,6 +95,7 @@ class OdeSimulator {
  private:
   double height_rule(int leg, Phase phase, double planner_z) const;
   double level_height(int leg) const;
+  void hold_load(int leg, JointAngles& q) const;
   void measure(Pose2& pose);
   void write_record(Twist u);
 
@@ -105,6 +114,8 @@ class OdeSimulator {
   double last_raw_yaw_ = 0;  // [rad], for a continuous yaw
   int legs_ = 0;             // the robot's legs: the first legs_ entries of the arrays below
   bool wheels_ = false;      // the robot has its two wheels
+  bool holds_load_ = false;  // without wheels: the support legs hold their measured load
+  double stance_force_ = 0;  // with wheels: the load regulation's target per support foot [N]
   // per leg: the servo loop's state
   LegArray<Phase> phase_{};          // planner phase of the present cycle
   LegArray<Vec3> planned_foot_{};    // planner's foot target of the last cycle, B
@@ -123,6 +134,8 @@ class OdeSimulator {
   // OdeWorld::foot_slip_velocity, world [m]
   LegArray<Vec3> slid_{};
   std::array<double, 2> wheel_target_{};  // integrated wheel command [rad]
+  // without wheels: the vertical ground reaction of a support foot, filtered [N]
+  LegArray<double> load_{};
 };
 
 // Runs a scenario from t = 0 to its duration in the physics simulation, one record per cycle;

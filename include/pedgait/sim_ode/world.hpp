@@ -15,9 +15,20 @@
 
 namespace pedgait::ode {
 
+// How the constraints are solved at each step (docs/physics.md, "Solver").
+enum class WorldSolver {
+  // QuickStep for a robot with wheels, the direct solver for a robot the legs alone carry
+  kAuto,
+  kQuickStep,  // ODE's iterative dWorldQuickStep, WorldOptions::solver_iterations iterations
+  // ODE's direct dWorldStep: the exact solution of each step's constraints. Iterations from zero
+  // cannot carry a walker's loaded legs (QuickStep's 10 leave its feet creeping at cm/s).
+  kDirect,
+};
+
 // Contact and solver settings of the world.
 struct WorldOptions {
-  double step = 0.001;             // physics step [s]
+  double step = 0.001;  // physics step [s]
+  WorldSolver solver = WorldSolver::kAuto;
   int solver_iterations = 10;      // iterations of ODE's QuickStep (docs/physics.md: convergence)
   double solver_sor = 1.3;         // QuickStep's successive over-relaxation factor (ODE's default)
   double friction = 1.0;           // Coulomb friction coefficient, feet and wheels
@@ -64,6 +75,7 @@ class OdeWorld {
   double wheel_angle(int side) const;  // turned since the start, continuous [rad]
   double wheel_force(int side) const;  // ground reaction on a wheel [N]
   double foot_force(int leg) const;    // ground reaction on the foot [N]
+  Vec3 foot_reaction(int leg) const;   // the same as a vector, world [N]
   Vec3 foot_centre(int leg) const;     // centre of the foot sphere, world [m]
   // Sliding velocity of a foot on the ground: the velocity of the foot's material point at its
   // contact (the sphere's point along the ground normal) minus its normal part, world [m/s];
@@ -81,12 +93,14 @@ class OdeWorld {
   int wheel_count() const;  // 2, or 0 for a walker
 
   const WorldOptions& options() const { return options_; }
+  bool direct_solver() const { return direct_; }  // the solver in use (WorldSolver::kAuto decided)
   long steps() const { return steps_; }
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
   WorldOptions options_;
+  bool direct_ = false;
   long steps_ = 0;
 };
 
