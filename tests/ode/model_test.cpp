@@ -1,5 +1,5 @@
 // Tests of src/ode/model.cpp: masses, joint placement and axes, limits and torque bounds taken
-// from the robot (also from a robot YAML).
+// from the robot (also from a robot YAML); six-legged robots with and without wheels.
 #include "pedgait/sim_ode/model.hpp"
 
 #include <gtest/gtest.h>
@@ -10,6 +10,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "hexapods.hpp"
 #include "pedgait/robot_yaml.hpp"
 #include "pedgait/workspace.hpp"
 
@@ -186,6 +187,117 @@ TEST(OdeModel, WheelsOnTheAxleAtTheTread) {
   EXPECT_NEAR(m.wheels[0].centre.z, 0.25, 1e-12);
   EXPECT_NEAR(m.wheels[0].radius, 0.25, 1e-12);
   EXPECT_NEAR(m.axle_height, 0.25, 1e-12);
+}
+
+// The hexapods' parts, by hand: six legs of 0.6 + 1.8 + 1.0 = 3.4 kg (20.4 kg), two wheels of
+// 4 kg with wheels; the chassis takes the rest of 65 kg: 36.6 kg with wheels, 44.6 kg without.
+TEST(OdeModel, HexapodMassesSumToTheRobotsMass) {
+  for (const bool wheels : {true, false}) {
+    const Robot r = testing::hexapod(wheels);
+    const ModelSpec m = build_model_spec(r, OdeModelParams{}, reference_stance(r));
+    ASSERT_EQ(m.legs.size(), 6u);
+    ASSERT_EQ(m.wheels.size(), wheels ? 2u : 0u);
+    EXPECT_NEAR(m.chassis_mass, wheels ? 36.6 : 44.6, 1e-9) << r.name;
+    EXPECT_NEAR(m.total_mass(), 65.0, 1e-9) << r.name;
+    for (const LegModel& leg : m.legs) {
+      EXPECT_DOUBLE_EQ(leg.links[0].mass + leg.links[1].mass + leg.links[2].mass, 3.4);
+    }
+  }
+}
+
+// The hexapods' legs mirror each other front to hind (sectors [50, 110] and [70, 130] degrees
+// about hips at x = +-0.6) and left to right, and the wheels sit at (0, +-0.29): the parts'
+// moments about the origin cancel, so the chassis alone puts the centre of mass on
+// robot.center_of_mass: chassis x = 65 kg x 0.1 m / m_chassis (0.1776 m with wheels, 0.1457 m
+// without), y = 65 kg x -0.05 m / m_chassis. The sum over all parts checks the same.
+TEST(OdeModel, HexapodCentreOfMassProjectsOnTheRobots) {
+  for (const bool wheels : {true, false}) {
+    Robot r = testing::hexapod(wheels);
+    r.center_of_mass = {0.1, -0.05};
+    const ModelSpec m = build_model_spec(r, OdeModelParams{}, reference_stance(r));
+    const double chassis = wheels ? 36.6 : 44.6;
+    EXPECT_NEAR(m.chassis_com.x, 65 * 0.1 / chassis, 1e-9) << r.name;
+    EXPECT_NEAR(m.chassis_com.y, 65 * -0.05 / chassis, 1e-9) << r.name;
+    double mx = m.chassis_mass * m.chassis_com.x, my = m.chassis_mass * m.chassis_com.y;
+    for (const WheelModel& w : m.wheels) {
+      mx += w.mass * w.centre.x;
+      my += w.mass * w.centre.y;
+    }
+    for (const LegModel& leg : m.legs) {
+      for (const LinkModel& l : leg.links) {
+        mx += l.mass * (l.from.x + l.to.x) / 2;
+        my += l.mass * (l.from.y + l.to.y) / 2;
+      }
+    }
+    EXPECT_NEAR(mx / r.mass, 0.1, 1e-9) << r.name;
+    EXPECT_NEAR(my / r.mass, -0.05, 1e-9) << r.name;
+  }
+}
+
+// Without wheels: no wheel parts, no axle; the body frame's origin is measured from the chassis
+// point at hip height, and the chassis' centre of mass sits there.
+TEST(OdeModel, TheWalkerHasNoWheels) {
+  const Robot r = testing::walker_hexapod();
+  const ModelSpec m = build_model_spec(r, OdeModelParams{}, reference_stance(r));
+  EXPECT_TRUE(m.wheels.empty());
+  EXPECT_EQ(m.axle_height, 0.0);
+  EXPECT_NEAR(m.origin_height, r.hip_height, 1e-12);
+  EXPECT_NEAR(m.chassis_com.z, r.hip_height, 1e-12);
+  // the chassis spans the hips (+-0.6, +-0.25) and the 6 cm margin
+  EXPECT_NEAR(m.chassis_size.x, 1.32, 1e-12);
+  EXPECT_NEAR(m.chassis_size.y, 0.62, 1e-12);
+  // with wheels the origin is measured at the axle
+  const ModelSpec w = build_model_spec(testing::wheeled_hexapod(), OdeModelParams{},
+                                       reference_stance(testing::wheeled_hexapod()));
+  EXPECT_NEAR(w.origin_height, 0.3, 1e-12);
+  EXPECT_NEAR(w.wheels[0].centre.y, 0.29, 1e-12);
+}
+
+// The hexapods' legs where the robot puts them: every hinge at its hip, the foot sphere's bottom
+// on the sector's reference point, the joints turning the foot like the kinematics.
+TEST(OdeModel, HexapodLegsFollowTheKinematics) {
+  for (const bool wheels : {true, false}) {
+    const Robot r = testing::hexapod(wheels);
+    const OdeModelParams p;
+    const LegArray<Vec3> stance = reference_stance(r);
+    const ModelSpec m = build_model_spec(r, p, stance);
+    for (int i = 0; i < r.leg_count(); ++i) {
+      const LegModel& leg = m.legs[i];
+      const Vec3 hip{r.legs[i].base.x, r.legs[i].base.y, r.hip_height};
+      EXPECT_NEAR(distance(leg.joints[0].anchor, hip), 0, 1e-12) << r.legs[i].name;
+      const JointAngles q0{leg.joints[0].q0, leg.joints[1].q0, leg.joints[2].q0};
+      EXPECT_NEAR(distance(foot_point(r, p, i, q0), stance[i]), 0, 1e-9) << r.legs[i].name;
+      for (int j = 0; j < 3; ++j) {
+        const Vec3 turned =
+            rotate_about(leg.foot_centre, leg.joints[j].anchor, leg.joints[j].axis, 1e-3);
+        JointAngles q = q0;
+        q[j] += 1e-3;
+        EXPECT_NEAR(distance(turned, leg_forward_kinematics(r, i, q)), 0, 1e-9)
+            << r.legs[i].name << " joint " << j;
+      }
+    }
+  }
+}
+
+// A joint of another torque bound than the gains are for gets gains scaled by the bounds' ratio:
+// the walker's 150 W hip pitch (150 N m at 1 rad/s) has 2.5 times Chariot III's gains; Chariot
+// III keeps them exactly.
+TEST(OdeModel, ServoGainsScaleWithTheTorqueBound) {
+  const OdeModelParams p;
+  const Robot walker = testing::walker_hexapod();
+  const ModelSpec m = build_model_spec(walker, p, reference_stance(walker));
+  EXPECT_NEAR(m.legs[0].joints[1].max_torque, 150, 1e-12);
+  EXPECT_NEAR(m.legs[0].joints[1].gains.kp, 1350 * 2.5, 1e-9);
+  EXPECT_NEAR(m.legs[0].joints[1].gains.kd, 22.5 * 2.5, 1e-12);
+  EXPECT_EQ(m.legs[0].joints[0].gains.kp, p.gains[0].kp);
+  const Robot c = chariot3();
+  const ModelSpec chariot = build_model_spec(c, p, reference_stance(c));
+  for (const LegModel& leg : chariot.legs) {
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_EQ(leg.joints[j].gains.kp, p.gains[j].kp);
+      EXPECT_EQ(leg.joints[j].gains.kd, p.gains[j].kd);
+    }
+  }
 }
 
 TEST(OdeModel, FootJointAnglesAreClampedToTheLimits) {

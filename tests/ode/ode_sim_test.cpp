@@ -1,9 +1,11 @@
 // Tests of src/ode/ode_sim.cpp: touchdown from contact, a short flat-ground trot with the checks
-// of issue 3, determinism, short rough-ground runs, the log's extra columns.
+// of issue 3, determinism, short rough-ground runs, the log's extra columns; six-legged robots with
+// and without wheels walking and turning in tripod and wave.
 #include "pedgait/sim_ode/ode_sim.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -11,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "hexapods.hpp"
 #include "run_checks.hpp"
 
 namespace pedgait::ode {
@@ -108,6 +111,13 @@ TEST(OdeSim, SameScenarioGivesTheSameLog) {
   rough.terrain.seed = 4;
   rough.terrain.extent = 12;
   EXPECT_EQ(csv(run("creep", 2.0, rough)), csv(run("creep", 2.0, rough)));
+  // the walker, stepped by the direct solver
+  const Robot walker = testing::walker_hexapod();
+  const auto walk = [&] {
+    Planner p(physics_planner_config(walker, *builtin_gait("tripod", walker)));
+    return csv(run_ode(p, fig12(2.0), "tripod", OdeOptions{}));
+  };
+  EXPECT_EQ(walk(), walk());
 }
 
 TEST(OdeSim, RoughGroundShortRunsStayUp) {
@@ -149,6 +159,113 @@ TEST(OdeSim, LogCarriesTheExtraColumns) {
   EXPECT_NEAR(r.extra[testing::column(log, "wheel_left_speed")], r.out.limited.v, 0.02);
   EXPECT_NEAR(r.extra[testing::column(log, "wheel_right_speed")], r.out.limited.v, 0.02);
 }
+
+// The columns follow the robot: its legs' names, and no wheel columns without wheels.
+TEST(OdeSim, ExtraColumnsFollowTheRobot) {
+  const std::vector<std::string> walker = OdeSimulator::extra_columns(testing::walker_hexapod());
+  const std::vector<std::string> first = {"roll",     "pitch",    "L1_force", "R1_force",
+                                          "L2_force", "R2_force", "L3_force", "R3_force",
+                                          "plan_x",   "plan_y",   "plan_yaw", "L1_mx"};
+  ASSERT_GT(walker.size(), first.size());
+  for (std::size_t k = 0; k < first.size(); ++k) EXPECT_EQ(walker[k], first[k]);
+  EXPECT_EQ(walker.size(), 2 + 6 + 3 + 9 * 6u);
+  EXPECT_EQ(walker.back(), "R3_pen");
+  const std::vector<std::string> wheeled = OdeSimulator::extra_columns(testing::wheeled_hexapod());
+  EXPECT_EQ(wheeled.size(), walker.size() + 4);
+  EXPECT_EQ(wheeled[8], "wheel_left_speed");
+  EXPECT_EQ(OdeSimulator::extra_columns(chariot3()).size(), 2 + 4 + 4 + 3 + 9 * 4u);
+}
+
+// The walker standing still for 1.2 s: its support legs hold the load their feet measure, so
+// the measured feet stay at their set-points (0.4 mm measured; 2.1 mm of give without) and the
+// feet grip without pushing sideways (a sideways reaction of 0.04 of the load; 0.34 without:
+// the servos' give splays the gripping feet outward).
+TEST(OdeSim, TheWalkersLegsHoldTheirLoad) {
+  const Robot r = testing::walker_hexapod();
+  for (const double filter : {OdeOptions{}.load_feedforward_time, 0.0}) {
+    Planner p(physics_planner_config(r, *builtin_gait("tripod", r)));
+    OdeOptions o;
+    o.load_feedforward_time = filter;
+    OdeSimulator sim(p, o);
+    for (int k = 0; k < 40; ++k) sim.step({0, 0});
+    double give = 0, sideways = 0;
+    for (int i = 0; i < r.leg_count(); ++i) {
+      const Vec3 m = foot_point(r, o.model, i, sim.world().joint_angles(i));
+      give = std::max(give, std::abs(m.z - sim.last().out.legs[i].foot.z));
+      const Vec3 f = sim.world().foot_reaction(i);
+      sideways = std::max(sideways, std::hypot(f.x, f.y) / f.z);
+    }
+    if (filter > 0) {
+      EXPECT_LT(give, 1e-3);
+      EXPECT_LT(sideways, 0.1);
+    } else {
+      EXPECT_GT(give, 1.5e-3);
+      EXPECT_GT(sideways, 0.25);
+    }
+  }
+}
+
+// 18 s on flat ground: straight at 0.3 m/s for 8 s, a curve to the left (0.3 m/s, 0.3 rad/s) for
+// 5 s, a spin to the right (-0.3 rad/s) for 5 s, with the planner of the physics simulation.
+Scenario walk_and_turn() {
+  Scenario s;
+  s.name = "walk-and-turn";
+  s.duration = 18;
+  s.table = {{0, 0.3, 0}, {8, 0.3, 0}, {8, 0.3, 0.3}, {13, 0.3, 0.3}, {13, 0, -0.3}, {18, 0, -0.3}};
+  return s;
+}
+
+struct HexapodCase {
+  bool wheels;
+  const char* gait;
+  // the fraction of the commanded 2.4 m of the straight that the planner's limited twist covers:
+  // tripod returns half the legs at once (0.92 measured), wave one leg in six (0.15)
+  double straight_fraction;
+};
+
+class HexapodWalk : public ::testing::TestWithParam<HexapodCase> {};
+
+// Upright (the tilt bound of a trusted run), on the planned path, no support foot sliding beyond
+// the slip bound, every return ending in a touchdown from contact, no NaN. Measured: tilt at most
+// 1.6 deg with wheels and 0.9 deg without; on the straight 0.92 (tripod) and 0.15 (wave) of the
+// commanded distance, within 1.5 % of the planned; heading 0.02 rad or less from the plan's at the
+// end; the largest slip of a stance 1.4 cm (wheeled) and 0.9 cm (walker).
+TEST_P(HexapodWalk, WalksAndTurnsUprightWithTheFeetInPlace) {
+  const HexapodCase& param = GetParam();
+  const Robot robot = testing::hexapod(param.wheels);
+  Planner planner(physics_planner_config(robot, *builtin_gait(param.gait, robot)));
+  const RunLog log = run_ode(planner, walk_and_turn(), param.gait, OdeOptions{});
+  const testing::RunChecks c = testing::check_run(log);
+  const PhysicsLimits limits;
+  EXPECT_TRUE(c.finite);
+  EXPECT_LT(c.max_tilt, limits.max_tilt);
+  EXPECT_LT(c.max_slip, limits.max_slip);
+  EXPECT_LT(c.max_outside, limits.max_outside);
+  EXPECT_LT(c.max_penetration, limits.max_penetration);
+  EXPECT_LT(c.stuck_at, 0);
+  EXPECT_LT(c.end_error, 0.05 * c.path_length);
+  EXPECT_EQ(c.touchdowns_without_contact, 0);
+  EXPECT_EQ(c.touchdowns + c.in_the_air_at_end, c.lifts);
+  EXPECT_GE(c.lifts, 12);
+  EXPECT_TRUE(physics_problems(c).empty());
+  // the straight: forward by the planner's share of the command, the body following the plan
+  const CycleRecord& straight = log.rows[static_cast<std::size_t>(8.0 / robot.cycle_time) - 1];
+  const double planned = straight.extra[testing::column(log, "plan_x")];
+  EXPECT_GT(planned, (param.straight_fraction - 0.03) * 2.4);
+  EXPECT_NEAR(straight.pose.x, planned, 0.03 * planned);
+  EXPECT_NEAR(straight.pose.y, 0, 0.02);
+  // the turns: the measured heading follows the planned one
+  const CycleRecord& last = log.rows.back();
+  EXPECT_NEAR(last.pose.yaw, last.extra[testing::column(log, "plan_yaw")], 0.05);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Hexapods, HexapodWalk,
+    ::testing::Values(HexapodCase{true, "tripod", 0.92}, HexapodCase{true, "wave", 0.15},
+                      HexapodCase{false, "tripod", 0.92}, HexapodCase{false, "wave", 0.15}),
+    [](const ::testing::TestParamInfo<HexapodCase>& info) {
+      return std::string(info.param.wheels ? "wheeled_" : "walker_") + info.param.gait;
+    });
 
 TEST(OdeSim, StepsThatDoNotDivideTheCyclesAreRejected) {
   Planner p = contact_planner("trot");

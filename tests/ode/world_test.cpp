@@ -1,11 +1,13 @@
 // Tests of src/ode/world.cpp: the model in ODE (masses, joints where the model puts them), the
-// servos, the contact sensors and the wheel motors.
+// servos, the contact sensors and the wheel motors; six-legged robots with and without wheels.
 #include "pedgait/sim_ode/world.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
+
+#include "hexapods.hpp"
 
 namespace pedgait::ode {
 namespace {
@@ -225,6 +227,62 @@ TEST(OdeWorld, WheelsTurnAtTheirMotorSpeed) {
   EXPECT_NEAR(w.wheel_speed(1), speed, 0.05);
   EXPECT_GT(w.wheel_angle(0), 0.25);
   EXPECT_GT(w.chassis().velocity.x, 0.0);
+}
+
+// The hexapods in ODE: a chassis, the wheels only when the robot has them, three links per leg;
+// the bodies weigh the robot's mass. The walker is stepped with the direct solver.
+TEST(OdeWorld, HexapodBodies) {
+  for (const bool wheels : {true, false}) {
+    const Robot r = testing::hexapod(wheels);
+    const ModelSpec spec = build_model_spec(r, OdeModelParams{}, reference_stance(r));
+    const OdeWorld w(r, spec, TerrainOptions{}, WorldOptions{});
+    EXPECT_EQ(w.leg_count(), 6);
+    EXPECT_EQ(w.wheel_count(), wheels ? 2 : 0);
+    EXPECT_EQ(w.body_count(), 1 + (wheels ? 2 : 0) + 6 * 3) << r.name;
+    EXPECT_NEAR(w.body_mass(), 65.0, 1e-9) << r.name;
+    EXPECT_EQ(w.direct_solver(), !wheels) << r.name;
+    for (int i = 0; i < 6; ++i) {
+      EXPECT_NEAR(distance(w.foot_centre(i), spec.legs[i].foot_centre), 0, 1e-9);
+    }
+    EXPECT_NEAR(distance(w.chassis().origin, {0, 0, 0}), 0, 1e-12) << r.name;
+  }
+}
+
+// The walker stands on its six legs and then on a tripod (L1, R2, L3 lifted 5 cm): level, its
+// body at the hip height within a centimetre, the vertical ground reactions of the feet carrying
+// the whole weight, the feet still. (QuickStep's 10 iterations instead leave the standing feet
+// creeping at centimetres per second.)
+TEST(OdeWorld, TheWalkerStandsOnItsLegs) {
+  const Robot r = testing::walker_hexapod();
+  const OdeModelParams params;
+  const LegArray<Vec3> stance = reference_stance(r);
+  OdeWorld w(r, build_model_spec(r, params, stance), TerrainOptions{}, WorldOptions{});
+  LegArray<Vec3> feet = stance;
+  const auto hold = [&](double seconds) {
+    for (long k = 0; k < std::lround(seconds / w.options().step); ++k) {
+      for (int i = 0; i < 6; ++i) w.set_leg_servo(i, foot_joint_angles(r, params, i, feet[i]), {});
+      w.step();
+    }
+  };
+  const double weight = r.mass * w.options().gravity;
+  for (const bool tripod : {false, true}) {
+    if (tripod) {
+      for (int i : {0, 3, 4}) feet[i].z = 0.05;
+    }
+    hold(1.0);
+    const ChassisState c = w.chassis();
+    EXPECT_LT(std::abs(c.roll), 0.01) << tripod;
+    EXPECT_LT(std::abs(c.pitch), 0.01) << tripod;
+    EXPECT_NEAR(c.origin.z, 0, 0.01) << tripod;
+    double carried = 0;
+    for (int i = 0; i < 6; ++i) {
+      carried += w.foot_reaction(i).z;
+      EXPECT_LT(distance(w.foot_slip_velocity(i), {}), 1e-3) << r.legs[i].name;
+      const bool lifted = tripod && (i == 0 || i == 3 || i == 4);
+      EXPECT_EQ(w.foot_force(i) == 0, lifted) << r.legs[i].name;
+    }
+    EXPECT_NEAR(carried, weight, 0.01 * weight) << tripod;
+  }
 }
 
 TEST(OdeWorld, RoughGroundUnderTheWorld) {

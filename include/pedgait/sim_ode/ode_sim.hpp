@@ -50,11 +50,11 @@ struct OdeOptions {
   // angle lagging behind [1/s] (encoder feedback of a real wheel drive)
   double wheel_position_gain = 20.0;
   // Without wheels the legs carry the whole weight, 3 to 6 times the load of a leg-wheel robot's
-  // legs, and a PD servo gives under it (about 1 cm at the foot), which splays a gripping foot
-  // outward: friction then holds a third of the load sideways and the feet slide. So the support
-  // legs of a walker hold the load their foot sensors measure: its vertical ground reaction,
-  // filtered with this time constant, moves the servo's set-point by the give it would cause
-  // (docs/physics.md) [s]; 0: off. (A robot with wheels does without.)
+  // legs, and a PD servo gives under it, which splays a gripping foot outward: friction then
+  // holds a third of the load sideways, and a foot that carries less than its share slides. So
+  // the support legs of a walker hold the load their foot sensors measure: its vertical ground
+  // reaction, filtered with this time constant, moves the servo's set-point by the give it would
+  // cause (docs/physics.md) [s]; 0: off. (A robot with wheels does without.)
   double load_feedforward_time = 0.04;
 };
 
