@@ -18,17 +18,18 @@ ode::OdeOptions ode_options(const RunOptions& options) {
 }
 
 // Ground the planner can walk on: it expects flat ground and puts a foot down at most the
-// touchdown depth d below it (touchdown from contact), while the wheels riding a bump lift that
-// expected ground by up to a bump's height above a foot in a hollow. So bumps higher than d leave
-// feet that never find the ground (docs/physics.md, "Terrain the run can honour").
+// touchdown depth d below it (touchdown from contact), while the wheels (a walker: its other feet)
+// riding a bump lift that expected ground by up to a bump's height above a foot in a hollow. So
+// bumps higher than d leave feet that never find the ground (docs/physics.md, "Terrain the run can
+// honour").
 void check_terrain(const RunOptions& options) {
   if (options.terrain != "rough" || options.bump_height <= options.touchdown_depth) return;
   throw CLI::ValidationError(
       "--bump",
       "a bump height of " + format_number(options.bump_height) +
           " m is more than the touchdown depth d = " + format_number(options.touchdown_depth) +
-          " m (--touchdown-depth): with the wheels on a bump a foot in a hollow would "
-          "not reach the ground; at most d");
+          " m (--touchdown-depth): with the wheels or the other feet on a bump a foot in a "
+          "hollow would not reach the ground; at most d");
 }
 
 const Registration ode_reg("ode",
