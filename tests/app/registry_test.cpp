@@ -10,6 +10,7 @@
 #include <string>
 
 #ifdef PEDGAIT_HAVE_SIM_ODE
+#include "pedgait/robot_yaml.hpp"
 #include "pedgait/sim_ode/ode_sim.hpp"
 #endif
 
@@ -69,7 +70,13 @@ TEST(Simulators, ThePhysicsOneIsFoundByNameWithItsOptionsAsData) {
   const std::unique_ptr<Simulator> sim = o->make(chariot3(), RunOptions{});
   ASSERT_NE(sim, nullptr);
   EXPECT_EQ(sim->name(), "ode");
-  EXPECT_EQ(sim->extra_columns(), ode::OdeSimulator::columns());
+  EXPECT_EQ(sim->extra_columns(), ode::OdeSimulator::columns(chariot3()));
+  // the columns of the robot it was made for: a walker's legs, no wheels
+  const Robot walker =
+      load_robot_yaml(std::string(PEDGAIT_SOURCE_DIR) + "/robots/hexapod-walker.yaml");
+  const std::unique_ptr<Simulator> walking = o->make(walker, RunOptions{});
+  EXPECT_EQ(walking->extra_columns(), ode::OdeSimulator::columns(walker));
+  EXPECT_EQ(walking->extra_columns()[2], "L1_force");
   EXPECT_EQ(refusal("warp"), "--sim: unknown simulator 'warp' (available: kinematic, ode)");
 }
 #else
