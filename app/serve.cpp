@@ -85,7 +85,7 @@ class LiveSession {
   }
 
   // A PEDM gait (built in for the robot) is taken over by the running planner once no leg is in
-  // the air, the robot moving on (algorithm.md §8); a switch to or from a baseline brings the
+  // the air, the robot moving on (algorithm.md §14); a switch to or from a baseline brings the
   // robot to rest and starts a new planner and simulator.
   bool request_gait(const std::string& name, std::string& error) {
     std::optional<GaitSpec> spec;

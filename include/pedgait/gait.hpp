@@ -1,5 +1,5 @@
 // A gait as data: a partition of the legs into groups that return together, and a limiter
-// policy (Table 2 of the paper; algorithm.md §7). Creep, trot, pace, tripod and wave are values
+// policy (Table 2 of the paper; algorithm.md §13). Creep, trot, pace, tripod and wave are values
 // of one engine; a gait file gives any other.
 #pragma once
 
@@ -67,7 +67,7 @@ void validate(const GaitSpec& gait, const Robot& robot);
 // positive inside, negative outside, -infinity with fewer than three points.
 double stability_margin(const Robot& robot, LegMask lifted);
 
-// A gait file: name, groups by leg names, limiter (algorithm.md §7). Throws InputError naming
+// A gait file: name, groups by leg names, limiter (algorithm.md §13). Throws InputError naming
 // the file, line and field.
 GaitSpec parse_gait_yaml(const std::string& text, const std::string& file_name,
                          const Robot& robot);

@@ -84,7 +84,7 @@ class GaitPlanner {
   virtual double cycle_time() const noexcept = 0;
   // The gait in force (it may change during a run; the log names it per cycle).
   virtual std::string_view gait_name() const noexcept = 0;
-  // Asks for another gait, which takes effect once no leg is in the air (algorithm.md §8).
+  // Asks for another gait, which takes effect once no leg is in the air (algorithm.md §14).
   // Throws ConfigError: for a gait that does not fit the robot, or from a planner that cannot
   // change its gait (the baselines).
   virtual bool changes_gait() const noexcept { return false; }

@@ -86,7 +86,7 @@ class Planner final : public GaitPlanner {
   // non-finite number).
   PlannerState state() const noexcept;
   void set_state(const PlannerState& state);
-  // Asks for another gait on the running planner (algorithm.md §8, gait changes): it takes effect
+  // Asks for another gait on the running planner (algorithm.md §14, gait changes): it takes effect
   // at the start of the first cycle with no leg in the air, the feet where they are. A second
   // request before then replaces the first. Throws ConfigError for a gait that does not fit the
   // robot (validate(gait, robot)). Not for the real-time thread: it copies the gait.

@@ -1,5 +1,5 @@
 // The support polygon: the convex hull of the points a robot stands on, and how far a point lies
-// inside it (algorithm.md §7, static stability of a gait).
+// inside it (algorithm.md §13, static stability of a gait).
 #pragma once
 
 #include <array>

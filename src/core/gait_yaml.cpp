@@ -1,4 +1,4 @@
-// Gait files (algorithm.md §7): a name, the groups by leg names, the limiter policy.
+// Gait files (algorithm.md §13): a name, the groups by leg names, the limiter policy.
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>

@@ -70,7 +70,7 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
   // the limiter of this cycle holds the foot like every other support foot (docs/algorithm.md,
   // "The guarantee in every mode")
   const bool landed = config_.touchdown_from_contact && touchdown_from_contact(in, out);
-  // a requested gait takes over once no leg is in the air (algorithm.md §8)
+  // a requested gait takes over once no leg is in the air (algorithm.md §14)
   if (gait_pending_ && returning_ == 0) out.gait_changed = apply_pending_gait();
   const Twist wanted = u;
   if (config_.max_acceleration > 0 || config_.max_yaw_acceleration > 0) u = slew_command(u);

@@ -33,7 +33,7 @@ struct SourceLine {
 
 // A change of gait during a run (a command table's fourth column, a scenario command's `gait`):
 // from time t on the gait named, a built-in name or a gait file (relative to the scenario's
-// folder). The planner makes it once no leg is in the air (algorithm.md §8).
+// folder). The planner makes it once no leg is in the air (algorithm.md §14).
 struct GaitChange {
   double t = 0;  // [s]
   std::string gait;
