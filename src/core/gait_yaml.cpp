@@ -79,6 +79,7 @@ GaitSpec parse_gait_yaml(const std::string& text, const std::string& file, const
       rd.fail(groups, "groups", "leg " + robot.legs[i].name + " is in no group");
     }
   }
+  for (int i = robot.leg_count(); i < kMaxLegs; ++i) g.group_of_leg[i] = 0;  // no legs there
   try {
     validate(g, robot);
   } catch (const ConfigError& e) {

@@ -100,12 +100,7 @@ void read_workspace(YamlReader& rd, const YAML::Node& n, const std::string& fiel
 // axis, the sector running counter-clockwise from from_deg to to_deg (algorithm.md §1.2).
 std::vector<LegSpec> read_leg_list(YamlReader& rd, const YAML::Node& list) {
   std::vector<LegSpec> legs;
-  if (list.size() < static_cast<std::size_t>(kMinLegs) ||
-      list.size() > static_cast<std::size_t>(kMaxLegs)) {
-    rd.fail(list, "legs",
-            "a robot has " + std::to_string(kMinLegs) + " to " + std::to_string(kMaxLegs) +
-                " legs, the list has " + std::to_string(list.size()));
-  }
+  if (list.size() > 64) rd.fail(list, "legs", "has " + std::to_string(list.size()) + " legs");
   for (std::size_t i = 0; i < list.size(); ++i) {
     const YAML::Node leg = list[i];
     const std::string f = YamlReader::entry("legs", i);
@@ -134,6 +129,12 @@ std::vector<LegSpec> read_leg_list(YamlReader& rd, const YAML::Node& list) {
               "must differ from from_deg (the sector runs counter-clockwise from from_deg)");
     }
     legs.push_back(leg_from_absolute_sector(name, hip, v[0], v[1], v[2], v[3]));
+  }
+  if (list.size() < static_cast<std::size_t>(kMinLegs) ||
+      list.size() > static_cast<std::size_t>(kMaxLegs)) {
+    rd.fail(list, "legs",
+            "a robot has " + std::to_string(kMinLegs) + " to " + std::to_string(kMaxLegs) +
+                " legs, the list has " + std::to_string(list.size()));
   }
   return legs;
 }

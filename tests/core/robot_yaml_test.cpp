@@ -10,6 +10,7 @@
 
 #include "chariot_legs.hpp"
 #include "pedgait/robot.hpp"
+#include "pedgait/workspace.hpp"
 #include "temp_file.hpp"
 
 namespace pedgait {
@@ -342,6 +343,117 @@ TEST(RobotYamlErrors, MissingFileAndBrokenYaml) {
                                             "center_of_mass: [0.0, 0.0\n"));
   EXPECT_GE(y.line(), 2) << y.what();
   EXPECT_NE(std::string(y.what()).find("broken.yaml"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace pedgait
+
+namespace pedgait {
+namespace {
+
+// a robot file in the leg-list form with the given legs (and optional extra lines)
+std::string leg_list_robot(const std::string& legs, const std::string& extra = "") {
+  return "name: listed\n" + extra + "legs:\n" + legs;
+}
+const std::string kSixLegs =
+    "  - {name: L1, hip: [0.60, 0.25], sector: {inner_radius: 0.3, outer_radius: 0.6, from_deg: "
+    "50, to_deg: 110}}\n"
+    "  - {name: R1, hip: [0.60, -0.25], sector: {inner_radius: 0.3, outer_radius: 0.6, from_deg: "
+    "-110, to_deg: -50}}\n"
+    "  - {name: L2, hip: [0.00, 0.25], sector: {inner_radius: 0.3, outer_radius: 0.6, from_deg: "
+    "60, to_deg: 120}}\n"
+    "  - {name: R2, hip: [0.00, -0.25], sector: {inner_radius: 0.3, outer_radius: 0.6, from_deg: "
+    "-120, to_deg: -60}}\n"
+    "  - {name: L3, hip: [-0.60, 0.25], sector: {inner_radius: 0.3, outer_radius: 0.6, from_deg: "
+    "70, to_deg: 130}}\n"
+    "  - {name: R3, hip: [-0.60, -0.25], sector: {inner_radius: 0.3, outer_radius: 0.6, from_deg: "
+    "-130, to_deg: -70}}\n";
+
+// Chariot III written as a leg list: FL's -20..60 degrees about +y (90 degrees) are 30..110
+// degrees from +x, FR's about -y are -110..-30; the same sectors to the last bit.
+TEST(RobotYamlLegList, Chariot3AsALegListIsTheBuiltInRobot) {
+  const Robot a =
+      load_robot_yaml(std::string(PEDGAIT_SOURCE_DIR) + "/robots/chariot3-leg-list.yaml");
+  const Robot b = chariot3();
+  ASSERT_EQ(a.leg_count(), 4);
+  for (int i = 0; i < 4; ++i) {
+    SCOPED_TRACE(kChariotLegNames[i]);
+    EXPECT_EQ(a.legs[i].name, kChariotLegNames[i]);
+    EXPECT_EQ(a.legs[i].base, b.legs[i].base);
+    EXPECT_EQ(a.legs[i].lateral_sign, b.legs[i].lateral_sign);
+    EXPECT_EQ(a.legs[i].end_sign, b.legs[i].end_sign);
+    EXPECT_EQ(a.legs[i].workspace.angle_min, b.legs[i].workspace.angle_min);
+    EXPECT_EQ(a.legs[i].workspace.angle_max, b.legs[i].workspace.angle_max);
+    EXPECT_EQ(a.legs[i].workspace.inner_radius, b.legs[i].workspace.inner_radius);
+    EXPECT_EQ(a.legs[i].workspace.outer_radius, b.legs[i].workspace.outer_radius);
+  }
+  EXPECT_TRUE(a.wheels.present);
+  EXPECT_EQ(a.wheels.axle_x, 0.0);
+}
+
+// The sector of a leg-list leg holds the directions it was given: its edges point along
+// from_deg and to_deg (measured from +x), whichever side and end of the body the hip is on.
+TEST(RobotYamlLegList, SectorsRunCounterClockwiseFromFromToTo) {
+  TempDir dir;
+  const Robot r = load_robot_yaml(dir.write("six.yaml", leg_list_robot(kSixLegs)));
+  ASSERT_EQ(r.leg_count(), 6);
+  const double from[6] = {50, -110, 60, -120, 70, -130}, to[6] = {110, -50, 120, -60, 130, -70};
+  for (int i = 0; i < 6; ++i) {
+    SCOPED_TRACE(r.legs[i].name);
+    const Sector s(r.legs[i]);
+    const Vec2 e1{std::cos(from[i] * kDeg), std::sin(from[i] * kDeg)};
+    const Vec2 e2{std::cos(to[i] * kDeg), std::sin(to[i] * kDeg)};
+    // the two edges are the two given directions, in either order
+    const bool same = norm(s.edge_min_dir() - e1) < 1e-12 && norm(s.edge_max_dir() - e2) < 1e-12;
+    const bool swapped =
+        norm(s.edge_min_dir() - e2) < 1e-12 && norm(s.edge_max_dir() - e1) < 1e-12;
+    EXPECT_TRUE(same || swapped);
+    // the middle direction is inside, its opposite is not
+    const double mid = (from[i] + to[i]) / 2 * kDeg;
+    const Vec2 m{std::cos(mid), std::sin(mid)};
+    EXPECT_TRUE(s.contains(r.legs[i].base + m * 0.45));
+    EXPECT_FALSE(s.contains(r.legs[i].base - m * 0.45));
+  }
+}
+
+TEST(RobotYamlLegList, WheelsNoneAndAxle) {
+  TempDir dir;
+  const Robot walker = load_robot_yaml(dir.write("w.yaml", leg_list_robot(kSixLegs, "wheels: none\n")));
+  EXPECT_FALSE(walker.wheels.present);
+  EXPECT_EQ(walker.wheel_count(), 0);
+  const Robot axle = load_robot_yaml(
+      dir.write("a.yaml", leg_list_robot(kSixLegs, "wheels: {diameter: 0.5, tread: 0.6, axle_x: 0.1}\n")));
+  EXPECT_EQ(axle.wheel_count(), 2);
+  EXPECT_EQ(axle.wheel_contacts()[0], (Vec2{0.1, 0.3}));
+  EXPECT_EQ(axle.wheel_contacts()[1], (Vec2{0.1, -0.3}));
+}
+
+TEST(RobotYamlLegList, ErrorsNameTheLegsEntryAndLine) {
+  TempDir dir;
+  // a name used twice: the second entry's name, on its line (legs on lines 3 to 8)
+  std::string twice = kSixLegs;
+  twice.replace(twice.find("name: R3"), 8, "name: L1");
+  expect_error(dir.write("twice.yaml", leg_list_robot(twice)), 8, "legs[5].name");
+  // R1's sector turned onto L1's side of the body: it overlaps L1's
+  std::string overlap = kSixLegs;
+  overlap.replace(overlap.find("[0.60, -0.25]"), 13, "[0.60, 0.25]");
+  overlap.replace(overlap.find("from_deg: -110, to_deg: -50"), 27, "from_deg: 60, to_deg: 100");
+  expect_error(dir.write("overlap.yaml", leg_list_robot(overlap)), 3, "legs[0].sector");
+  // a leg list with the symmetric layout's keys
+  expect_error(dir.write("both.yaml",
+                         "workspace: {inner_radius: 0.3}\nlegs:\n" + kSixLegs),
+               1, "workspace");
+  // a missing sector, an unknown key, too many legs
+  expect_error(dir.write("nosector.yaml", leg_list_robot("  - {name: A, hip: [0.5, 0.3]}\n")),
+               3, "legs[0].sector");
+  expect_error(dir.write("key.yaml", leg_list_robot("  - {name: A, hips: [0.5, 0.3]}\n")), 3,
+               "legs[0].hips");
+  expect_error(dir.write("one.yaml", leg_list_robot(kSixLegs.substr(0, kSixLegs.find("  - {name: R1")))),
+               3, "legs");
+  // an unreachable sector: 1.2 m from the hip with 0.76 m of leg
+  std::string far = kSixLegs;
+  far.replace(far.find("outer_radius: 0.6, from_deg: 50"), 18, "outer_radius: 1.2,");
+  expect_error(dir.write("far.yaml", leg_list_robot(far)), 3, "legs[0].sector");
 }
 
 }  // namespace
