@@ -17,6 +17,7 @@
 
 #include "contact_sensors.hpp"
 #include "invariant_checker.hpp"
+#include "pedgait/robot_yaml.hpp"
 #include "pedgait/sim/kinematic_sim.hpp"
 #include "pedgait/sim/scenario.hpp"
 
@@ -38,12 +39,19 @@ struct Case {
   // a request for a random built-in gait of the robot (the gait in force included) every 0.3 to
   // 6 s, at any phase of the return
   bool switches = false;
+  const char* robot = nullptr;  // a file of robots/, else Chariot III
 };
+
+Robot robot_of(const Case& c) {
+  if (!c.robot) return chariot3();
+  return load_robot_yaml(std::string(PEDGAIT_SOURCE_DIR) + "/robots/" + c.robot);
+}
 
 void PrintTo(const Case& c, std::ostream* os) {
   *os << c.gait << (c.contact ? ", touchdown from contact" : ", touchdown from geometry")
       << " (accelerations " << c.accel << " m/s^2, " << c.yaw_accel << " rad/s^2)"
-      << (c.switches ? ", random gait changes" : "");
+      << (c.switches ? ", random gait changes" : "") << (c.robot ? ", robot " : "")
+      << (c.robot ? c.robot : "");
 }
 
 class RandomCommands : public ::testing::TestWithParam<Case> {};
@@ -52,7 +60,8 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
   const long cycles = env_long("PEDGAIT_RANDOM_CYCLES", 1000000);
   const auto seed0 = static_cast<std::uint64_t>(env_long("PEDGAIT_RANDOM_SEED", 1));
   const Case tc = GetParam();
-  PlannerConfig config{chariot3(), *gait_by_name(tc.gait)};
+  const Robot robot = robot_of(tc);
+  PlannerConfig config{robot, *builtin_gait(tc.gait, robot)};
   config.touchdown_from_contact = tc.contact;
   config.max_acceleration = tc.accel;
   config.max_yaw_acceleration = tc.yaw_accel;
@@ -129,7 +138,12 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
 
 std::string case_name(const ::testing::TestParamInfo<Case>& info) {
   const Case& c = info.param;
-  return std::string(c.gait) + (c.switches ? "_switching" : "") + (c.contact ? "_contact" : "") +
+  std::string robot;
+  if (c.robot) {
+    robot = std::string(c.robot).substr(0, std::string(c.robot).find('.')) + "_";
+    for (char& ch : robot) ch = ch == '-' ? '_' : ch;
+  }
+  return robot + c.gait + (c.switches ? "_switching" : "") + (c.contact ? "_contact" : "") +
          (c.accel > 0 && c.yaw_accel > 0 ? "_accel_bounded"
           : c.yaw_accel > 0              ? "_yaw_accel_bounded"
                                          : "");
@@ -147,6 +161,20 @@ INSTANTIATE_TEST_SUITE_P(Gaits, RandomCommands,
                                            Case{"trot", true, 0, 0, true},
                                            Case{"pace", false, 1, 2, true},
                                            Case{"trot", true, 0.5, 1, true}),
+                         case_name);
+
+// Six legs: the hexapods with and without wheels, tripod and wave, touchdown from geometry and
+// from contact, and changes between the two gaits.
+INSTANTIATE_TEST_SUITE_P(
+    SixLegs, RandomCommands,
+    ::testing::Values(Case{"tripod", false, 0, 0, false, "hexapod-wheeled.yaml"},
+                      Case{"wave", false, 0, 0, false, "hexapod-wheeled.yaml"},
+                      Case{"tripod", true, 1, 2, false, "hexapod-wheeled.yaml"},
+                      Case{"tripod", false, 0, 0, false, "hexapod-walker.yaml"},
+                      Case{"wave", false, 0, 0, false, "hexapod-walker.yaml"},
+                      Case{"wave", true, 0, 0, false, "hexapod-walker.yaml"},
+                      Case{"tripod", true, 0, 0, true, "hexapod-walker.yaml"},
+                      Case{"wave", false, 0.5, 1, true, "hexapod-wheeled.yaml"}),
                          case_name);
 
 }  // namespace
