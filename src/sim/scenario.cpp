@@ -76,6 +76,7 @@ CommandBreakpoint read_breakpoint(YamlReader& r, const YAML::Node& node, const s
                                   std::vector<GaitChange>& changes) {
   std::array<double, 3> values{};
   YAML::Node gait;
+  bool has_gait = false;
   if (node.IsSequence()) {
     if (node.size() != 3 && node.size() != 4) {
       r.fail(node, prefix,
@@ -83,7 +84,7 @@ CommandBreakpoint read_breakpoint(YamlReader& r, const YAML::Node& node, const s
                  " values");
     }
     for (std::size_t c = 0; c < 3; ++c) values[c] = r.number(node[c], prefix + "." + kColumns[c]);
-    if (node.size() == 4) gait = node[3];
+    if (node.size() == 4) gait = node[3], has_gait = true;
   } else if (node.IsMap()) {
     r.check_keys(node, prefix, {"t", "v", "w", "gait"});
     for (std::size_t c = 0; c < 3; ++c) {
@@ -91,11 +92,11 @@ CommandBreakpoint read_breakpoint(YamlReader& r, const YAML::Node& node, const s
       if (!value) r.fail(node, prefix + "." + kColumns[c], "missing");
       values[c] = r.number(value, prefix + "." + kColumns[c]);
     }
-    gait = node["gait"];
+    if (node["gait"]) gait = node["gait"], has_gait = true;
   } else {
     r.fail(node, prefix, "expected [t, v, w] or {t:, v:, w:}");
   }
-  if (gait) {
+  if (has_gait) {
     const std::string field = prefix + ".gait";
     changes.push_back({values[0], r.string(gait, field), {r.file(), r.line(field), field}});
   }

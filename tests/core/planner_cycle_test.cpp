@@ -2,6 +2,8 @@
 // non-finite commands, allocation-free updates.
 #include <gtest/gtest.h>
 
+#include "pedgait/robot_yaml.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -113,6 +115,38 @@ TEST(PlannerCycle, UpdateAllocatesNothing) {
         p.update({u}, out);
       }
       EXPECT_EQ(g_allocations.load() - before, 0) << g.name;
+    }
+  }
+}
+
+// Six legs, touchdown from contact, and gait changes: the cycle that makes a change swaps the
+// gaits (the copy is made by request_gait, outside the counted cycles).
+TEST(PlannerCycle, UpdateAllocatesNothingForSixLegsAndAcrossGaitChanges) {
+  for (const char* file : {"hexapod-wheeled.yaml", "hexapod-walker.yaml"}) {
+    const Robot robot = load_robot_yaml(std::string(PEDGAIT_SOURCE_DIR) + "/robots/" + file);
+    const GaitSpec tripod = *builtin_gait("tripod", robot), wave = *builtin_gait("wave", robot);
+    for (bool contact : {false, true}) {
+      PlannerConfig c{robot, tripod};
+      c.touchdown_from_contact = contact;
+      Planner p(c);
+      PlannerInput in;
+      PlannerOutput out;
+      long counted = 0, changes = 0;
+      for (int k = 0; k < 6000; ++k) {
+        if (k % 300 == 0) p.request_gait((k / 300) % 2 ? wave : tripod);
+        const double t = k * 0.03;
+        in.command = {0.5 * std::sin(0.7 * t), 0.6 * std::cos(0.31 * t)};
+        if (k % 777 == 0) in.command = {NAN, 0};
+        for (int i = 0; i < 6; ++i) {
+          in.contact[i] = out.legs[i].phase == Phase::kPlacing && out.legs[i].foot.z <= 0.01;
+        }
+        const long before = g_allocations.load();
+        p.update(in, out);
+        counted += g_allocations.load() - before;
+        changes += out.gait_changed ? 1 : 0;
+      }
+      EXPECT_EQ(counted, 0) << file << (contact ? " contact" : "");
+      EXPECT_GT(changes, 10) << file;  // the gaits did change
     }
   }
 }

@@ -548,3 +548,74 @@ TEST(ShippedScenarios, EveryFileLoadsAndHasACommentHeader) {
 
 }  // namespace
 }  // namespace pedgait
+
+namespace pedgait {
+namespace {
+
+// t,v,w,gait: a gait named on a row takes over from its time; an empty cell changes nothing
+TEST(GaitChanges, FromTheFourthColumnOfACommandTable) {
+  const Scenario s = parse_csv(
+      "t,v,w,gait\n"
+      "0,0.3,0,\n"
+      "# a comment\n"
+      "12.0,0.4,0,pace\n"
+      "20,0.4,0.1,\n"
+      "30,0.2,0, gaits/my-tripod.yaml \n");
+  ASSERT_EQ(s.table.size(), 4u);
+  ASSERT_EQ(s.gait_changes.size(), 2u);
+  EXPECT_EQ(s.gait_changes[0].t, 12.0);
+  EXPECT_EQ(s.gait_changes[0].gait, "pace");
+  EXPECT_EQ(s.gait_changes[0].source.line, 4);
+  EXPECT_EQ(s.gait_changes[1].gait, "gaits/my-tripod.yaml");
+  EXPECT_EQ(scenario_gait_path(s, s.gait_changes[1].gait), "dir/gaits/my-tripod.yaml");
+  EXPECT_EQ(scenario_gait_path(s, "pace"), "pace");
+  // written back with the column, read back the same
+  std::ostringstream out;
+  write_command_table(out, s);
+  const Scenario back = parse_csv(out.str());
+  expect_same_table(s, back);
+  ASSERT_EQ(back.gait_changes.size(), 2u);
+  EXPECT_EQ(back.gait_changes[1].t, 30.0);
+  EXPECT_EQ(back.gait_changes[1].gait, "gaits/my-tripod.yaml");
+  // a table without the column has none
+  EXPECT_TRUE(parse_csv("t,v,w\n0,0.3,0\n5,0.3,0\n").gait_changes.empty());
+}
+
+TEST(GaitChanges, CommandTableErrors) {
+  const auto error = [](const std::string& text) {
+    try {
+      parse_csv(text);
+    } catch (const InputError& e) {
+      return std::to_string(e.line()) + " " + e.field();
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(error("t,v,w,gate\n0,0,0,\n"), "1 header");
+  EXPECT_EQ(error("t,v,w,gait\n0,0,0\n"), "2 gait");   // three fields under four columns
+  EXPECT_EQ(error("t,v,w,gait\n0,0,0,trot,x\n"), "2 gait");
+  EXPECT_EQ(error("t,v,w\n0,0,0,trot\n"), "2 w");  // a fourth field without the column
+}
+
+TEST(GaitChanges, FromAYamlScenariosCommands) {
+  const Scenario s = parse_scenario_yaml(
+      "commands:\n"
+      "  - [0, 0.3, 0]\n"
+      "  - [10, 0.3, 0, trot]\n"
+      "  - {t: 20, v: 0.2, w: 0, gait: creep}\n",
+      "dir/s.yaml");
+  ASSERT_EQ(s.gait_changes.size(), 2u);
+  EXPECT_EQ(s.gait_changes[0].t, 10.0);
+  EXPECT_EQ(s.gait_changes[0].gait, "trot");
+  EXPECT_EQ(s.gait_changes[0].source.line, 3);
+  EXPECT_EQ(s.gait_changes[1].gait, "creep");
+  EXPECT_EQ(s.gait_changes[1].source.line, 4);
+  try {
+    parse_scenario_yaml("commands:\n  - [0, 0.3, 0, trot, 1]\n", "s.yaml");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 2);
+  }
+}
+
+}  // namespace
+}  // namespace pedgait
