@@ -149,9 +149,11 @@ TEST(OdeSim, LogCarriesTheExtraColumns) {
       "roll",     "pitch",    "FL_force",         "FR_force",
       "HL_force", "HR_force", "wheel_left_speed", "wheel_right_speed"};
   for (std::size_t k = 0; k < first.size(); ++k) EXPECT_EQ(log.extra_columns[k], first[k]);
+  // the extra columns end the header, before the gait of the cycle
   const std::string header = log_header(log);
   std::string tail;
   for (const std::string& name : log.extra_columns) tail += "," + name;
+  tail += ",gait";
   ASSERT_GT(header.size(), tail.size());
   EXPECT_EQ(header.substr(header.size() - tail.size()), tail);
   // straight at the start: both wheels at the limited speed
