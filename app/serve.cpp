@@ -372,7 +372,7 @@ class LiveSession {
   std::optional<GaitSpec> pending_spec_;  // the pending gait when the planner can take it over
   int restarts_ = 0;  // gait switches with a new planner and simulator (to or from a baseline)
   int changes_ = 0;   // gait changes the running planner made
-  bool handed_over_ = false;  // the pending gait was given to the running planner
+  bool handed_over_ = false;           // the pending gait was given to the running planner
   bool planner_changes_gait_ = false;  // the running planner changes gaits itself
   Twist requested_;
   Clock::time_point last_command_;

@@ -27,9 +27,9 @@ inline constexpr double kDefaultStabilityMargin = 0.02;
 
 struct GaitSpec {
   std::string name;
-  int leg_count = 0;                  // legs of the robot it was made for
-  int group_count = 0;                // number of groups
-  LegArray<int> group_of_leg{};       // group index of each leg (the first leg_count)
+  int leg_count = 0;             // legs of the robot it was made for
+  int group_count = 0;           // number of groups
+  LegArray<int> group_of_leg{};  // group index of each leg (the first leg_count)
   LimiterPolicy limiter = LimiterPolicy::kEverySupportGroup;
   double min_stability_margin = kDefaultStabilityMargin;  // [m]
 
@@ -69,8 +69,7 @@ double stability_margin(const Robot& robot, LegMask lifted);
 
 // A gait file: name, groups by leg names, limiter (algorithm.md §13). Throws InputError naming
 // the file, line and field.
-GaitSpec parse_gait_yaml(const std::string& text, const std::string& file_name,
-                         const Robot& robot);
+GaitSpec parse_gait_yaml(const std::string& text, const std::string& file_name, const Robot& robot);
 GaitSpec load_gait_yaml(const std::string& path, const Robot& robot);
 // A built-in name or a file path (anything ending in .yaml/.yml or containing '/').
 GaitSpec resolve_gait(const std::string& name_or_file, const Robot& robot);

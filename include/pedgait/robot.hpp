@@ -22,8 +22,12 @@ template <class T>
 using LegArray = std::array<T, kMaxLegs>;
 // A set of legs: bit i is leg i.
 using LegMask = std::uint32_t;
-inline constexpr bool has_leg(LegMask m, int leg) { return (m >> leg) & 1u; }
-inline constexpr LegMask leg_bit(int leg) { return LegMask{1} << leg; }
+inline constexpr bool has_leg(LegMask m, int leg) {
+  return (m >> leg) & 1u;
+}
+inline constexpr LegMask leg_bit(int leg) {
+  return LegMask{1} << leg;
+}
 
 // Fan-shaped leg workspace A_i (algorithm.md §1.2). Angles are measured from the hip's lateral
 // outward direction, positive toward the leg's own end of the body.
@@ -48,9 +52,9 @@ struct JointLimits {
 };
 
 struct LegSpec {
-  std::string name;      // names the leg everywhere downstream (log columns, messages)
-  Vec2 base;             // b_i: hip position in the body frame [m]
-  SectorSpec workspace;  // A_i around b_i
+  std::string name;         // names the leg everywhere downstream (log columns, messages)
+  Vec2 base;                // b_i: hip position in the body frame [m]
+  SectorSpec workspace;     // A_i around b_i
   double lateral_sign = 1;  // +1 left leg (outward is +y), -1 right leg
   double end_sign = 1;      // +1 fore leg (its end is +x), -1 hind leg
 };

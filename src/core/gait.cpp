@@ -46,7 +46,9 @@ Sides split_sides(const Robot& robot, int per_side) {
   if (static_cast<int>(s.left.size()) != per_side || static_cast<int>(s.right.size()) != per_side) {
     return {};
   }
-  const auto front_first = [&](int a, int b) { return robot.legs[a].base.x > robot.legs[b].base.x; };
+  const auto front_first = [&](int a, int b) {
+    return robot.legs[a].base.x > robot.legs[b].base.x;
+  };
   std::stable_sort(s.left.begin(), s.left.end(), front_first);
   std::stable_sort(s.right.begin(), s.right.end(), front_first);
   return s;
@@ -66,8 +68,7 @@ GaitSpec one_leg_per_group(std::string name, int legs) {
 // Two groups; `in_first(side, rank)` tells whether the leg of that side (0 left, 1 right) and
 // rank from the front goes with the group of the first leg's pair.
 template <class F>
-std::optional<GaitSpec> two_groups(std::string name, const Robot& robot, int per_side,
-                                   F in_first) {
+std::optional<GaitSpec> two_groups(std::string name, const Robot& robot, int per_side, F in_first) {
   const Sides s = split_sides(robot, per_side);
   if (s.left.empty()) return std::nullopt;
   GaitSpec g;
@@ -111,8 +112,10 @@ std::optional<GaitSpec> builtin_gait(std::string_view name, const Robot& robot) 
   if (n == 4) {
     if (name == "creep") return one_leg_per_group("creep", 4);
     // diagonal pairs: front-left with hind-right
-    if (name == "trot") return two_groups("trot", robot, 2, [](int side, int k) { return side == k; });
-    if (name == "pace") return two_groups("pace", robot, 2, [](int side, int) { return side == 0; });
+    if (name == "trot")
+      return two_groups("trot", robot, 2, [](int side, int k) { return side == k; });
+    if (name == "pace")
+      return two_groups("pace", robot, 2, [](int side, int) { return side == 0; });
   }
   if (n == 6) {
     // alternating tripods: the front and hind legs of one side with the middle leg of the other

@@ -63,8 +63,8 @@ GaitSpec parse_gait_yaml(const std::string& text, const std::string& file, const
       const int i = robot.leg_index(name);
       if (i < 0) {
         rd.fail(groups[k][j], YamlReader::entry(field, j),
-                "unknown leg '" + name + "' (the legs of " + robot.name + ": " +
-                    known_legs(robot) + ")");
+                "unknown leg '" + name + "' (the legs of " + robot.name + ": " + known_legs(robot) +
+                    ")");
       }
       if (g.group_of_leg[i] >= 0) {
         rd.fail(groups[k][j], YamlReader::entry(field, j),

@@ -222,8 +222,9 @@ void validate(const Robot& robot) {
     for (const char c : name) {
       const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
                       c == '_' || c == '-';
-      require(ok, field, "'" + (text_problem(name).empty() ? name : std::string("?")) +
-                             "' may hold only letters, digits, '_' and '-' (it names log columns)");
+      require(ok, field,
+              "'" + (text_problem(name).empty() ? name : std::string("?")) +
+                  "' may hold only letters, digits, '_' and '-' (it names log columns)");
     }
     for (int j = 0; j < i; ++j) {
       require(robot.legs[j].name != name, field,
@@ -239,21 +240,23 @@ void validate(const Robot& robot) {
     for (const double c : {leg.base.x, leg.base.y}) {
       require_within({c, leg_field(robot, i, "base").c_str(), -kMaxLength, kMaxLength, "m"});
     }
-    require(std::abs(leg.lateral_sign) == 1, leg_field(robot, i, "lateral_sign"), "must be +1 or -1");
+    require(std::abs(leg.lateral_sign) == 1, leg_field(robot, i, "lateral_sign"),
+            "must be +1 or -1");
     require(std::abs(leg.end_sign) == 1, leg_field(robot, i, "end_sign"), "must be +1 or -1");
-    require_within(
-        {w.inner_radius, leg_field(robot, i, "workspace.inner_radius").c_str(), 0, kMaxLength, "m"});
-    require_within(
-        {w.outer_radius, leg_field(robot, i, "workspace.outer_radius").c_str(), 0, kMaxLength, "m"});
+    require_within({w.inner_radius, leg_field(robot, i, "workspace.inner_radius").c_str(), 0,
+                    kMaxLength, "m"});
+    require_within({w.outer_radius, leg_field(robot, i, "workspace.outer_radius").c_str(), 0,
+                    kMaxLength, "m"});
     require(w.outer_radius > w.inner_radius, leg_field(robot, i, "workspace.outer_radius"),
             "must be greater than the inner radius (inner radius >= outer radius)");
-    require_within(
-        {w.angle_min, leg_field(robot, i, "workspace.angle_min").c_str(), -kMaxAngle, kMaxAngle, "rad"});
-    require_within(
-        {w.angle_max, leg_field(robot, i, "workspace.angle_max").c_str(), -kMaxAngle, kMaxAngle, "rad"});
+    require_within({w.angle_min, leg_field(robot, i, "workspace.angle_min").c_str(), -kMaxAngle,
+                    kMaxAngle, "rad"});
+    require_within({w.angle_max, leg_field(robot, i, "workspace.angle_max").c_str(), -kMaxAngle,
+                    kMaxAngle, "rad"});
     require(w.angle_max > w.angle_min, leg_field(robot, i, "workspace.angle_max"),
             "must exceed angle_min (empty angle range)");
-    require(w.angle_max - w.angle_min <= std::numbers::pi, leg_field(robot, i, "workspace.angle_max"),
+    require(w.angle_max - w.angle_min <= std::numbers::pi,
+            leg_field(robot, i, "workspace.angle_max"),
             "the angle range may span at most 180 degrees");
     sectors[i] = Sector(leg);
   }

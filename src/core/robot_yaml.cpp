@@ -106,7 +106,8 @@ std::vector<LegSpec> read_leg_list(YamlReader& rd, const YAML::Node& list) {
     const std::string f = YamlReader::entry("legs", i);
     rd.check_keys(leg, f, {"name", "hip", "sector"});
     for (const char* key : {"name", "hip", "sector"}) {
-      if (!leg[key]) rd.fail(leg, YamlReader::join(f, key), "missing (a leg has name, hip, sector)");
+      if (!leg[key])
+        rd.fail(leg, YamlReader::join(f, key), "missing (a leg has name, hip, sector)");
     }
     const std::string name = rd.string(leg["name"], YamlReader::join(f, "name"));
     const Vec2 hip = vec2_of(rd, leg["hip"], YamlReader::join(f, "hip"));
@@ -284,8 +285,7 @@ Robot parse_robot_yaml(const std::string& text, const std::string& name) {
     // named as written in the file: angles in degrees, a leg's value that comes from the shared
     // section by the shared key
     const bool leg_list = root["legs"] && root["legs"].IsSequence();
-    const std::string written =
-        leg_list ? leg_list_field(r, e.field()) : file_field(e.field());
+    const std::string written = leg_list ? leg_list_field(r, e.field()) : file_field(e.field());
     std::string field = written;
     const std::string shared = shared_field(field);
     if (!shared.empty() && !has_prefix(rd.lines(), field.substr(0, 7))) field = shared;

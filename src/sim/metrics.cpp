@@ -122,9 +122,9 @@ RunMetrics compute_metrics(const RunLog& log) {
   LegArray<double> first_lift{}, last_lift{}, support_between{};
   LegArray<double> support_total{}, stroke{}, stroke_sum{}, support_at_last_lift{};
   LegArray<int> strokes{};
-  LegArray<bool> in_stance{};   // a stance that began with a touchdown in the run
-  LegArray<Vec2> anchor{};      // world point of the present stance
-  LegArray<double> airborne{};  // [s] the present return so far
+  LegArray<bool> in_stance{};              // a stance that began with a touchdown in the run
+  LegArray<Vec2> anchor{};                 // world point of the present stance
+  LegArray<double> airborne{};             // [s] the present return so far
   LegArray<std::uint8_t> return_events{};  // events of the present return
   first_lift.fill(-1);
   double cmd_v_int = 0, margin_sum = 0;

@@ -206,7 +206,8 @@ Scenario parse_command_table(std::istream& in, const std::string& file_name) {
     // the header comes first: exactly t,v,w, or t,v,w,gait
     if (!have_header) {
       // the line itself is not repeated: the file may be anything but a command table
-      const bool three = fields.size() >= 3 && fields[0] == "t" && fields[1] == "v" && fields[2] == "w";
+      const bool three =
+          fields.size() >= 3 && fields[0] == "t" && fields[1] == "v" && fields[2] == "w";
       if (!three || fields.size() > 4 || (fields.size() == 4 && fields[3] != "gait")) {
         throw InputError(file_name, line_number, "header",
                          "not a command table: expected the header 't,v,w' or 't,v,w,gait' as its "
@@ -218,7 +219,9 @@ Scenario parse_command_table(std::istream& in, const std::string& file_name) {
     }
     // one breakpoint per row
     if (fields.size() != columns) {
-      const char* column = fields.size() < 3 ? kColumns[fields.size()] : columns == 4 ? "gait" : "w";
+      const char* column = fields.size() < 3 ? kColumns[fields.size()]
+                           : columns == 4    ? "gait"
+                                             : "w";
       throw InputError(file_name, line_number, column,
                        "expected " + std::to_string(columns) + " fields " +
                            (columns == 4 ? "t,v,w,gait" : "t,v,w") + ", found " +
@@ -396,8 +399,8 @@ std::string scenario_robot_path(const Scenario& s) {
 }
 
 std::string scenario_gait_path(const Scenario& s, const std::string& gait) {
-  const bool file = gait.find('/') != std::string::npos || gait.ends_with(".yaml") ||
-                    gait.ends_with(".yml");
+  const bool file =
+      gait.find('/') != std::string::npos || gait.ends_with(".yaml") || gait.ends_with(".yml");
   if (!file || std::filesystem::path(gait).is_absolute() || s.file.empty()) return gait;
   return (std::filesystem::path(s.file).parent_path() / gait).string();
 }

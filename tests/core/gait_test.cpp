@@ -2,17 +2,15 @@
 // algorithm.md §5 rule 1), gait_by_name and validate().
 #include "pedgait/gait.hpp"
 
-#include <fstream>
-
-#include "pedgait/robot_yaml.hpp"
-
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "chariot_legs.hpp"
+#include "pedgait/robot_yaml.hpp"
 
 namespace pedgait {
 using namespace pedgait::testing_support;  // Chariot III's legs by name

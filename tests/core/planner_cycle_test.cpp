@@ -2,8 +2,6 @@
 // non-finite commands, allocation-free updates.
 #include <gtest/gtest.h>
 
-#include "pedgait/robot_yaml.hpp"
-
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -14,6 +12,7 @@
 
 #include "chariot_legs.hpp"
 #include "pedgait/planner.hpp"
+#include "pedgait/robot_yaml.hpp"
 
 // every allocation of the process is counted, so that update() can be shown to make none
 namespace {

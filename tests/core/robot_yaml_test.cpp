@@ -405,8 +405,7 @@ TEST(RobotYamlLegList, SectorsRunCounterClockwiseFromFromToTo) {
     const Vec2 e2{std::cos(to[i] * kDeg), std::sin(to[i] * kDeg)};
     // the two edges are the two given directions, in either order
     const bool same = norm(s.edge_min_dir() - e1) < 1e-12 && norm(s.edge_max_dir() - e2) < 1e-12;
-    const bool swapped =
-        norm(s.edge_min_dir() - e2) < 1e-12 && norm(s.edge_max_dir() - e1) < 1e-12;
+    const bool swapped = norm(s.edge_min_dir() - e2) < 1e-12 && norm(s.edge_max_dir() - e1) < 1e-12;
     EXPECT_TRUE(same || swapped);
     // the middle direction is inside, its opposite is not
     const double mid = (from[i] + to[i]) / 2 * kDeg;
@@ -418,11 +417,12 @@ TEST(RobotYamlLegList, SectorsRunCounterClockwiseFromFromToTo) {
 
 TEST(RobotYamlLegList, WheelsNoneAndAxle) {
   TempDir dir;
-  const Robot walker = load_robot_yaml(dir.write("w.yaml", leg_list_robot(kSixLegs, "wheels: none\n")));
+  const Robot walker =
+      load_robot_yaml(dir.write("w.yaml", leg_list_robot(kSixLegs, "wheels: none\n")));
   EXPECT_FALSE(walker.wheels.present);
   EXPECT_EQ(walker.wheel_count(), 0);
-  const Robot axle = load_robot_yaml(
-      dir.write("a.yaml", leg_list_robot(kSixLegs, "wheels: {diameter: 0.5, tread: 0.6, axle_x: 0.1}\n")));
+  const Robot axle = load_robot_yaml(dir.write(
+      "a.yaml", leg_list_robot(kSixLegs, "wheels: {diameter: 0.5, tread: 0.6, axle_x: 0.1}\n")));
   EXPECT_EQ(axle.wheel_count(), 2);
   EXPECT_EQ(axle.wheel_contacts()[0], (Vec2{0.1, 0.3}));
   EXPECT_EQ(axle.wheel_contacts()[1], (Vec2{0.1, -0.3}));
@@ -440,16 +440,16 @@ TEST(RobotYamlLegList, ErrorsNameTheLegsEntryAndLine) {
   overlap.replace(overlap.find("from_deg: -110, to_deg: -50"), 27, "from_deg: 60, to_deg: 100");
   expect_error(dir.write("overlap.yaml", leg_list_robot(overlap)), 3, "legs[0].sector");
   // a leg list with the symmetric layout's keys
-  expect_error(dir.write("both.yaml",
-                         "workspace: {inner_radius: 0.3}\nlegs:\n" + kSixLegs),
-               1, "workspace");
+  expect_error(dir.write("both.yaml", "workspace: {inner_radius: 0.3}\nlegs:\n" + kSixLegs), 1,
+               "workspace");
   // a missing sector, an unknown key, too many legs
-  expect_error(dir.write("nosector.yaml", leg_list_robot("  - {name: A, hip: [0.5, 0.3]}\n")),
-               3, "legs[0].sector");
+  expect_error(dir.write("nosector.yaml", leg_list_robot("  - {name: A, hip: [0.5, 0.3]}\n")), 3,
+               "legs[0].sector");
   expect_error(dir.write("key.yaml", leg_list_robot("  - {name: A, hips: [0.5, 0.3]}\n")), 3,
                "legs[0].hips");
-  expect_error(dir.write("one.yaml", leg_list_robot(kSixLegs.substr(0, kSixLegs.find("  - {name: R1")))),
-               3, "legs");
+  expect_error(
+      dir.write("one.yaml", leg_list_robot(kSixLegs.substr(0, kSixLegs.find("  - {name: R1")))), 3,
+      "legs");
   // an unreachable sector: 1.2 m from the hip with 0.76 m of leg
   std::string far = kSixLegs;
   far.replace(far.find("outer_radius: 0.6, from_deg: 50"), 18, "outer_radius: 1.2,");

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "fnv1a.hpp"
+#include "pedgait/robot_yaml.hpp"
 #include "pedgait/sim/kinematic_sim.hpp"
 #include "pedgait/sim/scenario.hpp"
 
@@ -114,6 +115,97 @@ INSTANTIATE_TEST_SUITE_P(Seeds, RandomRuns,
                            return std::string(info.param.gait) + "_seed" +
                                   std::to_string(info.param.seed);
                          });
+
+}  // namespace
+}  // namespace pedgait
+
+namespace pedgait {
+namespace {
+
+std::vector<std::vector<std::string>> csv_cells(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::size_t start = 0;
+    for (std::size_t c = line.find(','); c != std::string::npos; c = line.find(',', start)) {
+      cells.push_back(line.substr(start, c - start));
+      start = c + 1;
+    }
+    cells.push_back(line.substr(start));
+    rows.push_back(std::move(cells));
+  }
+  return rows;
+}
+
+// Chariot III written as a leg list (robots/chariot3-leg-list.yaml) gives the built-in robot's
+// runs: every cell of every row the same text, or numbers within 1e-9.
+TEST(LegListForm, Chariot3GivesTheSameLogs) {
+  const Robot listed =
+      load_robot_yaml(std::string(PEDGAIT_SOURCE_DIR) + "/robots/chariot3-leg-list.yaml");
+  const Scenario sc =
+      load_scenario(std::string(PEDGAIT_SOURCE_DIR) + "/scenarios/paper-fig12.yaml");
+  RandomCommandOptions opt;
+  opt.seed = 3;
+  const Scenario random = random_scenario(opt);
+  for (const char* gait : {"creep", "trot", "pace"}) {
+    for (const Scenario* s : {&sc, &random}) {
+      SCOPED_TRACE(std::string(gait) + " on " + s->name);
+      std::ostringstream a, b;
+      Planner pa(PlannerConfig{chariot3(), *gait_by_name(gait)});
+      Planner pb(PlannerConfig{listed, *builtin_gait(gait, listed)});
+      write_log_csv(a, run_kinematic(pa, *s, gait));
+      write_log_csv(b, run_kinematic(pb, *s, gait));
+      const auto ra = csv_cells(a.str()), rb = csv_cells(b.str());
+      ASSERT_EQ(ra.size(), rb.size());
+      ASSERT_GT(ra.size(), 1000u);
+      int differing = 0;
+      for (std::size_t k = 0; k < ra.size(); ++k) {
+        ASSERT_EQ(ra[k].size(), rb[k].size()) << "row " << k;
+        for (std::size_t c = 0; c < ra[k].size(); ++c) {
+          if (ra[k][c] == rb[k][c]) continue;
+          ++differing;
+          EXPECT_NEAR(std::stod(ra[k][c]), std::stod(rb[k][c]), 1e-9)
+              << "row " << k << " column " << ra[0][c];
+        }
+      }
+      EXPECT_EQ(differing, 0);  // in fact the same text
+    }
+  }
+}
+
+// Drift guards of the runs beyond the paper (their values captured when gait changes and the
+// six-legged robots came in): the whole log.csv, gait column included.
+struct GoldenScenario {
+  const char* scenario;
+  const char* gait;  // nullptr: the scenario's
+  std::uint64_t hash;
+};
+class NewRuns : public ::testing::TestWithParam<GoldenScenario> {};
+
+TEST_P(NewRuns, LogIsUnchanged) {
+  const GoldenScenario g = GetParam();
+  const Scenario sc = load_scenario(std::string(PEDGAIT_SOURCE_DIR) + "/scenarios/" + g.scenario);
+  const Robot robot = sc.robot_file ? load_robot_yaml(scenario_robot_path(sc)) : chariot3();
+  const std::string gait = g.gait ? g.gait : *sc.gait;
+  Planner p(PlannerConfig{robot, resolve_gait(gait, robot)});
+  std::ostringstream out;
+  write_log_csv(out, run_kinematic(p, sc, gait));
+  EXPECT_EQ(fnv1a(out.str()), g.hash) << g.scenario << ": got 0x" << std::hex << fnv1a(out.str());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenarios, NewRuns,
+    ::testing::Values(GoldenScenario{"gait-changes.csv", "creep", 0xc49e65a56056e101ull},
+                      GoldenScenario{"hexapod-walker.yaml", nullptr, 0xa71f9afa29a857cdull}),
+    [](const ::testing::TestParamInfo<GoldenScenario>& info) {
+      std::string s = info.param.scenario;
+      for (char& c : s) {
+        if (c == '-' || c == '.') c = '_';
+      }
+      return s;
+    });
 
 }  // namespace
 }  // namespace pedgait

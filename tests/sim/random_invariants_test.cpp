@@ -72,7 +72,7 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
   const std::vector<std::string> gaits = builtin_gait_names(config.robot);
   std::uniform_int_distribution<std::size_t> pick(0, gaits.size() - 1);
   std::uniform_int_distribution<long> hold(10, 200);  // cycles between requests
-  std::mt19937_64 gait_rng(seed0 * 31 + 7);  // its own stream: the other cases keep theirs
+  std::mt19937_64 gait_rng(seed0 * 31 + 7);           // its own stream: the other cases keep theirs
   long next_request = hold(gait_rng), requests = 0, changes = 0, waited = 0, longest_wait = 0;
   const long wait_bound =
       static_cast<long>(std::ceil(planner.return_time_bound() / config.robot.cycle_time)) + 1;
@@ -124,8 +124,8 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
   EXPECT_GT(check.rejected(), 0);
   if (tc.switches) {
     EXPECT_GT(changes, requests / 2) << requests << " requests";
-    std::printf("%ld gait requests, %ld changes, longest wait %ld cycles (bound %ld)\n",
-                requests, changes, longest_wait, wait_bound);
+    std::printf("%ld gait requests, %ld changes, longest wait %ld cycles (bound %ld)\n", requests,
+                changes, longest_wait, wait_bound);
   }
   std::printf(
       "%s%s%s: %ld cycles, %ld group lifts, %ld rejected commands, %ld swing time-outs, "
@@ -149,19 +149,17 @@ std::string case_name(const ::testing::TestParamInfo<Case>& info) {
                                          : "");
 }
 
-INSTANTIATE_TEST_SUITE_P(Gaits, RandomCommands,
-                         ::testing::Values(Case{"creep", false, 0, 0}, Case{"trot", false, 0, 0},
-                                           Case{"pace", false, 0, 0}, Case{"creep", false, 1, 2},
-                                           Case{"trot", false, 1, 2}, Case{"pace", false, 0.5, 1},
-                                           Case{"trot", false, 0, 2}, Case{"creep", true, 0, 0},
-                                           Case{"trot", true, 0, 0}, Case{"pace", true, 0, 0},
-                                           Case{"creep", true, 1, 2}, Case{"trot", true, 1, 2},
-                                           Case{"pace", true, 0.5, 1},
-                                           Case{"creep", false, 0, 0, true},
-                                           Case{"trot", true, 0, 0, true},
-                                           Case{"pace", false, 1, 2, true},
-                                           Case{"trot", true, 0.5, 1, true}),
-                         case_name);
+INSTANTIATE_TEST_SUITE_P(
+    Gaits, RandomCommands,
+    ::testing::Values(Case{"creep", false, 0, 0}, Case{"trot", false, 0, 0},
+                      Case{"pace", false, 0, 0}, Case{"creep", false, 1, 2},
+                      Case{"trot", false, 1, 2}, Case{"pace", false, 0.5, 1},
+                      Case{"trot", false, 0, 2}, Case{"creep", true, 0, 0},
+                      Case{"trot", true, 0, 0}, Case{"pace", true, 0, 0}, Case{"creep", true, 1, 2},
+                      Case{"trot", true, 1, 2}, Case{"pace", true, 0.5, 1},
+                      Case{"creep", false, 0, 0, true}, Case{"trot", true, 0, 0, true},
+                      Case{"pace", false, 1, 2, true}, Case{"trot", true, 0.5, 1, true}),
+    case_name);
 
 // Six legs: the hexapods with and without wheels, tripod and wave, touchdown from geometry and
 // from contact, and changes between the two gaits.
@@ -175,7 +173,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"wave", true, 0, 0, false, "hexapod-walker.yaml"},
                       Case{"tripod", true, 0, 0, true, "hexapod-walker.yaml"},
                       Case{"wave", false, 0.5, 1, true, "hexapod-wheeled.yaml"}),
-                         case_name);
+    case_name);
 
 }  // namespace
 }  // namespace pedgait

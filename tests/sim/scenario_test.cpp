@@ -591,7 +591,7 @@ TEST(GaitChanges, CommandTableErrors) {
     return std::string("accepted");
   };
   EXPECT_EQ(error("t,v,w,gate\n0,0,0,\n"), "1 header");
-  EXPECT_EQ(error("t,v,w,gait\n0,0,0\n"), "2 gait");   // three fields under four columns
+  EXPECT_EQ(error("t,v,w,gait\n0,0,0\n"), "2 gait");  // three fields under four columns
   EXPECT_EQ(error("t,v,w,gait\n0,0,0,trot,x\n"), "2 gait");
   EXPECT_EQ(error("t,v,w\n0,0,0,trot\n"), "2 w");  // a fourth field without the column
 }

@@ -16,7 +16,7 @@ struct StallInterval {
 };
 
 struct RunMetrics {
-  double duration = 0;                          // [s]
+  double duration = 0;  // [s]
   // per leg, in the robot's order
   std::vector<double> duty_factor;  // beta per leg (support time / cycle time)
   std::vector<double> stride;       // mean support stroke per leg [m]

@@ -11,13 +11,13 @@
 namespace pedgait {
 
 struct CycleRecord {
-  double t = 0;                              // end of the cycle [s]
-  Twist command;                             // the operator's command of the cycle
-  PlannerOutput out;                         // the planner's output (limited twist, legs, events)
-  Pose2 pose;                                // body pose in the world at t
+  double t = 0;                 // end of the cycle [s]
+  Twist command;                // the operator's command of the cycle
+  PlannerOutput out;            // the planner's output (limited twist, legs, events)
+  Pose2 pose;                   // body pose in the world at t
   LegArray<Vec2> foot_world{};  // horizontal foot target in the world at t (the robot's legs)
-  std::vector<double> extra;  // further columns (simulator-specific), see RunLog::extra_columns
-  int gait = 0;               // the gait in force in the cycle: an index into RunLog::gaits
+  std::vector<double> extra;    // further columns (simulator-specific), see RunLog::extra_columns
+  int gait = 0;                 // the gait in force in the cycle: an index into RunLog::gaits
 };
 
 struct RunLog {
