@@ -1,4 +1,5 @@
-// Cost of one planner cycle (update) on Chariot III, and of a whole 40 s kinematic scenario.
+// Cost of one planner cycle (update) on Chariot III and on the six-legged robots of robots/, and of
+// a whole 40 s kinematic scenario.
 //   build/bench/planner_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -8,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "pedgait/robot_yaml.hpp"
 #include "pedgait/sim/kinematic_sim.hpp"
 #include "pedgait/sim/scenario.hpp"
 
@@ -25,9 +27,9 @@ std::vector<Twist> changing_commands(std::size_t n) {
   return cmds;
 }
 
-void update_cycle(benchmark::State& state, const GaitSpec& gait) {
+void update_cycle(benchmark::State& state, const GaitSpec& gait, const Robot& robot = chariot3()) {
   const std::vector<Twist> cmds = changing_commands(1 << 16);
-  Planner planner(PlannerConfig{chariot3(), gait});
+  Planner planner(PlannerConfig{robot, gait});
   PlannerInput in;
   PlannerOutput out;
   std::size_t k = 0;
@@ -51,6 +53,21 @@ void BM_UpdateCreep(benchmark::State& s) {
 BENCHMARK(BM_UpdateTrot);
 BENCHMARK(BM_UpdatePace);
 BENCHMARK(BM_UpdateCreep);
+
+// the six-legged leg-wheel robot (the planner does not depend on the wheels)
+Robot hexapod() {
+  return load_robot_yaml(std::string(PEDGAIT_SOURCE_DIR) + "/robots/hexapod-wheeled.yaml");
+}
+void BM_UpdateHexapodTripod(benchmark::State& s) {
+  const Robot r = hexapod();
+  update_cycle(s, *builtin_gait("tripod", r), r);
+}
+void BM_UpdateHexapodWave(benchmark::State& s) {
+  const Robot r = hexapod();
+  update_cycle(s, *builtin_gait("wave", r), r);
+}
+BENCHMARK(BM_UpdateHexapodTripod);
+BENCHMARK(BM_UpdateHexapodWave);
 
 // worst case of single cycles: each update timed on its own (the clock adds some 20 ns), over
 // 200 000 cycles of changing commands; reports the largest and the 99.9th percentile [ns]
