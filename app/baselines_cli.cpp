@@ -59,6 +59,10 @@ void run_bench_command(const BenchRequest& rq) {
     o.gaits = baselines::sweep_gaits();
   } else if (!rq.gaits.empty()) {
     o.gaits = rq.gaits;
+  } else {
+    // the robot's built-in PEDM gaits, then the baselines
+    o.gaits = builtin_gait_names(robot);
+    for (const char* b : baselines::kBaselineNames) o.gaits.emplace_back(b);
   }
   // every gait by a registered name or a baseline with parameters, checked before the runs
   const auto registered = gait_names(robot);
