@@ -62,7 +62,7 @@ void run_bench_command(const BenchRequest& rq) {
   } else {
     // the robot's built-in PEDM gaits, then the baselines
     o.gaits = builtin_gait_names(robot);
-    for (const char* b : baselines::kBaselineNames) o.gaits.emplace_back(b);
+    for (const std::string_view b : baselines::kBaselineNames) o.gaits.emplace_back(b);
   }
   // every gait by a registered name or a baseline with parameters, checked before the runs
   const auto registered = gait_names(robot);
