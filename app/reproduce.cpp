@@ -112,6 +112,16 @@ double steady_speed(const RunLog& log, double from) {
 }  // namespace
 
 int reproduce(const ReproduceOptions& opt) {
+  // the paper's runs are creep, trot and pace: a robot that has them, checked before any output
+  const Robot robot = load_robot_or_default(opt.robot);
+  for (const char* gait : {"creep", "trot", "pace"}) {
+    if (!builtin_gait(gait, robot)) {
+      throw std::runtime_error("--robot: the paper's runs are creep, trot and pace; " + robot.name +
+                               " (" + std::to_string(robot.leg_count()) + " legs) has no " + gait +
+                               " (its gaits: " + known_names(builtin_gait_names(robot)) +
+                               "; run them with `pedgait run --gait`)");
+    }
+  }
   const fs::path dir = opt.out;
   const fs::path scenarios = opt.scenarios.empty() ? source_dir() / "scenarios" : opt.scenarios;
   // both output folders checked before the runs
@@ -142,7 +152,7 @@ int reproduce(const ReproduceOptions& opt) {
   RunOutcome steady_creep = run("steady-creep", "creep", "straight-fast.yaml");
   RunOutcome steady_trot = run("steady-trot", "trot", "straight-fast.yaml");
 
-  const Robot& robot = trot.log.robot;
+  // the robot of the runs (loaded above)
   const Comparison tc = compare_runs(trot.log, creep.log);
   const Comparison pc = compare_runs(pace.log, creep.log);
   const Comparison pt = compare_runs(pace.log, trot.log);

@@ -37,6 +37,7 @@ namespace {
 
 struct ServeOptions {
   std::string gait = "trot";
+  bool gait_given = false;  // --gait was given
   std::string sim = "kinematic";
   std::string robot_file;  // empty: Chariot III
   int port = 8080;
@@ -505,8 +506,13 @@ int serve(const ServeOptions& opt) {
     return 2;
   }
   const Robot robot = load_robot_or_default(opt.robot_file);
-  LiveSession session(robot, opt.gait, opt.sim, opt.command_timeout);
-  const nlohmann::json info = {{"gait", opt.gait},
+  // the default gait, trot, for a robot that has it; else the robot's first built-in gait
+  std::string gait = opt.gait;
+  if (!opt.gait_given && !builtin_gait(gait, robot) && !builtin_gait_names(robot).empty()) {
+    gait = builtin_gait_names(robot).front();
+  }
+  LiveSession session(robot, gait, opt.sim, opt.command_timeout);
+  const nlohmann::json info = {{"gait", gait},
                                {"gaits", gait_names(robot)},
                                {"simulator", opt.sim},
                                {"cycle_time", robot.cycle_time},
@@ -526,7 +532,7 @@ int serve(const ServeOptions& opt) {
     return 1;
   }
   std::thread server([&svr] { svr.listen_after_bind(); });
-  std::cout << "pedgait serve: http://127.0.0.1:" << opt.port << "/  (gait " << opt.gait << ", "
+  std::cout << "pedgait serve: http://127.0.0.1:" << opt.port << "/  (gait " << gait << ", "
             << opt.sim << " simulation, " << robot.cycle_time * 1000 << " ms cycle; Ctrl-C to stop)"
             << std::endl;
   if (find_viewer_html().empty())
@@ -581,7 +587,10 @@ const Registration serve_command(50, [](CLI::App& app) {
   auto* sub = app.add_subcommand(
       "serve", "Drive the robot live in the browser: planner and simulation in real time");
   auto opt = std::make_shared<ServeOptions>();
-  sub->add_option("--gait", opt->gait, "Gait to start with")->capture_default_str();
+  sub->add_option("--gait", opt->gait,
+                  "Gait to start with: a name built in for the robot or a gait file (default: "
+                  "trot, or the robot's first built-in gait)")
+      ->each([opt](const std::string&) { opt->gait_given = true; });
   sub->add_option("--sim", opt->sim, "Simulator: " + known_names(simulator_names()))
       ->capture_default_str();
   sub->add_option("--port", opt->port, "Port on 127.0.0.1")
