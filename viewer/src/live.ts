@@ -59,7 +59,8 @@ export async function startLive(): Promise<void> {
   side.insertAdjacentHTML(
     "beforeend",
     `<section id="help"><h2>Drive</h2>arrows or WASD: forward/back, turn; space: stop;
-     a gamepad's left stick. Switching gait stops the robot, then restarts the planner.
+     a gamepad's left stick. A new gait takes over once no leg is in the air, the robot walking on
+     (to or from a baseline gait the robot stops and its planner restarts).
      The robot stops by itself ${info.command_timeout} s after the last command.</section>`,
   );
   shell.addLegend();

@@ -98,7 +98,10 @@ test("the gait switches from the page", { skip }, async () => {
   await page.goto(base);
   await page.waitForSelector("body[data-connected='1']", { timeout: 10000 });
   await page.selectOption("#gait", "pace");
-  await waitFor((s) => s.gait === "pace" && s.pending_gait === "", "gait switched to pace", 5000);
+  const switched = await waitFor((s) => s.gait === "pace" && s.pending_gait === "", "gait switched to pace", 5000);
+  // a PEDM gait is taken over by the running planner: no new planner, no reset of the feet
+  assert.equal(switched.restarts, 0, "no restart");
+  assert.ok(switched.gait_changes >= 1, `gait changes ${switched.gait_changes}`);
   await page.waitForSelector("body[data-gait='pace']", { timeout: 3000 });
   await page.close();
 });
