@@ -176,6 +176,10 @@ void validate(const GaitSpec& gait) {
   if (!gait.name.empty() && !text_problem(gait.name).empty()) {
     throw ConfigError("gait.name", text_problem(gait.name));
   }
+  // the name is a cell of log.csv's last column
+  if (gait.name.find(',') != std::string::npos) {
+    throw ConfigError("gait.name", "must not contain a comma (it names the gait in log.csv)");
+  }
 }
 
 void validate(const GaitSpec& gait, const Robot& robot) {
@@ -187,20 +191,29 @@ void validate(const GaitSpec& gait, const Robot& robot) {
   for (int g = 0; g < gait.group_count; ++g) {
     const LegMask lifted = gait.group_legs(g);
     const double margin = stability_margin(robot, lifted);
-    if (margin >= gait.min_stability_margin) continue;
+    // strictly inside even with a margin of 0: on the edge, the feet's first motion tips it
+    if (margin > 0 && margin >= gait.min_stability_margin) continue;
     std::string legs;
     for (int i = 0; i < robot.leg_count(); ++i) {
       if (has_leg(lifted, i)) legs += (legs.empty() ? "" : ", ") + robot.legs[i].name;
     }
     char buf[160];
     if (std::isfinite(margin)) {
-      std::snprintf(buf, sizeof buf, "%s by %.3f m", margin >= 0 ? "inside" : "outside",
-                    std::abs(margin));
+      if (margin == 0) {
+        std::snprintf(buf, sizeof buf, "on the edge");
+      } else {
+        std::snprintf(buf, sizeof buf, "%s by %.3f m", margin > 0 ? "inside" : "outside",
+                      std::abs(margin));
+      }
     } else {
       std::snprintf(buf, sizeof buf, "with no support polygon (fewer than three points)");
     }
     char need[64];
-    std::snprintf(need, sizeof need, "%.3f m", gait.min_stability_margin);
+    if (gait.min_stability_margin > 0) {
+      std::snprintf(need, sizeof need, "%.3f m", gait.min_stability_margin);
+    } else {
+      std::snprintf(need, sizeof need, "more than 0 m");
+    }
     throw ConfigError("gait.groups." + std::to_string(g + 1),
                       "lifting {" + legs + "} leaves the centre of mass " + buf +
                           " of the support polygon of the other feet" +

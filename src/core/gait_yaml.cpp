@@ -86,7 +86,7 @@ GaitSpec parse_gait_yaml(const std::string& text, const std::string& file, const
     // "gait.groups.2" (1-based) is the file's groups[1]
     const std::string what = std::string(e.what()).substr(e.field().size() + 2);
     std::string field = e.field().rfind("gait.", 0) == 0 ? e.field().substr(5) : e.field();
-    int line = rd.line("groups");
+    int line = rd.line(field == "name" ? "name" : "groups");
     if (field.rfind("groups.", 0) == 0) {
       const int k = std::atoi(field.c_str() + 7) - 1;
       if (k >= 0 && k < g.group_count) {
