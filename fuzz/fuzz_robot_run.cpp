@@ -1,5 +1,6 @@
-// libFuzzer target: a robot file that loads, driven by the trot planner in the kinematic
-// simulator for 4 s of turning and straight commands. Issue 9: never a NaN from finite input;
+// libFuzzer target: a robot file that loads, driven by the planner in a stable gait
+// (drivable_gait: trot, tripod, ...; a robot with none is skipped) in the kinematic simulator
+// for 4 s of turning and straight commands. Issue 9: never a NaN from finite input;
 // every number of every cycle's output must be finite (t_m may be +inf: no limit).
 #include <cstddef>
 #include <cstdint>
@@ -35,7 +36,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   pedgait::fuzz::accept_or_input_error([&] {
     const pedgait::Robot robot = pedgait::parse_robot_yaml(text, "fuzz.yaml");
-    pedgait::Planner planner({robot, pedgait::trot_gait()});
+    const auto gait = pedgait::fuzz::drivable_gait(robot);
+    if (!gait) return;
+    pedgait::Planner planner({robot, *gait});
     pedgait::KinematicSimulator kinematic(planner.robot());
     pedgait::RunLoop sim(planner, kinematic);
     const int cycles = static_cast<int>(4.0 / robot.cycle_time);

@@ -3,7 +3,6 @@
 #include <cstdint>
 #include <string>
 
-#include "chariot_legs.hpp"
 #include "fuzz_input.hpp"
 #include "pedgait/kinematics.hpp"
 #include "pedgait/robot_yaml.hpp"
@@ -14,7 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   pedgait::fuzz::accept_or_input_error([&] {
     const pedgait::Robot robot = pedgait::parse_robot_yaml(text, "fuzz.yaml");
     // issue 9: never a NaN from finite input
-    for (int i = 0; i < pedgait::testing_support::kChariotLegs; ++i) {
+    for (int i = 0; i < robot.leg_count(); ++i) {
       const pedgait::Sector sector(robot.legs[i]);
       const pedgait::Vec2 p = sector.reference_point();
       pedgait::fuzz::require_finite(p.x, "reference point x");

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "../../fuzz/fuzz_input.hpp"
 #include "pedgait/planner.hpp"
 #include "pedgait/robot_yaml.hpp"
 #include "pedgait/sim/kinematic_sim.hpp"
@@ -32,15 +33,25 @@ std::string read(const fs::path& p) {
   return s.str();
 }
 
+// a clean error: one line naming the file
+void expect_clean_error(const InputError& e, const fs::path& p) {
+  const std::string what = e.what();
+  EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  EXPECT_EQ(what.rfind(p.string(), 0), 0u) << what;
+}
+
 // each reader of outside input, by the name of its folder
 const std::map<std::string, std::function<void(const fs::path&)>>& readers() {
   static const std::map<std::string, std::function<void(const fs::path&)>> m = {
       {"robot_yaml", [](const fs::path& p) { parse_robot_yaml(read(p), p.string()); }},
       {"robot_run",
        [](const fs::path& p) {
-         // as fuzz_robot_run, shorter: 100 cycles of a curve; every output finite
+         // as fuzz_robot_run, shorter: 100 cycles of a curve in a stable gait (none: not driven);
+         // every output finite
          const Robot robot = parse_robot_yaml(read(p), p.string());
-         Planner planner({robot, trot_gait()});
+         const auto gait = fuzz::drivable_gait(robot);
+         if (!gait) return;
+         Planner planner({robot, *gait});
          KinematicSimulator kinematic(planner.robot());
          RunLoop sim(planner, kinematic);
          for (int k = 0; k < 100; ++k) {
@@ -85,10 +96,7 @@ int read_all(const std::string& set) {
       try {
         reader(entry.path());
       } catch (const InputError& e) {
-        // a clean error: one line naming the file
-        const std::string what = e.what();
-        EXPECT_EQ(what.find('\n'), std::string::npos) << what;
-        EXPECT_EQ(what.rfind(entry.path().string(), 0), 0u) << what;
+        expect_clean_error(e, entry.path());
       } catch (const std::exception& e) {
         ADD_FAILURE() << entry.path() << ": not an InputError: " << e.what();
       }
