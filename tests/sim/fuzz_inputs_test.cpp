@@ -1,6 +1,7 @@
 // The fuzz corpora and the inputs fuzzing found (fuzz/corpus/*, fuzz/regressions/*): each file
 // through its reader must load or give an InputError, never crash, hang or throw anything else.
-// The fuzz targets (fuzz/) run the same readers under libFuzzer; this keeps their findings.
+// The fuzz targets (fuzz/) run the same readers under libFuzzer; this keeps their findings. A
+// gait file is read against each robot of fuzz/robots.hpp (fuzz/gait_case.hpp).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -13,6 +14,7 @@
 #include <string>
 
 #include "../../fuzz/fuzz_input.hpp"
+#include "../../fuzz/gait_case.hpp"
 #include "pedgait/planner.hpp"
 #include "pedgait/robot_yaml.hpp"
 #include "pedgait/sim/kinematic_sim.hpp"
@@ -80,6 +82,18 @@ const std::map<std::string, std::function<void(const fs::path&)>>& readers() {
          }
        }},
       {"run_log", [](const fs::path& p) { read_log_csv(p.string()); }},
+      {"gait_yaml",
+       [](const fs::path& p) {
+         // against each robot: a gait that keeps the planner's invariants, or an InputError
+         for (int k = 0; k < fuzzing::kFuzzRobots; ++k) {
+           try {
+             EXPECT_EQ(fuzzing::run_gait_case(read(p), p.string(), k), "")
+                 << p << " on " << fuzzing::fuzz_robot(k).name;
+           } catch (const InputError& e) {
+             expect_clean_error(e, p);
+           }
+         }
+       }},
   };
   return m;
 }
@@ -111,6 +125,22 @@ TEST(FuzzInputs, EveryCorpusFileLoadsOrIsAnInputError) {
 
 TEST(FuzzInputs, EveryInputFuzzingFoundLoadsOrIsAnInputError) {
   EXPECT_GE(read_all("regressions"), 1);
+}
+
+// the gait corpus gives each robot gaits that load, so that the gait cases reach the planner
+TEST(FuzzInputs, TheGaitCorpusHasGaitsOfEachRobot) {
+  for (int k = 0; k < fuzzing::kFuzzRobots; ++k) {
+    const Robot& robot = fuzzing::fuzz_robot(k);
+    int loaded = 0;
+    for (const auto& entry : fs::directory_iterator(kFuzzDir / "corpus" / "gait_yaml")) {
+      try {
+        parse_gait_yaml(read(entry.path()), entry.path().string(), robot);
+        ++loaded;
+      } catch (const InputError&) {
+      }
+    }
+    EXPECT_GE(loaded, 2) << robot.name;
+  }
 }
 
 }  // namespace

@@ -1,0 +1,3 @@
+name: odd
+groups: [[FL], [FR], [HL], [HR]]
+limiter: sometimes

@@ -1,0 +1,3 @@
+name: missing
+groups: [[FL, HR], [FR]]
+limiter: while-returning

@@ -1,0 +1,3 @@
+name: twice
+groups: [[FL, HR], [FR, HL, FL]]
+limiter: while-returning

@@ -1,0 +1,3 @@
+name: "nested"
+groups: [[[[[[FL]]]]], [], [FR, HL, HR]]
+limiter: every-support-group

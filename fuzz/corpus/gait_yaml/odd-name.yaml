@@ -1,0 +1,3 @@
+name: "cafÃ©\nÿ,\x00"
+groups: [[FL, HR], [FR, HL]]
+limiter: while-returning

@@ -1,0 +1,5 @@
+name: one
+groups: [[FL, FR, HL, HR]]
+limiter: while-returning
+---
+name: two
