@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 
 #include "pedgait/gait.hpp"
 #include "pedgait/gait_planner.hpp"
@@ -42,6 +43,34 @@ struct PlannerConfig {
 // Throws ConfigError naming the field.
 void validate(const PlannerConfig& config);
 
+// The planner's model (model and state apart, as MuJoCo's mjModel and mjData): the checked
+// configuration and what is derived from it once, immutable, so that planners can share it.
+class PlannerModel {
+ public:
+  // Validates the configuration (throws ConfigError).
+  explicit PlannerModel(const PlannerConfig& config);
+
+  const PlannerConfig& config() const noexcept { return config_; }
+  const Robot& robot() const noexcept { return config_.robot; }
+  // The gait a planner starts in (the gait in force is the planner's: Planner::gait()).
+  const GaitSpec& initial_gait() const noexcept { return config_.gait; }
+  int leg_count() const noexcept { return n_; }
+  const Sector& sector(int leg) const noexcept { return sectors_[leg]; }
+  double lift_time() const noexcept { return t_up_; }     // T_up = h_lift / v_up [s]
+  double place_time() const noexcept { return t_down_; }  // T_down = h_lift / v_down [s]
+  // Longest swing phase [s] (PlannerConfig::max_swing_time or its automatic value).
+  double swing_time_bound() const noexcept { return swing_bound_; }
+  // Longest return, from lift-off to touchdown [s]: T_up + the swing bound + the longest descent
+  // (h_lift / v_down, plus d / v_down with touchdown from contact).
+  double return_time_bound() const noexcept;
+
+ private:
+  PlannerConfig config_;
+  int n_ = 0;
+  LegArray<Sector> sectors_;
+  double t_up_ = 0, t_down_ = 0, swing_bound_ = 0;
+};
+
 // The planner's state: everything update() changes, as plain data (model and state apart: the
 // configuration is the model). A tool or a test reads it with Planner::state() and starts a
 // planner from a chosen state with Planner::set_state() instead of stepping toward it.
@@ -70,16 +99,20 @@ class Planner final : public GaitPlanner {
   // Validates the configuration (throws ConfigError). Feet start at the reference points.
   // reset() puts them back there and drops a requested gait; the gait in force stays.
   explicit Planner(const PlannerConfig& config);
+  // A planner on a model that others may share.
+  explicit Planner(std::shared_ptr<const PlannerModel> model);
 
   Result update(const PlannerInput& in, PlannerOutput& out) noexcept override;
   void reset() noexcept override;
-  const Robot& robot() const noexcept override { return config_.robot; }
-  double cycle_time() const noexcept override { return config_.robot.cycle_time; }
-  const PlannerConfig& config() const noexcept { return config_; }
+  const Robot& robot() const noexcept override { return model_->robot(); }
+  double cycle_time() const noexcept override { return model_->robot().cycle_time; }
+  const PlannerModel& model() const noexcept { return *model_; }
+  // The configuration it was built from (its gait is the one it started in).
+  const PlannerConfig& config() const noexcept { return model_->config(); }
   // The gait in force (it changes when a requested gait takes effect).
-  const GaitSpec& gait() const noexcept { return config_.gait; }
+  const GaitSpec& gait() const noexcept { return gait_; }
   int leg_count() const noexcept { return n_; }
-  const Sector& sector(int leg) const noexcept { return sectors_[leg]; }
+  const Sector& sector(int leg) const noexcept { return model_->sector(leg); }
   // The present state, and a validated replacement of it: throws ConfigError naming the field
   // ("state.legs.FL.foot") for a state the planner cannot be in (a foot outside its sector, legs
   // off the ground that are not one returning group, a height that does not fit the phase, a
@@ -92,14 +125,14 @@ class Planner final : public GaitPlanner {
   // robot (validate(gait, robot)). Not for the real-time thread: it copies the gait.
   void request_gait(const GaitSpec& gait) override;
   bool changes_gait() const noexcept override { return true; }
-  std::string_view gait_name() const noexcept override { return config_.gait.name; }
+  std::string_view gait_name() const noexcept override { return gait_.name; }
   bool gait_change_pending() const noexcept override { return gait_pending_; }
-  // Longest swing phase [s] (PlannerConfig::max_swing_time or its automatic value).
-  double swing_time_bound() const noexcept { return swing_bound_; }
-  // Longest return, from lift-off to touchdown [s]: T_up + the swing bound + the longest descent
-  // (h_lift / v_down, plus d / v_down with touchdown from contact). Every return ends within it,
-  // whatever the command does (cycles with a rejected command are not executed and not counted).
-  double return_time_bound() const noexcept;
+  // Longest swing phase [s] (PlannerModel::swing_time_bound).
+  double swing_time_bound() const noexcept { return model_->swing_time_bound(); }
+  // Longest return, from lift-off to touchdown [s] (PlannerModel::return_time_bound). Every return
+  // ends within it, whatever the command does (cycles with a rejected command are not executed
+  // and not counted).
+  double return_time_bound() const noexcept { return model_->return_time_bound(); }
 
  private:
   struct LegState {
@@ -143,9 +176,11 @@ class Planner final : public GaitPlanner {
   bool returning_on_ground() const noexcept;
   int returning_group() const noexcept;
 
-  PlannerConfig config_;
-  int n_ = 0;  // legs
-  LegArray<Sector> sectors_;
+  const PlannerConfig& cfg() const noexcept { return model_->config(); }
+
+  std::shared_ptr<const PlannerModel> model_;
+  int n_ = 0;      // legs
+  GaitSpec gait_;  // in force
   LegArray<LegState> legs_;
   LegArray<LegGeometry> geo_;
   FootMotion motion_;           // direction of the current command
@@ -155,11 +190,9 @@ class Planner final : public GaitPlanner {
   bool has_geometry_ = false;
   bool has_targets_ = false;
   bool targets_commanded_ = false;
-  double t_up_ = 0, t_down_ = 0;  // T_up, T_down [s]
-  double swing_bound_ = 0;        // longest swing phase [s]
-  double swing_elapsed_ = 0;      // time the returning group has been swinging [s]
-  Twist executed_{};              // u' of the last cycle (zero after a rejected command)
-  GaitSpec pending_gait_;         // requested, not yet in force
+  double swing_elapsed_ = 0;  // time the returning group has been swinging [s]
+  Twist executed_{};          // u' of the last cycle (zero after a rejected command)
+  GaitSpec pending_gait_;     // requested, not yet in force
   bool gait_pending_ = false;
 };
 

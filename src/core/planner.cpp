@@ -1,7 +1,7 @@
-// The planner's model: its configuration checked, the constants derived from it, the gait in force
-// and a gait requested (algorithm.md §6, §8). The cycle itself is in planner_cycle.cpp, the
-// return-time chain in planner_chain.cpp, the limiter in planner_limiter.cpp and the phases of a
-// return in planner_return.cpp.
+// The planner's model (PlannerModel: the configuration checked and the constants derived from it)
+// and its construction, reset, gait requests (algorithm.md §6, §14). The cycle itself is in
+// planner_cycle.cpp, the return-time chain in planner_chain.cpp, the limiter in
+// planner_limiter.cpp and the phases of a return in planner_return.cpp.
 #include "pedgait/planner.hpp"
 
 #include <algorithm>
@@ -57,7 +57,7 @@ void validate(const PlannerConfig& config) {
   }
 }
 
-Planner::Planner(const PlannerConfig& config) : config_(config) {
+PlannerModel::PlannerModel(const PlannerConfig& config) : config_(config) {
   validate(config_);
   n_ = config_.robot.leg_count();
   for (int i = 0; i < n_; ++i) sectors_[i] = Sector(config_.robot.legs[i]);
@@ -68,17 +68,24 @@ Planner::Planner(const PlannerConfig& config) : config_(config) {
   for (int i = 0; i < n_; ++i) longest = std::max(longest, sectors_[i].diameter());
   swing_bound_ =
       config_.max_swing_time > 0 ? config_.max_swing_time : longest / config_.robot.ret.swing_speed;
-  reset();
 }
 
-double Planner::return_time_bound() const noexcept {
+double PlannerModel::return_time_bound() const noexcept {
   const double depth = config_.touchdown_from_contact ? config_.touchdown_depth : 0.0;
   return t_up_ + swing_bound_ + t_down_ + depth / config_.robot.ret.place_speed;
 }
 
+Planner::Planner(const PlannerConfig& config)
+    : Planner(std::make_shared<const PlannerModel>(config)) {}
+
+Planner::Planner(std::shared_ptr<const PlannerModel> model)
+    : model_(std::move(model)), n_(model_->leg_count()), gait_(model_->initial_gait()) {
+  reset();
+}
+
 void Planner::reset() noexcept {
   for (int i = 0; i < n_; ++i) {
-    legs_[i] = LegState{Phase::kSupport, sectors_[i].reference_point(), 0.0, 1.0};
+    legs_[i] = LegState{Phase::kSupport, model_->sector(i).reference_point(), 0.0, 1.0};
   }
   returning_ = 0;
   lift_pending_ = false;
@@ -92,7 +99,7 @@ void Planner::reset() noexcept {
 }
 
 void Planner::request_gait(const GaitSpec& gait) {
-  validate(gait, config_.robot);
+  validate(gait, cfg().robot);
   pending_gait_ = gait;
   gait_pending_ = true;
 }
@@ -107,8 +114,8 @@ bool Planner::returning_on_ground() const noexcept {
 // The gait's group whose legs are the returning ones, or -1 (none returning, or legs of no group).
 int Planner::returning_group() const noexcept {
   if (returning_ == 0) return -1;
-  for (int g = 0; g < config_.gait.group_count; ++g) {
-    if (config_.gait.group_legs(g) == returning_) return g;
+  for (int g = 0; g < gait_.group_count; ++g) {
+    if (gait_.group_legs(g) == returning_) return g;
   }
   return -1;
 }

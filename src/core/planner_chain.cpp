@@ -34,11 +34,11 @@ double Planner::time_to_limit(int leg, double s) const noexcept {
 int Planner::order_support_groups(LegArray<int>& order) const noexcept {
   LegArray<double> key{};
   int n = 0;
-  for (int g = 0; g < config_.gait.group_count; ++g) {
-    if ((config_.gait.group_legs(g) & returning_) != 0) continue;
+  for (int g = 0; g < gait_.group_count; ++g) {
+    if ((gait_.group_legs(g) & returning_) != 0) continue;
     double k = kInf;
     for (int i = 0; i < n_; ++i) {
-      if (config_.gait.group_of_leg[i] == g) k = std::min(k, time_to_limit(i, 1.0));
+      if (gait_.group_of_leg[i] == g) k = std::min(k, time_to_limit(i, 1.0));
     }
     // insertion keeps equal keys in group order: deterministic
     int j = n++;
@@ -56,19 +56,20 @@ int Planner::order_support_groups(LegArray<int>& order) const noexcept {
 // One link of the return-time chain, eqs. (3) and (15): the group lifts after t_prev, from
 // where its feet will be then, and returns to its targets.
 double Planner::chain_step(int group, double t_prev, Twist u) const noexcept {
-  const ReturnSpec& r = config_.robot.ret;
+  const ReturnSpec& r = cfg().robot.ret;
   double t = t_prev;
   for (int i = 0; i < n_; ++i) {
-    if (config_.gait.group_of_leg[i] != group) continue;
+    if (gait_.group_of_leg[i] != group) continue;
     const Vec2 lift_off = world_fixed_point_after(legs_[i].p, u, t_prev);
-    t = std::max(t, t_prev + t_up_ + norm(geo_[i].target - lift_off) / r.swing_speed + t_down_);
+    t = std::max(t, t_prev + model_->lift_time() + norm(geo_[i].target - lift_off) / r.swing_speed +
+                        model_->place_time());
   }
   return t;
 }
 
 // Shortest time to put the returning group down, eqs. (4), (5), (16).
 double Planner::shortest_putdown_time() const noexcept {
-  const ReturnSpec& r = config_.robot.ret;
+  const ReturnSpec& r = cfg().robot.ret;
   double t = r.margin_time;
   if (returning_ == 0) return t;
   for (int i = 0; i < n_; ++i) {
@@ -82,7 +83,7 @@ double Planner::shortest_putdown_time() const noexcept {
 
 // Time to complete the present return, eqs. (9), (18).
 double Planner::complete_return_time() const noexcept {
-  const ReturnSpec& r = config_.robot.ret;
+  const ReturnSpec& r = cfg().robot.ret;
   double t = r.margin_time;
   if (returning_ == 0) return t;
   for (int i = 0; i < n_; ++i) {
@@ -92,10 +93,10 @@ double Planner::complete_return_time() const noexcept {
     double ti = r.margin_time;
     switch (leg.phase) {
       case Phase::kLifting:
-        ti = (r.lift_height - leg.z) / r.lift_speed + swing + t_down_ + r.margin_time;
+        ti = (r.lift_height - leg.z) / r.lift_speed + swing + model_->place_time() + r.margin_time;
         break;
       case Phase::kSwinging:
-        ti = swing + t_down_ + r.margin_time;
+        ti = swing + model_->place_time() + r.margin_time;
         break;
       case Phase::kPlacing:
         ti = std::max(0.0, leg.z) / r.place_speed + r.margin_time;
@@ -112,8 +113,8 @@ double Planner::complete_return_time() const noexcept {
 // descent and stands by geometry (the ground, or touchdown_depth below it when touchdown comes
 // from contact) [s].
 double Planner::placing_touchdown_time(int leg) const noexcept {
-  const double floor_z = config_.touchdown_from_contact ? -config_.touchdown_depth : 0.0;
-  return std::max(0.0, legs_[leg].z - floor_z) / config_.robot.ret.place_speed;
+  const double floor_z = cfg().touchdown_from_contact ? -cfg().touchdown_depth : 0.0;
+  return std::max(0.0, legs_[leg].z - floor_z) / cfg().robot.ret.place_speed;
 }
 
 // ---- lift rule, eqs. (7), (17)
@@ -121,12 +122,12 @@ double Planner::placing_touchdown_time(int leg) const noexcept {
 bool Planner::lift_condition(Twist u_lim, double s) const noexcept {
   LegArray<int> order{};
   const int n = order_support_groups(order);
-  const double tol = config_.lift_tolerance;
+  const double tol = cfg().lift_tolerance;
   double t = shortest_putdown_time();
   for (int k = 0; k < n; ++k) {
     double tm = kInf;
     for (int i = 0; i < n_; ++i) {
-      if (config_.gait.group_of_leg[i] == order[k]) tm = std::min(tm, time_to_limit(i, s));
+      if (gait_.group_of_leg[i] == order[k]) tm = std::min(tm, time_to_limit(i, s));
     }
     if (tm <= t * (1 + tol) + 1e-12) return true;
     if (k + 1 < n) t = chain_step(order[k], t, u_lim);

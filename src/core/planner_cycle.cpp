@@ -22,8 +22,8 @@ void Planner::update_geometry(Twist u, bool commanded) noexcept {
   // x_d depends only on the direction of motion: recompute when it changes (algorithm.md §2.1)
   if (!same || !has_targets_ || commanded != targets_commanded_) {
     for (int i = 0; i < n_; ++i) {
-      geo_[i].target =
-          commanded ? target_landing_point(sectors_[i], m) : sectors_[i].reference_point();
+      geo_[i].target = commanded ? target_landing_point(model_->sector(i), m)
+                                 : model_->sector(i).reference_point();
     }
     has_targets_ = true;
     targets_commanded_ = commanded;
@@ -33,7 +33,7 @@ void Planner::update_geometry(Twist u, bool commanded) noexcept {
   for (int i = 0; i < n_; ++i) {
     if (legs_[i].phase != Phase::kSupport) continue;
     if (!same || !geo_[i].valid) {
-      geo_[i].traj = instantaneous_trajectory(sectors_[i], m, legs_[i].p);
+      geo_[i].traj = instantaneous_trajectory(model_->sector(i), m, legs_[i].p);
       geo_[i].valid = true;
     }
     geo_[i].rate = commanded ? foot_speed(m, u, legs_[i].p) : 0.0;
@@ -61,19 +61,19 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
   // clamp to the robot's absolute bounds, scaling uniformly to keep the turning centre
   Twist u = in.command;
   double s_abs = 1.0;
-  if (std::abs(u.v) > config_.robot.max_speed) s_abs = config_.robot.max_speed / std::abs(u.v);
-  if (std::abs(u.w) > config_.robot.max_yaw_rate) {
-    s_abs = std::min(s_abs, config_.robot.max_yaw_rate / std::abs(u.w));
+  if (std::abs(u.v) > cfg().robot.max_speed) s_abs = cfg().robot.max_speed / std::abs(u.v);
+  if (std::abs(u.w) > cfg().robot.max_yaw_rate) {
+    s_abs = std::min(s_abs, cfg().robot.max_yaw_rate / std::abs(u.w));
   }
   u = {u.v * s_abs, u.w * s_abs};
   // a contact reported by the robot ends the placing phase before anything is planned, so that
   // the limiter of this cycle holds the foot like every other support foot (docs/algorithm.md,
   // "The guarantee in every mode")
-  const bool landed = config_.touchdown_from_contact && touchdown_from_contact(in, out);
+  const bool landed = cfg().touchdown_from_contact && touchdown_from_contact(in, out);
   // a requested gait takes over once no leg is in the air (algorithm.md §14)
   if (gait_pending_ && returning_ == 0) out.gait_changed = apply_pending_gait();
   const Twist wanted = u;
-  if (config_.max_acceleration > 0 || config_.max_yaw_acceleration > 0) u = slew_command(u);
+  if (cfg().max_acceleration > 0 || cfg().max_yaw_acceleration > 0) u = slew_command(u);
   const bool slewed = u.v != wanted.v || u.w != wanted.w;
   const bool commanded = u.v != 0 || u.w != 0;
   if (commanded) last_direction_ = u;
@@ -119,7 +119,7 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
   if (lifted) limit();
 
   // 6. advance one cycle
-  advance(config_.robot.cycle_time, ul, out);
+  advance(cfg().robot.cycle_time, ul, out);
   executed_ = ul;
 
   // 7. outputs
@@ -148,7 +148,7 @@ bool Planner::touchdown_from_contact(const PlannerInput& in, PlannerOutput& out)
 // The requested gait replaces the one in force; the feet stay where they are. Swapping keeps the
 // cycle free of allocation (the old gait waits in pending_gait_ until the next request).
 bool Planner::apply_pending_gait() noexcept {
-  std::swap(config_.gait, pending_gait_);
+  std::swap(gait_, pending_gait_);
   gait_pending_ = false;
   return true;
 }
@@ -166,7 +166,7 @@ void Planner::write_outputs(Twist u_lim, PlannerOutput& out) noexcept {
     if (leg.phase == Phase::kSupport) {
       // the trajectory at the end of the cycle also serves the next cycle in the same direction
       LegGeometry& geo = geo_[i];
-      if (!geo.valid) geo.traj = instantaneous_trajectory(sectors_[i], motion_, leg.p);
+      if (!geo.valid) geo.traj = instantaneous_trajectory(model_->sector(i), motion_, leg.p);
       geo.valid = true;
       const double rate = foot_speed(motion_, u_lim, leg.p);
       const double rem = remaining(i);
@@ -182,7 +182,7 @@ void Planner::write_outputs(Twist u_lim, PlannerOutput& out) noexcept {
       o.normalized_position = 0;
       o.time_to_limit = kInf;
     }
-    const IkResult ik = leg_inverse_kinematics(config_.robot, i, o.foot);
+    const IkResult ik = leg_inverse_kinematics(cfg().robot, i, o.foot);
     o.joints = ik.q;
     o.joints_reachable = ik.reachable;
   }

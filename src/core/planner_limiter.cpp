@@ -17,14 +17,14 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // The command for this cycle under the acceleration bounds: from the last cycle's u' toward
 // `wanted` on the straight line in (v, w), by at most bound x dt in each bounded component.
 Twist Planner::slew_command(Twist wanted) const noexcept {
-  const double dt = config_.robot.cycle_time;
+  const double dt = cfg().robot.cycle_time;
   const Twist d{wanted.v - executed_.v, wanted.w - executed_.w};
   double f = 1.0;
   const auto bound = [&](double change, double rate) {
     if (rate > 0 && std::abs(change) > rate * dt) f = std::min(f, rate * dt / std::abs(change));
   };
-  bound(d.v, config_.max_acceleration);
-  bound(d.w, config_.max_yaw_acceleration);
+  bound(d.v, cfg().max_acceleration);
+  bound(d.w, cfg().max_yaw_acceleration);
   if (f >= 1.0) return wanted;  // reached within the cycle: exactly the command
   return {executed_.v + f * d.v, executed_.w + f * d.w};
 }
@@ -35,7 +35,7 @@ Twist Planner::slew_command(Twist wanted) const noexcept {
 // s <= (l_max - l) / (dl/dt dt); a placing foot that reaches the ground within the cycle stands
 // for the rest of it (docs/algorithm.md, "The guarantee in every mode").
 double Planner::cycle_cap(Twist u, double s, int& limiting_leg) const noexcept {
-  const double dt = config_.robot.cycle_time;
+  const double dt = cfg().robot.cycle_time;
   for (int i = 0; i < n_; ++i) {
     double standing = 0, rate = 0, rem = 0;
     if (legs_[i].phase == Phase::kSupport) {
@@ -45,7 +45,7 @@ double Planner::cycle_cap(Twist u, double s, int& limiting_leg) const noexcept {
     } else if (legs_[i].phase == Phase::kPlacing) {
       standing = dt - placing_touchdown_time(i);
       if (standing <= 0) continue;
-      const Trajectory tr = instantaneous_trajectory(sectors_[i], motion_, legs_[i].p);
+      const Trajectory tr = instantaneous_trajectory(model_->sector(i), motion_, legs_[i].p);
       rate = foot_speed(motion_, u, legs_[i].p);
       rem = !tr.inside ? 0.0 : tr.bounded ? std::max(0.0, tr.remaining()) : kInf;
     } else {
@@ -69,7 +69,7 @@ double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
 
 // The limit of the gait's rules: eqs. (12), (13) for creep, (20), (21) for trot and pace.
 double Planner::gait_limit_scale(Twist u, int& limiting_leg) const noexcept {
-  const bool every = config_.gait.limiter == LimiterPolicy::kEverySupportGroup;
+  const bool every = gait_.limiter == LimiterPolicy::kEverySupportGroup;
   if (!every && returning_ == 0) return 1.0;  // every leg in support: no limitation
 
   LegArray<int> order{};
@@ -89,7 +89,7 @@ double Planner::gait_limit_scale(Twist u, int& limiting_leg) const noexcept {
     }
   };
   for (int i = 0; i < n_; ++i) {
-    const int g = config_.gait.group_of_leg[i];
+    const int g = gait_.group_of_leg[i];
     if ((n > 0 && g == order[0]) || (has_leg(returning_, i) && legs_[i].phase == Phase::kSupport)) {
       bound(i, t0);
     }
@@ -97,12 +97,12 @@ double Planner::gait_limit_scale(Twist u, int& limiting_leg) const noexcept {
   // a returning foot that touches down within this cycle (where it is: placing is vertical)
   // is held like the feet of its group already down: it must not reach its limit before the
   // group's return is complete, t'_r(0) from now
-  const double dt = config_.robot.cycle_time;
+  const double dt = cfg().robot.cycle_time;
   for (int i = 0; i < n_; ++i) {
     if (legs_[i].phase != Phase::kPlacing) continue;
     const double touchdown = placing_touchdown_time(i);
     if (touchdown >= dt) continue;
-    const Trajectory tr = instantaneous_trajectory(sectors_[i], motion_, legs_[i].p);
+    const Trajectory tr = instantaneous_trajectory(model_->sector(i), motion_, legs_[i].p);
     const double rate = foot_speed(motion_, u, legs_[i].p);
     if (rate <= 0 || (tr.inside && !tr.bounded)) continue;
     const double rem = tr.inside ? std::max(0.0, tr.remaining()) : 0.0;
@@ -125,7 +125,7 @@ double Planner::gait_limit_scale(Twist u, int& limiting_leg) const noexcept {
     double worst = kInf;
     for (int k = 1; k < n; ++k) {
       for (int i = 0; i < n_; ++i) {
-        if (config_.gait.group_of_leg[i] != order[k]) continue;
+        if (gait_.group_of_leg[i] != order[k]) continue;
         const double sl = remaining(i) - sc * geo_[i].rate * t;
         if (sl < worst) {
           worst = sl;

@@ -15,7 +15,7 @@ constexpr double kReached = 1e-12;  // [m] a swing this close to its target has 
 }  // namespace
 
 void Planner::lift_group(int group, PlannerOutput& out) noexcept {
-  returning_ = config_.gait.group_legs(group);
+  returning_ = gait_.group_legs(group);
   lift_pending_ = false;
   for (int i = 0; i < n_; ++i) {
     if (!has_leg(returning_, i)) continue;
@@ -59,7 +59,7 @@ void Planner::start_swing(PlannerOutput& out) noexcept {
   for (int i = 0; i < n_; ++i) {
     if (!has_leg(returning_, i) || legs_[i].phase != Phase::kLifting) continue;
     legs_[i].phase = Phase::kSwinging;
-    legs_[i].z = config_.robot.ret.lift_height;
+    legs_[i].z = cfg().robot.ret.lift_height;
     legs_[i].swing_factor = longest > 0 ? norm(geo_[i].target - legs_[i].p) / longest : 1.0;
     out.legs[i].events |= kEventSwing;
   }
@@ -67,9 +67,9 @@ void Planner::start_swing(PlannerOutput& out) noexcept {
 }
 
 void Planner::advance(double dt, Twist u, PlannerOutput& out) noexcept {
-  const ReturnSpec& r = config_.robot.ret;
-  const bool contact_mode = config_.touchdown_from_contact;
-  const double floor_z = contact_mode ? -config_.touchdown_depth : 0.0;
+  const ReturnSpec& r = cfg().robot.ret;
+  const bool contact_mode = cfg().touchdown_from_contact;
+  const double floor_z = contact_mode ? -cfg().touchdown_depth : 0.0;
   // time within the cycle from which each foot stands on the ground (-1: in the air)
   LegArray<double> since{};
   for (int i = 0; i < n_; ++i) since[i] = legs_[i].phase == Phase::kSupport ? 0.0 : -1.0;
@@ -84,7 +84,7 @@ void Planner::advance(double dt, Twist u, PlannerOutput& out) noexcept {
     for (int i = 0; i < n_; ++i) {
       swinging = swinging || (has_leg(g, i) && legs_[i].phase == Phase::kSwinging);
     }
-    if (swinging) step = std::min(step, std::max(0.0, swing_bound_ - swing_elapsed_));
+    if (swinging) step = std::min(step, std::max(0.0, model_->swing_time_bound() - swing_elapsed_));
     for (int i = 0; i < n_; ++i) {
       if (!has_leg(g, i)) continue;
       const LegState& leg = legs_[i];
@@ -117,7 +117,7 @@ void Planner::advance(double dt, Twist u, PlannerOutput& out) noexcept {
         } else {
           // straight toward x_d, kept inside the sector (its inner arc makes it non-convex), so
           // that a foot put down short of its target still lands in its workspace
-          leg.p = sectors_[i].clamp(leg.p + d * (move / dist));
+          leg.p = model_->sector(i).clamp(leg.p + d * (move / dist));
         }
       } else if (leg.phase == Phase::kPlacing) {
         leg.z = std::max(floor_z, leg.z - r.place_speed * step);
@@ -143,7 +143,8 @@ void Planner::advance(double dt, Twist u, PlannerOutput& out) noexcept {
     }
     // a swing still short of its target at its time bound ends where it is: the target moved
     // with the command, and a foot that chases it could stay in the air for ever
-    const bool timed_out = swinging && !reached_target && swing_elapsed_ >= swing_bound_ - 1e-12;
+    const bool timed_out =
+        swinging && !reached_target && swing_elapsed_ >= model_->swing_time_bound() - 1e-12;
     for (int i = 0; i < n_ && timed_out; ++i) {
       if (has_leg(g, i) && legs_[i].phase == Phase::kSwinging) {
         legs_[i].phase = Phase::kPlacing;

@@ -34,25 +34,26 @@ bool finite(Twist u) {
 }  // namespace
 
 void Planner::set_state(const PlannerState& s) {
-  const ReturnSpec& r = config_.robot.ret;
-  const double floor_z = config_.touchdown_from_contact ? -config_.touchdown_depth : 0.0;
+  const ReturnSpec& r = cfg().robot.ret;
+  const double floor_z = cfg().touchdown_from_contact ? -cfg().touchdown_depth : 0.0;
   require(
       s.leg_count == n_, "leg_count",
       "must be the robot's " + std::to_string(n_) + " legs, not " + std::to_string(s.leg_count));
   bool is_group = s.returning == 0;
-  for (int g = 0; g < config_.gait.group_count; ++g) {
-    is_group = is_group || config_.gait.group_legs(g) == s.returning;
+  for (int g = 0; g < gait_.group_count; ++g) {
+    is_group = is_group || gait_.group_legs(g) == s.returning;
   }
   require(is_group, "returning", "must be no leg or the legs of one group of the gait");
   bool in_air = false, lifting = false, other = false;
   for (int i = 0; i < n_; ++i) {
     const PlannerLegState& leg = s.legs[i];
-    const std::string f = "legs." + config_.robot.legs[i].name + ".";
+    const std::string f = "legs." + cfg().robot.legs[i].name + ".";
     require(leg.phase == Phase::kSupport || leg.phase == Phase::kLifting ||
                 leg.phase == Phase::kSwinging || leg.phase == Phase::kPlacing,
             f + "phase", "is not a phase");
     require(std::isfinite(leg.foot.x) && std::isfinite(leg.foot.y), f + "foot", "must be finite");
-    require(sectors_[i].contains(leg.foot, 1e-9), f + "foot", "lies outside the leg's sector");
+    require(model_->sector(i).contains(leg.foot, 1e-9), f + "foot",
+            "lies outside the leg's sector");
     require(std::isfinite(leg.swing_speed_factor) && leg.swing_speed_factor >= 0 &&
                 leg.swing_speed_factor <= 1,
             f + "swing_speed_factor", "must be in [0, 1]");
@@ -87,14 +88,15 @@ void Planner::set_state(const PlannerState& s) {
   if (lifting) {
     for (int i = 0; i < n_; ++i) {
       require(!has_leg(s.returning, i) || s.legs[i].phase == Phase::kLifting,
-              "legs." + config_.robot.legs[i].name + ".phase",
+              "legs." + cfg().robot.legs[i].name + ".phase",
               "a lifting group's legs must all be lifting");
     }
   }
-  require(std::isfinite(s.swing_elapsed) && s.swing_elapsed >= 0 && s.swing_elapsed <= swing_bound_,
+  require(std::isfinite(s.swing_elapsed) && s.swing_elapsed >= 0 &&
+              s.swing_elapsed <= model_->swing_time_bound(),
           "swing_elapsed", "must be in [0, the swing time bound]");
-  require(finite(s.executed) && std::abs(s.executed.v) <= config_.robot.max_speed &&
-              std::abs(s.executed.w) <= config_.robot.max_yaw_rate,
+  require(finite(s.executed) && std::abs(s.executed.v) <= cfg().robot.max_speed &&
+              std::abs(s.executed.w) <= cfg().robot.max_yaw_rate,
           "executed", "must be finite and within the robot's absolute bounds");
   require(finite(s.last_direction) && (s.last_direction.v != 0 || s.last_direction.w != 0),
           "last_direction", "must be finite and non-zero");

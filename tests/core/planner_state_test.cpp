@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <numbers>
 #include <random>
 #include <string>
 
@@ -147,6 +149,40 @@ TEST(PlannerState, AHandMadeStateIsWhereThePlannerStarts) {
   int k = 0;
   while (out.legs[0].phase != Phase::kSupport && k++ < 200) p.update({{0.2, 0}}, out);
   EXPECT_LT(k, 200);
+}
+
+}  // namespace
+}  // namespace pedgait
+
+namespace pedgait {
+namespace {
+
+// The model apart from the state: derived once (Chariot III: T_up = T_down = 0.15 / 0.5 = 0.3 s,
+// the swing bound the sector's diameter 2 x 0.6 sin 40 deg = 0.77135 m at 0.5 m/s, 1.54269 s),
+// shared by planners that each keep their own state and gait.
+TEST(PlannerModel, DerivedOnceAndSharedByPlannersWithTheirOwnState) {
+  const auto model = std::make_shared<const PlannerModel>(PlannerConfig{chariot3(), trot_gait()});
+  EXPECT_EQ(model->leg_count(), 4);
+  EXPECT_NEAR(model->lift_time(), 0.3, 1e-15);
+  EXPECT_NEAR(model->place_time(), 0.3, 1e-15);
+  EXPECT_NEAR(model->swing_time_bound(), 2 * 0.6 * std::sin(40 * std::numbers::pi / 180) / 0.5,
+              1e-12);
+  EXPECT_NEAR(model->return_time_bound(), 0.6 + model->swing_time_bound(), 1e-12);
+  Planner a(model), b(model), alone(PlannerConfig{chariot3(), trot_gait()});
+  EXPECT_EQ(&a.model(), &b.model());
+  b.request_gait(pace_gait());  // b's gait only
+  PlannerOutput oa, ob, o;
+  for (int k = 0; k < 400; ++k) {
+    const Twist u{0.3, 0.2 * std::sin(0.01 * k)};
+    a.update({u}, oa);
+    alone.update({u}, o);
+    b.update({{-u.v, u.w}}, ob);
+    for (int i = 0; i < kChariotLegs; ++i) ASSERT_EQ(oa.legs[i].foot, o.legs[i].foot) << k;
+  }
+  EXPECT_EQ(a.gait().name, "trot");
+  EXPECT_EQ(b.gait().name, "pace");
+  EXPECT_EQ(model->initial_gait().name, "trot");
+  EXPECT_NE(oa.legs[0].foot, ob.legs[0].foot);
 }
 
 }  // namespace
