@@ -29,6 +29,15 @@ void operator delete(void* p) noexcept {
 void operator delete(void* p, std::size_t) noexcept {
   std::free(p);
 }
+// the nothrow forms too (std::stable_sort's buffer), so that every new is ours and every delete
+// frees what malloc gave (a sanitizer's own nothrow new would not be)
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  ++g_allocations;
+  return std::malloc(n ? n : 1);
+}
+void operator delete(void* p, const std::nothrow_t&) noexcept {
+  std::free(p);
+}
 
 namespace pedgait {
 using namespace pedgait::testing_support;  // Chariot III's legs by name
