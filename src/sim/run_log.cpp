@@ -58,6 +58,17 @@ void put(std::string& line, double x) {
 
 }  // namespace
 
+int gait_index(RunLog& log, std::string_view name, int last) {
+  if (last >= 0 && static_cast<std::size_t>(last) < log.gaits.size() &&
+      log.gaits[static_cast<std::size_t>(last)] == name) {
+    return last;
+  }
+  const auto it = std::find(log.gaits.begin(), log.gaits.end(), name);
+  const int index = static_cast<int>(it - log.gaits.begin());
+  if (it == log.gaits.end()) log.gaits.emplace_back(name);
+  return index;
+}
+
 std::string log_header(const RunLog& log) {
   std::string h;
   const std::vector<std::string> legs = log.robot.leg_names();
@@ -281,11 +292,7 @@ RunLog read_log_csv(const std::string& path) {
       if (g.empty() || !text_problem(g).empty()) {
         throw InputError(path, line_no, "gait", "must name the gait of the cycle");
       }
-      if (log.gaits.empty() || log.gaits[static_cast<std::size_t>(current_gait)] != g) {
-        const auto it = std::find(log.gaits.begin(), log.gaits.end(), g);
-        current_gait = static_cast<int>(it - log.gaits.begin());
-        if (it == log.gaits.end()) log.gaits.push_back(g);
-      }
+      current_gait = gait_index(log, g, current_gait);
       r.gait = current_gait;
     }
     for (int i = 0; i < n_legs; ++i) {

@@ -76,11 +76,7 @@ RunLog run_simulation(GaitPlanner& planner, Simulator& simulator, const Scenario
     log.rows.push_back(loop.step(command_at(scenario, t0)));
     // the gait in force in the cycle, by name
     const std::string_view g = planner.gait_name();
-    if (log.gaits.empty() || log.gaits[static_cast<std::size_t>(current)] != g) {
-      const auto it = std::find(log.gaits.begin(), log.gaits.end(), g);
-      current = static_cast<int>(it - log.gaits.begin());
-      if (it == log.gaits.end()) log.gaits.emplace_back(g);
-    }
+    current = gait_index(log, g, current);
     log.rows.back().gait = current;
     if (progress && (k % 64 == 0 || k + 1 == cycles)) {
       progress(static_cast<double>(k + 1) / static_cast<double>(cycles));

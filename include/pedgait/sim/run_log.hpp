@@ -3,6 +3,7 @@
 
 #include <iosfwd>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -35,6 +36,10 @@ struct RunLog {
   std::vector<std::pair<std::string, double>> simulator_checks;
   std::vector<std::string> problems;
 };
+
+// The index in log.gaits of the gait named, added at the end when it is new; `last` is the index
+// of the previous cycle's gait, checked first (a run changes gait rarely).
+int gait_index(RunLog& log, std::string_view name, int last);
 
 // The exact header line of log.csv (without the newline), then the extra columns.
 std::string log_header(const RunLog& log);
