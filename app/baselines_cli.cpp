@@ -44,7 +44,11 @@ struct BenchRequest {
   std::vector<std::string> gaits;
   int threads = 2;
   bool sweep = false;
+  std::string rules = "both";  // the PEDM gaits' rules: paper, improved or both
 };
+
+// A PEDM gait under the paper's rules is named "NAME (paper)" in the table.
+constexpr std::string_view kPaperSuffix = " (paper)";
 
 void run_bench_command(const BenchRequest& rq) {
   const Robot robot = load_robot_or_default(rq.robot);
@@ -64,9 +68,21 @@ void run_bench_command(const BenchRequest& rq) {
     o.gaits = builtin_gait_names(robot);
     for (const std::string_view b : baselines::kBaselineNames) o.gaits.emplace_back(b);
   }
+  // each PEDM gait under the rules asked for; with both, the paper's rules in rows of their own
+  if (!rq.sweep && rq.rules != "improved") {
+    std::vector<std::string> with_rules;
+    for (const std::string& g : o.gaits) {
+      const bool pedm = g.find('@') == std::string::npos && !is_registered_gait(g);
+      if (!pedm || rq.rules == "both") with_rules.push_back(g);
+      if (pedm) with_rules.push_back(g + std::string(kPaperSuffix));
+    }
+    o.gaits = with_rules;
+  }
   // every gait by a registered name or a baseline with parameters, checked before the runs
   const auto registered = gait_names(robot);
-  for (const std::string& g : o.gaits) {
+  for (const std::string& name : o.gaits) {
+    const std::string g =
+        name.ends_with(kPaperSuffix) ? name.substr(0, name.size() - kPaperSuffix.size()) : name;
     if (g.find('@') == std::string::npos &&
         std::find(registered.begin(), registered.end(), g) == registered.end()) {
       throw std::runtime_error("--gaits: unknown gait '" + g +
@@ -81,6 +97,11 @@ void run_bench_command(const BenchRequest& rq) {
   // registered gaits by name; a baseline with parameters ("simple-trot@3.2") directly
   o.make = [&robot, &options](const std::string& name) -> std::unique_ptr<GaitPlanner> {
     if (name.find('@') != std::string::npos) return baselines::make_baseline(name, robot);
+    if (name.ends_with(kPaperSuffix)) {
+      RunOptions paper = options;
+      paper.rules = PlannerRules::kPaper;
+      return make_gait(name.substr(0, name.size() - kPaperSuffix.size()), robot, paper);
+    }
     return make_gait(name, robot, options);
   };
   // the paper scenarios (not in the sweep, which chooses parameters on the random set only)
@@ -130,6 +151,11 @@ void add_bench(CLI::App& app) {
   sub->add_option("--threads", rq->threads, "worker threads (1 or 2)")
       ->capture_default_str()
       ->check(CLI::Range(1, 2));
+  sub->add_option("--rules", rq->rules,
+                  "rules of the PEDM gaits: both (rows 'NAME' with the improved rules and "
+                  "'NAME (paper)' with the paper's), improved or paper (docs/algorithm.md §15)")
+      ->check(CLI::IsMember({"both", "improved", "paper"}))
+      ->capture_default_str();
   sub->add_flag(
       "--sweep", rq->sweep,
       "run the baselines' parameter grid on the random set instead (sweep.csv, sweep.md)");

@@ -111,6 +111,7 @@ void add_run(CLI::App& app) {
                       "bound on the planner's yaw-rate change [rad/s^2]; 0: none (default: 0 "
                       "kinematic, 2 ode)")
           ->check(finite_range(0.0, 100.0, "rad/s^2"));
+  add_rules_option(*sub, rq->options.rules);
   sub->add_flag(
       "--no-figures", [rq](std::int64_t) { rq->figures = false; }, "skip the figures");
   sub->add_flag(

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include "pedgait/planner.hpp"
+
 namespace pedgait::cli {
 
 // a finite number in [lo, hi]
@@ -43,6 +45,22 @@ inline CLI::Validator unsigned_decimal() {
         return {};
       },
       "UINT64");
+}
+
+// --rules paper|improved: the PEDM gaits' rules (algorithm.md §15)
+inline CLI::Option* add_rules_option(CLI::App& app, PlannerRules& rules) {
+  return app
+      .add_option_function<std::string>(
+          "--rules",
+          [&rules](const std::string& text) {
+            if (!parse_rules(text, rules)) {
+              throw CLI::ValidationError("--rules",
+                                         "must be paper or improved, not '" + text + "'");
+            }
+          },
+          "rules of the PEDM gaits: improved (default: keeps moving after a sudden change of "
+          "command, docs/algorithm.md §15) or paper (the paper's, exactly)")
+      ->type_name("paper|improved");
 }
 
 }  // namespace pedgait::cli

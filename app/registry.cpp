@@ -49,6 +49,7 @@ std::unique_ptr<GaitPlanner> make_pedm(const GaitSpec& gait, const Robot& robot,
   // negative: no default was applied (no bound); anything else, NaN included, is validated
   config.max_acceleration = options.max_acceleration < 0 ? 0 : options.max_acceleration;
   config.max_yaw_acceleration = options.max_yaw_acceleration < 0 ? 0 : options.max_yaw_acceleration;
+  config.rules = options.rules;
   return std::make_unique<Planner>(config);
 }
 std::vector<std::string> simulator_names() {

@@ -25,8 +25,9 @@ struct RunOptions {
   int solver_iterations = 10;           // ODE QuickStep iterations per physics step
   bool touchdown_from_contact = false;  // set from the simulator (apply_planner_options)
   // PlannerConfig::max_acceleration, max_yaw_acceleration; negative: the simulator's default
-  double max_acceleration = -1;      // [m/s^2]
-  double max_yaw_acceleration = -1;  // [rad/s^2]
+  double max_acceleration = -1;                  // [m/s^2]
+  double max_yaw_acceleration = -1;              // [rad/s^2]
+  PlannerRules rules = PlannerRules::kImproved;  // the PEDM gaits' rules (algorithm.md §15)
 };
 
 using GaitFactory =

@@ -129,8 +129,11 @@ int reproduce(const ReproduceOptions& opt) {
   const fs::path report = opt.report.empty() ? dir / "reproduction.md" : opt.report;
   const fs::path report_dir = fs::absolute(report).parent_path();
   prepare_output_dir(report_dir, "--report");
-  const auto run = [&](const std::string& name, const std::string& gait, const std::string& sc) {
+  // the paper's figures and numbers come from the paper's rules; the improved rules beside them
+  const auto run = [&](const std::string& name, const std::string& gait, const std::string& sc,
+                       PlannerRules rules = PlannerRules::kPaper) {
     RunRequest rq;
+    rq.options.rules = rules;
     rq.gait = gait;
     rq.scenario = (scenarios / sc).string();
     rq.robot = opt.robot;
@@ -144,6 +147,7 @@ int reproduce(const ReproduceOptions& opt) {
         o.metrics.workspace_violations, o.metrics.limit_hits, o.metrics.stall_time);
     return o;
   };
+  constexpr PlannerRules kImproved = PlannerRules::kImproved;
   std::printf("pedgait reproduce -> %s\n", dir.string().c_str());
   RunOutcome fig11 = run("fig11-trot", "trot", "paper-fig11.yaml");
   RunOutcome creep = run("fig12-creep", "creep", "paper-fig12.yaml");
@@ -151,6 +155,10 @@ int reproduce(const ReproduceOptions& opt) {
   RunOutcome pace = run("fig12-pace", "pace", "paper-fig12.yaml");
   RunOutcome steady_creep = run("steady-creep", "creep", "straight-fast.yaml");
   RunOutcome steady_trot = run("steady-trot", "trot", "straight-fast.yaml");
+  RunOutcome creep_i = run("fig12-creep-improved", "creep", "paper-fig12.yaml", kImproved);
+  RunOutcome trot_i = run("fig12-trot-improved", "trot", "paper-fig12.yaml", kImproved);
+  RunOutcome pace_i = run("fig12-pace-improved", "pace", "paper-fig12.yaml", kImproved);
+  RunOutcome steady_trot_i = run("steady-trot-improved", "trot", "straight-fast.yaml", kImproved);
 
   // the robot of the runs (loaded above)
   const Comparison tc = compare_runs(trot.log, creep.log);
@@ -220,6 +228,22 @@ int reproduce(const ReproduceOptions& opt) {
   stop_list(md, "creep", creep.metrics);
   stop_list(md, "trot", trot.metrics);
   stop_list(md, "pace", pace.metrics);
+  md << "\n### The improved rules beside the paper's\n\n"
+        "pedgait's default rules (`--rules improved`, algorithm.md §15) on the same commands: "
+        "a foot being put down away from its target is counted where it will stand from the "
+        "moment the command changes, and a return is cut short when landing where the feet are "
+        "keeps the robot moving. The figures and numbers above are the paper's rules "
+        "(`--rules paper`).\n\n";
+  metrics_table(md, {{"fig12 creep, improved", &creep_i},
+                     {"fig12 trot, improved", &trot_i},
+                     {"fig12 pace, improved", &pace_i}});
+  md << "\n";
+  stop_list(md, "creep, improved", creep_i.metrics);
+  stop_list(md, "trot, improved", trot_i.metrics);
+  stop_list(md, "pace, improved", pace_i.metrics);
+  md << "\nSteady straight top speed of trot (0.6 m/s commanded, mean after 10 s): "
+     << fmt("%.4f", steady_speed(steady_trot_i.log, 10)) << " m/s with the improved rules, "
+     << fmt("%.4f", steady_speed(steady_trot.log, 10)) << " m/s with the paper's.\n";
   md << "\nFrom top to bottom: speed and yaw rate (command dashed, limited solid), support "
         "pattern (a bar while a leg is in support, grey where all four are), normalized foot "
         "position l/l_max of each leg (rising in support, falling during its return).\n";
@@ -265,7 +289,11 @@ int reproduce(const ReproduceOptions& opt) {
   if (opt.bench_count > 0) {
     baselines::BenchOptions bo;
     bo.count = opt.bench_count;
-    bo.make = [&robot](const std::string& name) { return make_gait(name, robot, RunOptions{}); };
+    bo.make = [&robot](const std::string& name) {
+      RunOptions paper;
+      paper.rules = PlannerRules::kPaper;  // the paper's numbers
+      return make_gait(name, robot, paper);
+    };
     for (const char* name : {"paper-fig11.yaml", "paper-fig12.yaml"}) {
       bo.scenarios.push_back(load_scenario((scenarios / name).string()));
     }

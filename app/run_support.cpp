@@ -333,7 +333,10 @@ RunOutcome execute_run(const RunRequest& rq) {
   o.metrics = compute_metrics(o.log);
   o.dir = rq.out;
   write_file_atomically(o.dir / "log.csv", [&](std::ostream& f) { write_log_csv(f, o.log); });
-  const std::string summary = dump_json(summary_json(o.log, o.metrics));
+  nlohmann::json summary_doc = summary_json(o.log, o.metrics);
+  // the rules of a PEDM gait (algorithm.md §15); the baselines have their own
+  if (!is_registered_gait(gait)) summary_doc["rules"] = rules_name(options.rules);
+  const std::string summary = dump_json(summary_doc);
   write_file_atomically(o.dir / "summary.json", [&](std::ostream& f) { f << summary << '\n'; });
   std::string notes;
   std::string failures;  // outputs that could not be written; the run is then an error

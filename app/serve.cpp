@@ -25,6 +25,7 @@
 #include "pedgait/sim/run_log.hpp"
 #include "pedgait/sim/simulator.hpp"
 #include "registry.hpp"
+#include "flag_checks.hpp"
 #include "run_support.hpp"
 #include "viewer.hpp"
 
@@ -43,6 +44,7 @@ struct ServeOptions {
   int port = 8080;
   double duration = 0;           // [s] of serving; 0: until interrupted
   double command_timeout = 0.5;  // [s] without a command -> command zero
+  PlannerRules rules = PlannerRules::kImproved;
 };
 
 using Clock = std::chrono::steady_clock;
@@ -62,8 +64,9 @@ extern "C" void on_interrupt(int) {
 class LiveSession {
  public:
   LiveSession(const Robot& robot, const std::string& gait, const std::string& sim,
-              double command_timeout)
+              double command_timeout, PlannerRules rules)
       : robot_(robot), sim_name_(sim), sim_(require_simulator(sim)), timeout_(command_timeout) {
+    options_.rules = rules;
     apply_planner_options(options_, sim_);
     log_.robot = robot;
     log_.simulator = sim;
@@ -511,7 +514,7 @@ int serve(const ServeOptions& opt) {
   if (!opt.gait_given && !builtin_gait(gait, robot) && !builtin_gait_names(robot).empty()) {
     gait = builtin_gait_names(robot).front();
   }
-  LiveSession session(robot, gait, opt.sim, opt.command_timeout);
+  LiveSession session(robot, gait, opt.sim, opt.command_timeout, opt.rules);
   const nlohmann::json info = {{"gait", gait},
                                {"gaits", gait_names(robot)},
                                {"simulator", opt.sim},
@@ -593,6 +596,7 @@ const Registration serve_command(50, [](CLI::App& app) {
       ->each([opt](const std::string&) { opt->gait_given = true; });
   sub->add_option("--sim", opt->sim, "Simulator: " + known_names(simulator_names()))
       ->capture_default_str();
+  add_rules_option(*sub, opt->rules);
   sub->add_option("--port", opt->port, "Port on 127.0.0.1")
       ->check(CLI::Range(1, 65535))
       ->capture_default_str();

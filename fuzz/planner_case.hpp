@@ -66,6 +66,7 @@ inline std::string run_planner_case(const std::uint8_t* data, std::size_t size,
   const std::vector<std::string> gaits = builtin_gait_names(robot);
   PlannerConfig config{robot, *builtin_gait(gaits[(data[0] % 3) % gaits.size()], robot)};
   config.touchdown_from_contact = (data[0] / 3) % 2 == 1;
+  config.rules = (data[0] / 72) % 2 == 1 ? PlannerRules::kPaper : PlannerRules::kImproved;
   if ((data[0] / 6) % 2 == 1) {
     config.max_acceleration = 0.2 + (data[1] % 16) * 0.2;
     config.max_yaw_acceleration = 0.4 + (data[1] / 16) * 0.4;

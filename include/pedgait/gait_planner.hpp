@@ -34,6 +34,8 @@ enum EventBits : std::uint8_t {
   kEventTouchdownNoContact = 32,  // reached the margin depth d without a contact report
   kEventSwingTimeout = 64,        // swinging -> placing short of the target: the swing reached
                                   // its time bound (the target moved with the command)
+  kEventEarlyPlacing = 128,       // put down short of its target by the improved rules: landing
+                                  // where it is keeps the robot faster (algorithm.md §15)
 };
 
 // Why the limited twist differs from the command (for reports).

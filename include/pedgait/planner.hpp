@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <string_view>
 
 #include "pedgait/gait.hpp"
 #include "pedgait/gait_planner.hpp"
@@ -15,9 +16,22 @@
 
 namespace pedgait {
 
+// Which rules plan the gait (algorithm.md §15): the paper's, exactly as published, or pedgait's
+// improved rules, which keep moving after a sudden change of command where the legs allow it.
+enum class PlannerRules : std::uint8_t {
+  kPaper,
+  kImproved,
+};
+// "paper" or "improved"
+const char* rules_name(PlannerRules rules) noexcept;
+// false for any other text
+bool parse_rules(std::string_view text, PlannerRules& rules) noexcept;
+
 struct PlannerConfig {
   Robot robot;
   GaitSpec gait;
+  // The improved rules by default; PlannerRules::kPaper reproduces the paper's runs exactly.
+  PlannerRules rules = PlannerRules::kImproved;
   // Touchdown from the per-leg contact input instead of geometry: the placing foot keeps
   // descending up to touchdown_depth below the nominal ground until contact is reported.
   bool touchdown_from_contact = false;
@@ -167,6 +181,23 @@ class Planner final : public GaitPlanner {
   double cycle_cap(Twist u, double s, int& limiting_leg) const noexcept;
   double gait_limit_scale(Twist u, int& limiting_leg) const noexcept;
   double limit_scale(Twist u, int& limiting_leg) const noexcept;
+  bool landing_off_target() const noexcept;
+  // improved rules (planner_outlook.cpp, algorithm.md §15)
+  // every leg as the improved rules' chain sees it: where it stands on the ground and from when
+  // (now for a support foot, at its landing point once landed for a foot in the air), and the way
+  // left to its movable limit from there with its speed at the command
+  struct Outlook {
+    LegArray<Vec2> at;
+    LegArray<double> since{};  // [s] from the start of the cycle
+    LegArray<double> rem{};    // [m] l_max - l from `at`
+    LegArray<double> rate{};   // [m/s] dl/dt at `at`, at the command (scale 1)
+    double ready = 0;          // [s] the present return complete (t'_r(0))
+  };
+  void outlook_now(Twist u, Outlook& o) const noexcept;
+  bool outlook_put_down(Twist u, Outlook& o) const noexcept;
+  double outlook_slack(const Outlook& o, Twist u, double s, int* failing) const noexcept;
+  double outlook_scale(const Outlook& o, Twist u, int& limiting_leg) const noexcept;
+  bool put_down_early(Twist u, double s, PlannerOutput& out) noexcept;
   Twist slew_command(Twist wanted) const noexcept;
   // return phases (planner_return.cpp)
   bool apply_lift_rule(PlannerOutput& out) noexcept;

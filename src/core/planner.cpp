@@ -35,7 +35,25 @@ const char* result_name(Result r) {
   return "unknown";
 }
 
+const char* rules_name(PlannerRules rules) noexcept {
+  return rules == PlannerRules::kPaper ? "paper" : "improved";
+}
+
+bool parse_rules(std::string_view text, PlannerRules& rules) noexcept {
+  if (text == "paper") {
+    rules = PlannerRules::kPaper;
+  } else if (text == "improved") {
+    rules = PlannerRules::kImproved;
+  } else {
+    return false;
+  }
+  return true;
+}
+
 void validate(const PlannerConfig& config) {
+  if (config.rules != PlannerRules::kPaper && config.rules != PlannerRules::kImproved) {
+    throw ConfigError("rules", "must be paper or improved");
+  }
   validate(config.robot);
   validate(config.gait, config.robot);
   if (!std::isfinite(config.touchdown_depth) || config.touchdown_depth < 0 ||

@@ -97,6 +97,11 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
                                    : LimitReason::kNone;
   };
   limit();
+  // the improved rules put a returning group down short of its target when landing where it is
+  // keeps the robot clearly faster (algorithm.md §15)
+  if (cfg().rules == PlannerRules::kImproved && commanded && !landed && put_down_early(u, s, out)) {
+    limit();
+  }
 
   // 4.-5. predictions at u' and the lift rule; a group put down early is followed at once by
   // the group first in line once it has touched down (eq. (7), Table 2 rule 4)

@@ -10,6 +10,7 @@ namespace pedgait {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kOffTarget = 1e-3;  // [m] a landing this far from its target is off it
 }  // namespace
 
 // ---- velocity limitation, eqs. (8)-(13) and (18)-(21), combined commands per algorithm.md §5.1
@@ -61,9 +62,32 @@ double Planner::cycle_cap(Twist u, double s, int& limiting_leg) const noexcept {
   return s < 1e-9 ? 0.0 : s;  // a speed of nanometres per second is a stop
 }
 
+// A returning foot being put down away from its present target: put down early, or sent to the
+// target of a command that has changed since. The improved rules' chain then accounts for where it
+// will stand (algorithm.md §15).
+bool Planner::landing_off_target() const noexcept {
+  for (int i = 0; i < n_; ++i) {
+    if (has_leg(returning_, i) && legs_[i].phase == Phase::kPlacing &&
+        norm(legs_[i].p - geo_[i].target) > kOffTarget) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// The gait's limit and the cycle's cap: the paper's limit, or with the improved rules, while a
+// foot is being put down away from its target, the chain over every group with that foot where it
+// will land (algorithm.md §15).
 double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
   limiting_leg = -1;
-  const double s = gait_limit_scale(u, limiting_leg);
+  double s = 1.0;
+  if (cfg().rules == PlannerRules::kPaper || !landing_off_target()) {
+    s = gait_limit_scale(u, limiting_leg);
+  } else {
+    Outlook o;
+    outlook_now(u, o);
+    s = outlook_scale(o, u, limiting_leg);
+  }
   return cycle_cap(u, s, limiting_leg);
 }
 

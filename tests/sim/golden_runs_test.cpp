@@ -42,7 +42,7 @@ std::string without_gait_column(const std::string& text, const std::string& gait
 }
 
 std::string log_text(const std::string& gait, const std::string& scenario) {
-  Planner p(PlannerConfig{chariot3(), *gait_by_name(gait)});
+  Planner p(PlannerConfig{chariot3(), *gait_by_name(gait), PlannerRules::kPaper});
   const Scenario sc = load_scenario(std::string(PEDGAIT_SOURCE_DIR) + "/scenarios/" + scenario);
   std::ostringstream out;
   write_log_csv(out, run_kinematic(p, sc, gait));
@@ -96,7 +96,7 @@ TEST_P(RandomRuns, LogIsUnchanged) {
   RandomCommandOptions opt;
   opt.seed = g.seed;
   opt.duration = 60;
-  Planner p(PlannerConfig{chariot3(), *gait_by_name(g.gait)});
+  Planner p(PlannerConfig{chariot3(), *gait_by_name(g.gait), PlannerRules::kPaper});
   std::ostringstream out;
   write_log_csv(out, run_kinematic(p, random_scenario(opt), g.gait));
   const std::string text = without_gait_column(out.str(), g.gait);
@@ -153,8 +153,8 @@ TEST(LegListForm, Chariot3GivesTheSameLogs) {
     for (const Scenario* s : {&sc, &random}) {
       SCOPED_TRACE(std::string(gait) + " on " + s->name);
       std::ostringstream a, b;
-      Planner pa(PlannerConfig{chariot3(), *gait_by_name(gait)});
-      Planner pb(PlannerConfig{listed, *builtin_gait(gait, listed)});
+      Planner pa(PlannerConfig{chariot3(), *gait_by_name(gait), PlannerRules::kPaper});
+      Planner pb(PlannerConfig{listed, *builtin_gait(gait, listed), PlannerRules::kPaper});
       write_log_csv(a, run_kinematic(pa, *s, gait));
       write_log_csv(b, run_kinematic(pb, *s, gait));
       const auto ra = csv_cells(a.str()), rb = csv_cells(b.str());
@@ -189,7 +189,7 @@ TEST_P(NewRuns, LogIsUnchanged) {
   const Scenario sc = load_scenario(std::string(PEDGAIT_SOURCE_DIR) + "/scenarios/" + g.scenario);
   const Robot robot = sc.robot_file ? load_robot_yaml(scenario_robot_path(sc)) : chariot3();
   const std::string gait = g.gait ? g.gait : *sc.gait;
-  Planner p(PlannerConfig{robot, resolve_gait(gait, robot)});
+  Planner p(PlannerConfig{robot, resolve_gait(gait, robot), PlannerRules::kPaper});
   std::ostringstream out;
   write_log_csv(out, run_kinematic(p, sc, gait));
   EXPECT_EQ(fnv1a(out.str()), g.hash) << g.scenario << ": got 0x" << std::hex << fnv1a(out.str());

@@ -17,7 +17,7 @@ using namespace pedgait::testing_support;  // Chariot III's legs by name
 namespace {
 
 RunLog run(const std::string& gait, const std::string& scenario) {
-  Planner p(PlannerConfig{chariot3(), *gait_by_name(gait)});
+  Planner p(PlannerConfig{chariot3(), *gait_by_name(gait), PlannerRules::kPaper});
   return run_kinematic(p, load_scenario(std::string(PEDGAIT_SOURCE_DIR) + "/scenarios/" + scenario),
                        gait);
 }

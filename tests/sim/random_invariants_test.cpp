@@ -40,6 +40,7 @@ struct Case {
   // 6 s, at any phase of the return
   bool switches = false;
   const char* robot = nullptr;  // a file of robots/, else Chariot III
+  PlannerRules rules = PlannerRules::kImproved;
 };
 
 Robot robot_of(const Case& c) {
@@ -51,7 +52,7 @@ void PrintTo(const Case& c, std::ostream* os) {
   *os << c.gait << (c.contact ? ", touchdown from contact" : ", touchdown from geometry")
       << " (accelerations " << c.accel << " m/s^2, " << c.yaw_accel << " rad/s^2)"
       << (c.switches ? ", random gait changes" : "") << (c.robot ? ", robot " : "")
-      << (c.robot ? c.robot : "");
+      << (c.robot ? c.robot : "") << ", " << rules_name(c.rules) << " rules";
 }
 
 class RandomCommands : public ::testing::TestWithParam<Case> {};
@@ -61,7 +62,7 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
   const auto seed0 = static_cast<std::uint64_t>(env_long("PEDGAIT_RANDOM_SEED", 1));
   const Case tc = GetParam();
   const Robot robot = robot_of(tc);
-  PlannerConfig config{robot, *builtin_gait(tc.gait, robot)};
+  PlannerConfig config{robot, *builtin_gait(tc.gait, robot), tc.rules};
   config.touchdown_from_contact = tc.contact;
   config.max_acceleration = tc.accel;
   config.max_yaw_acceleration = tc.yaw_accel;
@@ -143,7 +144,8 @@ std::string case_name(const ::testing::TestParamInfo<Case>& info) {
     robot = std::string(c.robot).substr(0, std::string(c.robot).find('.')) + "_";
     for (char& ch : robot) ch = ch == '-' ? '_' : ch;
   }
-  return robot + c.gait + (c.switches ? "_switching" : "") + (c.contact ? "_contact" : "") +
+  return robot + c.gait + (c.rules == PlannerRules::kPaper ? "_paper_rules" : "") +
+         (c.switches ? "_switching" : "") + (c.contact ? "_contact" : "") +
          (c.accel > 0 && c.yaw_accel > 0 ? "_accel_bounded"
           : c.yaw_accel > 0              ? "_yaw_accel_bounded"
                                          : "");
@@ -160,6 +162,18 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"creep", false, 0, 0, true}, Case{"trot", true, 0, 0, true},
                       Case{"pace", false, 1, 2, true}, Case{"trot", true, 0.5, 1, true}),
     case_name);
+
+// The paper's rules (the cases above run the improved rules, the default): every gait, touchdown
+// from geometry and from contact, with and without acceleration bounds.
+constexpr PlannerRules kPaper = PlannerRules::kPaper;
+INSTANTIATE_TEST_SUITE_P(PaperRules, RandomCommands,
+                         ::testing::Values(Case{"creep", false, 0, 0, false, nullptr, kPaper},
+                                           Case{"trot", false, 0, 0, false, nullptr, kPaper},
+                                           Case{"pace", true, 0, 0, false, nullptr, kPaper},
+                                           Case{"trot", true, 1, 2, true, nullptr, kPaper},
+                                           Case{"tripod", false, 0, 0, false, "hexapod-walker.yaml",
+                                                kPaper}),
+                         case_name);
 
 // Six legs: the hexapods with and without wheels, tripod and wave, touchdown from geometry and
 // from contact, and changes between the two gaits.

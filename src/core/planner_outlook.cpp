@@ -1,0 +1,215 @@
+// The improved rules (algorithm.md §15): the limit of the return-time chain over every group, the
+// returning group included at the points where its feet will land, and the early put-down of a
+// returning group when landing where it is keeps the robot faster than finishing the swing.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "pedgait/planner.hpp"
+
+namespace pedgait {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// The early put-down (algorithm.md §15): with every support group under the limiter (creep) a
+// group is put down whenever that is worth 5 % in speed; with two groups, whose strides are long,
+// only to rescue a robot held to under a quarter of the command, for a gain of 20 %: a swing cut
+// short costs stroke, and with it speed in the strides after.
+struct EarlyPlacing {
+  double below_scale;
+  double gain;
+};
+constexpr EarlyPlacing kEarlyEvery{1.0, 1.05};
+constexpr EarlyPlacing kEarlyWhileReturning{0.25, 1.2};
+}  // namespace
+
+namespace {
+
+void way_left(const Sector& sector, const FootMotion& m, Twist u, Vec2 p, double& rem,
+              double& rate) noexcept {
+  const Trajectory tr = instantaneous_trajectory(sector, m, p);
+  rem = !tr.inside ? 0.0 : tr.bounded ? std::max(0.0, tr.remaining()) : kInf;
+  rate = foot_speed(m, u, p);
+}
+
+}  // namespace
+
+// The outlook of the present state: feet in the air land at their targets after the rest of
+// their return (eq. (18)), a placing foot where it is.
+void Planner::outlook_now(Twist u, Outlook& o) const noexcept {
+  const ReturnSpec& r = cfg().robot.ret;
+  o.ready = r.margin_time;
+  for (int i = 0; i < n_; ++i) {
+    const LegState& leg = legs_[i];
+    double since = 0;
+    switch (leg.phase) {
+      case Phase::kSupport:
+        o.at[i] = leg.p;
+        o.since[i] = 0;
+        o.rem[i] = remaining(i);
+        o.rate[i] = geo_[i].rate;
+        continue;
+      case Phase::kLifting:
+        o.at[i] = geo_[i].target;
+        since = (r.lift_height - leg.z) / r.lift_speed +
+                norm(geo_[i].target - leg.p) / r.swing_speed + model_->place_time();
+        break;
+      case Phase::kSwinging:
+        o.at[i] = geo_[i].target;
+        since = norm(geo_[i].target - leg.p) / r.swing_speed + model_->place_time();
+        break;
+      case Phase::kPlacing:
+        o.at[i] = leg.p;
+        since = std::max(0.0, leg.z) / r.place_speed;
+        break;
+    }
+    o.since[i] = since;
+    o.ready = std::max(o.ready, since + r.margin_time);
+    way_left(model_->sector(i), motion_, u, o.at[i], o.rem[i], o.rate[i]);
+  }
+}
+
+// The outlook if the returning feet still lifting or swinging were put down where they are now
+// (placing is vertical). False when there are none.
+bool Planner::outlook_put_down(Twist u, Outlook& o) const noexcept {
+  const ReturnSpec& r = cfg().robot.ret;
+  bool any = false;
+  outlook_now(u, o);
+  o.ready = r.margin_time;
+  for (int i = 0; i < n_; ++i) {
+    const LegState& leg = legs_[i];
+    if (leg.phase == Phase::kSupport) continue;
+    if (leg.phase == Phase::kLifting || leg.phase == Phase::kSwinging) {
+      any = true;
+      o.at[i] = leg.p;
+      o.since[i] = std::max(0.0, leg.z) / r.place_speed;
+      way_left(model_->sector(i), motion_, u, o.at[i], o.rem[i], o.rate[i]);
+    }
+    o.ready = std::max(o.ready, o.since[i] + r.margin_time);
+  }
+  return any;
+}
+
+// The slack of the chain at scale s: the groups lift one after another in the order of their t_m
+// at s (the returning one no earlier than its return is complete), each from where its feet are
+// then, and every foot must not reach its movable limit before the group before it in the chain
+// is back (eqs. (3), (8), (13) over every group). Returns the smallest way left at that moment
+// [m] (feasible when >= 0); `failing` is the leg that has it.
+double Planner::outlook_slack(const Outlook& o, Twist u, double s, int* failing) const noexcept {
+  const ReturnSpec& r = cfg().robot.ret;
+  const Twist us{u.v * s, u.w * s};
+  const int groups = gait_.group_count;
+  LegArray<double> key{};
+  LegArray<int> order{};
+  for (int g = 0; g < groups; ++g) {
+    double k = kInf;
+    for (int i = 0; i < n_; ++i) {
+      if (gait_.group_of_leg[i] != g) continue;
+      double tm = kInf;
+      if (o.rem[i] <= 1e-12 && o.rate[i] > 0) {
+        tm = o.since[i];
+      } else if (o.rate[i] * s > 0 && o.rem[i] < kInf) {
+        tm = o.since[i] + o.rem[i] / (o.rate[i] * s);
+      }
+      k = std::min(k, tm);
+    }
+    int j = g;
+    while (j > 0 && key[j - 1] > k) {
+      key[j] = key[j - 1];
+      order[j] = order[j - 1];
+      --j;
+    }
+    key[j] = k;
+    order[j] = g;
+  }
+  double t = o.ready;  // the group first in line lifts once the present return is complete
+  double worst = kInf;
+  for (int k = 0; k < groups; ++k) {
+    double next = t;
+    for (int i = 0; i < n_; ++i) {
+      if (gait_.group_of_leg[i] != order[k]) continue;
+      const double standing = t - o.since[i];
+      if (standing > 0 && o.rem[i] < kInf) {
+        const double sl = o.rem[i] - s * o.rate[i] * standing;
+        if (sl < worst) {
+          worst = sl;
+          if (failing) *failing = i;
+        }
+      }
+      if (k + 1 < groups) {
+        const Vec2 lift_off = world_fixed_point_after(o.at[i], us, std::max(0.0, standing));
+        next = std::max(next, t + model_->lift_time() +
+                                  norm(geo_[i].target - lift_off) / r.swing_speed +
+                                  model_->place_time());
+      }
+    }
+    t = next;
+  }
+  return worst;
+}
+
+// The largest scale in [0, 1] at which the chain of the outlook holds (a bracketed root search as
+// for creep's eq. (13): the slack falls as s rises).
+double Planner::outlook_scale(const Outlook& o, Twist u, int& limiting_leg) const noexcept {
+  // closed form for the first link: no foot may reach its limit before the present return is
+  // complete (eqs. (12), (20), (21) for every foot)
+  double s = 1.0;
+  for (int i = 0; i < n_; ++i) {
+    const double standing = o.ready - o.since[i];
+    if (standing <= 0 || o.rate[i] <= 0 || o.rem[i] == kInf) continue;
+    const double b = o.rem[i] / (o.rate[i] * standing);
+    if (b < s) {
+      s = b;
+      limiting_leg = i;
+    }
+  }
+  if (s < 1e-9) return 0.0;
+  int failing = -1;
+  double g_hi = outlook_slack(o, u, s, &failing);
+  if (g_hi >= 0) return s;
+  double lo = 0.0, hi = s;
+  double g_lo = outlook_slack(o, u, lo, nullptr);
+  int side = 0;
+  for (int it = 0; it < 60 && hi - lo > 1e-9 * s; ++it) {
+    double mid = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+    if (!(mid > lo && mid < hi)) mid = 0.5 * (lo + hi);
+    const double g_mid = outlook_slack(o, u, mid, nullptr);
+    if (g_mid >= 0) {
+      lo = mid;
+      g_lo = g_mid;
+      if (side == -1) g_hi *= 0.5;
+      side = -1;
+    } else {
+      hi = mid;
+      g_hi = g_mid;
+      if (side == 1) g_lo *= 0.5;
+      side = 1;
+    }
+  }
+  limiting_leg = failing;
+  return lo < 1e-9 ? 0.0 : lo;
+}
+
+// The early put-down of the improved rules: while the command is limited, a returning group whose
+// feet, put down where they are now, let the chain hold at a clearly higher speed than finishing
+// the return is put down now (it lands short of its target, kEventEarlyPlacing).
+bool Planner::put_down_early(Twist u, double s, PlannerOutput& out) noexcept {
+  const EarlyPlacing rule =
+      gait_.limiter == LimiterPolicy::kEverySupportGroup ? kEarlyEvery : kEarlyWhileReturning;
+  if (returning_ == 0 || s >= rule.below_scale) return false;
+  Outlook o;
+  if (!outlook_put_down(u, o)) return false;
+  int leg = -1;
+  const double s_down = outlook_scale(o, u, leg);
+  if (!(s_down > s * rule.gain + 1e-6)) return false;
+  for (int i = 0; i < n_; ++i) {
+    if (!has_leg(returning_, i)) continue;
+    if (legs_[i].phase == Phase::kLifting || legs_[i].phase == Phase::kSwinging) {
+      legs_[i].phase = Phase::kPlacing;
+      out.legs[i].events |= kEventEarlyPlacing;
+    }
+  }
+  return true;
+}
+
+}  // namespace pedgait
