@@ -16,6 +16,7 @@ namespace {
 
 constexpr double kIncompleteReturn = 1e-3;  // [m] touchdown this far from x_d is incomplete
 constexpr double kViolation = 1e-6;         // [m] support foot this far outside is a violation
+constexpr double kRounding = 1e-9;          // share, [m/s] or [s] within rounding of a threshold
 
 double cycle_of(const RunLog& log) {
   if (log.rows.size() >= 2) return log.rows[1].t - log.rows[0].t;
@@ -82,6 +83,85 @@ bool below(const CycleRecord& r, double fraction) {
          std::abs(r.out.limited.w) <= fraction * std::abs(r.command.w);
 }
 
+// stopped: the limited twist under kStopFraction of a significant command, weighed on its
+// significant components only (ratio = max over them of |u'_c| / |u_c|); a ratio within rounding
+// of kStopFraction is not under it. A command that is not significant (or NaN) is no stop.
+bool stopped(const CycleRecord& r) {
+  const Twist& u = r.command;
+  const bool v = std::abs(u.v) >= kSignificantSpeed, w = std::abs(u.w) >= kSignificantYawRate;
+  if (!v && !w) return false;
+  double ratio = 0;
+  if (v) ratio = std::max(ratio, std::abs(r.out.limited.v) / std::abs(u.v));
+  if (w) ratio = std::max(ratio, std::abs(r.out.limited.w) / std::abs(u.w));
+  return ratio < kStopFraction - kRounding;
+}
+
+// Spikes of the limited speed s = |v'| (forward or backward alike), on the rows' samples:
+//  - the peak p is the first row of its level: s[p - 1] < s[p] (a plateau peaks at its start);
+//  - the rise starts at the last row r < p with s[p] - s[r] > kSpikeStep, no row in between
+//    above s[p] (else p is no peak);
+//  - the fall ends at the first row f > p with s[p] - s[f] > kSpikeStep, no row in between
+//    above s[p];
+//  - t[f] - t[r] <= kSpikeWindow (from the last row before the rise to the first row after the
+//    fall), and the command (v and w) is the same in every row from p to f: a fall that answers
+//    the operator is no spike;
+//  - spikes do not overlap: the next one's rise starts at f or later.
+// Speeds within kRounding are one level; a step within kRounding of kSpikeStep is not more.
+std::vector<SpeedSpike> find_spikes(const RunLog& log) {
+  std::vector<SpeedSpike> list;
+  const std::vector<CycleRecord>& rows = log.rows;
+  const auto speed = [&](std::size_t k) { return std::abs(rows[k].out.limited.v); };
+  const auto drop = [&](std::size_t from, std::size_t to) {
+    return speed(from) - speed(to) > kSpikeStep + kRounding;
+  };
+  std::size_t free_from = 0;  // the first row a new spike may use
+  for (std::size_t p = 1; p < rows.size(); ++p) {
+    const double peak = speed(p);
+    if (!(speed(p - 1) < peak - kRounding)) continue;
+    // the rise: back from the peak to a row more than kSpikeStep below it
+    std::size_t r = p;
+    for (std::size_t j = p; j-- > free_from;) {
+      if (rows[p].t - rows[j].t > kSpikeWindow + kRounding || speed(j) > peak + kRounding) break;
+      if (drop(p, j)) {
+        r = j;
+        break;
+      }
+    }
+    if (r == p) continue;
+    // the fall: on from the peak to a row more than kSpikeStep below it, within the window
+    std::size_t f = p;
+    for (std::size_t j = p + 1; j < rows.size(); ++j) {
+      if (rows[j].t - rows[r].t > kSpikeWindow + kRounding || speed(j) > peak + kRounding) break;
+      if (drop(p, j)) {
+        f = j;
+        break;
+      }
+    }
+    if (f == p) continue;
+    // the command unchanged from the peak to the fall
+    bool steady = true;
+    for (std::size_t j = p + 1; j <= f && steady; ++j) {
+      steady = rows[j].command.v == rows[p].command.v && rows[j].command.w == rows[p].command.w;
+    }
+    if (!steady) continue;
+    // why it fell: as a stall is explained, at the row after the fall
+    const StallInterval why = explain_stall(log.robot, rows[f], &rows[f - 1]);
+    SpeedSpike sp;
+    sp.start = rows[r].t;
+    sp.t = rows[p].t;
+    sp.end = rows[f].t;
+    sp.before = speed(r);
+    sp.peak = peak;
+    sp.after = speed(f);
+    sp.leg = why.leg;
+    sp.reason = why.reason;
+    list.push_back(sp);
+    free_from = f;
+    p = f;  // the next peak comes after the fall
+  }
+  return list;
+}
+
 }  // namespace
 
 double stability_margin(const Robot& robot, const PlannerOutput& out) {
@@ -129,7 +209,8 @@ RunMetrics compute_metrics(const RunLog& log) {
   first_lift.fill(-1);
   double cmd_v_int = 0, margin_sum = 0;
   m.min_stability_margin = std::numeric_limits<double>::infinity();
-  bool stalled = false, slowed = false;
+  bool stalled = false, slowed = false, halted = false;
+  double halted_time = 0;  // [s] in stop intervals of any length (those of kMinStop are stops)
 
   for (std::size_t k = 0; k < log.rows.size(); ++k) {
     const CycleRecord& r = log.rows[k];
@@ -224,7 +305,16 @@ RunMetrics compute_metrics(const RunLog& log) {
     // stall: limited twist under 1 % of a non-zero command; slow-down: under 10 %
     track_interval(below(r, 0.01), stalled, r.t, dt, m.stall_time, m.stalls, log.robot, r, prev);
     track_interval(below(r, 0.10), slowed, r.t, dt, m.slow_time, m.slowdowns, log.robot, r, prev);
+    // stop: under 10 % of a significant command; kept below when it lasts kMinStop or longer
+    track_interval(stopped(r), halted, r.t, dt, halted_time, m.stops, log.robot, r, prev);
   }
+  // a stop of n cycles lasts n dt from the start of its first cycle to the end of its last
+  std::erase_if(m.stops,
+                [](const StallInterval& s) { return s.end - s.start < kMinStop - kRounding; });
+  for (const StallInterval& s : m.stops) m.stop_time += s.end - s.start;
+  m.stop_count = static_cast<int>(m.stops.size());
+  m.spikes = find_spikes(log);
+  m.spike_count = static_cast<int>(m.spikes.size());
 
   int lifts = 0;
   for (int i = 0; i < n; ++i) {

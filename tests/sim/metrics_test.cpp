@@ -8,6 +8,7 @@
 #include <functional>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "chariot_legs.hpp"
 
@@ -126,6 +127,8 @@ TEST(ComputeMetrics, ConstantSpeedForTwoSeconds) {
   EXPECT_EQ(m.stall_time, 0.0);
   EXPECT_TRUE(m.stalls.empty());
   EXPECT_EQ(m.slow_time, 0.0);
+  EXPECT_EQ(m.stop_count, 0);
+  EXPECT_EQ(m.spike_count, 0);
   EXPECT_EQ(m.limit_hits, 0);
   EXPECT_EQ(m.workspace_violations, 0);
   EXPECT_EQ(m.incomplete_returns, 0);
@@ -270,6 +273,294 @@ TEST(ComputeMetrics, EmptyLog) {
   EXPECT_EQ(m.duration, 0.0);
   EXPECT_EQ(m.distance, 0.0);
   EXPECT_TRUE(m.stalls.empty());
+}
+
+// ---- stops and spikes (cycles of 30 ms, as the planner's)
+
+constexpr double kCycle = 0.03;
+
+// the metrics of n rows of make_log with the command and the limited twist of row k cmd(k), lim(k)
+RunMetrics twists_run(int n, const std::function<Twist(int)>& cmd,
+                      const std::function<Twist(int)>& lim,
+                      const std::function<void(int, CycleRecord&)>& edit = {}) {
+  return compute_metrics(make_log(n, kCycle, [&](int k, CycleRecord& r) {
+    r.command = cmd(k);
+    r.out.limited = lim(k);
+    if (edit) edit(k, r);
+  }));
+}
+
+TEST(Stops, TenCyclesOfThirtyMillisecondsAreAStopNineAreNot) {
+  // command 0.3 throughout; v' = 0 in rows 5-14 (10 cycles: 0.15 to 0.45 s, 0.30 s) and in rows
+  // 20-28 (9 cycles, 0.27 s). FR is at its movable limit at the first stop's start.
+  const RunMetrics m = twists_run(
+      40,
+      [](int) {
+        return Twist{0.3, 0};
+      },
+      [](int k) {
+        return Twist{(k >= 5 && k <= 14) || (k >= 20 && k <= 28) ? 0.0 : 0.3, 0};
+      },
+      [](int k, CycleRecord& r) {
+        if (k == 5) r.out.legs[1].normalized_position = 1.0;
+      });
+  ASSERT_EQ(m.stop_count, 1);
+  ASSERT_EQ(m.stops.size(), 1u);
+  EXPECT_NEAR(m.stops[0].start, 0.15, 1e-12);
+  EXPECT_NEAR(m.stops[0].end, 0.45, 1e-12);
+  EXPECT_NEAR(m.stop_time, 0.30, 1e-12);
+  EXPECT_EQ(m.stops[0].leg, 1);
+  EXPECT_NE(m.stops[0].reason.find("FR"), std::string::npos) << m.stops[0].reason;
+  // both are slow-downs, of any length
+  EXPECT_EQ(m.slowdowns.size(), 2u);
+  // between them v' = 0.3 in rows 15-19 only: 0 -> 0.3 -> 0 from row 14 (t = 0.45 s) to row 20
+  // (t = 0.63 s) is a spike; the dips themselves are not
+  ASSERT_EQ(m.spike_count, 1);
+  EXPECT_NEAR(m.spikes[0].start, 0.45, 1e-12);
+  EXPECT_NEAR(m.spikes[0].end, 0.63, 1e-12);
+}
+
+TEST(Stops, AStopStillOpenAtTheEndOfTheRunCounts) {
+  // v' = 0 in the last 12 rows of 30: 0.54 to 0.90 s
+  const RunMetrics m = twists_run(
+      30,
+      [](int) {
+        return Twist{0.3, 0};
+      },
+      [](int k) {
+        return Twist{k >= 18 ? 0.0 : 0.3, 0};
+      });
+  ASSERT_EQ(m.stop_count, 1);
+  EXPECT_NEAR(m.stops[0].start, 0.54, 1e-12);
+  EXPECT_NEAR(m.stops[0].end, 0.90, 1e-12);
+  EXPECT_NEAR(m.stop_time, 0.36, 1e-12);
+}
+
+TEST(Stops, ExactlyTenPercentIsNotUnderTenPercent) {
+  // 0.05 / 0.5 = 0.1 and 0.05 / 0.5 rad/s = 0.1 (exact in binary division): no stop; 0.049 / 0.5
+  // = 0.098 is under
+  const auto run = [](Twist cmd, Twist lim) {
+    return twists_run(
+        20, [&](int) { return cmd; }, [&](int) { return lim; });
+  };
+  EXPECT_EQ(run({0.5, 0}, {0.05, 0}).stop_count, 0);
+  EXPECT_EQ(run({0, 0.5}, {0, 0.05}).stop_count, 0);
+  EXPECT_EQ(run({0.5, 0}, {0.049, 0}).stop_count, 1);
+  EXPECT_EQ(run({0, -0.5}, {0, -0.049}).stop_count, 1);
+}
+
+TEST(Stops, InsignificantCommandsNeverMakeAStop) {
+  // |v| < 0.05 and |w| < 0.1 with v' = w' = 0 for 40 cycles (1.2 s): no stop, though it is a
+  // stall and a slow-down (those count any non-zero command)
+  const RunMetrics m = twists_run(
+      40,
+      [](int) {
+        return Twist{0.049, -0.099};
+      },
+      [](int) {
+        return Twist{0, 0};
+      });
+  EXPECT_EQ(m.stop_count, 0);
+  EXPECT_EQ(m.stop_time, 0.0);
+  EXPECT_TRUE(m.stops.empty());
+  EXPECT_EQ(m.slowdowns.size(), 1u);
+  // a cycle of an insignificant command ends a stop: 8 + 8 stopped cycles around it, neither
+  // 0.3 s long, are no stop
+  const RunMetrics split = twists_run(
+      30,
+      [](int k) {
+        return k == 8 ? Twist{0.04, 0} : Twist{0.3, 0};
+      },
+      [](int k) {
+        return Twist{k <= 16 ? 0.0 : 0.3, 0};
+      });
+  EXPECT_EQ(split.stop_count, 0);
+  // a zero command likewise
+  const RunMetrics zero = twists_run(
+      30,
+      [](int k) {
+        return k == 8 ? Twist{0, 0} : Twist{0.3, 0};
+      },
+      [](int k) {
+        return Twist{k <= 16 ? 0.0 : 0.3, 0};
+      });
+  EXPECT_EQ(zero.stop_count, 0);
+}
+
+TEST(Stops, OnlyTheSignificantComponentsOfACombinedCommandCount) {
+  const auto stops = [](Twist cmd, Twist lim) {
+    return twists_run(
+               20, [&](int) { return cmd; }, [&](int) { return lim; })
+        .stop_count;
+  };
+  // w = 0.05 is not significant: only v' / v = 0.02 / 0.5 = 0.04 counts, though w' = w
+  EXPECT_EQ(stops({0.5, 0.05}, {0.02, 0.05}), 1);
+  // v = 0.03 is not significant: only w' / w = 0.02 / 0.5 = 0.04 counts, though v' = v
+  EXPECT_EQ(stops({0.03, 0.5}, {0.03, 0.02}), 1);
+  // both significant: the larger ratio, max(0.04, 0.4) = 0.4, is not under 10 %
+  EXPECT_EQ(stops({0.5, 0.5}, {0.02, 0.2}), 0);
+  // both significant and both under: max(0.04, 0.06) = 0.06
+  EXPECT_EQ(stops({0.5, 0.5}, {0.02, -0.03}), 1);
+}
+
+// the metrics of rows of v' = speeds[k] under a steady command (0.3, 0)
+RunMetrics speeds_run(const std::vector<double>& speeds,
+                      const std::function<void(int, CycleRecord&)>& edit = {}) {
+  return twists_run(
+      static_cast<int>(speeds.size()),
+      [](int) {
+        return Twist{0.3, 0};
+      },
+      [&](int k) {
+        return Twist{speeds[k], 0};
+      },
+      edit);
+}
+
+// base for rows 0 to rise - 1, top for rows rise to rise + high - 1, then after to row n - 1
+std::vector<double> pulse(int n, int rise, int high, double base, double top, double after) {
+  std::vector<double> v(n, base);
+  for (int k = rise; k < n; ++k) v[k] = k < rise + high ? top : after;
+  return v;
+}
+
+TEST(Spikes, ARiseAndFallOfFifteenCentimetresPerSecondWithinTheWindowCountsOnce) {
+  // 0.1 m/s, then 0.25 in rows 10-17 (8 cycles), then 0.1 again: from the last row before the
+  // rise (row 9, t = 0.30 s) to the first row after the fall (row 18, t = 0.57 s) is 0.27 s.
+  // FR is at its movable limit in row 18: the fall is its.
+  const RunMetrics m = speeds_run(pulse(30, 10, 8, 0.1, 0.25, 0.1), [](int k, CycleRecord& r) {
+    if (k == 18) r.out.legs[1].normalized_position = 1.0;
+  });
+  ASSERT_EQ(m.spike_count, 1);
+  ASSERT_EQ(m.spikes.size(), 1u);
+  const SpeedSpike& s = m.spikes[0];
+  EXPECT_NEAR(s.start, 0.30, 1e-12);
+  EXPECT_NEAR(s.t, 0.33, 1e-12);  // a plateau peaks at its first row
+  EXPECT_NEAR(s.end, 0.57, 1e-12);
+  EXPECT_NEAR(s.before, 0.1, 1e-12);
+  EXPECT_NEAR(s.peak, 0.25, 1e-12);
+  EXPECT_NEAR(s.after, 0.1, 1e-12);
+  EXPECT_EQ(s.leg, 1);
+  EXPECT_NE(s.reason.find("FR"), std::string::npos) << s.reason;
+  EXPECT_EQ(m.stop_count, 0);  // 0.1 / 0.3 is a third of the command
+}
+
+TEST(Spikes, BackwardsCountsByTheSpeed) {
+  // the same shape at v' = -0.1, -0.25, -0.1 under a command of -0.3: |v'| rises and falls
+  const RunMetrics m = twists_run(
+      30,
+      [](int) {
+        return Twist{-0.3, 0};
+      },
+      [](int k) {
+        return Twist{-pulse(30, 10, 8, 0.1, 0.25, 0.1)[k], 0};
+      });
+  ASSERT_EQ(m.spike_count, 1);
+  EXPECT_NEAR(m.spikes[0].peak, 0.25, 1e-12);
+}
+
+TEST(Spikes, ACommandChangedBetweenThePeakAndTheFallIsNoSpike) {
+  // as above, but the command steps to 0.35 in row 14, on the plateau: the fall may answer it
+  const auto speeds = pulse(30, 10, 8, 0.1, 0.25, 0.1);
+  const RunMetrics m = twists_run(
+      30,
+      [](int k) {
+        return Twist{k >= 14 ? 0.35 : 0.3, 0};
+      },
+      [&](int k) {
+        return Twist{speeds[k], 0};
+      });
+  EXPECT_EQ(m.spike_count, 0);
+  EXPECT_TRUE(m.spikes.empty());
+  // a change of w only, likewise
+  const RunMetrics w = twists_run(
+      30,
+      [](int k) {
+        return Twist{0.3, k == 18 ? 0.2 : 0.0};
+      },
+      [&](int k) {
+        return Twist{speeds[k], 0};
+      });
+  EXPECT_EQ(w.spike_count, 0);
+  // a change at the peak's own row (before it, the rise) does not matter
+  const RunMetrics at_peak = twists_run(
+      30,
+      [](int k) {
+        return Twist{k >= 10 ? 0.35 : 0.3, 0};
+      },
+      [&](int k) {
+        return Twist{speeds[k], 0};
+      });
+  EXPECT_EQ(at_peak.spike_count, 1);
+}
+
+TEST(Spikes, AFallOfNineCentimetresPerSecondIsNoSpike) {
+  // up 0.15 from 0.1 to 0.25, down only 0.09 to 0.16
+  EXPECT_EQ(speeds_run(pulse(30, 10, 4, 0.1, 0.25, 0.16)).spike_count, 0);
+  // and a rise and fall of exactly 0.1 (0.1 -> 0.2 -> 0.1) is not more than 0.1
+  EXPECT_EQ(speeds_run(pulse(30, 10, 4, 0.1, 0.2, 0.1)).spike_count, 0);
+}
+
+TEST(Spikes, ARiseAndFallSpanningMoreThanThreeTenthsOfASecondIsNoSpike) {
+  // 9 rows on the plateau: rows 9 to 19 span 0.30 s, a spike; 10 rows: 0.33 s, none
+  EXPECT_EQ(speeds_run(pulse(30, 10, 9, 0.1, 0.25, 0.1)).spike_count, 1);
+  EXPECT_EQ(speeds_run(pulse(30, 10, 10, 0.1, 0.25, 0.1)).spike_count, 0);
+  // a slow rise: 0.1, 0.15, 0.2, ... one step of 0.05 per cycle to 0.35 (5 rows), 4 rows at
+  // 0.35, then 0.1: from 0.2 (the last row more than 0.1 below 0.35) to the fall is 0.18 s
+  std::vector<double> ramp(30, 0.1);
+  for (int k = 10; k < 15; ++k) ramp[k] = 0.1 + 0.05 * (k - 9);
+  for (int k = 15; k < 18; ++k) ramp[k] = 0.35;
+  EXPECT_EQ(speeds_run(ramp).spike_count, 1);
+}
+
+TEST(Spikes, TwoSpikesBackToBackAreTwo) {
+  // 0.1, 0.25 x 3, 0.1, 0.25 x 3, 0.1: the trough row ends the first and starts the second
+  std::vector<double> v(20, 0.1);
+  for (int k : {5, 6, 7, 9, 10, 11}) v[k] = 0.25;
+  const RunMetrics m = speeds_run(v);
+  ASSERT_EQ(m.spike_count, 2);
+  EXPECT_NEAR(m.spikes[0].end, m.spikes[1].start, 1e-12);
+  EXPECT_NEAR(m.spikes[1].t, 0.30, 1e-12);
+}
+
+TEST(StopsAndSpikes, ASpinThenAStepForwardThatEndsAtAMovableLimit) {
+  // the shape of a trot run after a sudden change from spinning to straight (algorithm.md §7):
+  // spinning (0, -0.5) limited to (0, -0.37) in rows 0-9; the command steps to (0.5, 0) in row
+  // 10 and the body follows for 7 cycles while HR is being put down; HR touches down at its
+  // movable limit in row 17 and the body stops (0, then 0.026) until row 73, then moves on.
+  //  - spike: 0 -> 0.5 from row 9 (t = 0.30) to row 17 (t = 0.54), 0.24 s; HR's fall
+  //  - stop: rows 17-73, from 17 dt = 0.51 s to 74 dt = 2.22 s, 1.71 s; HR's stop
+  const RunMetrics m = twists_run(
+      90,
+      [](int k) {
+        return k < 10 ? Twist{0, -0.5} : Twist{0.5, 0};
+      },
+      [](int k) {
+        if (k < 10) return Twist{0, -0.37};
+        if (k < 17) return Twist{0.5, 0};
+        if (k == 17) return Twist{0, 0};
+        return Twist{k < 74 ? 0.026 : 0.5, 0};
+      },
+      [](int k, CycleRecord& r) {
+        LegOutput& hr = r.out.legs[3];
+        if (k >= 10 && k < 17) hr.phase = Phase::kPlacing;
+        if (k >= 17) hr.normalized_position = 1.0;
+      });
+  ASSERT_EQ(m.spike_count, 1);
+  EXPECT_NEAR(m.spikes[0].start, 0.30, 1e-12);
+  EXPECT_NEAR(m.spikes[0].t, 0.33, 1e-12);
+  EXPECT_NEAR(m.spikes[0].end, 0.54, 1e-12);
+  EXPECT_NEAR(m.spikes[0].before, 0.0, 1e-12);
+  EXPECT_NEAR(m.spikes[0].peak, 0.5, 1e-12);
+  EXPECT_NEAR(m.spikes[0].after, 0.0, 1e-12);
+  EXPECT_EQ(m.spikes[0].leg, 3);
+  EXPECT_NE(m.spikes[0].reason.find("HR touched down"), std::string::npos) << m.spikes[0].reason;
+  ASSERT_EQ(m.stop_count, 1);
+  EXPECT_NEAR(m.stops[0].start, 0.51, 1e-12);
+  EXPECT_NEAR(m.stops[0].end, 2.22, 1e-12);
+  EXPECT_NEAR(m.stop_time, 1.71, 1e-12);
+  EXPECT_EQ(m.stops[0].leg, 3);
+  EXPECT_EQ(m.stops[0].reason, m.spikes[0].reason);
 }
 
 // ---- integral_speed

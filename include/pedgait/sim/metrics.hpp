@@ -15,6 +15,29 @@ struct StallInterval {
   std::string reason;         // why the body stopped
 };
 
+// A rise of the limited speed |v'| by more than kSpikeStep and a fall back by more than
+// kSpikeStep within kSpikeWindow, with the command unchanged from the peak to the fall (see
+// compute_metrics in metrics.cpp for the exact rule). Times are those of the log's rows (each the
+// end of its cycle).
+struct SpeedSpike {
+  double start = 0;    // [s] the last row before the rise more than kSpikeStep below the peak
+  double t = 0;        // [s] the peak: the first row at the highest speed
+  double end = 0;      // [s] the first row after the peak more than kSpikeStep below it
+  double before = 0;   // [m/s] |v'| at start
+  double peak = 0;     // [m/s] |v'| at t
+  double after = 0;    // [m/s] |v'| at end
+  int leg = -1;        // at end: the support leg at its movable limit, or -1
+  std::string reason;  // why the speed fell (as StallInterval::reason, at end)
+};
+
+// Thresholds of the stops and spikes of a run (issue: "count stops and spikes").
+inline constexpr double kSignificantSpeed = 0.05;   // [m/s] |v| of a significant command
+inline constexpr double kSignificantYawRate = 0.1;  // [rad/s] |w| of a significant command
+inline constexpr double kStopFraction = 0.1;        // stopped: u' under this share of u
+inline constexpr double kMinStop = 0.3;             // [s] the shortest stop
+inline constexpr double kSpikeStep = 0.1;           // [m/s] the rise and the fall of a spike
+inline constexpr double kSpikeWindow = 0.3;         // [s] rise start to fall end at most
+
 struct RunMetrics {
   double duration = 0;  // [s]
   // per leg, in the robot's order
@@ -31,7 +54,15 @@ struct RunMetrics {
   std::vector<StallInterval> stalls;
   double slow_time = 0;                  // [s] limited speed under 10 % of a non-zero command
   std::vector<StallInterval> slowdowns;  // those intervals, with the reason at their start
-  int incomplete_returns = 0;            // touchdowns more than 1 mm from the target
+  // stops: intervals of kMinStop or longer in which the limited twist stays under kStopFraction
+  // of a significant command (|v| >= kSignificantSpeed or |w| >= kSignificantYawRate), weighed
+  // on the significant components only; a cycle whose command is not significant ends one
+  std::vector<StallInterval> stops;  // with the reason at their start
+  int stop_count = 0;
+  double stop_time = 0;            // [s] their total length
+  std::vector<SpeedSpike> spikes;  // short rises and falls of |v'| under a steady command
+  int spike_count = 0;
+  int incomplete_returns = 0;  // touchdowns more than 1 mm from the target
   // ... by reason: put down early by the lift rule (eq. (7), (17)); the swing reached its time
   // bound (Planner::swing_time_bound); the target moved after the swing began (Fig. 14)
   int incomplete_forced = 0, incomplete_swing_bound = 0, incomplete_target_moved = 0;
