@@ -113,6 +113,17 @@ nlohmann::json metrics_json(const RunMetrics& m, const Robot& robot) {
     }
     return a;
   };
+  nlohmann::json spikes = nlohmann::json::array();
+  for (const SpeedSpike& s : m.spikes) {
+    spikes.push_back({{"start", s.start},
+                      {"t", s.t},
+                      {"end", s.end},
+                      {"before", s.before},
+                      {"peak", s.peak},
+                      {"after", s.after},
+                      {"leg", leg_name(s.leg)},
+                      {"reason", s.reason}});
+  }
   return {{"duration", m.duration},
           {"distance", m.distance},
           {"mean_speed", m.mean_speed},
@@ -124,6 +135,11 @@ nlohmann::json metrics_json(const RunMetrics& m, const Robot& robot) {
           {"stalls", intervals(m.stalls)},
           {"slow_time", m.slow_time},
           {"slowdowns", intervals(m.slowdowns)},
+          {"stop_count", m.stop_count},
+          {"stop_time", m.stop_time},
+          {"stops", intervals(m.stops)},
+          {"spike_count", m.spike_count},
+          {"spikes", spikes},
           {"incomplete_returns", m.incomplete_returns},
           {"incomplete_return_reasons",
            {{"forced_placing", m.incomplete_forced},
@@ -224,6 +240,14 @@ void print_summary(const RunOutcome& o, const std::string& notes) {
   }
   for (const StallInterval& s : m.slowdowns) {
     std::printf("  below 10 %% of the command %.2f-%.2f s: %s\n", s.start, s.end, s.reason.c_str());
+  }
+  for (const StallInterval& s : m.stops) {
+    std::printf("  stop %.2f-%.2f s (%.2f s): %s\n", s.start, s.end, s.end - s.start,
+                s.reason.c_str());
+  }
+  for (const SpeedSpike& s : m.spikes) {
+    std::printf("  speed spike %.3f -> %.3f -> %.3f m/s at %.2f s (%.2f-%.2f s), fell: %s\n",
+                s.before, s.peak, s.after, s.t, s.start, s.end, s.reason.c_str());
   }
   if (const int rejected = count_rejected_cycles(o.log); rejected > 0) {
     std::printf(

@@ -163,6 +163,50 @@ TEST(Outputs, ANameThatIsNotUtf8StillGivesAWholeSummary) {
   EXPECT_EQ(summary["scenario"], "bad\xef\xbf\xbd");
 }
 
+TEST(Summary, StopsAndSpikesWithWhereAndWhyAndTheLegByName) {
+  RunMetrics m;
+  StallInterval stop;
+  stop.start = 15.21;
+  stop.end = 16.92;
+  stop.leg = 3;
+  stop.reason = "support leg HR touched down";
+  m.stops = {stop};
+  m.stop_count = 1;
+  m.stop_time = 1.71;
+  SpeedSpike spike;
+  spike.start = 15.0;
+  spike.t = 15.03;
+  spike.end = 15.24;
+  spike.peak = 0.5;
+  spike.after = 0.026;
+  spike.reason = "waiting for FR, HR to return";
+  m.spikes = {spike};
+  m.spike_count = 1;
+  const nlohmann::json j = metrics_json(m, chariot3());
+  EXPECT_EQ(j["stop_count"], 1);
+  EXPECT_EQ(j["stop_time"], 1.71);
+  ASSERT_EQ(j["stops"].size(), 1u);
+  EXPECT_EQ(j["stops"][0]["start"], 15.21);
+  EXPECT_EQ(j["stops"][0]["end"], 16.92);
+  EXPECT_EQ(j["stops"][0]["leg"], "HR");
+  EXPECT_EQ(j["stops"][0]["reason"], "support leg HR touched down");
+  EXPECT_EQ(j["spike_count"], 1);
+  ASSERT_EQ(j["spikes"].size(), 1u);
+  const nlohmann::json& s = j["spikes"][0];
+  EXPECT_EQ(s["start"], 15.0);
+  EXPECT_EQ(s["t"], 15.03);
+  EXPECT_EQ(s["end"], 15.24);
+  EXPECT_EQ(s["before"], 0.0);
+  EXPECT_EQ(s["peak"], 0.5);
+  EXPECT_EQ(s["after"], 0.026);
+  EXPECT_EQ(s["leg"], "");  // no leg at its limit: empty, as in the other lists
+  EXPECT_EQ(s["reason"], "waiting for FR, HR to return");
+  // the keys that were there before are still there
+  for (const char* key : {"stall_time", "stalls", "slow_time", "slowdowns", "limit_hits"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+}
+
 TEST(Outputs, AFailedWriteLeavesNeitherTheFileNorATemporary) {
   const TempDir dir;
   const fs::path target = dir.path() / "x.txt";
