@@ -124,16 +124,18 @@ void write_bench_markdown(std::ostream& out, const BenchTable& table) {
   for (const BenchSection& sec : table.sections) {
     out << "### " << sec.name << ": " << sec.description << "\n\n";
     out << "| gait | speed / command | yaw rate / command | response delay mean / max [s] "
-           "| unanswered changes | stall time [s] | limit hits | workspace violations "
-           "| incomplete returns | longest return [s] | time with a group in the air "
-           "| min stability margin [m] | lifts per metre | stride use |\n";
-    out << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+           "| unanswered changes | stall time [s] | stops | stop time [s] | spikes | limit hits "
+           "| workspace violations | incomplete returns | longest return [s] "
+           "| time with a group in the air | min stability margin [m] | lifts per metre "
+           "| stride use |\n";
+    out << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const BenchRow& r : sec.rows) {
       out << "| " << r.gait << " | " << fixed(r.speed_fraction, 3) << " | "
           << fixed(r.yaw_fraction, 3) << " | " << fixed(r.mean_delay, 3) << " / "
           << fixed(r.max_delay, 2) << " | " << r.unanswered << " of " << r.changes << " | "
-          << fixed(r.stall_time, 2) << " | " << r.limit_hits << " | " << r.workspace_violations
-          << " | " << r.incomplete_returns << " | " << fixed(r.longest_return, 2) << " | "
+          << fixed(r.stall_time, 2) << " | " << r.stops << " | " << fixed(r.stop_time, 2) << " | "
+          << r.spikes << " | " << r.limit_hits << " | " << r.workspace_violations << " | "
+          << r.incomplete_returns << " | " << fixed(r.longest_return, 2) << " | "
           << fixed(100 * r.air_fraction, 1) << " % | " << fixed(r.min_stability_margin, 3) << " | "
           << fixed(r.lifts_per_metre, 2) << " | " << fixed(r.stride_use, 3) << " |\n";
     }
@@ -144,7 +146,8 @@ void write_bench_markdown(std::ostream& out, const BenchTable& table) {
 void write_bench_csv(std::ostream& out, const BenchTable& table) {
   out << "set,gait,runs,duration,speed_fraction,yaw_fraction,mean_delay,max_delay,changes,"
          "unanswered,stall_time,limit_hits,workspace_violations,incomplete_returns,"
-         "min_stability_margin,lifts_per_metre,stride_use,longest_return,air_fraction\n";
+         "min_stability_margin,lifts_per_metre,stride_use,longest_return,air_fraction,stops,"
+         "stop_time,spikes\n";
   for (const BenchSection& sec : table.sections) {
     for (const BenchRow& r : sec.rows) {
       out << sec.name << ',' << r.gait << ',' << r.runs << ',' << format_number(r.duration) << ','
@@ -154,7 +157,8 @@ void write_bench_csv(std::ostream& out, const BenchTable& table) {
           << r.workspace_violations << ',' << r.incomplete_returns << ','
           << format_number(r.min_stability_margin) << ',' << format_number(r.lifts_per_metre) << ','
           << format_number(r.stride_use) << ',' << format_number(r.longest_return) << ','
-          << format_number(r.air_fraction) << '\n';
+          << format_number(r.air_fraction) << ',' << r.stops << ',' << format_number(r.stop_time)
+          << ',' << r.spikes << '\n';
     }
   }
 }

@@ -132,6 +132,9 @@ RunSummary summarize_run(const RunLog& log) {
   s.speed = m.distance;
   s.response = response_delays(log);
   s.stall_time = m.stall_time;
+  s.stops = m.stop_count;
+  s.stop_time = m.stop_time;
+  s.spikes = m.spike_count;
   s.limit_hits = m.limit_hits;
   s.workspace_violations = m.workspace_violations;
   s.incomplete_returns = m.incomplete_returns;
@@ -162,6 +165,9 @@ BenchRow pool_runs(const std::string& gait, const std::vector<RunSummary>& runs)
     delay += s.response.delay_sum;
     row.max_delay = std::max(row.max_delay, s.response.max_delay);
     row.stall_time += s.stall_time;
+    row.stops += s.stops;
+    row.stop_time += s.stop_time;
+    row.spikes += s.spikes;
     row.limit_hits += s.limit_hits;
     row.workspace_violations += s.workspace_violations;
     row.incomplete_returns += s.incomplete_returns;

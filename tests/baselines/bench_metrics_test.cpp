@@ -132,6 +132,12 @@ TEST(PoolRuns, FractionsArePooledOverTheRuns) {
   a.min_stability_margin = 0.08;
   b.min_stability_margin = 0.05;
   a.stall_time = 1.5;
+  a.stops = 2;
+  a.stop_time = 0.9;
+  a.spikes = 1;
+  b.stops = 1;
+  b.stop_time = 0.45;
+  b.spikes = 3;
   a.stride = {3, 6, 4};
   b.stride = {5, 6, 4};
   const BenchRow row = pool_runs("g", {a, b});
@@ -144,6 +150,9 @@ TEST(PoolRuns, FractionsArePooledOverTheRuns) {
   EXPECT_NEAR(row.max_delay, 0.6, 1e-12);
   EXPECT_NEAR(row.min_stability_margin, 0.05, 1e-12);
   EXPECT_NEAR(row.stall_time, 1.5, 1e-12);
+  EXPECT_EQ(row.stops, 3);
+  EXPECT_NEAR(row.stop_time, 1.35, 1e-12);
+  EXPECT_EQ(row.spikes, 4);
   EXPECT_NEAR(row.stride_use, 8.0 / 12.0, 1e-12);
 }
 

@@ -73,7 +73,7 @@ TEST(BenchWriters, CsvHasAHeaderAndALinePerRowMarkdownATablePerSection) {
   int lines = 0;
   while (std::getline(csv, line)) {
     ++lines;
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 18) << line;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 21) << line;
   }
   EXPECT_EQ(lines, 6);
   std::ostringstream md;
@@ -82,6 +82,16 @@ TEST(BenchWriters, CsvHasAHeaderAndALinePerRowMarkdownATablePerSection) {
   EXPECT_NE(text.find("### random"), std::string::npos);
   EXPECT_NE(text.find("### straight"), std::string::npos);
   EXPECT_NE(text.find("| simple-trot@2.4 |"), std::string::npos);
+  // 17 columns in every line of the tables, the header's included
+  std::istringstream table_text(text);
+  int table_lines = 0;
+  while (std::getline(table_text, line)) {
+    if (line.empty() || line[0] != '|') continue;
+    ++table_lines;
+    EXPECT_EQ(std::count(line.begin(), line.end(), '|'), 18) << line;
+  }
+  EXPECT_EQ(table_lines, 2 * (2 + 3));
+  EXPECT_NE(text.find("| stall time [s] | stops | stop time [s] | spikes |"), std::string::npos);
 }
 
 }  // namespace

@@ -51,6 +51,9 @@ struct RunSummary {
   double cmd_yaw = 0, yaw = 0;      // integrals of |w| command / limited [rad]
   ResponseStats response;
   double stall_time = 0;  // [s]
+  int stops = 0;          // RunMetrics::stop_count
+  double stop_time = 0;   // [s]
+  int spikes = 0;         // RunMetrics::spike_count
   int limit_hits = 0, workspace_violations = 0, incomplete_returns = 0;
   double longest_return = 0;        // [s] the longest a leg stayed off the ground
   double air_time = 0;              // [s] time with a group off the ground
@@ -72,6 +75,9 @@ struct BenchRow {
   double max_delay = 0;       // [s]
   int changes = 0, unanswered = 0;
   double stall_time = 0;  // total [s]
+  int stops = 0;          // total
+  double stop_time = 0;   // total [s]
+  int spikes = 0;         // total
   int limit_hits = 0, workspace_violations = 0, incomplete_returns = 0;
   double longest_return = 0;        // [s] over all runs
   double air_fraction = 0;          // share of the time with a group off the ground
