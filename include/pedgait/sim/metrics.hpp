@@ -17,11 +17,11 @@ struct StallInterval {
 
 // A rise of the limited speed |v'| by more than kSpikeStep and a fall back by more than
 // kSpikeStep within kSpikeWindow, with the command unchanged from the peak to the fall (see
-// compute_metrics in metrics.cpp for the exact rule). Times are those of the log's rows (each the
-// end of its cycle).
+// find_spikes in src/sim/metrics.cpp for the exact rule). Times are those of the log's rows (each
+// the end of its cycle).
 struct SpeedSpike {
   double start = 0;    // [s] the last row before the rise more than kSpikeStep below the peak
-  double t = 0;        // [s] the peak: the first row at the highest speed
+  double t = 0;        // [s] the peak: the first row of its level (a plateau peaks at its start)
   double end = 0;      // [s] the first row after the peak more than kSpikeStep below it
   double before = 0;   // [m/s] |v'| at start
   double peak = 0;     // [m/s] |v'| at t
