@@ -143,6 +143,7 @@ nlohmann::json metrics_json(const RunMetrics& m, const Robot& robot) {
           {"incomplete_returns", m.incomplete_returns},
           {"incomplete_return_reasons",
            {{"forced_placing", m.incomplete_forced},
+            {"early_placing", m.incomplete_early},
             {"swing_time_bound", m.incomplete_swing_bound},
             {"target_moved", m.incomplete_target_moved}}},
           {"longest_return", m.longest_return},
@@ -225,9 +226,10 @@ void print_summary(const RunOutcome& o, const std::string& notes) {
       m.min_stability_margin);
   if (m.incomplete_returns > 0) {
     std::printf(
-        "  incomplete returns: %d put down early, %d at the swing time bound, %d after the "
-        "target moved\n",
-        m.incomplete_forced, m.incomplete_swing_bound, m.incomplete_target_moved);
+        "  incomplete returns: %d put down early by the lift rule, %d by the improved rules, %d at "
+        "the swing time bound, %d after the target moved\n",
+        m.incomplete_forced, m.incomplete_early, m.incomplete_swing_bound,
+        m.incomplete_target_moved);
   }
   std::printf(
       "  longest return %.2f s (%s, touched down at %.2f s), a group in the air %.1f %% of "

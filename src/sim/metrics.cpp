@@ -270,6 +270,8 @@ RunMetrics compute_metrics(const RunLog& log) {
             ++m.incomplete_swing_bound;
           } else if (e & kEventForcedPlacing) {
             ++m.incomplete_forced;
+          } else if (e & kEventEarlyPlacing) {
+            ++m.incomplete_early;
           } else {
             ++m.incomplete_target_moved;
           }

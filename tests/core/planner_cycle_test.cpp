@@ -160,8 +160,9 @@ TEST(PlannerCycle, UpdateAllocatesNothingForSixLegsAndAcrossGaitChanges) {
 }
 
 // Fig. 6: a return is lift (h_lift / v_up), swing to x_d at v_r, place (h_lift / v_down)
+// The paper's rules: the improved ones may put a creep return down early (algorithm.md §15).
 TEST(PlannerCycle, ReturnFollowsTheRectangle) {
-  Planner p = make(creep_gait());
+  Planner p(PlannerConfig{chariot3(), creep_gait(), PlannerRules::kPaper});
   const Robot r = chariot3();
   PlannerOutput out;
   int leg = -1;

@@ -30,7 +30,7 @@ struct SpeedSpike {
   std::string reason;  // why the speed fell (as StallInterval::reason, at end)
 };
 
-// Thresholds of the stops and spikes of a run (issue: "count stops and spikes").
+// Thresholds of the stops and spikes of a run (README, "Stops and spikes").
 inline constexpr double kSignificantSpeed = 0.05;   // [m/s] |v| of a significant command
 inline constexpr double kSignificantYawRate = 0.1;  // [rad/s] |w| of a significant command
 inline constexpr double kStopFraction = 0.1;        // stopped: u' under this share of u
@@ -64,8 +64,10 @@ struct RunMetrics {
   int spike_count = 0;
   int incomplete_returns = 0;  // touchdowns more than 1 mm from the target
   // ... by reason: put down early by the lift rule (eq. (7), (17)); the swing reached its time
-  // bound (Planner::swing_time_bound); the target moved after the swing began (Fig. 14)
+  // bound (Planner::swing_time_bound); put down early by the improved rules (algorithm.md §15);
+  // the target moved after the swing began (Fig. 14)
   int incomplete_forced = 0, incomplete_swing_bound = 0, incomplete_target_moved = 0;
+  int incomplete_early = 0;
   int forced_placings = 0;
   double longest_return = 0;         // [s] the longest a leg stayed off the ground (whole cycles)
   int longest_return_leg = -1;       // its leg

@@ -1,0 +1,86 @@
+// The improved rules (algorithm.md §15) against the paper's on the same commands: paper-fig12, where
+// the paper's rules stop trot after the spin-to-straight step at 15 s and pace after the
+// straight-to-spin step at 10 s, and the steady straight top speed, which the improved rules must
+// keep. The stops and spikes are those of summary.json (compute_metrics).
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "pedgait/sim/kinematic_sim.hpp"
+#include "pedgait/sim/metrics.hpp"
+#include "pedgait/sim/scenario.hpp"
+
+namespace pedgait {
+namespace {
+
+RunLog run(const std::string& gait, const std::string& scenario, PlannerRules rules) {
+  Planner p(PlannerConfig{chariot3(), *gait_by_name(gait), rules});
+  return run_kinematic(p, load_scenario(std::string(PEDGAIT_SOURCE_DIR) + "/scenarios/" + scenario),
+                       gait);
+}
+
+double mean_speed_after(const RunLog& log, double from) {
+  const double end = log.rows.back().t;
+  return integral_speed(log, from, end, false) / (end - from);
+}
+
+TEST(Rules, NamesRoundTrip) {
+  PlannerRules r = PlannerRules::kPaper;
+  ASSERT_TRUE(parse_rules("improved", r));
+  EXPECT_EQ(r, PlannerRules::kImproved);
+  ASSERT_TRUE(parse_rules("paper", r));
+  EXPECT_EQ(r, PlannerRules::kPaper);
+  EXPECT_FALSE(parse_rules("Paper", r));
+  EXPECT_FALSE(parse_rules("", r));
+  EXPECT_EQ(r, PlannerRules::kPaper);  // unchanged by a refused name
+  EXPECT_STREQ(rules_name(PlannerRules::kImproved), "improved");
+  EXPECT_STREQ(rules_name(PlannerRules::kPaper), "paper");
+  EXPECT_EQ(PlannerConfig{}.rules, PlannerRules::kImproved);  // the default
+}
+
+// The paper's rules stop on paper-fig12 where the text of algorithm.md §15 says: trot after the
+// step from the spin to straight at 15 s (HR lands at its movable limit for the new command), pace
+// after the step from straight to the spin at 10 s.
+TEST(PaperFig12, PaperRulesStopAfterTheSteps) {
+  const RunMetrics trot = compute_metrics(run("trot", "paper-fig12.yaml", PlannerRules::kPaper));
+  ASSERT_EQ(trot.stop_count, 1);
+  EXPECT_NEAR(trot.stops[0].start, 15.2, 0.1);
+  EXPECT_GT(trot.stops[0].end - trot.stops[0].start, 1.0);
+  EXPECT_GE(trot.spike_count, 1);  // the body ran at 0.5 m/s before HR landed
+  const RunMetrics pace = compute_metrics(run("pace", "paper-fig12.yaml", PlannerRules::kPaper));
+  ASSERT_EQ(pace.stop_count, 1);
+  EXPECT_NEAR(pace.stops[0].start, 10.0, 0.1);
+  EXPECT_GT(pace.stops[0].end - pace.stops[0].start, 1.0);
+}
+
+// With the improved rules creep and trot neither stop nor spike on paper-fig12, and pace's time
+// stopped is under a quarter of the paper rules'; no foot leaves its sector.
+TEST(PaperFig12, ImprovedRulesKeepMoving) {
+  const RunMetrics paper_pace =
+      compute_metrics(run("pace", "paper-fig12.yaml", PlannerRules::kPaper));
+  for (const char* gait : {"creep", "trot", "pace"}) {
+    const RunMetrics m = compute_metrics(run(gait, "paper-fig12.yaml", PlannerRules::kImproved));
+    EXPECT_EQ(m.workspace_violations, 0) << gait;
+    EXPECT_EQ(m.spike_count, 0) << gait;
+    if (std::string(gait) == "pace") {
+      EXPECT_LT(m.stop_time, paper_pace.stop_time / 4) << gait;
+    } else {
+      EXPECT_EQ(m.stop_count, 0) << gait;
+    }
+  }
+}
+
+// Under a steady command the improved rules keep the paper's top speed (at least 99 % of it):
+// 0.6 m/s straight, above every limit, mean limited speed after 10 s.
+TEST(StraightFast, ImprovedRulesKeepTheTopSpeed) {
+  for (const char* gait : {"trot", "pace", "creep"}) {
+    const double paper =
+        mean_speed_after(run(gait, "straight-fast.yaml", PlannerRules::kPaper), 10);
+    const double improved =
+        mean_speed_after(run(gait, "straight-fast.yaml", PlannerRules::kImproved), 10);
+    EXPECT_GE(improved, 0.99 * paper) << gait;
+  }
+}
+
+}  // namespace
+}  // namespace pedgait
