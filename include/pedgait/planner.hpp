@@ -194,7 +194,9 @@ class Planner final : public GaitPlanner {
     double ready = 0;          // [s] the present return complete (t'_r(0))
   };
   void outlook_now(Twist u, Outlook& o) const noexcept;
-  bool outlook_put_down(Twist u, Outlook& o) const noexcept;
+  bool outlook_put_down(Twist u, Outlook& o, double delay) const noexcept;
+  void outlook_land_at(Twist u, Outlook& o, double f) const noexcept;
+  double planned_landing_scale(Twist u, double s, int& limiting_leg) const noexcept;
   double outlook_slack(const Outlook& o, Twist u, double s, int* failing) const noexcept;
   double outlook_scale(const Outlook& o, Twist u, int& limiting_leg) const noexcept;
   bool put_down_early(Twist u, double s, PlannerOutput& out) noexcept;

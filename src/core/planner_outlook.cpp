@@ -11,16 +11,22 @@ namespace pedgait {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// The early put-down (algorithm.md §15): with every support group under the limiter (creep) a
-// group is put down whenever that is worth 5 % in speed; with two groups, whose strides are long,
-// only to rescue a robot held to under a quarter of the command, for a gain of 20 %: a swing cut
-// short costs stroke, and with it speed in the strides after.
+// The early put-down (algorithm.md §15), while the command is limited, when it is worth `gain` in
+// speed. With two groups or more in the air by turns (trot, pace, tripod), whose strides are long,
+// the limiter also plans with the returns landing short of their targets, and the group is put
+// down at the best point of its way (not earlier: a swing cut short costs stroke in the strides
+// after); creep puts its leg down at the first point that is worth it.
 struct EarlyPlacing {
-  double below_scale;
   double gain;
+  bool plan;
 };
-constexpr EarlyPlacing kEarlyEvery{1.0, 1.05};
-constexpr EarlyPlacing kEarlyWhileReturning{0.25, 1.2};
+constexpr EarlyPlacing kEarlyEvery{1.05, false};
+constexpr EarlyPlacing kEarlyWhileReturning{1.2, true};
+
+const EarlyPlacing& early_placing(const GaitSpec& gait) noexcept {
+  return gait.limiter == LimiterPolicy::kEverySupportGroup ? kEarlyEvery : kEarlyWhileReturning;
+}
+
 }  // namespace
 
 namespace {
@@ -71,7 +77,7 @@ void Planner::outlook_now(Twist u, Outlook& o) const noexcept {
 
 // The outlook if the returning feet still lifting or swinging were put down where they are now
 // (placing is vertical). False when there are none.
-bool Planner::outlook_put_down(Twist u, Outlook& o) const noexcept {
+bool Planner::outlook_put_down(Twist u, Outlook& o, double delay) const noexcept {
   const ReturnSpec& r = cfg().robot.ret;
   bool any = false;
   outlook_now(u, o);
@@ -81,13 +87,70 @@ bool Planner::outlook_put_down(Twist u, Outlook& o) const noexcept {
     if (leg.phase == Phase::kSupport) continue;
     if (leg.phase == Phase::kLifting || leg.phase == Phase::kSwinging) {
       any = true;
-      o.at[i] = leg.p;
-      o.since[i] = std::max(0.0, leg.z) / r.place_speed;
+      Vec2 p = leg.p;
+      double z = leg.z;
+      if (leg.phase == Phase::kLifting) {
+        z = std::min(r.lift_height, z + r.lift_speed * delay);
+      } else {
+        const Vec2 d = geo_[i].target - p;
+        const double dist = norm(d);
+        const double move = leg.swing_factor * r.swing_speed * delay;
+        p = move >= dist ? geo_[i].target : model_->sector(i).clamp(p + d * (move / dist));
+      }
+      o.at[i] = p;
+      o.since[i] = delay + std::max(0.0, z) / r.place_speed;
       way_left(model_->sector(i), motion_, u, o.at[i], o.rem[i], o.rate[i]);
     }
     o.ready = std::max(o.ready, o.since[i] + r.margin_time);
   }
   return any;
+}
+
+// The outlook if the returning feet still lifting or swinging land a fraction f of the way from
+// where they are to their targets (f = 0: put down now; f = 1: the present return).
+void Planner::outlook_land_at(Twist u, Outlook& o, double f) const noexcept {
+  const ReturnSpec& r = cfg().robot.ret;
+  outlook_now(u, o);
+  o.ready = r.margin_time;
+  for (int i = 0; i < n_; ++i) {
+    const LegState& leg = legs_[i];
+    if (leg.phase == Phase::kSupport) continue;
+    if (leg.phase == Phase::kLifting || leg.phase == Phase::kSwinging) {
+      const Vec2 d = geo_[i].target - leg.p;
+      const Vec2 p = model_->sector(i).clamp(leg.p + d * f);
+      double since = norm(p - leg.p) / r.swing_speed + model_->place_time();
+      if (leg.phase == Phase::kLifting) since += (r.lift_height - leg.z) / r.lift_speed;
+      o.at[i] = p;
+      o.since[i] = since;
+      way_left(model_->sector(i), motion_, u, o.at[i], o.rem[i], o.rate[i]);
+    }
+    o.ready = std::max(o.ready, o.since[i] + r.margin_time);
+  }
+}
+
+// The best scale of the returns landing short of their targets (a quarter, half and three quarters
+// of the way), when it beats the present return's `s` by the early put-down's gain; else `s`.
+double Planner::planned_landing_scale(Twist u, double s, int& limiting_leg) const noexcept {
+  const EarlyPlacing& rule = early_placing(gait_);
+  if (!rule.plan || returning_ == 0 || s >= 1.0) return s;
+  bool airborne = false;
+  for (int i = 0; i < n_; ++i) {
+    airborne = airborne || (has_leg(returning_, i) && (legs_[i].phase == Phase::kLifting ||
+                                                       legs_[i].phase == Phase::kSwinging));
+  }
+  if (!airborne) return s;
+  double best = s;
+  for (const double f : {0.25, 0.5, 0.75}) {
+    Outlook o;
+    outlook_land_at(u, o, f);
+    int leg = -1;
+    const double sf = outlook_scale(o, u, leg);
+    if (sf > best && sf > s * rule.gain + 1e-6) {
+      best = sf;
+      limiting_leg = leg;
+    }
+  }
+  return best;
 }
 
 // The slack of the chain at scale s: the groups lift one after another in the order of their t_m
@@ -194,14 +257,19 @@ double Planner::outlook_scale(const Outlook& o, Twist u, int& limiting_leg) cons
 // feet, put down where they are now, let the chain hold at a clearly higher speed than finishing
 // the return is put down now (it lands short of its target, kEventEarlyPlacing).
 bool Planner::put_down_early(Twist u, double s, PlannerOutput& out) noexcept {
-  const EarlyPlacing rule =
-      gait_.limiter == LimiterPolicy::kEverySupportGroup ? kEarlyEvery : kEarlyWhileReturning;
-  if (returning_ == 0 || s >= rule.below_scale) return false;
+  const EarlyPlacing& rule = early_placing(gait_);
+  if (returning_ == 0 || s >= 1.0) return false;
   Outlook o;
-  if (!outlook_put_down(u, o)) return false;
+  if (!outlook_put_down(u, o, 0.0)) return false;
   int leg = -1;
   const double s_down = outlook_scale(o, u, leg);
   if (!(s_down > s * rule.gain + 1e-6)) return false;
+  if (rule.plan) {
+    // a cycle later the feet are further along their way: put down now only when that is no
+    // better (the best point of the way)
+    outlook_put_down(u, o, cfg().robot.cycle_time);
+    if (outlook_scale(o, u, leg) > s_down) return false;
+  }
   for (int i = 0; i < n_; ++i) {
     if (!has_leg(returning_, i)) continue;
     if (legs_[i].phase == Phase::kLifting || legs_[i].phase == Phase::kSwinging) {

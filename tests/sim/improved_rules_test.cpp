@@ -1,5 +1,5 @@
-// The improved rules (algorithm.md §15) against the paper's on the same commands: paper-fig12, where
-// the paper's rules stop trot after the spin-to-straight step at 15 s and pace after the
+// The improved rules (algorithm.md §15) against the paper's on the same commands: paper-fig12,
+// where the paper's rules stop trot after the spin-to-straight step at 15 s and pace after the
 // straight-to-spin step at 10 s, and the steady straight top speed, which the improved rules must
 // keep. The stops and spikes are those of summary.json (compute_metrics).
 #include <gtest/gtest.h>
@@ -53,20 +53,15 @@ TEST(PaperFig12, PaperRulesStopAfterTheSteps) {
   EXPECT_GT(pace.stops[0].end - pace.stops[0].start, 1.0);
 }
 
-// With the improved rules creep and trot neither stop nor spike on paper-fig12, and pace's time
-// stopped is under a quarter of the paper rules'; no foot leaves its sector.
+// With the improved rules creep, trot and pace neither stop nor spike on paper-fig12, and no foot
+// leaves its sector.
 TEST(PaperFig12, ImprovedRulesKeepMoving) {
-  const RunMetrics paper_pace =
-      compute_metrics(run("pace", "paper-fig12.yaml", PlannerRules::kPaper));
   for (const char* gait : {"creep", "trot", "pace"}) {
     const RunMetrics m = compute_metrics(run(gait, "paper-fig12.yaml", PlannerRules::kImproved));
     EXPECT_EQ(m.workspace_violations, 0) << gait;
     EXPECT_EQ(m.spike_count, 0) << gait;
-    if (std::string(gait) == "pace") {
-      EXPECT_LT(m.stop_time, paper_pace.stop_time / 4) << gait;
-    } else {
-      EXPECT_EQ(m.stop_count, 0) << gait;
-    }
+    EXPECT_EQ(m.stop_count, 0) << gait;
+    EXPECT_EQ(m.slow_time, 0.0) << gait;  // never under 10 % of a non-zero command
   }
 }
 
