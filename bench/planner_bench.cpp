@@ -27,9 +27,10 @@ std::vector<Twist> changing_commands(std::size_t n) {
   return cmds;
 }
 
-void update_cycle(benchmark::State& state, const GaitSpec& gait, const Robot& robot = chariot3()) {
+void update_cycle(benchmark::State& state, const GaitSpec& gait, const Robot& robot = chariot3(),
+                  PlannerRules rules = PlannerRules::kImproved) {
   const std::vector<Twist> cmds = changing_commands(1 << 16);
-  Planner planner(PlannerConfig{robot, gait});
+  Planner planner(PlannerConfig{robot, gait, rules});
   PlannerInput in;
   PlannerOutput out;
   std::size_t k = 0;
@@ -54,6 +55,20 @@ BENCHMARK(BM_UpdateTrot);
 BENCHMARK(BM_UpdatePace);
 BENCHMARK(BM_UpdateCreep);
 
+// the paper's rules (algorithm.md §15) on the same commands
+void BM_UpdateTrotPaperRules(benchmark::State& s) {
+  update_cycle(s, trot_gait(), chariot3(), PlannerRules::kPaper);
+}
+void BM_UpdatePacePaperRules(benchmark::State& s) {
+  update_cycle(s, pace_gait(), chariot3(), PlannerRules::kPaper);
+}
+void BM_UpdateCreepPaperRules(benchmark::State& s) {
+  update_cycle(s, creep_gait(), chariot3(), PlannerRules::kPaper);
+}
+BENCHMARK(BM_UpdateTrotPaperRules);
+BENCHMARK(BM_UpdatePacePaperRules);
+BENCHMARK(BM_UpdateCreepPaperRules);
+
 // the six-legged leg-wheel robot (the planner does not depend on the wheels)
 Robot hexapod() {
   return load_robot_yaml(std::string(PEDGAIT_SOURCE_DIR) + "/robots/hexapod-wheeled.yaml");
@@ -71,11 +86,11 @@ BENCHMARK(BM_UpdateHexapodWave);
 
 // worst case of single cycles: each update timed on its own (the clock adds some 20 ns), over
 // 200 000 cycles of changing commands; reports the largest and the 99.9th percentile [ns]
-void BM_UpdateTrotWorstCase(benchmark::State& state) {
+void BM_UpdateTrotWorstCase(benchmark::State& state, PlannerRules rules) {
   const std::vector<Twist> cmds = changing_commands(1 << 16);
   std::vector<double> ns(200000);
   for (auto _ : state) {
-    Planner planner(PlannerConfig{chariot3(), trot_gait()});
+    Planner planner(PlannerConfig{chariot3(), trot_gait(), rules});
     PlannerInput in;
     PlannerOutput out;
     for (std::size_t k = 0; k < ns.size(); ++k) {
@@ -92,7 +107,12 @@ void BM_UpdateTrotWorstCase(benchmark::State& state) {
   state.counters["p999_ns"] = ns[ns.size() * 999 / 1000];
   state.counters["median_ns"] = ns[ns.size() / 2];
 }
-BENCHMARK(BM_UpdateTrotWorstCase)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_UpdateTrotWorstCase, improved, PlannerRules::kImproved)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_UpdateTrotWorstCase, paper, PlannerRules::kPaper)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 
 // a whole paper-fig12 run (40 s, 1333 cycles) in the kinematic simulator, records included
 void BM_KinematicFig12(benchmark::State& state) {

@@ -193,12 +193,13 @@ class Planner final : public GaitPlanner {
     LegArray<double> rate{};   // [m/s] dl/dt at `at`, at the command (scale 1)
     double ready = 0;          // [s] the present return complete (t'_r(0))
   };
-  void outlook_now(Twist u, Outlook& o) const noexcept;
+  void outlook_now(Twist u, Outlook& o, bool airborne = true) const noexcept;
   bool outlook_put_down(Twist u, Outlook& o, double delay) const noexcept;
   void outlook_land_at(Twist u, Outlook& o, double f) const noexcept;
   double planned_landing_scale(Twist u, double s, int& limiting_leg) const noexcept;
   double outlook_slack(const Outlook& o, Twist u, double s, int* failing) const noexcept;
-  double outlook_scale(const Outlook& o, Twist u, int& limiting_leg) const noexcept;
+  double outlook_scale(const Outlook& o, Twist u, int& limiting_leg,
+                       double floor = 0) const noexcept;
   bool put_down_early(Twist u, double s, PlannerOutput& out) noexcept;
   Twist slew_command(Twist wanted) const noexcept;
   // return phases (planner_return.cpp)

@@ -41,13 +41,15 @@ void way_left(const Sector& sector, const FootMotion& m, Twist u, Vec2 p, double
 }  // namespace
 
 // The outlook of the present state: feet in the air land at their targets after the rest of
-// their return (eq. (18)), a placing foot where it is.
-void Planner::outlook_now(Twist u, Outlook& o) const noexcept {
+// their return (eq. (18)), a placing foot where it is. Without `airborne`, the lifting and
+// swinging feet are left for the caller to set.
+void Planner::outlook_now(Twist u, Outlook& o, bool airborne) const noexcept {
   const ReturnSpec& r = cfg().robot.ret;
   o.ready = r.margin_time;
   for (int i = 0; i < n_; ++i) {
     const LegState& leg = legs_[i];
     double since = 0;
+    if (!airborne && (leg.phase == Phase::kLifting || leg.phase == Phase::kSwinging)) continue;
     switch (leg.phase) {
       case Phase::kSupport:
         o.at[i] = leg.p;
@@ -80,7 +82,7 @@ void Planner::outlook_now(Twist u, Outlook& o) const noexcept {
 bool Planner::outlook_put_down(Twist u, Outlook& o, double delay) const noexcept {
   const ReturnSpec& r = cfg().robot.ret;
   bool any = false;
-  outlook_now(u, o);
+  outlook_now(u, o, false);  // the feet in the air are set below
   o.ready = r.margin_time;
   for (int i = 0; i < n_; ++i) {
     const LegState& leg = legs_[i];
@@ -110,7 +112,7 @@ bool Planner::outlook_put_down(Twist u, Outlook& o, double delay) const noexcept
 // where they are to their targets (f = 0: put down now; f = 1: the present return).
 void Planner::outlook_land_at(Twist u, Outlook& o, double f) const noexcept {
   const ReturnSpec& r = cfg().robot.ret;
-  outlook_now(u, o);
+  outlook_now(u, o, false);  // the feet in the air are set below
   o.ready = r.margin_time;
   for (int i = 0; i < n_; ++i) {
     const LegState& leg = legs_[i];
@@ -144,7 +146,7 @@ double Planner::planned_landing_scale(Twist u, double s, int& limiting_leg) cons
     Outlook o;
     outlook_land_at(u, o, f);
     int leg = -1;
-    const double sf = outlook_scale(o, u, leg);
+    const double sf = outlook_scale(o, u, leg, std::max(best, s * rule.gain + 1e-6));
     if (sf > best && sf > s * rule.gain + 1e-6) {
       best = sf;
       limiting_leg = leg;
@@ -212,8 +214,10 @@ double Planner::outlook_slack(const Outlook& o, Twist u, double s, int* failing)
 }
 
 // The largest scale in [0, 1] at which the chain of the outlook holds (a bracketed root search as
-// for creep's eq. (13): the slack falls as s rises).
-double Planner::outlook_scale(const Outlook& o, Twist u, int& limiting_leg) const noexcept {
+// for creep's eq. (13): the slack falls as s rises). A caller that needs to know only whether it
+// is above `floor` gets 0 or the value itself when it is not, without the search.
+double Planner::outlook_scale(const Outlook& o, Twist u, int& limiting_leg,
+                              double floor) const noexcept {
   // closed form for the first link: no foot may reach its limit before the present return is
   // complete (eqs. (12), (20), (21) for every foot)
   double s = 1.0;
@@ -227,11 +231,20 @@ double Planner::outlook_scale(const Outlook& o, Twist u, int& limiting_leg) cons
     }
   }
   if (s < 1e-9) return 0.0;
+  if (s <= floor) return s;  // not above the floor: the caller needs no more
   int failing = -1;
   double g_hi = outlook_slack(o, u, s, &failing);
   if (g_hi >= 0) return s;
+  // the root lies above the floor only if the chain holds there
   double lo = 0.0, hi = s;
-  double g_lo = outlook_slack(o, u, lo, nullptr);
+  double g_lo = 0.0;
+  if (floor > 0) {
+    g_lo = outlook_slack(o, u, floor, nullptr);
+    if (g_lo < 0) return 0.0;  // not above the floor
+    lo = floor;
+  } else {
+    g_lo = outlook_slack(o, u, lo, nullptr);
+  }
   int side = 0;
   for (int it = 0; it < 60 && hi - lo > 1e-9 * s; ++it) {
     double mid = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
@@ -262,13 +275,13 @@ bool Planner::put_down_early(Twist u, double s, PlannerOutput& out) noexcept {
   Outlook o;
   if (!outlook_put_down(u, o, 0.0)) return false;
   int leg = -1;
-  const double s_down = outlook_scale(o, u, leg);
+  const double s_down = outlook_scale(o, u, leg, s * rule.gain + 1e-6);
   if (!(s_down > s * rule.gain + 1e-6)) return false;
   if (rule.plan) {
     // a cycle later the feet are further along their way: put down now only when that is no
     // better (the best point of the way)
     outlook_put_down(u, o, cfg().robot.cycle_time);
-    if (outlook_scale(o, u, leg) > s_down) return false;
+    if (outlook_scale(o, u, leg, s_down) > s_down) return false;
   }
   for (int i = 0; i < n_; ++i) {
     if (!has_leg(returning_, i)) continue;
