@@ -182,6 +182,9 @@ class Planner final : public GaitPlanner {
   double gait_limit_scale(Twist u, int& limiting_leg) const noexcept;
   double limit_scale(Twist u, int& limiting_leg) const noexcept;
   bool landing_off_target() const noexcept;
+  double longest_lifting_way() const noexcept;
+  double swing_end_time() const noexcept;
+  Vec2 swing_landing(int leg, double t) const noexcept;
   // improved rules (planner_outlook.cpp, algorithm.md §15)
   // every leg as the improved rules' chain sees it: where it stands on the ground and from when
   // (now for a support foot, at its landing point once landed for a foot in the air), and the way

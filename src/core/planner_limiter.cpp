@@ -62,13 +62,18 @@ double Planner::cycle_cap(Twist u, double s, int& limiting_leg) const noexcept {
   return s < 1e-9 ? 0.0 : s;  // a speed of nanometres per second is a stop
 }
 
-// A returning foot being put down away from its present target: put down early, or sent to the
-// target of a command that has changed since. The improved rules' chain then accounts for where it
-// will stand (algorithm.md §15).
+// A returning foot being put down away from its present target, or a swing that will end short of
+// it: put down early, or sent to the target of a command that has changed since. The improved
+// rules' chain then accounts for where it will stand (algorithm.md §15).
 bool Planner::landing_off_target() const noexcept {
   for (int i = 0; i < n_; ++i) {
-    if (has_leg(returning_, i) && legs_[i].phase == Phase::kPlacing &&
-        norm(legs_[i].p - geo_[i].target) > kOffTarget) {
+    if (!has_leg(returning_, i)) continue;
+    if (legs_[i].phase == Phase::kPlacing && norm(legs_[i].p - geo_[i].target) > kOffTarget) {
+      return true;
+    }
+    // a swing that will end short of this foot's target (the target moved after C_rt was fixed)
+    if (legs_[i].phase == Phase::kSwinging &&
+        norm(swing_landing(i, swing_end_time()) - geo_[i].target) > kOffTarget) {
       return true;
     }
   }

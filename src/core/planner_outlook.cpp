@@ -58,13 +58,16 @@ void Planner::outlook_now(Twist u, Outlook& o, bool airborne) const noexcept {
         o.rate[i] = geo_[i].rate;
         continue;
       case Phase::kLifting:
+        // the group swings together: the longest way at v_r, the others at C_rt v_r (eq. (14))
         o.at[i] = geo_[i].target;
-        since = (r.lift_height - leg.z) / r.lift_speed +
-                norm(geo_[i].target - leg.p) / r.swing_speed + model_->place_time();
+        since = (r.lift_height - leg.z) / r.lift_speed + longest_lifting_way() / r.swing_speed +
+                model_->place_time();
         break;
       case Phase::kSwinging:
-        o.at[i] = geo_[i].target;
-        since = norm(geo_[i].target - leg.p) / r.swing_speed + model_->place_time();
+        // the group is put down when its first foot arrives (or at the swing's time bound): the
+        // others where they are then
+        o.at[i] = swing_landing(i, swing_end_time());
+        since = swing_end_time() + model_->place_time();
         break;
       case Phase::kPlacing:
         o.at[i] = leg.p;
@@ -75,6 +78,40 @@ void Planner::outlook_now(Twist u, Outlook& o, bool airborne) const noexcept {
     o.ready = std::max(o.ready, since + r.margin_time);
     way_left(model_->sector(i), motion_, u, o.at[i], o.rem[i], o.rate[i]);
   }
+}
+
+// The longest way to its target of a returning foot still lifting [m] (it sets the swing's time).
+double Planner::longest_lifting_way() const noexcept {
+  double longest = 0;
+  for (int i = 0; i < n_; ++i) {
+    if (has_leg(returning_, i) && legs_[i].phase == Phase::kLifting) {
+      longest = std::max(longest, norm(geo_[i].target - legs_[i].p));
+    }
+  }
+  return longest;
+}
+
+// Time from now to the end of the present swing [s]: its first foot reaches its target, or the
+// swing reaches its time bound (as Planner::advance moves them).
+double Planner::swing_end_time() const noexcept {
+  const ReturnSpec& r = cfg().robot.ret;
+  double t = std::max(0.0, model_->swing_time_bound() - swing_elapsed_);
+  for (int i = 0; i < n_; ++i) {
+    if (!has_leg(returning_, i) || legs_[i].phase != Phase::kSwinging) continue;
+    const double speed = legs_[i].swing_factor * r.swing_speed;
+    if (speed > 0) t = std::min(t, norm(geo_[i].target - legs_[i].p) / speed);
+  }
+  return t;
+}
+
+// Where a swinging foot is after swinging for t toward its present target.
+Vec2 Planner::swing_landing(int leg, double t) const noexcept {
+  const LegState& l = legs_[leg];
+  const Vec2 d = geo_[leg].target - l.p;
+  const double dist = norm(d);
+  const double move = l.swing_factor * cfg().robot.ret.swing_speed * t;
+  if (move >= dist - 1e-12) return geo_[leg].target;
+  return model_->sector(leg).clamp(l.p + d * (move / dist));
 }
 
 // The outlook if the returning feet still lifting or swinging were put down where they are now
