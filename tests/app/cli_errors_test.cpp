@@ -33,6 +33,10 @@ TEST(CommandLineMessages, NameTheFlagInTheToolsWords) {
       {"run --gait trot --scenario s.yaml", "pedgait: --out: required"},
       {"compare a", "pedgait: runs: needs at least 2 values, got 1"},
       {"compare a b c", "pedgait: runs: takes at most 2 values, got 3"},
+      {"run --gait trot --scenario s.yaml --out o --rules Paper",
+       "pedgait: --rules: must be paper or improved, not 'Paper'"},
+      {"serve --rules fast", "pedgait: --rules: must be paper or improved, not 'fast'"},
+      {"bench-gaits --rules all", "pedgait: --rules: 'all' is not one of both, improved, paper"},
   };
   for (const auto& [line, expected] : cases) {
     const std::string m = message_of(line);

@@ -151,6 +151,31 @@ TEST(Outputs, ARunWritesTheLogAndASummaryOfValidJsonAndNoTemporaryFile) {
   }
 }
 
+// summary.json names the rules of a PEDM gait (the improved ones unless asked otherwise); the
+// paper's rules give the paper's run, the improved ones another on a command that changes
+TEST(Outputs, TheSummaryNamesTheRules) {
+  const TempDir dir;
+  const std::string scenario = dir.write(
+      "a.yaml",
+      "gait: trot\ncommands: [[0, 0, -0.5], [15, 0, -0.5], [15, 0.5, 0], [18, 0.5, 0]]\n");
+  RunRequest improved = request(scenario, dir.path() / "improved");
+  execute_run(improved);
+  RunRequest paper = request(scenario, dir.path() / "paper");
+  paper.options.rules = PlannerRules::kPaper;
+  execute_run(paper);
+  const auto summary = [&](const char* name) {
+    return nlohmann::json::parse(read(dir.path() / name / "summary.json"));
+  };
+  EXPECT_EQ(summary("improved")["rules"], "improved");
+  EXPECT_EQ(summary("paper")["rules"], "paper");
+  EXPECT_NE(read(dir.path() / "improved" / "log.csv"), read(dir.path() / "paper" / "log.csv"));
+  // a baseline has rules of its own: no "rules" key
+  RunRequest baseline = request(scenario, dir.path() / "baseline");
+  baseline.gait = "simple-trot";
+  execute_run(baseline);
+  EXPECT_FALSE(summary("baseline").contains("rules"));
+}
+
 TEST(Outputs, ANameThatIsNotUtf8StillGivesAWholeSummary) {
   // a CSV file whose name has the byte 0xFF: the scenario's name comes from it
   const TempDir dir;
