@@ -11,6 +11,10 @@ namespace pedgait {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kOffTarget = 1e-3;  // [m] a landing this far from its target is off it
+// how far the improved limit of groups in the air by turns may run above its chain (half of the
+// 0.1 m/s step of a spike, and the yaw rate that makes a significant command)
+constexpr double kAboveChainSpeed = 0.05;   // [m/s]
+constexpr double kAboveChainYawRate = 0.1;  // [rad/s]
 }  // namespace
 
 // ---- velocity limitation, eqs. (8)-(13) and (18)-(21), combined commands per algorithm.md §5.1
@@ -92,6 +96,19 @@ double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
     Outlook o;
     outlook_now(u, o);
     s = outlook_scale(o, u, limiting_leg);
+    // groups in the air by turns: up to half a spike's step above the chain, never above the
+    // paper's limit (the fall back to the chain's speed stays under a spike's)
+    if (gait_.limiter == LimiterPolicy::kWhileReturning) {
+      double extra = kInf;
+      if (u.v != 0) extra = std::min(extra, kAboveChainSpeed / std::abs(u.v));
+      if (u.w != 0) extra = std::min(extra, kAboveChainYawRate / std::abs(u.w));
+      int paper_leg = -1;
+      const double paper = gait_limit_scale(u, paper_leg);
+      if (paper > s) {
+        s = std::min(paper, s + extra);
+        if (s == paper) limiting_leg = paper_leg;
+      }
+    }
   }
   // with two groups, the returns landing short of their targets when that is faster (rule 2)
   if (cfg().rules == PlannerRules::kImproved) s = planned_landing_scale(u, s, limiting_leg);
