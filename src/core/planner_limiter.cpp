@@ -110,7 +110,7 @@ double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
       }
     }
   }
-  // with two groups, the returns landing short of their targets when that is faster (rule 2)
+  // the returns landing short of their targets when that is faster (rule 2)
   if (cfg().rules == PlannerRules::kImproved) s = planned_landing_scale(u, s, limiting_leg);
   return cycle_cap(u, s, limiting_leg);
 }

@@ -11,22 +11,14 @@ namespace pedgait {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// The early put-down (algorithm.md §15), while the command is limited, when it is worth `gain` in
-// speed. With two groups or more in the air by turns (trot, pace, tripod), whose strides are long,
-// the limiter also plans with the returns landing short of their targets, and the group is put
-// down at the best point of its way (not earlier: a swing cut short costs stroke in the strides
-// after); creep puts its leg down at the first point that is worth it.
-struct EarlyPlacing {
-  double gain;
-  bool plan;
-};
-constexpr EarlyPlacing kEarlyEvery{1.05, false};
-constexpr EarlyPlacing kEarlyWhileReturning{1.2, true};
-
-const EarlyPlacing& early_placing(const GaitSpec& gait) noexcept {
-  return gait.limiter == LimiterPolicy::kEverySupportGroup ? kEarlyEvery : kEarlyWhileReturning;
+// Rule 2 (algorithm.md §15) takes a landing short of the targets when it lets the chain hold at a
+// higher speed than the present plan: any higher with one leg in the air at a time (creep); 20 %
+// higher with groups in the air by turns (trot, pace, tripod), whose strides are long, as a swing
+// cut short costs stroke in the strides after.
+constexpr double kBetter = 1e-6;  // a tie keeps the present return
+double required_gain(const GaitSpec& gait) noexcept {
+  return gait.limiter == LimiterPolicy::kEverySupportGroup ? 1.0 : 1.2;
 }
-
 }  // namespace
 
 namespace {
@@ -168,10 +160,9 @@ void Planner::outlook_land_at(Twist u, Outlook& o, double f) const noexcept {
 }
 
 // The best scale of the returns landing short of their targets (a quarter, half and three quarters
-// of the way), when it beats the present return's `s` by the early put-down's gain; else `s`.
+// of their remaining way), when it beats the present return's `s`; else `s`.
 double Planner::planned_landing_scale(Twist u, double s, int& limiting_leg) const noexcept {
-  const EarlyPlacing& rule = early_placing(gait_);
-  if (!rule.plan || returning_ == 0 || s >= 1.0) return s;
+  if (returning_ == 0 || s >= 1.0) return s;
   bool airborne = false;
   for (int i = 0; i < n_; ++i) {
     airborne = airborne || (has_leg(returning_, i) && (legs_[i].phase == Phase::kLifting ||
@@ -179,12 +170,13 @@ double Planner::planned_landing_scale(Twist u, double s, int& limiting_leg) cons
   }
   if (!airborne) return s;
   double best = s;
+  const double floor = s * required_gain(gait_) + kBetter;
   for (const double f : {0.25, 0.5, 0.75}) {
     Outlook o;
     outlook_land_at(u, o, f);
     int leg = -1;
-    const double sf = outlook_scale(o, u, leg, std::max(best, s * rule.gain + 1e-6));
-    if (sf > best && sf > s * rule.gain + 1e-6) {
+    const double sf = outlook_scale(o, u, leg, std::max(best + kBetter, floor));
+    if (sf > best + kBetter && sf > floor) {
       best = sf;
       limiting_leg = leg;
     }
@@ -304,22 +296,21 @@ double Planner::outlook_scale(const Outlook& o, Twist u, int& limiting_leg,
 }
 
 // The early put-down of the improved rules: while the command is limited, a returning group whose
-// feet, put down where they are now, let the chain hold at a clearly higher speed than finishing
-// the return is put down now (it lands short of its target, kEventEarlyPlacing).
+// feet, put down where they are now, let the chain hold at a higher speed than the limit of this
+// cycle (which has weighed the landings short of the targets) is put down now, unless a cycle
+// later would be better still: it lands short of its target (kEventEarlyPlacing).
 bool Planner::put_down_early(Twist u, double s, PlannerOutput& out) noexcept {
-  const EarlyPlacing& rule = early_placing(gait_);
   if (returning_ == 0 || s >= 1.0) return false;
   Outlook o;
   if (!outlook_put_down(u, o, 0.0)) return false;
   int leg = -1;
-  const double s_down = outlook_scale(o, u, leg, s * rule.gain + 1e-6);
-  if (!(s_down > s * rule.gain + 1e-6)) return false;
-  if (rule.plan) {
-    // a cycle later the feet are further along their way: put down now only when that is no
-    // better (the best point of the way)
-    outlook_put_down(u, o, cfg().robot.cycle_time);
-    if (outlook_scale(o, u, leg, s_down) > s_down) return false;
-  }
+  const double floor = s * required_gain(gait_) + kBetter;
+  const double s_down = outlook_scale(o, u, leg, floor);
+  if (!(s_down > floor)) return false;
+  // a cycle later the feet are further along their way: put down now only when that is no better
+  // (the best point of the way)
+  outlook_put_down(u, o, cfg().robot.cycle_time);
+  if (outlook_scale(o, u, leg, s_down) > s_down) return false;
   for (int i = 0; i < n_; ++i) {
     if (!has_leg(returning_, i)) continue;
     if (legs_[i].phase == Phase::kLifting || legs_[i].phase == Phase::kSwinging) {

@@ -50,10 +50,10 @@ TEST(Planner, ValidatesItsConfiguration) {
   EXPECT_THROW(Planner p(c), ConfigError);
 }
 
-// From rest with all feet at c, trot at 0.6 m/s straight (algorithm.md §5). t_m of the support
-// feet: fore legs (c - edge)/0.6, hind legs (outer - c)/0.6 = 0.45 s (a hind leg moving toward its
-// own end leaves through the outer circle). cycle 1: four legs in support. Eq. (17) with g = 2
-// lifts group A = {FL, HR} at once, since
+// From rest with all feet at c, trot at 0.6 m/s straight (algorithm.md §5; the paper's rules). t_m
+// of the support feet: fore legs (c - edge)/0.6, hind legs (outer - c)/0.6 = 0.45 s (a hind leg
+// moving toward its own end leaves through the outer circle). cycle 1: four legs in support. Eq.
+// (17) with g = 2 lifts group A = {FL, HR} at once, since
 //   t_m(B) = 0.45 s < t_r(1) > 1 s. The body then moves on B alone, so eq. (19) holds for B in
 //   this cycle: t'_r(0) = max over A of T_up + |x_d - x|/v_r + T_down + T_cr, largest for HR
 //   whose way back is c - edge; B's tightest foot is HL with outer - c to go.
@@ -61,7 +61,7 @@ TEST(Planner, ValidatesItsConfiguration) {
 //   B's feet have moved by v'_1 dt.
 TEST(Planner, TrotLimiterMatchesEquations18To20) {
   const Line g;
-  Planner p(PlannerConfig{chariot3(), trot_gait()});
+  Planner p(PlannerConfig{chariot3(), trot_gait(), PlannerRules::kPaper});
   PlannerOutput out;
   p.update({{0.6, 0}}, out);
   EXPECT_TRUE(out.legs[0].events & kEventLift);  // FL
