@@ -1,6 +1,6 @@
 // The improved rules (algorithm.md §15): the limit of the return-time chain over every group, the
-// returning group included at the points where its feet will land, and the early put-down of a
-// returning group when landing where it is keeps the robot faster than finishing the swing.
+// returning group included at the points where its feet will land (rule 1), and the landings short
+// of the targets, planned and made, when they keep the robot faster (rule 2).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -19,9 +19,6 @@ constexpr double kBetter = 1e-6;  // a tie keeps the present return
 double required_gain(const GaitSpec& gait) noexcept {
   return gait.limiter == LimiterPolicy::kEverySupportGroup ? 1.0 : 1.2;
 }
-}  // namespace
-
-namespace {
 
 void way_left(const Sector& sector, const FootMotion& m, Twist u, Vec2 p, double& rem,
               double& rate) noexcept {
@@ -32,8 +29,8 @@ void way_left(const Sector& sector, const FootMotion& m, Twist u, Vec2 p, double
 
 }  // namespace
 
-// The outlook of the present state: feet in the air land at their targets after the rest of
-// their return (eq. (18)), a placing foot where it is. Without `airborne`, the lifting and
+// The outlook of the present state: a lifting foot lands at its target after the rest of its
+// return, a swinging one where the swing will end (eq. (18)), a placing one where it is. Without `airborne`, the lifting and
 // swinging feet are left for the caller to set.
 void Planner::outlook_now(Twist u, Outlook& o, bool airborne) const noexcept {
   const ReturnSpec& r = cfg().robot.ret;
