@@ -30,8 +30,8 @@ void way_left(const Sector& sector, const FootMotion& m, Twist u, Vec2 p, double
 }  // namespace
 
 // The outlook of the present state: a lifting foot lands at its target after the rest of its
-// return, a swinging one where the swing will end (eq. (18)), a placing one where it is. Without `airborne`, the lifting and
-// swinging feet are left for the caller to set.
+// return, a swinging one where the swing will end (eq. (18)), a placing one where it is. Without
+// `airborne`, the lifting and swinging feet are left for the caller to set.
 void Planner::outlook_now(Twist u, Outlook& o, bool airborne) const noexcept {
   const ReturnSpec& r = cfg().robot.ret;
   o.ready = r.margin_time;
