@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "pedgait/planner.hpp"
+#include "planner_search.hpp"
 
 namespace pedgait {
 
@@ -40,15 +41,7 @@ int Planner::order_support_groups(LegArray<int>& order) const noexcept {
     for (int i = 0; i < n_; ++i) {
       if (gait_.group_of_leg[i] == g) k = std::min(k, time_to_limit(i, 1.0));
     }
-    // insertion keeps equal keys in group order: deterministic
-    int j = n++;
-    while (j > 0 && key[j - 1] > k) {
-      key[j] = key[j - 1];
-      order[j] = order[j - 1];
-      --j;
-    }
-    key[j] = k;
-    order[j] = g;
+    detail::insert_in_order(key, order, n++, k, g);
   }
   return n;
 }

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "pedgait/planner.hpp"
+#include "planner_search.hpp"
 
 namespace pedgait {
 
@@ -187,26 +188,9 @@ double Planner::gait_limit_scale(Twist u, int& limiting_leg) const noexcept {
   int failing = -1;
   double g_hi = slack(s, &failing);
   if (g_hi >= 0) return s;
-  // bracketed root of the slack (Illinois variant of regula falsi), keeping the feasible end
-  double lo = 0.0, hi = s;
-  double g_lo = slack(lo, nullptr);
-  int side = 0;
-  for (int it = 0; it < 60 && hi - lo > 1e-12 * s; ++it) {
-    double mid = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
-    if (!(mid > lo && mid < hi)) mid = 0.5 * (lo + hi);
-    const double g_mid = slack(mid, nullptr);
-    if (g_mid >= 0) {
-      lo = mid;
-      g_lo = g_mid;
-      if (side == -1) g_hi *= 0.5;
-      side = -1;
-    } else {
-      hi = mid;
-      g_hi = g_mid;
-      if (side == 1) g_lo *= 0.5;
-      side = 1;
-    }
-  }
+  // the largest feasible scale below s
+  const double lo = detail::largest_feasible(0.0, slack(0.0, nullptr), s, g_hi, 1e-12 * s,
+                                             [&](double sc) { return slack(sc, nullptr); });
   limiting_leg = failing;
   return lo < 1e-9 ? 0.0 : lo;  // a speed of nanometres per second is a stop
 }

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "pedgait/planner.hpp"
+#include "planner_search.hpp"
 
 namespace pedgait {
 
@@ -204,14 +205,7 @@ double Planner::outlook_slack(const Outlook& o, Twist u, double s, int* failing)
       }
       k = std::min(k, tm);
     }
-    int j = g;
-    while (j > 0 && key[j - 1] > k) {
-      key[j] = key[j - 1];
-      order[j] = order[j - 1];
-      --j;
-    }
-    key[j] = k;
-    order[j] = g;
+    detail::insert_in_order(key, order, g, k, g);
   }
   double t = o.ready;  // the group first in line lifts once the present return is complete
   double worst = kInf;
@@ -262,32 +256,11 @@ double Planner::outlook_scale(const Outlook& o, Twist u, int& limiting_leg,
   double g_hi = outlook_slack(o, u, s, &failing);
   if (g_hi >= 0) return s;
   // the root lies above the floor only if the chain holds there
-  double lo = 0.0, hi = s;
-  double g_lo = 0.0;
-  if (floor > 0) {
-    g_lo = outlook_slack(o, u, floor, nullptr);
-    if (g_lo < 0) return 0.0;  // not above the floor
-    lo = floor;
-  } else {
-    g_lo = outlook_slack(o, u, lo, nullptr);
-  }
-  int side = 0;
-  for (int it = 0; it < 60 && hi - lo > 1e-9 * s; ++it) {
-    double mid = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
-    if (!(mid > lo && mid < hi)) mid = 0.5 * (lo + hi);
-    const double g_mid = outlook_slack(o, u, mid, nullptr);
-    if (g_mid >= 0) {
-      lo = mid;
-      g_lo = g_mid;
-      if (side == -1) g_hi *= 0.5;
-      side = -1;
-    } else {
-      hi = mid;
-      g_hi = g_mid;
-      if (side == 1) g_lo *= 0.5;
-      side = 1;
-    }
-  }
+  const double from = std::max(0.0, floor);
+  const double g_from = outlook_slack(o, u, from, nullptr);
+  if (g_from < 0) return 0.0;  // not above the floor
+  const double lo = detail::largest_feasible(
+      from, g_from, s, g_hi, 1e-9 * s, [&](double sc) { return outlook_slack(o, u, sc, nullptr); });
   limiting_leg = failing;
   return lo < 1e-9 ? 0.0 : lo;
 }
