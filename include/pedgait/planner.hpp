@@ -198,7 +198,9 @@ class Planner final : public GaitPlanner {
   };
   void outlook_now(Twist u, Outlook& o, bool airborne = true) const noexcept;
   bool outlook_put_down(Twist u, Outlook& o, double delay) const noexcept;
-  void outlook_land_at(Twist u, Outlook& o, double f) const noexcept;
+  bool outlook_land_at(Twist u, Outlook& o, double f) const noexcept;
+  void outlook_stand(Twist u, Outlook& o, int leg, Vec2 p, double since) const noexcept;
+  bool in_the_air(int leg) const noexcept;
   double planned_landing_scale(Twist u, double s, int& limiting_leg) const noexcept;
   double outlook_slack(const Outlook& o, Twist u, double s, int* failing) const noexcept;
   double outlook_scale(const Outlook& o, Twist u, int& limiting_leg,
@@ -208,6 +210,7 @@ class Planner final : public GaitPlanner {
   // return phases (planner_return.cpp)
   bool apply_lift_rule(PlannerOutput& out) noexcept;
   void lift_group(int group, PlannerOutput& out) noexcept;
+  void put_down_returning(std::uint8_t event, PlannerOutput& out) noexcept;
   void advance(double dt, Twist u, PlannerOutput& out) noexcept;
   void start_swing(PlannerOutput& out) noexcept;
   bool returning_on_ground() const noexcept;

@@ -71,6 +71,7 @@ double Planner::cycle_cap(Twist u, double s, int& limiting_leg) const noexcept {
 // it: put down early, or sent to the target of a command that has changed since. The improved
 // rules' chain then accounts for where it will stand (algorithm.md §15).
 bool Planner::landing_off_target() const noexcept {
+  const double swing_end = swing_end_time();
   for (int i = 0; i < n_; ++i) {
     if (!has_leg(returning_, i)) continue;
     if (legs_[i].phase == Phase::kPlacing && norm(legs_[i].p - geo_[i].target) > kOffTarget) {
@@ -78,7 +79,7 @@ bool Planner::landing_off_target() const noexcept {
     }
     // a swing that will end short of this foot's target (the target moved after C_rt was fixed)
     if (legs_[i].phase == Phase::kSwinging &&
-        norm(swing_landing(i, swing_end_time()) - geo_[i].target) > kOffTarget) {
+        norm(swing_landing(i, swing_end) - geo_[i].target) > kOffTarget) {
       return true;
     }
   }

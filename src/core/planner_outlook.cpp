@@ -35,11 +35,13 @@ void way_left(const Sector& sector, const FootMotion& m, Twist u, Vec2 p, double
 // `airborne`, the lifting and swinging feet are left for the caller to set.
 void Planner::outlook_now(Twist u, Outlook& o, bool airborne) const noexcept {
   const ReturnSpec& r = cfg().robot.ret;
+  const double swing_end = swing_end_time();
+  const double lifting_way = longest_lifting_way();
   o.ready = r.margin_time;
   for (int i = 0; i < n_; ++i) {
     const LegState& leg = legs_[i];
     double since = 0;
-    if (!airborne && (leg.phase == Phase::kLifting || leg.phase == Phase::kSwinging)) continue;
+    if (!airborne && in_the_air(i)) continue;
     switch (leg.phase) {
       case Phase::kSupport:
         o.at[i] = leg.p;
@@ -50,14 +52,14 @@ void Planner::outlook_now(Twist u, Outlook& o, bool airborne) const noexcept {
       case Phase::kLifting:
         // the group swings together: the longest way at v_r, the others at C_rt v_r (eq. (14))
         o.at[i] = geo_[i].target;
-        since = (r.lift_height - leg.z) / r.lift_speed + longest_lifting_way() / r.swing_speed +
+        since = (r.lift_height - leg.z) / r.lift_speed + lifting_way / r.swing_speed +
                 model_->place_time();
         break;
       case Phase::kSwinging:
         // the group is put down when its first foot arrives (or at the swing's time bound): the
         // others where they are then
-        o.at[i] = swing_landing(i, swing_end_time());
-        since = swing_end_time() + model_->place_time();
+        o.at[i] = swing_landing(i, swing_end);
+        since = swing_end + model_->place_time();
         break;
       case Phase::kPlacing:
         o.at[i] = leg.p;
@@ -104,74 +106,66 @@ Vec2 Planner::swing_landing(int leg, double t) const noexcept {
   return model_->sector(leg).clamp(l.p + d * (move / dist));
 }
 
-// The outlook if the returning feet still lifting or swinging were put down where they are now
-// (placing is vertical). False when there are none.
+// A returning foot still lifting or swinging (not yet placing).
+bool Planner::in_the_air(int leg) const noexcept {
+  return has_leg(returning_, leg) &&
+         (legs_[leg].phase == Phase::kLifting || legs_[leg].phase == Phase::kSwinging);
+}
+
+// Sets a foot of the outlook to stand at p from `since`, and the present return's end.
+void Planner::outlook_stand(Twist u, Outlook& o, int leg, Vec2 p, double since) const noexcept {
+  o.at[leg] = p;
+  o.since[leg] = since;
+  way_left(model_->sector(leg), motion_, u, p, o.rem[leg], o.rate[leg]);
+  o.ready = std::max(o.ready, since + cfg().robot.ret.margin_time);
+}
+
+// The outlook if the returning feet still lifting or swinging were put down where they are after
+// `delay` [s] (placing is vertical). False when there are none.
 bool Planner::outlook_put_down(Twist u, Outlook& o, double delay) const noexcept {
   const ReturnSpec& r = cfg().robot.ret;
-  bool any = false;
   outlook_now(u, o, false);  // the feet in the air are set below
-  o.ready = r.margin_time;
+  bool any = false;
   for (int i = 0; i < n_; ++i) {
+    if (!in_the_air(i)) continue;
+    any = true;
     const LegState& leg = legs_[i];
-    if (leg.phase == Phase::kSupport) continue;
-    if (leg.phase == Phase::kLifting || leg.phase == Phase::kSwinging) {
-      any = true;
-      Vec2 p = leg.p;
-      double z = leg.z;
-      if (leg.phase == Phase::kLifting) {
-        z = std::min(r.lift_height, z + r.lift_speed * delay);
-      } else {
-        const Vec2 d = geo_[i].target - p;
-        const double dist = norm(d);
-        const double move = leg.swing_factor * r.swing_speed * delay;
-        p = move >= dist ? geo_[i].target : model_->sector(i).clamp(p + d * (move / dist));
-      }
-      o.at[i] = p;
-      o.since[i] = delay + std::max(0.0, z) / r.place_speed;
-      way_left(model_->sector(i), motion_, u, o.at[i], o.rem[i], o.rate[i]);
-    }
-    o.ready = std::max(o.ready, o.since[i] + r.margin_time);
+    const bool lifting = leg.phase == Phase::kLifting;
+    const double z = lifting ? std::min(r.lift_height, leg.z + r.lift_speed * delay) : leg.z;
+    const Vec2 p = lifting ? leg.p : swing_landing(i, delay);
+    outlook_stand(u, o, i, p, delay + std::max(0.0, z) / r.place_speed);
   }
   return any;
 }
 
 // The outlook if the returning feet still lifting or swinging land a fraction f of the way from
-// where they are to their targets (f = 0: put down now; f = 1: the present return).
-void Planner::outlook_land_at(Twist u, Outlook& o, double f) const noexcept {
+// where they are to their targets (f = 0: put down now; f = 1: the present return). False when
+// there are none.
+bool Planner::outlook_land_at(Twist u, Outlook& o, double f) const noexcept {
   const ReturnSpec& r = cfg().robot.ret;
   outlook_now(u, o, false);  // the feet in the air are set below
-  o.ready = r.margin_time;
+  bool any = false;
   for (int i = 0; i < n_; ++i) {
+    if (!in_the_air(i)) continue;
+    any = true;
     const LegState& leg = legs_[i];
-    if (leg.phase == Phase::kSupport) continue;
-    if (leg.phase == Phase::kLifting || leg.phase == Phase::kSwinging) {
-      const Vec2 d = geo_[i].target - leg.p;
-      const Vec2 p = model_->sector(i).clamp(leg.p + d * f);
-      double since = norm(p - leg.p) / r.swing_speed + model_->place_time();
-      if (leg.phase == Phase::kLifting) since += (r.lift_height - leg.z) / r.lift_speed;
-      o.at[i] = p;
-      o.since[i] = since;
-      way_left(model_->sector(i), motion_, u, o.at[i], o.rem[i], o.rate[i]);
-    }
-    o.ready = std::max(o.ready, o.since[i] + r.margin_time);
+    const Vec2 p = model_->sector(i).clamp(leg.p + (geo_[i].target - leg.p) * f);
+    double since = norm(p - leg.p) / r.swing_speed + model_->place_time();
+    if (leg.phase == Phase::kLifting) since += (r.lift_height - leg.z) / r.lift_speed;
+    outlook_stand(u, o, i, p, since);
   }
+  return any;
 }
 
 // The best scale of the returns landing short of their targets (a quarter, half and three quarters
 // of their remaining way), when it beats the present return's `s`; else `s`.
 double Planner::planned_landing_scale(Twist u, double s, int& limiting_leg) const noexcept {
   if (returning_ == 0 || s >= 1.0) return s;
-  bool airborne = false;
-  for (int i = 0; i < n_; ++i) {
-    airborne = airborne || (has_leg(returning_, i) && (legs_[i].phase == Phase::kLifting ||
-                                                       legs_[i].phase == Phase::kSwinging));
-  }
-  if (!airborne) return s;
   double best = s;
   const double floor = s * required_gain(gait_) + kBetter;
   for (const double f : {0.25, 0.5, 0.75}) {
     Outlook o;
-    outlook_land_at(u, o, f);
+    if (!outlook_land_at(u, o, f)) return s;  // no foot in the air: nothing to plan
     int leg = -1;
     const double sf = outlook_scale(o, u, leg, std::max(best + kBetter, floor));
     if (sf > best + kBetter && sf > floor) {
@@ -281,13 +275,7 @@ bool Planner::put_down_early(Twist u, double s, PlannerOutput& out) noexcept {
   // (the best point of the way)
   outlook_put_down(u, o, cfg().robot.cycle_time);
   if (outlook_scale(o, u, leg, s_down) > s_down) return false;
-  for (int i = 0; i < n_; ++i) {
-    if (!has_leg(returning_, i)) continue;
-    if (legs_[i].phase == Phase::kLifting || legs_[i].phase == Phase::kSwinging) {
-      legs_[i].phase = Phase::kPlacing;
-      out.legs[i].events |= kEventEarlyPlacing;
-    }
-  }
+  put_down_returning(kEventEarlyPlacing, out);
   return true;
 }
 

@@ -37,14 +37,17 @@ bool Planner::apply_lift_rule(PlannerOutput& out) noexcept {
   }
   // a group is returning: it is put down where it is first, then group 1 lifts
   lift_pending_ = true;
-  for (int i = 0; i < n_; ++i) {
-    if (!has_leg(returning_, i)) continue;
-    if (legs_[i].phase == Phase::kLifting || legs_[i].phase == Phase::kSwinging) {
-      legs_[i].phase = Phase::kPlacing;
-      out.legs[i].events |= kEventForcedPlacing;
-    }
-  }
+  put_down_returning(kEventForcedPlacing, out);
   return false;
+}
+
+// The returning feet still lifting or swinging start placing where they are (`event` says why).
+void Planner::put_down_returning(std::uint8_t event, PlannerOutput& out) noexcept {
+  for (int i = 0; i < n_; ++i) {
+    if (!in_the_air(i)) continue;
+    legs_[i].phase = Phase::kPlacing;
+    out.legs[i].events |= event;
+  }
 }
 
 // Lifting -> swinging together; eq. (14): the leg with the longer way swings at v_r, the
