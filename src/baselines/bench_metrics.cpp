@@ -132,9 +132,9 @@ RunSummary summarize_run(const RunLog& log) {
   s.speed = m.distance;
   s.response = response_delays(log);
   s.stall_time = m.stall_time;
-  s.stops = m.stop_count;
+  s.stops = m.stop_count();
   s.stop_time = m.stop_time;
-  s.spikes = m.spike_count;
+  s.spikes = m.spike_count();
   s.limit_hits = m.limit_hits;
   s.workspace_violations = m.workspace_violations;
   s.incomplete_returns = m.incomplete_returns;

@@ -314,9 +314,7 @@ RunMetrics compute_metrics(const RunLog& log) {
   std::erase_if(m.stops,
                 [](const StallInterval& s) { return s.end - s.start < kMinStop - kRounding; });
   for (const StallInterval& s : m.stops) m.stop_time += s.end - s.start;
-  m.stop_count = static_cast<int>(m.stops.size());
   m.spikes = find_spikes(log);
-  m.spike_count = static_cast<int>(m.spikes.size());
 
   int lifts = 0;
   for (int i = 0; i < n; ++i) {

@@ -196,7 +196,6 @@ TEST(Summary, StopsAndSpikesWithWhereAndWhyAndTheLegByName) {
   stop.leg = 3;
   stop.reason = "support leg HR touched down";
   m.stops = {stop};
-  m.stop_count = 1;
   m.stop_time = 1.71;
   SpeedSpike spike;
   spike.start = 15.0;
@@ -206,7 +205,6 @@ TEST(Summary, StopsAndSpikesWithWhereAndWhyAndTheLegByName) {
   spike.after = 0.026;
   spike.reason = "waiting for FR, HR to return";
   m.spikes = {spike};
-  m.spike_count = 1;
   const nlohmann::json j = metrics_json(m, chariot3());
   EXPECT_EQ(j["stop_count"], 1);
   EXPECT_EQ(j["stop_time"], 1.71);

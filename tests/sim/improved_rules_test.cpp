@@ -43,12 +43,12 @@ TEST(Rules, NamesRoundTrip) {
 // after the step from straight to the spin at 10 s.
 TEST(PaperFig12, PaperRulesStopAfterTheSteps) {
   const RunMetrics trot = compute_metrics(run("trot", "paper-fig12.yaml", PlannerRules::kPaper));
-  ASSERT_EQ(trot.stop_count, 1);
+  ASSERT_EQ(trot.stop_count(), 1);
   EXPECT_NEAR(trot.stops[0].start, 15.2, 0.1);
   EXPECT_GT(trot.stops[0].end - trot.stops[0].start, 1.0);
-  EXPECT_GE(trot.spike_count, 1);  // the body ran at 0.5 m/s before HR landed
+  EXPECT_GE(trot.spike_count(), 1);  // the body ran at 0.5 m/s before HR landed
   const RunMetrics pace = compute_metrics(run("pace", "paper-fig12.yaml", PlannerRules::kPaper));
-  ASSERT_EQ(pace.stop_count, 1);
+  ASSERT_EQ(pace.stop_count(), 1);
   EXPECT_NEAR(pace.stops[0].start, 10.0, 0.1);
   EXPECT_GT(pace.stops[0].end - pace.stops[0].start, 1.0);
 }
@@ -59,8 +59,8 @@ TEST(PaperFig12, ImprovedRulesKeepMoving) {
   for (const char* gait : {"creep", "trot", "pace"}) {
     const RunMetrics m = compute_metrics(run(gait, "paper-fig12.yaml", PlannerRules::kImproved));
     EXPECT_EQ(m.workspace_violations, 0) << gait;
-    EXPECT_EQ(m.spike_count, 0) << gait;
-    EXPECT_EQ(m.stop_count, 0) << gait;
+    EXPECT_EQ(m.spike_count(), 0) << gait;
+    EXPECT_EQ(m.stop_count(), 0) << gait;
     EXPECT_EQ(m.slow_time, 0.0) << gait;  // never under 10 % of a non-zero command
   }
 }

@@ -127,8 +127,8 @@ TEST(ComputeMetrics, ConstantSpeedForTwoSeconds) {
   EXPECT_EQ(m.stall_time, 0.0);
   EXPECT_TRUE(m.stalls.empty());
   EXPECT_EQ(m.slow_time, 0.0);
-  EXPECT_EQ(m.stop_count, 0);
-  EXPECT_EQ(m.spike_count, 0);
+  EXPECT_EQ(m.stop_count(), 0);
+  EXPECT_EQ(m.spike_count(), 0);
   EXPECT_EQ(m.limit_hits, 0);
   EXPECT_EQ(m.workspace_violations, 0);
   EXPECT_EQ(m.incomplete_returns, 0);
@@ -304,7 +304,7 @@ TEST(Stops, TenCyclesOfThirtyMillisecondsAreAStopNineAreNot) {
       [](int k, CycleRecord& r) {
         if (k == 5) r.out.legs[1].normalized_position = 1.0;
       });
-  ASSERT_EQ(m.stop_count, 1);
+  ASSERT_EQ(m.stop_count(), 1);
   ASSERT_EQ(m.stops.size(), 1u);
   EXPECT_NEAR(m.stops[0].start, 0.15, 1e-12);
   EXPECT_NEAR(m.stops[0].end, 0.45, 1e-12);
@@ -315,7 +315,7 @@ TEST(Stops, TenCyclesOfThirtyMillisecondsAreAStopNineAreNot) {
   EXPECT_EQ(m.slowdowns.size(), 2u);
   // between them v' = 0.3 in rows 15-19 only: 0 -> 0.3 -> 0 from row 14 (t = 0.45 s) to row 20
   // (t = 0.63 s) is a spike; the dips themselves are not
-  ASSERT_EQ(m.spike_count, 1);
+  ASSERT_EQ(m.spike_count(), 1);
   EXPECT_NEAR(m.spikes[0].start, 0.45, 1e-12);
   EXPECT_NEAR(m.spikes[0].end, 0.63, 1e-12);
 }
@@ -330,7 +330,7 @@ TEST(Stops, AStopStillOpenAtTheEndOfTheRunCounts) {
       [](int k) {
         return Twist{k >= 18 ? 0.0 : 0.3, 0};
       });
-  ASSERT_EQ(m.stop_count, 1);
+  ASSERT_EQ(m.stop_count(), 1);
   EXPECT_NEAR(m.stops[0].start, 0.54, 1e-12);
   EXPECT_NEAR(m.stops[0].end, 0.90, 1e-12);
   EXPECT_NEAR(m.stop_time, 0.36, 1e-12);
@@ -343,10 +343,10 @@ TEST(Stops, ExactlyTenPercentIsNotUnderTenPercent) {
     return twists_run(
         20, [&](int) { return cmd; }, [&](int) { return lim; });
   };
-  EXPECT_EQ(run({0.5, 0}, {0.05, 0}).stop_count, 0);
-  EXPECT_EQ(run({0, 0.5}, {0, 0.05}).stop_count, 0);
-  EXPECT_EQ(run({0.5, 0}, {0.049, 0}).stop_count, 1);
-  EXPECT_EQ(run({0, -0.5}, {0, -0.049}).stop_count, 1);
+  EXPECT_EQ(run({0.5, 0}, {0.05, 0}).stop_count(), 0);
+  EXPECT_EQ(run({0, 0.5}, {0, 0.05}).stop_count(), 0);
+  EXPECT_EQ(run({0.5, 0}, {0.049, 0}).stop_count(), 1);
+  EXPECT_EQ(run({0, -0.5}, {0, -0.049}).stop_count(), 1);
 }
 
 TEST(Stops, InsignificantCommandsNeverMakeAStop) {
@@ -360,7 +360,7 @@ TEST(Stops, InsignificantCommandsNeverMakeAStop) {
       [](int) {
         return Twist{0, 0};
       });
-  EXPECT_EQ(m.stop_count, 0);
+  EXPECT_EQ(m.stop_count(), 0);
   EXPECT_EQ(m.stop_time, 0.0);
   EXPECT_TRUE(m.stops.empty());
   EXPECT_EQ(m.slowdowns.size(), 1u);
@@ -374,7 +374,7 @@ TEST(Stops, InsignificantCommandsNeverMakeAStop) {
       [](int k) {
         return Twist{k <= 16 ? 0.0 : 0.3, 0};
       });
-  EXPECT_EQ(split.stop_count, 0);
+  EXPECT_EQ(split.stop_count(), 0);
   // a zero command likewise
   const RunMetrics zero = twists_run(
       30,
@@ -384,14 +384,14 @@ TEST(Stops, InsignificantCommandsNeverMakeAStop) {
       [](int k) {
         return Twist{k <= 16 ? 0.0 : 0.3, 0};
       });
-  EXPECT_EQ(zero.stop_count, 0);
+  EXPECT_EQ(zero.stop_count(), 0);
 }
 
 TEST(Stops, OnlyTheSignificantComponentsOfACombinedCommandCount) {
   const auto stops = [](Twist cmd, Twist lim) {
     return twists_run(
                20, [&](int) { return cmd; }, [&](int) { return lim; })
-        .stop_count;
+        .stop_count();
   };
   // w = 0.05 is not significant: only v' / v = 0.02 / 0.5 = 0.04 counts, though w' = w
   EXPECT_EQ(stops({0.5, 0.05}, {0.02, 0.05}), 1);
@@ -431,7 +431,7 @@ TEST(Spikes, ARiseAndFallOfFifteenCentimetresPerSecondWithinTheWindowCountsOnce)
   const RunMetrics m = speeds_run(pulse(30, 10, 8, 0.1, 0.25, 0.1), [](int k, CycleRecord& r) {
     if (k == 18) r.out.legs[1].normalized_position = 1.0;
   });
-  ASSERT_EQ(m.spike_count, 1);
+  ASSERT_EQ(m.spike_count(), 1);
   ASSERT_EQ(m.spikes.size(), 1u);
   const SpeedSpike& s = m.spikes[0];
   EXPECT_NEAR(s.start, 0.30, 1e-12);
@@ -442,7 +442,7 @@ TEST(Spikes, ARiseAndFallOfFifteenCentimetresPerSecondWithinTheWindowCountsOnce)
   EXPECT_NEAR(s.after, 0.1, 1e-12);
   EXPECT_EQ(s.leg, 1);
   EXPECT_NE(s.reason.find("FR"), std::string::npos) << s.reason;
-  EXPECT_EQ(m.stop_count, 0);  // 0.1 / 0.3 is a third of the command
+  EXPECT_EQ(m.stop_count(), 0);  // 0.1 / 0.3 is a third of the command
 }
 
 TEST(Spikes, BackwardsCountsByTheSpeed) {
@@ -455,7 +455,7 @@ TEST(Spikes, BackwardsCountsByTheSpeed) {
       [](int k) {
         return Twist{-pulse(30, 10, 8, 0.1, 0.25, 0.1)[k], 0};
       });
-  ASSERT_EQ(m.spike_count, 1);
+  ASSERT_EQ(m.spike_count(), 1);
   EXPECT_NEAR(m.spikes[0].peak, 0.25, 1e-12);
 }
 
@@ -470,7 +470,7 @@ TEST(Spikes, ACommandChangedBetweenThePeakAndTheFallIsNoSpike) {
       [&](int k) {
         return Twist{speeds[k], 0};
       });
-  EXPECT_EQ(m.spike_count, 0);
+  EXPECT_EQ(m.spike_count(), 0);
   EXPECT_TRUE(m.spikes.empty());
   // a change of w only, likewise
   const RunMetrics w = twists_run(
@@ -481,7 +481,7 @@ TEST(Spikes, ACommandChangedBetweenThePeakAndTheFallIsNoSpike) {
       [&](int k) {
         return Twist{speeds[k], 0};
       });
-  EXPECT_EQ(w.spike_count, 0);
+  EXPECT_EQ(w.spike_count(), 0);
   // a change at the peak's own row (before it, the rise) does not matter
   const RunMetrics at_peak = twists_run(
       30,
@@ -491,26 +491,26 @@ TEST(Spikes, ACommandChangedBetweenThePeakAndTheFallIsNoSpike) {
       [&](int k) {
         return Twist{speeds[k], 0};
       });
-  EXPECT_EQ(at_peak.spike_count, 1);
+  EXPECT_EQ(at_peak.spike_count(), 1);
 }
 
 TEST(Spikes, AFallOfNineCentimetresPerSecondIsNoSpike) {
   // up 0.15 from 0.1 to 0.25, down only 0.09 to 0.16
-  EXPECT_EQ(speeds_run(pulse(30, 10, 4, 0.1, 0.25, 0.16)).spike_count, 0);
+  EXPECT_EQ(speeds_run(pulse(30, 10, 4, 0.1, 0.25, 0.16)).spike_count(), 0);
   // and a rise and fall of exactly 0.1 (0.1 -> 0.2 -> 0.1) is not more than 0.1
-  EXPECT_EQ(speeds_run(pulse(30, 10, 4, 0.1, 0.2, 0.1)).spike_count, 0);
+  EXPECT_EQ(speeds_run(pulse(30, 10, 4, 0.1, 0.2, 0.1)).spike_count(), 0);
 }
 
 TEST(Spikes, ARiseAndFallSpanningMoreThanThreeTenthsOfASecondIsNoSpike) {
   // 9 rows on the plateau: rows 9 to 19 span 0.30 s, a spike; 10 rows: 0.33 s, none
-  EXPECT_EQ(speeds_run(pulse(30, 10, 9, 0.1, 0.25, 0.1)).spike_count, 1);
-  EXPECT_EQ(speeds_run(pulse(30, 10, 10, 0.1, 0.25, 0.1)).spike_count, 0);
+  EXPECT_EQ(speeds_run(pulse(30, 10, 9, 0.1, 0.25, 0.1)).spike_count(), 1);
+  EXPECT_EQ(speeds_run(pulse(30, 10, 10, 0.1, 0.25, 0.1)).spike_count(), 0);
   // a slow rise: 0.1, 0.15, 0.2, ... one step of 0.05 per cycle to 0.35 (5 rows), 4 rows at
   // 0.35, then 0.1: from 0.2 (the last row more than 0.1 below 0.35) to the fall is 0.18 s
   std::vector<double> ramp(30, 0.1);
   for (int k = 10; k < 15; ++k) ramp[k] = 0.1 + 0.05 * (k - 9);
   for (int k = 15; k < 18; ++k) ramp[k] = 0.35;
-  EXPECT_EQ(speeds_run(ramp).spike_count, 1);
+  EXPECT_EQ(speeds_run(ramp).spike_count(), 1);
 }
 
 TEST(Spikes, TwoSpikesBackToBackAreTwo) {
@@ -518,7 +518,7 @@ TEST(Spikes, TwoSpikesBackToBackAreTwo) {
   std::vector<double> v(20, 0.1);
   for (int k : {5, 6, 7, 9, 10, 11}) v[k] = 0.25;
   const RunMetrics m = speeds_run(v);
-  ASSERT_EQ(m.spike_count, 2);
+  ASSERT_EQ(m.spike_count(), 2);
   EXPECT_NEAR(m.spikes[0].end, m.spikes[1].start, 1e-12);
   EXPECT_NEAR(m.spikes[1].t, 0.30, 1e-12);
 }
@@ -546,7 +546,7 @@ TEST(StopsAndSpikes, ASpinThenAStepForwardThatEndsAtAMovableLimit) {
         if (k >= 10 && k < 17) hr.phase = Phase::kPlacing;
         if (k >= 17) hr.normalized_position = 1.0;
       });
-  ASSERT_EQ(m.spike_count, 1);
+  ASSERT_EQ(m.spike_count(), 1);
   EXPECT_NEAR(m.spikes[0].start, 0.30, 1e-12);
   EXPECT_NEAR(m.spikes[0].t, 0.33, 1e-12);
   EXPECT_NEAR(m.spikes[0].end, 0.54, 1e-12);
@@ -555,7 +555,7 @@ TEST(StopsAndSpikes, ASpinThenAStepForwardThatEndsAtAMovableLimit) {
   EXPECT_NEAR(m.spikes[0].after, 0.0, 1e-12);
   EXPECT_EQ(m.spikes[0].leg, 3);
   EXPECT_NE(m.spikes[0].reason.find("HR touched down"), std::string::npos) << m.spikes[0].reason;
-  ASSERT_EQ(m.stop_count, 1);
+  ASSERT_EQ(m.stop_count(), 1);
   EXPECT_NEAR(m.stops[0].start, 0.51, 1e-12);
   EXPECT_NEAR(m.stops[0].end, 2.22, 1e-12);
   EXPECT_NEAR(m.stop_time, 1.71, 1e-12);

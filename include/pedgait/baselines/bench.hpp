@@ -51,9 +51,9 @@ struct RunSummary {
   double cmd_yaw = 0, yaw = 0;      // integrals of |w| command / limited [rad]
   ResponseStats response;
   double stall_time = 0;  // [s]
-  int stops = 0;          // RunMetrics::stop_count
+  int stops = 0;          // RunMetrics::stop_count()
   double stop_time = 0;   // [s]
-  int spikes = 0;         // RunMetrics::spike_count
+  int spikes = 0;         // RunMetrics::spike_count()
   int limit_hits = 0, workspace_violations = 0, incomplete_returns = 0;
   double longest_return = 0;        // [s] the longest a leg stayed off the ground
   double air_time = 0;              // [s] time with a group off the ground

@@ -58,10 +58,10 @@ struct RunMetrics {
   // of a significant command (|v| >= kSignificantSpeed or |w| >= kSignificantYawRate), weighed
   // on the significant components only; a cycle whose command is not significant ends one
   std::vector<StallInterval> stops;  // with the reason at their start
-  int stop_count = 0;
-  double stop_time = 0;            // [s] their total length
-  std::vector<SpeedSpike> spikes;  // short rises and falls of |v'| under a steady command
-  int spike_count = 0;
+  double stop_time = 0;              // [s] their total length
+  std::vector<SpeedSpike> spikes;    // short rises and falls of |v'| under a steady command
+  int stop_count() const { return static_cast<int>(stops.size()); }
+  int spike_count() const { return static_cast<int>(spikes.size()); }
   int incomplete_returns = 0;  // touchdowns more than 1 mm from the target
   // ... by reason: put down early by the lift rule (eq. (7), (17)); the swing reached its time
   // bound (Planner::swing_time_bound); put down early by the improved rules (algorithm.md §15);
