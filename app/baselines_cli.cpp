@@ -49,6 +49,12 @@ struct BenchRequest {
 
 // A PEDM gait under the paper's rules is named "NAME (paper)" in the table.
 constexpr std::string_view kPaperSuffix = " (paper)";
+// The gait of a row's name, and whether it runs the paper's rules.
+std::string gait_of_row(const std::string& name, bool* paper = nullptr) {
+  const bool p = name.ends_with(kPaperSuffix);
+  if (paper) *paper = p;
+  return p ? name.substr(0, name.size() - kPaperSuffix.size()) : name;
+}
 
 void run_bench_command(const BenchRequest& rq) {
   const Robot robot = load_robot_or_default(rq.robot);
@@ -81,8 +87,7 @@ void run_bench_command(const BenchRequest& rq) {
   // every gait by a registered name or a baseline with parameters, checked before the runs
   const auto registered = gait_names(robot);
   for (const std::string& name : o.gaits) {
-    const std::string g =
-        name.ends_with(kPaperSuffix) ? name.substr(0, name.size() - kPaperSuffix.size()) : name;
+    const std::string g = gait_of_row(name);
     if (g.find('@') == std::string::npos &&
         std::find(registered.begin(), registered.end(), g) == registered.end()) {
       throw std::runtime_error("--gaits: unknown gait '" + g +
@@ -97,12 +102,11 @@ void run_bench_command(const BenchRequest& rq) {
   // registered gaits by name; a baseline with parameters ("simple-trot@3.2") directly
   o.make = [&robot, &options](const std::string& name) -> std::unique_ptr<GaitPlanner> {
     if (name.find('@') != std::string::npos) return baselines::make_baseline(name, robot);
-    if (name.ends_with(kPaperSuffix)) {
-      RunOptions paper = options;
-      paper.rules = PlannerRules::kPaper;
-      return make_gait(name.substr(0, name.size() - kPaperSuffix.size()), robot, paper);
-    }
-    return make_gait(name, robot, options);
+    bool paper = false;
+    const std::string gait = gait_of_row(name, &paper);
+    RunOptions row = options;
+    if (paper) row.rules = PlannerRules::kPaper;
+    return make_gait(gait, robot, row);
   };
   // the paper scenarios (not in the sweep, which chooses parameters on the random set only)
   if (!rq.sweep) {
