@@ -3,6 +3,8 @@
 // of one engine; a gait file gives any other.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -24,6 +26,8 @@ const char* limiter_name(LimiterPolicy p);
 // Smallest distance [m] by which the centre of mass must lie inside the support polygon of the
 // feet that stay down (at their reference points) and the wheels while a group is lifted.
 inline constexpr double kDefaultStabilityMargin = 0.02;
+// The free gait's default margin (algorithm.md §16).
+inline constexpr double kDefaultFreeStabilityMargin = 0.05;
 
 struct GaitSpec {
   std::string name;
@@ -32,7 +36,17 @@ struct GaitSpec {
   LegArray<int> group_of_leg{};  // group index of each leg (the first leg_count)
   LimiterPolicy limiter = LimiterPolicy::kEverySupportGroup;
   double min_stability_margin = kDefaultStabilityMargin;  // [m]
+  // The free gait (algorithm.md §16): one leg per group, and the planner chooses at run time
+  // which legs return together, any set of up to `max_returning` legs whose lifting leaves the
+  // centre of mass at least `min_stability_margin` inside the support (bit m of `allowed`: the
+  // legs of mask m may be in the air together).
+  bool free = false;
+  int max_returning = 1;
+  std::array<std::uint64_t, (1u << kMaxLegs) / 64> allowed{};
 
+  bool may_lift(LegMask m) const noexcept {
+    return m < (1u << kMaxLegs) && ((allowed[m >> 6] >> (m & 63u)) & 1u) != 0;
+  }
   LegMask group_legs(int group) const {
     LegMask m = 0;
     for (int i = 0; i < leg_count; ++i) {
@@ -47,7 +61,16 @@ GaitSpec creep_gait();  // four groups of one leg
 GaitSpec trot_gait();   // A = {FL, HR}, B = {FR, HL}
 GaitSpec pace_gait();   // A = {FL, HL}, B = {FR, HR}
 
-// The gaits built in for a robot: creep, trot and pace for four legs; tripod and wave for six.
+// The free gait of a robot (algorithm.md §16): up to `max_returning` legs in the air (0: half
+// the legs), each set of them allowed when lifting it leaves the centre of mass at least
+// `min_stability_margin` inside the support polygon of the other feet and the wheels.
+GaitSpec free_gait(const Robot& robot, int max_returning = 0,
+                   double min_stability_margin = kDefaultFreeStabilityMargin);
+// Fills gait.allowed for the robot from gait.max_returning and gait.min_stability_margin.
+void set_allowed_sets(GaitSpec& gait, const Robot& robot);
+
+// The gaits built in for a robot: creep, trot and pace for four legs; tripod and wave for six;
+// free for any.
 // The groups come from the legs' places (left or right of the body, front to back), so they
 // fit any leg order. Empty for other leg counts.
 std::vector<std::string> builtin_gait_names(const Robot& robot);

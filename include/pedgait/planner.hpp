@@ -173,6 +173,12 @@ class Planner final : public GaitPlanner {
   double time_to_limit(int leg, double s) const noexcept;
   int order_support_groups(LegArray<int>& order) const noexcept;
   double chain_step(int group, double t_prev, Twist u) const noexcept;
+  double chain_step_set(LegMask set, double t_prev, Twist u) const noexcept;
+  // the legs of the schedule's set that starts at order[k] (the free gait joins the next legs in
+  // line while that is allowed and free_pairs_ is set; algorithm.md §16); `next` is the index after
+  LegMask schedule_set(const LegArray<int>& order, int n, int k, int& next) const noexcept;
+  LegMask first_return_set(Twist u_lim, double s) const noexcept;
+  bool holds_margin(LegMask lifted, Twist u_lim, double after) const noexcept;
   double shortest_putdown_time() const noexcept;
   double complete_return_time() const noexcept;
   double placing_touchdown_time(int leg) const noexcept;
@@ -208,8 +214,9 @@ class Planner final : public GaitPlanner {
   bool put_down_early(Twist u, double s, PlannerOutput& out) noexcept;
   Twist slew_command(Twist wanted) const noexcept;
   // return phases (planner_return.cpp)
-  bool apply_lift_rule(PlannerOutput& out) noexcept;
+  bool apply_lift_rule(Twist u_lim, double s, PlannerOutput& out) noexcept;
   void lift_group(int group, PlannerOutput& out) noexcept;
+  void lift_set(LegMask set, PlannerOutput& out) noexcept;
   void put_down_returning(std::uint8_t event, PlannerOutput& out) noexcept;
   void advance(double dt, Twist u, PlannerOutput& out) noexcept;
   void start_swing(PlannerOutput& out) noexcept;
@@ -232,6 +239,10 @@ class Planner final : public GaitPlanner {
   bool targets_commanded_ = false;
   double swing_elapsed_ = 0;  // time the returning group has been swinging [s]
   Twist executed_{};          // u' of the last cycle (zero after a rejected command)
+  // the free gait's schedule of the coming returns (algorithm.md §16): false, one leg after
+  // another; true, the next legs in line together where allowed. Chosen by the limiter of the
+  // cycle (the schedule that holds the faster speed) and used by the lift rule of the same cycle.
+  mutable bool free_pairs_ = false;
   GaitSpec pending_gait_;     // requested, not yet in force
   bool gait_pending_ = false;
 };

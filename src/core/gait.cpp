@@ -1,6 +1,7 @@
 #include "pedgait/gait.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -109,6 +110,7 @@ std::optional<GaitSpec> gait_by_name(std::string_view name) {
 
 std::optional<GaitSpec> builtin_gait(std::string_view name, const Robot& robot) {
   const int n = robot.leg_count();
+  if (name == "free") return free_gait(robot);
   if (n == 4) {
     if (name == "creep") return one_leg_per_group("creep", 4);
     // diagonal pairs: front-left with hind-right
@@ -127,9 +129,28 @@ std::optional<GaitSpec> builtin_gait(std::string_view name, const Robot& robot) 
   return std::nullopt;
 }
 
+void set_allowed_sets(GaitSpec& gait, const Robot& robot) {
+  gait.allowed.fill(0);
+  const LegMask all = (1u << gait.leg_count) - 1;
+  for (LegMask m = 1; m <= all; ++m) {
+    if (std::popcount(m) > gait.max_returning) continue;
+    const double margin = stability_margin(robot, m);
+    if (margin > 0 && margin >= gait.min_stability_margin) gait.allowed[m >> 6] |= 1ull << (m & 63u);
+  }
+}
+
+GaitSpec free_gait(const Robot& robot, int max_returning, double min_stability_margin) {
+  GaitSpec g = one_leg_per_group("free", robot.leg_count());
+  g.free = true;
+  g.max_returning = max_returning > 0 ? max_returning : std::max(1, robot.leg_count() / 2);
+  g.min_stability_margin = min_stability_margin;
+  set_allowed_sets(g, robot);
+  return g;
+}
+
 std::vector<std::string> builtin_gait_names(const Robot& robot) {
   std::vector<std::string> names;
-  for (const char* n : {"creep", "trot", "pace", "tripod", "wave"}) {
+  for (const char* n : {"creep", "trot", "pace", "tripod", "wave", "free"}) {
     if (builtin_gait(n, robot)) names.emplace_back(n);
   }
   return names;
@@ -167,6 +188,16 @@ void validate(const GaitSpec& gait) {
   for (int g = 0; g < gait.group_count; ++g) {
     if (members[g] == 0) {
       throw ConfigError("gait.groups." + std::to_string(g + 1), "has no leg");
+    }
+  }
+  if (gait.free) {
+    if (gait.group_count != gait.leg_count) {
+      throw ConfigError("gait.groups", "the free gait has one leg per group");
+    }
+    if (gait.max_returning < 1 || gait.max_returning >= gait.leg_count) {
+      throw ConfigError("gait.max_returning", "must be from 1 to " +
+                                                  std::to_string(gait.leg_count - 1) + " legs, not " +
+                                                  std::to_string(gait.max_returning));
     }
   }
   if (!std::isfinite(gait.min_stability_margin) || gait.min_stability_margin < 0 ||
@@ -220,6 +251,19 @@ void validate(const GaitSpec& gait, const Robot& robot) {
                           (robot.wheel_count() > 0 ? " and the wheels" : "") +
                           " (at their reference points); the gait needs a stability margin of " +
                           need + " (not statically stable)");
+  }
+  // the free gait's sets: none larger than max_returning, none that tips the robot
+  if (gait.free) {
+    const LegMask all = (1u << gait.leg_count) - 1;
+    for (LegMask m = 1; m <= all; ++m) {
+      if (!gait.may_lift(m)) continue;
+      const double margin = stability_margin(robot, m);
+      if (std::popcount(m) > gait.max_returning || !(margin > 0) ||
+          margin < gait.min_stability_margin) {
+        throw ConfigError("gait.allowed", "allows a set of legs in the air that is larger than "
+                                          "max_returning or leaves less than the margin");
+      }
+    }
   }
 }
 

@@ -1,6 +1,7 @@
 // The return-time chain (algorithm.md §3, §4): t_m of the support legs, the order of the support
 // groups, the predicted return times t_r and t'_r, and the lift condition, eqs. (2)-(7), (15)-(17).
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -49,15 +50,34 @@ int Planner::order_support_groups(LegArray<int>& order) const noexcept {
 // One link of the return-time chain, eqs. (3) and (15): the group lifts after t_prev, from
 // where its feet will be then, and returns to its targets.
 double Planner::chain_step(int group, double t_prev, Twist u) const noexcept {
+  return chain_step_set(gait_.group_legs(group), t_prev, u);
+}
+
+double Planner::chain_step_set(LegMask set, double t_prev, Twist u) const noexcept {
   const ReturnSpec& r = cfg().robot.ret;
   double t = t_prev;
   for (int i = 0; i < n_; ++i) {
-    if (gait_.group_of_leg[i] != group) continue;
+    if (!has_leg(set, i)) continue;
     const Vec2 lift_off = world_fixed_point_after(legs_[i].p, u, t_prev);
     t = std::max(t, t_prev + model_->lift_time() + norm(geo_[i].target - lift_off) / r.swing_speed +
                         model_->place_time());
   }
   return t;
+}
+
+// The schedule's set from order[k]: the group itself, and with the free gait's paired schedule
+// the groups next in line as long as the legs together may be in the air (algorithm.md §16).
+LegMask Planner::schedule_set(const LegArray<int>& order, int n, int k, int& next) const noexcept {
+  LegMask set = gait_.group_legs(order[k]);
+  next = k + 1;
+  if (!gait_.free || !free_pairs_) return set;
+  while (next < n) {
+    const LegMask more = set | gait_.group_legs(order[next]);
+    if (std::popcount(more) > gait_.max_returning || !gait_.may_lift(more)) break;
+    set = more;
+    ++next;
+  }
+  return set;
 }
 
 // Shortest time to put the returning group down, eqs. (4), (5), (16).
@@ -117,13 +137,14 @@ bool Planner::lift_condition(Twist u_lim, double s) const noexcept {
   const int n = order_support_groups(order);
   const double tol = cfg().lift_tolerance;
   double t = shortest_putdown_time();
-  for (int k = 0; k < n; ++k) {
+  for (int k = 0, next = 0; k < n; k = next) {
+    const LegMask set = schedule_set(order, n, k, next);
     double tm = kInf;
     for (int i = 0; i < n_; ++i) {
-      if (gait_.group_of_leg[i] == order[k]) tm = std::min(tm, time_to_limit(i, s));
+      if (has_leg(set, i)) tm = std::min(tm, time_to_limit(i, s));
     }
     if (tm <= t * (1 + tol) + 1e-12) return true;
-    if (k + 1 < n) t = chain_step(order[k], t, u_lim);
+    if (next < n) t = chain_step_set(set, t, u_lim);
   }
   return false;
 }

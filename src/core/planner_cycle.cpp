@@ -111,12 +111,10 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
     // the lift decision waits for the next cycle, when the new support is established
   } else if (commanded && returning_ == 0 && lift_pending_) {
     // the group first in line now (the command may have changed since the decision)
-    LegArray<int> order{};
-    order_support_groups(order);
-    lift_group(order[0], out);
+    lift_set(first_return_set(ul, s), out);
     lifted = true;
   } else if (commanded && lift_condition(ul, s)) {
-    lifted = apply_lift_rule(out);
+    lifted = apply_lift_rule(ul, s, out);
   }
   lift_pending_ = lift_pending_ && returning_ != 0;
   // the body moves on the remaining support legs in this cycle: the limit is theirs (eq. (19)),

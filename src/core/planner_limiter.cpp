@@ -92,7 +92,27 @@ bool Planner::landing_off_target() const noexcept {
 double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
   limiting_leg = -1;
   double s = 1.0;
-  if (cfg().rules == PlannerRules::kPaper || !landing_off_target()) {
+  if (gait_.free) {
+    // the free gait: the chain of the coming returns one leg after another, or with the next
+    // legs in line together where allowed; the schedule that holds the faster speed is the
+    // cycle's, and the lift rule follows it (algorithm.md §16)
+    Outlook o;
+    outlook_now(u, o);
+    free_pairs_ = false;
+    int single_leg = -1;
+    const double single = outlook_scale(o, u, single_leg);
+    free_pairs_ = true;
+    int paired_leg = -1;
+    const double paired = single < 1.0 ? outlook_scale(o, u, paired_leg, single) : 0.0;
+    if (paired > single) {
+      s = paired;
+      limiting_leg = paired_leg;
+    } else {
+      free_pairs_ = false;
+      s = single;
+      limiting_leg = single_leg;
+    }
+  } else if (cfg().rules == PlannerRules::kPaper || !landing_off_target()) {
     s = gait_limit_scale(u, limiting_leg);
   } else {
     Outlook o;

@@ -203,10 +203,12 @@ double Planner::outlook_slack(const Outlook& o, Twist u, double s, int* failing)
   }
   double t = o.ready;  // the group first in line lifts once the present return is complete
   double worst = kInf;
-  for (int k = 0; k < groups; ++k) {
-    double next = t;
+  for (int k = 0, next = 0; k < groups; k = next) {
+    // the free gait's paired schedule takes the next groups in line along (algorithm.md §16)
+    const LegMask set = schedule_set(order, groups, k, next);
+    double after = t;
     for (int i = 0; i < n_; ++i) {
-      if (gait_.group_of_leg[i] != order[k]) continue;
+      if (!has_leg(set, i)) continue;
       const double standing = t - o.since[i];
       if (standing > 0 && o.rem[i] < kInf) {
         const double sl = o.rem[i] - s * o.rate[i] * standing;
@@ -215,14 +217,14 @@ double Planner::outlook_slack(const Outlook& o, Twist u, double s, int* failing)
           if (failing) *failing = i;
         }
       }
-      if (k + 1 < groups) {
+      if (next < groups) {
         const Vec2 lift_off = world_fixed_point_after(o.at[i], us, std::max(0.0, standing));
-        next = std::max(next, t + model_->lift_time() +
-                                  norm(geo_[i].target - lift_off) / r.swing_speed +
-                                  model_->place_time());
+        after = std::max(after, t + model_->lift_time() +
+                                    norm(geo_[i].target - lift_off) / r.swing_speed +
+                                    model_->place_time());
       }
     }
-    t = next;
+    t = after;
   }
   return worst;
 }

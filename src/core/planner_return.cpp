@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "pedgait/planner.hpp"
+#include "pedgait/support.hpp"
 
 namespace pedgait {
 
@@ -15,7 +16,11 @@ constexpr double kReached = 1e-12;  // [m] a swing this close to its target has 
 }  // namespace
 
 void Planner::lift_group(int group, PlannerOutput& out) noexcept {
-  returning_ = gait_.group_legs(group);
+  lift_set(gait_.group_legs(group), out);
+}
+
+void Planner::lift_set(LegMask set, PlannerOutput& out) noexcept {
+  returning_ = set;
   lift_pending_ = false;
   for (int i = 0; i < n_; ++i) {
     if (!has_leg(returning_, i)) continue;
@@ -27,18 +32,52 @@ void Planner::lift_group(int group, PlannerOutput& out) noexcept {
   }
 }
 
-bool Planner::apply_lift_rule(PlannerOutput& out) noexcept {
-  LegArray<int> order{};
-  order_support_groups(order);
+bool Planner::apply_lift_rule(Twist u_lim, double s, PlannerOutput& out) noexcept {
   if (returning_ == 0) {
-    // all legs in support: group 1 (the one holding the smallest t_m) lifts
-    lift_group(order[0], out);
+    // all legs in support: group 1 (the one holding the smallest t_m) lifts, with the free gait
+    // the first set of its schedule
+    lift_set(first_return_set(u_lim, s), out);
     return true;
   }
   // a group is returning: it is put down where it is first, then group 1 lifts
   lift_pending_ = true;
   put_down_returning(kEventForcedPlacing, out);
   return false;
+}
+
+// The legs that lift now: the group first in line (smallest t_m); with the free gait the first set
+// of the schedule chosen by this cycle's limiter, the partners kept only while the support left
+// holds the centre of mass by the gait's margin now and at the end of the return (algorithm.md
+// §16).
+LegMask Planner::first_return_set(Twist u_lim, double s) const noexcept {
+  LegArray<int> order{};
+  const int n = order_support_groups(order);
+  if (n == 0) return 0;
+  int next = 0;
+  const LegMask set = schedule_set(order, n, 0, next);
+  if (next == 1) return set;
+  (void)s;
+  const double after = chain_step_set(set, 0.0, u_lim);
+  return holds_margin(set, u_lim, after) ? set : gait_.group_legs(order[0]);
+}
+
+// Whether the feet in support other than `lifted`, with the wheels, hold the centre of mass at
+// least the gait's margin inside their polygon now and after `after` seconds at u_lim.
+bool Planner::holds_margin(LegMask lifted, Twist u_lim, double after) const noexcept {
+  const Robot& robot = cfg().robot;
+  for (const double t : {0.0, 0.5 * after, after}) {
+    SupportPoints pts{};
+    int n = 0;
+    const auto wheels = robot.wheel_contacts();
+    for (int k = 0; k < robot.wheel_count(); ++k) pts[n++] = wheels[k];
+    for (int i = 0; i < n_; ++i) {
+      if (has_leg(lifted, i) || legs_[i].phase != Phase::kSupport) continue;
+      pts[n++] = t > 0 ? world_fixed_point_after(legs_[i].p, u_lim, t) : legs_[i].p;
+    }
+    const double m = hull_margin(pts, n, robot.center_of_mass);
+    if (!(m > 0 && m >= gait_.min_stability_margin)) return false;
+  }
+  return true;
 }
 
 // The returning feet still lifting or swinging start placing where they are (`event` says why).

@@ -1,5 +1,6 @@
 // Planner::state and Planner::set_state: the planner's state as plain data, read and replaced
 // (model and state apart; docs/algorithm.md, "One cycle").
+#include <bit>
 #include <cmath>
 #include <string>
 
@@ -43,7 +44,12 @@ void Planner::set_state(const PlannerState& s) {
   for (int g = 0; g < gait_.group_count; ++g) {
     is_group = is_group || gait_.group_legs(g) == s.returning;
   }
-  require(is_group, "returning", "must be no leg or the legs of one group of the gait");
+  // the free gait returns any allowed set of legs together (algorithm.md §16)
+  is_group = is_group || (gait_.free && std::popcount(s.returning) <= gait_.max_returning &&
+                          gait_.may_lift(s.returning));
+  require(is_group, "returning",
+          gait_.free ? "must be no leg or a set of legs the free gait may have in the air"
+                     : "must be no leg or the legs of one group of the gait");
   bool in_air = false, lifting = false, other = false;
   for (int i = 0; i < n_; ++i) {
     const PlannerLegState& leg = s.legs[i];
