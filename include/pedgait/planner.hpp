@@ -174,9 +174,7 @@ class Planner final : public GaitPlanner {
   int order_support_groups(LegArray<int>& order) const noexcept;
   double chain_step(int group, double t_prev, Twist u) const noexcept;
   double chain_step_set(LegMask set, double t_prev, Twist u) const noexcept;
-  // the legs of the schedule's set that starts at order[k] (the free gait joins the next legs in
-  // line while that is allowed and free_pairs_ is set; algorithm.md §16); `next` is the index after
-  LegMask schedule_set(const LegArray<int>& order, int n, int k, int& next) const noexcept;
+  LegMask schedule_set(const LegArray<int>& order, int n, LegMask& used) const noexcept;
   LegMask first_return_set(Twist u_lim, double s) const noexcept;
   bool holds_margin(LegMask lifted, Twist u_lim, double after) const noexcept;
   double shortest_putdown_time() const noexcept;
@@ -242,7 +240,7 @@ class Planner final : public GaitPlanner {
   // the free gait's schedule of the coming returns (algorithm.md §16): false, one leg after
   // another; true, the next legs in line together where allowed. Chosen by the limiter of the
   // cycle (the schedule that holds the faster speed) and used by the lift rule of the same cycle.
-  mutable bool free_pairs_ = false;
+  mutable int free_pairs_ = 0;
   GaitSpec pending_gait_;     // requested, not yet in force
   bool gait_pending_ = false;
 };

@@ -65,18 +65,32 @@ double Planner::chain_step_set(LegMask set, double t_prev, Twist u) const noexce
   return t;
 }
 
-// The schedule's set from order[k]: the group itself, and with the free gait's paired schedule
-// the groups next in line as long as the legs together may be in the air (algorithm.md §16).
-LegMask Planner::schedule_set(const LegArray<int>& order, int n, int k, int& next) const noexcept {
-  LegMask set = gait_.group_legs(order[k]);
-  next = k + 1;
-  if (!gait_.free || !free_pairs_) return set;
-  while (next < n) {
-    const LegMask more = set | gait_.group_legs(order[next]);
-    if (std::popcount(more) > gait_.max_returning || !gait_.may_lift(more)) break;
-    set = more;
-    ++next;
+// The next set of the schedule of returns: the first group in `order` (of n) not yet `used`, and
+// with the free gait's paired schedule the later groups in line that may be in the air with it
+// (algorithm.md §16). Marks them used; 0 when every group is.
+LegMask Planner::schedule_set(const LegArray<int>& order, int n, LegMask& used) const noexcept {
+  LegMask set = 0;
+  const bool join = gait_.free && free_pairs_ > 0;
+  // the first set of the second paired schedule passes over the first partner it could take
+  int pass = used == 0 || used == returning_ ? free_pairs_ - 1 : 0;
+  for (int k = 0; k < n; ++k) {
+    const LegMask g = gait_.group_legs(order[k]);
+    if ((g & used) != 0) continue;
+    if (set == 0) {
+      set = g;
+      if (!join) break;
+      continue;
+    }
+    const LegMask more = set | g;
+    if (std::popcount(more) <= gait_.max_returning && gait_.may_lift(more)) {
+      if (pass > 0) {
+        --pass;
+        continue;
+      }
+      set = more;
+    }
   }
+  used |= set;
   return set;
 }
 
@@ -137,14 +151,15 @@ bool Planner::lift_condition(Twist u_lim, double s) const noexcept {
   const int n = order_support_groups(order);
   const double tol = cfg().lift_tolerance;
   double t = shortest_putdown_time();
-  for (int k = 0, next = 0; k < n; k = next) {
-    const LegMask set = schedule_set(order, n, k, next);
+  LegMask used = returning_;
+  const LegMask all = (1u << n_) - 1;
+  for (LegMask set = 0; (set = schedule_set(order, n, used)) != 0;) {
     double tm = kInf;
     for (int i = 0; i < n_; ++i) {
       if (has_leg(set, i)) tm = std::min(tm, time_to_limit(i, s));
     }
     if (tm <= t * (1 + tol) + 1e-12) return true;
-    if (next < n) t = chain_step_set(set, t, u_lim);
+    if (used != all) t = chain_step_set(set, t, u_lim);
   }
   return false;
 }

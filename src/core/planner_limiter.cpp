@@ -95,23 +95,28 @@ double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
   if (gait_.free) {
     // the free gait: the chain of the coming returns one leg after another, or with the next
     // legs in line together where allowed; the schedule that holds the faster speed is the
-    // cycle's, and the lift rule follows it (algorithm.md §16)
+    // cycle's, and the lift rule follows it; one leg after another while that holds the command
+    // (algorithm.md §16)
     Outlook o;
     outlook_now(u, o);
-    free_pairs_ = false;
+    free_pairs_ = 0;
     int single_leg = -1;
     const double single = outlook_scale(o, u, single_leg);
-    free_pairs_ = true;
-    int paired_leg = -1;
-    const double paired = single < 1.0 ? outlook_scale(o, u, paired_leg, single) : 0.0;
-    if (paired > single) {
-      s = paired;
-      limiting_leg = paired_leg;
-    } else {
-      free_pairs_ = false;
-      s = single;
-      limiting_leg = single_leg;
+    s = single;
+    limiting_leg = single_leg;
+    int best = 0;
+    // at a tie under the command the pairs: more legs back sooner
+    for (int mode = 1; mode <= 2 && single < 1.0; ++mode) {
+      free_pairs_ = mode;
+      int paired_leg = -1;
+      const double paired = outlook_scale(o, u, paired_leg, s);
+      if (paired > s || (best == 0 && paired >= s)) {
+        s = paired;
+        limiting_leg = paired_leg;
+        best = mode;
+      }
     }
+    free_pairs_ = best;
   } else if (cfg().rules == PlannerRules::kPaper || !landing_off_target()) {
     s = gait_limit_scale(u, limiting_leg);
   } else {

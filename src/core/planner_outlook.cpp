@@ -203,9 +203,10 @@ double Planner::outlook_slack(const Outlook& o, Twist u, double s, int* failing)
   }
   double t = o.ready;  // the group first in line lifts once the present return is complete
   double worst = kInf;
-  for (int k = 0, next = 0; k < groups; k = next) {
-    // the free gait's paired schedule takes the next groups in line along (algorithm.md §16)
-    const LegMask set = schedule_set(order, groups, k, next);
+  LegMask used = 0;
+  const LegMask all = (1u << n_) - 1;
+  for (LegMask set = 0; (set = schedule_set(order, groups, used)) != 0;) {
+    // the free gait's paired schedule takes later groups in line along (algorithm.md §16)
     double after = t;
     for (int i = 0; i < n_; ++i) {
       if (!has_leg(set, i)) continue;
@@ -217,7 +218,7 @@ double Planner::outlook_slack(const Outlook& o, Twist u, double s, int* failing)
           if (failing) *failing = i;
         }
       }
-      if (next < groups) {
+      if (used != all) {
         const Vec2 lift_off = world_fixed_point_after(o.at[i], us, std::max(0.0, standing));
         after = std::max(after, t + model_->lift_time() +
                                     norm(geo_[i].target - lift_off) / r.swing_speed +

@@ -39,6 +39,10 @@ bool Planner::apply_lift_rule(Twist u_lim, double s, PlannerOutput& out) noexcep
     lift_set(first_return_set(u_lim, s), out);
     return true;
   }
+  // the free gait does not cut a return for the next leg in line: the legs in the air may be the
+  // ones that need it most (both legs of a refused pair at their limits), and the improved rules
+  // put them down early when the chain gains by it (algorithm.md §16)
+  if (gait_.free) return false;
   // a group is returning: it is put down where it is first, then group 1 lifts
   lift_pending_ = true;
   put_down_returning(kEventForcedPlacing, out);
@@ -53,12 +57,13 @@ LegMask Planner::first_return_set(Twist u_lim, double s) const noexcept {
   LegArray<int> order{};
   const int n = order_support_groups(order);
   if (n == 0) return 0;
-  int next = 0;
-  const LegMask set = schedule_set(order, n, 0, next);
-  if (next == 1) return set;
+  LegMask used = returning_;
+  const LegMask set = schedule_set(order, n, used);
+  const LegMask first = gait_.group_legs(order[0]);
+  if (set == first) return set;
   (void)s;
   const double after = chain_step_set(set, 0.0, u_lim);
-  return holds_margin(set, u_lim, after) ? set : gait_.group_legs(order[0]);
+  return holds_margin(set, u_lim, after) ? set : first;
 }
 
 // Whether the feet in support other than `lifted`, with the wheels, hold the centre of mass at

@@ -3,7 +3,8 @@
 //  - every output finite, every foot target reachable;
 //  - no support foot outside its sector, support feet fixed in the world;
 //  - the legs of a group lift together, at most one group off the ground (of the gait in force:
-//    it may change during a run);
+//    it may change during a run); with the free gait, at most max_returning legs, an allowed set,
+//    and the support left holding the centre of mass by the gait's margin;
 //  - the centre of mass inside the support polygon of the support feet and the wheels;
 //  - no return longer than Planner::return_time_bound() (counted in executed cycles);
 //  - u' within the command (no bounds) or within the band the acceleration bounds allow.
@@ -109,9 +110,24 @@ class InvariantChecker {
       if (lifted[g] != 0 && lifted[g] != members[g]) fail("a group lifted partly");
       lifts_ += lifted[g] > 0;
     }
-    if (groups_in_air > 1) fail("two groups off the ground");
     const double margin = stability_margin(config_.robot, o);
     min_margin_ = std::min(min_margin_, margin);
+    if (gait.free) {
+      // the free gait: any allowed set of at most max_returning legs in the air, the support
+      // left holding the centre of mass by the gait's margin (algorithm.md §16)
+      LegMask in_air = 0;
+      for (int i = 0; i < n_; ++i) {
+        if (o.legs[i].phase != Phase::kSupport) in_air |= leg_bit(i);
+      }
+      const int count = __builtin_popcount(in_air);
+      if (count > gait.max_returning) fail(std::to_string(count) + " legs in the air");
+      if (in_air != 0 && !gait.may_lift(in_air)) fail("a set of legs in the air the gait forbids");
+      if (in_air != 0 && margin < gait.min_stability_margin - 1e-12) {
+        fail("stability margin " + std::to_string(margin) + " m under the free gait's minimum");
+      }
+    } else if (groups_in_air > 1) {
+      fail("two groups off the ground");
+    }
     if (!(margin > 0))
       fail("centre of mass outside the support polygon by " + std::to_string(-margin) + " m");
   }
