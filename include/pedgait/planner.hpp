@@ -241,7 +241,7 @@ class Planner final : public GaitPlanner {
   // another; true, the next legs in line together where allowed. Chosen by the limiter of the
   // cycle (the schedule that holds the faster speed) and used by the lift rule of the same cycle.
   mutable int free_pairs_ = 0;
-  GaitSpec pending_gait_;     // requested, not yet in force
+  GaitSpec pending_gait_;  // requested, not yet in force
   bool gait_pending_ = false;
 };
 

@@ -135,7 +135,8 @@ void set_allowed_sets(GaitSpec& gait, const Robot& robot) {
   for (LegMask m = 1; m <= all; ++m) {
     if (std::popcount(m) > gait.max_returning) continue;
     const double margin = stability_margin(robot, m);
-    if (margin > 0 && margin >= gait.min_stability_margin) gait.allowed[m >> 6] |= 1ull << (m & 63u);
+    if (margin > 0 && margin >= gait.min_stability_margin)
+      gait.allowed[m >> 6] |= 1ull << (m & 63u);
   }
 }
 
@@ -195,9 +196,9 @@ void validate(const GaitSpec& gait) {
       throw ConfigError("gait.groups", "the free gait has one leg per group");
     }
     if (gait.max_returning < 1 || gait.max_returning >= gait.leg_count) {
-      throw ConfigError("gait.max_returning", "must be from 1 to " +
-                                                  std::to_string(gait.leg_count - 1) + " legs, not " +
-                                                  std::to_string(gait.max_returning));
+      throw ConfigError("gait.max_returning",
+                        "must be from 1 to " + std::to_string(gait.leg_count - 1) + " legs, not " +
+                            std::to_string(gait.max_returning));
     }
   }
   if (!std::isfinite(gait.min_stability_margin) || gait.min_stability_margin < 0 ||
@@ -260,8 +261,9 @@ void validate(const GaitSpec& gait, const Robot& robot) {
       const double margin = stability_margin(robot, m);
       if (std::popcount(m) > gait.max_returning || !(margin > 0) ||
           margin < gait.min_stability_margin) {
-        throw ConfigError("gait.allowed", "allows a set of legs in the air that is larger than "
-                                          "max_returning or leaves less than the margin");
+        throw ConfigError("gait.allowed",
+                          "allows a set of legs in the air that is larger than "
+                          "max_returning or leaves less than the margin");
       }
     }
   }

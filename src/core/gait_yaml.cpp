@@ -18,12 +18,60 @@ std::string known_legs(const Robot& robot) {
   return s;
 }
 
+// A gait file of kind free (algorithm.md §16): a name, and optionally max_returning and
+// min_stability_margin; the planner chooses the legs of each return.
+GaitSpec parse_free_gait(const YAML::Node& root, YamlReader& rd, const Robot& robot) {
+  for (const char* key : {"groups", "limiter"}) {
+    if (root[key]) {
+      rd.fail(root[key], key, "is not a setting of the free gait (it chooses the legs itself)");
+    }
+  }
+  if (!root["name"]) rd.fail(root, "name", "missing (a gait file names its name)");
+  const int n = robot.leg_count();
+  int max_returning = 0;
+  if (const YAML::Node m = root["max_returning"]) {
+    const std::int64_t v = rd.integer(m, "max_returning");
+    if (v < 1 || v >= n) {
+      rd.fail(m, "max_returning",
+              "must be from 1 to " + std::to_string(n - 1) + " legs (" + robot.name + " has " +
+                  std::to_string(n) + "), not " + std::to_string(v));
+    }
+    max_returning = static_cast<int>(v);
+  }
+  double margin = kDefaultFreeStabilityMargin;
+  if (const YAML::Node m = root["min_stability_margin"]) {
+    margin = rd.number(m, "min_stability_margin", {.at_least = 0.0, .at_most = 1000.0});
+  }
+  GaitSpec g = free_gait(robot, max_returning, margin);
+  g.name = rd.string(root["name"], "name");
+  try {
+    validate(g, robot);
+  } catch (const ConfigError& e) {
+    const std::string what = std::string(e.what()).substr(e.field().size() + 2);
+    const bool on_name = e.field() == "gait.name" || !root["min_stability_margin"];
+    const char* field = e.field() == "gait.name" ? "name" : "min_stability_margin";
+    throw InputError(rd.file(), rd.line(on_name ? "name" : "min_stability_margin"), field, what);
+  }
+  return g;
+}
+
 }  // namespace
 
 GaitSpec parse_gait_yaml(const std::string& text, const std::string& file, const Robot& robot) {
   const YAML::Node root = load_one_document(text, file);
   YamlReader rd(file, "gait");
-  rd.check_keys(root, "", {"name", "groups", "limiter", "min_stability_margin"});
+  rd.check_keys(root, "",
+                {"name", "kind", "groups", "limiter", "min_stability_margin", "max_returning"});
+  if (const YAML::Node kind = root["kind"]) {
+    const std::string k = rd.string(kind, "kind");
+    if (k != "free" && k != "groups") {
+      rd.fail(kind, "kind", "'" + k + "' is not a kind of gait (groups or free)");
+    }
+    if (k == "free") return parse_free_gait(root, rd, robot);
+  }
+  if (root["max_returning"]) {
+    rd.fail(root["max_returning"], "max_returning", "is a setting of the free gait (kind: free)");
+  }
   for (const char* key : {"name", "groups", "limiter"}) {
     if (!root[key]) rd.fail(root, key, "missing (a gait file names its name, groups and limiter)");
   }

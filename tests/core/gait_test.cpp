@@ -156,9 +156,9 @@ TEST(BuiltinGaits, FromTheLegsPlaces) {
     EXPECT_EQ(g.group_of_leg, gait_by_name(name)->group_of_leg) << name;
     EXPECT_EQ(g.limiter, gait_by_name(name)->limiter) << name;
   }
-  EXPECT_EQ(builtin_gait_names(c), (std::vector<std::string>{"creep", "trot", "pace"}));
+  EXPECT_EQ(builtin_gait_names(c), (std::vector<std::string>{"creep", "trot", "pace", "free"}));
   const Robot h = robot_file("hexapod-walker.yaml");
-  EXPECT_EQ(builtin_gait_names(h), (std::vector<std::string>{"tripod", "wave"}));
+  EXPECT_EQ(builtin_gait_names(h), (std::vector<std::string>{"tripod", "wave", "free"}));
   const GaitSpec tripod = *builtin_gait("tripod", h);
   EXPECT_EQ(tripod.group_count, 2);
   EXPECT_EQ(tripod.limiter, LimiterPolicy::kWhileReturning);

@@ -190,15 +190,15 @@ INSTANTIATE_TEST_SUITE_P(
     case_name);
 
 // The free gait (algorithm.md §16) on Chariot III and both hexapods, in every mode.
-INSTANTIATE_TEST_SUITE_P(
-    FreeGait, RandomCommands,
-    ::testing::Values(Case{"free", false, 0, 0}, Case{"free", true, 0, 0},
-                      Case{"free", false, 1, 2, true}, Case{"free", true, 0.5, 1, true},
-                      Case{"free", false, 0, 0, false, nullptr, kPaper},
-                      Case{"free", false, 0, 0, false, "hexapod-walker.yaml"},
-                      Case{"free", true, 1, 2, false, "hexapod-walker.yaml"},
-                      Case{"free", false, 0, 0, true, "hexapod-wheeled.yaml"}),
-    case_name);
+INSTANTIATE_TEST_SUITE_P(FreeGait, RandomCommands,
+                         ::testing::Values(Case{"free", false, 0, 0}, Case{"free", true, 0, 0},
+                                           Case{"free", false, 1, 2, true},
+                                           Case{"free", true, 0.5, 1, true},
+                                           Case{"free", false, 0, 0, false, nullptr, kPaper},
+                                           Case{"free", false, 0, 0, false, "hexapod-walker.yaml"},
+                                           Case{"free", true, 1, 2, false, "hexapod-walker.yaml"},
+                                           Case{"free", false, 0, 0, true, "hexapod-wheeled.yaml"}),
+                         case_name);
 
 }  // namespace
 }  // namespace pedgait

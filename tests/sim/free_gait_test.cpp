@@ -1,0 +1,166 @@
+// The free gait (algorithm.md §16): which sets of legs it allows on Chariot III and the hexapods
+// (from the geometry of the support polygons), its gait files, and its behaviour at the two ends
+// of its speed range: one leg at a time where creep holds the command, pairs at top speed.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <string>
+
+#include "pedgait/errors.hpp"
+#include "pedgait/robot_yaml.hpp"
+#include "pedgait/sim/kinematic_sim.hpp"
+#include "pedgait/sim/metrics.hpp"
+#include "pedgait/sim/scenario.hpp"
+
+namespace pedgait {
+namespace {
+
+constexpr int FL = 0, FR = 1, HL = 2, HR = 3;  // Chariot III's leg order
+
+LegMask legs(std::initializer_list<int> l) {
+  LegMask m = 0;
+  for (const int i : l) m |= leg_bit(i);
+  return m;
+}
+
+Robot hexapod(const char* file) {
+  return load_robot_yaml(std::string(PEDGAIT_SOURCE_DIR) + "/robots/" + file);
+}
+
+// Chariot III's wheels stand on the lateral axis through the centre of mass: lifting both fore
+// (or both hind) legs leaves it on the edge of the support (margin 0), every other set of one or
+// two legs keeps three or more points around it.
+TEST(FreeGait, ChariotAllowsSinglesAndFrontHindPairs) {
+  const Robot robot = chariot3();
+  const GaitSpec g = *builtin_gait("free", robot);
+  EXPECT_TRUE(g.free);
+  EXPECT_EQ(g.max_returning, 2);  // half the legs
+  EXPECT_DOUBLE_EQ(g.min_stability_margin, 0.05);
+  EXPECT_EQ(g.group_count, 4);
+  for (const int i : {FL, FR, HL, HR}) EXPECT_TRUE(g.may_lift(leg_bit(i))) << i;
+  for (const LegMask pair : {legs({FL, HL}), legs({FL, HR}), legs({FR, HL}), legs({FR, HR})}) {
+    EXPECT_TRUE(g.may_lift(pair)) << pair;
+  }
+  EXPECT_FALSE(g.may_lift(legs({FL, FR})));
+  EXPECT_FALSE(g.may_lift(legs({HL, HR})));
+  EXPECT_NEAR(stability_margin(robot, legs({FL, FR})), 0.0, 1e-12);
+  for (LegMask m = 1; m < 16; ++m) {
+    if (std::popcount(m) > 2) {
+      EXPECT_FALSE(g.may_lift(m)) << m;  // more than max_returning
+    }
+  }
+  EXPECT_FALSE(g.may_lift(0x10));  // no fifth leg
+  EXPECT_NO_THROW(validate(g, robot));
+}
+
+TEST(FreeGait, HexapodsAllowUpToThreeLegsThatLeaveTheMargin) {
+  for (const char* file : {"hexapod-walker.yaml", "hexapod-wheeled.yaml"}) {
+    const Robot robot = hexapod(file);
+    const GaitSpec g = *builtin_gait("free", robot);
+    EXPECT_EQ(g.max_returning, 3) << file;
+    int allowed = 0;
+    for (LegMask m = 1; m < 64; ++m) {
+      const double margin = stability_margin(robot, m);
+      const bool expect = std::popcount(m) <= 3 && margin > 0 && margin >= 0.05;
+      EXPECT_EQ(g.may_lift(m), expect) << file << " set " << m;
+      allowed += g.may_lift(m);
+    }
+    // every single leg, and the tripods of the built-in tripod gait
+    for (int i = 0; i < 6; ++i) EXPECT_TRUE(g.may_lift(leg_bit(i))) << file;
+    const GaitSpec tripod = *builtin_gait("tripod", robot);
+    EXPECT_TRUE(g.may_lift(tripod.group_legs(0))) << file;
+    EXPECT_TRUE(g.may_lift(tripod.group_legs(1))) << file;
+    EXPECT_GT(allowed, 6 + 2) << file;
+  }
+}
+
+TEST(FreeGait, ValidateRefusesBadSettings) {
+  const Robot robot = chariot3();
+  GaitSpec g = *builtin_gait("free", robot);
+  g.max_returning = 4;  // all legs
+  EXPECT_THROW(validate(g, robot), ConfigError);
+  g = *builtin_gait("free", robot);
+  g.allowed[0] |= 1ull << legs({FL, FR});  // a set that tips the robot
+  EXPECT_THROW(validate(g, robot), ConfigError);
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_gait_yaml(text, "g.yaml", chariot3());
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(FreeGait, GaitFiles) {
+  const GaitSpec g =
+      parse_gait_yaml("name: loose\nkind: free\nmax_returning: 1\nmin_stability_margin: 0.1\n",
+                      "g.yaml", chariot3());
+  EXPECT_TRUE(g.free);
+  EXPECT_EQ(g.name, "loose");
+  EXPECT_EQ(g.max_returning, 1);
+  EXPECT_DOUBLE_EQ(g.min_stability_margin, 0.1);
+  EXPECT_TRUE(g.may_lift(leg_bit(HR)));
+  EXPECT_FALSE(g.may_lift(legs({FL, HR})));  // one leg at a time
+  // defaults
+  const GaitSpec d = parse_gait_yaml("name: f\nkind: free\n", "g.yaml", chariot3());
+  EXPECT_EQ(d.max_returning, 2);
+  EXPECT_DOUBLE_EQ(d.min_stability_margin, 0.05);
+
+  const std::string too_many = error_of("name: f\nkind: free\nmax_returning: 4\n");
+  EXPECT_NE(too_many.find("g.yaml"), std::string::npos) << too_many;
+  EXPECT_NE(too_many.find(":3"), std::string::npos) << too_many;
+  EXPECT_NE(too_many.find("max_returning"), std::string::npos) << too_many;
+  const std::string groups = error_of("name: f\nkind: free\ngroups: [[FL], [FR, HL, HR]]\n");
+  EXPECT_NE(groups.find("groups"), std::string::npos) << groups;
+  EXPECT_NE(error_of("name: f\nkind: loose\n").find("kind"), std::string::npos);
+  EXPECT_NE(error_of("name: f\ngroups: [[FL, HR], [FR, HL]]\nlimiter: while-returning\n"
+                     "max_returning: 2\n")
+                .find("max_returning"),
+            std::string::npos);
+  // a margin no single leg can keep
+  const std::string margin = error_of("name: f\nkind: free\nmin_stability_margin: 0.5\n");
+  EXPECT_NE(margin.find("min_stability_margin"), std::string::npos) << margin;
+}
+
+RunLog run_free(const Scenario& sc) {
+  Planner p(PlannerConfig{chariot3(), *builtin_gait("free", chariot3())});
+  return run_kinematic(p, sc, "free");
+}
+
+int most_in_air(const RunLog& log) {
+  int most = 0;
+  for (const CycleRecord& r : log.rows) {
+    int n = 0;
+    for (int i = 0; i < 4; ++i) n += r.out.legs[i].phase != Phase::kSupport;
+    most = std::max(most, n);
+  }
+  return most;
+}
+
+// At trot's top speed the free gait returns pairs and runs within 1 % of trot's steady speed.
+TEST(FreeGait, FastStraightReturnsPairs) {
+  const Scenario sc =
+      load_scenario(std::string(PEDGAIT_SOURCE_DIR) + "/scenarios/straight-fast.yaml");
+  const RunLog free = run_free(sc);
+  EXPECT_EQ(most_in_air(free), 2);
+  Planner trot(PlannerConfig{chariot3(), *gait_by_name("trot")});
+  const RunLog t = run_kinematic(trot, sc, "trot");
+  const double end = free.rows.back().t;
+  const double v_free = integral_speed(free, 10, end, false) / (end - 10);
+  const double v_trot = integral_speed(t, 10, end, false) / (end - 10);
+  EXPECT_GE(v_free, 0.99 * v_trot) << v_free << " against " << v_trot;
+}
+
+TEST(FreeGait, PaperFig12KeepsMoving) {
+  const RunMetrics m = compute_metrics(
+      run_free(load_scenario(std::string(PEDGAIT_SOURCE_DIR) + "/scenarios/paper-fig12.yaml")));
+  EXPECT_EQ(m.stop_count(), 0);
+  EXPECT_EQ(m.spike_count(), 0);
+  EXPECT_EQ(m.workspace_violations, 0);
+  EXPECT_GT(m.distance, 8.0);
+}
+
+}  // namespace
+}  // namespace pedgait
