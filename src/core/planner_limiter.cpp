@@ -16,6 +16,10 @@ constexpr double kOffTarget = 1e-3;  // [m] a landing this far from its target i
 // 0.1 m/s step of a spike, and the yaw rate that makes a significant command)
 constexpr double kAboveChainSpeed = 0.05;   // [m/s]
 constexpr double kAboveChainYawRate = 0.1;  // [rad/s]
+// the free gait returns legs together only when that holds a speed clearly above one leg after
+// another (2 %), or when one after another cannot move at all: one after another is tight exactly
+// when its lift rule is due, and pairs taken then would stay in step
+constexpr double kPairsGain = 1.02;
 }  // namespace
 
 // ---- velocity limitation, eqs. (8)-(13) and (18)-(21), combined commands per algorithm.md §5.1
@@ -105,12 +109,13 @@ double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
     s = single;
     limiting_leg = single_leg;
     int best = 0;
-    // at a tie under the command the pairs: more legs back sooner
     for (int mode = 1; mode <= 2 && single < 1.0; ++mode) {
       free_pairs_ = mode;
       int paired_leg = -1;
       const double paired = outlook_scale(o, u, paired_leg, s);
-      if (paired > s || (best == 0 && paired >= s)) {
+      const bool better = best == 0 ? paired > kPairsGain * s || (s == 0 && paired >= 0)
+                                    : paired > s;
+      if (better) {
         s = paired;
         limiting_leg = paired_leg;
         best = mode;
