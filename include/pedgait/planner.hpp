@@ -93,6 +93,7 @@ struct PlannerLegState {
   Vec2 foot;                      // horizontal foot position, body frame [m]
   double height = 0;              // foot height above the ground [m] (0 in support)
   double swing_speed_factor = 1;  // C_rt of the current/last return, eq. (14)
+  double swing_elapsed = 0;       // [s] this leg's swing so far (the free gait's own clock)
 };
 
 struct PlannerState {
@@ -154,6 +155,7 @@ class Planner final : public GaitPlanner {
     Vec2 p;                   // horizontal foot position, body frame [m]
     double z = 0;             // height above ground [m]
     double swing_factor = 1;  // C_rt
+    double swung = 0;         // [s] its swing so far (the free gait: a clock per leg)
   };
   // per-cycle quantities of one leg, for the current command direction
   struct LegGeometry {
@@ -175,7 +177,7 @@ class Planner final : public GaitPlanner {
   double chain_step(int group, double t_prev, Twist u) const noexcept;
   double chain_step_set(LegMask set, double t_prev, Twist u) const noexcept;
   LegMask schedule_set(const LegArray<int>& order, int n, LegMask& used) const noexcept;
-  LegMask first_return_set(Twist u_lim, double s) const noexcept;
+  LegMask first_return_set() const noexcept;
   bool holds_margin(LegMask lifted, Twist u_lim, double after) const noexcept;
   double shortest_putdown_time() const noexcept;
   double complete_return_time() const noexcept;
@@ -187,6 +189,7 @@ class Planner final : public GaitPlanner {
   double limit_scale(Twist u, int& limiting_leg) const noexcept;
   bool landing_off_target() const noexcept;
   double longest_lifting_way() const noexcept;
+  double lifting_way_with(int leg) const noexcept;
   double swing_end_time() const noexcept;
   Vec2 swing_landing(int leg, double t) const noexcept;
   // improved rules (planner_outlook.cpp, algorithm.md §15)
@@ -210,9 +213,15 @@ class Planner final : public GaitPlanner {
   double outlook_scale(const Outlook& o, Twist u, int& limiting_leg,
                        double floor = 0) const noexcept;
   bool put_down_early(Twist u, double s, PlannerOutput& out) noexcept;
+  // the free gait's overlapping returns (planner_free.cpp, algorithm.md §16)
+  bool overlapping() const noexcept { return gait_.free && free_pairs_ == 1; }
+  double overlap_slack(const Outlook& o, Twist u, double s, int* failing, int delayed_leg,
+                       double delay) const noexcept;
+  LegMask due_legs(Twist u, double s) const noexcept;
+  void advance_free_returns(double dt, LegArray<double>& since, PlannerOutput& out) noexcept;
   Twist slew_command(Twist wanted) const noexcept;
   // return phases (planner_return.cpp)
-  bool apply_lift_rule(Twist u_lim, double s, PlannerOutput& out) noexcept;
+  bool apply_lift_rule(PlannerOutput& out) noexcept;
   void lift_group(int group, PlannerOutput& out) noexcept;
   void lift_set(LegMask set, PlannerOutput& out) noexcept;
   void put_down_returning(std::uint8_t event, PlannerOutput& out) noexcept;
@@ -237,10 +246,12 @@ class Planner final : public GaitPlanner {
   bool targets_commanded_ = false;
   double swing_elapsed_ = 0;  // time the returning group has been swinging [s]
   Twist executed_{};          // u' of the last cycle (zero after a rejected command)
-  // the free gait's schedule of the coming returns (algorithm.md §16): false, one leg after
-  // another; true, the next legs in line together where allowed. Chosen by the limiter of the
-  // cycle (the schedule that holds the faster speed) and used by the lift rule of the same cycle.
+  // the free gait's schedule of the coming returns (algorithm.md §16): 0, one leg after another;
+  // 1, each leg as soon as the legs in the air with it are allowed (returns overlap). Chosen by
+  // the limiter of the cycle (the schedule that holds the faster speed) and used by the lift rule
+  // of the same cycle.
   mutable int free_pairs_ = 0;
+  mutable double free_chain_scale_ = 1;  // the chosen schedule's scale, before the cycle's cap
   GaitSpec pending_gait_;  // requested, not yet in force
   bool gait_pending_ = false;
 };

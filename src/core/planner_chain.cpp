@@ -65,33 +65,16 @@ double Planner::chain_step_set(LegMask set, double t_prev, Twist u) const noexce
   return t;
 }
 
-// The next set of the schedule of returns: the first group in `order` (of n) not yet `used`, and
-// with the free gait's paired schedule the later groups in line that may be in the air with it
-// (algorithm.md §16). Marks them used; 0 when every group is.
+// The next set of the schedule of returns: the first group in `order` (of n) not yet `used`.
+// Marks it used; 0 when every group is.
 LegMask Planner::schedule_set(const LegArray<int>& order, int n, LegMask& used) const noexcept {
-  LegMask set = 0;
-  const bool join = gait_.free && free_pairs_ > 0;
-  // the first set of the second paired schedule passes over the first partner it could take
-  int pass = used == 0 || used == returning_ ? free_pairs_ - 1 : 0;
   for (int k = 0; k < n; ++k) {
     const LegMask g = gait_.group_legs(order[k]);
     if ((g & used) != 0) continue;
-    if (set == 0) {
-      set = g;
-      if (!join) break;
-      continue;
-    }
-    const LegMask more = set | g;
-    if (std::popcount(more) <= gait_.max_returning && gait_.may_lift(more)) {
-      if (pass > 0) {
-        --pass;
-        continue;
-      }
-      set = more;
-    }
+    used |= g;
+    return g;
   }
-  used |= set;
-  return set;
+  return 0;
 }
 
 // Shortest time to put the returning group down, eqs. (4), (5), (16).

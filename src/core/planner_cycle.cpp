@@ -111,10 +111,15 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
     // the lift decision waits for the next cycle, when the new support is established
   } else if (commanded && returning_ == 0 && lift_pending_) {
     // the group first in line now (the command may have changed since the decision)
-    lift_set(first_return_set(ul, s), out);
+    lift_set(first_return_set(), out);
     lifted = true;
+  } else if (commanded && overlapping()) {
+    // the free gait's overlapping returns: the legs that may not wait a cycle (algorithm.md §16)
+    const LegMask due = due_legs(u, s);
+    if (due != 0) lift_set(due, out);
+    lifted = due != 0;
   } else if (commanded && lift_condition(ul, s)) {
-    lifted = apply_lift_rule(ul, s, out);
+    lifted = apply_lift_rule(out);
   }
   lift_pending_ = lift_pending_ && returning_ != 0;
   // the body moves on the remaining support legs in this cycle: the limit is theirs (eq. (19)),

@@ -97,9 +97,9 @@ double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
   limiting_leg = -1;
   double s = 1.0;
   if (gait_.free) {
-    // the free gait: the chain of the coming returns one leg after another, or with the next
-    // legs in line together where allowed; the schedule that holds the faster speed is the
-    // cycle's, and the lift rule follows it; one leg after another while that holds the command
+    // the free gait: the chain of the coming returns one leg after another, or overlapping (each
+    // leg as soon as the legs in the air with it are allowed); one after another while that
+    // holds the command or nearly, and the lift rule of the cycle follows the schedule chosen
     // (algorithm.md §16)
     Outlook o;
     outlook_now(u, o);
@@ -108,20 +108,18 @@ double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
     const double single = outlook_scale(o, u, single_leg);
     s = single;
     limiting_leg = single_leg;
-    int best = 0;
-    for (int mode = 1; mode <= 2 && single < 1.0; ++mode) {
-      free_pairs_ = mode;
-      int paired_leg = -1;
-      const double paired = outlook_scale(o, u, paired_leg, s);
-      const bool better = best == 0 ? paired > kPairsGain * s || (s == 0 && paired >= 0)
-                                    : paired > s;
-      if (better) {
-        s = paired;
-        limiting_leg = paired_leg;
-        best = mode;
+    if (single < 1.0) {
+      free_pairs_ = 1;
+      int overlap_leg = -1;
+      const double overlap = outlook_scale(o, u, overlap_leg, single);
+      if (overlap > kPairsGain * single || (single == 0 && overlap >= 0)) {
+        s = overlap;
+        limiting_leg = overlap_leg;
+      } else {
+        free_pairs_ = 0;
       }
     }
-    free_pairs_ = best;
+    free_chain_scale_ = s;
   } else if (cfg().rules == PlannerRules::kPaper || !landing_off_target()) {
     s = gait_limit_scale(u, limiting_leg);
   } else {

@@ -50,17 +50,25 @@ void Planner::outlook_now(Twist u, Outlook& o, bool airborne) const noexcept {
         o.rate[i] = geo_[i].rate;
         continue;
       case Phase::kLifting:
-        // the group swings together: the longest way at v_r, the others at C_rt v_r (eq. (14))
+        // the group swings together: the longest way at v_r, the others at C_rt v_r (eq. (14));
+        // a leg of the free gait on its own way
         o.at[i] = geo_[i].target;
-        since = (r.lift_height - leg.z) / r.lift_speed + lifting_way / r.swing_speed +
+        since = (r.lift_height - leg.z) / r.lift_speed +
+                (gait_.free ? lifting_way_with(i) : lifting_way) / r.swing_speed +
                 model_->place_time();
         break;
-      case Phase::kSwinging:
+      case Phase::kSwinging: {
         // the group is put down when its first foot arrives (or at the swing's time bound): the
-        // others where they are then
-        o.at[i] = swing_landing(i, swing_end);
-        since = swing_end + model_->place_time();
+        // others where they are then; a leg of the free gait when it arrives or at its own bound
+        const double speed = leg.swing_factor * r.swing_speed;
+        const double end =
+            gait_.free ? std::min(speed > 0 ? norm(geo_[i].target - leg.p) / speed : kInf,
+                                  std::max(0.0, model_->swing_time_bound() - leg.swung))
+                       : swing_end;
+        o.at[i] = swing_landing(i, end);
+        since = end + model_->place_time();
         break;
+      }
       case Phase::kPlacing:
         o.at[i] = leg.p;
         since = std::max(0.0, leg.z) / r.place_speed;
@@ -70,6 +78,19 @@ void Planner::outlook_now(Twist u, Outlook& o, bool airborne) const noexcept {
     o.ready = std::max(o.ready, since + r.margin_time);
     way_left(model_->sector(i), motion_, u, o.at[i], o.rem[i], o.rate[i]);
   }
+}
+
+// The free gait: the longest way to their targets of the legs lifting with `leg` (at its height:
+// lifted in the same cycle, they swing together) [m].
+double Planner::lifting_way_with(int leg) const noexcept {
+  double longest = 0;
+  for (int i = 0; i < n_; ++i) {
+    if (has_leg(returning_, i) && legs_[i].phase == Phase::kLifting &&
+        std::abs(legs_[i].z - legs_[leg].z) < 1e-9) {
+      longest = std::max(longest, norm(geo_[i].target - legs_[i].p));
+    }
+  }
+  return longest;
 }
 
 // The longest way to its target of a returning foot still lifting [m] (it sets the swing's time).
@@ -182,6 +203,7 @@ double Planner::planned_landing_scale(Twist u, double s, int& limiting_leg) cons
 // is back (eqs. (3), (8), (13) over every group). Returns the smallest way left at that moment
 // [m] (feasible when >= 0); `failing` is the leg that has it.
 double Planner::outlook_slack(const Outlook& o, Twist u, double s, int* failing) const noexcept {
+  if (overlapping()) return overlap_slack(o, u, s, failing, -1, 0.0);
   const ReturnSpec& r = cfg().robot.ret;
   const Twist us{u.v * s, u.w * s};
   const int groups = gait_.group_count;
@@ -238,7 +260,8 @@ double Planner::outlook_scale(const Outlook& o, Twist u, int& limiting_leg,
   // closed form for the first link: no foot may reach its limit before the present return is
   // complete (eqs. (12), (20), (21) for every foot)
   double s = 1.0;
-  for (int i = 0; i < n_; ++i) {
+  // (overlapping returns lift support legs before the present return is complete: no such bound)
+  for (int i = 0; i < n_ && !overlapping(); ++i) {
     const double standing = o.ready - o.since[i];
     if (standing <= 0 || o.rate[i] <= 0 || o.rem[i] == kInf) continue;
     const double b = o.rem[i] / (o.rate[i] * standing);

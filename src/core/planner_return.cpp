@@ -20,23 +20,23 @@ void Planner::lift_group(int group, PlannerOutput& out) noexcept {
 }
 
 void Planner::lift_set(LegMask set, PlannerOutput& out) noexcept {
-  returning_ = set;
+  returning_ |= set;  // the free gait's returns may overlap (algorithm.md §16)
   lift_pending_ = false;
   for (int i = 0; i < n_; ++i) {
-    if (!has_leg(returning_, i)) continue;
+    if (!has_leg(set, i)) continue;
     legs_[i].phase = Phase::kLifting;
     legs_[i].z = 0;
     legs_[i].swing_factor = 1.0;
+    legs_[i].swung = 0;
     geo_[i].valid = false;
     out.legs[i].events |= kEventLift;
   }
 }
 
-bool Planner::apply_lift_rule(Twist u_lim, double s, PlannerOutput& out) noexcept {
+bool Planner::apply_lift_rule(PlannerOutput& out) noexcept {
   if (returning_ == 0) {
-    // all legs in support: group 1 (the one holding the smallest t_m) lifts, with the free gait
-    // the first set of its schedule
-    lift_set(first_return_set(u_lim, s), out);
+    // all legs in support: group 1 (the one holding the smallest t_m) lifts
+    lift_set(first_return_set(), out);
     return true;
   }
   // the free gait does not cut a return for the next leg in line: the legs in the air may be the
@@ -49,21 +49,10 @@ bool Planner::apply_lift_rule(Twist u_lim, double s, PlannerOutput& out) noexcep
   return false;
 }
 
-// The legs that lift now: the group first in line (smallest t_m); with the free gait the first set
-// of the schedule chosen by this cycle's limiter, the partners kept only while the support left
-// holds the centre of mass by the gait's margin now and at the end of the return (algorithm.md
-// §16).
-LegMask Planner::first_return_set(Twist u_lim, double s) const noexcept {
+// The legs that lift now: the group first in line (smallest t_m).
+LegMask Planner::first_return_set() const noexcept {
   LegArray<int> order{};
-  const int n = order_support_groups(order);
-  if (n == 0) return 0;
-  LegMask used = returning_;
-  const LegMask set = schedule_set(order, n, used);
-  const LegMask first = gait_.group_legs(order[0]);
-  if (set == first) return set;
-  (void)s;
-  const double after = chain_step_set(set, 0.0, u_lim);
-  return holds_margin(set, u_lim, after) ? set : first;
+  return order_support_groups(order) > 0 ? gait_.group_legs(order[0]) : 0;
 }
 
 // Whether the feet in support other than `lifted`, with the wheels, hold the centre of mass at
@@ -121,7 +110,8 @@ void Planner::advance(double dt, Twist u, PlannerOutput& out) noexcept {
   LegArray<double> since{};
   for (int i = 0; i < n_; ++i) since[i] = legs_[i].phase == Phase::kSupport ? 0.0 : -1.0;
 
-  const LegMask g = returning_;
+  const LegMask g = gait_.free ? 0 : returning_;
+  if (gait_.free) advance_free_returns(dt, since, out);
   double tau = 0;
   for (int iter = 0; g != 0 && tau < dt && iter < 16; ++iter) {
     // time to the next event of the group's feet in the air: a phase ends, or the swing reaches

@@ -12,7 +12,7 @@ PlannerState Planner::state() const noexcept {
   PlannerState s;
   s.leg_count = n_;
   for (int i = 0; i < n_; ++i) {
-    s.legs[i] = {legs_[i].phase, legs_[i].p, legs_[i].z, legs_[i].swing_factor};
+    s.legs[i] = {legs_[i].phase, legs_[i].p, legs_[i].z, legs_[i].swing_factor, legs_[i].swung};
   }
   s.returning = returning_;
   s.lift_pending = lift_pending_;
@@ -63,6 +63,9 @@ void Planner::set_state(const PlannerState& s) {
     require(std::isfinite(leg.swing_speed_factor) && leg.swing_speed_factor >= 0 &&
                 leg.swing_speed_factor <= 1,
             f + "swing_speed_factor", "must be in [0, 1]");
+    require(std::isfinite(leg.swing_elapsed) && leg.swing_elapsed >= 0 &&
+                leg.swing_elapsed <= model_->swing_time_bound(),
+            f + "swing_elapsed", "must be in [0, the swing time bound]");
     require(std::isfinite(leg.height), f + "height", "must be finite");
     switch (leg.phase) {
       case Phase::kSupport:
@@ -89,9 +92,15 @@ void Planner::set_state(const PlannerState& s) {
   }
   require(in_air == (s.returning != 0), "returning",
           in_air ? "must hold the legs off the ground" : "must be empty with every leg in support");
+  // the free gait's legs return each on its own: the returning legs are those off the ground
+  for (int i = 0; i < n_ && gait_.free; ++i) {
+    require(!has_leg(s.returning, i) || s.legs[i].phase != Phase::kSupport,
+            "legs." + cfg().robot.legs[i].name + ".phase",
+            "a returning leg of the free gait is off the ground");
+  }
   // a group lifts together and leaves lifting together (Table 2, rule 2)
-  require(!(lifting && other), "legs", "a lifting group's legs must all be lifting");
-  if (lifting) {
+  require(gait_.free || !(lifting && other), "legs", "a lifting group's legs must all be lifting");
+  if (lifting && !gait_.free) {
     for (int i = 0; i < n_; ++i) {
       require(!has_leg(s.returning, i) || s.legs[i].phase == Phase::kLifting,
               "legs." + cfg().robot.legs[i].name + ".phase",
@@ -109,7 +118,7 @@ void Planner::set_state(const PlannerState& s) {
 
   for (int i = 0; i < n_; ++i) {
     const PlannerLegState& leg = s.legs[i];
-    legs_[i] = LegState{leg.phase, leg.foot, leg.height, leg.swing_speed_factor};
+    legs_[i] = LegState{leg.phase, leg.foot, leg.height, leg.swing_speed_factor, leg.swing_elapsed};
     geo_[i].valid = false;
   }
   returning_ = s.returning;

@@ -1,0 +1,210 @@
+// The free gait's overlapping returns (algorithm.md §16): each leg returns on its own clock, a leg
+// may lift while others are in the air when the legs in the air together are an allowed set, the
+// chain of the coming returns starts each leg as soon as there is room for it, and a leg lifts
+// when waiting a cycle longer would break that chain.
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <limits>
+
+#include "pedgait/planner.hpp"
+#include "planner_search.hpp"
+
+namespace pedgait {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kReached = 1e-12;  // [m] a swing this close to its target has arrived
+}  // namespace
+
+// The slack of the overlapping schedule at scale s: the legs in the order of their t_m at s (a leg
+// in the air now after its landing), each lifting at the first moment from the one before it in
+// line at which it stands and the legs in the air with it form an allowed set, and returning from
+// where it is then. Every leg must not reach its movable limit before it lifts. `delayed_leg`
+// lifts no earlier than `delay` (the lift rule's question: may it wait a cycle?).
+double Planner::overlap_slack(const Outlook& o, Twist u, double s, int* failing, int delayed_leg,
+                              double delay) const noexcept {
+  const ReturnSpec& r = cfg().robot.ret;
+  const Twist us{u.v * s, u.w * s};
+  LegArray<double> key{};
+  LegArray<int> order{};
+  for (int i = 0; i < n_; ++i) {
+    double tm = kInf;
+    if (o.rem[i] <= 1e-12 && o.rate[i] > 0) {
+      tm = o.since[i];
+    } else if (o.rate[i] * s > 0 && o.rem[i] < kInf) {
+      tm = o.since[i] + o.rem[i] / (o.rate[i] * s);
+    }
+    detail::insert_in_order(key, order, i, tm, i);
+  }
+  LegArray<double> start{}, back{};
+  LegMask planned = 0;
+  double t_prev = 0, worst = kInf;
+  for (int k = 0; k < n_; ++k) {
+    const int i = order[k];
+    // it lifts once it stands (a leg in the air now: after its landing), not before the leg
+    // before it in line
+    double t = std::max(t_prev, o.since[i] > 0 ? o.since[i] + r.margin_time : 0.0);
+    if (i == delayed_leg) t = std::max(t, delay);
+    for (int guard = 0; guard <= 2 * kMaxLegs; ++guard) {
+      LegMask air = 0;
+      double free_at = kInf;
+      for (int j = 0; j < n_; ++j) {
+        if (j == i) continue;
+        double until = -1;
+        if (o.since[j] + r.margin_time > t && o.since[j] > 0) until = o.since[j] + r.margin_time;
+        if (has_leg(planned, j) && start[j] <= t && t < back[j]) until = back[j];
+        if (until > t) {
+          air |= leg_bit(j);
+          free_at = std::min(free_at, until);
+        }
+      }
+      const LegMask with = air | leg_bit(i);
+      if (std::popcount(with) <= gait_.max_returning && gait_.may_lift(with)) break;
+      if (free_at == kInf) break;
+      t = free_at;
+    }
+    const double standing = t - o.since[i];
+    if (standing > 0 && o.rem[i] < kInf) {
+      const double sl = o.rem[i] - s * o.rate[i] * standing;
+      if (sl < worst) {
+        worst = sl;
+        if (failing) *failing = i;
+      }
+    }
+    const Vec2 lift_off = world_fixed_point_after(o.at[i], us, std::max(0.0, standing));
+    start[i] = t;
+    back[i] = t + model_->lift_time() + norm(geo_[i].target - lift_off) / r.swing_speed +
+              model_->place_time();
+    planned |= leg_bit(i);
+    t_prev = t;
+  }
+  return worst;
+}
+
+// The legs that lift in this cycle with overlapping returns: in the order of their t_m, each one
+// that has room now (the legs in the air with it allowed) and may not wait a cycle, because the
+// schedule of the coming returns would then fail at the cycle's scale s. The partners are kept
+// only while the support left holds the margin where the feet are (holds_margin).
+LegMask Planner::due_legs(Twist u, double capped) const noexcept {
+  // the schedule's own scale: the cycle's cap may hold the body still for a foot at its limit,
+  // and at a standstill no leg would ever be due
+  const double s = std::max(capped, free_chain_scale_);
+  // a requested gait takes over once no leg is in the air (algorithm.md §14): overlapping
+  // returns would keep a leg in the air for ever, so none starts while a change waits
+  if (gait_pending_) return 0;
+  LegArray<int> order{};
+  const int n = order_support_groups(order);
+  const double dt = cfg().robot.cycle_time;
+  Outlook o;
+  outlook_now(u, o);
+  LegMask due = 0;
+  for (int k = 0; k < n; ++k) {
+    const int i = order[k];  // one leg per group
+    const LegMask with = returning_ | due | leg_bit(i);
+    if (std::popcount(with) > gait_.max_returning || !gait_.may_lift(with)) break;
+    // waiting a cycle: does the chain still hold at s (with a little room, as the lift rule's
+    // tolerance)? A foot at its limit may not wait at all.
+    // With every leg on the ground the first in line goes at once: no idle four-leg phase while
+    // the returns must overlap, and the legs fall out of step (algorithm.md §16).
+    const bool at_limit = time_to_limit(i, 1.0) == 0.0;
+    const bool idle = returning_ == 0 && due == 0;
+    if (!at_limit && !idle &&
+        overlap_slack(o, u, s * (1 + cfg().lift_tolerance), nullptr, i, 1e-9) >= 0) {
+      break;
+    }
+    const double after = chain_step_set(due | leg_bit(i), 0.0, {u.v * s, u.w * s});
+    if (due != 0 && !holds_margin(returning_ | due | leg_bit(i), {u.v * s, u.w * s}, after)) break;
+    if (due == 0 && returning_ != 0 &&
+        !holds_margin(returning_ | leg_bit(i), {u.v * s, u.w * s}, after)) {
+      break;
+    }
+    due |= leg_bit(i);
+  }
+  return due;
+}
+
+// The returns of the free gait, each leg on its own: lifting, swinging at v_r toward its target
+// (its own swing time bound), placing, touchdown (algorithm.md §16). `since` is set for the legs
+// that touch down, to the time within the cycle from which they stand.
+void Planner::advance_free_returns(double dt, LegArray<double>& since,
+                                   PlannerOutput& out) noexcept {
+  const ReturnSpec& r = cfg().robot.ret;
+  const bool contact_mode = cfg().touchdown_from_contact;
+  const double floor_z = contact_mode ? -cfg().touchdown_depth : 0.0;
+  const double bound = model_->swing_time_bound();
+  double tau = 0;
+  for (int iter = 0; returning_ != 0 && tau < dt && iter < 4 * kMaxLegs + 4; ++iter) {
+    double step = dt - tau;
+    for (int i = 0; i < n_; ++i) {
+      if (!has_leg(returning_, i)) continue;
+      const LegState& leg = legs_[i];
+      double e = kInf;
+      if (leg.phase == Phase::kLifting) {
+        e = (r.lift_height - leg.z) / r.lift_speed;
+      } else if (leg.phase == Phase::kSwinging) {
+        const double dist = norm(geo_[i].target - leg.p);
+        const double speed = leg.swing_factor * r.swing_speed;
+        e = std::min(dist <= kReached ? 0.0 : (speed > 0 ? dist / speed : kInf), bound - leg.swung);
+      } else if (leg.phase == Phase::kPlacing) {
+        e = (leg.z - floor_z) / r.place_speed;
+      }
+      step = std::min(step, std::max(0.0, e));
+    }
+    LegMask up = 0;  // the legs that reach lift height together: they swing as a group
+    for (int i = 0; i < n_; ++i) {
+      if (!has_leg(returning_, i)) continue;
+      LegState& leg = legs_[i];
+      if (leg.phase == Phase::kLifting) {
+        leg.z = std::min(r.lift_height, leg.z + r.lift_speed * step);
+        if (leg.z >= r.lift_height - kReached) up |= leg_bit(i);
+      } else if (leg.phase == Phase::kSwinging) {
+        const Vec2 d = geo_[i].target - leg.p;
+        const double dist = norm(d);
+        const double move = leg.swing_factor * r.swing_speed * step;
+        leg.swung += step;
+        if (move >= dist - kReached) {
+          leg.p = geo_[i].target;
+          leg.phase = Phase::kPlacing;
+          out.legs[i].events |= kEventPlace;
+        } else {
+          leg.p = model_->sector(i).clamp(leg.p + d * (move / dist));
+          if (leg.swung >= bound - 1e-12) {
+            leg.phase = Phase::kPlacing;
+            out.legs[i].events |= kEventSwingTimeout;
+          }
+        }
+      } else if (leg.phase == Phase::kPlacing) {
+        leg.z = std::max(floor_z, leg.z - r.place_speed * step);
+      }
+    }
+    // eq. (14) for the legs lifted together: the longest way at v_r, the others at C_rt v_r, so
+    // that they arrive together
+    double longest = 0;
+    for (int i = 0; i < n_; ++i) {
+      if (has_leg(up, i)) longest = std::max(longest, norm(geo_[i].target - legs_[i].p));
+    }
+    for (int i = 0; i < n_; ++i) {
+      if (!has_leg(up, i)) continue;
+      legs_[i].z = r.lift_height;
+      legs_[i].phase = Phase::kSwinging;
+      legs_[i].swing_factor = longest > 0 ? norm(geo_[i].target - legs_[i].p) / longest : 1.0;
+      out.legs[i].events |= kEventSwing;
+    }
+    tau = std::min(dt, tau + step);
+    for (int i = 0; i < n_; ++i) {
+      LegState& leg = legs_[i];
+      if (!has_leg(returning_, i) || leg.phase != Phase::kPlacing) continue;
+      if (leg.z <= floor_z + kReached) {
+        if (contact_mode) out.legs[i].events |= kEventTouchdownNoContact;
+        leg.phase = Phase::kSupport;
+        leg.z = 0;
+        since[i] = tau;
+        out.legs[i].events |= kEventTouchdown;
+        returning_ &= ~leg_bit(i);
+      }
+    }
+  }
+}
+
+}  // namespace pedgait
