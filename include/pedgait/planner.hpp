@@ -178,7 +178,7 @@ class Planner final : public GaitPlanner {
   double chain_step_set(LegMask set, double t_prev, Twist u) const noexcept;
   LegMask schedule_set(const LegArray<int>& order, int n, LegMask& used) const noexcept;
   LegMask first_return_set() const noexcept;
-  bool holds_margin(LegMask lifted, Twist u_lim, double after) const noexcept;
+  bool holds_margin(LegMask lifted) const noexcept;
   double shortest_putdown_time() const noexcept;
   double complete_return_time() const noexcept;
   double placing_touchdown_time(int leg) const noexcept;
@@ -252,7 +252,7 @@ class Planner final : public GaitPlanner {
   // of the same cycle.
   mutable int free_pairs_ = 0;
   mutable double free_chain_scale_ = 1;  // the chosen schedule's scale, before the cycle's cap
-  GaitSpec pending_gait_;  // requested, not yet in force
+  GaitSpec pending_gait_;                // requested, not yet in force
   bool gait_pending_ = false;
 };
 

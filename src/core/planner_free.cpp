@@ -84,8 +84,8 @@ double Planner::overlap_slack(const Outlook& o, Twist u, double s, int* failing,
 
 // The legs that lift in this cycle with overlapping returns: in the order of their t_m, each one
 // that has room now (the legs in the air with it allowed) and may not wait a cycle, because the
-// schedule of the coming returns would then fail at the cycle's scale s. The partners are kept
-// only while the support left holds the margin where the feet are (holds_margin).
+// schedule of the coming returns would then fail at the cycle's scale s. A leg joins legs in the
+// air only while the support left holds the margin where the feet are (holds_margin).
 LegMask Planner::due_legs(Twist u, double capped) const noexcept {
   // the schedule's own scale: the cycle's cap may hold the body still for a foot at its limit,
   // and at a standstill no leg would ever be due
@@ -95,16 +95,16 @@ LegMask Planner::due_legs(Twist u, double capped) const noexcept {
   if (gait_pending_) return 0;
   LegArray<int> order{};
   const int n = order_support_groups(order);
-  const double dt = cfg().robot.cycle_time;
   Outlook o;
   outlook_now(u, o);
   LegMask due = 0;
   for (int k = 0; k < n; ++k) {
     const int i = order[k];  // one leg per group
+    if (has_leg(due, i)) continue;
     const LegMask with = returning_ | due | leg_bit(i);
     if (std::popcount(with) > gait_.max_returning || !gait_.may_lift(with)) break;
-    // waiting a cycle: does the chain still hold at s (with a little room, as the lift rule's
-    // tolerance)? A foot at its limit may not wait at all.
+    // may it wait: does the chain still hold at s (with a little room, as the lift rule's
+    // tolerance) with it lifting later than now? A foot at its limit may not wait at all.
     // With every leg on the ground the first in line goes at once: no idle four-leg phase while
     // the returns must overlap, and the legs fall out of step (algorithm.md §16).
     const bool at_limit = time_to_limit(i, 1.0) == 0.0;
@@ -113,12 +113,8 @@ LegMask Planner::due_legs(Twist u, double capped) const noexcept {
         overlap_slack(o, u, s * (1 + cfg().lift_tolerance), nullptr, i, 1e-9) >= 0) {
       break;
     }
-    const double after = chain_step_set(due | leg_bit(i), 0.0, {u.v * s, u.w * s});
-    if (due != 0 && !holds_margin(returning_ | due | leg_bit(i), {u.v * s, u.w * s}, after)) break;
-    if (due == 0 && returning_ != 0 &&
-        !holds_margin(returning_ | leg_bit(i), {u.v * s, u.w * s}, after)) {
-      break;
-    }
+    // a set of more than one leg in the air must also hold the margin where the feet are now
+    if ((returning_ | due) != 0 && !holds_margin(returning_ | due | leg_bit(i))) break;
     due |= leg_bit(i);
   }
   return due;

@@ -61,10 +61,10 @@ void Planner::outlook_now(Twist u, Outlook& o, bool airborne) const noexcept {
         // the group is put down when its first foot arrives (or at the swing's time bound): the
         // others where they are then; a leg of the free gait when it arrives or at its own bound
         const double speed = leg.swing_factor * r.swing_speed;
-        const double end =
-            gait_.free ? std::min(speed > 0 ? norm(geo_[i].target - leg.p) / speed : kInf,
-                                  std::max(0.0, model_->swing_time_bound() - leg.swung))
-                       : swing_end;
+        const double end = gait_.free
+                               ? std::min(speed > 0 ? norm(geo_[i].target - leg.p) / speed : kInf,
+                                          std::max(0.0, model_->swing_time_bound() - leg.swung))
+                               : swing_end;
         o.at[i] = swing_landing(i, end);
         since = end + model_->place_time();
         break;

@@ -55,23 +55,19 @@ LegMask Planner::first_return_set() const noexcept {
   return order_support_groups(order) > 0 ? gait_.group_legs(order[0]) : 0;
 }
 
-// Whether the feet in support other than `lifted`, with the wheels, hold the centre of mass at
-// least the gait's margin inside their polygon now and after `after` seconds at u_lim.
-bool Planner::holds_margin(LegMask lifted, Twist u_lim, double after) const noexcept {
+// Whether the feet in support other than `lifted`, where they are, and the wheels hold the centre
+// of mass at least the gait's margin inside their polygon (the free gait, algorithm.md §16).
+bool Planner::holds_margin(LegMask lifted) const noexcept {
   const Robot& robot = cfg().robot;
-  for (const double t : {0.0, 0.5 * after, after}) {
-    SupportPoints pts{};
-    int n = 0;
-    const auto wheels = robot.wheel_contacts();
-    for (int k = 0; k < robot.wheel_count(); ++k) pts[n++] = wheels[k];
-    for (int i = 0; i < n_; ++i) {
-      if (has_leg(lifted, i) || legs_[i].phase != Phase::kSupport) continue;
-      pts[n++] = t > 0 ? world_fixed_point_after(legs_[i].p, u_lim, t) : legs_[i].p;
-    }
-    const double m = hull_margin(pts, n, robot.center_of_mass);
-    if (!(m > 0 && m >= gait_.min_stability_margin)) return false;
+  SupportPoints pts{};
+  int n = 0;
+  const auto wheels = robot.wheel_contacts();
+  for (int k = 0; k < robot.wheel_count(); ++k) pts[n++] = wheels[k];
+  for (int i = 0; i < n_; ++i) {
+    if (!has_leg(lifted, i) && legs_[i].phase == Phase::kSupport) pts[n++] = legs_[i].p;
   }
-  return true;
+  const double m = hull_margin(pts, n, robot.center_of_mass);
+  return m > 0 && m >= gait_.min_stability_margin;
 }
 
 // The returning feet still lifting or swinging start placing where they are (`event` says why).

@@ -129,6 +129,26 @@ RunLog run_free(const Scenario& sc) {
   return run_kinematic(p, sc, "free");
 }
 
+Scenario straight(double v, double duration) {
+  Scenario sc;
+  sc.name = "straight";
+  sc.duration = duration;
+  sc.table = {{0, v, 0}, {duration, v, 0}};
+  return sc;
+}
+
+// Cycles after `from` with exactly `n` legs off the ground.
+int cycles_with_in_air(const RunLog& log, int n, double from) {
+  int count = 0;
+  for (const CycleRecord& r : log.rows) {
+    if (r.t < from) continue;
+    int k = 0;
+    for (int i = 0; i < 4; ++i) k += r.out.legs[i].phase != Phase::kSupport;
+    count += k == n;
+  }
+  return count;
+}
+
 int most_in_air(const RunLog& log) {
   int most = 0;
   for (const CycleRecord& r : log.rows) {
@@ -153,13 +173,43 @@ TEST(FreeGait, FastStraightReturnsPairs) {
   EXPECT_GE(v_free, 0.99 * v_trot) << v_free << " against " << v_trot;
 }
 
-TEST(FreeGait, PaperFig12KeepsMoving) {
-  const RunMetrics m = compute_metrics(
-      run_free(load_scenario(std::string(PEDGAIT_SOURCE_DIR) + "/scenarios/paper-fig12.yaml")));
+// Under creep's top speed (0.108 m/s on a straight, docs/algorithm.md §15) one leg after another
+// holds the command: once the legs have fallen out of step from the start (all four at their
+// reference points), the free gait is creep, never two legs in the air, at full speed.
+TEST(FreeGait, SlowStraightReturnsOneLegAtATime) {
+  const RunLog log = run_free(straight(0.05, 40));
+  EXPECT_EQ(cycles_with_in_air(log, 2, 10), 0);
+  EXPECT_GT(cycles_with_in_air(log, 1, 10), 0);
+  const RunMetrics m = compute_metrics(log);
+  EXPECT_NEAR(m.distance, 0.05 * 40, 0.02);
+}
+
+// Above creep's top speed one leg at a time cannot hold 0.15 m/s: the returns overlap, and the
+// robot stands on three legs while one leg returns for part of the time, on two while two do,
+// at the command's speed.
+TEST(FreeGait, MediumStraightTakesThreeLegSupport) {
+  const RunLog log = run_free(straight(0.15, 30));
+  const int one = cycles_with_in_air(log, 1, 10), two = cycles_with_in_air(log, 2, 10);
+  EXPECT_GT(one, 100) << one << " cycles with one leg in the air, " << two << " with two";
+  EXPECT_GT(two, 0);
+  const double end = log.rows.back().t;
+  EXPECT_GT(integral_speed(log, 10, end, false) / (end - 10), 0.99 * 0.15);
+}
+
+// paper-fig12: no stop, no spike, and at least the distance of the better of trot and pace.
+TEST(FreeGait, PaperFig12KeepsMovingAndGoesFurther) {
+  const Scenario sc =
+      load_scenario(std::string(PEDGAIT_SOURCE_DIR) + "/scenarios/paper-fig12.yaml");
+  const RunMetrics m = compute_metrics(run_free(sc));
   EXPECT_EQ(m.stop_count(), 0);
   EXPECT_EQ(m.spike_count(), 0);
   EXPECT_EQ(m.workspace_violations, 0);
-  EXPECT_GT(m.distance, 8.0);
+  double better = 0;
+  for (const char* g : {"trot", "pace"}) {
+    Planner p(PlannerConfig{chariot3(), *gait_by_name(g)});
+    better = std::max(better, compute_metrics(run_kinematic(p, sc, g)).distance);
+  }
+  EXPECT_GE(m.distance, better);
 }
 
 }  // namespace
