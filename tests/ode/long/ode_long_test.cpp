@@ -1,5 +1,6 @@
-// The long checks of issue 3 (ctest label `long`): the whole paper-fig12 scenario with trot and
-// pace on flat ground, and trot and creep on ten rough-ground seeds (3 cm bumps).
+// The long checks of issue 3 (ctest label `long`): the whole paper-fig12 scenario with trot, pace
+// and the free gait on flat ground, and trot, creep and the free gait on ten rough-ground seeds
+// (3 cm bumps).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -17,7 +18,7 @@ constexpr double kDeg = std::numbers::pi / 180;
 RunLog run(const std::string& gait, const OdeOptions& options) {
   const Scenario s =
       load_scenario(std::filesystem::path(PEDGAIT_SOURCE_DIR) / "scenarios/paper-fig12.yaml");
-  Planner p(physics_planner_config(chariot3(), *gait_by_name(gait)));
+  Planner p(physics_planner_config(chariot3(), *builtin_gait(gait, chariot3())));
   return run_ode(p, s, gait, options);
 }
 
@@ -36,7 +37,7 @@ TEST_P(FlatFig12, FinishesUprightOnItsPathWithFeetInPlace) {
   EXPECT_LT(c.max_outside, 0.01);
 }
 
-INSTANTIATE_TEST_SUITE_P(Gaits, FlatFig12, ::testing::Values("trot", "pace"));
+INSTANTIATE_TEST_SUITE_P(Gaits, FlatFig12, ::testing::Values("trot", "pace", "free"));
 
 class RoughFig12 : public ::testing::TestWithParam<std::tuple<std::string, int>> {};
 
@@ -54,7 +55,7 @@ TEST_P(RoughFig12, FinishesWithoutTippingOrNaN) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, RoughFig12,
-                         ::testing::Combine(::testing::Values("trot", "creep"),
+                         ::testing::Combine(::testing::Values("trot", "creep", "free"),
                                             ::testing::Range(1, 11)));
 
 }  // namespace
