@@ -84,6 +84,17 @@ void BM_UpdateHexapodWave(benchmark::State& s) {
 BENCHMARK(BM_UpdateHexapodTripod);
 BENCHMARK(BM_UpdateHexapodWave);
 
+// the free gait (algorithm.md §16) on Chariot III and on the six-legged robot
+void BM_UpdateFree(benchmark::State& s) {
+  update_cycle(s, *builtin_gait("free", chariot3()));
+}
+void BM_UpdateHexapodFree(benchmark::State& s) {
+  const Robot r = hexapod();
+  update_cycle(s, *builtin_gait("free", r), r);
+}
+BENCHMARK(BM_UpdateFree);
+BENCHMARK(BM_UpdateHexapodFree);
+
 // worst case of single cycles: each update timed on its own (the clock adds some 20 ns), over
 // 200 000 cycles of changing commands; reports the largest and the 99.9th percentile [ns]
 void BM_UpdateTrotWorstCase(benchmark::State& state, PlannerRules rules) {
