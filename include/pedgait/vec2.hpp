@@ -83,9 +83,23 @@ inline BodyDisplacement body_displacement(Twist u, double tau) {
 // Where a point fixed in the world, at p in the body frame, is in the body frame after the body
 // has moved for tau under twist u: p' = R(-dtheta) (p - translation) (algorithm.md §2, exact rigid
 // motion).
+// (The same arithmetic as rotate(p - body_displacement(u, tau).translation, -w tau), with the sine
+// and cosine of the turn computed once: cos(-x) = cos x and sin(-x) = -sin x hold exactly.)
 inline Vec2 world_fixed_point_after(Vec2 p, Twist u, double tau) {
-  const BodyDisplacement m = body_displacement(u, tau);
-  return rotate(p - m.translation, -m.rotation);
+  const double th = u.w * tau;
+  const double d = u.v * tau;
+  const double c = std::cos(th), s = std::sin(th);
+  double sinc, versc;  // sin(th)/th, (1 - cos th)/th
+  if (std::abs(th) < 1e-4) {
+    const double th2 = th * th;
+    sinc = 1.0 - th2 / 6.0 + th2 * th2 / 120.0;
+    versc = th / 2.0 - th * th2 / 24.0;
+  } else {
+    sinc = s / th;
+    versc = (1.0 - c) / th;
+  }
+  const Vec2 a = p - Vec2{d * sinc, d * versc};
+  return {c * a.x - (-s) * a.y, (-s) * a.x + c * a.y};
 }
 
 // The body pose after moving for tau under twist u from pose.
