@@ -150,6 +150,8 @@ nlohmann::json metrics_json(const RunMetrics& m, const Robot& robot) {
           {"longest_return_leg", leg_name(m.longest_return_leg)},
           {"longest_return_end", m.longest_return_end},
           {"air_time", m.air_time},
+          {"legs_in_air_time", m.legs_in_air_time},
+          {"lifts_together", m.lifts_together},
           {"forced_placings", m.forced_placings},
           {"workspace_violations", m.workspace_violations},
           {"max_violation", m.max_violation},
@@ -237,6 +239,17 @@ void print_summary(const RunOutcome& o, const std::string& notes) {
       m.longest_return,
       m.longest_return_leg >= 0 ? o.log.robot.legs[m.longest_return_leg].name.c_str() : "-",
       m.longest_return_end, m.duration > 0 ? 100 * m.air_time / m.duration : 0.0);
+  if (m.duration > 0 && m.legs_in_air_time.size() > 2) {
+    std::printf("  legs in the air:");
+    const char* sep = " ";
+    for (std::size_t k = 0; k < m.legs_in_air_time.size(); ++k) {
+      if (m.legs_in_air_time[k] > 0) {
+        std::printf("%s%zu for %.1f %%", sep, k, 100 * m.legs_in_air_time[k] / m.duration);
+        sep = ", ";
+      }
+    }
+    std::printf(" of the time\n");
+  }
   for (const StallInterval& s : m.stalls) {
     std::printf("  stall %.2f-%.2f s: %s\n", s.start, s.end, s.reason.c_str());
   }

@@ -194,6 +194,7 @@ RunMetrics compute_metrics(const RunLog& log) {
   m.duration = log.rows.back().t;
   const int n = log.robot.leg_count();
   m.duty_factor.assign(n, 0.0);
+  m.legs_in_air_time.assign(static_cast<std::size_t>(n) + 1, 0.0);
   m.stride.assign(n, 0.0);
   m.lifts.assign(n, 0);
   LegArray<Sector> sectors;
@@ -221,12 +222,18 @@ RunMetrics compute_metrics(const RunLog& log) {
     m.mean_yaw_rate += std::abs(u.w) * dt;
     cmd_v_int += std::abs(r.command.v) * dt;
     bool any_in_air = false;
+    int in_air = 0;
+    std::string lifted;
     for (int i = 0; i < n; ++i) {
       const LegOutput& leg = r.out.legs[i];
       if (leg.events & kEventForcedPlacing) ++m.forced_placings;
       any_in_air = any_in_air || leg.phase != Phase::kSupport;
+      in_air += leg.phase != Phase::kSupport;
+      if (leg.events & kEventLift) lifted += (lifted.empty() ? "" : "+") + log.robot.legs[i].name;
     }
     if (any_in_air) m.air_time += dt;
+    m.legs_in_air_time[static_cast<std::size_t>(in_air)] += dt;
+    if (!lifted.empty()) ++m.lifts_together[lifted];
 
     for (int i = 0; i < n; ++i) {
       const LegOutput& leg = r.out.legs[i];

@@ -266,6 +266,34 @@ TEST(ComputeMetrics, DutyFactorFromAPhaseSequence) {
   EXPECT_NEAR(m.lifts_per_metre, 4 / 0.75, 1e-12);
 }
 
+// Legs in the air and the sets that lift together, from a hand-made phase sequence of 8 cycles
+// of 1/16 s: FL and HR lift together in cycle 2 and are off the ground for cycles 2-4; FR lifts
+// alone in cycle 4 and is off the ground for cycles 4-5. So 0 legs in the air for cycles 0, 1,
+// 6, 7 (4 cycles), 1 leg for cycle 5 (FR), 2 legs for cycles 2, 3 (FL, HR), 3 legs for cycle 4.
+TEST(ComputeMetrics, LegsInTheAirAndTheSetsThatLiftTogether) {
+  const RunMetrics m = compute_metrics(make_log(8, kDt, [&](int k, CycleRecord& r) {
+    const auto air = [&](int leg, bool lift) {
+      r.out.legs[leg].phase = lift ? Phase::kLifting : Phase::kSwinging;
+      r.out.legs[leg].foot.z = 0.1;
+      if (lift) r.out.legs[leg].events = kEventLift;
+    };
+    if (k >= 2 && k <= 4) {
+      air(0, k == 2);
+      air(3, k == 2);
+    }
+    if (k == 4 || k == 5) air(1, k == 4);
+  }));
+  ASSERT_EQ(m.legs_in_air_time.size(), 5u);
+  EXPECT_DOUBLE_EQ(m.legs_in_air_time[0], 4 * kDt);
+  EXPECT_DOUBLE_EQ(m.legs_in_air_time[1], 1 * kDt);
+  EXPECT_DOUBLE_EQ(m.legs_in_air_time[2], 2 * kDt);
+  EXPECT_DOUBLE_EQ(m.legs_in_air_time[3], 1 * kDt);
+  EXPECT_DOUBLE_EQ(m.legs_in_air_time[4], 0.0);
+  EXPECT_EQ(m.lifts_together.size(), 2u);
+  EXPECT_EQ(m.lifts_together.at("FL+HR"), 1);
+  EXPECT_EQ(m.lifts_together.at("FR"), 1);
+}
+
 TEST(ComputeMetrics, EmptyLog) {
   RunLog log;
   log.robot = chariot3();

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -73,6 +74,11 @@ struct RunMetrics {
   int longest_return_leg = -1;       // its leg
   double longest_return_end = 0;     // [s] when it touched down (or the run ended)
   double air_time = 0;               // [s] time with a group (any leg) off the ground
+  // [s] time with k legs off the ground, k = 0..legs (the free gait's one-, two- and no-leg
+  // phases, algorithm.md §16)
+  std::vector<double> legs_in_air_time;
+  // lifts by the set of legs that lifted in the same cycle, named "FL" or "FL+HR" (leg order)
+  std::map<std::string, int> lifts_together;
   int workspace_violations = 0;      // cycles x legs with a support foot outside its sector
   double max_violation = 0;          // [m]
   double min_stability_margin = 0;   // [m]
