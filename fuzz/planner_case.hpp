@@ -4,7 +4,9 @@
 //   - the touchdown: (byte / 3) % 2 == 1 from contact, else from geometry;
 //   - the acceleration bounds: (byte / 6) % 2 == 1 bounded (the second byte gives their size);
 //   - the robot: (byte / 12) % 3 (robots.hpp: Chariot III, hexapod wheeled, hexapod walker);
-//   - gait changes: (byte / 36) % 2 == 1.
+//   - gait changes: (byte / 36) % 2 == 1;
+//   - the rules: (byte / 72) % 2 == 1 the paper's, else the improved;
+//   - from 144 on, the free gait (algorithm.md §16) instead of the gait of byte % 3.
 // Then one record per 5 bytes (6 with gait changes) until the input ends: a tag, the command (two
 // 16-bit values over and beyond the robot's range, or a NaN, an infinity or a huge number, as the
 // tag says), held for 1 to 8 cycles (tag >> 5); the contact flags of the n legs are the top n bits
@@ -64,7 +66,8 @@ inline std::string run_planner_case(const std::uint8_t* data, std::size_t size,
   const Robot& robot = fuzz_robot(robot_index);
   const bool gait_changes = (data[0] / 36) % 2 == 1;
   const std::vector<std::string> gaits = builtin_gait_names(robot);
-  PlannerConfig config{robot, *builtin_gait(gaits[(data[0] % 3) % gaits.size()], robot)};
+  const std::string first = data[0] >= 144 ? "free" : gaits[(data[0] % 3) % gaits.size()];
+  PlannerConfig config{robot, *builtin_gait(first, robot)};
   config.touchdown_from_contact = (data[0] / 3) % 2 == 1;
   config.rules = (data[0] / 72) % 2 == 1 ? PlannerRules::kPaper : PlannerRules::kImproved;
   if ((data[0] / 6) % 2 == 1) {
