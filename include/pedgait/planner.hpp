@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string_view>
 
@@ -175,8 +176,6 @@ class Planner final : public GaitPlanner {
   double time_to_limit(int leg, double s) const noexcept;
   int order_support_groups(LegArray<int>& order) const noexcept;
   double chain_step(int group, double t_prev, Twist u) const noexcept;
-  double chain_step_set(LegMask set, double t_prev, Twist u) const noexcept;
-  LegMask schedule_set(const LegArray<int>& order, int n, LegMask& used) const noexcept;
   LegMask first_return_set() const noexcept;
   bool holds_margin(LegMask lifted) const noexcept;
   double shortest_putdown_time() const noexcept;
@@ -188,8 +187,7 @@ class Planner final : public GaitPlanner {
   double gait_limit_scale(Twist u, int& limiting_leg) const noexcept;
   double limit_scale(Twist u, int& limiting_leg) const noexcept;
   bool landing_off_target() const noexcept;
-  double longest_lifting_way() const noexcept;
-  double lifting_way_with(int leg) const noexcept;
+  double longest_lifting_way(int with = -1) const noexcept;
   double swing_end_time() const noexcept;
   Vec2 swing_landing(int leg, double t) const noexcept;
   // improved rules (planner_outlook.cpp, algorithm.md §15)
@@ -202,6 +200,25 @@ class Planner final : public GaitPlanner {
     LegArray<double> rem{};    // [m] l_max - l from `at`
     LegArray<double> rate{};   // [m/s] dl/dt at `at`, at the command (scale 1)
     double ready = 0;          // [s] the present return complete (t'_r(0))
+
+    // When leg i reaches its movable limit at scale s [s] (at once once it stands, for a foot
+    // standing at its limit).
+    double limit_time(int i, double s) const noexcept {
+      if (rem[i] <= 1e-12 && rate[i] > 0) return since[i];
+      if (rate[i] * s > 0 && rem[i] < std::numeric_limits<double>::infinity()) {
+        return since[i] + rem[i] / (rate[i] * s);
+      }
+      return std::numeric_limits<double>::infinity();
+    }
+    // The way leg i has left when it lifts at t at scale s [m]: infinity when it has not stood
+    // before t or has no limit.
+    double slack_at(int i, double s, double t) const noexcept {
+      const double standing = t - since[i];
+      if (standing > 0 && rem[i] < std::numeric_limits<double>::infinity()) {
+        return rem[i] - s * rate[i] * standing;
+      }
+      return std::numeric_limits<double>::infinity();
+    }
   };
   void outlook_now(Twist u, Outlook& o, bool airborne = true) const noexcept;
   bool outlook_put_down(Twist u, Outlook& o, double delay) const noexcept;
@@ -214,7 +231,7 @@ class Planner final : public GaitPlanner {
                        double floor = 0) const noexcept;
   bool put_down_early(Twist u, double s, PlannerOutput& out) noexcept;
   // the free gait's overlapping returns (planner_free.cpp, algorithm.md §16)
-  bool overlapping() const noexcept { return gait_.free && free_pairs_ == 1; }
+  bool overlapping() const noexcept { return gait_.free && free_overlap_; }
   double overlap_slack(const Outlook& o, Twist u, double s, int* failing, int delayed_leg,
                        double delay) const noexcept;
   LegMask due_legs(Twist u, double s) const noexcept;
@@ -246,11 +263,11 @@ class Planner final : public GaitPlanner {
   bool targets_commanded_ = false;
   double swing_elapsed_ = 0;  // time the returning group has been swinging [s]
   Twist executed_{};          // u' of the last cycle (zero after a rejected command)
-  // the free gait's schedule of the coming returns (algorithm.md §16): 0, one leg after another;
-  // 1, each leg as soon as the legs in the air with it are allowed (returns overlap). Chosen by
+  // the free gait's schedule of the coming returns (algorithm.md §16): false, one leg after
+  // another; true, each leg as soon as the legs in the air with it are allowed. Chosen by
   // the limiter of the cycle (the schedule that holds the faster speed) and used by the lift rule
   // of the same cycle.
-  mutable int free_pairs_ = 0;
+  mutable bool free_overlap_ = false;
   mutable double free_chain_scale_ = 1;  // the chosen schedule's scale, before the cycle's cap
   GaitSpec pending_gait_;                // requested, not yet in force
   bool gait_pending_ = false;

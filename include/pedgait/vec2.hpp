@@ -65,31 +65,8 @@ struct BodyDisplacement {
   double rotation;   // [rad]
 };
 
-inline BodyDisplacement body_displacement(Twist u, double tau) {
-  const double th = u.w * tau;
-  const double d = u.v * tau;
-  double sinc, versc;  // sin(th)/th, (1 - cos th)/th
-  if (std::abs(th) < 1e-4) {
-    const double th2 = th * th;
-    sinc = 1.0 - th2 / 6.0 + th2 * th2 / 120.0;
-    versc = th / 2.0 - th * th2 / 24.0;
-  } else {
-    sinc = std::sin(th) / th;
-    versc = (1.0 - std::cos(th)) / th;
-  }
-  return {{d * sinc, d * versc}, th};
-}
-
-// Where a point fixed in the world, at p in the body frame, is in the body frame after the body
-// has moved for tau under twist u: p' = R(-dtheta) (p - translation) (algorithm.md §2, exact rigid
-// motion).
-// (The same arithmetic as rotate(p - body_displacement(u, tau).translation, -w tau), with the sine
-// and cosine of the turn computed once: cos(-x) = cos x and sin(-x) = -sin x hold exactly.)
-inline Vec2 world_fixed_point_after(Vec2 p, Twist u, double tau) {
-  const double th = u.w * tau;
-  const double d = u.v * tau;
-  const double c = std::cos(th), s = std::sin(th);
-  double sinc, versc;  // sin(th)/th, (1 - cos th)/th
+// sin(th)/th and (1 - cos th)/th from th and its sine and cosine, with the series near th = 0.
+inline void turn_ratios(double th, double s, double c, double& sinc, double& versc) {
   if (std::abs(th) < 1e-4) {
     const double th2 = th * th;
     sinc = 1.0 - th2 / 6.0 + th2 * th2 / 120.0;
@@ -98,6 +75,26 @@ inline Vec2 world_fixed_point_after(Vec2 p, Twist u, double tau) {
     sinc = s / th;
     versc = (1.0 - c) / th;
   }
+}
+
+inline BodyDisplacement body_displacement(Twist u, double tau) {
+  const double th = u.w * tau;
+  const double d = u.v * tau;
+  double sinc, versc;
+  turn_ratios(th, std::sin(th), std::cos(th), sinc, versc);
+  return {{d * sinc, d * versc}, th};
+}
+
+// Where a point fixed in the world, at p in the body frame, is in the body frame after the body
+// has moved for tau under twist u: p' = R(-dtheta) (p - translation) (algorithm.md §2, exact rigid
+// motion). The sine and cosine of the turn serve both the translation and the rotation
+// (cos(-x) = cos x and sin(-x) = -sin x hold exactly).
+inline Vec2 world_fixed_point_after(Vec2 p, Twist u, double tau) {
+  const double th = u.w * tau;
+  const double d = u.v * tau;
+  const double c = std::cos(th), s = std::sin(th);
+  double sinc, versc;
+  turn_ratios(th, s, c, sinc, versc);
   const Vec2 a = p - Vec2{d * sinc, d * versc};
   return {c * a.x - (-s) * a.y, (-s) * a.x + c * a.y};
 }

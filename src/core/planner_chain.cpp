@@ -1,7 +1,6 @@
 // The return-time chain (algorithm.md §3, §4): t_m of the support legs, the order of the support
 // groups, the predicted return times t_r and t'_r, and the lift condition, eqs. (2)-(7), (15)-(17).
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -50,31 +49,15 @@ int Planner::order_support_groups(LegArray<int>& order) const noexcept {
 // One link of the return-time chain, eqs. (3) and (15): the group lifts after t_prev, from
 // where its feet will be then, and returns to its targets.
 double Planner::chain_step(int group, double t_prev, Twist u) const noexcept {
-  return chain_step_set(gait_.group_legs(group), t_prev, u);
-}
-
-double Planner::chain_step_set(LegMask set, double t_prev, Twist u) const noexcept {
   const ReturnSpec& r = cfg().robot.ret;
   double t = t_prev;
   for (int i = 0; i < n_; ++i) {
-    if (!has_leg(set, i)) continue;
+    if (gait_.group_of_leg[i] != group) continue;
     const Vec2 lift_off = world_fixed_point_after(legs_[i].p, u, t_prev);
     t = std::max(t, t_prev + model_->lift_time() + norm(geo_[i].target - lift_off) / r.swing_speed +
                         model_->place_time());
   }
   return t;
-}
-
-// The next set of the schedule of returns: the first group in `order` (of n) not yet `used`.
-// Marks it used; 0 when every group is.
-LegMask Planner::schedule_set(const LegArray<int>& order, int n, LegMask& used) const noexcept {
-  for (int k = 0; k < n; ++k) {
-    const LegMask g = gait_.group_legs(order[k]);
-    if ((g & used) != 0) continue;
-    used |= g;
-    return g;
-  }
-  return 0;
 }
 
 // Shortest time to put the returning group down, eqs. (4), (5), (16).
@@ -134,15 +117,13 @@ bool Planner::lift_condition(Twist u_lim, double s) const noexcept {
   const int n = order_support_groups(order);
   const double tol = cfg().lift_tolerance;
   double t = shortest_putdown_time();
-  LegMask used = returning_;
-  const LegMask all = (1u << n_) - 1;
-  for (LegMask set = 0; (set = schedule_set(order, n, used)) != 0;) {
+  for (int k = 0; k < n; ++k) {
     double tm = kInf;
     for (int i = 0; i < n_; ++i) {
-      if (has_leg(set, i)) tm = std::min(tm, time_to_limit(i, s));
+      if (gait_.group_of_leg[i] == order[k]) tm = std::min(tm, time_to_limit(i, s));
     }
     if (tm <= t * (1 + tol) + 1e-12) return true;
-    if (used != all) t = chain_step_set(set, t, u_lim);
+    if (k + 1 < n) t = chain_step(order[k], t, u_lim);
   }
   return false;
 }

@@ -28,15 +28,7 @@ double Planner::overlap_slack(const Outlook& o, Twist u, double s, int* failing,
   const Twist us{u.v * s, u.w * s};
   LegArray<double> key{};
   LegArray<int> order{};
-  for (int i = 0; i < n_; ++i) {
-    double tm = kInf;
-    if (o.rem[i] <= 1e-12 && o.rate[i] > 0) {
-      tm = o.since[i];
-    } else if (o.rate[i] * s > 0 && o.rem[i] < kInf) {
-      tm = o.since[i] + o.rem[i] / (o.rate[i] * s);
-    }
-    detail::insert_in_order(key, order, i, tm, i);
-  }
+  for (int i = 0; i < n_; ++i) detail::insert_in_order(key, order, i, o.limit_time(i, s), i);
   LegArray<double> start{}, back{};
   LegMask planned = 0;
   double t_prev = 0, worst = kInf;
@@ -65,13 +57,7 @@ double Planner::overlap_slack(const Outlook& o, Twist u, double s, int* failing,
       t = free_at;
     }
     const double standing = t - o.since[i];
-    if (standing > 0 && o.rem[i] < kInf) {
-      const double sl = o.rem[i] - s * o.rate[i] * standing;
-      if (sl < worst) {
-        worst = sl;
-        if (failing) *failing = i;
-      }
-    }
+    detail::keep_worst(o.slack_at(i, s, t), i, worst, failing);
     const Vec2 lift_off = world_fixed_point_after(o.at[i], us, std::max(0.0, standing));
     start[i] = t;
     back[i] = t + model_->lift_time() + norm(geo_[i].target - lift_off) / r.swing_speed +

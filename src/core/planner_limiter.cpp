@@ -103,20 +103,20 @@ double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
     // (algorithm.md §16)
     Outlook o;
     outlook_now(u, o);
-    free_pairs_ = 0;
+    free_overlap_ = false;
     int single_leg = -1;
     const double single = outlook_scale(o, u, single_leg);
     s = single;
     limiting_leg = single_leg;
     if (single < 1.0) {
-      free_pairs_ = 1;
+      free_overlap_ = true;
       int overlap_leg = -1;
       const double overlap = outlook_scale(o, u, overlap_leg, single);
       if (overlap > kPairsGain * single || (single == 0 && overlap >= 0)) {
         s = overlap;
         limiting_leg = overlap_leg;
       } else {
-        free_pairs_ = 0;
+        free_overlap_ = false;
       }
     }
     free_chain_scale_ = s;

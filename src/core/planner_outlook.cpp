@@ -54,7 +54,7 @@ void Planner::outlook_now(Twist u, Outlook& o, bool airborne) const noexcept {
         // a leg of the free gait on its own way
         o.at[i] = geo_[i].target;
         since = (r.lift_height - leg.z) / r.lift_speed +
-                (gait_.free ? lifting_way_with(i) : lifting_way) / r.swing_speed +
+                (gait_.free ? longest_lifting_way(i) : lifting_way) / r.swing_speed +
                 model_->place_time();
         break;
       case Phase::kSwinging: {
@@ -80,24 +80,14 @@ void Planner::outlook_now(Twist u, Outlook& o, bool airborne) const noexcept {
   }
 }
 
-// The free gait: the longest way to their targets of the legs lifting with `leg` (at its height:
-// lifted in the same cycle, they swing together) [m].
-double Planner::lifting_way_with(int leg) const noexcept {
+// The longest way to its target of a returning foot still lifting [m] (it sets the swing's time);
+// with `with`, of the feet lifting at its height only (the free gait: lifted in the same cycle,
+// they swing together).
+double Planner::longest_lifting_way(int with) const noexcept {
   double longest = 0;
   for (int i = 0; i < n_; ++i) {
     if (has_leg(returning_, i) && legs_[i].phase == Phase::kLifting &&
-        std::abs(legs_[i].z - legs_[leg].z) < 1e-9) {
-      longest = std::max(longest, norm(geo_[i].target - legs_[i].p));
-    }
-  }
-  return longest;
-}
-
-// The longest way to its target of a returning foot still lifting [m] (it sets the swing's time).
-double Planner::longest_lifting_way() const noexcept {
-  double longest = 0;
-  for (int i = 0; i < n_; ++i) {
-    if (has_leg(returning_, i) && legs_[i].phase == Phase::kLifting) {
+        (with < 0 || std::abs(legs_[i].z - legs_[with].z) < 1e-9)) {
       longest = std::max(longest, norm(geo_[i].target - legs_[i].p));
     }
   }
@@ -212,35 +202,19 @@ double Planner::outlook_slack(const Outlook& o, Twist u, double s, int* failing)
   for (int g = 0; g < groups; ++g) {
     double k = kInf;
     for (int i = 0; i < n_; ++i) {
-      if (gait_.group_of_leg[i] != g) continue;
-      double tm = kInf;
-      if (o.rem[i] <= 1e-12 && o.rate[i] > 0) {
-        tm = o.since[i];
-      } else if (o.rate[i] * s > 0 && o.rem[i] < kInf) {
-        tm = o.since[i] + o.rem[i] / (o.rate[i] * s);
-      }
-      k = std::min(k, tm);
+      if (gait_.group_of_leg[i] == g) k = std::min(k, o.limit_time(i, s));
     }
     detail::insert_in_order(key, order, g, k, g);
   }
   double t = o.ready;  // the group first in line lifts once the present return is complete
   double worst = kInf;
-  LegMask used = 0;
-  const LegMask all = (1u << n_) - 1;
-  for (LegMask set = 0; (set = schedule_set(order, groups, used)) != 0;) {
-    // the free gait's paired schedule takes later groups in line along (algorithm.md §16)
+  for (int k = 0; k < groups; ++k) {
     double after = t;
     for (int i = 0; i < n_; ++i) {
-      if (!has_leg(set, i)) continue;
+      if (gait_.group_of_leg[i] != order[k]) continue;
       const double standing = t - o.since[i];
-      if (standing > 0 && o.rem[i] < kInf) {
-        const double sl = o.rem[i] - s * o.rate[i] * standing;
-        if (sl < worst) {
-          worst = sl;
-          if (failing) *failing = i;
-        }
-      }
-      if (used != all) {
+      detail::keep_worst(o.slack_at(i, s, t), i, worst, failing);
+      if (k + 1 < groups) {
         const Vec2 lift_off = world_fixed_point_after(o.at[i], us, std::max(0.0, standing));
         after = std::max(after, t + model_->lift_time() +
                                     norm(geo_[i].target - lift_off) / r.swing_speed +

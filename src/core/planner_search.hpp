@@ -1,5 +1,6 @@
-// Two small algorithms the planner's limiters share (planner_limiter.cpp, planner_outlook.cpp):
-// the order of the groups by a key, and the largest feasible scale of a chain.
+// Small algorithms the planner's limiters share (planner_limiter.cpp, planner_outlook.cpp,
+// planner_free.cpp): the order of the groups by a key, the worst slack of a chain, and the largest
+// feasible scale of a chain.
 #pragma once
 
 #include "pedgait/robot.hpp"
@@ -18,6 +19,14 @@ inline void insert_in_order(LegArray<double>& key, LegArray<int>& order, int n, 
   }
   key[j] = k;
   order[j] = g;
+}
+
+// Keeps the smallest slack of a chain and the leg that has it.
+inline void keep_worst(double slack, int leg, double& worst, int* failing) noexcept {
+  if (slack < worst) {
+    worst = slack;
+    if (failing) *failing = leg;
+  }
 }
 
 // The largest scale in [lo, hi] at which slack(s) >= 0, for a slack that falls as s rises, given
