@@ -242,6 +242,7 @@ class Planner final : public GaitPlanner {
   void lift_group(int group, PlannerOutput& out) noexcept;
   void lift_set(LegMask set, PlannerOutput& out) noexcept;
   void put_down_returning(std::uint8_t event, PlannerOutput& out) noexcept;
+  double phase_end_time(int leg, double floor_z) const noexcept;
   void advance(double dt, Twist u, PlannerOutput& out) noexcept;
   void start_swing(PlannerOutput& out) noexcept;
   bool returning_on_ground() const noexcept;

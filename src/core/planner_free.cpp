@@ -120,17 +120,8 @@ void Planner::advance_free_returns(double dt, LegArray<double>& since,
     double step = dt - tau;
     for (int i = 0; i < n_; ++i) {
       if (!has_leg(returning_, i)) continue;
-      const LegState& leg = legs_[i];
-      double e = kInf;
-      if (leg.phase == Phase::kLifting) {
-        e = (r.lift_height - leg.z) / r.lift_speed;
-      } else if (leg.phase == Phase::kSwinging) {
-        const double dist = norm(geo_[i].target - leg.p);
-        const double speed = leg.swing_factor * r.swing_speed;
-        e = std::min(dist <= kReached ? 0.0 : (speed > 0 ? dist / speed : kInf), bound - leg.swung);
-      } else if (leg.phase == Phase::kPlacing) {
-        e = (leg.z - floor_z) / r.place_speed;
-      }
+      double e = phase_end_time(i, floor_z);
+      if (legs_[i].phase == Phase::kSwinging) e = std::min(e, bound - legs_[i].swung);
       step = std::min(step, std::max(0.0, e));
     }
     LegMask up = 0;  // the legs that reach lift height together: they swing as a group

@@ -98,6 +98,21 @@ void Planner::start_swing(PlannerOutput& out) noexcept {
   swing_elapsed_ = 0;
 }
 
+// Time until the phase of a foot in the air ends [s]: lift height reached, target reached (at its
+// swing speed; the swing's time bound apart), or the lowest touchdown height `floor_z` reached.
+double Planner::phase_end_time(int leg, double floor_z) const noexcept {
+  const ReturnSpec& r = cfg().robot.ret;
+  const LegState& l = legs_[leg];
+  if (l.phase == Phase::kLifting) return (r.lift_height - l.z) / r.lift_speed;
+  if (l.phase == Phase::kSwinging) {
+    const double dist = norm(geo_[leg].target - l.p);
+    const double speed = l.swing_factor * r.swing_speed;
+    return dist <= kReached ? 0.0 : (speed > 0 ? dist / speed : kInf);
+  }
+  if (l.phase == Phase::kPlacing) return (l.z - floor_z) / r.place_speed;
+  return kInf;
+}
+
 void Planner::advance(double dt, Twist u, PlannerOutput& out) noexcept {
   const ReturnSpec& r = cfg().robot.ret;
   const bool contact_mode = cfg().touchdown_from_contact;
@@ -119,19 +134,7 @@ void Planner::advance(double dt, Twist u, PlannerOutput& out) noexcept {
     }
     if (swinging) step = std::min(step, std::max(0.0, model_->swing_time_bound() - swing_elapsed_));
     for (int i = 0; i < n_; ++i) {
-      if (!has_leg(g, i)) continue;
-      const LegState& leg = legs_[i];
-      double e = kInf;
-      if (leg.phase == Phase::kLifting) {
-        e = (r.lift_height - leg.z) / r.lift_speed;
-      } else if (leg.phase == Phase::kSwinging) {
-        const double dist = norm(geo_[i].target - leg.p);
-        const double speed = leg.swing_factor * r.swing_speed;
-        e = dist <= kReached ? 0.0 : (speed > 0 ? dist / speed : kInf);
-      } else if (leg.phase == Phase::kPlacing) {
-        e = (leg.z - floor_z) / r.place_speed;
-      }
-      step = std::min(step, std::max(0.0, e));
+      if (has_leg(g, i)) step = std::min(step, std::max(0.0, phase_end_time(i, floor_z)));
     }
     // move the feet in the air along their rectangle (Fig. 6)
     bool reached_target = false;
