@@ -42,7 +42,7 @@ void write_data(const RunLog& log, std::ostream& f) {
   f << "# t cmd_v v cmd_w w x y all_support";
   for (const std::string& leg : log.robot.leg_names())
     f << ' ' << leg << "_support " << leg << "_lnorm " << leg << "_crt";
-  f << '\n';
+  f << " lift_by_row\n";
   const auto lnorm = normalized_positions(log);
   const int n = log.robot.leg_count();
   for (std::size_t k = 0; k < log.rows.size(); ++k) {
@@ -58,7 +58,9 @@ void write_data(const RunLog& log, std::ostream& f) {
       f << ' ' << (leg.phase == Phase::kSupport ? 1 : 0) << ' ' << format_number(lnorm[k][i]) << ' '
         << format_number(leg.swing_speed_factor);
     }
-    f << '\n';
+    // the support pattern's row of the leg that set off a lift in the cycle (0: none)
+    const int by = r.out.lift_trigger;
+    f << ' ' << (by >= 0 && by < n ? n - by : 0) << '\n';
   }
 }
 
@@ -81,8 +83,11 @@ std::string support_panel(const std::vector<std::string>& legs) {
          " : 1/0):($1-dt):1:(0.45):(" + num(n + 0.55) +
          ") w boxxyerror fs solid 0.25 noborder lc rgb '#999999' t '" + count_word(n) +
          "-leg support', for [i=1:" + ns + "] '' u 1:(column(6+3*i)>0 ? " + std::to_string(n + 1) +
-         "-i : 1/0) w l lw 14 lc rgb '#2a6fba' notitle\n  set yrange [*:*]\n  set ytics "
-         "autofreq\n";
+         "-i : 1/0) w l lw 14 lc rgb '#2a6fba' notitle, '' u 1:(column(" +
+         std::to_string(9 + 3 * n) +
+         ")>0 ? column(" + std::to_string(9 + 3 * n) +
+         ") : 1/0) w p pt 7 ps 0.5 lc rgb '#d62728' t 'lift set off by the leg'\n"
+         "  set yrange [*:*]\n  set ytics autofreq\n";
 }
 std::string foot_panel(const std::vector<std::string>& legs, const std::string& data = "data.txt",
                        const char* lw = "1.5") {

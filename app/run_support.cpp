@@ -152,6 +152,7 @@ nlohmann::json metrics_json(const RunMetrics& m, const Robot& robot) {
           {"air_time", m.air_time},
           {"legs_in_air_time", m.legs_in_air_time},
           {"lifts_together", m.lifts_together},
+          {"lift_reasons", m.lift_reasons},
           {"forced_placings", m.forced_placings},
           {"workspace_violations", m.workspace_violations},
           {"max_violation", m.max_violation},

@@ -46,6 +46,20 @@ enum class LimitReason : std::uint8_t {
   kAcceleration = 3,   // ramping toward the command at PlannerConfig::max_acceleration etc.
 };
 
+// Why legs lifted in a cycle: the rule that set the lift off (PlannerOutput::lift_reason).
+enum class LiftReason : std::uint8_t {
+  kNone = 0,
+  kChain = 1,         // the lift rule, eqs. (6)/(16): a group's t_m came down to the time its turn
+                      // comes in the chain of returns
+  kFirstInLine = 2,   // the group first in line, once the return put down for it touched down
+                      // (eq. (7), Table 2 rule 4)
+  kAtLimit = 3,       // the free gait: a foot at its movable limit
+  kMayNotWait = 4,    // the free gait: lifting a cycle later would break the schedule of the
+                      // coming returns (algorithm.md §16)
+  kIdle = 5,          // the free gait: every leg on the ground, the first in line goes
+};
+const char* lift_reason_name(LiftReason r);
+
 struct PlannerInput {
   Twist command;             // operator's command u = (v, w)
   LegArray<bool> contact{};  // per-leg touchdown flags (touchdown_from_contact)
@@ -71,6 +85,10 @@ struct PlannerOutput {
   LimitReason limit_reason = LimitReason::kNone;
   int limiting_leg = -1;      // the leg whose bound set s, or -1
   int returning_group = -1;   // group in the air at the end of the cycle, or -1
+  // the legs that lifted in this cycle carry kEventLift; the one whose prediction set the lift
+  // off and why (-1 and kNone in a cycle without a lift); the others went with it
+  int lift_trigger = -1;
+  LiftReason lift_reason = LiftReason::kNone;
   bool gait_changed = false;  // a requested gait took effect at the start of this cycle
   int leg_count = 0;          // legs of the robot: the first leg_count entries of `legs`
   LegArray<LegOutput> legs;

@@ -176,12 +176,13 @@ class Planner final : public GaitPlanner {
   double time_to_limit(int leg, double s) const noexcept;
   int order_support_groups(LegArray<int>& order) const noexcept;
   double chain_step(int group, double t_prev, Twist u) const noexcept;
-  LegMask first_return_set() const noexcept;
+  // first_leg: the leg of that group with the smallest t_m
+  LegMask first_return_set(int* first_leg = nullptr) const noexcept;
   bool holds_margin(LegMask lifted) const noexcept;
   double shortest_putdown_time() const noexcept;
   double complete_return_time() const noexcept;
   double placing_touchdown_time(int leg) const noexcept;
-  bool lift_condition(Twist u_lim, double s) const noexcept;
+  bool lift_condition(Twist u_lim, double s, int* trigger = nullptr) const noexcept;
   // velocity limitation (planner_limiter.cpp)
   double cycle_cap(Twist u, double s, int& limiting_leg) const noexcept;
   double gait_limit_scale(Twist u, int& limiting_leg) const noexcept;
@@ -234,12 +235,11 @@ class Planner final : public GaitPlanner {
   bool overlapping() const noexcept { return gait_.free && free_overlap_; }
   double overlap_slack(const Outlook& o, Twist u, double s, int* failing, int delayed_leg,
                        double delay) const noexcept;
-  LegMask due_legs(Twist u, double s) const noexcept;
+  LegMask due_legs(Twist u, double s, int& trigger, LiftReason& why) const noexcept;
   void advance_free_returns(double dt, LegArray<double>& since, PlannerOutput& out) noexcept;
   Twist slew_command(Twist wanted) const noexcept;
   // return phases (planner_return.cpp)
   bool apply_lift_rule(PlannerOutput& out) noexcept;
-  void lift_group(int group, PlannerOutput& out) noexcept;
   void lift_set(LegMask set, PlannerOutput& out) noexcept;
   void put_down_returning(std::uint8_t event, PlannerOutput& out) noexcept;
   double phase_end_time(int leg, double floor_z) const noexcept;

@@ -28,6 +28,10 @@ inline constexpr bool has_leg(LegMask m, int leg) {
 inline constexpr LegMask leg_bit(int leg) {
   return LegMask{1} << leg;
 }
+// The first n legs.
+inline constexpr LegMask first_legs(int n) {
+  return (LegMask{1} << n) - 1;
+}
 
 // Fan-shaped leg workspace A_i (algorithm.md §1.2). Angles are measured from the hip's lateral
 // outward direction, positive toward the leg's own end of the body.

@@ -158,14 +158,9 @@ std::vector<std::string> builtin_gait_names(const Robot& robot) {
 }
 
 double stability_margin(const Robot& robot, LegMask lifted) {
-  SupportPoints pts{};
-  int n = 0;
-  const auto wheels = robot.wheel_contacts();
-  for (int k = 0; k < robot.wheel_count(); ++k) pts[n++] = wheels[k];
-  for (int i = 0; i < robot.leg_count(); ++i) {
-    if (!has_leg(lifted, i)) pts[n++] = Sector(robot.legs[i]).reference_point();
-  }
-  return hull_margin(pts, n, robot.center_of_mass);
+  LegArray<Vec2> feet{};
+  for (int i = 0; i < robot.leg_count(); ++i) feet[i] = Sector(robot.legs[i]).reference_point();
+  return support_margin(robot, feet, first_legs(robot.leg_count()) & ~lifted);
 }
 
 void validate(const GaitSpec& gait) {

@@ -35,6 +35,24 @@ const char* result_name(Result r) {
   return "unknown";
 }
 
+const char* lift_reason_name(LiftReason r) {
+  switch (r) {
+    case LiftReason::kNone:
+      return "none";
+    case LiftReason::kChain:
+      return "chain";
+    case LiftReason::kFirstInLine:
+      return "first_in_line";
+    case LiftReason::kAtLimit:
+      return "at_limit";
+    case LiftReason::kMayNotWait:
+      return "may_not_wait";
+    case LiftReason::kIdle:
+      return "idle";
+  }
+  return "unknown";
+}
+
 const char* rules_name(PlannerRules rules) noexcept {
   return rules == PlannerRules::kPaper ? "paper" : "improved";
 }

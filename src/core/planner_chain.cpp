@@ -112,17 +112,26 @@ double Planner::placing_touchdown_time(int leg) const noexcept {
 
 // ---- lift rule, eqs. (7), (17)
 
-bool Planner::lift_condition(Twist u_lim, double s) const noexcept {
+bool Planner::lift_condition(Twist u_lim, double s, int* trigger) const noexcept {
   LegArray<int> order{};
   const int n = order_support_groups(order);
   const double tol = cfg().lift_tolerance;
   double t = shortest_putdown_time();
   for (int k = 0; k < n; ++k) {
     double tm = kInf;
+    int leg = -1;
     for (int i = 0; i < n_; ++i) {
-      if (gait_.group_of_leg[i] == order[k]) tm = std::min(tm, time_to_limit(i, s));
+      if (gait_.group_of_leg[i] != order[k]) continue;
+      const double ti = time_to_limit(i, s);
+      if (leg < 0 || ti < tm) {
+        tm = ti;
+        leg = i;
+      }
     }
-    if (tm <= t * (1 + tol) + 1e-12) return true;
+    if (tm <= t * (1 + tol) + 1e-12) {
+      if (trigger != nullptr) *trigger = leg;
+      return true;
+    }
     if (k + 1 < n) t = chain_step(order[k], t, u_lim);
   }
   return false;

@@ -45,6 +45,8 @@ void Planner::update_geometry(Twist u, bool commanded) noexcept {
 Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
   for (auto& leg : out.legs) leg.events = 0;
   out.limiting_leg = -1;
+  out.lift_trigger = -1;
+  out.lift_reason = LiftReason::kNone;
   out.gait_changed = false;
   out.leg_count = n_;
 
@@ -111,15 +113,21 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
     // the lift decision waits for the next cycle, when the new support is established
   } else if (commanded && returning_ == 0 && lift_pending_) {
     // the group first in line now (the command may have changed since the decision)
-    lift_set(first_return_set(), out);
+    lift_set(first_return_set(&out.lift_trigger), out);
+    out.lift_reason = LiftReason::kFirstInLine;
     lifted = true;
   } else if (commanded && overlapping()) {
     // the free gait's overlapping returns: the legs that may not wait a cycle (algorithm.md §16)
-    const LegMask due = due_legs(u, s);
+    const LegMask due = due_legs(u, s, out.lift_trigger, out.lift_reason);
     if (due != 0) lift_set(due, out);
     lifted = due != 0;
-  } else if (commanded && lift_condition(ul, s)) {
+  } else if (commanded && lift_condition(ul, s, &out.lift_trigger)) {
     lifted = apply_lift_rule(out);
+    if (lifted) {
+      out.lift_reason = LiftReason::kChain;
+    } else {
+      out.lift_trigger = -1;  // a return put down for the group first in line: it lifts later
+    }
   }
   lift_pending_ = lift_pending_ && returning_ != 0;
   // the body moves on the remaining support legs in this cycle: the limit is theirs (eq. (19)),

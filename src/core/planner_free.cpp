@@ -72,7 +72,8 @@ double Planner::overlap_slack(const Outlook& o, Twist u, double s, int* failing,
 // that has room now (the legs in the air with it allowed) and may not wait a cycle, because the
 // schedule of the coming returns would then fail at the cycle's scale s. A leg joins legs in the
 // air only while the support left holds the margin where the feet are (holds_margin).
-LegMask Planner::due_legs(Twist u, double capped) const noexcept {
+// `trigger` and `why`: the first of them and the rule that sent it.
+LegMask Planner::due_legs(Twist u, double capped, int& trigger, LiftReason& why) const noexcept {
   // the schedule's own scale: the cycle's cap may hold the body still for a foot at its limit,
   // and at a standstill no leg would ever be due
   const double s = std::max(capped, free_chain_scale_);
@@ -101,6 +102,10 @@ LegMask Planner::due_legs(Twist u, double capped) const noexcept {
     }
     // a set of more than one leg in the air must also hold the margin where the feet are now
     if ((returning_ | due) != 0 && !holds_margin(returning_ | due | leg_bit(i))) break;
+    if (due == 0) {
+      trigger = i;
+      why = at_limit ? LiftReason::kAtLimit : idle ? LiftReason::kIdle : LiftReason::kMayNotWait;
+    }
     due |= leg_bit(i);
   }
   return due;

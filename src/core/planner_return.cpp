@@ -15,10 +15,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kReached = 1e-12;  // [m] a swing this close to its target has arrived
 }  // namespace
 
-void Planner::lift_group(int group, PlannerOutput& out) noexcept {
-  lift_set(gait_.group_legs(group), out);
-}
-
 void Planner::lift_set(LegMask set, PlannerOutput& out) noexcept {
   returning_ |= set;  // the free gait's returns may overlap (algorithm.md §16)
   lift_pending_ = false;
@@ -50,23 +46,34 @@ bool Planner::apply_lift_rule(PlannerOutput& out) noexcept {
 }
 
 // The legs that lift now: the group first in line (smallest t_m).
-LegMask Planner::first_return_set() const noexcept {
+LegMask Planner::first_return_set(int* first_leg) const noexcept {
   LegArray<int> order{};
-  return order_support_groups(order) > 0 ? gait_.group_legs(order[0]) : 0;
+  if (order_support_groups(order) == 0) return 0;
+  if (first_leg != nullptr) {
+    // the group's leg with the smallest t_m: the one that put the group first
+    double tm = kInf;
+    for (int i = 0; i < n_; ++i) {
+      if (gait_.group_of_leg[i] != order[0]) continue;
+      const double ti = time_to_limit(i, 1.0);
+      if (*first_leg < 0 || ti < tm) {
+        tm = ti;
+        *first_leg = i;
+      }
+    }
+  }
+  return gait_.group_legs(order[0]);
 }
 
 // Whether the feet in support other than `lifted`, where they are, and the wheels hold the centre
 // of mass at least the gait's margin inside their polygon (the free gait, algorithm.md §16).
 bool Planner::holds_margin(LegMask lifted) const noexcept {
-  const Robot& robot = cfg().robot;
-  SupportPoints pts{};
-  int n = 0;
-  const auto wheels = robot.wheel_contacts();
-  for (int k = 0; k < robot.wheel_count(); ++k) pts[n++] = wheels[k];
+  LegArray<Vec2> feet{};
+  LegMask standing = 0;
   for (int i = 0; i < n_; ++i) {
-    if (!has_leg(lifted, i) && legs_[i].phase == Phase::kSupport) pts[n++] = legs_[i].p;
+    feet[i] = legs_[i].p;
+    if (!has_leg(lifted, i) && legs_[i].phase == Phase::kSupport) standing |= leg_bit(i);
   }
-  const double m = hull_margin(pts, n, robot.center_of_mass);
+  const double m = support_margin(cfg().robot, feet, standing);
   return m > 0 && m >= gait_.min_stability_margin;
 }
 

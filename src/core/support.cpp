@@ -37,4 +37,25 @@ double hull_margin(SupportPoints& pts, int n, Vec2 c) noexcept {
   return margin;
 }
 
+double support_margin(const Robot& robot, const LegArray<Vec2>& feet, LegMask standing) noexcept {
+  SupportPoints pts{};
+  int n = 0;
+  const auto wheels = robot.wheel_contacts();
+  for (int k = 0; k < robot.wheel_count(); ++k) pts[n++] = wheels[k];
+  for (int i = 0; i < robot.leg_count(); ++i) {
+    if (has_leg(standing, i)) pts[n++] = feet[i];
+  }
+  return hull_margin(pts, n, robot.center_of_mass);
+}
+
+double stability_margin(const Robot& robot, const PlannerOutput& out) noexcept {
+  LegArray<Vec2> feet{};
+  LegMask standing = 0;
+  for (int i = 0; i < robot.leg_count(); ++i) {
+    feet[i] = {out.legs[i].foot.x, out.legs[i].foot.y};
+    if (out.legs[i].phase == Phase::kSupport) standing |= leg_bit(i);
+  }
+  return support_margin(robot, feet, standing);
+}
+
 }  // namespace pedgait

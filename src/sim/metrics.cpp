@@ -164,18 +164,6 @@ std::vector<SpeedSpike> find_spikes(const RunLog& log) {
 
 }  // namespace
 
-double stability_margin(const Robot& robot, const PlannerOutput& out) {
-  SupportPoints pts{};
-  int n = 0;
-  const auto wheels = robot.wheel_contacts();
-  for (int k = 0; k < robot.wheel_count(); ++k) pts[n++] = wheels[k];
-  for (int i = 0; i < robot.leg_count(); ++i) {
-    const LegOutput& leg = out.legs[i];
-    if (leg.phase == Phase::kSupport) pts[n++] = {leg.foot.x, leg.foot.y};
-  }
-  return hull_margin(pts, n, robot.center_of_mass);
-}
-
 double integral_speed(const RunLog& log, double t0, double t1, bool yaw) {
   const double dt = cycle_of(log);
   double sum = 0;
@@ -234,6 +222,7 @@ RunMetrics compute_metrics(const RunLog& log) {
     if (any_in_air) m.air_time += dt;
     m.legs_in_air_time[static_cast<std::size_t>(in_air)] += dt;
     if (!lifted.empty()) ++m.lifts_together[lifted];
+    if (r.out.lift_reason != LiftReason::kNone) ++m.lift_reasons[lift_reason_name(r.out.lift_reason)];
 
     for (int i = 0; i < n; ++i) {
       const LegOutput& leg = r.out.legs[i];

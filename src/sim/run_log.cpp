@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "pedgait/robot_yaml.hpp"
+#include "pedgait/support.hpp"
 
 namespace pedgait {
 
@@ -38,6 +39,20 @@ std::vector<std::string> planner_columns(const std::vector<std::string>& legs) {
   for (const std::string& leg : legs) c.push_back(leg + "_crt");
   c.push_back("scale");
   return c;
+}
+
+// why legs are where they are: the stability margin of the support at the end of the cycle, the
+// legs that lifted in the cycle ("FL+HR"), the leg that set the lift off and the rule (empty
+// without a lift)
+const std::vector<std::string> kWhyColumns = {"margin", "lifted", "lift_by", "lift_why"};
+
+LiftReason parse_lift_reason(const std::string& s, const std::string& file, int line) {
+  if (s.empty()) return LiftReason::kNone;
+  for (LiftReason r : {LiftReason::kChain, LiftReason::kFirstInLine, LiftReason::kAtLimit,
+                       LiftReason::kMayNotWait, LiftReason::kIdle}) {
+    if (s == lift_reason_name(r)) return r;
+  }
+  throw InputError(file, line, "lift_why", "unknown reason '" + s + "'");
 }
 
 constexpr int kBodyColumns = 8;  // t, cmd_v, cmd_w, v, w, x, y, yaw
@@ -74,6 +89,7 @@ std::string log_header(const RunLog& log) {
   const std::vector<std::string> legs = log.robot.leg_names();
   for (const auto& c : standard_columns(legs)) h += c + ",";
   for (const auto& c : planner_columns(legs)) h += c + ",";
+  for (const auto& c : kWhyColumns) h += c + ",";
   for (const auto& c : log.extra_columns) h += c + ",";
   if (!log.gaits.empty()) h += "gait,";
   h.pop_back();
@@ -118,6 +134,23 @@ void write_log_csv(std::ostream& out, const RunLog& log) {
     }
     for (const LegOutput& leg : std::span(legs, n)) put(line, leg.swing_speed_factor);
     put(line, r.out.scale);
+    put(line, stability_margin(log.robot, r.out));
+    bool first = true;
+    for (int i = 0; i < n; ++i) {
+      if (!(legs[i].events & kEventLift)) continue;
+      if (!first) line += '+';
+      line += log.robot.legs[static_cast<std::size_t>(i)].name;
+      first = false;
+    }
+    line += ',';
+    if (r.out.lift_trigger >= 0 && r.out.lift_trigger < n) {
+      line += log.robot.legs[static_cast<std::size_t>(r.out.lift_trigger)].name;
+      line += ',';
+      line += lift_reason_name(r.out.lift_reason);
+    } else {
+      line += ',';
+    }
+    line += ',';
     for (double e : r.extra) put(line, e);
     if (!log.gaits.empty()) {
       line += log.gaits[static_cast<std::size_t>(r.gait)];
@@ -229,6 +262,21 @@ RunLog read_log_csv(const std::string& path) {
     }
   }
   std::size_t first_extra = standard.size() + (has_planner ? planner.size() : 0);
+  // the why columns: all three, after the planner's, or none (logs of older versions)
+  std::size_t why_found = 0;
+  for (const std::string& c : kWhyColumns) why_found += index.count(c);
+  const bool has_why = has_planner && why_found == kWhyColumns.size();
+  if (why_found > 0) {
+    for (std::size_t k = 0; k < kWhyColumns.size(); ++k) {
+      const std::size_t at = first_extra + k;
+      if (!has_planner || at >= header.size() || header[at] != kWhyColumns[k]) {
+        throw InputError(path, 1, "header",
+                         "column " + std::to_string(at + 1) + " must be '" + kWhyColumns[k] +
+                             "' (margin, lifted, lift_by and lift_why come together after scale)");
+      }
+    }
+    first_extra += kWhyColumns.size();
+  }
   // the gait of each cycle, by name, in the last column
   const bool has_gait = header.size() > first_extra && header.back() == "gait";
   const std::size_t end_extra = header.size() - (has_gait ? 1 : 0);
@@ -285,6 +333,35 @@ RunLog read_log_csv(const std::string& path) {
         r.out.legs[i].swing_speed_factor = num(index.at(leg + "_crt"));
       }
       r.out.scale = num(index.at("scale"));
+    }
+    if (has_why) {
+      (void)num(index.at("margin"));  // recomputed from the feet when needed
+      // the legs that lifted, by name: their lift events
+      const std::string& lifted = f[index.at("lifted")];
+      for (std::size_t a = 0; !lifted.empty() && a <= lifted.size();) {
+        const std::size_t b = std::min(lifted.find('+', a), lifted.size());
+        const std::string leg = lifted.substr(a, b - a);
+        const auto it = std::find(leg_names.begin(), leg_names.end(), leg);
+        if (it == leg_names.end()) {
+          throw InputError(path, line_no, "lifted", "names no leg of the log: '" + leg + "'");
+        }
+        r.out.legs[static_cast<std::size_t>(it - leg_names.begin())].events |= kEventLift;
+        a = b + 1;
+      }
+      const std::string& by = f[index.at("lift_by")];
+      const std::string& why = f[index.at("lift_why")];
+      if (by.empty() != why.empty()) {
+        throw InputError(path, line_no, by.empty() ? "lift_by" : "lift_why",
+                         "lift_by and lift_why are both given or both empty");
+      }
+      if (!by.empty()) {
+        const auto leg = std::find(leg_names.begin(), leg_names.end(), by);
+        if (leg == leg_names.end()) {
+          throw InputError(path, line_no, "lift_by", "names no leg of the log: '" + by + "'");
+        }
+        r.out.lift_trigger = static_cast<int>(leg - leg_names.begin());
+        r.out.lift_reason = parse_lift_reason(why, path, line_no);
+      }
     }
     for (std::size_t k = first_extra; k < end_extra; ++k) r.extra.push_back(num(k));
     if (has_gait) {

@@ -7,9 +7,11 @@
 // behaviour tests (paper_behaviour_test.cpp) check the numbers themselves.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "fnv1a.hpp"
 #include "pedgait/robot_yaml.hpp"
@@ -22,16 +24,58 @@ namespace {
 // FNV-1a of the written text: a change anywhere in it changes it
 using testing_support::fnv1a;
 
-// The log as it was written before it had a gait column: every line of `text` ends with
-// ",gait" (the header) or ",NAME" (a row, the gait in force); they are checked and cut, so that
-// the rest is hashed against the values captured before the column existed.
-std::string without_gait_column(const std::string& text, const std::string& gait) {
+// The log as it was written before it had the why columns (margin, lifted, lift_by, lift_why
+// after scale): they are cut from every line, after checking that they are what they say (a
+// margin in every row, a lift with the leg and the reason that set it off, or none of them), so
+// that the rest is hashed against the values captured before they existed.
+std::string without_why_columns(const std::string& text) {
   std::string out;
   std::size_t pos = 0;
   bool header = true;
+  std::size_t why = 0;  // index of the margin column
   while (pos < text.size()) {
     const std::size_t end = text.find('\n', pos);
     const std::string line = text.substr(pos, end - pos);
+    std::vector<std::string> fields;
+    for (std::size_t a = 0;;) {
+      const std::size_t b = line.find(',', a);
+      fields.push_back(line.substr(a, b - a));
+      if (b == std::string::npos) break;
+      a = b + 1;
+    }
+    if (header) {
+      const auto it = std::find(fields.begin(), fields.end(), "margin");
+      EXPECT_TRUE(it + 4 <= fields.end() && it[1] == "lifted" && it[2] == "lift_by" &&
+                  it[3] == "lift_why");
+      why = static_cast<std::size_t>(it - fields.begin());
+    }
+    if (why + 4 > fields.size()) break;
+    if (!header) {
+      EXPECT_FALSE(fields[why].empty());
+      EXPECT_EQ(fields[why + 1].empty(), fields[why + 2].empty()) << line.substr(0, 80);
+      EXPECT_EQ(fields[why + 1].empty(), fields[why + 3].empty()) << line.substr(0, 80);
+    }
+    fields.erase(fields.begin() + static_cast<std::ptrdiff_t>(why),
+                 fields.begin() + static_cast<std::ptrdiff_t>(why + 4));
+    for (std::size_t k = 0; k < fields.size(); ++k) out += (k ? "," : "") + fields[k];
+    out += "\n";
+    header = false;
+    pos = end + 1;
+  }
+  return out;
+}
+
+// The log as it was written before it had the why columns and the gait column at its end: every
+// line ends with ",gait" (the header) or ",NAME" (a row, the gait in force), which is checked and
+// cut.
+std::string as_before_new_columns(const std::string& text, const std::string& gait) {
+  const std::string cut = without_why_columns(text);
+  std::string out;
+  std::size_t pos = 0;
+  bool header = true;
+  while (pos < cut.size()) {
+    const std::size_t end = cut.find('\n', pos);
+    const std::string line = cut.substr(pos, end - pos);
     const std::string tail = "," + (header ? std::string("gait") : gait);
     EXPECT_TRUE(line.size() > tail.size() && line.ends_with(tail)) << line.substr(0, 80);
     out += line.substr(0, line.size() - tail.size()) + "\n";
@@ -46,7 +90,7 @@ std::string log_text(const std::string& gait, const std::string& scenario) {
   const Scenario sc = load_scenario(std::string(PEDGAIT_SOURCE_DIR) + "/scenarios/" + scenario);
   std::ostringstream out;
   write_log_csv(out, run_kinematic(p, sc, gait));
-  return without_gait_column(out.str(), gait);
+  return as_before_new_columns(out.str(), gait);
 }
 
 struct Golden {
@@ -99,7 +143,7 @@ TEST_P(RandomRuns, LogIsUnchanged) {
   Planner p(PlannerConfig{chariot3(), *gait_by_name(g.gait), PlannerRules::kPaper});
   std::ostringstream out;
   write_log_csv(out, run_kinematic(p, random_scenario(opt), g.gait));
-  const std::string text = without_gait_column(out.str(), g.gait);
+  const std::string text = as_before_new_columns(out.str(), g.gait);
   EXPECT_EQ(fnv1a(text), g.hash) << g.gait << " seed " << g.seed << ": got 0x" << std::hex
                                  << fnv1a(text);
 }
@@ -192,7 +236,8 @@ TEST_P(NewRuns, LogIsUnchanged) {
   Planner p(PlannerConfig{robot, resolve_gait(gait, robot), PlannerRules::kPaper});
   std::ostringstream out;
   write_log_csv(out, run_kinematic(p, sc, gait));
-  EXPECT_EQ(fnv1a(out.str()), g.hash) << g.scenario << ": got 0x" << std::hex << fnv1a(out.str());
+  const std::string text = without_why_columns(out.str());
+  EXPECT_EQ(fnv1a(text), g.hash) << g.scenario << ": got 0x" << std::hex << fnv1a(text);
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -39,6 +39,7 @@ class InvariantChecker {
     last_ = {};
     for (int i = 0; i < n_; ++i) {
       phase_[i] = Phase::kSupport;
+      was_[i] = Phase::kSupport;
       anchor_[i] = planner.sector(i).reference_point();
       air_cycles_[i] = 0;
     }
@@ -102,8 +103,10 @@ class InvariantChecker {
           fail("return of " + name(i) + " longer than the bound " + std::to_string(bound_) + " s");
         }
       }
+      was_[i] = phase_[i];
       phase_[i] = leg.phase;
     }
+    check_lift_reason(o, gait);
     int groups_in_air = 0;
     for (int g = 0; g < gait.group_count; ++g) {
       groups_in_air += air[g] > 0;
@@ -149,6 +152,50 @@ class InvariantChecker {
       failures_.push_back("cycle " + std::to_string(cycles_) + ": " + what);
   }
 
+  // The leg that set a lift off and why: given exactly in the cycles with a lift, a leg that
+  // stood before the cycle, a rule of the gait in force; the trigger of the free gait's own rules
+  // lifts itself, and "idle" only with every leg on the ground before the cycle.
+  void check_lift_reason(const PlannerOutput& o, const GaitSpec& gait) {
+    bool any = false, trigger_lifted = false;
+    for (int i = 0; i < n_; ++i) {
+      if (!(o.legs[i].events & kEventLift)) continue;
+      any = true;
+      trigger_lifted = trigger_lifted || i == o.lift_trigger;
+    }
+    if (!any) {
+      if (o.lift_trigger != -1 || o.lift_reason != LiftReason::kNone) {
+        fail("a lift reason in a cycle without a lift");
+      }
+      return;
+    }
+    const int t = o.lift_trigger;
+    if (t < 0 || t >= n_ || o.lift_reason == LiftReason::kNone) {
+      fail("a lift without the leg and the rule that set it off");
+      return;
+    }
+    if (was_[t] != Phase::kSupport) fail("lift set off by " + name(t) + ", in the air");
+    const LiftReason r = o.lift_reason;
+    const bool overlap_rule =
+        r == LiftReason::kAtLimit || r == LiftReason::kMayNotWait || r == LiftReason::kIdle;
+    if (gait.free) {
+      // one leg after another the free gait lifts by creep's rules (chain, first in line)
+      if (overlap_rule && !trigger_lifted) fail("free gait: the trigger " + name(t) + " stayed");
+      if (r == LiftReason::kIdle) {
+        for (int i = 0; i < n_; ++i) {
+          if (was_[i] != Phase::kSupport) fail("idle lift while " + name(i) + " was in the air");
+        }
+      }
+      ++free_reasons_[static_cast<int>(r)];
+    } else if (overlap_rule) {
+      fail(std::string("group gait lift by rule ") + lift_reason_name(r));
+    }
+  }
+
+ public:
+  // lifts of the free gait by LiftReason
+  const std::array<long, 6>& free_lift_reasons() const { return free_reasons_; }
+
+ private:
   void check_twist(Twist u, const PlannerOutput& o) {
     const Twist ul = o.limited;
     if (!std::isfinite(ul.v) || !std::isfinite(ul.w)) fail("non-finite limited twist");
@@ -213,6 +260,8 @@ class InvariantChecker {
   double min_margin_ = 1e300;
   LegArray<Sector> sectors_;
   LegArray<Phase> phase_{};
+  LegArray<Phase> was_{};  // phase_ before the cycle being checked
+  std::array<long, 6> free_reasons_{};
   LegArray<Vec2> anchor_{};
   LegArray<long> air_cycles_{};
   Twist last_{};

@@ -128,6 +128,18 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
     std::printf("%ld gait requests, %ld changes, longest wait %ld cycles (bound %ld)\n", requests,
                 changes, longest_wait, wait_bound);
   }
+  if (std::string(tc.gait) == "free") {
+    const auto& why = check.free_lift_reasons();
+    std::printf("free gait lifts: %ld at the limit, %ld may not wait, %ld idle\n",
+                why[static_cast<int>(LiftReason::kAtLimit)],
+                why[static_cast<int>(LiftReason::kMayNotWait)],
+                why[static_cast<int>(LiftReason::kIdle)]);
+    // both of the free gait's main rules were exercised
+    if (!tc.switches) {
+      EXPECT_GT(why[static_cast<int>(LiftReason::kMayNotWait)], 0);
+      EXPECT_GT(why[static_cast<int>(LiftReason::kIdle)], 0);
+    }
+  }
   std::printf(
       "%s%s%s: %ld cycles, %ld group lifts, %ld rejected commands, %ld swing time-outs, "
       "longest return %.2f s (bound %.3f s)\n",

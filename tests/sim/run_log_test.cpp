@@ -107,6 +107,12 @@ RunLog sample_log() {
       leg.swing_speed_factor = 1.0 - 0.125 * i;
     }
     r.extra = {9.81 * k, -0.0};
+    if (k == 1) {
+      // FR lifted in row 2, set off by HL's prediction (a later group's, eq. (6))
+      r.out.legs[1].events = kEventLift;
+      r.out.lift_trigger = 2;
+      r.out.lift_reason = LiftReason::kChain;
+    }
     log.rows.push_back(r);
   }
   return log;
@@ -287,6 +293,11 @@ TEST(RunLogReader, WriteThenReadGivesBackTheSameValues) {
       EXPECT_NEAR(b.foot_world[i].y, a.pose.y + s * la.foot.x + c * la.foot.y, 1e-12);
     }
     EXPECT_EQ(b.extra, a.extra);
+    EXPECT_EQ(b.out.lift_trigger, a.out.lift_trigger);
+    EXPECT_EQ(b.out.lift_reason, a.out.lift_reason);
+    for (int i = 0; i < kChariotLegs; ++i) {
+      EXPECT_EQ(b.out.legs[i].events & kEventLift, a.out.legs[i].events & kEventLift) << i;
+    }
   }
   // and writing what was read gives the same text
   RunLog again = back;
@@ -352,6 +363,31 @@ TEST(RunLogReader, MalformedLogsNameLineAndColumn) {
   expect_error(dir.write("f.csv", with_field("HR_tm", 2, "")), 2, "HR_tm");
   // an extra column must be numeric too
   expect_error(dir.write("g.csv", with_field("contact_force", 4, "x")), 4, "contact_force");
+}
+
+TEST(RunLogReader, TheWhyColumnsNameLegsAndRules) {
+  const std::vector<std::string> lines = split(written(sample_log()), '\n');
+  const std::vector<std::string> header = split(lines[0], ',');
+  const auto at = std::find(header.begin(), header.end(), "margin");
+  ASSERT_NE(at, header.end());
+  // after scale, before the simulator's columns
+  EXPECT_EQ(at[-1], "scale");
+  EXPECT_EQ(at[1], "lifted");
+  EXPECT_EQ(at[2], "lift_by");
+  EXPECT_EQ(at[3], "lift_why");
+  EXPECT_EQ(at[4], "contact_force");
+  const std::vector<std::string> row2 = split(lines[2], ',');
+  const auto k = static_cast<std::size_t>(at - header.begin());
+  EXPECT_EQ(row2[k + 1], "FR");
+  EXPECT_EQ(row2[k + 2], "HL");
+  EXPECT_EQ(row2[k + 3], "chain");
+  EXPECT_EQ(split(lines[1], ',')[k + 1], "");
+  TempDir dir;
+  expect_error(dir.write("a.csv", with_field("lift_by", 3, "XX")), 3, "lift_by");
+  expect_error(dir.write("b.csv", with_field("lift_why", 3, "hunch")), 3, "lift_why");
+  expect_error(dir.write("c.csv", with_field("lift_why", 3, "")), 3, "lift_why");
+  expect_error(dir.write("d.csv", with_field("lifted", 3, "FR+XX")), 3, "lifted");
+  expect_error(dir.write("e.csv", with_field("margin", 2, "wide")), 2, "margin");
 }
 
 TEST(RunLogReader, TimesFiniteAndIncreasingTheTwistFinite) {

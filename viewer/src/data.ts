@@ -37,8 +37,30 @@ export interface Frame {
   yaw: number; // [rad]
   scale: number; // s in u' = s u (NaN when not logged)
   gait: string | null; // the gait in force in the cycle (null when not logged)
+  // why the legs are where they are (null / NaN / [] when the log has no why columns):
+  margin: number; // stability margin of the support at the end of the cycle [m]
+  lifted: string[]; // the legs that lifted in the cycle
+  liftBy: string | null; // the leg whose prediction set the lift off
+  liftWhy: string | null; // the rule: chain, first_in_line, at_limit, may_not_wait, idle
+  lastLift: LiftInfo | null; // the last lift up to this cycle (this one's, when it had one)
   legs: LegFrame[]; // in the order of robot.legs
 }
+
+export interface LiftInfo {
+  t: number; // [s] end of the cycle of the lift
+  lifted: string[];
+  liftBy: string | null;
+  liftWhy: string | null;
+}
+
+// The rules that set a lift off, in words (log.csv's lift_why).
+export const LIFT_REASONS: Record<string, string> = {
+  chain: "its turn in the chain of returns came",
+  first_in_line: "first in line after a put-down",
+  at_limit: "a foot at its movable limit",
+  may_not_wait: "waiting a cycle would break the schedule",
+  idle: "all legs down, first in line",
+};
 
 // Number as written by the C++ side ("inf", "-inf", "nan", "" for an empty cell).
 export function parseNumber(cell: string | undefined): number {
@@ -67,8 +89,12 @@ export interface Sources {
 // Column positions of a log.csv header, found by name for the legs of the robot (in its order),
 // so that rows can be parsed one at a time (live mode streams rows with the same header).
 export class RowParser {
-  private readonly body: Record<(typeof BODY_COLUMNS)[number] | "scale" | "gait", number>;
+  private readonly body: Record<
+    (typeof BODY_COLUMNS)[number] | "scale" | "gait" | "margin" | "lifted" | "lift_by" | "lift_why",
+    number
+  >;
   private readonly legs: Record<LegColumn, number>[]; // -1: not in the header
+  private lastLift: LiftInfo | null = null; // rows are parsed in order
 
   constructor(
     header: string,
@@ -98,7 +124,16 @@ export class RowParser {
       );
     }
     const body = Object.fromEntries(BODY_COLUMNS.map((c) => [c, require(c)]));
-    this.body = { ...body, scale: col.get("scale") ?? -1, gait: col.get("gait") ?? -1 } as RowParser["body"];
+    const optional = (name: string): number => col.get(name) ?? -1;
+    this.body = {
+      ...body,
+      scale: optional("scale"),
+      gait: optional("gait"),
+      margin: optional("margin"),
+      lifted: optional("lifted"),
+      lift_by: optional("lift_by"),
+      lift_why: optional("lift_why"),
+    } as RowParser["body"];
     this.legs = legNames.map((leg) => {
       const required = LEG_COLUMNS.map((c) => [c, require(`${leg}_${c}`)]);
       const optional = LEG_EXTRA_COLUMNS.map((c) => [c, col.get(`${leg}_${c}`) ?? -1]);
@@ -128,8 +163,10 @@ export class RowParser {
         crt: num(c.crt),
       };
     });
-    const gaitText = this.body.gait < 0 ? "" : (cells[this.body.gait] ?? "").trim();
+    const text = (i: number): string => (i < 0 ? "" : (cells[i] ?? "").trim());
+    const gaitText = text(this.body.gait);
     const b = this.body;
+    const lifted = text(b.lifted);
     const frame: Frame = {
       t: num(b.t),
       cmdV: num(b.cmd_v),
@@ -141,8 +178,17 @@ export class RowParser {
       yaw: num(b.yaw),
       scale: num(b.scale),
       gait: gaitText === "" ? null : gaitText,
+      margin: num(b.margin),
+      lifted: lifted === "" ? [] : lifted.split("+"),
+      liftBy: text(b.lift_by) === "" ? null : text(b.lift_by),
+      liftWhy: text(b.lift_why) === "" ? null : text(b.lift_why),
+      lastLift: null,
       legs,
     };
+    if (frame.lifted.length > 0) {
+      this.lastLift = { t: frame.t, lifted: frame.lifted, liftBy: frame.liftBy, liftWhy: frame.liftWhy };
+    }
+    frame.lastLift = this.lastLift;
     if (![frame.t, frame.v, frame.w, frame.x, frame.y, frame.yaw].every(Number.isFinite)) {
       throw new LogParseError(`${this.sources.log}:${lineNumber}: non-numeric time, twist or pose`);
     }

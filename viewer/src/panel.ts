@@ -1,7 +1,7 @@
 // Side panel: the current cycle's gait, twist and legs (also exposed as data attributes for tests
 // and scripts), the run's summary metrics, and the colour legend.
 
-import { PHASE_NAMES } from "./data";
+import { LIFT_REASONS, PHASE_NAMES } from "./data";
 import type { Frame } from "./data";
 import { PHASE_COLORS } from "./colors";
 
@@ -11,15 +11,17 @@ const fmt = (x: number, digits = 3): string =>
 export class StatePanel {
   private readonly root: HTMLElement;
   private readonly twist: HTMLElement;
+  private readonly why: HTMLElement;
   private readonly cells: { phase: HTMLElement; lnorm: HTMLElement; tm: HTMLElement; crt: HTMLElement }[] = [];
 
   constructor(parent: HTMLElement, legNames: readonly string[]) {
     this.root = document.createElement("section");
     this.root.id = "state";
-    this.root.innerHTML = `<h2>Cycle</h2><div class="twist"></div>
+    this.root.innerHTML = `<h2>Cycle</h2><div class="twist"></div><div class="why"></div>
       <table><thead><tr><th>leg</th><th>phase</th><th>l/l<sub>max</sub></th><th>t<sub>m</sub> [s]</th><th>C<sub>rt</sub></th></tr></thead>
       <tbody></tbody></table>`;
     this.twist = this.root.querySelector(".twist") as HTMLElement;
+    this.why = this.root.querySelector(".why") as HTMLElement;
     const body = this.root.querySelector("tbody") as HTMLElement;
     for (const leg of legNames) {
       const tr = document.createElement("tr");
@@ -57,6 +59,7 @@ export class StatePanel {
       `command v ${fmt(f.cmdV, 2)} m/s, ω ${fmt(f.cmdW, 2)} rad/s<br>` +
       `limited v ${fmt(f.v, 2)} m/s, ω ${fmt(f.w, 2)} rad/s${limited}<br>` +
       `pose (${fmt(f.x, 2)}, ${fmt(f.y, 2)}) m, ${fmt((f.yaw * 180) / Math.PI, 1)}°`;
+    this.showWhy(f);
     f.legs.forEach((leg, i) => {
       const c = this.cells[i];
       if (c === undefined) return;
@@ -68,6 +71,36 @@ export class StatePanel {
       c.tm.textContent = fmt(leg.tm, 2);
       c.crt.textContent = fmt(leg.crt, 2);
     });
+  }
+
+  // Why the legs are where they are: the support's stability margin, and the last lift up to this
+  // cycle (the legs, the leg that set it off, the rule).
+  private showWhy(f: Frame): void {
+    const ds = this.root.dataset;
+    if (Number.isNaN(f.margin)) delete ds["margin"];
+    else ds["margin"] = String(f.margin);
+    const lift = f.lastLift;
+    let last = "";
+    if (lift === null) {
+      delete ds["lifted"];
+      delete ds["liftBy"];
+      delete ds["liftWhy"];
+    } else {
+      ds["lifted"] = lift.lifted.join("+");
+      ds["liftBy"] = lift.liftBy ?? "";
+      ds["liftWhy"] = lift.liftWhy ?? "";
+      const rule = lift.liftWhy === null ? "" : (LIFT_REASONS[lift.liftWhy] ?? lift.liftWhy);
+      const partners = lift.lifted.filter((leg) => leg !== lift.liftBy);
+      last =
+        `last lift at ${fmt(lift.t, 2)} s: <b>${escapeHtml(lift.lifted.join(" + "))}</b>` +
+        (lift.liftBy === null ? "" : `, set off by ${escapeHtml(lift.liftBy)}`) +
+        (rule === "" ? "" : ` (${escapeHtml(rule)})`) +
+        (partners.length > 0 && lift.liftBy !== null && lift.lifted.includes(lift.liftBy)
+          ? `, with ${escapeHtml(partners.join(", "))}`
+          : "");
+    }
+    const margin = Number.isNaN(f.margin) ? "" : `support margin ${fmt(f.margin, 3)} m<br>`;
+    this.why.innerHTML = margin + last;
   }
 }
 

@@ -132,6 +132,29 @@ test("scrubbing to a time shows the phases of that row of log.csv", async () => 
   assert.equal(next.phases, phasesOf(log.rows[before + 1]));
 });
 
+test("the panel shows why: the support margin and the last lift, its trigger and rule", async () => {
+  if (col("lifted") < 0) return; // a fixture log without the why columns
+  // a row two cycles after a lift: the panel still names that lift
+  const k = log.rows.findIndex((r) => r[col("lifted")] !== "" && Number(r[0]) > 10);
+  assert.ok(k >= 0, "no lift after 10 s in log.csv");
+  const lift = log.rows[k];
+  const row = log.rows[k + 2];
+  assert.equal(row[col("lifted")], "", "two lifts in three cycles");
+  await page.locator("#scrub").fill(row[0]);
+  const state = await shownState();
+  assert.equal(Number(state.t), Number(row[0]));
+  assert.equal(Number(state.margin), Number(row[col("margin")]));
+  assert.equal(state.lifted, lift[col("lifted")]);
+  assert.equal(state.liftBy, lift[col("lift_by")]);
+  assert.equal(state.liftWhy, lift[col("lift_why")]);
+  // trot lifts a diagonal pair by the chain rule
+  assert.ok(["FL+HR", "FR+HL"].includes(state.lifted), state.lifted);
+  assert.ok(["chain", "first_in_line"].includes(state.liftWhy), state.liftWhy);
+  const text = await page.$eval("#state .why", (el) => el.textContent);
+  assert.match(text, /support margin \d\.\d{3} m/);
+  assert.ok(text.includes(`set off by ${state.liftBy}`), text);
+});
+
 test("a click on a plot moves the time cursor there", async () => {
   const box = await page.locator(".plot[data-plot='speed'] .u-over").boundingBox();
   await page.mouse.click(box.x + box.width * 0.25, box.y + box.height / 2);

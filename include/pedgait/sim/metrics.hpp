@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "pedgait/sim/run_log.hpp"
+#include "pedgait/support.hpp"
 
 namespace pedgait {
 
@@ -79,6 +80,8 @@ struct RunMetrics {
   std::vector<double> legs_in_air_time;
   // lifts by the set of legs that lifted in the same cycle, named "FL" or "FL+HR" (leg order)
   std::map<std::string, int> lifts_together;
+  // cycles with a lift by the rule that set it off (lift_reason_name: "chain", "at_limit", ...)
+  std::map<std::string, int> lift_reasons;
   int workspace_violations = 0;      // cycles x legs with a support foot outside its sector
   double max_violation = 0;          // [m]
   double min_stability_margin = 0;   // [m]
@@ -88,9 +91,6 @@ struct RunMetrics {
 
 RunMetrics compute_metrics(const RunLog& log);
 
-// Static stability margin [m]: signed distance from the centre of mass to the edge of the
-// convex hull of the support feet and the wheel contacts (positive inside).
-double stability_margin(const Robot& robot, const PlannerOutput& out);
 
 // Speed ratios of run a against run b over the windows of eqs. (23), (24).
 struct Comparison {
