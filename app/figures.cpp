@@ -268,4 +268,40 @@ bool write_window_figure(const fs::path& run_dir, const std::vector<std::string>
   return true;
 }
 
+bool write_speed_figure(const fs::path& data, const fs::path& png, const std::string& robot_name,
+                        std::string& message) {
+  const fs::path script = fs::path(png).replace_extension(".gp");
+  {
+    std::ofstream f(script);
+    f << "set terminal pngcairo size 1000,700 font 'Sans,10'\n"
+      << "set output '" << png.string() << "'\n"
+      << "set datafile commentschars '#'\nset grid\nset key outside right top\n"
+      << "set multiplot layout 2,1 title 'free gait on " << robot_name
+      << " under a slowly rising straight command (paper-fig11)'\n"
+      << "set ylabel 'share of cycles'\nset yrange [0:1.05]\n"
+      << "plot '" << data.string() << "' index 0 u 1:3 w p pt 7 ps 0.8 t 'no leg in the air', "
+      << "'' index 0 u 1:4 w p pt 7 ps 0.8 t 'one leg', '' index 0 u 1:5 w p pt 7 ps 0.8 "
+         "t 'two legs'\n"
+      << "set xlabel 'limited speed |v| [m/s]'\nset ylabel 'duty factor {/Symbol b}'\n"
+      << "set yrange [0.45:1.02]\n"
+      << "plot '' index 0 u 1:6 w p pt 7 ps 0.9 t 'free', '' index 1 u 1:6 w p pt 6 ps 0.8 "
+         "t 'creep', '' index 2 u 1:6 w p pt 4 ps 0.8 t 'trot'\n"
+      << "unset multiplot\n";
+    if (!f) {
+      message = "cannot write " + script.string();
+      return false;
+    }
+  }
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    message = "gnuplot not found (apt-get install gnuplot-nox)";
+    return false;
+  }
+  const std::string cmd = "gnuplot '" + script.string() + "' 2>/dev/null";
+  if (std::system(cmd.c_str()) != 0) {
+    message = "gnuplot failed on " + script.string();
+    return false;
+  }
+  return true;
+}
+
 }  // namespace pedgait::cli

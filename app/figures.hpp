@@ -23,6 +23,12 @@ bool write_window_figure(const std::filesystem::path& run_dir, const std::vector
                          double t0, double t1, const std::filesystem::path& png,
                          const std::string& title, std::string& message);
 
+// The free gait against speed (pedgait reproduce): from `data` (three blocks, free, creep and
+// trot: speed, cycles, share of cycles with 0, 1, 2 legs in the air, duty factor) the shares of
+// the free gait above and the three duty factors below, as `png`.
+bool write_speed_figure(const std::filesystem::path& data, const std::filesystem::path& png,
+                        const std::string& robot_name, std::string& message);
+
 // Normalized foot position per row and leg for the figures: l/l_max in support, and in the
 // air the lift-off value scaled by the share of the swing still to go (falls to 0 at x_d).
 std::vector<LegArray<double>> normalized_positions(const RunLog& log);

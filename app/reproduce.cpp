@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <sstream>
 
@@ -11,7 +12,9 @@
 #include "pedgait/baselines/bench.hpp"
 #endif
 #include "output_files.hpp"
+#include "pedgait/sim/kinematic_sim.hpp"
 #include "pedgait/sim/metrics.hpp"
+#include "pedgait/sim/scenario.hpp"
 #include "pedgait/workspace.hpp"
 #include "registry.hpp"
 #include "reproduce.hpp"
@@ -109,7 +112,208 @@ double steady_speed(const RunLog& log, double from) {
   return integral_speed(log, from, end, false) / (end - from);
 }
 
+// Totals of one gait over the seeded random sequences, and each sequence's distance.
+struct RandomTotals {
+  double distance = 0, turn = 0, slow_time = 0;
+  int stops = 0, spikes = 0;
+  std::vector<double> per_seed;  // distance [m]
+};
+
+RandomTotals random_totals(const std::string& gait, const Robot& robot, int seeds) {
+  RandomTotals t;
+  RunOptions options;  // the improved rules
+  for (int seed = 1; seed <= seeds; ++seed) {
+    RandomCommandOptions ro;
+    ro.seed = static_cast<std::uint64_t>(seed);
+    ro.duration = 60;
+    auto planner = make_pedm(resolve_gait(gait, robot), robot, options);
+    const RunMetrics m = compute_metrics(run_kinematic(*planner, random_scenario(ro), gait));
+    t.distance += m.distance;
+    t.turn += m.mean_yaw_rate * m.duration;
+    t.slow_time += m.slow_time;
+    t.stops += m.stop_count();
+    t.spikes += m.spike_count();
+    t.per_seed.push_back(m.distance);
+  }
+  return t;
+}
+
+// The free gait against creep, trot and pace: paper-fig12, the seeded random set, and the
+// slowly rising straight command of Fig. 11 (algorithm.md §16).
+void free_gait_section(std::ostream& md, const fs::path& dir, const Robot& robot,
+                       const std::function<RunOutcome(const std::string&, const std::string&,
+                                                      const std::string&)>& run,
+                       const RunOutcome& creep, const RunOutcome& trot, const RunOutcome& pace,
+                       int seeds, const std::function<std::string(const std::string&)>& link) {
+  md << "## Beyond the paper: the free gait\n\n"
+     << "The gait the paper names as its next step (`--gait free`, algorithm.md §16): the "
+        "planner chooses at run time which legs return, one or several at once, with three-leg "
+        "support where one leg at a time is enough. All runs of this section use the improved "
+        "rules.\n\n";
+  const RunOutcome free = run("fig12-free", "free", "paper-fig12.yaml");
+  const RunOutcome* fig12[4] = {&free, &creep, &trot, &pace};
+  const char* names[4] = {"free", "creep", "trot", "pace"};
+  md << "### paper-fig12\n\n| gait | distance [m] | turn [rad] | stops | spikes | under 10 % [s] "
+        "| min margin [m] | time with 0 / 1 / 2 legs in the air |\n|---|---|---|---|---|---|---|---|\n";
+  for (int g = 0; g < 4; ++g) {
+    const RunMetrics& m = fig12[g]->metrics;
+    std::string shares;
+    for (std::size_t k = 0; k < 3 && k < m.legs_in_air_time.size(); ++k) {
+      shares += (k ? " / " : "") + fmt("%.1f %%", 100 * m.legs_in_air_time[k] / m.duration);
+    }
+    md << "| " << names[g] << " | " << fmt("%.2f", m.distance) << " | "
+       << fmt("%.2f", m.mean_yaw_rate * m.duration) << " | " << m.stop_count() << " | "
+       << m.spike_count() << " | " << fmt("%.2f", m.slow_time) << " | "
+       << fmt("%.3f", m.min_stability_margin) << " | " << shares << " |\n";
+  }
+  md << "\nWhy the free gait's legs lifted (the rule that set each lift off, `lift_why` in "
+        "log.csv):";
+  for (const auto& [why, count] : free.metrics.lift_reasons) md << " " << why << " " << count << ";";
+  md << " the sets lifted together:";
+  for (const auto& [set, count] : free.metrics.lifts_together) md << " " << set << " " << count << ";";
+  md << "\n\n![free on paper-fig12](" << link("fig12-free/figures/overview.png")
+     << ")\n\nThe support pattern marks the leg that set each lift off (red dot).\n\n";
+
+  if (seeds > 0) {
+    RandomTotals t[4];
+    for (int g = 0; g < 4; ++g) t[g] = random_totals(names[g], robot, seeds);
+    md << "### " << seeds << " seeded random command sequences (60 s each)\n\n"
+       << "| gait | distance [m] | turn [rad] | stops | spikes | under 10 % [s] |\n"
+          "|---|---|---|---|---|---|\n";
+    for (int g = 0; g < 4; ++g) {
+      md << "| " << names[g] << " | " << fmt("%.1f", t[g].distance) << " | "
+         << fmt("%.1f", t[g].turn) << " | " << t[g].stops << " | " << t[g].spikes << " | "
+         << fmt("%.1f", t[g].slow_time) << " |\n";
+    }
+    // each sequence against the better of trot and pace on it
+    int under = 0;
+    double lowest = INFINITY;
+    for (int k = 0; k < seeds; ++k) {
+      const double better = std::max(t[2].per_seed[k], t[3].per_seed[k]);
+      const double ratio = better > 0 ? t[0].per_seed[k] / better : 1.0;
+      under += ratio < 0.95;
+      lowest = std::min(lowest, ratio);
+    }
+    md << "\nThe free gait covers " << fmt("%.1f %%", 100 * t[0].distance / std::max(t[2].distance, t[3].distance))
+       << " of the better of trot and pace in total; " << under << " of the " << seeds
+       << " sequences are under 95 % of the better on that sequence, the lowest at "
+       << fmt("%.1f %%", 100 * lowest) << ".\n\n";
+    std::printf("  free gait      %d random sequences, 4 gaits\n", seeds);
+  }
+
+  // Fig. 11's slowly rising straight command: one or two legs in the air against speed
+  const RunOutcome rise[3] = {run("fig11-free", "free", "paper-fig11.yaml"),
+                              run("fig11-creep-improved", "creep", "paper-fig11.yaml"),
+                              run("fig11-trot-improved", "trot", "paper-fig11.yaml")};
+  constexpr double kWindow = 1.5;  // [s]
+  const std::vector<SpeedWindow> wins[3] = {speed_windows(rise[0].log, kWindow),
+                                            speed_windows(rise[1].log, kWindow),
+                                            speed_windows(rise[2].log, kWindow)};
+  md << "### A slowly rising straight command (paper-fig11)\n\n"
+     << "Each run in windows of " << fmt("%.1f", kWindow)
+     << " s: the mean limited speed, the share of cycles with no, one and two legs in the air at "
+        "the end of the cycle, and the duty factor β (the mean share of legs in support); creep "
+        "and trot beside the free gait.\n\n"
+     << "| window [s] | free: speed [m/s] | free: 0 / 1 / 2 legs in the air | free β | creep: "
+        "speed, β | trot: speed, β |\n|---|---|---|---|---|---|\n";
+  for (std::size_t k = 0; k < wins[0].size(); ++k) {
+    const SpeedWindow& w = wins[0][k];
+    std::string shares;
+    for (std::size_t j = 0; j < 3 && j < w.in_air_share.size(); ++j) {
+      shares += (j ? " / " : "") + fmt("%.0f %%", 100 * w.in_air_share[j]);
+    }
+    const auto other = [&](int g) {
+      if (k >= wins[g].size()) return std::string("–");
+      return fmt("%.3f", wins[g][k].speed) + ", " + fmt("%.3f", wins[g][k].duty_factor);
+    };
+    md << "| " << fmt("%.1f", w.start) << "–" << fmt("%.1f", w.start + kWindow) << " | "
+       << fmt("%.3f", w.speed) << " | " << shares << " | " << fmt("%.3f", w.duty_factor) << " | "
+       << other(1) << " | " << other(2) << " |\n";
+  }
+  // the figure: shares against speed above, duty factors below
+  const fs::path data = fs::absolute(dir / "fig11-free-speed.txt");
+  const fs::path png = fs::absolute(dir / "fig11-free-speed.png");
+  write_file_atomically(data, [&](std::ostream& f) {
+    for (int g = 0; g < 3; ++g) {
+      f << "# " << (g == 0 ? "free" : g == 1 ? "creep" : "trot")
+        << ": speed cycles share0 share1 share2 beta\n";
+      for (const SpeedWindow& w : wins[g]) {
+        f << format_number(w.speed) << ' ' << w.cycles;
+        for (std::size_t k = 0; k < 3; ++k) {
+          f << ' ' << format_number(k < w.in_air_share.size() ? w.in_air_share[k] : 0.0);
+        }
+        f << ' ' << format_number(w.duty_factor) << '\n';
+      }
+      f << "\n\n";
+    }
+  });
+  std::string msg;
+  const bool drawn = write_speed_figure(data, png, robot.name, msg);
+  if (drawn) {
+    md << "\n![one and two legs in the air against speed](" << link("fig11-free-speed.png")
+       << ")\n\n";
+  } else {
+    md << "\n(no figure: " << msg << ")\n\n";
+  }
+  // the shares of the free gait's cycles below creep's top speed and at trot's
+  const double creep_top = wins[1].empty() ? 0 : wins[1].back().speed;
+  const double trot_top = wins[2].empty() ? 0 : wins[2].back().speed;
+  const auto shares_where = [&](auto&& in_range) {
+    std::vector<double> sum(3, 0.0);
+    double cycles = 0;
+    for (const SpeedWindow& w : wins[0]) {
+      if (!in_range(w.speed)) continue;
+      for (std::size_t j = 0; j < 3 && j < w.in_air_share.size(); ++j) {
+        sum[j] += w.in_air_share[j] * w.cycles;
+      }
+      cycles += w.cycles;
+    }
+    for (double& x : sum) x = cycles > 0 ? x / cycles : 0.0;
+    return sum;
+  };
+  const std::vector<double> slow =
+      shares_where([&](double v) { return v > 0.02 && v < creep_top; });
+  const std::vector<double> fast = shares_where([&](double v) { return v >= 0.98 * trot_top; });
+  md << "In the windows between 0.02 m/s and creep's top speed (" << fmt("%.3f", creep_top)
+     << " m/s) the free gait has one leg in the air in " << fmt("%.0f %%", 100 * slow[1])
+     << " of the cycles, two in " << fmt("%.0f %%", 100 * slow[2]) << " and none in "
+     << fmt("%.0f %%", 100 * slow[0]) << "; at 98 % of trot's top speed (" << fmt("%.3f", trot_top)
+     << " m/s) and above, two in " << fmt("%.0f %%", 100 * fast[2]) << ", one in "
+     << fmt("%.0f %%", 100 * fast[1]) << ".\n\n";
+}
+
 }  // namespace
+
+std::vector<SpeedWindow> speed_windows(const RunLog& log, double window) {
+  const int n = log.robot.leg_count();
+  std::vector<SpeedWindow> out;
+  for (const CycleRecord& r : log.rows) {
+    // the cycle ending at t spans (t - dt, t]: its window is the one of its start
+    const double start = r.t - log.robot.cycle_time;
+    const auto k = static_cast<std::size_t>(std::max(0.0, std::floor(start / window + 1e-9)));
+    if (k >= 1000000) break;
+    if (out.size() <= k) out.resize(k + 1);
+    SpeedWindow& w = out[k];
+    if (w.in_air_share.empty()) w.in_air_share.assign(static_cast<std::size_t>(n) + 1, 0.0);
+    int air = 0;
+    for (int i = 0; i < n; ++i) air += r.out.legs[i].phase != Phase::kSupport;
+    ++w.cycles;
+    w.speed += std::abs(r.out.limited.v);
+    w.in_air_share[static_cast<std::size_t>(air)] += 1;
+    w.duty_factor += static_cast<double>(n - air) / n;
+  }
+  std::vector<SpeedWindow> kept;
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    SpeedWindow w = out[k];
+    if (w.cycles == 0) continue;
+    w.start = static_cast<double>(k) * window;
+    w.speed /= w.cycles;
+    for (double& x : w.in_air_share) x /= w.cycles;
+    w.duty_factor /= w.cycles;
+    kept.push_back(std::move(w));
+  }
+  return kept;
+}
 
 int reproduce(const ReproduceOptions& opt) {
   // the paper's runs are creep, trot and pace: a robot that has them, checked before any output
@@ -327,7 +531,15 @@ int reproduce(const ReproduceOptions& opt) {
      << fmt("%.4f", bound) << " m/s; steady trot runs at "
      << fmt("%+.2f %%", 100 * (v_trot / bound - 1))
      << " of it: a pair lifts at the start of the cycle in which t_m falls to T_cr, a little "
-        "before its movable limit, so the swing is slightly shorter than L.\n";
+        "before its movable limit, so the swing is slightly shorter than L.\n\n";
+  if (opt.free_seeds >= 0 && builtin_gait("free", robot)) {
+    free_gait_section(
+        md, dir, robot,
+        [&](const std::string& name, const std::string& gait, const std::string& sc) {
+          return run(name, gait, sc, kImproved);
+        },
+        creep_i, trot_i, pace_i, opt.free_seeds, link);
+  }
   write_file_atomically(report, [&md](std::ostream& f) { f << md.str(); });
   std::printf("report: %s\n", report.string().c_str());
   return 0;
@@ -342,6 +554,10 @@ void add_reproduce(CLI::App& app) {
   sub->add_option("--report", opt->report, "the Markdown report (default OUT/reproduction.md)");
   sub->add_option("--bench-count", opt->bench_count,
                   "random sequences of the side-by-side comparison (0: leave it out)")
+      ->check(CLI::Range(0, 100000))
+      ->capture_default_str();
+  sub->add_option("--free-seeds", opt->free_seeds,
+                  "random sequences of the free gait's section (0: paper-fig12 and fig11 only)")
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
   sub->add_option("--robot", opt->robot, "YAML robot file (default: built-in Chariot III)");

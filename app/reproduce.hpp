@@ -14,6 +14,7 @@ struct ReproduceOptions {
   std::filesystem::path out = "reproduction";
   std::filesystem::path report;     // empty: OUT/reproduction.md
   int bench_count = 100;            // random sequences of the gait comparison (0: none)
+  int free_seeds = 100;             // random sequences of the free gait's section (0: none)
   std::string robot;                // empty: Chariot III
   std::filesystem::path scenarios;  // empty: the source tree's scenarios/
 };
@@ -34,5 +35,17 @@ struct StrideSample {
   double duty_factor_eq22 = 0;
 };
 std::vector<StrideSample> stride_samples(const RunLog& log, int leg);
+
+// The cycles of a run in windows of `window` seconds from its start: per window the mean limited
+// speed |v'|, the share of cycles with 0, 1, 2, ... legs in the air at the cycle's end, and the
+// duty factor (the mean share of legs in support).
+struct SpeedWindow {
+  double start = 0;  // [s]
+  double speed = 0;  // mean |v'| [m/s]
+  int cycles = 0;
+  std::vector<double> in_air_share;  // [k]: share of the window's cycles with k legs in the air
+  double duty_factor = 0;
+};
+std::vector<SpeedWindow> speed_windows(const RunLog& log, double window);
 
 }  // namespace pedgait::cli
