@@ -14,6 +14,9 @@ option(PEDGAIT_BUILD_APP "Build the pedgait command-line tool" ON)
 option(PEDGAIT_BUILD_ODE "Build the ODE physics simulation" ON)
 option(PEDGAIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PEDGAIT_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; instruments everything)" OFF)
+# the Python module (docs/python.md): on when pybind11 is found; off in instrumented builds, which
+# Debian's Python cannot load
+option(PEDGAIT_BUILD_PYTHON "Build the Python module when pybind11 is found" ON)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -72,6 +75,21 @@ endif()
 
 if(PEDGAIT_FUZZ)
   add_subdirectory(fuzz)
+endif()
+
+set(PEDGAIT_HAVE_PYTHON OFF)
+if(PEDGAIT_BUILD_PYTHON AND PEDGAIT_BUILD_APP AND NOT PEDGAIT_SANITIZE AND NOT PEDGAIT_FUZZ)
+  # Debian's Python, whatever python3 comes first on PATH
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python of the module")
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND)
+    set(PEDGAIT_HAVE_PYTHON ON)
+    add_subdirectory(python)
+  else()
+    message(WARNING "pybind11 not found (apt-get install pybind11-dev python3-dev python3-numpy): "
+      "the Python module will not be built")
+  endif()
 endif()
 
 if(PEDGAIT_BUILD_TESTS)

@@ -4,6 +4,8 @@ find_package(CLI11 REQUIRED)
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM cli_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(pedgait_cli OBJECT ${cli_sources})
+# also linked into the Python module
+set_target_properties(pedgait_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(pedgait_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pedgait_cli PUBLIC pedgait::sim CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE pedgait_warnings)

@@ -338,7 +338,7 @@ Robot resolve_robot(const RunRequest& rq, const Scenario& scenario) {
 
 }  // namespace
 
-RunOutcome execute_run(const RunRequest& rq) {
+RunOutcome simulate_run(const RunRequest& rq, bool check_out) {
   // names first, then files, then the output folder: all before the run
   const SimulatorInfo& sim = require_simulator(rq.simulator);
   RunOptions options = rq.options;
@@ -354,7 +354,7 @@ RunOutcome execute_run(const RunRequest& rq) {
         gait + "'");
   }
   run_cycles(scenario, robot.cycle_time);  // a run too long for memory is an input error
-  prepare_output_dir(rq.out, "--out");
+  if (check_out) prepare_output_dir(rq.out, "--out");
   std::unique_ptr<GaitPlanner> planner = std::move(run_gait.planner);
   std::unique_ptr<Simulator> simulator = sim.make(planner->robot(), options);
 
@@ -371,12 +371,17 @@ RunOutcome execute_run(const RunRequest& rq) {
                              ") was rejected: the command was not finite; nothing written");
   }
   o.metrics = compute_metrics(o.log);
+  o.summary = summary_json(o.log, o.metrics);
+  // the rules of a PEDM gait (algorithm.md §15); the baselines have their own
+  if (!is_registered_gait(gait)) o.summary["rules"] = rules_name(options.rules);
+  return o;
+}
+
+RunOutcome execute_run(const RunRequest& rq) {
+  RunOutcome o = simulate_run(rq, true);
   o.dir = rq.out;
   write_file_atomically(o.dir / "log.csv", [&](std::ostream& f) { write_log_csv(f, o.log); });
-  nlohmann::json summary_doc = summary_json(o.log, o.metrics);
-  // the rules of a PEDM gait (algorithm.md §15); the baselines have their own
-  if (!is_registered_gait(gait)) summary_doc["rules"] = rules_name(options.rules);
-  const std::string summary = dump_json(summary_doc);
+  const std::string summary = dump_json(o.summary);
   write_file_atomically(o.dir / "summary.json", [&](std::ostream& f) { f << summary << '\n'; });
   std::string notes;
   std::string failures;  // outputs that could not be written; the run is then an error

@@ -27,8 +27,14 @@ struct RunRequest {
 struct RunOutcome {
   RunLog log;
   RunMetrics metrics;
+  nlohmann::json summary;  // summary.json
   std::filesystem::path dir;
 };
+
+// Loads and simulates, in memory: the log, its metrics and summary.json's content. With
+// `check_out`, request.out is checked (a folder, writable) before the run. Throws InputError /
+// ConfigError for bad input and std::runtime_error for other failures.
+RunOutcome simulate_run(const RunRequest& request, bool check_out = false);
 
 // Loads, simulates and writes log.csv, summary.json, the figures and view.html. Throws
 // InputError / ConfigError for bad input and std::runtime_error for other failures.

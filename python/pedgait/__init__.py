@@ -1,0 +1,52 @@
+"""pedgait: real-time gait planning of leg-wheel robots with the predictive event-driven method.
+
+The planner, the simulations and the logs from Python and NumPy (docs/python.md)::
+
+    import pedgait
+    robot = pedgait.chariot3()
+    planner = pedgait.Planner(robot, pedgait.gait("trot", robot))
+    out = planner.update(0.3, 0.1)
+    out.limited, out.legs[0].phase
+"""
+
+from ._pedgait import (
+    PHASES,
+    ConfigError,
+    Gait,
+    LegOutput,
+    LegState,
+    Output,
+    Planner,
+    Result,
+    Robot,
+    Run,
+    State,
+    __version__,
+    builtin_gaits,
+    chariot3,
+    gait,
+    load_robot,
+    read_log,
+    run,
+)
+
+__all__ = [
+    "PHASES",
+    "ConfigError",
+    "Gait",
+    "LegOutput",
+    "LegState",
+    "Output",
+    "Planner",
+    "Result",
+    "Robot",
+    "Run",
+    "State",
+    "__version__",
+    "builtin_gaits",
+    "chariot3",
+    "gait",
+    "load_robot",
+    "read_log",
+    "run",
+]

@@ -1,0 +1,235 @@
+"""Type stubs of pedgait (docs/python.md)."""
+
+from enum import Enum
+from typing import Any, Optional, Sequence, Union
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+PHASES: tuple[str, str, str, str]
+"""The phases of a leg, in the order of run_commands()'s phase codes."""
+
+class ConfigError(ValueError):
+    """Bad input; the message names the file, line and field as the command line does."""
+
+    file: Optional[str]
+    line: Optional[int]
+    field: Optional[str]
+
+class Result(Enum):
+    """The result code of a planner cycle."""
+
+    OK = 0
+    NON_FINITE_COMMAND = 1
+
+class Robot:
+    """A leg-wheel robot (robots/*.yaml)."""
+
+    @property
+    def name(self) -> str: ...
+    @property
+    def leg_count(self) -> int: ...
+    @property
+    def leg_names(self) -> list[str]: ...
+    @property
+    def wheel_count(self) -> int: ...
+    @property
+    def cycle_time(self) -> float:
+        """Planner cycle [s]."""
+    @property
+    def max_speed(self) -> float: ...
+    @property
+    def max_yaw_rate(self) -> float: ...
+
+def chariot3() -> Robot:
+    """The built-in Chariot III (four legs, two wheels)."""
+
+def load_robot(path: str) -> Robot:
+    """A robot from a YAML file; ConfigError names the file, line and field."""
+
+class Gait:
+    """A gait of a robot."""
+
+    @property
+    def name(self) -> str: ...
+    @property
+    def free(self) -> bool: ...
+    @property
+    def leg_count(self) -> int: ...
+    @property
+    def group_count(self) -> int: ...
+    @property
+    def max_returning(self) -> int: ...
+    @property
+    def min_stability_margin(self) -> float: ...
+    @property
+    def groups(self) -> list[list[int]]:
+        """The legs of each group, by index."""
+
+def gait(name: str, robot: Robot) -> Gait:
+    """A built-in gait (creep, trot, pace, free; tripod, wave for six legs) or a gait file."""
+
+def builtin_gaits(robot: Robot) -> list[str]:
+    """The built-in gait names of a robot."""
+
+class LegOutput:
+    """One leg in one cycle."""
+
+    @property
+    def name(self) -> str: ...
+    @property
+    def phase(self) -> str:
+        """support, lifting, swinging or placing."""
+    @property
+    def foot(self) -> tuple[float, float, float]:
+        """Foot target (x, y, z), body frame, z above the ground [m]."""
+    @property
+    def joints(self) -> tuple[float, float, float]:
+        """Joint angles of the foot target [rad]."""
+    @property
+    def joints_reachable(self) -> bool: ...
+    @property
+    def time_to_limit(self) -> float:
+        """t_m [s] (support; inf without a limit)."""
+    @property
+    def lnorm(self) -> float:
+        """l / l_max (support)."""
+    @property
+    def l(self) -> float: ...
+    @property
+    def l_max(self) -> float: ...
+    @property
+    def crt(self) -> float:
+        """C_rt of the current or last return."""
+    @property
+    def target(self) -> tuple[float, float]:
+        """Target landing point x_d, body frame [m]."""
+    @property
+    def events(self) -> list[str]:
+        """This cycle's events: lift, swing, place, touchdown, ..."""
+
+class Output:
+    """The planner's output of one cycle."""
+
+    @property
+    def result(self) -> Result: ...
+    @property
+    def limited(self) -> tuple[float, float]:
+        """The limited twist (v [m/s], w [rad/s]) executed in the cycle."""
+    @property
+    def scale(self) -> float: ...
+    @property
+    def limit_reason(self) -> str:
+        """none, absolute_bound, workspace or acceleration."""
+    @property
+    def limiting_leg(self) -> Optional[str]: ...
+    @property
+    def lift_by(self) -> Optional[str]:
+        """The leg whose prediction set this cycle's lift off."""
+    @property
+    def lift_why(self) -> Optional[str]:
+        """chain, first_in_line, at_limit, may_not_wait or idle."""
+    @property
+    def gait_changed(self) -> bool: ...
+    @property
+    def legs(self) -> list[LegOutput]: ...
+
+class LegState:
+    """One leg of a planner state."""
+
+    phase: str
+    foot: tuple[float, float]
+    height: float
+    swing_speed_factor: float
+    swing_elapsed: float
+    def __init__(self) -> None: ...
+
+class State:
+    """Everything update() changes, as plain data."""
+
+    @property
+    def leg_count(self) -> int: ...
+    legs: list[LegState]
+    returning: list[int]
+    lift_pending: bool
+    swing_elapsed: float
+    @property
+    def executed(self) -> tuple[float, float]: ...
+
+class Planner:
+    """The PEDM planner of a robot and gait; update() once per cycle."""
+
+    def __init__(
+        self,
+        robot: Robot,
+        gait: Union[Gait, str],
+        *,
+        rules: str = "improved",
+        touchdown_from_contact: bool = False,
+        touchdown_depth: float = 0.03,
+        lift_tolerance: float = 1e-7,
+        max_acceleration: float = 0.0,
+        max_yaw_acceleration: float = 0.0,
+        max_swing_time: float = 0.0,
+    ) -> None: ...
+    def update(self, v: float, w: float, contact: Optional[Sequence[bool]] = None) -> Output:
+        """One cycle; a non-finite command returns Result.NON_FINITE_COMMAND."""
+    def run_commands(
+        self, commands: npt.ArrayLike, contact: Optional[npt.ArrayLike] = None
+    ) -> dict[str, np.ndarray]:
+        """One cycle per row of an N x 2 array of commands, the GIL released."""
+    def state(self) -> State: ...
+    def set_state(self, state: State) -> None: ...
+    def request_gait(self, gait: Union[Gait, str]) -> None: ...
+    def reset(self) -> None: ...
+    @property
+    def gait_name(self) -> str: ...
+    @property
+    def gait_change_pending(self) -> bool: ...
+    @property
+    def robot(self) -> Robot: ...
+    @property
+    def leg_names(self) -> list[str]: ...
+    @property
+    def cycle_time(self) -> float: ...
+    @property
+    def return_time_bound(self) -> float: ...
+
+class Run:
+    """A simulated run."""
+
+    @property
+    def log(self) -> dict[str, np.ndarray]:
+        """log.csv as a dict of NumPy arrays by column."""
+    @property
+    def summary(self) -> dict[str, Any]:
+        """summary.json as a dict."""
+    @property
+    def gait(self) -> str: ...
+    @property
+    def scenario(self) -> str: ...
+    @property
+    def simulator(self) -> str: ...
+    @property
+    def dir(self) -> Optional[str]: ...
+
+def run(
+    *,
+    gait: Optional[str] = None,
+    scenario: str,
+    sim: str = "kinematic",
+    robot: Optional[str] = None,
+    rules: str = "improved",
+    out: Optional[str] = None,
+    figures: bool = True,
+    terrain: str = "flat",
+    seed: int = 1,
+    bump_height: float = 0.03,
+    max_acceleration: Optional[float] = None,
+    max_yaw_acceleration: Optional[float] = None,
+) -> Run:
+    """A run as `pedgait run` makes it, the GIL released."""
+
+def read_log(path: str) -> dict[str, np.ndarray]:
+    """A run folder's log.csv (or the file) as a dict of NumPy arrays by column."""

@@ -1,0 +1,632 @@
+// The Python module `pedgait` (docs/python.md): the planner, the simulations and the logs from
+// Python and NumPy. The binding converts; the planning is the C++ library's own (nothing of the
+// planner is re-derived here). Long calls release the GIL.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <charconv>
+#include <filesystem>
+#include <optional>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "pedgait/errors.hpp"
+#include "pedgait/gait.hpp"
+#include "pedgait/planner.hpp"
+#include "pedgait/robot_yaml.hpp"
+#include "pedgait/sim/run_log.hpp"
+#include "run_support.hpp"
+
+namespace py = pybind11;
+using namespace pedgait;
+using namespace pybind11::literals;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// pedgait.ConfigError (a ValueError): bad input, with the CLI's message (file, line, field)
+PyObject* g_config_error = nullptr;
+
+[[noreturn]] void raise_config(const std::string& message, const std::string& file, int line,
+                               const std::string& field) {
+  py::object type = py::reinterpret_borrow<py::object>(g_config_error);
+  py::object e = type(message);
+  e.attr("file") = file.empty() ? py::object(py::none()) : py::object(py::str(file));
+  e.attr("line") = line > 0 ? py::object(py::int_(line)) : py::object(py::none());
+  e.attr("field") = field.empty() ? py::object(py::none()) : py::object(py::str(field));
+  PyErr_SetObject(g_config_error, e.ptr());
+  throw py::error_already_set();
+}
+
+std::vector<std::string> names_of(const Robot& robot) {
+  return robot.leg_names();
+}
+
+const char* event_names[] = {"lift",      "swing",        "place",         "forced_placing",
+                             "touchdown", "no_contact",   "swing_timeout", "early_placing"};
+
+std::vector<std::string> events_of(std::uint8_t bits) {
+  std::vector<std::string> out;
+  for (int b = 0; b < 8; ++b) {
+    if (bits & (1u << b)) out.emplace_back(event_names[b]);
+  }
+  return out;
+}
+
+const char* limit_reason_text(LimitReason r) {
+  switch (r) {
+    case LimitReason::kNone:
+      return "none";
+    case LimitReason::kAbsoluteBound:
+      return "absolute_bound";
+    case LimitReason::kWorkspace:
+      return "workspace";
+    case LimitReason::kAcceleration:
+      return "acceleration";
+  }
+  return "unknown";
+}
+
+Phase phase_from(const std::string& s) {
+  for (Phase p : {Phase::kSupport, Phase::kLifting, Phase::kSwinging, Phase::kPlacing}) {
+    if (s == phase_name(p)) return p;
+  }
+  throw py::value_error("phase: one of support, lifting, swinging, placing, not '" + s + "'");
+}
+
+// ---- one cycle's output, converted when read (update() itself copies one struct)
+
+struct LegView {
+  LegOutput leg;
+  std::string name;
+};
+
+struct OutputView {
+  PlannerOutput out;
+  std::shared_ptr<const std::vector<std::string>> names;
+
+  py::object leg_name(int i) const {
+    if (i < 0 || i >= static_cast<int>(names->size())) return py::none();
+    return py::str((*names)[static_cast<std::size_t>(i)]);
+  }
+};
+
+// ---- the planner
+
+GaitSpec gait_from(const py::object& g, const Robot& robot) {
+  if (py::isinstance<GaitSpec>(g)) return g.cast<GaitSpec>();
+  return resolve_gait(g.cast<std::string>(), robot);
+}
+
+PlannerRules rules_from(const std::string& text) {
+  PlannerRules r{};
+  if (!parse_rules(text, r)) {
+    raise_config("rules: 'paper' or 'improved', not '" + text + "'", "", 0, "rules");
+  }
+  return r;
+}
+
+class PyPlanner {
+ public:
+  PyPlanner(const Robot& robot, const py::object& gait, const std::string& rules,
+            bool touchdown_from_contact, double touchdown_depth, double lift_tolerance,
+            double max_acceleration, double max_yaw_acceleration, double max_swing_time) {
+    PlannerConfig c;
+    c.robot = robot;
+    c.gait = gait_from(gait, robot);
+    c.rules = rules_from(rules);
+    c.touchdown_from_contact = touchdown_from_contact;
+    c.touchdown_depth = touchdown_depth;
+    c.lift_tolerance = lift_tolerance;
+    c.max_acceleration = max_acceleration;
+    c.max_yaw_acceleration = max_yaw_acceleration;
+    c.max_swing_time = max_swing_time;
+    planner_ = std::make_unique<Planner>(c);
+    names_ = std::make_shared<const std::vector<std::string>>(names_of(robot));
+  }
+
+  OutputView update(double v, double w, const std::optional<std::vector<bool>>& contact) {
+    PlannerInput in;
+    in.command = {v, w};
+    if (contact) set_contact(in, *contact);
+    OutputView o{PlannerOutput{}, names_};
+    planner_->update(in, o.out);
+    return o;
+  }
+
+  // commands: N x 2 (v, w); contact: N x legs booleans or None
+  py::dict run_commands(const py::array_t<double, py::array::c_style | py::array::forcecast>& cmd,
+                        const std::optional<py::array_t<bool, py::array::c_style |
+                                                                   py::array::forcecast>>& contact) {
+    if (cmd.ndim() != 2 || cmd.shape(1) != 2) {
+      throw py::value_error("commands: an N x 2 array of (v [m/s], w [rad/s]), got shape " +
+                            shape_text(cmd));
+    }
+    const py::ssize_t n = cmd.shape(0);
+    const int legs = planner_->leg_count();
+    if (contact && (contact->ndim() != 2 || contact->shape(0) != n || contact->shape(1) != legs)) {
+      throw py::value_error("contact: an N x " + std::to_string(legs) +
+                            " array of flags (one row per command), got shape " +
+                            shape_text(*contact));
+    }
+    const std::vector<py::ssize_t> n1{n}, n2{n, 2}, nl{n, legs}, nl3{n, legs, 3};
+    py::array_t<double> limited(n2), scale(n1), foot(nl3), joints(nl3), lnorm(nl), tm(nl);
+    py::array_t<std::int8_t> result(n1), phase(nl);
+    py::array_t<std::int8_t> trigger(n1);
+    const double* in = cmd.data();
+    const bool* flags = contact ? contact->data() : nullptr;
+    double* lim = limited.mutable_data();
+    double* sc = scale.mutable_data();
+    double* ft = foot.mutable_data();
+    double* jt = joints.mutable_data();
+    double* ln = lnorm.mutable_data();
+    double* t = tm.mutable_data();
+    std::int8_t* res = result.mutable_data();
+    std::int8_t* ph = phase.mutable_data();
+    std::int8_t* trg = trigger.mutable_data();
+    {
+      py::gil_scoped_release release;
+      PlannerInput pi;
+      PlannerOutput out;
+      for (py::ssize_t k = 0; k < n; ++k) {
+        pi.command = {in[2 * k], in[2 * k + 1]};
+        if (flags) {
+          for (int i = 0; i < legs; ++i) pi.contact[i] = flags[k * legs + i];
+        }
+        res[k] = static_cast<std::int8_t>(planner_->update(pi, out));
+        lim[2 * k] = out.limited.v;
+        lim[2 * k + 1] = out.limited.w;
+        sc[k] = out.scale;
+        trg[k] = static_cast<std::int8_t>(out.lift_trigger);
+        for (int i = 0; i < legs; ++i) {
+          const LegOutput& leg = out.legs[i];
+          const py::ssize_t j = k * legs + i;
+          ph[j] = static_cast<std::int8_t>(leg.phase);
+          ft[3 * j] = leg.foot.x;
+          ft[3 * j + 1] = leg.foot.y;
+          ft[3 * j + 2] = leg.foot.z;
+          for (int q = 0; q < 3; ++q) jt[3 * j + q] = leg.joints[q];
+          const bool support = leg.phase == Phase::kSupport;
+          ln[j] = support ? leg.normalized_position : kNaN;
+          t[j] = support ? leg.time_to_limit : kNaN;
+        }
+      }
+    }
+    py::dict d;
+    d["limited"] = limited;
+    d["v"] = limited[py::make_tuple(py::slice(0, n, 1), 0)];
+    d["w"] = limited[py::make_tuple(py::slice(0, n, 1), 1)];
+    d["scale"] = scale;
+    d["result"] = result;
+    d["phase"] = phase;
+    d["foot"] = foot;
+    d["joints"] = joints;
+    d["lnorm"] = lnorm;
+    d["tm"] = tm;
+    d["lift_trigger"] = trigger;
+    return d;
+  }
+
+  PlannerState state() const { return planner_->state(); }
+  void set_state(const PlannerState& s) { planner_->set_state(s); }
+  void request_gait(const py::object& g) {
+    planner_->request_gait(gait_from(g, planner_->robot()));
+  }
+  void reset() { planner_->reset(); }
+  const Planner& planner() const { return *planner_; }
+  const std::vector<std::string>& leg_names() const { return *names_; }
+
+ private:
+  void set_contact(PlannerInput& in, const std::vector<bool>& contact) const {
+    const int legs = planner_->leg_count();
+    if (static_cast<int>(contact.size()) != legs) {
+      throw py::value_error("contact: " + std::to_string(legs) + " flags, one per leg, not " +
+                            std::to_string(contact.size()));
+    }
+    for (int i = 0; i < legs; ++i) in.contact[i] = contact[static_cast<std::size_t>(i)];
+  }
+  static std::string shape_text(const py::array& a) {
+    std::string s = "(";
+    for (py::ssize_t k = 0; k < a.ndim(); ++k) s += (k ? ", " : "") + std::to_string(a.shape(k));
+    return s + (a.ndim() == 1 ? ",)" : ")");
+  }
+
+  std::unique_ptr<Planner> planner_;
+  std::shared_ptr<const std::vector<std::string>> names_;
+};
+
+// ---- logs: log.csv as a dict of NumPy arrays by column, cell for cell
+
+bool text_column(const std::string& c) {
+  return c == "gait" || c == "lifted" || c == "lift_by" || c == "lift_why" ||
+         (c.size() > 6 && c.compare(c.size() - 6, 6, "_phase") == 0);
+}
+
+double cell_number(const std::string& s) {
+  if (s.empty()) return kNaN;
+  if (s == "inf") return std::numeric_limits<double>::infinity();
+  if (s == "-inf") return -std::numeric_limits<double>::infinity();
+  if (s == "nan") return kNaN;
+  double x = kNaN;
+  std::from_chars(s.data(), s.data() + s.size(), x);
+  return x;
+}
+
+// The text of a log.csv (already checked by the reader, or just written) as columns.
+py::dict log_dict(const std::string& text) {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> numbers;
+  std::vector<py::list> texts;
+  std::vector<int> slot;  // per column: index into numbers (>= 0) or texts (-1 - k)
+  std::size_t pos = 0;
+  bool first = true;
+  std::string cell;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    std::string_view line(text.data() + pos, end - pos);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    pos = end + 1;
+    if (line.empty()) continue;
+    std::size_t k = 0, a = 0;
+    while (true) {
+      const std::size_t b = std::min(line.find(',', a), line.size());
+      cell.assign(line.substr(a, b - a));
+      if (first) {
+        header.push_back(cell);
+        if (text_column(cell)) {
+          slot.push_back(-1 - static_cast<int>(texts.size()));
+          texts.emplace_back();
+        } else {
+          slot.push_back(static_cast<int>(numbers.size()));
+          numbers.emplace_back();
+        }
+      } else if (k < slot.size()) {
+        if (slot[k] >= 0) {
+          numbers[static_cast<std::size_t>(slot[k])].push_back(cell_number(cell));
+        } else {
+          texts[static_cast<std::size_t>(-1 - slot[k])].append(py::str(cell));
+        }
+      }
+      ++k;
+      if (b >= line.size()) break;
+      a = b + 1;
+    }
+    first = false;
+  }
+  py::module_ np = py::module_::import("numpy");
+  py::dict d;
+  for (std::size_t k = 0; k < header.size(); ++k) {
+    if (slot[k] >= 0) {
+      const std::vector<double>& col = numbers[static_cast<std::size_t>(slot[k])];
+      py::array_t<double> arr(static_cast<py::ssize_t>(col.size()));
+      std::copy(col.begin(), col.end(), arr.mutable_data());
+      d[py::str(header[k])] = arr;
+    } else {
+      d[py::str(header[k])] = np.attr("array")(texts[static_cast<std::size_t>(-1 - slot[k])],
+                                                "dtype"_a = "str");
+    }
+  }
+  return d;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+py::dict read_log(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::string file = path;
+  if (fs::is_directory(path)) file = (fs::path(path) / "log.csv").string();
+  (void)read_log_csv(file);  // the reader's checks: InputError naming file, line and column
+  return log_dict(read_text(file));
+}
+
+py::object json_to_python(const nlohmann::json& j) {
+  return py::module_::import("json").attr("loads")(cli::dump_json(j));
+}
+
+struct PyRun {
+  py::dict log;
+  py::object summary;
+  std::string gait, scenario, simulator;
+  py::object dir;
+};
+
+PyRun run(const std::optional<std::string>& gait, const std::string& scenario,
+          const std::string& sim, const std::optional<std::string>& robot,
+          const std::string& rules, const std::optional<std::string>& out, bool figures,
+          const std::string& terrain, std::uint64_t seed, double bump_height,
+          const std::optional<double>& max_acceleration,
+          const std::optional<double>& max_yaw_acceleration) {
+  cli::RunRequest rq;
+  rq.gait = gait.value_or("");
+  rq.scenario = scenario;
+  rq.robot = robot.value_or("");
+  rq.simulator = sim;
+  rq.quiet = true;
+  rq.figures = figures;
+  rq.options.rules = rules_from(rules);
+  rq.options.terrain = terrain;
+  rq.options.seed = seed;
+  rq.options.bump_height = bump_height;
+  if (max_acceleration) rq.options.max_acceleration = *max_acceleration;
+  if (max_yaw_acceleration) rq.options.max_yaw_acceleration = *max_yaw_acceleration;
+  rq.acceleration_bounds_given = max_acceleration.has_value() || max_yaw_acceleration.has_value();
+  cli::RunOutcome o;
+  std::string text;
+  {
+    py::gil_scoped_release release;
+    if (out) {
+      rq.out = *out;
+      o = cli::execute_run(rq);
+    } else {
+      o = cli::simulate_run(rq);
+    }
+    std::ostringstream csv;
+    write_log_csv(csv, o.log);
+    text = csv.str();
+  }
+  PyRun r;
+  r.log = log_dict(text);
+  r.summary = json_to_python(o.summary);
+  r.gait = o.log.gait;
+  r.scenario = o.log.scenario;
+  r.simulator = o.log.simulator;
+  r.dir = out ? py::object(py::str(*out)) : py::object(py::none());
+  return r;
+}
+
+std::tuple<double, double> tuple2(Vec2 p) {
+  return {p.x, p.y};
+}
+std::tuple<double, double, double> tuple3(Vec3 p) {
+  return {p.x, p.y, p.z};
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_pedgait, m) {
+  m.doc() =
+      "pedgait: real-time gait planning of leg-wheel robots with the predictive event-driven "
+      "method (docs/python.md).";
+  m.attr("__version__") = PEDGAIT_VERSION;
+  m.attr("PHASES") = py::make_tuple("support", "lifting", "swinging", "placing");
+
+  static py::exception<ConfigError> config_error(m, "ConfigError", PyExc_ValueError);
+  config_error.doc() =
+      "Bad input (a robot, gait or scenario file, a planner option, a state): the message names "
+      "the file, line and field as the command line does; also as .file, .line and .field.";
+  g_config_error = config_error.ptr();
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      raise_config(e.what(), e.file(), e.line(), e.field());
+    } catch (const ConfigError& e) {
+      raise_config(e.what(), "", 0, e.field());
+    }
+  });
+
+  py::enum_<Result>(m, "Result", "The result code of a planner cycle.")
+      .value("OK", Result::kOk)
+      .value("NON_FINITE_COMMAND", Result::kNonFiniteCommand,
+             "the command had a NaN or infinity: the cycle was not executed");
+
+  py::class_<Robot>(m, "Robot", "A leg-wheel robot (robots/*.yaml, docs/robots.md).")
+      .def_readonly("name", &Robot::name)
+      .def_property_readonly("leg_count", &Robot::leg_count)
+      .def_property_readonly("leg_names", &Robot::leg_names, "the legs in the robot's order")
+      .def_property_readonly("wheel_count", &Robot::wheel_count)
+      .def_readonly("cycle_time", &Robot::cycle_time, "planner cycle [s]")
+      .def_readonly("max_speed", &Robot::max_speed, "[m/s]")
+      .def_readonly("max_yaw_rate", &Robot::max_yaw_rate, "[rad/s]")
+      .def("__repr__", [](const Robot& r) {
+        return "<pedgait.Robot " + r.name + ", " + std::to_string(r.leg_count()) + " legs>";
+      });
+  m.def("chariot3", &chariot3, "The built-in Chariot III (four legs, two wheels).");
+  m.def("load_robot", &load_robot_yaml, "path"_a,
+        "A robot from a YAML file; ConfigError names the file, line and field.");
+
+  py::class_<GaitSpec>(m, "Gait", "A gait of a robot: a built-in name or a gait file.")
+      .def_readonly("name", &GaitSpec::name)
+      .def_readonly("free", &GaitSpec::free, "the free gait (algorithm.md §16)")
+      .def_readonly("leg_count", &GaitSpec::leg_count)
+      .def_readonly("group_count", &GaitSpec::group_count)
+      .def_readonly("max_returning", &GaitSpec::max_returning)
+      .def_readonly("min_stability_margin", &GaitSpec::min_stability_margin, "[m]")
+      .def_property_readonly(
+          "groups",
+          [](const GaitSpec& g) {
+            std::vector<std::vector<int>> out(static_cast<std::size_t>(g.group_count));
+            for (int i = 0; i < g.leg_count; ++i) {
+              out[static_cast<std::size_t>(g.group_of_leg[i])].push_back(i);
+            }
+            return out;
+          },
+          "the legs of each group, by index")
+      .def("__repr__", [](const GaitSpec& g) { return "<pedgait.Gait " + g.name + ">"; });
+  m.def(
+      "gait", [](const std::string& name, const Robot& robot) { return resolve_gait(name, robot); },
+      "name"_a, "robot"_a,
+      "A built-in gait of the robot by name (creep, trot, pace, free; tripod, wave for six legs) "
+      "or a gait file.");
+  m.def("builtin_gaits", &builtin_gait_names, "robot"_a, "The built-in gait names of a robot.");
+
+  py::class_<LegView>(m, "LegOutput", "One leg in one cycle.")
+      .def_readonly("name", &LegView::name)
+      .def_property_readonly("phase", [](const LegView& l) { return phase_name(l.leg.phase); },
+                             "support, lifting, swinging or placing")
+      .def_property_readonly("foot", [](const LegView& l) { return tuple3(l.leg.foot); },
+                             "foot target (x, y, z), body frame, z above the ground [m]")
+      .def_property_readonly(
+          "joints",
+          [](const LegView& l) {
+            return std::make_tuple(l.leg.joints[0], l.leg.joints[1], l.leg.joints[2]);
+          },
+          "joint angles of the foot target [rad]")
+      .def_property_readonly("joints_reachable",
+                             [](const LegView& l) { return l.leg.joints_reachable; })
+      .def_property_readonly("time_to_limit", [](const LegView& l) { return l.leg.time_to_limit; },
+                             "t_m [s] (support; inf without a limit)")
+      .def_property_readonly("lnorm", [](const LegView& l) { return l.leg.normalized_position; },
+                             "l / l_max (support)")
+      .def_property_readonly("l", [](const LegView& l) { return l.leg.l; }, "[m]")
+      .def_property_readonly("l_max", [](const LegView& l) { return l.leg.l_max; }, "[m]")
+      .def_property_readonly("crt", [](const LegView& l) { return l.leg.swing_speed_factor; },
+                             "C_rt of the current or last return, eq. (14)")
+      .def_property_readonly("target", [](const LegView& l) {
+        return tuple2(l.leg.target_landing_point);
+      }, "target landing point x_d, body frame [m]")
+      .def_property_readonly("events", [](const LegView& l) { return events_of(l.leg.events); },
+                             "this cycle's events: lift, swing, place, touchdown, ...")
+      .def("__repr__", [](const LegView& l) {
+        return "<pedgait.LegOutput " + l.name + " " + phase_name(l.leg.phase) + ">";
+      });
+
+  py::class_<OutputView>(m, "Output", "The planner's output of one cycle.")
+      .def_property_readonly("result", [](const OutputView& o) { return o.out.result; })
+      .def_property_readonly(
+          "limited", [](const OutputView& o) { return std::make_tuple(o.out.limited.v, o.out.limited.w); },
+          "the limited twist (v [m/s], w [rad/s]) executed in the cycle")
+      .def_property_readonly("scale", [](const OutputView& o) { return o.out.scale; })
+      .def_property_readonly("limit_reason",
+                             [](const OutputView& o) { return limit_reason_text(o.out.limit_reason); })
+      .def_property_readonly("limiting_leg",
+                             [](const OutputView& o) { return o.leg_name(o.out.limiting_leg); })
+      .def_property_readonly("lift_by",
+                             [](const OutputView& o) { return o.leg_name(o.out.lift_trigger); },
+                             "the leg whose prediction set this cycle's lift off, or None")
+      .def_property_readonly("lift_why",
+                             [](const OutputView& o) {
+                               return o.out.lift_reason == LiftReason::kNone
+                                          ? py::object(py::none())
+                                          : py::object(py::str(lift_reason_name(o.out.lift_reason)));
+                             },
+                             "the rule: chain, first_in_line, at_limit, may_not_wait, idle")
+      .def_property_readonly("gait_changed", [](const OutputView& o) { return o.out.gait_changed; })
+      .def_property_readonly(
+          "legs",
+          [](const OutputView& o) {
+            std::vector<LegView> legs;
+            for (int i = 0; i < o.out.leg_count; ++i) {
+              legs.push_back({o.out.legs[i], (*o.names)[static_cast<std::size_t>(i)]});
+            }
+            return legs;
+          },
+          "the legs in the robot's order");
+
+  py::class_<PlannerLegState>(m, "LegState", "One leg of a planner state.")
+      .def(py::init<>())
+      .def_property(
+          "phase", [](const PlannerLegState& s) { return phase_name(s.phase); },
+          [](PlannerLegState& s, const std::string& p) { s.phase = phase_from(p); })
+      .def_property(
+          "foot", [](const PlannerLegState& s) { return tuple2(s.foot); },
+          [](PlannerLegState& s, std::tuple<double, double> p) {
+            s.foot = {std::get<0>(p), std::get<1>(p)};
+          },
+          "horizontal foot position, body frame [m]")
+      .def_readwrite("height", &PlannerLegState::height)
+      .def_readwrite("swing_speed_factor", &PlannerLegState::swing_speed_factor)
+      .def_readwrite("swing_elapsed", &PlannerLegState::swing_elapsed);
+
+  py::class_<PlannerState>(m, "State",
+                           "Everything update() changes, as plain data: Planner.state(), "
+                           "Planner.set_state().")
+      .def_readonly("leg_count", &PlannerState::leg_count)
+      .def_property(
+          "legs",
+          [](const PlannerState& s) {
+            return std::vector<PlannerLegState>(s.legs.begin(), s.legs.begin() + s.leg_count);
+          },
+          [](PlannerState& s, const std::vector<PlannerLegState>& legs) {
+            if (static_cast<int>(legs.size()) != s.leg_count) {
+              throw py::value_error("legs: " + std::to_string(s.leg_count) + " entries, not " +
+                                    std::to_string(legs.size()));
+            }
+            std::copy(legs.begin(), legs.end(), s.legs.begin());
+          })
+      .def_property(
+          "returning",
+          [](const PlannerState& s) {
+            std::vector<int> legs;
+            for (int i = 0; i < s.leg_count; ++i) {
+              if (has_leg(s.returning, i)) legs.push_back(i);
+            }
+            return legs;
+          },
+          [](PlannerState& s, const std::vector<int>& legs) {
+            LegMask m = 0;
+            for (int i : legs) {
+              if (i < 0 || i >= s.leg_count) throw py::value_error("returning: no leg " + std::to_string(i));
+              m |= leg_bit(i);
+            }
+            s.returning = m;
+          },
+          "the legs of the return in progress, by index")
+      .def_readwrite("lift_pending", &PlannerState::lift_pending)
+      .def_readwrite("swing_elapsed", &PlannerState::swing_elapsed)
+      .def_property_readonly("executed", [](const PlannerState& s) {
+        return std::make_tuple(s.executed.v, s.executed.w);
+      });
+
+  py::class_<PyPlanner>(m, "Planner",
+                        "The PEDM planner of a robot and gait; update() once per cycle.")
+      .def(py::init<const Robot&, const py::object&, const std::string&, bool, double, double,
+                    double, double, double>(),
+           "robot"_a, "gait"_a, py::kw_only(), "rules"_a = "improved",
+           "touchdown_from_contact"_a = false, "touchdown_depth"_a = 0.03,
+           "lift_tolerance"_a = 1e-7, "max_acceleration"_a = 0.0, "max_yaw_acceleration"_a = 0.0,
+           "max_swing_time"_a = 0.0,
+           "gait: a Gait or a name/file; the options are PlannerConfig's (ConfigError when bad).")
+      .def("update", &PyPlanner::update, "v"_a, "w"_a, "contact"_a = py::none(),
+           "One cycle at the command (v [m/s], w [rad/s]); contact: one flag per leg "
+           "(touchdown_from_contact). A non-finite command returns Result.NON_FINITE_COMMAND.")
+      .def("run_commands", &PyPlanner::run_commands, "commands"_a, "contact"_a = py::none(),
+           "One cycle per row of an N x 2 array of commands, the GIL released: a dict of arrays "
+           "(limited N x 2, v, w, scale, result, phase N x legs as indices into PHASES, foot and "
+           "joints N x legs x 3, lnorm and tm N x legs, NaN in the air, lift_trigger).")
+      .def("state", &PyPlanner::state)
+      .def("set_state", &PyPlanner::set_state, "state"_a,
+           "Start from a state; ConfigError names the field of a state the planner cannot be in.")
+      .def("request_gait", &PyPlanner::request_gait, "gait"_a,
+           "Another gait, taking effect once no leg is in the air (algorithm.md §14).")
+      .def("reset", &PyPlanner::reset)
+      .def_property_readonly("gait_name",
+                             [](const PyPlanner& p) { return std::string(p.planner().gait_name()); })
+      .def_property_readonly("gait_change_pending",
+                             [](const PyPlanner& p) { return p.planner().gait_change_pending(); })
+      .def_property_readonly("robot", [](const PyPlanner& p) { return p.planner().robot(); })
+      .def_property_readonly("leg_names", &PyPlanner::leg_names)
+      .def_property_readonly("cycle_time", [](const PyPlanner& p) { return p.planner().cycle_time(); })
+      .def_property_readonly("return_time_bound",
+                             [](const PyPlanner& p) { return p.planner().return_time_bound(); });
+
+  py::class_<PyRun>(m, "Run", "A simulated run: its log by column and its summary.")
+      .def_readonly("log", &PyRun::log, "log.csv as a dict of NumPy arrays by column")
+      .def_readonly("summary", &PyRun::summary, "summary.json as a dict")
+      .def_readonly("gait", &PyRun::gait)
+      .def_readonly("scenario", &PyRun::scenario)
+      .def_readonly("simulator", &PyRun::simulator)
+      .def_readonly("dir", &PyRun::dir, "the output folder, or None for a run in memory");
+  m.def("run", &run, py::kw_only(), "gait"_a = py::none(), "scenario"_a, "sim"_a = "kinematic",
+        "robot"_a = py::none(), "rules"_a = "improved", "out"_a = py::none(), "figures"_a = true,
+        "terrain"_a = "flat", "seed"_a = 1, "bump_height"_a = 0.03,
+        "max_acceleration"_a = py::none(), "max_yaw_acceleration"_a = py::none(),
+        "A run as `pedgait run` makes it (the GIL released): with out, the folder is written too "
+        "(log.csv, summary.json, figures, view.html).");
+  m.def("read_log", &read_log, "path"_a,
+        "A run folder's log.csv (or the file) as a dict of NumPy arrays by column.");
+}
