@@ -77,6 +77,14 @@ if(PEDGAIT_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
+
+if(PEDGAIT_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+  add_subdirectory(examples)
+endif()
+
 set(PEDGAIT_HAVE_PYTHON OFF)
 if(PEDGAIT_BUILD_PYTHON AND PEDGAIT_BUILD_APP AND NOT PEDGAIT_SANITIZE AND NOT PEDGAIT_FUZZ)
   # Debian's Python, whatever python3 comes first on PATH
@@ -90,13 +98,6 @@ if(PEDGAIT_BUILD_PYTHON AND PEDGAIT_BUILD_APP AND NOT PEDGAIT_SANITIZE AND NOT P
     message(WARNING "pybind11 not found (apt-get install pybind11-dev python3-dev python3-numpy): "
       "the Python module will not be built")
   endif()
-endif()
-
-if(PEDGAIT_BUILD_TESTS)
-  enable_testing()
-  find_package(GTest REQUIRED)
-  add_subdirectory(tests)
-  add_subdirectory(examples)
 endif()
 
 if(PEDGAIT_BUILD_BENCH)

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "bench_options.hpp"
 #include "flag_checks.hpp"
 #include "output_files.hpp"
 #include "pedgait/baselines/baselines.hpp"
@@ -34,19 +35,6 @@ const Registration fixed_period_reg("fixed-period", [](const Robot& r, const Run
   return make("fixed-period", r);
 });
 
-struct BenchRequest {
-  int count = 100;
-  std::uint64_t seed = 1;
-  double duration = 60;
-  std::string out = "bench-gaits";
-  std::string scenarios;  // folder of paper-fig11.yaml, paper-fig12.yaml
-  std::string robot;
-  std::vector<std::string> gaits;
-  int threads = 2;
-  bool sweep = false;
-  std::string rules = "both";  // the PEDM gaits' rules: paper, improved or both
-};
-
 // A PEDM gait under the paper's rules is named "NAME (paper)" in the table.
 constexpr std::string_view kPaperSuffix = " (paper)";
 // The gait of a row's name, and whether it runs the paper's rules.
@@ -56,10 +44,10 @@ std::string gait_of_row(const std::string& name, bool* paper = nullptr) {
   return p ? name.substr(0, name.size() - kPaperSuffix.size()) : name;
 }
 
-void run_bench_command(const BenchRequest& rq) {
-  const Robot robot = load_robot_or_default(rq.robot);
-  const fs::path out(rq.out);
-  prepare_output_dir(out, "--out");
+}  // namespace
+
+baselines::BenchOptions bench_options(const BenchRequest& rq) {
+  const auto robot = std::make_shared<const Robot>(load_robot_or_default(rq.robot));
   baselines::BenchOptions o;
   o.count = rq.count;
   o.seed = rq.seed;
@@ -71,7 +59,7 @@ void run_bench_command(const BenchRequest& rq) {
     o.gaits = rq.gaits;
   } else {
     // the robot's built-in PEDM gaits, then the baselines
-    o.gaits = builtin_gait_names(robot);
+    o.gaits = builtin_gait_names(*robot);
     for (const std::string_view b : baselines::kBaselineNames) o.gaits.emplace_back(b);
   }
   // each PEDM gait under the rules asked for; with both, the paper's rules in rows of their own
@@ -85,7 +73,7 @@ void run_bench_command(const BenchRequest& rq) {
     o.gaits = with_rules;
   }
   // every gait by a registered name or a baseline with parameters, checked before the runs
-  const auto registered = gait_names(robot);
+  const auto registered = gait_names(*robot);
   for (const std::string& name : o.gaits) {
     const std::string g = gait_of_row(name);
     if (g.find('@') == std::string::npos &&
@@ -94,19 +82,19 @@ void run_bench_command(const BenchRequest& rq) {
                                "' (known: " + known_names(registered) + ")");
     }
   }
-  // the kinematic simulator, and the planner options that go with it
+  // the kinematic simulator, and the planner options that go with it (the factories own copies)
   const SimulatorInfo& sim = require_simulator("kinematic");
   RunOptions options;
   apply_planner_options(options, sim);
-  o.simulator = [&sim, &options](const Robot& r) { return sim.make(r, options); };
+  o.simulator = [&sim, options](const Robot& r) { return sim.make(r, options); };
   // registered gaits by name; a baseline with parameters ("simple-trot@3.2") directly
-  o.make = [&robot, &options](const std::string& name) -> std::unique_ptr<GaitPlanner> {
-    if (name.find('@') != std::string::npos) return baselines::make_baseline(name, robot);
+  o.make = [robot, options](const std::string& name) -> std::unique_ptr<GaitPlanner> {
+    if (name.find('@') != std::string::npos) return baselines::make_baseline(name, *robot);
     bool paper = false;
     const std::string gait = gait_of_row(name, &paper);
     RunOptions row = options;
     if (paper) row.rules = PlannerRules::kPaper;
-    return make_gait(gait, robot, row);
+    return make_gait(gait, *robot, row);
   };
   // the paper scenarios (not in the sweep, which chooses parameters on the random set only)
   if (!rq.sweep) {
@@ -115,6 +103,15 @@ void run_bench_command(const BenchRequest& rq) {
       o.scenarios.push_back(load_scenario((dir / name).string()));
     }
   }
+  return o;
+}
+
+namespace {
+
+void run_bench_command(const BenchRequest& rq) {
+  const fs::path out(rq.out);
+  prepare_output_dir(out, "--out");
+  baselines::BenchOptions o = bench_options(rq);
   o.progress = [](double f) {
     std::fprintf(stderr, "\rbench-gaits: %3.0f %%", 100 * f);
     if (f >= 1) std::fprintf(stderr, "\n");

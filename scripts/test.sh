@@ -3,7 +3,8 @@
 #  1. the unit, property and behaviour tests (ctest; the physics long checks included),
 #  2. the example, run,
 #  3. the same tests built with AddressSanitizer and UndefinedBehaviorSanitizer,
-#  4. an outside project built against the installed library (find_package(pedgait)),
+#  4. an outside project built against the installed library (find_package(pedgait)), and the
+#     Python module imported from the installed prefix in a clean environment,
 #  5. the planner in every mode and the readers of robot files, scenarios, command tables and run
 #     logs fuzzed, each for a bounded time (scripts/fuzz.sh),
 #  6. the viewer's end-to-end tests in headless Chromium.
@@ -29,6 +30,21 @@ cmake --install build --prefix "$PWD/build-install" > /dev/null
 cmake -S tests/install -B build-consumer -DCMAKE_PREFIX_PATH="$PWD/build-install" > /dev/null
 cmake --build build-consumer > /dev/null
 build-consumer/consumer > /dev/null && echo "consumer built with find_package(pedgait) and ran"
+# the Python module from the installed prefix, in a clean environment, away from the tree
+if [[ -d build-install/lib/python3/dist-packages/pedgait ]]; then
+  (cd /tmp && env -i PATH=/usr/bin:/bin \
+    PYTHONPATH="$OLDPWD/build-install/lib/python3/dist-packages" /usr/bin/python3 -c '
+import pedgait, pathlib
+assert pathlib.Path(pedgait.__file__).parts[-4:-1] == ("python3", "dist-packages", "pedgait"), pedgait.__file__
+r = pedgait.chariot3()
+p = pedgait.Planner(r, pedgait.gait("free", r))
+out = p.update(0.2, 0.1)
+assert out.result == pedgait.Result.OK and len(out.legs) == 4
+print("pedgait", pedgait.__version__, "imported from", pedgait.__file__)')
+else
+  echo "no Python module in the installed prefix (pybind11 missing?)" >&2
+  exit 1
+fi
 
 echo "== 4. fuzzing the planner and the readers of outside input (libFuzzer, 30 s each)"
 scripts/fuzz.sh 30

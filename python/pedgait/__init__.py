@@ -9,6 +9,7 @@ The planner, the simulations and the logs from Python and NumPy (docs/python.md)
     out.limited, out.legs[0].phase
 """
 
+from . import _pedgait
 from ._pedgait import (
     PHASES,
     ConfigError,
@@ -30,6 +31,10 @@ from ._pedgait import (
     run,
 )
 
+# the benchmark in pieces (built with the baselines)
+if hasattr(_pedgait, "Bench"):
+    from ._pedgait import Bench, JobResult  # noqa: F401
+
 __all__ = [
     "PHASES",
     "ConfigError",
@@ -50,3 +55,5 @@ __all__ = [
     "read_log",
     "run",
 ]
+if hasattr(_pedgait, "Bench"):
+    __all__ += ["Bench", "JobResult"]

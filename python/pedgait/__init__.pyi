@@ -233,3 +233,42 @@ def run(
 
 def read_log(path: str) -> dict[str, np.ndarray]:
     """A run folder's log.csv (or the file) as a dict of NumPy arrays by column."""
+
+class JobResult:
+    """The numbers of one run that the benchmark's table pools (picklable)."""
+
+    @property
+    def distance(self) -> float: ...
+    @property
+    def stops(self) -> int: ...
+    @property
+    def spikes(self) -> int: ...
+    def as_dict(self) -> dict[str, float]: ...
+
+class Bench:
+    """`pedgait bench-gaits` in pieces (picklable): the same options make the same jobs."""
+
+    def __init__(
+        self,
+        *,
+        gaits: Optional[Sequence[str]] = None,
+        count: int = 100,
+        seed: int = 1,
+        duration: float = 60.0,
+        rules: str = "both",
+        robot: Optional[str] = None,
+        scenarios: Optional[str] = None,
+        paper_scenarios: bool = True,
+    ) -> None: ...
+    @property
+    def job_count(self) -> int: ...
+    @property
+    def gaits(self) -> list[str]:
+        """The table's rows, in order."""
+    def job(self, j: int) -> tuple[str, str, str]:
+        """(gait row, set, scenario) of job j."""
+    def run_job(self, j: int) -> JobResult:
+        """Runs job j, the GIL released."""
+    def markdown(self, results: Sequence[JobResult]) -> str:
+        """The table of bench-gaits from every job's result, in job order."""
+    def csv(self, results: Sequence[JobResult]) -> str: ...

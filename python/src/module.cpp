@@ -23,6 +23,10 @@
 #include "pedgait/robot_yaml.hpp"
 #include "pedgait/sim/run_log.hpp"
 #include "run_support.hpp"
+#ifdef PEDGAIT_HAVE_BASELINES
+#include "bench_options.hpp"
+#include "pedgait/baselines/bench.hpp"
+#endif
 
 namespace py = pybind11;
 using namespace pedgait;
@@ -388,6 +392,137 @@ PyRun run(const std::optional<std::string>& gait, const std::string& scenario,
   return r;
 }
 
+#ifdef PEDGAIT_HAVE_BASELINES
+// `pedgait bench-gaits` in pieces, for sweeps over processes or machines: the same options give
+// the same plan of jobs in every process, a job's result travels as a dict (pickle), and the
+// table is pooled from the results in the plan's order.
+class PyBench {
+ public:
+  PyBench(const std::optional<std::vector<std::string>>& gaits, int count, std::uint64_t seed,
+          double duration, const std::string& rules, const std::optional<std::string>& robot,
+          const std::optional<std::string>& scenarios, bool paper_scenarios)
+      : gaits_(gaits), count_(count), seed_(seed), duration_(duration), rules_(rules),
+        robot_(robot), scenarios_(scenarios), paper_scenarios_(paper_scenarios) {
+    if (rules != "both" && rules != "improved" && rules != "paper") {
+      raise_config("rules: both, improved or paper, not '" + rules + "'", "", 0, "rules");
+    }
+    if (count < 0) throw py::value_error("count: at least 0 random sequences");
+    cli::BenchRequest rq;
+    rq.count = count;
+    rq.seed = seed;
+    rq.duration = duration;
+    rq.rules = rules;
+    rq.robot = robot.value_or("");
+    rq.scenarios = scenarios.value_or("");
+    if (gaits) rq.gaits = *gaits;
+    options_ = cli::bench_options(rq);
+    if (!paper_scenarios) options_.scenarios.clear();
+    plan_ = baselines::plan_bench(options_);
+  }
+
+  std::size_t job_count() const { return plan_.jobs.size(); }
+  const std::vector<std::string>& gaits() const { return options_.gaits; }
+  // (gait row, set name, scenario name) of a job
+  std::tuple<std::string, std::string, std::string> job(std::size_t j) const {
+    const baselines::BenchJob& b = plan_.jobs.at(j);
+    const Scenario& sc = plan_.sets[static_cast<std::size_t>(b.set)][static_cast<std::size_t>(b.scenario)];
+    return {options_.gaits[static_cast<std::size_t>(b.gait)], b.set == 0 ? "random" : sc.name,
+            sc.name};
+  }
+  baselines::RunSummary run_job(std::size_t j) const {
+    if (j >= plan_.jobs.size()) throw py::index_error("job " + std::to_string(j));
+    py::gil_scoped_release release;
+    return baselines::run_bench_job(options_, plan_, j);
+  }
+  std::string markdown(const std::vector<baselines::RunSummary>& results) const {
+    std::ostringstream out;
+    baselines::write_bench_markdown(out, baselines::pool_bench(options_, plan_, results));
+    return out.str();
+  }
+  std::string csv(const std::vector<baselines::RunSummary>& results) const {
+    std::ostringstream out;
+    baselines::write_bench_csv(out, baselines::pool_bench(options_, plan_, results));
+    return out.str();
+  }
+  py::tuple args() const {
+    return py::make_tuple(gaits_, count_, seed_, duration_, rules_, robot_, scenarios_,
+                          paper_scenarios_);
+  }
+
+ private:
+  std::optional<std::vector<std::string>> gaits_;
+  int count_;
+  std::uint64_t seed_;
+  double duration_;
+  std::string rules_;
+  std::optional<std::string> robot_, scenarios_;
+  bool paper_scenarios_;
+  baselines::BenchOptions options_;
+  baselines::BenchPlan plan_;
+};
+
+// a job's result as plain numbers (pickle, Dask)
+py::dict summary_state(const baselines::RunSummary& r) {
+  py::dict d;
+  d["duration"] = r.duration;
+  d["cmd_speed"] = r.cmd_speed;
+  d["speed"] = r.speed;
+  d["cmd_yaw"] = r.cmd_yaw;
+  d["yaw"] = r.yaw;
+  d["changes"] = r.response.changes;
+  d["answered"] = r.response.answered;
+  d["delay_sum"] = r.response.delay_sum;
+  d["max_delay"] = r.response.max_delay;
+  d["stall_time"] = r.stall_time;
+  d["stops"] = r.stops;
+  d["stop_time"] = r.stop_time;
+  d["spikes"] = r.spikes;
+  d["limit_hits"] = r.limit_hits;
+  d["workspace_violations"] = r.workspace_violations;
+  d["incomplete_returns"] = r.incomplete_returns;
+  d["longest_return"] = r.longest_return;
+  d["air_time"] = r.air_time;
+  d["min_stability_margin"] = r.min_stability_margin;
+  d["lifts"] = r.lifts;
+  d["distance"] = r.distance;
+  d["stride_sum"] = r.stride.stride_sum;
+  d["stroke_sum"] = r.stride.stroke_sum;
+  d["stances"] = r.stride.stances;
+  return d;
+}
+
+baselines::RunSummary summary_from(const py::dict& d) {
+  baselines::RunSummary r;
+  const auto f = [&](const char* k) { return d[k].cast<double>(); };
+  const auto i = [&](const char* k) { return d[k].cast<int>(); };
+  r.duration = f("duration");
+  r.cmd_speed = f("cmd_speed");
+  r.speed = f("speed");
+  r.cmd_yaw = f("cmd_yaw");
+  r.yaw = f("yaw");
+  r.response.changes = i("changes");
+  r.response.answered = i("answered");
+  r.response.delay_sum = f("delay_sum");
+  r.response.max_delay = f("max_delay");
+  r.stall_time = f("stall_time");
+  r.stops = i("stops");
+  r.stop_time = f("stop_time");
+  r.spikes = i("spikes");
+  r.limit_hits = i("limit_hits");
+  r.workspace_violations = i("workspace_violations");
+  r.incomplete_returns = i("incomplete_returns");
+  r.longest_return = f("longest_return");
+  r.air_time = f("air_time");
+  r.min_stability_margin = f("min_stability_margin");
+  r.lifts = i("lifts");
+  r.distance = f("distance");
+  r.stride.stride_sum = f("stride_sum");
+  r.stride.stroke_sum = f("stroke_sum");
+  r.stride.stances = i("stances");
+  return r;
+}
+#endif
+
 std::tuple<double, double> tuple2(Vec2 p) {
   return {p.x, p.y};
 }
@@ -627,6 +762,40 @@ PYBIND11_MODULE(_pedgait, m) {
         "max_acceleration"_a = py::none(), "max_yaw_acceleration"_a = py::none(),
         "A run as `pedgait run` makes it (the GIL released): with out, the folder is written too "
         "(log.csv, summary.json, figures, view.html).");
+#ifdef PEDGAIT_HAVE_BASELINES
+  py::class_<baselines::RunSummary>(m, "JobResult",
+                                    "The numbers of one run that the benchmark's table pools.")
+      .def_property_readonly("distance", [](const baselines::RunSummary& r) { return r.distance; })
+      .def_property_readonly("stops", [](const baselines::RunSummary& r) { return r.stops; })
+      .def_property_readonly("spikes", [](const baselines::RunSummary& r) { return r.spikes; })
+      .def("as_dict", &summary_state)
+      .def(py::pickle([](const baselines::RunSummary& r) { return summary_state(r); },
+                      [](const py::dict& d) { return summary_from(d); }));
+  py::class_<PyBench>(m, "Bench",
+                      "`pedgait bench-gaits` in pieces: the same options make the same jobs in "
+                      "every process; run_job(j) runs one, markdown(results) pools the table.")
+      .def(py::init<const std::optional<std::vector<std::string>>&, int, std::uint64_t, double,
+                    const std::string&, const std::optional<std::string>&,
+                    const std::optional<std::string>&, bool>(),
+           py::kw_only(), "gaits"_a = py::none(), "count"_a = 100, "seed"_a = 1,
+           "duration"_a = 60.0, "rules"_a = "both", "robot"_a = py::none(),
+           "scenarios"_a = py::none(), "paper_scenarios"_a = true)
+      .def_property_readonly("job_count", &PyBench::job_count)
+      .def_property_readonly("gaits", &PyBench::gaits, "the table's rows, in order")
+      .def("job", &PyBench::job, "j"_a, "(gait row, set, scenario) of job j")
+      .def("run_job", &PyBench::run_job, "j"_a, "Runs job j (the GIL released).")
+      .def("markdown", &PyBench::markdown, "results"_a,
+           "The table of bench-gaits from the results of every job, in job order.")
+      .def("csv", &PyBench::csv, "results"_a)
+      .def(py::pickle([](const PyBench& b) { return b.args(); },
+                      [](const py::tuple& t) {
+                        return PyBench(t[0].cast<std::optional<std::vector<std::string>>>(),
+                                       t[1].cast<int>(), t[2].cast<std::uint64_t>(),
+                                       t[3].cast<double>(), t[4].cast<std::string>(),
+                                       t[5].cast<std::optional<std::string>>(),
+                                       t[6].cast<std::optional<std::string>>(), t[7].cast<bool>());
+                      }));
+#endif
   m.def("read_log", &read_log, "path"_a,
         "A run folder's log.csv (or the file) as a dict of NumPy arrays by column.");
 }

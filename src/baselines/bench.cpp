@@ -16,13 +16,6 @@ namespace pedgait::baselines {
 
 namespace {
 
-// one simulation of the benchmark: a gait on a scenario
-struct Job {
-  int gait = 0;
-  int set = 0;       // 0: the random set, 1..: options.scenarios[set - 1]
-  int scenario = 0;  // index into the scenarios of the set
-};
-
 std::string fixed(double x, int digits) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(digits) << x;
@@ -31,7 +24,7 @@ std::string fixed(double x, int digits) {
 
 }  // namespace
 
-BenchTable run_bench(const BenchOptions& o) {
+BenchPlan plan_bench(const BenchOptions& o) {
   if (!o.make) throw std::invalid_argument("run_bench: no gait factory");
   if (o.count < 0) throw std::invalid_argument("run_bench: count must be >= 0");
   // the planners are made up front, so that an unknown gait fails before any run
@@ -39,21 +32,41 @@ BenchTable run_bench(const BenchOptions& o) {
     if (!o.make(g)) throw std::invalid_argument("run_bench: unknown gait '" + g + "'");
   }
   // the same seeded random sequences for every gait
-  std::vector<std::vector<Scenario>> sets(1 + o.scenarios.size());
+  BenchPlan plan;
+  plan.sets.resize(1 + o.scenarios.size());
   for (int k = 0; k < o.count; ++k) {
     RandomCommandOptions rc;
     rc.seed = o.seed + static_cast<std::uint64_t>(k);
     rc.duration = o.duration;
-    sets[0].push_back(random_scenario(rc));
+    plan.sets[0].push_back(random_scenario(rc));
   }
-  for (std::size_t s = 0; s < o.scenarios.size(); ++s) sets[s + 1].push_back(o.scenarios[s]);
-
-  std::vector<Job> jobs;
+  for (std::size_t s = 0; s < o.scenarios.size(); ++s) plan.sets[s + 1].push_back(o.scenarios[s]);
   for (int g = 0; g < static_cast<int>(o.gaits.size()); ++g) {
-    for (int s = 0; s < static_cast<int>(sets.size()); ++s) {
-      for (int k = 0; k < static_cast<int>(sets[s].size()); ++k) jobs.push_back({g, s, k});
+    for (int s = 0; s < static_cast<int>(plan.sets.size()); ++s) {
+      for (int k = 0; k < static_cast<int>(plan.sets[s].size()); ++k) {
+        plan.jobs.push_back({g, s, k});
+      }
     }
   }
+  return plan;
+}
+
+RunSummary run_bench_job(const BenchOptions& o, const BenchPlan& plan, std::size_t j) {
+  const BenchJob& job = plan.jobs.at(j);
+  const std::unique_ptr<GaitPlanner> planner = o.make(o.gaits[static_cast<std::size_t>(job.gait)]);
+  const std::unique_ptr<Simulator> sim = o.simulator
+                                             ? o.simulator(planner->robot())
+                                             : std::make_unique<KinematicSimulator>(planner->robot());
+  const RunLog log =
+      run_simulation(*planner, *sim,
+                     plan.sets[static_cast<std::size_t>(job.set)][static_cast<std::size_t>(job.scenario)],
+                     o.gaits[static_cast<std::size_t>(job.gait)]);
+  return summarize_run(log);
+}
+
+BenchTable run_bench(const BenchOptions& o) {
+  const BenchPlan plan = plan_bench(o);
+  const std::vector<BenchJob>& jobs = plan.jobs;
   // each job writes its own slot: the result does not depend on the order of execution
   std::vector<RunSummary> results(jobs.size());
   std::atomic<std::size_t> next{0}, done{0};
@@ -62,14 +75,7 @@ BenchTable run_bench(const BenchOptions& o) {
   const auto work = [&](bool report) {
     for (std::size_t j = next++; j < jobs.size(); j = next++) {
       try {
-        const Job& job = jobs[j];
-        const std::unique_ptr<GaitPlanner> planner = o.make(o.gaits[job.gait]);
-        const std::unique_ptr<Simulator> sim =
-            o.simulator ? o.simulator(planner->robot())
-                        : std::make_unique<KinematicSimulator>(planner->robot());
-        const RunLog log =
-            run_simulation(*planner, *sim, sets[job.set][job.scenario], o.gaits[job.gait]);
-        results[j] = summarize_run(log);
+        results[j] = run_bench_job(o, plan, j);
       } catch (...) {
         const std::lock_guard<std::mutex> lock(failure_mutex);
         if (!failure) failure = std::current_exception();
@@ -89,7 +95,17 @@ BenchTable run_bench(const BenchOptions& o) {
   for (std::thread& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
   if (o.progress) o.progress(1.0);
+  return pool_bench(o, plan, results);
+}
 
+BenchTable pool_bench(const BenchOptions& o, const BenchPlan& plan,
+                      const std::vector<RunSummary>& results) {
+  const std::vector<BenchJob>& jobs = plan.jobs;
+  const auto& sets = plan.sets;
+  if (results.size() != jobs.size()) {
+    throw std::invalid_argument("pool_bench: " + std::to_string(results.size()) +
+                                " results for " + std::to_string(jobs.size()) + " jobs");
+  }
   // pool the runs per gait and set, in the order of the options
   BenchTable table;
   table.count = o.count;

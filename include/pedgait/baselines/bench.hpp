@@ -125,6 +125,23 @@ struct BenchOptions {
 // gait.
 BenchTable run_bench(const BenchOptions& options);
 
+// run_bench in three steps, for runs spread over processes or machines (the Python sweep on
+// Dask): the plan (the command sets and one job per gait and run, the same for the same
+// options), one job, and the table from the jobs' results in the plan's order.
+struct BenchJob {
+  int gait = 0;      // index into BenchOptions::gaits
+  int set = 0;       // 0: the random set, 1..: options.scenarios[set - 1]
+  int scenario = 0;  // index into the scenarios of the set
+};
+struct BenchPlan {
+  std::vector<std::vector<Scenario>> sets;
+  std::vector<BenchJob> jobs;
+};
+BenchPlan plan_bench(const BenchOptions& options);
+RunSummary run_bench_job(const BenchOptions& options, const BenchPlan& plan, std::size_t job);
+BenchTable pool_bench(const BenchOptions& options, const BenchPlan& plan,
+                      const std::vector<RunSummary>& results);
+
 void write_bench_markdown(std::ostream& out, const BenchTable& table);
 // One line per section and gait; header first.
 void write_bench_csv(std::ostream& out, const BenchTable& table);

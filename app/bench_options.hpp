@@ -1,0 +1,31 @@
+// The options of `pedgait bench-gaits`, shared with the Python sweep (examples/python/sweep.py),
+// so that a sweep spread over processes or machines makes the same table.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "pedgait/baselines/bench.hpp"
+
+namespace pedgait::cli {
+
+struct BenchRequest {
+  int count = 100;
+  std::uint64_t seed = 1;
+  double duration = 60;
+  std::string out = "bench-gaits";
+  std::string scenarios;  // folder of paper-fig11.yaml, paper-fig12.yaml
+  std::string robot;
+  std::vector<std::string> gaits;
+  int threads = 2;
+  bool sweep = false;
+  std::string rules = "both";  // the PEDM gaits' rules: paper, improved or both
+};
+
+// The benchmark of a request: the gaits (each PEDM gait with the rules asked for, checked against
+// the registry), the seeded random set and the paper scenarios, the registry's planners and the
+// kinematic simulator. Throws std::runtime_error for an unknown gait, InputError for a bad file.
+baselines::BenchOptions bench_options(const BenchRequest& request);
+
+}  // namespace pedgait::cli

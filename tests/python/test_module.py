@@ -1,0 +1,349 @@
+"""Tests of the Python module pedgait (docs/python.md), run by ctest with PYTHONPATH=build/python.
+
+The reference is the C++ command-line tool (PEDGAIT_BIN): its log.csv of the same run, cell for
+cell; nothing of the planner is re-derived here.
+"""
+
+import csv
+import math
+import os
+import subprocess
+import sys
+import threading
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import pedgait
+
+SOURCE = Path(os.environ.get("PEDGAIT_SOURCE_DIR", Path(__file__).resolve().parents[2]))
+BIN = os.environ.get("PEDGAIT_BIN", str(SOURCE / "build" / "app" / "pedgait"))
+PHASES = list(pedgait.PHASES)
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    return rows[0], rows[1:]
+
+
+def cell(text):
+    """A log.csv cell as the C++ side wrote it: empty in the air, inf without a limit."""
+    return math.nan if text == "" else float(text)
+
+
+def same(a, b):
+    return (math.isnan(a) and math.isnan(b)) or a == b
+
+
+def random_scenario(tmp_path, seed, duration=60):
+    p = tmp_path / f"r{seed}.yaml"
+    p.write_text(f"name: r{seed}\nrandom:\n  seed: {seed}\n  duration: {duration}\n")
+    return p
+
+
+def cli_run(tmp_path, gait, scenario, robot=None, rules="improved"):
+    out = tmp_path / f"cli-{gait}-{Path(scenario).stem}-{rules}"
+    cmd = [BIN, "run", "--gait", gait, "--scenario", str(scenario), "--out", str(out),
+           "--no-figures", "--rules", rules]
+    if robot:
+        cmd += ["--robot", str(robot)]
+    subprocess.run(cmd, check=True, capture_output=True)
+    return out
+
+
+# ---- the API of the issue, names fixed
+
+
+def test_robots_and_gaits():
+    robot = pedgait.chariot3()
+    assert robot.name == "Chariot III"
+    assert robot.leg_names == ["FL", "FR", "HL", "HR"]
+    assert robot.cycle_time == pytest.approx(0.03)
+    hexapod = pedgait.load_robot(str(SOURCE / "robots" / "hexapod-walker.yaml"))
+    assert hexapod.leg_names == ["L1", "R1", "L2", "R2", "L3", "R3"]
+    assert hexapod.wheel_count == 0
+    trot = pedgait.gait("trot", robot)
+    # trot's diagonal pairs: {FL, HR} and {FR, HL}
+    assert sorted(map(sorted, trot.groups)) == [[0, 3], [1, 2]]
+    assert pedgait.gait("free", robot).free
+    assert pedgait.gait("free", robot).max_returning == 2
+    assert "tripod" in pedgait.builtin_gaits(hexapod)
+    assert issubclass(pedgait.ConfigError, ValueError)
+
+
+def test_update_gives_the_output_of_a_cycle():
+    robot = pedgait.chariot3()
+    planner = pedgait.Planner(robot, pedgait.gait("trot", robot))
+    out = planner.update(0.3, 0.1)
+    assert out.result == pedgait.Result.OK
+    v, w = out.limited
+    # the limited twist keeps the command's turning centre and does not exceed it
+    assert 0 < v <= 0.3 and 0 < w <= 0.1
+    assert v * 0.1 == pytest.approx(w * 0.3)
+    assert out.scale == pytest.approx(v / 0.3)
+    assert len(out.legs) == 4
+    leg = out.legs[0]
+    assert leg.name == "FL" and leg.phase in PHASES
+    assert len(leg.foot) == 3 and len(leg.joints) == 3
+    # a gait by name works as well as a Gait
+    assert pedgait.Planner(robot, "pace").gait_name == "pace"
+
+
+def test_a_nan_command_returns_the_result_code_and_never_raises():
+    robot = pedgait.chariot3()
+    planner = pedgait.Planner(robot, "trot")
+    planner.update(0.2, 0.0)
+    for bad in [(math.nan, 0.0), (0.1, math.inf), (-math.inf, math.nan)]:
+        out = planner.update(*bad)
+        assert out.result == pedgait.Result.NON_FINITE_COMMAND
+        assert out.limited == (0.0, 0.0)
+        assert all(math.isfinite(x) for leg in out.legs for x in leg.foot)
+    cmds = np.array([[0.2, 0.0], [math.nan, 0.0], [0.2, 0.1]])
+    d = planner.run_commands(cmds)
+    assert list(d["result"]) == [0, 1, 0]
+    assert np.isfinite(d["foot"]).all()
+
+
+def test_state_round_trip_and_set_state_errors():
+    robot = pedgait.chariot3()
+    a = pedgait.Planner(robot, "trot")
+    cmds = np.column_stack([0.25 * np.sin(np.arange(400) / 30.0), 0.3 * np.cos(np.arange(400) / 50.0)])
+    a.run_commands(cmds[:200])
+    s = a.state()
+    b = pedgait.Planner(robot, "trot")
+    b.set_state(s)
+    ra, rb = a.run_commands(cmds[200:]), b.run_commands(cmds[200:])
+    for k in ra:
+        assert np.array_equal(ra[k], rb[k], equal_nan=True), k
+    # a foot far outside its sector: the field is named
+    legs = s.legs
+    legs[0].foot = (5.0, 5.0)
+    s.legs = legs
+    with pytest.raises(pedgait.ConfigError) as e:
+        b.set_state(s)
+    assert e.value.field == "state.legs.FL.foot"
+    assert "state.legs.FL.foot" in str(e.value)
+
+
+def test_request_gait_takes_over_once_the_legs_are_down():
+    robot = pedgait.chariot3()
+    p = pedgait.Planner(robot, "trot")
+    for _ in range(30):
+        p.update(0.3, 0.0)
+    p.request_gait(pedgait.gait("pace", robot))
+    changed = None
+    for k in range(int(p.return_time_bound / p.cycle_time) + 2):
+        if p.update(0.3, 0.0).gait_changed:
+            changed = k
+            break
+    assert changed is not None and p.gait_name == "pace"
+    with pytest.raises(pedgait.ConfigError):
+        p.request_gait("tripod")  # a six-legged gait
+
+
+def test_contact_flags():
+    robot = pedgait.chariot3()
+    p = pedgait.Planner(robot, "trot", touchdown_from_contact=True)
+    out = p.update(0.2, 0.0, contact=[False, False, False, False])
+    assert out.result == pedgait.Result.OK
+    with pytest.raises(ValueError):
+        p.update(0.2, 0.0, contact=[True, False])
+    with pytest.raises(ValueError):
+        p.run_commands(np.zeros((3, 3)))
+    with pytest.raises(ValueError):
+        p.run_commands(np.zeros((3, 2)), contact=np.zeros((2, 4), dtype=bool))
+
+
+# ---- identical to the C++ planner, cycle by cycle
+
+
+@pytest.mark.parametrize(
+    "gait,robot,seed",
+    [("creep", None, 1), ("trot", None, 2), ("pace", None, 3), ("free", None, 4),
+     ("tripod", "hexapod-walker.yaml", 5), ("free", "hexapod-wheeled.yaml", 6)],
+)
+def test_cycle_by_cycle_as_the_cpp_planner(tmp_path, gait, robot, seed):
+    robot_path = SOURCE / "robots" / robot if robot else None
+    log_dir = cli_run(tmp_path, gait, random_scenario(tmp_path, seed, 30), robot_path)
+    header, rows = read_csv(log_dir / "log.csv")
+    col = {c: k for k, c in enumerate(header)}
+    r = pedgait.load_robot(str(robot_path)) if robot_path else pedgait.chariot3()
+    legs = r.leg_names
+    p = pedgait.Planner(r, pedgait.gait(gait, r))
+    commands = np.array([[cell(row[col["cmd_v"]]), cell(row[col["cmd_w"]])] for row in rows])
+    for k, row in enumerate(rows):
+        out = p.update(*commands[k])
+        assert out.limited == (cell(row[col["v"]]), cell(row[col["w"]])), f"row {k}"
+        assert out.scale == cell(row[col["scale"]])
+        assert (out.lift_by or "") == row[col["lift_by"]]
+        assert (out.lift_why or "") == row[col["lift_why"]]
+        for leg in out.legs:
+            n = leg.name
+            assert leg.phase == row[col[n + "_phase"]], f"row {k} {n}"
+            assert leg.foot == tuple(cell(row[col[n + c]]) for c in ("_x", "_y", "_z"))
+            assert leg.joints == tuple(cell(row[col[n + c]]) for c in ("_q1", "_q2", "_q3"))
+            assert leg.crt == cell(row[col[n + "_crt"]])
+            if leg.phase == "support":
+                assert leg.lnorm == cell(row[col[n + "_lnorm"]])
+                assert same(leg.time_to_limit, cell(row[col[n + "_tm"]]))
+    # and the vectorised call from a fresh planner gives the same
+    d = pedgait.Planner(r, gait).run_commands(commands)
+    assert np.array_equal(d["v"], [cell(row[col["v"]]) for row in rows])
+    assert np.array_equal(d["w"], [cell(row[col["w"]]) for row in rows])
+    for i, n in enumerate(legs):
+        assert [PHASES[c] for c in d["phase"][:, i]] == [row[col[n + "_phase"]] for row in rows]
+        for j, c in enumerate(("_x", "_y", "_z")):
+            assert np.array_equal(d["foot"][:, i, j], [cell(row[col[n + c]]) for row in rows])
+        assert np.array_equal(d["lnorm"][:, i], [cell(row[col[n + "_lnorm"]]) for row in rows],
+                              equal_nan=True)
+
+
+# ---- runs and logs
+
+
+def test_run_log_is_log_csv_cell_for_cell(tmp_path):
+    run = pedgait.run(gait="pace", scenario=str(SOURCE / "scenarios" / "paper-fig12.yaml"),
+                      out=str(tmp_path / "pace"), figures=False)
+    header, rows = read_csv(tmp_path / "pace" / "log.csv")
+    assert list(run.log) == header
+    for k, c in enumerate(header):
+        values = run.log[c]
+        assert len(values) == len(rows), c
+        if values.dtype.kind == "U":
+            assert list(values) == [row[k] for row in rows], c
+        else:
+            assert all(same(a, cell(row[k])) for a, row in zip(values, rows)), c
+    # read_log gives the same dict; the summary is summary.json's
+    back = pedgait.read_log(str(tmp_path / "pace"))
+    assert list(back) == header
+    for c in header:
+        if back[c].dtype.kind == "U":
+            assert np.array_equal(back[c], run.log[c])
+        else:
+            assert np.array_equal(back[c], run.log[c], equal_nan=True)
+    import json
+    assert run.summary == json.loads((tmp_path / "pace" / "summary.json").read_text())
+    assert run.summary["gait"] == "pace"
+    # in memory (no folder): the same log
+    mem = pedgait.run(gait="pace", scenario=str(SOURCE / "scenarios" / "paper-fig12.yaml"))
+    assert mem.dir is None
+    assert np.array_equal(mem.log["x"], run.log["x"])
+
+
+def test_run_paper_rules_and_the_physics_simulation(tmp_path):
+    fig12 = str(SOURCE / "scenarios" / "paper-fig12.yaml")
+    paper = pedgait.run(gait="trot", scenario=fig12, rules="paper")
+    cli = cli_run(tmp_path, "trot", fig12, rules="paper")
+    header, rows = read_csv(cli / "log.csv")
+    assert np.array_equal(paper.log["v"], [float(r[header.index("v")]) for r in rows])
+    assert paper.summary["rules"] == "paper"
+    # the physics simulation, as `pedgait run --sim ode` makes it (when the build has ODE)
+    short = tmp_path / "short.yaml"
+    short.write_text("name: short\nduration: 4\ncommands:\n  - [0, 0.2, 0.1]\n  - [4, 0.2, 0.1]\n")
+    try:
+        ode = pedgait.run(gait="trot", scenario=str(short), sim="ode")
+    except RuntimeError as e:
+        assert "ode" in str(e)
+        pytest.skip(f"no physics simulation in this build: {e}")
+    assert ode.simulator == "ode"
+    out = tmp_path / "cli-ode"
+    subprocess.run([BIN, "run", "--gait", "trot", "--scenario", str(short), "--sim", "ode",
+                    "--out", str(out), "--no-figures"], check=True, capture_output=True)
+    header, rows = read_csv(out / "log.csv")
+    assert list(ode.log) == header
+    for c in ("x", "y", "yaw", "FL_phase"):
+        k = header.index(c)
+        got = ode.log[c]
+        want = [r[k] for r in rows] if got.dtype.kind == "U" else [cell(r[k]) for r in rows]
+        assert list(got) == want, c
+
+
+def test_errors_name_file_line_and_field_as_the_cli(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    text = (SOURCE / "robots" / "hexapod-walker.yaml").read_text()
+    bad.write_text(text.replace("cycle_time: 0.030", "cycle_time: fast"))
+    line = next(i + 1 for i, l in enumerate(bad.read_text().splitlines()) if "cycle_time" in l)
+    with pytest.raises(pedgait.ConfigError) as e:
+        pedgait.load_robot(str(bad))
+    assert e.value.file == str(bad)
+    assert e.value.line == line
+    assert e.value.field == "cycle_time"
+    # the command line says the same
+    cli = subprocess.run([BIN, "run", "--gait", "tripod", "--robot", str(bad), "--scenario",
+                          str(SOURCE / "scenarios" / "paper-fig12.yaml"), "--out",
+                          str(tmp_path / "x")], capture_output=True, text=True)
+    assert cli.returncode != 0
+    assert cli.stderr.strip() == f"pedgait: {e.value}"
+    with pytest.raises(pedgait.ConfigError):
+        pedgait.run(gait="trot", scenario=str(tmp_path / "missing.yaml"))
+    with pytest.raises(pedgait.ConfigError):
+        pedgait.Planner(pedgait.chariot3(), "trot", rules="fast")
+    with pytest.raises(pedgait.ConfigError):
+        pedgait.Planner(pedgait.chariot3(), "trot", max_acceleration=-1.0)
+    bad_log = tmp_path / "log.csv"
+    bad_log.write_text("t,cmd_v\n0.03,0\n")
+    with pytest.raises(pedgait.ConfigError) as e:
+        pedgait.read_log(str(bad_log))
+    assert e.value.line == 1 and e.value.field == "header"
+
+
+# ---- the GIL
+
+
+def test_long_calls_release_the_gil():
+    robot = pedgait.chariot3()
+    p = pedgait.Planner(robot, "free")
+    rng = np.random.default_rng(7)
+    cmds = rng.uniform([-0.6, -1.0], [0.6, 1.0], size=(200_000, 2))
+    done = threading.Event()
+
+    def work():
+        p.run_commands(cmds)
+        done.set()
+
+    t = threading.Thread(target=work)
+    t.start()
+    # while the planner runs in the other thread, this one keeps running Python
+    count = 0
+    while not done.is_set():
+        count += 1
+    t.join()
+    # with the GIL held for the whole call, this loop would have run only in the switch
+    # intervals before the call began; it ran throughout it instead
+    assert count > 10_000, count
+    # two planners in two threads give what each gives alone
+    q1, q2 = pedgait.Planner(robot, "trot"), pedgait.Planner(robot, "pace")
+    results = {}
+    threads = [threading.Thread(target=lambda k=k, q=q: results.__setitem__(k, q.run_commands(cmds[:20000])))
+               for k, q in (("trot", q1), ("pace", q2))]
+    for th in threads:
+        th.start()
+    for th in threads:
+        th.join()
+    alone = pedgait.Planner(robot, "trot").run_commands(cmds[:20000])
+    assert np.array_equal(results["trot"]["foot"], alone["foot"])
+
+
+# ---- the examples run
+
+
+@pytest.mark.parametrize("script,args", [
+    ("control_loop.py", []),
+    ("plot_run.py", ["--out", "{tmp}/run.png"]),
+    ("sweep.py", ["--seeds", "2", "--gaits", "trot,pace", "--workers", "2", "--out", "{tmp}/sweep.md"]),
+])
+def test_examples_run(tmp_path, script, args):
+    env = dict(os.environ)
+    env["MPLBACKEND"] = "Agg"
+    cmd = [sys.executable, str(SOURCE / "examples" / "python" / script)]
+    cmd += [a.replace("{tmp}", str(tmp_path)) for a in args]
+    res = subprocess.run(cmd, capture_output=True, text=True, env=env, cwd=str(SOURCE), timeout=600)
+    assert res.returncode == 0, res.stdout + res.stderr
+    if script == "plot_run.py":
+        png = (tmp_path / "run.png").read_bytes()
+        assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 10000
+    if script == "sweep.py":
+        table = (tmp_path / "sweep.md").read_text()
+        assert "| trot |" in table and "| pace |" in table
