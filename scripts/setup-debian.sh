@@ -2,7 +2,8 @@
 # Installs what pedgait needs on Debian 12, as root: compilers and CMake, the libraries (yaml-cpp,
 # CLI11, nlohmann-json, ODE, cpp-httplib), GoogleTest and Google Benchmark, gnuplot for the
 # figures, clang-14 with libFuzzer for the fuzz targets, pybind11, NumPy, pytest, matplotlib and
-# Dask for the Python module and its examples, Chromium for the viewer's browser tests, Node.js
+# Dask for the Python module and its examples, check_urdf (liburdfdom-tools) and PyYAML for the
+# URDF tests, Chromium for the viewer's browser tests, Node.js
 # and npm when they are missing.
 set -euo pipefail
 packages=(
@@ -12,7 +13,7 @@ packages=(
   gnuplot-nox
   clang-14 libclang-rt-14-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-dask
-  python3-distributed
+  python3-distributed python3-yaml liburdfdom-tools
 )
 [[ "${PEDGAIT_NO_BROWSER:-0}" == 1 ]] || packages+=(chromium)
 command -v node >/dev/null 2>&1 || packages+=(nodejs)

@@ -60,10 +60,8 @@ LegArray<Vec3> reference_stance(const Robot& robot) {
   return stance;
 }
 
-namespace {
-
 // the links and joints of leg i for joint angles q, following kinematics.hpp
-LegModel build_leg(const Robot& robot, const OdeModelParams& params, int i, const JointAngles& q) {
+LegModel leg_model(const Robot& robot, const OdeModelParams& params, int i, const JointAngles& q) {
   const LegSpec& spec = robot.legs[i];
   const LegLinks& k = robot.links;
   const std::array<double, 3> torque = joint_torque_bounds(robot, params);
@@ -96,7 +94,7 @@ LegModel build_leg(const Robot& robot, const OdeModelParams& params, int i, cons
   return leg;
 }
 
-}  // namespace
+
 
 ModelSpec build_model_spec(const Robot& robot, const OdeModelParams& params,
                            const LegArray<Vec3>& stance) {
@@ -124,7 +122,7 @@ ModelSpec build_model_spec(const Robot& robot, const OdeModelParams& params,
 
   // legs in the stance
   for (int i = 0; i < robot.leg_count(); ++i) {
-    m.legs.push_back(build_leg(robot, params, i, foot_joint_angles(robot, params, i, stance[i])));
+    m.legs.push_back(leg_model(robot, params, i, foot_joint_angles(robot, params, i, stance[i])));
   }
 
   // the chassis takes the rest of the mass, its centre placed so that the whole robot's centre

@@ -126,6 +126,9 @@ Vec3 foot_point(const Robot& robot, const OdeModelParams& params, int leg, const
 ModelSpec build_model_spec(const Robot& robot, const OdeModelParams& params,
                            const LegArray<Vec3>& stance);
 
+// The links and joints of leg `leg` at joint angles q (kinematics.hpp conventions), in B.
+LegModel leg_model(const Robot& robot, const OdeModelParams& params, int leg, const JointAngles& q);
+
 // The stance of the planner after reset(): every foot at its sector's reference point (the
 // first robot.leg_count() entries).
 LegArray<Vec3> reference_stance(const Robot& robot);
