@@ -25,7 +25,7 @@ std::string own_words(const CLI::Error& e) {
   }
   if (dynamic_cast<const CLI::RequiredError*>(&e)) {
     if (starts_with(what, "A subcommand") || starts_with(what, "Requires at least")) {
-      return "name a command: run, compare, reproduce, bench-gaits, serve, view or urdf";
+      return "name a command: run, compare, reproduce, bench-gaits, serve, view, export-mcap or urdf";
     }
     const std::string flag = what.substr(0, what.find(" is required"));
     return flag + ": required";

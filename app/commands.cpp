@@ -115,6 +115,9 @@ void add_run(CLI::App& app) {
   sub->add_flag(
       "--no-figures", [rq](std::int64_t) { rq->figures = false; }, "skip the figures");
   sub->add_flag(
+      "--mcap", [rq](std::int64_t) { rq->mcap = true; },
+      "also write DIR/run.mcap (Foxglove schemas, the robot's URDF; docs/tools.md)");
+  sub->add_flag(
       "--strict", [rq](std::int64_t) { rq->strict = true; },
       "exit non-zero when the run breaks a check of its simulator (physics: tilt, path, stuck, "
       "slip, foot depth, sectors; all written to summary.json)");

@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "figures.hpp"
+#include "mcap_run.hpp"
 #include "output_files.hpp"
 #include "pedgait/robot_yaml.hpp"
 #include "pedgait/sim/scenario.hpp"
@@ -384,6 +385,10 @@ RunOutcome execute_run(const RunRequest& rq) {
   const std::string summary = dump_json(o.summary);
   write_file_atomically(o.dir / "summary.json", [&](std::ostream& f) { f << summary << '\n'; });
   std::string notes;
+  if (rq.mcap) {
+    write_run_mcap(o.log, o.dir / "run.mcap");
+    notes += ", run.mcap";
+  }
   std::string failures;  // outputs that could not be written; the run is then an error
   if (rq.figures) {
     std::string msg;

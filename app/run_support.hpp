@@ -22,6 +22,7 @@ struct RunRequest {
   bool quiet = false;                      // no summary on stdout
   bool acceleration_bounds_given = false;  // --max-acceleration or --max-yaw-acceleration set
   bool strict = false;  // --strict: a run that breaks its simulator's checks is an error
+  bool mcap = false;    // --mcap: also DIR/run.mcap (docs/tools.md)
 };
 
 struct RunOutcome {

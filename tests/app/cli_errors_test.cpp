@@ -28,7 +28,7 @@ TEST(CommandLineMessages, NameTheFlagInTheToolsWords) {
       {"run --gait trot --scenario s.yaml --out o --foo", "pedgait: unknown argument: --foo"},
       {"run --gait trot --scenario s.yaml --out o --terrain hilly",
        "pedgait: --terrain: 'hilly' is not one of flat, rough"},
-      {"", "pedgait: name a command: run, compare, reproduce, bench-gaits, serve, view or urdf"},
+      {"", "pedgait: name a command: run, compare, reproduce, bench-gaits, serve, view, export-mcap or urdf"},
       {"run --gait trot --scenario", "pedgait: --scenario: needs a value"},
       {"run --gait trot --scenario s.yaml", "pedgait: --out: required"},
       {"compare a", "pedgait: runs: needs at least 2 values, got 1"},

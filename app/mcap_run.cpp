@@ -1,0 +1,456 @@
+// A run as MCAP (docs/tools.md): Foxglove's schemas where one fits (/tf, /scene), pedgait's own
+// JSON schemas for the rest (/command, /limited, /legs, /events, /physics), the robot's URDF as an
+// attachment, one message per cycle per channel at the run's time.
+#include "mcap_run.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
+
+#include "output_files.hpp"
+#include "pedgait/sim/mcap.hpp"
+#include "pedgait/support.hpp"
+#include "pedgait/workspace.hpp"
+
+#ifdef PEDGAIT_HAVE_SIM_ODE
+#include "pedgait/sim_ode/model.hpp"
+#include "pedgait/sim_ode/urdf.hpp"
+#endif
+
+namespace pedgait::cli {
+
+namespace {
+
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+// JSON numbers for what log.csv writes as inf or nan: null
+json number(double x) {
+  return std::isfinite(x) ? json(x) : json(nullptr);
+}
+
+json timestamp(std::uint64_t ns) {
+  return {{"sec", ns / 1000000000u}, {"nsec", ns % 1000000000u}};
+}
+
+json quaternion_about(Vec3 axis, double angle) {
+  const double s = std::sin(angle / 2);
+  return {{"x", axis.x * s}, {"y", axis.y * s}, {"z", axis.z * s}, {"w", std::cos(angle / 2)}};
+}
+
+json vec3(double x, double y, double z) {
+  return {{"x", x}, {"y", y}, {"z", z}};
+}
+
+json color(const char* hex, double alpha = 1) {
+  const auto part = [&](int k) { return std::stoi(std::string(hex + 1 + 2 * k, 2), nullptr, 16) / 255.0; };
+  return {{"r", part(0)}, {"g", part(1)}, {"b", part(2)}, {"a", alpha}};
+}
+
+// the viewer's phase colours (viewer/src/colors.ts)
+const char* phase_color(Phase p) {
+  switch (p) {
+    case Phase::kSupport:
+      return "#2ca02c";
+    case Phase::kLifting:
+      return "#ff7f0e";
+    case Phase::kSwinging:
+      return "#d62728";
+    case Phase::kPlacing:
+      return "#9467bd";
+  }
+  return "#888888";
+}
+
+// JSON schemas: Foxglove's messages as far as the runs use them, and pedgait's own
+const char* kTimeSchema =
+    R"({"type":"object","properties":{"sec":{"type":"integer","minimum":0},"nsec":{"type":"integer","minimum":0,"maximum":999999999}}})";
+
+std::string frame_transforms_schema() {
+  return std::string(R"({"title":"foxglove.FrameTransforms","description":"An array of FrameTransform messages","type":"object","properties":{"transforms":{"type":"array","items":{"title":"foxglove.FrameTransform","type":"object","properties":{"timestamp":)") +
+         kTimeSchema +
+         R"(,"parent_frame_id":{"type":"string"},"child_frame_id":{"type":"string"},"translation":{"type":"object","properties":{"x":{"type":"number"},"y":{"type":"number"},"z":{"type":"number"}}},"rotation":{"type":"object","properties":{"x":{"type":"number"},"y":{"type":"number"},"z":{"type":"number"},"w":{"type":"number"}}}}}}}})";
+}
+
+std::string scene_update_schema() {
+  const std::string pose =
+      R"({"type":"object","properties":{"position":{"type":"object"},"orientation":{"type":"object"}}})";
+  const std::string primitive =
+      R"({"type":"array","items":{"type":"object","properties":{"pose":)" + pose +
+      R"(,"size":{"type":"object"},"color":{"type":"object"}}}})";
+  return std::string(
+             R"({"title":"foxglove.SceneUpdate","description":"An update to the entities displayed in a 3D scene","type":"object","properties":{"deletions":{"type":"array"},"entities":{"type":"array","items":{"title":"foxglove.SceneEntity","type":"object","properties":{"timestamp":)") +
+         kTimeSchema +
+         R"(,"frame_id":{"type":"string"},"id":{"type":"string"},"lifetime":)" + kTimeSchema +
+         R"(,"frame_locked":{"type":"boolean"},"metadata":{"type":"array"},"arrows":{"type":"array"},"cubes":)" +
+         primitive + R"(,"spheres":)" + primitive +
+         R"(,"cylinders":)" + primitive +
+         R"(,"lines":{"type":"array"},"triangles":{"type":"array"},"texts":{"type":"array"},"models":{"type":"array"}}}}}})";
+}
+
+std::string own_schema(const std::string& title, const std::string& description,
+                       const json& properties) {
+  ordered_json s;
+  s["title"] = title;
+  s["description"] = description;
+  s["type"] = "object";
+  s["properties"] = properties;
+  return s.dump();
+}
+
+const json kNumber = {{"type", "number"}};
+const json kNullableNumber = {{"type", {"number", "null"}}};
+const json kString = {{"type", "string"}};
+const json kNullableString = {{"type", {"string", "null"}}};
+
+json entity(std::uint64_t ns, const std::string& id, const char* frame) {
+  return {{"timestamp", timestamp(ns)}, {"frame_id", frame},  {"id", id},
+          {"lifetime", timestamp(0)},   {"frame_locked", true}, {"metadata", json::array()},
+          {"arrows", json::array()},    {"cubes", json::array()}, {"spheres", json::array()},
+          {"cylinders", json::array()}, {"lines", json::array()}, {"triangles", json::array()},
+          {"texts", json::array()},     {"models", json::array()}};
+}
+
+json pose_at(double x, double y, double z) {
+  return {{"position", vec3(x, y, z)}, {"orientation", {{"x", 0}, {"y", 0}, {"z", 0}, {"w", 1}}}};
+}
+
+// the outline of a leg's workspace on the ground, as a closed line strip
+json workspace_line(const Sector& s, const LegSpec& leg) {
+  json points = json::array();
+  constexpr int kSteps = 16;
+  for (int k = 0; k <= kSteps; ++k) {
+    const double phi = leg.workspace.angle_min + (leg.workspace.angle_max - leg.workspace.angle_min) * k / kSteps;
+    const Vec2 p = s.point_at(s.outer_radius(), phi);
+    points.push_back(vec3(p.x, p.y, 0.001));
+  }
+  for (int k = kSteps; k >= 0; --k) {
+    const double phi = leg.workspace.angle_min + (leg.workspace.angle_max - leg.workspace.angle_min) * k / kSteps;
+    const Vec2 p = s.point_at(s.inner_radius(), phi);
+    points.push_back(vec3(p.x, p.y, 0.001));
+  }
+  points.push_back(points.front());
+  return {{"type", 0},  // LINE_STRIP
+          {"pose", pose_at(0, 0, 0)},
+          {"thickness", 0.01},
+          {"scale_invariant", false},
+          {"points", points},
+          {"color", color("#777777", 0.8)},
+          {"colors", json::array()},
+          {"indices", json::array()}};
+}
+
+}  // namespace
+
+void write_run_mcap(const RunLog& log, const std::filesystem::path& file) {
+  const Robot& robot = log.robot;
+  const int n = robot.leg_count();
+  const std::vector<std::string> legs = robot.leg_names();
+  write_file_atomically(file, [&](std::ostream& out) {
+    McapWriter w(out, "", "pedgait");
+    const auto own = [&](const std::string& name, const std::string& description,
+                         const json& properties) {
+      return w.add_schema(name, "jsonschema", own_schema(name, description, properties));
+    };
+    const std::uint16_t tf = w.add_channel(
+        w.add_schema("foxglove.FrameTransforms", "jsonschema", frame_transforms_schema()), "/tf",
+        "json");
+    const std::uint16_t scene = w.add_channel(
+        w.add_schema("foxglove.SceneUpdate", "jsonschema", scene_update_schema()), "/scene",
+        "json");
+    const std::uint16_t command = w.add_channel(
+        own("pedgait.Command", "The operator's command of the cycle (log.csv cmd_v, cmd_w)",
+            {{"t", kNumber}, {"v", kNumber}, {"w", kNumber}}),
+        "/command", "json");
+    const std::uint16_t limited = w.add_channel(
+        own("pedgait.Limited",
+            "The limited twist executed in the cycle and the limiter's scale s (log.csv v, w, "
+            "scale) and the body pose (x, y, yaw)",
+            {{"t", kNumber}, {"v", kNumber}, {"w", kNumber}, {"scale", kNullableNumber},
+             {"x", kNumber}, {"y", kNumber}, {"yaw", kNumber}}),
+        "/limited", "json");
+    const json leg_props = {
+        {"name", kString},          {"phase", kString},
+        {"x", kNumber},             {"y", kNumber},
+        {"z", kNumber},             {"lnorm", kNullableNumber},
+        {"tm", kNullableNumber},    {"crt", kNullableNumber},
+        {"target_x", kNumber},      {"target_y", kNumber},
+        {"joints", {{"type", "object"}}}};
+    const std::uint16_t legs_ch = w.add_channel(
+        own("pedgait.Legs",
+            "Per leg: phase, foot target (body frame), l/l_max and t_m in support (null in the "
+            "air; t_m null without a limit), C_rt, target landing point, joint angles by joint "
+            "name; the support's stability margin",
+            {{"t", kNumber},
+             {"margin", kNullableNumber},
+             {"legs", {{"type", "array"}, {"items", {{"type", "object"}, {"properties", leg_props}}}}}}),
+        "/legs", "json");
+    const std::uint16_t events = w.add_channel(
+        own("pedgait.Events",
+            "The cycle's lift (the legs, the leg that set it off and the rule, log.csv lifted, "
+            "lift_by, lift_why), the legs whose phase changed, and the gait in force",
+            {{"t", kNumber},
+             {"lifted", {{"type", "array"}, {"items", kString}}},
+             {"lift_by", kNullableString},
+             {"lift_why", kNullableString},
+             {"phase_changes", {{"type", "array"}}},
+             {"gait", kNullableString}}),
+        "/events", "json");
+    std::uint16_t physics = 0;
+    if (!log.extra_columns.empty()) {
+      json props = {{"t", kNumber}};
+      for (const std::string& c : log.extra_columns) props[c] = kNullableNumber;
+      physics = w.add_channel(own("pedgait.Physics",
+                                  "The " + log.simulator + " simulation's own columns of log.csv",
+                                  props),
+                              "/physics", "json");
+    }
+
+    // the leg links' frames from the physics model (joint anchors and axes at zero angles)
+    std::vector<std::array<Vec3, 4>> offsets(static_cast<std::size_t>(n));
+    std::vector<std::array<Vec3, 3>> axes(static_cast<std::size_t>(n));
+    bool links = false;
+#ifdef PEDGAIT_HAVE_SIM_ODE
+    try {
+      const ode::OdeModelParams params;
+      for (int i = 0; i < n; ++i) {
+        const ode::LegModel m = ode::leg_model(robot, params, i, {0, 0, 0});
+        Vec3 at{0, 0, 0};
+        for (int j = 0; j < 3; ++j) {
+          const Vec3 a = m.joints[static_cast<std::size_t>(j)].anchor;
+          offsets[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = {a.x - at.x, a.y - at.y, a.z - at.z};
+          axes[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = m.joints[static_cast<std::size_t>(j)].axis;
+          at = a;
+        }
+        offsets[static_cast<std::size_t>(i)][3] = {m.foot_centre.x - at.x, m.foot_centre.y - at.y,
+                                                   m.foot_centre.z - at.z};
+      }
+      links = true;
+      const std::string urdf = ode::robot_urdf(robot, params);
+      w.add_attachment("robot.urdf", "application/xml", 0, 0, urdf);
+    } catch (const ConfigError&) {
+      links = false;  // a robot the physics model cannot build: the body frame only
+    }
+#endif
+    w.add_metadata("pedgait", {{"gait", log.gait},
+                               {"scenario", log.scenario},
+                               {"simulator", log.simulator},
+                               {"robot", robot.name},
+                               {"legs", [&] {
+                                  std::string s;
+                                  for (const auto& l : legs) s += (s.empty() ? "" : ",") + l;
+                                  return s;
+                                }()}});
+
+    std::vector<Sector> sectors;
+    for (int i = 0; i < n; ++i) sectors.emplace_back(robot.legs[static_cast<std::size_t>(i)]);
+    double reach_x = 0, reach_y = 0;
+    for (const LegSpec& leg : robot.legs) {
+      reach_x = std::max(reach_x, std::abs(leg.base.x));
+      reach_y = std::max(reach_y, std::abs(leg.base.y));
+    }
+    const char* joint_suffix[3] = {"_hip_yaw", "_hip_pitch", "_knee"};
+    const char* link_suffix[4] = {"_hip", "_thigh", "_shank", "_foot"};
+    const CycleRecord* prev = nullptr;
+    for (const CycleRecord& r : log.rows) {
+      const auto ns = static_cast<std::uint64_t>(std::llround(r.t * 1e9));
+      // /tf: world -> base_link, and the leg links from the joint angles
+      json transforms = json::array();
+      transforms.push_back({{"timestamp", timestamp(ns)},
+                            {"parent_frame_id", "world"},
+                            {"child_frame_id", "base_link"},
+                            {"translation", vec3(r.pose.x, r.pose.y, 0)},
+                            {"rotation", quaternion_about({0, 0, 1}, r.pose.yaw)}});
+      if (links) {
+        for (int i = 0; i < n; ++i) {
+          const auto k = static_cast<std::size_t>(i);
+          std::string parent = "base_link";
+          for (int j = 0; j < 4; ++j) {
+            const std::string child = legs[k] + link_suffix[j];
+            const Vec3 o = offsets[k][static_cast<std::size_t>(j)];
+            transforms.push_back(
+                {{"timestamp", timestamp(ns)},
+                 {"parent_frame_id", parent},
+                 {"child_frame_id", child},
+                 {"translation", vec3(o.x, o.y, o.z)},
+                 {"rotation", j < 3 ? quaternion_about(axes[k][static_cast<std::size_t>(j)],
+                                                       r.out.legs[k].joints[static_cast<std::size_t>(j)])
+                                    : quaternion_about({0, 0, 1}, 0)}});
+            parent = child;
+          }
+        }
+      }
+      w.add_message(tf, ns, ns, json{{"transforms", transforms}}.dump());
+
+      // /scene: body, wheels, workspaces, feet by phase, target landing points
+      json body = entity(ns, "body", "base_link");
+      body["cubes"].push_back({{"pose", pose_at(0, 0, robot.hip_height)},
+                               {"size", vec3(2 * reach_x + 0.12, 2 * reach_y + 0.12, 0.12)},
+                               {"color", color("#4a6fa5", 0.6)}});
+      if (robot.wheel_count() > 0) {
+        const auto wheels = robot.wheel_contacts();
+        for (int s = 0; s < robot.wheel_count(); ++s) {
+          body["cylinders"].push_back(
+              {{"pose", {{"position", vec3(wheels[s].x, wheels[s].y, robot.wheels.diameter / 2)},
+                         {"orientation", quaternion_about({1, 0, 0}, std::numbers::pi / 2)}}},
+               {"size", vec3(robot.wheels.diameter, robot.wheels.diameter, 0.06)},
+               {"bottom_scale", 1},
+               {"top_scale", 1},
+               {"color", color("#333333", 0.9)}});
+        }
+      }
+      for (int i = 0; i < n; ++i) {
+        body["lines"].push_back(workspace_line(sectors[static_cast<std::size_t>(i)],
+                                               robot.legs[static_cast<std::size_t>(i)]));
+      }
+      json feet = entity(ns, "feet", "base_link");
+      json targets = entity(ns, "targets", "base_link");
+      for (int i = 0; i < n; ++i) {
+        const LegOutput& leg = r.out.legs[static_cast<std::size_t>(i)];
+        feet["spheres"].push_back({{"pose", pose_at(leg.foot.x, leg.foot.y, leg.foot.z)},
+                                   {"size", vec3(0.06, 0.06, 0.06)},
+                                   {"color", color(phase_color(leg.phase))}});
+        targets["spheres"].push_back(
+            {{"pose", pose_at(leg.target_landing_point.x, leg.target_landing_point.y, 0.005)},
+             {"size", vec3(0.04, 0.04, 0.01)},
+             {"color", color("#d62728", 0.5)}});
+      }
+      w.add_message(scene, ns, ns,
+                    json{{"deletions", json::array()}, {"entities", {body, feet, targets}}}.dump());
+
+      w.add_message(command, ns, ns,
+                    json{{"t", r.t}, {"v", r.command.v}, {"w", r.command.w}}.dump());
+      w.add_message(limited, ns, ns,
+                    json{{"t", r.t},
+                         {"v", r.out.limited.v},
+                         {"w", r.out.limited.w},
+                         {"scale", number(r.out.scale)},
+                         {"x", r.pose.x},
+                         {"y", r.pose.y},
+                         {"yaw", r.pose.yaw}}
+                        .dump());
+      json ls = json::array();
+      json lifted = json::array();
+      json changes = json::array();
+      for (int i = 0; i < n; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        const LegOutput& leg = r.out.legs[k];
+        const bool support = leg.phase == Phase::kSupport;
+        json joints;
+        for (int j = 0; j < 3; ++j) joints[legs[k] + joint_suffix[j]] = leg.joints[static_cast<std::size_t>(j)];
+        ls.push_back({{"name", legs[k]},
+                      {"phase", phase_name(leg.phase)},
+                      {"x", leg.foot.x},
+                      {"y", leg.foot.y},
+                      {"z", leg.foot.z},
+                      {"lnorm", support ? number(leg.normalized_position) : json(nullptr)},
+                      {"tm", support ? number(leg.time_to_limit) : json(nullptr)},
+                      {"crt", number(leg.swing_speed_factor)},
+                      {"target_x", leg.target_landing_point.x},
+                      {"target_y", leg.target_landing_point.y},
+                      {"joints", joints}});
+        if (leg.events & kEventLift) lifted.push_back(legs[k]);
+        const Phase before = prev ? prev->out.legs[k].phase : Phase::kSupport;
+        if (before != leg.phase) {
+          changes.push_back({{"leg", legs[k]}, {"from", phase_name(before)}, {"to", phase_name(leg.phase)}});
+        }
+      }
+      w.add_message(legs_ch, ns, ns,
+                    json{{"t", r.t}, {"margin", number(stability_margin(robot, r.out))}, {"legs", ls}}.dump());
+      const int by = r.out.lift_trigger;
+      w.add_message(events, ns, ns,
+                    json{{"t", r.t},
+                         {"lifted", lifted},
+                         {"lift_by", by >= 0 && by < n ? json(legs[static_cast<std::size_t>(by)]) : json(nullptr)},
+                         {"lift_why", r.out.lift_reason == LiftReason::kNone
+                                          ? json(nullptr)
+                                          : json(lift_reason_name(r.out.lift_reason))},
+                         {"phase_changes", changes},
+                         {"gait", log.gaits.empty() ? json(log.gait)
+                                                    : json(log.gaits[static_cast<std::size_t>(r.gait)])}}
+                        .dump());
+      if (physics != 0) {
+        json p = {{"t", r.t}};
+        for (std::size_t c = 0; c < log.extra_columns.size() && c < r.extra.size(); ++c) {
+          p[log.extra_columns[c]] = number(r.extra[c]);
+        }
+        w.add_message(physics, ns, ns, p.dump());
+      }
+      prev = &r;
+    }
+    w.finish();
+  });
+}
+
+}  // namespace pedgait::cli
+
+// ---- pedgait export-mcap RUN_DIR [--robot FILE]: the MCAP of a run written before
+
+#include <iostream>
+
+#include "registry.hpp"
+#include "run_support.hpp"
+
+namespace pedgait::cli {
+namespace {
+
+struct ExportRequest {
+  std::string dir;
+  std::string robot;
+  std::string out;  // empty: DIR/run.mcap
+};
+
+void export_mcap(const ExportRequest& rq) {
+  namespace fs = std::filesystem;
+  const fs::path dir(rq.dir);
+  const fs::path log_path = dir / "log.csv";
+  if (!fs::is_regular_file(log_path)) {
+    throw std::runtime_error(rq.dir + ": no log.csv (a run folder of `pedgait run`)");
+  }
+  RunLog log = read_log_csv(log_path.string());
+  const std::vector<std::string> names = log.robot.leg_names();
+  const Robot robot = load_robot_or_default(rq.robot);
+  if (robot.leg_names() != names) {
+    std::string a, b;
+    for (const auto& s : names) a += (a.empty() ? "" : ", ") + s;
+    for (const auto& s : robot.leg_names()) b += (b.empty() ? "" : ", ") + s;
+    throw std::runtime_error(log_path.string() + ": its legs (" + a + ") are not those of " +
+                             robot.name + " (" + b + "); name the run's robot with --robot");
+  }
+  log.robot = robot;
+  // the run's names from its summary, when it has one
+  std::ifstream in(dir / "summary.json");
+  if (in) {
+    const nlohmann::json s = nlohmann::json::parse(in, nullptr, false);
+    if (s.is_object()) {
+      if (s.contains("gait") && s["gait"].is_string()) log.gait = s["gait"];
+      if (s.contains("scenario") && s["scenario"].is_string()) log.scenario = s["scenario"];
+      if (s.contains("simulator") && s["simulator"].is_string()) log.simulator = s["simulator"];
+    }
+  }
+  const fs::path out = rq.out.empty() ? dir / "run.mcap" : fs::path(rq.out);
+  write_run_mcap(log, out);
+  std::cout << "wrote " << out.string() << '\n';
+}
+
+void add_export(CLI::App& app) {
+  auto rq = std::make_shared<ExportRequest>();
+  auto* sub = app.add_subcommand("export-mcap", "an existing run folder's log as MCAP");
+  sub->add_option("dir", rq->dir, "the run folder (with log.csv)")->required();
+  sub->add_option("--robot", rq->robot, "the run's robot file (default: built-in Chariot III)");
+  sub->add_option("--out", rq->out, "the MCAP file (default: DIR/run.mcap)");
+  sub->callback([rq] {
+    try {
+      export_mcap(*rq);
+    } catch (const std::exception& e) {
+      throw CLI::RuntimeError(report_error(e));
+    }
+  });
+}
+
+const Registration export_cmd(55, add_export);
+
+}  // namespace
+}  // namespace pedgait::cli
