@@ -26,11 +26,6 @@ namespace {
 using nlohmann::json;
 using nlohmann::ordered_json;
 
-// JSON numbers for what log.csv writes as inf or nan: null
-json number(double x) {
-  return std::isfinite(x) ? json(x) : json(nullptr);
-}
-
 json timestamp(std::uint64_t ns) {
   return {{"sec", ns / 1000000000u}, {"nsec", ns % 1000000000u}};
 }
@@ -120,7 +115,7 @@ json pose_at(double x, double y, double z) {
 // the outline of a leg's workspace on the ground, as a closed line strip
 json workspace_line(const Sector& s, const LegSpec& leg) {
   json points = json::array();
-  constexpr int kSteps = 16;
+  constexpr int kSteps = 6;  // segments of each arc
   for (int k = 0; k <= kSteps; ++k) {
     const double phi = leg.workspace.angle_min + (leg.workspace.angle_max - leg.workspace.angle_min) * k / kSteps;
     const Vec2 p = s.point_at(s.outer_radius(), phi);
@@ -141,6 +136,29 @@ json workspace_line(const Sector& s, const LegSpec& leg) {
           {"colors", json::array()},
           {"indices", json::array()}};
 }
+
+// JSON text built by appending: numbers in the shortest form that reads back exactly (as in
+// log.csv), null for inf and nan
+class JsonText {
+ public:
+  void clear() { s_.clear(); }
+  JsonText& raw(std::string_view t) {
+    s_ += t;
+    return *this;
+  }
+  JsonText& num(double x) {
+    if (!std::isfinite(x)) {
+      s_ += "null";
+    } else {
+      s_ += format_number(x);
+    }
+    return *this;
+  }
+  const std::string& text() const { return s_; }
+
+ private:
+  std::string s_;
+};
 
 }  // namespace
 
@@ -253,39 +271,10 @@ void write_run_mcap(const RunLog& log, const std::filesystem::path& file) {
     }
     const char* joint_suffix[3] = {"_hip_yaw", "_hip_pitch", "_knee"};
     const char* link_suffix[4] = {"_hip", "_thigh", "_shank", "_foot"};
-    const CycleRecord* prev = nullptr;
-    for (const CycleRecord& r : log.rows) {
-      const auto ns = static_cast<std::uint64_t>(std::llround(r.t * 1e9));
-      // /tf: world -> base_link, and the leg links from the joint angles
-      json transforms = json::array();
-      transforms.push_back({{"timestamp", timestamp(ns)},
-                            {"parent_frame_id", "world"},
-                            {"child_frame_id", "base_link"},
-                            {"translation", vec3(r.pose.x, r.pose.y, 0)},
-                            {"rotation", quaternion_about({0, 0, 1}, r.pose.yaw)}});
-      if (links) {
-        for (int i = 0; i < n; ++i) {
-          const auto k = static_cast<std::size_t>(i);
-          std::string parent = "base_link";
-          for (int j = 0; j < 4; ++j) {
-            const std::string child = legs[k] + link_suffix[j];
-            const Vec3 o = offsets[k][static_cast<std::size_t>(j)];
-            transforms.push_back(
-                {{"timestamp", timestamp(ns)},
-                 {"parent_frame_id", parent},
-                 {"child_frame_id", child},
-                 {"translation", vec3(o.x, o.y, o.z)},
-                 {"rotation", j < 3 ? quaternion_about(axes[k][static_cast<std::size_t>(j)],
-                                                       r.out.legs[k].joints[static_cast<std::size_t>(j)])
-                                    : quaternion_about({0, 0, 1}, 0)}});
-            parent = child;
-          }
-        }
-      }
-      w.add_message(tf, ns, ns, json{{"transforms", transforms}}.dump());
-
-      // /scene: body, wheels, workspaces, feet by phase, target landing points
-      json body = entity(ns, "body", "base_link");
+    // the constant part of the scene (body, wheels, workspaces in base_link), written once
+    std::string constant;
+    {
+      json body = entity(0, "body", "base_link");
       body["cubes"].push_back({{"pose", pose_at(0, 0, robot.hip_height)},
                                {"size", vec3(2 * reach_x + 0.12, 2 * reach_y + 0.12, 0.12)},
                                {"color", color("#4a6fa5", 0.6)}});
@@ -305,78 +294,144 @@ void write_run_mcap(const RunLog& log, const std::filesystem::path& file) {
         body["lines"].push_back(workspace_line(sectors[static_cast<std::size_t>(i)],
                                                robot.legs[static_cast<std::size_t>(i)]));
       }
-      json feet = entity(ns, "feet", "base_link");
-      json targets = entity(ns, "targets", "base_link");
-      for (int i = 0; i < n; ++i) {
-        const LegOutput& leg = r.out.legs[static_cast<std::size_t>(i)];
-        feet["spheres"].push_back({{"pose", pose_at(leg.foot.x, leg.foot.y, leg.foot.z)},
-                                   {"size", vec3(0.06, 0.06, 0.06)},
-                                   {"color", color(phase_color(leg.phase))}});
-        targets["spheres"].push_back(
-            {{"pose", pose_at(leg.target_landing_point.x, leg.target_landing_point.y, 0.005)},
-             {"size", vec3(0.04, 0.04, 0.01)},
-             {"color", color("#d62728", 0.5)}});
+      body.erase("timestamp");
+      constant = body.dump();  // {"arrows":...}: the timestamp goes in front, per cycle
+      constant.erase(0, 1);
+    }
+    // the messages of a cycle, written as text: numbers in log.csv's shortest round-trip form
+    // (inf and nan as null), so that they read back as the log's values
+    JsonText j;
+    const CycleRecord* prev = nullptr;
+    for (const CycleRecord& r : log.rows) {
+      const auto ns = static_cast<std::uint64_t>(std::llround(r.t * 1e9));
+      const std::string stamp = "{\"sec\":" + std::to_string(ns / 1000000000u) +
+                                ",\"nsec\":" + std::to_string(ns % 1000000000u) + "}";
+      // /tf: world -> base_link, and the leg links from the joint angles
+      j.clear();
+      j.raw("{\"transforms\":[");
+      const auto transform = [&](const std::string& parent, const std::string& child, Vec3 at,
+                                 Vec3 axis, double angle, bool first) {
+        if (!first) j.raw(",");
+        const double sn = std::sin(angle / 2), cs = std::cos(angle / 2);
+        j.raw("{\"timestamp\":" + stamp + ",\"parent_frame_id\":\"");
+        j.raw(parent);
+        j.raw("\",\"child_frame_id\":\"");
+        j.raw(child);
+        j.raw("\",\"translation\":{\"x\":").num(at.x).raw(",\"y\":").num(at.y).raw(",\"z\":").num(at.z);
+        j.raw("},\"rotation\":{\"x\":").num(axis.x * sn).raw(",\"y\":").num(axis.y * sn);
+        j.raw(",\"z\":").num(axis.z * sn).raw(",\"w\":").num(cs).raw("}}");
+      };
+      transform("world", "base_link", {r.pose.x, r.pose.y, 0}, {0, 0, 1}, r.pose.yaw, true);
+      if (links) {
+        for (int i = 0; i < n; ++i) {
+          const auto k = static_cast<std::size_t>(i);
+          std::string parent = "base_link";
+          for (int q = 0; q < 4; ++q) {
+            const std::string child = legs[k] + link_suffix[q];
+            transform(parent, child, offsets[k][static_cast<std::size_t>(q)],
+                      q < 3 ? axes[k][static_cast<std::size_t>(q)] : Vec3{0, 0, 1},
+                      q < 3 ? r.out.legs[k].joints[static_cast<std::size_t>(q)] : 0.0, false);
+            parent = child;
+          }
+        }
       }
-      w.add_message(scene, ns, ns,
-                    json{{"deletions", json::array()}, {"entities", {body, feet, targets}}}.dump());
+      j.raw("]}");
+      w.add_message(tf, ns, ns, j.text());
 
-      w.add_message(command, ns, ns,
-                    json{{"t", r.t}, {"v", r.command.v}, {"w", r.command.w}}.dump());
-      w.add_message(limited, ns, ns,
-                    json{{"t", r.t},
-                         {"v", r.out.limited.v},
-                         {"w", r.out.limited.w},
-                         {"scale", number(r.out.scale)},
-                         {"x", r.pose.x},
-                         {"y", r.pose.y},
-                         {"yaw", r.pose.yaw}}
-                        .dump());
-      json ls = json::array();
-      json lifted = json::array();
-      json changes = json::array();
+      // /scene: body, wheels and workspaces, feet by phase, target landing points
+      j.clear();
+      j.raw("{\"deletions\":[],\"entities\":[{\"timestamp\":" + stamp + ",");
+      j.raw(constant);
+      const auto spheres = [&](const char* id, bool feet) {
+        j.raw(",{\"timestamp\":" + stamp + ",\"frame_id\":\"base_link\",\"id\":\"");
+        j.raw(id);
+        j.raw("\",\"lifetime\":{\"sec\":0,\"nsec\":0},\"frame_locked\":true,\"metadata\":[],"
+              "\"arrows\":[],\"cubes\":[],\"spheres\":[");
+        for (int i = 0; i < n; ++i) {
+          const LegOutput& leg = r.out.legs[static_cast<std::size_t>(i)];
+          if (i > 0) j.raw(",");
+          const Vec3 p = feet ? leg.foot
+                              : Vec3{leg.target_landing_point.x, leg.target_landing_point.y, 0.005};
+          j.raw("{\"pose\":{\"position\":{\"x\":").num(p.x).raw(",\"y\":").num(p.y);
+          j.raw(",\"z\":").num(p.z).raw("},\"orientation\":{\"x\":0,\"y\":0,\"z\":0,\"w\":1}},");
+          j.raw(feet ? "\"size\":{\"x\":0.06,\"y\":0.06,\"z\":0.06},\"color\":"
+                     : "\"size\":{\"x\":0.04,\"y\":0.04,\"z\":0.01},\"color\":");
+          j.raw(feet ? color(phase_color(leg.phase)).dump() : color("#d62728", 0.5).dump());
+          j.raw("}");
+        }
+        j.raw("],\"cylinders\":[],\"lines\":[],\"triangles\":[],\"texts\":[],\"models\":[]}");
+      };
+      spheres("feet", true);
+      spheres("targets", false);
+      j.raw("]}");
+      w.add_message(scene, ns, ns, j.text());
+
+      j.clear();
+      j.raw("{\"t\":").num(r.t).raw(",\"v\":").num(r.command.v).raw(",\"w\":").num(r.command.w);
+      j.raw("}");
+      w.add_message(command, ns, ns, j.text());
+      j.clear();
+      j.raw("{\"t\":").num(r.t).raw(",\"v\":").num(r.out.limited.v).raw(",\"w\":");
+      j.num(r.out.limited.w).raw(",\"scale\":").num(r.out.scale).raw(",\"x\":").num(r.pose.x);
+      j.raw(",\"y\":").num(r.pose.y).raw(",\"yaw\":").num(r.pose.yaw).raw("}");
+      w.add_message(limited, ns, ns, j.text());
+
+      j.clear();
+      j.raw("{\"t\":").num(r.t).raw(",\"margin\":").num(stability_margin(robot, r.out));
+      j.raw(",\"legs\":[");
+      std::string lifted = "[", changes = "[";
       for (int i = 0; i < n; ++i) {
         const auto k = static_cast<std::size_t>(i);
         const LegOutput& leg = r.out.legs[k];
         const bool support = leg.phase == Phase::kSupport;
-        json joints;
-        for (int j = 0; j < 3; ++j) joints[legs[k] + joint_suffix[j]] = leg.joints[static_cast<std::size_t>(j)];
-        ls.push_back({{"name", legs[k]},
-                      {"phase", phase_name(leg.phase)},
-                      {"x", leg.foot.x},
-                      {"y", leg.foot.y},
-                      {"z", leg.foot.z},
-                      {"lnorm", support ? number(leg.normalized_position) : json(nullptr)},
-                      {"tm", support ? number(leg.time_to_limit) : json(nullptr)},
-                      {"crt", number(leg.swing_speed_factor)},
-                      {"target_x", leg.target_landing_point.x},
-                      {"target_y", leg.target_landing_point.y},
-                      {"joints", joints}});
-        if (leg.events & kEventLift) lifted.push_back(legs[k]);
+        if (i > 0) j.raw(",");
+        j.raw("{\"name\":\"");
+        j.raw(legs[k]);
+        j.raw("\",\"phase\":\"");
+        j.raw(phase_name(leg.phase));
+        j.raw("\",\"x\":").num(leg.foot.x).raw(",\"y\":").num(leg.foot.y).raw(",\"z\":");
+        j.num(leg.foot.z).raw(",\"lnorm\":").num(support ? leg.normalized_position : NAN);
+        j.raw(",\"tm\":").num(support ? leg.time_to_limit : NAN).raw(",\"crt\":");
+        j.num(leg.swing_speed_factor).raw(",\"target_x\":").num(leg.target_landing_point.x);
+        j.raw(",\"target_y\":").num(leg.target_landing_point.y).raw(",\"joints\":{");
+        for (int q = 0; q < 3; ++q) {
+          j.raw(q ? ",\"" : "\"");
+          j.raw(legs[k]);
+          j.raw(joint_suffix[q]);
+          j.raw("\":").num(leg.joints[static_cast<std::size_t>(q)]);
+        }
+        j.raw("}}");
+        if (leg.events & kEventLift) lifted += (lifted.size() > 1 ? ",\"" : "\"") + legs[k] + "\"";
         const Phase before = prev ? prev->out.legs[k].phase : Phase::kSupport;
         if (before != leg.phase) {
-          changes.push_back({{"leg", legs[k]}, {"from", phase_name(before)}, {"to", phase_name(leg.phase)}});
+          changes += std::string(changes.size() > 1 ? "," : "") + "{\"leg\":\"" + legs[k] +
+                     "\",\"from\":\"" + phase_name(before) + "\",\"to\":\"" +
+                     phase_name(leg.phase) + "\"}";
         }
       }
-      w.add_message(legs_ch, ns, ns,
-                    json{{"t", r.t}, {"margin", number(stability_margin(robot, r.out))}, {"legs", ls}}.dump());
+      j.raw("]}");
+      w.add_message(legs_ch, ns, ns, j.text());
       const int by = r.out.lift_trigger;
-      w.add_message(events, ns, ns,
-                    json{{"t", r.t},
-                         {"lifted", lifted},
-                         {"lift_by", by >= 0 && by < n ? json(legs[static_cast<std::size_t>(by)]) : json(nullptr)},
-                         {"lift_why", r.out.lift_reason == LiftReason::kNone
-                                          ? json(nullptr)
-                                          : json(lift_reason_name(r.out.lift_reason))},
-                         {"phase_changes", changes},
-                         {"gait", log.gaits.empty() ? json(log.gait)
-                                                    : json(log.gaits[static_cast<std::size_t>(r.gait)])}}
-                        .dump());
+      j.clear();
+      j.raw("{\"t\":").num(r.t).raw(",\"lifted\":").raw(lifted + "]");
+      j.raw(",\"lift_by\":");
+      j.raw(by >= 0 && by < n ? json(legs[static_cast<std::size_t>(by)]).dump() : "null");
+      j.raw(",\"lift_why\":");
+      j.raw(r.out.lift_reason == LiftReason::kNone
+                ? std::string("null")
+                : "\"" + std::string(lift_reason_name(r.out.lift_reason)) + "\"");
+      j.raw(",\"phase_changes\":").raw(changes + "]").raw(",\"gait\":");
+      j.raw(json(log.gaits.empty() ? log.gait : log.gaits[static_cast<std::size_t>(r.gait)]).dump());
+      j.raw("}");
+      w.add_message(events, ns, ns, j.text());
       if (physics != 0) {
-        json p = {{"t", r.t}};
+        j.clear();
+        j.raw("{\"t\":").num(r.t);
         for (std::size_t c = 0; c < log.extra_columns.size() && c < r.extra.size(); ++c) {
-          p[log.extra_columns[c]] = number(r.extra[c]);
+          j.raw(",").raw(json(log.extra_columns[c]).dump()).raw(":").num(r.extra[c]);
         }
-        w.add_message(physics, ns, ns, p.dump());
+        j.raw("}");
+        w.add_message(physics, ns, ns, j.text());
       }
       prev = &r;
     }

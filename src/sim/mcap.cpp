@@ -1,7 +1,9 @@
 #include "pedgait/sim/mcap.hpp"
 
+#include <algorithm>
 #include <array>
 #include <stdexcept>
+#include <tuple>
 
 namespace pedgait {
 
@@ -123,12 +125,6 @@ void McapWriter::add_message(std::uint16_t channel_id, std::uint64_t log_time,
   if (channel_id == 0 || channel_id > channels_.size()) {
     throw std::invalid_argument("McapWriter: no channel " + std::to_string(channel_id));
   }
-  std::string m;
-  put<std::uint16_t>(m, channel_id);
-  put<std::uint32_t>(m, sequence_[channel_id]++);
-  put<std::uint64_t>(m, log_time);
-  put<std::uint64_t>(m, publish_time);
-  m += data;
   if (chunk_.empty()) {
     chunk_start_ = log_time;
     chunk_end_ = log_time;
@@ -136,7 +132,14 @@ void McapWriter::add_message(std::uint16_t channel_id, std::uint64_t log_time,
   chunk_start_ = std::min(chunk_start_, log_time);
   chunk_end_ = std::max(chunk_end_, log_time);
   chunk_index_[channel_id].emplace_back(log_time, chunk_.size());
-  chunk_ += record(kMessage, m);
+  // the message record, straight into the chunk
+  chunk_ += static_cast<char>(kMessage);
+  put<std::uint64_t>(chunk_, 2 + 4 + 8 + 8 + data.size());
+  put<std::uint16_t>(chunk_, channel_id);
+  put<std::uint32_t>(chunk_, sequence_[channel_id]++);
+  put<std::uint64_t>(chunk_, log_time);
+  put<std::uint64_t>(chunk_, publish_time);
+  chunk_ += data;
   if (messages_ == 0) first_time_ = log_time;
   first_time_ = std::min(first_time_, log_time);
   last_time_ = std::max(last_time_, log_time);
@@ -159,8 +162,14 @@ void McapWriter::flush_chunk() {
   put<std::uint32_t>(c, crc32(chunk_));
   put_string(c, "");  // no compression
   put<std::uint64_t>(c, chunk_.size());
-  c += chunk_;
-  write_record(kChunk, c);
+  // the record's head, then the records as they are (no copy)
+  std::string head;
+  head += static_cast<char>(kChunk);
+  put<std::uint64_t>(head, c.size() + chunk_.size());
+  head += c;
+  out_.write(head.data(), static_cast<std::streamsize>(head.size()));
+  out_.write(chunk_.data(), static_cast<std::streamsize>(chunk_.size()));
+  offset_ += head.size() + chunk_.size();
   ci.length = offset_ - ci.offset;
   // one message index per channel in the chunk, right after it
   const std::uint64_t index_start = offset_;
@@ -178,6 +187,7 @@ void McapWriter::flush_chunk() {
   ci.index_length = offset_ - index_start;
   chunks_.push_back(ci);
   chunk_.clear();
+  chunk_.reserve(kChunkSize + (kChunkSize >> 4));
   chunk_index_.clear();
 }
 
