@@ -11,6 +11,7 @@ The planner, the simulations and the logs from Python and NumPy (docs/python.md)
 
 from . import _pedgait
 from ._pedgait import (
+    JOINTS,
     PHASES,
     ConfigError,
     Gait,
@@ -36,6 +37,7 @@ if hasattr(_pedgait, "Bench"):
     from ._pedgait import Bench, JobResult  # noqa: F401
 
 __all__ = [
+    "JOINTS",
     "PHASES",
     "ConfigError",
     "Gait",

@@ -7,6 +7,8 @@ import numpy as np
 import numpy.typing as npt
 
 __version__: str
+JOINTS: tuple[str, str, str]
+"""The joints of a leg (hip_yaw, hip_pitch, knee): NAME_hip_yaw ... in log.csv, the URDF, the MCAP."""
 PHASES: tuple[str, str, str, str]
 """The phases of a leg, in the order of run_commands()'s phase codes."""
 
@@ -87,6 +89,9 @@ class LegOutput:
     @property
     def joints(self) -> tuple[float, float, float]:
         """Joint angles of the foot target [rad]."""
+    @property
+    def joint_names(self) -> tuple[str, str, str]:
+        """NAME_hip_yaw, NAME_hip_pitch, NAME_knee, as in log.csv, the URDF and the MCAP."""
     @property
     def joints_reachable(self) -> bool: ...
     @property

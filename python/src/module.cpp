@@ -538,6 +538,7 @@ PYBIND11_MODULE(_pedgait, m) {
       "method (docs/python.md).";
   m.attr("__version__") = PEDGAIT_VERSION;
   m.attr("PHASES") = py::make_tuple("support", "lifting", "swinging", "placing");
+  m.attr("JOINTS") = py::make_tuple("hip_yaw", "hip_pitch", "knee");
 
   static py::exception<ConfigError> config_error(m, "ConfigError", PyExc_ValueError);
   config_error.doc() =
@@ -611,6 +612,12 @@ PYBIND11_MODULE(_pedgait, m) {
             return std::make_tuple(l.leg.joints[0], l.leg.joints[1], l.leg.joints[2]);
           },
           "joint angles of the foot target [rad]")
+      .def_property_readonly(
+          "joint_names",
+          [](const LegView& l) {
+            return std::make_tuple(l.name + "_hip_yaw", l.name + "_hip_pitch", l.name + "_knee");
+          },
+          "the joints' names, as in log.csv, the URDF and the MCAP: NAME_hip_yaw, ...")
       .def_property_readonly("joints_reachable",
                              [](const LegView& l) { return l.leg.joints_reachable; })
       .def_property_readonly("time_to_limit", [](const LegView& l) { return l.leg.time_to_limit; },

@@ -96,7 +96,7 @@ std::string robot_urdf(const Robot& robot, const OdeModelParams& params) {
     << "<!-- " << xml_text(robot.name)
     << ": written by `pedgait urdf` from the physics model (docs/tools.md). base_link is the "
        "body frame on the ground under the body's centre; a joint's position is the planner's "
-       "joint angle (log.csv NAME_q1..q3: hip yaw, hip pitch, knee). -->\n"
+       "joint angle (log.csv's joint columns have the joints' names). -->\n"
     << "<robot name=\"" << xml_text(robot.name) << "\">\n";
   // the chassis: a box, its inertia about its centre of mass
   {

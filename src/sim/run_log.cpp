@@ -26,12 +26,17 @@ std::string format_number(double x) {
 
 namespace {
 
+// the joint angles by joint name, as in the URDF and the MCAP (docs/tools.md); logs written
+// before the names were NAME_q1, NAME_q2, NAME_q3 and still read
+constexpr const char* kJointColumns[3] = {"_hip_yaw", "_hip_pitch", "_knee"};
+constexpr const char* kOldJointColumns[3] = {"_q1", "_q2", "_q3"};
+
 // the planner's own columns after the standard ones (documented in interfaces.md terms as
 // "further columns"): joint angles, target landing points, C_rt, limiter scale
 std::vector<std::string> planner_columns(const std::vector<std::string>& legs) {
   std::vector<std::string> c;
   for (const std::string& leg : legs) {
-    for (const char* q : {"_q1", "_q2", "_q3"}) c.push_back(leg + q);
+    for (const char* q : kJointColumns) c.push_back(leg + q);
   }
   for (const std::string& leg : legs) {
     for (const char* q : {"_xdx", "_xdy"}) c.push_back(leg + q);
@@ -242,6 +247,15 @@ RunLog read_log_csv(const std::string& path) {
   // optional planner columns, by name
   std::map<std::string, std::size_t> index;
   for (std::size_t k = standard.size(); k < header.size(); ++k) index[header[k]] = k;
+  // joint columns of older logs under today's names
+  for (const std::string& leg : leg_names) {
+    for (int j = 0; j < 3; ++j) {
+      const auto old = index.find(leg + kOldJointColumns[j]);
+      if (old != index.end() && !index.count(leg + kJointColumns[j])) {
+        index[leg + kJointColumns[j]] = old->second;
+      }
+    }
+  }
   // the planner's columns: all of them or none
   const std::vector<std::string> planner = planner_columns(leg_names);
   std::size_t planner_found = 0;
@@ -326,7 +340,7 @@ RunLog read_log_csv(const std::string& path) {
       for (int i = 0; i < n_legs; ++i) {
         const std::string& leg = leg_names[i];
         for (int j = 0; j < 3; ++j) {
-          r.out.legs[i].joints[j] = num(index.at(leg + "_q" + std::to_string(j + 1)));
+          r.out.legs[i].joints[j] = num(index.at(leg + kJointColumns[j]));
         }
         r.out.legs[i].target_landing_point = {num(index.at(leg + "_xdx")),
                                               num(index.at(leg + "_xdy"))};

@@ -183,7 +183,8 @@ def test_cycle_by_cycle_as_the_cpp_planner(tmp_path, gait, robot, seed):
             n = leg.name
             assert leg.phase == row[col[n + "_phase"]], f"row {k} {n}"
             assert leg.foot == tuple(cell(row[col[n + c]]) for c in ("_x", "_y", "_z"))
-            assert leg.joints == tuple(cell(row[col[n + c]]) for c in ("_q1", "_q2", "_q3"))
+            assert leg.joint_names == tuple(f"{n}_{j}" for j in pedgait.JOINTS)
+            assert leg.joints == tuple(cell(row[col[j]]) for j in leg.joint_names)
             assert leg.crt == cell(row[col[n + "_crt"]])
             if leg.phase == "support":
                 assert leg.lnorm == cell(row[col[n + "_lnorm"]])

@@ -112,7 +112,7 @@ def test_the_chain_puts_the_feet_where_the_log_does(tmp_path, robot, gait):
     worst = 0.0
     for row in rows[::7]:
         for leg in legs:
-            q = [float(row[f"{leg}_q{k}"]) for k in (1, 2, 3)]
+            q = [float(row[f"{leg}_{j}"]) for j in ("hip_yaw", "hip_pitch", "knee")]
             foot = np.array([float(row[f"{leg}_{c}"]) for c in "xyz"])
             worst = max(worst, float(np.max(np.abs(chain_to_foot(root, leg, q) - foot))))
     assert worst < 1e-9, worst

@@ -25,7 +25,8 @@ namespace {
 using testing_support::fnv1a;
 
 // The log as it was written before it had the why columns (margin, lifted, lift_by, lift_why
-// after scale): they are cut from every line, after checking that they are what they say (a
+// after scale) and joint columns by joint name (NAME_hip_yaw, ... were NAME_q1, ...): the why
+// columns are cut from every line and the joint columns get their old names, after checking that they are what they say (a
 // margin in every row, a lift with the leg and the reason that set it off, or none of them), so
 // that the rest is hashed against the values captured before they existed.
 std::string without_why_columns(const std::string& text) {
@@ -44,6 +45,16 @@ std::string without_why_columns(const std::string& text) {
       a = b + 1;
     }
     if (header) {
+      // the joint columns were named NAME_q1, NAME_q2, NAME_q3 then
+      for (std::string& f : fields) {
+        for (const auto& [now, before] : {std::pair{"_hip_yaw", "_q1"}, std::pair{"_hip_pitch", "_q2"},
+                                          std::pair{"_knee", "_q3"}}) {
+          const std::string suffix = now;
+          if (f.size() > suffix.size() && f.ends_with(suffix)) {
+            f = f.substr(0, f.size() - suffix.size()) + before;
+          }
+        }
+      }
       const auto it = std::find(fields.begin(), fields.end(), "margin");
       EXPECT_TRUE(it + 4 <= fields.end() && it[1] == "lifted" && it[2] == "lift_by" &&
                   it[3] == "lift_why");

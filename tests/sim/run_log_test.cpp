@@ -304,6 +304,39 @@ TEST(RunLogReader, WriteThenReadGivesBackTheSameValues) {
   EXPECT_EQ(written(again), written(log));
 }
 
+TEST(RunLogReader, LogsOfEarlierVersionsStillRead) {
+  // joint columns NAME_q1..q3 and no why columns, as pedgait wrote them before
+  std::vector<std::string> lines = split(written(sample_log()), '\n');
+  std::vector<std::string> header = split(lines[0], ',');
+  const auto why = std::find(header.begin(), header.end(), "margin") - header.begin();
+  for (std::string& line : lines) {
+    if (line.empty()) continue;
+    std::vector<std::string> f = split(line, ',');
+    f.erase(f.begin() + why, f.begin() + why + 4);
+    line = join(f, ',');
+  }
+  header = split(lines[0], ',');
+  for (std::string& c : header) {
+    for (const auto& [now, before] : {std::pair<std::string, std::string>{"_hip_yaw", "_q1"},
+                                      {"_hip_pitch", "_q2"},
+                                      {"_knee", "_q3"}}) {
+      if (c.ends_with(now)) c = c.substr(0, c.size() - now.size()) + before;
+    }
+  }
+  EXPECT_NE(std::find(header.begin(), header.end(), "HR_q3"), header.end());
+  lines[0] = join(header, ',');
+  TempDir dir;
+  const RunLog back = read_log_csv(dir.write("old.csv", join(lines, '\n')));
+  const RunLog log = sample_log();
+  ASSERT_EQ(back.rows.size(), log.rows.size());
+  for (std::size_t k = 0; k < log.rows.size(); ++k) {
+    for (int i = 0; i < kChariotLegs; ++i) {
+      EXPECT_EQ(back.rows[k].out.legs[i].joints, log.rows[k].out.legs[i].joints);
+    }
+  }
+  EXPECT_EQ(back.extra_columns, log.extra_columns);
+}
+
 TEST(RunLogReader, StandardColumnsOnlyAreEnough) {
   // a log written by another tool with just the standard columns and one row
   TempDir dir;
@@ -403,11 +436,12 @@ TEST(RunLogReader, TimesFiniteAndIncreasingTheTwistFinite) {
 }
 
 TEST(RunLogReader, ThePlannersColumnsComeAllOrNone) {
-  // issue 11: a log missing FL_q2 but keeping FL_q1 and scale gave std::map::at's text
+  // issue 11: a log missing FL_q2 (now FL_hip_pitch) but keeping the others and scale gave
+  // std::map::at's text
   TempDir dir;
   std::vector<std::string> lines = split(written(sample_log()), '\n');
   const std::vector<std::string> header = split(lines[0], ',');
-  const auto drop = std::find(header.begin(), header.end(), "FL_q2") - header.begin();
+  const auto drop = std::find(header.begin(), header.end(), "FL_hip_pitch") - header.begin();
   for (std::string& line : lines) {
     if (line.empty()) continue;
     std::vector<std::string> f = split(line, ',');
@@ -419,7 +453,7 @@ TEST(RunLogReader, ThePlannersColumnsComeAllOrNone) {
   try {
     read_log_csv(path);
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("'FL_q2' is missing"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'FL_hip_pitch' is missing"), std::string::npos) << e.what();
   }
   // a column given twice
   std::string twice = written(sample_log());

@@ -77,7 +77,9 @@ const BODY_COLUMNS = ["t", "cmd_v", "cmd_w", "v", "w", "x", "y", "yaw"] as const
 // Each leg's columns, `<name>_<column>`: required, then optional (joint angles, target landing
 // point x_d, swing speed factor C_rt).
 const LEG_COLUMNS = ["phase", "x", "y", "z", "lnorm", "tm"] as const;
-const LEG_EXTRA_COLUMNS = ["q1", "q2", "q3", "xdx", "xdy", "crt"] as const;
+const LEG_EXTRA_COLUMNS = ["hip_yaw", "hip_pitch", "knee", "xdx", "xdy", "crt"] as const;
+// the joint columns' names in logs of earlier versions
+const OLD_JOINT_COLUMNS: Record<string, string> = { hip_yaw: "q1", hip_pitch: "q2", knee: "q3" };
 type LegColumn = (typeof LEG_COLUMNS)[number] | (typeof LEG_EXTRA_COLUMNS)[number];
 
 // Where the legs and the columns come from, for the messages.
@@ -136,8 +138,11 @@ export class RowParser {
     } as RowParser["body"];
     this.legs = legNames.map((leg) => {
       const required = LEG_COLUMNS.map((c) => [c, require(`${leg}_${c}`)]);
-      const optional = LEG_EXTRA_COLUMNS.map((c) => [c, col.get(`${leg}_${c}`) ?? -1]);
-      return Object.fromEntries([...required, ...optional]) as Record<LegColumn, number>;
+      const extra = LEG_EXTRA_COLUMNS.map((c) => {
+        const old = OLD_JOINT_COLUMNS[c];
+        return [c, col.get(`${leg}_${c}`) ?? (old === undefined ? undefined : col.get(`${leg}_${old}`)) ?? -1];
+      });
+      return Object.fromEntries([...required, ...extra]) as Record<LegColumn, number>;
     });
   }
 
@@ -151,7 +156,7 @@ export class RowParser {
         const leg = this.legNames[k] ?? "";
         throw new LogParseError(`${this.sources.log}:${lineNumber}: ${leg}_phase: unknown phase "${phaseText}"`);
       }
-      const q: [number, number, number] = [num(c.q1), num(c.q2), num(c.q3)];
+      const q: [number, number, number] = [num(c.hip_yaw), num(c.hip_pitch), num(c.knee)];
       const xd: [number, number] = [num(c.xdx), num(c.xdy)];
       return {
         phase,

@@ -102,7 +102,7 @@ async function checkRun(dir, legs) {
       assert.equal(leg.target_x, Number(row[col(`${n}_xdx`)]));
       assert.deepEqual(
         [leg.joints[`${n}_hip_yaw`], leg.joints[`${n}_hip_pitch`], leg.joints[`${n}_knee`]],
-        [1, 2, 3].map((q) => Number(row[col(`${n}_q${q}`)])),
+        ["hip_yaw", "hip_pitch", "knee"].map((q) => Number(row[col(`${n}_${q}`)])),
       );
     });
     const lifted = row[col("lifted")];

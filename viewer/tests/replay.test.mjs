@@ -164,7 +164,7 @@ test("a click on a plot moves the time cursor there", async () => {
 });
 
 test("the legs drawn from the joint angles reach the logged feet", async () => {
-  if (col("FL_q1") < 0) assert.fail("log.csv has no joint columns");
+  if (col("FL_hip_yaw") < 0 && col("FL_q1") < 0) assert.fail("log.csv has no joint columns");
   for (const t of ["3", "11.1", "22.2", "33.3"]) {
     await page.evaluate((time) => window.pedgait.seek(Number(time)), t);
     const error = await page.evaluate(() => window.pedgait.kinematicsError());
