@@ -348,3 +348,7 @@ def test_examples_run(tmp_path, script, args):
     if script == "sweep.py":
         table = (tmp_path / "sweep.md").read_text()
         assert "| trot |" in table and "| pace |" in table
+        # the same table as bench-gaits on the same options
+        subprocess.run([BIN, "bench-gaits", "--count", "2", "--gaits", "trot,pace", "--out",
+                        str(tmp_path / "bench")], check=True, capture_output=True)
+        assert table == (tmp_path / "bench" / "bench.md").read_text()
