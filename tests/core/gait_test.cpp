@@ -3,6 +3,7 @@
 #include "pedgait/gait.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <set>
@@ -216,9 +217,11 @@ TEST(StabilityMargin, AFourLeggedWalkerHasNoStableGait) {
   }
 }
 
+// a file of its own per process (ctest runs tests side by side) and call
 std::string gait_file(const std::string& text) {
   static int n = 0;
-  const std::string path = ::testing::TempDir() + "/gait" + std::to_string(n++) + ".yaml";
+  const std::string path = ::testing::TempDir() + "/pedgait_gait_test_" +
+                           std::to_string(::getpid()) + "_" + std::to_string(n++) + ".yaml";
   std::ofstream(path) << text;
   return path;
 }
