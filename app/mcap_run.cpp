@@ -269,7 +269,6 @@ void write_run_mcap(const RunLog& log, const std::filesystem::path& file) {
       reach_x = std::max(reach_x, std::abs(leg.base.x));
       reach_y = std::max(reach_y, std::abs(leg.base.y));
     }
-    const char* joint_suffix[3] = {"_hip_yaw", "_hip_pitch", "_knee"};
     const char* link_suffix[4] = {"_hip", "_thigh", "_shank", "_foot"};
     // the constant part of the scene (body, wheels, workspaces in base_link), written once
     std::string constant;
@@ -396,8 +395,7 @@ void write_run_mcap(const RunLog& log, const std::filesystem::path& file) {
         j.raw(",\"target_y\":").num(leg.target_landing_point.y).raw(",\"joints\":{");
         for (int q = 0; q < 3; ++q) {
           j.raw(q ? ",\"" : "\"");
-          j.raw(legs[k]);
-          j.raw(joint_suffix[q]);
+          j.raw(joint_name(robot, i, q));
           j.raw("\":").num(leg.joints[static_cast<std::size_t>(q)]);
         }
         j.raw("}}");
@@ -468,11 +466,9 @@ void export_mcap(const ExportRequest& rq) {
   const std::vector<std::string> names = log.robot.leg_names();
   const Robot robot = load_robot_or_default(rq.robot);
   if (robot.leg_names() != names) {
-    std::string a, b;
-    for (const auto& s : names) a += (a.empty() ? "" : ", ") + s;
-    for (const auto& s : robot.leg_names()) b += (b.empty() ? "" : ", ") + s;
-    throw std::runtime_error(log_path.string() + ": its legs (" + a + ") are not those of " +
-                             robot.name + " (" + b + "); name the run's robot with --robot");
+    throw std::runtime_error(log_path.string() + ": its legs (" + known_names(names) +
+                             ") are not those of " + robot.name + " (" +
+                             known_names(robot.leg_names()) + "); name the run's robot with --robot");
   }
   log.robot = robot;
   // the run's names from its summary, when it has one

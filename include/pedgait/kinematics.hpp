@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 
 #include "pedgait/robot.hpp"
 #include "pedgait/vec2.hpp"
@@ -16,6 +17,11 @@
 namespace pedgait {
 
 using JointAngles = std::array<double, 3>;  // [rad]
+
+// The joints of a leg in the order of JointAngles; leg NAME's are NAME_hip_yaw, NAME_hip_pitch,
+// NAME_knee everywhere (log.csv's columns, the URDF, the MCAP, the Python module).
+inline constexpr std::array<const char*, 3> kJointNames = {"hip_yaw", "hip_pitch", "knee"};
+std::string joint_name(const Robot& robot, int leg, int joint);
 
 struct IkResult {
   JointAngles q{};

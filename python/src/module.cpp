@@ -538,7 +538,7 @@ PYBIND11_MODULE(_pedgait, m) {
       "method (docs/python.md).";
   m.attr("__version__") = PEDGAIT_VERSION;
   m.attr("PHASES") = py::make_tuple("support", "lifting", "swinging", "placing");
-  m.attr("JOINTS") = py::make_tuple("hip_yaw", "hip_pitch", "knee");
+  m.attr("JOINTS") = py::make_tuple(kJointNames[0], kJointNames[1], kJointNames[2]);
 
   static py::exception<ConfigError> config_error(m, "ConfigError", PyExc_ValueError);
   config_error.doc() =
@@ -615,7 +615,8 @@ PYBIND11_MODULE(_pedgait, m) {
       .def_property_readonly(
           "joint_names",
           [](const LegView& l) {
-            return std::make_tuple(l.name + "_hip_yaw", l.name + "_hip_pitch", l.name + "_knee");
+            return std::make_tuple(l.name + "_" + kJointNames[0], l.name + "_" + kJointNames[1],
+                                   l.name + "_" + kJointNames[2]);
           },
           "the joints' names, as in log.csv, the URDF and the MCAP: NAME_hip_yaw, ...")
       .def_property_readonly("joints_reachable",

@@ -47,4 +47,8 @@ Vec3 leg_forward_kinematics(const Robot& robot, int leg, const JointAngles& q) {
           spec.base.y + r * spec.lateral_sign * std::cos(q[0]), z};
 }
 
+std::string joint_name(const Robot& robot, int leg, int joint) {
+  return robot.legs[static_cast<std::size_t>(leg)].name + "_" + kJointNames[static_cast<std::size_t>(joint)];
+}
+
 }  // namespace pedgait

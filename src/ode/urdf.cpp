@@ -11,7 +11,6 @@ namespace pedgait::ode {
 
 namespace {
 
-constexpr const char* kJointSuffix[3] = {"_hip_yaw", "_hip_pitch", "_knee"};
 constexpr const char* kLinkSuffix[3] = {"_hip", "_thigh", "_shank"};
 
 std::string num(double x) {
@@ -82,10 +81,6 @@ void rod_geometry(std::ostream& o, Vec3 a, Vec3 b, double r) {
 }
 
 }  // namespace
-
-std::string joint_name(const Robot& robot, int leg, int joint) {
-  return robot.legs[static_cast<std::size_t>(leg)].name + kJointSuffix[joint];
-}
 
 std::string robot_urdf(const Robot& robot, const OdeModelParams& params) {
   // the chassis, wheels and masses of the model at the planner's initial stance, and each leg's

@@ -28,7 +28,6 @@ namespace {
 
 // the joint angles by joint name, as in the URDF and the MCAP (docs/tools.md); logs written
 // before the names were NAME_q1, NAME_q2, NAME_q3 and still read
-constexpr const char* kJointColumns[3] = {"_hip_yaw", "_hip_pitch", "_knee"};
 constexpr const char* kOldJointColumns[3] = {"_q1", "_q2", "_q3"};
 
 // the planner's own columns after the standard ones (documented in interfaces.md terms as
@@ -36,7 +35,7 @@ constexpr const char* kOldJointColumns[3] = {"_q1", "_q2", "_q3"};
 std::vector<std::string> planner_columns(const std::vector<std::string>& legs) {
   std::vector<std::string> c;
   for (const std::string& leg : legs) {
-    for (const char* q : kJointColumns) c.push_back(leg + q);
+    for (const char* q : kJointNames) c.push_back(leg + "_" + q);
   }
   for (const std::string& leg : legs) {
     for (const char* q : {"_xdx", "_xdy"}) c.push_back(leg + q);
@@ -251,8 +250,9 @@ RunLog read_log_csv(const std::string& path) {
   for (const std::string& leg : leg_names) {
     for (int j = 0; j < 3; ++j) {
       const auto old = index.find(leg + kOldJointColumns[j]);
-      if (old != index.end() && !index.count(leg + kJointColumns[j])) {
-        index[leg + kJointColumns[j]] = old->second;
+      const std::string now = leg + "_" + kJointNames[j];
+      if (old != index.end() && !index.count(now)) {
+        index[now] = old->second;
       }
     }
   }
@@ -340,7 +340,7 @@ RunLog read_log_csv(const std::string& path) {
       for (int i = 0; i < n_legs; ++i) {
         const std::string& leg = leg_names[i];
         for (int j = 0; j < 3; ++j) {
-          r.out.legs[i].joints[j] = num(index.at(leg + kJointColumns[j]));
+          r.out.legs[i].joints[j] = num(index.at(leg + "_" + kJointNames[j]));
         }
         r.out.legs[i].target_landing_point = {num(index.at(leg + "_xdx")),
                                               num(index.at(leg + "_xdy"))};

@@ -10,10 +10,6 @@
 
 namespace pedgait::ode {
 
-// The joint names of leg `leg`, the same in log.csv, the MCAP and the Python module:
-// NAME_hip_yaw, NAME_hip_pitch, NAME_knee.
-std::string joint_name(const Robot& robot, int leg, int joint);
-
 // URDF text of the robot's physics model. Frames: base_link is the body frame B (on the ground
 // under the body's centre, x forward, z up); each leg link's frame sits on its joint's axis, its
 // axes parallel to B's when every joint angle is 0 (kinematics.hpp: the leg straight out
