@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <thread>
 
 #include "bench_options.hpp"
 #include "flag_checks.hpp"
@@ -46,6 +47,10 @@ std::string gait_of_row(const std::string& name, bool* paper = nullptr) {
 
 }  // namespace
 
+int BenchRequest::default_threads() {
+  return static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+}
+
 baselines::BenchOptions bench_options(const BenchRequest& rq) {
   const auto robot = std::make_shared<const Robot>(load_robot_or_default(rq.robot));
   baselines::BenchOptions o;
@@ -82,11 +87,35 @@ baselines::BenchOptions bench_options(const BenchRequest& rq) {
                                "' (known: " + known_names(registered) + ")");
     }
   }
-  // the kinematic simulator, and the planner options that go with it (the factories own copies)
-  const SimulatorInfo& sim = require_simulator("kinematic");
-  RunOptions options;
+  // the simulator, and the planner options that go with it (the factories own copies)
+  const SimulatorInfo& sim = require_simulator(rq.simulator);
+  if (rq.terrain_seeds < 1) throw std::runtime_error("--terrain-seeds: must be at least 1");
+  RunOptions options = rq.world;
   apply_planner_options(options, sim);
-  o.simulator = [&sim, options](const Robot& r) { return sim.make(r, options); };
+  o.simulator = [&sim, options](const Robot& r, std::uint64_t terrain_seed) {
+    RunOptions world = options;
+    world.seed = terrain_seed;
+    return sim.make(r, world);
+  };
+  o.simulator_name = rq.simulator;
+  o.terrain_seed = rq.world.seed;
+  o.terrain_seeds = rq.terrain_seeds;
+  const bool has_terrain =
+      std::find(sim.options.begin(), sim.options.end(), "--terrain") != sim.options.end();
+  if (has_terrain && rq.world.terrain == "rough") {
+    const std::uint64_t last = rq.world.seed + static_cast<std::uint64_t>(rq.terrain_seeds - 1);
+    o.worlds = "rough terrain (bumps " + format_number(rq.world.bump_height) + " m), seed" +
+               (rq.terrain_seeds > 1 ? "s " + std::to_string(rq.world.seed) + " to " +
+                                           std::to_string(last)
+                                     : " " + std::to_string(rq.world.seed));
+  } else if (has_terrain) {
+    o.worlds = "flat ground";
+    // flat ground is the same world whatever its seed: one run each
+    o.terrain_seeds = 1;
+  }
+  if (has_terrain) {
+    o.worlds += ", " + std::to_string(rq.world.solver_iterations) + " solver iterations";
+  }
   // registered gaits by name; a baseline with parameters ("simple-trot@3.2") directly
   o.make = [robot, options](const std::string& name) -> std::unique_ptr<GaitPlanner> {
     if (name.find('@') != std::string::npos) return baselines::make_baseline(name, *robot);
@@ -149,9 +178,19 @@ void add_bench(CLI::App& app) {
   sub->add_option("--robot", rq->robot, "YAML robot file (default: built-in Chariot III)");
   sub->add_option("--gaits", rq->gaits, "gaits to run (default: creep trot pace and the baselines)")
       ->delimiter(',');
-  sub->add_option("--threads", rq->threads, "worker threads (1 or 2)")
+  sub->add_option("--threads", rq->threads,
+                  "worker threads, one run each at a time (default: one per core; the table "
+                  "is the same whatever their number)")
       ->capture_default_str()
-      ->check(CLI::Range(1, 2));
+      ->check(CLI::Range(1, 256));
+  sub->add_option("--sim", rq->simulator, "simulator: " + known_names(simulator_names()))
+      ->capture_default_str();
+  add_world_options(*sub, rq->world, "--terrain-seed");
+  sub->add_option("--terrain-seeds", rq->terrain_seeds,
+                  "rough terrain: every run on this many terrain seeds (--terrain-seed, + 1, "
+                  "...), pooled in its row")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
   sub->add_option("--rules", rq->rules,
                   "rules of the PEDM gaits: both (rows 'NAME' with the improved rules and "
                   "'NAME (paper)' with the paper's), improved or paper (docs/algorithm.md §15)")
@@ -160,7 +199,9 @@ void add_bench(CLI::App& app) {
   sub->add_flag(
       "--sweep", rq->sweep,
       "run the baselines' parameter grid on the random set instead (sweep.csv, sweep.md)");
-  sub->callback([rq] {
+  sub->callback([rq, sub] {
+    check_simulator_flags(*sub, rq->simulator, {{"--seed", "--terrain-seed"},
+                                                {"--seed", "--terrain-seeds"}});
     try {
       run_bench_command(*rq);
     } catch (const std::exception& e) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "pedgait/baselines/bench.hpp"
+#include "registry.hpp"
 
 namespace pedgait::cli {
 
@@ -18,14 +19,20 @@ struct BenchRequest {
   std::string scenarios;  // folder of paper-fig11.yaml, paper-fig12.yaml
   std::string robot;
   std::vector<std::string> gaits;
-  int threads = 2;
+  int threads = default_threads();
   bool sweep = false;
   std::string rules = "both";  // the PEDM gaits' rules: paper, improved or both
+  std::string simulator = "kinematic";
+  RunOptions world;       // the simulator's world: terrain, bump, solver (world.seed: the first seed)
+  int terrain_seeds = 1;  // each run on terrain seeds world.seed, world.seed + 1, ...
+
+  // one worker per core of the machine
+  static int default_threads();
 };
 
 // The benchmark of a request: the gaits (each PEDM gait with the rules asked for, checked against
-// the registry), the seeded random set and the paper scenarios, the registry's planners and the
-// kinematic simulator. Throws std::runtime_error for an unknown gait, InputError for a bad file.
+// the registry), the seeded random set and the paper scenarios, the registry's planners and
+// simulator (with the planner options that go with it, as in `run`), in each terrain seed's world. Throws std::runtime_error for an unknown gait, InputError for a bad file.
 baselines::BenchOptions bench_options(const BenchRequest& request);
 
 }  // namespace pedgait::cli

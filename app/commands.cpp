@@ -45,28 +45,6 @@ std::string joined(const std::vector<std::string>& names, const char* separator 
   return s;
 }
 
-// A flag that other simulators read but the run's does not is an error naming the flag, not an
-// option silently ignored.
-void check_simulator_flags(const CLI::App& sub, const std::string& simulator) {
-  const SimulatorInfo* chosen = find_simulator(simulator);
-  if (!chosen) return;  // unknown: execute_run says so
-  const auto reads = [](const SimulatorInfo& info, const std::string& flag) {
-    return std::find(info.options.begin(), info.options.end(), flag) != info.options.end();
-  };
-  for (const std::string& name : simulator_names()) {
-    for (const std::string& flag : find_simulator(name)->options) {
-      const CLI::Option* given = sub.get_option_no_throw(flag);
-      if (reads(*chosen, flag) || !given || given->count() == 0) continue;
-      std::vector<std::string> readers;
-      for (const std::string& other : simulator_names()) {
-        if (reads(*find_simulator(other), flag)) readers.push_back("--sim " + other);
-      }
-      throw CLI::ValidationError(flag, "applies to " + joined(readers, ", ") +
-                                           " only, not to the " + simulator + " simulator");
-    }
-  }
-}
-
 // pedgait run --gait G --scenario FILE [--robot FILE] [--sim S] [--out DIR]
 void add_run(CLI::App& app) {
   auto rq = std::make_shared<RunRequest>();
@@ -82,24 +60,7 @@ void add_run(CLI::App& app) {
   sub->add_option("--sim", rq->simulator, "simulator: " + joined(simulator_names()))
       ->capture_default_str();
   sub->add_option("--out", rq->out, "output folder")->required();
-  sub->add_option("--terrain", rq->options.terrain, "flat|rough (physics simulation)")
-      ->check(CLI::IsMember({"flat", "rough"}))
-      ->capture_default_str();
-  sub->add_option("--seed", rq->options.seed, "terrain seed")
-      ->check(unsigned_decimal())
-      ->capture_default_str();
-  sub->add_option("--bump", rq->options.bump_height, "rough terrain bump height [m]")
-      ->check(finite_range(0.0, 1.0, "m"))
-      ->capture_default_str();
-  sub->add_option("--touchdown-depth", rq->options.touchdown_depth,
-                  "margin depth d below the ground for touchdown from contact [m]")
-      ->check(finite_range(0.0, 0.5, "m"))
-      ->capture_default_str();
-  sub->add_option("--solver-iterations", rq->options.solver_iterations,
-                  "physics solver iterations per step: fewer run faster, feet slip more "
-                  "(docs/physics.md)")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
+  add_world_options(*sub, rq->options, "--seed");
   auto* accel =
       sub->add_option(
              "--max-acceleration", rq->options.max_acceleration,
@@ -184,4 +145,63 @@ const Registration run_cmd(10, add_run);
 const Registration compare_cmd(20, add_compare);
 
 }  // namespace
+
+// A flag that other simulators read but the chosen one does not is an error naming the flag, not
+// an option silently ignored.
+void check_simulator_flags(const CLI::App& sub, const std::string& simulator,
+                           const std::vector<std::pair<std::string, std::string>>& renamed) {
+  const SimulatorInfo* chosen = find_simulator(simulator);
+  if (!chosen) return;  // unknown: the command says so
+  const auto reads = [](const SimulatorInfo& info, const std::string& flag) {
+    return std::find(info.options.begin(), info.options.end(), flag) != info.options.end();
+  };
+  // the command's own name of a simulator's flag (bench-gaits: --seed is --terrain-seed)
+  const auto command_flags = [&](const std::string& flag) {
+    std::vector<std::string> names;
+    for (const auto& [run_flag, own] : renamed) {
+      if (run_flag == flag) names.push_back(own);
+    }
+    if (names.empty()) names.push_back(flag);
+    return names;
+  };
+  for (const std::string& name : simulator_names()) {
+    for (const std::string& flag : find_simulator(name)->options) {
+      if (reads(*chosen, flag)) continue;
+      for (const std::string& own : command_flags(flag)) {
+        const CLI::Option* given = sub.get_option_no_throw(own);
+        if (!given || given->count() == 0) continue;
+        std::vector<std::string> readers;
+        for (const std::string& other : simulator_names()) {
+          if (reads(*find_simulator(other), flag)) readers.push_back("--sim " + other);
+        }
+        throw CLI::ValidationError(own, "applies to " + joined(readers, ", ") +
+                                            " only, not to the " + simulator + " simulator");
+      }
+    }
+  }
+}
+
+void add_world_options(CLI::App& sub, RunOptions& options, const std::string& seed_flag) {
+  sub.add_option("--terrain", options.terrain, "flat|rough (physics simulation)")
+      ->check(CLI::IsMember({"flat", "rough"}))
+      ->capture_default_str();
+  if (!seed_flag.empty()) {
+    sub.add_option(seed_flag, options.seed, "terrain seed")
+        ->check(unsigned_decimal())
+        ->capture_default_str();
+  }
+  sub.add_option("--bump", options.bump_height, "rough terrain bump height [m]")
+      ->check(finite_range(0.0, 1.0, "m"))
+      ->capture_default_str();
+  sub.add_option("--touchdown-depth", options.touchdown_depth,
+                 "margin depth d below the ground for touchdown from contact [m]")
+      ->check(finite_range(0.0, 0.5, "m"))
+      ->capture_default_str();
+  sub.add_option("--solver-iterations", options.solver_iterations,
+                 "physics solver iterations per step: fewer run faster, feet slip more "
+                 "(docs/physics.md)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+}
+
 }  // namespace pedgait::cli

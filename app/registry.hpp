@@ -82,4 +82,13 @@ const SimulatorInfo& require_simulator(const std::string& name);
 void apply_planner_options(RunOptions& options, const SimulatorInfo& simulator);
 void add_all_commands(CLI::App& app);
 
+// The options of a simulator's world, as `run` has them: --terrain, the terrain seed (under the
+// name seed_flag; none when empty), --bump, --touchdown-depth, --solver-iterations.
+void add_world_options(CLI::App& sub, RunOptions& options, const std::string& seed_flag);
+// Refuses (CLI::ValidationError naming the flag) a flag given on `sub` that the simulator does not
+// read but another does. `renamed` pairs a simulator's flag name with the command's own name of it
+// (bench-gaits calls run's --seed --terrain-seed).
+void check_simulator_flags(const CLI::App& sub, const std::string& simulator,
+                           const std::vector<std::pair<std::string, std::string>>& renamed = {});
+
 }  // namespace pedgait::cli

@@ -264,7 +264,15 @@ class Bench:
         robot: Optional[str] = None,
         scenarios: Optional[str] = None,
         paper_scenarios: bool = True,
-    ) -> None: ...
+        sim: str = "kinematic",
+        terrain: str = "flat",
+        terrain_seed: int = 1,
+        terrain_seeds: int = 1,
+        bump_height: float = 0.03,
+        solver_iterations: int = 10,
+    ) -> None:
+        """The options of `pedgait bench-gaits`; sim="ode" runs the physics simulation on
+        terrain seeds terrain_seed .. terrain_seed + terrain_seeds - 1 (rough terrain)."""
     @property
     def job_count(self) -> int: ...
     @property
@@ -272,6 +280,8 @@ class Bench:
         """The table's rows, in order."""
     def job(self, j: int) -> tuple[str, str, str]:
         """(gait row, set, scenario) of job j."""
+    def job_terrain_seed(self, j: int) -> int:
+        """The terrain seed of job j."""
     def run_job(self, j: int) -> JobResult:
         """Runs job j, the GIL released."""
     def markdown(self, results: Sequence[JobResult]) -> str:

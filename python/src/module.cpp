@@ -398,16 +398,42 @@ PyRun run(const std::optional<std::string>& gait, const std::string& scenario,
 // table is pooled from the results in the plan's order.
 class PyBench {
  public:
+  // the world of the physics simulation, as bench-gaits' flags
+  struct World {
+    std::string sim = "kinematic", terrain = "flat";
+    std::uint64_t terrain_seed = 1;
+    int terrain_seeds = 1;
+    double bump_height = 0.03;
+    int solver_iterations = 10;
+  };
+
   PyBench(const std::optional<std::vector<std::string>>& gaits, int count, std::uint64_t seed,
           double duration, const std::string& rules, const std::optional<std::string>& robot,
-          const std::optional<std::string>& scenarios, bool paper_scenarios)
+          const std::optional<std::string>& scenarios, bool paper_scenarios, World world)
       : gaits_(gaits), count_(count), seed_(seed), duration_(duration), rules_(rules),
-        robot_(robot), scenarios_(scenarios), paper_scenarios_(paper_scenarios) {
+        robot_(robot), scenarios_(scenarios), paper_scenarios_(paper_scenarios),
+        world_(std::move(world)) {
     if (rules != "both" && rules != "improved" && rules != "paper") {
       raise_config("rules: both, improved or paper, not '" + rules + "'", "", 0, "rules");
     }
     if (count < 0) throw py::value_error("count: at least 0 random sequences");
+    if (world_.terrain != "flat" && world_.terrain != "rough") {
+      raise_config("terrain: flat or rough, not '" + world_.terrain + "'", "", 0, "terrain");
+    }
+    if (world_.terrain_seeds < 1) throw py::value_error("terrain_seeds: at least 1");
+    if (!(world_.bump_height >= 0 && world_.bump_height <= 1)) {
+      throw py::value_error("bump_height: from 0 to 1 m");
+    }
+    if (world_.solver_iterations < 1 || world_.solver_iterations > 1000) {
+      throw py::value_error("solver_iterations: from 1 to 1000");
+    }
     cli::BenchRequest rq;
+    rq.simulator = world_.sim;
+    rq.world.terrain = world_.terrain;
+    rq.world.seed = world_.terrain_seed;
+    rq.world.bump_height = world_.bump_height;
+    rq.world.solver_iterations = world_.solver_iterations;
+    rq.terrain_seeds = world_.terrain_seeds;
     rq.count = count;
     rq.seed = seed;
     rq.duration = duration;
@@ -429,6 +455,10 @@ class PyBench {
     return {options_.gaits[static_cast<std::size_t>(b.gait)], b.set == 0 ? "random" : sc.name,
             sc.name};
   }
+  // the terrain seed of a job
+  std::uint64_t job_terrain_seed(std::size_t j) const {
+    return options_.terrain_seed + static_cast<std::uint64_t>(plan_.jobs.at(j).terrain);
+  }
   baselines::RunSummary run_job(std::size_t j) const {
     if (j >= plan_.jobs.size()) throw py::index_error("job " + std::to_string(j));
     py::gil_scoped_release release;
@@ -446,7 +476,8 @@ class PyBench {
   }
   py::tuple args() const {
     return py::make_tuple(gaits_, count_, seed_, duration_, rules_, robot_, scenarios_,
-                          paper_scenarios_);
+                          paper_scenarios_, world_.sim, world_.terrain, world_.terrain_seed,
+                          world_.terrain_seeds, world_.bump_height, world_.solver_iterations);
   }
 
  private:
@@ -457,6 +488,7 @@ class PyBench {
   std::string rules_;
   std::optional<std::string> robot_, scenarios_;
   bool paper_scenarios_;
+  World world_;
   baselines::BenchOptions options_;
   baselines::BenchPlan plan_;
 };
@@ -488,6 +520,9 @@ py::dict summary_state(const baselines::RunSummary& r) {
   d["stride_sum"] = r.stride.stride_sum;
   d["stroke_sum"] = r.stride.stroke_sum;
   d["stances"] = r.stride.stances;
+  d["problems"] = r.problems;
+  d["max_tilt"] = r.max_tilt;
+  d["max_slip"] = r.max_slip;
   return d;
 }
 
@@ -519,6 +554,9 @@ baselines::RunSummary summary_from(const py::dict& d) {
   r.stride.stride_sum = f("stride_sum");
   r.stride.stroke_sum = f("stroke_sum");
   r.stride.stances = i("stances");
+  r.problems = i("problems");
+  r.max_tilt = f("max_tilt");
+  r.max_slip = f("max_slip");
   return r;
 }
 #endif
@@ -782,15 +820,27 @@ PYBIND11_MODULE(_pedgait, m) {
   py::class_<PyBench>(m, "Bench",
                       "`pedgait bench-gaits` in pieces: the same options make the same jobs in "
                       "every process; run_job(j) runs one, markdown(results) pools the table.")
-      .def(py::init<const std::optional<std::vector<std::string>>&, int, std::uint64_t, double,
-                    const std::string&, const std::optional<std::string>&,
-                    const std::optional<std::string>&, bool>(),
+      .def(py::init([](const std::optional<std::vector<std::string>>& gaits, int count,
+                       std::uint64_t seed, double duration, const std::string& rules,
+                       const std::optional<std::string>& robot,
+                       const std::optional<std::string>& scenarios, bool paper_scenarios,
+                       const std::string& sim, const std::string& terrain,
+                       std::uint64_t terrain_seed, int terrain_seeds, double bump_height,
+                       int solver_iterations) {
+             return PyBench(gaits, count, seed, duration, rules, robot, scenarios,
+                            paper_scenarios,
+                            {sim, terrain, terrain_seed, terrain_seeds, bump_height,
+                             solver_iterations});
+           }),
            py::kw_only(), "gaits"_a = py::none(), "count"_a = 100, "seed"_a = 1,
            "duration"_a = 60.0, "rules"_a = "both", "robot"_a = py::none(),
-           "scenarios"_a = py::none(), "paper_scenarios"_a = true)
+           "scenarios"_a = py::none(), "paper_scenarios"_a = true, "sim"_a = "kinematic",
+           "terrain"_a = "flat", "terrain_seed"_a = 1, "terrain_seeds"_a = 1,
+           "bump_height"_a = 0.03, "solver_iterations"_a = 10)
       .def_property_readonly("job_count", &PyBench::job_count)
       .def_property_readonly("gaits", &PyBench::gaits, "the table's rows, in order")
       .def("job", &PyBench::job, "j"_a, "(gait row, set, scenario) of job j")
+      .def("job_terrain_seed", &PyBench::job_terrain_seed, "j"_a, "the terrain seed of job j")
       .def("run_job", &PyBench::run_job, "j"_a, "Runs job j (the GIL released).")
       .def("markdown", &PyBench::markdown, "results"_a,
            "The table of bench-gaits from the results of every job, in job order.")
@@ -801,7 +851,10 @@ PYBIND11_MODULE(_pedgait, m) {
                                        t[1].cast<int>(), t[2].cast<std::uint64_t>(),
                                        t[3].cast<double>(), t[4].cast<std::string>(),
                                        t[5].cast<std::optional<std::string>>(),
-                                       t[6].cast<std::optional<std::string>>(), t[7].cast<bool>());
+                                       t[6].cast<std::optional<std::string>>(), t[7].cast<bool>(),
+                                       {t[8].cast<std::string>(), t[9].cast<std::string>(),
+                                        t[10].cast<std::uint64_t>(), t[11].cast<int>(),
+                                        t[12].cast<double>(), t[13].cast<int>()});
                       }));
 #endif
   m.def("read_log", &read_log, "path"_a,

@@ -7,6 +7,7 @@
 #include <exception>
 #include <iomanip>
 #include <mutex>
+#include <numbers>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
@@ -27,6 +28,7 @@ std::string fixed(double x, int digits) {
 BenchPlan plan_bench(const BenchOptions& o) {
   if (!o.make) throw std::invalid_argument("run_bench: no gait factory");
   if (o.count < 0) throw std::invalid_argument("run_bench: count must be >= 0");
+  if (o.terrain_seeds < 1) throw std::invalid_argument("run_bench: terrain_seeds must be >= 1");
   // the planners are made up front, so that an unknown gait fails before any run
   for (const std::string& g : o.gaits) {
     if (!o.make(g)) throw std::invalid_argument("run_bench: unknown gait '" + g + "'");
@@ -44,7 +46,7 @@ BenchPlan plan_bench(const BenchOptions& o) {
   for (int g = 0; g < static_cast<int>(o.gaits.size()); ++g) {
     for (int s = 0; s < static_cast<int>(plan.sets.size()); ++s) {
       for (int k = 0; k < static_cast<int>(plan.sets[s].size()); ++k) {
-        plan.jobs.push_back({g, s, k});
+        for (int w = 0; w < o.terrain_seeds; ++w) plan.jobs.push_back({g, s, k, w});
       }
     }
   }
@@ -54,9 +56,10 @@ BenchPlan plan_bench(const BenchOptions& o) {
 RunSummary run_bench_job(const BenchOptions& o, const BenchPlan& plan, std::size_t j) {
   const BenchJob& job = plan.jobs.at(j);
   const std::unique_ptr<GaitPlanner> planner = o.make(o.gaits[static_cast<std::size_t>(job.gait)]);
-  const std::unique_ptr<Simulator> sim = o.simulator
-                                             ? o.simulator(planner->robot())
-                                             : std::make_unique<KinematicSimulator>(planner->robot());
+  const std::uint64_t terrain_seed = o.terrain_seed + static_cast<std::uint64_t>(job.terrain);
+  const std::unique_ptr<Simulator> sim =
+      o.simulator ? o.simulator(planner->robot(), terrain_seed)
+                  : std::make_unique<KinematicSimulator>(planner->robot());
   const RunLog log =
       run_simulation(*planner, *sim,
                      plan.sets[static_cast<std::size_t>(job.set)][static_cast<std::size_t>(job.scenario)],
@@ -87,7 +90,9 @@ BenchTable run_bench(const BenchOptions& o) {
       }
     }
   };
-  const int threads = std::clamp(o.threads, 1, 2);
+  const int threads =
+      static_cast<int>(std::clamp<std::size_t>(static_cast<std::size_t>(std::max(o.threads, 1)), 1,
+                                               std::max<std::size_t>(jobs.size(), 1)));
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(work, false);
   // the calling thread works too, and reports the progress
@@ -108,6 +113,8 @@ BenchTable pool_bench(const BenchOptions& o, const BenchPlan& plan,
   }
   // pool the runs per gait and set, in the order of the options
   BenchTable table;
+  table.simulator = o.simulator_name;
+  table.worlds = o.worlds;
   table.count = o.count;
   table.seed = o.seed;
   table.duration = o.duration;
@@ -137,14 +144,23 @@ BenchTable pool_bench(const BenchOptions& o, const BenchPlan& plan,
 }
 
 void write_bench_markdown(std::ostream& out, const BenchTable& table) {
+  // a simulator other than the kinematic one says so, and counts the runs that broke its limits
+  const bool physics = table.simulator != "kinematic";
   for (const BenchSection& sec : table.sections) {
-    out << "### " << sec.name << ": " << sec.description << "\n\n";
+    out << "### " << sec.name << ": " << sec.description;
+    if (physics) {
+      out << "; simulator " << table.simulator << (table.worlds.empty() ? "" : ", ") << table.worlds;
+    }
+    out << "\n\n";
     out << "| gait | speed / command | yaw rate / command | response delay mean / max [s] "
            "| unanswered changes | stall time [s] | stops | stop time [s] | spikes | limit hits "
            "| workspace violations | incomplete returns | longest return [s] "
            "| time with a group in the air | min stability margin [m] | lifts per metre "
-           "| stride use |\n";
-    out << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+           "| stride use |"
+        << (physics ? " max tilt [deg] | max slip per stance [cm] | runs breaking a check |" : "")
+        << "\n";
+    out << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+        << (physics ? "---|---|---|" : "") << "\n";
     for (const BenchRow& r : sec.rows) {
       out << "| " << r.gait << " | " << fixed(r.speed_fraction, 3) << " | "
           << fixed(r.yaw_fraction, 3) << " | " << fixed(r.mean_delay, 3) << " / "
@@ -153,7 +169,12 @@ void write_bench_markdown(std::ostream& out, const BenchTable& table) {
           << r.spikes << " | " << r.limit_hits << " | " << r.workspace_violations << " | "
           << r.incomplete_returns << " | " << fixed(r.longest_return, 2) << " | "
           << fixed(100 * r.air_fraction, 1) << " % | " << fixed(r.min_stability_margin, 3) << " | "
-          << fixed(r.lifts_per_metre, 2) << " | " << fixed(r.stride_use, 3) << " |\n";
+          << fixed(r.lifts_per_metre, 2) << " | " << fixed(r.stride_use, 3) << " |";
+      if (physics) {
+        out << ' ' << fixed(r.max_tilt * 180 / std::numbers::pi, 2) << " | "
+            << fixed(100 * r.max_slip, 2) << " | " << r.failed_runs << " of " << r.runs << " |";
+      }
+      out << "\n";
     }
     out << "\n";
   }
@@ -163,7 +184,7 @@ void write_bench_csv(std::ostream& out, const BenchTable& table) {
   out << "set,gait,runs,duration,speed_fraction,yaw_fraction,mean_delay,max_delay,changes,"
          "unanswered,stall_time,limit_hits,workspace_violations,incomplete_returns,"
          "min_stability_margin,lifts_per_metre,stride_use,longest_return,air_fraction,stops,"
-         "stop_time,spikes\n";
+         "stop_time,spikes,failed_runs,max_tilt,max_slip\n";
   for (const BenchSection& sec : table.sections) {
     for (const BenchRow& r : sec.rows) {
       out << sec.name << ',' << r.gait << ',' << r.runs << ',' << format_number(r.duration) << ','
@@ -174,7 +195,8 @@ void write_bench_csv(std::ostream& out, const BenchTable& table) {
           << format_number(r.min_stability_margin) << ',' << format_number(r.lifts_per_metre) << ','
           << format_number(r.stride_use) << ',' << format_number(r.longest_return) << ','
           << format_number(r.air_fraction) << ',' << r.stops << ',' << format_number(r.stop_time)
-          << ',' << r.spikes << '\n';
+          << ',' << r.spikes << ',' << r.failed_runs << ',' << format_number(r.max_tilt) << ','
+          << format_number(r.max_slip) << '\n';
     }
   }
 }

@@ -144,6 +144,11 @@ RunSummary summarize_run(const RunLog& log) {
   for (int l : m.lifts) s.lifts += l;
   s.distance = m.distance;
   s.stride = stride_use(log);
+  s.problems = static_cast<int>(log.problems.size());
+  for (const auto& [name, value] : log.simulator_checks) {
+    if (name == "max_tilt") s.max_tilt = value;
+    if (name == "max_slip") s.max_slip = value;
+  }
   return s;
 }
 
@@ -178,6 +183,9 @@ BenchRow pool_runs(const std::string& gait, const std::vector<RunSummary>& runs)
     distance += s.distance;
     stride += s.stride.stride_sum;
     stroke += s.stride.stroke_sum;
+    row.failed_runs += s.problems > 0 ? 1 : 0;
+    row.max_tilt = std::max(row.max_tilt, s.max_tilt);
+    row.max_slip = std::max(row.max_slip, s.max_slip);
   }
   row.air_fraction = row.duration > 0 ? row.air_fraction / row.duration : 0.0;
   row.speed_fraction = cmd_v > 0 ? v / cmd_v : 0.0;

@@ -4,12 +4,70 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <mutex>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
 
 #include "vec3_ops.hpp"
+
+// ODE's random numbers, one stream per thread. QuickStep reorders its constraints with dRandInt,
+// whose seed ODE keeps once per process; the worlds keep their own seed (OdeWorld::step sets it
+// before a step and reads it back after), but two worlds stepped in two threads would still share
+// ODE's one variable, and each would make the other's run depend on the timing. These
+// definitions take the place of ODE's (the library calls them through its PLT, and the program's
+// definition comes first), with the same generator and the same mapping to 0..n-1, so that a
+// world's results are the same bits as with ODE's own, alone or beside others
+// (tests/ode/threads_test.cpp).
+namespace {
+thread_local std::uint32_t t_ode_seed = 0;
+}  // namespace
+
+#define PEDGAIT_ODE_EXPORT extern "C" __attribute__((visibility("default")))
+
+PEDGAIT_ODE_EXPORT unsigned long dRand() {
+  t_ode_seed = 1664525U * t_ode_seed + 1013904223U;
+  return t_ode_seed;
+}
+PEDGAIT_ODE_EXPORT unsigned long dRandGetSeed() {
+  return t_ode_seed;
+}
+PEDGAIT_ODE_EXPORT void dRandSetSeed(unsigned long s) {
+  t_ode_seed = static_cast<std::uint32_t>(s);
+}
+PEDGAIT_ODE_EXPORT int dRandInt(int n) {
+  // ODE 0.16's mapping of a 32-bit draw to 0 .. n - 1 (folding the bits for small n)
+  std::uint32_t r = static_cast<std::uint32_t>(dRand());
+  const auto un = static_cast<std::uint32_t>(n);
+  if (un <= 0x10U) {
+    r ^= r >> 16;
+    r ^= r >> 8;
+    r ^= r >> 4;
+    if (un <= 0x2U) {
+      r ^= r >> 2;
+      r ^= r >> 1;
+      return static_cast<int>(r & (un >> 1));
+    }
+    if (un <= 0x4U) {
+      r ^= r >> 2;
+      return static_cast<int>(((r & 0x3U) * un) >> 2);
+    }
+    return static_cast<int>(((r & 0xfU) * un) >> 4);
+  }
+  if (un <= 0x100U) {
+    r ^= r >> 16;
+    r ^= r >> 8;
+    return static_cast<int>(((r & 0xffU) * un) >> 8);
+  }
+  if (un <= 0x10000U) {
+    r ^= r >> 16;
+    return static_cast<int>(((r & 0xffffU) * un) >> 16);
+  }
+  return static_cast<int>((static_cast<std::uint64_t>(r) * un) >> 32);
+}
+
+#undef PEDGAIT_ODE_EXPORT
 
 namespace pedgait::ode {
 
@@ -53,6 +111,9 @@ struct OdeWorld::Impl {
   TerrainShape shape;
   WorldOptions options;
   dWorldID world = nullptr;
+  // each world steps on a threading implementation of its own: ODE's default one is shared by
+  // every world of the process, and two worlds stepped in two threads corrupt its job list
+  dThreadingImplementationID threading = nullptr;
   dSpaceID space = nullptr;
   dJointGroupID contacts = nullptr;
   dGeomID plane = nullptr;
@@ -82,7 +143,7 @@ struct OdeWorld::Impl {
   std::vector<Vec3> slip_velocity;
   std::vector<double> wheel_angle;      // continuous [rad]
   std::vector<double> wheel_raw_angle;  // ODE's hinge angle in (-pi, pi] [rad]
-  unsigned long rand_seed = 0;          // QuickStep's constraint reordering stream, kept per world
+  unsigned long rand_seed = 0;  // QuickStep's constraint reordering stream, kept per world (dRand)
   dSurfaceParameters surface{};
 
   Impl(const Robot& r, const ModelSpec& s, const TerrainOptions& t, const WorldOptions& o)
@@ -320,6 +381,9 @@ OdeWorld::OdeWorld(const Robot& robot, const ModelSpec& spec, const TerrainOptio
   init_ode_once();
   Impl& w = *impl_;
   w.world = dWorldCreate();
+  w.threading = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(w.world, dThreadingImplementationGetFunctions(w.threading),
+                                       w.threading);
   dWorldSetGravity(w.world, 0, 0, -options.gravity);
   dWorldSetQuickStepNumIterations(w.world, options.solver_iterations);
   dWorldSetQuickStepW(w.world, options.solver_sor);
@@ -341,7 +405,9 @@ OdeWorld::~OdeWorld() {
   Impl& w = *impl_;
   for (dGeomID g : w.geoms) dGeomDestroy(g);
   dJointGroupDestroy(w.contacts);
+  dWorldSetStepThreadingImplementation(w.world, nullptr, nullptr);
   dWorldDestroy(w.world);
+  dThreadingFreeImplementation(w.threading);
   dSpaceDestroy(w.space);
   if (w.field_data) dGeomHeightfieldDataDestroy(w.field_data);
 }

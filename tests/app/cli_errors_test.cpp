@@ -37,6 +37,11 @@ TEST(CommandLineMessages, NameTheFlagInTheToolsWords) {
        "pedgait: --rules: must be paper or improved, not 'Paper'"},
       {"serve --rules fast", "pedgait: --rules: must be paper or improved, not 'fast'"},
       {"bench-gaits --rules all", "pedgait: --rules: 'all' is not one of both, improved, paper"},
+      {"bench-gaits --terrain rough",
+       "pedgait: --terrain: applies to --sim ode only, not to the kinematic simulator"},
+      {"bench-gaits --terrain-seeds 4",
+       "pedgait: --terrain-seeds: applies to --sim ode only, not to the kinematic simulator"},
+      {"bench-gaits --threads 0", "pedgait: --threads: Value 0 not in range 1 to 256"},
   };
   for (const auto& [line, expected] : cases) {
     const std::string m = message_of(line);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <mutex>
 #include <sstream>
 
 #include "pedgait/baselines/baselines.hpp"
@@ -73,7 +74,7 @@ TEST(BenchWriters, CsvHasAHeaderAndALinePerRowMarkdownATablePerSection) {
   int lines = 0;
   while (std::getline(csv, line)) {
     ++lines;
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 21) << line;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 24) << line;
   }
   EXPECT_EQ(lines, 6);
   std::ostringstream md;
@@ -92,6 +93,72 @@ TEST(BenchWriters, CsvHasAHeaderAndALinePerRowMarkdownATablePerSection) {
   }
   EXPECT_EQ(table_lines, 2 * (2 + 3));
   EXPECT_NE(text.find("| stall time [s] | stops | stop time [s] | spikes |"), std::string::npos);
+}
+
+TEST(RunBench, EveryRunOncePerTerrainSeedPooledInItsRow) {
+  BenchOptions o = small_options(2);
+  o.terrain_seeds = 3;
+  o.terrain_seed = 40;
+  o.simulator_name = "recording";
+  o.worlds = "rough terrain, seeds 40 to 42";
+  std::mutex mutex;
+  std::vector<std::uint64_t> seeds;
+  o.simulator = [&](const Robot& robot, std::uint64_t seed) -> std::unique_ptr<Simulator> {
+    const std::lock_guard<std::mutex> lock(mutex);
+    seeds.push_back(seed);
+    return std::make_unique<KinematicSimulator>(robot);
+  };
+  const BenchPlan plan = plan_bench(o);
+  // 3 gaits x (3 random sequences + 1 scenario) x 3 terrain seeds
+  EXPECT_EQ(plan.jobs.size(), 3u * 4u * 3u);
+  const BenchTable t = run_bench(o);
+  ASSERT_EQ(seeds.size(), plan.jobs.size());
+  for (std::uint64_t s : {40U, 41U, 42U}) {
+    EXPECT_EQ(std::count(seeds.begin(), seeds.end(), s), 12) << s;
+  }
+  EXPECT_EQ(t.sections[0].rows[0].runs, 9);
+  EXPECT_EQ(t.sections[1].rows[0].runs, 3);
+  // the kinematic simulator is the same world whatever the seed: each run's three copies match
+  EXPECT_NEAR(t.sections[1].rows[0].duration, 3 * 6.0, 0.1);
+  EXPECT_DOUBLE_EQ(t.sections[1].rows[0].speed_fraction,
+                   run_bench(small_options(1)).sections[1].rows[0].speed_fraction);
+  // a simulator other than the kinematic one is named, and its broken runs counted
+  std::ostringstream md;
+  write_bench_markdown(md, t);
+  const std::string text = md.str();
+  EXPECT_NE(text.find("; simulator recording, rough terrain, seeds 40 to 42"), std::string::npos);
+  EXPECT_NE(text.find("| runs breaking a check |"), std::string::npos);
+  EXPECT_NE(text.find(" 0 of 9 |"), std::string::npos);
+}
+
+TEST(RunBench, TerrainSeedsMustBeOneOrMore) {
+  BenchOptions o = small_options(1);
+  o.terrain_seeds = 0;
+  EXPECT_THROW(plan_bench(o), std::invalid_argument);
+}
+
+TEST(PoolRuns, CountsTheRunsThatBrokeALimitOfTheirSimulatorAndKeepsItsWorstMeasures) {
+  RunSummary clean, broken;
+  clean.max_tilt = 0.05;
+  clean.max_slip = 0.004;
+  broken.problems = 2;
+  broken.max_tilt = 0.02;
+  broken.max_slip = 0.03;
+  const BenchRow row = pool_runs("g", {clean, broken, broken, clean});
+  EXPECT_EQ(row.failed_runs, 2);
+  EXPECT_DOUBLE_EQ(row.max_tilt, 0.05);
+  EXPECT_DOUBLE_EQ(row.max_slip, 0.03);
+  EXPECT_EQ(pool_runs("g", {clean}).failed_runs, 0);
+}
+
+TEST(SummarizeRun, TakesTheSimulatorsTiltAndSlip) {
+  RunLog log;
+  log.simulator_checks = {{"max_tilt", 0.1}, {"max_slip", 0.02}, {"stances", 8}};
+  log.problems = {"tilt"};
+  const RunSummary s = summarize_run(log);
+  EXPECT_DOUBLE_EQ(s.max_tilt, 0.1);
+  EXPECT_DOUBLE_EQ(s.max_slip, 0.02);
+  EXPECT_EQ(s.problems, 1);
 }
 
 }  // namespace

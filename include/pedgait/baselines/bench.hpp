@@ -61,6 +61,11 @@ struct RunSummary {
   int lifts = 0;
   double distance = 0;  // [m]
   StrideUse stride;
+  int problems = 0;  // limits of its simulator the run broke (RunLog::problems)
+  // the simulator's own measures, where it reports them (RunLog::simulator_checks of the physics
+  // simulation: "max_tilt", "max_slip"); 0 otherwise
+  double max_tilt = 0;  // [rad]
+  double max_slip = 0;  // [m] per stance
 };
 RunSummary summarize_run(const RunLog& log);
 
@@ -84,6 +89,9 @@ struct BenchRow {
   double min_stability_margin = 0;  // [m] over all runs
   double lifts_per_metre = 0;
   double stride_use = 0;
+  int failed_runs = 0;  // runs that broke a limit of their simulator (physics: tilt, slip, ...)
+  double max_tilt = 0;  // [rad] over all runs (the simulator's measure)
+  double max_slip = 0;  // [m] over all runs (the simulator's measure)
 };
 BenchRow pool_runs(const std::string& gait, const std::vector<RunSummary>& runs);
 
@@ -94,6 +102,8 @@ struct BenchSection {
 };
 
 struct BenchTable {
+  std::string simulator = "kinematic";  // BenchOptions::simulator_name
+  std::string worlds;                   // the simulator's worlds, e.g. "rough terrain, seeds 1 to 4"
   int count = 0;
   std::uint64_t seed = 0;
   double duration = 0;  // [s] of each random sequence
@@ -103,9 +113,11 @@ struct BenchTable {
 // Makes the planner of a gait by name (the CLI passes its registry); must be callable from two
 // threads at once.
 using GaitMaker = std::function<std::unique_ptr<GaitPlanner>(const std::string& gait)>;
-// Makes the simulator of a run for its planner's robot (the CLI passes its registry's); must be
-// callable from two threads at once.
-using SimulatorMaker = std::function<std::unique_ptr<Simulator>(const Robot& robot)>;
+// Makes the simulator of a run for its planner's robot in the world of a terrain seed (the CLI
+// passes its registry's; a simulator without terrain ignores the seed); must be callable from
+// several threads at once.
+using SimulatorMaker =
+    std::function<std::unique_ptr<Simulator>(const Robot& robot, std::uint64_t terrain_seed)>;
 
 struct BenchOptions {
   std::vector<std::string> gaits = {
@@ -114,14 +126,21 @@ struct BenchOptions {
   std::uint64_t seed = 1;
   double duration = 60;             // [s] of each random sequence
   std::vector<Scenario> scenarios;  // further sets of one run each (the paper scenarios)
-  int threads = 2;                  // at most 2
+  int threads = 2;  // worker threads, at least 1 (more than the jobs are not started)
   GaitMaker make;
   SimulatorMaker simulator;  // empty: the kinematic simulator
+  std::string simulator_name = "kinematic";  // for the table's headings
+  // Each run once per terrain seed terrain_seed, terrain_seed + 1, ... (terrain_seeds of them),
+  // all pooled in the run's row; 1: one world, terrain_seed's. worlds describes them.
+  int terrain_seeds = 1;
+  std::uint64_t terrain_seed = 1;
+  std::string worlds;
   ProgressFn progress;       // called from the calling thread with the fraction done
 };
 
-// Runs every gait over the random set and each scenario with run_simulation. Deterministic: the
-// result does not depend on the number of threads. Throws std::invalid_argument for an unknown
+// Runs every gait over the random set and each scenario with run_simulation, the runs spread over
+// options.threads threads. Deterministic: the result does not depend on the number of threads
+// (each run has its own planner and simulator, and its own slot for the result). Throws std::invalid_argument for an unknown
 // gait.
 BenchTable run_bench(const BenchOptions& options);
 
@@ -132,6 +151,7 @@ struct BenchJob {
   int gait = 0;      // index into BenchOptions::gaits
   int set = 0;       // 0: the random set, 1..: options.scenarios[set - 1]
   int scenario = 0;  // index into the scenarios of the set
+  int terrain = 0;   // terrain seed BenchOptions::terrain_seed + terrain
 };
 struct BenchPlan {
   std::vector<std::vector<Scenario>> sets;
