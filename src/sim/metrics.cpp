@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <deque>
 #include <limits>
 #include <string>
 
@@ -107,60 +108,102 @@ bool stopped(const CycleRecord& r) {
 //    the operator is no spike;
 //  - spikes do not overlap: the next one's rise starts at f or later.
 // Speeds within kRounding are one level; a step within kRounding of kSpikeStep is not more.
-std::vector<SpeedSpike> find_spikes(const RunLog& log) {
-  std::vector<SpeedSpike> list;
-  const std::vector<CycleRecord>& rows = log.rows;
-  const auto speed = [&](std::size_t k) { return std::abs(rows[k].out.limited.v); };
-  const auto drop = [&](std::size_t from, std::size_t to) {
+// (find_spikes in one pass) A candidate peak p is judged once a row more than kSpikeWindow after
+// it has come, or at the end: its fall then ends within the rows at hand, since the rise starts
+// before p. The rows kept are those a judgement can still read: from the first a new spike may
+// use (free_from_), and back from the next candidate by at most the window.
+class SpikeFinder {
+ public:
+  explicit SpikeFinder(const Robot& robot) : robot_(robot) {}
+
+  void add(const CycleRecord& record) {
+    rows_.push_back(record);
+    ++count_;
+    const double newest = record.t;
+    while (next_ < count_ && newest - row(next_).t > kSpikeWindow + kRounding) judge(next_);
+    trim();
+  }
+  std::vector<SpeedSpike> finish() {
+    while (next_ < count_) judge(next_);
+    return std::move(list_);
+  }
+
+ private:
+  const CycleRecord& row(std::size_t i) const { return rows_[i - first_]; }
+  double speed(std::size_t i) const { return std::abs(row(i).out.limited.v); }
+  bool drop(std::size_t from, std::size_t to) const {
     return speed(from) - speed(to) > kSpikeStep + kRounding;
-  };
-  std::size_t free_from = 0;  // the first row a new spike may use
-  for (std::size_t p = 1; p < rows.size(); ++p) {
+  }
+
+  // judges candidate p (= next_) and moves next_ on
+  void judge(std::size_t p) {
+    next_ = p + 1;
+    if (p == 0) return;
     const double peak = speed(p);
-    if (!(speed(p - 1) < peak - kRounding)) continue;
+    if (!(speed(p - 1) < peak - kRounding)) return;
     // the rise: back from the peak to a row more than kSpikeStep below it
     std::size_t r = p;
-    for (std::size_t j = p; j-- > free_from;) {
-      if (rows[p].t - rows[j].t > kSpikeWindow + kRounding || speed(j) > peak + kRounding) break;
+    for (std::size_t j = p; j-- > free_from_;) {
+      if (row(p).t - row(j).t > kSpikeWindow + kRounding || speed(j) > peak + kRounding) break;
       if (drop(p, j)) {
         r = j;
         break;
       }
     }
-    if (r == p) continue;
+    if (r == p) return;
     // the fall: on from the peak to a row more than kSpikeStep below it, within the window
     std::size_t f = p;
-    for (std::size_t j = p + 1; j < rows.size(); ++j) {
-      if (rows[j].t - rows[r].t > kSpikeWindow + kRounding || speed(j) > peak + kRounding) break;
+    for (std::size_t j = p + 1; j < count_; ++j) {
+      if (row(j).t - row(r).t > kSpikeWindow + kRounding || speed(j) > peak + kRounding) break;
       if (drop(p, j)) {
         f = j;
         break;
       }
     }
-    if (f == p) continue;
+    if (f == p) return;
     // the command unchanged from the peak to the fall
-    bool steady = true;
-    for (std::size_t j = p + 1; j <= f && steady; ++j) {
-      steady = rows[j].command.v == rows[p].command.v && rows[j].command.w == rows[p].command.w;
+    const Twist& at_peak = row(p).command;
+    for (std::size_t j = p + 1; j <= f; ++j) {
+      if (row(j).command.v != at_peak.v || row(j).command.w != at_peak.w) return;
     }
-    if (!steady) continue;
     // why it fell: as a stall is explained, at the row after the fall
-    const StallInterval why = explain_stall(log.robot, rows[f], &rows[f - 1]);
+    const StallInterval why = explain_stall(robot_, row(f), &row(f - 1));
     SpeedSpike sp;
-    sp.start = rows[r].t;
-    sp.t = rows[p].t;
-    sp.end = rows[f].t;
+    sp.start = row(r).t;
+    sp.t = row(p).t;
+    sp.end = row(f).t;
     sp.before = speed(r);
     sp.peak = peak;
     sp.after = speed(f);
     sp.leg = why.leg;
     sp.reason = why.reason;
-    list.push_back(sp);
-    free_from = f;
-    p = f;  // the next peak comes after the fall
+    list_.push_back(sp);
+    free_from_ = f;
+    next_ = f + 1;  // the next peak comes after the fall
   }
-  return list;
-}
+
+  // drops the rows no judgement can read any more (a row i is read only from i >= free_from_,
+  // as the row before a candidate, or in a rise that reaches back to it within the window)
+  void trim() {
+    const double reference = next_ < count_ ? row(next_).t : row(count_ - 1).t;
+    while (!rows_.empty()) {
+      const std::size_t i = first_;
+      const bool read = i >= free_from_ && (i + 1 >= next_ || reference - row(i + 1).t <=
+                                                                   kSpikeWindow + kRounding);
+      if (read) break;
+      rows_.pop_front();
+      ++first_;
+    }
+  }
+
+  const Robot& robot_;
+  std::deque<CycleRecord> rows_;
+  std::size_t first_ = 0;      // index in the run of rows_.front()
+  std::size_t count_ = 0;      // rows added
+  std::size_t next_ = 0;       // the next candidate peak
+  std::size_t free_from_ = 0;  // the first row a new spike may use
+  std::vector<SpeedSpike> list_;
+};
 
 }  // namespace
 
@@ -175,35 +218,24 @@ double integral_speed(const RunLog& log, double t0, double t1, bool yaw) {
   return sum;
 }
 
-RunMetrics compute_metrics(const RunLog& log) {
-  RunMetrics m;
-  if (log.rows.empty()) return m;
-  const double dt = cycle_of(log);
-  m.duration = log.rows.back().t;
-  const int n = log.robot.leg_count();
-  m.duty_factor.assign(n, 0.0);
-  m.legs_in_air_time.assign(static_cast<std::size_t>(n) + 1, 0.0);
-  m.stride.assign(n, 0.0);
-  m.lifts.assign(n, 0);
-  LegArray<Sector> sectors;
-  for (int i = 0; i < n; ++i) sectors[i] = Sector(log.robot.legs[i]);
+struct MetricsBuilder::State {
+  explicit State(const Robot& r) : robot(r), spikes(robot) {
+    n = robot.leg_count();
+    for (int i = 0; i < n; ++i) sectors[i] = Sector(robot.legs[i]);
+    first_lift.fill(-1);
+    m.min_stability_margin = std::numeric_limits<double>::infinity();
+  }
 
-  LegArray<double> first_lift{}, last_lift{}, support_between{};
-  LegArray<double> support_total{}, stroke{}, stroke_sum{}, support_at_last_lift{};
-  LegArray<int> strokes{};
-  LegArray<bool> in_stance{};              // a stance that began with a touchdown in the run
-  LegArray<Vec2> anchor{};                 // world point of the present stance
-  LegArray<double> airborne{};             // [s] the present return so far
-  LegArray<std::uint8_t> return_events{};  // events of the present return
-  first_lift.fill(-1);
-  double cmd_v_int = 0, margin_sum = 0;
-  m.min_stability_margin = std::numeric_limits<double>::infinity();
-  bool stalled = false, slowed = false, halted = false;
-  double halted_time = 0;  // [s] in stop intervals of any length (those of kMinStop are stops)
-
-  for (std::size_t k = 0; k < log.rows.size(); ++k) {
-    const CycleRecord& r = log.rows[k];
-    const CycleRecord* prev = k > 0 ? &log.rows[k - 1] : nullptr;
+  // one row, its predecessor (none for the first) and the cycle time
+  void process(const CycleRecord& r, const CycleRecord* prev) {
+    if (rows == 0) {
+      m.duty_factor.assign(n, 0.0);
+      m.legs_in_air_time.assign(static_cast<std::size_t>(n) + 1, 0.0);
+      m.stride.assign(n, 0.0);
+      m.lifts.assign(n, 0);
+    }
+    ++rows;
+    last_t = r.t;
     const Twist u = r.out.limited;
     m.distance += std::abs(u.v) * dt;
     m.mean_speed += std::abs(u.v) * dt;
@@ -217,7 +249,7 @@ RunMetrics compute_metrics(const RunLog& log) {
       if (leg.events & kEventForcedPlacing) ++m.forced_placings;
       any_in_air = any_in_air || leg.phase != Phase::kSupport;
       in_air += leg.phase != Phase::kSupport;
-      if (leg.events & kEventLift) lifted += (lifted.empty() ? "" : "+") + log.robot.legs[i].name;
+      if (leg.events & kEventLift) lifted += (lifted.empty() ? "" : "+") + robot.legs[i].name;
     }
     if (any_in_air) m.air_time += dt;
     m.legs_in_air_time[static_cast<std::size_t>(in_air)] += dt;
@@ -257,9 +289,8 @@ RunMetrics compute_metrics(const RunLog& log) {
       }
       // touchdown: compare the landing point with the target of the last cycle in the air
       if (prev && before != Phase::kSupport && support) {
-        const LegOutput& in_air = prev->out.legs[i];
-        if (norm(Vec2{in_air.foot.x, in_air.foot.y} - in_air.target_landing_point) >
-            kIncompleteReturn) {
+        const LegOutput& up = prev->out.legs[i];
+        if (norm(Vec2{up.foot.x, up.foot.y} - up.target_landing_point) > kIncompleteReturn) {
           ++m.incomplete_returns;
           const std::uint8_t e = return_events[i] | leg.events;
           if (e & kEventSwingTimeout) {
@@ -275,7 +306,7 @@ RunMetrics compute_metrics(const RunLog& log) {
         return_events[i] = 0;
         in_stance[i] = true;
         // the foot came down where it was placed (vertical placing) and moved since then
-        stroke[i] = norm(Vec2{leg.foot.x - in_air.foot.x, leg.foot.y - in_air.foot.y});
+        stroke[i] = norm(Vec2{leg.foot.x - up.foot.x, leg.foot.y - up.foot.y});
         anchor[i] = r.foot_world[i];
       }
       if (support) {
@@ -296,37 +327,101 @@ RunMetrics compute_metrics(const RunLog& log) {
         if (leg.time_to_limit <= 1e-9 && (u.v != 0 || u.w != 0)) ++m.limit_hits;
       }
     }
-    const double margin = stability_margin(log.robot, r.out);
+    const double margin = stability_margin(robot, r.out);
     m.min_stability_margin = std::min(m.min_stability_margin, margin);
     margin_sum += margin;
 
     // stall: limited twist under 1 % of a non-zero command; slow-down: under 10 %
-    track_interval(below(r, 0.01), stalled, r.t, dt, m.stall_time, m.stalls, log.robot, r, prev);
-    track_interval(below(r, 0.10), slowed, r.t, dt, m.slow_time, m.slowdowns, log.robot, r, prev);
+    track_interval(below(r, 0.01), stalled, r.t, dt, m.stall_time, m.stalls, robot, r, prev);
+    track_interval(below(r, 0.10), slowed, r.t, dt, m.slow_time, m.slowdowns, robot, r, prev);
     // stop: under 10 % of a significant command; kept below when it lasts kMinStop or longer
-    track_interval(stopped(r), halted, r.t, dt, halted_time, m.stops, log.robot, r, prev);
+    track_interval(stopped(r), halted, r.t, dt, halted_time, m.stops, robot, r, prev);
   }
-  // a stop of n cycles lasts n dt from the start of its first cycle to the end of its last
-  std::erase_if(m.stops,
-                [](const StallInterval& s) { return s.end - s.start < kMinStop - kRounding; });
-  for (const StallInterval& s : m.stops) m.stop_time += s.end - s.start;
-  m.spikes = find_spikes(log);
 
-  int lifts = 0;
-  for (int i = 0; i < n; ++i) {
-    lifts += m.lifts[i];
-    const double span = last_lift[i] - first_lift[i];
-    // duty factor over whole gait cycles (first to last lift-off), else the run's support share
-    m.duty_factor[i] = (m.lifts[i] >= 2 && span > 0) ? support_at_last_lift[i] / span
-                                                     : support_total[i] / m.duration;
-    m.stride[i] = strokes[i] > 0 ? stroke_sum[i] / strokes[i] : 0.0;
+  RunMetrics finish() {
+    if (rows == 0) return RunMetrics{};
+    m.duration = last_t;
+    // a stop of n cycles lasts n dt from the start of its first cycle to the end of its last
+    std::erase_if(m.stops,
+                  [](const StallInterval& s) { return s.end - s.start < kMinStop - kRounding; });
+    for (const StallInterval& s : m.stops) m.stop_time += s.end - s.start;
+    m.spikes = spikes.finish();
+
+    int lifts = 0;
+    for (int i = 0; i < n; ++i) {
+      lifts += m.lifts[i];
+      const double span = last_lift[i] - first_lift[i];
+      // duty factor over whole gait cycles (first to last lift-off), else the run's support share
+      m.duty_factor[i] = (m.lifts[i] >= 2 && span > 0) ? support_at_last_lift[i] / span
+                                                       : support_total[i] / m.duration;
+      m.stride[i] = strokes[i] > 0 ? stroke_sum[i] / strokes[i] : 0.0;
+    }
+    m.lifts_per_metre = m.distance > 0 ? lifts / m.distance : 0.0;
+    m.mean_speed_ratio = cmd_v_int > 0 ? m.mean_speed / cmd_v_int : 0.0;
+    m.mean_speed /= m.duration;
+    m.mean_yaw_rate /= m.duration;
+    m.mean_stability_margin = margin_sum / static_cast<double>(rows);
+    return std::move(m);
   }
-  m.lifts_per_metre = m.distance > 0 ? lifts / m.distance : 0.0;
-  m.mean_speed_ratio = cmd_v_int > 0 ? m.mean_speed / cmd_v_int : 0.0;
-  m.mean_speed /= m.duration;
-  m.mean_yaw_rate /= m.duration;
-  m.mean_stability_margin = margin_sum / static_cast<double>(log.rows.size());
-  return m;
+
+  const Robot& robot;
+  SpikeFinder spikes;
+  int n = 0;
+  double dt = 0;  // the cycle time: the first rows' spacing (cycle_of)
+  std::size_t rows = 0;
+  double last_t = 0;
+  RunMetrics m;
+  LegArray<Sector> sectors;
+  LegArray<double> first_lift{}, last_lift{}, support_between{};
+  LegArray<double> support_total{}, stroke{}, stroke_sum{}, support_at_last_lift{};
+  LegArray<int> strokes{};
+  LegArray<bool> in_stance{};              // a stance that began with a touchdown in the run
+  LegArray<Vec2> anchor{};                 // world point of the present stance
+  LegArray<double> airborne{};             // [s] the present return so far
+  LegArray<std::uint8_t> return_events{};  // events of the present return
+  double cmd_v_int = 0, margin_sum = 0;
+  bool stalled = false, slowed = false, halted = false;
+  double halted_time = 0;  // [s] in stop intervals of any length (those of kMinStop are stops)
+  // the first row waits for the second, whose time gives the cycle time; then the last row
+  CycleRecord first, prev;
+  std::size_t added = 0;
+};
+
+MetricsBuilder::MetricsBuilder(const Robot& robot) : state_(std::make_unique<State>(robot)) {}
+MetricsBuilder::~MetricsBuilder() = default;
+
+void MetricsBuilder::add(const CycleRecord& record) {
+  State& s = *state_;
+  s.spikes.add(record);
+  ++s.added;
+  if (s.added == 1) {
+    s.first = record;
+    return;
+  }
+  if (s.added == 2) {
+    s.dt = record.t - s.first.t;
+    s.process(s.first, nullptr);
+    s.process(record, &s.first);
+  } else {
+    s.process(record, &s.prev);
+  }
+  s.prev = record;
+}
+
+RunMetrics MetricsBuilder::finish() {
+  State& s = *state_;
+  if (s.added == 1) {
+    // a run of one cycle: its time is the cycle time
+    s.dt = s.first.t;
+    s.process(s.first, nullptr);
+  }
+  return s.finish();
+}
+
+RunMetrics compute_metrics(const RunLog& log) {
+  MetricsBuilder builder(log.robot);
+  for (const CycleRecord& r : log.rows) builder.add(r);
+  return builder.finish();
 }
 
 Comparison compare_runs(const RunLog& a, const RunLog& b) {

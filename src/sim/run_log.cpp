@@ -100,67 +100,71 @@ std::string log_header(const RunLog& log) {
   return h;
 }
 
+void append_log_row(std::string& line, const RunLog& log, const CycleRecord& r) {
+  const int n = log.robot.leg_count();
+  const LegOutput* legs = r.out.legs.data();
+  put(line, r.t);
+  put(line, r.command.v);
+  put(line, r.command.w);
+  put(line, r.out.limited.v);
+  put(line, r.out.limited.w);
+  put(line, r.pose.x);
+  put(line, r.pose.y);
+  put(line, r.pose.yaw);
+  for (const LegOutput& leg : std::span(legs, n)) {
+    line += phase_name(leg.phase);
+    line += ',';
+    put(line, leg.foot.x);
+    put(line, leg.foot.y);
+    put(line, leg.foot.z);
+    // l/l_max and t_m only for a support leg: empty in the air
+    if (leg.phase == Phase::kSupport) {
+      put(line, leg.normalized_position);
+      put(line, leg.time_to_limit);
+    } else {
+      line += ",,";
+    }
+  }
+  for (const LegOutput& leg : std::span(legs, n)) {
+    for (double q : leg.joints) put(line, q);
+  }
+  for (const LegOutput& leg : std::span(legs, n)) {
+    put(line, leg.target_landing_point.x);
+    put(line, leg.target_landing_point.y);
+  }
+  for (const LegOutput& leg : std::span(legs, n)) put(line, leg.swing_speed_factor);
+  put(line, r.out.scale);
+  put(line, stability_margin(log.robot, r.out));
+  bool first = true;
+  for (int i = 0; i < n; ++i) {
+    if (!(legs[i].events & kEventLift)) continue;
+    if (!first) line += '+';
+    line += log.robot.legs[static_cast<std::size_t>(i)].name;
+    first = false;
+  }
+  line += ',';
+  if (r.out.lift_trigger >= 0 && r.out.lift_trigger < n) {
+    line += log.robot.legs[static_cast<std::size_t>(r.out.lift_trigger)].name;
+    line += ',';
+    line += lift_reason_name(r.out.lift_reason);
+  } else {
+    line += ',';
+  }
+  line += ',';
+  for (double e : r.extra) put(line, e);
+  if (!log.gaits.empty()) {
+    line += log.gaits[static_cast<std::size_t>(r.gait)];
+    line += ',';
+  }
+  line.back() = '\n';
+}
+
 void write_log_csv(std::ostream& out, const RunLog& log) {
   out << log_header(log) << '\n';
   std::string line;
-  const int n = log.robot.leg_count();
   for (const CycleRecord& r : log.rows) {
-    const LegOutput* legs = r.out.legs.data();
     line.clear();
-    put(line, r.t);
-    put(line, r.command.v);
-    put(line, r.command.w);
-    put(line, r.out.limited.v);
-    put(line, r.out.limited.w);
-    put(line, r.pose.x);
-    put(line, r.pose.y);
-    put(line, r.pose.yaw);
-    for (const LegOutput& leg : std::span(legs, n)) {
-      line += phase_name(leg.phase);
-      line += ',';
-      put(line, leg.foot.x);
-      put(line, leg.foot.y);
-      put(line, leg.foot.z);
-      // l/l_max and t_m only for a support leg: empty in the air
-      if (leg.phase == Phase::kSupport) {
-        put(line, leg.normalized_position);
-        put(line, leg.time_to_limit);
-      } else {
-        line += ",,";
-      }
-    }
-    for (const LegOutput& leg : std::span(legs, n)) {
-      for (double q : leg.joints) put(line, q);
-    }
-    for (const LegOutput& leg : std::span(legs, n)) {
-      put(line, leg.target_landing_point.x);
-      put(line, leg.target_landing_point.y);
-    }
-    for (const LegOutput& leg : std::span(legs, n)) put(line, leg.swing_speed_factor);
-    put(line, r.out.scale);
-    put(line, stability_margin(log.robot, r.out));
-    bool first = true;
-    for (int i = 0; i < n; ++i) {
-      if (!(legs[i].events & kEventLift)) continue;
-      if (!first) line += '+';
-      line += log.robot.legs[static_cast<std::size_t>(i)].name;
-      first = false;
-    }
-    line += ',';
-    if (r.out.lift_trigger >= 0 && r.out.lift_trigger < n) {
-      line += log.robot.legs[static_cast<std::size_t>(r.out.lift_trigger)].name;
-      line += ',';
-      line += lift_reason_name(r.out.lift_reason);
-    } else {
-      line += ',';
-    }
-    line += ',';
-    for (double e : r.extra) put(line, e);
-    if (!log.gaits.empty()) {
-      line += log.gaits[static_cast<std::size_t>(r.gait)];
-      line += ',';
-    }
-    line.back() = '\n';
+    append_log_row(line, log, r);
     out << line;
   }
 }

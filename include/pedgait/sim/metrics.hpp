@@ -3,6 +3,7 @@
 
 #include <array>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -91,6 +92,23 @@ struct RunMetrics {
 
 RunMetrics compute_metrics(const RunLog& log);
 
+// The metrics of a run computed as it goes, one record at a time, in memory that does not grow
+// with the run (compute_metrics is this over the rows of a log): for runs streamed to disk.
+class MetricsBuilder {
+ public:
+  explicit MetricsBuilder(const Robot& robot);
+  ~MetricsBuilder();
+  MetricsBuilder(const MetricsBuilder&) = delete;
+  MetricsBuilder& operator=(const MetricsBuilder&) = delete;
+
+  void add(const CycleRecord& record);
+  // The metrics of the records added; the builder is spent.
+  RunMetrics finish();
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 // Speed ratios of run a against run b over the windows of eqs. (23), (24).
 struct Comparison {

@@ -45,6 +45,10 @@ int gait_index(RunLog& log, std::string_view name, int last);
 std::string log_header(const RunLog& log);
 // Writes log.csv: header, then one row per cycle, numbers in shortest round-trip form.
 void write_log_csv(std::ostream& out, const RunLog& log);
+// Appends one row of log.csv for `record` (its line, with the newline) to `line`: the row that
+// write_log_csv writes for it; `log` gives the robot, the extra columns and the gaits' names (its
+// rows are not read: a streaming run passes the run without them).
+void append_log_row(std::string& line, const RunLog& log, const CycleRecord& record);
 // Reads a log.csv back (the standard columns; extra columns are kept in CycleRecord::extra). The
 // legs are those of the columns; RunLog::robot is Chariot III when they are its legs, else a
 // robot known only by its legs' names.

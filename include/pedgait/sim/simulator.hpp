@@ -44,6 +44,19 @@ class Simulator {
   // After a whole run: what the simulator measured of its own trust (RunLog::simulator_checks)
   // and each limit the run broke (RunLog::problems). None by default.
   virtual void check_run(RunLog& /*log*/) const {}
+  // Whether check_run reads the run's rows (the physics simulation's checks do): a streaming run
+  // (run_simulation with a RunSink) then keeps them for it.
+  virtual bool checks_need_rows() const { return false; }
+};
+
+// Receives a run's records as they are made, so that a run of any length can be written out as it
+// goes (log.csv, the metrics, view.html) without holding its rows.
+class RunSink {
+ public:
+  virtual ~RunSink() = default;
+  // One cycle's record. `run` is the run so far without its rows: the robot, the extra columns,
+  // and the gaits that came into force up to this cycle (record.gait indexes them).
+  virtual void add(const RunLog& run, const CycleRecord& record) = 0;
 };
 
 // One planner and one simulator stepped together (neither owned; both outlive the loop).
@@ -88,5 +101,11 @@ std::vector<TimedGait> resolve_gait_changes(const Scenario& scenario, const Robo
 // the planner cannot change its gait.
 RunLog run_simulation(GaitPlanner& planner, Simulator& simulator, const Scenario& scenario,
                       const std::string& gait_name, const ProgressFn& progress = {});
+// The same run streamed: each record goes to `sink` as it is made and is not kept (memory does
+// not grow with the run), unless the simulator's checks need the rows (checks_need_rows). The
+// log returned has everything but the rows, and the simulator's checks.
+RunLog run_simulation(GaitPlanner& planner, Simulator& simulator, const Scenario& scenario,
+                      const std::string& gait_name, RunSink& sink,
+                      const ProgressFn& progress = {});
 
 }  // namespace pedgait

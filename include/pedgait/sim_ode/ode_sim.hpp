@@ -88,6 +88,7 @@ class OdeSimulator final : public Simulator {
   void step(const PlannerOutput& out, CycleRecord& at_end) override;
   // the checks of docs/physics.md on the run's log (check_physics_run, physics_problems)
   void check_run(RunLog& log) const override;
+  bool checks_need_rows() const override { return true; }
 
   // measured pose of the body frame (yaw continuous), and the planner's model pose
   Pose2 pose() const { return pose_; }
