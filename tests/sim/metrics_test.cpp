@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -549,6 +551,84 @@ TEST(Spikes, TwoSpikesBackToBackAreTwo) {
   ASSERT_EQ(m.spike_count(), 2);
   EXPECT_NEAR(m.spikes[0].end, m.spikes[1].start, 1e-12);
   EXPECT_NEAR(m.spikes[1].t, 0.30, 1e-12);
+}
+
+// The spike rule of metrics.hpp applied over all rows at once, written from its statement
+// (peak, rise, fall, window, steady command, no overlap): the reference for the one-pass finder,
+// which keeps only a window of rows.
+std::vector<std::pair<int, int>> spikes_by_the_rule(const std::vector<double>& s,
+                                                    const std::vector<double>& cmd, double dt) {
+  constexpr double kR = 1e-9;
+  std::vector<std::pair<int, int>> out;  // (peak row, fall row)
+  const int n = static_cast<int>(s.size());
+  const auto t = [&](int k) { return (k + 1) * dt; };
+  int free_from = 0;
+  for (int p = 1; p < n; ++p) {
+    if (!(s[p - 1] < s[p] - kR)) continue;
+    int r = -1;
+    for (int j = p - 1; j >= free_from; --j) {
+      if (t(p) - t(j) > kSpikeWindow + kR || s[j] > s[p] + kR) break;
+      if (s[p] - s[j] > kSpikeStep + kR) {
+        r = j;
+        break;
+      }
+    }
+    if (r < 0) continue;
+    int f = -1;
+    for (int j = p + 1; j < n; ++j) {
+      if (t(j) - t(r) > kSpikeWindow + kR || s[j] > s[p] + kR) break;
+      if (s[p] - s[j] > kSpikeStep + kR) {
+        f = j;
+        break;
+      }
+    }
+    if (f < 0) continue;
+    bool steady = true;
+    for (int j = p + 1; j <= f; ++j) steady = steady && cmd[j] == cmd[p];
+    if (!steady) continue;
+    out.emplace_back(p, f);
+    free_from = f;
+    p = f;
+  }
+  return out;
+}
+
+TEST(Spikes, TheOnePassFinderAgreesWithTheRuleOverAllRowsOnRandomSpeeds) {
+  std::mt19937 rng(20261221);
+  std::uniform_real_distribution<double> level(0.0, 0.4);
+  std::uniform_int_distribution<int> hold(1, 12), change(0, 9);
+  int spikes = 0;
+  for (int run = 0; run < 300; ++run) {
+    // piecewise-constant speeds with plateaus of 1 to 12 cycles, and a command that changes now
+    // and then: every shape of rise, plateau, fall and overlap
+    const int n = 40 + run;
+    std::vector<double> speeds, commands;
+    double cmd = 0.3;
+    while (static_cast<int>(speeds.size()) < n) {
+      const double v = level(rng);
+      if (change(rng) == 0) cmd = 0.3 + 0.01 * change(rng);
+      for (int k = hold(rng); k-- > 0 && static_cast<int>(speeds.size()) < n;) {
+        speeds.push_back(v);
+        commands.push_back(cmd);
+      }
+    }
+    const RunMetrics m = twists_run(
+        n,
+        [&](int k) {
+          return Twist{commands[k], 0};
+        },
+        [&](int k) {
+          return Twist{speeds[k], 0};
+        });
+    const auto expected = spikes_by_the_rule(speeds, commands, kCycle);
+    ASSERT_EQ(m.spikes.size(), expected.size()) << "run " << run;
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      EXPECT_NEAR(m.spikes[i].t, (expected[i].first + 1) * kCycle, 1e-12) << "run " << run;
+      EXPECT_NEAR(m.spikes[i].end, (expected[i].second + 1) * kCycle, 1e-12) << "run " << run;
+    }
+    spikes += static_cast<int>(expected.size());
+  }
+  EXPECT_GT(spikes, 100);  // the shapes do make spikes
 }
 
 TEST(StopsAndSpikes, ASpinThenAStepForwardThatEndsAtAMovableLimit) {
