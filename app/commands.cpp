@@ -92,6 +92,8 @@ void add_run(CLI::App& app) {
           "apply to the PEDM gaits (built in or from a file) only, not to '" + rq->gait + "'");
     }
     check_simulator_flags(*sub, rq->simulator);
+    // the outputs are written as the run goes: a run of any length in memory of its own size
+    rq->keep_rows = false;
     try {
       execute_run(*rq);
     } catch (const std::exception& e) {

@@ -12,56 +12,58 @@ namespace pedgait::cli {
 
 namespace fs = std::filesystem;
 
+void NormalizedPositions::add(const CycleRecord& r, int legs, LegArray<double>& out) {
+  for (int i = 0; i < legs; ++i) {
+    const LegOutput& leg = r.out.legs[i];
+    const Vec2 p{leg.foot.x, leg.foot.y};
+    if (leg.phase == Phase::kSupport) {
+      out[i] = leg.normalized_position;
+      lift_norm_[i] = leg.normalized_position;
+      lift_point_[i] = p;
+      continue;
+    }
+    // in the air: falls from its lift-off value to 0 as the foot nears x_d
+    const double total = norm(lift_point_[i] - leg.target_landing_point);
+    const double left = norm(p - leg.target_landing_point);
+    out[i] = total > 1e-9 ? lift_norm_[i] * std::min(1.0, left / total) : 0.0;
+  }
+}
+
 std::vector<LegArray<double>> normalized_positions(const RunLog& log) {
   std::vector<LegArray<double>> out(log.rows.size());
-  LegArray<double> lift_norm{};
-  LegArray<Vec2> lift_point{};
-  const int n = log.robot.leg_count();
+  NormalizedPositions state;
   for (std::size_t k = 0; k < log.rows.size(); ++k) {
-    for (int i = 0; i < n; ++i) {
-      const LegOutput& leg = log.rows[k].out.legs[i];
-      const Vec2 p{leg.foot.x, leg.foot.y};
-      if (leg.phase == Phase::kSupport) {
-        out[k][i] = leg.normalized_position;
-        lift_norm[i] = leg.normalized_position;
-        lift_point[i] = p;
-        continue;
-      }
-      // in the air: falls from its lift-off value to 0 as the foot nears x_d
-      const double total = norm(lift_point[i] - leg.target_landing_point);
-      const double left = norm(p - leg.target_landing_point);
-      out[k][i] = total > 1e-9 ? lift_norm[i] * std::min(1.0, left / total) : 0.0;
-    }
+    state.add(log.rows[k], log.robot.leg_count(), out[k]);
   }
   return out;
 }
 
 namespace {
 
-void write_data(const RunLog& log, std::ostream& f) {
+void write_data_header(const Robot& robot, std::ostream& f) {
   f << "# t cmd_v v cmd_w w x y all_support";
-  for (const std::string& leg : log.robot.leg_names())
+  for (const std::string& leg : robot.leg_names())
     f << ' ' << leg << "_support " << leg << "_lnorm " << leg << "_crt";
   f << " lift_by_row\n";
-  const auto lnorm = normalized_positions(log);
-  const int n = log.robot.leg_count();
-  for (std::size_t k = 0; k < log.rows.size(); ++k) {
-    const CycleRecord& r = log.rows[k];
-    bool four = true;
-    for (int i = 0; i < n; ++i) four = four && r.out.legs[i].phase == Phase::kSupport;
-    f << format_number(r.t) << ' ' << format_number(r.command.v) << ' '
-      << format_number(r.out.limited.v) << ' ' << format_number(r.command.w) << ' '
-      << format_number(r.out.limited.w) << ' ' << format_number(r.pose.x) << ' '
-      << format_number(r.pose.y) << ' ' << (four ? 1 : 0);
-    for (int i = 0; i < n; ++i) {
-      const LegOutput& leg = r.out.legs[i];
-      f << ' ' << (leg.phase == Phase::kSupport ? 1 : 0) << ' ' << format_number(lnorm[k][i]) << ' '
-        << format_number(leg.swing_speed_factor);
-    }
-    // the support pattern's row of the leg that set off a lift in the cycle (0: none)
-    const int by = r.out.lift_trigger;
-    f << ' ' << (by >= 0 && by < n ? n - by : 0) << '\n';
+}
+
+void write_data_row(const CycleRecord& r, const LegArray<double>& lnorm, int n, std::string& line) {
+  line.clear();
+  bool four = true;
+  for (int i = 0; i < n; ++i) four = four && r.out.legs[i].phase == Phase::kSupport;
+  line += format_number(r.t) + ' ' + format_number(r.command.v) + ' ' +
+          format_number(r.out.limited.v) + ' ' + format_number(r.command.w) + ' ' +
+          format_number(r.out.limited.w) + ' ' + format_number(r.pose.x) + ' ' +
+          format_number(r.pose.y) + ' ' + (four ? '1' : '0');
+  for (int i = 0; i < n; ++i) {
+    const LegOutput& leg = r.out.legs[i];
+    line += ' ';
+    line += leg.phase == Phase::kSupport ? '1' : '0';
+    line += ' ' + format_number(lnorm[i]) + ' ' + format_number(leg.swing_speed_factor);
   }
+  // the support pattern's row of the leg that set off a lift in the cycle (0: none)
+  const int by = r.out.lift_trigger;
+  line += ' ' + std::to_string(by >= 0 && by < n ? n - by : 0) + '\n';
 }
 
 // panels drawn both on their own and in the overview: one row per leg, the first leg on top
@@ -117,7 +119,7 @@ std::string terminal(int w, int h) {
 }
 
 // the gnuplot script: each figure drawn for both terminals
-std::string script(const RunLog& log, double dt) {
+std::string script(const RunLog& log, double dt, std::size_t data_rows) {
   const std::string title = log.gait + " on " + log.scenario + " (" + log.simulator + ")";
   std::string s;
   s += "# drawn by pedgait; edit and run `gnuplot plot.gp` in this folder to restyle\n";
@@ -157,7 +159,7 @@ std::string script(const RunLog& log, double dt) {
   s +=
       "  plot 'data.txt' u 6:7 w l lw 2 t 'path', '' every ::0::0 u 6:7 w p pt 7 ps 1.5 t 'start', "
       "'' u 6:7 every ::" +
-      std::to_string(log.rows.empty() ? 0 : log.rows.size() - 1) + " w p pt 5 ps 1.5 t 'end'\n";
+      std::to_string(data_rows == 0 ? 0 : data_rows - 1) + " w p pt 5 ps 1.5 t 'end'\n";
   s += "  set size noratio\n";
   // overview: speed, yaw rate, b and c stacked like Figs. 11-12
   s += terminal(1200, 1100);
@@ -181,25 +183,79 @@ std::string script(const RunLog& log, double dt) {
 
 }  // namespace
 
-FiguresResult write_figures(const RunLog& log, const fs::path& dir, std::string& message) {
-  const fs::path fig = dir / "figures";
-  const fs::path staged = temporary_path(fig);
+FigureWriter::FigureWriter(const fs::path& dir, const Robot& robot, long cycles)
+    : fig_(dir / "figures"),
+      staged_(temporary_path(fig_)),
+      legs_(robot.leg_count()),
+      stride_(cycles > kFigureRows ? (cycles + kFigureRows - 1) / kFigureRows : 1),
+      cycles_(cycles) {
   std::error_code ec;
-  fs::remove_all(staged, ec);
-  fs::create_directories(staged, ec);
+  fs::remove_all(staged_, ec);
+  fs::create_directories(staged_, ec);
+  if (ec) {
+    error_ = fig_.string() + ": cannot be written (" + ec.message() + ")";
+    return;
+  }
+  data_.open(staged_ / "data.txt", std::ios::binary | std::ios::trunc);
+  if (!data_) {
+    error_ = (fig_ / "data.txt").string() + ": cannot be written";
+    return;
+  }
+  write_data_header(robot, data_);
+  if (stride_ > 1) {
+    data_ << "# every " << stride_ << "th cycle of the run's " << cycles
+          << " (the figures of a run longer than " << kFigureRows
+          << " cycles are drawn from so many rows; log.csv has every cycle)\n";
+  }
+}
+
+FigureWriter::~FigureWriter() {
+  if (finished_) return;
+  data_.close();
+  std::error_code ec;
+  fs::remove_all(staged_, ec);
+}
+
+void FigureWriter::add(const CycleRecord& r) {
+  if (!error_.empty()) return;
+  // the normalized positions follow every cycle; the rows written are every stride-th and the
+  // last
+  positions_.add(r, legs_, lnorm_);
+  if (rows_ == 0) first_t_ = r.t;
+  if (rows_ == 1) second_t_ = r.t;
+  const long k = rows_++;
+  if (k % stride_ == 0 || k + 1 == cycles_) {
+    write_data_row(r, lnorm_, legs_, line_);
+    data_.write(line_.data(), static_cast<std::streamsize>(line_.size()));
+    ++written_;
+  }
+}
+
+FiguresResult FigureWriter::finish(const RunLog& run, std::string& message) {
+  finished_ = true;
+  std::error_code ec;
   const auto failed = [&](const std::string& what) {
-    fs::remove_all(staged, ec);
+    data_.close();
+    fs::remove_all(staged_, ec);
     message = what;
     return FiguresResult::kFailed;
   };
-  if (ec) return failed(fig.string() + ": cannot be written (" + ec.message() + ")");
-  const double dt = log.rows.size() >= 2 ? log.rows[1].t - log.rows[0].t : log.robot.cycle_time;
+  if (!error_.empty()) return failed(error_);
+  data_.flush();
+  data_.close();
+  if (data_.fail()) return failed((fig_ / "data.txt").string() + ": cannot be written");
+  // the cycle time from the first rows, as the data has it; the shading of the support pattern
+  // spans the rows drawn
+  const double dt = rows_ >= 2 ? second_t_ - first_t_ : run.robot.cycle_time;
   try {
-    write_file_atomically(staged / "data.txt", [&](std::ostream& f) { write_data(log, f); });
-    write_file_atomically(staged / "plot.gp", [&](std::ostream& f) { f << script(log, dt); });
+    write_file_atomically(staged_ / "plot.gp", [&](std::ostream& f) {
+      f << script(run, dt * static_cast<double>(stride_), written_);
+    });
   } catch (const std::runtime_error& e) {
     return failed(e.what());
   }
+  const fs::path& staged = staged_;
+  const fs::path& fig = fig_;
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
     try {
       replace_dir(staged, fig);
@@ -237,6 +293,12 @@ FiguresResult write_figures(const RunLog& log, const fs::path& dir, std::string&
   }
   message = "figures in " + fig.string();
   return FiguresResult::kWritten;
+}
+
+FiguresResult write_figures(const RunLog& log, const fs::path& dir, std::string& message) {
+  FigureWriter writer(dir, log.robot, static_cast<long>(log.rows.size()));
+  for (const CycleRecord& r : log.rows) writer.add(r);
+  return writer.finish(log, message);
 }
 
 bool write_window_figure(const fs::path& run_dir, const std::vector<std::string>& legs, double t0,

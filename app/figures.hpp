@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "pedgait/sim/run_log.hpp"
@@ -16,6 +17,48 @@ enum class FiguresResult { kWritten, kNoGnuplot, kFailed };
 // write or gnuplot fails (DIR/figures is left as it was); the message says which.
 FiguresResult write_figures(const RunLog& log, const std::filesystem::path& dir,
                             std::string& message);
+
+// The figures of a run as it goes: figures/data.txt written row by row in a folder staged next
+// to DIR/figures, then the script and gnuplot (as write_figures). A run longer than kFigureRows
+// cycles is drawn from every k-th row (the fewest that leave at most kFigureRows), so that its
+// figures take the time of a short run's; data.txt says so in a comment. Never throws: a failure
+// is reported by finish().
+inline constexpr long kFigureRows = 2000;
+
+// Normalized foot position per leg, row by row (see normalized_positions).
+class NormalizedPositions {
+ public:
+  void add(const CycleRecord& r, int legs, LegArray<double>& out);
+
+ private:
+  LegArray<double> lift_norm_{};
+  LegArray<Vec2> lift_point_{};
+};
+
+class FigureWriter {
+ public:
+  // `cycles`: the run's length (known before it starts)
+  FigureWriter(const std::filesystem::path& dir, const Robot& robot, long cycles);
+  ~FigureWriter();
+  FigureWriter(const FigureWriter&) = delete;
+  FigureWriter& operator=(const FigureWriter&) = delete;
+
+  void add(const CycleRecord& record);
+  // `run`: the run's gait, scenario, simulator and robot (its rows are not read)
+  FiguresResult finish(const RunLog& run, std::string& message);
+
+ private:
+  std::filesystem::path fig_, staged_;
+  int legs_ = 0;
+  long stride_ = 1, cycles_ = 0, rows_ = 0;
+  std::size_t written_ = 0;
+  double first_t_ = 0, second_t_ = 0;
+  std::ofstream data_;
+  std::string line_, error_;
+  NormalizedPositions positions_;
+  LegArray<double> lnorm_{};
+  bool finished_ = false;
+};
 
 // A close-up of a run's figure data (written by write_figures) over [t0, t1]: command and limited
 // twist above, normalized foot positions with C_rt below (like Fig. 14 of the paper).

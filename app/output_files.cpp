@@ -28,31 +28,55 @@ fs::path temporary_path(const fs::path& path) {
   return path.parent_path() / name;
 }
 
-void write_file_atomically(const fs::path& path, const std::function<void(std::ostream&)>& write) {
-  const fs::path tmp = temporary_path(path);
-  std::error_code ignored;
-  const auto fail = [&](int error) {
-    fs::remove(tmp, ignored);
-    throw std::runtime_error(path.string() + ": cannot be written" + reason(error));
-  };
+AtomicFile::AtomicFile(fs::path path) : path_(std::move(path)), tmp_(temporary_path(path_)) {
   errno = 0;
-  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-  if (!out) fail(errno);
-  try {
-    write(out);
-  } catch (...) {
-    out.close();
-    fs::remove(tmp, ignored);
-    throw;
-  }
+  out_ = std::make_unique<std::ofstream>(tmp_, std::ios::binary | std::ios::trunc);
+  if (!*out_) fail(errno);
+}
+
+AtomicFile::~AtomicFile() {
+  if (done_) return;
+  out_->close();
+  std::error_code ignored;
+  fs::remove(tmp_, ignored);
+}
+
+std::ostream& AtomicFile::stream() {
+  return *out_;
+}
+
+void AtomicFile::write(std::string_view text) {
+  out_->write(text.data(), static_cast<std::streamsize>(text.size()));
+}
+
+void AtomicFile::check() {
+  if (out_->fail()) fail(errno);
+}
+
+void AtomicFile::fail(int error) {
+  done_ = true;
+  out_->close();
+  std::error_code ignored;
+  fs::remove(tmp_, ignored);
+  throw std::runtime_error(path_.string() + ": cannot be written" + reason(error));
+}
+
+void AtomicFile::commit() {
   // the data reaches the file at flush and close; a full disk shows there
   errno = 0;
-  out.flush();
-  out.close();
-  if (out.fail()) fail(errno);
+  out_->flush();
+  out_->close();
+  if (out_->fail()) fail(errno);
   std::error_code ec;
-  fs::rename(tmp, path, ec);
+  fs::rename(tmp_, path_, ec);
   if (ec) fail(ec.value());
+  done_ = true;
+}
+
+void write_file_atomically(const fs::path& path, const std::function<void(std::ostream&)>& write) {
+  AtomicFile file(path);
+  write(file.stream());
+  file.commit();
 }
 
 void prepare_output_dir(const fs::path& dir, const std::string& flag) {

@@ -5,8 +5,10 @@
 
 #include <filesystem>
 #include <functional>
-#include <iosfwd>
+#include <fstream>
+#include <memory>
 #include <string>
+#include <string_view>
 
 namespace pedgait::cli {
 
@@ -15,6 +17,33 @@ namespace pedgait::cli {
 // failure, and a file already at `path` is kept until the new one replaces it.
 void write_file_atomically(const std::filesystem::path& path,
                            const std::function<void(std::ostream&)>& write);
+
+// A file written as a stream, complete or absent: it is written under its temporary name and
+// renamed by commit(); destroyed before commit() (an error, an exception), it leaves nothing.
+// For outputs that grow as a run goes (log.csv, view.html).
+class AtomicFile {
+ public:
+  // Opens the temporary file; throws std::runtime_error "PATH: cannot be written (reason)".
+  explicit AtomicFile(std::filesystem::path path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  std::ostream& stream();
+  void write(std::string_view text);
+  // Throws as the constructor when a write has failed so far (a full disk shows early).
+  void check();
+  // Flushes, closes and renames the file to its path; throws as the constructor on failure (and
+  // removes the temporary file).
+  void commit();
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  [[noreturn]] void fail(int error);
+  std::filesystem::path path_, tmp_;
+  std::unique_ptr<std::ofstream> out_;
+  bool done_ = false;
+};
 
 // The temporary name next to `path` that write_file_atomically uses (".NAME.tmp-PID").
 std::filesystem::path temporary_path(const std::filesystem::path& path);

@@ -164,6 +164,11 @@ nlohmann::json metrics_json(const RunMetrics& m, const Robot& robot) {
 }
 
 nlohmann::json summary_json(const RunLog& log, const RunMetrics& m) {
+  return summary_json(log, m, log.rows.size(), count_rejected_cycles(log));
+}
+
+nlohmann::json summary_json(const RunLog& log, const RunMetrics& m, std::size_t cycles,
+                            int rejected) {
   nlohmann::json checks = nlohmann::json::object();
   for (const auto& [name, value] : log.simulator_checks) checks[name] = value;
   return {{"gait", log.gait},
@@ -171,8 +176,8 @@ nlohmann::json summary_json(const RunLog& log, const RunMetrics& m) {
           {"simulator", log.simulator},
           {"duration", m.duration},
           {"cycle_time", log.robot.cycle_time},
-          {"cycles", log.rows.size()},
-          {"rejected_cycles", count_rejected_cycles(log)},
+          {"cycles", cycles},
+          {"rejected_cycles", rejected},
           {"robot", robot_json(log.robot)},
           {"metrics", metrics_json(m, log.robot)},
           {"simulator_checks", checks},
@@ -209,8 +214,7 @@ class Progress {
 void print_summary(const RunOutcome& o, const std::string& notes) {
   const RunMetrics& m = o.metrics;
   std::printf("%s on %s (%s): %.2f s, %zu cycles, distance %.2f m\n", o.log.gait.c_str(),
-              o.log.scenario.c_str(), o.log.simulator.c_str(), m.duration, o.log.rows.size(),
-              m.distance);
+              o.log.scenario.c_str(), o.log.simulator.c_str(), m.duration, o.cycles, m.distance);
   std::printf("  mean speed %.3f m/s (%.1f %% of the command), mean |yaw rate| %.3f rad/s\n",
               m.mean_speed, 100 * m.mean_speed_ratio, m.mean_yaw_rate);
   std::printf("  duty factor");
@@ -266,10 +270,10 @@ void print_summary(const RunOutcome& o, const std::string& notes) {
     std::printf("  speed spike %.3f -> %.3f -> %.3f m/s at %.2f s (%.2f-%.2f s), fell: %s\n",
                 s.before, s.peak, s.after, s.t, s.start, s.end, s.reason.c_str());
   }
-  if (const int rejected = count_rejected_cycles(o.log); rejected > 0) {
+  if (o.rejected > 0) {
     std::printf(
         "  rejected cycles %d of %zu (a command that is not finite: the robot held still)\n",
-        rejected, o.log.rows.size());
+        o.rejected, o.cycles);
   }
   for (const std::string& p : o.log.problems) std::printf("  problem: %s\n", p.c_str());
   std::printf("  wrote %s/{log.csv,summary.json}%s\n", o.dir.string().c_str(), notes.c_str());
@@ -339,49 +343,148 @@ Robot resolve_robot(const RunRequest& rq, const Scenario& scenario) {
 
 }  // namespace
 
-RunOutcome simulate_run(const RunRequest& rq, bool check_out) {
+namespace {
+
+// a run made ready: every name, file and option checked, the output folder too when asked
+struct PreparedRun {
+  RunOptions options;
+  Scenario scenario;
+  std::string gait;
+  long cycles = 0;
+  std::unique_ptr<GaitPlanner> planner;
+  std::unique_ptr<Simulator> simulator;
+};
+
+PreparedRun prepare_run(const RunRequest& rq, bool check_out) {
   // names first, then files, then the output folder: all before the run
   const SimulatorInfo& sim = require_simulator(rq.simulator);
-  RunOptions options = rq.options;
-  apply_planner_options(options, sim);
-  const Scenario scenario = load_scenario(rq.scenario);
-  const Robot robot = resolve_robot(rq, scenario);
-  RunGait run_gait = resolve_run_gait(rq, options, scenario, robot);
-  const std::string& gait = run_gait.name;
-  if (rq.acceleration_bounds_given && is_registered_gait(gait)) {
+  PreparedRun p;
+  p.options = rq.options;
+  apply_planner_options(p.options, sim);
+  p.scenario = load_scenario(rq.scenario);
+  const Robot robot = resolve_robot(rq, p.scenario);
+  RunGait run_gait = resolve_run_gait(rq, p.options, p.scenario, robot);
+  p.gait = run_gait.name;
+  if (rq.acceleration_bounds_given && is_registered_gait(p.gait)) {
     throw std::runtime_error(
         "--max-acceleration, --max-yaw-acceleration: apply to the PEDM gaits (built in or from a "
         "file) only, not to '" +
-        gait + "'");
+        p.gait + "'");
   }
-  run_cycles(scenario, robot.cycle_time);  // a run too long for memory is an input error
+  p.cycles = run_cycles(p.scenario, robot.cycle_time);  // a run too long is an input error
   if (check_out) prepare_output_dir(rq.out, "--out");
-  std::unique_ptr<GaitPlanner> planner = std::move(run_gait.planner);
-  std::unique_ptr<Simulator> simulator = sim.make(planner->robot(), options);
+  p.planner = std::move(run_gait.planner);
+  p.simulator = sim.make(p.planner->robot(), p.options);
+  return p;
+}
 
-  RunOutcome o;
-  {
-    Progress progress(gait + " " + scenario.name, !rq.quiet);
-    o.log = run_simulation(*planner, *simulator, scenario, gait,
-                           [&progress](double f) { progress(f); });
-  }
-  // a run in which the planner rejected every cycle did not run
-  if (const int rejected = count_rejected_cycles(o.log);
-      !o.log.rows.empty() && rejected == static_cast<int>(o.log.rows.size())) {
+// a run in which the planner rejected every cycle did not run
+void check_not_all_rejected(const RunRequest& rq, std::size_t cycles, int rejected) {
+  if (cycles > 0 && rejected == static_cast<int>(cycles)) {
     throw std::runtime_error(rq.scenario + ": every cycle of the run (" + std::to_string(rejected) +
                              ") was rejected: the command was not finite; nothing written");
   }
-  o.metrics = compute_metrics(o.log);
-  o.summary = summary_json(o.log, o.metrics);
+}
+
+void finish_summary(RunOutcome& o, const PreparedRun& p) {
+  o.summary = summary_json(o.log, o.metrics, o.cycles, o.rejected);
   // the rules of a PEDM gait (algorithm.md §15); the baselines have their own
-  if (!is_registered_gait(gait)) o.summary["rules"] = rules_name(options.rules);
+  if (!is_registered_gait(p.gait)) o.summary["rules"] = rules_name(p.options.rules);
+}
+
+// The outputs of a run as it goes: log.csv and view.html (the same text), the figures' data, the
+// metrics and the counts; nothing of a row is kept.
+class OutputSink final : public RunSink {
+ public:
+  OutputSink(const RunRequest& rq, const Robot& robot, long cycles)
+      : log_csv_(rq.out / "log.csv"), metrics_(robot) {
+    if (rq.figures) figures_ = std::make_unique<FigureWriter>(rq.out, robot, cycles);
+#ifdef PEDGAIT_HAVE_VIEWER
+    view_ = std::make_unique<ViewWriter>(rq.out);
+#endif
+  }
+
+  void add(const RunLog& run, const CycleRecord& r) override {
+    if (cycles_ == 0) {
+      // the header once the first cycle's gait is known (the `gait` column)
+      line_ = log_header(run) + '\n';
+      put_text();
+    }
+    line_.clear();
+    append_log_row(line_, run, r);
+    put_text();
+    metrics_.add(r);
+    if (figures_) figures_->add(r);
+    ++cycles_;
+    rejected_ += r.out.result != Result::kOk ? 1 : 0;
+    // a full disk shows early rather than after a long run
+    if ((cycles_ & 1023U) == 0) log_csv_.check();
+  }
+
+  AtomicFile& log_csv() { return log_csv_; }
+  MetricsBuilder& metrics() { return metrics_; }
+  FigureWriter* figures() { return figures_.get(); }
+#ifdef PEDGAIT_HAVE_VIEWER
+  ViewWriter& view() { return *view_; }
+#endif
+  std::size_t cycles() const { return cycles_; }
+  int rejected() const { return rejected_; }
+
+ private:
+  void put_text() {
+    log_csv_.write(line_);
+#ifdef PEDGAIT_HAVE_VIEWER
+    view_->add_log_text(line_);
+#endif
+  }
+
+  AtomicFile log_csv_;
+  MetricsBuilder metrics_;
+  std::unique_ptr<FigureWriter> figures_;
+#ifdef PEDGAIT_HAVE_VIEWER
+  std::unique_ptr<ViewWriter> view_;
+#endif
+  std::string line_;
+  std::size_t cycles_ = 0;
+  int rejected_ = 0;
+};
+
+}  // namespace
+
+RunOutcome simulate_run(const RunRequest& rq, bool check_out) {
+  PreparedRun p = prepare_run(rq, check_out);
+  RunOutcome o;
+  {
+    Progress progress(p.gait + " " + p.scenario.name, !rq.quiet);
+    o.log = run_simulation(*p.planner, *p.simulator, p.scenario, p.gait,
+                           [&progress](double f) { progress(f); });
+  }
+  o.cycles = o.log.rows.size();
+  o.rejected = count_rejected_cycles(o.log);
+  check_not_all_rejected(rq, o.cycles, o.rejected);
+  o.metrics = compute_metrics(o.log);
+  finish_summary(o, p);
   return o;
 }
 
 RunOutcome execute_run(const RunRequest& rq) {
-  RunOutcome o = simulate_run(rq, true);
+  PreparedRun p = prepare_run(rq, true);
+  RunOutcome o;
   o.dir = rq.out;
-  write_file_atomically(o.dir / "log.csv", [&](std::ostream& f) { write_log_csv(f, o.log); });
+  // every output is written as the run goes, under a temporary name until it is complete
+  OutputSink sink(rq, p.planner->robot(), p.cycles);
+  {
+    Progress progress(p.gait + " " + p.scenario.name, !rq.quiet);
+    // the MCAP writer reads the whole run: with --mcap the rows are kept
+    o.log = run_simulation(*p.planner, *p.simulator, p.scenario, p.gait, sink,
+                           [&progress](double f) { progress(f); }, rq.keep_rows || rq.mcap);
+  }
+  o.cycles = sink.cycles();
+  o.rejected = sink.rejected();
+  check_not_all_rejected(rq, o.cycles, o.rejected);
+  o.metrics = sink.metrics().finish();
+  finish_summary(o, p);
+  sink.log_csv().commit();
   const std::string summary = dump_json(o.summary);
   write_file_atomically(o.dir / "summary.json", [&](std::ostream& f) { f << summary << '\n'; });
   std::string notes;
@@ -390,9 +493,9 @@ RunOutcome execute_run(const RunRequest& rq) {
     notes += ", run.mcap";
   }
   std::string failures;  // outputs that could not be written; the run is then an error
-  if (rq.figures) {
+  if (FigureWriter* figures = sink.figures()) {
     std::string msg;
-    switch (write_figures(o.log, o.dir, msg)) {
+    switch (figures->finish(o.log, msg)) {
       case FiguresResult::kWritten:
         notes += ", figures/";
         break;
@@ -407,7 +510,7 @@ RunOutcome execute_run(const RunRequest& rq) {
 #ifdef PEDGAIT_HAVE_VIEWER
   if (failures.empty()) {
     std::string msg;
-    if (write_view_html(o.dir, msg)) {
+    if (sink.view().finish(o.summary, msg)) {
       notes += ", view.html";
     } else if (find_viewer_html().empty()) {
       if (!rq.quiet) std::fprintf(stderr, "pedgait: %s\n", msg.c_str());
@@ -416,6 +519,7 @@ RunOutcome execute_run(const RunRequest& rq) {
     }
   }
 #endif
+  if (!rq.keep_rows) o.log.rows.clear();
   if (!failures.empty()) {
     throw std::runtime_error(failures + " (" + (o.dir / "log.csv").string() +
                              " and summary.json were written)");

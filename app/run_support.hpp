@@ -23,11 +23,16 @@ struct RunRequest {
   bool acceleration_bounds_given = false;  // --max-acceleration or --max-yaw-acceleration set
   bool strict = false;  // --strict: a run that breaks its simulator's checks is an error
   bool mcap = false;    // --mcap: also DIR/run.mcap (docs/tools.md)
+  // execute_run: keep the rows in RunOutcome::log (the command line does not: its outputs are
+  // written as the run goes, and memory does not grow with the run)
+  bool keep_rows = true;
 };
 
 struct RunOutcome {
-  RunLog log;
+  RunLog log;  // without its rows when the run was streamed (RunRequest::keep_rows false)
   RunMetrics metrics;
+  std::size_t cycles = 0;  // rows of the run
+  int rejected = 0;        // cycles whose command the planner rejected
   nlohmann::json summary;  // summary.json
   std::filesystem::path dir;
 };
@@ -37,8 +42,10 @@ struct RunOutcome {
 // ConfigError for bad input and std::runtime_error for other failures.
 RunOutcome simulate_run(const RunRequest& request, bool check_out = false);
 
-// Loads, simulates and writes log.csv, summary.json, the figures and view.html. Throws
-// InputError / ConfigError for bad input and std::runtime_error for other failures.
+// Loads, simulates and writes log.csv, summary.json, the figures and view.html, each as the run
+// goes (log.csv, view.html and the figure data are streamed; the metrics computed on the fly),
+// and complete or absent. Throws InputError / ConfigError for bad input and std::runtime_error
+// for other failures.
 RunOutcome execute_run(const RunRequest& request);
 
 // The robot of a request: the file, or the built-in Chariot III.
@@ -47,6 +54,9 @@ Robot load_robot_or_default(const std::string& path);
 nlohmann::json robot_json(const Robot& robot);
 nlohmann::json metrics_json(const RunMetrics& m, const Robot& robot);
 nlohmann::json summary_json(const RunLog& log, const RunMetrics& m);
+// The same for a run without its rows: their number and the rejected ones given.
+nlohmann::json summary_json(const RunLog& run, const RunMetrics& m, std::size_t cycles,
+                            int rejected);
 
 // The root of the source tree (for scenarios/ and viewer/), from PEDGAIT_SOURCE_DIR.
 std::filesystem::path source_dir();

@@ -63,22 +63,140 @@ std::string json_for_script(const nlohmann::json& value) {
   return out;
 }
 
-bool write_view_html(const std::filesystem::path& run_dir, std::string& message) {
+void append_json_string_body(std::string& out, std::string_view text) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  const auto escape = [&](unsigned code) {
+    out += "\\u00";
+    out += kHex[(code >> 4) & 0xf];
+    out += kHex[code & 0xf];
+  };
+  const auto* p = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned char c = p[i];
+    if (c < 0x80) {
+      switch (c) {
+        case '"': out += "\\\""; break;
+        case '\\': out += "\\\\"; break;
+        case '\n': out += "\\n"; break;
+        case '\r': out += "\\r"; break;
+        case '\t': out += "\\t"; break;
+        case '<': out += "\\u003c"; break;
+        default:
+          if (c < 0x20) {
+            escape(c);
+          } else {
+            out += static_cast<char>(c);
+          }
+      }
+      ++i;
+      continue;
+    }
+    // a UTF-8 sequence: its length from the lead byte, each continuation byte 10xxxxxx, no
+    // overlong form, no surrogate, at most U+10FFFF; else one U+FFFD for the lead byte
+    std::size_t len = 0;
+    unsigned code = 0;
+    if (c >= 0xc2 && c <= 0xdf) {
+      len = 2;
+      code = c & 0x1fU;
+    } else if (c >= 0xe0 && c <= 0xef) {
+      len = 3;
+      code = c & 0x0fU;
+    } else if (c >= 0xf0 && c <= 0xf4) {
+      len = 4;
+      code = c & 0x07U;
+    }
+    bool valid = len > 0 && i + len <= n;
+    for (std::size_t k = 1; valid && k < len; ++k) {
+      valid = (p[i + k] & 0xc0U) == 0x80U;
+      code = (code << 6) | (p[i + k] & 0x3fU);
+    }
+    if (valid) {
+      valid = !(len == 3 && (code < 0x800 || (code >= 0xd800 && code <= 0xdfff))) &&
+              !(len == 4 && (code < 0x10000 || code > 0x10ffff));
+    }
+    if (valid) {
+      out.append(text.substr(i, len));
+      i += len;
+    } else {
+      out += "\xef\xbf\xbd";  // U+FFFD
+      ++i;
+    }
+  }
+}
+
+struct ViewWriter::Impl {
+  std::string html;
+  std::size_t at = 0;  // the data element's position in html
+  std::unique_ptr<AtomicFile> file;
+  std::string chunk;
+};
+
+ViewWriter::ViewWriter(const std::filesystem::path& run_dir) : impl_(std::make_unique<Impl>()) {
   const std::filesystem::path page = find_viewer_html();
   if (page.empty()) {
-    message = viewer_not_built_message();
+    message_ = viewer_not_built_message();
+    return;
+  }
+  if (!read_file(page, impl_->html)) {
+    message_ = "cannot read the viewer " + page.string();
+    return;
+  }
+  impl_->at = impl_->html.find(kDataMarker);
+  if (impl_->at == std::string::npos) {
+    message_ = page.string() + ": not a pedgait viewer build (no data element); rebuild viewer/";
+    return;
+  }
+  try {
+    impl_->file = std::make_unique<AtomicFile>(run_dir / "view.html");
+  } catch (const std::runtime_error& e) {
+    message_ = e.what();
+    return;
+  }
+  impl_->file->write(std::string_view(impl_->html).substr(0, impl_->at));
+  impl_->file->write(kDataOpen);
+  impl_->file->write(R"({"log_csv":")");
+  ok_ = true;
+}
+
+ViewWriter::~ViewWriter() = default;
+
+void ViewWriter::add_log_text(std::string_view text) {
+  if (!ok_) return;
+  std::string& chunk = impl_->chunk;
+  chunk.clear();
+  append_json_string_body(chunk, text);
+  impl_->file->write(chunk);
+}
+
+bool ViewWriter::finish(const nlohmann::json& summary, std::string& message) {
+  if (!ok_) {
+    message = message_;
     return false;
   }
-  std::string html, summary_text, log_text;
-  if (!read_file(page, html)) {
-    message = "cannot read the viewer " + page.string();
+  try {
+    AtomicFile& f = *impl_->file;
+    f.write(R"(","summary":)");
+    f.write(json_for_script(summary));
+    f.write("}</script>");
+    f.write(std::string_view(impl_->html).substr(impl_->at + kDataMarker.size()));
+    f.commit();
+    message = "wrote " + f.path().string();
+  } catch (const std::runtime_error& e) {
+    message = e.what();
     return false;
   }
-  const std::size_t at = html.find(kDataMarker);
-  if (at == std::string::npos) {
-    message = page.string() + ": not a pedgait viewer build (no data element); rebuild viewer/";
+  return true;
+}
+
+bool write_view_html(const std::filesystem::path& run_dir, std::string& message) {
+  // a finished run's files, read back (`pedgait view`); a run writes view.html as it goes
+  ViewWriter writer(run_dir);
+  if (!writer.ok()) {
+    message = writer.message();
     return false;
   }
+  std::string summary_text, log_text;
   for (const auto& [name, text] :
        {std::pair{"summary.json", &summary_text}, std::pair{"log.csv", &log_text}}) {
     if (!read_file(run_dir / name, *text)) {
@@ -94,22 +212,8 @@ bool write_view_html(const std::filesystem::path& run_dir, std::string& message)
               std::to_string(e.byte) + " (written by `pedgait run`?)";
     return false;
   }
-
-  // build the page: everything before the marker, the data element, everything after it
-  const nlohmann::json run = {{"summary", std::move(summary)}, {"log_csv", std::move(log_text)}};
-  const std::filesystem::path out_path = run_dir / "view.html";
-  try {
-    write_file_atomically(out_path, [&](std::ostream& out) {
-      out.write(html.data(), static_cast<std::streamsize>(at));
-      out << kDataOpen << json_for_script(run) << "</script>";
-      out << std::string_view(html).substr(at + kDataMarker.size());
-    });
-  } catch (const std::runtime_error& e) {
-    message = e.what();
-    return false;
-  }
-  message = "wrote " + out_path.string();
-  return true;
+  writer.add_log_text(log_text);
+  return writer.finish(summary, message);
 }
 
 namespace {

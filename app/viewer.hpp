@@ -3,8 +3,10 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 namespace pedgait::cli {
 
@@ -13,6 +15,39 @@ namespace pedgait::cli {
 // Returns false with a one-line message when the viewer was not built or a file cannot be read
 // or written; the run itself is not affected. On success the message names the file written.
 bool write_view_html(const std::filesystem::path& run_dir, std::string& message);
+
+// view.html written as a run goes: the page up to its data element first, then log.csv's text as
+// it is made (a JSON string, escaped for the <script> element), then summary.json and the rest of
+// the page. The run's data element is {"log_csv": "...", "summary": {...}}. The file is complete
+// or absent (AtomicFile).
+class ViewWriter {
+ public:
+  // Reads the built viewer and opens run_dir/view.html's temporary file; ok() is false, with a
+  // one-line message(), when the viewer was not built, cannot be read, or the file cannot be
+  // created. Never throws for those.
+  explicit ViewWriter(const std::filesystem::path& run_dir);
+  ~ViewWriter();
+  ViewWriter(const ViewWriter&) = delete;
+  ViewWriter& operator=(const ViewWriter&) = delete;
+
+  bool ok() const { return ok_; }
+  const std::string& message() const { return message_; }
+  // log.csv's text, in pieces (UTF-8; a byte that is not becomes U+FFFD)
+  void add_log_text(std::string_view text);
+  // Writes the summary and the rest of the page and renames the file; false with a message
+  // when a write fails (the file is then absent). On success the message names the file.
+  bool finish(const nlohmann::json& summary, std::string& message);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  bool ok_ = false;
+  std::string message_;
+};
+
+// Appends `text` to `out` escaped as the inside of a JSON string that is safe in a <script>
+// element ('"', '\\', control characters, '<' as \u003c; bytes that are not UTF-8 as U+FFFD).
+void append_json_string_body(std::string& out, std::string_view text);
 
 // The built viewer page (viewer/dist/index.html, or its installed copy); empty when not built.
 // The environment variable PEDGAIT_VIEWER_HTML, when set, names the file to use.

@@ -111,9 +111,10 @@ RunLog run_simulation(GaitPlanner& planner, Simulator& simulator, const Scenario
 }
 
 RunLog run_simulation(GaitPlanner& planner, Simulator& simulator, const Scenario& scenario,
-                      const std::string& gait_name, RunSink& sink, const ProgressFn& progress) {
+                      const std::string& gait_name, RunSink& sink, const ProgressFn& progress,
+                      bool keep_rows) {
   return run_streamed(planner, simulator, scenario, gait_name, &sink,
-                      simulator.checks_need_rows(), progress);
+                      keep_rows || simulator.checks_need_rows(), progress);
 }
 
 }  // namespace pedgait

@@ -102,10 +102,10 @@ std::vector<TimedGait> resolve_gait_changes(const Scenario& scenario, const Robo
 RunLog run_simulation(GaitPlanner& planner, Simulator& simulator, const Scenario& scenario,
                       const std::string& gait_name, const ProgressFn& progress = {});
 // The same run streamed: each record goes to `sink` as it is made and is not kept (memory does
-// not grow with the run), unless the simulator's checks need the rows (checks_need_rows). The
-// log returned has everything but the rows, and the simulator's checks.
+// not grow with the run), unless `keep_rows` or the simulator's checks need the rows
+// (checks_need_rows). The log returned has the simulator's checks, and the rows only if kept.
 RunLog run_simulation(GaitPlanner& planner, Simulator& simulator, const Scenario& scenario,
-                      const std::string& gait_name, RunSink& sink,
-                      const ProgressFn& progress = {});
+                      const std::string& gait_name, RunSink& sink, const ProgressFn& progress = {},
+                      bool keep_rows = false);
 
 }  // namespace pedgait
