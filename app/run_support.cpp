@@ -401,6 +401,11 @@ class OutputSink final : public RunSink {
     if (rq.figures) figures_ = std::make_unique<FigureWriter>(rq.out, robot, cycles);
 #ifdef PEDGAIT_HAVE_VIEWER
     view_ = std::make_unique<ViewWriter>(rq.out);
+    // a long run's page carries a compact copy of the log
+    if (cycles > kViewExactRows) {
+      view_decimals_ = kViewDecimals;
+      view_->set_log_decimals(kViewDecimals);
+    }
 #endif
   }
 
@@ -408,11 +413,22 @@ class OutputSink final : public RunSink {
     if (cycles_ == 0) {
       // the header once the first cycle's gait is known (the `gait` column)
       line_ = log_header(run) + '\n';
-      put_text();
+      put_text(line_);
     }
     line_.clear();
     append_log_row(line_, run, r);
-    put_text();
+#ifdef PEDGAIT_HAVE_VIEWER
+    if (view_decimals_ >= 0) {
+      log_csv_.write(line_);
+      view_line_.clear();
+      append_log_row(view_line_, run, r, view_decimals_);
+      view_->add_log_text(view_line_);
+    } else {
+      put_text(line_);
+    }
+#else
+    put_text(line_);
+#endif
     metrics_.add(r);
     if (figures_) figures_->add(r);
     ++cycles_;
@@ -431,10 +447,10 @@ class OutputSink final : public RunSink {
   int rejected() const { return rejected_; }
 
  private:
-  void put_text() {
-    log_csv_.write(line_);
+  void put_text(const std::string& text) {
+    log_csv_.write(text);
 #ifdef PEDGAIT_HAVE_VIEWER
-    view_->add_log_text(line_);
+    view_->add_log_text(text);
 #endif
   }
 
@@ -443,6 +459,8 @@ class OutputSink final : public RunSink {
   std::unique_ptr<FigureWriter> figures_;
 #ifdef PEDGAIT_HAVE_VIEWER
   std::unique_ptr<ViewWriter> view_;
+  int view_decimals_ = -1;
+  std::string view_line_;
 #endif
   std::string line_;
   std::size_t cycles_ = 0;

@@ -176,7 +176,9 @@ bool ViewWriter::finish(const nlohmann::json& summary, std::string& message) {
   }
   try {
     AtomicFile& f = *impl_->file;
-    f.write(R"(","summary":)");
+    f.write(R"(",)");
+    if (decimals_ >= 0) f.write(R"("log_decimals":)" + std::to_string(decimals_) + ",");
+    f.write(R"("summary":)");
     f.write(json_for_script(summary));
     f.write("}</script>");
     f.write(std::string_view(impl_->html).substr(impl_->at + kDataMarker.size()));

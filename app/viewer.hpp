@@ -34,6 +34,9 @@ class ViewWriter {
   const std::string& message() const { return message_; }
   // log.csv's text, in pieces (UTF-8; a byte that is not becomes U+FFFD)
   void add_log_text(std::string_view text);
+  // The text given has its numbers rounded to so many places (a long run's compact copy); the
+  // page says so ("log_decimals").
+  void set_log_decimals(int decimals) { decimals_ = decimals; }
   // Writes the summary and the rest of the page and renames the file; false with a message
   // when a write fails (the file is then absent). On success the message names the file.
   bool finish(const nlohmann::json& summary, std::string& message);
@@ -42,8 +45,14 @@ class ViewWriter {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   bool ok_ = false;
+  int decimals_ = -1;
   std::string message_;
 };
+
+// Runs longer than this many cycles carry their log in view.html with numbers rounded to
+// kViewDecimals places (the page then opens in a few seconds; log.csv keeps every digit).
+inline constexpr long kViewExactRows = 20000;
+inline constexpr int kViewDecimals = 5;
 
 // Appends `text` to `out` escaped as the inside of a JSON string that is safe in a <script>
 // element ('"', '\\', control characters, '<' as \u003c; bytes that are not UTF-8 as U+FFFD).

@@ -75,6 +75,29 @@ void put(std::string& line, double x) {
   line += ',';
 }
 
+// x rounded to `decimals` places (exact, shortest round-trip, when negative): fixed notation
+// without trailing zeros, "0" for a rounded zero; the special values as format_number writes them
+void put(std::string& line, int decimals, double x) {
+  if (decimals < 0 || !std::isfinite(x)) {
+    put(line, x);
+    return;
+  }
+  char buf[64];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::fixed, decimals);
+  if (ec != std::errc()) {
+    put(line, x);  // beyond 64 characters: a number this large is written exactly
+    return;
+  }
+  std::string_view text(buf, static_cast<std::size_t>(end - buf));
+  if (text.find('.') != std::string_view::npos) {
+    while (text.back() == '0') text.remove_suffix(1);
+    if (text.back() == '.') text.remove_suffix(1);
+  }
+  if (text == "-0") text = "0";
+  line += text;
+  line += ',';
+}
+
 }  // namespace
 
 int gait_index(RunLog& log, std::string_view name, int last) {
@@ -100,41 +123,41 @@ std::string log_header(const RunLog& log) {
   return h;
 }
 
-void append_log_row(std::string& line, const RunLog& log, const CycleRecord& r) {
+void append_log_row(std::string& line, const RunLog& log, const CycleRecord& r, int decimals) {
   const int n = log.robot.leg_count();
   const LegOutput* legs = r.out.legs.data();
-  put(line, r.t);
-  put(line, r.command.v);
-  put(line, r.command.w);
-  put(line, r.out.limited.v);
-  put(line, r.out.limited.w);
-  put(line, r.pose.x);
-  put(line, r.pose.y);
-  put(line, r.pose.yaw);
+  put(line, decimals, r.t);
+  put(line, decimals, r.command.v);
+  put(line, decimals, r.command.w);
+  put(line, decimals, r.out.limited.v);
+  put(line, decimals, r.out.limited.w);
+  put(line, decimals, r.pose.x);
+  put(line, decimals, r.pose.y);
+  put(line, decimals, r.pose.yaw);
   for (const LegOutput& leg : std::span(legs, n)) {
     line += phase_name(leg.phase);
     line += ',';
-    put(line, leg.foot.x);
-    put(line, leg.foot.y);
-    put(line, leg.foot.z);
+    put(line, decimals, leg.foot.x);
+    put(line, decimals, leg.foot.y);
+    put(line, decimals, leg.foot.z);
     // l/l_max and t_m only for a support leg: empty in the air
     if (leg.phase == Phase::kSupport) {
-      put(line, leg.normalized_position);
-      put(line, leg.time_to_limit);
+      put(line, decimals, leg.normalized_position);
+      put(line, decimals, leg.time_to_limit);
     } else {
       line += ",,";
     }
   }
   for (const LegOutput& leg : std::span(legs, n)) {
-    for (double q : leg.joints) put(line, q);
+    for (double q : leg.joints) put(line, decimals, q);
   }
   for (const LegOutput& leg : std::span(legs, n)) {
-    put(line, leg.target_landing_point.x);
-    put(line, leg.target_landing_point.y);
+    put(line, decimals, leg.target_landing_point.x);
+    put(line, decimals, leg.target_landing_point.y);
   }
-  for (const LegOutput& leg : std::span(legs, n)) put(line, leg.swing_speed_factor);
-  put(line, r.out.scale);
-  put(line, stability_margin(log.robot, r.out));
+  for (const LegOutput& leg : std::span(legs, n)) put(line, decimals, leg.swing_speed_factor);
+  put(line, decimals, r.out.scale);
+  put(line, decimals, stability_margin(log.robot, r.out));
   bool first = true;
   for (int i = 0; i < n; ++i) {
     if (!(legs[i].events & kEventLift)) continue;
@@ -151,7 +174,7 @@ void append_log_row(std::string& line, const RunLog& log, const CycleRecord& r) 
     line += ',';
   }
   line += ',';
-  for (double e : r.extra) put(line, e);
+  for (double e : r.extra) put(line, decimals, e);
   if (!log.gaits.empty()) {
     line += log.gaits[static_cast<std::size_t>(r.gait)];
     line += ',';

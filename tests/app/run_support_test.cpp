@@ -351,3 +351,55 @@ TEST(RejectedCycles, AreCounted) {
 
 }  // namespace
 }  // namespace pedgait::cli
+
+namespace pedgait::cli {
+namespace {
+
+// ---- runs streamed to disk (issue 16)
+
+TEST(StreamedRuns, WriteTheSameFilesAsARunHeldInMemoryAndKeepNoRows) {
+  const TempDir dir;
+  const std::string scenario = dir.write(
+      "r.yaml", "name: r\ngait: free\nrandom:\n  seed: 4\n  duration: 30\n");
+  RunRequest kept = request(scenario, dir.path() / "kept");
+  RunRequest streamed = request(scenario, dir.path() / "streamed");
+  streamed.keep_rows = false;
+  const RunOutcome a = execute_run(kept);
+  const RunOutcome b = execute_run(streamed);
+  EXPECT_EQ(a.log.rows.size(), 1000u);
+  EXPECT_TRUE(b.log.rows.empty());
+  EXPECT_EQ(b.cycles, 1000u);
+  EXPECT_EQ(a.cycles, 1000u);
+  // log.csv as write_log_csv writes the rows kept; summary.json the same
+  std::ostringstream csv;
+  write_log_csv(csv, a.log);
+  EXPECT_EQ(read(dir.path() / "streamed" / "log.csv"), csv.str());
+  EXPECT_EQ(read(dir.path() / "kept" / "log.csv"), csv.str());
+  nlohmann::json sa = nlohmann::json::parse(read(dir.path() / "kept" / "summary.json"));
+  nlohmann::json sb = nlohmann::json::parse(read(dir.path() / "streamed" / "summary.json"));
+  EXPECT_EQ(sa, sb);
+  // and the metrics the same as compute_metrics over the rows
+  EXPECT_EQ(summary_json(a.log, compute_metrics(a.log))["metrics"], sb["metrics"]);
+  // no temporary file is left
+  for (const auto& entry : fs::directory_iterator(dir.path() / "streamed")) {
+    EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
+  }
+}
+
+TEST(StreamedRuns, ARunWhoseEveryCycleIsRejectedLeavesNoFile) {
+  const TempDir dir;
+  const std::string scenario = dir.write("a.yaml", std::string("gait: trot\n") + kShortCommands);
+  RunRequest rq = request(scenario, dir.path() / "out");
+  rq.gait = "rejecting-test";
+  rq.figures = true;  // the figures' staged folder too
+  rq.keep_rows = false;
+  g_rejected_every = 1;
+  EXPECT_NE(run_error(rq).find("every cycle of the run (20)"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir.path() / "out" / "log.csv"));
+  for (const auto& entry : fs::directory_iterator(dir.path() / "out")) {
+    ADD_FAILURE() << "left behind: " << entry.path();
+  }
+}
+
+}  // namespace
+}  // namespace pedgait::cli

@@ -494,3 +494,54 @@ TEST(RunLogReader, BadHeaderEmptyAndMissingFiles) {
 
 }  // namespace
 }  // namespace pedgait
+
+namespace pedgait {
+namespace {
+
+TEST(LogRows, ARowRoundedToDecimalsHasTheExactRowsCellsRounded) {
+  RunLog log;
+  log.robot = chariot3();
+  log.gaits = {"trot"};
+  CycleRecord r;
+  r.t = 12.345678901;
+  r.command = {0.123456789, -0.000001};
+  r.out.limited = {1e20, -2.5e-6};
+  r.pose = {std::numeric_limits<double>::infinity(), -1.0000049, 3.999996};
+  for (int i = 0; i < 4; ++i) {
+    r.out.legs[i].phase = Phase::kSupport;
+    r.out.legs[i].foot = {0.61300906, -0.62286, 0};
+    r.out.legs[i].time_to_limit = std::numeric_limits<double>::infinity();
+  }
+  std::string exact, rounded;
+  append_log_row(exact, log, r);
+  append_log_row(rounded, log, r, 5);
+  const auto cells = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::stringstream in(line.substr(0, line.size() - 1));
+    for (std::string c; std::getline(in, c, ',');) out.push_back(c);
+    return out;
+  };
+  const auto e = cells(exact), c = cells(rounded);
+  ASSERT_EQ(e.size(), c.size());
+  EXPECT_EQ(c[0], "12.34568");
+  EXPECT_EQ(c[1], "0.12346");
+  EXPECT_EQ(c[2], "0");  // -0.000001 rounds to zero, written without a sign
+  EXPECT_EQ(c[3], "100000000000000000000");
+  EXPECT_EQ(c[4], "0");  // -2.5e-6 too
+  EXPECT_EQ(c[5], "inf");
+  EXPECT_EQ(c[6], "-1");
+  EXPECT_EQ(c[7], "4");
+  // every other cell: text the same, numbers within half a unit of the fifth decimal
+  for (std::size_t i = 8; i < e.size(); ++i) {
+    char* end = nullptr;
+    const double x = std::strtod(e[i].c_str(), &end);
+    if (e[i].empty() || *end != '\0' || !std::isfinite(x)) {
+      EXPECT_EQ(c[i], e[i]) << i;
+    } else {
+      EXPECT_NEAR(std::strtod(c[i].c_str(), nullptr), x, 0.5e-5 + 1e-15) << i << ": " << c[i];
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pedgait

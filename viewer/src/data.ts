@@ -147,6 +147,16 @@ export class RowParser {
   }
 
   parse(line: string, lineNumber: number): Frame {
+    const frame = this.parseAlone(line, lineNumber);
+    if (frame.lifted.length > 0) {
+      this.lastLift = { t: frame.t, lifted: frame.lifted, liftBy: frame.liftBy, liftWhy: frame.liftWhy };
+    }
+    frame.lastLift = this.lastLift;
+    return frame;
+  }
+
+  // One row on its own: lastLift is this row's lift or null (parse() carries it from row to row).
+  parseAlone(line: string, lineNumber: number): Frame {
     const cells = line.split(",");
     const num = (i: number): number => (i < 0 ? Number.NaN : parseNumber(cells[i]));
     const legs = this.legs.map((c, k): LegFrame => {
@@ -191,9 +201,8 @@ export class RowParser {
       legs,
     };
     if (frame.lifted.length > 0) {
-      this.lastLift = { t: frame.t, lifted: frame.lifted, liftBy: frame.liftBy, liftWhy: frame.liftWhy };
+      frame.lastLift = { t: frame.t, lifted: frame.lifted, liftBy: frame.liftBy, liftWhy: frame.liftWhy };
     }
-    frame.lastLift = this.lastLift;
     if (![frame.t, frame.v, frame.w, frame.x, frame.y, frame.yaw].every(Number.isFinite)) {
       throw new LogParseError(`${this.sources.log}:${lineNumber}: non-numeric time, twist or pose`);
     }
@@ -215,26 +224,149 @@ export function parseLog(text: string, legNames: readonly string[]): Frame[] {
   return frames;
 }
 
+// A run's frames by index: all parsed up front (a short run), or each parsed when it is first
+// shown (LazyFrames, a long one).
+export interface Frames {
+  readonly length: number;
+  at(i: number): Frame;
+  t(i: number): number; // the time of row i, without parsing the row
+}
+
+export class ArrayFrames implements Frames {
+  constructor(private readonly frames: readonly Frame[]) {}
+  get length(): number {
+    return this.frames.length;
+  }
+  at(i: number): Frame {
+    return this.frames[i] as Frame;
+  }
+  t(i: number): number {
+    return (this.frames[i] as Frame).t;
+  }
+}
+
+// Runs with more rows than this are parsed row by row as they are shown.
+export const LAZY_ROWS = 20000;
+const CACHE_ROWS = 4096; // parsed rows kept (the playback's neighbourhood)
+const LIFT_LOOKBACK = 100000; // rows searched back for the last lift
+
+// The rows of a long log: the lines split and the times read at once; a row is parsed (and
+// checked) when it is first asked for and kept among the last CACHE_ROWS parsed.
+export class LazyFrames implements Frames {
+  private readonly lines: string[] = [];
+  private readonly lineNumbers: number[] = [];
+  private readonly times: Float64Array;
+  private readonly parser: RowParser;
+  private readonly cache = new Map<number, Frame>();
+
+  constructor(text: string, legNames: readonly string[]) {
+    const all = text.split(/\r?\n/);
+    const header = all[0];
+    if (header === undefined || header.trim() === "") throw new LogParseError("log.csv is empty");
+    this.parser = new RowParser(header, legNames);
+    const tColumn = header.split(",").findIndex((name) => name.trim() === "t");
+    for (let i = 1; i < all.length; ++i) {
+      const line = all[i] as string;
+      if (line.trim() === "") continue;
+      this.lines.push(line);
+      this.lineNumbers.push(i + 1);
+    }
+    this.times = new Float64Array(this.lines.length);
+    let last = Number.NEGATIVE_INFINITY;
+    this.lines.forEach((line, k) => {
+      // t is the first column of the logs pedgait writes; else the cell by position
+      const t =
+        tColumn === 0 ? parseNumber(line.slice(0, line.indexOf(","))) : parseNumber(line.split(",")[tColumn]);
+      if (!Number.isFinite(t) || t < last) {
+        throw new LogParseError(`log.csv:${this.lineNumbers[k]}: t: not a time after the row before`);
+      }
+      this.times[k] = t;
+      last = t;
+    });
+    // the first and the last row parsed now: a log that does not parse says so at once
+    if (this.lines.length > 0) {
+      this.at(0);
+      this.at(this.lines.length - 1);
+    }
+  }
+
+  get length(): number {
+    return this.lines.length;
+  }
+
+  t(i: number): number {
+    return this.times[i] as number;
+  }
+
+  at(i: number): Frame {
+    const cached = this.cache.get(i);
+    if (cached !== undefined) return cached;
+    const frame = this.parseRow(i);
+    if (frame.lastLift === null) frame.lastLift = this.liftBefore(i);
+    this.keep(i, frame);
+    return frame;
+  }
+
+  private parseRow(i: number): Frame {
+    return this.parser.parseAlone(this.lines[i] as string, this.lineNumbers[i] as number);
+  }
+
+  private keep(i: number, frame: Frame): void {
+    if (this.cache.size >= CACHE_ROWS) {
+      const oldest = this.cache.keys().next().value as number;
+      this.cache.delete(oldest);
+    }
+    this.cache.set(i, frame);
+  }
+
+  // the lift of the nearest row before i that had one (as parse() carries it), or null
+  private liftBefore(i: number): LiftInfo | null {
+    for (let j = i - 1; j >= 0 && j >= i - LIFT_LOOKBACK; --j) {
+      const known = this.cache.get(j);
+      if (known !== undefined) return known.lastLift;
+      const f = this.parseRow(j);
+      if (f.lastLift !== null) return f.lastLift;
+    }
+    return null;
+  }
+}
+
+// The frames of a log: parsed at once up to LAZY_ROWS rows, else row by row when shown.
+export function parseFrames(text: string, legNames: readonly string[]): Frames {
+  let rows = 0;
+  for (let at = text.indexOf("\n"); at >= 0 && rows <= LAZY_ROWS + 1; at = text.indexOf("\n", at + 1)) ++rows;
+  return rows <= LAZY_ROWS + 1 ? new ArrayFrames(parseLog(text, legNames)) : new LazyFrames(text, legNames);
+}
+
+// Every k-th row index (and the last) so that at most `max` are taken: the rows the plots and the
+// path of a long run are drawn from.
+export function sampleRows(length: number, max: number): number[] {
+  const step = Math.max(1, Math.ceil(length / max));
+  const rows: number[] = [];
+  for (let i = 0; i < length; i += step) rows.push(i);
+  if (length > 0 && rows[rows.length - 1] !== length - 1) rows.push(length - 1);
+  return rows;
+}
+
 // Index of the last frame with t <= time (0 before the first frame).
-export function frameIndexAt(frames: readonly Frame[], time: number): number {
+export function frameIndexAt(frames: Frames, time: number): number {
   let lo = 0;
   let hi = frames.length - 1;
   if (hi < 0) return -1;
   while (lo < hi) {
     const mid = (lo + hi + 1) >> 1;
-    if ((frames[mid] as Frame).t <= time + 1e-9) lo = mid;
+    if (frames.t(mid) <= time + 1e-9) lo = mid;
     else hi = mid - 1;
   }
   return lo;
 }
 
 // Index of the next frame after `from` where any leg changes phase, or -1.
-export function nextEventIndex(frames: readonly Frame[], from: number, direction: 1 | -1): number {
-  const start = frames[from];
-  if (start === undefined) return -1;
+export function nextEventIndex(frames: Frames, from: number, direction: 1 | -1): number {
+  if (from < 0 || from >= frames.length) return -1;
   for (let i = from + direction; i >= 0 && i < frames.length; i += direction) {
-    const prev = frames[i - direction] as Frame;
-    const cur = frames[i] as Frame;
+    const prev = frames.at(i - direction);
+    const cur = frames.at(i);
     if (cur.legs.some((leg, k) => leg.phase !== (prev.legs[k] as LegFrame).phase)) return i;
   }
   return -1;

@@ -4,8 +4,8 @@
 import "uplot/dist/uPlot.min.css";
 import "./style.css";
 
-import { parseLog } from "./data";
-import type { Frame, Summary } from "./data";
+import { parseFrames } from "./data";
+import type { Frames, Summary } from "./data";
 import { startLive } from "./live";
 import { startReplay } from "./replay";
 import { parseRobot } from "./robot";
@@ -16,11 +16,11 @@ interface EmbeddedRun {
 }
 
 // The run's robot checked, its log parsed for the robot's legs; throws a message naming the file.
-function readRun(run: EmbeddedRun): [Summary, Frame[]] {
+function readRun(run: EmbeddedRun): [Summary, Frames] {
   if (typeof run.summary !== "object" || run.summary === null) throw new Error("summary.json: not an object");
   if (typeof run.log_csv !== "string") throw new Error("log.csv: missing");
   const robot = parseRobot(run.summary.robot, "summary.json");
-  const frames = parseLog(run.log_csv, robot.legs.map((leg) => leg.name));
+  const frames = parseFrames(run.log_csv, robot.legs.map((leg) => leg.name));
   return [{ ...run.summary, robot }, frames];
 }
 

@@ -1,29 +1,44 @@
 // Replay of a finished run: play/pause, speed 0.25x-4x, scrubbing, step by cycle or to the next
 // phase change, all linked to the plots' time cursor.
 
-import { frameIndexAt, interpolateFrames, nextEventIndex } from "./data";
-import type { Frame, Summary } from "./data";
+import { frameIndexAt, interpolateFrames, nextEventIndex, sampleRows } from "./data";
+import type { Frame, Frames, Summary } from "./data";
 import { escapeHtml, metricsPanel } from "./panel";
 import { Shell, TrajectoryDirection } from "./shell";
 
 const SPEEDS = [0.25, 0.5, 1, 2, 4];
+// the plots and the path of a long run are drawn from at most so many rows (every k-th); the
+// scene and the panel show every row
+const MAX_DRAWN_ROWS = 8000;
+// rows searched back for the trajectory direction (the last row that moved or was asked to)
+const DIRECTION_LOOKBACK = 20000;
 
-export function startReplay(summary: Summary, frames: Frame[]): void {
+export function startReplay(summary: Summary, frames: Frames): void {
   if (frames.length === 0) throw new Error("log.csv has no rows");
-  const first = frames[0] as Frame;
-  const last = frames[frames.length - 1] as Frame;
+  const first = frames.at(0);
+  const last = frames.at(frames.length - 1);
   let time = first.t;
   let playing = false;
   let speed = 1;
   let shownRow = -1;
   let lastNow = 0;
 
-  // trajectory direction of every row, computed once
-  const dir = new TrajectoryDirection();
-  const directions = frames.map((f) => {
-    dir.update(f);
-    return [dir.v, dir.w] as const;
-  });
+  // the rows drawn in the plots and the path (all of a short run)
+  const drawnRows = sampleRows(frames.length, MAX_DRAWN_ROWS);
+  const drawnFrames = drawnRows.map((i) => frames.at(i));
+  const step = drawnRows.length > 1 ? (drawnRows[1] as number) : 1;
+  // the path points travelled up to row r
+  const travelled = (r: number): number => Math.min(drawnRows.length, Math.floor(r / step) + 1);
+  // trajectory direction at a row: that of the last row up to it that moved or was asked to
+  // (TrajectoryDirection over the rows before), found back from the row
+  function direction(row: number): [number, number] {
+    let from = row;
+    const still = (f: Frame): boolean => Math.hypot(f.v, f.w) <= 1e-9 && Math.hypot(f.cmdV, f.cmdW) <= 1e-9;
+    while (from > 0 && row - from < DIRECTION_LOOKBACK && still(frames.at(from))) --from;
+    const dir = new TrajectoryDirection();
+    dir.update(frames.at(from));
+    return [dir.v, dir.w];
+  }
 
   const shell = new Shell(summary.robot, "replay", (t) => seek(t));
   document.title = `pedgait · ${summary.gait} · ${summary.scenario}`;
@@ -53,8 +68,8 @@ export function startReplay(summary: Summary, frames: Frame[]): void {
     ...summary.metrics,
   });
   shell.addLegend();
-  shell.scene.setPath(frames);
-  shell.plots.setFrames(frames);
+  shell.scene.setPath(drawnFrames);
+  shell.plots.setFrames(drawnFrames);
 
   function setPlaying(p: boolean): void {
     if (p && time >= last.t) time = first.t;
@@ -69,22 +84,22 @@ export function startReplay(summary: Summary, frames: Frame[]): void {
   function stepRow(delta: number): void {
     setPlaying(false);
     const row = Math.min(frames.length - 1, Math.max(0, frameIndexAt(frames, time) + delta));
-    seek((frames[row] as Frame).t);
+    seek(frames.t(row));
   }
   function stepEvent(direction: 1 | -1): void {
     setPlaying(false);
     const row = nextEventIndex(frames, frameIndexAt(frames, time), direction);
-    if (row >= 0) seek((frames[row] as Frame).t);
+    if (row >= 0) seek(frames.t(row));
   }
   function update(): void {
     const row = frameIndexAt(frames, time);
-    const f = frames[row] as Frame;
-    const next = frames[row + 1];
+    const f = frames.at(row);
+    const next = row + 1 < frames.length ? frames.at(row + 1) : undefined;
     // between two cycles the scene moves smoothly; the panel shows the cycle
     const drawn =
       next !== undefined && time > f.t ? interpolateFrames(f, next, (time - f.t) / (next.t - f.t)) : f;
-    const [v, w] = directions[row] as readonly [number, number];
-    shell.show(f, row, row + 1, v, w, drawn);
+    const [v, w] = direction(row);
+    shell.show(f, row, travelled(row), v, w, drawn);
     if (row !== shownRow) {
       shownRow = row;
       scrub.value = String(f.t);

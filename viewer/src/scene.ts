@@ -216,7 +216,7 @@ export class RobotScene {
   }
 
   // The whole body path (replay), or the path so far (live, appended frame by frame).
-  setPath(frames: readonly Frame[]): void {
+  setPath(frames: Iterable<Frame>): void {
     this.pathCount = 0;
     for (const f of frames) this.appendPath(f);
   }

@@ -47,8 +47,10 @@ std::string log_header(const RunLog& log);
 void write_log_csv(std::ostream& out, const RunLog& log);
 // Appends one row of log.csv for `record` (its line, with the newline) to `line`: the row that
 // write_log_csv writes for it; `log` gives the robot, the extra columns and the gaits' names (its
-// rows are not read: a streaming run passes the run without them).
-void append_log_row(std::string& line, const RunLog& log, const CycleRecord& record);
+// rows are not read: a streaming run passes the run without them). With decimals >= 0 the
+// numbers are rounded to so many places (a compact copy for display; log.csv is exact).
+void append_log_row(std::string& line, const RunLog& log, const CycleRecord& record,
+                    int decimals = -1);
 // Reads a log.csv back (the standard columns; extra columns are kept in CycleRecord::extra). The
 // legs are those of the columns; RunLog::robot is Chariot III when they are its legs, else a
 // robot known only by its legs' names.

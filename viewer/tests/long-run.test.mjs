@@ -1,0 +1,95 @@
+// End-to-end: the replay of a long run (more rows than the viewer parses up front). `pedgait run`
+// puts a compact copy of the log in view.html (numbers to 5 decimals); the page parses a row when
+// it shows it, and draws its plots and path from every k-th row. Needs PEDGAIT_BIN.
+import assert from "node:assert/strict";
+import { spawnSync } from "node:child_process";
+import fs from "node:fs";
+import path from "node:path";
+import { after, before, test } from "node:test";
+import { pathToFileURL } from "node:url";
+
+import { artifactsDir, collectErrors, launchBrowser, pedgaitBin, readCsv } from "./helpers.mjs";
+
+const skip = pedgaitBin ? false : "PEDGAIT_BIN is not set (the C++ tool is needed)";
+const dir = path.join(artifactsDir, "long-run");
+const ROWS = 22000; // above the viewer's LAZY_ROWS (20000) and the writer's kViewExactRows
+let browser;
+let page;
+let errors;
+let log;
+
+before(async () => {
+  if (skip) return;
+  fs.rmSync(dir, { recursive: true, force: true });
+  fs.mkdirSync(dir, { recursive: true });
+  const scenario = path.join(dir, "long.yaml");
+  fs.writeFileSync(scenario, `name: long\nrandom:\n  seed: 7\n  duration: ${(ROWS * 0.03).toFixed(2)}\n`);
+  const out = path.join(dir, "run");
+  const run = spawnSync(pedgaitBin, ["run", "--gait", "trot", "--scenario", scenario, "--out", out, "--no-figures"], {
+    encoding: "utf8",
+  });
+  assert.equal(run.status, 0, run.stderr);
+  log = readCsv(path.join(out, "log.csv"));
+  browser = await launchBrowser();
+  page = await browser.context.newPage();
+  errors = collectErrors(page);
+  await page.goto(pathToFileURL(path.join(out, "view.html")).href, { timeout: 60000 });
+  await page.waitForSelector("body[data-ready='1']", { timeout: 60000 });
+});
+
+after(async () => {
+  await browser?.close();
+});
+
+const col = (name) => log.header.indexOf(name);
+
+test("log.csv keeps every digit; the page carries every row, rounded to 5 decimals", { skip }, () => {
+  assert.equal(log.rows.length, ROWS);
+  const html = fs.readFileSync(path.join(dir, "run", "view.html"), "utf8");
+  const open = '<script type="application/json" id="pedgait-data">';
+  const at = html.indexOf(open) + open.length;
+  const data = JSON.parse(html.slice(at, html.indexOf("</script>", at)));
+  assert.equal(data.log_decimals, 5);
+  const lines = data.log_csv.trim().split("\n");
+  assert.equal(lines.length, ROWS + 1);
+  assert.equal(lines[0], log.header.join(","));
+  // every number within half a unit of the fifth decimal of log.csv's, text cells the same
+  for (const k of [0, 1, 777, 12345, ROWS - 1]) {
+    const exact = log.rows[k];
+    const compact = lines[k + 1].split(",");
+    assert.equal(compact.length, exact.length);
+    exact.forEach((cell, i) => {
+      const x = Number(cell);
+      if (cell === "" || !Number.isFinite(x)) {
+        assert.equal(compact[i], cell, `row ${k} ${log.header[i]}`);
+      } else {
+        assert.ok(Math.abs(Number(compact[i]) - x) <= 0.5e-5 + 1e-12, `row ${k} ${log.header[i]}: ${compact[i]} vs ${cell}`);
+        assert.ok(compact[i].length <= cell.length + 1, `row ${k} ${log.header[i]} is compact`);
+      }
+    });
+  }
+});
+
+test("the page opens without errors and draws its plots from at most 8001 rows", { skip }, async () => {
+  assert.deepEqual(errors, []);
+  const counts = await page.evaluate(() => window.pedgait.seriesCounts());
+  assert.ok(counts.length > 0);
+  for (const n of counts) assert.ok(n > 0 && n <= 8001, `a series of ${n} points`);
+});
+
+test("seeking shows any row at full resolution: the row, its time, pose and phases", { skip }, async () => {
+  for (const k of [3, 9999, 15001, ROWS - 2]) {
+    const row = log.rows[k];
+    const t = Number(row[col("t")]);
+    await page.evaluate((time) => window.pedgait.seek(time), t);
+    const shown = await page.$eval("#state", (el) => ({ ...el.dataset }));
+    assert.equal(Number(shown.row), k, `row at t = ${t}`);
+    assert.ok(Math.abs(Number(shown.t) - t) <= 0.5e-5);
+    for (const name of ["x", "y", "yaw", "v", "w"]) {
+      assert.ok(Math.abs(Number(shown[name]) - Number(row[col(name)])) <= 0.5e-5 + 1e-12, `${name} of row ${k}`);
+    }
+    const phases = ["FL", "FR", "HL", "HR"].map((leg) => row[col(`${leg}_phase`)]).join(",");
+    assert.equal(shown.phases, phases, `phases of row ${k}`);
+  }
+  assert.deepEqual(errors, []);
+});
