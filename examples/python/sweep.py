@@ -46,6 +46,11 @@ def main():
     ap.add_argument("--robot", default=None, help="YAML robot file")
     ap.add_argument("--no-paper-scenarios", action="store_true",
                     help="the random set only (bench-gaits also runs paper-fig11 and fig12)")
+    ap.add_argument("--sim", default="kinematic", choices=["kinematic", "ode"],
+                    help="simulator (bench-gaits --sim): ode runs the physics simulation")
+    ap.add_argument("--terrain", default="flat", choices=["flat", "rough"], help="physics terrain")
+    ap.add_argument("--terrain-seeds", type=int, default=1,
+                    help="rough terrain: every run on this many terrain seeds (1, 2, ...)")
     ap.add_argument("--scheduler", default=None, help="tcp://HOST:8786 of a running cluster")
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 1,
                     help="workers of the local cluster (default: the machine's cores)")
@@ -59,8 +64,10 @@ def main():
         bench = pedgait.Bench(gaits=args.gaits.split(",") if args.gaits else None,
                               count=args.seeds, seed=args.seed, duration=args.duration,
                               rules=args.rules, robot=args.robot,
-                              paper_scenarios=not args.no_paper_scenarios)
-    except (pedgait.ConfigError, RuntimeError) as e:
+                              paper_scenarios=not args.no_paper_scenarios,
+                              sim=args.sim, terrain=args.terrain,
+                              terrain_seeds=args.terrain_seeds)
+    except (pedgait.ConfigError, RuntimeError, ValueError) as e:
         print(f"sweep.py: {e}", file=sys.stderr)
         return 2
     if args.scheduler:

@@ -352,3 +352,41 @@ def test_examples_run(tmp_path, script, args):
         subprocess.run([BIN, "bench-gaits", "--count", "2", "--gaits", "trot,pace", "--out",
                         str(tmp_path / "bench")], check=True, capture_output=True)
         assert table == (tmp_path / "bench" / "bench.md").read_text()
+
+
+def test_physics_bench_jobs_run_side_by_side_with_the_same_results():
+    # bench-gaits --sim ode --terrain rough --terrain-seeds 2, in pieces: one job per run and
+    # terrain seed; two jobs in two threads give what they give one after the other
+    import pickle
+
+    # (15 s: the robot leaves the flat pad around the start, where every seed is the same)
+    bench = pedgait.Bench(gaits=["trot"], count=1, duration=15.0, rules="improved",
+                          paper_scenarios=False, sim="ode", terrain="rough", terrain_seed=3,
+                          terrain_seeds=2)
+    assert bench.job_count == 2
+    assert [bench.job_terrain_seed(j) for j in range(2)] == [3, 4]
+    alone = [bench.run_job(j).as_dict() for j in range(2)]
+    together = [None, None]
+
+    def work(j):
+        together[j] = bench.run_job(j).as_dict()
+
+    threads = [threading.Thread(target=work, args=(j,)) for j in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert together == alone
+    # the two seeds are two worlds: the ground's measures differ
+    assert (alone[0]["max_slip"], alone[0]["max_tilt"]) != (alone[1]["max_slip"], alone[1]["max_tilt"])
+    # a pickled bench is the same bench (Dask sends it to its workers)
+    again = pickle.loads(pickle.dumps(bench))
+    assert again.job_count == 2 and again.job_terrain_seed(1) == 4
+    assert "simulator ode, rough terrain" in bench.markdown([bench.run_job(j) for j in range(2)])
+
+
+def test_physics_bench_options_are_checked():
+    with pytest.raises(pedgait.ConfigError):
+        pedgait.Bench(count=1, sim="ode", terrain="hilly")
+    with pytest.raises(ValueError):
+        pedgait.Bench(count=1, sim="ode", terrain_seeds=0)
