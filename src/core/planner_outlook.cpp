@@ -150,11 +150,12 @@ bool Planner::outlook_put_down(Twist u, Outlook& o, double delay) const noexcept
 }
 
 // The outlook if the returning feet still lifting or swinging land a fraction f of the way from
-// where they are to their targets (f = 0: put down now; f = 1: the present return). False when
-// there are none.
-bool Planner::outlook_land_at(Twist u, Outlook& o, double f) const noexcept {
+// where they are to their targets (f = 0: put down now; f = 1: the present return), from the
+// outlook of the feet on the ground (`ground`, outlook_now without the feet in the air). Their
+// way left is not set (land_ways sets it). False when there are none.
+bool Planner::outlook_land_at(const Outlook& ground, Outlook& o, double f) const noexcept {
   const ReturnSpec& r = cfg().robot.ret;
-  outlook_now(u, o, false);  // the feet in the air are set below
+  o = ground;
   bool any = false;
   for (int i = 0; i < n_; ++i) {
     if (!in_the_air(i)) continue;
@@ -163,22 +164,53 @@ bool Planner::outlook_land_at(Twist u, Outlook& o, double f) const noexcept {
     const Vec2 p = model_->sector(i).clamp(leg.p + (geo_[i].target - leg.p) * f);
     double since = norm(p - leg.p) / r.swing_speed + model_->place_time();
     if (leg.phase == Phase::kLifting) since += (r.lift_height - leg.z) / r.lift_speed;
-    outlook_stand(u, o, i, p, since);
+    o.at[i] = p;
+    o.since[i] = since;
+    o.ready = std::max(o.ready, since + r.margin_time);
   }
   return any;
 }
 
+// The way left and its rate of the feet in the air of an outlook_land_at, where they land.
+void Planner::land_ways(Twist u, Outlook& o) const noexcept {
+  for (int i = 0; i < n_; ++i) {
+    if (in_the_air(i)) way_left(model_->sector(i), motion_, u, o.at[i], o.rem[i], o.rate[i]);
+  }
+}
+
+// outlook_scale's first link over the feet on the ground only: no foot may reach its limit before
+// the present return is complete. The scale of the outlook is at most this.
+double Planner::ground_scale_bound(const Outlook& o) const noexcept {
+  double s = 1.0;
+  for (int i = 0; i < n_; ++i) {
+    if (in_the_air(i)) continue;
+    const double standing = o.ready - o.since[i];
+    if (standing <= 0 || o.rate[i] <= 0 || o.rem[i] == kInf) continue;
+    s = std::min(s, o.rem[i] / (o.rate[i] * standing));
+  }
+  return s;
+}
+
 // The best scale of the returns landing short of their targets (a quarter, half and three quarters
-// of their remaining way), when it beats the present return's `s`; else `s`.
+// of their remaining way), when it beats the present return's `s`; else `s`. A plan whose feet on
+// the ground already bound its scale at or below what it must beat is not weighed further: the
+// chain's scale is at most that bound (outlook_scale's first link), so it could not win, and the
+// trajectories of its landing points are not computed.
 double Planner::planned_landing_scale(Twist u, double s, int& limiting_leg) const noexcept {
   if (returning_ == 0 || s >= 1.0) return s;
   double best = s;
   const double floor = s * required_gain(gait_) + kBetter;
+  // the feet on the ground are the same in every plan
+  Outlook ground;
+  outlook_now(u, ground, false);
   for (const double f : {0.25, 0.5, 0.75}) {
     Outlook o;
-    if (!outlook_land_at(u, o, f)) return s;  // no foot in the air: nothing to plan
+    if (!outlook_land_at(ground, o, f)) return s;  // no foot in the air: nothing to plan
+    const double need = std::max(best + kBetter, floor);
+    if (!overlapping() && ground_scale_bound(o) <= need) continue;
+    land_ways(u, o);
     int leg = -1;
-    const double sf = outlook_scale(o, u, leg, std::max(best + kBetter, floor));
+    const double sf = outlook_scale(o, u, leg, need);
     if (sf > best + kBetter && sf > floor) {
       best = sf;
       limiting_leg = leg;
