@@ -74,6 +74,8 @@ namespace pedgait::ode {
 namespace {
 
 constexpr int kContactsPerGeom = 4;
+// a geom whose lowest point is this far above the highest ground is not tested for contact [m]
+constexpr double kClearance = 1e-3;
 
 void init_ode_once() {
   static std::once_flag once;
@@ -300,8 +302,11 @@ bool OdeWorld::Impl::wheel_contact(int side, dContactGeom& contact) const {
     }
     return t;
   }();
+  // a point above the highest ground cannot be below it: no need to ask the terrain
+  const double top = shape.max_height();
   for (const auto& [cos_th, sin_th] : rim) {
     const Vec3 p = c + (down * cos_th + forward * sin_th) * r;
+    if (p.z >= top) continue;
     const double depth = shape.height(p.x, p.y) - p.z;
     if (depth > deepest) {
       deepest = depth;
@@ -343,18 +348,24 @@ void OdeWorld::Impl::collide(int& count) {
   count = 0;
   std::array<dContactGeom, kContactsPerGeom> found{};
   const double half = shape.options().extent / 2 - 0.5;
+  const double top = shape.max_height();
   for (int g = 0; g < sensors; ++g) {
     if (g >= legs && g < chassis_sensor) {
       dContactGeom wheel{};
       if (wheel_contact(g - legs, wheel)) add_contact(wheel, g, count);
       continue;
     }
+    if (g < legs) foot_normal[g] = {};
+    // a geom wholly above the highest ground touches nothing (a foot in the air, the chassis):
+    // no collision test, the same result
+    dReal box[6];
+    dGeomGetAABB(geoms[g], box);
+    if (box[4] > top + kClearance) continue;
     const dReal* p = dGeomGetPosition(geoms[g]);
     const bool on_field = field && std::abs(p[0]) < half && std::abs(p[1]) < half;
     const int n = dCollide(geoms[g], on_field ? field : plane, kContactsPerGeom, found.data(),
                            sizeof(dContactGeom));
     if (g < legs) {
-      foot_normal[g] = {};
       double deepest = -1;
       for (int k = 0; k < n; ++k) {
         if (found[k].depth <= deepest) continue;

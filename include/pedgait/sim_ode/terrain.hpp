@@ -31,6 +31,8 @@ class TerrainShape {
 
   // Height of the ground above z = 0 at (x, y) [m] (world frame); 0 off the height field.
   double height(double x, double y) const;
+  // No point of the ground is higher [m]: the highest bump (every bump is at most bump_height).
+  double max_height() const { return options_.kind == TerrainKind::kRough ? options_.bump_height : 0; }
   const TerrainOptions& options() const { return options_; }
   // Number of grid samples along one side of the height field.
   int samples() const;
