@@ -115,6 +115,9 @@ baselines::BenchOptions bench_options(const BenchRequest& rq) {
   }
   if (has_terrain) {
     o.worlds += ", " + std::to_string(rq.world.solver_iterations) + " solver iterations";
+  } else {
+    // a simulator without terrain has one world: one run each, whatever the seeds asked
+    o.terrain_seeds = 1;
   }
   // registered gaits by name; a baseline with parameters ("simple-trot@3.2") directly
   o.make = [robot, options](const std::string& name) -> std::unique_ptr<GaitPlanner> {

@@ -46,11 +46,14 @@ std::ostream& AtomicFile::stream() {
 }
 
 void AtomicFile::write(std::string_view text) {
+  errno = 0;
   out_->write(text.data(), static_cast<std::streamsize>(text.size()));
+  // the reason of the first failed write (errno changes after it)
+  if (out_->fail() && error_ == 0) error_ = errno;
 }
 
 void AtomicFile::check() {
-  if (out_->fail()) fail(errno);
+  if (out_->fail()) fail(error_);
 }
 
 void AtomicFile::fail(int error) {

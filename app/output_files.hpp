@@ -42,6 +42,7 @@ class AtomicFile {
   [[noreturn]] void fail(int error);
   std::filesystem::path path_, tmp_;
   std::unique_ptr<std::ofstream> out_;
+  int error_ = 0;  // errno of the first failed write
   bool done_ = false;
 };
 

@@ -372,6 +372,15 @@ PreparedRun prepare_run(const RunRequest& rq, bool check_out) {
         p.gait + "'");
   }
   p.cycles = run_cycles(p.scenario, robot.cycle_time);  // a run too long is an input error
+  if (p.cycles == 0) {
+    // shorter than one planner cycle: nothing to simulate, and no file worth writing
+    const SourceLine& at = p.scenario.duration_source;
+    throw InputError(at.file.empty() ? p.scenario.file : at.file, at.line,
+                     at.field.empty() ? "duration" : at.field,
+                     "the run lasts " + format_number(p.scenario.duration) +
+                         " s, less than one planner cycle (" + format_number(robot.cycle_time) +
+                         " s): nothing to simulate");
+  }
   if (check_out) prepare_output_dir(rq.out, "--out");
   p.planner = std::move(run_gait.planner);
   p.simulator = sim.make(p.planner->robot(), p.options);
@@ -437,6 +446,10 @@ class OutputSink final : public RunSink {
     if ((cycles_ & 1023U) == 0) log_csv_.check();
   }
 
+  // A run of no cycle: log.csv and the page still have the header (as write_log_csv writes it).
+  void finish_empty(const RunLog& run) {
+    if (cycles_ == 0) put_text(log_header(run) + '\n');
+  }
   AtomicFile& log_csv() { return log_csv_; }
   MetricsBuilder& metrics() { return metrics_; }
   FigureWriter* figures() { return figures_.get(); }
@@ -502,6 +515,7 @@ RunOutcome execute_run(const RunRequest& rq) {
   check_not_all_rejected(rq, o.cycles, o.rejected);
   o.metrics = sink.metrics().finish();
   finish_summary(o, p);
+  sink.finish_empty(o.log);
   sink.log_csv().commit();
   const std::string summary = dump_json(o.summary);
   write_file_atomically(o.dir / "summary.json", [&](std::ostream& f) { f << summary << '\n'; });

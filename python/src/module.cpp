@@ -421,6 +421,10 @@ class PyBench {
       raise_config("terrain: flat or rough, not '" + world_.terrain + "'", "", 0, "terrain");
     }
     if (world_.terrain_seeds < 1) throw py::value_error("terrain_seeds: at least 1");
+    if (world_.sim != "ode" && (world_.terrain != "flat" || world_.terrain_seeds != 1)) {
+      raise_config("terrain, terrain_seeds: apply to sim='ode' only, not to '" + world_.sim + "'",
+                   "", 0, "sim");
+    }
     if (!(world_.bump_height >= 0 && world_.bump_height <= 1)) {
       throw py::value_error("bump_height: from 0 to 1 m");
     }

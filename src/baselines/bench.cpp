@@ -11,6 +11,7 @@
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 #include <thread>
 
 namespace pedgait::baselines {
@@ -94,7 +95,13 @@ BenchTable run_bench(const BenchOptions& o) {
       static_cast<int>(std::clamp<std::size_t>(static_cast<std::size_t>(std::max(o.threads, 1)), 1,
                                                std::max<std::size_t>(jobs.size(), 1)));
   std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work, false);
+  for (int t = 1; t < threads; ++t) {
+    try {
+      pool.emplace_back(work, false);
+    } catch (const std::system_error&) {
+      break;  // no more threads to be had (a process limit): the ones started do the work
+    }
+  }
   // the calling thread works too, and reports the progress
   work(true);
   for (std::thread& t : pool) t.join();

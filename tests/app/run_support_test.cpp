@@ -386,6 +386,21 @@ TEST(StreamedRuns, WriteTheSameFilesAsARunHeldInMemoryAndKeepNoRows) {
   }
 }
 
+TEST(StreamedRuns, ARunShorterThanOneCycleIsAnInputErrorAndWritesNothing) {
+  const TempDir dir;
+  const std::string scenario =
+      dir.write("tiny.yaml", "name: tiny\ncommands: [[0, 0.1, 0], [0.01, 0.1, 0]]\n");
+  RunRequest rq = request(scenario, dir.path() / "out");
+  rq.gait = "trot";
+  rq.keep_rows = false;
+  const std::string what = run_error(rq);
+  EXPECT_NE(what.find(scenario), std::string::npos) << what;
+  EXPECT_NE(what.find("the run lasts 0.01 s, less than one planner cycle (0.03 s)"),
+            std::string::npos)
+      << what;
+  EXPECT_FALSE(fs::exists(dir.path() / "out" / "log.csv"));
+}
+
 TEST(StreamedRuns, ARunWhoseEveryCycleIsRejectedLeavesNoFile) {
   const TempDir dir;
   const std::string scenario = dir.write("a.yaml", std::string("gait: trot\n") + kShortCommands);

@@ -390,3 +390,6 @@ def test_physics_bench_options_are_checked():
         pedgait.Bench(count=1, sim="ode", terrain="hilly")
     with pytest.raises(ValueError):
         pedgait.Bench(count=1, sim="ode", terrain_seeds=0)
+    # the kinematic simulator has one world: its terrain options are refused, not run 4 times
+    with pytest.raises(pedgait.ConfigError):
+        pedgait.Bench(count=1, terrain_seeds=4)

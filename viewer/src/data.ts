@@ -230,6 +230,8 @@ export interface Frames {
   readonly length: number;
   at(i: number): Frame;
   t(i: number): number; // the time of row i, without parsing the row
+  // the limited twist and the command of row i, without parsing the row: [v, w, cmdV, cmdW]
+  motion(i: number): [number, number, number, number];
 }
 
 export class ArrayFrames implements Frames {
@@ -243,19 +245,37 @@ export class ArrayFrames implements Frames {
   t(i: number): number {
     return (this.frames[i] as Frame).t;
   }
+  motion(i: number): [number, number, number, number] {
+    const f = this.frames[i] as Frame;
+    return [f.v, f.w, f.cmdV, f.cmdW];
+  }
 }
 
 // Runs with more rows than this are parsed row by row as they are shown.
 export const LAZY_ROWS = 20000;
 const CACHE_ROWS = 4096; // parsed rows kept (the playback's neighbourhood)
-const LIFT_LOOKBACK = 100000; // rows searched back for the last lift
 
-// The rows of a long log: the lines split and the times read at once; a row is parsed (and
-// checked) when it is first asked for and kept among the last CACHE_ROWS parsed.
+// The cell `column` of a CSV line (no quoting: the logs pedgait writes have none).
+function cellOf(line: string, column: number): string {
+  let from = 0;
+  for (let c = 0; c < column; ++c) {
+    const comma = line.indexOf(",", from);
+    if (comma < 0) return "";
+    from = comma + 1;
+  }
+  const end = line.indexOf(",", from);
+  return line.slice(from, end < 0 ? line.length : end);
+}
+
+// The rows of a long log: the lines split, and in one pass over them the times, the twists and
+// commands, and the last row with a lift up to each row (the few cells these need); a row is
+// parsed (and checked) when it is first asked for, and kept among the last CACHE_ROWS parsed.
 export class LazyFrames implements Frames {
   private readonly lines: string[] = [];
   private readonly lineNumbers: number[] = [];
   private readonly times: Float64Array;
+  private readonly twists: Float64Array; // v, w, cmd_v, cmd_w per row
+  private readonly liftRows: Int32Array; // the last row <= i with a lift, or -1
   private readonly parser: RowParser;
   private readonly cache = new Map<number, Frame>();
 
@@ -264,29 +284,46 @@ export class LazyFrames implements Frames {
     const header = all[0];
     if (header === undefined || header.trim() === "") throw new LogParseError("log.csv is empty");
     this.parser = new RowParser(header, legNames);
-    const tColumn = header.split(",").findIndex((name) => name.trim() === "t");
+    const names = header.split(",").map((name) => name.trim());
+    const column = (name: string): number => names.indexOf(name);
+    const [tCol, vCol, wCol, cvCol, cwCol] = ["t", "v", "w", "cmd_v", "cmd_w"].map(column) as [
+      number,
+      number,
+      number,
+      number,
+      number,
+    ];
+    const liftedCol = column("lifted");
     for (let i = 1; i < all.length; ++i) {
       const line = all[i] as string;
       if (line.trim() === "") continue;
       this.lines.push(line);
       this.lineNumbers.push(i + 1);
     }
-    this.times = new Float64Array(this.lines.length);
+    const n = this.lines.length;
+    this.times = new Float64Array(n);
+    this.twists = new Float64Array(4 * n);
+    this.liftRows = new Int32Array(n);
     let last = Number.NEGATIVE_INFINITY;
+    let lastLift = -1;
     this.lines.forEach((line, k) => {
-      // t is the first column of the logs pedgait writes; else the cell by position
-      const t =
-        tColumn === 0 ? parseNumber(line.slice(0, line.indexOf(","))) : parseNumber(line.split(",")[tColumn]);
+      const t = parseNumber(cellOf(line, tCol));
       if (!Number.isFinite(t) || t < last) {
         throw new LogParseError(`log.csv:${this.lineNumbers[k]}: t: not a time after the row before`);
       }
       this.times[k] = t;
       last = t;
+      this.twists[4 * k] = parseNumber(cellOf(line, vCol));
+      this.twists[4 * k + 1] = parseNumber(cellOf(line, wCol));
+      this.twists[4 * k + 2] = parseNumber(cellOf(line, cvCol));
+      this.twists[4 * k + 3] = parseNumber(cellOf(line, cwCol));
+      if (liftedCol >= 0 && cellOf(line, liftedCol).trim() !== "") lastLift = k;
+      this.liftRows[k] = lastLift;
     });
     // the first and the last row parsed now: a log that does not parse says so at once
-    if (this.lines.length > 0) {
+    if (n > 0) {
       this.at(0);
-      this.at(this.lines.length - 1);
+      this.at(n - 1);
     }
   }
 
@@ -298,36 +335,30 @@ export class LazyFrames implements Frames {
     return this.times[i] as number;
   }
 
+  motion(i: number): [number, number, number, number] {
+    const m = this.twists;
+    return [m[4 * i] as number, m[4 * i + 1] as number, m[4 * i + 2] as number, m[4 * i + 3] as number];
+  }
+
   at(i: number): Frame {
     const cached = this.cache.get(i);
     if (cached !== undefined) return cached;
     const frame = this.parseRow(i);
-    if (frame.lastLift === null) frame.lastLift = this.liftBefore(i);
-    this.keep(i, frame);
-    return frame;
-  }
-
-  private parseRow(i: number): Frame {
-    return this.parser.parseAlone(this.lines[i] as string, this.lineNumbers[i] as number);
-  }
-
-  private keep(i: number, frame: Frame): void {
+    // the last lift up to this row (as parse() carries it from row to row)
+    const liftRow = this.liftRows[i] as number;
+    if (frame.lastLift === null && liftRow >= 0 && liftRow !== i) {
+      frame.lastLift = (this.cache.get(liftRow) ?? this.parseRow(liftRow)).lastLift;
+    }
     if (this.cache.size >= CACHE_ROWS) {
       const oldest = this.cache.keys().next().value as number;
       this.cache.delete(oldest);
     }
     this.cache.set(i, frame);
+    return frame;
   }
 
-  // the lift of the nearest row before i that had one (as parse() carries it), or null
-  private liftBefore(i: number): LiftInfo | null {
-    for (let j = i - 1; j >= 0 && j >= i - LIFT_LOOKBACK; --j) {
-      const known = this.cache.get(j);
-      if (known !== undefined) return known.lastLift;
-      const f = this.parseRow(j);
-      if (f.lastLift !== null) return f.lastLift;
-    }
-    return null;
+  private parseRow(i: number): Frame {
+    return this.parser.parseAlone(this.lines[i] as string, this.lineNumbers[i] as number);
   }
 }
 

@@ -2,7 +2,7 @@
 // phase change, all linked to the plots' time cursor.
 
 import { frameIndexAt, interpolateFrames, nextEventIndex, sampleRows } from "./data";
-import type { Frame, Frames, Summary } from "./data";
+import type { Frames, Summary } from "./data";
 import { escapeHtml, metricsPanel } from "./panel";
 import { Shell, TrajectoryDirection } from "./shell";
 
@@ -10,8 +10,6 @@ const SPEEDS = [0.25, 0.5, 1, 2, 4];
 // the plots and the path of a long run are drawn from at most so many rows (every k-th); the
 // scene and the panel show every row
 const MAX_DRAWN_ROWS = 8000;
-// rows searched back for the trajectory direction (the last row that moved or was asked to)
-const DIRECTION_LOOKBACK = 20000;
 
 export function startReplay(summary: Summary, frames: Frames): void {
   if (frames.length === 0) throw new Error("log.csv has no rows");
@@ -27,17 +25,18 @@ export function startReplay(summary: Summary, frames: Frames): void {
   const drawnRows = sampleRows(frames.length, MAX_DRAWN_ROWS);
   const drawnFrames = drawnRows.map((i) => frames.at(i));
   const step = drawnRows.length > 1 ? (drawnRows[1] as number) : 1;
-  // the path points travelled up to row r
-  const travelled = (r: number): number => Math.min(drawnRows.length, Math.floor(r / step) + 1);
-  // trajectory direction at a row: that of the last row up to it that moved or was asked to
-  // (TrajectoryDirection over the rows before), found back from the row
-  function direction(row: number): [number, number] {
-    let from = row;
-    const still = (f: Frame): boolean => Math.hypot(f.v, f.w) <= 1e-9 && Math.hypot(f.cmdV, f.cmdW) <= 1e-9;
-    while (from > 0 && row - from < DIRECTION_LOOKBACK && still(frames.at(from))) --from;
-    const dir = new TrajectoryDirection();
-    dir.update(frames.at(from));
-    return [dir.v, dir.w];
+  // the path points travelled up to row r (the last row is the path's last point)
+  const travelled = (r: number): number =>
+    r >= frames.length - 1 ? drawnRows.length : Math.min(drawnRows.length, Math.floor(r / step) + 1);
+
+  // trajectory direction of every row, computed once from the rows' twists and commands
+  const dir = new TrajectoryDirection();
+  const directions = new Float64Array(2 * frames.length);
+  for (let i = 0; i < frames.length; ++i) {
+    const [v, w, cmdV, cmdW] = frames.motion(i);
+    dir.updateFrom(v, w, cmdV, cmdW);
+    directions[2 * i] = dir.v;
+    directions[2 * i + 1] = dir.w;
   }
 
   const shell = new Shell(summary.robot, "replay", (t) => seek(t));
@@ -98,7 +97,8 @@ export function startReplay(summary: Summary, frames: Frames): void {
     // between two cycles the scene moves smoothly; the panel shows the cycle
     const drawn =
       next !== undefined && time > f.t ? interpolateFrames(f, next, (time - f.t) / (next.t - f.t)) : f;
-    const [v, w] = direction(row);
+    const v = directions[2 * row] as number;
+    const w = directions[2 * row + 1] as number;
     shell.show(f, row, travelled(row), v, w, drawn);
     if (row !== shownRow) {
       shownRow = row;

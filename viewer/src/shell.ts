@@ -125,12 +125,15 @@ export class TrajectoryDirection {
   v = 1;
   w = 0;
   update(f: Frame): void {
-    if (Math.hypot(f.v, f.w) > 1e-9) {
-      this.v = f.v;
-      this.w = f.w;
-    } else if (Math.hypot(f.cmdV, f.cmdW) > 1e-9) {
-      this.v = f.cmdV;
-      this.w = f.cmdW;
+    this.updateFrom(f.v, f.w, f.cmdV, f.cmdW);
+  }
+  updateFrom(v: number, w: number, cmdV: number, cmdW: number): void {
+    if (Math.hypot(v, w) > 1e-9) {
+      this.v = v;
+      this.w = w;
+    } else if (Math.hypot(cmdV, cmdW) > 1e-9) {
+      this.v = cmdV;
+      this.w = cmdW;
     }
   }
 }

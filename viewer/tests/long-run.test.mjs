@@ -93,3 +93,51 @@ test("seeking shows any row at full resolution: the row, its time, pose and phas
   }
   assert.deepEqual(errors, []);
 });
+
+test("a long standstill: rows deep in it show at once with the last lift before it", { skip }, async () => {
+  // 30 s trotting, 640 s standing (21 333 rows without a lift), 30 s trotting: 23 333 rows
+  const out = path.join(dir, "standstill");
+  const table = path.join(dir, "standstill.csv");
+  fs.writeFileSync(table, "t,v,w\n0,0.3,0\n30,0,0\n670,0.3,0\n700,0.3,0\n");
+  const run = spawnSync(pedgaitBin, ["run", "--gait", "trot", "--scenario", table, "--out", out, "--no-figures"], {
+    encoding: "utf8",
+  });
+  assert.equal(run.status, 0, run.stderr);
+  const stand = readCsv(path.join(out, "log.csv"));
+  const c = (name) => stand.header.indexOf(name);
+  // the last row with a lift before each row, from log.csv
+  const lastLift = [];
+  let lift = -1;
+  stand.rows.forEach((row, k) => {
+    if (row[c("lifted")] !== "") lift = k;
+    lastLift.push(lift);
+  });
+  const p = await browser.context.newPage();
+  const errs = collectErrors(p);
+  await p.goto(pathToFileURL(path.join(out, "view.html")).href, { timeout: 60000 });
+  await p.waitForSelector("body[data-ready='1']", { timeout: 60000 });
+  for (const k of [2000, 12000, 21000, stand.rows.length - 1]) {
+    const row = stand.rows[k];
+    await p.evaluate((time) => window.pedgait.seek(time), Number(row[c("t")]));
+    const shown = await p.$eval("#state", (el) => ({ ...el.dataset }));
+    assert.equal(Number(shown.row), k);
+    const expected = stand.rows[lastLift[k]];
+    assert.ok(lastLift[k] >= 0);
+    assert.equal(shown.lifted, expected[c("lifted")], `last lift of row ${k}`);
+    assert.equal(shown.liftBy, expected[c("lift_by")], `last lift of row ${k}`);
+  }
+  // play a second inside the standstill: playback moves on through it, row by row
+  const from = await p.evaluate(() => {
+    window.pedgait.seek(300);
+    window.pedgait.play();
+    return window.pedgait.row();
+  });
+  await p.waitForTimeout(1000);
+  const to = await p.evaluate(() => {
+    window.pedgait.pause();
+    return window.pedgait.row();
+  });
+  assert.ok(to - from >= 10, `played from row ${from} to ${to} in a second`);
+  assert.deepEqual(errs, []);
+  await p.close();
+});
