@@ -1,6 +1,7 @@
 // view.html: the built viewer with a run's data inlined; `pedgait view RUN_DIR` (re)writes it.
 #include "viewer.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -8,6 +9,7 @@
 #include <sstream>
 
 #include "output_files.hpp"
+#include "pedgait/sim/run_log.hpp"
 #include "registry.hpp"
 
 namespace pedgait::cli {
@@ -214,7 +216,25 @@ bool write_view_html(const std::filesystem::path& run_dir, std::string& message)
               std::to_string(e.byte) + " (written by `pedgait run`?)";
     return false;
   }
-  writer.add_log_text(log_text);
+  // a long run's page carries its log rounded, as `pedgait run` writes it
+  const std::size_t lines = static_cast<std::size_t>(std::count(log_text.begin(), log_text.end(), '\n'));
+  if (lines > static_cast<std::size_t>(kViewExactRows) + 1) {
+    writer.set_log_decimals(kViewDecimals);
+    std::string_view text(log_text);
+    bool header = true;
+    std::string line;
+    while (!text.empty()) {
+      const std::size_t end = text.find('\n');
+      const std::string_view row = text.substr(0, end);
+      line = header ? std::string(row) : round_csv_line(row, kViewDecimals);
+      if (end != std::string_view::npos) line += '\n';
+      writer.add_log_text(line);
+      header = false;
+      text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
+    }
+  } else {
+    writer.add_log_text(log_text);
+  }
   return writer.finish(summary, message);
 }
 

@@ -70,35 +70,53 @@ std::vector<std::string> standard_columns(const std::vector<std::string>& legs) 
   return c;
 }
 
-void put(std::string& line, double x) {
-  line += format_number(x);
+// x as format_rounded writes it (exact when decimals < 0), and the comma after it
+void put(std::string& line, int decimals, double x) {
+  line += format_rounded(x, decimals);
   line += ',';
 }
 
-// x rounded to `decimals` places (exact, shortest round-trip, when negative): fixed notation
-// without trailing zeros, "0" for a rounded zero; the special values as format_number writes them
-void put(std::string& line, int decimals, double x) {
-  if (decimals < 0 || !std::isfinite(x)) {
-    put(line, x);
-    return;
-  }
+}  // namespace
+
+std::string format_rounded(double x, int decimals) {
+  if (decimals < 0 || !std::isfinite(x)) return format_number(x);
   char buf[64];
   const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::fixed, decimals);
-  if (ec != std::errc()) {
-    put(line, x);  // beyond 64 characters: a number this large is written exactly
-    return;
-  }
+  // beyond 64 characters: a number this large is written exactly
+  if (ec != std::errc()) return format_number(x);
   std::string_view text(buf, static_cast<std::size_t>(end - buf));
   if (text.find('.') != std::string_view::npos) {
     while (text.back() == '0') text.remove_suffix(1);
     if (text.back() == '.') text.remove_suffix(1);
   }
   if (text == "-0") text = "0";
-  line += text;
-  line += ',';
+  return std::string(text);
 }
 
-}  // namespace
+std::string round_csv_line(std::string_view line, int decimals) {
+  std::string out;
+  out.reserve(line.size());
+  std::size_t from = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', from);
+    const std::string_view cell =
+        line.substr(from, comma == std::string_view::npos ? std::string_view::npos : comma - from);
+    // a number written whole (shortest round-trip reads back to the same double) is rounded;
+    // any other cell (a phase, a leg's name, empty, inf, nan) is kept
+    double x = 0;
+    const auto [ptr, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), x);
+    if (!cell.empty() && ec == std::errc() && ptr == cell.data() + cell.size() &&
+        std::isfinite(x)) {
+      out += format_rounded(x, decimals);
+    } else {
+      out += cell;
+    }
+    if (comma == std::string_view::npos) break;
+    out += ',';
+    from = comma + 1;
+  }
+  return out;
+}
 
 int gait_index(RunLog& log, std::string_view name, int last) {
   if (last >= 0 && static_cast<std::size_t>(last) < log.gaits.size() &&

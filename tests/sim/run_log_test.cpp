@@ -543,5 +543,38 @@ TEST(LogRows, ARowRoundedToDecimalsHasTheExactRowsCellsRounded) {
   }
 }
 
+TEST(LogRows, RoundingAWrittenLineGivesTheRoundedRow) {
+  // the compact copy made from log.csv's text (pedgait view) is the row rounded when written
+  RunLog log;
+  log.robot = chariot3();
+  log.gaits = {"trot"};
+  CycleRecord r;
+  r.t = 0.09;
+  r.command = {0.123456789, -1e-7};
+  r.out.limited = {0.0999999, 3.14159265358979};
+  r.pose = {1234.567891234, -0.5, std::numeric_limits<double>::quiet_NaN()};
+  for (int i = 0; i < 4; ++i) {
+    r.out.legs[i].phase = i % 2 ? Phase::kSwinging : Phase::kSupport;
+    r.out.legs[i].foot = {0.61300906 * (i + 1), -0.62286, 0.0149999999};
+    r.out.legs[i].time_to_limit = std::numeric_limits<double>::infinity();
+    r.out.legs[i].events = i == 0 ? kEventLift : 0;
+  }
+  r.out.lift_trigger = 0;
+  r.out.lift_reason = LiftReason::kChain;
+  std::string exact, rounded;
+  append_log_row(exact, log, r);
+  append_log_row(rounded, log, r, 5);
+  exact.pop_back();
+  rounded.pop_back();
+  EXPECT_EQ(round_csv_line(exact, 5), rounded);
+  EXPECT_EQ(round_csv_line("t,FL_phase,lifted", 5), "t,FL_phase,lifted");
+  EXPECT_EQ(round_csv_line("0.123456,,inf,nan,-0.000001,support,1e400", 5),
+            "0.12346,,inf,nan,0,support,1e400");
+  EXPECT_EQ(format_rounded(2.5e-6, 5), "0");
+  EXPECT_EQ(format_rounded(-2.5e-5, 5), "-0.00003");  // ties of the binary value, to nearest
+  EXPECT_EQ(format_rounded(10.0, 5), "10");
+  EXPECT_EQ(format_rounded(0.1, -1), "0.1");
+}
+
 }  // namespace
 }  // namespace pedgait

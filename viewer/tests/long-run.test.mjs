@@ -70,6 +70,14 @@ test("log.csv keeps every digit; the page carries every row, rounded to 5 decima
   }
 });
 
+test("`pedgait view` of the run writes the very page the run wrote", { skip }, () => {
+  const page = path.join(dir, "run", "view.html");
+  const written = fs.readFileSync(page);
+  const view = spawnSync(pedgaitBin, ["view", path.join(dir, "run")], { encoding: "utf8" });
+  assert.equal(view.status, 0, view.stderr);
+  assert.ok(fs.readFileSync(page).equals(written), "view.html differs after pedgait view");
+});
+
 test("the page opens without errors and draws its plots from at most 8001 rows", { skip }, async () => {
   assert.deepEqual(errors, []);
   const counts = await page.evaluate(() => window.pedgait.seriesCounts());

@@ -58,5 +58,11 @@ void append_log_row(std::string& line, const RunLog& log, const CycleRecord& rec
 RunLog read_log_csv(const std::string& path);
 // Shortest round-trip text of a double ("inf", "-inf", "nan" for the special values).
 std::string format_number(double x);
+// x rounded to `decimals` places in fixed notation without trailing zeros ("0" for a rounded
+// zero); format_number's text when decimals < 0, x is not finite, or x is too large for it.
+std::string format_rounded(double x, int decimals);
+// A log.csv line (without its newline) with every number rounded as format_rounded does and
+// every other cell as it is: the compact copy of a written log (append_log_row's rounded rows).
+std::string round_csv_line(std::string_view line, int decimals);
 
 }  // namespace pedgait
