@@ -99,10 +99,12 @@ baselines::BenchOptions bench_options(const BenchRequest& rq) {
   };
   o.simulator_name = rq.simulator;
   o.terrain_seed = rq.world.seed;
-  o.terrain_seeds = rq.terrain_seeds;
   const bool has_terrain =
       std::find(sim.options.begin(), sim.options.end(), "--terrain") != sim.options.end();
-  if (has_terrain && rq.world.terrain == "rough") {
+  const bool rough = has_terrain && rq.world.terrain == "rough";
+  // flat ground, or a simulator without terrain, is one world whatever the seed: one run each
+  o.terrain_seeds = rough ? rq.terrain_seeds : 1;
+  if (rough) {
     const std::uint64_t last = rq.world.seed + static_cast<std::uint64_t>(rq.terrain_seeds - 1);
     o.worlds = "rough terrain (bumps " + format_number(rq.world.bump_height) + " m), seed" +
                (rq.terrain_seeds > 1 ? "s " + std::to_string(rq.world.seed) + " to " +
@@ -110,14 +112,9 @@ baselines::BenchOptions bench_options(const BenchRequest& rq) {
                                      : " " + std::to_string(rq.world.seed));
   } else if (has_terrain) {
     o.worlds = "flat ground";
-    // flat ground is the same world whatever its seed: one run each
-    o.terrain_seeds = 1;
   }
   if (has_terrain) {
     o.worlds += ", " + std::to_string(rq.world.solver_iterations) + " solver iterations";
-  } else {
-    // a simulator without terrain has one world: one run each, whatever the seeds asked
-    o.terrain_seeds = 1;
   }
   // registered gaits by name; a baseline with parameters ("simple-trot@3.2") directly
   o.make = [robot, options](const std::string& name) -> std::unique_ptr<GaitPlanner> {

@@ -411,10 +411,8 @@ class OutputSink final : public RunSink {
 #ifdef PEDGAIT_HAVE_VIEWER
     view_ = std::make_unique<ViewWriter>(rq.out);
     // a long run's page carries a compact copy of the log
-    if (cycles > kViewExactRows) {
-      view_decimals_ = kViewDecimals;
-      view_->set_log_decimals(kViewDecimals);
-    }
+    view_decimals_ = view_log_decimals(static_cast<std::size_t>(cycles));
+    if (view_decimals_ >= 0) view_->set_log_decimals(view_decimals_);
 #endif
   }
 

@@ -217,16 +217,17 @@ bool write_view_html(const std::filesystem::path& run_dir, std::string& message)
     return false;
   }
   // a long run's page carries its log rounded, as `pedgait run` writes it
-  const std::size_t lines = static_cast<std::size_t>(std::count(log_text.begin(), log_text.end(), '\n'));
-  if (lines > static_cast<std::size_t>(kViewExactRows) + 1) {
-    writer.set_log_decimals(kViewDecimals);
+  const auto lines = static_cast<std::size_t>(std::count(log_text.begin(), log_text.end(), '\n'));
+  const int decimals = view_log_decimals(lines > 0 ? lines - 1 : 0);  // the header is no row
+  if (decimals >= 0) {
+    writer.set_log_decimals(decimals);
     std::string_view text(log_text);
     bool header = true;
     std::string line;
     while (!text.empty()) {
       const std::size_t end = text.find('\n');
       const std::string_view row = text.substr(0, end);
-      line = header ? std::string(row) : round_csv_line(row, kViewDecimals);
+      line = header ? std::string(row) : round_csv_line(row, decimals);
       if (end != std::string_view::npos) line += '\n';
       writer.add_log_text(line);
       header = false;

@@ -53,6 +53,11 @@ class ViewWriter {
 // kViewDecimals places (the page then opens in a few seconds; log.csv keeps every digit).
 inline constexpr long kViewExactRows = 20000;
 inline constexpr int kViewDecimals = 5;
+// The decimals of the page's copy of a log of `rows` rows: kViewDecimals for a long run, -1 (every
+// digit) otherwise. The run and `pedgait view` both ask here.
+inline int view_log_decimals(std::size_t rows) {
+  return rows > static_cast<std::size_t>(kViewExactRows) ? kViewDecimals : -1;
+}
 
 // Appends `text` to `out` escaped as the inside of a JSON string that is safe in a <script>
 // element ('"', '\\', control characters, '<' as \u003c; bytes that are not UTF-8 as U+FFFD).

@@ -225,7 +225,7 @@ class Planner final : public GaitPlanner {
   bool outlook_put_down(Twist u, Outlook& o, double delay) const noexcept;
   bool outlook_land_at(const Outlook& ground, Outlook& o, double f) const noexcept;
   void land_ways(Twist u, Outlook& o) const noexcept;
-  double ground_scale_bound(const Outlook& o) const noexcept;
+  double first_link_scale(const Outlook& o, bool ground_only, int& limiting_leg) const noexcept;
   void outlook_stand(Twist u, Outlook& o, int leg, Vec2 p, double since) const noexcept;
   bool in_the_air(int leg) const noexcept;
   double planned_landing_scale(Twist u, double s, int& limiting_leg) const noexcept;

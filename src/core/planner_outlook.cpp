@@ -178,15 +178,22 @@ void Planner::land_ways(Twist u, Outlook& o) const noexcept {
   }
 }
 
-// outlook_scale's first link over the feet on the ground only: no foot may reach its limit before
-// the present return is complete. The scale of the outlook is at most this.
-double Planner::ground_scale_bound(const Outlook& o) const noexcept {
+// The first link of the chain in closed form: no foot may reach its limit before the present
+// return is complete (eqs. (12), (20), (21) for every foot); with `ground_only`, over the feet on
+// the ground alone (a bound on the scale of an outlook whose feet in the air are not yet set).
+// `limiting_leg` is the foot that sets it, when one does.
+double Planner::first_link_scale(const Outlook& o, bool ground_only,
+                                 int& limiting_leg) const noexcept {
   double s = 1.0;
   for (int i = 0; i < n_; ++i) {
-    if (in_the_air(i)) continue;
+    if (ground_only && in_the_air(i)) continue;
     const double standing = o.ready - o.since[i];
     if (standing <= 0 || o.rate[i] <= 0 || o.rem[i] == kInf) continue;
-    s = std::min(s, o.rem[i] / (o.rate[i] * standing));
+    const double b = o.rem[i] / (o.rate[i] * standing);
+    if (b < s) {
+      s = b;
+      limiting_leg = i;
+    }
   }
   return s;
 }
@@ -207,7 +214,8 @@ double Planner::planned_landing_scale(Twist u, double s, int& limiting_leg) cons
     Outlook o;
     if (!outlook_land_at(ground, o, f)) return s;  // no foot in the air: nothing to plan
     const double need = std::max(best + kBetter, floor);
-    if (!overlapping() && ground_scale_bound(o) <= need) continue;
+    int ground_leg = -1;
+    if (!overlapping() && first_link_scale(o, true, ground_leg) <= need) continue;
     land_ways(u, o);
     int leg = -1;
     const double sf = outlook_scale(o, u, leg, need);
@@ -263,19 +271,9 @@ double Planner::outlook_slack(const Outlook& o, Twist u, double s, int* failing)
 // is above `floor` gets 0 or the value itself when it is not, without the search.
 double Planner::outlook_scale(const Outlook& o, Twist u, int& limiting_leg,
                               double floor) const noexcept {
-  // closed form for the first link: no foot may reach its limit before the present return is
-  // complete (eqs. (12), (20), (21) for every foot)
-  double s = 1.0;
-  // (overlapping returns lift support legs before the present return is complete: no such bound)
-  for (int i = 0; i < n_ && !overlapping(); ++i) {
-    const double standing = o.ready - o.since[i];
-    if (standing <= 0 || o.rate[i] <= 0 || o.rem[i] == kInf) continue;
-    const double b = o.rem[i] / (o.rate[i] * standing);
-    if (b < s) {
-      s = b;
-      limiting_leg = i;
-    }
-  }
+  // the first link in closed form (overlapping returns lift support legs before the present
+  // return is complete: no such bound)
+  const double s = overlapping() ? 1.0 : first_link_scale(o, false, limiting_leg);
   if (s < 1e-9) return 0.0;
   if (s <= floor) return s;  // not above the floor: the caller needs no more
   int failing = -1;
