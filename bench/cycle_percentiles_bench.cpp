@@ -4,7 +4,8 @@
 // times. Prints the percentiles of those times per gait: median, p90, p99, p99.9 and the worst
 // call, in microseconds, and the share of cycles with an event (a lift or a touchdown).
 //
-//   build/bench/cycle_percentiles_bench [--cycles 20000] [--runs 7] [--seed 1] [--json]
+//   build/bench/cycle_percentiles_bench [--cycles 20000] [--runs 7] [--seed 1] [--gait NAME]
+//                                       [--rules paper|improved] [--json]
 //
 // Not a Google Benchmark: its statistics are over iterations, not over the calls of a sequence.
 #include <algorithm>
@@ -28,6 +29,8 @@ struct Options {
   int runs = 7;
   std::uint64_t seed = 1;
   bool json = false;
+  std::vector<std::string> gaits{"creep", "trot", "pace", "free"};
+  PlannerRules rules = PlannerRules::kImproved;
 };
 
 struct Result {
@@ -48,14 +51,16 @@ std::vector<Twist> random_commands(const Options& o) {
   return cmds;
 }
 
-Result measure(const std::string& name, const GaitSpec& gait, const std::vector<Twist>& cmds,
-               int runs) {
+Result measure(const std::string& name, const GaitSpec& gait, PlannerRules rules,
+               const std::vector<Twist>& cmds, int runs) {
   Result r;
   r.gait = name;
   r.least.assign(cmds.size(), 1e300);
   std::size_t events = 0;
   for (int run = 0; run < runs; ++run) {
-    Planner planner(PlannerConfig{chariot3(), gait});
+    PlannerConfig config{chariot3(), gait};
+    config.rules = rules;
+    Planner planner(config);
     PlannerInput in;
     PlannerOutput out;
     for (std::size_t k = 0; k < cmds.size(); ++k) {
@@ -104,9 +109,23 @@ int run(int argc, char** argv) {
       o.seed = std::strtoull(value("--seed"), nullptr, 10);
     } else if (std::strcmp(argv[i], "--json") == 0) {
       o.json = true;
+    } else if (std::strcmp(argv[i], "--gait") == 0) {
+      const std::string name = value("--gait");
+      if (!gait_by_name(name)) {
+        std::fprintf(stderr, "cycle_percentiles_bench: unknown gait '%s'\n", name.c_str());
+        return 2;
+      }
+      o.gaits.assign(1, name);
+    } else if (std::strcmp(argv[i], "--rules") == 0) {
+      const char* text = value("--rules");
+      if (!parse_rules(text, o.rules)) {
+        std::fprintf(stderr, "cycle_percentiles_bench: --rules is paper or improved, not '%s'\n",
+                     text);
+        return 2;
+      }
     } else {
-      std::fprintf(stderr,
-                   "usage: cycle_percentiles_bench [--cycles N] [--runs R] [--seed S] [--json]\n");
+      std::fprintf(stderr, "usage: cycle_percentiles_bench [--cycles N] [--runs R] [--seed S] "
+                           "[--gait NAME] [--rules paper|improved] [--json]\n");
       return 2;
     }
   }
@@ -116,13 +135,13 @@ int run(int argc, char** argv) {
   }
   const std::vector<Twist> cmds = random_commands(o);
   std::vector<Result> results;
-  for (const char* name : {"creep", "trot", "pace", "free"}) {
-    results.push_back(measure(name, *gait_by_name(name), cmds, o.runs));
+  for (const std::string& name : o.gaits) {
+    results.push_back(measure(name, *gait_by_name(name), o.rules, cmds, o.runs));
   }
   if (!o.json) {
-    std::printf("planner cycle on Chariot III, %zu cycles of random commands (seed %llu), least of "
-                "%d runs per call [us]\n",
-                o.cycles, static_cast<unsigned long long>(o.seed), o.runs);
+    std::printf("planner cycle on Chariot III (%s rules), %zu cycles of random commands (seed %llu), "
+                "least of %d runs per call [us]\n",
+                rules_name(o.rules), o.cycles, static_cast<unsigned long long>(o.seed), o.runs);
     std::printf("%-6s %8s %8s %8s %8s %8s %8s\n", "gait", "median", "p90", "p99", "p99.9", "worst",
                 "events");
   }

@@ -168,6 +168,12 @@ class Planner final : public GaitPlanner {
 
   // cycle (planner_cycle.cpp)
   void update_geometry(Twist u, bool commanded) noexcept;
+  // The trajectory of leg `leg`'s foot at p under motion_. The last few points asked for each leg
+  // since the direction last changed are remembered (a foot placing, lifting or landing at its
+  // target is asked about the same point in every cycle, and a cycle with an event asks its
+  // questions twice); the same point gives the same trajectory, bit for bit.
+  const Trajectory& trajectory_at(int leg, Vec2 p) const noexcept;
+  void forget_trajectories() noexcept;
   bool touchdown_from_contact(const PlannerInput& in, PlannerOutput& out) noexcept;
   bool apply_pending_gait() noexcept;
   void write_outputs(Twist u_lim, PlannerOutput& out) noexcept;
@@ -222,11 +228,11 @@ class Planner final : public GaitPlanner {
     }
   };
   void outlook_now(Twist u, Outlook& o, bool airborne = true) const noexcept;
-  bool outlook_put_down(Twist u, Outlook& o, double delay) const noexcept;
+  void way_left(int leg, Twist u, Vec2 p, double& rem, double& rate) const noexcept;
+  bool outlook_put_down(Twist u, Outlook& o, double delay, bool ways = true) const noexcept;
   bool outlook_land_at(const Outlook& ground, Outlook& o, double f) const noexcept;
   void land_ways(Twist u, Outlook& o) const noexcept;
   double first_link_scale(const Outlook& o, bool ground_only, int& limiting_leg) const noexcept;
-  void outlook_stand(Twist u, Outlook& o, int leg, Vec2 p, double since) const noexcept;
   bool in_the_air(int leg) const noexcept;
   double planned_landing_scale(Twist u, double s, int& limiting_leg) const noexcept;
   double outlook_slack(const Outlook& o, Twist u, double s, int* failing) const noexcept;
@@ -252,6 +258,12 @@ class Planner final : public GaitPlanner {
 
   const PlannerConfig& cfg() const noexcept { return model_->config(); }
 
+  struct RememberedTrajectory {
+    std::uint64_t x = 0, y = 0;  // the point's bits
+    Trajectory traj;
+  };
+  static constexpr int kRemembered = 4;
+
   std::shared_ptr<const PlannerModel> model_;
   int n_ = 0;      // legs
   GaitSpec gait_;  // in force
@@ -273,6 +285,10 @@ class Planner final : public GaitPlanner {
   mutable bool free_overlap_ = false;
   mutable double free_chain_scale_ = 1;  // the chosen schedule's scale, before the cycle's cap
   GaitSpec pending_gait_;                // requested, not yet in force
+  // trajectory_at's points for motion_, per leg: up to kRemembered, the oldest replaced first
+  mutable LegArray<std::array<RememberedTrajectory, kRemembered>> remembered_{};
+  mutable LegArray<std::uint8_t> remembered_count_{};
+  mutable LegArray<std::uint8_t> remembered_next_{};
   bool gait_pending_ = false;
 };
 

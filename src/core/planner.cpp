@@ -129,6 +129,7 @@ void Planner::reset() noexcept {
   swing_elapsed_ = 0;
   last_direction_ = {1.0, 0.0};
   motion_ = foot_motion(last_direction_);
+  forget_trajectories();
   has_geometry_ = false;
   has_targets_ = false;
   executed_ = {};

@@ -1,6 +1,7 @@
 // Planner::update, one cycle (algorithm.md §6): command, geometry, velocity limitation,
 // predictions and lift rule, phase transitions, advance, outputs.
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -19,6 +20,8 @@ void Planner::update_geometry(Twist u, bool commanded) noexcept {
   const bool same = has_geometry_ && m.moving == motion_.moving && m.turning == motion_.turning &&
                     m.centre == motion_.centre && m.angular_dir == motion_.angular_dir &&
                     m.line_dir == motion_.line_dir;
+  motion_ = m;
+  if (!same) forget_trajectories();
   // x_d depends only on the direction of motion: recompute when it changes (algorithm.md §2.1)
   if (!same || !has_targets_ || commanded != targets_commanded_) {
     for (int i = 0; i < n_; ++i) {
@@ -33,13 +36,30 @@ void Planner::update_geometry(Twist u, bool commanded) noexcept {
   for (int i = 0; i < n_; ++i) {
     if (legs_[i].phase != Phase::kSupport) continue;
     if (!same || !geo_[i].valid) {
-      geo_[i].traj = instantaneous_trajectory(model_->sector(i), m, legs_[i].p);
+      geo_[i].traj = trajectory_at(i, legs_[i].p);
       geo_[i].valid = true;
     }
     geo_[i].rate = commanded ? foot_speed(m, u, legs_[i].p) : 0.0;
   }
-  motion_ = m;
   has_geometry_ = true;
+}
+
+const Trajectory& Planner::trajectory_at(int leg, Vec2 p) const noexcept {
+  const auto x = std::bit_cast<std::uint64_t>(p.x), y = std::bit_cast<std::uint64_t>(p.y);
+  auto& mine = remembered_[leg];
+  for (int k = 0; k < remembered_count_[leg]; ++k) {
+    if (mine[k].x == x && mine[k].y == y) return mine[k].traj;
+  }
+  const int k = remembered_next_[leg];
+  remembered_next_[leg] = static_cast<std::uint8_t>((k + 1) % kRemembered);
+  if (remembered_count_[leg] < kRemembered) ++remembered_count_[leg];
+  mine[k] = {x, y, instantaneous_trajectory(model_->sector(leg), motion_, p)};
+  return mine[k].traj;
+}
+
+void Planner::forget_trajectories() noexcept {
+  remembered_count_.fill(0);
+  remembered_next_.fill(0);
 }
 
 Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
@@ -182,7 +202,7 @@ void Planner::write_outputs(Twist u_lim, PlannerOutput& out) noexcept {
     if (leg.phase == Phase::kSupport) {
       // the trajectory at the end of the cycle also serves the next cycle in the same direction
       LegGeometry& geo = geo_[i];
-      if (!geo.valid) geo.traj = instantaneous_trajectory(model_->sector(i), motion_, leg.p);
+      if (!geo.valid) geo.traj = trajectory_at(i, leg.p);
       geo.valid = true;
       const double rate = foot_speed(motion_, u_lim, leg.p);
       const double rem = remaining(i);

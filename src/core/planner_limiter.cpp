@@ -55,7 +55,7 @@ double Planner::cycle_cap(Twist u, double s, int& limiting_leg) const noexcept {
     } else if (legs_[i].phase == Phase::kPlacing) {
       standing = dt - placing_touchdown_time(i);
       if (standing <= 0) continue;
-      const Trajectory tr = instantaneous_trajectory(model_->sector(i), motion_, legs_[i].p);
+      const Trajectory& tr = trajectory_at(i, legs_[i].p);
       rate = foot_speed(motion_, u, legs_[i].p);
       rem = !tr.inside ? 0.0 : tr.bounded ? std::max(0.0, tr.remaining()) : kInf;
     } else {
@@ -180,7 +180,7 @@ double Planner::gait_limit_scale(Twist u, int& limiting_leg) const noexcept {
     if (legs_[i].phase != Phase::kPlacing) continue;
     const double touchdown = placing_touchdown_time(i);
     if (touchdown >= dt) continue;
-    const Trajectory tr = instantaneous_trajectory(model_->sector(i), motion_, legs_[i].p);
+    const Trajectory& tr = trajectory_at(i, legs_[i].p);
     const double rate = foot_speed(motion_, u, legs_[i].p);
     if (rate <= 0 || (tr.inside && !tr.bounded)) continue;
     const double rem = tr.inside ? std::max(0.0, tr.remaining()) : 0.0;

@@ -21,14 +21,14 @@ double required_gain(const GaitSpec& gait) noexcept {
   return gait.limiter == LimiterPolicy::kEverySupportGroup ? 1.0 : 1.2;
 }
 
-void way_left(const Sector& sector, const FootMotion& m, Twist u, Vec2 p, double& rem,
-              double& rate) noexcept {
-  const Trajectory tr = instantaneous_trajectory(sector, m, p);
-  rem = !tr.inside ? 0.0 : tr.bounded ? std::max(0.0, tr.remaining()) : kInf;
-  rate = foot_speed(m, u, p);
-}
-
 }  // namespace
+
+// The way left to its movable limit of leg's foot standing at p, and its rate at the command u.
+void Planner::way_left(int leg, Twist u, Vec2 p, double& rem, double& rate) const noexcept {
+  const Trajectory& tr = trajectory_at(leg, p);
+  rem = !tr.inside ? 0.0 : tr.bounded ? std::max(0.0, tr.remaining()) : kInf;
+  rate = foot_speed(motion_, u, p);
+}
 
 // The outlook of the present state: a lifting foot lands at its target after the rest of its
 // return, a swinging one where the swing will end (eq. (18)), a placing one where it is. Without
@@ -76,7 +76,7 @@ void Planner::outlook_now(Twist u, Outlook& o, bool airborne) const noexcept {
     }
     o.since[i] = since;
     o.ready = std::max(o.ready, since + r.margin_time);
-    way_left(model_->sector(i), motion_, u, o.at[i], o.rem[i], o.rate[i]);
+    way_left(i, u, o.at[i], o.rem[i], o.rate[i]);
   }
 }
 
@@ -123,17 +123,10 @@ bool Planner::in_the_air(int leg) const noexcept {
          (legs_[leg].phase == Phase::kLifting || legs_[leg].phase == Phase::kSwinging);
 }
 
-// Sets a foot of the outlook to stand at p from `since`, and the present return's end.
-void Planner::outlook_stand(Twist u, Outlook& o, int leg, Vec2 p, double since) const noexcept {
-  o.at[leg] = p;
-  o.since[leg] = since;
-  way_left(model_->sector(leg), motion_, u, p, o.rem[leg], o.rate[leg]);
-  o.ready = std::max(o.ready, since + cfg().robot.ret.margin_time);
-}
-
 // The outlook if the returning feet still lifting or swinging were put down where they are after
-// `delay` [s] (placing is vertical). False when there are none.
-bool Planner::outlook_put_down(Twist u, Outlook& o, double delay) const noexcept {
+// `delay` [s] (placing is vertical). False when there are none. Without `ways`, the way left of
+// those feet is not set (land_ways sets it).
+bool Planner::outlook_put_down(Twist u, Outlook& o, double delay, bool ways) const noexcept {
   const ReturnSpec& r = cfg().robot.ret;
   outlook_now(u, o, false);  // the feet in the air are set below
   bool any = false;
@@ -143,9 +136,11 @@ bool Planner::outlook_put_down(Twist u, Outlook& o, double delay) const noexcept
     const LegState& leg = legs_[i];
     const bool lifting = leg.phase == Phase::kLifting;
     const double z = lifting ? std::min(r.lift_height, leg.z + r.lift_speed * delay) : leg.z;
-    const Vec2 p = lifting ? leg.p : swing_landing(i, delay);
-    outlook_stand(u, o, i, p, delay + std::max(0.0, z) / r.place_speed);
+    o.at[i] = lifting ? leg.p : swing_landing(i, delay);
+    o.since[i] = delay + std::max(0.0, z) / r.place_speed;
+    o.ready = std::max(o.ready, o.since[i] + r.margin_time);
   }
+  if (ways) land_ways(u, o);
   return any;
 }
 
@@ -174,7 +169,7 @@ bool Planner::outlook_land_at(const Outlook& ground, Outlook& o, double f) const
 // The way left and its rate of the feet in the air of an outlook_land_at, where they land.
 void Planner::land_ways(Twist u, Outlook& o) const noexcept {
   for (int i = 0; i < n_; ++i) {
-    if (in_the_air(i)) way_left(model_->sector(i), motion_, u, o.at[i], o.rem[i], o.rate[i]);
+    if (in_the_air(i)) way_left(i, u, o.at[i], o.rem[i], o.rate[i]);
   }
 }
 
@@ -296,9 +291,13 @@ double Planner::outlook_scale(const Outlook& o, Twist u, int& limiting_leg,
 bool Planner::put_down_early(Twist u, double s, PlannerOutput& out) noexcept {
   if (returning_ == 0 || s >= 1.0) return false;
   Outlook o;
-  if (!outlook_put_down(u, o, 0.0)) return false;
+  if (!outlook_put_down(u, o, 0.0, false)) return false;
   int leg = -1;
   const double floor = s * required_gain(gait_) + kBetter;
+  // the feet on the ground already bound the chain's scale (its first link): when that is not
+  // above the floor, neither is the chain, and the ways of the feet put down are not needed
+  if (!overlapping() && first_link_scale(o, true, leg) <= floor) return false;
+  land_ways(u, o);
   const double s_down = outlook_scale(o, u, leg, floor);
   if (!(s_down > floor)) return false;
   // a cycle later the feet are further along their way: put down now only when that is no better

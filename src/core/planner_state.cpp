@@ -128,6 +128,7 @@ void Planner::set_state(const PlannerState& s) {
   last_direction_ = s.last_direction;
   // the geometry of the cycle is computed anew from the state
   motion_ = foot_motion(last_direction_);
+  forget_trajectories();
   has_geometry_ = false;
   has_targets_ = false;
 }

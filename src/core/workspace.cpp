@@ -109,11 +109,18 @@ constexpr double kOnFoot = 1e-9;  // crossings closer than this to the foot are 
 constexpr double kSameCrossing = 1e-10;  // crossings closer than this are one [m]
 constexpr double kInsideTol = 1e-9;      // a foot this close to the sector counts as inside [m]
 
-// Crossings of the path with the sector's boundary, as arc lengths from the foot, forward.
+// Crossings of the path with the sector's boundary: the path parameter of each (arc length from
+// the foot forward on a line, tau on a circle) and its point, computed once.
+// (Plain doubles, left uninitialised until set: the arrays of them are on the hot path.)
+struct Crossing {
+  double u;
+  double px, py;
+  Vec2 x() const { return {px, py}; }
+};
 struct Crossings {
-  std::array<double, 8> s{};
+  std::array<Crossing, 8> c;
   int n = 0;
-  void add(double x) { s[n++] = x; }
+  void add(double u, Vec2 x) { c[n++] = {u, x.x, x.y}; }
 };
 
 // The path of a foot: a circle about the turning centre or a line. Points are found by a
@@ -161,12 +168,13 @@ struct Path {
   }
 };
 
-// at most eight values: insertion sort, ascending
-void insertion_sort(std::array<double, 8>& a, int n) {
+// at most eight crossings: insertion sort by parameter, ascending (equal parameters have equal
+// points, so their order does not matter)
+void insertion_sort(std::array<Crossing, 8>& a, int n) {
   for (int k = 1; k < n; ++k) {
-    const double x = a[k];
+    const Crossing x = a[k];
     int j = k;
-    for (; j > 0 && a[j - 1] > x; --j) a[j] = a[j - 1];
+    for (; j > 0 && a[j - 1].u > x.u; --j) a[j] = a[j - 1];
     a[j] = x;
   }
 }
@@ -205,7 +213,8 @@ void cross_circle(const Sector& sec, const Path& path, double radius, Crossings&
     n = solve_quadratic(2 * (rho - dot(q, path.e)) + k, 2 * dot(q, path.t), k, roots);
   }
   for (int j = 0; j < n; ++j) {
-    if (on_arc(sec, path.point(roots[j]))) out.add(roots[j]);
+    const Vec2 x = path.point(roots[j]);
+    if (on_arc(sec, x)) out.add(roots[j], x);
   }
 }
 
@@ -225,8 +234,9 @@ void cross_edge(const Sector& sec, const Path& path, Vec2 e, Crossings& out) {
     n = solve_quadratic(n0 - 2 * n2, 2 * n1, n0, roots);
   }
   for (int j = 0; j < n; ++j) {
-    const double t = dot(path.point(roots[j]) - b, e);
-    if (t >= lo && t <= hi) out.add(roots[j]);
+    const Vec2 x = path.point(roots[j]);
+    const double t = dot(x - b, e);
+    if (t >= lo && t <= hi) out.add(roots[j], x);
   }
 }
 
@@ -250,23 +260,20 @@ Trajectory instantaneous_trajectory(const Sector& sec, const FootMotion& m, Vec2
   // order the crossings as met walking forward and backward from the foot, leaving out those
   // at the foot itself (on a circle forward is tau rising to +inf, then from -inf to 0)
   const double at_foot = m.turning ? kOnFoot / (2 * path.rho) : kOnFoot;
-  std::array<double, 8> pos{}, neg{};
+  std::array<Crossing, 8> pos, neg;
   int np = 0, nn = 0;
   for (int k = 0; k < c.n; ++k) {
-    if (c.s[k] > at_foot) pos[np++] = c.s[k];
-    if (c.s[k] < -at_foot) neg[nn++] = c.s[k];
+    if (c.c[k].u > at_foot) pos[np++] = c.c[k];
+    if (c.c[k].u < -at_foot) neg[nn++] = c.c[k];
   }
   insertion_sort(pos, np);
   insertion_sort(neg, nn);
-  std::array<double, 8> fwd{}, bwd{};
+  std::array<Crossing, 8> fwd, bwd;
   int nf = 0, nb = 0;
-  const auto push = [&](std::array<double, 8>& a, int& n, double u) {
+  const auto push = [&](std::array<Crossing, 8>& a, int& n, const Crossing& x) {
     // crossings at one point (a corner) count once, so that no interval is empty
-    if (n > 0 &&
-        squared_norm(path.point(u) - path.point(a[n - 1])) <= kSameCrossing * kSameCrossing) {
-      return;
-    }
-    a[n++] = u;
+    if (n > 0 && squared_norm(x.x() - a[n - 1].x()) <= kSameCrossing * kSameCrossing) return;
+    a[n++] = x;
   };
   for (int k = 0; k < np; ++k) push(fwd, nf, pos[k]);
   for (int k = nn - 1; k >= 0; --k) push(bwd, nb, neg[k]);
@@ -275,23 +282,24 @@ Trajectory instantaneous_trajectory(const Sector& sec, const FootMotion& m, Vec2
     for (int k = np - 1; k >= 0; --k) push(bwd, nb, pos[k]);
   }
 
-  // walk the intervals between crossings until the first one that lies outside
-  const auto walk = [&](const std::array<double, 8>& a, int n, double dir, double& at) {
+  // walk the intervals between crossings until the first one that lies outside; `at` is the
+  // index of the crossing that ends the way (-1: the foot itself)
+  const auto walk = [&](const std::array<Crossing, 8>& a, int n, double dir, int& at) {
     double prev = 0;
     for (int k = 0; k <= n; ++k) {
       // after the last crossing: back to the foot on a circle, on to infinity on a line
-      const double next = k < n ? a[k] : (m.turning ? 0.0 : prev + dir);
+      const double next = k < n ? a[k].u : (m.turning ? 0.0 : prev + dir);
       if (!sec.contains(path.point(path.between(prev, next, dir)))) {
-        at = prev;
+        at = k - 1;
         return true;
       }
       prev = next;
     }
     return !m.turning;
   };
-  double u_exit = 0, u_entry = 0;
-  const bool closed_fwd = walk(fwd, nf, +1.0, u_exit);
-  const bool closed_bwd = walk(bwd, nb, -1.0, u_entry);
+  int k_exit = -1, k_entry = -1;
+  const bool closed_fwd = walk(fwd, nf, +1.0, k_exit);
+  const bool closed_bwd = walk(bwd, nb, -1.0, k_entry);
   if (!closed_fwd || !closed_bwd) {
     // the whole circle lies inside: no movable limit (algorithm.md §2, special cases)
     tr.bounded = false;
@@ -299,11 +307,14 @@ Trajectory instantaneous_trajectory(const Sector& sec, const FootMotion& m, Vec2
     tr.l_max = m.turning ? 2 * std::numbers::pi * path.rho : 0.0;
     return tr;
   }
+  // a way ended by the foot itself (parameter 0) has length 0 and ends at the foot
+  const double u_exit = k_exit < 0 ? 0.0 : fwd[k_exit].u;
+  const double u_entry = k_entry < 0 ? 0.0 : bwd[k_entry].u;
   tr.bounded = true;
   tr.l = u_entry == 0 ? 0.0 : path.length(u_entry, -1.0);
   tr.l_max = tr.l + (u_exit == 0 ? 0.0 : path.length(u_exit, +1.0));
-  tr.entry = path.point(u_entry);
-  tr.exit = path.point(u_exit);
+  tr.entry = k_entry < 0 ? path.point(0.0) : bwd[k_entry].x();
+  tr.exit = k_exit < 0 ? path.point(0.0) : fwd[k_exit].x();
   return tr;
 }
 
