@@ -111,7 +111,7 @@ int run(int argc, char** argv) {
       o.json = true;
     } else if (std::strcmp(argv[i], "--gait") == 0) {
       const std::string name = value("--gait");
-      if (!gait_by_name(name)) {
+      if (!builtin_gait(name, chariot3())) {
         std::fprintf(stderr, "cycle_percentiles_bench: unknown gait '%s'\n", name.c_str());
         return 2;
       }
@@ -136,7 +136,7 @@ int run(int argc, char** argv) {
   const std::vector<Twist> cmds = random_commands(o);
   std::vector<Result> results;
   for (const std::string& name : o.gaits) {
-    results.push_back(measure(name, *gait_by_name(name), o.rules, cmds, o.runs));
+    results.push_back(measure(name, *builtin_gait(name, chariot3()), o.rules, cmds, o.runs));
   }
   if (!o.json) {
     std::printf("planner cycle on Chariot III (%s rules), %zu cycles of random commands (seed %llu), "

@@ -53,6 +53,12 @@ struct PlannerConfig {
   // incomplete). 0: the time the longest straight swing inside a sector takes at v_r, which a
   // swing toward a target that does not move never reaches (docs/algorithm.md, "Bounded returns").
   double max_swing_time = 0;
+  // The improved rules' hedged landings (algorithm.md §15, rule 3): for hedge_window [s] after the
+  // command's direction of motion changes, a returning foot is sent hedge_fraction of the way
+  // from the target landing point x_d toward c_i along its trajectory, keeping stroke for the
+  // next change; then to x_d again. 0 for either: never.
+  double hedge_fraction = 0.25;
+  double hedge_window = 6.0;  // [s]
 };
 
 // Throws ConfigError naming the field.
@@ -108,6 +114,9 @@ struct PlannerState {
   double swing_elapsed = 0;    // [s] the return's swing so far
   Twist executed;              // u' of the last cycle (the ramp's start under acceleration bounds)
   Twist last_direction{1, 0};  // the last non-zero command (l, l_max at rest)
+  // [s] how much longer the improved rules hedge the landings (0: not hedging; at most
+  // PlannerConfig::hedge_window)
+  double hedge_left = 0;
 };
 
 class Planner final : public GaitPlanner {
@@ -168,6 +177,7 @@ class Planner final : public GaitPlanner {
 
   // cycle (planner_cycle.cpp)
   void update_geometry(Twist u, bool commanded) noexcept;
+  bool hedging() const noexcept;
   // The trajectory of leg `leg`'s foot at p under motion_. The last few points asked for each leg
   // since the direction last changed are remembered (a foot placing, lifting or landing at its
   // target is asked about the same point in every cycle, and a cycle with an event asks its
@@ -277,6 +287,7 @@ class Planner final : public GaitPlanner {
   bool has_targets_ = false;
   bool targets_commanded_ = false;
   double swing_elapsed_ = 0;  // time the returning group has been swinging [s]
+  double hedge_left_ = 0;     // [s] the landings are hedged for this much longer (rule 3)
   Twist executed_{};          // u' of the last cycle (zero after a rejected command)
   // the free gait's schedule of the coming returns (algorithm.md §16): false, one leg after
   // another; true, each leg as soon as the legs in the air with it are allowed. Chosen by

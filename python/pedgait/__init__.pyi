@@ -159,6 +159,7 @@ class State:
     returning: list[int]
     lift_pending: bool
     swing_elapsed: float
+    hedge_left: float
     @property
     def executed(self) -> tuple[float, float]: ...
 
@@ -177,6 +178,8 @@ class Planner:
         max_acceleration: float = 0.0,
         max_yaw_acceleration: float = 0.0,
         max_swing_time: float = 0.0,
+        hedge_fraction: float = 0.25,
+        hedge_window: float = 6.0,
     ) -> None: ...
     def update(self, v: float, w: float, contact: Optional[Sequence[bool]] = None) -> Output:
         """One cycle; a non-finite command returns Result.NON_FINITE_COMMAND."""

@@ -91,6 +91,14 @@ void validate(const PlannerConfig& config) {
   if (!std::isfinite(config.max_swing_time) || config.max_swing_time < 0) {
     throw ConfigError("max_swing_time", "must be a finite number >= 0 (0: automatic)");
   }
+  if (!std::isfinite(config.hedge_fraction) || config.hedge_fraction < 0 ||
+      config.hedge_fraction >= 1) {
+    throw ConfigError("hedge_fraction", "must be a finite number in [0, 1) (0: no hedging)");
+  }
+  if (!std::isfinite(config.hedge_window) || config.hedge_window < 0 ||
+      config.hedge_window > 3600) {
+    throw ConfigError("hedge_window", "must be a finite number of seconds in [0, 3600]");
+  }
 }
 
 PlannerModel::PlannerModel(const PlannerConfig& config) : config_(config) {
@@ -127,6 +135,7 @@ void Planner::reset() noexcept {
   lift_pending_ = false;
   gait_pending_ = false;
   swing_elapsed_ = 0;
+  hedge_left_ = 0;
   last_direction_ = {1.0, 0.0};
   motion_ = foot_motion(last_direction_);
   forget_trajectories();

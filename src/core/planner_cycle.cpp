@@ -15,18 +15,36 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // ---- geometry of the cycle (algorithm.md §6 step 2)
 
+// The improved rules hedge the landings of the gaits of fixed groups for a while after the
+// direction changes (rule 3, algorithm.md §15); the free gait's are not hedged.
+bool Planner::hedging() const noexcept {
+  return cfg().rules == PlannerRules::kImproved && !gait_.free && cfg().hedge_fraction > 0 &&
+         hedge_left_ > 0;
+}
+
 void Planner::update_geometry(Twist u, bool commanded) noexcept {
   const FootMotion m = foot_motion(commanded ? u : last_direction_);
-  const bool same = has_geometry_ && m.moving == motion_.moving && m.turning == motion_.turning &&
-                    m.centre == motion_.centre && m.angular_dir == motion_.angular_dir &&
-                    m.line_dir == motion_.line_dir;
+  const bool turned = !(m.moving == motion_.moving && m.turning == motion_.turning &&
+                        m.centre == motion_.centre && m.angular_dir == motion_.angular_dir &&
+                        m.line_dir == motion_.line_dir);
+  const bool same = has_geometry_ && !turned;
   motion_ = m;
   if (!same) forget_trajectories();
-  // x_d depends only on the direction of motion: recompute when it changes (algorithm.md §2.1)
-  if (!same || !has_targets_ || commanded != targets_commanded_) {
+  const bool hedged_before = hedging();
+  if (turned && commanded) {
+    hedge_left_ = cfg().hedge_window;
+  } else {
+    hedge_left_ = std::max(0.0, hedge_left_ - cfg().robot.cycle_time);
+  }
+  const bool hedged = hedging();
+  // x_d depends only on the direction of motion (and on the hedge): recompute when it changes
+  // (algorithm.md §2.1)
+  if (!same || !has_targets_ || commanded != targets_commanded_ || hedged != hedged_before) {
     for (int i = 0; i < n_; ++i) {
-      geo_[i].target = commanded ? target_landing_point(model_->sector(i), m)
-                                 : model_->sector(i).reference_point();
+      const Sector& sector = model_->sector(i);
+      geo_[i].target = !commanded ? sector.reference_point()
+                       : hedged   ? hedged_landing_point(sector, m, cfg().hedge_fraction)
+                                  : target_landing_point(sector, m);
     }
     has_targets_ = true;
     targets_commanded_ = commanded;

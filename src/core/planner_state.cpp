@@ -19,6 +19,7 @@ PlannerState Planner::state() const noexcept {
   s.swing_elapsed = swing_elapsed_;
   s.executed = executed_;
   s.last_direction = last_direction_;
+  s.hedge_left = hedge_left_;
   return s;
 }
 
@@ -116,6 +117,9 @@ void Planner::set_state(const PlannerState& s) {
   require(finite(s.last_direction) && (s.last_direction.v != 0 || s.last_direction.w != 0),
           "last_direction", "must be finite and non-zero");
 
+  require(std::isfinite(s.hedge_left) && s.hedge_left >= 0 && s.hedge_left <= cfg().hedge_window,
+          "hedge_left", "must be in [0, hedge_window]");
+
   for (int i = 0; i < n_; ++i) {
     const PlannerLegState& leg = s.legs[i];
     legs_[i] = LegState{leg.phase, leg.foot, leg.height, leg.swing_speed_factor, leg.swing_elapsed};
@@ -126,6 +130,7 @@ void Planner::set_state(const PlannerState& s) {
   swing_elapsed_ = s.swing_elapsed;
   executed_ = s.executed;
   last_direction_ = s.last_direction;
+  hedge_left_ = s.hedge_left;
   // the geometry of the cycle is computed anew from the state
   motion_ = foot_motion(last_direction_);
   forget_trajectories();

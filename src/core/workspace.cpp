@@ -325,4 +325,24 @@ Vec2 target_landing_point(const Sector& s, const FootMotion& m) {
   return tr.bounded ? tr.entry : c;
 }
 
+Vec2 hedged_landing_point(const Sector& s, const FootMotion& m, double hedge) {
+  const Vec2 c = s.reference_point();
+  if (!m.moving) return c;
+  const Trajectory tr = instantaneous_trajectory(s, m, c);
+  if (!tr.bounded) return c;
+  // the way from the entry point Q toward c_i is the way the foot walks: forward along the line,
+  // or about the turning centre in the foot's sense of rotation
+  const double way = hedge * tr.l;
+  if (!m.turning) return tr.entry + m.line_dir * way;
+  // Q turned by th about the centre O, as Q + (cos th - 1) q + sin th perp(q) with q = Q - O and
+  // cos th - 1 = -2 sin^2(th / 2): no large centre coordinates cancel for turning radii of
+  // kilometres
+  const Vec2 q = tr.entry - m.centre;
+  const double rho = norm(q);
+  if (rho == 0) return c;
+  const double th = m.angular_dir * way / rho;
+  const double h = std::sin(th / 2);
+  return tr.entry + q * (-2 * h * h) + Vec2{-q.y, q.x} * std::sin(th);
+}
+
 }  // namespace pedgait

@@ -870,5 +870,46 @@ TEST(TargetLandingPoint, RandomTwistsGiveBoundaryPointsFromWhichTheFootReachesC)
   }
 }
 
+// ---- hedged landing point, algorithm.md §15 rule 3
+
+// The hedged point lies on the path through c, a fraction `hedge` of the way from x_d to c: going
+// back from c along the path (the reference path, marched independently) by (1 - hedge) times
+// the way from x_d to c lands on it.
+TEST(HedgedLandingPoint, AFractionOfTheWayFromTheTargetToCAlongThePath) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> v(-1, 1), w(-1.5, 1.5);
+  for (int n = 0; n < 300; ++n) {
+    const Twist u{v(rng), n % 5 == 0 ? 0.0 : w(rng)};
+    for (int leg = 0; leg < kChariotLegs; ++leg) {
+      const Sector s = sector_of(leg);
+      const Vec2 c = s.reference_point();
+      const RefPath path = ref_path(u, c);
+      const double behind = ref_run_length(leg, path, -1);
+      for (const double hedge : {0.25, 0.5, 0.9}) {
+        const Vec2 h = hedged_landing_point(s, foot_motion(u), hedge);
+        EXPECT_NEAR(norm(path.at(-behind * (1 - hedge)) - h), 0.0, 1e-7)
+            << kChariotLegNames[leg] << " u=(" << u.v << ", " << u.w << ") hedge " << hedge;
+        EXPECT_TRUE(s.contains(h, 1e-9));
+      }
+      EXPECT_EQ(hedged_landing_point(s, foot_motion(u), 0.0), target_landing_point(s, foot_motion(u)));
+    }
+  }
+}
+
+TEST(HedgedLandingPoint, StraightByHandAndTheSpecialCases) {
+  // forward at 0.4 m/s, FL: x_d = (0.885662, c_y) (above); a quarter of the way to c along the line
+  const Sector s = sector_of(0);
+  const Vec2 c = s.reference_point();
+  const Vec2 h = hedged_landing_point(s, foot_motion({0.4, 0}), 0.25);
+  EXPECT_NEAR(h.x, 0.885662 + 0.25 * (c.x - 0.885662), 1e-6);
+  EXPECT_NEAR(h.y, c.y, kTol);
+  // no motion: c; the whole way: c
+  EXPECT_EQ(hedged_landing_point(s, foot_motion({0, 0}), 0.25), c);
+  EXPECT_NEAR(norm(hedged_landing_point(s, foot_motion({0.3, 0.7}), 1.0) - c), 0.0, 1e-9);
+  // a turning radius of ten million kilometres: the straight line's point, to a micrometre
+  const Vec2 far = hedged_landing_point(s, foot_motion({0.4, 0.4e-10}), 0.25);
+  EXPECT_NEAR(norm(far - h), 0.0, 1e-6);
+}
+
 }  // namespace
 }  // namespace pedgait

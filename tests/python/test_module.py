@@ -127,6 +127,27 @@ def test_state_round_trip_and_set_state_errors():
     assert "state.legs.FL.foot" in str(e.value)
 
 
+def test_hedged_landings_options_and_state():
+    robot = pedgait.chariot3()
+    p = pedgait.Planner(robot, "trot", hedge_fraction=0.3, hedge_window=2.0)
+    p.update(0.2, 0.0)
+    assert p.state().hedge_left == 0.0  # straight ahead from the start: no change of direction
+    p.update(0.0, 0.5)  # a spin: the landings are hedged for the window
+    assert p.state().hedge_left == 2.0
+    for _ in range(10):
+        p.update(0.0, 0.5)
+    assert abs(p.state().hedge_left - (2.0 - 10 * 0.03)) < 1e-12
+    s = p.state()
+    s.hedge_left = 5.0  # beyond the window
+    with pytest.raises(pedgait.ConfigError) as e:
+        p.set_state(s)
+    assert e.value.field == "state.hedge_left"
+    for bad in ({"hedge_fraction": 1.0}, {"hedge_window": -1.0}):
+        with pytest.raises(pedgait.ConfigError) as e:
+            pedgait.Planner(robot, "trot", **bad)
+        assert e.value.field == next(iter(bad))
+
+
 def test_request_gait_takes_over_once_the_legs_are_down():
     robot = pedgait.chariot3()
     p = pedgait.Planner(robot, "trot")

@@ -76,22 +76,29 @@ TEST(Guarantee, StuckOnContactAfterSpinsKeepsEveryFootInItsSector) {
 // Reversals of +-0.3 m/s every 0.48 s (16 cycles): the targets jump from one end of the sectors
 // to the other before a swing can reach them. Every return ends within the bound (the paper's
 // rules still lift a pair again soon after it lands at one end: where the feet stand after such
-// a reversal is the matter of the planner's improved rules, not of this bound).
+// a reversal is the matter of the planner's improved rules, not of this bound). With the hedged
+// landings of the improved rules (rule 3) the feet land nearer their centres, and with
+// acceleration bounds the body rocks within their strokes and lifts far less often; without them
+// the returns come every few reversals, as before.
 TEST(Guarantee, ReversalsEvery16CyclesEndEveryReturnWithinTheBound) {
-  for (const char* gait : kGaits) {
-    for (Mode mode : kModes) {
-      Planner planner(config_for(gait, mode));
-      InvariantChecker check(planner);
-      KinematicSimulator kinematic(planner.robot());
-      RunLoop sim(planner, kinematic);
-      for (long k = 0; k < 2000; ++k) {
-        const Twist u{(k / 16) % 2 == 0 ? 0.3 : -0.3, 0};
-        check.check(u, sim.step(u));
+  for (const double hedge : {0.25, 0.0}) {
+    for (const char* gait : kGaits) {
+      for (Mode mode : kModes) {
+        PlannerConfig config = config_for(gait, mode);
+        config.hedge_fraction = hedge;
+        Planner planner(config);
+        InvariantChecker check(planner);
+        KinematicSimulator kinematic(planner.robot());
+        RunLoop sim(planner, kinematic);
+        for (long k = 0; k < 2000; ++k) {
+          const Twist u{(k / 16) % 2 == 0 ? 0.3 : -0.3, 0};
+          check.check(u, sim.step(u));
+        }
+        const std::string what = describe(gait, mode) + ", hedge " + std::to_string(hedge);
+        for (const std::string& f : check.failures()) ADD_FAILURE() << what << ": " << f;
+        EXPECT_LE(check.longest_return(), planner.return_time_bound()) << what;
+        EXPECT_GT(check.lifts(), hedge > 0 ? 3 : 20) << what;
       }
-      const std::string what = describe(gait, mode);
-      for (const std::string& f : check.failures()) ADD_FAILURE() << what << ": " << f;
-      EXPECT_LE(check.longest_return(), planner.return_time_bound()) << what;
-      EXPECT_GT(check.lifts(), 20) << what;
     }
   }
 }

@@ -4,6 +4,7 @@
 // keep. The stops and spikes are those of summary.json (compute_metrics).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "pedgait/sim/kinematic_sim.hpp"
@@ -75,6 +76,81 @@ TEST(StraightFast, ImprovedRulesKeepTheTopSpeed) {
         mean_speed_after(run(gait, "straight-fast.yaml", PlannerRules::kImproved), 10);
     EXPECT_GE(improved, 0.99 * paper) << gait;
   }
+}
+
+// Rule 3 (algorithm.md §15): for hedge_window after the command's direction changes, the targets
+// are the hedged landing points of the new direction; before any change and once the window has
+// passed, x_d. Never with the paper's rules, with hedge_fraction 0, or in the free gait.
+TEST(HedgedLandings, ForTheWindowAfterAChangeOfDirection) {
+  struct Case {
+    const char* gait;
+    PlannerRules rules;
+    double hedge;
+    bool hedges;
+  };
+  for (const Case& k : {Case{"trot", PlannerRules::kImproved, 0.25, true},
+                        Case{"creep", PlannerRules::kImproved, 0.4, true},
+                        Case{"trot", PlannerRules::kPaper, 0.25, false},
+                        Case{"pace", PlannerRules::kImproved, 0.0, false},
+                        Case{"free", PlannerRules::kImproved, 0.25, false}}) {
+    PlannerConfig c{chariot3(), *builtin_gait(k.gait, chariot3()), k.rules};
+    c.hedge_fraction = k.hedge;
+    c.hedge_window = 6.0;
+    Planner p(c);
+    PlannerOutput out;
+    const auto targets_are = [&](Twist u, bool hedged) {
+      for (int i = 0; i < p.robot().leg_count(); ++i) {
+        const Sector& s = p.model().sector(i);
+        const Vec2 want = hedged ? hedged_landing_point(s, foot_motion(u), k.hedge)
+                                 : target_landing_point(s, foot_motion(u));
+        if (out.legs[i].target_landing_point != want) return false;
+      }
+      return true;
+    };
+    const std::string what = std::string(k.gait) + " " + rules_name(k.rules);
+    // straight ahead from the start: the direction the planner starts in, no change
+    const Twist ahead{0.2, 0}, spin{0, 0.5};
+    for (int n = 0; n < 100; ++n) {
+      p.update({ahead}, out);
+      ASSERT_TRUE(targets_are(ahead, false)) << what << " cycle " << n;
+    }
+    // a spin: hedged for 6 s (200 cycles), then x_d again
+    for (int n = 0; n < 260; ++n) {
+      p.update({spin}, out);
+      if (n <= 195) ASSERT_TRUE(targets_are(spin, k.hedges)) << what << " cycle " << n;
+      if (n >= 205) ASSERT_TRUE(targets_are(spin, false)) << what << " cycle " << n;
+    }
+  }
+}
+
+// A hedge must be a fraction below 1 and a window of finite seconds; a state's hedge in force
+// within the window.
+TEST(HedgedLandings, BadSettingsAreRefusedNamingTheField) {
+  const auto refused = [](auto change, const char* field) {
+    PlannerConfig c{chariot3(), *gait_by_name("trot")};
+    change(c);
+    try {
+      validate(c);
+      ADD_FAILURE() << field << " accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  refused([](PlannerConfig& c) { c.hedge_fraction = 1.0; }, "hedge_fraction");
+  refused([](PlannerConfig& c) { c.hedge_fraction = -0.1; }, "hedge_fraction");
+  refused([](PlannerConfig& c) { c.hedge_fraction = std::nan(""); }, "hedge_fraction");
+  refused([](PlannerConfig& c) { c.hedge_window = -1; }, "hedge_window");
+  refused([](PlannerConfig& c) { c.hedge_window = INFINITY; }, "hedge_window");
+  Planner p(PlannerConfig{chariot3(), *gait_by_name("trot")});
+  for (const double bad : {-0.5, 6.5, std::nan("")}) {
+    PlannerState s = p.state();
+    s.hedge_left = bad;
+    EXPECT_THROW(p.set_state(s), ConfigError) << bad;
+  }
+  PlannerState s = p.state();
+  s.hedge_left = 3.0;
+  p.set_state(s);
+  EXPECT_EQ(p.state().hedge_left, 3.0);
 }
 
 }  // namespace
