@@ -204,6 +204,7 @@ class Planner final : public GaitPlanner {
   double gait_limit_scale(Twist u, int& limiting_leg) const noexcept;
   double limit_scale(Twist u, int& limiting_leg) const noexcept;
   bool landing_off_target() const noexcept;
+  bool rising_while_returning(Twist u, double s) const noexcept;
   double longest_lifting_way(int with = -1) const noexcept;
   double swing_end_time() const noexcept;
   Vec2 swing_landing(int leg, double t) const noexcept;

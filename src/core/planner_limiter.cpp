@@ -90,6 +90,14 @@ bool Planner::landing_off_target() const noexcept {
   return false;
 }
 
+// A group is in the air and the body would speed up by more than half a spike's step (0.05 m/s, or
+// 0.1 rad/s) from the last cycle at scale s of the command.
+bool Planner::rising_while_returning(Twist u, double s) const noexcept {
+  if (returning_ == 0) return false;
+  return std::abs(u.v * s) - std::abs(executed_.v) > kAboveChainSpeed ||
+         std::abs(u.w * s) - std::abs(executed_.w) > kAboveChainYawRate;
+}
+
 // The gait's limit and the cycle's cap: the paper's limit, or with the improved rules, while a
 // foot is being put down away from its target, the chain over every group with that foot where it
 // will land (algorithm.md §15).
@@ -120,21 +128,30 @@ double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
       }
     }
     free_chain_scale_ = s;
-  } else if (cfg().rules == PlannerRules::kPaper || !landing_off_target()) {
+  } else if (cfg().rules == PlannerRules::kPaper) {
     s = gait_limit_scale(u, limiting_leg);
   } else {
-    Outlook o;
-    outlook_now(u, o);
-    s = outlook_scale(o, u, limiting_leg);
-    // groups in the air by turns: up to half a spike's step above the chain, never above the
-    // paper's limit (the fall back to the chain's speed stays under a spike's)
-    if (gait_.limiter == LimiterPolicy::kWhileReturning) {
-      double extra = kInf;
-      if (u.v != 0) extra = std::min(extra, kAboveChainSpeed / std::abs(u.v));
-      if (u.w != 0) extra = std::min(extra, kAboveChainYawRate / std::abs(u.w));
-      int paper_leg = -1;
-      const double paper = gait_limit_scale(u, paper_leg);
-      if (paper > s) {
+    // the improved rules: the chain over every group (rule 1) while a foot lands off its target,
+    // or, with groups in the air by turns, when the paper's limit would let the body speed up by
+    // more than half a spike's step while a group is in the air (its fall when that group is
+    // down and the next lifts would be a spike)
+    const bool by_turns = gait_.limiter == LimiterPolicy::kWhileReturning;
+    const bool off_target = landing_off_target();
+    int paper_leg = -1;
+    const double paper = by_turns || !off_target ? gait_limit_scale(u, paper_leg) : 0.0;
+    if (!off_target && !(by_turns && rising_while_returning(u, paper))) {
+      s = paper;
+      limiting_leg = paper_leg;
+    } else {
+      Outlook o;
+      outlook_now(u, o);
+      s = outlook_scale(o, u, limiting_leg);
+      // groups in the air by turns: up to half a spike's step above the chain, never above the
+      // paper's limit (the fall back to the chain's speed stays under a spike's)
+      if (by_turns && paper > s) {
+        double extra = kInf;
+        if (u.v != 0) extra = std::min(extra, kAboveChainSpeed / std::abs(u.v));
+        if (u.w != 0) extra = std::min(extra, kAboveChainYawRate / std::abs(u.w));
         s = std::min(paper, s + extra);
         if (s == paper) limiting_leg = paper_leg;
       }

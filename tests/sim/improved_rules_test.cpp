@@ -4,9 +4,11 @@
 // keep. The stops and spikes are those of summary.json (compute_metrics).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
+#include "pedgait/robot_yaml.hpp"
 #include "pedgait/sim/kinematic_sim.hpp"
 #include "pedgait/sim/metrics.hpp"
 #include "pedgait/sim/scenario.hpp"
@@ -151,6 +153,40 @@ TEST(HedgedLandings, BadSettingsAreRefusedNamingTheField) {
   s.hedge_left = 3.0;
   p.set_state(s);
   EXPECT_EQ(p.state().hedge_left, 3.0);
+}
+
+// The command steps from 0.003 to 0.766 m/s straight ahead while a group of the walker's tripod
+// is being put down at its target (random sequence 63, 56.16 s). The paper's limit holds the
+// support group only against the present return and lets the body take the whole step; when the
+// next group lifts, the group just down must hold the body for that whole return, and the speed
+// falls by 0.38 m/s: a spike. The improved rules hold such a rise to the chain over every group
+// (plus half a spike's step): the speed still rises, and falls by less than a spike's step.
+TEST(Spikes, AStepWhileAGroupIsPutDownAtItsTarget) {
+  const Robot walker = load_robot_yaml(std::string(PEDGAIT_SOURCE_DIR) + "/robots/hexapod-walker.yaml");
+  RandomCommandOptions rc;
+  rc.seed = 63;
+  rc.duration = 60;
+  Planner p(PlannerConfig{walker, *builtin_gait("tripod", walker)});
+  const RunLog log = run_kinematic(p, random_scenario(rc), "tripod");
+  double before = 1e9, peak = 0, after = 1e9;
+  bool placing = false;
+  for (const CycleRecord& r : log.rows) {
+    if (r.t > 56.12 && r.t < 56.14) {
+      before = r.out.limited.v;
+      for (int i = 0; i < walker.leg_count(); ++i) placing |= r.out.legs[i].phase == Phase::kPlacing;
+    }
+    if (r.t > 56.15 && r.t < 56.38) {
+      EXPECT_NEAR(r.command.v, 0.766, 1e-12);
+      peak = std::max(peak, r.out.limited.v);
+    }
+    if (r.t > 56.38 && r.t < 56.6) after = std::min(after, r.out.limited.v);
+  }
+  ASSERT_LT(before, 0.01);  // the command had come down to 0.003 m/s
+  ASSERT_TRUE(placing);     // with a group being put down
+  EXPECT_GT(peak, 0.3);     // the body still speeds up, not to the whole step
+  EXPECT_LT(peak, 0.6);
+  EXPECT_LT(peak - after, 0.1);  // and it does not fall back by a spike's step
+  EXPECT_EQ(compute_metrics(log).spike_count(), 0);
 }
 
 }  // namespace
