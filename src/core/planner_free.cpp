@@ -58,12 +58,13 @@ double Planner::overlap_slack(const Outlook& o, Twist u, double s, int* failing,
     }
     const double standing = t - o.since[i];
     detail::keep_worst(o.slack_at(i, s, t), i, worst, failing);
+    t_prev = t;
+    if (k + 1 == n_) break;  // the last in line: no leg waits for its return
     const Vec2 lift_off = world_fixed_point_after(o.at[i], us, std::max(0.0, standing));
     start[i] = t;
     back[i] = t + model_->lift_time() + norm(geo_[i].target - lift_off) / r.swing_speed +
               model_->place_time();
     planned |= leg_bit(i);
-    t_prev = t;
   }
   return worst;
 }
