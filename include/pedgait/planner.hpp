@@ -54,10 +54,12 @@ struct PlannerConfig {
   // swing toward a target that does not move never reaches (docs/algorithm.md, "Bounded returns").
   double max_swing_time = 0;
   // The improved rules' hedged landings (algorithm.md §15, rule 3): for hedge_window [s] after the
-  // command's direction of motion changes, a returning foot is sent hedge_fraction of the way
-  // from the target landing point x_d toward c_i along its trajectory, keeping stroke for the
-  // next change; then to x_d again. 0 for either: never.
+  // command's direction of motion changes, a returning foot is sent a fraction of the way from
+  // the target landing point x_d toward c_i along its trajectory, keeping stroke for the next
+  // change; then to x_d again. hedge_fraction with one leg in the air at a time (creep, wave),
+  // hedge_fraction_by_turns with groups in the air by turns (trot, pace, tripod). 0: never.
   double hedge_fraction = 0.25;
+  double hedge_fraction_by_turns = 0.15;
   double hedge_window = 6.0;  // [s]
 };
 
@@ -114,8 +116,10 @@ struct PlannerState {
   double swing_elapsed = 0;    // [s] the return's swing so far
   Twist executed;              // u' of the last cycle (the ramp's start under acceleration bounds)
   Twist last_direction{1, 0};  // the last non-zero command (l, l_max at rest)
-  // [s] how much longer the improved rules hedge the landings (0: not hedging; at most
-  // PlannerConfig::hedge_window)
+  // [s] time left of rule 3's window since the command's direction of motion last changed (at
+  // most PlannerConfig::hedge_window). It counts down whatever the rules and the gait; the
+  // landings are hedged while it is above 0 with the improved rules, a gait of fixed groups and
+  // its hedge fraction above 0.
   double hedge_left = 0;
 };
 
@@ -177,11 +181,12 @@ class Planner final : public GaitPlanner {
 
   // cycle (planner_cycle.cpp)
   void update_geometry(Twist u, bool commanded) noexcept;
-  bool hedging() const noexcept;
+  double hedge_fraction() const noexcept;
   // The trajectory of leg `leg`'s foot at p under motion_. The last few points asked for each leg
   // since the direction last changed are remembered (a foot placing, lifting or landing at its
   // target is asked about the same point in every cycle, and a cycle with an event asks its
-  // questions twice); the same point gives the same trajectory, bit for bit.
+  // questions twice); the same point gives the same trajectory, bit for bit. The reference holds
+  // until the next call for that leg.
   const Trajectory& trajectory_at(int leg, Vec2 p) const noexcept;
   void forget_trajectories() noexcept;
   bool touchdown_from_contact(const PlannerInput& in, PlannerOutput& out) noexcept;
@@ -287,9 +292,10 @@ class Planner final : public GaitPlanner {
   bool has_geometry_ = false;
   bool has_targets_ = false;
   bool targets_commanded_ = false;
-  double swing_elapsed_ = 0;  // time the returning group has been swinging [s]
-  double hedge_left_ = 0;     // [s] the landings are hedged for this much longer (rule 3)
-  Twist executed_{};          // u' of the last cycle (zero after a rejected command)
+  double targets_hedge_ = 0;  // the hedge of the targets (rule 3; 0: x_d)
+  double swing_elapsed_ = 0;     // time the returning group has been swinging [s]
+  double hedge_left_ = 0;        // [s] the landings are hedged for this much longer (rule 3)
+  Twist executed_{};             // u' of the last cycle (zero after a rejected command)
   // the free gait's schedule of the coming returns (algorithm.md §16): false, one leg after
   // another; true, each leg as soon as the legs in the air with it are allowed. Chosen by
   // the limiter of the cycle (the schedule that holds the faster speed) and used by the lift rule

@@ -179,6 +179,7 @@ class Planner:
         max_yaw_acceleration: float = 0.0,
         max_swing_time: float = 0.0,
         hedge_fraction: float = 0.25,
+        hedge_fraction_by_turns: float = 0.15,
         hedge_window: float = 6.0,
     ) -> None: ...
     def update(self, v: float, w: float, contact: Optional[Sequence[bool]] = None) -> Output:

@@ -123,7 +123,7 @@ class PyPlanner {
   PyPlanner(const Robot& robot, const py::object& gait, const std::string& rules,
             bool touchdown_from_contact, double touchdown_depth, double lift_tolerance,
             double max_acceleration, double max_yaw_acceleration, double max_swing_time,
-            double hedge_fraction, double hedge_window) {
+            double hedge_fraction, double hedge_fraction_by_turns, double hedge_window) {
     PlannerConfig c;
     c.robot = robot;
     c.gait = gait_from(gait, robot);
@@ -135,6 +135,7 @@ class PyPlanner {
     c.max_yaw_acceleration = max_yaw_acceleration;
     c.max_swing_time = max_swing_time;
     c.hedge_fraction = hedge_fraction;
+    c.hedge_fraction_by_turns = hedge_fraction_by_turns;
     c.hedge_window = hedge_window;
     planner_ = std::make_unique<Planner>(c);
     names_ = std::make_shared<const std::vector<std::string>>(names_of(robot));
@@ -774,11 +775,12 @@ PYBIND11_MODULE(_pedgait, m) {
   py::class_<PyPlanner>(m, "Planner",
                         "The PEDM planner of a robot and gait; update() once per cycle.")
       .def(py::init<const Robot&, const py::object&, const std::string&, bool, double, double,
-                    double, double, double, double, double>(),
+                    double, double, double, double, double, double>(),
            "robot"_a, "gait"_a, py::kw_only(), "rules"_a = "improved",
            "touchdown_from_contact"_a = false, "touchdown_depth"_a = 0.03,
            "lift_tolerance"_a = 1e-7, "max_acceleration"_a = 0.0, "max_yaw_acceleration"_a = 0.0,
-           "max_swing_time"_a = 0.0, "hedge_fraction"_a = 0.25, "hedge_window"_a = 6.0,
+           "max_swing_time"_a = 0.0, "hedge_fraction"_a = 0.25,
+           "hedge_fraction_by_turns"_a = 0.15, "hedge_window"_a = 6.0,
            "gait: a Gait or a name/file; the options are PlannerConfig's (ConfigError when bad).")
       .def("update", &PyPlanner::update, "v"_a, "w"_a, "contact"_a = py::none(),
            "One cycle at the command (v [m/s], w [rad/s]); contact: one flag per leg "

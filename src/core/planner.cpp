@@ -95,6 +95,11 @@ void validate(const PlannerConfig& config) {
       config.hedge_fraction >= 1) {
     throw ConfigError("hedge_fraction", "must be a finite number in [0, 1) (0: no hedging)");
   }
+  if (!std::isfinite(config.hedge_fraction_by_turns) || config.hedge_fraction_by_turns < 0 ||
+      config.hedge_fraction_by_turns >= 1) {
+    throw ConfigError("hedge_fraction_by_turns",
+                      "must be a finite number in [0, 1) (0: no hedging)");
+  }
   if (!std::isfinite(config.hedge_window) || config.hedge_window < 0 ||
       config.hedge_window > 3600) {
     throw ConfigError("hedge_window", "must be a finite number of seconds in [0, 3600]");

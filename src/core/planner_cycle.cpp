@@ -16,38 +16,58 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // ---- geometry of the cycle (algorithm.md §6 step 2)
 
 // The improved rules hedge the landings of the gaits of fixed groups for a while after the
-// direction changes (rule 3, algorithm.md §15); the free gait's are not hedged.
-bool Planner::hedging() const noexcept {
-  return cfg().rules == PlannerRules::kImproved && !gait_.free && cfg().hedge_fraction > 0 &&
-         hedge_left_ > 0;
+// direction changes (rule 3, algorithm.md §15); the free gait's are not hedged. The fraction of
+// the way toward c_i: hedge_fraction with one leg in the air at a time (creep, wave),
+// hedge_fraction_by_turns with groups in the air by turns (trot, pace, tripod), whose strides are
+// long.
+double Planner::hedge_fraction() const noexcept {
+  if (cfg().rules != PlannerRules::kImproved || gait_.free || hedge_left_ <= 0) return 0.0;
+  return gait_.limiter == LimiterPolicy::kEverySupportGroup ? cfg().hedge_fraction
+                                                             : cfg().hedge_fraction_by_turns;
 }
+
+namespace {
+
+// A change of direction for rule 3: another kind of motion or sense, or a turning centre that
+// moved by more than a micrometre per metre of its distance. The ulps by which a command wanders
+// when it is scaled (a ramp toward zero, or a command ramped under acceleration bounds from the
+// last cycle's limited twist) are no change; the memo of trajectories, which needs the same bits,
+// compares exactly.
+bool direction_changed(const FootMotion& a, const FootMotion& b) noexcept {
+  if (a.moving != b.moving || a.turning != b.turning) return true;
+  if (!a.moving) return false;
+  if (!a.turning) return a.line_dir != b.line_dir;
+  if (a.angular_dir != b.angular_dir) return true;
+  return std::abs(a.centre.y - b.centre.y) > 1e-6 * std::max(1.0, std::abs(b.centre.y));
+}
+
+}  // namespace
 
 void Planner::update_geometry(Twist u, bool commanded) noexcept {
   const FootMotion m = foot_motion(commanded ? u : last_direction_);
-  const bool turned = !(m.moving == motion_.moving && m.turning == motion_.turning &&
-                        m.centre == motion_.centre && m.angular_dir == motion_.angular_dir &&
-                        m.line_dir == motion_.line_dir);
-  const bool same = has_geometry_ && !turned;
-  motion_ = m;
-  if (!same) forget_trajectories();
-  const bool hedged_before = hedging();
-  if (turned && commanded) {
+  const bool same = has_geometry_ && m.moving == motion_.moving && m.turning == motion_.turning &&
+                    m.centre == motion_.centre && m.angular_dir == motion_.angular_dir &&
+                    m.line_dir == motion_.line_dir;
+  if (commanded && direction_changed(m, motion_)) {
     hedge_left_ = cfg().hedge_window;
   } else {
     hedge_left_ = std::max(0.0, hedge_left_ - cfg().robot.cycle_time);
   }
-  const bool hedged = hedging();
-  // x_d depends only on the direction of motion (and on the hedge): recompute when it changes
-  // (algorithm.md §2.1)
-  if (!same || !has_targets_ || commanded != targets_commanded_ || hedged != hedged_before) {
+  motion_ = m;
+  if (!same) forget_trajectories();
+  const double hedge = commanded ? hedge_fraction() : 0.0;
+  // x_d depends only on the direction of motion and on the hedge: recompute when either changes
+  // (algorithm.md §2.1, §15; the hedge also changes with the gait in force)
+  if (!same || !has_targets_ || commanded != targets_commanded_ || hedge != targets_hedge_) {
     for (int i = 0; i < n_; ++i) {
       const Sector& sector = model_->sector(i);
       geo_[i].target = !commanded ? sector.reference_point()
-                       : hedged   ? hedged_landing_point(sector, m, cfg().hedge_fraction)
-                                  : target_landing_point(sector, m);
+                       : hedge > 0 ? hedged_landing_point(sector, m, hedge)
+                                   : target_landing_point(sector, m);
     }
     has_targets_ = true;
     targets_commanded_ = commanded;
+    targets_hedge_ = hedge;
   }
   // trajectories of the support feet; those of the last cycle's end still hold for the same
   // direction

@@ -296,7 +296,8 @@ bool Planner::put_down_early(Twist u, double s, PlannerOutput& out) noexcept {
   const double floor = s * required_gain(gait_) + kBetter;
   // the feet on the ground already bound the chain's scale (its first link): when that is not
   // above the floor, neither is the chain, and the ways of the feet put down are not needed
-  if (!overlapping() && first_link_scale(o, true, leg) <= floor) return false;
+  int ground_leg = -1;
+  if (!overlapping() && first_link_scale(o, true, ground_leg) <= floor) return false;
   land_ways(u, o);
   const double s_down = outlook_scale(o, u, leg, floor);
   if (!(s_down > floor)) return false;

@@ -32,41 +32,44 @@ void expect_same(const PlannerOutput& a, const PlannerOutput& b, int k) {
 // 97th cycle (in any phase), and run both on: they agree on every later cycle, in every gait and
 // mode.
 TEST(PlannerState, APlannerStartedFromAStateGoesOnAsTheOriginal) {
-  for (const char* gait : {"creep", "trot", "pace"}) {
-    for (bool contact : {false, true}) {
-      PlannerConfig c{chariot3(), *gait_by_name(gait)};
-      c.touchdown_from_contact = contact;
-      c.max_acceleration = contact ? 1.0 : 0.0;
-      c.max_yaw_acceleration = contact ? 2.0 : 0.0;
-      Planner a(c);
-      std::mt19937_64 rng(21);
-      std::uniform_real_distribution<double> v(-0.6, 0.6), w(-1.2, 1.2), unit(0, 1);
-      PlannerInput in;
-      PlannerOutput oa, ob;
-      Twist u{0.3, 0};
-      for (int k = 0; k < 1000; ++k) {
-        if (k % 30 == 0) u = {v(rng), w(rng)};
-        in.command = u;
-        for (int i = 0; i < kChariotLegs; ++i) in.contact[i] = unit(rng) < 0.3;
-        a.update(in, oa);
-        if (k % 97 != 50) continue;
-        Planner b(c);
-        b.set_state(a.state());
-        const PlannerState sa = a.state(), sb = b.state();
-        EXPECT_EQ(sb.returning, sa.returning);
-        EXPECT_EQ(sb.lift_pending, sa.lift_pending);
-        for (int i = 0; i < kChariotLegs; ++i) EXPECT_EQ(sb.legs[i].foot, sa.legs[i].foot);
-        // both go on for 300 cycles under the same inputs
-        Planner a2 = a;
-        std::mt19937_64 rng2(k);
-        for (int j = 0; j < 300; ++j) {
-          if (j % 25 == 0) u = {v(rng2), w(rng2)};
+  // commands held for 30 cycles, and for 250 (7.5 s: beyond the window of rule 3's hedge)
+  for (const int hold : {30, 250}) {
+    for (const char* gait : {"creep", "trot", "pace"}) {
+      for (bool contact : {false, true}) {
+        PlannerConfig c{chariot3(), *gait_by_name(gait)};
+        c.touchdown_from_contact = contact;
+        c.max_acceleration = contact ? 1.0 : 0.0;
+        c.max_yaw_acceleration = contact ? 2.0 : 0.0;
+        Planner a(c);
+        std::mt19937_64 rng(21);
+        std::uniform_real_distribution<double> v(-0.6, 0.6), w(-1.2, 1.2), unit(0, 1);
+        PlannerInput in;
+        PlannerOutput oa, ob;
+        Twist u{0.3, 0};
+        for (int k = 0; k < 1000; ++k) {
+          if (k % hold == 0) u = {v(rng), w(rng)};
           in.command = u;
-          for (bool& f : in.contact) f = unit(rng2) < 0.3;
-          a2.update(in, oa);
-          b.update(in, ob);
-          expect_same(oa, ob, j);
-          if (::testing::Test::HasFailure()) return;
+          for (int i = 0; i < kChariotLegs; ++i) in.contact[i] = unit(rng) < 0.3;
+          a.update(in, oa);
+          if (k % 97 != 50) continue;
+          Planner b(c);
+          b.set_state(a.state());
+          const PlannerState sa = a.state(), sb = b.state();
+          EXPECT_EQ(sb.returning, sa.returning);
+          EXPECT_EQ(sb.lift_pending, sa.lift_pending);
+          for (int i = 0; i < kChariotLegs; ++i) EXPECT_EQ(sb.legs[i].foot, sa.legs[i].foot);
+          // both go on for 300 cycles under the same inputs
+          Planner a2 = a;
+          std::mt19937_64 rng2(k);
+          for (int j = 0; j < 300; ++j) {
+            if (j % (hold - 5) == 0) u = {v(rng2), w(rng2)};
+            in.command = u;
+            for (bool& f : in.contact) f = unit(rng2) < 0.3;
+            a2.update(in, oa);
+            b.update(in, ob);
+            expect_same(oa, ob, j);
+            if (::testing::Test::HasFailure()) return;
+          }
         }
       }
     }
@@ -126,6 +129,7 @@ TEST(PlannerState, StatesThePlannerCannotBeInAreRefusedNamingTheField) {
   refused([](PlannerState& s) { s.executed = {2.0, 0}; }, "state.executed");
   refused([](PlannerState& s) { s.last_direction = {0, 0}; }, "state.last_direction");
   refused([](PlannerState& s) { s.swing_elapsed = -1; }, "state.swing_elapsed");
+  refused([](PlannerState& s) { s.hedge_left = -1; }, "state.hedge_left");
   // a refused state leaves the planner as it was
   EXPECT_EQ(p.state().legs[0].foot, good.legs[0].foot);
 }

@@ -891,7 +891,8 @@ TEST(HedgedLandingPoint, AFractionOfTheWayFromTheTargetToCAlongThePath) {
             << kChariotLegNames[leg] << " u=(" << u.v << ", " << u.w << ") hedge " << hedge;
         EXPECT_TRUE(s.contains(h, 1e-9));
       }
-      EXPECT_EQ(hedged_landing_point(s, foot_motion(u), 0.0), target_landing_point(s, foot_motion(u)));
+      EXPECT_EQ(hedged_landing_point(s, foot_motion(u), 0.0),
+                target_landing_point(s, foot_motion(u)));
     }
   }
 }

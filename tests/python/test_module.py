@@ -142,7 +142,7 @@ def test_hedged_landings_options_and_state():
     with pytest.raises(pedgait.ConfigError) as e:
         p.set_state(s)
     assert e.value.field == "state.hedge_left"
-    for bad in ({"hedge_fraction": 1.0}, {"hedge_window": -1.0}):
+    for bad in ({"hedge_fraction": 1.0}, {"hedge_fraction_by_turns": -0.1}, {"hedge_window": -1.0}):
         with pytest.raises(pedgait.ConfigError) as e:
             pedgait.Planner(robot, "trot", **bad)
         assert e.value.field == next(iter(bad))

@@ -85,7 +85,7 @@ TEST(Guarantee, ReversalsEvery16CyclesEndEveryReturnWithinTheBound) {
     for (const char* gait : kGaits) {
       for (Mode mode : kModes) {
         PlannerConfig config = config_for(gait, mode);
-        config.hedge_fraction = hedge;
+        config.hedge_fraction = config.hedge_fraction_by_turns = hedge;
         Planner planner(config);
         InvariantChecker check(planner);
         KinematicSimulator kinematic(planner.robot());
@@ -97,7 +97,7 @@ TEST(Guarantee, ReversalsEvery16CyclesEndEveryReturnWithinTheBound) {
         const std::string what = describe(gait, mode) + ", hedge " + std::to_string(hedge);
         for (const std::string& f : check.failures()) ADD_FAILURE() << what << ": " << f;
         EXPECT_LE(check.longest_return(), planner.return_time_bound()) << what;
-        EXPECT_GT(check.lifts(), hedge > 0 ? 3 : 20) << what;
+        EXPECT_GT(check.lifts(), hedge > 0 && mode.accel ? 3 : 20) << what;
       }
     }
   }

@@ -96,7 +96,7 @@ TEST(HedgedLandings, ForTheWindowAfterAChangeOfDirection) {
                         Case{"pace", PlannerRules::kImproved, 0.0, false},
                         Case{"free", PlannerRules::kImproved, 0.25, false}}) {
     PlannerConfig c{chariot3(), *builtin_gait(k.gait, chariot3()), k.rules};
-    c.hedge_fraction = k.hedge;
+    c.hedge_fraction = c.hedge_fraction_by_turns = k.hedge;
     c.hedge_window = 6.0;
     Planner p(c);
     PlannerOutput out;
@@ -125,6 +125,62 @@ TEST(HedgedLandings, ForTheWindowAfterAChangeOfDirection) {
   }
 }
 
+// The hedge follows the gait in force: a change to the free gait inside the window sends the feet
+// to x_d at once, and a change back to a gait of fixed groups inside the window hedges again.
+TEST(HedgedLandings, FollowTheGaitInForce) {
+  const Robot robot = chariot3();
+  Planner p(PlannerConfig{robot, *builtin_gait("trot", robot)});
+  PlannerOutput out;
+  const Twist spin{0, 0.5};
+  const auto targets_are = [&](bool hedged) {
+    for (int i = 0; i < robot.leg_count(); ++i) {
+      const Sector& s = p.model().sector(i);
+      // trot's groups are in the air by turns: hedge_fraction_by_turns
+      const Vec2 want = hedged ? hedged_landing_point(s, foot_motion(spin), 0.15)
+                               : target_landing_point(s, foot_motion(spin));
+      if (out.legs[i].target_landing_point != want) return false;
+    }
+    return true;
+  };
+  p.update({{0.2, 0}}, out);
+  p.update({spin}, out);  // the direction changes: the window starts
+  ASSERT_TRUE(targets_are(true));
+  const auto change_to = [&](const char* gait) {
+    p.request_gait(*builtin_gait(gait, robot));
+    for (int n = 0; n < 100; ++n) {
+      p.update({spin}, out);
+      if (out.gait_changed) return true;
+    }
+    return false;
+  };
+  ASSERT_TRUE(change_to("free"));
+  ASSERT_GT(p.state().hedge_left, 0.0);
+  EXPECT_TRUE(targets_are(false)) << "the free gait is not hedged";
+  ASSERT_TRUE(change_to("trot"));
+  ASSERT_GT(p.state().hedge_left, 0.0);
+  EXPECT_TRUE(targets_are(true)) << "trot inside the window is hedged";
+}
+
+// Under acceleration bounds the ramped command wanders by ulps from cycle to cycle while the
+// limiter holds it (it starts from the last cycle's limited twist): that is no change of direction,
+// so under a held curved command the window ends and the feet land at x_d again.
+TEST(HedgedLandings, AHeldCurveUnderAccelerationBoundsEndsTheWindow) {
+  for (const char* gait : {"creep", "trot", "pace"}) {
+    PlannerConfig c{chariot3(), *gait_by_name(gait)};
+    c.max_acceleration = 1;
+    c.max_yaw_acceleration = 2;
+    Planner p(c);
+    PlannerOutput out;
+    bool limited = false;
+    for (int n = 0; n < 400; ++n) {  // 12 s of (0.4 m/s, 0.5 rad/s)
+      p.update({{0.4, 0.5}}, out);
+      limited |= n > 100 && out.scale < 1;
+    }
+    EXPECT_TRUE(limited) << gait;  // the case: the limiter held the command below it
+    EXPECT_EQ(p.state().hedge_left, 0.0) << gait;
+  }
+}
+
 // A hedge must be a fraction below 1 and a window of finite seconds; a state's hedge in force
 // within the window.
 TEST(HedgedLandings, BadSettingsAreRefusedNamingTheField) {
@@ -141,6 +197,7 @@ TEST(HedgedLandings, BadSettingsAreRefusedNamingTheField) {
   refused([](PlannerConfig& c) { c.hedge_fraction = 1.0; }, "hedge_fraction");
   refused([](PlannerConfig& c) { c.hedge_fraction = -0.1; }, "hedge_fraction");
   refused([](PlannerConfig& c) { c.hedge_fraction = std::nan(""); }, "hedge_fraction");
+  refused([](PlannerConfig& c) { c.hedge_fraction_by_turns = 1.5; }, "hedge_fraction_by_turns");
   refused([](PlannerConfig& c) { c.hedge_window = -1; }, "hedge_window");
   refused([](PlannerConfig& c) { c.hedge_window = INFINITY; }, "hedge_window");
   Planner p(PlannerConfig{chariot3(), *gait_by_name("trot")});
@@ -155,38 +212,42 @@ TEST(HedgedLandings, BadSettingsAreRefusedNamingTheField) {
   EXPECT_EQ(p.state().hedge_left, 3.0);
 }
 
-// The command steps from 0.003 to 0.766 m/s straight ahead while a group of the walker's tripod
-// is being put down at its target (random sequence 63, 56.16 s). The paper's limit holds the
-// support group only against the present return and lets the body take the whole step; when the
-// next group lifts, the group just down must hold the body for that whole return, and the speed
-// falls by 0.38 m/s: a spike. The improved rules hold such a rise to the chain over every group
-// (plus half a spike's step): the speed still rises, and falls by less than a spike's step.
-TEST(Spikes, AStepWhileAGroupIsPutDownAtItsTarget) {
-  const Robot walker = load_robot_yaml(std::string(PEDGAIT_SOURCE_DIR) + "/robots/hexapod-walker.yaml");
-  RandomCommandOptions rc;
-  rc.seed = 63;
-  rc.duration = 60;
-  Planner p(PlannerConfig{walker, *builtin_gait("tripod", walker)});
-  const RunLog log = run_kinematic(p, random_scenario(rc), "tripod");
-  double before = 1e9, peak = 0, after = 1e9;
-  bool placing = false;
-  for (const CycleRecord& r : log.rows) {
-    if (r.t > 56.12 && r.t < 56.14) {
-      before = r.out.limited.v;
-      for (int i = 0; i < walker.leg_count(); ++i) placing |= r.out.legs[i].phase == Phase::kPlacing;
+// A step of the command while a group of the walker's tripod is in the air (random sequence 63 has
+// one from 0.003 to 0.766 m/s straight ahead at 56.16 s). The paper's limit holds the support group
+// only against the present return and lets the body take the whole step; when the next group lifts,
+// the group just down must hold the body for that whole return, and the speed falls: a spike. The
+// improved rules hold such a rise to the chain over every group (plus half a spike's step): after
+// every step up of 0.3 m/s or more with a group in the air, the speed never falls by a spike's step
+// from its highest within the next 0.3 s.
+TEST(Spikes, AStepWhileAGroupIsInTheAir) {
+  const Robot walker =
+      load_robot_yaml(std::string(PEDGAIT_SOURCE_DIR) + "/robots/hexapod-walker.yaml");
+  int steps = 0;
+  for (std::uint64_t seed = 55; seed <= 75; ++seed) {
+    RandomCommandOptions rc;
+    rc.seed = seed;
+    rc.duration = 60;
+    Planner p(PlannerConfig{walker, *builtin_gait("tripod", walker)});
+    const RunLog log = run_kinematic(p, random_scenario(rc), "tripod");
+    EXPECT_EQ(compute_metrics(log).spike_count(), 0) << "seed " << seed;
+    for (std::size_t k = 1; k + 10 < log.rows.size(); ++k) {
+      const CycleRecord& was = log.rows[k - 1];
+      bool in_air = false;
+      for (int i = 0; i < walker.leg_count(); ++i) {
+        in_air |= was.out.legs[i].phase != Phase::kSupport;
+      }
+      if (!in_air || std::abs(log.rows[k].command.v) - std::abs(was.command.v) < 0.3) continue;
+      ++steps;
+      double peak = 0;
+      for (std::size_t j = k; j <= k + 10; ++j) {  // 0.3 s, the command held
+        if (log.rows[j].command.v != log.rows[k].command.v) break;
+        peak = std::max(peak, std::abs(log.rows[j].out.limited.v));
+        EXPECT_LT(peak - std::abs(log.rows[j].out.limited.v), 0.1)
+            << "seed " << seed << " t " << log.rows[j].t;
+      }
     }
-    if (r.t > 56.15 && r.t < 56.38) {
-      EXPECT_NEAR(r.command.v, 0.766, 1e-12);
-      peak = std::max(peak, r.out.limited.v);
-    }
-    if (r.t > 56.38 && r.t < 56.6) after = std::min(after, r.out.limited.v);
   }
-  ASSERT_LT(before, 0.01);  // the command had come down to 0.003 m/s
-  ASSERT_TRUE(placing);     // with a group being put down
-  EXPECT_GT(peak, 0.3);     // the body still speeds up, not to the whole step
-  EXPECT_LT(peak, 0.6);
-  EXPECT_LT(peak - after, 0.1);  // and it does not fall back by a spike's step
-  EXPECT_EQ(compute_metrics(log).spike_count(), 0);
+  EXPECT_GT(steps, 0);  // the case occurred
 }
 
 }  // namespace
