@@ -213,6 +213,8 @@ bool Planner::touchdown_from_contact(const PlannerInput& in, PlannerOutput& out)
     legs_[i].z = 0;
     geo_[i].valid = false;
     out.legs[i].events |= kEventTouchdown;
+    // a leg of the free gait returns on its own: it is back once it is down, as by geometry
+    if (gait_.free) returning_ &= ~leg_bit(i);
     any = true;
   }
   if (returning_ != 0 && returning_on_ground()) returning_ = 0;

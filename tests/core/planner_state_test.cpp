@@ -34,9 +34,9 @@ void expect_same(const PlannerOutput& a, const PlannerOutput& b, int k) {
 TEST(PlannerState, APlannerStartedFromAStateGoesOnAsTheOriginal) {
   // commands held for 30 cycles, and for 250 (7.5 s: beyond the window of rule 3's hedge)
   for (const int hold : {30, 250}) {
-    for (const char* gait : {"creep", "trot", "pace"}) {
+    for (const char* gait : {"creep", "trot", "pace", "free"}) {
       for (bool contact : {false, true}) {
-        PlannerConfig c{chariot3(), *gait_by_name(gait)};
+        PlannerConfig c{chariot3(), *builtin_gait(gait, chariot3())};
         c.touchdown_from_contact = contact;
         c.max_acceleration = contact ? 1.0 : 0.0;
         c.max_yaw_acceleration = contact ? 2.0 : 0.0;
