@@ -249,6 +249,7 @@ class Planner final : public GaitPlanner {
   bool outlook_land_at(const Outlook& ground, Outlook& o, double f) const noexcept;
   void land_ways(Twist u, Outlook& o) const noexcept;
   double first_link_scale(const Outlook& o, bool ground_only, int& limiting_leg) const noexcept;
+  bool ground_bound_at_most(const Outlook& o, double x) const noexcept;
   bool in_the_air(int leg) const noexcept;
   double planned_landing_scale(Twist u, double s, int& limiting_leg) const noexcept;
   double outlook_slack(const Outlook& o, Twist u, double s, int* failing) const noexcept;
@@ -293,9 +294,9 @@ class Planner final : public GaitPlanner {
   bool has_targets_ = false;
   bool targets_commanded_ = false;
   double targets_hedge_ = 0;  // the hedge of the targets (rule 3; 0: x_d)
-  double swing_elapsed_ = 0;     // time the returning group has been swinging [s]
-  double hedge_left_ = 0;        // [s] the landings are hedged for this much longer (rule 3)
-  Twist executed_{};             // u' of the last cycle (zero after a rejected command)
+  double swing_elapsed_ = 0;  // time the returning group has been swinging [s]
+  double hedge_left_ = 0;     // [s] time left of rule 3's window (PlannerState::hedge_left)
+  Twist executed_{};          // u' of the last cycle (zero after a rejected command)
   // the free gait's schedule of the coming returns (algorithm.md §16): false, one leg after
   // another; true, each leg as soon as the legs in the air with it are allowed. Chosen by
   // the limiter of the cycle (the schedule that holds the faster speed) and used by the lift rule

@@ -23,7 +23,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 double Planner::hedge_fraction() const noexcept {
   if (cfg().rules != PlannerRules::kImproved || gait_.free || hedge_left_ <= 0) return 0.0;
   return gait_.limiter == LimiterPolicy::kEverySupportGroup ? cfg().hedge_fraction
-                                                             : cfg().hedge_fraction_by_turns;
+                                                            : cfg().hedge_fraction_by_turns;
 }
 
 namespace {
@@ -33,6 +33,12 @@ namespace {
 // when it is scaled (a ramp toward zero, or a command ramped under acceleration bounds from the
 // last cycle's limited twist) are no change; the memo of trajectories, which needs the same bits,
 // compares exactly.
+// The same motion, bit for bit (the memo of trajectories and the support feet's trajectories hold).
+bool same_motion(const FootMotion& a, const FootMotion& b) noexcept {
+  return a.moving == b.moving && a.turning == b.turning && a.centre == b.centre &&
+         a.angular_dir == b.angular_dir && a.line_dir == b.line_dir;
+}
+
 bool direction_changed(const FootMotion& a, const FootMotion& b) noexcept {
   if (a.moving != b.moving || a.turning != b.turning) return true;
   if (!a.moving) return false;
@@ -45,9 +51,7 @@ bool direction_changed(const FootMotion& a, const FootMotion& b) noexcept {
 
 void Planner::update_geometry(Twist u, bool commanded) noexcept {
   const FootMotion m = foot_motion(commanded ? u : last_direction_);
-  const bool same = has_geometry_ && m.moving == motion_.moving && m.turning == motion_.turning &&
-                    m.centre == motion_.centre && m.angular_dir == motion_.angular_dir &&
-                    m.line_dir == motion_.line_dir;
+  const bool same = has_geometry_ && same_motion(m, motion_);
   if (commanded && direction_changed(m, motion_)) {
     hedge_left_ = cfg().hedge_window;
   } else {
@@ -61,7 +65,7 @@ void Planner::update_geometry(Twist u, bool commanded) noexcept {
   if (!same || !has_targets_ || commanded != targets_commanded_ || hedge != targets_hedge_) {
     for (int i = 0; i < n_; ++i) {
       const Sector& sector = model_->sector(i);
-      geo_[i].target = !commanded ? sector.reference_point()
+      geo_[i].target = !commanded  ? sector.reference_point()
                        : hedge > 0 ? hedged_landing_point(sector, m, hedge)
                                    : target_landing_point(sector, m);
     }

@@ -35,8 +35,9 @@ void Planner::way_left(int leg, Twist u, Vec2 p, double& rem, double& rate) cons
 // `airborne`, the lifting and swinging feet are left for the caller to set.
 void Planner::outlook_now(Twist u, Outlook& o, bool airborne) const noexcept {
   const ReturnSpec& r = cfg().robot.ret;
-  const double swing_end = swing_end_time();
-  const double lifting_way = longest_lifting_way();
+  // the swing's end and the lifting group's way serve the feet in the air only
+  const double swing_end = airborne ? swing_end_time() : 0.0;
+  const double lifting_way = airborne ? longest_lifting_way() : 0.0;
   o.ready = r.margin_time;
   for (int i = 0; i < n_; ++i) {
     const LegState& leg = legs_[i];
@@ -193,6 +194,15 @@ double Planner::first_link_scale(const Outlook& o, bool ground_only,
   return s;
 }
 
+// True when the feet on the ground of an outlook already bound the chain's scale at or below x:
+// the chain's first link is at most their closed form (first_link_scale over the feet on the
+// ground), so the chain cannot beat x, and the ways of the feet in the air need not be computed.
+// Overlapping returns have no such bound.
+bool Planner::ground_bound_at_most(const Outlook& o, double x) const noexcept {
+  int leg = -1;
+  return !overlapping() && first_link_scale(o, true, leg) <= x;
+}
+
 // The best scale of the returns landing short of their targets (a quarter, half and three quarters
 // of their remaining way), when it beats the present return's `s`; else `s`. A plan whose feet on
 // the ground already bound its scale at or below what it must beat is not weighed further: the
@@ -209,8 +219,7 @@ double Planner::planned_landing_scale(Twist u, double s, int& limiting_leg) cons
     Outlook o;
     if (!outlook_land_at(ground, o, f)) return s;  // no foot in the air: nothing to plan
     const double need = std::max(best + kBetter, floor);
-    int ground_leg = -1;
-    if (!overlapping() && first_link_scale(o, true, ground_leg) <= need) continue;
+    if (ground_bound_at_most(o, need)) continue;
     land_ways(u, o);
     int leg = -1;
     const double sf = outlook_scale(o, u, leg, need);
@@ -294,10 +303,9 @@ bool Planner::put_down_early(Twist u, double s, PlannerOutput& out) noexcept {
   if (!outlook_put_down(u, o, 0.0, false)) return false;
   int leg = -1;
   const double floor = s * required_gain(gait_) + kBetter;
-  // the feet on the ground already bound the chain's scale (its first link): when that is not
-  // above the floor, neither is the chain, and the ways of the feet put down are not needed
-  int ground_leg = -1;
-  if (!overlapping() && first_link_scale(o, true, ground_leg) <= floor) return false;
+  // when the feet on the ground hold the chain at or below the floor, the ways of the feet put
+  // down are not needed
+  if (ground_bound_at_most(o, floor)) return false;
   land_ways(u, o);
   const double s_down = outlook_scale(o, u, leg, floor);
   if (!(s_down > floor)) return false;

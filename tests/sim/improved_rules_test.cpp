@@ -80,6 +80,18 @@ TEST(StraightFast, ImprovedRulesKeepTheTopSpeed) {
   }
 }
 
+// The planner's targets are, for every leg, the landing points of command u hedged by `hedge`
+// (0: x_d itself).
+bool targets_are(const Planner& p, const PlannerOutput& out, Twist u, double hedge) {
+  for (int i = 0; i < p.robot().leg_count(); ++i) {
+    const Sector& s = p.model().sector(i);
+    const Vec2 want = hedge > 0 ? hedged_landing_point(s, foot_motion(u), hedge)
+                                : target_landing_point(s, foot_motion(u));
+    if (out.legs[i].target_landing_point != want) return false;
+  }
+  return true;
+}
+
 // Rule 3 (algorithm.md §15): for hedge_window after the command's direction changes, the targets
 // are the hedged landing points of the new direction; before any change and once the window has
 // passed, x_d. Never with the paper's rules, with hedge_fraction 0, or in the free gait.
@@ -100,27 +112,20 @@ TEST(HedgedLandings, ForTheWindowAfterAChangeOfDirection) {
     c.hedge_window = 6.0;
     Planner p(c);
     PlannerOutput out;
-    const auto targets_are = [&](Twist u, bool hedged) {
-      for (int i = 0; i < p.robot().leg_count(); ++i) {
-        const Sector& s = p.model().sector(i);
-        const Vec2 want = hedged ? hedged_landing_point(s, foot_motion(u), k.hedge)
-                                 : target_landing_point(s, foot_motion(u));
-        if (out.legs[i].target_landing_point != want) return false;
-      }
-      return true;
-    };
     const std::string what = std::string(k.gait) + " " + rules_name(k.rules);
     // straight ahead from the start: the direction the planner starts in, no change
     const Twist ahead{0.2, 0}, spin{0, 0.5};
     for (int n = 0; n < 100; ++n) {
       p.update({ahead}, out);
-      ASSERT_TRUE(targets_are(ahead, false)) << what << " cycle " << n;
+      ASSERT_TRUE(targets_are(p, out, ahead, 0)) << what << " cycle " << n;
     }
     // a spin: hedged for 6 s (200 cycles), then x_d again
     for (int n = 0; n < 260; ++n) {
       p.update({spin}, out);
-      if (n <= 195) ASSERT_TRUE(targets_are(spin, k.hedges)) << what << " cycle " << n;
-      if (n >= 205) ASSERT_TRUE(targets_are(spin, false)) << what << " cycle " << n;
+      if (n <= 195) {
+        ASSERT_TRUE(targets_are(p, out, spin, k.hedges ? k.hedge : 0)) << what << " cycle " << n;
+      }
+      if (n >= 205) ASSERT_TRUE(targets_are(p, out, spin, 0)) << what << " cycle " << n;
     }
   }
 }
@@ -132,19 +137,13 @@ TEST(HedgedLandings, FollowTheGaitInForce) {
   Planner p(PlannerConfig{robot, *builtin_gait("trot", robot)});
   PlannerOutput out;
   const Twist spin{0, 0.5};
-  const auto targets_are = [&](bool hedged) {
-    for (int i = 0; i < robot.leg_count(); ++i) {
-      const Sector& s = p.model().sector(i);
-      // trot's groups are in the air by turns: hedge_fraction_by_turns
-      const Vec2 want = hedged ? hedged_landing_point(s, foot_motion(spin), 0.15)
-                               : target_landing_point(s, foot_motion(spin));
-      if (out.legs[i].target_landing_point != want) return false;
-    }
-    return true;
+  // trot's groups are in the air by turns: hedge_fraction_by_turns
+  const auto targets_are_hedged = [&](bool hedged) {
+    return targets_are(p, out, spin, hedged ? 0.15 : 0);
   };
   p.update({{0.2, 0}}, out);
   p.update({spin}, out);  // the direction changes: the window starts
-  ASSERT_TRUE(targets_are(true));
+  ASSERT_TRUE(targets_are_hedged(true));
   const auto change_to = [&](const char* gait) {
     p.request_gait(*builtin_gait(gait, robot));
     for (int n = 0; n < 100; ++n) {
@@ -155,10 +154,10 @@ TEST(HedgedLandings, FollowTheGaitInForce) {
   };
   ASSERT_TRUE(change_to("free"));
   ASSERT_GT(p.state().hedge_left, 0.0);
-  EXPECT_TRUE(targets_are(false)) << "the free gait is not hedged";
+  EXPECT_TRUE(targets_are_hedged(false)) << "the free gait is not hedged";
   ASSERT_TRUE(change_to("trot"));
   ASSERT_GT(p.state().hedge_left, 0.0);
-  EXPECT_TRUE(targets_are(true)) << "trot inside the window is hedged";
+  EXPECT_TRUE(targets_are_hedged(true)) << "trot inside the window is hedged";
 }
 
 // Under acceleration bounds the ramped command wanders by ulps from cycle to cycle while the

@@ -16,6 +16,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "chariot_legs.hpp"
@@ -453,7 +454,8 @@ TEST(RunLogReader, ThePlannersColumnsComeAllOrNone) {
   try {
     read_log_csv(path);
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("'FL_hip_pitch' is missing"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'FL_hip_pitch' is missing"), std::string::npos)
+        << e.what();
   }
   // a column given twice
   std::string twice = written(sample_log());
@@ -498,10 +500,19 @@ TEST(RunLogReader, BadHeaderEmptyAndMissingFiles) {
 namespace pedgait {
 namespace {
 
-TEST(LogRows, ARowRoundedToDecimalsHasTheExactRowsCellsRounded) {
+// A record's row of log.csv as written with every digit and rounded to `decimals` (Chariot III,
+// trot), each with its newline.
+std::pair<std::string, std::string> exact_and_rounded(const CycleRecord& r, int decimals) {
   RunLog log;
   log.robot = chariot3();
   log.gaits = {"trot"};
+  std::string exact, rounded;
+  append_log_row(exact, log, r);
+  append_log_row(rounded, log, r, decimals);
+  return {exact, rounded};
+}
+
+TEST(LogRows, ARowRoundedToDecimalsHasTheExactRowsCellsRounded) {
   CycleRecord r;
   r.t = 12.345678901;
   r.command = {0.123456789, -0.000001};
@@ -512,9 +523,7 @@ TEST(LogRows, ARowRoundedToDecimalsHasTheExactRowsCellsRounded) {
     r.out.legs[i].foot = {0.61300906, -0.62286, 0};
     r.out.legs[i].time_to_limit = std::numeric_limits<double>::infinity();
   }
-  std::string exact, rounded;
-  append_log_row(exact, log, r);
-  append_log_row(rounded, log, r, 5);
+  const auto [exact, rounded] = exact_and_rounded(r, 5);
   const auto cells = [](const std::string& line) {
     std::vector<std::string> out;
     std::stringstream in(line.substr(0, line.size() - 1));
@@ -545,9 +554,6 @@ TEST(LogRows, ARowRoundedToDecimalsHasTheExactRowsCellsRounded) {
 
 TEST(LogRows, RoundingAWrittenLineGivesTheRoundedRow) {
   // the compact copy made from log.csv's text (pedgait view) is the row rounded when written
-  RunLog log;
-  log.robot = chariot3();
-  log.gaits = {"trot"};
   CycleRecord r;
   r.t = 0.09;
   r.command = {0.123456789, -1e-7};
@@ -561,9 +567,7 @@ TEST(LogRows, RoundingAWrittenLineGivesTheRoundedRow) {
   }
   r.out.lift_trigger = 0;
   r.out.lift_reason = LiftReason::kChain;
-  std::string exact, rounded;
-  append_log_row(exact, log, r);
-  append_log_row(rounded, log, r, 5);
+  auto [exact, rounded] = exact_and_rounded(r, 5);
   exact.pop_back();
   rounded.pop_back();
   EXPECT_EQ(round_csv_line(exact, 5), rounded);
