@@ -280,13 +280,23 @@ double Planner::outlook_scale(const Outlook& o, Twist u, int& limiting_leg,
   const double s = overlapping() ? 1.0 : first_link_scale(o, false, limiting_leg);
   if (s < 1e-9) return 0.0;
   if (s <= floor) return s;  // not above the floor: the caller needs no more
+  // the root lies above the floor only if the chain holds there: asked first when there is a
+  // floor, as most plans weighed against one fail it (the chain one group after another; the
+  // overlapping schedule's slack need not fall as s rises, and is asked at s first)
+  const double from = std::max(0.0, floor);
+  const bool floor_first = from > 0 && !overlapping();
+  double g_from = 0;
+  if (floor_first) {
+    g_from = outlook_slack(o, u, from, nullptr);
+    if (g_from < 0) return 0.0;  // not above the floor
+  }
   int failing = -1;
   double g_hi = outlook_slack(o, u, s, &failing);
   if (g_hi >= 0) return s;
-  // the root lies above the floor only if the chain holds there
-  const double from = std::max(0.0, floor);
-  const double g_from = outlook_slack(o, u, from, nullptr);
-  if (g_from < 0) return 0.0;  // not above the floor
+  if (!floor_first) {
+    g_from = outlook_slack(o, u, from, nullptr);
+    if (g_from < 0) return 0.0;
+  }
   const double lo = detail::largest_feasible(
       from, g_from, s, g_hi, 1e-9 * s, [&](double sc) { return outlook_slack(o, u, sc, nullptr); });
   limiting_leg = failing;
