@@ -92,13 +92,15 @@ LegMask Planner::due_legs(Twist u, double capped, int& trigger, LiftReason& why)
     const LegMask with = returning_ | due | leg_bit(i);
     if (std::popcount(with) > gait_.max_returning || !gait_.may_lift(with)) break;
     // may it wait: does the chain still hold at s (with a little room, as the lift rule's
-    // tolerance) with it lifting later than now? A foot at its limit may not wait at all.
+    // tolerance) with it lifting a cycle from now, the next moment the rule can lift it? A
+    // foot at its limit may not wait at all.
     // With every leg on the ground the first in line goes at once: no idle four-leg phase while
     // the returns must overlap, and the legs fall out of step (algorithm.md §16).
     const bool at_limit = time_to_limit(i, 1.0) == 0.0;
     const bool idle = returning_ == 0 && due == 0;
     if (!at_limit && !idle &&
-        overlap_slack(o, u, s * (1 + cfg().lift_tolerance), nullptr, i, 1e-9) >= 0) {
+        overlap_slack(o, u, s * (1 + cfg().lift_tolerance), nullptr, i, cfg().robot.cycle_time) >=
+            0) {
       break;
     }
     // a set of more than one leg in the air must also hold the margin where the feet are now

@@ -186,14 +186,35 @@ TEST(FreeGait, SlowStraightReturnsOneLegAtATime) {
 
 // Above creep's top speed one leg at a time cannot hold 0.15 m/s: the returns overlap, and the
 // robot stands on three legs while one leg returns for part of the time, on two while two do,
-// at the command's speed.
+// nearly at the command's speed (the limiter holds it a little while two legs land), and no
+// support foot is ever driven to its limit: each leg lifts while it can still wait no longer.
 TEST(FreeGait, MediumStraightTakesThreeLegSupport) {
   const RunLog log = run_free(straight(0.15, 30));
   const int one = cycles_with_in_air(log, 1, 10), two = cycles_with_in_air(log, 2, 10);
   EXPECT_GT(one, 100) << one << " cycles with one leg in the air, " << two << " with two";
   EXPECT_GT(two, 0);
   const double end = log.rows.back().t;
-  EXPECT_GT(integral_speed(log, 10, end, false) / (end - 10), 0.99 * 0.15);
+  EXPECT_GT(integral_speed(log, 10, end, false) / (end - 10), 0.98 * 0.15);
+  EXPECT_EQ(compute_metrics(log).limit_hits, 0);
+}
+
+// Random commands (steps, reversals, spins, speeds beyond the gait's limits): the lift rule looks
+// one cycle ahead, the next moment it can lift a leg, so the schedule never leaves a support foot
+// driven to its movable limit while the body is commanded to move (the cycle's cap would hold
+// the body there). On Chariot III and on the six-legged leg-wheel robot.
+TEST(FreeGait, RandomCommandsDriveNoSupportFootToItsLimit) {
+  const Robot c3 = chariot3(), hex = hexapod("hexapod-wheeled.yaml");
+  for (const Robot* robot : {&c3, &hex}) {
+    for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+      RandomCommandOptions rc;
+      rc.seed = seed;
+      rc.duration = 60;
+      Planner p(PlannerConfig{*robot, *builtin_gait("free", *robot)});
+      const RunMetrics m = compute_metrics(run_kinematic(p, random_scenario(rc), "free"));
+      EXPECT_EQ(m.limit_hits, 0) << robot->name << ", seed " << seed;
+      EXPECT_EQ(m.workspace_violations, 0) << robot->name << ", seed " << seed;
+    }
+  }
 }
 
 // paper-fig12: no stop, no spike, and at least the distance of the better of trot and pace.
