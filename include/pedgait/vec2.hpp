@@ -89,14 +89,30 @@ inline BodyDisplacement body_displacement(Twist u, double tau) {
 // has moved for tau under twist u: p' = R(-dtheta) (p - translation) (algorithm.md §2, exact rigid
 // motion). The sine and cosine of the turn serve both the translation and the rotation
 // (cos(-x) = cos x and sin(-x) = -sin x hold exactly).
+// FixedPointMotion is that motion for one (u, tau), computed once for several points (the feet of
+// a group lifting together): the same operations, so the same bits, as world_fixed_point_after.
+struct FixedPointMotion {
+  double c = 1, s = 0;    // cosine and sine of the turn
+  double dx = 0, dy = 0;  // the translation [m]
+  FixedPointMotion() = default;
+  FixedPointMotion(Twist u, double tau) {
+    const double th = u.w * tau;
+    const double d = u.v * tau;
+    c = std::cos(th);
+    s = std::sin(th);
+    double sinc, versc;
+    turn_ratios(th, s, c, sinc, versc);
+    dx = d * sinc;
+    dy = d * versc;
+  }
+  Vec2 operator()(Vec2 p) const {
+    const Vec2 a = p - Vec2{dx, dy};
+    return {c * a.x - (-s) * a.y, (-s) * a.x + c * a.y};
+  }
+};
+
 inline Vec2 world_fixed_point_after(Vec2 p, Twist u, double tau) {
-  const double th = u.w * tau;
-  const double d = u.v * tau;
-  const double c = std::cos(th), s = std::sin(th);
-  double sinc, versc;
-  turn_ratios(th, s, c, sinc, versc);
-  const Vec2 a = p - Vec2{d * sinc, d * versc};
-  return {c * a.x - (-s) * a.y, (-s) * a.x + c * a.y};
+  return FixedPointMotion(u, tau)(p);
 }
 
 // The body pose after moving for tau under twist u from pose.

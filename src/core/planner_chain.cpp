@@ -51,9 +51,10 @@ int Planner::order_support_groups(LegArray<int>& order) const noexcept {
 double Planner::chain_step(int group, double t_prev, Twist u) const noexcept {
   const ReturnSpec& r = cfg().robot.ret;
   double t = t_prev;
+  const FixedPointMotion motion(u, t_prev);  // the same for every foot of the group
   for (int i = 0; i < n_; ++i) {
     if (gait_.group_of_leg[i] != group) continue;
-    const Vec2 lift_off = world_fixed_point_after(legs_[i].p, u, t_prev);
+    const Vec2 lift_off = motion(legs_[i].p);
     t = std::max(t, t_prev + model_->lift_time() + norm(geo_[i].target - lift_off) / r.swing_speed +
                         model_->place_time());
   }

@@ -32,6 +32,8 @@ double Planner::overlap_slack(const Outlook& o, Twist u, double s, int* failing,
   LegArray<double> start{}, back{};
   LegMask planned = 0;
   double t_prev = 0, worst = kInf;
+  double motion_time = -1;
+  FixedPointMotion motion;
   for (int k = 0; k < n_; ++k) {
     const int i = order[k];
     // it lifts once it stands (a leg in the air now: after its landing), not before the leg
@@ -60,7 +62,12 @@ double Planner::overlap_slack(const Outlook& o, Twist u, double s, int* failing,
     detail::keep_worst(o.slack_at(i, s, t), i, worst, failing);
     t_prev = t;
     if (k + 1 == n_) break;  // the last in line: no leg waits for its return
-    const Vec2 lift_off = world_fixed_point_after(o.at[i], us, std::max(0.0, standing));
+    const double tau = std::max(0.0, standing);
+    if (tau != motion_time) {  // legs lifting together share the body's motion until then
+      motion = FixedPointMotion(us, tau);
+      motion_time = tau;
+    }
+    const Vec2 lift_off = motion(o.at[i]);
     start[i] = t;
     back[i] = t + model_->lift_time() + norm(geo_[i].target - lift_off) / r.swing_speed +
               model_->place_time();
