@@ -261,6 +261,8 @@ class Planner final : public GaitPlanner {
   double overlap_slack(const Outlook& o, Twist u, double s, int* failing, int delayed_leg,
                        double delay) const noexcept;
   LegMask due_legs(Twist u, double s, int& trigger, LiftReason& why) const noexcept;
+  LegMask best_partner(const Outlook& o, Twist u, int trigger, LegMask due) const noexcept;
+  double scale_if_lifted(const Outlook& now, Twist u, LegMask lift) const noexcept;
   void advance_free_returns(double dt, LegArray<double>& since, PlannerOutput& out) noexcept;
   Twist slew_command(Twist wanted) const noexcept;
   // return phases (planner_return.cpp)

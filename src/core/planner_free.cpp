@@ -118,7 +118,57 @@ LegMask Planner::due_legs(Twist u, double capped, int& trigger, LiftReason& why)
     }
     due |= leg_bit(i);
   }
+  if (due != 0 && std::popcount(due) <= 2) due = best_partner(o, u, trigger, due);
   return due;
+}
+
+// The partner of a leg that lifts (`trigger`): the legs due in the order of their t_m (`due`, the
+// trigger and at most one more), unless another support leg allowed with it, the margin held
+// where the feet are, lets the schedule of the coming returns hold at a higher speed when the two
+// lift now. A partner due because its foot is at its limit is kept. In the order of t_m the legs
+// that lifted together stay together, trot's pairs on a curve that pace's pairs suit better.
+LegMask Planner::best_partner(const Outlook& o, Twist u, int trigger, LegMask due) const noexcept {
+  const LegMask alone = leg_bit(trigger);
+  for (int i = 0; i < n_; ++i) {
+    if (has_leg(due & ~alone, i) && time_to_limit(i, 1.0) == 0.0) return due;
+  }
+  double best = scale_if_lifted(o, u, due);
+  LegMask pick = due;
+  for (int j = 0; j < n_; ++j) {
+    if (j == trigger || legs_[j].phase != Phase::kSupport || has_leg(returning_, j)) continue;
+    const LegMask with = alone | leg_bit(j);
+    if (with == due) continue;
+    const LegMask air = returning_ | with;
+    if (std::popcount(air) > gait_.max_returning || !gait_.may_lift(air) || !holds_margin(air)) {
+      continue;
+    }
+    const double sc = scale_if_lifted(o, u, with);
+    if (sc > best) {
+      best = sc;
+      pick = with;
+    }
+  }
+  return pick;
+}
+
+// The scale of the overlapping schedule (outlook_scale) if the support legs `lift` lifted now and
+// swung together to their targets (eq. (14): the longest way at v_r).
+double Planner::scale_if_lifted(const Outlook& now, Twist u, LegMask lift) const noexcept {
+  const ReturnSpec& r = cfg().robot.ret;
+  Outlook o = now;
+  double longest = 0;
+  for (int i = 0; i < n_; ++i) {
+    if (has_leg(lift, i)) longest = std::max(longest, norm(geo_[i].target - legs_[i].p));
+  }
+  for (int i = 0; i < n_; ++i) {
+    if (!has_leg(lift, i)) continue;
+    o.at[i] = geo_[i].target;
+    o.since[i] = model_->lift_time() + longest / r.swing_speed + model_->place_time();
+    o.ready = std::max(o.ready, o.since[i] + r.margin_time);
+    way_left(i, u, o.at[i], o.rem[i], o.rate[i]);
+  }
+  int leg = -1;
+  return outlook_scale(o, u, leg);
 }
 
 // The returns of the free gait, each leg on its own: lifting, swinging at v_r toward its target
