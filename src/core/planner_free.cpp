@@ -125,8 +125,8 @@ LegMask Planner::due_legs(Twist u, double capped, int& trigger, LiftReason& why)
 // The partner of a leg that lifts (`trigger`): the legs due in the order of their t_m (`due`, the
 // trigger and at most one more), unless another support leg allowed with it, the margin held
 // where the feet are, lets the schedule of the coming returns hold at a higher speed when the two
-// lift now. A partner due because its foot is at its limit is kept. In the order of t_m the legs
-// that lifted together stay together, trot's pairs on a curve that pace's pairs suit better.
+// lift now. A partner due because its foot is at its limit is kept. In the order of t_m alone the
+// legs that once lifted together stay together (algorithm.md §16).
 LegMask Planner::best_partner(const Outlook& o, Twist u, int trigger, LegMask due) const noexcept {
   const LegMask alone = leg_bit(trigger);
   for (int i = 0; i < n_; ++i) {
