@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 namespace pedgait {
 
@@ -114,6 +115,26 @@ struct FixedPointMotion {
 inline Vec2 world_fixed_point_after(Vec2 p, Twist u, double tau) {
   return FixedPointMotion(u, tau)(p);
 }
+
+// world_fixed_point_after for one twist and points asked one after another, the motion computed
+// again only when tau changes (the feet of a group that have stood as long share it): the same
+// bits.
+class FixedPointMotions {
+ public:
+  explicit FixedPointMotions(Twist u) : u_(u) {}
+  Vec2 after(Vec2 p, double tau) {
+    if (!(tau == tau_)) {
+      motion_ = FixedPointMotion(u_, tau);
+      tau_ = tau;
+    }
+    return motion_(p);
+  }
+
+ private:
+  Twist u_;
+  double tau_ = std::numeric_limits<double>::quiet_NaN();  // none computed yet
+  FixedPointMotion motion_;
+};
 
 // The body pose after moving for tau under twist u from pose.
 inline Pose2 advance_pose(Pose2 pose, Twist u, double tau) {

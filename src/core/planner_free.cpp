@@ -32,8 +32,7 @@ double Planner::overlap_slack(const Outlook& o, Twist u, double s, int* failing,
   LegArray<double> start{}, back{};
   LegMask planned = 0;
   double t_prev = 0, worst = kInf;
-  double motion_time = -1;
-  FixedPointMotion motion;
+  FixedPointMotions motion(us);  // legs lifting together share the body's motion until then
   for (int k = 0; k < n_; ++k) {
     const int i = order[k];
     // it lifts once it stands (a leg in the air now: after its landing), not before the leg
@@ -62,12 +61,7 @@ double Planner::overlap_slack(const Outlook& o, Twist u, double s, int* failing,
     detail::keep_worst(o.slack_at(i, s, t), i, worst, failing);
     t_prev = t;
     if (k + 1 == n_) break;  // the last in line: no leg waits for its return
-    const double tau = std::max(0.0, standing);
-    if (tau != motion_time) {  // legs lifting together share the body's motion until then
-      motion = FixedPointMotion(us, tau);
-      motion_time = tau;
-    }
-    const Vec2 lift_off = motion(o.at[i]);
+    const Vec2 lift_off = motion.after(o.at[i], std::max(0.0, standing));
     start[i] = t;
     back[i] = t + model_->lift_time() + norm(geo_[i].target - lift_off) / r.swing_speed +
               model_->place_time();
@@ -132,7 +126,8 @@ LegMask Planner::best_partner(const Outlook& o, Twist u, int trigger, LegMask du
   for (int i = 0; i < n_; ++i) {
     if (has_leg(due & ~alone, i) && time_to_limit(i, 1.0) == 0.0) return due;
   }
-  double best = scale_if_lifted(o, u, due);
+  // the legs due in line are weighed only once there is another partner to weigh them against
+  double best = -1;
   LegMask pick = due;
   for (int j = 0; j < n_; ++j) {
     if (j == trigger || legs_[j].phase != Phase::kSupport || has_leg(returning_, j)) continue;
@@ -142,6 +137,7 @@ LegMask Planner::best_partner(const Outlook& o, Twist u, int trigger, LegMask du
     if (std::popcount(air) > gait_.max_returning || !gait_.may_lift(air) || !holds_margin(air)) {
       continue;
     }
+    if (best < 0) best = scale_if_lifted(o, u, due);
     const double sc = scale_if_lifted(o, u, with);
     if (sc > best) {
       best = sc;

@@ -252,9 +252,7 @@ double Planner::outlook_slack(const Outlook& o, Twist u, double s, int* failing)
   }
   double t = o.ready;  // the group first in line lifts once the present return is complete
   double worst = kInf;
-  // the body's motion until a foot lifts, shared by the feet of a group that have stood as long
-  double motion_time = -1;
-  FixedPointMotion motion;
+  FixedPointMotions motion(us);  // the body's motion until a foot lifts
   for (int k = 0; k < groups; ++k) {
     double after = t;
     for (int i = 0; i < n_; ++i) {
@@ -262,12 +260,7 @@ double Planner::outlook_slack(const Outlook& o, Twist u, double s, int* failing)
       const double standing = t - o.since[i];
       detail::keep_worst(o.slack_at(i, s, t), i, worst, failing);
       if (k + 1 < groups) {
-        const double tau = std::max(0.0, standing);
-        if (tau != motion_time) {
-          motion = FixedPointMotion(us, tau);
-          motion_time = tau;
-        }
-        const Vec2 lift_off = motion(o.at[i]);
+        const Vec2 lift_off = motion.after(o.at[i], std::max(0.0, standing));
         after = std::max(after, t + model_->lift_time() +
                                     norm(geo_[i].target - lift_off) / r.swing_speed +
                                     model_->place_time());
