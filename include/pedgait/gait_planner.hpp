@@ -44,6 +44,8 @@ enum class LimitReason : std::uint8_t {
   kAbsoluteBound = 1,  // robot's max speed / yaw rate
   kWorkspace = 2,      // eqs. (12)-(13) / (20)-(21)
   kAcceleration = 3,   // ramping toward the command at PlannerConfig::max_acceleration etc.
+  kStability = 4,      // the free gait: the support left must hold the centre of mass by its
+                       // margin until the legs in the air are down (algorithm.md §16)
 };
 
 // Why legs lifted in a cycle: the rule that set the lift off (PlannerOutput::lift_reason).

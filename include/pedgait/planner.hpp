@@ -208,6 +208,9 @@ class Planner final : public GaitPlanner {
   double cycle_cap(Twist u, double s, int& limiting_leg) const noexcept;
   double gait_limit_scale(Twist u, int& limiting_leg) const noexcept;
   double limit_scale(Twist u, int& limiting_leg) const noexcept;
+  double free_limit_scale(Twist u, int& limiting_leg) const noexcept;
+  double margin_after(Twist u, double s) const noexcept;
+  double stability_cap(Twist u, double s) const noexcept;
   bool landing_off_target() const noexcept;
   bool rising_while_returning(Twist u, double s) const noexcept;
   double longest_lifting_way(int with = -1) const noexcept;
@@ -304,6 +307,7 @@ class Planner final : public GaitPlanner {
   // the limiter of the cycle (the schedule that holds the faster speed) and used by the lift rule
   // of the same cycle.
   mutable bool free_overlap_ = false;
+  mutable bool stability_capped_ = false;  // the last limit_scale was the stability cap's
   mutable double free_chain_scale_ = 1;  // the chosen schedule's scale, before the cycle's cap
   GaitSpec pending_gait_;                // requested, not yet in force
   // trajectory_at's points for motion_, per leg: up to kRemembered, the oldest replaced first

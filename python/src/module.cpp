@@ -75,6 +75,8 @@ const char* limit_reason_text(LimitReason r) {
       return "workspace";
     case LimitReason::kAcceleration:
       return "acceleration";
+    case LimitReason::kStability:
+      return "stability";
   }
   return "unknown";
 }

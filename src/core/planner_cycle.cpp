@@ -150,12 +150,14 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
   Twist ul = u;
   const auto limit = [&] {
     int limiting = -1;
+    stability_capped_ = false;
     s = commanded ? limit_scale(u, limiting) : 1.0;
     ul = {u.v * s, u.w * s};
     out.limited = ul;
     out.scale = s;
     out.limiting_leg = s < 1.0 ? limiting : -1;
-    out.limit_reason = s < 1.0     ? LimitReason::kWorkspace
+    out.limit_reason = stability_capped_ ? LimitReason::kStability
+                       : s < 1.0     ? LimitReason::kWorkspace
                        : slewed    ? LimitReason::kAcceleration
                        : s_abs < 1 ? LimitReason::kAbsoluteBound
                                    : LimitReason::kNone;

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "pedgait/planner.hpp"
+#include "pedgait/support.hpp"
 #include "planner_search.hpp"
 
 namespace pedgait {
@@ -98,6 +99,35 @@ bool Planner::rising_while_returning(Twist u, double s) const noexcept {
          std::abs(u.w * s) - std::abs(executed_.w) > kAboveChainYawRate;
 }
 
+// The free gait's limit before rule 2's plans: the chain of the coming returns one leg after
+// another while it holds at least 1/kPairsGain of what the overlapping schedule holds (or when
+// that cannot move at all), else the overlapping schedule; `free_overlap_` says which, for the
+// cycle's lift rule (algorithm.md §16). The overlapping schedule is searched first: the chain one
+// leg after another has its slack falling as s rises, so one evaluation at the bound it must
+// reach tells whether it is searched at all.
+double Planner::free_limit_scale(Twist u, int& limiting_leg) const noexcept {
+  Outlook o;
+  outlook_now(u, o);
+  free_overlap_ = false;
+  int single_leg = -1;
+  const double bound = first_link_scale(o, false, single_leg);
+  if (bound >= 1.0 && outlook_slack(o, u, 1.0, &single_leg) >= 0) return 1.0;
+  free_overlap_ = true;
+  int overlap_leg = -1;
+  const double overlap = outlook_scale(o, u, overlap_leg);
+  const double need = overlap / kPairsGain;
+  free_overlap_ = false;
+  single_leg = -1;
+  const double single = bound > need ? outlook_scale(o, u, single_leg, need) : 0.0;
+  if (single > 0 && single >= need) {
+    limiting_leg = single_leg;
+    return single;
+  }
+  free_overlap_ = true;
+  limiting_leg = overlap_leg;
+  return overlap;
+}
+
 // The gait's limit and the cycle's cap: the paper's limit, or with the improved rules, while a
 // foot is being put down away from its target, the chain over every group with that foot where it
 // will land (algorithm.md §15).
@@ -109,24 +139,7 @@ double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
     // leg as soon as the legs in the air with it are allowed); one after another while that
     // holds the command or nearly, and the lift rule of the cycle follows the schedule chosen
     // (algorithm.md §16)
-    Outlook o;
-    outlook_now(u, o);
-    free_overlap_ = false;
-    int single_leg = -1;
-    const double single = outlook_scale(o, u, single_leg);
-    s = single;
-    limiting_leg = single_leg;
-    if (single < 1.0) {
-      free_overlap_ = true;
-      int overlap_leg = -1;
-      const double overlap = outlook_scale(o, u, overlap_leg, single);
-      if (overlap > kPairsGain * single || (single == 0 && overlap >= 0)) {
-        s = overlap;
-        limiting_leg = overlap_leg;
-      } else {
-        free_overlap_ = false;
-      }
-    }
+    s = free_limit_scale(u, limiting_leg);
     free_chain_scale_ = s;
   } else if (cfg().rules == PlannerRules::kPaper) {
     s = gait_limit_scale(u, limiting_leg);
@@ -159,7 +172,49 @@ double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
   }
   // the returns landing short of their targets when that is faster (rule 2)
   if (cfg().rules == PlannerRules::kImproved) s = planned_landing_scale(u, s, limiting_leg);
-  return cycle_cap(u, s, limiting_leg);
+  s = cycle_cap(u, s, limiting_leg);
+  stability_capped_ = false;
+  if (gait_.free) {
+    const double held = stability_cap(u, s);
+    if (held < s) {
+      stability_capped_ = true;
+      limiting_leg = -1;
+      s = held;
+    }
+  }
+  return s;
+}
+
+// The stability margin of the feet standing now (the legs just lifted not among them) and the
+// wheels at the end of the cycle, the body moving at scale s of u: the support feet stay fixed in
+// the world, so in the body frame they move as the body's rigid motion takes them (advance).
+double Planner::margin_after(Twist u, double s) const noexcept {
+  const FixedPointMotion motion({u.v * s, u.w * s}, cfg().robot.cycle_time);
+  LegArray<Vec2> feet{};
+  LegMask standing = 0;
+  for (int i = 0; i < n_; ++i) {
+    if (legs_[i].phase != Phase::kSupport) continue;
+    feet[i] = s == 0 ? legs_[i].p : motion(legs_[i].p);
+    standing |= leg_bit(i);
+  }
+  return support_margin(cfg().robot, feet, standing);
+}
+
+// The free gait's stability cap (algorithm.md §16): while legs are in the air, the support left
+// holds the centre of mass by the gait's margin at the end of the cycle; a lift checks the margin
+// where the feet are, and the body's motion during the return moves the support under it. The
+// largest scale up to s at which it does; where the margin is already under the minimum, it may
+// not fall further. Feet that touch down in the cycle only widen the support.
+double Planner::stability_cap(Twist u, double s) const noexcept {
+  if (returning_ == 0 || s <= 0) return s;
+  const double now = margin_after(u, 0.0);
+  if (!(now > -kInf)) return s;  // no polygon to keep (fewer than three points)
+  const double need = std::min(gait_.min_stability_margin, now);
+  const double g_s = margin_after(u, s) - need;
+  if (g_s >= 0) return s;
+  const double lo = detail::largest_feasible(0.0, now - need, s, g_s, 1e-9 * s,
+                                             [&](double sc) { return margin_after(u, sc) - need; });
+  return lo < 1e-9 ? 0.0 : lo;
 }
 
 // The limit of the gait's rules: eqs. (12), (13) for creep, (20), (21) for trot and pace.

@@ -285,7 +285,7 @@ double Planner::outlook_scale(const Outlook& o, Twist u, int& limiting_leg,
   // floor, as most plans weighed against one fail it (the chain one group after another; the
   // overlapping schedule's slack need not fall as s rises, and is asked at s first)
   const double from = std::max(0.0, floor);
-  const bool floor_first = from > 0 && !overlapping();
+  const bool floor_first = from > 0;
   double g_from = 0;
   if (floor_first) {
     g_from = outlook_slack(o, u, from, nullptr);
@@ -299,7 +299,7 @@ double Planner::outlook_scale(const Outlook& o, Twist u, int& limiting_leg,
     if (g_from < 0) return 0.0;
   }
   const double lo = detail::largest_feasible(
-      from, g_from, s, g_hi, 1e-9 * s, [&](double sc) { return outlook_slack(o, u, sc, nullptr); });
+      from, g_from, s, g_hi, (gait_.free ? 1e-4 : 1e-9) * s, [&](double sc) { return outlook_slack(o, u, sc, nullptr); });
   limiting_leg = failing;
   return lo < 1e-9 ? 0.0 : lo;
 }

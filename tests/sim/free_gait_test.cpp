@@ -11,6 +11,7 @@
 #include "pedgait/sim/kinematic_sim.hpp"
 #include "pedgait/sim/metrics.hpp"
 #include "pedgait/sim/scenario.hpp"
+#include "pedgait/support.hpp"
 
 namespace pedgait {
 namespace {
@@ -215,6 +216,77 @@ TEST(FreeGait, RandomCommandsDriveNoSupportFootToItsLimit) {
       EXPECT_EQ(m.workspace_violations, 0) << robot->name << ", seed " << seed;
     }
   }
+}
+
+// The support left while legs are in the air must hold the centre of mass by the gait's margin in
+// every cycle, not only where the feet are when they lift: the body moves the support feet under
+// it. The six-legged walker (no wheels) lifts a tripod with the other tripod's feet at their
+// reference points, its minimum margin 4 mm under the margin they give, and walks forward: the
+// feet move back by v s dt per cycle, so the distance from the centre of mass to each edge of the
+// support triangle changes by n_x v s dt (n the edge's inward normal), and the cycle's speed is
+// held where the nearest edge comes to the minimum. Then the body waits for the tripod to land.
+TEST(FreeGait, TheSupportHoldsTheMarginWhileLegsAreInTheAir) {
+  const Robot robot = hexapod("hexapod-walker.yaml");
+  const int L1 = 0, R1 = 1, L2 = 2, R2 = 3, L3 = 4, R3 = 5;
+  Planner probe(PlannerConfig{robot, *builtin_gait("free", robot)});
+  PlannerState st = probe.state();
+  const Vec2 tri[3] = {st.legs[R3].foot, st.legs[R1].foot, st.legs[L2].foot};  // counter-clockwise
+  const Vec2 com = robot.center_of_mass;
+  const double v = 0.3, dt = robot.cycle_time;
+  double d0 = 1e9;
+  Vec2 normal[3];
+  double dist[3];
+  for (int e = 0; e < 3; ++e) {
+    const Vec2 a = tri[e], b = tri[(e + 1) % 3];
+    const Vec2 dir = (b - a) * (1.0 / norm(b - a));
+    normal[e] = {-dir.y, dir.x};  // inward: the triangle is counter-clockwise
+    dist[e] = dot(normal[e], com - a);
+    ASSERT_GT(dist[e], 0.0);
+    d0 = std::min(d0, dist[e]);
+  }
+  const double m_min = d0 - 0.004;
+  double expected = 1.0;  // the largest s at which every edge keeps m_min after the cycle
+  for (int e = 0; e < 3; ++e) {
+    if (normal[e].x < 0) expected = std::min(expected, (dist[e] - m_min) / (-normal[e].x * v * dt));
+  }
+  ASSERT_LT(expected, 0.9);
+  ASSERT_GT(expected, 0.1);
+
+  GaitSpec g = *builtin_gait("free", robot);
+  g.min_stability_margin = m_min;
+  set_allowed_sets(g, robot);
+  const LegMask tripod = leg_bit(L1) | leg_bit(R2) | leg_bit(L3);
+  ASSERT_TRUE(g.may_lift(tripod));
+  Planner p(PlannerConfig{robot, g});
+  for (const int i : {L1, R2, L3}) {
+    st.legs[i].phase = Phase::kLifting;
+    st.legs[i].height = 0.01;
+  }
+  st.returning = tripod;
+  p.set_state(st);
+  PlannerInput in;
+  in.command = {v, 0};
+  PlannerOutput out;
+  p.update(in, out);
+  EXPECT_EQ(out.limit_reason, LimitReason::kStability);
+  EXPECT_NEAR(out.scale, expected, 1e-6);
+  EXPECT_NEAR(stability_margin(robot, out), m_min, 1e-9);
+  // the body waits with the tripod in the air, the margin at its minimum, and walks on once the
+  // tripod is down
+  bool landed = false, moved_after = false;
+  for (int k = 0; k < 200; ++k) {
+    p.update(in, out);
+    bool in_air = false;
+    for (const int i : {L1, R2, L3}) in_air = in_air || out.legs[i].phase != Phase::kSupport;
+    if (in_air && !landed) {
+      EXPECT_GE(stability_margin(robot, out), m_min - 1e-9) << "cycle " << k;
+      EXPECT_LT(out.scale, 1e-6) << "cycle " << k;
+    }
+    landed = landed || !in_air;
+    if (landed && out.limited.v > 0.01) moved_after = true;
+  }
+  EXPECT_TRUE(landed);
+  EXPECT_TRUE(moved_after);
 }
 
 // paper-fig12: no stop, no spike, and at least the distance of the better of trot and pace.

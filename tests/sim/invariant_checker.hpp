@@ -221,8 +221,10 @@ class InvariantChecker {
         return rate > 0 ? std::abs(change) / (rate * dt) : 0.0;
       };
       const double step = std::max(units(ul.v - last_.v, a), units(ul.w - last_.w, b));
-      if (o.limit_reason != LimitReason::kWorkspace && step > 1 + 1e-9) {
-        fail("limited twist jumped without a workspace limit");
+      const bool held = o.limit_reason == LimitReason::kWorkspace ||
+                        o.limit_reason == LimitReason::kStability;
+      if (!held && step > 1 + 1e-9) {
+        fail("limited twist jumped without a workspace or stability limit");
       }
       if (o.limit_reason == LimitReason::kAcceleration) {
         // ramping: a whole step each cycle (never held back), straight toward the command
