@@ -214,6 +214,7 @@ class Planner final : public GaitPlanner {
   bool landing_off_target() const noexcept;
   bool rising_while_returning(Twist u, double s) const noexcept;
   double longest_lifting_way(int with = -1) const noexcept;
+  double return_time_from(double z, double way) const noexcept;
   double swing_end_time() const noexcept;
   Vec2 swing_landing(int leg, double t) const noexcept;
   // improved rules (planner_outlook.cpp, algorithm.md §15)

@@ -159,7 +159,7 @@ double Planner::scale_if_lifted(const Outlook& now, Twist u, LegMask lift) const
   for (int i = 0; i < n_; ++i) {
     if (!has_leg(lift, i)) continue;
     o.at[i] = geo_[i].target;
-    o.since[i] = model_->lift_time() + longest / r.swing_speed + model_->place_time();
+    o.since[i] = return_time_from(0.0, longest);
     o.ready = std::max(o.ready, o.since[i] + r.margin_time);
     way_left(i, u, o.at[i], o.rem[i], o.rate[i]);
   }

@@ -54,9 +54,7 @@ void Planner::outlook_now(Twist u, Outlook& o, bool airborne) const noexcept {
         // the group swings together: the longest way at v_r, the others at C_rt v_r (eq. (14));
         // a leg of the free gait on its own way
         o.at[i] = geo_[i].target;
-        since = (r.lift_height - leg.z) / r.lift_speed +
-                (gait_.free ? longest_lifting_way(i) : lifting_way) / r.swing_speed +
-                model_->place_time();
+        since = return_time_from(leg.z, gait_.free ? longest_lifting_way(i) : lifting_way);
         break;
       case Phase::kSwinging: {
         // the group is put down when its first foot arrives (or at the swing's time bound): the
@@ -79,6 +77,14 @@ void Planner::outlook_now(Twist u, Outlook& o, bool airborne) const noexcept {
     o.ready = std::max(o.ready, since + r.margin_time);
     way_left(i, u, o.at[i], o.rem[i], o.rate[i]);
   }
+}
+
+// The time from now until a foot still lifting, at height z, stands at its landing point [s]:
+// the rest of the lift, the swing of `way` at v_r (the longest way of the feet that swing with
+// it, eq. (14)) and the placing.
+double Planner::return_time_from(double z, double way) const noexcept {
+  const ReturnSpec& r = cfg().robot.ret;
+  return (r.lift_height - z) / r.lift_speed + way / r.swing_speed + model_->place_time();
 }
 
 // The longest way to its target of a returning foot still lifting [m] (it sets the swing's time);

@@ -125,7 +125,9 @@ TEST(HedgedLandings, ForTheWindowAfterAChangeOfDirection) {
       if (n <= 195) {
         ASSERT_TRUE(targets_are(p, out, spin, k.hedges ? k.hedge : 0)) << what << " cycle " << n;
       }
-      if (n >= 205) ASSERT_TRUE(targets_are(p, out, spin, 0)) << what << " cycle " << n;
+      if (n >= 205) {
+        ASSERT_TRUE(targets_are(p, out, spin, 0)) << what << " cycle " << n;
+      }
     }
   }
 }
