@@ -309,6 +309,7 @@ class Planner final : public GaitPlanner {
   // of the same cycle.
   mutable bool free_overlap_ = false;
   mutable bool stability_capped_ = false;  // the last limit_scale was the stability cap's
+  mutable double before_stability_cap_ = 1;  // the last limit_scale before the stability cap
   mutable double free_chain_scale_ = 1;  // the chosen schedule's scale, before the cycle's cap
   GaitSpec pending_gait_;                // requested, not yet in force
   // trajectory_at's points for motion_, per leg: up to kRemembered, the oldest replaced first

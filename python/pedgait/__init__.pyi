@@ -126,7 +126,7 @@ class Output:
     def scale(self) -> float: ...
     @property
     def limit_reason(self) -> str:
-        """none, absolute_bound, workspace or acceleration."""
+        """none, absolute_bound, workspace, acceleration or stability."""
     @property
     def limiting_leg(self) -> Optional[str]: ...
     @property

@@ -165,7 +165,10 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
   limit();
   // the improved rules put a returning group down short of its target when landing where it is
   // keeps the robot clearly faster (algorithm.md §15)
-  if (cfg().rules == PlannerRules::kImproved && commanded && !landed && put_down_early(u, s, out)) {
+  // (weighed against the limit of the chains: a hold by the free gait's stability cap waits for
+  // the legs in the air to land, and a put-down for it would lift the same legs again)
+  if (cfg().rules == PlannerRules::kImproved && commanded && !landed &&
+      put_down_early(u, stability_capped_ ? before_stability_cap_ : s, out)) {
     limit();
   }
 

@@ -103,7 +103,8 @@ bool Planner::rising_while_returning(Twist u, double s) const noexcept {
 // another while it holds at least 1/kPairsGain of what the overlapping schedule holds (or when
 // that cannot move at all), else the overlapping schedule; `free_overlap_` says which, for the
 // cycle's lift rule (algorithm.md §16). The overlapping schedule is searched first: the chain one
-// leg after another has its slack falling as s rises, so one evaluation at the bound it must
+// leg after another has its slack falling as s rises (but where the order of the legs changes),
+// so one evaluation at the bound it must
 // reach tells whether it is searched at all.
 double Planner::free_limit_scale(Twist u, int& limiting_leg) const noexcept {
   Outlook o;
@@ -118,7 +119,7 @@ double Planner::free_limit_scale(Twist u, int& limiting_leg) const noexcept {
   const double need = overlap / kPairsGain;
   free_overlap_ = false;
   single_leg = -1;
-  const double single = bound > need ? outlook_scale(o, u, single_leg, need) : 0.0;
+  const double single = bound >= need ? outlook_scale(o, u, single_leg, need) : 0.0;
   if (single > 0 && single >= need) {
     limiting_leg = single_leg;
     return single;
@@ -174,6 +175,7 @@ double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
   if (cfg().rules == PlannerRules::kImproved) s = planned_landing_scale(u, s, limiting_leg);
   s = cycle_cap(u, s, limiting_leg);
   stability_capped_ = false;
+  before_stability_cap_ = s;
   if (gait_.free) {
     const double held = stability_cap(u, s);
     if (held < s) {

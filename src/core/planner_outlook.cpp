@@ -288,8 +288,9 @@ double Planner::outlook_scale(const Outlook& o, Twist u, int& limiting_leg,
   if (s < 1e-9) return 0.0;
   if (s <= floor) return s;  // not above the floor: the caller needs no more
   // the root lies above the floor only if the chain holds there: asked first when there is a
-  // floor, as most plans weighed against one fail it (the chain one group after another; the
-  // overlapping schedule's slack need not fall as s rises, and is asked at s first)
+  // floor, as most plans weighed against one fail it. The overlapping schedule's slack need not
+  // fall as s rises: a plan of the free gait that fails at its floor is refused even where it
+  // would hold higher up (algorithm.md §16).
   const double from = std::max(0.0, floor);
   const bool floor_first = from > 0;
   double g_from = 0;

@@ -46,7 +46,10 @@ StallInterval explain_stall(const Robot& robot, const CycleRecord& r, const Cycl
   const std::string air = legs_in_air(robot, r);
   const std::string where = air.empty() ? " (all legs in support)" : " while " + air + " return";
   if (best < 0.9) st.leg = -1;  // no support leg is at its limit
-  if (st.leg >= 0) {
+  if (r.out.limit_reason == LimitReason::kStability) {
+    st.leg = -1;
+    st.reason = "the support's stability margin at its minimum: waiting for " + air + " to land";
+  } else if (st.leg >= 0) {
     const bool landed = prev && prev->out.legs[st.leg].phase != Phase::kSupport;
     char ratio[16];
     std::snprintf(ratio, sizeof ratio, "%.3f", best);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cmath>
 #include <string>
 
 #include "pedgait/errors.hpp"
@@ -271,22 +272,41 @@ TEST(FreeGait, TheSupportHoldsTheMarginWhileLegsAreInTheAir) {
   EXPECT_EQ(out.limit_reason, LimitReason::kStability);
   EXPECT_NEAR(out.scale, expected, 1e-6);
   EXPECT_NEAR(stability_margin(robot, out), m_min, 1e-9);
-  // the body waits with the tripod in the air, the margin at its minimum, and walks on once the
-  // tripod is down
-  bool landed = false, moved_after = false;
-  for (int k = 0; k < 200; ++k) {
+  // the body waits with the tripod in the air, the margin at its minimum, until the tripod has
+  // landed at its targets (not put down early for the hold: it would lift again at once), and
+  // walks on. A hold of the cap lasts no longer than a return (the legs in the air are down
+  // within the return time bound), and over 30 s the robot keeps walking.
+  const int bound = static_cast<int>(std::ceil(p.return_time_bound() / dt)) + 1;
+  bool landed = false;
+  int held = 0, longest_hold = 0;
+  double distance = out.limited.v * dt;
+  for (int k = 0; k < 1000; ++k) {
     p.update(in, out);
+    distance += out.limited.v * dt;
     bool in_air = false;
-    for (const int i : {L1, R2, L3}) in_air = in_air || out.legs[i].phase != Phase::kSupport;
+    for (const int i : {L1, R2, L3}) {
+      in_air = in_air || out.legs[i].phase != Phase::kSupport;
+      if (!landed) {
+        EXPECT_FALSE(out.legs[i].events & kEventEarlyPlacing) << "cycle " << k;
+      }
+    }
     if (in_air && !landed) {
       EXPECT_GE(stability_margin(robot, out), m_min - 1e-9) << "cycle " << k;
       EXPECT_LT(out.scale, 1e-6) << "cycle " << k;
     }
+    if (!in_air && !landed) {
+      for (const int i : {L1, R2, L3}) {
+        EXPECT_LT(norm(Vec2{out.legs[i].foot.x, out.legs[i].foot.y} -
+                       out.legs[i].target_landing_point), 1e-9);
+      }
+    }
     landed = landed || !in_air;
-    if (landed && out.limited.v > 0.01) moved_after = true;
+    held = out.limit_reason == LimitReason::kStability && out.scale < 1e-6 ? held + 1 : 0;
+    longest_hold = std::max(longest_hold, held);
   }
   EXPECT_TRUE(landed);
-  EXPECT_TRUE(moved_after);
+  EXPECT_LE(longest_hold, bound);
+  EXPECT_GT(distance, 1.0);
 }
 
 // paper-fig12: no stop, no spike, and at least the distance of the better of trot and pace.

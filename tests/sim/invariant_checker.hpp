@@ -203,7 +203,8 @@ class InvariantChecker {
     const double a = config_.max_acceleration, b = config_.max_yaw_acceleration;
     if (a > 0 || b > 0) {
       // u' grows by at most the bound in a cycle, and keeps its sign unless it passes through the
-      // band the bound allows around zero; it may fall at once, for the workspace only
+      // band the bound allows around zero; it may fall at once, for the workspace or the free
+      // gait's stability margin only
       const auto within = [&](double now, double before, double rate) {
         return rate <= 0 || (now <= std::max(0.0, before + rate * dt) + 1e-12 &&
                              now >= std::min(0.0, before - rate * dt) - 1e-12);
