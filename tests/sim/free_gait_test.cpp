@@ -309,6 +309,55 @@ TEST(FreeGait, TheSupportHoldsTheMarginWhileLegsAreInTheAir) {
   EXPECT_GT(distance, 1.0);
 }
 
+// The same tripod under turning commands and backward: wherever the cap holds the body, the
+// support's margin at the end of the cycle is the minimum (the largest scale at which it holds:
+// the margin is continuous in the scale), and while the tripod is in the air it never falls
+// under the minimum.
+TEST(FreeGait, TheStabilityCapHoldsUnderTurningCommands) {
+  const Robot robot = hexapod("hexapod-walker.yaml");
+  const int L1 = 0, R2 = 3, L3 = 4;
+  Planner probe(PlannerConfig{robot, *builtin_gait("free", robot)});
+  PlannerState st = probe.state();
+  LegArray<Vec2> feet{};
+  for (int i = 0; i < 6; ++i) feet[i] = st.legs[i].foot;
+  const LegMask tripod = leg_bit(L1) | leg_bit(R2) | leg_bit(L3);
+  const double m_min = support_margin(robot, feet, 63 & ~tripod) - 0.004;
+  GaitSpec g = *builtin_gait("free", robot);
+  g.min_stability_margin = m_min;
+  set_allowed_sets(g, robot);
+  int capped = 0;
+  for (const Twist u : {Twist{0.3, 0.4}, Twist{0.3, -0.4}, Twist{0.1, 0.8}, Twist{0, -0.8},
+                        Twist{-0.3, 0.2}, Twist{0.45, 0}}) {
+    Planner p(PlannerConfig{robot, g});
+    for (const int i : {L1, R2, L3}) {
+      st.legs[i].phase = Phase::kLifting;
+      st.legs[i].height = 0.01;
+    }
+    st.returning = tripod;
+    p.set_state(st);
+    PlannerInput in;
+    in.command = u;
+    PlannerOutput out;
+    for (int k = 0; k < 60; ++k) {
+      p.update(in, out);
+      bool in_air = false;
+      for (const int i : {L1, R2, L3}) in_air = in_air || out.legs[i].phase != Phase::kSupport;
+      if (!in_air) break;
+      const double m = stability_margin(robot, out);
+      EXPECT_GE(m, m_min - 1e-9) << u.v << ", " << u.w << " cycle " << k;
+      if (out.limit_reason == LimitReason::kStability && out.scale > 0) {
+        EXPECT_NEAR(m, m_min, 1e-7) << u.v << ", " << u.w << " cycle " << k;
+        ++capped;
+      }
+    }
+    for (const int i : {L1, R2, L3}) {
+      st.legs[i].phase = Phase::kSupport;
+      st.legs[i].height = 0;
+    }
+  }
+  EXPECT_GT(capped, 2);  // the cap bound under several of the commands
+}
+
 // paper-fig12: no stop, no spike, and at least the distance of the better of trot and pace.
 TEST(FreeGait, PaperFig12KeepsMovingAndGoesFurther) {
   const Scenario sc =
