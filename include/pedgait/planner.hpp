@@ -208,7 +208,8 @@ class Planner final : public GaitPlanner {
   double cycle_cap(Twist u, double s, int& limiting_leg) const noexcept;
   double gait_limit_scale(Twist u, int& limiting_leg) const noexcept;
   double limit_scale(Twist u, int& limiting_leg) const noexcept;
-  double free_limit_scale(Twist u, int& limiting_leg) const noexcept;
+  double free_limit_scale(Twist u, int& limiting_leg, bool present_only) const noexcept;
+  double above_chain_extra(Twist u) const noexcept;
   double margin_after(Twist u, double s) const noexcept;
   double stability_cap(Twist u, double s) const noexcept;
   bool landing_off_target() const noexcept;
@@ -248,6 +249,11 @@ class Planner final : public GaitPlanner {
     }
   };
   void outlook_now(Twist u, Outlook& o, bool airborne = true) const noexcept;
+  // The moment until which a chain holds leg i that lifts at t: t, or for a leg not standing now
+  // in the free gait's limit, the end of the present returns (present_returns_only_).
+  double held_until(const Outlook& o, int i, double t) const noexcept {
+    return gait_.free && present_returns_only_ && o.since[i] > 0 ? std::min(t, o.ready) : t;
+  }
   void way_left(int leg, Twist u, Vec2 p, double& rem, double& rate) const noexcept;
   bool outlook_put_down(Twist u, Outlook& o, double delay, bool ways = true) const noexcept;
   bool outlook_land_at(const Outlook& ground, Outlook& o, double f) const noexcept;
@@ -267,6 +273,9 @@ class Planner final : public GaitPlanner {
   LegMask due_legs(Twist u, double s, int& trigger, LiftReason& why) const noexcept;
   LegMask best_partner(const Outlook& o, Twist u, int trigger, LegMask due) const noexcept;
   double scale_if_lifted(const Outlook& now, Twist u, LegMask lift) const noexcept;
+  double pairing_scale(Twist u, LegMask a, LegMask b) const noexcept;
+  void steady_stroke(int i, Twist u, double& time, double& back) const noexcept;
+  double lateral_spread(LegMask legs) const noexcept;
   void advance_free_returns(double dt, LegArray<double>& since, PlannerOutput& out) noexcept;
   Twist slew_command(Twist wanted) const noexcept;
   // return phases (planner_return.cpp)
@@ -308,6 +317,10 @@ class Planner final : public GaitPlanner {
   // the limiter of the cycle (the schedule that holds the faster speed) and used by the lift rule
   // of the same cycle.
   mutable bool free_overlap_ = false;
+  // the free gait's limit (free_limit_scale) holds a leg in the air only until the present
+  // returns are complete, as eqs. (13) and (20) do; the lift rule, the partners and the early
+  // put-down weigh every leg's next return (algorithm.md §16)
+  mutable bool present_returns_only_ = false;
   mutable bool stability_capped_ = false;  // the last limit_scale was the stability cap's
   mutable double before_stability_cap_ = 1;  // the last limit_scale before the stability cap
   mutable double free_chain_scale_ = 1;  // the chosen schedule's scale, before the cycle's cap

@@ -21,9 +21,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // hedge_fraction_by_turns with groups in the air by turns (trot, pace, tripod), whose strides are
 // long.
 double Planner::hedge_fraction() const noexcept {
-  if (cfg().rules != PlannerRules::kImproved || gait_.free || hedge_left_ <= 0) return 0.0;
-  return gait_.limiter == LimiterPolicy::kEverySupportGroup ? cfg().hedge_fraction
-                                                            : cfg().hedge_fraction_by_turns;
+  if (cfg().rules != PlannerRules::kImproved || hedge_left_ <= 0) return 0.0;
+  return gait_.limiter == LimiterPolicy::kEverySupportGroup && !gait_.free
+             ? cfg().hedge_fraction
+             : cfg().hedge_fraction_by_turns;
 }
 
 namespace {

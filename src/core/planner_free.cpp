@@ -15,6 +15,22 @@ namespace pedgait {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kReached = 1e-12;  // [m] a swing this close to its target has arrived
+// one leg after another counts as holding a speed when it would hold twice that speed: a command
+// can rise at any moment, and legs out of step from single returns take a while to fall into
+// pairs again (algorithm.md §16 gives the measurements)
+constexpr double kSingleHeadroom = 2.0;
+
+// The largest s in [0, 1] at which slack(s) >= 0, slack falling as s rises (bisection to 2^-24).
+template <class Slack>
+double largest_steady_scale(const Slack& slack) noexcept {
+  if (slack(1.0) >= 0) return 1.0;
+  double lo = 0, hi = 1;
+  for (int it = 0; it < 24; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (slack(mid) >= 0 ? lo : hi) = mid;
+  }
+  return lo;
+}
 }  // namespace
 
 // The slack of the overlapping schedule at scale s: the legs in the order of their t_m at s (a leg
@@ -58,7 +74,7 @@ double Planner::overlap_slack(const Outlook& o, Twist u, double s, int* failing,
       t = free_at;
     }
     const double standing = t - o.since[i];
-    detail::keep_worst(o.slack_at(i, s, t), i, worst, failing);
+    detail::keep_worst(o.slack_at(i, s, held_until(o, i, t)), i, worst, failing);
     t_prev = t;
     if (k + 1 == n_) break;  // the last in line: no leg waits for its return
     const Vec2 lift_off = motion.after(o.at[i], std::max(0.0, standing));
@@ -118,13 +134,64 @@ LegMask Planner::due_legs(Twist u, double capped, int& trigger, LiftReason& why)
 
 // The partner of a leg that lifts (`trigger`): the legs due in the order of their t_m (`due`, the
 // trigger and at most one more), unless another support leg allowed with it, the margin held
-// where the feet are, lets the schedule of the coming returns hold at a higher speed when the two
-// lift now. A partner due because its foot is at its limit is kept. In the order of t_m alone the
-// legs that once lifted together stay together (algorithm.md §16).
+// where the feet are, does better (algorithm.md §16). A partner due because its foot is at its
+// limit is kept.
+// - With every leg on the ground, the sets that leave the speed of the coming returns at least
+//   half of the best set's (scale_if_lifted) are weighed by their steady speed (pairing_scale:
+//   the pair and the legs left returning by turns, a single leg one leg after another): the best
+//   within 2 %; among those the set whose legs lie closest together across the body (a single
+//   leg first: three legs stay in support; a pair whose feet keep the same speed on a gentle
+//   curve either way); then the faster coming returns.
+// - With legs in the air, the set that lets the coming returns hold the higher speed. In the
+//   order of t_m alone the legs that once lifted together stay together.
 LegMask Planner::best_partner(const Outlook& o, Twist u, int trigger, LegMask due) const noexcept {
   const LegMask alone = leg_bit(trigger);
   for (int i = 0; i < n_; ++i) {
     if (has_leg(due & ~alone, i) && time_to_limit(i, 1.0) == 0.0) return due;
+  }
+  if (returning_ == 0) {
+    constexpr double kSpeedKept = 0.5;   // of the best set's coming returns
+    constexpr double kSteadyTie = 0.02;  // steady speeds this close are as good
+    const LegMask all = static_cast<LegMask>((1u << n_) - 1);
+    LegArray<LegMask> sets{};
+    LegArray<double> now{}, steady{};
+    int count = 0;
+    double fastest = 0;
+    const auto weigh = [&](LegMask set) {
+      sets[count] = set;
+      now[count] = scale_if_lifted(o, u, set);
+      steady[count] = pairing_scale(u, set, std::popcount(set) == 1 ? 0 : all & ~set);
+      fastest = std::max(fastest, now[count]);
+      ++count;
+    };
+    for (int j = 0; j < n_; ++j) {
+      if (j == trigger || legs_[j].phase != Phase::kSupport) continue;
+      const LegMask with = alone | leg_bit(j);
+      if (with == due || std::popcount(with) > gait_.max_returning || !gait_.may_lift(with) ||
+          !holds_margin(with)) {
+        continue;
+      }
+      if (count == 0) weigh(due);
+      if (count < kMaxLegs) weigh(with);
+    }
+    if (count == 0) return due;  // no other partner to weigh
+    double best_steady = -1;
+    for (int k = 0; k < count; ++k) {
+      if (now[k] >= kSpeedKept * fastest) best_steady = std::max(best_steady, steady[k]);
+    }
+    LegMask pick = due;
+    double pick_spread = kInf, pick_now = -1;
+    for (int k = 0; k < count; ++k) {
+      if (now[k] < kSpeedKept * fastest) continue;
+      if (best_steady > 0 && steady[k] < (1 - kSteadyTie) * best_steady) continue;
+      const double spread = lateral_spread(sets[k]);
+      if (spread < pick_spread - 1e-9 || (spread < pick_spread + 1e-9 && now[k] > pick_now)) {
+        pick = sets[k];
+        pick_spread = spread;
+        pick_now = now[k];
+      }
+    }
+    return pick;
   }
   // the legs due in line are weighed only once there is another partner to weigh them against
   double best = -1;
@@ -145,6 +212,81 @@ LegMask Planner::best_partner(const Outlook& o, Twist u, int trigger, LegMask du
     }
   }
   return pick;
+}
+
+// The stroke of leg i in the steady pattern of a pairing: the time T its foot takes from its
+// target to its movable limit at u, and k, its way back per second of standing at u, at v_r.
+void Planner::steady_stroke(int i, Twist u, double& time, double& back) const noexcept {
+  const Trajectory& tr = trajectory_at(i, geo_[i].target);
+  const double rate = foot_speed(motion_, u, geo_[i].target);
+  const double len = tr.inside && tr.bounded ? std::max(0.0, tr.remaining()) : kInf;
+  time = rate > 0 ? len / rate : kInf;
+  back = len > 0 && len < kInf
+             ? rate * norm(tr.exit - geo_[i].target) / len / cfg().robot.ret.swing_speed
+             : 0.0;
+}
+
+// The steady speed, as a fraction of u, of the legs of `set` returning in the top-speed pattern:
+// with `b` != 0, `set` and `b` by turns, each while the other stands; with `b` == 0 (a single
+// leg), every leg on its own one after another, with the headroom kSingleHeadroom. -1 when a set
+// may not lift alone.
+// A set's return takes R = c + s k R', where R' is how long it stood, c the lift, place and
+// margin times and k its legs' longest way back per second of standing (steady_stroke); each
+// leg may stand no longer than its stroke T. By turns: R_a = c + s k_a R_b and
+// R_b = c + s k_b R_a, with s R_b <= T_a and s R_a <= T_b. One after another: each leg stands
+// through the n - 1 other returns, R = c + s k (n - 1) R, with s (n - 1) R <= T.
+double Planner::pairing_scale(Twist u, LegMask a, LegMask b) const noexcept {
+  const double c = model_->lift_time() + model_->place_time() + cfg().robot.ret.margin_time;
+  if (b == 0) {
+    if (std::popcount(a) != 1 || n_ < 2) return -1;
+    double stroke = kInf, back = 0;
+    for (int i = 0; i < n_; ++i) {
+      double t = 0, k = 0;
+      steady_stroke(i, u, t, k);
+      stroke = std::min(stroke, t);
+      back = std::max(back, k);
+    }
+    const double others = n_ - 1;
+    return largest_steady_scale([&](double s) {
+      const double sh = s * kSingleHeadroom;
+      const double den = 1 - sh * back * others;
+      return den <= 0 ? -kInf : stroke - sh * others * c / den;
+    });
+  }
+  if (a == 0 || (a & b) != 0 || std::popcount(a) > gait_.max_returning ||
+      std::popcount(b) > gait_.max_returning || !gait_.may_lift(a) || !gait_.may_lift(b)) {
+    return -1;
+  }
+  double stroke_a = kInf, stroke_b = kInf, k_a = 0, k_b = 0;
+  for (int i = 0; i < n_; ++i) {
+    if (!has_leg(a | b, i)) continue;
+    double t = 0, k = 0;
+    steady_stroke(i, u, t, k);
+    double& stroke = has_leg(a, i) ? stroke_a : stroke_b;
+    double& back = has_leg(a, i) ? k_a : k_b;
+    stroke = std::min(stroke, t);
+    back = std::max(back, k);
+  }
+  return largest_steady_scale([&](double s) {
+    const double den = 1 - s * s * k_a * k_b;
+    if (den <= 0) return -kInf;  // the returns cannot keep up
+    const double ret_a = c * (1 + s * k_a) / den, ret_b = c * (1 + s * k_b) / den;
+    return std::min(stroke_a - s * ret_b, stroke_b - s * ret_a);
+  });
+}
+
+// How far apart across the body the reference points c_i of a set of legs lie [m]: on a curve
+// the feet's speeds differ by the yaw rate times their difference in distance from the turning
+// centre, which lies on the body's lateral axis.
+double Planner::lateral_spread(LegMask legs) const noexcept {
+  double lo = kInf, hi = -kInf;
+  for (int i = 0; i < n_; ++i) {
+    if (!has_leg(legs, i)) continue;
+    const double y = model_->sector(i).reference_point().y;
+    lo = std::min(lo, y);
+    hi = std::max(hi, y);
+  }
+  return hi >= lo ? hi - lo : 0.0;
 }
 
 // The scale of the overlapping schedule (outlook_scale) if the support legs `lift` lifted now and

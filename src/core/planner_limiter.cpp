@@ -99,6 +99,15 @@ bool Planner::rising_while_returning(Twist u, double s) const noexcept {
          std::abs(u.w * s) - std::abs(executed_.w) > kAboveChainYawRate;
 }
 
+// How far above a chain's scale the improved limit may run while legs are in the air: half of a
+// spike's 0.1 m/s step, and the yaw rate that makes a significant command, as a fraction of u.
+double Planner::above_chain_extra(Twist u) const noexcept {
+  double extra = kInf;
+  if (u.v != 0) extra = std::min(extra, kAboveChainSpeed / std::abs(u.v));
+  if (u.w != 0) extra = std::min(extra, kAboveChainYawRate / std::abs(u.w));
+  return extra;
+}
+
 // The free gait's limit before rule 2's plans: the chain of the coming returns one leg after
 // another while it holds at least 1/kPairsGain of what the overlapping schedule holds (or when
 // that cannot move at all), else the overlapping schedule; `free_overlap_` says which, for the
@@ -106,7 +115,14 @@ bool Planner::rising_while_returning(Twist u, double s) const noexcept {
 // leg after another has its slack falling as s rises (but where the order of the legs changes),
 // so one evaluation at the bound it must
 // reach tells whether it is searched at all.
-double Planner::free_limit_scale(Twist u, int& limiting_leg) const noexcept {
+// With `present_only`, the legs in the air are held until the present returns are complete, as
+// eqs. (13) and (20) hold them; else until their next lift (algorithm.md §16).
+double Planner::free_limit_scale(Twist u, int& limiting_leg, bool present_only) const noexcept {
+  struct PresentReturnsOnly {
+    bool& flag;
+    PresentReturnsOnly(bool& f, bool on) noexcept : flag(f) { flag = on; }
+    ~PresentReturnsOnly() { flag = false; }
+  } present(present_returns_only_, present_only);
   Outlook o;
   outlook_now(u, o);
   free_overlap_ = false;
@@ -140,7 +156,20 @@ double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
     // leg as soon as the legs in the air with it are allowed); one after another while that
     // holds the command or nearly, and the lift rule of the cycle follows the schedule chosen
     // (algorithm.md §16)
-    s = free_limit_scale(u, limiting_leg);
+    s = free_limit_scale(u, limiting_leg, true);
+    // with the improved rules, while legs are in the air, no faster than half a spike's step
+    // above the limit that holds them until their next lift (as for trot and pace below: the fall
+    // once they are down would be a spike)
+    if (cfg().rules == PlannerRules::kImproved && rising_while_returning(u, s)) {
+      const bool overlap = free_overlap_;  // the lift rule follows the schedule of the limit
+      int full_leg = -1;
+      const double full = free_limit_scale(u, full_leg, false);
+      free_overlap_ = overlap;
+      if (full + above_chain_extra(u) < s) {
+        s = full + above_chain_extra(u);
+        limiting_leg = full_leg;
+      }
+    }
     free_chain_scale_ = s;
   } else if (cfg().rules == PlannerRules::kPaper) {
     s = gait_limit_scale(u, limiting_leg);
@@ -163,10 +192,7 @@ double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
       // groups in the air by turns: up to half a spike's step above the chain, never above the
       // paper's limit (the fall back to the chain's speed stays under a spike's)
       if (by_turns && paper > s) {
-        double extra = kInf;
-        if (u.v != 0) extra = std::min(extra, kAboveChainSpeed / std::abs(u.v));
-        if (u.w != 0) extra = std::min(extra, kAboveChainYawRate / std::abs(u.w));
-        s = std::min(paper, s + extra);
+        s = std::min(paper, s + above_chain_extra(u));
         if (s == paper) limiting_leg = paper_leg;
       }
     }

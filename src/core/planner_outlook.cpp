@@ -264,7 +264,7 @@ double Planner::outlook_slack(const Outlook& o, Twist u, double s, int* failing)
     for (int i = 0; i < n_; ++i) {
       if (gait_.group_of_leg[i] != order[k]) continue;
       const double standing = t - o.since[i];
-      detail::keep_worst(o.slack_at(i, s, t), i, worst, failing);
+      detail::keep_worst(o.slack_at(i, s, held_until(o, i, t)), i, worst, failing);
       if (k + 1 < groups) {
         const Vec2 lift_off = motion.after(o.at[i], std::max(0.0, standing));
         after = std::max(after, t + model_->lift_time() +

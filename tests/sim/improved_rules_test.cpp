@@ -94,7 +94,8 @@ bool targets_are(const Planner& p, const PlannerOutput& out, Twist u, double hed
 
 // Rule 3 (algorithm.md §15): for hedge_window after the command's direction changes, the targets
 // are the hedged landing points of the new direction; before any change and once the window has
-// passed, x_d. Never with the paper's rules, with hedge_fraction 0, or in the free gait.
+// passed, x_d. Never with the paper's rules or with hedge_fraction 0. The free gait hedges as the
+// gaits of groups in the air by turns do (its returns at speed are pairs, algorithm.md §16).
 TEST(HedgedLandings, ForTheWindowAfterAChangeOfDirection) {
   struct Case {
     const char* gait;
@@ -106,7 +107,7 @@ TEST(HedgedLandings, ForTheWindowAfterAChangeOfDirection) {
                         Case{"creep", PlannerRules::kImproved, 0.4, true},
                         Case{"trot", PlannerRules::kPaper, 0.25, false},
                         Case{"pace", PlannerRules::kImproved, 0.0, false},
-                        Case{"free", PlannerRules::kImproved, 0.25, false}}) {
+                        Case{"free", PlannerRules::kImproved, 0.25, true}}) {
     PlannerConfig c{chariot3(), *builtin_gait(k.gait, chariot3()), k.rules};
     c.hedge_fraction = c.hedge_fraction_by_turns = k.hedge;
     c.hedge_window = 6.0;
@@ -132,20 +133,18 @@ TEST(HedgedLandings, ForTheWindowAfterAChangeOfDirection) {
   }
 }
 
-// The hedge follows the gait in force: a change to the free gait inside the window sends the feet
-// to x_d at once, and a change back to a gait of fixed groups inside the window hedges again.
+// The hedge follows the gait in force: a change inside the window to creep (one leg at a time:
+// hedge_fraction, 0.25) moves the targets at once, and a change to the free gait or back to trot
+// (hedge_fraction_by_turns, 0.15) moves them back.
 TEST(HedgedLandings, FollowTheGaitInForce) {
   const Robot robot = chariot3();
   Planner p(PlannerConfig{robot, *builtin_gait("trot", robot)});
   PlannerOutput out;
   const Twist spin{0, 0.5};
-  // trot's groups are in the air by turns: hedge_fraction_by_turns
-  const auto targets_are_hedged = [&](bool hedged) {
-    return targets_are(p, out, spin, hedged ? 0.15 : 0);
-  };
+  const auto targets_are_hedged = [&](double hedge) { return targets_are(p, out, spin, hedge); };
   p.update({{0.2, 0}}, out);
   p.update({spin}, out);  // the direction changes: the window starts
-  ASSERT_TRUE(targets_are_hedged(true));
+  ASSERT_TRUE(targets_are_hedged(0.15));
   const auto change_to = [&](const char* gait) {
     p.request_gait(*builtin_gait(gait, robot));
     for (int n = 0; n < 100; ++n) {
@@ -154,12 +153,15 @@ TEST(HedgedLandings, FollowTheGaitInForce) {
     }
     return false;
   };
+  ASSERT_TRUE(change_to("creep"));
+  ASSERT_GT(p.state().hedge_left, 0.0);
+  EXPECT_TRUE(targets_are_hedged(0.25)) << "creep inside the window: hedge_fraction";
   ASSERT_TRUE(change_to("free"));
   ASSERT_GT(p.state().hedge_left, 0.0);
-  EXPECT_TRUE(targets_are_hedged(false)) << "the free gait is not hedged";
+  EXPECT_TRUE(targets_are_hedged(0.15)) << "the free gait: hedge_fraction_by_turns";
   ASSERT_TRUE(change_to("trot"));
   ASSERT_GT(p.state().hedge_left, 0.0);
-  EXPECT_TRUE(targets_are_hedged(true)) << "trot inside the window is hedged";
+  EXPECT_TRUE(targets_are_hedged(0.15)) << "trot inside the window is hedged";
 }
 
 // Under acceleration bounds the ramped command wanders by ulps from cycle to cycle while the
