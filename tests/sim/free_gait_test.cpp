@@ -358,6 +358,43 @@ TEST(FreeGait, TheStabilityCapHoldsUnderTurningCommands) {
   EXPECT_GT(capped, 2);  // the cap bound under several of the commands
 }
 
+// On a curve the feet of one side lie at nearly the same distance from the turning centre and move
+// at nearly the same speed, so pace's lateral pairs use their strokes together, while a diagonal
+// pair joins a fast foot of the outer side to a slow one of the inner side. The free gait's
+// partners follow the steady speed of the pairing (algorithm.md §16): after the first returns it
+// lifts only lateral pairs, and it keeps pace's yaw rate after 10 s (at least 97 %; measured
+// 100.7 %, 99.9 % and 98.1 % on the three curves), well above trot's.
+TEST(FreeGait, OnACurveItReturnsTheLegsOfEachSideTogether) {
+  for (const Twist curve : {Twist{-0.752, 0.402}, Twist{0.3, 0.3}, Twist{-0.3, 0.5}}) {
+    Scenario sc;
+    sc.name = "curve";
+    sc.duration = 30;
+    sc.table = {{0, curve.v, curve.w}, {sc.duration, curve.v, curve.w}};
+    const RunLog log = run_free(sc);
+    int pairs = 0;
+    for (const CycleRecord& r : log.rows) {
+      if (r.t < 10) continue;
+      LegMask lifted = 0;
+      for (int i = 0; i < 4; ++i) {
+        if (r.out.legs[i].events & kEventLift) lifted |= leg_bit(i);
+      }
+      if (std::popcount(lifted) < 2) continue;
+      ++pairs;
+      EXPECT_TRUE(lifted == legs({FL, HL}) || lifted == legs({FR, HR}))
+          << curve.v << ", " << curve.w << " at " << r.t << ": set " << int(lifted);
+    }
+    EXPECT_GT(pairs, 5) << curve.v << ", " << curve.w;
+    const auto speed = [&](const RunLog& l) { return integral_speed(l, 10, 30, true) / 20; };
+    Planner pace(PlannerConfig{chariot3(), *gait_by_name("pace")});
+    Planner trot(PlannerConfig{chariot3(), *gait_by_name("trot")});
+    const double v_free = speed(log), v_pace = speed(run_kinematic(pace, sc, "pace")),
+                 v_trot = speed(run_kinematic(trot, sc, "trot"));
+    EXPECT_GE(v_free, 0.97 * v_pace) << curve.v << ", " << curve.w << ": free " << v_free
+                                     << " rad/s, pace " << v_pace;
+    EXPECT_GT(v_pace, 1.1 * v_trot) << "a curve on which the pairing matters";
+  }
+}
+
 // paper-fig12: no stop, no spike, and at least the distance of the better of trot and pace.
 TEST(FreeGait, PaperFig12KeepsMovingAndGoesFurther) {
   const Scenario sc =
