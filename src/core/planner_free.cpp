@@ -15,10 +15,10 @@ namespace pedgait {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kReached = 1e-12;  // [m] a swing this close to its target has arrived
-// one leg after another counts as holding a speed when it would hold twice that speed: a command
+// one leg after another counts as holding a speed when it would hold half as much again: a command
 // can rise at any moment, and legs out of step from single returns take a while to fall into
 // pairs again (algorithm.md §16 gives the measurements)
-constexpr double kSingleHeadroom = 2.0;
+constexpr double kSingleHeadroom = 1.5;
 
 // The largest s in [0, 1] at which slack(s) >= 0, slack falling as s rises (bisection to 2^-24).
 template <class Slack>
