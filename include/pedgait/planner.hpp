@@ -57,7 +57,8 @@ struct PlannerConfig {
   // command's direction of motion changes, a returning foot is sent a fraction of the way from
   // the target landing point x_d toward c_i along its trajectory, keeping stroke for the next
   // change; then to x_d again. hedge_fraction with one leg in the air at a time (creep, wave),
-  // hedge_fraction_by_turns with groups in the air by turns (trot, pace, tripod). 0: never.
+  // hedge_fraction_by_turns with groups in the air by turns (trot, pace, tripod) and in the free
+  // gait. 0: never.
   double hedge_fraction = 0.25;
   double hedge_fraction_by_turns = 0.15;
   double hedge_window = 6.0;  // [s]
@@ -318,8 +319,9 @@ class Planner final : public GaitPlanner {
   // of the same cycle.
   mutable bool free_overlap_ = false;
   // the free gait's limit (free_limit_scale) holds a leg in the air only until the present
-  // returns are complete, as eqs. (13) and (20) do; the lift rule, the partners and the early
-  // put-down weigh every leg's next return (algorithm.md §16)
+  // returns are complete, as eqs. (13) and (20) do; rule 2's landing plans, the early put-down,
+  // the lift rule and the partners weigh every leg's next return, at the limit's scale
+  // (algorithm.md §16)
   mutable bool present_returns_only_ = false;
   mutable bool stability_capped_ = false;  // the last limit_scale was the stability cap's
   mutable double before_stability_cap_ = 1;  // the last limit_scale before the stability cap

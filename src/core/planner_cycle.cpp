@@ -15,11 +15,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // ---- geometry of the cycle (algorithm.md §6 step 2)
 
-// The improved rules hedge the landings of the gaits of fixed groups for a while after the
-// direction changes (rule 3, algorithm.md §15); the free gait's are not hedged. The fraction of
-// the way toward c_i: hedge_fraction with one leg in the air at a time (creep, wave),
-// hedge_fraction_by_turns with groups in the air by turns (trot, pace, tripod), whose strides are
-// long.
+// The improved rules hedge the landings for a while after the direction changes (rule 3,
+// algorithm.md §15). The fraction of the way toward c_i: hedge_fraction with one leg in the air
+// at a time (creep, wave), hedge_fraction_by_turns with groups in the air by turns (trot, pace,
+// tripod) and in the free gait, whose returns at speed are pairs: their strides are long.
 double Planner::hedge_fraction() const noexcept {
   if (cfg().rules != PlannerRules::kImproved || hedge_left_ <= 0) return 0.0;
   return gait_.limiter == LimiterPolicy::kEverySupportGroup && !gait_.free

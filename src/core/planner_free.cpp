@@ -139,11 +139,12 @@ LegMask Planner::due_legs(Twist u, double capped, int& trigger, LiftReason& why)
 // - With every leg on the ground, the sets that leave the speed of the coming returns at least
 //   half of the best set's (scale_if_lifted) are weighed by their steady speed (pairing_scale:
 //   the pair and the legs left returning by turns, a single leg one leg after another): the best
-//   within 2 %; among those the set whose legs lie closest together across the body (a single
-//   leg first: three legs stay in support; a pair whose feet keep the same speed on a gentle
-//   curve either way); then the faster coming returns.
-// - With legs in the air, the set that lets the coming returns hold the higher speed. In the
-//   order of t_m alone the legs that once lifted together stay together.
+//   within 2 %; among those the set whose legs lie closest together across the body (a pair
+//   whose feet keep the same speed on a gentle curve either way); on a tie the fewer legs (three
+//   stay in support), then the faster coming returns.
+// - With legs in the air, or where no pair's steady speed is known (the legs left by a pair may
+//   not lift together), the set that lets the coming returns hold the higher speed. In the order
+//   of t_m alone the legs that once lifted together stay together.
 LegMask Planner::best_partner(const Outlook& o, Twist u, int trigger, LegMask due) const noexcept {
   const LegMask alone = leg_bit(trigger);
   for (int i = 0; i < n_; ++i) {
@@ -152,6 +153,7 @@ LegMask Planner::best_partner(const Outlook& o, Twist u, int trigger, LegMask du
   if (returning_ == 0) {
     constexpr double kSpeedKept = 0.5;   // of the best set's coming returns
     constexpr double kSteadyTie = 0.02;  // steady speeds this close are as good
+    static_assert(kMaxLegs < 32, "a leg mask of every leg fits in an unsigned int");
     const LegMask all = static_cast<LegMask>((1u << n_) - 1);
     LegArray<LegMask> sets{};
     LegArray<double> now{}, steady{};
@@ -172,26 +174,34 @@ LegMask Planner::best_partner(const Outlook& o, Twist u, int trigger, LegMask du
         continue;
       }
       if (count == 0) weigh(due);
-      if (count < kMaxLegs) weigh(with);
+      weigh(with);  // at most n_ sets: the legs due and one per other leg
     }
     if (count == 0) return due;  // no other partner to weigh
     double best_steady = -1;
     for (int k = 0; k < count; ++k) {
       if (now[k] >= kSpeedKept * fastest) best_steady = std::max(best_steady, steady[k]);
     }
-    LegMask pick = due;
-    double pick_spread = kInf, pick_now = -1;
-    for (int k = 0; k < count; ++k) {
-      if (now[k] < kSpeedKept * fastest) continue;
-      if (best_steady > 0 && steady[k] < (1 - kSteadyTie) * best_steady) continue;
-      const double spread = lateral_spread(sets[k]);
-      if (spread < pick_spread - 1e-9 || (spread < pick_spread + 1e-9 && now[k] > pick_now)) {
-        pick = sets[k];
-        pick_spread = spread;
-        pick_now = now[k];
+    // with no pairing's steady speed known (a pair whose other legs may not lift together, as
+    // on six legs), the rule with legs in the air below
+    if (best_steady > 0) {
+      LegMask pick = due;
+      double pick_spread = kInf, pick_now = -1;
+      int pick_legs = kMaxLegs + 1;
+      for (int k = 0; k < count; ++k) {
+        if (now[k] < kSpeedKept * fastest || steady[k] < (1 - kSteadyTie) * best_steady) continue;
+        const double spread = lateral_spread(sets[k]);
+        const int legs = std::popcount(sets[k]);
+        const bool tie = spread < pick_spread + 1e-9;
+        if (spread < pick_spread - 1e-9 ||
+            (tie && (legs < pick_legs || (legs == pick_legs && now[k] > pick_now)))) {
+          pick = sets[k];
+          pick_spread = spread;
+          pick_now = now[k];
+          pick_legs = legs;
+        }
       }
+      return pick;
     }
-    return pick;
   }
   // the legs due in line are weighed only once there is another partner to weigh them against
   double best = -1;
@@ -219,7 +229,7 @@ LegMask Planner::best_partner(const Outlook& o, Twist u, int trigger, LegMask du
 void Planner::steady_stroke(int i, Twist u, double& time, double& back) const noexcept {
   const Trajectory& tr = trajectory_at(i, geo_[i].target);
   const double rate = foot_speed(motion_, u, geo_[i].target);
-  const double len = tr.inside && tr.bounded ? std::max(0.0, tr.remaining()) : kInf;
+  const double len = !tr.inside ? 0.0 : tr.bounded ? std::max(0.0, tr.remaining()) : kInf;
   time = rate > 0 ? len / rate : kInf;
   back = len > 0 && len < kInf
              ? rate * norm(tr.exit - geo_[i].target) / len / cfg().robot.ret.swing_speed

@@ -120,8 +120,9 @@ double Planner::above_chain_extra(Twist u) const noexcept {
 double Planner::free_limit_scale(Twist u, int& limiting_leg, bool present_only) const noexcept {
   struct PresentReturnsOnly {
     bool& flag;
-    PresentReturnsOnly(bool& f, bool on) noexcept : flag(f) { flag = on; }
-    ~PresentReturnsOnly() { flag = false; }
+    bool was;
+    PresentReturnsOnly(bool& f, bool on) noexcept : flag(f), was(f) { flag = on; }
+    ~PresentReturnsOnly() { flag = was; }
   } present(present_returns_only_, present_only);
   Outlook o;
   outlook_now(u, o);

@@ -358,11 +358,26 @@ TEST(FreeGait, TheStabilityCapHoldsUnderTurningCommands) {
   EXPECT_GT(capped, 2);  // the cap bound under several of the commands
 }
 
+// While legs are in the air the limit runs at most half a spike's step above the full schedule's
+// (algorithm.md §16), so that the body does not speed up while a pair swings and fall back when
+// it lands: no spike on 30 seeded random sequences (15 without that bound).
+TEST(FreeGait, RandomCommandsMakeNoSpikes) {
+  int spikes = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    RandomCommandOptions rc;
+    rc.seed = seed;
+    rc.duration = 60;
+    Planner p(PlannerConfig{chariot3(), *builtin_gait("free", chariot3())});
+    spikes += compute_metrics(run_kinematic(p, random_scenario(rc), "free")).spike_count();
+  }
+  EXPECT_EQ(spikes, 0);
+}
+
 // On a curve the feet of one side lie at nearly the same distance from the turning centre and move
 // at nearly the same speed, so pace's lateral pairs use their strokes together, while a diagonal
 // pair joins a fast foot of the outer side to a slow one of the inner side. The free gait's
-// partners follow the steady speed of the pairing (algorithm.md §16): after the first returns it
-// lifts only lateral pairs, and it keeps pace's yaw rate after 10 s (at least 97 %; measured
+// partners follow the steady speed of the pairing (algorithm.md §16): after the first returns
+// only lateral pairs are ever in the air together, and it keeps pace's yaw rate after 10 s (at least 97 %; measured
 // 100.7 %, 99.9 % and 98.1 % on the three curves), well above trot's.
 TEST(FreeGait, OnACurveItReturnsTheLegsOfEachSideTogether) {
   for (const Twist curve : {Twist{-0.752, 0.402}, Twist{0.3, 0.3}, Twist{-0.3, 0.5}}) {
@@ -374,14 +389,15 @@ TEST(FreeGait, OnACurveItReturnsTheLegsOfEachSideTogether) {
     int pairs = 0;
     for (const CycleRecord& r : log.rows) {
       if (r.t < 10) continue;
-      LegMask lifted = 0;
+      LegMask lifted = 0, air = 0;
       for (int i = 0; i < 4; ++i) {
         if (r.out.legs[i].events & kEventLift) lifted |= leg_bit(i);
+        if (r.out.legs[i].phase != Phase::kSupport) air |= leg_bit(i);
       }
-      if (std::popcount(lifted) < 2) continue;
-      ++pairs;
-      EXPECT_TRUE(lifted == legs({FL, HL}) || lifted == legs({FR, HR}))
-          << curve.v << ", " << curve.w << " at " << r.t << ": set " << int(lifted);
+      pairs += std::popcount(lifted) == 2;
+      if (std::popcount(air) < 2) continue;
+      EXPECT_TRUE(air == legs({FL, HL}) || air == legs({FR, HR}))
+          << curve.v << ", " << curve.w << " at " << r.t << ": in the air " << int(air);
     }
     EXPECT_GT(pairs, 5) << curve.v << ", " << curve.w;
     const auto speed = [&](const RunLog& l) { return integral_speed(l, 10, 30, true) / 20; };
