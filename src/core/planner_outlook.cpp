@@ -305,8 +305,11 @@ double Planner::outlook_scale(const Outlook& o, Twist u, int& limiting_leg,
     g_from = outlook_slack(o, u, from, nullptr);
     if (g_from < 0) return 0.0;
   }
+  // the free gait's overlapping schedule jumps at its root: its search stops at a width of
+  // 1e-3 s (algorithm.md §16)
+  const double width = (gait_.free ? 1e-3 : 1e-9) * s;
   const double lo = detail::largest_feasible(
-      from, g_from, s, g_hi, (gait_.free ? 1e-4 : 1e-9) * s, [&](double sc) { return outlook_slack(o, u, sc, nullptr); });
+      from, g_from, s, g_hi, width, [&](double sc) { return outlook_slack(o, u, sc, nullptr); });
   limiting_leg = failing;
   return lo < 1e-9 ? 0.0 : lo;
 }
