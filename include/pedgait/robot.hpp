@@ -28,6 +28,13 @@ inline constexpr bool has_leg(LegMask m, int leg) {
 inline constexpr LegMask leg_bit(int leg) {
   return LegMask{1} << leg;
 }
+// The number of legs in a set, inline (std::popcount is a library call on the x86-64 baseline,
+// which has no popcount instruction; the free gait's schedule asks it in its inner loop).
+inline constexpr int legs_in(LegMask m) {
+  m = m - ((m >> 1) & 0x55555555u);
+  m = (m & 0x33333333u) + ((m >> 2) & 0x33333333u);
+  return static_cast<int>((((m + (m >> 4)) & 0x0F0F0F0Fu) * 0x01010101u) >> 24);
+}
 // The first n legs.
 inline constexpr LegMask first_legs(int n) {
   return (LegMask{1} << n) - 1;

@@ -1,7 +1,6 @@
 #include "pedgait/gait.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -133,7 +132,7 @@ void set_allowed_sets(GaitSpec& gait, const Robot& robot) {
   gait.allowed.fill(0);
   const LegMask all = (1u << gait.leg_count) - 1;
   for (LegMask m = 1; m <= all; ++m) {
-    if (std::popcount(m) > gait.max_returning) continue;
+    if (legs_in(m) > gait.max_returning) continue;
     const double margin = stability_margin(robot, m);
     if (margin > 0 && margin >= gait.min_stability_margin)
       gait.allowed[m >> 6] |= 1ull << (m & 63u);
@@ -254,7 +253,7 @@ void validate(const GaitSpec& gait, const Robot& robot) {
     for (LegMask m = 1; m <= all; ++m) {
       if (!gait.may_lift(m)) continue;
       const double margin = stability_margin(robot, m);
-      if (std::popcount(m) > gait.max_returning || !(margin > 0) ||
+      if (legs_in(m) > gait.max_returning || !(margin > 0) ||
           margin < gait.min_stability_margin) {
         throw ConfigError("gait.allowed",
                           "allows a set of legs in the air that is larger than "

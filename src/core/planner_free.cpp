@@ -3,7 +3,6 @@
 // chain of the coming returns starts each leg as soon as there is room for it, and a leg lifts
 // when waiting a cycle longer would break that chain.
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -69,7 +68,7 @@ double Planner::overlap_slack(const Outlook& o, Twist u, double s, int* failing,
         }
       }
       const LegMask with = air | leg_bit(i);
-      if (std::popcount(with) <= gait_.max_returning && gait_.may_lift(with)) break;
+      if (legs_in(with) <= gait_.max_returning && gait_.may_lift(with)) break;
       if (free_at == kInf) break;
       t = free_at;
     }
@@ -107,7 +106,7 @@ LegMask Planner::due_legs(Twist u, double capped, int& trigger, LiftReason& why)
     const int i = order[k];  // one leg per group
     if (has_leg(due, i)) continue;
     const LegMask with = returning_ | due | leg_bit(i);
-    if (std::popcount(with) > gait_.max_returning || !gait_.may_lift(with)) break;
+    if (legs_in(with) > gait_.max_returning || !gait_.may_lift(with)) break;
     // may it wait: does the chain still hold at s (with a little room, as the lift rule's
     // tolerance) with it lifting a cycle from now, the next moment the rule can lift it? A
     // foot at its limit may not wait at all.
@@ -128,7 +127,7 @@ LegMask Planner::due_legs(Twist u, double capped, int& trigger, LiftReason& why)
     }
     due |= leg_bit(i);
   }
-  if (due != 0 && std::popcount(due) <= 2) due = best_partner(o, u, trigger, due);
+  if (due != 0 && legs_in(due) <= 2) due = best_partner(o, u, trigger, due);
   return due;
 }
 
@@ -162,14 +161,14 @@ LegMask Planner::best_partner(const Outlook& o, Twist u, int trigger, LegMask du
     const auto weigh = [&](LegMask set) {
       sets[count] = set;
       now[count] = scale_if_lifted(o, u, set);
-      steady[count] = pairing_scale(u, set, std::popcount(set) == 1 ? 0 : all & ~set);
+      steady[count] = pairing_scale(u, set, legs_in(set) == 1 ? 0 : all & ~set);
       fastest = std::max(fastest, now[count]);
       ++count;
     };
     for (int j = 0; j < n_; ++j) {
       if (j == trigger || legs_[j].phase != Phase::kSupport) continue;
       const LegMask with = alone | leg_bit(j);
-      if (with == due || std::popcount(with) > gait_.max_returning || !gait_.may_lift(with) ||
+      if (with == due || legs_in(with) > gait_.max_returning || !gait_.may_lift(with) ||
           !holds_margin(with)) {
         continue;
       }
@@ -190,7 +189,7 @@ LegMask Planner::best_partner(const Outlook& o, Twist u, int trigger, LegMask du
       for (int k = 0; k < count; ++k) {
         if (now[k] < kSpeedKept * fastest || steady[k] < (1 - kSteadyTie) * best_steady) continue;
         const double spread = lateral_spread(sets[k]);
-        const int legs = std::popcount(sets[k]);
+        const int legs = legs_in(sets[k]);
         const bool tie = spread < pick_spread + 1e-9;
         if (spread < pick_spread - 1e-9 ||
             (tie && (legs < pick_legs || (legs == pick_legs && now[k] > pick_now)))) {
@@ -211,7 +210,7 @@ LegMask Planner::best_partner(const Outlook& o, Twist u, int trigger, LegMask du
     const LegMask with = alone | leg_bit(j);
     if (with == due) continue;
     const LegMask air = returning_ | with;
-    if (std::popcount(air) > gait_.max_returning || !gait_.may_lift(air) || !holds_margin(air)) {
+    if (legs_in(air) > gait_.max_returning || !gait_.may_lift(air) || !holds_margin(air)) {
       continue;
     }
     if (best < 0) best = scale_if_lifted(o, u, due);
@@ -248,7 +247,7 @@ void Planner::steady_stroke(int i, Twist u, double& time, double& back) const no
 double Planner::pairing_scale(Twist u, LegMask a, LegMask b) const noexcept {
   const double c = model_->lift_time() + model_->place_time() + cfg().robot.ret.margin_time;
   if (b == 0) {
-    if (std::popcount(a) != 1 || n_ < 2) return -1;
+    if (legs_in(a) != 1 || n_ < 2) return -1;
     double stroke = kInf, back = 0;
     for (int i = 0; i < n_; ++i) {
       double t = 0, k = 0;
@@ -263,8 +262,8 @@ double Planner::pairing_scale(Twist u, LegMask a, LegMask b) const noexcept {
       return den <= 0 ? -kInf : stroke - sh * others * c / den;
     });
   }
-  if (a == 0 || (a & b) != 0 || std::popcount(a) > gait_.max_returning ||
-      std::popcount(b) > gait_.max_returning || !gait_.may_lift(a) || !gait_.may_lift(b)) {
+  if (a == 0 || (a & b) != 0 || legs_in(a) > gait_.max_returning ||
+      legs_in(b) > gait_.max_returning || !gait_.may_lift(a) || !gait_.may_lift(b)) {
     return -1;
   }
   double stroke_a = kInf, stroke_b = kInf, k_a = 0, k_b = 0;

@@ -1,6 +1,5 @@
 // Planner::state and Planner::set_state: the planner's state as plain data, read and replaced
 // (model and state apart; docs/algorithm.md, "One cycle").
-#include <bit>
 #include <cmath>
 #include <string>
 
@@ -46,7 +45,7 @@ void Planner::set_state(const PlannerState& s) {
     is_group = is_group || gait_.group_legs(g) == s.returning;
   }
   // the free gait returns any allowed set of legs together (algorithm.md §16)
-  is_group = is_group || (gait_.free && std::popcount(s.returning) <= gait_.max_returning &&
+  is_group = is_group || (gait_.free && legs_in(s.returning) <= gait_.max_returning &&
                           gait_.may_lift(s.returning));
   require(is_group, "returning",
           gait_.free ? "must be no leg or a set of legs the free gait may have in the air"

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cctype>
 #include <cmath>
 #include <functional>
@@ -17,6 +18,16 @@ using namespace pedgait::testing_support;  // Chariot III's legs by name
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
+
+// legs_in counts the legs of a set as std::popcount does: every set of up to 16 legs, and sets
+// with the high bits of the mask.
+TEST(LegMasks, LegsInCountsTheBitsOfEveryMask) {
+  for (LegMask m = 0; m < (1u << 16); ++m) ASSERT_EQ(legs_in(m), std::popcount(m)) << m;
+  for (const LegMask m : {0x80000000u, 0xFFFFFFFFu, 0xAAAAAAAAu, 0x12345678u, 0xFFFF0000u}) {
+    EXPECT_EQ(legs_in(m), std::popcount(m)) << m;
+  }
+  static_assert(legs_in(leg_bit(0) | leg_bit(3) | leg_bit(7)) == 3);
+}
 
 TEST(Chariot3, LegBasesAndSignsFollowSpecSection1) {
   // bases (+-0.46, +-0.20): front-back 0.92, left-right 0.40; order FL, FR, HL, HR
