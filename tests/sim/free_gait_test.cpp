@@ -377,8 +377,8 @@ TEST(FreeGait, RandomCommandsMakeNoSpikes) {
 // at nearly the same speed, so pace's lateral pairs use their strokes together, while a diagonal
 // pair joins a fast foot of the outer side to a slow one of the inner side. The free gait's
 // partners follow the steady speed of the pairing (algorithm.md §16): after the first returns
-// only lateral pairs are ever in the air together, and it keeps pace's yaw rate after 10 s (at least 97 %; measured
-// 100.7 %, 99.9 % and 98.1 % on the three curves), well above trot's.
+// only lateral pairs are ever in the air together, and it keeps pace's yaw rate after 10 s (at
+// least 97 %; measured 100.7 %, 99.9 % and 98.1 % on the three curves), well above trot's.
 TEST(FreeGait, OnACurveItReturnsTheLegsOfEachSideTogether) {
   for (const Twist curve : {Twist{-0.752, 0.402}, Twist{0.3, 0.3}, Twist{-0.3, 0.5}}) {
     Scenario sc;
