@@ -209,7 +209,6 @@ class Planner final : public GaitPlanner {
   double cycle_cap(Twist u, double s, int& limiting_leg) const noexcept;
   double gait_limit_scale(Twist u, int& limiting_leg) const noexcept;
   double limit_scale(Twist u, int& limiting_leg) const noexcept;
-  double free_limit_scale(Twist u, int& limiting_leg, bool present_only) const noexcept;
   double above_chain_extra(Twist u) const noexcept;
   double margin_after(Twist u, double s) const noexcept;
   double stability_cap(Twist u, double s) const noexcept;
@@ -250,6 +249,8 @@ class Planner final : public GaitPlanner {
     }
   };
   void outlook_now(Twist u, Outlook& o, bool airborne = true) const noexcept;
+  double free_limit_scale(const Outlook& o, Twist u, int& limiting_leg,
+                          bool present_only) const noexcept;
   // The moment until which a chain holds leg i that lifts at t: t, or for a leg not standing now
   // in the free gait's limit, the end of the present returns (present_returns_only_).
   double held_until(const Outlook& o, int i, double t) const noexcept {
@@ -274,7 +275,8 @@ class Planner final : public GaitPlanner {
   LegMask due_legs(Twist u, double s, int& trigger, LiftReason& why) const noexcept;
   LegMask best_partner(const Outlook& o, Twist u, int trigger, LegMask due) const noexcept;
   double scale_if_lifted(const Outlook& now, Twist u, LegMask lift) const noexcept;
-  double pairing_scale(Twist u, LegMask a, LegMask b) const noexcept;
+  double pairing_scale(const LegArray<double>& stroke, const LegArray<double>& back, LegMask a,
+                       LegMask b) const noexcept;
   void steady_stroke(int i, Twist u, double& time, double& back) const noexcept;
   double lateral_spread(LegMask legs) const noexcept;
   void advance_free_returns(double dt, LegArray<double>& since, PlannerOutput& out) noexcept;

@@ -152,16 +152,19 @@ LegMask Planner::best_partner(const Outlook& o, Twist u, int trigger, LegMask du
   if (returning_ == 0) {
     constexpr double kSpeedKept = 0.5;   // of the best set's coming returns
     constexpr double kSteadyTie = 0.02;  // steady speeds this close are as good
-    static_assert(kMaxLegs < 32, "a leg mask of every leg fits in an unsigned int");
-    const LegMask all = static_cast<LegMask>((1u << n_) - 1);
+    const LegMask all = first_legs(n_);
     LegArray<LegMask> sets{};
     LegArray<double> now{}, steady{};
+    LegArray<double> stroke{}, back{};  // every leg's steady stroke, once there is a set to weigh
     int count = 0;
     double fastest = 0;
     const auto weigh = [&](LegMask set) {
+      if (count == 0) {
+        for (int i = 0; i < n_; ++i) steady_stroke(i, u, stroke[i], back[i]);
+      }
       sets[count] = set;
       now[count] = scale_if_lifted(o, u, set);
-      steady[count] = pairing_scale(u, set, legs_in(set) == 1 ? 0 : all & ~set);
+      steady[count] = pairing_scale(stroke, back, set, legs_in(set) == 1 ? 0 : all & ~set);
       fastest = std::max(fastest, now[count]);
       ++count;
     };
@@ -235,31 +238,30 @@ void Planner::steady_stroke(int i, Twist u, double& time, double& back) const no
              : 0.0;
 }
 
-// The steady speed, as a fraction of u, of the legs of `set` returning in the top-speed pattern:
-// with `b` != 0, `set` and `b` by turns, each while the other stands; with `b` == 0 (a single
-// leg), every leg on its own one after another, with the headroom kSingleHeadroom. -1 when a set
-// may not lift alone.
+// The steady speed, as a fraction of u, of the legs of `a` returning in the top-speed pattern,
+// from every leg's steady stroke (`stroke` T and `back` k, steady_stroke): with `b` != 0, `a`
+// and `b` by turns, each while the other stands; with `b` == 0 (a single leg), every leg on its
+// own one after another, with the headroom kSingleHeadroom. -1 when a set may not lift alone.
 // A set's return takes R = c + s k R', where R' is how long it stood, c the lift, place and
 // margin times and k its legs' longest way back per second of standing (steady_stroke); each
 // leg may stand no longer than its stroke T. By turns: R_a = c + s k_a R_b and
 // R_b = c + s k_b R_a, with s R_b <= T_a and s R_a <= T_b. One after another: each leg stands
 // through the n - 1 other returns, R = c + s k (n - 1) R, with s (n - 1) R <= T.
-double Planner::pairing_scale(Twist u, LegMask a, LegMask b) const noexcept {
+double Planner::pairing_scale(const LegArray<double>& stroke, const LegArray<double>& back,
+                              LegMask a, LegMask b) const noexcept {
   const double c = model_->lift_time() + model_->place_time() + cfg().robot.ret.margin_time;
   if (b == 0) {
     if (legs_in(a) != 1 || n_ < 2) return -1;
-    double stroke = kInf, back = 0;
+    double t_all = kInf, k_all = 0;
     for (int i = 0; i < n_; ++i) {
-      double t = 0, k = 0;
-      steady_stroke(i, u, t, k);
-      stroke = std::min(stroke, t);
-      back = std::max(back, k);
+      t_all = std::min(t_all, stroke[i]);
+      k_all = std::max(k_all, back[i]);
     }
     const double others = n_ - 1;
     return largest_steady_scale([&](double s) {
       const double sh = s * kSingleHeadroom;
-      const double den = 1 - sh * back * others;
-      return den <= 0 ? -kInf : stroke - sh * others * c / den;
+      const double den = 1 - sh * k_all * others;
+      return den <= 0 ? -kInf : t_all - sh * others * c / den;
     });
   }
   if (a == 0 || (a & b) != 0 || legs_in(a) > gait_.max_returning ||
@@ -269,12 +271,10 @@ double Planner::pairing_scale(Twist u, LegMask a, LegMask b) const noexcept {
   double stroke_a = kInf, stroke_b = kInf, k_a = 0, k_b = 0;
   for (int i = 0; i < n_; ++i) {
     if (!has_leg(a | b, i)) continue;
-    double t = 0, k = 0;
-    steady_stroke(i, u, t, k);
-    double& stroke = has_leg(a, i) ? stroke_a : stroke_b;
-    double& back = has_leg(a, i) ? k_a : k_b;
-    stroke = std::min(stroke, t);
-    back = std::max(back, k);
+    double& t = has_leg(a, i) ? stroke_a : stroke_b;
+    double& k = has_leg(a, i) ? k_a : k_b;
+    t = std::min(t, stroke[i]);
+    k = std::max(k, back[i]);
   }
   return largest_steady_scale([&](double s) {
     const double den = 1 - s * s * k_a * k_b;

@@ -113,19 +113,18 @@ double Planner::above_chain_extra(Twist u) const noexcept {
 // that cannot move at all), else the overlapping schedule; `free_overlap_` says which, for the
 // cycle's lift rule (algorithm.md §16). The overlapping schedule is searched first: the chain one
 // leg after another has its slack falling as s rises (but where the order of the legs changes),
-// so one evaluation at the bound it must
-// reach tells whether it is searched at all.
+// so one evaluation at the bound it must reach tells whether it is searched at all.
 // With `present_only`, the legs in the air are held until the present returns are complete, as
-// eqs. (13) and (20) hold them; else until their next lift (algorithm.md §16).
-double Planner::free_limit_scale(Twist u, int& limiting_leg, bool present_only) const noexcept {
+// eqs. (13) and (20) hold them; else until their next lift (algorithm.md §16). `o` is the
+// outlook of the present state (outlook_now).
+double Planner::free_limit_scale(const Outlook& o, Twist u, int& limiting_leg,
+                                 bool present_only) const noexcept {
   struct PresentReturnsOnly {
     bool& flag;
     bool was;
     PresentReturnsOnly(bool& f, bool on) noexcept : flag(f), was(f) { flag = on; }
     ~PresentReturnsOnly() { flag = was; }
   } present(present_returns_only_, present_only);
-  Outlook o;
-  outlook_now(u, o);
   free_overlap_ = false;
   int single_leg = -1;
   const double bound = first_link_scale(o, false, single_leg);
@@ -157,17 +156,19 @@ double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
     // leg as soon as the legs in the air with it are allowed); one after another while that
     // holds the command or nearly, and the lift rule of the cycle follows the schedule chosen
     // (algorithm.md §16)
-    s = free_limit_scale(u, limiting_leg, true);
+    Outlook o;
+    outlook_now(u, o);
+    s = free_limit_scale(o, u, limiting_leg, true);
     // with the improved rules, while legs are in the air, no faster than half a spike's step
     // above the limit that holds them until their next lift (as for trot and pace below: the fall
     // once they are down would be a spike)
     if (cfg().rules == PlannerRules::kImproved && rising_while_returning(u, s)) {
       const bool overlap = free_overlap_;  // the lift rule follows the schedule of the limit
       int full_leg = -1;
-      const double full = free_limit_scale(u, full_leg, false);
+      const double above_full = free_limit_scale(o, u, full_leg, false) + above_chain_extra(u);
       free_overlap_ = overlap;
-      if (full + above_chain_extra(u) < s) {
-        s = full + above_chain_extra(u);
+      if (above_full < s) {
+        s = above_full;
         limiting_leg = full_leg;
       }
     }

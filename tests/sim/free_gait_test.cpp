@@ -219,6 +219,26 @@ TEST(FreeGait, RandomCommandsDriveNoSupportFootToItsLimit) {
   }
 }
 
+// The six-legged walker's tripod L1, R2, L3.
+constexpr int kL1 = 0, kR2 = 3, kL3 = 4;
+constexpr LegMask kTripod = leg_bit(kL1) | leg_bit(kR2) | leg_bit(kL3);
+// The planner in the state st with the tripod just lifted (1 cm up).
+void lift_tripod(Planner& p, PlannerState st) {
+  for (const int i : {kL1, kR2, kL3}) {
+    st.legs[i].phase = Phase::kLifting;
+    st.legs[i].height = 0.01;
+  }
+  st.returning = kTripod;
+  p.set_state(st);
+}
+// The free gait with its minimum stability margin at m_min.
+GaitSpec free_with_margin(const Robot& robot, double m_min) {
+  GaitSpec g = *builtin_gait("free", robot);
+  g.min_stability_margin = m_min;
+  set_allowed_sets(g, robot);
+  return g;
+}
+
 // The support left while legs are in the air must hold the centre of mass by the gait's margin in
 // every cycle, not only where the feet are when they lift: the body moves the support feet under
 // it. The six-legged walker (no wheels) lifts a tripod with the other tripod's feet at their
@@ -228,7 +248,7 @@ TEST(FreeGait, RandomCommandsDriveNoSupportFootToItsLimit) {
 // held where the nearest edge comes to the minimum. Then the body waits for the tripod to land.
 TEST(FreeGait, TheSupportHoldsTheMarginWhileLegsAreInTheAir) {
   const Robot robot = hexapod("hexapod-walker.yaml");
-  const int L1 = 0, R1 = 1, L2 = 2, R2 = 3, L3 = 4, R3 = 5;
+  const int R1 = 1, L2 = 2, R3 = 5;  // the tripod that stands
   Planner probe(PlannerConfig{robot, *builtin_gait("free", robot)});
   PlannerState st = probe.state();
   const Vec2 tri[3] = {st.legs[R3].foot, st.legs[R1].foot, st.legs[L2].foot};  // counter-clockwise
@@ -253,18 +273,10 @@ TEST(FreeGait, TheSupportHoldsTheMarginWhileLegsAreInTheAir) {
   ASSERT_LT(expected, 0.9);
   ASSERT_GT(expected, 0.1);
 
-  GaitSpec g = *builtin_gait("free", robot);
-  g.min_stability_margin = m_min;
-  set_allowed_sets(g, robot);
-  const LegMask tripod = leg_bit(L1) | leg_bit(R2) | leg_bit(L3);
-  ASSERT_TRUE(g.may_lift(tripod));
+  const GaitSpec g = free_with_margin(robot, m_min);
+  ASSERT_TRUE(g.may_lift(kTripod));
   Planner p(PlannerConfig{robot, g});
-  for (const int i : {L1, R2, L3}) {
-    st.legs[i].phase = Phase::kLifting;
-    st.legs[i].height = 0.01;
-  }
-  st.returning = tripod;
-  p.set_state(st);
+  lift_tripod(p, st);
   PlannerInput in;
   in.command = {v, 0};
   PlannerOutput out;
@@ -284,7 +296,7 @@ TEST(FreeGait, TheSupportHoldsTheMarginWhileLegsAreInTheAir) {
     p.update(in, out);
     distance += out.limited.v * dt;
     bool in_air = false;
-    for (const int i : {L1, R2, L3}) {
+    for (const int i : {kL1, kR2, kL3}) {
       in_air = in_air || out.legs[i].phase != Phase::kSupport;
       if (!landed) {
         EXPECT_FALSE(out.legs[i].events & kEventEarlyPlacing) << "cycle " << k;
@@ -295,7 +307,7 @@ TEST(FreeGait, TheSupportHoldsTheMarginWhileLegsAreInTheAir) {
       EXPECT_LT(out.scale, 1e-6) << "cycle " << k;
     }
     if (!in_air && !landed) {
-      for (const int i : {L1, R2, L3}) {
+      for (const int i : {kL1, kR2, kL3}) {
         EXPECT_LT(norm(Vec2{out.legs[i].foot.x, out.legs[i].foot.y} -
                        out.legs[i].target_landing_point), 1e-9);
       }
@@ -315,33 +327,24 @@ TEST(FreeGait, TheSupportHoldsTheMarginWhileLegsAreInTheAir) {
 // under the minimum.
 TEST(FreeGait, TheStabilityCapHoldsUnderTurningCommands) {
   const Robot robot = hexapod("hexapod-walker.yaml");
-  const int L1 = 0, R2 = 3, L3 = 4;
   Planner probe(PlannerConfig{robot, *builtin_gait("free", robot)});
-  PlannerState st = probe.state();
+  const PlannerState st = probe.state();
   LegArray<Vec2> feet{};
   for (int i = 0; i < 6; ++i) feet[i] = st.legs[i].foot;
-  const LegMask tripod = leg_bit(L1) | leg_bit(R2) | leg_bit(L3);
-  const double m_min = support_margin(robot, feet, 63 & ~tripod) - 0.004;
-  GaitSpec g = *builtin_gait("free", robot);
-  g.min_stability_margin = m_min;
-  set_allowed_sets(g, robot);
+  const double m_min = support_margin(robot, feet, 63 & ~kTripod) - 0.004;
+  const GaitSpec g = free_with_margin(robot, m_min);
   int capped = 0;
   for (const Twist u : {Twist{0.3, 0.4}, Twist{0.3, -0.4}, Twist{0.1, 0.8}, Twist{0, -0.8},
                         Twist{-0.3, 0.2}, Twist{0.45, 0}}) {
     Planner p(PlannerConfig{robot, g});
-    for (const int i : {L1, R2, L3}) {
-      st.legs[i].phase = Phase::kLifting;
-      st.legs[i].height = 0.01;
-    }
-    st.returning = tripod;
-    p.set_state(st);
+    lift_tripod(p, st);
     PlannerInput in;
     in.command = u;
     PlannerOutput out;
     for (int k = 0; k < 60; ++k) {
       p.update(in, out);
       bool in_air = false;
-      for (const int i : {L1, R2, L3}) in_air = in_air || out.legs[i].phase != Phase::kSupport;
+      for (const int i : {kL1, kR2, kL3}) in_air = in_air || out.legs[i].phase != Phase::kSupport;
       if (!in_air) break;
       const double m = stability_margin(robot, out);
       EXPECT_GE(m, m_min - 1e-9) << u.v << ", " << u.w << " cycle " << k;
@@ -349,10 +352,6 @@ TEST(FreeGait, TheStabilityCapHoldsUnderTurningCommands) {
         EXPECT_NEAR(m, m_min, 1e-7) << u.v << ", " << u.w << " cycle " << k;
         ++capped;
       }
-    }
-    for (const int i : {L1, R2, L3}) {
-      st.legs[i].phase = Phase::kSupport;
-      st.legs[i].height = 0;
     }
   }
   EXPECT_GT(capped, 2);  // the cap bound under several of the commands
