@@ -19,16 +19,13 @@ constexpr double kReached = 1e-12;  // [m] a swing this close to its target has 
 // pairs again (algorithm.md §16 gives the measurements)
 constexpr double kSingleHeadroom = 1.5;
 
-// The largest s in [0, 1] at which slack(s) >= 0, slack falling as s rises (bisection to 2^-24).
+// The largest s in [0, 1] at which slack(s) >= 0, slack falling as s rises and slack(0) >= 0 (the
+// limiters' bracketed root search, to a width of 2^-24).
 template <class Slack>
 double largest_steady_scale(const Slack& slack) noexcept {
-  if (slack(1.0) >= 0) return 1.0;
-  double lo = 0, hi = 1;
-  for (int it = 0; it < 24; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (slack(mid) >= 0 ? lo : hi) = mid;
-  }
-  return lo;
+  const double g_hi = slack(1.0);
+  if (g_hi >= 0) return 1.0;
+  return detail::largest_feasible(0.0, slack(0.0), 1.0, g_hi, 0x1p-24, slack);
 }
 }  // namespace
 
