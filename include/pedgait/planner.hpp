@@ -208,7 +208,6 @@ class Planner final : public GaitPlanner {
   // velocity limitation (planner_limiter.cpp)
   double cycle_cap(Twist u, double s, int& limiting_leg) const noexcept;
   double gait_limit_scale(Twist u, int& limiting_leg) const noexcept;
-  double limit_scale(Twist u, int& limiting_leg) const noexcept;
   double above_chain_extra(Twist u) const noexcept;
   double margin_after(Twist u, double s) const noexcept;
   double stability_cap(Twist u, double s) const noexcept;
@@ -249,6 +248,9 @@ class Planner final : public GaitPlanner {
     }
   };
   void outlook_now(Twist u, Outlook& o, bool airborne = true) const noexcept;
+  // the free gait sets `now` to the outlook of the present state (outlook_now), which its lift
+  // rule (due_legs) asks again in the same cycle
+  double limit_scale(Twist u, int& limiting_leg, Outlook& now) const noexcept;
   double free_limit_scale(const Outlook& o, Twist u, int& limiting_leg,
                           bool present_only) const noexcept;
   // The moment until which a chain holds leg i that lifts at t: t, or for a leg not standing now
@@ -265,14 +267,16 @@ class Planner final : public GaitPlanner {
   bool in_the_air(int leg) const noexcept;
   double planned_landing_scale(Twist u, double s, int& limiting_leg) const noexcept;
   double outlook_slack(const Outlook& o, Twist u, double s, int* failing) const noexcept;
-  double outlook_scale(const Outlook& o, Twist u, int& limiting_leg,
-                       double floor = 0) const noexcept;
+  double outlook_scale(const Outlook& o, Twist u, int& limiting_leg, double floor = 0,
+                       double guess = -1) const noexcept;
+  double last_scale(Twist u) const noexcept;
   bool put_down_early(Twist u, double s, PlannerOutput& out) noexcept;
   // the free gait's overlapping returns (planner_free.cpp, algorithm.md §16)
   bool overlapping() const noexcept { return gait_.free && free_overlap_; }
   double overlap_slack(const Outlook& o, Twist u, double s, int* failing, int delayed_leg,
                        double delay) const noexcept;
-  LegMask due_legs(Twist u, double s, int& trigger, LiftReason& why) const noexcept;
+  LegMask due_legs(Twist u, double s, const Outlook& now, int& trigger,
+                   LiftReason& why) const noexcept;
   LegMask best_partner(const Outlook& o, Twist u, int trigger, LegMask due) const noexcept;
   double scale_if_lifted(const Outlook& now, Twist u, LegMask lift) const noexcept;
   double pairing_scale(const LegArray<double>& stroke, const LegArray<double>& back, LegMask a,

@@ -148,10 +148,11 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
   // 3. velocity limitation -> u'
   double s = 1.0;
   Twist ul = u;
+  Outlook now;  // the free gait's outlook of the present state, for its lift rule
   const auto limit = [&] {
     int limiting = -1;
     stability_capped_ = false;
-    s = commanded ? limit_scale(u, limiting) : 1.0;
+    s = commanded ? limit_scale(u, limiting, now) : 1.0;
     ul = {u.v * s, u.w * s};
     out.limited = ul;
     out.scale = s;
@@ -185,7 +186,7 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
     lifted = true;
   } else if (commanded && overlapping()) {
     // the free gait's overlapping returns: the legs that may not wait a cycle (algorithm.md §16)
-    const LegMask due = due_legs(u, s, out.lift_trigger, out.lift_reason);
+    const LegMask due = due_legs(u, s, now, out.lift_trigger, out.lift_reason);
     if (due != 0) lift_set(due, out);
     lifted = due != 0;
   } else if (commanded && lift_condition(ul, s, &out.lift_trigger)) {

@@ -41,7 +41,10 @@ double Planner::overlap_slack(const Outlook& o, Twist u, double s, int* failing,
   LegArray<double> key{};
   LegArray<int> order{};
   for (int i = 0; i < n_; ++i) detail::insert_in_order(key, order, i, o.limit_time(i, s), i);
-  LegArray<double> start{}, back{};
+  // until when each leg is in the air: a leg in the air now until it stands (-1: standing now),
+  // a planned return from its start until it is back
+  LegArray<double> stands{}, start{}, back{};
+  for (int j = 0; j < n_; ++j) stands[j] = o.since[j] > 0 ? o.since[j] + r.margin_time : -1.0;
   LegMask planned = 0;
   double t_prev = 0, worst = kInf;
   FixedPointMotions motion(us);  // legs lifting together share the body's motion until then
@@ -49,15 +52,14 @@ double Planner::overlap_slack(const Outlook& o, Twist u, double s, int* failing,
     const int i = order[k];
     // it lifts once it stands (a leg in the air now: after its landing), not before the leg
     // before it in line
-    double t = std::max(t_prev, o.since[i] > 0 ? o.since[i] + r.margin_time : 0.0);
+    double t = std::max(t_prev, std::max(stands[i], 0.0));
     if (i == delayed_leg) t = std::max(t, delay);
     for (int guard = 0; guard <= 2 * kMaxLegs; ++guard) {
       LegMask air = 0;
       double free_at = kInf;
       for (int j = 0; j < n_; ++j) {
         if (j == i) continue;
-        double until = -1;
-        if (o.since[j] + r.margin_time > t && o.since[j] > 0) until = o.since[j] + r.margin_time;
+        double until = stands[j] > t ? stands[j] : -1.0;
         if (has_leg(planned, j) && start[j] <= t && t < back[j]) until = back[j];
         if (until > t) {
           air |= leg_bit(j);
@@ -86,8 +88,10 @@ double Planner::overlap_slack(const Outlook& o, Twist u, double s, int* failing,
 // that has room now (the legs in the air with it allowed) and may not wait a cycle, because the
 // schedule of the coming returns would then fail at the cycle's scale s. A leg joins legs in the
 // air only while the support left holds the margin where the feet are (holds_margin).
-// `trigger` and `why`: the first of them and the rule that sent it.
-LegMask Planner::due_legs(Twist u, double capped, int& trigger, LiftReason& why) const noexcept {
+// `o` is the outlook of the present state (the cycle's limit has it); `trigger` and `why`: the
+// first of them and the rule that sent it.
+LegMask Planner::due_legs(Twist u, double capped, const Outlook& o, int& trigger,
+                          LiftReason& why) const noexcept {
   // the schedule's own scale: the cycle's cap may hold the body still for a foot at its limit,
   // and at a standstill no leg would ever be due
   const double s = std::max(capped, free_chain_scale_);
@@ -96,8 +100,6 @@ LegMask Planner::due_legs(Twist u, double capped, int& trigger, LiftReason& why)
   if (gait_pending_) return 0;
   LegArray<int> order{};
   const int n = order_support_groups(order);
-  Outlook o;
-  outlook_now(u, o);
   LegMask due = 0;
   for (int k = 0; k < n; ++k) {
     const int i = order[k];  // one leg per group

@@ -108,6 +108,17 @@ double Planner::above_chain_extra(Twist u) const noexcept {
   return extra;
 }
 
+// The last cycle's limited command u' as a scale of u, where u' lies along u (the command has
+// not changed, or only its size): the guess from which the root searches of the cycle's limit
+// start (outlook_scale). -1 where there is none.
+double Planner::last_scale(Twist u) const noexcept {
+  const double s = std::abs(u.v) >= std::abs(u.w) ? executed_.v / u.v : executed_.w / u.w;
+  if (!(s > 0 && s < 1)) return -1.0;
+  const bool along = std::abs(executed_.v - s * u.v) <= 1e-12 * std::abs(u.v) &&
+                     std::abs(executed_.w - s * u.w) <= 1e-12 * std::abs(u.w);
+  return along ? s : -1.0;
+}
+
 // The free gait's limit before rule 2's plans: the chain of the coming returns one leg after
 // another while it holds at least 1/kPairsGain of what the overlapping schedule holds (or when
 // that cannot move at all), else the overlapping schedule; `free_overlap_` says which, for the
@@ -131,11 +142,12 @@ double Planner::free_limit_scale(const Outlook& o, Twist u, int& limiting_leg,
   if (bound >= 1.0 && outlook_slack(o, u, 1.0, &single_leg) >= 0) return 1.0;
   free_overlap_ = true;
   int overlap_leg = -1;
-  const double overlap = outlook_scale(o, u, overlap_leg);
+  const double guess = last_scale(u);
+  const double overlap = outlook_scale(o, u, overlap_leg, 0.0, guess);
   const double need = overlap / kPairsGain;
   free_overlap_ = false;
   single_leg = -1;
-  const double single = bound >= need ? outlook_scale(o, u, single_leg, need) : 0.0;
+  const double single = bound >= need ? outlook_scale(o, u, single_leg, need, guess) : 0.0;
   if (single > 0 && single >= need) {
     limiting_leg = single_leg;
     return single;
@@ -148,7 +160,7 @@ double Planner::free_limit_scale(const Outlook& o, Twist u, int& limiting_leg,
 // The gait's limit and the cycle's cap: the paper's limit, or with the improved rules, while a
 // foot is being put down away from its target, the chain over every group with that foot where it
 // will land (algorithm.md §15).
-double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
+double Planner::limit_scale(Twist u, int& limiting_leg, Outlook& now) const noexcept {
   limiting_leg = -1;
   double s = 1.0;
   if (gait_.free) {
@@ -156,8 +168,8 @@ double Planner::limit_scale(Twist u, int& limiting_leg) const noexcept {
     // leg as soon as the legs in the air with it are allowed); one after another while that
     // holds the command or nearly, and the lift rule of the cycle follows the schedule chosen
     // (algorithm.md §16)
-    Outlook o;
-    outlook_now(u, o);
+    outlook_now(u, now);
+    const Outlook& o = now;
     s = free_limit_scale(o, u, limiting_leg, true);
     // with the improved rules, while legs are in the air, no faster than half a spike's step
     // above the limit that holds them until their next lift (as for trot and pace below: the fall
@@ -237,10 +249,13 @@ double Planner::margin_after(Twist u, double s) const noexcept {
 // not fall further. Feet that touch down in the cycle only widen the support.
 double Planner::stability_cap(Twist u, double s) const noexcept {
   if (returning_ == 0 || s <= 0) return s;
+  // the margin at s already holds the gait's minimum: nothing to cap, whatever the margin now
+  const double at_s = margin_after(u, s);
+  if (at_s >= gait_.min_stability_margin) return s;
   const double now = margin_after(u, 0.0);
   if (!(now > -kInf)) return s;  // no polygon to keep (fewer than three points)
   const double need = std::min(gait_.min_stability_margin, now);
-  const double g_s = margin_after(u, s) - need;
+  const double g_s = at_s - need;
   if (g_s >= 0) return s;
   const double lo = detail::largest_feasible(0.0, now - need, s, g_s, 1e-9 * s,
                                              [&](double sc) { return margin_after(u, sc) - need; });

@@ -279,9 +279,11 @@ double Planner::outlook_slack(const Outlook& o, Twist u, double s, int* failing)
 
 // The largest scale in [0, 1] at which the chain of the outlook holds (a bracketed root search as
 // for creep's eq. (13): the slack falls as s rises). A caller that needs to know only whether it
-// is above `floor` gets 0 or the value itself when it is not, without the search.
-double Planner::outlook_scale(const Outlook& o, Twist u, int& limiting_leg,
-                              double floor) const noexcept {
+// is above `floor` gets 0 or the value itself when it is not, without the search. With a `guess`
+// in (floor, 1) (the last cycle's scale, for the cycle's own limit), the search starts from it
+// (detail::largest_feasible_near).
+double Planner::outlook_scale(const Outlook& o, Twist u, int& limiting_leg, double floor,
+                              double guess) const noexcept {
   // the first link in closed form (overlapping returns lift support legs before the present
   // return is complete: no such bound)
   const double s = overlapping() ? 1.0 : first_link_scale(o, false, limiting_leg);
@@ -293,7 +295,7 @@ double Planner::outlook_scale(const Outlook& o, Twist u, int& limiting_leg,
   // would hold higher up (algorithm.md §16).
   const double from = std::max(0.0, floor);
   const bool floor_first = from > 0;
-  double g_from = 0;
+  double g_from = std::numeric_limits<double>::quiet_NaN();  // not evaluated yet
   if (floor_first) {
     g_from = outlook_slack(o, u, from, nullptr);
     if (g_from < 0) return 0.0;  // not above the floor
@@ -301,15 +303,13 @@ double Planner::outlook_scale(const Outlook& o, Twist u, int& limiting_leg,
   int failing = -1;
   double g_hi = outlook_slack(o, u, s, &failing);
   if (g_hi >= 0) return s;
-  if (!floor_first) {
-    g_from = outlook_slack(o, u, from, nullptr);
-    if (g_from < 0) return 0.0;
-  }
   // the free gait's overlapping schedule jumps at its root: its search stops at a width of
   // 1e-3 s (algorithm.md §16)
   const double width = (gait_.free ? 1e-3 : 1e-9) * s;
-  const double lo = detail::largest_feasible(
-      from, g_from, s, g_hi, width, [&](double sc) { return outlook_slack(o, u, sc, nullptr); });
+  const double lo = detail::largest_feasible_near(
+      from, g_from, s, g_hi, width, guess,
+      [&](double sc) { return outlook_slack(o, u, sc, nullptr); });
+  if (lo < 0) return 0.0;  // the chain fails even at the floor
   limiting_leg = failing;
   return lo < 1e-9 ? 0.0 : lo;
 }

@@ -55,4 +55,45 @@ double largest_feasible(double lo, double g_lo, double hi, double g_hi, double t
   return lo;
 }
 
+// largest_feasible started from a guess (the scale found in the last cycle): where the root has not
+// moved by more than the search's width, a bracket of that width about the guess holds it, and two
+// evaluations find it; else the search goes on from the bracket narrowed by them. A guess outside
+// (lo, hi) is not used. g_lo may be NaN: slack(lo) is then evaluated only if the search needs it,
+// and where it is < 0 the answer is -1 (not feasible at lo). Else the answer's slack was evaluated
+// >= 0 (or is lo's), within tol of a scale whose slack is < 0; where the slack has several roots,
+// it is the one nearest the guess.
+template <class Slack>
+double largest_feasible_near(double lo, double g_lo, double hi, double g_hi, double tol,
+                             double guess, const Slack& slack) noexcept {
+  if (guess > lo && guess < hi && hi - lo > tol) {
+    const double step = 0.5 * tol;
+    const double g = slack(guess);
+    if (g >= 0) {
+      lo = guess;
+      g_lo = g;
+      const double up = guess + step;
+      if (!(up < hi)) return lo;
+      const double g_up = slack(up);
+      if (g_up < 0) return lo;
+      lo = up;
+      g_lo = g_up;
+    } else {
+      hi = guess;
+      g_hi = g;
+      const double down = guess - step;
+      if (down > lo) {
+        const double g_down = slack(down);
+        if (g_down >= 0) return down;
+        hi = down;
+        g_hi = g_down;
+      }
+    }
+  }
+  if (g_lo != g_lo) {  // NaN: not evaluated yet
+    g_lo = slack(lo);
+    if (g_lo < 0) return -1.0;
+  }
+  return largest_feasible(lo, g_lo, hi, g_hi, tol, slack);
+}
+
 }  // namespace pedgait::detail
