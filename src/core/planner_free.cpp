@@ -42,11 +42,18 @@ double Planner::overlap_slack(const Outlook& o, Twist u, double s, int* failing,
   LegArray<int> order{};
   for (int i = 0; i < n_; ++i) detail::insert_in_order(key, order, i, o.limit_time(i, s), i);
   // until when each leg is in the air: a leg in the air now until it stands (-1: standing now),
-  // a planned return from its start until it is back
+  // a planned return from its start until it is back (none planned yet: an empty interval)
   LegArray<double> stands{}, start{}, back{};
-  for (int j = 0; j < n_; ++j) stands[j] = o.since[j] > 0 ? o.since[j] + r.margin_time : -1.0;
-  LegMask planned = 0;
+  for (int j = 0; j < n_; ++j) {
+    stands[j] = o.since[j] > 0 ? o.since[j] + r.margin_time : -1.0;
+    start[j] = kInf;
+    back[j] = -kInf;
+  }
   double t_prev = 0, worst = kInf;
+  // a return takes the lift and the placing and its way at v_r (off the chain's critical path:
+  // the swing's time as a product)
+  const double lift_and_place = model_->lift_time() + model_->place_time();
+  const double per_metre = 1.0 / r.swing_speed;
   FixedPointMotions motion(us);  // legs lifting together share the body's motion until then
   for (int k = 0; k < n_; ++k) {
     const int i = order[k];
@@ -57,10 +64,9 @@ double Planner::overlap_slack(const Outlook& o, Twist u, double s, int* failing,
     for (int guard = 0; guard <= 2 * kMaxLegs; ++guard) {
       LegMask air = 0;
       double free_at = kInf;
+      // (leg i itself is neither planned yet nor in the air at t: t >= stands[i])
       for (int j = 0; j < n_; ++j) {
-        if (j == i) continue;
-        double until = stands[j] > t ? stands[j] : -1.0;
-        if (has_leg(planned, j) && start[j] <= t && t < back[j]) until = back[j];
+        const double until = start[j] <= t && t < back[j] ? back[j] : stands[j];
         if (until > t) {
           air |= leg_bit(j);
           free_at = std::min(free_at, until);
@@ -77,9 +83,7 @@ double Planner::overlap_slack(const Outlook& o, Twist u, double s, int* failing,
     if (k + 1 == n_) break;  // the last in line: no leg waits for its return
     const Vec2 lift_off = motion.after(o.at[i], std::max(0.0, standing));
     start[i] = t;
-    back[i] = t + model_->lift_time() + norm(geo_[i].target - lift_off) / r.swing_speed +
-              model_->place_time();
-    planned |= leg_bit(i);
+    back[i] = t + lift_and_place + norm(geo_[i].target - lift_off) * per_metre;
   }
   return worst;
 }

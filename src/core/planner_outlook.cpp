@@ -173,10 +173,14 @@ bool Planner::outlook_land_at(const Outlook& ground, Outlook& o, double f) const
   return any;
 }
 
-// The way left and its rate of the feet in the air of an outlook_land_at, where they land.
+// The way left and its rate of the feet in the air of an outlook_land_at, where they land: points
+// new in every cycle, so their way is found walking forward alone (remaining_way) and kept out of
+// the trajectories remembered (trajectory_at).
 void Planner::land_ways(Twist u, Outlook& o) const noexcept {
   for (int i = 0; i < n_; ++i) {
-    if (in_the_air(i)) way_left(i, u, o.at[i], o.rem[i], o.rate[i]);
+    if (!in_the_air(i)) continue;
+    o.rem[i] = remaining_way(model_->sector(i), motion_, o.at[i]);
+    o.rate[i] = foot_speed(motion_, u, o.at[i]);
   }
 }
 

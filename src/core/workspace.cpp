@@ -240,6 +240,66 @@ void cross_edge(const Sector& sec, const Path& path, Vec2 e, Crossings& out) {
   }
 }
 
+// every crossing of the path with the four boundary pieces
+void gather_crossings(const Sector& sec, const Path& path, Crossings& c) {
+  cross_circle(sec, path, sec.inner_radius(), c);
+  cross_circle(sec, path, sec.outer_radius(), c);
+  cross_edge(sec, path, sec.edge_min_dir(), c);
+  cross_edge(sec, path, sec.edge_max_dir(), c);
+}
+
+// The crossings met walking forward and backward from the foot, leaving out those at the foot
+// itself (on a circle forward is tau rising to +inf, then from -inf to 0); crossings at one point
+// (a corner) count once, so that no interval is empty. Without `bwd`, forward only.
+struct Walks {
+  std::array<Crossing, 8> fwd, bwd;
+  int nf = 0, nb = 0;
+};
+void order_crossings(const Crossings& c, const Path& path, Walks& w, bool backward) {
+  const bool turning = path.m.turning;
+  const double at_foot = turning ? kOnFoot / (2 * path.rho) : kOnFoot;
+  std::array<Crossing, 8> pos, neg;
+  int np = 0, nn = 0;
+  for (int k = 0; k < c.n; ++k) {
+    if (c.c[k].u > at_foot) pos[np++] = c.c[k];
+    if (c.c[k].u < -at_foot) neg[nn++] = c.c[k];
+  }
+  insertion_sort(pos, np);
+  insertion_sort(neg, nn);
+  const auto push = [&](std::array<Crossing, 8>& a, int& n, const Crossing& x) {
+    if (n > 0 && squared_norm(x.x() - a[n - 1].x()) <= kSameCrossing * kSameCrossing) return;
+    a[n++] = x;
+  };
+  for (int k = 0; k < np; ++k) push(w.fwd, w.nf, pos[k]);
+  if (backward) {
+    for (int k = nn - 1; k >= 0; --k) push(w.bwd, w.nb, neg[k]);
+  }
+  if (turning) {
+    for (int k = 0; k < nn; ++k) push(w.fwd, w.nf, neg[k]);
+    if (backward) {
+      for (int k = np - 1; k >= 0; --k) push(w.bwd, w.nb, pos[k]);
+    }
+  }
+}
+
+// Walks the intervals between crossings until the first one that lies outside; `at` is the index
+// of the crossing that ends the way (-1: the foot itself). False when the walk comes back to the
+// foot on a circle without leaving the sector.
+bool walk(const Sector& sec, const Path& path, const std::array<Crossing, 8>& a, int n, double dir,
+          int& at) {
+  double prev = 0;
+  for (int k = 0; k <= n; ++k) {
+    // after the last crossing: back to the foot on a circle, on to infinity on a line
+    const double next = k < n ? a[k].u : (path.m.turning ? 0.0 : prev + dir);
+    if (!sec.contains(path.point(path.between(prev, next, dir)))) {
+      at = k - 1;
+      return true;
+    }
+    prev = next;
+  }
+  return !path.m.turning;
+}
+
 }  // namespace
 
 Trajectory instantaneous_trajectory(const Sector& sec, const FootMotion& m, Vec2 p) {
@@ -250,56 +310,13 @@ Trajectory instantaneous_trajectory(const Sector& sec, const FootMotion& m, Vec2
   const Path path(m, p);
   if (m.turning && path.rho == 0) return tr;  // a foot on the turning centre does not move
 
-  // all crossings with the four boundary pieces
   Crossings c;
-  cross_circle(sec, path, sec.inner_radius(), c);
-  cross_circle(sec, path, sec.outer_radius(), c);
-  cross_edge(sec, path, sec.edge_min_dir(), c);
-  cross_edge(sec, path, sec.edge_max_dir(), c);
-
-  // order the crossings as met walking forward and backward from the foot, leaving out those
-  // at the foot itself (on a circle forward is tau rising to +inf, then from -inf to 0)
-  const double at_foot = m.turning ? kOnFoot / (2 * path.rho) : kOnFoot;
-  std::array<Crossing, 8> pos, neg;
-  int np = 0, nn = 0;
-  for (int k = 0; k < c.n; ++k) {
-    if (c.c[k].u > at_foot) pos[np++] = c.c[k];
-    if (c.c[k].u < -at_foot) neg[nn++] = c.c[k];
-  }
-  insertion_sort(pos, np);
-  insertion_sort(neg, nn);
-  std::array<Crossing, 8> fwd, bwd;
-  int nf = 0, nb = 0;
-  const auto push = [&](std::array<Crossing, 8>& a, int& n, const Crossing& x) {
-    // crossings at one point (a corner) count once, so that no interval is empty
-    if (n > 0 && squared_norm(x.x() - a[n - 1].x()) <= kSameCrossing * kSameCrossing) return;
-    a[n++] = x;
-  };
-  for (int k = 0; k < np; ++k) push(fwd, nf, pos[k]);
-  for (int k = nn - 1; k >= 0; --k) push(bwd, nb, neg[k]);
-  if (m.turning) {
-    for (int k = 0; k < nn; ++k) push(fwd, nf, neg[k]);
-    for (int k = np - 1; k >= 0; --k) push(bwd, nb, pos[k]);
-  }
-
-  // walk the intervals between crossings until the first one that lies outside; `at` is the
-  // index of the crossing that ends the way (-1: the foot itself)
-  const auto walk = [&](const std::array<Crossing, 8>& a, int n, double dir, int& at) {
-    double prev = 0;
-    for (int k = 0; k <= n; ++k) {
-      // after the last crossing: back to the foot on a circle, on to infinity on a line
-      const double next = k < n ? a[k].u : (m.turning ? 0.0 : prev + dir);
-      if (!sec.contains(path.point(path.between(prev, next, dir)))) {
-        at = k - 1;
-        return true;
-      }
-      prev = next;
-    }
-    return !m.turning;
-  };
+  gather_crossings(sec, path, c);
+  Walks w;
+  order_crossings(c, path, w, true);
   int k_exit = -1, k_entry = -1;
-  const bool closed_fwd = walk(fwd, nf, +1.0, k_exit);
-  const bool closed_bwd = walk(bwd, nb, -1.0, k_entry);
+  const bool closed_fwd = walk(sec, path, w.fwd, w.nf, +1.0, k_exit);
+  const bool closed_bwd = walk(sec, path, w.bwd, w.nb, -1.0, k_entry);
   if (!closed_fwd || !closed_bwd) {
     // the whole circle lies inside: no movable limit (algorithm.md §2, special cases)
     tr.bounded = false;
@@ -308,14 +325,31 @@ Trajectory instantaneous_trajectory(const Sector& sec, const FootMotion& m, Vec2
     return tr;
   }
   // a way ended by the foot itself (parameter 0) has length 0 and ends at the foot
-  const double u_exit = k_exit < 0 ? 0.0 : fwd[k_exit].u;
-  const double u_entry = k_entry < 0 ? 0.0 : bwd[k_entry].u;
+  const double u_exit = k_exit < 0 ? 0.0 : w.fwd[k_exit].u;
+  const double u_entry = k_entry < 0 ? 0.0 : w.bwd[k_entry].u;
   tr.bounded = true;
   tr.l = u_entry == 0 ? 0.0 : path.length(u_entry, -1.0);
   tr.l_max = tr.l + (u_exit == 0 ? 0.0 : path.length(u_exit, +1.0));
-  tr.entry = k_entry < 0 ? path.point(0.0) : bwd[k_entry].x();
-  tr.exit = k_exit < 0 ? path.point(0.0) : fwd[k_exit].x();
+  tr.entry = k_entry < 0 ? path.point(0.0) : w.bwd[k_entry].x();
+  tr.exit = k_exit < 0 ? path.point(0.0) : w.fwd[k_exit].x();
   return tr;
+}
+
+// The walk forward alone: the way is bounded exactly when the forward walk leaves the sector (on
+// a circle the backward walk then leaves it too; a line always leaves).
+double remaining_way(const Sector& sec, const FootMotion& m, Vec2 p) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if (!sec.contains(p, kInsideTol)) return 0.0;
+  if (!m.moving) return kInf;  // as a trajectory with no movable limit
+  const Path path(m, p);
+  if (m.turning && path.rho == 0) return kInf;
+  Crossings c;
+  gather_crossings(sec, path, c);
+  Walks w;
+  order_crossings(c, path, w, false);
+  int k_exit = -1;
+  if (!walk(sec, path, w.fwd, w.nf, +1.0, k_exit)) return kInf;
+  return k_exit < 0 ? 0.0 : path.length(w.fwd[k_exit].u, +1.0);
 }
 
 Vec2 target_landing_point(const Sector& s, const FootMotion& m) {

@@ -747,6 +747,33 @@ TEST(TrajectoryProperties, RandomFeetAndTwistsAgreeWithTheBruteForceReference) {
   }
 }
 
+// remaining_way walks forward alone: the brute-force way ahead, as the full trajectory's l_max - l
+TEST(RemainingWay, RandomFeetAndTwistsAgreeWithTheBruteForceWayAhead) {
+  std::mt19937 rng(20261224);
+  for (int n = 0; n < 1500; ++n) {
+    const RandomCase rc = random_case(rng);
+    const Sector s = sector_of(rc.leg);
+    SCOPED_TRACE(std::string(kChariotLegNames[rc.leg]) + " p=(" + std::to_string(rc.p.x) + ", " +
+                 std::to_string(rc.p.y) + ") u=(" + std::to_string(rc.u.v) + ", " +
+                 std::to_string(rc.u.w) + ")");
+    const FootMotion m = foot_motion(rc.u);
+    const double way = remaining_way(s, m, rc.p);
+    EXPECT_NEAR(way, ref_run_length(rc.leg, ref_path(rc.u, rc.p), +1), 1e-7);
+    EXPECT_NEAR(way, instantaneous_trajectory(s, m, rc.p).remaining(), 1e-12);
+  }
+}
+
+// Straight ahead from the reference point of FL: the way to the phi_min edge by hand, as in
+// StraightThroughTheReferencePointGivesTheHandDerivedStroke; outside the sector, 0; at rest, no
+// limit.
+TEST(RemainingWay, StraightByHandAndTheSpecialCases) {
+  const Sector fl = sector_of(0);
+  const Vec2 c = fl.reference_point();
+  EXPECT_NEAR(remaining_way(fl, foot_motion({0.3, 0}), c), kCOffX - kUMin, kTol);
+  EXPECT_EQ(remaining_way(fl, foot_motion({0.3, 0}), {0.0, 0.0}), 0.0);  // the body's centre
+  EXPECT_EQ(remaining_way(fl, foot_motion({0.0, 0.0}), c), std::numeric_limits<double>::infinity());
+}
+
 TEST(TrajectoryProperties, FeetOnTheBoundaryHaveNothingAheadOrNothingBehind) {
   // a foot on one of the four boundary pieces (not at a corner): moving outward it is at its
   // movable limit (l_max - l = 0), moving inward it is at its entry point (l = 0) (algorithm.md §2)
