@@ -139,11 +139,13 @@ LegMask Planner::due_legs(Twist u, double capped, const Outlook& o, int& trigger
 // where the feet are, does better (algorithm.md §16). A partner due because its foot is at its
 // limit is kept.
 // - With every leg on the ground, the sets that leave the speed of the coming returns at least
-//   half of the best set's (scale_if_lifted) are weighed by their steady speed (pairing_scale:
+//   0.6 of the best set's (scale_if_lifted) are weighed by their steady speed (pairing_scale:
 //   the pair and the legs left returning by turns, a single leg one leg after another): the best
 //   within 2 %; among those the set whose legs lie closest together across the body (a pair
 //   whose feet keep the same speed on a gentle curve either way); on a tie the fewer legs (three
-//   stay in support), then the faster coming returns.
+//   stay in support), then the faster coming returns. A pairing clearly faster than every set
+//   kept, dropped because the partner has just landed, is reached by lifting the trigger alone:
+//   the single return counts at that pairing's steady speed.
 // - With legs in the air, or where no pair's steady speed is known (the legs left by a pair may
 //   not lift together), the set that lets the coming returns hold the higher speed. In the order
 //   of t_m alone the legs that once lifted together stay together.
@@ -153,7 +155,7 @@ LegMask Planner::best_partner(const Outlook& o, Twist u, int trigger, LegMask du
     if (has_leg(due & ~alone, i) && time_to_limit(i, 1.0) == 0.0) return due;
   }
   if (returning_ == 0) {
-    constexpr double kSpeedKept = 0.5;   // of the best set's coming returns
+    constexpr double kSpeedKept = 0.6;   // of the best set's coming returns
     constexpr double kSteadyTie = 0.02;  // steady speeds this close are as good
     const LegMask all = first_legs(n_);
     LegArray<LegMask> sets{};
@@ -182,9 +184,30 @@ LegMask Planner::best_partner(const Outlook& o, Twist u, int trigger, LegMask du
       weigh(with);  // at most n_ sets: the legs due and one per other leg
     }
     if (count == 0) return due;  // no other partner to weigh
-    double best_steady = -1;
+    double best_steady = -1, dropped_pairing = -1;
     for (int k = 0; k < count; ++k) {
-      if (now[k] >= kSpeedKept * fastest) best_steady = std::max(best_steady, steady[k]);
+      if (now[k] >= kSpeedKept * fastest) {
+        best_steady = std::max(best_steady, steady[k]);
+      } else if (legs_in(sets[k]) > 1) {
+        dropped_pairing = std::max(dropped_pairing, steady[k]);
+      }
+    }
+    // a pairing clearly faster than every set kept, dropped because the partner has just landed
+    // (legs that return by turns in another pairing): the trigger goes alone, so that the returns
+    // after it fall into that pairing; the single return counts at the pairing's steady speed
+    if (dropped_pairing > (1 + kSteadyTie) * best_steady) {
+      int single = -1;
+      for (int k = 0; k < count; ++k) {
+        if (sets[k] == alone) single = k;
+      }
+      if (single < 0 && count < kMaxLegs) {
+        weigh(alone);
+        single = count - 1;
+      }
+      if (single >= 0 && now[single] >= kSpeedKept * fastest) {
+        steady[single] = dropped_pairing;
+        best_steady = std::max(best_steady, dropped_pairing);
+      }
     }
     // with no pairing's steady speed known (a pair whose other legs may not lift together, as
     // on six legs), the rule with legs in the air below

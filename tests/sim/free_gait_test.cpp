@@ -410,6 +410,25 @@ TEST(FreeGait, OnACurveItReturnsTheLegsOfEachSideTogether) {
   }
 }
 
+// Seeded sequence 54 holds the gentle curve (0.37, -0.15) from 33 s, reached in trot's rhythm
+// (diagonal pairs) from the commands before it. When every leg is down the lateral partner of the
+// trigger has just landed, so lifting that pace pair at once would slow the returns to come; the
+// trigger goes alone and the returns after it leave trot's rhythm (algorithm.md §16). Over the
+// held curve from 36 s to 42 s the free gait keeps at least 95 % of pace's distance (measured
+// 98 %; 70 % when it stayed in trot's rhythm; trot: 83 %).
+TEST(FreeGait, OnAHeldCurveItLeavesTrotsRhythm) {
+  RandomCommandOptions rc;
+  rc.seed = 54;
+  rc.duration = 60;
+  const Scenario sc = random_scenario(rc);
+  ASSERT_NEAR(command_at(sc, 36).v, 0.37, 0.01);  // the held curve
+  ASSERT_NEAR(command_at(sc, 41.9).w, -0.15, 0.01);
+  Planner pace(PlannerConfig{chariot3(), *gait_by_name("pace")});
+  const double d_free = integral_speed(run_free(sc), 36, 42, false);
+  const double d_pace = integral_speed(run_kinematic(pace, sc, "pace"), 36, 42, false);
+  EXPECT_GE(d_free, 0.95 * d_pace) << d_free << " m against pace's " << d_pace;
+}
+
 // paper-fig12: no stop, no spike, and at least the distance of the better of trot and pace.
 TEST(FreeGait, PaperFig12KeepsMovingAndGoesFurther) {
   const Scenario sc =
