@@ -130,6 +130,19 @@ bool Planner::in_the_air(int leg) const noexcept {
          (legs_[leg].phase == Phase::kLifting || legs_[leg].phase == Phase::kSwinging);
 }
 
+// Every foot in the air lifted in the last cycle: still lifting, no higher than one cycle's lift.
+bool Planner::lifted_last_cycle_only() const noexcept {
+  const ReturnSpec& r = cfg().robot.ret;
+  const double one_cycle = r.lift_speed * cfg().robot.cycle_time + 1e-9;
+  bool any = false;
+  for (int i = 0; i < n_; ++i) {
+    if (!in_the_air(i)) continue;
+    if (legs_[i].phase != Phase::kLifting || legs_[i].z > one_cycle) return false;
+    any = true;
+  }
+  return any;
+}
+
 // The outlook if the returning feet still lifting or swinging were put down where they are after
 // `delay` [s] (placing is vertical). False when there are none. Without `ways`, the way left of
 // those feet is not set (land_ways sets it).
@@ -321,9 +334,13 @@ double Planner::outlook_scale(const Outlook& o, Twist u, int& limiting_leg, doub
 // The early put-down of the improved rules: while the command is limited, a returning group whose
 // feet, put down where they are now, let the chain hold at a higher speed than the limit of this
 // cycle (which has weighed the landings short of the targets) is put down now, unless a cycle
-// later would be better still: it lands short of its target (kEventEarlyPlacing).
+// later would be better still: it lands short of its target (kEventEarlyPlacing). The free gait
+// does not put down legs that all lifted in the last cycle: its partner rule lifted them for the
+// steady gait they start, which the put-down's scale of the coming returns does not weigh, and
+// with every leg down the same legs would lift again (algorithm.md §16).
 bool Planner::put_down_early(Twist u, double s, PlannerOutput& out) noexcept {
   if (returning_ == 0 || s >= 1.0) return false;
+  if (gait_.free && lifted_last_cycle_only()) return false;
   Outlook o;
   if (!outlook_put_down(u, o, 0.0, false)) return false;
   int leg = -1;
