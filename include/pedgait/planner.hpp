@@ -265,7 +265,7 @@ class Planner final : public GaitPlanner {
   double first_link_scale(const Outlook& o, bool ground_only, int& limiting_leg) const noexcept;
   bool ground_bound_at_most(const Outlook& o, double x) const noexcept;
   bool in_the_air(int leg) const noexcept;
-  bool lifted_last_cycle_only() const noexcept;
+  bool lifted_for_this_direction() const noexcept;
   double planned_landing_scale(Twist u, double s, int& limiting_leg) const noexcept;
   double outlook_slack(const Outlook& o, Twist u, double s, int* failing) const noexcept;
   double outlook_scale(const Outlook& o, Twist u, int& limiting_leg, double floor = 0,

@@ -130,14 +130,19 @@ bool Planner::in_the_air(int leg) const noexcept {
          (legs_[leg].phase == Phase::kLifting || legs_[leg].phase == Phase::kSwinging);
 }
 
-// Every foot in the air lifted in the last cycle: still lifting, no higher than one cycle's lift.
-bool Planner::lifted_last_cycle_only() const noexcept {
+// Every foot in the air is still lifting and lifted since the command's direction last changed:
+// its time since the lift (its height at the lift speed) is no longer than the time since the
+// change (rule 3's window counts it down from the change; past the window, long ago).
+bool Planner::lifted_for_this_direction() const noexcept {
   const ReturnSpec& r = cfg().robot.ret;
-  const double one_cycle = r.lift_speed * cfg().robot.cycle_time + 1e-9;
+  const double since_change =
+      hedge_left_ > 0 ? cfg().hedge_window - hedge_left_ : std::numeric_limits<double>::infinity();
   bool any = false;
   for (int i = 0; i < n_; ++i) {
     if (!in_the_air(i)) continue;
-    if (legs_[i].phase != Phase::kLifting || legs_[i].z > one_cycle) return false;
+    if (legs_[i].phase != Phase::kLifting || legs_[i].z / r.lift_speed > since_change + 1e-6) {
+      return false;
+    }
     any = true;
   }
   return any;
@@ -335,12 +340,13 @@ double Planner::outlook_scale(const Outlook& o, Twist u, int& limiting_leg, doub
 // feet, put down where they are now, let the chain hold at a higher speed than the limit of this
 // cycle (which has weighed the landings short of the targets) is put down now, unless a cycle
 // later would be better still: it lands short of its target (kEventEarlyPlacing). The free gait
-// does not put down legs that all lifted in the last cycle: its partner rule lifted them for the
-// steady gait they start, which the put-down's scale of the coming returns does not weigh, and
-// with every leg down the same legs would lift again (algorithm.md §16).
+// does not put down legs that are all still lifting and lifted since the command's direction last
+// changed: its partner rule lifted them for the steady gait they start, which the put-down's
+// scale of the coming returns does not weigh, and with every leg down the same legs would lift
+// again (algorithm.md §16).
 bool Planner::put_down_early(Twist u, double s, PlannerOutput& out) noexcept {
   if (returning_ == 0 || s >= 1.0) return false;
-  if (gait_.free && lifted_last_cycle_only()) return false;
+  if (gait_.free && lifted_for_this_direction()) return false;
   Outlook o;
   if (!outlook_put_down(u, o, 0.0, false)) return false;
   int leg = -1;

@@ -429,6 +429,34 @@ TEST(FreeGait, OnAHeldCurveItLeavesTrotsRhythm) {
   EXPECT_GE(d_free, 0.95 * d_pace) << d_free << " m against pace's " << d_pace;
 }
 
+// A leg lifted for the steady gait it starts is not put down again in the next cycle while the
+// command holds (algorithm.md §16): with every leg down it would lift again, and the pair went up
+// and down cycle after cycle (in seeds 1-20, 82 returns were back on the ground within three
+// cycles of their lift). A return that short is one the command's change cut.
+TEST(FreeGait, ALiftIsNotUndoneWhileTheCommandHolds) {
+  int short_returns = 0, lifts = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    RandomCommandOptions rc;
+    rc.seed = seed;
+    rc.duration = 60;
+    const RunLog log = run_free(random_scenario(rc));
+    for (std::size_t k = 1; k + 3 < log.rows.size(); ++k) {
+      for (int i = 0; i < 4; ++i) {
+        if (!(log.rows[k].out.legs[i].events & kEventLift)) continue;
+        ++lifts;
+        bool held = true, down = false;
+        for (std::size_t j = k + 1; j <= k + 3; ++j) {
+          held = held && log.rows[j].command == log.rows[k].command;
+          down = down || log.rows[j].out.legs[i].phase == Phase::kSupport;
+        }
+        if (held && down) ++short_returns;
+      }
+    }
+  }
+  EXPECT_GT(lifts, 1000);
+  EXPECT_EQ(short_returns, 0);
+}
+
 // paper-fig12: no stop, no spike, and at least the distance of the better of trot and pace.
 TEST(FreeGait, PaperFig12KeepsMovingAndGoesFurther) {
   const Scenario sc =
