@@ -363,6 +363,7 @@ void Planner::advance_free_returns(double dt, LegArray<double>& since,
       step = std::min(step, std::max(0.0, e));
     }
     LegMask up = 0;  // the legs that reach lift height together: they swing as a group
+    LegMask arrived = 0;
     for (int i = 0; i < n_; ++i) {
       if (!has_leg(returning_, i)) continue;
       LegState& leg = legs_[i];
@@ -378,6 +379,7 @@ void Planner::advance_free_returns(double dt, LegArray<double>& since,
           leg.p = geo_[i].target;
           leg.phase = Phase::kPlacing;
           out.legs[i].events |= kEventPlace;
+          arrived |= leg_bit(i);
         } else {
           leg.p = model_->sector(i).clamp(leg.p + d * (move / dist));
           if (leg.swung >= bound - 1e-12) {
@@ -387,6 +389,20 @@ void Planner::advance_free_returns(double dt, LegArray<double>& since,
         }
       } else if (leg.phase == Phase::kPlacing) {
         leg.z = std::max(floor_z, leg.z - r.place_speed * step);
+      }
+    }
+    // the legs that swing together (lifted together, the same swing clock) are put down where
+    // they are when the first of them arrives, as a group of the fixed gaits (algorithm.md §16):
+    // a command that changes while they swing moves their targets, and apart they would land
+    // apart
+    for (int i = 0; i < n_; ++i) {
+      if (!has_leg(returning_, i) || legs_[i].phase != Phase::kSwinging) continue;
+      for (int j = 0; j < n_; ++j) {
+        if (has_leg(arrived, j) && legs_[j].swung == legs_[i].swung) {
+          legs_[i].phase = Phase::kPlacing;
+          out.legs[i].events |= kEventEarlyPlacing;
+          break;
+        }
       }
     }
     // eq. (14) for the legs lifted together: the longest way at v_r, the others at C_rt v_r, so

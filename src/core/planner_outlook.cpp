@@ -58,12 +58,20 @@ void Planner::outlook_now(Twist u, Outlook& o, bool airborne) const noexcept {
         break;
       case Phase::kSwinging: {
         // the group is put down when its first foot arrives (or at the swing's time bound): the
-        // others where they are then; a leg of the free gait when it arrives or at its own bound
-        const double speed = leg.swing_factor * r.swing_speed;
-        const double end = gait_.free
-                               ? std::min(speed > 0 ? norm(geo_[i].target - leg.p) / speed : kInf,
-                                          std::max(0.0, model_->swing_time_bound() - leg.swung))
-                               : swing_end;
+        // others where they are then; a leg of the free gait when the first of the legs swinging
+        // with it (the same swing clock) arrives, or at its own bound
+        double end = swing_end;
+        if (gait_.free) {
+          end = std::max(0.0, model_->swing_time_bound() - leg.swung);
+          for (int j = 0; j < n_; ++j) {
+            if (!has_leg(returning_, j) || legs_[j].phase != Phase::kSwinging ||
+                legs_[j].swung != leg.swung) {
+              continue;
+            }
+            const double sj = legs_[j].swing_factor * r.swing_speed;
+            if (sj > 0) end = std::min(end, norm(geo_[j].target - legs_[j].p) / sj);
+          }
+        }
         o.at[i] = swing_landing(i, end);
         since = end + model_->place_time();
         break;

@@ -457,6 +457,47 @@ TEST(FreeGait, ALiftIsNotUndoneWhileTheCommandHolds) {
   EXPECT_EQ(short_returns, 0);
 }
 
+// Legs that swing together land together (algorithm.md §16): when the first of them reaches its
+// target the others are put down where they are, as the fixed gaits put a group down. A command
+// that changes while a pair swings moves their targets, and the pair otherwise landed apart, the
+// one last down holding up the next pair's return.
+TEST(FreeGait, LegsThatSwingTogetherTouchDownTogether) {
+  int pairs = 0, apart = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    RandomCommandOptions rc;
+    rc.seed = seed;
+    rc.duration = 60;
+    const RunLog log = run_free(random_scenario(rc));
+    for (std::size_t k = 0; k < log.rows.size(); ++k) {
+      LegMask swing = 0;
+      for (int i = 0; i < 4; ++i) {
+        if (log.rows[k].out.legs[i].events & kEventSwing) swing |= leg_bit(i);
+      }
+      if (std::popcount(swing) < 2) continue;
+      ++pairs;
+      // the cycle in which each of them touches down next
+      LegArray<std::size_t> down{};
+      for (int i = 0; i < 4; ++i) {
+        if (!has_leg(swing, i)) continue;
+        for (std::size_t j = k; j < log.rows.size(); ++j) {
+          if (log.rows[j].out.legs[i].events & kEventTouchdown) {
+            down[i] = j;
+            break;
+          }
+        }
+      }
+      std::size_t first = 0;
+      for (int i = 0; i < 4; ++i) {
+        if (!has_leg(swing, i)) continue;
+        if (first == 0) first = down[i];
+        if (down[i] != first) ++apart;
+      }
+    }
+  }
+  EXPECT_GT(pairs, 100);
+  EXPECT_EQ(apart, 0);
+}
+
 // paper-fig12: no stop, no spike, and at least the distance of the better of trot and pace.
 TEST(FreeGait, PaperFig12KeepsMovingAndGoesFurther) {
   const Scenario sc =
