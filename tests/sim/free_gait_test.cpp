@@ -131,6 +131,14 @@ RunLog run_free(const Scenario& sc) {
   return run_kinematic(p, sc, "free");
 }
 
+// seeded random command sequence `seed`, 60 s (the random set of bench-gaits)
+Scenario random_sequence(std::uint64_t seed) {
+  RandomCommandOptions rc;
+  rc.seed = seed;
+  rc.duration = 60;
+  return random_scenario(rc);
+}
+
 Scenario straight(double v, double duration) {
   Scenario sc;
   sc.name = "straight";
@@ -208,11 +216,8 @@ TEST(FreeGait, RandomCommandsDriveNoSupportFootToItsLimit) {
   const Robot c3 = chariot3(), hex = hexapod("hexapod-wheeled.yaml");
   for (const Robot* robot : {&c3, &hex}) {
     for (std::uint64_t seed = 1; seed <= 12; ++seed) {
-      RandomCommandOptions rc;
-      rc.seed = seed;
-      rc.duration = 60;
       Planner p(PlannerConfig{*robot, *builtin_gait("free", *robot)});
-      const RunMetrics m = compute_metrics(run_kinematic(p, random_scenario(rc), "free"));
+      const RunMetrics m = compute_metrics(run_kinematic(p, random_sequence(seed), "free"));
       EXPECT_EQ(m.limit_hits, 0) << robot->name << ", seed " << seed;
       EXPECT_EQ(m.workspace_violations, 0) << robot->name << ", seed " << seed;
     }
@@ -363,11 +368,7 @@ TEST(FreeGait, TheStabilityCapHoldsUnderTurningCommands) {
 TEST(FreeGait, RandomCommandsMakeNoSpikes) {
   int spikes = 0;
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
-    RandomCommandOptions rc;
-    rc.seed = seed;
-    rc.duration = 60;
-    Planner p(PlannerConfig{chariot3(), *builtin_gait("free", chariot3())});
-    spikes += compute_metrics(run_kinematic(p, random_scenario(rc), "free")).spike_count();
+    spikes += compute_metrics(run_free(random_sequence(seed))).spike_count();
   }
   EXPECT_EQ(spikes, 0);
 }
@@ -417,10 +418,7 @@ TEST(FreeGait, OnACurveItReturnsTheLegsOfEachSideTogether) {
 // held curve from 36 s to 42 s the free gait keeps at least 95 % of pace's distance (measured
 // 98 %; 70 % when it stayed in trot's rhythm; trot: 83 %).
 TEST(FreeGait, OnAHeldCurveItLeavesTrotsRhythm) {
-  RandomCommandOptions rc;
-  rc.seed = 54;
-  rc.duration = 60;
-  const Scenario sc = random_scenario(rc);
+  const Scenario sc = random_sequence(54);
   ASSERT_NEAR(command_at(sc, 36).v, 0.37, 0.01);  // the held curve
   ASSERT_NEAR(command_at(sc, 41.9).w, -0.15, 0.01);
   Planner pace(PlannerConfig{chariot3(), *gait_by_name("pace")});
@@ -436,10 +434,7 @@ TEST(FreeGait, OnAHeldCurveItLeavesTrotsRhythm) {
 TEST(FreeGait, ALiftIsNotUndoneWhileTheCommandHolds) {
   int short_returns = 0, lifts = 0;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    RandomCommandOptions rc;
-    rc.seed = seed;
-    rc.duration = 60;
-    const RunLog log = run_free(random_scenario(rc));
+    const RunLog log = run_free(random_sequence(seed));
     for (std::size_t k = 1; k + 3 < log.rows.size(); ++k) {
       for (int i = 0; i < 4; ++i) {
         if (!(log.rows[k].out.legs[i].events & kEventLift)) continue;
@@ -464,10 +459,7 @@ TEST(FreeGait, ALiftIsNotUndoneWhileTheCommandHolds) {
 TEST(FreeGait, LegsThatSwingTogetherTouchDownTogether) {
   int pairs = 0, apart = 0;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    RandomCommandOptions rc;
-    rc.seed = seed;
-    rc.duration = 60;
-    const RunLog log = run_free(random_scenario(rc));
+    const RunLog log = run_free(random_sequence(seed));
     for (std::size_t k = 0; k < log.rows.size(); ++k) {
       LegMask swing = 0;
       for (int i = 0; i < 4; ++i) {
