@@ -122,6 +122,11 @@ struct PlannerState {
   // landings are hedged while it is above 0 with the improved rules, a gait of fixed groups and
   // its hedge fraction above 0.
   double hedge_left = 0;
+  // [s] time since the direction of motion of some leg's reference point last turned by more than
+  // 0.03 rad from one cycle to the next, at most kTurnClockMax: the free gait does not put down
+  // early legs that are all still lifting and lifted since (algorithm.md §16).
+  double since_turn = kTurnClockMax;
+  static constexpr double kTurnClockMax = 3600.0;
 };
 
 class Planner final : public GaitPlanner {
@@ -266,6 +271,7 @@ class Planner final : public GaitPlanner {
   bool ground_bound_at_most(const Outlook& o, double x) const noexcept;
   bool in_the_air(int leg) const noexcept;
   bool lifted_for_this_direction() const noexcept;
+  bool turned(const FootMotion& before, const FootMotion& now) const noexcept;
   double planned_landing_scale(Twist u, double s, int& limiting_leg) const noexcept;
   double outlook_slack(const Outlook& o, Twist u, double s, int* failing) const noexcept;
   double outlook_scale(const Outlook& o, Twist u, int& limiting_leg, double floor = 0,
@@ -319,6 +325,7 @@ class Planner final : public GaitPlanner {
   double targets_hedge_ = 0;  // the hedge of the targets (rule 3; 0: x_d)
   double swing_elapsed_ = 0;  // time the returning group has been swinging [s]
   double hedge_left_ = 0;     // [s] time left of rule 3's window (PlannerState::hedge_left)
+  double since_turn_ = PlannerState::kTurnClockMax;  // [s] PlannerState::since_turn
   Twist executed_{};          // u' of the last cycle (zero after a rejected command)
   // the free gait's schedule of the coming returns (algorithm.md §16): false, one leg after
   // another; true, each leg as soon as the legs in the air with it are allowed. Chosen by

@@ -160,6 +160,7 @@ class State:
     lift_pending: bool
     swing_elapsed: float
     hedge_left: float
+    since_turn: float
     @property
     def executed(self) -> tuple[float, float]: ...
 

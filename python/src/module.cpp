@@ -770,6 +770,7 @@ PYBIND11_MODULE(_pedgait, m) {
       .def_readwrite("lift_pending", &PlannerState::lift_pending)
       .def_readwrite("swing_elapsed", &PlannerState::swing_elapsed)
       .def_readwrite("hedge_left", &PlannerState::hedge_left)
+      .def_readwrite("since_turn", &PlannerState::since_turn)
       .def_property_readonly("executed", [](const PlannerState& s) {
         return std::make_tuple(s.executed.v, s.executed.w);
       });

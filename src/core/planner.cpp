@@ -141,6 +141,7 @@ void Planner::reset() noexcept {
   gait_pending_ = false;
   swing_elapsed_ = 0;
   hedge_left_ = 0;
+  since_turn_ = PlannerState::kTurnClockMax;
   last_direction_ = {1.0, 0.0};
   motion_ = foot_motion(last_direction_);
   forget_trajectories();

@@ -10,6 +10,9 @@
 namespace pedgait {
 
 namespace {
+// a turn of the feet's direction of motion by more than this restarts the clock of the free
+// gait's put-down [rad]: about a centimetre at the end of a half stroke
+constexpr double kTurned = 0.03;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
@@ -39,6 +42,13 @@ bool same_motion(const FootMotion& a, const FootMotion& b) noexcept {
          a.angular_dir == b.angular_dir && a.line_dir == b.line_dir;
 }
 
+// The direction in which a foot at p moves under m (not of unit length).
+Vec2 foot_direction(const FootMotion& m, Vec2 p) noexcept {
+  if (!m.turning) return m.line_dir;
+  const Vec2 r = p - m.centre;
+  return Vec2{-r.y, r.x} * m.angular_dir;
+}
+
 bool direction_changed(const FootMotion& a, const FootMotion& b) noexcept {
   if (a.moving != b.moving || a.turning != b.turning) return true;
   if (!a.moving) return false;
@@ -49,6 +59,22 @@ bool direction_changed(const FootMotion& a, const FootMotion& b) noexcept {
 
 }  // namespace
 
+// The direction of motion of some leg's reference point c_i turned by more than kTurned from
+// `before` to `now` (a motion at rest has no direction: no turn).
+bool Planner::turned(const FootMotion& before, const FootMotion& now) const noexcept {
+  if (!before.moving || !now.moving) return false;
+  const double cos_turned = std::cos(kTurned);
+  for (int i = 0; i < n_; ++i) {
+    const Vec2 c = model_->sector(i).reference_point();
+    const Vec2 a = foot_direction(before, c), b = foot_direction(now, c);
+    const double along = dot(a, b);
+    if (along <= 0 || along * along < cos_turned * cos_turned * squared_norm(a) * squared_norm(b)) {
+      return true;
+    }
+  }
+  return false;
+}
+
 void Planner::update_geometry(Twist u, bool commanded) noexcept {
   const FootMotion m = foot_motion(commanded ? u : last_direction_);
   const bool same = has_geometry_ && same_motion(m, motion_);
@@ -57,6 +83,10 @@ void Planner::update_geometry(Twist u, bool commanded) noexcept {
   } else {
     hedge_left_ = std::max(0.0, hedge_left_ - cfg().robot.cycle_time);
   }
+  // the clock of the free gait's put-down (PlannerState::since_turn)
+  since_turn_ = commanded && turned(motion_, m)
+                    ? 0.0
+                    : std::min(PlannerState::kTurnClockMax, since_turn_ + cfg().robot.cycle_time);
   motion_ = m;
   if (!same) forget_trajectories();
   const double hedge = commanded ? hedge_fraction() : 0.0;

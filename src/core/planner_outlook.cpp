@@ -140,13 +140,11 @@ bool Planner::in_the_air(int leg) const noexcept {
 
 // Every foot in the air is still lifting and lifted since the command's direction last changed:
 // its time since the lift (its height at the lift speed) is no longer than the time since the
-// change (rule 3's window counts it down from the change; past the window, long ago). With a
-// window of 0 there is no such clock, and no foot counts.
+// direction of motion last turned by more than 0.03 rad in a cycle (PlannerState::since_turn):
+// a gradual turn of the command, a ramp, turns it by less.
 bool Planner::lifted_for_this_direction() const noexcept {
   const ReturnSpec& r = cfg().robot.ret;
-  if (!(cfg().hedge_window > 0)) return false;
-  const double since_change =
-      hedge_left_ > 0 ? cfg().hedge_window - hedge_left_ : std::numeric_limits<double>::infinity();
+  const double since_change = since_turn_;
   bool any = false;
   for (int i = 0; i < n_; ++i) {
     if (!in_the_air(i)) continue;

@@ -19,6 +19,7 @@ PlannerState Planner::state() const noexcept {
   s.executed = executed_;
   s.last_direction = last_direction_;
   s.hedge_left = hedge_left_;
+  s.since_turn = since_turn_;
   return s;
 }
 
@@ -118,6 +119,9 @@ void Planner::set_state(const PlannerState& s) {
 
   require(std::isfinite(s.hedge_left) && s.hedge_left >= 0 && s.hedge_left <= cfg().hedge_window,
           "hedge_left", "must be in [0, hedge_window]");
+  require(std::isfinite(s.since_turn) && s.since_turn >= 0 &&
+              s.since_turn <= PlannerState::kTurnClockMax,
+          "since_turn", "must be in [0, 3600] s");
 
   for (int i = 0; i < n_; ++i) {
     const PlannerLegState& leg = s.legs[i];
@@ -130,6 +134,7 @@ void Planner::set_state(const PlannerState& s) {
   executed_ = s.executed;
   last_direction_ = s.last_direction;
   hedge_left_ = s.hedge_left;
+  since_turn_ = s.since_turn;
   // the geometry of the cycle is computed anew from the state
   motion_ = foot_motion(last_direction_);
   forget_trajectories();

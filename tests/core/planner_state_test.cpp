@@ -130,6 +130,9 @@ TEST(PlannerState, StatesThePlannerCannotBeInAreRefusedNamingTheField) {
   refused([](PlannerState& s) { s.last_direction = {0, 0}; }, "state.last_direction");
   refused([](PlannerState& s) { s.swing_elapsed = -1; }, "state.swing_elapsed");
   refused([](PlannerState& s) { s.hedge_left = -1; }, "state.hedge_left");
+  refused([](PlannerState& s) { s.since_turn = -1; }, "state.since_turn");
+  refused([](PlannerState& s) { s.since_turn = std::nan(""); }, "state.since_turn");
+  refused([](PlannerState& s) { s.since_turn = 3601; }, "state.since_turn");
   // a refused state leaves the planner as it was
   EXPECT_EQ(p.state().legs[0].foot, good.legs[0].foot);
 }

@@ -137,6 +137,8 @@ def test_hedged_landings_options_and_state():
     for _ in range(10):
         p.update(0.0, 0.5)
     assert abs(p.state().hedge_left - (2.0 - 10 * 0.03)) < 1e-12
+    # the clock of the free gait's put-down: restarted by the spin's turn, then counting up
+    assert abs(p.state().since_turn - 10 * 0.03) < 1e-12
     s = p.state()
     s.hedge_left = 5.0  # beyond the window
     with pytest.raises(pedgait.ConfigError) as e:
