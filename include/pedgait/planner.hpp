@@ -271,6 +271,7 @@ class Planner final : public GaitPlanner {
   bool ground_bound_at_most(const Outlook& o, double x) const noexcept;
   bool in_the_air(int leg) const noexcept;
   bool lifted_for_this_direction() const noexcept;
+  LegMask swinging_with(int leg) const noexcept;
   bool turned(const FootMotion& before, const FootMotion& now) const noexcept;
   double planned_landing_scale(Twist u, double s, int& limiting_leg) const noexcept;
   double outlook_slack(const Outlook& o, Twist u, double s, int* failing) const noexcept;

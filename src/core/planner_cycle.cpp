@@ -10,9 +10,9 @@
 namespace pedgait {
 
 namespace {
-// a turn of the feet's direction of motion by more than this restarts the clock of the free
-// gait's put-down [rad]: about a centimetre at the end of a half stroke
-constexpr double kTurned = 0.03;
+// a turn of the feet's direction of motion by more than 0.03 rad restarts the clock of the free
+// gait's put-down (about a centimetre at the end of a half stroke): its cosine squared, cos(0.03)²
+constexpr double kCosTurnedSquared = 0x1.ff8a1211df09ep-1;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
@@ -59,16 +59,16 @@ bool direction_changed(const FootMotion& a, const FootMotion& b) noexcept {
 
 }  // namespace
 
-// The direction of motion of some leg's reference point c_i turned by more than kTurned from
-// `before` to `now` (a motion at rest has no direction: no turn).
+// The direction of motion of some leg's reference point c_i turned by more than 0.03 rad from
+// `before` to `now` (a motion at rest has no direction: no turn). Only a change of direction for
+// rule 3 (direction_changed) can be one.
 bool Planner::turned(const FootMotion& before, const FootMotion& now) const noexcept {
   if (!before.moving || !now.moving) return false;
-  const double cos_turned = std::cos(kTurned);
   for (int i = 0; i < n_; ++i) {
     const Vec2 c = model_->sector(i).reference_point();
     const Vec2 a = foot_direction(before, c), b = foot_direction(now, c);
     const double along = dot(a, b);
-    if (along <= 0 || along * along < cos_turned * cos_turned * squared_norm(a) * squared_norm(b)) {
+    if (along <= 0 || along * along < kCosTurnedSquared * squared_norm(a) * squared_norm(b)) {
       return true;
     }
   }
@@ -78,13 +78,14 @@ bool Planner::turned(const FootMotion& before, const FootMotion& now) const noex
 void Planner::update_geometry(Twist u, bool commanded) noexcept {
   const FootMotion m = foot_motion(commanded ? u : last_direction_);
   const bool same = has_geometry_ && same_motion(m, motion_);
-  if (commanded && direction_changed(m, motion_)) {
+  const bool changed = commanded && direction_changed(m, motion_);
+  if (changed) {
     hedge_left_ = cfg().hedge_window;
   } else {
     hedge_left_ = std::max(0.0, hedge_left_ - cfg().robot.cycle_time);
   }
   // the clock of the free gait's put-down (PlannerState::since_turn)
-  since_turn_ = commanded && turned(motion_, m)
+  since_turn_ = changed && turned(motion_, m)
                     ? 0.0
                     : std::min(PlannerState::kTurnClockMax, since_turn_ + cfg().robot.cycle_time);
   motion_ = m;

@@ -395,6 +395,7 @@ void Planner::advance_free_returns(double dt, LegArray<double>& since,
     // they are when the first of them arrives, as a group of the fixed gaits (algorithm.md §16):
     // a command that changes while they swing moves their targets, and apart they would land
     // apart
+    // (the legs that arrived are placing already, so swinging_with does not find them)
     for (int i = 0; i < n_; ++i) {
       if (!has_leg(returning_, i) || legs_[i].phase != Phase::kSwinging) continue;
       for (int j = 0; j < n_; ++j) {

@@ -63,11 +63,9 @@ void Planner::outlook_now(Twist u, Outlook& o, bool airborne) const noexcept {
         double end = swing_end;
         if (gait_.free) {
           end = std::max(0.0, model_->swing_time_bound() - leg.swung);
+          const LegMask mates = swinging_with(i);
           for (int j = 0; j < n_; ++j) {
-            if (!has_leg(returning_, j) || legs_[j].phase != Phase::kSwinging ||
-                legs_[j].swung != leg.swung) {
-              continue;
-            }
+            if (!has_leg(mates, j)) continue;
             const double sj = legs_[j].swing_factor * r.swing_speed;
             if (sj > 0) end = std::min(end, norm(geo_[j].target - legs_[j].p) / sj);
           }
@@ -138,17 +136,29 @@ bool Planner::in_the_air(int leg) const noexcept {
          (legs_[leg].phase == Phase::kLifting || legs_[leg].phase == Phase::kSwinging);
 }
 
+// The legs of the free gait swinging with `leg` (the same swing clock: they reached lift height
+// together), `leg` among them.
+LegMask Planner::swinging_with(int leg) const noexcept {
+  LegMask m = 0;
+  for (int j = 0; j < n_; ++j) {
+    if (has_leg(returning_, j) && legs_[j].phase == Phase::kSwinging &&
+        legs_[j].swung == legs_[leg].swung) {
+      m |= leg_bit(j);
+    }
+  }
+  return m;
+}
+
 // Every foot in the air is still lifting and lifted since the command's direction last changed:
 // its time since the lift (its height at the lift speed) is no longer than the time since the
 // direction of motion last turned by more than 0.03 rad in a cycle (PlannerState::since_turn):
 // a gradual turn of the command, a ramp, turns it by less.
 bool Planner::lifted_for_this_direction() const noexcept {
   const ReturnSpec& r = cfg().robot.ret;
-  const double since_change = since_turn_;
   bool any = false;
   for (int i = 0; i < n_; ++i) {
     if (!in_the_air(i)) continue;
-    if (legs_[i].phase != Phase::kLifting || legs_[i].z / r.lift_speed > since_change + 1e-6) {
+    if (legs_[i].phase != Phase::kLifting || legs_[i].z / r.lift_speed > since_turn_ + 1e-6) {
       return false;
     }
     any = true;
