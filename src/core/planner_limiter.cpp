@@ -212,7 +212,27 @@ double Planner::limit_scale(Twist u, int& limiting_leg, Outlook& now) const noex
     }
   }
   // the returns landing short of their targets when that is faster (rule 2)
-  if (cfg().rules == PlannerRules::kImproved) s = planned_landing_scale(u, s, limiting_leg);
+  if (cfg().rules == PlannerRules::kImproved) {
+    const double base = s;
+    s = planned_landing_scale(u, base, limiting_leg);
+    // the free gait with legs in the air together and one leg after another chosen: the landing
+    // plans under the overlapping schedule too, taken with its lift rule when they hold clearly
+    // more (kPairsGain, as for the limit). One after another holds the legs in the air until the
+    // present returns are complete and lifts the others one by one, so its plans gain little by
+    // landing short, while the overlapping schedule lets a leg near its limit lift as soon as a
+    // short landing frees its place (algorithm.md §16)
+    if (gait_.free && !free_overlap_ && legs_in(returning_) >= 2) {
+      free_overlap_ = true;
+      int plan_leg = limiting_leg;
+      const double overlap = planned_landing_scale(u, base, plan_leg);
+      if (overlap > kPairsGain * s) {
+        s = overlap;
+        limiting_leg = plan_leg;
+      } else {
+        free_overlap_ = false;
+      }
+    }
+  }
   s = cycle_cap(u, s, limiting_leg);
   stability_capped_ = false;
   before_stability_cap_ = s;
