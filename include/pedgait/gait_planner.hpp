@@ -59,6 +59,9 @@ enum class LiftReason : std::uint8_t {
   kMayNotWait = 4,    // the free gait: lifting a cycle later would break the schedule of the
                       // coming returns (algorithm.md §16)
   kIdle = 5,          // the free gait: every leg on the ground, the first in line goes
+  kMakeRoom = 6,      // the free gait: a leg due whose lift the support cannot hold with the
+                      // margin where the feet are; another leg returns to its target so that it
+                      // can (algorithm.md §16)
 };
 const char* lift_reason_name(LiftReason r);
 

@@ -206,6 +206,7 @@ class Planner final : public GaitPlanner {
   // first_leg: the leg of that group with the smallest t_m
   LegMask first_return_set(int* first_leg = nullptr) const noexcept;
   bool holds_margin(LegMask lifted) const noexcept;
+  int room_maker(int blocked) const noexcept;
   double shortest_putdown_time() const noexcept;
   double complete_return_time() const noexcept;
   double placing_touchdown_time(int leg) const noexcept;

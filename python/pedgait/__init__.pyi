@@ -134,7 +134,7 @@ class Output:
         """The leg whose prediction set this cycle's lift off."""
     @property
     def lift_why(self) -> Optional[str]:
-        """chain, first_in_line, at_limit, may_not_wait or idle."""
+        """chain, first_in_line, at_limit, may_not_wait, idle or make_room."""
     @property
     def gait_changed(self) -> bool: ...
     @property

@@ -705,7 +705,7 @@ PYBIND11_MODULE(_pedgait, m) {
                                           ? py::object(py::none())
                                           : py::object(py::str(lift_reason_name(o.out.lift_reason)));
                              },
-                             "the rule: chain, first_in_line, at_limit, may_not_wait, idle")
+                             "the rule: chain, first_in_line, at_limit, may_not_wait, idle, make_room")
       .def_property_readonly("gait_changed", [](const OutputView& o) { return o.out.gait_changed; })
       .def_property_readonly(
           "legs",

@@ -49,6 +49,8 @@ const char* lift_reason_name(LiftReason r) {
       return "may_not_wait";
     case LiftReason::kIdle:
       return "idle";
+    case LiftReason::kMakeRoom:
+      return "make_room";
   }
   return "unknown";
 }

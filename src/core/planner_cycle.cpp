@@ -223,7 +223,7 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
   } else if (commanded && lift_condition(ul, s, &out.lift_trigger)) {
     lifted = apply_lift_rule(out);
     if (lifted) {
-      out.lift_reason = LiftReason::kChain;
+      if (out.lift_reason == LiftReason::kNone) out.lift_reason = LiftReason::kChain;
     } else {
       out.lift_trigger = -1;  // a return put down for the group first in line: it lifts later
     }

@@ -122,8 +122,20 @@ LegMask Planner::due_legs(Twist u, double capped, const Outlook& o, int& trigger
             0) {
       break;
     }
-    // a set of more than one leg in the air must also hold the margin where the feet are now
-    if ((returning_ | due) != 0 && !holds_margin(returning_ | due | leg_bit(i))) break;
+    // the support left must hold the margin where the feet are now. With every leg on the
+    // ground: an idle lift goes to the next leg in line that it lets go; a leg that must go has
+    // another leg returned to its target first where that lets it go (room_maker)
+    if (!holds_margin(returning_ | due | leg_bit(i))) {
+      if (returning_ != 0 || due != 0) break;
+      if (idle && !at_limit) continue;
+      const int j = room_maker(i);
+      if (j >= 0) {
+        trigger = j;
+        why = LiftReason::kMakeRoom;
+        return leg_bit(j);
+      }
+      break;
+    }
     if (due == 0) {
       trigger = i;
       why = at_limit ? LiftReason::kAtLimit : idle ? LiftReason::kIdle : LiftReason::kMayNotWait;

@@ -31,8 +31,20 @@ void Planner::lift_set(LegMask set, PlannerOutput& out) noexcept {
 
 bool Planner::apply_lift_rule(PlannerOutput& out) noexcept {
   if (returning_ == 0) {
-    // all legs in support: group 1 (the one holding the smallest t_m) lifts
-    lift_set(first_return_set(), out);
+    // all legs in support: group 1 (the one holding the smallest t_m) lifts; in the free gait
+    // only where the support left holds the margin where the feet are, else another leg returns
+    // to its target first where that lets it (room_maker), or none lifts (algorithm.md §16)
+    int first = -1;
+    const LegMask set = first_return_set(&first);
+    if (gait_.free && !holds_margin(set)) {
+      const int j = room_maker(first);
+      if (j < 0) return false;
+      lift_set(leg_bit(j), out);
+      out.lift_trigger = j;
+      out.lift_reason = LiftReason::kMakeRoom;
+      return true;
+    }
+    lift_set(set, out);
     return true;
   }
   // the free gait does not cut a return for the next leg in line: the legs in the air may be the
@@ -75,6 +87,35 @@ bool Planner::holds_margin(LegMask lifted) const noexcept {
   }
   const double m = support_margin(cfg().robot, feet, standing);
   return m > 0 && m >= gait_.min_stability_margin;
+}
+
+// The free gait's way out when leg `blocked` is due but the support left would not hold the
+// margin where the feet are (algorithm.md §16): the support leg whose own lift holds the margin
+// now and which, standing at its target x_d, lets `blocked` lift with the margin held (the largest
+// margin of those), or -1. Without it a foot at its limit would hold the body still for good.
+int Planner::room_maker(int blocked) const noexcept {
+  LegArray<Vec2> feet{};
+  LegMask standing = 0;
+  for (int i = 0; i < n_; ++i) {
+    feet[i] = legs_[i].p;
+    if (i != blocked && legs_[i].phase == Phase::kSupport) standing |= leg_bit(i);
+  }
+  int best = -1;
+  double best_margin = gait_.min_stability_margin;
+  for (int j = 0; j < n_; ++j) {
+    if (!has_leg(standing, j) || !gait_.may_lift(leg_bit(j)) || !holds_margin(leg_bit(j))) {
+      continue;
+    }
+    const Vec2 at = feet[j];
+    feet[j] = geo_[j].target;
+    const double m = support_margin(cfg().robot, feet, standing);
+    feet[j] = at;
+    if (m > 0 && m >= best_margin) {
+      best_margin = m;
+      best = j;
+    }
+  }
+  return best;
 }
 
 // The returning feet still lifting or swinging start placing where they are (`event` says why).

@@ -53,7 +53,7 @@ const std::vector<std::string> kWhyColumns = {"margin", "lifted", "lift_by", "li
 LiftReason parse_lift_reason(const std::string& s, const std::string& file, int line) {
   if (s.empty()) return LiftReason::kNone;
   for (LiftReason r : {LiftReason::kChain, LiftReason::kFirstInLine, LiftReason::kAtLimit,
-                       LiftReason::kMayNotWait, LiftReason::kIdle}) {
+                       LiftReason::kMayNotWait, LiftReason::kIdle, LiftReason::kMakeRoom}) {
     if (s == lift_reason_name(r)) return r;
   }
   throw InputError(file, line, "lift_why", "unknown reason '" + s + "'");

@@ -292,10 +292,12 @@ TEST(FreeGait, TheSupportHoldsTheMarginWhileLegsAreInTheAir) {
   // the body waits with the tripod in the air, the margin at its minimum, until the tripod has
   // landed at its targets (not put down early for the hold: it would lift again at once), and
   // walks on. A hold of the cap lasts no longer than a return (the legs in the air are down
-  // within the return time bound), and over 30 s the robot keeps walking.
+  // within the return time bound), and over 30 s the robot keeps walking, every later lift
+  // leaving the margin too (so that, the minimum this close to what a tripod at its reference
+  // points gives, legs lift only where the feet stand about those points).
   const int bound = static_cast<int>(std::ceil(p.return_time_bound() / dt)) + 1;
   bool landed = false;
-  int held = 0, longest_hold = 0;
+  int held = 0, longest_hold = 0, lifts_after = 0;
   double distance = out.limited.v * dt;
   for (int k = 0; k < 1000; ++k) {
     p.update(in, out);
@@ -307,10 +309,11 @@ TEST(FreeGait, TheSupportHoldsTheMarginWhileLegsAreInTheAir) {
         EXPECT_FALSE(out.legs[i].events & kEventEarlyPlacing) << "cycle " << k;
       }
     }
-    if (in_air && !landed) {
-      EXPECT_GE(stability_margin(robot, out), m_min - 1e-9) << "cycle " << k;
-      EXPECT_LT(out.scale, 1e-6) << "cycle " << k;
-    }
+    if (in_air && !landed) EXPECT_LT(out.scale, 1e-6) << "cycle " << k;
+    bool any_in_air = false;
+    for (int i = 0; i < 6; ++i) any_in_air = any_in_air || out.legs[i].phase != Phase::kSupport;
+    if (any_in_air) EXPECT_GE(stability_margin(robot, out), m_min - 1e-9) << "cycle " << k;
+    if (landed && out.lift_trigger >= 0) ++lifts_after;
     if (!in_air && !landed) {
       for (const int i : {kL1, kR2, kL3}) {
         EXPECT_LT(norm(Vec2{out.legs[i].foot.x, out.legs[i].foot.y} -
@@ -323,7 +326,8 @@ TEST(FreeGait, TheSupportHoldsTheMarginWhileLegsAreInTheAir) {
   }
   EXPECT_TRUE(landed);
   EXPECT_LE(longest_hold, bound);
-  EXPECT_GT(distance, 1.0);
+  EXPECT_GE(lifts_after, 4);
+  EXPECT_GT(distance, 0.3);
 }
 
 // The same tripod under turning commands and backward: wherever the cap holds the body, the
@@ -360,6 +364,48 @@ TEST(FreeGait, TheStabilityCapHoldsUnderTurningCommands) {
     }
   }
   EXPECT_GT(capped, 2);  // the cap bound under several of the commands
+}
+
+// The margin is the gait's rule at every lift, a single leg lifted with every leg on the ground
+// too: with a margin above the default the feet standing near the ends of their strokes would let
+// a lift leave less (Chariot III at 0.1 m reached 0.097 m, the wheeled hexapod at 0.3 m 0.29 m,
+// before the rule held for single lifts). Every cycle with a leg off the ground keeps the
+// minimum; where the leg that must go cannot, another leg first returns to its target
+// (LiftReason::kMakeRoom), and the robot keeps walking.
+TEST(FreeGait, EveryLiftLeavesTheMarginWhereTheFeetStand) {
+  const Robot c3 = chariot3(), hex = hexapod("hexapod-wheeled.yaml");
+  struct Case {
+    const Robot* robot;
+    double margin;
+  };
+  int made_room = 0, off_ground = 0;
+  for (const Case c : {Case{&c3, 0.1}, Case{&hex, 0.2}, Case{&hex, 0.3}}) {
+    const GaitSpec g = free_with_margin(*c.robot, c.margin);
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+      Planner p(PlannerConfig{*c.robot, g});
+      const Scenario sc = random_sequence(seed);
+      PlannerInput in;
+      PlannerOutput out;
+      double distance = 0;
+      const int n = c.robot->leg_count();
+      for (int k = 0; k * c.robot->cycle_time < sc.duration; ++k) {
+        in.command = command_at(sc, k * c.robot->cycle_time);
+        p.update(in, out);
+        distance += std::abs(out.limited.v) * c.robot->cycle_time;
+        if (out.lift_reason == LiftReason::kMakeRoom) ++made_room;
+        bool air = false;
+        for (int i = 0; i < n; ++i) air = air || out.legs[i].phase != Phase::kSupport;
+        if (!air) continue;
+        ++off_ground;
+        ASSERT_GE(stability_margin(*c.robot, out), c.margin - 1e-9)
+            << c.robot->name << ", margin " << c.margin << ", seed " << seed << ", t "
+            << k * c.robot->cycle_time;
+      }
+      EXPECT_GT(distance, 1.0) << c.robot->name << ", margin " << c.margin << ", seed " << seed;
+    }
+  }
+  EXPECT_GT(off_ground, 10000);
+  EXPECT_GT(made_room, 0);  // the way out was taken
 }
 
 // While legs are in the air the limit runs at most half a spike's step above the full schedule's

@@ -154,7 +154,8 @@ class InvariantChecker {
 
   // The leg that set a lift off and why: given exactly in the cycles with a lift, a leg that
   // stood before the cycle, a rule of the gait in force; the trigger of the free gait's own rules
-  // lifts itself, and "idle" only with every leg on the ground before the cycle.
+  // lifts itself, "idle" only with every leg on the ground before the cycle, and "make_room"
+  // too, the trigger alone.
   void check_lift_reason(const PlannerOutput& o, const GaitSpec& gait) {
     bool any = false, trigger_lifted = false;
     for (int i = 0; i < n_; ++i) {
@@ -175,14 +176,21 @@ class InvariantChecker {
     }
     if (was_[t] != Phase::kSupport) fail("lift set off by " + name(t) + ", in the air");
     const LiftReason r = o.lift_reason;
-    const bool overlap_rule =
-        r == LiftReason::kAtLimit || r == LiftReason::kMayNotWait || r == LiftReason::kIdle;
+    const bool overlap_rule = r == LiftReason::kAtLimit || r == LiftReason::kMayNotWait ||
+                              r == LiftReason::kIdle || r == LiftReason::kMakeRoom;
     if (gait.free) {
       // one leg after another the free gait lifts by creep's rules (chain, first in line)
       if (overlap_rule && !trigger_lifted) fail("free gait: the trigger " + name(t) + " stayed");
-      if (r == LiftReason::kIdle) {
+      if (r == LiftReason::kIdle || r == LiftReason::kMakeRoom) {
         for (int i = 0; i < n_; ++i) {
-          if (was_[i] != Phase::kSupport) fail("idle lift while " + name(i) + " was in the air");
+          if (was_[i] != Phase::kSupport) {
+            fail(std::string(lift_reason_name(r)) + " lift while " + name(i) + " was in the air");
+          }
+        }
+      }
+      if (r == LiftReason::kMakeRoom) {
+        for (int i = 0; i < n_; ++i) {
+          if (i != t && (o.legs[i].events & kEventLift)) fail("make_room lifted " + name(i) + " too");
         }
       }
       ++free_reasons_[static_cast<int>(r)];
@@ -193,7 +201,7 @@ class InvariantChecker {
 
  public:
   // lifts of the free gait by LiftReason
-  const std::array<long, 6>& free_lift_reasons() const { return free_reasons_; }
+  const std::array<long, 7>& free_lift_reasons() const { return free_reasons_; }
 
  private:
   void check_twist(Twist u, const PlannerOutput& o) {
@@ -264,7 +272,8 @@ class InvariantChecker {
   LegArray<Sector> sectors_;
   LegArray<Phase> phase_{};
   LegArray<Phase> was_{};  // phase_ before the cycle being checked
-  std::array<long, 6> free_reasons_{};
+  std::array<long, 7> free_reasons_{};  // by LiftReason, kNone to kMakeRoom
+  static_assert(static_cast<int>(LiftReason::kMakeRoom) == 6);
   LegArray<Vec2> anchor_{};
   LegArray<long> air_cycles_{};
   Twist last_{};

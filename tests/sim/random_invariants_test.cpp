@@ -41,6 +41,7 @@ struct Case {
   bool switches = false;
   const char* robot = nullptr;  // a file of robots/, else Chariot III
   PlannerRules rules = PlannerRules::kImproved;
+  double margin = -1;  // the free gait's min_stability_margin [m], -1: its default
 };
 
 Robot robot_of(const Case& c) {
@@ -53,6 +54,7 @@ void PrintTo(const Case& c, std::ostream* os) {
       << " (accelerations " << c.accel << " m/s^2, " << c.yaw_accel << " rad/s^2)"
       << (c.switches ? ", random gait changes" : "") << (c.robot ? ", robot " : "")
       << (c.robot ? c.robot : "") << ", " << rules_name(c.rules) << " rules";
+  if (c.margin >= 0) *os << ", stability margin " << c.margin << " m";
 }
 
 class RandomCommands : public ::testing::TestWithParam<Case> {};
@@ -62,7 +64,12 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
   const auto seed0 = static_cast<std::uint64_t>(env_long("PEDGAIT_RANDOM_SEED", 1));
   const Case tc = GetParam();
   const Robot robot = robot_of(tc);
-  PlannerConfig config{robot, *builtin_gait(tc.gait, robot), tc.rules};
+  GaitSpec gait = *builtin_gait(tc.gait, robot);
+  if (tc.margin >= 0) {
+    gait.min_stability_margin = tc.margin;
+    set_allowed_sets(gait, robot);
+  }
+  PlannerConfig config{robot, gait, tc.rules};
   config.touchdown_from_contact = tc.contact;
   config.max_acceleration = tc.accel;
   config.max_yaw_acceleration = tc.yaw_accel;
@@ -130,10 +137,11 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
   }
   if (std::string(tc.gait) == "free") {
     const auto& why = check.free_lift_reasons();
-    std::printf("free gait lifts: %ld at the limit, %ld may not wait, %ld idle\n",
+    std::printf("free gait lifts: %ld at the limit, %ld may not wait, %ld idle, %ld making room\n",
                 why[static_cast<int>(LiftReason::kAtLimit)],
                 why[static_cast<int>(LiftReason::kMayNotWait)],
-                why[static_cast<int>(LiftReason::kIdle)]);
+                why[static_cast<int>(LiftReason::kIdle)],
+                why[static_cast<int>(LiftReason::kMakeRoom)]);
     // both of the free gait's main rules were exercised
     if (!tc.switches) {
       EXPECT_GT(why[static_cast<int>(LiftReason::kMayNotWait)], 0);
@@ -156,7 +164,9 @@ std::string case_name(const ::testing::TestParamInfo<Case>& info) {
     robot = std::string(c.robot).substr(0, std::string(c.robot).find('.')) + "_";
     for (char& ch : robot) ch = ch == '-' ? '_' : ch;
   }
-  return robot + c.gait + (c.rules == PlannerRules::kPaper ? "_paper_rules" : "") +
+  const std::string margin =
+      c.margin >= 0 ? "_margin_" + std::to_string(static_cast<int>(c.margin * 100)) + "cm" : "";
+  return robot + c.gait + margin + (c.rules == PlannerRules::kPaper ? "_paper_rules" : "") +
          (c.switches ? "_switching" : "") + (c.contact ? "_contact" : "") +
          (c.accel > 0 && c.yaw_accel > 0 ? "_accel_bounded"
           : c.yaw_accel > 0              ? "_yaw_accel_bounded"
@@ -209,7 +219,13 @@ INSTANTIATE_TEST_SUITE_P(FreeGait, RandomCommands,
                                            Case{"free", false, 0, 0, false, nullptr, kPaper},
                                            Case{"free", false, 0, 0, false, "hexapod-walker.yaml"},
                                            Case{"free", true, 1, 2, false, "hexapod-walker.yaml"},
-                                           Case{"free", false, 0, 0, true, "hexapod-wheeled.yaml"}),
+                                           Case{"free", false, 0, 0, true, "hexapod-wheeled.yaml"},
+                                           // a margin above the default: lifts that must wait
+                                           // for the feet, and returns that make room
+                                           Case{"free", true, 0, 0, false, nullptr,
+                                                PlannerRules::kImproved, 0.1},
+                                           Case{"free", false, 1, 2, false, "hexapod-wheeled.yaml",
+                                                PlannerRules::kImproved, 0.2}),
                          case_name);
 
 }  // namespace

@@ -41,7 +41,7 @@ export interface Frame {
   margin: number; // stability margin of the support at the end of the cycle [m]
   lifted: string[]; // the legs that lifted in the cycle
   liftBy: string | null; // the leg whose prediction set the lift off
-  liftWhy: string | null; // the rule: chain, first_in_line, at_limit, may_not_wait, idle
+  liftWhy: string | null; // the rule: chain, first_in_line, at_limit, may_not_wait, idle, make_room
   lastLift: LiftInfo | null; // the last lift up to this cycle (this one's, when it had one)
   legs: LegFrame[]; // in the order of robot.legs
 }
@@ -60,6 +60,7 @@ export const LIFT_REASONS: Record<string, string> = {
   at_limit: "a foot at its movable limit",
   may_not_wait: "waiting a cycle would break the schedule",
   idle: "all legs down, first in line",
+  make_room: "returns to its target so that a leg due can lift with the margin held",
 };
 
 // Number as written by the C++ side ("inf", "-inf", "nan", "" for an empty cell).
