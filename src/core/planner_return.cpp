@@ -57,6 +57,31 @@ bool Planner::apply_lift_rule(PlannerOutput& out) noexcept {
   return false;
 }
 
+// The free gait one leg after another with every leg on the ground while the schedule of the
+// coming returns limits the body: waiting with every leg down only lowers the speed that the
+// schedule holds (the lift rule of eq. (7) waits for t_m to come down to the chain's time, and
+// t_m grows as the limit slows the body: with one leg in the air at most on the six-legged robots
+// the body crept at 0.03 of the command for 18 s), so the first in line goes at once, as an idle
+// lift of the overlapping rules; where the margin does not let it, as apply_lift_rule. True when
+// a leg lifted.
+bool Planner::idle_lift_one_by_one(PlannerOutput& out) noexcept {
+  int first = -1;
+  const LegMask set = first_return_set(&first);
+  if (set == 0) return false;
+  if (holds_margin(set)) {
+    lift_set(set, out);
+    out.lift_trigger = first;
+    out.lift_reason = LiftReason::kIdle;
+    return true;
+  }
+  const int j = room_maker(first);
+  if (j < 0) return false;
+  lift_set(leg_bit(j), out);
+  out.lift_trigger = j;
+  out.lift_reason = LiftReason::kMakeRoom;
+  return true;
+}
+
 // The legs that lift now: the group first in line (smallest t_m).
 LegMask Planner::first_return_set(int* first_leg) const noexcept {
   LegArray<int> order{};

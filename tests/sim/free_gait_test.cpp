@@ -366,6 +366,31 @@ TEST(FreeGait, TheStabilityCapHoldsUnderTurningCommands) {
   EXPECT_GT(capped, 2);  // the cap bound under several of the commands
 }
 
+// With max_returning 1 the free gait returns one leg at a time like the wave gait, and must keep
+// its pace: with every leg on the ground while the schedule limits the body, the first in line
+// goes at once. Before, the lift rule waited for t_m to come down to the chain's time while the
+// limit slowed the body and t_m grew: 18.6 s at 0.03 of the command, 2.35 m in 60 s against the
+// wave gait's 3.66 m, on the six-legged walker.
+TEST(FreeGait, OneLegAtATimeKeepsThePaceOfTheWave) {
+  for (const char* file : {"hexapod-walker.yaml", "hexapod-wheeled.yaml"}) {
+    const Robot robot = hexapod(file);
+    GaitSpec one = *builtin_gait("free", robot);
+    one.max_returning = 1;
+    set_allowed_sets(one, robot);
+    const Scenario sc = straight(0.3, 60);
+    Planner pf(PlannerConfig{robot, one}), pw(PlannerConfig{robot, *builtin_gait("wave", robot)});
+    const RunLog free = run_kinematic(pf, sc, "free"), wave = run_kinematic(pw, sc, "wave");
+    const RunMetrics mf = compute_metrics(free), mw = compute_metrics(wave);
+    EXPECT_EQ(mf.stop_count(), 0) << file;
+    EXPECT_GE(mf.distance, 0.98 * mw.distance) << file;
+    for (const CycleRecord& r : free.rows) {
+      int n = 0;
+      for (int i = 0; i < 6; ++i) n += r.out.legs[i].phase != Phase::kSupport;
+      ASSERT_LE(n, 1) << file << " t " << r.t;
+    }
+  }
+}
+
 // The margin is the gait's rule at every lift, a single leg lifted with every leg on the ground
 // too: with a margin above the default the feet standing near the ends of their strokes would let
 // a lift leave less (Chariot III at 0.1 m reached 0.097 m, the wheeled hexapod at 0.3 m 0.29 m,
