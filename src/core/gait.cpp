@@ -223,16 +223,18 @@ void validate(const GaitSpec& gait, const Robot& robot) {
     for (int i = 0; i < robot.leg_count(); ++i) {
       if (has_leg(lifted, i)) legs += (legs.empty() ? "" : ", ") + robot.legs[i].name;
     }
+    const std::string others = std::string("the other feet at their reference points") +
+                               (robot.wheel_count() > 0 ? " and the wheels" : "");
     char buf[160];
-    if (std::isfinite(margin)) {
-      if (margin == 0) {
-        std::snprintf(buf, sizeof buf, "on the edge");
-      } else {
-        std::snprintf(buf, sizeof buf, "%s by %.3f m", margin > 0 ? "inside" : "outside",
-                      std::abs(margin));
-      }
+    if (!std::isfinite(margin)) {
+      std::snprintf(buf, sizeof buf, "leaves fewer than three points of support (%s)",
+                    others.c_str());
+    } else if (margin == 0) {
+      std::snprintf(buf, sizeof buf, "leaves the centre of mass on the edge of the polygon of %s",
+                    others.c_str());
     } else {
-      std::snprintf(buf, sizeof buf, "with no support polygon (fewer than three points)");
+      std::snprintf(buf, sizeof buf, "leaves the centre of mass %.3f m %s the polygon of %s",
+                    std::abs(margin), margin > 0 ? "inside" : "outside", others.c_str());
     }
     char need[64];
     if (gait.min_stability_margin > 0) {
@@ -240,11 +242,15 @@ void validate(const GaitSpec& gait, const Robot& robot) {
     } else {
       std::snprintf(need, sizeof need, "more than 0 m");
     }
+    if (gait.free) {
+      // one leg per group: each leg must be able to return on its own
+      throw ConfigError("gait.min_stability_margin",
+                        "the free gait cannot lift " + legs + " alone on " + robot.name + ": it " +
+                            buf + ", and min_stability_margin is " + need +
+                            " (every leg must be able to return on its own)");
+    }
     throw ConfigError("gait.groups." + std::to_string(g + 1),
-                      "lifting {" + legs + "} leaves the centre of mass " + buf +
-                          " of the support polygon of the other feet" +
-                          (robot.wheel_count() > 0 ? " and the wheels" : "") +
-                          " (at their reference points); the gait needs a stability margin of " +
+                      "lifting {" + legs + "} " + buf + "; the gait needs a stability margin of " +
                           need + " (not statically stable)");
   }
   // the free gait's sets: none larger than max_returning, none that tips the robot

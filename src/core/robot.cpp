@@ -1,10 +1,13 @@
 #include "pedgait/robot.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
 #include "pedgait/kinematics.hpp"
+#include "pedgait/support.hpp"
 #include "pedgait/workspace.hpp"
 
 namespace pedgait {
@@ -295,6 +298,25 @@ void validate(const Robot& robot) {
     require(ok, leg_field(robot, i, "workspace"),
             "not reachable by the leg (links and joint limits) at (" + std::to_string(bad.x) +
                 ", " + std::to_string(bad.y) + ")");
+  }
+
+  // standing on every foot at its reference point and on the wheels, the centre of mass lies
+  // inside the support polygon: a robot that tips over standing still has no gait
+  LegArray<Vec2> feet{};
+  for (int i = 0; i < n; ++i) feet[i] = sectors[i].reference_point();
+  const double margin = support_margin(robot, feet, first_legs(n));
+  require(margin > -std::numeric_limits<double>::infinity(), "legs",
+          "the feet and the wheels give fewer than three points of support");
+  if (!(margin > 0)) {
+    char where[40] = "on the edge of";
+    if (margin < 0) std::snprintf(where, sizeof where, "%.3f m outside", -margin);
+    char buf[240];
+    std::snprintf(buf, sizeof buf,
+                  "(%.3f, %.3f) m lies %s the support polygon of every foot at its reference "
+                  "point%s: the robot tips over standing still",
+                  robot.center_of_mass.x, robot.center_of_mass.y, where,
+                  robot.wheel_count() > 0 ? " and the wheels" : "");
+    require(false, "center_of_mass", buf);
   }
 }
 

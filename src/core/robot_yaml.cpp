@@ -144,7 +144,7 @@ std::vector<LegSpec> read_leg_list(YamlReader& rd, const YAML::Node& list) {
 // legs.L1.base -> legs[0].hip, legs.L1.workspace.inner_radius -> legs[0].sector.inner_radius,
 // the sector's angles and the whole sector -> legs[0].sector, legs.3.name -> legs[2].name.
 std::string leg_list_field(const Robot& r, const std::string& field) {
-  if (field.rfind("legs.", 0) != 0) return field;
+  if (field.rfind("legs.", 0) != 0) return file_field(field);
   const std::string rest = field.substr(5);
   const auto dot = rest.find('.');
   const std::string key = rest.substr(0, dot);

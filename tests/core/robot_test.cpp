@@ -254,9 +254,26 @@ TEST(Validate, AcceptsValuesAtTheBounds) {
   r.cycle_time = 1e-4;
   r.hardware_cycle = 1e-5;
   r.mass = 1e6;
-  r.center_of_mass = {-1000, 1000};
   r.name = "Chariot III \xc3\xa9t\xc3\xa9 \xf0\x9f\xa6\xbf";  // UTF-8 of 2 and 4 bytes
   EXPECT_NO_THROW(validate(r));
+}
+
+// The centre of mass must lie inside the support polygon of every foot at its reference point
+// and the wheels: standing still, a robot with it outside tips over. Chariot III stands on its
+// four feet (reference points at x = +-0.614 m, y = +-0.623 m) and two wheels on the
+// lateral axis: a centre of mass 5 m ahead lies outside, one 0.1 m ahead inside.
+TEST(Validate, TheCentreOfMassLiesInsideTheSupport) {
+  Robot r = chariot3();
+  r.center_of_mass = {0.1, 0.05};
+  EXPECT_NO_THROW(validate(r));
+  r.center_of_mass = {5.0, 0.0};
+  try {
+    validate(r);
+    FAIL() << "accepted a centre of mass 5 m ahead";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "center_of_mass");
+    EXPECT_NE(std::string(e.what()).find("tips over"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Validate, TheMessageStatesTheRangeAndTheValue) {

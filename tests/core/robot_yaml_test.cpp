@@ -454,6 +454,14 @@ TEST(RobotYamlLegList, ErrorsNameTheLegsEntryAndLine) {
   std::string far = kSixLegs;
   far.replace(far.find("outer_radius: 0.6, from_deg: 50"), 18, "outer_radius: 1.2,");
   expect_error(dir.write("far.yaml", leg_list_robot(far)), 3, "legs[0].sector");
+  // the fields outside the legs as written in the file, on their lines: joint limits in degrees
+  // (reversed), a centre of mass outside the support of the six feet (hips within 0.6 m of the
+  // centre, sectors within 0.6 m of the hips: 5 m ahead is beyond every foot)
+  expect_error(
+      dir.write("knee.yaml", leg_list_robot(kSixLegs, "joint_limits_deg:\n  knee: [-5, -170]\n")),
+      3, "joint_limits_deg.knee");
+  expect_error(dir.write("com.yaml", leg_list_robot(kSixLegs, "center_of_mass: [5.0, 0.0]\n")), 2,
+               "center_of_mass");
 }
 
 }  // namespace

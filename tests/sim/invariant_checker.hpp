@@ -190,7 +190,8 @@ class InvariantChecker {
       }
       if (r == LiftReason::kMakeRoom) {
         for (int i = 0; i < n_; ++i) {
-          if (i != t && (o.legs[i].events & kEventLift)) fail("make_room lifted " + name(i) + " too");
+          if (i != t && (o.legs[i].events & kEventLift))
+            fail("make_room lifted " + name(i) + " too");
         }
       }
       ++free_reasons_[static_cast<int>(r)];

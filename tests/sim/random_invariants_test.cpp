@@ -137,11 +137,10 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
   }
   if (std::string(tc.gait) == "free") {
     const auto& why = check.free_lift_reasons();
-    std::printf("free gait lifts: %ld at the limit, %ld may not wait, %ld idle, %ld making room\n",
-                why[static_cast<int>(LiftReason::kAtLimit)],
-                why[static_cast<int>(LiftReason::kMayNotWait)],
-                why[static_cast<int>(LiftReason::kIdle)],
-                why[static_cast<int>(LiftReason::kMakeRoom)]);
+    std::printf(
+        "free gait lifts: %ld at the limit, %ld may not wait, %ld idle, %ld making room\n",
+        why[static_cast<int>(LiftReason::kAtLimit)], why[static_cast<int>(LiftReason::kMayNotWait)],
+        why[static_cast<int>(LiftReason::kIdle)], why[static_cast<int>(LiftReason::kMakeRoom)]);
     // both of the free gait's main rules were exercised
     if (!tc.switches) {
       EXPECT_GT(why[static_cast<int>(LiftReason::kMayNotWait)], 0);
