@@ -1,5 +1,6 @@
 #include "pedgait/robot.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -298,6 +299,24 @@ void validate(const Robot& robot) {
     require(ok, leg_field(robot, i, "workspace"),
             "not reachable by the leg (links and joint limits) at (" + std::to_string(bad.x) +
                 ", " + std::to_string(bad.y) + ")");
+  }
+
+  // the wheels are on the body: their axle lies within the reach of the legs along it (each hip's
+  // x give or take its sector's outer radius), and so does their tread across it
+  if (robot.wheels.present) {
+    double lo = robot.legs[0].base.x, hi = lo, wide = 0;
+    for (int i = 0; i < n; ++i) {
+      const LegSpec& leg = robot.legs[i];
+      lo = std::min(lo, leg.base.x - leg.workspace.outer_radius);
+      hi = std::max(hi, leg.base.x + leg.workspace.outer_radius);
+      wide = std::max(wide, 2 * (std::abs(leg.base.y) + leg.workspace.outer_radius));
+    }
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "must lie within the legs' reach along the body (%.3f to %.3f m)",
+                  lo, hi);
+    require(robot.wheels.axle_x >= lo && robot.wheels.axle_x <= hi, "wheels.axle_x", buf);
+    std::snprintf(buf, sizeof buf, "must be at most the legs' reach across the body (%.3f m)", wide);
+    require(robot.wheels.tread <= wide, "wheels.tread", buf);
   }
 
   // standing on every foot at its reference point and on the wheels, the centre of mass lies

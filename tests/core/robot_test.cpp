@@ -258,6 +258,29 @@ TEST(Validate, AcceptsValuesAtTheBounds) {
   EXPECT_NO_THROW(validate(r));
 }
 
+// The wheels are on the body: their axle within the legs' reach along it (the hips at x = +-0.46 m
+// and the sectors' outer radius), their tread within the reach across it.
+TEST(Validate, TheWheelsLieWithinTheLegsReach) {
+  Robot r = chariot3();
+  r.wheels.axle_x = 0.1;
+  EXPECT_NO_THROW(validate(r));
+  r.wheels.axle_x = 500;
+  try {
+    validate(r);
+    FAIL() << "accepted an axle 500 m ahead";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "wheels.axle_x");
+  }
+  r.wheels.axle_x = 0;
+  r.wheels.tread = 500;
+  try {
+    validate(r);
+    FAIL() << "accepted a tread of 500 m";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "wheels.tread");
+  }
+}
+
 // The centre of mass must lie inside the support polygon of every foot at its reference point
 // and the wheels: standing still, a robot with it outside tips over. Chariot III stands on its
 // four feet (reference points at x = +-0.614 m, y = +-0.623 m) and two wheels on the
