@@ -1,6 +1,7 @@
 """Type stubs of pedgait (docs/python.md)."""
 
 from enum import Enum
+from os import PathLike
 from typing import Any, Optional, Sequence, Union
 
 import numpy as np
@@ -170,7 +171,7 @@ class Planner:
     def __init__(
         self,
         robot: Robot,
-        gait: Union[Gait, str],
+        gait: Union[Gait, str, PathLike[str]],
         *,
         rules: str = "improved",
         touchdown_from_contact: bool = False,
@@ -191,7 +192,8 @@ class Planner:
         """One cycle per row of an N x 2 array of commands, the GIL released."""
     def state(self) -> State: ...
     def set_state(self, state: State) -> None: ...
-    def request_gait(self, gait: Union[Gait, str]) -> None: ...
+    def request_gait(self, gait: Union[Gait, str, PathLike[str]]) -> None:
+        """Another gait, taking effect once no leg is in the air; TypeError for another type."""
     def reset(self) -> None: ...
     @property
     def gait_name(self) -> str: ...

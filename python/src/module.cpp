@@ -107,9 +107,16 @@ struct OutputView {
 
 // ---- the planner
 
+// a Gait, a built-in gait's name or a gait file (str or os.PathLike); anything else is a TypeError
+// (it was pybind11's RuntimeError "Unable to cast Python instance to C++ type")
 GaitSpec gait_from(const py::object& g, const Robot& robot) {
   if (py::isinstance<GaitSpec>(g)) return g.cast<GaitSpec>();
-  return resolve_gait(g.cast<std::string>(), robot);
+  if (py::isinstance<py::str>(g)) return resolve_gait(g.cast<std::string>(), robot);
+  if (py::hasattr(g, "__fspath__")) {
+    return resolve_gait(py::module_::import("os").attr("fspath")(g).cast<std::string>(), robot);
+  }
+  throw py::type_error(std::string("gait: a Gait, a gait's name or a gait file (str or path), not ") +
+                       Py_TYPE(g.ptr())->tp_name);
 }
 
 PlannerRules rules_from(const std::string& text) {
@@ -788,7 +795,8 @@ PYBIND11_MODULE(_pedgait, m) {
       .def("update", &PyPlanner::update, "v"_a, "w"_a, "contact"_a = py::none(),
            "One cycle at the command (v [m/s], w [rad/s]); contact: one flag per leg "
            "(touchdown_from_contact). A non-finite command returns Result.NON_FINITE_COMMAND.")
-      .def("run_commands", &PyPlanner::run_commands, "commands"_a, "contact"_a = py::none(),
+      .def("run_commands", &PyPlanner::run_commands, py::arg("commands").none(false),
+           "contact"_a = py::none(),
            "One cycle per row of an N x 2 array of commands, the GIL released: a dict of arrays "
            "(limited N x 2, v, w, scale, result, phase N x legs as indices into PHASES, foot and "
            "joints N x legs x 3, lnorm and tm N x legs, NaN in the air, lift_trigger).")
@@ -796,7 +804,8 @@ PYBIND11_MODULE(_pedgait, m) {
       .def("set_state", &PyPlanner::set_state, "state"_a,
            "Start from a state; ConfigError names the field of a state the planner cannot be in.")
       .def("request_gait", &PyPlanner::request_gait, "gait"_a,
-           "Another gait, taking effect once no leg is in the air (algorithm.md §14).")
+           "Another gait (a Gait, a name or a gait file), taking effect once no leg is in the "
+           "air (algorithm.md §14).")
       .def("reset", &PyPlanner::reset)
       .def_property_readonly("gait_name",
                              [](const PyPlanner& p) { return std::string(p.planner().gait_name()); })
