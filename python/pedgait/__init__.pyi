@@ -2,7 +2,7 @@
 
 from enum import Enum
 from os import PathLike
-from typing import Any, Optional, Sequence, Union
+from typing import Any, Iterable, Iterator, Optional, Sequence, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -142,7 +142,7 @@ class Output:
     def legs(self) -> list[LegOutput]: ...
 
 class LegState:
-    """One leg of a planner state."""
+    """One leg of a planner state (a State's own when read from State.legs)."""
 
     phase: str
     foot: tuple[float, float]
@@ -151,13 +151,45 @@ class LegState:
     swing_elapsed: float
     def __init__(self) -> None: ...
 
+class LegStates:
+    """State.legs: the State's own legs, in the robot's order. An edit changes the State:
+    ``s.legs[0].height = 0.1``, ``s.legs[1] = leg``; a leg read keeps its State alive."""
+
+    def __len__(self) -> int: ...
+    def __getitem__(self, i: int) -> LegState: ...
+    def __setitem__(self, i: int, leg: LegState) -> None: ...
+    def __iter__(self) -> Iterator[LegState]: ...
+
+class ReturningLegs:
+    """State.returning: the legs of the return in progress by index, ascending. Edits change the
+    State; it compares equal to the list of the same indices."""
+
+    def __len__(self) -> int: ...
+    def __getitem__(self, i: int) -> int: ...
+    def __iter__(self) -> Iterator[int]: ...
+    def __contains__(self, leg: object) -> bool: ...
+    def __eq__(self, other: object) -> bool: ...
+    def append(self, leg: int) -> None:
+        """Adds a leg (ValueError for no such leg)."""
+    def remove(self, leg: int) -> None:
+        """Removes a leg (ValueError when it is not returning)."""
+    def extend(self, legs: Iterable[int]) -> None: ...
+    def clear(self) -> None: ...
+
 class State:
-    """Everything update() changes, as plain data."""
+    """Everything update() changes, as plain data; its legs and returning legs are edited in
+    place (views of the State, assigned whole as well)."""
 
     @property
     def leg_count(self) -> int: ...
-    legs: list[LegState]
-    returning: list[int]
+    @property
+    def legs(self) -> LegStates: ...
+    @legs.setter
+    def legs(self, legs: Sequence[LegState]) -> None: ...
+    @property
+    def returning(self) -> ReturningLegs: ...
+    @returning.setter
+    def returning(self, legs: Iterable[int]) -> None: ...
     lift_pending: bool
     swing_elapsed: float
     hedge_left: float

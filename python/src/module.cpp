@@ -260,6 +260,54 @@ class PyPlanner {
   std::shared_ptr<const std::vector<std::string>> names_;
 };
 
+// ---- a State's legs and returning legs as views: edited in place, the edit is the State's
+
+// State.legs: the legs of one State (LegState objects that are the State's own, kept alive by it)
+struct LegStatesView {
+  py::object owner;  // the State
+  PlannerState* state;
+
+  std::size_t index(py::ssize_t i) const {
+    const py::ssize_t n = state->leg_count;
+    if (i < 0) i += n;
+    if (i < 0 || i >= n) throw py::index_error("legs: no leg " + std::to_string(i));
+    return static_cast<std::size_t>(i);
+  }
+  py::object get(py::ssize_t i) const {
+    return py::cast(&state->legs[index(i)], py::return_value_policy::reference_internal, owner);
+  }
+  py::list list() const {
+    py::list l;
+    for (int i = 0; i < state->leg_count; ++i) l.append(get(i));
+    return l;
+  }
+};
+
+// State.returning: the legs of the return in progress by index, ascending (a set of legs)
+struct ReturningView {
+  py::object owner;  // the State
+  PlannerState* state;
+
+  int check(int i) const {
+    if (i < 0 || i >= state->leg_count) {
+      throw py::value_error("returning: no leg " + std::to_string(i));
+    }
+    return i;
+  }
+  std::vector<int> legs() const {
+    std::vector<int> out;
+    for (int i = 0; i < state->leg_count; ++i) {
+      if (has_leg(state->returning, i)) out.push_back(i);
+    }
+    return out;
+  }
+  void set(const std::vector<int>& legs) const {
+    LegMask m = 0;
+    for (int i : legs) m |= leg_bit(check(i));
+    state->returning = m;
+  }
+};
+
 // ---- logs: log.csv as a dict of NumPy arrays by column, cell for cell
 
 bool text_column(const std::string& c) {
@@ -738,16 +786,83 @@ PYBIND11_MODULE(_pedgait, m) {
           "horizontal foot position, body frame [m]")
       .def_readwrite("height", &PlannerLegState::height)
       .def_readwrite("swing_speed_factor", &PlannerLegState::swing_speed_factor)
-      .def_readwrite("swing_elapsed", &PlannerLegState::swing_elapsed);
+      .def_readwrite("swing_elapsed", &PlannerLegState::swing_elapsed)
+      .def("__repr__", [](const PlannerLegState& s) {
+        std::ostringstream o;
+        o << "<pedgait.LegState " << phase_name(s.phase) << " foot=(" << s.foot.x << ", "
+          << s.foot.y << ") height=" << s.height << ">";
+        return o.str();
+      });
+
+  py::class_<LegStatesView>(m, "LegStates",
+                            "State.legs: the State's own legs; an edit (legs[i].height = h, "
+                            "legs[i] = LegState) changes the State.")
+      .def("__len__", [](const LegStatesView& v) { return v.state->leg_count; })
+      .def("__getitem__", &LegStatesView::get, "i"_a)
+      .def(
+          "__setitem__",
+          [](const LegStatesView& v, py::ssize_t i, const PlannerLegState& leg) {
+            v.state->legs[v.index(i)] = leg;
+          },
+          "i"_a, "leg"_a)
+      .def("__iter__", [](const LegStatesView& v) { return py::iter(v.list()); })
+      .def("__repr__", [](const LegStatesView& v) { return py::repr(v.list()); });
+
+  py::class_<ReturningView>(m, "ReturningLegs",
+                            "State.returning: the legs of the return in progress by index, "
+                            "ascending; append, remove, extend and clear change the State.")
+      .def("__len__", [](const ReturningView& v) { return v.legs().size(); })
+      .def("__getitem__",
+           [](const ReturningView& v, py::ssize_t i) -> py::object {
+             return py::cast(v.legs())[py::int_(i)];  // a list's indices: IndexError, -1
+           })
+      .def("__iter__", [](const ReturningView& v) { return py::iter(py::cast(v.legs())); })
+      .def("__contains__",
+           [](const ReturningView& v, int i) {
+             return i >= 0 && i < v.state->leg_count && has_leg(v.state->returning, i);
+           })
+      .def("__contains__", [](const ReturningView&, const py::object&) { return false; })
+      .def("__eq__",
+           [](const ReturningView& v, const py::object& other) {
+             py::object mine = py::cast(v.legs());
+             if (py::isinstance<ReturningView>(other)) {
+               return mine.equal(py::cast(other.cast<const ReturningView&>().legs()));
+             }
+             return mine.equal(other);  // as the list of the legs
+           })
+      .def("__repr__", [](const ReturningView& v) { return py::repr(py::cast(v.legs())); })
+      .def(
+          "append",
+          [](const ReturningView& v, int i) { v.state->returning |= leg_bit(v.check(i)); },
+          "leg"_a, "Adds a leg (by index) to the return.")
+      .def(
+          "remove",
+          [](const ReturningView& v, int i) {
+            if (i < 0 || i >= v.state->leg_count || !has_leg(v.state->returning, i)) {
+              throw py::value_error("returning.remove(" + std::to_string(i) +
+                                    "): the leg is not returning");
+            }
+            v.state->returning &= static_cast<LegMask>(~leg_bit(i));
+          },
+          "leg"_a)
+      .def(
+          "extend",
+          [](const ReturningView& v, const std::vector<int>& legs) {
+            std::vector<int> all = v.legs();
+            all.insert(all.end(), legs.begin(), legs.end());
+            v.set(all);
+          },
+          "legs"_a)
+      .def("clear", [](const ReturningView& v) { v.state->returning = 0; });
 
   py::class_<PlannerState>(m, "State",
                            "Everything update() changes, as plain data: Planner.state(), "
-                           "Planner.set_state().")
+                           "Planner.set_state(). Its legs and returning legs are edited in place.")
       .def_readonly("leg_count", &PlannerState::leg_count)
       .def_property(
           "legs",
-          [](const PlannerState& s) {
-            return std::vector<PlannerLegState>(s.legs.begin(), s.legs.begin() + s.leg_count);
+          [](const py::object& self) {
+            return LegStatesView{self, &self.cast<PlannerState&>()};
           },
           [](PlannerState& s, const std::vector<PlannerLegState>& legs) {
             if (static_cast<int>(legs.size()) != s.leg_count) {
@@ -755,25 +870,17 @@ PYBIND11_MODULE(_pedgait, m) {
                                     std::to_string(legs.size()));
             }
             std::copy(legs.begin(), legs.end(), s.legs.begin());
-          })
+          },
+          "the legs in the robot's order, the State's own (LegStates)")
       .def_property(
           "returning",
-          [](const PlannerState& s) {
-            std::vector<int> legs;
-            for (int i = 0; i < s.leg_count; ++i) {
-              if (has_leg(s.returning, i)) legs.push_back(i);
-            }
-            return legs;
+          [](const py::object& self) {
+            return ReturningView{self, &self.cast<PlannerState&>()};
           },
           [](PlannerState& s, const std::vector<int>& legs) {
-            LegMask m = 0;
-            for (int i : legs) {
-              if (i < 0 || i >= s.leg_count) throw py::value_error("returning: no leg " + std::to_string(i));
-              m |= leg_bit(i);
-            }
-            s.returning = m;
+            ReturningView{py::none(), &s}.set(legs);
           },
-          "the legs of the return in progress, by index")
+          "the legs of the return in progress, by index (ReturningLegs)")
       .def_readwrite("lift_pending", &PlannerState::lift_pending)
       .def_readwrite("swing_elapsed", &PlannerState::swing_elapsed)
       .def_readwrite("hedge_left", &PlannerState::hedge_left)
