@@ -198,7 +198,8 @@ class State:
     def executed(self) -> tuple[float, float]: ...
 
 class Planner:
-    """The PEDM planner of a robot and gait; update() once per cycle."""
+    """The PEDM planner of a robot and gait; update() once per cycle. Threads may share one:
+    its calls take turns (a call waits for a running one with the GIL released)."""
 
     def __init__(
         self,

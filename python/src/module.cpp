@@ -1,6 +1,7 @@
 // The Python module `pedgait` (docs/python.md): the planner, the simulations and the logs from
 // Python and NumPy. The binding converts; the planning is the C++ library's own (nothing of the
-// planner is re-derived here). Long calls release the GIL.
+// planner is re-derived here). Long calls release the GIL; a Planner shared by threads takes one
+// call at a time (PyPlanner::Guard).
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -12,6 +13,7 @@
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -127,6 +129,14 @@ PlannerRules rules_from(const std::string& text) {
   return r;
 }
 
+// One Planner object may be shared by Python threads: every call that reads or changes the
+// planner's state holds mu_, so concurrent calls take turns (run_commands() runs with the GIL
+// released, and two cycles of one planner at once were undefined behaviour). The GIL and mu_
+// never deadlock: a call holding the GIL only tries mu_, and waits for it with the GIL released
+// (Guard); run_commands() takes mu_ after releasing the GIL. No Python code runs while mu_ is
+// held (the Python objects of a call are made before it is taken or after it is let go), so a
+// thread never waits for a mutex it holds. The robot, the leg count, the cycle time and the
+// return time bound are the planner's model, fixed at construction: they are read without mu_.
 class PyPlanner {
  public:
   PyPlanner(const Robot& robot, const py::object& gait, const std::string& rules,
@@ -155,6 +165,7 @@ class PyPlanner {
     in.command = {v, w};
     if (contact) set_contact(in, *contact);
     OutputView o{PlannerOutput{}, names_};
+    Guard g(mu_);
     planner_->update(in, o.out);
     return o;
   }
@@ -191,6 +202,7 @@ class PyPlanner {
     std::int8_t* trg = trigger.mutable_data();
     {
       py::gil_scoped_release release;
+      const std::lock_guard<std::mutex> lock(mu_);  // let go before the GIL is taken back
       PlannerInput pi;
       PlannerOutput out;
       for (py::ssize_t k = 0; k < n; ++k) {
@@ -232,13 +244,35 @@ class PyPlanner {
     return d;
   }
 
-  PlannerState state() const { return planner_->state(); }
-  void set_state(const PlannerState& s) { planner_->set_state(s); }
-  void request_gait(const py::object& g) {
-    planner_->request_gait(gait_from(g, planner_->robot()));
+  PlannerState state() const {
+    Guard g(mu_);
+    return planner_->state();
   }
-  void reset() { planner_->reset(); }
-  const Planner& planner() const { return *planner_; }
+  void set_state(const PlannerState& s) {
+    Guard g(mu_);
+    planner_->set_state(s);
+  }
+  void request_gait(const py::object& gait) {
+    GaitSpec spec = gait_from(gait, planner_->robot());  // Python and files: before mu_
+    Guard g(mu_);
+    planner_->request_gait(spec);
+  }
+  void reset() {
+    Guard g(mu_);
+    planner_->reset();
+  }
+  std::string gait_name() const {
+    Guard g(mu_);
+    return std::string(planner_->gait_name());
+  }
+  bool gait_change_pending() const {
+    Guard g(mu_);
+    return planner_->gait_change_pending();
+  }
+  // the model's, fixed at construction (no mu_)
+  const Robot& robot() const { return planner_->robot(); }
+  double cycle_time() const { return planner_->cycle_time(); }
+  double return_time_bound() const { return planner_->return_time_bound(); }
   const std::vector<std::string>& leg_names() const { return *names_; }
 
  private:
@@ -256,8 +290,24 @@ class PyPlanner {
     return s + (a.ndim() == 1 ? ",)" : ")");
   }
 
+  // mu_ for a call made with the GIL held: at once when it is free, else waited for with the GIL
+  // released (and the GIL taken back once mu_ is held)
+  class Guard {
+   public:
+    explicit Guard(std::mutex& m) : lock_(m, std::try_to_lock) {
+      if (!lock_.owns_lock()) {
+        py::gil_scoped_release release;
+        lock_.lock();
+      }
+    }
+
+   private:
+    std::unique_lock<std::mutex> lock_;
+  };
+
   std::unique_ptr<Planner> planner_;
   std::shared_ptr<const std::vector<std::string>> names_;
+  mutable std::mutex mu_;  // the planner's state: one call at a time
 };
 
 // ---- a State's legs and returning legs as views: edited in place, the edit is the State's
@@ -890,7 +940,8 @@ PYBIND11_MODULE(_pedgait, m) {
       });
 
   py::class_<PyPlanner>(m, "Planner",
-                        "The PEDM planner of a robot and gait; update() once per cycle.")
+                        "The PEDM planner of a robot and gait; update() once per cycle. Threads "
+                        "may share one: its calls take turns (waiting with the GIL released).")
       .def(py::init<const Robot&, const py::object&, const std::string&, bool, double, double,
                     double, double, double, double, double, double>(),
            "robot"_a, "gait"_a, py::kw_only(), "rules"_a = "improved",
@@ -914,15 +965,12 @@ PYBIND11_MODULE(_pedgait, m) {
            "Another gait (a Gait, a name or a gait file), taking effect once no leg is in the "
            "air (algorithm.md §14).")
       .def("reset", &PyPlanner::reset)
-      .def_property_readonly("gait_name",
-                             [](const PyPlanner& p) { return std::string(p.planner().gait_name()); })
-      .def_property_readonly("gait_change_pending",
-                             [](const PyPlanner& p) { return p.planner().gait_change_pending(); })
-      .def_property_readonly("robot", [](const PyPlanner& p) { return p.planner().robot(); })
+      .def_property_readonly("gait_name", &PyPlanner::gait_name)
+      .def_property_readonly("gait_change_pending", &PyPlanner::gait_change_pending)
+      .def_property_readonly("robot", [](const PyPlanner& p) { return p.robot(); })
       .def_property_readonly("leg_names", &PyPlanner::leg_names)
-      .def_property_readonly("cycle_time", [](const PyPlanner& p) { return p.planner().cycle_time(); })
-      .def_property_readonly("return_time_bound",
-                             [](const PyPlanner& p) { return p.planner().return_time_bound(); });
+      .def_property_readonly("cycle_time", &PyPlanner::cycle_time)
+      .def_property_readonly("return_time_bound", &PyPlanner::return_time_bound);
 
   py::class_<PyRun>(m, "Run", "A simulated run: its log by column and its summary.")
       .def_readonly("log", &PyRun::log, "log.csv as a dict of NumPy arrays by column")

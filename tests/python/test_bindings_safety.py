@@ -1,13 +1,16 @@
-"""The binding's own safety (docs/python.md, "States"): a State edited in place, and wrong
-argument types.
+"""The binding's own safety (docs/python.md, "Threads" and "States"): one planner shared by
+threads, a State edited in place, and wrong argument types.
 
 Run by ctest with the rest of tests/python (PYTHONPATH=build/python).
 """
 
 import gc
 import os
+import threading
+import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import pedgait
@@ -18,6 +21,138 @@ SOURCE = Path(os.environ.get("PEDGAIT_SOURCE_DIR", Path(__file__).resolve().pare
 def walker():
     return pedgait.load_robot(str(SOURCE / "robots" / "hexapod-walker.yaml"))
 
+
+def commands(n, seed=1):
+    rng = np.random.default_rng(seed)
+    return rng.uniform([-0.6, -1.0], [0.6, 1.0], size=(n, 2))
+
+
+# ---- one planner, many threads: the calls take turns
+
+
+def test_two_threads_running_one_planner_take_turns():
+    # Each thread runs the same commands on the same planner a few times: taking turns, every
+    # call gives one of the outputs of the same calls made one after the other, and the planner
+    # ends where 2 * rounds runs in a row end. Without the guard the two loops ran on one
+    # planner at once (undefined behaviour: mixed outputs, feet outside their sectors).
+    robot = walker()
+    cmds = commands(4000)
+    rounds = 6
+    alone = pedgait.Planner(robot, "tripod")
+    want = [alone.run_commands(cmds) for _ in range(2 * rounds)]
+    p = pedgait.Planner(robot, "tripod")
+    got = []
+    barrier = threading.Barrier(2)
+
+    def work():
+        barrier.wait()
+        for _ in range(rounds):
+            got.append(p.run_commands(cmds))
+
+    threads = [threading.Thread(target=work) for _ in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert len(got) == 2 * rounds
+    # the k-th call to finish is the k-th call made in a row (append runs with the GIL, after the
+    # call has let go of the planner, so the order of `got` may swap neighbours: match each)
+    left = list(range(2 * rounds))
+    for d in got:
+        k = next((k for k in left if all(np.array_equal(d[c], want[k][c], equal_nan=True)
+                                          for c in d)), None)
+        assert k is not None, "a call's output is none of the sequential ones"
+        left.remove(k)
+    sa, sp = alone.state(), p.state()
+    for a, b in zip(sa.legs, sp.legs):
+        assert (a.phase, a.foot, a.height) == (b.phase, b.foot, b.height)
+    pedgait.Planner(robot, "tripod").set_state(sp)  # a state the planner can be in
+
+
+def test_other_calls_during_run_commands_leave_a_valid_state():
+    # update, state, request_gait and the properties from two other threads while run_commands
+    # runs: the state stays one the planner can be in (before: ConfigError "state.legs.L2.foot:
+    # lies outside the leg's sector" after 2 of 4 trials); then set_state and reset the same way
+    robot = walker()
+    cmds = commands(20000, seed=2)
+    tripod = pedgait.gait("tripod", robot)
+    for trial in range(4):
+        p = pedgait.Planner(robot, "tripod")
+        p.run_commands(cmds[:300])
+        s0 = p.state()
+        stop = threading.Event()
+        errors = []
+
+        def hammer(k):
+            try:
+                while not stop.is_set():
+                    if k == 0:
+                        p.update(0.3, 0.5)
+                        p.gait_name, p.gait_change_pending, p.robot, p.cycle_time
+                        p.request_gait(tripod)  # the gait in force: s0 stays a valid state
+                    elif k == 1:
+                        p.update(-0.2, 0.1)
+                        p.state()
+                    elif k == 2:
+                        p.set_state(s0)
+                        p.reset()
+            except Exception as e:  # pragma: no cover - reported below
+                errors.append(e)
+
+        threads = [threading.Thread(target=hammer, args=(k,)) for k in (0, 1)]
+        for t in threads:
+            t.start()
+        for _ in range(3):
+            p.run_commands(cmds)
+        stop.set()
+        for t in threads:
+            t.join()
+        assert not errors, errors
+        pedgait.Planner(robot, "tripod").set_state(p.state())
+        stop.clear()
+        t = threading.Thread(target=hammer, args=(2,))
+        t.start()
+        p.run_commands(cmds)
+        stop.set()
+        t.join()
+        assert not errors, errors
+        pedgait.Planner(robot, "tripod").set_state(p.state())
+
+
+def test_a_call_waiting_for_the_planner_lets_python_run():
+    # While run_commands holds the planner in one thread, update() from a second thread waits
+    # for it, and waits without the GIL: the main thread keeps running Python meanwhile. The
+    # waiting update runs after the whole run, as it would in a row.
+    robot = pedgait.chariot3()
+    cmds = commands(150_000, seed=3)
+    p = pedgait.Planner(robot, "trot")
+    got = {}
+    started = threading.Event()
+
+    def run():
+        started.set()
+        got["run"] = p.run_commands(cmds)
+
+    def step():
+        got["update"] = p.update(0.2, 0.0).limited
+
+    a = threading.Thread(target=run)
+    a.start()
+    started.wait()
+    time.sleep(0.1)  # run_commands has the planner by now
+    b = threading.Thread(target=step)
+    b.start()
+    count = 0
+    while b.is_alive():
+        count += 1
+    a.join()
+    b.join()
+    assert count > 10_000, count
+    # the update came after the whole run (before: in the middle of it, another output)
+    q = pedgait.Planner(robot, "trot")
+    assert np.array_equal(got["run"]["foot"], q.run_commands(cmds)["foot"])
+    assert got["update"] == q.update(0.2, 0.0).limited
+    assert [l.foot for l in p.state().legs] == [l.foot for l in q.state().legs]
 
 
 # ---- a State edited in place
