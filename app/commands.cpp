@@ -52,7 +52,8 @@ void add_run(CLI::App& app) {
   sub->add_option("--gait", rq->gait,
                   "gait: " + joined(gait_names(chariot3())) +
                       ", a gait built in for the robot, or a gait file (default: the scenario's "
-                      "'gait:')");
+                      "gait at t = 0, a table's first row, else its 'gait:'; given, it overrides "
+                      "both, and later gait changes still apply)");
   sub->add_option("--scenario", rq->scenario, "YAML scenario or CSV command table")->required();
   sub->add_option("--robot", rq->robot,
                   "YAML robot file (default: the scenario's 'robot:', else the built-in Chariot "

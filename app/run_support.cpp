@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <new>
+#include <optional>
 #include <system_error>
 
 #include "figures.hpp"
@@ -289,19 +290,28 @@ std::string known_names(const std::vector<std::string>& names) {
 
 namespace {
 
-// the gait of a run: the command line's, else the scenario's: a registered planner (the
-// baselines), a PEDM gait built in for the robot, or a gait file
+// the gait a run starts in: the command line's, else the scenario's at t = 0 (a gait change at
+// t = 0, else its `gait:`): a registered planner (the baselines), a PEDM gait built in for the
+// robot, or a gait file. The changes at t = 0 are taken out of the scenario: the run starts in
+// the last of them, or in --gait, which overrides them (docs/robots.md); the later ones stay.
 struct RunGait {
   std::string name;  // as the run names it: the registered name or the PEDM gait's name
   std::unique_ptr<GaitPlanner> planner;
 };
-RunGait resolve_run_gait(const RunRequest& rq, const RunOptions& options, const Scenario& scenario,
+RunGait resolve_run_gait(const RunRequest& rq, const RunOptions& options, Scenario& scenario,
                          const Robot& robot) {
   const auto make = [&](const std::string& g) -> RunGait {
     if (is_registered_gait(g)) return {g, make_gait(g, robot, options)};
     const GaitSpec spec = resolve_gait(g, robot);
     return {spec.name, make_pedm(spec, robot, options)};
   };
+  // the changes the run's first cycle would request (run_simulation: at or before 0 + 1e-9 s)
+  auto& changes = scenario.gait_changes;
+  const auto later = std::find_if(changes.begin(), changes.end(),
+                                  [](const GaitChange& c) { return c.t > 1e-9; });
+  std::optional<GaitChange> at_start;
+  if (later != changes.begin()) at_start = *(later - 1);
+  changes.erase(changes.begin(), later);
   if (!rq.gait.empty()) {
     try {
       return make(rq.gait);
@@ -311,9 +321,21 @@ RunGait resolve_run_gait(const RunRequest& rq, const RunOptions& options, const 
                                "; registered: " + known_names(gait_names(robot)));
     }
   }
+  if (at_start) {
+    try {
+      return make(scenario_gait_path(scenario, at_start->gait));
+    } catch (const ConfigError& e) {
+      const SourceLine& at = at_start->source;
+      throw InputError(
+          at.file, at.line, at.field.empty() ? "gait" : at.field,
+          std::string(e.what()).substr(e.field().size() + 2) +
+              (e.field() == "gait" ? "; registered: " + known_names(gait_names(robot)) : ""));
+    }
+  }
   if (!scenario.gait) {
     throw std::runtime_error("--gait: required (the scenario " + rq.scenario +
-                             " names no gait: give --gait or 'gait:' in the scenario)");
+                             " names no gait: give --gait, 'gait:' in the scenario or a gait in "
+                             "its first row, at t = 0)");
   }
   try {
     return make(scenario_gait_path(scenario, *scenario.gait));

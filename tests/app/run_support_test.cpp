@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <sys/mount.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -78,6 +79,44 @@ TEST(ScenarioSettings, TheCommandLineOverridesThem) {
   const RunOutcome o = execute_run(rq);
   EXPECT_EQ(o.log.gait, "creep");
   EXPECT_EQ(o.log.robot.name, "Other");
+}
+
+// a command table whose first row, at t = 0, names a gait: the run starts in it, and the header,
+// the log and summary.json name it; --gait overrides that row (not the later ones)
+TEST(ScenarioSettings, AGaitAtTimeZeroIsTheGaitTheRunStartsIn) {
+  const TempDir dir;
+  const std::string scenario =
+      dir.write("a.csv", "t,v,w,gait\n0,0.1,0,pace\n1,0.1,0,trot\n3,0.1,0,\n");
+  const auto gait_of = [](const RunOutcome& o, std::size_t row) {
+    return o.log.gaits.at(static_cast<std::size_t>(o.log.rows.at(row).gait));
+  };
+  const RunOutcome o = execute_run(request(scenario, dir.path() / "out"));
+  EXPECT_EQ(o.log.gait, "pace");
+  EXPECT_EQ(gait_of(o, 0), "pace");
+  EXPECT_EQ(gait_of(o, o.log.rows.size() - 1), "trot");
+  EXPECT_EQ(nlohmann::json::parse(read(dir.path() / "out" / "summary.json"))["gait"], "pace");
+
+  RunRequest rq = request(scenario, dir.path() / "out2");
+  rq.gait = "creep";
+  const RunOutcome c = execute_run(rq);
+  EXPECT_EQ(c.log.gait, "creep");
+  EXPECT_EQ(gait_of(c, 0), "creep");
+  EXPECT_EQ(c.log.gaits.front(), "creep");
+  EXPECT_EQ(gait_of(c, c.log.rows.size() - 1), "trot");
+  EXPECT_EQ(std::count(c.log.gaits.begin(), c.log.gaits.end(), "pace"), 0);
+  EXPECT_EQ(nlohmann::json::parse(read(dir.path() / "out2" / "summary.json"))["gait"], "creep");
+}
+
+TEST(ScenarioSettings, AGaitAtTimeZeroComesBeforeTheScenariosGaitAndAnUnknownOneIsOnItsLine) {
+  const TempDir dir;
+  const std::string scenario = dir.write(
+      "a.yaml", "gait: creep\ncommands:\n  - [0, 0.1, 0, pace]\n  - [0.6, 0.1, 0]\n");
+  EXPECT_EQ(execute_run(request(scenario, dir.path() / "out")).log.gait, "pace");
+  const std::string bad = dir.write("b.csv", "t,v,w,gait\n0,0.1,0,gallop\n0.6,0.1,0,\n");
+  const std::string what = run_error(request(bad, dir.path() / "out2"));
+  EXPECT_NE(what.find("b.csv:2: gait: "), std::string::npos) << what;
+  EXPECT_NE(what.find("gallop"), std::string::npos) << what;
+  EXPECT_FALSE(fs::exists(dir.path() / "out2" / "log.csv"));
 }
 
 TEST(ScenarioSettings, AMissingRobotFileIsAnErrorOnTheScenariosLine) {
