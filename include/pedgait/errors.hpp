@@ -18,8 +18,8 @@ class ConfigError : public std::runtime_error {
   std::string field_;
 };
 
-// Bad input in a file: the message reads "FILE:LINE: FIELD: what is wrong", on one line whatever
-// the input (control characters and bytes that are not UTF-8 written as \n, \xNN; a message
+// Bad input in a file: the message reads "FILE:LINE: FIELD: what is wrong" ("FILE: FIELD: what is
+// wrong" where no line is known: line 0), on one line whatever the input (control characters and bytes that are not UTF-8 written as \n, \xNN; a message
 // longer than a line cut short).
 class InputError : public std::runtime_error {
  public:
@@ -33,5 +33,10 @@ class InputError : public std::runtime_error {
   int line_;
   std::string field_;
 };
+
+// Throws InputError(path, 0, "file", ...) when path is a folder: a stream opens one and then fails
+// at its first read ("read error" on line 0). `expected` names what the file should be ("a
+// scenario file").
+void refuse_folder(const std::string& path, const std::string& expected);
 
 }  // namespace pedgait

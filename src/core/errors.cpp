@@ -1,6 +1,9 @@
 // The errors of the library (errors.hpp): an InputError's message on one line.
 #include "pedgait/errors.hpp"
 
+#include <filesystem>
+#include <system_error>
+
 #include "pedgait/robot.hpp"
 
 namespace pedgait {
@@ -43,12 +46,29 @@ std::string one_line(const std::string& text) {
   return out;
 }
 
+// "FILE:LINE", or "FILE" where the line is not known (0)
+std::string where(const std::string& file, int line) {
+  std::string s = file;
+  if (line > 0) {
+    s += ':';
+    s += std::to_string(line);
+  }
+  return s;
+}
+
 }  // namespace
 
 InputError::InputError(std::string file, int line, std::string field, const std::string& what)
-    : std::runtime_error(one_line(file + ":" + std::to_string(line) + ": " + field + ": " + what)),
+    : std::runtime_error(one_line(where(file, line) + ": " + field + ": " + what)),
       file_(std::move(file)),
       line_(line),
       field_(std::move(field)) {}
+
+void refuse_folder(const std::string& path, const std::string& expected) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw InputError(path, 0, "file", "is a folder, not " + expected);
+  }
+}
 
 }  // namespace pedgait

@@ -148,6 +148,7 @@ GaitSpec parse_gait_yaml(const std::string& text, const std::string& file, const
 }
 
 GaitSpec load_gait_yaml(const std::string& path, const Robot& robot) {
+  refuse_folder(path, "a gait file (YAML)");
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "file", "cannot be opened");
   std::stringstream ss;

@@ -251,6 +251,7 @@ std::vector<std::string> split(const std::string& line) {
 }  // namespace
 
 RunLog read_log_csv(const std::string& path) {
+  refuse_folder(path, "a run log (log.csv)");
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "file", "cannot be opened");
   RunLog log;

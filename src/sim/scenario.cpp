@@ -306,6 +306,10 @@ Scenario read_scenario(YamlReader& r, const YAML::Node& root, const std::string&
     // a CSV command table, relative to the YAML file; its errors name the CSV file
     const YAML::Node table = root["table"];
     const auto path = std::filesystem::path(file_name).parent_path() / r.string(table, "table");
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+      r.fail(table, "table", "'" + path.string() + "' is a folder, not a CSV command table");
+    }
     std::ifstream in(path);
     if (!in) r.fail(table, "table", "cannot open '" + path.string() + "'");
     Scenario csv = parse_command_table(in, path.string());
@@ -368,6 +372,7 @@ Scenario load_scenario(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return std::tolower(c); });
+  refuse_folder(path, "a scenario file (a YAML scenario or a CSV command table)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "file", "cannot open");
   if (ext == ".yaml" || ext == ".yml") {

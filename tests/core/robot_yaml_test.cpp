@@ -329,6 +329,18 @@ TEST(InputErrorMessage, IsOneLineWhateverTheInput) {
   const InputError long_one("a.csv", 1, "t", std::string(5000, 'x'));
   EXPECT_LT(std::string(long_one.what()).size(), 420u);
   EXPECT_EQ(std::string(long_one.what()).substr(std::string(long_one.what()).size() - 3), "...");
+  // no line known (0): none written
+  EXPECT_STREQ(InputError("robots", 0, "file", "is a folder").what(), "robots: file: is a folder");
+}
+
+TEST(RobotYamlErrors, AFolderIsNamedAsOneWithoutALine) {
+  TempDir dir;
+  const std::string folder = dir.write("r.yaml/x", "");
+  const InputError e = load_error((fs::path(folder).parent_path()).string());
+  EXPECT_EQ(e.line(), 0);
+  EXPECT_NE(std::string(e.what()).find("r.yaml: file: is a folder, not a robot file"),
+            std::string::npos)
+      << e.what();
 }
 
 TEST(RobotYamlErrors, MissingFileAndBrokenYaml) {

@@ -33,7 +33,9 @@ void expect_error(const std::function<void()>& read, int line, const std::string
   EXPECT_EQ(e.line(), line) << e.what();
   EXPECT_EQ(e.field(), field) << e.what();
   const std::string what = e.what();
-  const std::string prefix = kFile + ":" + std::to_string(line) + ": " + field + ": ";
+  // no line known (0): none written
+  const std::string prefix =
+      kFile + (line > 0 ? ":" + std::to_string(line) : "") + ": " + field + ": ";
   EXPECT_EQ(what.rfind(prefix, 0), 0u) << what;
   EXPECT_NE(what.find(part), std::string::npos) << what;
 }

@@ -154,7 +154,9 @@ void expect_input_error(const std::function<void()>& parse, const std::string& f
     EXPECT_EQ(e.line(), c.line);
     EXPECT_EQ(e.field(), c.field);
     const std::string what = e.what();
-    const std::string prefix = file + ":" + std::to_string(c.line) + ": " + c.field + ": ";
+    // no line known (0): none written
+    const std::string prefix =
+        file + (c.line > 0 ? ":" + std::to_string(c.line) : "") + ": " + c.field + ": ";
     EXPECT_EQ(what.substr(0, prefix.size()), prefix) << what;
     EXPECT_NE(what.find(c.message), std::string::npos) << what;
   }
@@ -443,6 +445,19 @@ TEST(LoadScenario, ChoosesTheReaderByExtension) {
 TEST(LoadScenario, MissingFileIsAnInputError) {
   const std::string path = (fs::temp_directory_path() / "pedgait-no-such-file.yaml").string();
   expect_input_error([&] { load_scenario(path); }, path, {"", 0, "file", "cannot open"});
+}
+
+TEST(LoadScenario, AFolderIsNamedAsOneWithoutALine) {
+  const TempDir dir;
+  const std::string folder = fs::path(dir.write("scenarios/a.yaml", "")).parent_path().string();
+  expect_input_error([&] { load_scenario(folder); }, folder,
+                     {"", 0, "file", "is a folder, not a scenario file"});
+  // a folder named like a YAML file, and a folder as a scenario's table
+  const std::string yaml = fs::path(dir.write("b.yaml/x", "")).parent_path().string();
+  expect_input_error([&] { load_scenario(yaml); }, yaml, {"", 0, "file", "is a folder"});
+  const std::string scenario = dir.write("c.yaml", "# c\ntable: scenarios\n");
+  expect_input_error([&] { load_scenario(scenario); }, scenario,
+                     {"", 2, "table", "is a folder, not a CSV command table"});
 }
 
 TEST(LoadScenario, YamlErrorsNameThePath) {
