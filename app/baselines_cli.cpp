@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <thread>
 
 #include "bench_options.hpp"
@@ -45,6 +46,14 @@ std::string gait_of_row(const std::string& name, bool* paper = nullptr) {
   return p ? name.substr(0, name.size() - kPaperSuffix.size()) : name;
 }
 
+// A gait file in --gaits (as resolve_gait tells one from a name): a path ending in .yaml/.yml or
+// holding a '/', not a name of the registry or a baseline with parameters.
+bool is_gait_file(const std::string& g, const std::vector<std::string>& registered) {
+  if (g.find('@') != std::string::npos) return false;
+  if (std::find(registered.begin(), registered.end(), g) != registered.end()) return false;
+  return g.ends_with(".yaml") || g.ends_with(".yml") || g.find('/') != std::string::npos;
+}
+
 }  // namespace
 
 int BenchRequest::default_threads() {
@@ -67,6 +76,27 @@ baselines::BenchOptions bench_options(const BenchRequest& rq) {
     o.gaits = builtin_gait_names(*robot);
     for (const std::string_view b : baselines::kBaselineNames) o.gaits.emplace_back(b);
   }
+  // gait files, read now (their errors name the file), each in the rows named by its gait's name
+  const auto registered = gait_names(*robot);
+  const auto files = std::make_shared<std::map<std::string, GaitSpec>>();
+  if (!rq.sweep) {
+    for (std::string& g : o.gaits) {
+      if (!is_gait_file(g, registered)) continue;
+      GaitSpec spec = resolve_gait(g, *robot);
+      const bool taken =
+          std::find(registered.begin(), registered.end(), spec.name) != registered.end() ||
+          std::find(o.gaits.begin(), o.gaits.end(), spec.name) != o.gaits.end() ||
+          files->count(spec.name) > 0 || spec.name.find('@') != std::string::npos ||
+          spec.name.ends_with(kPaperSuffix);
+      if (taken) {
+        throw std::runtime_error("--gaits: " + g + ": its gait's name '" + spec.name +
+                                 "' names another gait of the table (give the file another "
+                                 "'name:')");
+      }
+      g = spec.name;
+      files->emplace(spec.name, std::move(spec));
+    }
+  }
   // each PEDM gait under the rules asked for; with both, the paper's rules in rows of their own
   if (!rq.sweep && rq.rules != "improved") {
     std::vector<std::string> with_rules;
@@ -77,14 +107,14 @@ baselines::BenchOptions bench_options(const BenchRequest& rq) {
     }
     o.gaits = with_rules;
   }
-  // every gait by a registered name or a baseline with parameters, checked before the runs
-  const auto registered = gait_names(*robot);
+  // every gait by a registered name, a gait file or a baseline with parameters, checked before
+  // the runs
   for (const std::string& name : o.gaits) {
     const std::string g = gait_of_row(name);
-    if (g.find('@') == std::string::npos &&
+    if (g.find('@') == std::string::npos && files->count(g) == 0 &&
         std::find(registered.begin(), registered.end(), g) == registered.end()) {
-      throw std::runtime_error("--gaits: unknown gait '" + g +
-                               "' (known: " + known_names(registered) + ")");
+      throw std::runtime_error("--gaits: unknown gait '" + g + "' (known: " +
+                               known_names(registered) + "; or a gait file .yaml)");
     }
   }
   // the simulator, and the planner options that go with it (the factories own copies)
@@ -117,12 +147,15 @@ baselines::BenchOptions bench_options(const BenchRequest& rq) {
     o.worlds += ", " + std::to_string(rq.world.solver_iterations) + " solver iterations";
   }
   // registered gaits by name; a baseline with parameters ("simple-trot@3.2") directly
-  o.make = [robot, options](const std::string& name) -> std::unique_ptr<GaitPlanner> {
+  o.make = [robot, options, files](const std::string& name) -> std::unique_ptr<GaitPlanner> {
     if (name.find('@') != std::string::npos) return baselines::make_baseline(name, *robot);
     bool paper = false;
     const std::string gait = gait_of_row(name, &paper);
     RunOptions row = options;
     if (paper) row.rules = PlannerRules::kPaper;
+    if (const auto file = files->find(gait); file != files->end()) {
+      return make_pedm(file->second, *robot, row);
+    }
     return make_gait(gait, *robot, row);
   };
   // the paper scenarios (not in the sweep, which chooses parameters on the random set only)
@@ -139,8 +172,9 @@ namespace {
 
 void run_bench_command(const BenchRequest& rq) {
   const fs::path out(rq.out);
-  prepare_output_dir(out, "--out");
+  // the inputs first (gaits, files, duration), then the output folder: nothing made for bad input
   baselines::BenchOptions o = bench_options(rq);
+  prepare_output_dir(out, "--out");
   o.progress = [](double f) {
     std::fprintf(stderr, "\rbench-gaits: %3.0f %%", 100 * f);
     if (f >= 1) std::fprintf(stderr, "\n");
@@ -176,7 +210,9 @@ void add_bench(CLI::App& app) {
   sub->add_option("--scenarios", rq->scenarios,
                   "folder of paper-fig11.yaml and paper-fig12.yaml (default: the source tree's)");
   sub->add_option("--robot", rq->robot, "YAML robot file (default: built-in Chariot III)");
-  sub->add_option("--gaits", rq->gaits, "gaits to run (default: creep trot pace and the baselines)")
+  sub->add_option("--gaits", rq->gaits,
+                  "gaits to run: names or gait files, a file's rows named by its gait's name "
+                  "(default: the robot's built-in gaits and the baselines)")
       ->delimiter(',');
   sub->add_option("--threads", rq->threads,
                   "worker threads, one run each at a time (default: one per core; the table "

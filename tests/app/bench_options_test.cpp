@@ -4,8 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <sstream>
 #include <string>
+
+#include "pedgait/errors.hpp"
+#include "temp_file.hpp"
 
 namespace pedgait::cli {
 namespace {
@@ -80,6 +84,80 @@ TEST(BenchOptions, UnknownSimulatorIsNamed) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("--sim: unknown simulator 'bullet'"), std::string::npos)
         << e.what();
+  }
+}
+
+// the message of the error bench_options throws
+std::string options_error(const BenchRequest& rq) {
+  try {
+    (void)bench_options(rq);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "bench_options accepted the request";
+  return "";
+}
+
+const std::string kSource = PEDGAIT_SOURCE_DIR;
+
+// docs/robots.md: `--gait` takes a built-in name or a gait file in bench-gaits too
+TEST(BenchOptions, AGaitFileIsARowNamedByItsGait) {
+  BenchRequest rq;
+  rq.robot = kSource + "/robots/hexapod-walker.yaml";
+  rq.count = 1;
+  rq.duration = 3;
+  rq.gaits = {"free", kSource + "/gaits/hexapod-ripple.yaml"};
+  rq.rules = "both";
+  baselines::BenchOptions o = bench_options(rq);
+  EXPECT_EQ(o.gaits, (std::vector<std::string>{"free", "free (paper)", "ripple", "ripple (paper)"}));
+  o.scenarios.clear();
+  o.threads = 1;
+  std::ostringstream out;
+  baselines::write_bench_csv(out, baselines::run_bench(o));
+  EXPECT_NE(out.str().find("random,ripple,1,"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("random,ripple (paper),1,"), std::string::npos) << out.str();
+}
+
+TEST(BenchOptions, AGaitFilesErrorsNameTheFile) {
+  const TempDir dir;
+  BenchRequest rq;
+  rq.robot = kSource + "/robots/hexapod-walker.yaml";
+  const std::string missing = (dir.path() / "none.yaml").string();
+  rq.gaits = {"free", missing};
+  std::string what = options_error(rq);
+  EXPECT_EQ(what.rfind(missing + ": file: cannot be opened", 0), 0u) << what;
+  // a leg the robot does not have: on its line
+  const std::string bad = dir.write("bad.yaml", "name: odd\ngroups: [[L1, R9], [R1, L2]]\nlimiter: while-returning\n");
+  rq.gaits = {bad};
+  what = options_error(rq);
+  EXPECT_EQ(what.rfind(bad + ":2: ", 0), 0u) << what;
+  // a file whose gait takes the name of a built-in gait: the rows could not be told apart
+  const std::string named = dir.write(
+      "mine.yaml", "name: tripod\ngroups: [[L1, R2, L3], [R1, L2, R3]]\nlimiter: while-returning\n");
+  rq.gaits = {"free", named};
+  what = options_error(rq);
+  EXPECT_NE(what.find("--gaits: " + named + ": its gait's name 'tripod'"), std::string::npos)
+      << what;
+  // an unknown name still lists the known ones
+  rq.gaits = {"gallop"};
+  what = options_error(rq);
+  EXPECT_EQ(what.rfind("--gaits: unknown gait 'gallop' (known: tripod, wave, free", 0), 0u) << what;
+}
+
+TEST(BenchGaitsCommand, BadInputWritesNothing) {
+  const TempDir dir;
+  for (const char* args : {"--gaits free,no-such-gait", "--gaits free,none/x.yaml"}) {
+    const std::filesystem::path out = dir.path() / "b";
+    CLI::App app;
+    app.require_subcommand(1);
+    add_all_commands(app);
+    try {
+      app.parse(std::string("bench-gaits ") + args + " --out " + out.string(), false);
+      ADD_FAILURE() << args << ": no error";
+    } catch (const CLI::ParseError& e) {
+      EXPECT_EQ(e.get_exit_code(), 2) << args;
+    }
+    EXPECT_FALSE(std::filesystem::exists(out)) << args;
   }
 }
 
