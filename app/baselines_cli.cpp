@@ -62,6 +62,15 @@ int BenchRequest::default_threads() {
 
 baselines::BenchOptions bench_options(const BenchRequest& rq) {
   const auto robot = std::make_shared<const Robot>(load_robot_or_default(rq.robot));
+  // a run of the random set shorter than one planner cycle has nothing to simulate (as in `run`)
+  Scenario random;
+  random.duration = rq.duration;
+  if (rq.count > 0 && run_cycles(random, robot->cycle_time) == 0) {
+    throw std::runtime_error("--duration: the random sequences last " +
+                             format_number(rq.duration) + " s, less than one planner cycle of " +
+                             robot->name + " (" + format_number(robot->cycle_time) +
+                             " s): nothing to simulate");
+  }
   baselines::BenchOptions o;
   o.count = rq.count;
   o.seed = rq.seed;

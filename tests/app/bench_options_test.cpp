@@ -144,9 +144,27 @@ TEST(BenchOptions, AGaitFilesErrorsNameTheFile) {
   EXPECT_EQ(what.rfind("--gaits: unknown gait 'gallop' (known: tripod, wave, free", 0), 0u) << what;
 }
 
+// as `run` refuses a scenario shorter than one planner cycle
+TEST(BenchOptions, RandomSequencesShorterThanOneCycleAreRefused) {
+  BenchRequest rq;
+  rq.count = 2;
+  rq.duration = 0.001;
+  rq.gaits = {"free"};
+  const std::string what = options_error(rq);
+  EXPECT_EQ(what.rfind("--duration: the random sequences last 0.001 s, less than one planner "
+                       "cycle of Chariot III (0.03 s)",
+                       0),
+            0u)
+      << what;
+  // no random sequence: the duration is not used
+  rq.count = 0;
+  EXPECT_NO_THROW((void)bench_options(rq));
+}
+
 TEST(BenchGaitsCommand, BadInputWritesNothing) {
   const TempDir dir;
-  for (const char* args : {"--gaits free,no-such-gait", "--gaits free,none/x.yaml"}) {
+  for (const char* args : {"--count 2 --duration 0.001 --gaits free",
+                           "--gaits free,no-such-gait", "--gaits free,none/x.yaml"}) {
     const std::filesystem::path out = dir.path() / "b";
     CLI::App app;
     app.require_subcommand(1);
