@@ -459,10 +459,7 @@ void export_mcap(const ExportRequest& rq) {
   namespace fs = std::filesystem;
   const fs::path dir(rq.dir);
   const fs::path log_path = dir / "log.csv";
-  if (!fs::is_regular_file(log_path)) {
-    throw std::runtime_error(rq.dir + ": no log.csv (a run folder of `pedgait run`)");
-  }
-  RunLog log = read_log_csv(log_path.string());
+  RunLog log = read_run_log(dir);
   const std::vector<std::string> names = log.robot.leg_names();
   const Robot robot = load_robot_or_default(rq.robot);
   if (robot.leg_names() != names) {

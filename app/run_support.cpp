@@ -27,6 +27,20 @@ fs::path source_dir() {
   return fs::path(PEDGAIT_SOURCE_DIR);
 }
 
+RunLog read_run_log(const fs::path& run_dir) {
+  const fs::path path = run_dir / "log.csv";
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec) && !fs::is_directory(path, ec)) {
+    throw std::runtime_error(run_dir.string() + ": no log.csv (a run folder of `pedgait run`)");
+  }
+  RunLog log = read_log_csv(path.string());
+  if (log.rows.empty()) {
+    throw InputError(path.string(), 1, "row",
+                     "no rows after the header (a run writes one per planner cycle)");
+  }
+  return log;
+}
+
 Robot load_robot_or_default(const std::string& path) {
   return path.empty() ? chariot3() : load_robot_yaml(path);
 }

@@ -48,6 +48,12 @@ RunOutcome simulate_run(const RunRequest& request, bool check_out = false);
 // for other failures.
 RunOutcome execute_run(const RunRequest& request);
 
+// A run folder's log.csv read back for the commands that take a finished run (view,
+// export-mcap): a regular file, the reader's checks (read_log_csv: InputError naming the file,
+// line and column: an empty file, a row cut short) and at least one row (a run writes one per
+// cycle; a header alone is no run). A missing log.csv: a runtime_error naming the folder.
+RunLog read_run_log(const std::filesystem::path& run_dir);
+
 // The robot of a request: the file, or the built-in Chariot III.
 Robot load_robot_or_default(const std::string& path);
 

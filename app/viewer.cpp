@@ -11,6 +11,7 @@
 #include "output_files.hpp"
 #include "pedgait/sim/run_log.hpp"
 #include "registry.hpp"
+#include "run_support.hpp"
 
 namespace pedgait::cli {
 namespace {
@@ -194,7 +195,9 @@ bool ViewWriter::finish(const nlohmann::json& summary, std::string& message) {
 }
 
 bool write_view_html(const std::filesystem::path& run_dir, std::string& message) {
-  // a finished run's files, read back (`pedgait view`); a run writes view.html as it goes
+  // a finished run's files, read back (`pedgait view`); a run writes view.html as it goes. The
+  // log is checked first, as export-mcap and compare check it: a page of a broken log is none.
+  (void)read_run_log(run_dir);
   ViewWriter writer(run_dir);
   if (!writer.ok()) {
     message = writer.message();
@@ -251,7 +254,13 @@ const Registration view_command(51, [](CLI::App& app) {
       ->check(CLI::ExistingDirectory);
   sub->callback([run_dir] {
     std::string message;
-    const bool ok = write_view_html(*run_dir, message);
+    bool ok = false;
+    try {
+      ok = write_view_html(*run_dir, message);
+    } catch (const std::exception& e) {
+      // a log.csv that is not a run's: as export-mcap says it, nothing written
+      throw CLI::RuntimeError(report_error(e));
+    }
     (ok ? std::cout : std::cerr) << message << '\n';
     if (!ok) throw CLI::RuntimeError(1);
   });

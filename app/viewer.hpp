@@ -14,6 +14,8 @@ namespace pedgait::cli {
 // inlined, one self-contained file that opens from disk with no server and no network.
 // Returns false with a one-line message when the viewer was not built or a file cannot be read
 // or written; the run itself is not affected. On success the message names the file written.
+// Throws (read_run_log: InputError naming the file, line and column) before writing anything
+// when run_dir/log.csv is missing, empty, a header alone or cut short.
 bool write_view_html(const std::filesystem::path& run_dir, std::string& message);
 
 // view.html written as a run goes: the page up to its data element first, then log.csv's text as

@@ -4,10 +4,19 @@
 #include "viewer.hpp"
 
 #include <gtest/gtest.h>
+#include <stdlib.h>
 
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <sstream>
 #include <string>
+
+#include "pedgait/errors.hpp"
+#include "registry.hpp"
+#include "run_support.hpp"
+#include "temp_file.hpp"
 
 namespace pedgait::cli {
 namespace {
@@ -64,6 +73,78 @@ TEST(JsonStringBody, AnyBytesGiveAStringThatAReaderParses) {
     for (unsigned char c : text) ascii = ascii && c < 0x80;
     if (ascii) EXPECT_EQ(back, text) << k;
   }
+}
+
+// ---- `pedgait view RUN_DIR` reads the log as export-mcap and compare do
+
+namespace fs = std::filesystem;
+
+// `pedgait view DIR` as the command line runs it: its exit code (0: done)
+int view_command(const fs::path& dir) {
+  CLI::App app;
+  app.require_subcommand(1);
+  add_all_commands(app);
+  try {
+    app.parse("view " + dir.string(), false);
+  } catch (const CLI::ParseError& e) {
+    return e.get_exit_code();
+  }
+  return 0;
+}
+
+TEST(ViewCommand, ALogThatIsNoRunsIsRefusedAndNothingIsWritten) {
+  const TempDir dir;
+  // a viewer page of our own: the data element is all the command needs
+  const std::string page = dir.write(
+      "viewer.html", R"(<html><script type="application/json" id="pedgait-data">null</script>)");
+  ::setenv("PEDGAIT_VIEWER_HTML", page.c_str(), 1);
+  RunRequest rq;
+  rq.gait = "trot";
+  rq.scenario = dir.write("a.yaml", "commands: [[0, 0.1, 0], [0.6, 0.1, 0]]\n");
+  rq.out = dir.path() / "run";
+  rq.figures = false;
+  rq.quiet = true;
+  (void)execute_run(rq);
+  const fs::path log = rq.out / "log.csv", view = rq.out / "view.html";
+  std::string text;
+  {
+    std::ifstream in(log, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    text = s.str();
+  }
+  // the run's own folder is viewed
+  fs::remove(view);
+  EXPECT_EQ(view_command(rq.out), 0);
+  EXPECT_TRUE(fs::exists(view));
+  const std::string header = text.substr(0, text.find('\n') + 1);
+  const struct {
+    const char* name;
+    std::string log;
+    std::string error;
+  } cases[] = {
+      {"empty", "", log.string() + ":1: header: empty file"},
+      {"header only", header, log.string() + ":1: row: no rows after the header"},
+      {"cut mid-row", text.substr(0, header.size() + 100), log.string() + ":2: row: has "},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    std::ofstream(log, std::ios::binary | std::ios::trunc) << c.log;
+    fs::remove(view);
+    std::string message;
+    try {
+      (void)write_view_html(rq.out, message);
+      ADD_FAILURE() << "no error; " << message;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(c.error, 0), 0u) << e.what();
+    }
+    EXPECT_EQ(view_command(rq.out), 2);
+    EXPECT_FALSE(fs::exists(view));
+    for (const auto& f : fs::directory_iterator(rq.out)) {
+      EXPECT_EQ(f.path().filename().string().find(".tmp"), std::string::npos) << f.path();
+    }
+  }
+  ::unsetenv("PEDGAIT_VIEWER_HTML");
 }
 
 }  // namespace
