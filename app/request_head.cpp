@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <set>
 
 namespace pedgait::cli {
 namespace {
@@ -159,6 +160,39 @@ std::string refusal_response(const Refusal& r) {
          "\r\nContent-Type: text/plain; charset=utf-8\r\nContent-Length: " +
          std::to_string(r.message.size()) +
          "\r\nConnection: close\r\nCache-Control: no-store\r\n\r\n" + r.message;
+}
+
+JsonBody parse_json_body(std::string_view text) {
+  // the keys of each object open at this point of the parse, innermost last
+  std::vector<std::set<std::string>> open;
+  std::optional<std::string> twice;
+  const nlohmann::json::parser_callback_t check = [&](int, nlohmann::json::parse_event_t event,
+                                                      nlohmann::json& parsed) {
+    using E = nlohmann::json::parse_event_t;
+    if (event == E::object_start) {
+      open.emplace_back();
+    } else if (event == E::object_end) {
+      if (!open.empty()) open.pop_back();
+    } else if (event == E::key && !open.empty() && parsed.is_string()) {
+      if (!open.back().insert(parsed.get<std::string>()).second && !twice) {
+        twice = parsed.get<std::string>();
+      }
+    }
+    return true;
+  };
+  JsonBody body;
+  body.value = nlohmann::json::parse(text.begin(), text.end(), check, false);
+  if (body.value.is_discarded()) {
+    body.value = nullptr;
+  } else if (twice) {
+    body.value = nullptr;
+    // the key as a JSON string: quotes and control characters escaped, bytes not UTF-8 replaced
+    body.error = "the key " +
+                 nlohmann::json(*twice).dump(-1, ' ', false,
+                                             nlohmann::json::error_handler_t::replace) +
+                 " is given twice";
+  }
+  return body;
 }
 
 }  // namespace pedgait::cli

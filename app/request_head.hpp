@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -44,6 +45,15 @@ struct BodyPlan {
 // one for every method whose body httplib reads (411), none for the others (400).
 std::optional<Refusal> plan_body(const RequestHead& head, std::size_t max_body_bytes,
                                  BodyPlan& plan);
+
+// A request body's JSON: `value` null when the text is not JSON. A key given twice in one object
+// is refused as the YAML readers refuse it ({"v": 0.3, "w": 0, "v": 0.5} is no command): `error`
+// names the key ("the key \"v\" is given twice") and `value` is null; else `error` is empty.
+struct JsonBody {
+  nlohmann::json value;
+  std::string error;
+};
+JsonBody parse_json_body(std::string_view text);
 
 // The whole HTTP/1.1 answer of a refusal, closing the connection.
 std::string refusal_response(const Refusal& refusal);

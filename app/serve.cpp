@@ -442,7 +442,14 @@ void add_routes(httplib::Server& svr, LiveSession& session, const nlohmann::json
     res.set_content(session.status().dump(), "application/json");
   });
   svr.Post("/api/command", [&session](const httplib::Request& req, httplib::Response& res) {
-    const nlohmann::json body = nlohmann::json::parse(req.body, nullptr, false);
+    const JsonBody parsed = parse_json_body(req.body);
+    if (!parsed.error.empty()) {
+      res.status = 400;
+      res.set_content(parsed.error + " (expected {\"v\": number, \"w\": number})\n",
+                      "text/plain");
+      return;
+    }
+    const nlohmann::json& body = parsed.value;
     const bool ok = body.is_object() && body.contains("v") && body.contains("w") &&
                     body["v"].is_number() && body["w"].is_number();
     const Twist u = ok ? Twist{body["v"].get<double>(), body["w"].get<double>()} : Twist{};
@@ -455,9 +462,12 @@ void add_routes(httplib::Server& svr, LiveSession& session, const nlohmann::json
     res.status = 204;
   });
   svr.Post("/api/gait", [&session](const httplib::Request& req, httplib::Response& res) {
-    const nlohmann::json body = nlohmann::json::parse(req.body, nullptr, false);
+    const JsonBody parsed = parse_json_body(req.body);
+    const nlohmann::json& body = parsed.value;
     std::string error = "expected {\"gait\": name}";
-    if (body.is_object() && body.contains("gait") && body["gait"].is_string() &&
+    if (!parsed.error.empty()) {
+      error = parsed.error + " (" + error + ")";
+    } else if (body.is_object() && body.contains("gait") && body["gait"].is_string() &&
         session.request_gait(body["gait"].get<std::string>(), error)) {
       res.set_content(session.status().dump(), "application/json");
       return;

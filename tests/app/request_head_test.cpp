@@ -100,5 +100,35 @@ TEST(RefusalResponse, ClosesTheConnection) {
   EXPECT_EQ(r.substr(r.size() - 10), "too large\n");
 }
 
+// ---- request bodies: a key given twice is refused, as the YAML readers refuse it
+
+TEST(ParseJsonBody, AKeyGivenTwiceIsRefusedByName) {
+  const JsonBody body = parse_json_body(R"({"v": 0.3, "w": 0, "v": 0.5})");
+  EXPECT_EQ(body.error, R"(the key "v" is given twice)");
+  EXPECT_TRUE(body.value.is_null());
+  // in an object inside another too, and a key that needs escaping stays one line
+  EXPECT_EQ(parse_json_body(R"({"a": {"x": 1, "x": 2}, "w": 0})").error,
+            R"(the key "x" is given twice)");
+  EXPECT_EQ(parse_json_body("{\"a\\n\": 1, \"a\\u000a\": 2}").error,
+            R"(the key "a\n" is given twice)");
+}
+
+TEST(ParseJsonBody, TheSameKeyInDifferentObjectsIsFine) {
+  for (const char* text : {R"({"v": 0.3, "w": 0})", R"({"a": {"x": 1}, "b": {"x": 2}, "x": 3})",
+                           R"([{"v": 1}, {"v": 2}])", R"({"gait": "trot"})", "{}"}) {
+    const JsonBody body = parse_json_body(text);
+    EXPECT_EQ(body.error, "") << text;
+    EXPECT_EQ(body.value, nlohmann::json::parse(text)) << text;
+  }
+}
+
+TEST(ParseJsonBody, TextThatIsNotJsonIsNull) {
+  for (const char* text : {"", "{", R"({"v": 0.3,})", "v=0.3"}) {
+    const JsonBody body = parse_json_body(text);
+    EXPECT_EQ(body.error, "") << text;
+    EXPECT_TRUE(body.value.is_null()) << text;
+  }
+}
+
 }  // namespace
 }  // namespace pedgait::cli

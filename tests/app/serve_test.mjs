@@ -458,6 +458,22 @@ test("a stream that never reads is dropped and its slot freed", { skip }, async 
   assert.ok(dropMs < 15000, `dropped after ${dropMs} ms`);
 });
 
+test("a key given twice in a body is refused by name", { skip }, async () => {
+  // as the YAML readers refuse a key given twice: which of the two would be the command?
+  const post = (path, body) => fetch(`${base}${path}`, { method: "POST", body, signal: AbortSignal.timeout(3000) });
+  const twice = await post("api/command", '{"v": 0.3, "w": 0, "v": 0.5}');
+  assert.equal(twice.status, 400);
+  assert.match(await twice.text(), /^the key "v" is given twice/);
+  const gait = await post("api/gait", '{"gait": "pace", "gait": "trot"}');
+  assert.equal(gait.status, 400);
+  assert.match(await gait.text(), /^the key "gait" is given twice/);
+  assert.equal((await status()).pending_gait, "");
+  // one of each is a command
+  const once = await post("api/command", '{"v": 0.1, "w": 0}');
+  assert.equal(once.status, 204);
+  assert.equal((await status()).requested_v, 0.1);
+});
+
 test("memory stays small through all of it", { skip }, async (t) => {
   const m = memory();
   t.diagnostic(`VmRSS ${m.rss.toFixed(1)} MB, peak (VmHWM) ${m.peak.toFixed(1)} MB`);
