@@ -330,7 +330,9 @@ RunGait resolve_run_gait(const RunRequest& rq, const RunOptions& options, Scenar
     try {
       return make(rq.gait);
     } catch (const ConfigError& e) {
-      if (e.field() != "gait") throw;
+      // a gait that does not fit the robot: named by the flag that gave it (the robot by name
+      // in the message)
+      if (e.field() != "gait") throw std::runtime_error("--gait " + rq.gait + ": " + e.what());
       throw std::runtime_error("--gait: " + std::string(e.what()).substr(6) +
                                "; registered: " + known_names(gait_names(robot)));
     }

@@ -142,6 +142,20 @@ TEST(ScenarioSettings, WithoutAGaitAnywhereTheFlagIsNamed) {
   EXPECT_EQ(what.rfind("--gait: required", 0), 0u) << what;
 }
 
+// A built-in gait that the robot cannot walk statically is named by the flag that gave it. The
+// centre of mass 0.5 m ahead lies inside the four feet (at x = +-0.614 m) and the wheels, but with
+// FL lifted the edge from FR (0.614, -0.623) to the left wheel (0, 0.29) crosses y = 0 at
+// x = 0.195 m: creep's first group tips the robot.
+TEST(ScenarioSettings, AGaitTheRobotCannotWalkIsNamedByItsFlag) {
+  const TempDir dir;
+  RunRequest rq = request(dir.write("a.yaml", kShortCommands), dir.path() / "out");
+  rq.robot = dir.write("nose.yaml", "name: Nose\ncenter_of_mass: [0.5, 0.0]\n");
+  rq.gait = "creep";
+  const std::string what = run_error(rq);
+  EXPECT_EQ(what.rfind("--gait creep: gait.groups.1: lifting {FL}", 0), 0u) << what;
+  EXPECT_FALSE(fs::exists(dir.path() / "out"));
+}
+
 // ---- checks before the run
 
 TEST(RunChecks, TooManyCyclesIsAnErrorNamingTheDuration) {
