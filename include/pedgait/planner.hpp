@@ -208,6 +208,7 @@ class Planner final : public GaitPlanner {
   bool holds_margin(LegMask lifted) const noexcept;
   int room_maker(int blocked) const noexcept;
   bool idle_lift_one_by_one(PlannerOutput& out) noexcept;
+  bool lift_holding_margin(LegMask set, int first, LiftReason why, PlannerOutput& out) noexcept;
   double shortest_putdown_time() const noexcept;
   double complete_return_time() const noexcept;
   double placing_touchdown_time(int leg) const noexcept;

@@ -32,18 +32,10 @@ void Planner::lift_set(LegMask set, PlannerOutput& out) noexcept {
 bool Planner::apply_lift_rule(PlannerOutput& out) noexcept {
   if (returning_ == 0) {
     // all legs in support: group 1 (the one holding the smallest t_m) lifts; in the free gait
-    // only where the support left holds the margin where the feet are, else another leg returns
-    // to its target first where that lets it (room_maker), or none lifts (algorithm.md §16)
+    // only where the support left holds the margin where the feet are (algorithm.md §16)
     int first = -1;
     const LegMask set = first_return_set(&first);
-    if (gait_.free && !holds_margin(set)) {
-      const int j = room_maker(first);
-      if (j < 0) return false;
-      lift_set(leg_bit(j), out);
-      out.lift_trigger = j;
-      out.lift_reason = LiftReason::kMakeRoom;
-      return true;
-    }
+    if (gait_.free) return lift_holding_margin(set, first, LiftReason::kNone, out);
     lift_set(set, out);
     return true;
   }
@@ -57,21 +49,18 @@ bool Planner::apply_lift_rule(PlannerOutput& out) noexcept {
   return false;
 }
 
-// The free gait one leg after another with every leg on the ground while the schedule of the
-// coming returns limits the body: waiting with every leg down only lowers the speed that the
-// schedule holds (the lift rule of eq. (7) waits for t_m to come down to the chain's time, and
-// t_m grows as the limit slows the body: with one leg in the air at most on the six-legged robots
-// the body crept at 0.03 of the command for 18 s), so the first in line goes at once, as an idle
-// lift of the overlapping rules; where the margin does not let it, as apply_lift_rule. True when
-// a leg lifted.
-bool Planner::idle_lift_one_by_one(PlannerOutput& out) noexcept {
-  int first = -1;
-  const LegMask set = first_return_set(&first);
-  if (set == 0) return false;
+// The free gait with every leg on the ground: `set` (set off by its leg `first`, for the rule
+// `why`; kNone leaves the trigger and the reason to the caller) lifts where the support left holds
+// the margin where the feet are; else another leg returns to its target first where that lets it
+// (room_maker, kMakeRoom); else none lifts. True when a leg lifted.
+bool Planner::lift_holding_margin(LegMask set, int first, LiftReason why,
+                                  PlannerOutput& out) noexcept {
   if (holds_margin(set)) {
     lift_set(set, out);
-    out.lift_trigger = first;
-    out.lift_reason = LiftReason::kIdle;
+    if (why != LiftReason::kNone) {
+      out.lift_trigger = first;
+      out.lift_reason = why;
+    }
     return true;
   }
   const int j = room_maker(first);
@@ -80,6 +69,18 @@ bool Planner::idle_lift_one_by_one(PlannerOutput& out) noexcept {
   out.lift_trigger = j;
   out.lift_reason = LiftReason::kMakeRoom;
   return true;
+}
+
+// The free gait one leg after another with every leg on the ground while the schedule of the
+// coming returns limits the body: waiting with every leg down only lowers the speed that the
+// schedule holds (the lift rule of eq. (7) waits for t_m to come down to the chain's time, and
+// t_m grows as the limit slows the body: with one leg in the air at most on the six-legged robots
+// the body crept at 0.03 of the command for 18 s), so the first in line goes at once, as an idle
+// lift of the overlapping rules. True when a leg lifted.
+bool Planner::idle_lift_one_by_one(PlannerOutput& out) noexcept {
+  int first = -1;
+  const LegMask set = first_return_set(&first);
+  return set != 0 && lift_holding_margin(set, first, LiftReason::kIdle, out);
 }
 
 // The legs that lift now: the group first in line (smallest t_m).
