@@ -48,7 +48,7 @@ class Robot:
 def chariot3() -> Robot:
     """The built-in Chariot III (four legs, two wheels)."""
 
-def load_robot(path: str) -> Robot:
+def load_robot(path: str | PathLike[str]) -> Robot:
     """A robot from a YAML file; ConfigError names the file, line and field."""
 
 class Gait:
@@ -70,7 +70,7 @@ class Gait:
     def groups(self) -> list[list[int]]:
         """The legs of each group, by index."""
 
-def gait(name: str, robot: Robot) -> Gait:
+def gait(name: str | PathLike[str], robot: Robot) -> Gait:
     """A built-in gait (creep, trot, pace, free; tripod, wave for six legs) or a gait file."""
 
 def builtin_gaits(robot: Robot) -> list[str]:
@@ -261,12 +261,12 @@ class Run:
 
 def run(
     *,
-    gait: Optional[str] = None,
-    scenario: str,
+    gait: Optional[str | PathLike[str]] = None,
+    scenario: str | PathLike[str],
     sim: str = "kinematic",
-    robot: Optional[str] = None,
+    robot: Optional[str | PathLike[str]] = None,
     rules: str = "improved",
-    out: Optional[str] = None,
+    out: Optional[str | PathLike[str]] = None,
     figures: bool = True,
     terrain: str = "flat",
     seed: int = 1,
@@ -276,7 +276,7 @@ def run(
 ) -> Run:
     """A run as `pedgait run` makes it, the GIL released."""
 
-def read_log(path: str) -> dict[str, np.ndarray]:
+def read_log(path: str | PathLike[str]) -> dict[str, np.ndarray]:
     """A run folder's log.csv (or the file) as a dict of NumPy arrays by column."""
 
 class JobResult:

@@ -5,6 +5,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <charconv>
 #include <filesystem>
@@ -459,16 +460,17 @@ struct PyRun {
   py::object dir;
 };
 
-PyRun run(const std::optional<std::string>& gait, const std::string& scenario,
-          const std::string& sim, const std::optional<std::string>& robot,
-          const std::string& rules, const std::optional<std::string>& out, bool figures,
+// paths are str or os.PathLike (std::filesystem::path's caster), names str
+PyRun run(const std::optional<std::filesystem::path>& gait, const std::filesystem::path& scenario,
+          const std::string& sim, const std::optional<std::filesystem::path>& robot,
+          const std::string& rules, const std::optional<std::filesystem::path>& out, bool figures,
           const std::string& terrain, std::uint64_t seed, double bump_height,
           const std::optional<double>& max_acceleration,
           const std::optional<double>& max_yaw_acceleration) {
   cli::RunRequest rq;
-  rq.gait = gait.value_or("");
-  rq.scenario = scenario;
-  rq.robot = robot.value_or("");
+  rq.gait = gait ? gait->string() : "";
+  rq.scenario = scenario.string();
+  rq.robot = robot ? robot->string() : "";
   rq.simulator = sim;
   rq.quiet = true;
   rq.figures = figures;
@@ -499,7 +501,7 @@ PyRun run(const std::optional<std::string>& gait, const std::string& scenario,
   r.gait = o.log.gait;
   r.scenario = o.log.scenario;
   r.simulator = o.log.simulator;
-  r.dir = out ? py::object(py::str(*out)) : py::object(py::none());
+  r.dir = out ? py::object(py::str(out->string())) : py::object(py::none());
   return r;
 }
 
@@ -725,7 +727,9 @@ PYBIND11_MODULE(_pedgait, m) {
         return "<pedgait.Robot " + r.name + ", " + std::to_string(r.leg_count()) + " legs>";
       });
   m.def("chariot3", &chariot3, "The built-in Chariot III (four legs, two wheels).");
-  m.def("load_robot", &load_robot_yaml, "path"_a,
+  m.def(
+      "load_robot", [](const std::filesystem::path& path) { return load_robot_yaml(path.string()); },
+      "path"_a,
         "A robot from a YAML file; ConfigError names the file, line and field.");
 
   py::class_<GaitSpec>(m, "Gait", "A gait of a robot: a built-in name or a gait file.")
@@ -747,7 +751,10 @@ PYBIND11_MODULE(_pedgait, m) {
           "the legs of each group, by index")
       .def("__repr__", [](const GaitSpec& g) { return "<pedgait.Gait " + g.name + ">"; });
   m.def(
-      "gait", [](const std::string& name, const Robot& robot) { return resolve_gait(name, robot); },
+      "gait",
+      [](const std::filesystem::path& name, const Robot& robot) {
+        return resolve_gait(name.string(), robot);
+      },
       "name"_a, "robot"_a,
       "A built-in gait of the robot by name (creep, trot, pace, free; tripod, wave for six legs) "
       "or a gait file.");
@@ -1034,6 +1041,8 @@ PYBIND11_MODULE(_pedgait, m) {
                                         t[12].cast<double>(), t[13].cast<int>()});
                       }));
 #endif
-  m.def("read_log", &read_log, "path"_a,
+  m.def(
+      "read_log", [](const std::filesystem::path& path) { return read_log(path.string()); },
+      "path"_a,
         "A run folder's log.csv (or the file) as a dict of NumPy arrays by column.");
 }

@@ -246,3 +246,25 @@ def test_wrong_argument_types_raise_type_error():
     assert q.gait_change_pending
     p.request_gait("pace")
     assert p.gait_change_pending
+
+
+def test_paths_may_be_path_objects(tmp_path):
+    # the functions that read or write files take a str or an os.PathLike alike (they took only
+    # str: a pathlib.Path was a TypeError); each result is the one the str gives
+    robot_file = SOURCE / "robots" / "hexapod-walker.yaml"
+    assert pedgait.load_robot(robot_file).name == pedgait.load_robot(str(robot_file)).name
+    hexapod = pedgait.load_robot(robot_file)
+    ripple = SOURCE / "gaits" / "hexapod-ripple.yaml"
+    assert pedgait.gait(ripple, hexapod).name == pedgait.gait(str(ripple), hexapod).name
+    assert pedgait.gait("tripod", hexapod).name == "tripod"
+    scenario = tmp_path / "s.yaml"
+    scenario.write_text("name: s\nduration: 1\ncommands:\n  - [0, 0.2, 0]\n  - [1, 0.2, 0]\n")
+    out = tmp_path / "out"
+    r = pedgait.run(gait="trot", scenario=scenario, out=out, figures=False)
+    assert r.dir == str(out)
+    assert (out / "log.csv").is_file()
+    again = pedgait.run(gait="trot", scenario=str(scenario))
+    assert np.array_equal(r.log["v"], again.log["v"])
+    assert np.array_equal(pedgait.read_log(out)["v"], pedgait.read_log(str(out))["v"])
+    w = pedgait.run(gait=ripple, robot=robot_file, scenario=scenario)
+    assert w.gait == pedgait.gait(ripple, hexapod).name
