@@ -27,18 +27,37 @@ fs::path source_dir() {
   return fs::path(PEDGAIT_SOURCE_DIR);
 }
 
-RunLog read_run_log(const fs::path& run_dir) {
+namespace {
+
+// a run folder's log.csv, there (a folder there is refused by the reader as one)
+std::string run_log_path(const fs::path& run_dir) {
   const fs::path path = run_dir / "log.csv";
   std::error_code ec;
   if (!fs::is_regular_file(path, ec) && !fs::is_directory(path, ec)) {
     throw std::runtime_error(run_dir.string() + ": no log.csv (a run folder of `pedgait run`)");
   }
-  RunLog log = read_log_csv(path.string());
-  if (log.rows.empty()) {
-    throw InputError(path.string(), 1, "row",
+  return path.string();
+}
+
+void require_rows(std::size_t rows, const std::string& path) {
+  if (rows == 0) {
+    throw InputError(path, 1, "row",
                      "no rows after the header (a run writes one per planner cycle)");
   }
+}
+
+}  // namespace
+
+RunLog read_run_log(const fs::path& run_dir) {
+  const std::string path = run_log_path(run_dir);
+  RunLog log = read_log_csv(path);
+  require_rows(log.rows.size(), path);
   return log;
+}
+
+void check_run_log(const fs::path& run_dir) {
+  const std::string path = run_log_path(run_dir);
+  require_rows(check_log_csv(path), path);
 }
 
 Robot load_robot_or_default(const std::string& path) {

@@ -53,6 +53,8 @@ RunOutcome execute_run(const RunRequest& request);
 // line and column: an empty file, a row cut short) and at least one row (a run writes one per
 // cycle; a header alone is no run). A missing log.csv: a runtime_error naming the folder.
 RunLog read_run_log(const std::filesystem::path& run_dir);
+// The same checks without keeping the rows (constant memory, for `view` of a run of any length).
+void check_run_log(const std::filesystem::path& run_dir);
 
 // The robot of a request: the file, or the built-in Chariot III.
 Robot load_robot_or_default(const std::string& path);

@@ -197,7 +197,7 @@ bool ViewWriter::finish(const nlohmann::json& summary, std::string& message) {
 bool write_view_html(const std::filesystem::path& run_dir, std::string& message) {
   // a finished run's files, read back (`pedgait view`); a run writes view.html as it goes. The
   // log is checked first, as export-mcap and compare check it: a page of a broken log is none.
-  (void)read_run_log(run_dir);
+  check_run_log(run_dir);
   ViewWriter writer(run_dir);
   if (!writer.ok()) {
     message = writer.message();

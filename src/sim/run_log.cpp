@@ -248,9 +248,10 @@ std::vector<std::string> split(const std::string& line) {
   return f;
 }
 
-}  // namespace
-
-RunLog read_log_csv(const std::string& path) {
+// The reader of log.csv (read_log_csv): with `keep`, the rows go into the log; without, they are
+// checked and counted only (check_log_csv: a long run's log in constant memory). `rows` is their
+// number.
+RunLog read_log(const std::string& path, bool keep, std::size_t& rows) {
   refuse_folder(path, "a run log (log.csv)");
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "file", "cannot be opened");
@@ -344,6 +345,8 @@ RunLog read_log_csv(const std::string& path) {
 
   int line_no = 1;
   int current_gait = 0;
+  double last_t = 0;  // the previous row's time (rows > 0)
+  rows = 0;
   while (std::getline(in, text)) {
     ++line_no;
     if (text.empty()) continue;
@@ -358,11 +361,12 @@ RunLog read_log_csv(const std::string& path) {
     r.t = num(0);
     // one row per cycle: times finite and increasing, the executed twist finite
     if (!std::isfinite(r.t)) throw InputError(path, line_no, "t", "not finite");
-    if (!log.rows.empty() && !(r.t > log.rows.back().t)) {
+    if (rows > 0 && !(r.t > last_t)) {
       throw InputError(path, line_no, "t",
                        "time " + format_number(r.t) + " is not after the previous row's " +
-                           format_number(log.rows.back().t));
+                           format_number(last_t));
     }
+    last_t = r.t;
     r.command = {num(1), num(2)};
     r.out.limited = {num(3), num(4)};
     for (const std::size_t k : {3, 4}) {
@@ -436,9 +440,23 @@ RunLog read_log_csv(const std::string& path) {
       const Vec3& ft = r.out.legs[i].foot;
       r.foot_world[i] = body_to_world(r.pose, {ft.x, ft.y});
     }
-    log.rows.push_back(std::move(r));
+    ++rows;
+    if (keep) log.rows.push_back(std::move(r));
   }
   return log;
+}
+
+}  // namespace
+
+RunLog read_log_csv(const std::string& path) {
+  std::size_t rows = 0;
+  return read_log(path, true, rows);
+}
+
+std::size_t check_log_csv(const std::string& path) {
+  std::size_t rows = 0;
+  (void)read_log(path, false, rows);
+  return rows;
 }
 
 }  // namespace pedgait

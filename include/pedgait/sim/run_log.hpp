@@ -56,6 +56,9 @@ void append_log_row(std::string& line, const RunLog& log, const CycleRecord& rec
 // robot known only by its legs' names.
 // Throws InputError naming the file, line and column for malformed input.
 RunLog read_log_csv(const std::string& path);
+// read_log_csv's checks without keeping the rows, so that a log of any length is checked in
+// constant memory; returns the number of rows.
+std::size_t check_log_csv(const std::string& path);
 // Shortest round-trip text of a double ("inf", "-inf", "nan" for the special values).
 std::string format_number(double x);
 // x rounded to `decimals` places in fixed notation without trailing zeros ("0" for a rounded
