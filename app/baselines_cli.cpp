@@ -46,12 +46,12 @@ std::string gait_of_row(const std::string& name, bool* paper = nullptr) {
   return p ? name.substr(0, name.size() - kPaperSuffix.size()) : name;
 }
 
-// A gait file in --gaits (as resolve_gait tells one from a name): a path ending in .yaml/.yml or
-// holding a '/', not a name of the registry or a baseline with parameters.
+// A gait file in --gaits (names_gait_file, as resolve_gait tells one from a name), not a name of
+// the registry or a baseline with parameters.
 bool is_gait_file(const std::string& g, const std::vector<std::string>& registered) {
   if (g.find('@') != std::string::npos) return false;
   if (std::find(registered.begin(), registered.end(), g) != registered.end()) return false;
-  return g.ends_with(".yaml") || g.ends_with(".yml") || g.find('/') != std::string::npos;
+  return names_gait_file(g);
 }
 
 }  // namespace

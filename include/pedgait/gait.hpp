@@ -94,7 +94,9 @@ double stability_margin(const Robot& robot, LegMask lifted);
 // the file, line and field.
 GaitSpec parse_gait_yaml(const std::string& text, const std::string& file_name, const Robot& robot);
 GaitSpec load_gait_yaml(const std::string& path, const Robot& robot);
-// A built-in name or a file path (anything ending in .yaml/.yml or containing '/').
+// Whether a gait's name is a file path: it ends in .yaml/.yml or contains '/'.
+bool names_gait_file(const std::string& name_or_file) noexcept;
+// A built-in name or a file path (names_gait_file).
 GaitSpec resolve_gait(const std::string& name_or_file, const Robot& robot);
 
 }  // namespace pedgait

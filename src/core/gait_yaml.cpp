@@ -156,19 +156,17 @@ GaitSpec load_gait_yaml(const std::string& path, const Robot& robot) {
   return parse_gait_yaml(ss.str(), path, robot);
 }
 
+bool names_gait_file(const std::string& name_or_file) noexcept {
+  return name_or_file.ends_with(".yaml") || name_or_file.ends_with(".yml") ||
+         name_or_file.find('/') != std::string::npos;
+}
+
 GaitSpec resolve_gait(const std::string& name_or_file, const Robot& robot) {
   if (auto g = builtin_gait(name_or_file, robot)) {
     validate(*g, robot);
     return *g;
   }
-  const auto ends = [&](const char* s) {
-    const std::string e = s;
-    return name_or_file.size() > e.size() &&
-           name_or_file.compare(name_or_file.size() - e.size(), e.size(), e) == 0;
-  };
-  if (ends(".yaml") || ends(".yml") || name_or_file.find('/') != std::string::npos) {
-    return load_gait_yaml(name_or_file, robot);
-  }
+  if (names_gait_file(name_or_file)) return load_gait_yaml(name_or_file, robot);
   std::string known;
   for (const std::string& n : builtin_gait_names(robot)) known += (known.empty() ? "" : ", ") + n;
   throw ConfigError("gait", "unknown gait '" + name_or_file + "' for " + robot.name + " (" +

@@ -19,6 +19,7 @@
 #include <system_error>
 
 #include "pedgait/errors.hpp"
+#include "pedgait/gait.hpp"
 #include "pedgait/number_text.hpp"
 #include "pedgait/robot.hpp"
 #include "pedgait/yaml_reader.hpp"
@@ -404,9 +405,9 @@ std::string scenario_robot_path(const Scenario& s) {
 }
 
 std::string scenario_gait_path(const Scenario& s, const std::string& gait) {
-  const bool file =
-      gait.find('/') != std::string::npos || gait.ends_with(".yaml") || gait.ends_with(".yml");
-  if (!file || std::filesystem::path(gait).is_absolute() || s.file.empty()) return gait;
+  if (!names_gait_file(gait) || std::filesystem::path(gait).is_absolute() || s.file.empty()) {
+    return gait;
+  }
   return (std::filesystem::path(s.file).parent_path() / gait).string();
 }
 
