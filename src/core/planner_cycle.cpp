@@ -220,10 +220,12 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
     const LegMask due = due_legs(u, s, now, out.lift_trigger, out.lift_reason);
     if (due != 0) lift_set(due, out);
     lifted = due != 0;
-  } else if (commanded && gait_.free && returning_ == 0 && s < 1.0 && idle_lift_one_by_one(out)) {
+  } else if (commanded && gait_.free && returning_ == 0 && s < 1.0) {
     // the free gait one leg after another, every leg on the ground and the body limited by the
-    // schedule of the coming returns: the first in line goes at once (algorithm.md §16)
-    lifted = true;
+    // schedule of the coming returns: the first in line goes at once (algorithm.md §16); where
+    // the margin lets neither it nor a leg that makes room go, the lift rule's set (the same
+    // first in line) could not go either
+    lifted = idle_lift_one_by_one(out);
   } else if (commanded && lift_condition(ul, s, &out.lift_trigger)) {
     lifted = apply_lift_rule(out);
     if (lifted) {
