@@ -728,9 +728,9 @@ PYBIND11_MODULE(_pedgait, m) {
       });
   m.def("chariot3", &chariot3, "The built-in Chariot III (four legs, two wheels).");
   m.def(
-      "load_robot", [](const std::filesystem::path& path) { return load_robot_yaml(path.string()); },
-      "path"_a,
-        "A robot from a YAML file; ConfigError names the file, line and field.");
+      "load_robot",
+      [](const std::filesystem::path& path) { return load_robot_yaml(path.string()); }, "path"_a,
+      "A robot from a YAML file; ConfigError names the file, line and field.");
 
   py::class_<GaitSpec>(m, "Gait", "A gait of a robot: a built-in name or a gait file.")
       .def_readonly("name", &GaitSpec::name)

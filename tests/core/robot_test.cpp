@@ -258,6 +258,17 @@ TEST(Validate, AcceptsValuesAtTheBounds) {
   EXPECT_NO_THROW(validate(r));
 }
 
+// The ConfigError that validate(r) throws ("" and a failure when it accepts r).
+ConfigError refusal(const Robot& r, const char* what) {
+  try {
+    validate(r);
+  } catch (const ConfigError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "accepted " << what;
+  return ConfigError("", "");
+}
+
 // The wheels are on the body: their axle within the legs' reach along it (the hips at x = +-0.46 m
 // and the sectors' outer radius), their tread within the reach across it.
 TEST(Validate, TheWheelsLieWithinTheLegsReach) {
@@ -265,20 +276,10 @@ TEST(Validate, TheWheelsLieWithinTheLegsReach) {
   r.wheels.axle_x = 0.1;
   EXPECT_NO_THROW(validate(r));
   r.wheels.axle_x = 500;
-  try {
-    validate(r);
-    FAIL() << "accepted an axle 500 m ahead";
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.field(), "wheels.axle_x");
-  }
+  EXPECT_EQ(refusal(r, "an axle 500 m ahead").field(), "wheels.axle_x");
   r.wheels.axle_x = 0;
   r.wheels.tread = 500;
-  try {
-    validate(r);
-    FAIL() << "accepted a tread of 500 m";
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.field(), "wheels.tread");
-  }
+  EXPECT_EQ(refusal(r, "a tread of 500 m").field(), "wheels.tread");
 }
 
 // The centre of mass must lie inside the support polygon of every foot at its reference point
@@ -290,13 +291,9 @@ TEST(Validate, TheCentreOfMassLiesInsideTheSupport) {
   r.center_of_mass = {0.1, 0.05};
   EXPECT_NO_THROW(validate(r));
   r.center_of_mass = {5.0, 0.0};
-  try {
-    validate(r);
-    FAIL() << "accepted a centre of mass 5 m ahead";
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.field(), "center_of_mass");
-    EXPECT_NE(std::string(e.what()).find("tips over"), std::string::npos) << e.what();
-  }
+  const ConfigError e = refusal(r, "a centre of mass 5 m ahead");
+  EXPECT_EQ(e.field(), "center_of_mass");
+  EXPECT_NE(std::string(e.what()).find("tips over"), std::string::npos) << e.what();
 }
 
 TEST(Validate, TheMessageStatesTheRangeAndTheValue) {
