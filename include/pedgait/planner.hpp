@@ -277,7 +277,8 @@ class Planner final : public GaitPlanner {
   LegMask swinging_with(int leg) const noexcept;
   bool turned(const FootMotion& before, const FootMotion& now) const noexcept;
   double planned_landing_scale(Twist u, double s, int& limiting_leg) const noexcept;
-  double outlook_slack(const Outlook& o, Twist u, double s, int* failing) const noexcept;
+  double outlook_slack(const Outlook& o, Twist u, double s, int* failing,
+                       bool sign_only = false) const noexcept;
   double outlook_scale(const Outlook& o, Twist u, int& limiting_leg, double floor = 0,
                        double guess = -1) const noexcept;
   double last_scale(Twist u) const noexcept;
@@ -285,7 +286,7 @@ class Planner final : public GaitPlanner {
   // the free gait's overlapping returns (planner_free.cpp, algorithm.md §16)
   bool overlapping() const noexcept { return gait_.free && free_overlap_; }
   double overlap_slack(const Outlook& o, Twist u, double s, int* failing, int delayed_leg,
-                       double delay) const noexcept;
+                       double delay, bool sign_only = false) const noexcept;
   LegMask due_legs(Twist u, double s, const Outlook& now, int& trigger,
                    LiftReason& why) const noexcept;
   LegMask best_partner(const Outlook& o, Twist u, int trigger, LegMask due) const noexcept;

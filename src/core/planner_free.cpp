@@ -33,9 +33,11 @@ double largest_steady_scale(const Slack& slack) noexcept {
 // in the air now after its landing), each lifting at the first moment from the one before it in
 // line at which it stands and the legs in the air with it form an allowed set, and returning from
 // where it is then. Every leg must not reach its movable limit before it lifts. `delayed_leg`
-// lifts no earlier than `delay` (the lift rule's question: may it wait a cycle?).
+// lifts no earlier than `delay` (the lift rule's question: may it wait a cycle?). With
+// `sign_only` the caller asks only whether the schedule holds: the first way left under zero is
+// returned as soon as it is found (the slack is then < 0, though not its least value).
 double Planner::overlap_slack(const Outlook& o, Twist u, double s, int* failing, int delayed_leg,
-                              double delay) const noexcept {
+                              double delay, bool sign_only) const noexcept {
   const ReturnSpec& r = cfg().robot.ret;
   const Twist us{u.v * s, u.w * s};
   LegArray<double> key{};
@@ -79,6 +81,7 @@ double Planner::overlap_slack(const Outlook& o, Twist u, double s, int* failing,
     }
     const double standing = t - o.since[i];
     detail::keep_worst(o.slack_at(i, s, held_until(o, i, t)), i, worst, failing);
+    if (sign_only && worst < 0) return worst;
     t_prev = t;
     if (k + 1 == n_) break;  // the last in line: no leg waits for its return
     const Vec2 lift_off = motion.after(o.at[i], std::max(0.0, standing));
@@ -118,8 +121,8 @@ LegMask Planner::due_legs(Twist u, double capped, const Outlook& o, int& trigger
     const bool at_limit = time_to_limit(i, 1.0) == 0.0;
     const bool idle = returning_ == 0 && due == 0;
     if (!at_limit && !idle &&
-        overlap_slack(o, u, s * (1 + cfg().lift_tolerance), nullptr, i, cfg().robot.cycle_time) >=
-            0) {
+        overlap_slack(o, u, s * (1 + cfg().lift_tolerance), nullptr, i, cfg().robot.cycle_time,
+                      true) >= 0) {
       break;
     }
     // the support left must hold the margin where the feet are now. With every leg on the

@@ -139,7 +139,7 @@ double Planner::free_limit_scale(const Outlook& o, Twist u, int& limiting_leg,
   free_overlap_ = false;
   int single_leg = -1;
   const double bound = first_link_scale(o, false, single_leg);
-  if (bound >= 1.0 && outlook_slack(o, u, 1.0, &single_leg) >= 0) return 1.0;
+  if (bound >= 1.0 && outlook_slack(o, u, 1.0, nullptr, true) >= 0) return 1.0;
   free_overlap_ = true;
   int overlap_leg = -1;
   const double guess = last_scale(u);

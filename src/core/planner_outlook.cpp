@@ -281,9 +281,11 @@ double Planner::planned_landing_scale(Twist u, double s, int& limiting_leg) cons
 // at s (the returning one no earlier than its return is complete), each from where its feet are
 // then, and every foot must not reach its movable limit before the group before it in the chain
 // is back (eqs. (3), (8), (13) over every group). Returns the smallest way left at that moment
-// [m] (feasible when >= 0); `failing` is the leg that has it.
-double Planner::outlook_slack(const Outlook& o, Twist u, double s, int* failing) const noexcept {
-  if (overlapping()) return overlap_slack(o, u, s, failing, -1, 0.0);
+// [m] (feasible when >= 0); `failing` is the leg that has it. With `sign_only` the caller asks
+// only whether the chain holds: the first way left under zero is returned as soon as it is found.
+double Planner::outlook_slack(const Outlook& o, Twist u, double s, int* failing,
+                              bool sign_only) const noexcept {
+  if (overlapping()) return overlap_slack(o, u, s, failing, -1, 0.0, sign_only);
   const ReturnSpec& r = cfg().robot.ret;
   const Twist us{u.v * s, u.w * s};
   const int groups = gait_.group_count;
@@ -305,6 +307,7 @@ double Planner::outlook_slack(const Outlook& o, Twist u, double s, int* failing)
       if (gait_.group_of_leg[i] != order[k]) continue;
       const double standing = t - o.since[i];
       detail::keep_worst(o.slack_at(i, s, held_until(o, i, t)), i, worst, failing);
+      if (sign_only && worst < 0) return worst;
       if (k + 1 < groups) {
         const Vec2 lift_off = motion.after(o.at[i], std::max(0.0, standing));
         after = std::max(after, t + model_->lift_time() +
@@ -337,8 +340,8 @@ double Planner::outlook_scale(const Outlook& o, Twist u, int& limiting_leg, doub
   const bool floor_first = from > 0;
   double g_from = std::numeric_limits<double>::quiet_NaN();  // not evaluated yet
   if (floor_first) {
-    g_from = outlook_slack(o, u, from, nullptr);
-    if (g_from < 0) return 0.0;  // not above the floor
+    g_from = outlook_slack(o, u, from, nullptr, true);
+    if (g_from < 0) return 0.0;  // not above the floor (a slack >= 0 is the whole chain's)
   }
   int failing = -1;
   double g_hi = outlook_slack(o, u, s, &failing);
