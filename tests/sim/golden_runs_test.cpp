@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "fnv1a.hpp"
+#include "pedgait/gait.hpp"
 #include "pedgait/robot_yaml.hpp"
 #include "pedgait/sim/kinematic_sim.hpp"
 #include "pedgait/sim/scenario.hpp"
@@ -170,6 +171,54 @@ INSTANTIATE_TEST_SUITE_P(Seeds, RandomRuns,
                            return std::string(info.param.gait) + "_seed" +
                                   std::to_string(info.param.seed);
                          });
+
+// The improved rules (the default, docs/algorithm.md §15, §16) on seeded random commands and on
+// paper-fig12, every gait: the whole log, every column. These guard against drift while the
+// planner is made faster, as the paper's runs do; unlike those, a change of the improved rules
+// changes them on purpose, and then the new values are taken in the same commit, with the
+// reason. The planner's behaviour itself is checked by the improved-rules and free-gait tests.
+struct GoldenImproved {
+  const char* gait;
+  const char* scenario;  // a file of scenarios/, or "" for seed 3's random commands
+  std::uint64_t hash;
+};
+
+class ImprovedRuns : public ::testing::TestWithParam<GoldenImproved> {};
+
+TEST_P(ImprovedRuns, LogIsUnchanged) {
+  const GoldenImproved g = GetParam();
+  const Robot robot = chariot3();
+  Planner p(PlannerConfig{robot, *builtin_gait(g.gait, robot), PlannerRules::kImproved});
+  RandomCommandOptions opt;
+  opt.seed = 3;
+  opt.duration = 60;
+  const bool random = *g.scenario == '\0';
+  const Scenario sc =
+      random ? random_scenario(opt)
+             : load_scenario(std::string(PEDGAIT_SOURCE_DIR) + "/scenarios/" + g.scenario);
+  std::ostringstream out;
+  write_log_csv(out, run_kinematic(p, sc, g.gait));
+  const std::string text = out.str();
+  EXPECT_GT(text.size(), 100000u);
+  EXPECT_EQ(fnv1a(text), g.hash) << g.gait << " on " << (random ? "seed 3" : g.scenario)
+                                 << ": got 0x" << std::hex << fnv1a(text);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Default, ImprovedRuns,
+    ::testing::Values(GoldenImproved{"creep", "", 0xd1a3eebe26eb6eb9ull},
+                      GoldenImproved{"trot", "", 0xf3f6ecffaddfbcaaull},
+                      GoldenImproved{"pace", "", 0x0cbd34b88c66d85aull},
+                      GoldenImproved{"free", "", 0xbb1239dace30e648ull},
+                      GoldenImproved{"free", "paper-fig12.yaml", 0x8bf2b6ef6ee2eb2aull}),
+    [](const ::testing::TestParamInfo<GoldenImproved>& info) {
+      std::string s = std::string(info.param.gait) + "_" +
+                      (*info.param.scenario != '\0' ? info.param.scenario : "seed3");
+      for (char& c : s) {
+        if (c == '-' || c == '.') c = '_';
+      }
+      return s;
+    });
 
 }  // namespace
 }  // namespace pedgait
