@@ -29,6 +29,12 @@ fs::path temporary_path(const fs::path& path) {
 }
 
 AtomicFile::AtomicFile(fs::path path) : path_(std::move(path)), tmp_(temporary_path(path_)) {
+  // a device, a FIFO or a socket (`--out /dev/null`, `/dev/stdout`) is written as it is: the
+  // rename would put a regular file in its place (in /dev, as root), and it holds no half file
+  std::error_code ec;
+  const fs::file_status status = fs::status(path_, ec);
+  direct_ = fs::exists(status) && !fs::is_regular_file(status) && !fs::is_directory(status);
+  if (direct_) tmp_ = path_;
   errno = 0;
   out_ = std::make_unique<std::ofstream>(tmp_, std::ios::binary | std::ios::trunc);
   if (!*out_) fail(errno);
@@ -38,7 +44,7 @@ AtomicFile::~AtomicFile() {
   if (done_) return;
   out_->close();
   std::error_code ignored;
-  fs::remove(tmp_, ignored);
+  if (!direct_) fs::remove(tmp_, ignored);
 }
 
 std::ostream& AtomicFile::stream() {
@@ -60,7 +66,7 @@ void AtomicFile::fail(int error) {
   done_ = true;
   out_->close();
   std::error_code ignored;
-  fs::remove(tmp_, ignored);
+  if (!direct_) fs::remove(tmp_, ignored);
   throw std::runtime_error(path_.string() + ": cannot be written" + reason(error));
 }
 
@@ -70,6 +76,10 @@ void AtomicFile::commit() {
   out_->flush();
   out_->close();
   if (out_->fail()) fail(errno);
+  if (direct_) {
+    done_ = true;
+    return;
+  }
   std::error_code ec;
   fs::rename(tmp_, path_, ec);
   if (ec) fail(ec.value());

@@ -14,7 +14,8 @@ namespace pedgait::cli {
 
 // Writes `path` with `write`; throws std::runtime_error "PATH: cannot be written (reason)" when
 // any write, the flush, the close or the rename fails. The temporary file is removed on every
-// failure, and a file already at `path` is kept until the new one replaces it.
+// failure, and a file already at `path` is kept until the new one replaces it. A `path` that is
+// a device, a FIFO or a socket (/dev/null, /dev/stdout) is written in place, never replaced.
 void write_file_atomically(const std::filesystem::path& path,
                            const std::function<void(std::ostream&)>& write);
 
@@ -44,6 +45,7 @@ class AtomicFile {
   std::unique_ptr<std::ofstream> out_;
   int error_ = 0;  // errno of the first failed write
   bool done_ = false;
+  bool direct_ = false;  // path is a device, FIFO or socket: written in place, never renamed
 };
 
 // The temporary name next to `path` that write_file_atomically uses (".NAME.tmp-PID").

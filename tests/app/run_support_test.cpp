@@ -4,9 +4,13 @@
 #include "run_support.hpp"
 
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <sys/mount.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -301,6 +305,24 @@ TEST(Outputs, AFailedWriteLeavesNeitherTheFileNorATemporary) {
   EXPECT_EQ(read(target), "old");
   write_file_atomically(target, [](std::ostream& out) { out << "new"; });
   EXPECT_EQ(read(target), "new");
+}
+
+// A target that is not a regular file (`pedgait urdf --out /dev/null`, a FIFO) is written in
+// place: renaming the temporary over it put a regular file where the device was (in /dev, as root).
+TEST(Outputs, AFifoOrADeviceIsWrittenInPlaceNotReplaced) {
+  const TempDir dir;
+  const fs::path fifo = dir.path() / "pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  // a reader first, so that opening the FIFO to write does not wait
+  const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+  ASSERT_GE(reader, 0);
+  write_file_atomically(fifo, [](std::ostream& out) { out << "urdf"; });
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  std::array<char, 16> buf{};
+  const ssize_t n = ::read(reader, buf.data(), buf.size());
+  ::close(reader);
+  EXPECT_EQ(std::string(buf.data(), n > 0 ? static_cast<std::size_t>(n) : 0), "urdf");
+  EXPECT_FALSE(fs::exists(temporary_path(fifo)));
 }
 
 // A full disk: a tmpfs of 200 kB (mounting needs root; skipped otherwise). The run's log of 40 s
