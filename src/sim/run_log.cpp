@@ -357,6 +357,13 @@ RunLog read_log(const std::string& path, bool keep, std::size_t& rows) {
                            std::to_string(header.size()));
     }
     const auto num = [&](std::size_t k) { return parse_double(f[k], path, line_no, header[k]); };
+    // where the robot and its feet are is finite in every log a run writes: a NaN or infinity
+    // there (an edited log) would reach view.html and run.mcap
+    const auto finite = [&](std::size_t k) {
+      const double x = num(k);
+      if (!std::isfinite(x)) throw InputError(path, line_no, header[k], "not finite");
+      return x;
+    };
     CycleRecord r;
     r.t = num(0);
     // one row per cycle: times finite and increasing, the executed twist finite
@@ -372,16 +379,20 @@ RunLog read_log(const std::string& path, bool keep, std::size_t& rows) {
     for (const std::size_t k : {3, 4}) {
       if (!std::isfinite(num(k))) throw InputError(path, line_no, header[k], "not finite");
     }
-    r.pose = {num(5), num(6), num(7)};
+    r.pose = {finite(5), finite(6), finite(7)};
     r.out.leg_count = n_legs;
     for (int i = 0; i < n_legs; ++i) {
       const std::size_t b = 8 + 6 * static_cast<std::size_t>(i);
       LegOutput& leg = r.out.legs[i];
       leg.phase = parse_phase(f[b], path, line_no, header[b]);
-      leg.foot = {num(b + 1), num(b + 2), num(b + 3)};
+      leg.foot = {finite(b + 1), finite(b + 2), finite(b + 3)};
       if (leg.phase == Phase::kSupport) {
-        leg.normalized_position = num(b + 4);
+        leg.normalized_position = finite(b + 4);
+        // t_m is inf where there is no limit, never NaN or -inf
         leg.time_to_limit = num(b + 5);
+        if (std::isnan(leg.time_to_limit) || leg.time_to_limit == -INFINITY) {
+          throw InputError(path, line_no, header[b + 5], "must be a number or inf");
+        }
       } else if (!f[b + 4].empty() || !f[b + 5].empty()) {
         throw InputError(path, line_no, header[b + 4], "must be empty for a leg in the air");
       }
@@ -390,13 +401,13 @@ RunLog read_log(const std::string& path, bool keep, std::size_t& rows) {
       for (int i = 0; i < n_legs; ++i) {
         const std::string& leg = leg_names[i];
         for (int j = 0; j < 3; ++j) {
-          r.out.legs[i].joints[j] = num(index.at(leg + "_" + kJointNames[j]));
+          r.out.legs[i].joints[j] = finite(index.at(leg + "_" + kJointNames[j]));
         }
-        r.out.legs[i].target_landing_point = {num(index.at(leg + "_xdx")),
-                                              num(index.at(leg + "_xdy"))};
-        r.out.legs[i].swing_speed_factor = num(index.at(leg + "_crt"));
+        r.out.legs[i].target_landing_point = {finite(index.at(leg + "_xdx")),
+                                              finite(index.at(leg + "_xdy"))};
+        r.out.legs[i].swing_speed_factor = finite(index.at(leg + "_crt"));
       }
-      r.out.scale = num(index.at("scale"));
+      r.out.scale = finite(index.at("scale"));
     }
     if (has_why) {
       (void)num(index.at("margin"));  // recomputed from the feet when needed

@@ -436,6 +436,26 @@ TEST(RunLogReader, TimesFiniteAndIncreasingTheTwistFinite) {
   expect_error(dir.write("f.csv", with_field("w", 2, "-inf")), 2, "w");
 }
 
+TEST(RunLogReader, ThePoseTheFeetAndThePlannersNumbersFinite) {
+  // an edited log with x = nan gave "x": null in run.mcap and NaN in view.html
+  TempDir dir;
+  expect_error(dir.write("a.csv", with_field("x", 2, "nan")), 2, "x");
+  expect_error(dir.write("b.csv", with_field("yaw", 3, "inf")), 3, "yaw");
+  expect_error(dir.write("c.csv", with_field("HL_y", 2, "-inf")), 2, "HL_y");
+  expect_error(dir.write("d.csv", with_field("FL_lnorm", 2, "nan")), 2, "FL_lnorm");
+  expect_error(dir.write("e.csv", with_field("FL_tm", 2, "nan")), 2, "FL_tm");
+  expect_error(dir.write("f.csv", with_field("FL_tm", 2, "-inf")), 2, "FL_tm");
+  expect_error(dir.write("g.csv", with_field("FR_knee", 4, "nan")), 4, "FR_knee");
+  expect_error(dir.write("h.csv", with_field("HR_xdy", 2, "inf")), 2, "HR_xdy");
+  expect_error(dir.write("i.csv", with_field("FL_crt", 3, "nan")), 3, "FL_crt");
+  expect_error(dir.write("j.csv", with_field("scale", 2, "nan")), 2, "scale");
+  // t_m is inf where there is no limit
+  EXPECT_EQ(read_log_csv(dir.write("k.csv", with_field("FL_tm", 2, "inf"))).rows[0]
+                .out.legs[0]
+                .time_to_limit,
+            kInf);
+}
+
 TEST(RunLogReader, ThePlannersColumnsComeAllOrNone) {
   // issue 11: a log missing FL_q2 (now FL_hip_pitch) but keeping the others and scale gave
   // std::map::at's text
