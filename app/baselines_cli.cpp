@@ -105,6 +105,13 @@ baselines::BenchOptions bench_options(const BenchRequest& rq) {
       g = spec.name;
       files->emplace(spec.name, std::move(spec));
     }
+    // each gait once: the rows of a gait given twice could not be told apart
+    for (auto g = o.gaits.begin(); g != o.gaits.end(); ++g) {
+      if (std::find(o.gaits.begin(), g, *g) != g) {
+        throw std::runtime_error("--gaits: '" + *g +
+                                 "' is given twice (each gait is one row of the table)");
+      }
+    }
   }
   // each PEDM gait under the rules asked for; with both, the paper's rules in rows of their own
   if (!rq.sweep && rq.rules != "improved") {

@@ -138,6 +138,10 @@ TEST(BenchOptions, AGaitFilesErrorsNameTheFile) {
   what = options_error(rq);
   EXPECT_NE(what.find("--gaits: " + named + ": its gait's name 'tripod'"), std::string::npos)
       << what;
+  // a gait given twice: two rows of one name (the table ran it twice)
+  rq.gaits = {"free", "wave", "free"};
+  what = options_error(rq);
+  EXPECT_EQ(what, "--gaits: 'free' is given twice (each gait is one row of the table)") << what;
   // an unknown name still lists the known ones
   rq.gaits = {"gallop"};
   what = options_error(rq);
