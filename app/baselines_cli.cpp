@@ -13,6 +13,7 @@
 #include "flag_checks.hpp"
 #include "output_files.hpp"
 #include "pedgait/baselines/baselines.hpp"
+#include "pedgait/errors.hpp"
 #include "pedgait/baselines/bench.hpp"
 #include "registry.hpp"
 #include "run_support.hpp"
@@ -174,6 +175,18 @@ baselines::BenchOptions bench_options(const BenchRequest& rq) {
     }
     return make_gait(gait, *robot, row);
   };
+  // every gait fits the robot (its stability, a baseline's legs), checked before the runs and
+  // the output folder: the error names the gait (it came from a worker thread, naming none)
+  for (const std::string& name : o.gaits) {
+    try {
+      (void)o.make(name);
+    } catch (const ConfigError& e) {
+      throw std::runtime_error("--gaits " + gait_of_row(name) + ": " + e.what() +
+                               (rq.gaits.empty() && !rq.sweep
+                                    ? " (a gait of the default list; choose others with --gaits)"
+                                    : ""));
+    }
+  }
   // the paper scenarios (not in the sweep, which chooses parameters on the random set only)
   if (!rq.sweep) {
     const fs::path dir = rq.scenarios.empty() ? source_dir() / "scenarios" : fs::path(rq.scenarios);

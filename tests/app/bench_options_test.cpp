@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -146,6 +148,39 @@ TEST(BenchOptions, AGaitFilesErrorsNameTheFile) {
   rq.gaits = {"gallop"};
   what = options_error(rq);
   EXPECT_EQ(what.rfind("--gaits: unknown gait 'gallop' (known: tripod, wave, free", 0), 0u) << what;
+}
+
+// Chariot III without wheels has no statically stable gait of two groups or one leg at a time:
+// the error named no gait (it came from a worker thread) and the output folder was made
+TEST(BenchOptions, AGaitThatDoesNotFitTheRobotIsNamedBeforeTheRuns) {
+  const TempDir dir;
+  std::ifstream in(kSource + "/robots/chariot3-leg-list.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string wheels = "wheels: {diameter: 0.6, tread: 0.58}";
+  ASSERT_NE(text.find(wheels), std::string::npos);
+  text.replace(text.find(wheels), wheels.size(), "wheels: none");
+  BenchRequest rq;
+  rq.robot = dir.write("walker.yaml", text);
+  rq.count = 1;
+  rq.duration = 1;
+  rq.gaits = {"trot"};
+  std::string what = options_error(rq);
+  EXPECT_EQ(what.rfind("--gaits trot: gait.groups.", 0), 0u) << what;
+  // the default list: its first gait that does not fit
+  rq.gaits.clear();
+  what = options_error(rq);
+  EXPECT_EQ(what.rfind("--gaits creep: gait.groups.", 0), 0u) << what;
+  EXPECT_TRUE(what.ends_with("(a gait of the default list; choose others with --gaits)")) << what;
+  // nothing written
+  const std::filesystem::path out = dir.path() / "b";
+  CLI::App app;
+  app.require_subcommand(1);
+  add_all_commands(app);
+  EXPECT_THROW(app.parse("bench-gaits --count 1 --duration 1 --gaits trot --robot " + rq.robot +
+                             " --out " + out.string(),
+                         false),
+               CLI::ParseError);
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 // as `run` refuses a scenario shorter than one planner cycle
