@@ -191,7 +191,12 @@ Twist command_at(const Scenario& s, double t) {
   return {interpolate(a.v, b.v, f), interpolate(a.w, b.w, f)};
 }
 
-Scenario parse_command_table(std::istream& in, const std::string& file_name) {
+namespace {
+
+// The rows of a command table. The run lasts until the last row's time, which must then be > 0;
+// a YAML scenario's `duration` may outlast a table whose rows all lie at t = 0
+// (`table_lasts` false), as it may outlast its `commands`.
+Scenario read_command_table(std::istream& in, const std::string& file_name, bool table_lasts) {
   Scenario s;
   s.name = file_stem(file_name);
   std::string line;
@@ -257,11 +262,17 @@ Scenario parse_command_table(std::istream& in, const std::string& file_name) {
   s.duration = s.table.back().t;
   s.file = file_name;
   s.duration_source = {file_name, last_row_line, "t"};
-  if (s.duration <= 0) {
+  if (table_lasts && s.duration <= 0) {
     throw InputError(file_name, line_number, "t",
                      "the last row's time is the run's duration and must be > 0");
   }
   return s;
+}
+
+}  // namespace
+
+Scenario parse_command_table(std::istream& in, const std::string& file_name) {
+  return read_command_table(in, file_name, true);
 }
 
 namespace {
@@ -313,7 +324,7 @@ Scenario read_scenario(YamlReader& r, const YAML::Node& root, const std::string&
     }
     std::ifstream in(path);
     if (!in) r.fail(table, "table", "cannot open '" + path.string() + "'");
-    Scenario csv = parse_command_table(in, path.string());
+    Scenario csv = read_command_table(in, path.string(), !given_duration);
     s.table = std::move(csv.table);
     s.gait_changes = std::move(csv.gait_changes);
     table_duration_source = csv.duration_source;

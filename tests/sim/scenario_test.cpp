@@ -366,6 +366,21 @@ TEST(ParseScenarioYaml, TableIsReadRelativeToTheYamlFile) {
   expect_same_table(s, table_of({{0, 0.2, 0}, {5, 0.2, 0}, {5, 0, 1}, {6, 0, 1}}));
 }
 
+// as with `commands` (DurationMayOutlastTheTable): a table of one row at t = 0 held for the
+// YAML's duration was refused, "the last row's time is the run's duration and must be > 0"
+TEST(ParseScenarioYaml, DurationMayOutlastATableFile) {
+  const TempDir dir;
+  const std::string csv = dir.write("hold.csv", "t,v,w\n0,0.3,0\n");
+  const Scenario s = load_scenario(dir.write("s.yaml", "duration: 20\ntable: hold.csv\n"));
+  EXPECT_EQ(s.duration, 20);
+  EXPECT_EQ(s.duration_source.line, 1);
+  EXPECT_EQ(s.duration_source.field, "duration");
+  EXPECT_EQ(command_at(s, 19), (Twist{0.3, 0}));
+  // without a duration the table's last row still sets it, and must be > 0
+  expect_input_error([&] { load_scenario(dir.write("n.yaml", "table: hold.csv\n")); }, csv,
+                     {"", 2, "t", "must be > 0"});
+}
+
 TEST(ParseScenarioYaml, TableErrorsNameTheTableFile) {
   const TempDir dir;
   const std::string csv = dir.write("t.csv", "t,v,w\n0,0.2,0\n1,0.2,oops\n");
