@@ -544,7 +544,16 @@ int serve(const ServeOptions& opt) {
               << " (in use? try --port)\n";
     return 1;
   }
-  std::thread server([&svr] { svr.listen_after_bind(); });
+  std::atomic<bool> listen_returned{false};
+  std::thread server([&svr, &listen_returned] {
+    svr.listen_after_bind();
+    listen_returned = true;
+  });
+  // stop() does nothing before listening has begun: a session that ends at once (a short
+  // --duration, an early Ctrl-C) would wait for the server thread for ever
+  while (!svr.is_running() && !listen_returned) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
   std::cout << "pedgait serve: http://127.0.0.1:" << opt.port << "/  (gait " << gait << ", "
             << opt.sim << " simulation, " << robot.cycle_time * 1000 << " ms cycle; Ctrl-C to stop)"
             << std::endl;
@@ -612,11 +621,13 @@ const Registration serve_command(50, [](CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--robot", opt->robot_file, "Robot YAML file (default: Chariot III)")
       ->check(CLI::ExistingFile);
+  // finite and within the clock's range (a steady_clock in ns reaches 292 years): CLI11's
+  // NonNegativeNumber let NaN through (served until Ctrl-C) and 1e308 overflowed the deadline
   sub->add_option("--duration", opt->duration, "Stop after this many seconds (0: run until Ctrl-C)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_range(0, 1e9, "s"));
   sub->add_option("--command-timeout", opt->command_timeout,
                   "Seconds without a command before the robot is stopped")
-      ->check(CLI::PositiveNumber)
+      ->check(finite_range(0.001, 1e9, "s"))
       ->capture_default_str();
   sub->callback([opt] {
     int code = 0;

@@ -36,7 +36,10 @@ if(TARGET pedgait_tool AND PEDGAIT_NODE)
   if("PEDGAIT_HAVE_HTTPLIB=1" IN_LIST cli_definitions)
     add_test(NAME serve_attacks
       COMMAND ${PEDGAIT_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/app/serve_test.mjs)
+    # threads that start late, preloaded into the server by one test (a race shown every time)
+    add_library(slow_thread_start MODULE app/slow_thread_start.cpp)
+    target_link_libraries(slow_thread_start PRIVATE ${CMAKE_DL_LIBS})
     set_tests_properties(serve_attacks PROPERTIES LABELS serve TIMEOUT 180
-      ENVIRONMENT "PEDGAIT_BIN=$<TARGET_FILE:pedgait_tool>;PEDGAIT_SANITIZED=$<BOOL:${PEDGAIT_SANITIZE}>")
+      ENVIRONMENT "PEDGAIT_BIN=$<TARGET_FILE:pedgait_tool>;PEDGAIT_SANITIZED=$<BOOL:${PEDGAIT_SANITIZE}>;PEDGAIT_SLOW_THREADS=$<TARGET_FILE:slow_thread_start>")
   endif()
 endif()

@@ -42,6 +42,13 @@ TEST(CommandLineMessages, NameTheFlagInTheToolsWords) {
       {"bench-gaits --terrain-seeds 4",
        "pedgait: --terrain-seeds: applies to --sim ode only, not to the kinematic simulator"},
       {"bench-gaits --threads 0", "pedgait: --threads: Value 0 not in range 1 to 256"},
+      // CLI11's NonNegativeNumber let NaN through (served until Ctrl-C)
+      {"serve --duration inf", "pedgait: --duration: must be a number from 0 to 1e+09 s, not 'inf'"},
+      {"serve --duration 1e308",
+       "pedgait: --duration: must be a number from 0 to 1e+09 s, not '1e308'"},
+      {"serve --command-timeout 0",
+       "pedgait: --command-timeout: must be a number from 0.001 to 1e+09 s, not '0'"},
+      {"serve --duration nan", "pedgait: --duration: must be a number from 0 to 1e+09 s, not 'nan'"},
   };
   for (const auto& [line, expected] : cases) {
     const std::string m = message_of(line);

@@ -6,6 +6,7 @@
 // Timings are asserted with generous bounds (a shared 2-core machine); the measured values are
 // printed as test diagnostics (`ctest -V`, or `node --test` directly).
 import assert from "node:assert/strict";
+import { spawn } from "node:child_process";
 import fs from "node:fs";
 import net from "node:net";
 import { performance } from "node:perf_hooks";
@@ -472,6 +473,32 @@ test("a key given twice in a body is refused by name", { skip }, async () => {
   const once = await post("api/command", '{"v": 0.1, "w": 0}');
   assert.equal(once.status, 204);
   assert.equal((await status()).requested_v, 0.1);
+});
+
+// A session that ends before its server thread has begun to listen: stop() did nothing then, and
+// the tool waited for that thread for ever (SIGTERM too); now and then a start hung. With threads
+// that start late (PEDGAIT_SLOW_THREADS, preloaded; not beside a sanitizer's runtime) every one.
+test("a session that ends at once exits", { skip }, async () => {
+  const slow = process.env.PEDGAIT_SANITIZED === "1" ? "" : process.env.PEDGAIT_SLOW_THREADS || "";
+  const env = slow ? { ...process.env, LD_PRELOAD: slow } : process.env;
+  for (let i = 0; i < 3; ++i) {
+    const p = await freePort();
+    const child = spawn(pedgaitBin, ["serve", "--port", String(p), "--duration", "0.000001"], {
+      stdio: "ignore",
+      env,
+    });
+    const code = await new Promise((resolve) => {
+      const timer = setTimeout(() => {
+        child.kill("SIGKILL");
+        resolve("hung");
+      }, 10000);
+      child.once("exit", (c) => {
+        clearTimeout(timer);
+        resolve(c);
+      });
+    });
+    assert.equal(code, 0, `start ${i + 1}`);
+  }
 });
 
 test("memory stays small through all of it", { skip }, async (t) => {
