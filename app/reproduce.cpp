@@ -328,9 +328,13 @@ int reproduce(const ReproduceOptions& opt) {
   }
   const fs::path dir = opt.out;
   const fs::path scenarios = opt.scenarios.empty() ? source_dir() / "scenarios" : opt.scenarios;
+  const fs::path report = opt.report.empty() ? dir / "reproduction.md" : opt.report;
+  // a folder in the report's place: else refused only once every run is done
+  if (fs::is_directory(report)) {
+    throw std::runtime_error("--report: '" + report.string() + "' is a folder, not a file");
+  }
   // both output folders checked before the runs
   prepare_output_dir(dir, "--out");
-  const fs::path report = opt.report.empty() ? dir / "reproduction.md" : opt.report;
   const fs::path report_dir = fs::absolute(report).parent_path();
   prepare_output_dir(report_dir, "--report");
   // the paper's figures and numbers come from the paper's rules; the improved rules beside them

@@ -3,7 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <string>
+
 #include "pedgait/robot.hpp"
+#include "temp_file.hpp"
 
 namespace pedgait::cli {
 namespace {
@@ -47,6 +51,23 @@ TEST(SpeedWindows, SharesOfLegsInTheAirAndDutyFactorPerWindow) {
 
 TEST(SpeedWindows, AnEmptyLogHasNoWindow) {
   EXPECT_TRUE(speed_windows(log_of({}), 1.5).empty());
+}
+
+// `--report DIR` failed only when the report was written, after every run (and their folders)
+TEST(Reproduce, AReportPathThatIsAFolderIsRefusedBeforeTheRuns) {
+  const TempDir dir;
+  ReproduceOptions o;
+  o.out = dir.path() / "out";
+  o.report = dir.path();
+  o.bench_count = 0;
+  o.free_seeds = 0;
+  try {
+    reproduce(o);
+    ADD_FAILURE() << "reproduce accepted a folder as its report";
+  } catch (const std::exception& e) {
+    EXPECT_EQ(std::string(e.what()), "--report: '" + dir.path().string() + "' is a folder, not a file");
+  }
+  EXPECT_FALSE(std::filesystem::exists(o.out));
 }
 
 }  // namespace
