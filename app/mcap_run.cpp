@@ -459,6 +459,15 @@ void export_mcap(const ExportRequest& rq) {
   namespace fs = std::filesystem;
   const fs::path dir(rq.dir);
   const fs::path log_path = dir / "log.csv";
+  // --out naming the run's own log or summary would put the MCAP in its place: the run is lost
+  const fs::path out = rq.out.empty() ? dir / "run.mcap" : fs::path(rq.out);
+  for (const fs::path& input : {log_path, dir / "summary.json"}) {
+    std::error_code ec;
+    if (fs::equivalent(out, input, ec)) {
+      throw std::runtime_error("--out: '" + out.string() + "' is the run's " +
+                               input.filename().string() + " (name another file)");
+    }
+  }
   RunLog log = read_run_log(dir);
   const std::vector<std::string> names = log.robot.leg_names();
   const Robot robot = load_robot_or_default(rq.robot);
@@ -478,7 +487,6 @@ void export_mcap(const ExportRequest& rq) {
       if (s.contains("simulator") && s["simulator"].is_string()) log.simulator = s["simulator"];
     }
   }
-  const fs::path out = rq.out.empty() ? dir / "run.mcap" : fs::path(rq.out);
   write_run_mcap(log, out);
   std::cout << "wrote " << out.string() << '\n';
 }
