@@ -1,7 +1,9 @@
 // The PEDM gaits, the kinematic simulator, and the commands run and compare (interfaces.md).
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <string>
 
 #include "flag_checks.hpp"
 #include "pedgait/robot_yaml.hpp"
@@ -121,22 +123,35 @@ void add_compare(CLI::App& app) {
       check_comparable(a, path_a);
       check_comparable(b, path_b);
       const Comparison c = compare_runs(a, b);
+      // a ratio against a run B that neither moves nor turns in its window is undefined: null
+      // in JSON, said so in the text
+      const auto value = [](double x) { return std::isnan(x) ? nlohmann::json() : nlohmann::json(x); };
+      const auto text = [](double x, const char* b_still) {
+        if (std::isnan(x)) return std::string("undefined (") + b_still + ")";
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.3f", x);
+        return std::string(buf);
+      };
       if (*json) {
         nlohmann::json j = {{"a", (*dirs)[0]},
                             {"b", (*dirs)[1]},
-                            {"K_s", c.k_s},
-                            {"K_r", c.k_r},
-                            {"mean_speed_ratio", c.mean_speed_ratio},
-                            {"mean_yaw_rate_ratio", c.mean_yaw_ratio}};
+                            {"K_s", value(c.k_s)},
+                            {"K_r", value(c.k_r)},
+                            {"mean_speed_ratio", value(c.mean_speed_ratio)},
+                            {"mean_yaw_rate_ratio", value(c.mean_yaw_ratio)}};
         std::cout << dump_json(j) << '\n';
       } else {
+        const char* still = "B does not move there";
+        const char* straight = "B does not turn there";
         std::printf("A = %s, B = %s\n", (*dirs)[0].c_str(), (*dirs)[1].c_str());
-        std::printf("  K_s (eq. 23, straight speed 0-10 s, 15-33 s)        %.3f\n", c.k_s);
-        std::printf("  K_r (eq. 24, yaw rate 10-15, 20-25, 30-33 s)        %.3f\n", c.k_r);
-        std::printf("  mean |v'| A/B over the whole run                    %.3f\n",
-                    c.mean_speed_ratio);
-        std::printf("  mean |w'| A/B over the whole run                    %.3f\n",
-                    c.mean_yaw_ratio);
+        std::printf("  K_s (eq. 23, straight speed 0-10 s, 15-33 s)        %s\n",
+                    text(c.k_s, still).c_str());
+        std::printf("  K_r (eq. 24, yaw rate 10-15, 20-25, 30-33 s)        %s\n",
+                    text(c.k_r, straight).c_str());
+        std::printf("  mean |v'| A/B over the whole run                    %s\n",
+                    text(c.mean_speed_ratio, still).c_str());
+        std::printf("  mean |w'| A/B over the whole run                    %s\n",
+                    text(c.mean_yaw_ratio, straight).c_str());
       }
     } catch (const std::exception& e) {
       throw CLI::RuntimeError(report_error(e));

@@ -429,7 +429,10 @@ RunMetrics compute_metrics(const RunLog& log) {
 
 Comparison compare_runs(const RunLog& a, const RunLog& b) {
   Comparison c;
-  const auto ratio = [](double x, double y) { return y > 0 ? x / y : 0.0; };
+  // a ratio against a run that neither moves nor turns in the window is undefined (NaN), not 0
+  const auto ratio = [](double x, double y) {
+    return y > 0 ? x / y : std::numeric_limits<double>::quiet_NaN();
+  };
   // eq. (23): straight speed over 0-10 s and 15-33 s
   c.k_s = ratio(integral_speed(a, 0, 10, false) + integral_speed(a, 15, 33, false),
                 integral_speed(b, 0, 10, false) + integral_speed(b, 15, 33, false));

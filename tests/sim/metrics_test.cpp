@@ -712,6 +712,27 @@ TEST(CompareRuns, ConstantSpeedsGiveTheSpeedRatio) {
   EXPECT_NEAR(compare_runs(b, a).k_s, 1.0 / 3, 1e-12);
 }
 
+TEST(CompareRuns, AgainstARunThatNeverMovesTheRatiosAreUndefined) {
+  // b stands still for 35 s, then moves straight on: K_s and the whole run's speed ratio are
+  // defined, but b never turns, so K_r and the yaw ratio are undefined (NaN), not 0; against a
+  // run that never moves in the windows at all, K_s is undefined too
+  const RunLog a = make_log(280, 0.125, [](int, CycleRecord& r) { r.out.limited = {0.3, 0.45}; });
+  const RunLog b = make_log(280, 0.125, [](int k, CycleRecord& r) {
+    r.out.limited = {k >= 40 ? 0.1 : 0.0, 0.0};
+  });
+  const Comparison c = compare_runs(a, b);
+  EXPECT_TRUE(std::isfinite(c.k_s));
+  EXPECT_TRUE(std::isfinite(c.mean_speed_ratio));
+  EXPECT_TRUE(std::isnan(c.k_r));
+  EXPECT_TRUE(std::isnan(c.mean_yaw_ratio));
+  const RunLog still = make_log(280, 0.125, [](int, CycleRecord& r) { r.out.limited = {0, 0}; });
+  EXPECT_TRUE(std::isnan(compare_runs(a, still).k_s));
+  // the other way round every ratio is 0: a run that stands still against one that moves
+  const Comparison back = compare_runs(still, a);
+  EXPECT_EQ(back.k_s, 0.0);
+  EXPECT_EQ(back.k_r, 0.0);
+}
+
 TEST(CompareRuns, OnlyThePapersWindowsCount) {
   // dt = 1/8 s, 280 cycles (35 s); row k (1-based) holds over ((k-1)/8, k/8].
   // a: v' = 0.3, w' = 0.6 throughout.

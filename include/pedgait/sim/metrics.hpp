@@ -110,7 +110,9 @@ class MetricsBuilder {
   std::unique_ptr<State> state_;
 };
 
-// Speed ratios of run a against run b over the windows of eqs. (23), (24).
+// Speed ratios of run a against run b over the windows of eqs. (23), (24). A ratio is NaN where
+// run b neither moves (k_s, mean_speed_ratio) nor turns (k_r, mean_yaw_ratio) in a window of it:
+// undefined, not 0.
 struct Comparison {
   double k_s = 0;  // eq. (23): straight speed, 0-10 s and 15-33 s
   double k_r = 0;  // eq. (24): yaw rate, 10-15, 20-25, 30-33 s weighted 5/13, 5/13, 3/13
