@@ -258,6 +258,8 @@ RunLog read_log(const std::string& path, bool keep, std::size_t& rows) {
   RunLog log;
   std::string text;
   if (!std::getline(in, text)) throw InputError(path, 1, "header", "empty file");
+  // a UTF-8 byte-order mark (a log saved again by a spreadsheet) is not part of the header
+  if (text.starts_with("\xEF\xBB\xBF")) text.erase(0, 3);
   const std::vector<std::string> header = split(text);
   // the legs, from their columns: NAME_phase, NAME_x, ... after the body's
   std::vector<std::string> leg_names;
@@ -368,6 +370,9 @@ RunLog read_log(const std::string& path, bool keep, std::size_t& rows) {
     r.t = num(0);
     // one row per cycle: times finite and increasing, the executed twist finite
     if (!std::isfinite(r.t)) throw InputError(path, line_no, "t", "not finite");
+    // no run writes a time near the range of the clocks the log is exported to (MCAP's
+    // nanoseconds end after 5.8e8 years): beyond 1e9 s (32 years) the log was edited
+    if (r.t > 1e9) throw InputError(path, line_no, "t", "beyond 1e9 s: longer than any run");
     if (rows > 0 && !(r.t > last_t)) {
       throw InputError(path, line_no, "t",
                        "time " + format_number(r.t) + " is not after the previous row's " +

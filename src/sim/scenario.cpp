@@ -206,6 +206,8 @@ Scenario read_command_table(std::istream& in, const std::string& file_name, bool
   std::size_t columns = 3;
   while (std::getline(in, line)) {
     ++line_number;
+    // a UTF-8 byte-order mark before the first line (spreadsheets write one) is not content
+    if (line_number == 1 && line.starts_with("\xEF\xBB\xBF")) line.erase(0, 3);
     const std::string_view content = trim(line);
     if (content.empty() || content.front() == '#') continue;
     const auto fields = split_fields(content);

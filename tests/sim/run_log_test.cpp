@@ -456,6 +456,23 @@ TEST(RunLogReader, ThePoseTheFeetAndThePlannersNumbersFinite) {
             kInf);
 }
 
+TEST(RunLogReader, ATimeBeyondAnyRunIsRefused) {
+  // t = 1e308 in the last row gave run.mcap timestamps out of range (llround of infinity)
+  TempDir dir;
+  expect_error(dir.write("a.csv", with_field("t", 4, "1e308")), 4, "t");
+  expect_error(dir.write("b.csv", with_field("t", 4, "2e9")), 4, "t");
+}
+
+TEST(RunLogReader, AByteOrderMarkBeforeTheHeaderIsNotContent) {
+  // a log saved again by a spreadsheet: the same rows as the log itself
+  TempDir dir;
+  const std::string text = written(sample_log());
+  const RunLog plain = read_log_csv(dir.write("a.csv", text));
+  const RunLog marked = read_log_csv(dir.write("b.csv", "\xEF\xBB\xBF" + text));
+  ASSERT_EQ(marked.rows.size(), plain.rows.size());
+  EXPECT_EQ(written(marked), written(plain));
+}
+
 TEST(RunLogReader, ThePlannersColumnsComeAllOrNone) {
   // issue 11: a log missing FL_q2 (now FL_hip_pitch) but keeping the others and scale gave
   // std::map::at's text

@@ -136,6 +136,15 @@ TEST(ParseCommandTable, ReadsRowsCommentsBlankLinesAndSpaces) {
   expect_same_table(s, table_of({{0, 0.5, 0}, {10, 0.5, -0.1}, {10, 0, -0.5}, {15.5, 0, -0.5}}));
 }
 
+TEST(ParseCommandTable, AByteOrderMarkBeforeTheHeaderIsNotContent) {
+  // a table saved by a spreadsheet starts with the UTF-8 byte-order mark EF BB BF
+  const Scenario s = parse_csv("\xEF\xBB\xBFt,v,w\n0,0.2,0\n5,0.2,0.1\n", "bom.csv");
+  EXPECT_EQ(s.duration, 5);
+  expect_same_table(s, table_of({{0, 0.2, 0}, {5, 0.2, 0.1}}));
+  // only before the first line: elsewhere it is a field's text
+  EXPECT_THROW(parse_csv("t,v,w\n\xEF\xBB\xBF" "0,0.2,0\n5,0.2,0\n", "bom2.csv"), InputError);
+}
+
 struct BadInput {
   const char* text;
   int line;
