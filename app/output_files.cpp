@@ -116,6 +116,13 @@ void prepare_output_dir(const fs::path& dir, const std::string& flag) {
 
 void replace_dir(const fs::path& staged, const fs::path& dir) {
   std::error_code ec;
+  // a folder written before is replaced; anything else of that name is not the tool's to remove
+  const fs::file_status status = fs::symlink_status(dir, ec);
+  if (fs::exists(status) && !fs::is_directory(status)) {
+    fs::remove_all(staged, ec);
+    throw std::runtime_error(dir.string() + ": cannot be written (a file of that name is in the "
+                             "way; the folder is not put in its place)");
+  }
   fs::remove_all(dir, ec);
   if (ec) {
     fs::remove_all(staged, ec);

@@ -57,7 +57,8 @@ std::filesystem::path temporary_path(const std::filesystem::path& path);
 void prepare_output_dir(const std::filesystem::path& dir, const std::string& flag);
 
 // Replaces the folder `dir` by `staged` (a complete folder written next to it): the old folder
-// is removed only once the new one is complete. Throws std::runtime_error naming `dir`.
+// is removed only once the new one is complete. A file (or link) named `dir` is kept and the
+// staged folder removed. Throws std::runtime_error naming `dir`.
 void replace_dir(const std::filesystem::path& staged, const std::filesystem::path& dir);
 
 }  // namespace pedgait::cli

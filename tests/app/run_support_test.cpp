@@ -307,6 +307,28 @@ TEST(Outputs, AFailedWriteLeavesNeitherTheFileNorATemporary) {
   EXPECT_EQ(read(target), "new");
 }
 
+// The figures' folder replaces the one of an earlier run, never a file of the user's that has
+// its name (it was deleted)
+TEST(Outputs, AFileWhereAFolderGoesIsKept) {
+  const TempDir dir;
+  const fs::path target = dir.path() / "figures";
+  std::ofstream(target) << "mine";
+  const fs::path staged = dir.path() / "staged";
+  fs::create_directories(staged);
+  std::ofstream(staged / "a.png") << "png";
+  EXPECT_THROW(replace_dir(staged, target), std::runtime_error);
+  EXPECT_EQ(read(target), "mine");
+  EXPECT_FALSE(fs::exists(staged));
+  // a folder is replaced
+  fs::remove(target);
+  fs::create_directories(target / "old");
+  fs::create_directories(staged);
+  std::ofstream(staged / "a.png") << "png";
+  replace_dir(staged, target);
+  EXPECT_TRUE(fs::exists(target / "a.png"));
+  EXPECT_FALSE(fs::exists(target / "old"));
+}
+
 // A target that is not a regular file (`pedgait urdf --out /dev/null`, a FIFO) is written in
 // place: renaming the temporary over it put a regular file where the device was (in /dev, as root).
 TEST(Outputs, AFifoOrADeviceIsWrittenInPlaceNotReplaced) {
