@@ -1,6 +1,7 @@
 // The errors of the library: a wrong configuration value, and bad input in a file.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -38,5 +39,11 @@ class InputError : public std::runtime_error {
 // at its first read ("read error" on line 0). `expected` names what the file should be ("a
 // scenario file").
 void refuse_folder(const std::string& path, const std::string& expected);
+
+// The whole text of an input file (a robot, gait or scenario YAML file): refuse_folder, then
+// InputError(path, 0, "file", ...) when it cannot be opened or holds more than kMaxInputFileBytes
+// (a device or stream that never ends, /dev/zero, is refused there instead of filling memory).
+inline constexpr std::size_t kMaxInputFileBytes = std::size_t{16} << 20;
+std::string read_input_file(const std::string& path, const std::string& expected);
 
 }  // namespace pedgait

@@ -2,6 +2,8 @@
 #include "pedgait/errors.hpp"
 
 #include <filesystem>
+#include <fstream>
+#include <string>
 #include <system_error>
 
 #include "pedgait/robot.hpp"
@@ -69,6 +71,24 @@ void refuse_folder(const std::string& path, const std::string& expected) {
   if (std::filesystem::is_directory(path, ec)) {
     throw InputError(path, 0, "file", "is a folder, not " + expected);
   }
+}
+
+std::string read_input_file(const std::string& path, const std::string& expected) {
+  refuse_folder(path, expected);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "file", "cannot be opened");
+  std::string text;
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    text.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxInputFileBytes) {
+      throw InputError(path, 0, "file",
+                       "longer than " + std::to_string(kMaxInputFileBytes >> 20) + " MB, not " +
+                           expected);
+    }
+  }
+  if (in.bad()) throw InputError(path, 0, "file", "cannot be read");
+  return text;
 }
 
 }  // namespace pedgait

@@ -148,12 +148,7 @@ GaitSpec parse_gait_yaml(const std::string& text, const std::string& file, const
 }
 
 GaitSpec load_gait_yaml(const std::string& path, const Robot& robot) {
-  refuse_folder(path, "a gait file (YAML)");
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "file", "cannot be opened");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_gait_yaml(ss.str(), path, robot);
+  return parse_gait_yaml(read_input_file(path, "a gait file (YAML)"), path, robot);
 }
 
 bool names_gait_file(const std::string& name_or_file) noexcept {

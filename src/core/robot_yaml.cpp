@@ -295,12 +295,7 @@ Robot parse_robot_yaml(const std::string& text, const std::string& name) {
 }
 
 Robot load_robot_yaml(const std::string& path) {
-  refuse_folder(path, "a robot file (YAML)");
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "file", "cannot be opened");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_robot_yaml(ss.str(), path);
+  return parse_robot_yaml(read_input_file(path, "a robot file (YAML)"), path);
 }
 
 }  // namespace pedgait

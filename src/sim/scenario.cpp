@@ -193,6 +193,29 @@ Twist command_at(const Scenario& s, double t) {
 
 namespace {
 
+// A line of a command table into `line`, false at the end of the stream. A line longer than any
+// row of numbers is refused as it is read (a stream without line breaks, /dev/zero, would fill
+// memory), and so are more lines than any run needs (one that never ends).
+constexpr std::size_t kMaxTableLine = 65536;
+constexpr int kMaxTableLines = 50'000'000;
+bool read_line(std::istream& in, std::string& line, const std::string& file_name, int number) {
+  line.clear();
+  if (number > kMaxTableLines) {
+    throw InputError(file_name, number, "file",
+                     "more than " + std::to_string(kMaxTableLines) + " lines: not a command table");
+  }
+  int c = 0;
+  while ((c = in.get()) != std::char_traits<char>::eof() && c != '\n') {
+    if (line.size() == kMaxTableLine) {
+      throw InputError(file_name, number, "line",
+                       "longer than " + std::to_string(kMaxTableLine) +
+                           " characters: not a row of a command table");
+    }
+    line.push_back(static_cast<char>(c));
+  }
+  return c == '\n' || !line.empty();
+}
+
 // The rows of a command table. The run lasts until the last row's time, which must then be > 0;
 // a YAML scenario's `duration` may outlast a table whose rows all lie at t = 0
 // (`table_lasts` false), as it may outlast its `commands`.
@@ -204,7 +227,7 @@ Scenario read_command_table(std::istream& in, const std::string& file_name, bool
   int last_row_line = 0;
   bool have_header = false;
   std::size_t columns = 3;
-  while (std::getline(in, line)) {
+  while (read_line(in, line, file_name, line_number + 1)) {
     ++line_number;
     // a UTF-8 byte-order mark before the first line (spreadsheets write one) is not content
     if (line_number == 1 && line.starts_with("\xEF\xBB\xBF")) line.erase(0, 3);
@@ -386,14 +409,12 @@ Scenario load_scenario(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".yaml" || ext == ".yml") {
+    return parse_scenario_yaml(read_input_file(path, "a YAML scenario"), path);
+  }
   refuse_folder(path, "a scenario file (a YAML scenario or a CSV command table)");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "file", "cannot open");
-  if (ext == ".yaml" || ext == ".yml") {
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parse_scenario_yaml(text.str(), path);
-  }
+  if (!in) throw InputError(path, 0, "file", "cannot be opened");
   return parse_command_table(in, path);
 }
 

@@ -478,3 +478,25 @@ TEST(RobotYamlLegList, ErrorsNameTheLegsEntryAndLine) {
 
 }  // namespace
 }  // namespace pedgait
+
+namespace pedgait {
+namespace {
+
+// A robot file that never ends (/dev/zero) is refused once it is longer than any robot file, not
+// read until memory runs out.
+TEST(RobotYamlFile, AnEndlessFileIsRefused) {
+  const TempDir dir;
+  const std::filesystem::path link = dir.path() / "robot.yaml";
+  std::filesystem::create_symlink("/dev/zero", link);
+  try {
+    (void)load_robot_yaml(link.string());
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), link.string());
+    EXPECT_EQ(e.field(), "file");
+    EXPECT_NE(std::string(e.what()).find("not a robot file"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace pedgait

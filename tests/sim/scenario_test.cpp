@@ -468,7 +468,9 @@ TEST(LoadScenario, ChoosesTheReaderByExtension) {
 
 TEST(LoadScenario, MissingFileIsAnInputError) {
   const std::string path = (fs::temp_directory_path() / "pedgait-no-such-file.yaml").string();
-  expect_input_error([&] { load_scenario(path); }, path, {"", 0, "file", "cannot open"});
+  expect_input_error([&] { load_scenario(path); }, path, {"", 0, "file", "cannot be opened"});
+  const std::string csv = (fs::temp_directory_path() / "pedgait-no-such-file.csv").string();
+  expect_input_error([&] { load_scenario(csv); }, csv, {"", 0, "file", "cannot be opened"});
 }
 
 TEST(LoadScenario, AFolderIsNamedAsOneWithoutALine) {
@@ -654,6 +656,42 @@ TEST(GaitChanges, FromAYamlScenariosCommands) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.line(), 2);
   }
+}
+
+}  // namespace
+}  // namespace pedgait
+
+namespace pedgait {
+namespace {
+
+// An input that never ends (/dev/zero given as a file) is refused as it is read, not read until
+// memory runs out: a YAML scenario past kMaxInputFileBytes, a table line past any row's length.
+TEST(LoadScenario, AnEndlessInputIsRefusedAsItIsRead) {
+  const TempDir dir;
+  const auto endless = [&](const std::string& name) {
+    const std::string link = (dir.path() / name).string();
+    std::filesystem::create_symlink("/dev/zero", link);
+    return link;
+  };
+  const std::string yaml = endless("z.yaml");
+  try {
+    load_scenario(yaml);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), yaml);
+    EXPECT_NE(std::string(e.what()).find("longer than 16 MB"), std::string::npos) << e.what();
+  }
+  const std::string csv = endless("z.csv");
+  try {
+    load_scenario(csv);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 1);
+    EXPECT_EQ(e.field(), "line");
+  }
+  // a long comment line is still read
+  std::string text = "# " + std::string(60000, 'x') + "\nt,v,w\n0,0.1,0\n2,0.1,0\n";
+  EXPECT_EQ(load_scenario(dir.write("long.csv", text)).duration, 2);
 }
 
 }  // namespace
