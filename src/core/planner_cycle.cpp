@@ -155,12 +155,13 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
   }
   // clamp to the robot's absolute bounds, scaling uniformly to keep the turning centre
   Twist u = in.command;
+  const double v_max = cfg().robot.max_speed, w_max = cfg().robot.max_yaw_rate;
   double s_abs = 1.0;
-  if (std::abs(u.v) > cfg().robot.max_speed) s_abs = cfg().robot.max_speed / std::abs(u.v);
-  if (std::abs(u.w) > cfg().robot.max_yaw_rate) {
-    s_abs = std::min(s_abs, cfg().robot.max_yaw_rate / std::abs(u.w));
-  }
-  u = {u.v * s_abs, u.w * s_abs};
+  if (std::abs(u.v) > v_max) s_abs = v_max / std::abs(u.v);
+  if (std::abs(u.w) > w_max) s_abs = std::min(s_abs, w_max / std::abs(u.w));
+  // (bound / |x|) * x may round one ulp beyond the bound: the component that set s_abs is put on
+  // it exactly, so that u' never exceeds the bounds and the state it leaves is one set_state takes
+  u = {std::clamp(u.v * s_abs, -v_max, v_max), std::clamp(u.w * s_abs, -w_max, w_max)};
   // a contact reported by the robot ends the placing phase before anything is planned, so that
   // the limiter of this cycle holds the foot like every other support foot (docs/algorithm.md,
   // "The guarantee in every mode")

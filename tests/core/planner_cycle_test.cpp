@@ -293,6 +293,26 @@ TEST(PlannerCycle, CommandIsClampedToTheRobotsBounds) {
   }
 }
 
+// A command beyond a bound is scaled by bound / |x|, and (bound / |x|) * x can round one ulp above
+// the bound: for x = 0.3542301210811698, 0.1 / x * x = 0.10000000000000002. The limited twist
+// stays within the bounds to the last bit, and the state it leaves is one set_state takes back.
+TEST(PlannerCycle, AClampedCommandStaysWithinTheBoundsToTheLastBit) {
+  Robot r = chariot3();
+  r.max_speed = 0.1;
+  r.max_yaw_rate = 0.1;
+  const double x = 0.3542301210811698;
+  ASSERT_GT(x * (0.1 / x), 0.1);
+  for (const Twist u : {Twist{x, 0}, Twist{-x, 0}, Twist{0, x}, Twist{0, -x}}) {
+    Planner a(PlannerConfig{r, trot_gait()}), b(PlannerConfig{r, trot_gait()});
+    PlannerOutput out;
+    a.update({u}, out);
+    ASSERT_EQ(out.scale, 1.0) << "the workspace does not limit 0.1 m/s or 0.1 rad/s";
+    EXPECT_LE(std::abs(out.limited.v), r.max_speed) << u.v << ", " << u.w;
+    EXPECT_LE(std::abs(out.limited.w), r.max_yaw_rate) << u.v << ", " << u.w;
+    EXPECT_NO_THROW(b.set_state(a.state())) << u.v << ", " << u.w;
+  }
+}
+
 // PlannerConfig::max_acceleration / max_yaw_acceleration: a step of the command becomes a ramp of
 // bound x cycle time per cycle, up and down. 0.15 m/s and 0.1 rad/s are far below the workspace
 // limit of Chariot III (about 0.32 m/s straight), so the ramp alone shapes u'.
