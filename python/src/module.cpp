@@ -320,9 +320,10 @@ struct LegStatesView {
 
   std::size_t index(py::ssize_t i) const {
     const py::ssize_t n = state->leg_count;
-    if (i < 0) i += n;
-    if (i < 0 || i >= n) throw py::index_error("legs: no leg " + std::to_string(i));
-    return static_cast<std::size_t>(i);
+    // from the end for a negative index, as a list; the message names the index as given
+    const py::ssize_t k = i < 0 ? i + n : i;
+    if (k < 0 || k >= n) throw py::index_error("legs: no leg " + std::to_string(i));
+    return static_cast<std::size_t>(k);
   }
   py::object get(py::ssize_t i) const {
     return py::cast(&state->legs[index(i)], py::return_value_policy::reference_internal, owner);

@@ -172,6 +172,10 @@ def test_a_state_edited_in_place_keeps_the_edit():
     assert len(s.legs) == 4 and [l.phase for l in s.legs] == [l.phase for l in p.state().legs]
     with pytest.raises(IndexError):
         s.legs[4]
+    # the message names the index as given (legs[-5] said "no leg -1", the index after counting
+    # from the end)
+    with pytest.raises(IndexError, match=r"no leg -5$"):
+        s.legs[-5]
     # the edit reaches the planner: a foot far outside its sector is refused by name
     s.legs[0].foot = (5.0, 5.0)
     with pytest.raises(pedgait.ConfigError) as e:
