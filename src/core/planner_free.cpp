@@ -389,7 +389,7 @@ void Planner::advance_free_returns(double dt, LegArray<double>& since,
         const Vec2 d = geo_[i].target - leg.p;
         const double dist = norm(d);
         const double move = leg.swing_factor * r.swing_speed * step;
-        leg.swung += step;
+        leg.swung = std::min(bound, leg.swung + step);  // an ulp past the bound is on it
         if (move >= dist - kReached) {
           leg.p = geo_[i].target;
           leg.phase = Phase::kPlacing;

@@ -234,7 +234,9 @@ void Planner::advance(double dt, Twist u, PlannerOutput& out) noexcept {
       }
     }
     tau = std::min(dt, tau + step);
-    if (swinging) swing_elapsed_ += step;
+    // step was cut at the bound, but the sum may round an ulp past it: held on it, so that the
+    // state stays one that set_state takes
+    if (swinging) swing_elapsed_ = std::min(model_->swing_time_bound(), swing_elapsed_ + step);
     // transitions at the event: lifting -> swinging together (Table 2, rule 2)
     bool lifted = false;
     for (int i = 0; i < n_; ++i) {

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,7 @@ class InvariantChecker {
     }
     if (o.result != Result::kOk) fail("result not ok for a finite command");
     check_twist(u, o);
+    if (cycles_ % 997 == 0) check_state();
     const double dt = config_.robot.cycle_time;
     const GaitSpec& gait = planner_.gait();
     if (o.leg_count != n_) fail("output for " + std::to_string(o.leg_count) + " legs");
@@ -147,6 +149,24 @@ class InvariantChecker {
   double return_bound() const { return bound_; }
 
  private:
+  // The planner's state is one that a planner of its robot and gait takes (set_state): a swing
+  // clock or a twist rounded an ulp past its bound was refused, so a saved state could not be
+  // restored
+  void check_state() {
+    try {
+      // a planner of the gait in force, built again only when the gait changes (building one
+      // weighs every set of legs the free gait may lift)
+      if (!mirror_ || mirror_->gait().name != planner_.gait().name) {
+        PlannerConfig c = planner_.config();
+        c.gait = planner_.gait();
+        mirror_ = std::make_unique<Planner>(c);
+      }
+      mirror_->set_state(planner_.state());
+    } catch (const std::exception& e) {
+      fail(std::string("the planner's own state is refused: ") + e.what());
+    }
+  }
+
   void fail(const std::string& what) {
     if (failures_.size() < 10)
       failures_.push_back("cycle " + std::to_string(cycles_) + ": " + what);
@@ -266,6 +286,7 @@ class InvariantChecker {
   std::string name(int leg) const { return config_.robot.legs[leg].name; }
 
   const Planner& planner_;
+  std::unique_ptr<Planner> mirror_;  // check_state's
   PlannerConfig config_;
   int n_;
   double bound_;
