@@ -530,11 +530,19 @@ class PyBench {
     if (rules != "both" && rules != "improved" && rules != "paper") {
       raise_config("rules: both, improved or paper, not '" + rules + "'", "", 0, "rules");
     }
-    if (count < 0) throw py::value_error("count: at least 0 random sequences");
+    // the ranges of bench-gaits' flags: a bench is planned whole when it is made
+    if (count < 0 || count > 1000000) {
+      throw py::value_error("count: from 0 to 1000000 random sequences");
+    }
+    if (!(duration >= 0.001 && duration <= kMaxScenarioDuration)) {
+      throw py::value_error("duration: from 0.001 to 86400 s");
+    }
     if (world_.terrain != "flat" && world_.terrain != "rough") {
       raise_config("terrain: flat or rough, not '" + world_.terrain + "'", "", 0, "terrain");
     }
-    if (world_.terrain_seeds < 1) throw py::value_error("terrain_seeds: at least 1");
+    if (world_.terrain_seeds < 1 || world_.terrain_seeds > 10000) {
+      throw py::value_error("terrain_seeds: from 1 to 10000");
+    }
     if (world_.sim != "ode" && (world_.terrain != "flat" || world_.terrain_seeds != 1)) {
       raise_config("terrain, terrain_seeds: apply to sim='ode' only, not to '" + world_.sim + "'",
                    "", 0, "sim");

@@ -416,3 +416,11 @@ def test_physics_bench_options_are_checked():
     # the kinematic simulator has one world: its terrain options are refused, not run 4 times
     with pytest.raises(pedgait.ConfigError):
         pedgait.Bench(count=1, terrain_seeds=4)
+    # bench-gaits' ranges: a bench is planned whole when it is made
+    with pytest.raises(ValueError, match="count"):
+        pedgait.Bench(count=2**31 - 1)
+    with pytest.raises(ValueError, match="terrain_seeds"):
+        pedgait.Bench(count=1, sim="ode", terrain_seeds=10001)
+    for duration in (0.0, -1.0, float("nan"), float("inf"), 86401.0):
+        with pytest.raises(ValueError, match="duration"):
+            pedgait.Bench(count=0, duration=duration)
