@@ -125,7 +125,9 @@ void add_compare(CLI::App& app) {
       const Comparison c = compare_runs(a, b);
       // a ratio against a run B that neither moves nor turns in its window is undefined: null
       // in JSON, said so in the text
-      const auto value = [](double x) { return std::isnan(x) ? nlohmann::json() : nlohmann::json(x); };
+      const auto value = [](double x) {
+        return std::isnan(x) ? nlohmann::json() : nlohmann::json(x);
+      };
       const auto text = [](double x, const char* b_still) {
         if (std::isnan(x)) return std::string("undefined (") + b_still + ")";
         char buf[32];

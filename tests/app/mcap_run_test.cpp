@@ -6,6 +6,9 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
+
+#include <sys/stat.h>
 
 #include "registry.hpp"
 #include "run_support.hpp"
@@ -60,6 +63,36 @@ TEST(ExportMcap, OutNamingTheRunsOwnFilesIsRefused) {
   // another file is written
   EXPECT_EQ(export_command(rq.out.string() + " --out " + (dir.path() / "x.mcap").string()), 0);
   EXPECT_TRUE(fs::exists(dir.path() / "x.mcap"));
+}
+
+// `export-mcap RUN --out /dev/stdout` (a pipe, a device): the note "wrote ..." goes to stderr, so
+// that the stream holds the MCAP alone; beside a file it goes to stdout as before
+TEST(ExportMcap, TheNoteStaysOutOfAStreamTheOutputGoesTo) {
+  const TempDir dir;
+  RunRequest rq;
+  rq.gait = "trot";
+  rq.scenario = dir.write("a.yaml", "commands: [[0, 0.1, 0], [0.6, 0.1, 0]]\n");
+  rq.out = dir.path() / "run";
+  rq.figures = false;
+  rq.quiet = true;
+  execute_run(rq);
+  const fs::path fifo = dir.path() / "pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::string piped;
+  std::thread reader([&] { piped = read(fifo); });
+  ::testing::internal::CaptureStdout();
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(export_command(rq.out.string() + " --out " + fifo.string()), 0);
+  const std::string out = ::testing::internal::GetCapturedStdout();
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  reader.join();
+  EXPECT_EQ(out, "");
+  EXPECT_EQ(err, "wrote " + fifo.string() + "\n");
+  EXPECT_EQ(piped.substr(0, 5), "\x89MCAP");
+  ::testing::internal::CaptureStdout();
+  EXPECT_EQ(export_command(rq.out.string() + " --out " + (dir.path() / "x.mcap").string()), 0);
+  EXPECT_EQ(::testing::internal::GetCapturedStdout(),
+            "wrote " + (dir.path() / "x.mcap").string() + "\n");
 }
 
 }  // namespace
