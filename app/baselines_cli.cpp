@@ -13,8 +13,8 @@
 #include "flag_checks.hpp"
 #include "output_files.hpp"
 #include "pedgait/baselines/baselines.hpp"
-#include "pedgait/errors.hpp"
 #include "pedgait/baselines/bench.hpp"
+#include "pedgait/errors.hpp"
 #include "registry.hpp"
 #include "run_support.hpp"
 
