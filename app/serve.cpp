@@ -524,7 +524,17 @@ int serve(const ServeOptions& opt) {
   if (!opt.gait_given && !builtin_gait(gait, robot) && !builtin_gait_names(robot).empty()) {
     gait = builtin_gait_names(robot).front();
   }
-  LiveSession session(robot, gait, opt.sim, opt.command_timeout, opt.rules);
+  // a gait that does not fit the robot is named with the flag or the robot file that chose it
+  std::unique_ptr<LiveSession> live;
+  try {
+    live = std::make_unique<LiveSession>(robot, gait, opt.sim, opt.command_timeout, opt.rules);
+  } catch (const ConfigError& e) {
+    throw std::runtime_error(
+        (opt.gait_given ? "--gait " + opt.gait
+                        : "the default gait " + gait + " of --robot " + opt.robot_file) +
+        ": " + e.what());
+  }
+  LiveSession& session = *live;
   const nlohmann::json info = {{"gait", gait},
                                {"gaits", gait_names(robot)},
                                {"simulator", opt.sim},
