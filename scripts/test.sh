@@ -21,7 +21,10 @@ echo "== 2. sanitizers (ASan + UBSan)"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPEDGAIT_SANITIZE=ON \
   -DPEDGAIT_BUILD_BENCH=OFF > build-asan.log 2>&1 || { cat build-asan.log; exit 1; }
 cmake --build build-asan -j"$jobs" >> build-asan.log 2>&1 || { tail -50 build-asan.log; exit 1; }
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+# the random invariants under the sanitizers: 3*10^5 cycles per case (every mode, as stage 1,
+# which runs 10^6; the sanitizers look for memory and undefined behaviour, not for rare states)
+PEDGAIT_RANDOM_CYCLES=${PEDGAIT_RANDOM_CYCLES:-300000} \
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan -j"$jobs" --output-on-failure -LE long
 
 echo "== 3. install and use from another project"
