@@ -488,9 +488,7 @@ void export_mcap(const ExportRequest& rq) {
     }
   }
   write_run_mcap(log, out);
-  // `--out /dev/stdout` (a device or a pipe): the note goes to stderr, not into the MCAP
-  std::error_code ec;
-  (fs::is_regular_file(out, ec) ? std::cout : std::cerr) << "wrote " << out.string() << '\n';
+  note_stream(out) << "wrote " << out.string() << '\n';
 }
 
 void add_export(CLI::App& app) {

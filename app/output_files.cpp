@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <stdexcept>
 #include <system_error>
 
@@ -90,6 +91,11 @@ void write_file_atomically(const fs::path& path, const std::function<void(std::o
   AtomicFile file(path);
   write(file.stream());
   file.commit();
+}
+
+std::ostream& note_stream(const fs::path& path) {
+  std::error_code ec;
+  return fs::is_regular_file(path, ec) ? std::cout : std::cerr;
 }
 
 void prepare_output_dir(const fs::path& dir, const std::string& flag) {

@@ -48,6 +48,10 @@ class AtomicFile {
   bool direct_ = false;  // path is a device, FIFO or socket: written in place, never renamed
 };
 
+// Where the note "wrote PATH" goes: stdout beside a file, stderr where `path` is a device or a
+// pipe (`--out /dev/stdout`), so that the stream holds the output alone.
+std::ostream& note_stream(const std::filesystem::path& path);
+
 // The temporary name next to `path` that write_file_atomically uses (".NAME.tmp-PID").
 std::filesystem::path temporary_path(const std::filesystem::path& path);
 

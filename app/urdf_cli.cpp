@@ -1,5 +1,4 @@
 // pedgait urdf [--robot FILE] [--out FILE]: the robot's physics model as URDF (docs/tools.md).
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -33,10 +32,7 @@ void add_urdf(CLI::App& app) {
         std::cout << text;
       } else {
         write_file_atomically(rq->out, [&](std::ostream& f) { f << text; });
-        // `--out /dev/stdout` (a device or a pipe): the note goes to stderr, not into the URDF
-        std::error_code ec;
-        (std::filesystem::is_regular_file(rq->out, ec) ? std::cout : std::cerr)
-            << "wrote " << rq->out << '\n';
+        note_stream(rq->out) << "wrote " << rq->out << '\n';
       }
 #else
       throw std::runtime_error(
