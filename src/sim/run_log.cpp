@@ -359,17 +359,16 @@ RunLog read_log(const std::string& path, bool keep, std::size_t& rows) {
                            std::to_string(header.size()));
     }
     const auto num = [&](std::size_t k) { return parse_double(f[k], path, line_no, header[k]); };
-    // where the robot and its feet are is finite in every log a run writes: a NaN or infinity
-    // there (an edited log) would reach view.html and run.mcap
+    // the time, the executed twist, where the robot and its feet are: finite in every log a run
+    // writes (a NaN or infinity in an edited log would reach view.html and run.mcap)
     const auto finite = [&](std::size_t k) {
       const double x = num(k);
       if (!std::isfinite(x)) throw InputError(path, line_no, header[k], "not finite");
       return x;
     };
     CycleRecord r;
-    r.t = num(0);
     // one row per cycle: times finite and increasing, the executed twist finite
-    if (!std::isfinite(r.t)) throw InputError(path, line_no, "t", "not finite");
+    r.t = finite(0);
     // no run writes a time near the range of the clocks the log is exported to (MCAP's
     // nanoseconds end after 5.8e8 years): beyond 1e9 s (32 years) the log was edited
     if (r.t > 1e9) throw InputError(path, line_no, "t", "beyond 1e9 s: longer than any run");
@@ -380,10 +379,7 @@ RunLog read_log(const std::string& path, bool keep, std::size_t& rows) {
     }
     last_t = r.t;
     r.command = {num(1), num(2)};
-    r.out.limited = {num(3), num(4)};
-    for (const std::size_t k : {3, 4}) {
-      if (!std::isfinite(num(k))) throw InputError(path, line_no, header[k], "not finite");
-    }
+    r.out.limited = {finite(3), finite(4)};
     r.pose = {finite(5), finite(6), finite(7)};
     r.out.leg_count = n_legs;
     for (int i = 0; i < n_legs; ++i) {
