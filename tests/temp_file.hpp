@@ -7,6 +7,7 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 namespace pedgait {
@@ -43,5 +44,13 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+// The whole text of a file, as it is ("" when it cannot be read).
+inline std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 }  // namespace pedgait

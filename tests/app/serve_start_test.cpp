@@ -6,24 +6,11 @@
 #include <sstream>
 #include <string>
 
-#include "registry.hpp"
+#include "command_line.hpp"
 #include "temp_file.hpp"
 
 namespace pedgait::cli {
 namespace {
-
-// the command as the command line runs it: its exit code (0: done)
-int run_command(const std::string& args) {
-  CLI::App app;
-  app.require_subcommand(1);
-  add_all_commands(app);
-  try {
-    app.parse(args, false);
-  } catch (const CLI::ParseError& e) {
-    return e.get_exit_code();
-  }
-  return 0;
-}
 
 // A robot whose default gait does not fit it (the free gait on three legs, none of which may
 // lift alone): the message names the robot file that chose the gait, or the flag that did
