@@ -189,6 +189,7 @@ nlohmann::json metrics_json(const RunMetrics& m, const Robot& robot) {
           {"lifts_together", m.lifts_together},
           {"lift_reasons", m.lift_reasons},
           {"forced_placings", m.forced_placings},
+          {"lifted_again", m.lifts_again},
           {"workspace_violations", m.workspace_violations},
           {"max_violation", m.max_violation},
           {"min_stability_margin", m.min_stability_margin},

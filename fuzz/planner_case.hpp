@@ -79,9 +79,11 @@ inline std::string run_planner_case(const std::uint8_t* data, std::size_t size,
   KinematicSimulator kinematic(planner.robot());
   RunLoop sim(planner, kinematic);
   const int n = planner.leg_count();
-  // a requested gait is in force within one return time (counted in executed cycles)
-  const long wait_bound =
-      static_cast<long>(std::ceil(planner.return_time_bound() / robot.cycle_time)) + 1;
+  // a requested gait is in force within one return time of the gait in force (counted in
+  // executed cycles)
+  const auto wait_bound = [&] {
+    return static_cast<long>(std::ceil(planner.return_time_bound() / robot.cycle_time)) + 1;
+  };
   std::string requested;  // the name of the gait last requested
   long waited = 0;        // executed cycles since the request that is pending
   const std::size_t record = gait_changes ? 6 : 5;
@@ -118,9 +120,9 @@ inline std::string run_planner_case(const std::uint8_t* data, std::size_t size,
           }
           waited = 0;
           ++changes;
-        } else if (pending && r.out.result == Result::kOk && ++waited > wait_bound) {
+        } else if (pending && r.out.result == Result::kOk && ++waited > wait_bound()) {
           return broken("gait change pending for " + std::to_string(waited) + " cycles (bound " +
-                        std::to_string(wait_bound) + ")");
+                        std::to_string(wait_bound()) + ")");
         }
       }
     }

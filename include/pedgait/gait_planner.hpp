@@ -25,7 +25,7 @@ enum class Result : int {
 const char* result_name(Result r);
 
 // Events of one cycle, per leg (bit flags).
-enum EventBits : std::uint8_t {
+enum EventBits : std::uint16_t {
   kEventLift = 1,                 // support -> lifting
   kEventSwing = 2,                // lifting -> swinging (C_rt fixed)
   kEventPlace = 4,                // swinging -> placing at the target
@@ -36,6 +36,9 @@ enum EventBits : std::uint8_t {
                                   // its time bound (the target moved with the command)
   kEventEarlyPlacing = 128,       // put down short of its target by the improved rules: landing
                                   // where it is keeps the robot faster (algorithm.md §15)
+  kEventLiftAgain = 256,          // placing -> lifting: the free gait's foot placing short of its
+                                  // target, moved by the command, goes back up to swing to it
+                                  // (once per return; algorithm.md §16)
 };
 
 // Why the limited twist differs from the command (for reports).
@@ -80,7 +83,7 @@ struct LegOutput {
   Vec2 target_landing_point;       // x_d [m]
   JointAngles joints{};            // inverse kinematics of foot [rad]
   bool joints_reachable = true;
-  std::uint8_t events = 0;  // EventBits of this cycle
+  std::uint16_t events = 0;  // EventBits of this cycle
 };
 
 struct PlannerOutput {

@@ -104,6 +104,7 @@ struct PlannerLegState {
   double height = 0;              // foot height above the ground [m] (0 in support)
   double swing_speed_factor = 1;  // C_rt of the current/last return, eq. (14)
   double swing_elapsed = 0;       // [s] this leg's swing so far (the free gait's own clock)
+  bool lifted_again = false;      // its return went back up from placing (kEventLiftAgain)
 };
 
 struct PlannerState {
@@ -164,10 +165,19 @@ class Planner final : public GaitPlanner {
   bool gait_change_pending() const noexcept override { return gait_pending_; }
   // Longest swing phase [s] (PlannerModel::swing_time_bound).
   double swing_time_bound() const noexcept { return model_->swing_time_bound(); }
-  // Longest return, from lift-off to touchdown [s] (PlannerModel::return_time_bound). Every return
-  // ends within it, whatever the command does (cycles with a rejected command are not executed
-  // and not counted).
-  double return_time_bound() const noexcept { return model_->return_time_bound(); }
+  // Longest return of the gait in force, from lift-off to touchdown [s]: PlannerModel::
+  // return_time_bound, and for the free gait under the improved rules, whose foot may go back up
+  // from placing once in a return, T_up + T_down more (algorithm.md §16). Every return ends
+  // within it, whatever the command does (cycles with a rejected command are not executed and
+  // not counted; a return lies within one gait, as a gait changes with every leg on the ground).
+  double return_time_bound() const noexcept {
+    return model_->return_time_bound() +
+           (lifts_placing_again() ? model_->lift_time() + model_->place_time() : 0.0);
+  }
+  // Whether a foot placing may go back up (the free gait under the improved rules).
+  bool lifts_placing_again() const noexcept {
+    return gait_.free && cfg().rules == PlannerRules::kImproved;
+  }
 
  private:
   struct LegState {
@@ -176,6 +186,7 @@ class Planner final : public GaitPlanner {
     double z = 0;             // height above ground [m]
     double swing_factor = 1;  // C_rt
     double swung = 0;         // [s] its swing so far (the free gait: a clock per leg)
+    bool lifted_again = false;  // this return went back up from placing (the free gait)
   };
   // per-cycle quantities of one leg, for the current command direction
   struct LegGeometry {
@@ -283,6 +294,7 @@ class Planner final : public GaitPlanner {
                        double guess = -1) const noexcept;
   double last_scale(Twist u) const noexcept;
   bool put_down_early(Twist u, double s, PlannerOutput& out) noexcept;
+  bool lift_placing_again(Twist u, double s, PlannerOutput& out) noexcept;
   // the free gait's overlapping returns (planner_free.cpp, algorithm.md §16)
   bool overlapping() const noexcept { return gait_.free && free_overlap_; }
   double overlap_slack(const Outlook& o, Twist u, double s, int* failing, int delayed_leg,
@@ -300,7 +312,7 @@ class Planner final : public GaitPlanner {
   // return phases (planner_return.cpp)
   bool apply_lift_rule(PlannerOutput& out) noexcept;
   void lift_set(LegMask set, PlannerOutput& out) noexcept;
-  void put_down_returning(std::uint8_t event, PlannerOutput& out) noexcept;
+  void put_down_returning(std::uint16_t event, PlannerOutput& out) noexcept;
   double phase_end_time(int leg, double floor_z) const noexcept;
   void advance(double dt, Twist u, PlannerOutput& out) noexcept;
   void start_swing(PlannerOutput& out) noexcept;

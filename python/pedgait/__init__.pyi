@@ -149,6 +149,7 @@ class LegState:
     height: float
     swing_speed_factor: float
     swing_elapsed: float
+    lifted_again: bool
     def __init__(self) -> None: ...
 
 class LegStates:

@@ -57,12 +57,13 @@ std::vector<std::string> names_of(const Robot& robot) {
   return robot.leg_names();
 }
 
-const char* event_names[] = {"lift",      "swing",        "place",         "forced_placing",
-                             "touchdown", "no_contact",   "swing_timeout", "early_placing"};
+const char* event_names[] = {"lift",          "swing",        "place",
+                             "forced_placing", "touchdown",   "no_contact",
+                             "swing_timeout", "early_placing", "lift_again"};
 
-std::vector<std::string> events_of(std::uint8_t bits) {
+std::vector<std::string> events_of(std::uint16_t bits) {
   std::vector<std::string> out;
-  for (int b = 0; b < 8; ++b) {
+  for (int b = 0; b < 9; ++b) {
     if (bits & (1u << b)) out.emplace_back(event_names[b]);
   }
   return out;
@@ -853,6 +854,8 @@ PYBIND11_MODULE(_pedgait, m) {
       .def_readwrite("height", &PlannerLegState::height)
       .def_readwrite("swing_speed_factor", &PlannerLegState::swing_speed_factor)
       .def_readwrite("swing_elapsed", &PlannerLegState::swing_elapsed)
+      .def_readwrite("lifted_again", &PlannerLegState::lifted_again,
+                     "its return went back up from placing (the free gait)")
       .def("__repr__", [](const PlannerLegState& s) {
         std::ostringstream o;
         o << "<pedgait.LegState " << phase_name(s.phase) << " foot=(" << s.foot.x << ", "

@@ -203,6 +203,11 @@ Result Planner::update(const PlannerInput& in, PlannerOutput& out) noexcept {
   if (cfg().rules == PlannerRules::kImproved && commanded && !landed &&
       put_down_early(u, stability_capped_ ? before_stability_cap_ : s, out)) {
     limit();
+  } else if (lifts_placing_again() && commanded && !landed &&
+             lift_placing_again(u, stability_capped_ ? before_stability_cap_ : s, out)) {
+    // the free gait's feet placing short of targets that the command has moved go back up to
+    // swing to them when that keeps the robot faster (algorithm.md §16)
+    limit();
   }
 
   // 4.-5. predictions at u' and the lift rule; a group put down early is followed at once by
@@ -261,6 +266,7 @@ bool Planner::touchdown_from_contact(const PlannerInput& in, PlannerOutput& out)
     legs_[i].z = 0;
     geo_[i].valid = false;
     out.legs[i].events |= kEventTouchdown;
+    legs_[i].lifted_again = false;
     // a leg of the free gait returns on its own: it is back once it is down, as by geometry
     if (gait_.free) returning_ &= ~leg_bit(i);
     any = true;

@@ -359,6 +359,69 @@ double Planner::scale_if_lifted(const Outlook& now, Twist u, LegMask lift) const
   return outlook_scale(o, u, leg);
 }
 
+// The improved rules' second chance for the free gait's feet placing (algorithm.md §16): a
+// command that changes while a foot is being put down moves its target, and the foot lands where
+// it is, often near its limit under the new command, to lift again soon after. While the command
+// is limited, the feet placing at least a cycle's swing short of their targets go back up and
+// swing to them (kEventLiftAgain) when the cycle's limit with them on that way is higher than
+// with them landing (`s`, the limit before the stability cap), by the gain rule 2 asks of a
+// landing plan (required_gain), where the direction of motion has turned since they began to be
+// put down (PlannerState::since_turn). Once per return, above the ground and with swing time left on
+// the leg's clock, so that every return stays bounded (return_time_bound). The trial limit leaves
+// the planner's schedule as it was when the feet stay on their way down.
+bool Planner::lift_placing_again(Twist u, double s, PlannerOutput& out) noexcept {
+  if (s >= 1.0) return false;
+  const ReturnSpec& r = cfg().robot.ret;
+  const double cycle_swing = r.swing_speed * cfg().robot.cycle_time;
+  // the legs that may go back up, and those that would gain from it
+  LegMask may = 0, short_of = 0;
+  for (int i = 0; i < n_; ++i) {
+    const LegState& leg = legs_[i];
+    if (has_leg(returning_, i) && leg.phase == Phase::kPlacing && !leg.lifted_again &&
+        leg.z > 0 && leg.swung < model_->swing_time_bound() - 1e-9) {
+      may |= leg_bit(i);
+      // the direction turned since it began to be put down (from lift height at the most): the
+      // command moved its target (a foot put down short on purpose is left to land)
+      const bool turned = since_turn_ <= (r.lift_height - leg.z) / r.place_speed + 1e-9;
+      if (turned && norm(geo_[i].target - leg.p) > cycle_swing) short_of |= leg_bit(i);
+    }
+  }
+  if (short_of == 0) return false;
+  // the legs that swung together (the same swing clock) go back up together, so that they swing
+  // and land together again
+  LegMask again = 0;
+  for (int i = 0; i < n_; ++i) {
+    if (!has_leg(may, i)) continue;
+    for (int j = 0; j < n_; ++j) {
+      if (has_leg(short_of, j) && legs_[j].swung == legs_[i].swung) again |= leg_bit(i);
+    }
+  }
+  const bool overlap = free_overlap_, capped = stability_capped_;
+  const double chain = free_chain_scale_, before_cap = before_stability_cap_;
+  for (int i = 0; i < n_; ++i) {
+    if (has_leg(again, i)) legs_[i].phase = Phase::kLifting;
+  }
+  int leg = -1;
+  Outlook o;
+  limit_scale(u, leg, o);
+  if (before_stability_cap_ > s * detail::required_gain(gait_) + detail::kBetter) {
+    for (int i = 0; i < n_; ++i) {
+      if (!has_leg(again, i)) continue;
+      legs_[i].lifted_again = true;
+      out.legs[i].events |= kEventLiftAgain;
+    }
+    return true;
+  }
+  for (int i = 0; i < n_; ++i) {
+    if (has_leg(again, i)) legs_[i].phase = Phase::kPlacing;
+  }
+  free_overlap_ = overlap;
+  stability_capped_ = capped;
+  free_chain_scale_ = chain;
+  before_stability_cap_ = before_cap;
+  return false;
+}
+
 // The returns of the free gait, each leg on its own: lifting, swinging at v_r toward its target
 // (its own swing time bound), placing, touchdown (algorithm.md §16). `since` is set for the legs
 // that touch down, to the time within the cycle from which they stand.
@@ -442,6 +505,7 @@ void Planner::advance_free_returns(double dt, LegArray<double>& since,
         if (contact_mode) out.legs[i].events |= kEventTouchdownNoContact;
         leg.phase = Phase::kSupport;
         leg.z = 0;
+        leg.lifted_again = false;
         since[i] = tau;
         out.legs[i].events |= kEventTouchdown;
         returning_ &= ~leg_bit(i);

@@ -12,15 +12,8 @@ namespace pedgait {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Rule 2 (algorithm.md §15) takes a landing short of the targets when it lets the chain hold at a
-// higher speed than the present plan: any higher with one leg in the air at a time (creep); 20 %
-// higher with groups in the air by turns (trot, pace, tripod), whose strides are long, as a swing
-// cut short costs stroke in the strides after.
-constexpr double kBetter = 1e-6;  // a tie keeps the present return
-double required_gain(const GaitSpec& gait) noexcept {
-  return gait.limiter == LimiterPolicy::kEverySupportGroup ? 1.0 : 1.2;
-}
-
+using detail::kBetter;
+using detail::required_gain;
 }  // namespace
 
 // The way left to its movable limit of leg's foot standing at p, and its rate at the command u.

@@ -24,6 +24,7 @@ void Planner::lift_set(LegMask set, PlannerOutput& out) noexcept {
     legs_[i].z = 0;
     legs_[i].swing_factor = 1.0;
     legs_[i].swung = 0;
+    legs_[i].lifted_again = false;
     geo_[i].valid = false;
     out.legs[i].events |= kEventLift;
   }
@@ -145,7 +146,7 @@ int Planner::room_maker(int blocked) const noexcept {
 }
 
 // The returning feet still lifting or swinging start placing where they are (`event` says why).
-void Planner::put_down_returning(std::uint8_t event, PlannerOutput& out) noexcept {
+void Planner::put_down_returning(std::uint16_t event, PlannerOutput& out) noexcept {
   for (int i = 0; i < n_; ++i) {
     if (!in_the_air(i)) continue;
     legs_[i].phase = Phase::kPlacing;

@@ -3,9 +3,20 @@
 // feasible scale of a chain.
 #pragma once
 
+#include "pedgait/gait.hpp"
 #include "pedgait/robot.hpp"
 
 namespace pedgait::detail {
+
+// Rule 2 (algorithm.md §15) takes a landing short of the targets when it lets the chain hold at a
+// higher speed than the present plan: any higher with one leg in the air at a time (creep, and
+// the free gait); 20 % higher with groups in the air by turns (trot, pace, tripod), whose strides
+// are long, as a swing cut short costs stroke in the strides after. The free gait's feet lifted
+// again from placing (planner_free.cpp) ask the same gain.
+constexpr double kBetter = 1e-6;  // a tie keeps the present return
+inline double required_gain(const GaitSpec& gait) noexcept {
+  return gait.limiter == LimiterPolicy::kEverySupportGroup ? 1.0 : 1.2;
+}
 
 // Inserts group g with key k into the first n entries of order (kept sorted by key); equal keys
 // keep their order of insertion, so that the order is deterministic.

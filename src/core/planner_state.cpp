@@ -11,7 +11,8 @@ PlannerState Planner::state() const noexcept {
   PlannerState s;
   s.leg_count = n_;
   for (int i = 0; i < n_; ++i) {
-    s.legs[i] = {legs_[i].phase, legs_[i].p, legs_[i].z, legs_[i].swing_factor, legs_[i].swung};
+    s.legs[i] = {legs_[i].phase, legs_[i].p, legs_[i].z, legs_[i].swing_factor, legs_[i].swung,
+                 legs_[i].lifted_again};
   }
   s.returning = returning_;
   s.lift_pending = lift_pending_;
@@ -85,6 +86,8 @@ void Planner::set_state(const PlannerState& s) {
                 "must be in (lowest touchdown, lift height] while placing");
         break;
     }
+    require(!leg.lifted_again || (gait_.free && leg.phase != Phase::kSupport),
+            f + "lifted_again", "is a return of the free gait off the ground");
     if (leg.phase == Phase::kSupport) continue;
     in_air = true;
     require(has_leg(s.returning, i), f + "phase",
@@ -125,7 +128,8 @@ void Planner::set_state(const PlannerState& s) {
 
   for (int i = 0; i < n_; ++i) {
     const PlannerLegState& leg = s.legs[i];
-    legs_[i] = LegState{leg.phase, leg.foot, leg.height, leg.swing_speed_factor, leg.swing_elapsed};
+    legs_[i] = LegState{leg.phase, leg.foot, leg.height, leg.swing_speed_factor, leg.swing_elapsed,
+                        leg.lifted_again};
     geo_[i].valid = false;
   }
   returning_ = s.returning;

@@ -275,6 +275,12 @@ struct MetricsBuilder::State {
         }
         in_stance[i] = false;
       }
+      // a foot that went back up from placing (the free gait, kEventLiftAgain; a log shows it as
+      // placing followed by lifting, or by swinging when it got up within the cycle)
+      if (before == Phase::kPlacing &&
+          (leg.phase == Phase::kLifting || leg.phase == Phase::kSwinging)) {
+        ++m.lifts_again;
+      }
       // the length of the present return, in whole cycles off the ground
       if (!support) {
         airborne[i] += dt;
@@ -295,7 +301,7 @@ struct MetricsBuilder::State {
         const LegOutput& up = prev->out.legs[i];
         if (norm(Vec2{up.foot.x, up.foot.y} - up.target_landing_point) > kIncompleteReturn) {
           ++m.incomplete_returns;
-          const std::uint8_t e = return_events[i] | leg.events;
+          const std::uint16_t e = return_events[i] | leg.events;
           if (e & kEventSwingTimeout) {
             ++m.incomplete_swing_bound;
           } else if (e & kEventForcedPlacing) {
@@ -381,7 +387,7 @@ struct MetricsBuilder::State {
   LegArray<bool> in_stance{};              // a stance that began with a touchdown in the run
   LegArray<Vec2> anchor{};                 // world point of the present stance
   LegArray<double> airborne{};             // [s] the present return so far
-  LegArray<std::uint8_t> return_events{};  // events of the present return
+  LegArray<std::uint16_t> return_events{};  // events of the present return
   double cmd_v_int = 0, margin_sum = 0;
   bool stalled = false, slowed = false, halted = false;
   double halted_time = 0;  // [s] in stop intervals of any length (those of kMinStop are stops)

@@ -172,7 +172,7 @@ TEST(PlannerCycle, ReturnFollowsTheRectangle) {
     p.update({{0.1, 0}}, out);
     const double t = k * r.cycle_time;
     for (int i = 0; i < kChariotLegs; ++i) {
-      const std::uint8_t e = out.legs[i].events;
+      const std::uint16_t e = out.legs[i].events;
       if (leg < 0 && (e & kEventLift)) {
         leg = i;
         t_lift = t - r.cycle_time;                              // lifts at the start of the cycle

@@ -209,7 +209,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(GoldenImproved{"creep", "", 0xd1a3eebe26eb6eb9ull},
                       GoldenImproved{"trot", "", 0xf3f6ecffaddfbcaaull},
                       GoldenImproved{"pace", "", 0x0cbd34b88c66d85aull},
-                      GoldenImproved{"free", "", 0xbb1239dace30e648ull},
+                      GoldenImproved{"free", "", 0x32a851e1763b0b6dull},
                       GoldenImproved{"free", "paper-fig12.yaml", 0x8bf2b6ef6ee2eb2aull}),
     [](const ::testing::TestParamInfo<GoldenImproved>& info) {
       std::string s = std::string(info.param.gait) + "_" +

@@ -6,7 +6,9 @@
 //    it may change during a run); with the free gait, at most max_returning legs, an allowed set,
 //    and the support left holding the centre of mass by the gait's margin;
 //  - the centre of mass inside the support polygon of the support feet and the wheels;
-//  - no return longer than Planner::return_time_bound() (counted in executed cycles);
+//  - no return longer than Planner::return_time_bound() of the gait in force (counted in
+//    executed cycles); a foot lifted again from placing only by the free gait under the improved
+//    rules, from placing, once in a return;
 //  - u' within the command (no bounds) or within the band the acceleration bounds allow.
 #pragma once
 
@@ -43,6 +45,7 @@ class InvariantChecker {
       was_[i] = Phase::kSupport;
       anchor_[i] = planner.sector(i).reference_point();
       air_cycles_[i] = 0;
+      lifted_again_[i] = false;
     }
   }
 
@@ -62,6 +65,10 @@ class InvariantChecker {
     if (cycles_ % 997 == 0) check_state();
     const double dt = config_.robot.cycle_time;
     const GaitSpec& gait = planner_.gait();
+    // the bound of the gait in force: a return lies within one gait (a gait changes with every
+    // leg on the ground)
+    const double bound = planner_.return_time_bound();
+    bound_ = std::max(bound_, bound);
     if (o.leg_count != n_) fail("output for " + std::to_string(o.leg_count) + " legs");
     LegArray<int> air{}, lifted{}, members{};
     for (int i = 0; i < n_; ++i) {
@@ -71,6 +78,17 @@ class InvariantChecker {
       if (leg.phase != Phase::kSupport) ++air[g];
       if (leg.events & kEventLift) ++lifted[g];
       if (leg.events & kEventSwingTimeout) ++swing_timeouts_;
+      // a foot goes back up from placing (the free gait under the improved rules) once in a
+      // return, from placing in the cycle before
+      if (leg.events & kEventLiftAgain) {
+        ++lifts_again_;
+        if (!planner_.lifts_placing_again()) fail("leg " + name(i) + " lifted again by " + gait.name);
+        if (phase_[i] != Phase::kPlacing) fail("leg " + name(i) + " lifted again, not placing");
+        if (lifted_again_[i]) fail("leg " + name(i) + " lifted again twice in a return");
+        if (leg.events & kEventLift) fail("leg " + name(i) + " lifted and lifted again");
+        lifted_again_[i] = true;
+      }
+      if (leg.events & kEventLift) lifted_again_[i] = false;
       if ((leg.events & kEventTouchdown) && (leg.events & kEventLift)) {
         fail("leg " + name(i) + " lifted in the cycle it touched down");
       }
@@ -101,8 +119,8 @@ class InvariantChecker {
         longest_return_ = std::max(longest_return_, air_cycles_[i] * dt);
         // the cycles a leg ends in the air: fewer than the return lasts (it lifted at the start
         // of the first, it touches down within the one after the last)
-        if (air_cycles_[i] * dt > bound_ + 1e-9) {
-          fail("return of " + name(i) + " longer than the bound " + std::to_string(bound_) + " s");
+        if (air_cycles_[i] * dt > bound + 1e-9) {
+          fail("return of " + name(i) + " longer than the bound " + std::to_string(bound) + " s");
         }
       }
       was_[i] = phase_[i];
@@ -146,7 +164,8 @@ class InvariantChecker {
   long rejected() const { return rejected_; }
   long swing_timeouts() const { return swing_timeouts_; }
   double longest_return() const { return longest_return_; }  // [s] in whole cycles
-  double return_bound() const { return bound_; }
+  double return_bound() const { return bound_; }  // [s] the largest of the gaits in force
+  long lifts_again() const { return lifts_again_; }  // feet lifted again from placing
 
  private:
   // The planner's state is one that a planner of its robot and gait takes (set_state): a swing
@@ -299,7 +318,8 @@ class InvariantChecker {
   LegArray<Vec2> anchor_{};
   LegArray<long> air_cycles_{};
   Twist last_{};
-  long cycles_ = 0, lifts_ = 0, rejected_ = 0, swing_timeouts_ = 0;
+  long cycles_ = 0, lifts_ = 0, rejected_ = 0, swing_timeouts_ = 0, lifts_again_ = 0;
+  LegArray<bool> lifted_again_{};  // per leg: its return went back up from placing
   double longest_return_ = 0, max_outside_ = 0;
   std::vector<std::string> failures_;
 };

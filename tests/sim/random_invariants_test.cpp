@@ -82,8 +82,12 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
   std::uniform_int_distribution<long> hold(10, 200);  // cycles between requests
   std::mt19937_64 gait_rng(seed0 * 31 + 7);           // its own stream: the other cases keep theirs
   long next_request = hold(gait_rng), requests = 0, changes = 0, waited = 0, longest_wait = 0;
-  const long wait_bound =
-      static_cast<long>(std::ceil(planner.return_time_bound() / config.robot.cycle_time)) + 1;
+  // a requested gait takes over within one return time of the gait in force (counted in
+  // executed cycles)
+  const auto wait_bound = [&] {
+    return static_cast<long>(std::ceil(planner.return_time_bound() / config.robot.cycle_time)) + 1;
+  };
+  long longest_bound = wait_bound();
 
   long done = 0;
   std::uint64_t seq = 0;
@@ -118,7 +122,8 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
         longest_wait = std::max(longest_wait, waited);
         waited = 0;
       }
-      if (planner.gait_change_pending() && waited > wait_bound) {
+      longest_bound = std::max(longest_bound, wait_bound());
+      if (planner.gait_change_pending() && waited > wait_bound()) {
         ADD_FAILURE() << "gait change still pending after " << waited << " cycles";
         waited = 0;
       }
@@ -133,7 +138,7 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
   if (tc.switches) {
     EXPECT_GT(changes, requests / 2) << requests << " requests";
     std::printf("%ld gait requests, %ld changes, longest wait %ld cycles (bound %ld)\n", requests,
-                changes, longest_wait, wait_bound);
+                changes, longest_wait, longest_bound);
   }
   if (std::string(tc.gait) == "free") {
     const auto& why = check.free_lift_reasons();

@@ -72,6 +72,7 @@ struct RunMetrics {
   int incomplete_forced = 0, incomplete_swing_bound = 0, incomplete_target_moved = 0;
   int incomplete_early = 0;
   int forced_placings = 0;
+  int lifts_again = 0;  // feet of the free gait lifted again from placing (algorithm.md §16)
   double longest_return = 0;         // [s] the longest a leg stayed off the ground (whole cycles)
   int longest_return_leg = -1;       // its leg
   double longest_return_end = 0;     // [s] when it touched down (or the run ended)
