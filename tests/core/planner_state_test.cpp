@@ -133,8 +133,52 @@ TEST(PlannerState, StatesThePlannerCannotBeInAreRefusedNamingTheField) {
   refused([](PlannerState& s) { s.since_turn = -1; }, "state.since_turn");
   refused([](PlannerState& s) { s.since_turn = std::nan(""); }, "state.since_turn");
   refused([](PlannerState& s) { s.since_turn = 3601; }, "state.since_turn");
+  // only the free gait's feet go back up from placing, and only while in the air
+  refused(
+      [](PlannerState& s) {
+        s.returning = leg_bit(FL) | leg_bit(HR);
+        for (const int i : {FL, HR}) {
+          s.legs[i].phase = Phase::kPlacing;
+          s.legs[i].height = 0.05;
+          s.legs[i].lifted_again = true;
+        }
+      },
+      "state.legs.FL.lifted_again");
   // a refused state leaves the planner as it was
   EXPECT_EQ(p.state().legs[0].foot, good.legs[0].foot);
+}
+
+// The free gait's flag of a return that went back up from placing: kept by state() and
+// set_state(), refused on a foot standing.
+TEST(PlannerState, TheFreeGaitsLiftAgainIsPartOfTheState) {
+  const Robot robot = chariot3();
+  Planner p(PlannerConfig{robot, *builtin_gait("free", robot)});
+  PlannerState s = p.state();
+  s.returning = leg_bit(FL);
+  s.legs[FL].phase = Phase::kLifting;
+  s.legs[FL].height = 0.1;
+  s.legs[FL].swing_elapsed = 0.2;
+  s.legs[FL].lifted_again = true;
+  p.set_state(s);
+  EXPECT_TRUE(p.state().legs[FL].lifted_again);
+  s.legs[HL].lifted_again = true;  // standing
+  try {
+    p.set_state(s);
+    ADD_FAILURE() << "accepted a standing foot lifted again";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "state.legs.HL.lifted_again") << e.what();
+  }
+  // the flag ends with the return: FL lands and stands
+  PlannerInput in;
+  in.command = {0.1, 0};
+  PlannerOutput out;
+  bool down = false;
+  for (int k = 0; k < 200 && !down; ++k) {
+    p.update(in, out);
+    down = (out.legs[FL].events & kEventTouchdown) != 0;
+  }
+  ASSERT_TRUE(down);
+  EXPECT_FALSE(p.state().legs[FL].lifted_again);
 }
 
 // A state set by hand: FL and HR swinging toward their targets from the middle of their sectors,

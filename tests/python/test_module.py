@@ -166,6 +166,23 @@ def test_request_gait_takes_over_once_the_legs_are_down():
         p.request_gait("tripod")  # a six-legged gait
 
 
+def test_a_free_gait_foot_lifted_again_shows_in_events_and_state():
+    # a backward curve, then a spin while the right pair is being put down (algorithm.md 16)
+    robot = pedgait.chariot3()
+    p = pedgait.Planner(robot, "free")
+    for _ in range(235):
+        p.update(-0.5, -0.3)
+    out = p.update(0.0, 0.8)
+    again = [leg.name for leg in out.legs if "lift_again" in leg.events]
+    assert again == ["FR", "HR"]
+    state = p.state()
+    assert [leg.lifted_again for leg in state.legs] == [False, True, False, True]
+    assert [leg.phase for leg in state.legs][1] == "lifting"
+    q = pedgait.Planner(robot, "free")
+    q.set_state(state)
+    assert q.state().legs[1].lifted_again
+
+
 def test_contact_flags():
     robot = pedgait.chariot3()
     p = pedgait.Planner(robot, "trot", touchdown_from_contact=True)

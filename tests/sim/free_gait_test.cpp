@@ -5,7 +5,9 @@
 
 #include <bit>
 #include <cmath>
+#include <cstdio>
 #include <string>
+#include <utility>
 
 #include "pedgait/errors.hpp"
 #include "pedgait/robot_yaml.hpp"
@@ -559,6 +561,118 @@ TEST(FreeGait, LegsThatSwingTogetherTouchDownTogether) {
   }
   EXPECT_GT(pairs, 100);
   EXPECT_EQ(apart, 0);
+}
+
+// A foot being put down when the command turns lands where it is, often near its limit under the
+// new command. With the improved rules the free gait sends it back up to swing to its new target
+// when that lets the cycle's limit rise (algorithm.md §16, "Lifted again"). Five changes of
+// command, each at every cycle of 3 s: wherever feet are placing when the direction turns, short
+// of their new targets by more than a cycle's swing, the cycle's scale with them lifted again
+// (the same state with them lifting, their one chance used) is compared with the scale with them
+// landing (their chance used): they go back up exactly when the first is higher. Those that go
+// back up land nearer their targets than where they stood, the return within its bound,
+// T_up + T_down longer than the fixed gaits'.
+TEST(FreeGait, AFootPlacingGoesBackUpWhenThatIsFaster) {
+  const Robot robot = chariot3();
+  const PlannerConfig config{robot, *builtin_gait("free", robot)};
+  ASSERT_EQ(config.rules, PlannerRules::kImproved);
+  const ReturnSpec& r = robot.ret;
+  const double dt = robot.cycle_time;
+  const double extra = r.lift_height / r.lift_speed + r.lift_height / r.place_speed;
+  EXPECT_NEAR(Planner(config).return_time_bound(),
+              Planner(PlannerConfig{robot, *builtin_gait("trot", robot)}).return_time_bound() + extra,
+              1e-12);
+  const std::pair<Twist, Twist> changes[] = {{{-0.5, -0.3}, {0.0, 0.8}},
+                                             {{0.6, 0.0}, {0.7, 0.2}},
+                                             {{0.4, 0.6}, {0.4, -0.6}},
+                                             {{0.0, -0.8}, {-0.6, 0.0}},
+                                             {{0.3, 0.0}, {0.0, 0.4}}};
+  int taken = 0, refused = 0;
+  for (const auto& [from, to] : changes) {
+    for (int n = 200; n < 300; ++n) {
+      Planner p(config);
+      PlannerInput in;
+      PlannerOutput out;
+      LegArray<int> lifted_at{};  // the cycle of each leg's last lift
+      in.command = from;
+      for (int k = 0; k < n; ++k) {
+        p.update(in, out);
+        for (int i = 0; i < 4; ++i) {
+          if (out.legs[i].events & kEventLift) lifted_at[i] = k;
+        }
+      }
+      const PlannerState before = p.state();
+      in.command = to;
+      p.update(in, out);
+      // the feet that could go back up: placing, short of their new targets
+      LegMask could = 0, again = 0;
+      for (int i = 0; i < 4; ++i) {
+        const PlannerLegState& leg = before.legs[i];
+        if (leg.phase == Phase::kPlacing && leg.height > 0 &&
+            norm(out.legs[i].target_landing_point - leg.foot) > r.swing_speed * dt) {
+          could |= leg_bit(i);
+        }
+        if (out.legs[i].events & kEventLiftAgain) again |= leg_bit(i);
+      }
+      EXPECT_EQ(again & ~could, 0) << "n " << n;
+      if (could == 0) continue;
+      // the two plans of this cycle, each with the feet's one chance used
+      PlannerState landing = before, lifting = before;
+      for (int i = 0; i < 4; ++i) {
+        if (!has_leg(could, i)) continue;
+        landing.legs[i].lifted_again = true;
+        lifting.legs[i].lifted_again = true;
+        lifting.legs[i].phase = Phase::kLifting;
+      }
+      PlannerOutput o_landing, o_lifting;
+      Planner q(config);
+      q.set_state(landing);
+      q.update(in, o_landing);
+      q.set_state(lifting);
+      q.update(in, o_lifting);
+      const bool faster = o_lifting.scale > o_landing.scale + 1e-6;
+      EXPECT_EQ(again != 0, faster) << "n " << n << ": " << o_lifting.scale << " lifted again, "
+                                    << o_landing.scale << " landing";
+      if (again == 0) {
+        ++refused;
+        continue;
+      }
+      ++taken;
+      EXPECT_EQ(again, could);
+      EXPECT_NEAR(out.scale, o_lifting.scale, 1e-12);
+      LegArray<Vec2> stood_at{}, first_target{};
+      for (int i = 0; i < 4; ++i) {
+        if (!has_leg(again, i)) continue;
+        EXPECT_TRUE(p.state().legs[i].lifted_again);
+        stood_at[i] = before.legs[i].foot;
+        first_target[i] = out.legs[i].target_landing_point;
+      }
+      // the feet swing on toward their targets and land; the command is held
+      LegMask down = 0;
+      for (int k = n + 1; k < n + 200 && down != again; ++k) {
+        const PlannerOutput last = out;
+        p.update(in, out);
+        for (int i = 0; i < 4; ++i) {
+          if (!has_leg(again & ~down, i)) continue;
+          EXPECT_FALSE(out.legs[i].events & kEventLiftAgain) << "twice in a return";
+          if (!(out.legs[i].events & kEventTouchdown)) continue;
+          down |= leg_bit(i);
+          const Vec2 at{out.legs[i].foot.x, out.legs[i].foot.y};
+          EXPECT_LT(norm(at - last.legs[i].target_landing_point),
+                    norm(stood_at[i] - first_target[i]))
+              << "n " << n << " leg " << i;
+          // it lifted at the start of cycle lifted_at and stands from within cycle k
+          EXPECT_LE((k - lifted_at[i]) * dt, p.return_time_bound() + dt) << "n " << n;
+        }
+      }
+      EXPECT_EQ(down, again) << "n " << n;
+    }
+  }
+  // both answers were given
+  EXPECT_GE(taken, 10);
+  EXPECT_GE(refused, 5);
+  std::printf("feet placing at a turn: lifted again in %d cases, left to land in %d\n", taken,
+              refused);
 }
 
 // paper-fig12: no stop, no spike, and at least the distance of the better of trot and pace.

@@ -808,6 +808,41 @@ TEST(RunMetrics, LongestReturnAirTimeAndTheReasonOfAnIncompleteReturn) {
   EXPECT_EQ(m.incomplete_forced, 0);
   EXPECT_EQ(m.incomplete_target_moved, 0);
   EXPECT_EQ(m.forced_placings, 1);
+  EXPECT_EQ(m.lifts_again, 0);
+}
+
+// A foot of the free gait that goes back up from placing (algorithm.md §16): FL lifts in row 1,
+// places in rows 2-3, is lifting again in row 4 and swinging in row 5 (a lift again in a log is
+// placing followed by lifting), places in row 6 and lands in row 7; HR places in row 3 and is
+// swinging in row 4 (it got up within the cycle). Two feet lifted again, one lift per leg, one
+// return each (FL: rows 1-6, 6 cycles off the ground, the longest).
+TEST(RunMetrics, FeetLiftedAgainFromPlacingAreCounted) {
+  RunLog log;
+  log.robot = chariot3();
+  const Phase fl[] = {Phase::kSupport,  Phase::kLifting,   Phase::kPlacing, Phase::kPlacing,
+                      Phase::kLifting,  Phase::kSwinging,  Phase::kPlacing, Phase::kSupport,
+                      Phase::kSupport};
+  const Phase hr[] = {Phase::kSupport, Phase::kLifting, Phase::kSwinging, Phase::kPlacing,
+                      Phase::kSwinging, Phase::kPlacing, Phase::kSupport,  Phase::kSupport,
+                      Phase::kSupport};
+  for (int k = 0; k < 9; ++k) {
+    CycleRecord r;
+    r.t = 0.03 * (k + 1);
+    r.command = {0.1, 0};
+    r.out = all_support_at(kRef);
+    r.out.limited = {0.1, 0};
+    for (int i = 0; i < kChariotLegs; ++i) r.foot_world[i] = kRef[i];
+    r.out.legs[0].phase = fl[k];
+    r.out.legs[3].phase = hr[k];
+    for (const int i : {0, 3}) r.out.legs[i].target_landing_point = kRef[i];
+    log.rows.push_back(r);
+  }
+  const RunMetrics m = compute_metrics(log);
+  EXPECT_EQ(m.lifts_again, 2);
+  EXPECT_EQ(m.lifts[0], 1);
+  EXPECT_EQ(m.lifts[3], 1);
+  EXPECT_NEAR(m.longest_return, 6 * 0.03, 1e-12);
+  EXPECT_EQ(m.longest_return_leg, 0);
 }
 
 }  // namespace

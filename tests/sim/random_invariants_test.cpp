@@ -146,10 +146,13 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
         "free gait lifts: %ld at the limit, %ld may not wait, %ld idle, %ld making room\n",
         why[static_cast<int>(LiftReason::kAtLimit)], why[static_cast<int>(LiftReason::kMayNotWait)],
         why[static_cast<int>(LiftReason::kIdle)], why[static_cast<int>(LiftReason::kMakeRoom)]);
-    // both of the free gait's main rules were exercised
+    std::printf("free gait feet lifted again from placing: %ld\n", check.lifts_again());
+    // both of the free gait's main rules were exercised, and with the improved rules its feet
+    // went back up from placing
     if (!tc.switches) {
       EXPECT_GT(why[static_cast<int>(LiftReason::kMayNotWait)], 0);
       EXPECT_GT(why[static_cast<int>(LiftReason::kIdle)], 0);
+      if (tc.rules == PlannerRules::kImproved) EXPECT_GT(check.lifts_again(), 0);
     }
   }
   std::printf(
