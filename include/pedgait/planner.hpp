@@ -104,7 +104,11 @@ struct PlannerLegState {
   double height = 0;              // foot height above the ground [m] (0 in support)
   double swing_speed_factor = 1;  // C_rt of the current/last return, eq. (14)
   double swing_elapsed = 0;       // [s] this leg's swing so far (the free gait's own clock)
-  bool lifted_again = false;      // its return went back up from placing (kEventLiftAgain)
+  // the free gait (algorithm.md §16, "Lifted again"): this return went back up from placing
+  // (kEventLiftAgain), once in a return; the foot is being put down short of its target on
+  // purpose (rule 2, the lift rule) since the direction of motion last turned
+  bool lifted_again = false;
+  bool put_down_short = false;
 };
 
 struct PlannerState {
@@ -186,7 +190,8 @@ class Planner final : public GaitPlanner {
     double z = 0;             // height above ground [m]
     double swing_factor = 1;  // C_rt
     double swung = 0;         // [s] its swing so far (the free gait: a clock per leg)
-    bool lifted_again = false;  // this return went back up from placing (the free gait)
+    bool lifted_again = false;    // PlannerLegState::lifted_again
+    bool put_down_short = false;  // PlannerLegState::put_down_short
   };
   // per-cycle quantities of one leg, for the current command direction
   struct LegGeometry {

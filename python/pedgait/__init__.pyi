@@ -150,6 +150,7 @@ class LegState:
     swing_speed_factor: float
     swing_elapsed: float
     lifted_again: bool
+    put_down_short: bool
     def __init__(self) -> None: ...
 
 class LegStates:

@@ -57,9 +57,9 @@ std::vector<std::string> names_of(const Robot& robot) {
   return robot.leg_names();
 }
 
-const char* event_names[] = {"lift",          "swing",        "place",
-                             "forced_placing", "touchdown",   "no_contact",
-                             "swing_timeout", "early_placing", "lift_again"};
+const char* event_names[] = {"lift",           "swing",         "place",
+                             "forced_placing", "touchdown",     "no_contact",
+                             "swing_timeout",  "early_placing", "lift_again"};
 
 std::vector<std::string> events_of(std::uint16_t bits) {
   std::vector<std::string> out;
@@ -855,7 +855,10 @@ PYBIND11_MODULE(_pedgait, m) {
       .def_readwrite("swing_speed_factor", &PlannerLegState::swing_speed_factor)
       .def_readwrite("swing_elapsed", &PlannerLegState::swing_elapsed)
       .def_readwrite("lifted_again", &PlannerLegState::lifted_again,
-                     "its return went back up from placing (the free gait)")
+                     "the free gait: this return went back up from placing (once in a return)")
+      .def_readwrite("put_down_short", &PlannerLegState::put_down_short,
+                     "the free gait: put down short of its target on purpose since the direction "
+                     "last turned")
       .def("__repr__", [](const PlannerLegState& s) {
         std::ostringstream o;
         o << "<pedgait.LegState " << phase_name(s.phase) << " foot=(" << s.foot.x << ", "

@@ -88,6 +88,10 @@ void Planner::update_geometry(Twist u, bool commanded) noexcept {
   since_turn_ = changed && turned(motion_, m)
                     ? 0.0
                     : std::min(PlannerState::kTurnClockMax, since_turn_ + cfg().robot.cycle_time);
+  // a foot put down short on purpose was put down for the direction before (lift_placing_again)
+  if (since_turn_ == 0) {
+    for (int i = 0; i < n_; ++i) legs_[i].put_down_short = false;
+  }
   motion_ = m;
   if (!same) forget_trajectories();
   const double hedge = commanded ? hedge_fraction() : 0.0;
@@ -267,6 +271,7 @@ bool Planner::touchdown_from_contact(const PlannerInput& in, PlannerOutput& out)
     geo_[i].valid = false;
     out.legs[i].events |= kEventTouchdown;
     legs_[i].lifted_again = false;
+    legs_[i].put_down_short = false;
     // a leg of the free gait returns on its own: it is back once it is down, as by geometry
     if (gait_.free) returning_ &= ~leg_bit(i);
     any = true;

@@ -366,9 +366,10 @@ double Planner::scale_if_lifted(const Outlook& now, Twist u, LegMask lift) const
 // swing to them (kEventLiftAgain) when the cycle's limit with them on that way is higher than
 // with them landing (`s`, the limit before the stability cap), by the gain rule 2 asks of a
 // landing plan (required_gain), where the direction of motion has turned since they began to be
-// put down (PlannerState::since_turn). Once per return, above the ground and with swing time left on
-// the leg's clock, so that every return stays bounded (return_time_bound). The trial limit leaves
-// the planner's schedule as it was when the feet stay on their way down.
+// put down (PlannerState::since_turn). Not the feet put down short on purpose since that turn
+// (rule 2, the lift rule: put_down_short), and once per return, above the ground and with swing
+// time left on the leg's clock, so that every return stays bounded (return_time_bound). The trial
+// limit leaves the planner's schedule as it was when the feet stay on their way down.
 bool Planner::lift_placing_again(Twist u, double s, PlannerOutput& out) noexcept {
   if (s >= 1.0) return false;
   const ReturnSpec& r = cfg().robot.ret;
@@ -378,10 +379,10 @@ bool Planner::lift_placing_again(Twist u, double s, PlannerOutput& out) noexcept
   for (int i = 0; i < n_; ++i) {
     const LegState& leg = legs_[i];
     if (has_leg(returning_, i) && leg.phase == Phase::kPlacing && !leg.lifted_again &&
-        leg.z > 0 && leg.swung < model_->swing_time_bound() - 1e-9) {
+        !leg.put_down_short && leg.z > 0 && leg.swung < model_->swing_time_bound() - 1e-9) {
       may |= leg_bit(i);
-      // the direction turned since it began to be put down (from lift height at the most): the
-      // command moved its target (a foot put down short on purpose is left to land)
+      // the direction turned since it began to be put down (from lift height, or put down short
+      // before the turn): the command moved its target
       const bool turned = since_turn_ <= (r.lift_height - leg.z) / r.place_speed + 1e-9;
       if (turned && norm(geo_[i].target - leg.p) > cycle_swing) short_of |= leg_bit(i);
     }
@@ -506,6 +507,7 @@ void Planner::advance_free_returns(double dt, LegArray<double>& since,
         leg.phase = Phase::kSupport;
         leg.z = 0;
         leg.lifted_again = false;
+        leg.put_down_short = false;
         since[i] = tau;
         out.legs[i].events |= kEventTouchdown;
         returning_ &= ~leg_bit(i);

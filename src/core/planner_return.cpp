@@ -25,6 +25,7 @@ void Planner::lift_set(LegMask set, PlannerOutput& out) noexcept {
     legs_[i].swing_factor = 1.0;
     legs_[i].swung = 0;
     legs_[i].lifted_again = false;
+    legs_[i].put_down_short = false;
     geo_[i].valid = false;
     out.legs[i].events |= kEventLift;
   }
@@ -146,10 +147,13 @@ int Planner::room_maker(int blocked) const noexcept {
 }
 
 // The returning feet still lifting or swinging start placing where they are (`event` says why).
+// Put down short on purpose, a foot of the free gait lands there unless the direction of motion
+// turns before it stands (lift_placing_again).
 void Planner::put_down_returning(std::uint16_t event, PlannerOutput& out) noexcept {
   for (int i = 0; i < n_; ++i) {
     if (!in_the_air(i)) continue;
     legs_[i].phase = Phase::kPlacing;
+    legs_[i].put_down_short = gait_.free;
     out.legs[i].events |= event;
   }
 }

@@ -11,8 +11,9 @@ PlannerState Planner::state() const noexcept {
   PlannerState s;
   s.leg_count = n_;
   for (int i = 0; i < n_; ++i) {
-    s.legs[i] = {legs_[i].phase, legs_[i].p, legs_[i].z, legs_[i].swing_factor, legs_[i].swung,
-                 legs_[i].lifted_again};
+    s.legs[i] = {legs_[i].phase,         legs_[i].p,     legs_[i].z,
+                 legs_[i].swing_factor,  legs_[i].swung, legs_[i].lifted_again,
+                 legs_[i].put_down_short};
   }
   s.returning = returning_;
   s.lift_pending = lift_pending_;
@@ -86,8 +87,10 @@ void Planner::set_state(const PlannerState& s) {
                 "must be in (lowest touchdown, lift height] while placing");
         break;
     }
-    require(!leg.lifted_again || (gait_.free && leg.phase != Phase::kSupport),
-            f + "lifted_again", "is a return of the free gait off the ground");
+    require(!leg.lifted_again || (gait_.free && leg.phase != Phase::kSupport), f + "lifted_again",
+            "is a return of the free gait off the ground");
+    require(!leg.put_down_short || (gait_.free && leg.phase == Phase::kPlacing),
+            f + "put_down_short", "is a foot of the free gait placing");
     if (leg.phase == Phase::kSupport) continue;
     in_air = true;
     require(has_leg(s.returning, i), f + "phase",
@@ -128,8 +131,9 @@ void Planner::set_state(const PlannerState& s) {
 
   for (int i = 0; i < n_; ++i) {
     const PlannerLegState& leg = s.legs[i];
-    legs_[i] = LegState{leg.phase, leg.foot, leg.height, leg.swing_speed_factor, leg.swing_elapsed,
-                        leg.lifted_again};
+    legs_[i] =
+        LegState{leg.phase,         leg.foot,         leg.height,        leg.swing_speed_factor,
+                 leg.swing_elapsed, leg.lifted_again, leg.put_down_short};
     geo_[i].valid = false;
   }
   returning_ = s.returning;

@@ -144,6 +144,16 @@ TEST(PlannerState, StatesThePlannerCannotBeInAreRefusedNamingTheField) {
         }
       },
       "state.legs.FL.lifted_again");
+  refused(
+      [](PlannerState& s) {
+        s.returning = leg_bit(FL) | leg_bit(HR);
+        for (const int i : {FL, HR}) {
+          s.legs[i].phase = Phase::kPlacing;
+          s.legs[i].height = 0.05;
+          s.legs[i].put_down_short = true;
+        }
+      },
+      "state.legs.FL.put_down_short");
   // a refused state leaves the planner as it was
   EXPECT_EQ(p.state().legs[0].foot, good.legs[0].foot);
 }

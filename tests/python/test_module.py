@@ -177,6 +177,7 @@ def test_a_free_gait_foot_lifted_again_shows_in_events_and_state():
     assert again == ["FR", "HR"]
     state = p.state()
     assert [leg.lifted_again for leg in state.legs] == [False, True, False, True]
+    assert not any(leg.put_down_short for leg in state.legs)
     assert [leg.phase for leg in state.legs][1] == "lifting"
     q = pedgait.Planner(robot, "free")
     q.set_state(state)

@@ -567,9 +567,11 @@ TEST(FreeGait, LegsThatSwingTogetherTouchDownTogether) {
 // new command. With the improved rules the free gait sends it back up to swing to its new target
 // when that lets the cycle's limit rise (algorithm.md §16, "Lifted again"). Five changes of
 // command, each at every cycle of 3 s: wherever feet are placing when the direction turns, short
-// of their new targets by more than a cycle's swing, the cycle's scale with them lifted again
-// (the same state with them lifting, their one chance used) is compared with the scale with them
-// landing (their chance used): they go back up exactly when the first is higher. Those that go
+// of their new targets by more than a cycle's swing, the cycle's scale
+// with them lifted again (the same state with them lifting, their one chance used) is compared
+// with the scale with them landing (their chance used): in these changes they go back up exactly
+// when the first is higher (the limit is weighed before the cycle's lift rule, which can lower
+// the cycle's scale after it). Those that go
 // back up land nearer their targets than where they stood, the return within its bound,
 // T_up + T_down longer than the fixed gaits'.
 TEST(FreeGait, AFootPlacingGoesBackUpWhenThatIsFaster) {
@@ -579,9 +581,10 @@ TEST(FreeGait, AFootPlacingGoesBackUpWhenThatIsFaster) {
   const ReturnSpec& r = robot.ret;
   const double dt = robot.cycle_time;
   const double extra = r.lift_height / r.lift_speed + r.lift_height / r.place_speed;
-  EXPECT_NEAR(Planner(config).return_time_bound(),
-              Planner(PlannerConfig{robot, *builtin_gait("trot", robot)}).return_time_bound() + extra,
-              1e-12);
+  EXPECT_NEAR(
+      Planner(config).return_time_bound(),
+      Planner(PlannerConfig{robot, *builtin_gait("trot", robot)}).return_time_bound() + extra,
+      1e-12);
   const std::pair<Twist, Twist> changes[] = {{{-0.5, -0.3}, {0.0, 0.8}},
                                              {{0.6, 0.0}, {0.7, 0.2}},
                                              {{0.4, 0.6}, {0.4, -0.6}},
@@ -604,11 +607,13 @@ TEST(FreeGait, AFootPlacingGoesBackUpWhenThatIsFaster) {
       const PlannerState before = p.state();
       in.command = to;
       p.update(in, out);
-      // the feet that could go back up: placing, short of their new targets
+      // the feet that could go back up: placing (not yet lifted again, with swing time left; the
+      // turn frees those put down short on purpose before it), short of their new targets
       LegMask could = 0, again = 0;
       for (int i = 0; i < 4; ++i) {
         const PlannerLegState& leg = before.legs[i];
-        if (leg.phase == Phase::kPlacing && leg.height > 0 &&
+        if (leg.phase == Phase::kPlacing && leg.height > 0 && !leg.lifted_again &&
+            leg.swing_elapsed < p.swing_time_bound() - 1e-9 &&
             norm(out.legs[i].target_landing_point - leg.foot) > r.swing_speed * dt) {
           could |= leg_bit(i);
         }
@@ -622,6 +627,7 @@ TEST(FreeGait, AFootPlacingGoesBackUpWhenThatIsFaster) {
         if (!has_leg(could, i)) continue;
         landing.legs[i].lifted_again = true;
         lifting.legs[i].lifted_again = true;
+        lifting.legs[i].put_down_short = false;  // (the turn frees it)
         lifting.legs[i].phase = Phase::kLifting;
       }
       PlannerOutput o_landing, o_lifting;

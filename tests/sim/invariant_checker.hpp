@@ -8,7 +8,8 @@
 //  - the centre of mass inside the support polygon of the support feet and the wheels;
 //  - no return longer than Planner::return_time_bound() of the gait in force (counted in
 //    executed cycles); a foot lifted again from placing only by the free gait under the improved
-//    rules, from placing, once in a return;
+//    rules, from placing, once in a return, and not put down short on purpose for the same
+//    direction;
 //  - u' within the command (no bounds) or within the band the acceleration bounds allow.
 #pragma once
 
@@ -46,6 +47,7 @@ class InvariantChecker {
       anchor_[i] = planner.sector(i).reference_point();
       air_cycles_[i] = 0;
       lifted_again_[i] = false;
+      put_down_short_[i] = false;
     }
   }
 
@@ -69,6 +71,7 @@ class InvariantChecker {
     // leg on the ground)
     const double bound = planner_.return_time_bound();
     bound_ = std::max(bound_, bound);
+    const PlannerState state = planner_.state();
     if (o.leg_count != n_) fail("output for " + std::to_string(o.leg_count) + " legs");
     LegArray<int> air{}, lifted{}, members{};
     for (int i = 0; i < n_; ++i) {
@@ -82,10 +85,15 @@ class InvariantChecker {
       // return, from placing in the cycle before
       if (leg.events & kEventLiftAgain) {
         ++lifts_again_;
-        if (!planner_.lifts_placing_again()) fail("leg " + name(i) + " lifted again by " + gait.name);
+        if (!planner_.lifts_placing_again())
+          fail("leg " + name(i) + " lifted again by " + gait.name);
         if (phase_[i] != Phase::kPlacing) fail("leg " + name(i) + " lifted again, not placing");
         if (lifted_again_[i]) fail("leg " + name(i) + " lifted again twice in a return");
         if (leg.events & kEventLift) fail("leg " + name(i) + " lifted and lifted again");
+        // a foot put down short on purpose goes back up only once the direction has turned
+        if (put_down_short_[i] && state.since_turn != 0) {
+          fail("leg " + name(i) + " lifted again, put down short for the same direction");
+        }
         lifted_again_[i] = true;
       }
       if (leg.events & kEventLift) lifted_again_[i] = false;
@@ -126,6 +134,7 @@ class InvariantChecker {
       was_[i] = phase_[i];
       phase_[i] = leg.phase;
     }
+    for (int i = 0; i < n_; ++i) put_down_short_[i] = state.legs[i].put_down_short;
     check_lift_reason(o, gait);
     int groups_in_air = 0;
     for (int g = 0; g < gait.group_count; ++g) {
@@ -164,7 +173,7 @@ class InvariantChecker {
   long rejected() const { return rejected_; }
   long swing_timeouts() const { return swing_timeouts_; }
   double longest_return() const { return longest_return_; }  // [s] in whole cycles
-  double return_bound() const { return bound_; }  // [s] the largest of the gaits in force
+  double return_bound() const { return bound_; }     // [s] the largest of the gaits in force
   long lifts_again() const { return lifts_again_; }  // feet lifted again from placing
 
  private:
@@ -319,7 +328,8 @@ class InvariantChecker {
   LegArray<long> air_cycles_{};
   Twist last_{};
   long cycles_ = 0, lifts_ = 0, rejected_ = 0, swing_timeouts_ = 0, lifts_again_ = 0;
-  LegArray<bool> lifted_again_{};  // per leg: its return went back up from placing
+  LegArray<bool> lifted_again_{};    // per leg: its return went back up from placing
+  LegArray<bool> put_down_short_{};  // per leg, after the last cycle: PlannerLegState's
   double longest_return_ = 0, max_outside_ = 0;
   std::vector<std::string> failures_;
 };

@@ -819,12 +819,12 @@ TEST(RunMetrics, LongestReturnAirTimeAndTheReasonOfAnIncompleteReturn) {
 TEST(RunMetrics, FeetLiftedAgainFromPlacingAreCounted) {
   RunLog log;
   log.robot = chariot3();
-  const Phase fl[] = {Phase::kSupport,  Phase::kLifting,   Phase::kPlacing, Phase::kPlacing,
-                      Phase::kLifting,  Phase::kSwinging,  Phase::kPlacing, Phase::kSupport,
-                      Phase::kSupport};
-  const Phase hr[] = {Phase::kSupport, Phase::kLifting, Phase::kSwinging, Phase::kPlacing,
-                      Phase::kSwinging, Phase::kPlacing, Phase::kSupport,  Phase::kSupport,
-                      Phase::kSupport};
+  const Phase fl[] = {Phase::kSupport, Phase::kLifting, Phase::kPlacing,
+                      Phase::kPlacing, Phase::kLifting, Phase::kSwinging,
+                      Phase::kPlacing, Phase::kSupport, Phase::kSupport};
+  const Phase hr[] = {Phase::kSupport, Phase::kLifting,  Phase::kSwinging,
+                      Phase::kPlacing, Phase::kSwinging, Phase::kPlacing,
+                      Phase::kSupport, Phase::kSupport,  Phase::kSupport};
   for (int k = 0; k < 9; ++k) {
     CycleRecord r;
     r.t = 0.03 * (k + 1);
