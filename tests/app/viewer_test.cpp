@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "command_line.hpp"
 #include "pedgait/errors.hpp"
 #include "registry.hpp"
 #include "run_support.hpp"
@@ -98,14 +99,8 @@ TEST(ViewCommand, ALogThatIsNoRunsIsRefusedAndNothingIsWritten) {
   const std::string page = dir.write(
       "viewer.html", R"(<html><script type="application/json" id="pedgait-data">null</script>)");
   ::setenv("PEDGAIT_VIEWER_HTML", page.c_str(), 1);
-  RunRequest rq;
-  rq.gait = "trot";
-  rq.scenario = dir.write("a.yaml", "commands: [[0, 0.1, 0], [0.6, 0.1, 0]]\n");
-  rq.out = dir.path() / "run";
-  rq.figures = false;
-  rq.quiet = true;
-  (void)execute_run(rq);
-  const fs::path log = rq.out / "log.csv", view = rq.out / "view.html";
+  const fs::path run = short_run(dir);
+  const fs::path log = run / "log.csv", view = run / "view.html";
   std::string text;
   {
     std::ifstream in(log, std::ios::binary);
@@ -115,7 +110,7 @@ TEST(ViewCommand, ALogThatIsNoRunsIsRefusedAndNothingIsWritten) {
   }
   // the run's own folder is viewed
   fs::remove(view);
-  EXPECT_EQ(view_command(rq.out), 0);
+  EXPECT_EQ(view_command(run), 0);
   EXPECT_TRUE(fs::exists(view));
   const std::string header = text.substr(0, text.find('\n') + 1);
   const struct {
@@ -133,14 +128,14 @@ TEST(ViewCommand, ALogThatIsNoRunsIsRefusedAndNothingIsWritten) {
     fs::remove(view);
     std::string message;
     try {
-      (void)write_view_html(rq.out, message);
+      (void)write_view_html(run, message);
       ADD_FAILURE() << "no error; " << message;
     } catch (const InputError& e) {
       EXPECT_EQ(std::string(e.what()).rfind(c.error, 0), 0u) << e.what();
     }
-    EXPECT_EQ(view_command(rq.out), 2);
+    EXPECT_EQ(view_command(run), 2);
     EXPECT_FALSE(fs::exists(view));
-    for (const auto& f : fs::directory_iterator(rq.out)) {
+    for (const auto& f : fs::directory_iterator(run)) {
       EXPECT_EQ(f.path().filename().string().find(".tmp"), std::string::npos) << f.path();
     }
   }

@@ -133,27 +133,22 @@ TEST(PlannerState, StatesThePlannerCannotBeInAreRefusedNamingTheField) {
   refused([](PlannerState& s) { s.since_turn = -1; }, "state.since_turn");
   refused([](PlannerState& s) { s.since_turn = std::nan(""); }, "state.since_turn");
   refused([](PlannerState& s) { s.since_turn = 3601; }, "state.since_turn");
-  // only the free gait's feet go back up from placing, and only while in the air
-  refused(
-      [](PlannerState& s) {
-        s.returning = leg_bit(FL) | leg_bit(HR);
-        for (const int i : {FL, HR}) {
-          s.legs[i].phase = Phase::kPlacing;
-          s.legs[i].height = 0.05;
-          s.legs[i].lifted_again = true;
-        }
-      },
-      "state.legs.FL.lifted_again");
-  refused(
-      [](PlannerState& s) {
-        s.returning = leg_bit(FL) | leg_bit(HR);
-        for (const int i : {FL, HR}) {
-          s.legs[i].phase = Phase::kPlacing;
-          s.legs[i].height = 0.05;
-          s.legs[i].put_down_short = true;
-        }
-      },
-      "state.legs.FL.put_down_short");
+  // only the free gait's feet go back up from placing, and only while in the air: trot's pair
+  // FL+HR placing with either flag of the free gait
+  for (bool PlannerLegState::*flag :
+       {&PlannerLegState::lifted_again, &PlannerLegState::put_down_short}) {
+    refused(
+        [flag](PlannerState& s) {
+          s.returning = leg_bit(FL) | leg_bit(HR);
+          for (const int i : {FL, HR}) {
+            s.legs[i].phase = Phase::kPlacing;
+            s.legs[i].height = 0.05;
+            s.legs[i].*flag = true;
+          }
+        },
+        flag == &PlannerLegState::lifted_again ? "state.legs.FL.lifted_again"
+                                               : "state.legs.FL.put_down_short");
+  }
   // a refused state leaves the planner as it was
   EXPECT_EQ(p.state().legs[0].foot, good.legs[0].foot);
 }

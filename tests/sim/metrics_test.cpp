@@ -33,6 +33,18 @@ PlannerOutput all_support_at(const Vec2 (&feet)[kChariotLegs]) {
   return out;
 }
 
+// Row k of a run at 0.1 m/s straight ahead, every foot standing at its reference point (the world
+// frame is the body frame): the tests below put legs in the air.
+CycleRecord slow_row_at_reference(int k) {
+  CycleRecord r;
+  r.t = 0.03 * (k + 1);
+  r.command = {0.1, 0};
+  r.out = all_support_at(kRef);
+  r.out.limited = {0.1, 0};
+  for (int i = 0; i < kChariotLegs; ++i) r.foot_world[i] = kRef[i];
+  return r;
+}
+
 // ---- stability margin
 
 TEST(StabilityMargin, SquareOfFeetWithTheCentreOfMassInTheMiddle) {
@@ -775,12 +787,7 @@ TEST(RunMetrics, LongestReturnAirTimeAndTheReasonOfAnIncompleteReturn) {
   RunLog log;
   log.robot = chariot3();
   for (int k = 0; k < 12; ++k) {
-    CycleRecord r;
-    r.t = 0.03 * (k + 1);
-    r.command = {0.1, 0};
-    r.out = all_support_at(kRef);
-    r.out.limited = {0.1, 0};
-    for (int i = 0; i < kChariotLegs; ++i) r.foot_world[i] = kRef[i];
+    CycleRecord r = slow_row_at_reference(k);
     if (k >= 1 && k <= 5) {
       LegOutput& fl = r.out.legs[0];
       fl.phase = k == 1 ? Phase::kLifting : k <= 3 ? Phase::kSwinging : Phase::kPlacing;
@@ -826,12 +833,7 @@ TEST(RunMetrics, FeetLiftedAgainFromPlacingAreCounted) {
                       Phase::kPlacing, Phase::kSwinging, Phase::kPlacing,
                       Phase::kSupport, Phase::kSupport,  Phase::kSupport};
   for (int k = 0; k < 9; ++k) {
-    CycleRecord r;
-    r.t = 0.03 * (k + 1);
-    r.command = {0.1, 0};
-    r.out = all_support_at(kRef);
-    r.out.limited = {0.1, 0};
-    for (int i = 0; i < kChariotLegs; ++i) r.foot_world[i] = kRef[i];
+    CycleRecord r = slow_row_at_reference(k);
     r.out.legs[0].phase = fl[k];
     r.out.legs[3].phase = hr[k];
     for (const int i : {0, 3}) r.out.legs[i].target_landing_point = kRef[i];
