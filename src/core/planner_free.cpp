@@ -43,13 +43,19 @@ double Planner::overlap_slack(const Outlook& o, Twist u, double s, int* failing,
   LegArray<double> key{};
   LegArray<int> order{};
   for (int i = 0; i < n_; ++i) detail::insert_in_order(key, order, i, o.limit_time(i, s), i);
-  // until when each leg is in the air: a leg in the air now until it stands (-1: standing now),
-  // a planned return from its start until it is back (none planned yet: an empty interval)
-  LegArray<double> stands{}, start{}, back{};
+  // the legs in the air at the moment reached (t only grows along the line): a leg in the air now
+  // until it stands, a planned return from its start (never after the moment reached) until it
+  // is back. A leg leaves the list once the moment passes its end and never comes back to it, so
+  // the list is the legs in the air at every later moment too, less those that land by then.
+  LegArray<double> stands{}, until{};
+  LegArray<int> air_leg{};
+  int in_air = 0;
   for (int j = 0; j < n_; ++j) {
     stands[j] = o.since[j] > 0 ? o.since[j] + r.margin_time : -1.0;
-    start[j] = kInf;
-    back[j] = -kInf;
+    if (stands[j] > 0) {
+      air_leg[in_air] = j;
+      until[in_air++] = stands[j];
+    }
   }
   double t_prev = 0, worst = kInf;
   // a return takes the lift and the placing and its way at v_r (off the chain's critical path:
@@ -64,16 +70,19 @@ double Planner::overlap_slack(const Outlook& o, Twist u, double s, int* failing,
     double t = std::max(t_prev, std::max(stands[i], 0.0));
     if (i == delayed_leg) t = std::max(t, delay);
     for (int guard = 0; guard <= 2 * kMaxLegs; ++guard) {
+      // the legs still in the air at t (leg i itself is neither planned yet nor in the air at t:
+      // t >= stands[i])
       LegMask air = 0;
       double free_at = kInf;
-      // (leg i itself is neither planned yet nor in the air at t: t >= stands[i])
-      for (int j = 0; j < n_; ++j) {
-        const double until = start[j] <= t && t < back[j] ? back[j] : stands[j];
-        if (until > t) {
-          air |= leg_bit(j);
-          free_at = std::min(free_at, until);
-        }
+      int kept = 0;
+      for (int a = 0; a < in_air; ++a) {
+        if (!(until[a] > t)) continue;
+        air |= leg_bit(air_leg[a]);
+        free_at = std::min(free_at, until[a]);
+        air_leg[kept] = air_leg[a];
+        until[kept++] = until[a];
       }
+      in_air = kept;
       const LegMask with = air | leg_bit(i);
       if (legs_in(with) <= gait_.max_returning && gait_.may_lift(with)) break;
       if (free_at == kInf) break;
@@ -85,8 +94,8 @@ double Planner::overlap_slack(const Outlook& o, Twist u, double s, int* failing,
     t_prev = t;
     if (k + 1 == n_) break;  // the last in line: no leg waits for its return
     const Vec2 lift_off = motion.after(o.at[i], std::max(0.0, standing));
-    start[i] = t;
-    back[i] = t + lift_and_place + norm(geo_[i].target - lift_off) * per_metre;
+    air_leg[in_air] = i;
+    until[in_air++] = t + lift_and_place + norm(geo_[i].target - lift_off) * per_metre;
   }
   return worst;
 }
