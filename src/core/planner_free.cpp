@@ -66,7 +66,7 @@ double Planner::overlap_slack(const Outlook& o, Twist u, double s, int* failing,
   for (int k = 0; k < n_; ++k) {
     const int i = order[k];
     // it lifts once it stands (a leg in the air now: after its landing), not before the leg
-    // before it in line
+    // before it in line (so t never falls below t_prev: the list of legs in the air relies on it)
     double t = std::max(t_prev, std::max(stands[i], 0.0));
     if (i == delayed_leg) t = std::max(t, delay);
     for (int guard = 0; guard <= 2 * kMaxLegs; ++guard) {
