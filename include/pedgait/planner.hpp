@@ -192,6 +192,11 @@ class Planner final : public GaitPlanner {
     double swung = 0;         // [s] its swing so far (the free gait: a clock per leg)
     bool lifted_again = false;    // PlannerLegState::lifted_again
     bool put_down_short = false;  // PlannerLegState::put_down_short
+    // a lift or a touchdown: the free gait's flags of the return before are spent
+    void end_return_flags() noexcept {
+      lifted_again = false;
+      put_down_short = false;
+    }
   };
   // per-cycle quantities of one leg, for the current command direction
   struct LegGeometry {

@@ -270,8 +270,7 @@ bool Planner::touchdown_from_contact(const PlannerInput& in, PlannerOutput& out)
     legs_[i].z = 0;
     geo_[i].valid = false;
     out.legs[i].events |= kEventTouchdown;
-    legs_[i].lifted_again = false;
-    legs_[i].put_down_short = false;
+    legs_[i].end_return_flags();
     // a leg of the free gait returns on its own: it is back once it is down, as by geometry
     if (gait_.free) returning_ &= ~leg_bit(i);
     any = true;

@@ -515,8 +515,7 @@ void Planner::advance_free_returns(double dt, LegArray<double>& since,
         if (contact_mode) out.legs[i].events |= kEventTouchdownNoContact;
         leg.phase = Phase::kSupport;
         leg.z = 0;
-        leg.lifted_again = false;
-        leg.put_down_short = false;
+        leg.end_return_flags();
         since[i] = tau;
         out.legs[i].events |= kEventTouchdown;
         returning_ &= ~leg_bit(i);

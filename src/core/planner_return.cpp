@@ -24,8 +24,7 @@ void Planner::lift_set(LegMask set, PlannerOutput& out) noexcept {
     legs_[i].z = 0;
     legs_[i].swing_factor = 1.0;
     legs_[i].swung = 0;
-    legs_[i].lifted_again = false;
-    legs_[i].put_down_short = false;
+    legs_[i].end_return_flags();
     geo_[i].valid = false;
     out.legs[i].events |= kEventLift;
   }

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <utility>
 
 #include "chariot_legs.hpp"
 #include "pedgait/planner.hpp"
@@ -135,8 +136,10 @@ TEST(PlannerState, StatesThePlannerCannotBeInAreRefusedNamingTheField) {
   refused([](PlannerState& s) { s.since_turn = 3601; }, "state.since_turn");
   // only the free gait's feet go back up from placing, and only while in the air: trot's pair
   // FL+HR placing with either flag of the free gait
-  for (bool PlannerLegState::*flag :
-       {&PlannerLegState::lifted_again, &PlannerLegState::put_down_short}) {
+  const std::pair<bool PlannerLegState::*, const char*> flags[] = {
+      {&PlannerLegState::lifted_again, "state.legs.FL.lifted_again"},
+      {&PlannerLegState::put_down_short, "state.legs.FL.put_down_short"}};
+  for (const auto& [flag, field] : flags) {
     refused(
         [flag](PlannerState& s) {
           s.returning = leg_bit(FL) | leg_bit(HR);
@@ -146,8 +149,7 @@ TEST(PlannerState, StatesThePlannerCannotBeInAreRefusedNamingTheField) {
             s.legs[i].*flag = true;
           }
         },
-        flag == &PlannerLegState::lifted_again ? "state.legs.FL.lifted_again"
-                                               : "state.legs.FL.put_down_short");
+        field);
   }
   // a refused state leaves the planner as it was
   EXPECT_EQ(p.state().legs[0].foot, good.legs[0].foot);

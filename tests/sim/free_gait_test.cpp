@@ -567,13 +567,12 @@ TEST(FreeGait, LegsThatSwingTogetherTouchDownTogether) {
 // new command. With the improved rules the free gait sends it back up to swing to its new target
 // when that lets the cycle's limit rise (algorithm.md §16, "Lifted again"). Five changes of
 // command, each at every cycle of 3 s: wherever feet are placing when the direction turns, short
-// of their new targets by more than a cycle's swing, the cycle's scale
-// with them lifted again (the same state with them lifting, their one chance used) is compared
-// with the scale with them landing (their chance used): in these changes they go back up exactly
-// when the first is higher (the limit is weighed before the cycle's lift rule, which can lower
-// the cycle's scale after it). Those that go
-// back up land nearer their targets than where they stood, the return within its bound,
-// T_up + T_down longer than the fixed gaits'.
+// of their new targets by more than a cycle's swing, the cycle's scale with them lifted again
+// (the same state with them lifting, their one chance used) is compared with the scale with them
+// landing (their chance used): in these changes they go back up exactly when the first is higher
+// (the limit is weighed before the cycle's lift rule, which can lower the cycle's scale after
+// it). Those that go back up land nearer their targets than where they stood, the return within
+// its bound, T_up + T_down longer than the fixed gaits'.
 TEST(FreeGait, AFootPlacingGoesBackUpWhenThatIsFaster) {
   const Robot robot = chariot3();
   const PlannerConfig config{robot, *builtin_gait("free", robot)};
