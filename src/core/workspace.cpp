@@ -250,12 +250,12 @@ void gather_crossings(const Sector& sec, const Path& path, Crossings& c) {
 
 // The crossings met walking forward and backward from the foot, leaving out those at the foot
 // itself (on a circle forward is tau rising to +inf, then from -inf to 0); crossings at one point
-// (a corner) count once, so that no interval is empty. Without `bwd`, forward only.
+// (a corner) count once, so that no interval is empty. Only the walks asked for are ordered.
 struct Walks {
   std::array<Crossing, 8> fwd, bwd;
   int nf = 0, nb = 0;
 };
-void order_crossings(const Crossings& c, const Path& path, Walks& w, bool backward) {
+void order_crossings(const Crossings& c, const Path& path, Walks& w, bool forward, bool backward) {
   const bool turning = path.m.turning;
   const double at_foot = turning ? kOnFoot / (2 * path.rho) : kOnFoot;
   std::array<Crossing, 8> pos, neg;
@@ -270,13 +270,15 @@ void order_crossings(const Crossings& c, const Path& path, Walks& w, bool backwa
     if (n > 0 && squared_norm(x.x() - a[n - 1].x()) <= kSameCrossing * kSameCrossing) return;
     a[n++] = x;
   };
-  for (int k = 0; k < np; ++k) push(w.fwd, w.nf, pos[k]);
+  if (forward) {
+    for (int k = 0; k < np; ++k) push(w.fwd, w.nf, pos[k]);
+    if (turning) {
+      for (int k = 0; k < nn; ++k) push(w.fwd, w.nf, neg[k]);
+    }
+  }
   if (backward) {
     for (int k = nn - 1; k >= 0; --k) push(w.bwd, w.nb, neg[k]);
-  }
-  if (turning) {
-    for (int k = 0; k < nn; ++k) push(w.fwd, w.nf, neg[k]);
-    if (backward) {
+    if (turning) {
       for (int k = np - 1; k >= 0; --k) push(w.bwd, w.nb, pos[k]);
     }
   }
@@ -313,7 +315,7 @@ Trajectory instantaneous_trajectory(const Sector& sec, const FootMotion& m, Vec2
   Crossings c;
   gather_crossings(sec, path, c);
   Walks w;
-  order_crossings(c, path, w, true);
+  order_crossings(c, path, w, true, true);
   int k_exit = -1, k_entry = -1;
   const bool closed_fwd = walk(sec, path, w.fwd, w.nf, +1.0, k_exit);
   const bool closed_bwd = walk(sec, path, w.bwd, w.nb, -1.0, k_entry);
@@ -346,37 +348,61 @@ double remaining_way(const Sector& sec, const FootMotion& m, Vec2 p) {
   Crossings c;
   gather_crossings(sec, path, c);
   Walks w;
-  order_crossings(c, path, w, false);
+  order_crossings(c, path, w, true, false);
   int k_exit = -1;
   if (!walk(sec, path, w.fwd, w.nf, +1.0, k_exit)) return kInf;
   return k_exit < 0 ? 0.0 : path.length(w.fwd[k_exit].u, +1.0);
 }
 
+namespace {
+
+// The walk backward alone: the entry point Q of a moving foot at p and the way l from Q to p, as
+// instantaneous_trajectory finds them (the same operations); false where the path never leaves
+// the sector (on a circle the forward walk then stays inside too, as in remaining_way).
+bool entry_of(const Sector& sec, const FootMotion& m, Vec2 p, Vec2& entry, double& l) {
+  const Path path(m, p);
+  if (m.turning && path.rho == 0) return false;
+  Crossings c;
+  gather_crossings(sec, path, c);
+  Walks w;
+  order_crossings(c, path, w, false, true);
+  int k_entry = -1;
+  if (!walk(sec, path, w.bwd, w.nb, -1.0, k_entry)) return false;
+  const double u_entry = k_entry < 0 ? 0.0 : w.bwd[k_entry].u;
+  l = u_entry == 0 ? 0.0 : path.length(u_entry, -1.0);
+  entry = k_entry < 0 ? path.point(0.0) : w.bwd[k_entry].x();
+  return true;
+}
+
+}  // namespace
+
 Vec2 target_landing_point(const Sector& s, const FootMotion& m) {
   const Vec2 c = s.reference_point();
   if (!m.moving) return c;
-  const Trajectory tr = instantaneous_trajectory(s, m, c);
-  return tr.bounded ? tr.entry : c;
+  Vec2 entry;
+  double l = 0;
+  return entry_of(s, m, c, entry, l) ? entry : c;
 }
 
 Vec2 hedged_landing_point(const Sector& s, const FootMotion& m, double hedge) {
   const Vec2 c = s.reference_point();
   if (!m.moving) return c;
-  const Trajectory tr = instantaneous_trajectory(s, m, c);
-  if (!tr.bounded) return c;
+  Vec2 entry;
+  double l = 0;
+  if (!entry_of(s, m, c, entry, l)) return c;
   // the way from the entry point Q toward c_i is the way the foot walks: forward along the line,
   // or about the turning centre in the foot's sense of rotation
-  const double way = hedge * tr.l;
-  if (!m.turning) return tr.entry + m.line_dir * way;
+  const double way = hedge * l;
+  if (!m.turning) return entry + m.line_dir * way;
   // Q turned by th about the centre O, as Q + (cos th - 1) q + sin th perp(q) with q = Q - O and
   // cos th - 1 = -2 sin^2(th / 2): no large centre coordinates cancel for turning radii of
   // kilometres
-  const Vec2 q = tr.entry - m.centre;
+  const Vec2 q = entry - m.centre;
   const double rho = norm(q);
   if (rho == 0) return c;
   const double th = m.angular_dir * way / rho;
   const double h = std::sin(th / 2);
-  return tr.entry + q * (-2 * h * h) + Vec2{-q.y, q.x} * std::sin(th);
+  return entry + q * (-2 * h * h) + Vec2{-q.y, q.x} * std::sin(th);
 }
 
 }  // namespace pedgait

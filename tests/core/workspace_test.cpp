@@ -897,6 +897,35 @@ TEST(TargetLandingPoint, RandomTwistsGiveBoundaryPointsFromWhichTheFootReachesC)
   }
 }
 
+// The target walks backward alone (target_landing_point): the same point, to the bit, as the
+// entry point of the whole trajectory through c, which walks both ways; c itself where that
+// trajectory has no limit. Straight lines, spins in place and turning radii up to kilometres.
+TEST(TargetLandingPoint, TheWalkBackwardAloneFindsTheWholeTrajectorysEntry) {
+  std::mt19937 rng(20261216);
+  std::uniform_real_distribution<double> v(-1, 1), w(-1.5, 1.5), tiny(-1e-3, 1e-3);
+  std::uniform_int_distribution<int> kind(0, 4);
+  int bounded = 0;
+  for (int n = 0; n < 3000; ++n) {
+    Twist u{v(rng), w(rng)};
+    const int k = kind(rng);
+    if (k == 0) u.w = 0;                  // straight
+    if (k == 1) u.v = 0;                  // a spin in place
+    if (k == 2) u.w = tiny(rng) * u.v;    // a turning radius of a kilometre or more
+    for (int leg = 0; leg < kChariotLegs; ++leg) {
+      const Sector s = sector_of(leg);
+      const Vec2 c = s.reference_point();
+      const FootMotion m = foot_motion(u);
+      const Trajectory tr = instantaneous_trajectory(s, m, c);
+      bounded += tr.bounded;
+      const Vec2 want = tr.bounded ? tr.entry : c;
+      const Vec2 got = target_landing_point(s, m);
+      EXPECT_EQ(got.x, want.x) << kChariotLegNames[leg] << " u=(" << u.v << ", " << u.w << ")";
+      EXPECT_EQ(got.y, want.y) << kChariotLegNames[leg] << " u=(" << u.v << ", " << u.w << ")";
+    }
+  }
+  EXPECT_GT(bounded, 3000);  // most of the cases have an entry point to find
+}
+
 // ---- hedged landing point, algorithm.md §15 rule 3
 
 // The hedged point lies on the path through c, a fraction `hedge` of the way from x_d to c: going
