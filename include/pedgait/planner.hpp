@@ -223,7 +223,8 @@ class Planner final : public GaitPlanner {
   double remaining(int leg) const noexcept;
   double time_to_limit(int leg, double s) const noexcept;
   int order_support_groups(LegArray<int>& order) const noexcept;
-  double chain_step(int group, double t_prev, Twist u) const noexcept;
+  // `legs`: the legs of the group (GaitSpec::group_legs)
+  double chain_step(LegMask legs, double t_prev, Twist u) const noexcept;
   // first_leg: the leg of that group with the smallest t_m
   LegMask first_return_set(int* first_leg = nullptr) const noexcept;
   bool holds_margin(LegMask lifted) const noexcept;

@@ -1,6 +1,7 @@
 // The return-time chain (algorithm.md §3, §4): t_m of the support legs, the order of the support
 // groups, the predicted return times t_r and t'_r, and the lift condition, eqs. (2)-(7), (15)-(17).
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -48,12 +49,12 @@ int Planner::order_support_groups(LegArray<int>& order) const noexcept {
 
 // One link of the return-time chain, eqs. (3) and (15): the group lifts after t_prev, from
 // where its feet will be then, and returns to its targets.
-double Planner::chain_step(int group, double t_prev, Twist u) const noexcept {
+double Planner::chain_step(LegMask legs, double t_prev, Twist u) const noexcept {
   const ReturnSpec& r = cfg().robot.ret;
   double t = t_prev;
   const FixedPointMotion motion(u, t_prev);  // the same for every foot of the group
-  for (int i = 0; i < n_; ++i) {
-    if (gait_.group_of_leg[i] != group) continue;
+  for (LegMask m = legs; m != 0; m &= m - 1) {
+    const int i = std::countr_zero(m);
     const Vec2 lift_off = motion(legs_[i].p);
     t = std::max(t, t_prev + model_->lift_time() + norm(geo_[i].target - lift_off) / r.swing_speed +
                         model_->place_time());
@@ -133,7 +134,7 @@ bool Planner::lift_condition(Twist u_lim, double s, int* trigger) const noexcept
       if (trigger != nullptr) *trigger = leg;
       return true;
     }
-    if (k + 1 < n) t = chain_step(order[k], t, u_lim);
+    if (k + 1 < n) t = chain_step(gait_.group_legs(order[k]), t, u_lim);
   }
   return false;
 }

@@ -330,24 +330,40 @@ double Planner::gait_limit_scale(Twist u, int& limiting_leg) const noexcept {
   if (s < 1e-9) s = 0.0;  // a speed of nanometres per second is a stop
   if (!every || n < 2) return s;
 
+  // the legs of the groups in line and, for the later groups, their way left and rate: the same
+  // in every evaluation of the slack
+  LegArray<LegMask> group_legs{};
+  LegArray<int> leg_at{}, end{};
+  LegArray<double> rem_at{}, rate_at{};
+  int m = 0;
+  for (int k = 0; k < n; ++k) {
+    for (int i = 0; i < n_; ++i) {
+      if (gait_.group_of_leg[i] != order[k]) continue;
+      group_legs[k] |= leg_bit(i);
+      if (k == 0) continue;
+      leg_at[m] = i;
+      rem_at[m] = remaining(i);
+      rate_at[m++] = geo_[i].rate;
+    }
+    end[k] = m;
+  }
   // creep, eq. (13): the later support groups; their predicted lift-off points depend on the
   // limited speed itself (algorithm.md §4, convention), so solve for the largest feasible s
   // slack(s) = min over the later groups of rem - s dl/dt t'_r(g-1) at s: feasible when >= 0,
   // falling as s rises (the bound falls as s rises)
   const auto slack = [&](double sc, int* failing) {
     const Twist us{u.v * sc, u.w * sc};
-    double t = chain_step(order[0], t0, us);
+    double t = chain_step(group_legs[0], t0, us);
     double worst = kInf;
     for (int k = 1; k < n; ++k) {
-      for (int i = 0; i < n_; ++i) {
-        if (gait_.group_of_leg[i] != order[k]) continue;
-        const double sl = remaining(i) - sc * geo_[i].rate * t;
+      for (int j = end[k - 1]; j < end[k]; ++j) {
+        const double sl = rem_at[j] - sc * rate_at[j] * t;
         if (sl < worst) {
           worst = sl;
-          if (failing) *failing = i;
+          if (failing) *failing = leg_at[j];
         }
       }
-      if (k + 1 < n) t = chain_step(order[k], t, us);
+      if (k + 1 < n) t = chain_step(group_legs[k], t, us);
     }
     return worst;
   };
