@@ -34,14 +34,14 @@ double Planner::time_to_limit(int leg, double s) const noexcept {
 // Support groups ordered by increasing t_m (the order does not depend on the scale); returns
 // their number.
 int Planner::order_support_groups(LegArray<int>& order) const noexcept {
+  LegArray<LegMask> legs{};
+  for (int i = 0; i < n_; ++i) legs[gait_.group_of_leg[i]] |= leg_bit(i);
   LegArray<double> key{};
   int n = 0;
   for (int g = 0; g < gait_.group_count; ++g) {
-    if ((gait_.group_legs(g) & returning_) != 0) continue;
+    if ((legs[g] & returning_) != 0) continue;
     double k = kInf;
-    for (int i = 0; i < n_; ++i) {
-      if (gait_.group_of_leg[i] == g) k = std::min(k, time_to_limit(i, 1.0));
-    }
+    for (LegMask m = legs[g]; m != 0; m &= m - 1) k = std::min(k, time_to_limit(std::countr_zero(m), 1.0));
     detail::insert_in_order(key, order, n++, k, g);
   }
   return n;
