@@ -109,8 +109,8 @@ double Planner::above_chain_extra(Twist u) const noexcept {
 }
 
 // The last cycle's limited command u' as a scale of u, where u' lies along u (the command has
-// not changed, or only its size): the guess from which the root searches of the cycle's limit
-// start (outlook_scale). -1 where there is none.
+// not changed, or only its size): the guess from which the improved rules' root searches of the
+// cycle's limit start (outlook_scale, eq. (13)'s chain). -1 where there is none.
 double Planner::last_scale(Twist u) const noexcept {
   const double s = std::abs(u.v) >= std::abs(u.w) ? executed_.v / u.v : executed_.w / u.w;
   if (!(s > 0 && s < 1)) return -1.0;
@@ -202,7 +202,7 @@ double Planner::limit_scale(Twist u, int& limiting_leg, Outlook& now) const noex
     } else {
       Outlook o;
       outlook_now(u, o);
-      s = outlook_scale(o, u, limiting_leg);
+      s = outlook_scale(o, u, limiting_leg, 0.0, last_scale(u));
       // groups in the air by turns: up to half a spike's step above the chain, never above the
       // paper's limit (the fall back to the chain's speed stays under a spike's)
       if (by_turns && paper > s) {
@@ -370,9 +370,17 @@ double Planner::gait_limit_scale(Twist u, int& limiting_leg) const noexcept {
   int failing = -1;
   double g_hi = slack(s, &failing);
   if (g_hi >= 0) return s;
-  // the largest feasible scale below s
-  const double lo = detail::largest_feasible(0.0, slack(0.0, nullptr), s, g_hi, 1e-12 * s,
-                                             [&](double sc) { return slack(sc, nullptr); });
+  // the largest feasible scale below s; with the improved rules, searched from the last cycle's
+  // scale (the paper's rules keep the paper runs' bits: the search over the whole bracket)
+  double lo = 0;
+  if (cfg().rules == PlannerRules::kPaper) {
+    lo = detail::largest_feasible(0.0, slack(0.0, nullptr), s, g_hi, 1e-12 * s,
+                                  [&](double sc) { return slack(sc, nullptr); });
+  } else {
+    lo = detail::largest_feasible_near(0.0, std::numeric_limits<double>::quiet_NaN(), s, g_hi,
+                                       1e-12 * s, last_scale(u),
+                                       [&](double sc) { return slack(sc, nullptr); });
+  }
   limiting_leg = failing;
   return lo < 1e-9 ? 0.0 : lo;  // a speed of nanometres per second is a stop
 }

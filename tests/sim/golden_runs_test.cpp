@@ -204,11 +204,14 @@ TEST_P(ImprovedRuns, LogIsUnchanged) {
                                  << ": got 0x" << std::hex << fnv1a(text);
 }
 
+// creep, trot and pace were taken again when the improved rules' eq. (13) search and their chain
+// over every group started from the last cycle's scale: the roots move within the searches' widths
+// (the same events in every cycle of seeds 3, 7, 11 and 19, the scales within 1e-9)
 INSTANTIATE_TEST_SUITE_P(
     Default, ImprovedRuns,
-    ::testing::Values(GoldenImproved{"creep", "", 0xd1a3eebe26eb6eb9ull},
-                      GoldenImproved{"trot", "", 0xf3f6ecffaddfbcaaull},
-                      GoldenImproved{"pace", "", 0x0cbd34b88c66d85aull},
+    ::testing::Values(GoldenImproved{"creep", "", 0x41f02368e0bb2f12ull},
+                      GoldenImproved{"trot", "", 0x64c20dee239f391bull},
+                      GoldenImproved{"pace", "", 0x980415d357d2dd57ull},
                       GoldenImproved{"free", "", 0x32a851e1763b0b6dull},
                       GoldenImproved{"free", "paper-fig12.yaml", 0x8bf2b6ef6ee2eb2aull}),
     [](const ::testing::TestParamInfo<GoldenImproved>& info) {
