@@ -72,7 +72,9 @@ TEST(JsonStringBody, AnyBytesGiveAStringThatAReaderParses) {
     // valid text comes back as it was
     bool ascii = true;
     for (unsigned char c : text) ascii = ascii && c < 0x80;
-    if (ascii) EXPECT_EQ(back, text) << k;
+    if (ascii) {
+      EXPECT_EQ(back, text) << k;
+    }
   }
 }
 

@@ -311,10 +311,14 @@ TEST(FreeGait, TheSupportHoldsTheMarginWhileLegsAreInTheAir) {
         EXPECT_FALSE(out.legs[i].events & kEventEarlyPlacing) << "cycle " << k;
       }
     }
-    if (in_air && !landed) EXPECT_LT(out.scale, 1e-6) << "cycle " << k;
+    if (in_air && !landed) {
+      EXPECT_LT(out.scale, 1e-6) << "cycle " << k;
+    }
     bool any_in_air = false;
     for (int i = 0; i < 6; ++i) any_in_air = any_in_air || out.legs[i].phase != Phase::kSupport;
-    if (any_in_air) EXPECT_GE(stability_margin(robot, out), m_min - 1e-9) << "cycle " << k;
+    if (any_in_air) {
+      EXPECT_GE(stability_margin(robot, out), m_min - 1e-9) << "cycle " << k;
+    }
     if (landed && out.lift_trigger >= 0) ++lifts_after;
     if (!in_air && !landed) {
       for (const int i : {kL1, kR2, kL3}) {

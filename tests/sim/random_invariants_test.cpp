@@ -152,7 +152,9 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
     if (!tc.switches) {
       EXPECT_GT(why[static_cast<int>(LiftReason::kMayNotWait)], 0);
       EXPECT_GT(why[static_cast<int>(LiftReason::kIdle)], 0);
-      if (tc.rules == PlannerRules::kImproved) EXPECT_GT(check.lifts_again(), 0);
+      if (tc.rules == PlannerRules::kImproved) {
+        EXPECT_GT(check.lifts_again(), 0);
+      }
     }
   }
   std::printf(
