@@ -79,8 +79,9 @@ struct Trajectory {
 Trajectory instantaneous_trajectory(const Sector& s, const FootMotion& m, Vec2 p);
 
 // The way a foot at p has left to its movable limit, l_max - l of its instantaneous trajectory
-// (found walking forward alone, so it may differ from that difference in the last bits): 0
-// outside the sector, infinity where the foot does not move or its path never leaves it.
+// (found walking forward alone, so it may differ from that difference in the last bits, and on a
+// circle tangent to an edge at a corner it may find a way where the whole trajectory finds no
+// limit): 0 outside the sector, infinity where the foot does not move or its path never leaves it.
 double remaining_way(const Sector& s, const FootMotion& m, Vec2 p);
 
 // Target landing point x_d (algorithm.md §2.1): entry point of the trajectory through c_i;

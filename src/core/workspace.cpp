@@ -255,7 +255,8 @@ struct Walks {
   std::array<Crossing, 8> fwd, bwd;
   int nf = 0, nb = 0;
 };
-void order_crossings(const Crossings& c, const Path& path, Walks& w, bool forward, bool backward) {
+template <bool forward, bool backward>
+void order_crossings(const Crossings& c, const Path& path, Walks& w) {
   const bool turning = path.m.turning;
   const double at_foot = turning ? kOnFoot / (2 * path.rho) : kOnFoot;
   std::array<Crossing, 8> pos, neg;
@@ -270,13 +271,13 @@ void order_crossings(const Crossings& c, const Path& path, Walks& w, bool forwar
     if (n > 0 && squared_norm(x.x() - a[n - 1].x()) <= kSameCrossing * kSameCrossing) return;
     a[n++] = x;
   };
-  if (forward) {
+  if constexpr (forward) {
     for (int k = 0; k < np; ++k) push(w.fwd, w.nf, pos[k]);
     if (turning) {
       for (int k = 0; k < nn; ++k) push(w.fwd, w.nf, neg[k]);
     }
   }
-  if (backward) {
+  if constexpr (backward) {
     for (int k = nn - 1; k >= 0; --k) push(w.bwd, w.nb, neg[k]);
     if (turning) {
       for (int k = np - 1; k >= 0; --k) push(w.bwd, w.nb, pos[k]);
@@ -315,7 +316,7 @@ Trajectory instantaneous_trajectory(const Sector& sec, const FootMotion& m, Vec2
   Crossings c;
   gather_crossings(sec, path, c);
   Walks w;
-  order_crossings(c, path, w, true, true);
+  order_crossings<true, true>(c, path, w);
   int k_exit = -1, k_entry = -1;
   const bool closed_fwd = walk(sec, path, w.fwd, w.nf, +1.0, k_exit);
   const bool closed_bwd = walk(sec, path, w.bwd, w.nb, -1.0, k_entry);
@@ -337,8 +338,10 @@ Trajectory instantaneous_trajectory(const Sector& sec, const FootMotion& m, Vec2
   return tr;
 }
 
-// The walk forward alone: the way is bounded exactly when the forward walk leaves the sector (on
-// a circle the backward walk then leaves it too; a line always leaves).
+// The walk forward alone: the way is bounded when the forward walk leaves the sector (a line
+// always leaves). On a circle the backward walk leaves it too, but where near-duplicate crossings
+// lie either side of the point opposite the foot (a circle tangent to an edge at a corner; see
+// entry_of) the whole trajectory may find no limit where this finds a way.
 double remaining_way(const Sector& sec, const FootMotion& m, Vec2 p) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   if (!sec.contains(p, kInsideTol)) return 0.0;
@@ -348,7 +351,7 @@ double remaining_way(const Sector& sec, const FootMotion& m, Vec2 p) {
   Crossings c;
   gather_crossings(sec, path, c);
   Walks w;
-  order_crossings(c, path, w, true, false);
+  order_crossings<true, false>(c, path, w);
   int k_exit = -1;
   if (!walk(sec, path, w.fwd, w.nf, +1.0, k_exit)) return kInf;
   return k_exit < 0 ? 0.0 : path.length(w.fwd[k_exit].u, +1.0);
@@ -356,20 +359,28 @@ double remaining_way(const Sector& sec, const FootMotion& m, Vec2 p) {
 
 namespace {
 
-// The walk backward alone: the entry point Q of a moving foot at p and the way l from Q to p, as
-// instantaneous_trajectory finds them (the same operations); false where the path never leaves
-// the sector (on a circle the forward walk then stays inside too, as in remaining_way).
-bool entry_of(const Sector& sec, const FootMotion& m, Vec2 p, Vec2& entry, double& l) {
+// The entry point Q of a moving foot at p and, with `l`, the way from Q to p, by the same
+// operations as instantaneous_trajectory; false where that trajectory has no movable limit. The
+// exit R and l_max are not computed. On a circle the forward walk still decides whether the path
+// leaves the sector: the two walks can disagree where near-duplicate crossings lie either side of
+// the point opposite the foot (a circle tangent to an edge at a corner), as they are dropped in
+// the order of each walk.
+bool entry_of(const Sector& sec, const FootMotion& m, Vec2 p, Vec2& entry, double* l) {
   const Path path(m, p);
   if (m.turning && path.rho == 0) return false;
   Crossings c;
   gather_crossings(sec, path, c);
   Walks w;
-  order_crossings(c, path, w, false, true);
-  int k_entry = -1;
+  if (m.turning) {
+    order_crossings<true, true>(c, path, w);
+  } else {
+    order_crossings<false, true>(c, path, w);
+  }
+  int k_exit = -1, k_entry = -1;
   if (!walk(sec, path, w.bwd, w.nb, -1.0, k_entry)) return false;
+  if (m.turning && !walk(sec, path, w.fwd, w.nf, +1.0, k_exit)) return false;
   const double u_entry = k_entry < 0 ? 0.0 : w.bwd[k_entry].u;
-  l = u_entry == 0 ? 0.0 : path.length(u_entry, -1.0);
+  if (l != nullptr) *l = u_entry == 0 ? 0.0 : path.length(u_entry, -1.0);
   entry = k_entry < 0 ? path.point(0.0) : w.bwd[k_entry].x();
   return true;
 }
@@ -380,8 +391,7 @@ Vec2 target_landing_point(const Sector& s, const FootMotion& m) {
   const Vec2 c = s.reference_point();
   if (!m.moving) return c;
   Vec2 entry;
-  double l = 0;
-  return entry_of(s, m, c, entry, l) ? entry : c;
+  return entry_of(s, m, c, entry, nullptr) ? entry : c;
 }
 
 Vec2 hedged_landing_point(const Sector& s, const FootMotion& m, double hedge) {
@@ -389,7 +399,7 @@ Vec2 hedged_landing_point(const Sector& s, const FootMotion& m, double hedge) {
   if (!m.moving) return c;
   Vec2 entry;
   double l = 0;
-  if (!entry_of(s, m, c, entry, l)) return c;
+  if (!entry_of(s, m, c, entry, &l)) return c;
   // the way from the entry point Q toward c_i is the way the foot walks: forward along the line,
   // or about the turning centre in the foot's sense of rotation
   const double way = hedge * l;

@@ -926,6 +926,31 @@ TEST(TargetLandingPoint, TheWalkBackwardAloneFindsTheWholeTrajectorysEntry) {
   EXPECT_GT(bounded, 3000);  // most of the cases have an entry point to find
 }
 
+// A circle through c tangent to an edge at the inner corner opposite c: two near-duplicate
+// crossings lie either side of the point opposite c, the forward and backward walks drop
+// different ones, and the backward walk alone would find an entry point where the whole
+// trajectory through c finds no limit. The target and the hedged point follow the whole
+// trajectory: c, in both senses of motion. (The case was found by a differential test of millions
+// of random sectors and twists.)
+TEST(TargetLandingPoint, ACircleTangentToAnEdgeAtACornerFollowsTheWholeTrajectory) {
+  LegSpec leg;
+  leg.base = {-0.25065058859050093, 0.25};
+  leg.workspace = {0.3, 0.6, 1.1519173063162575, 2.8340546474521178};
+  const Sector s(leg);
+  const Vec2 c = s.reference_point();
+  for (const double sense : {1.0, -1.0}) {
+    const FootMotion m = foot_motion({sense * 0.0074210026841151251, sense * 0.5});
+    const Trajectory tr = instantaneous_trajectory(s, m, c);
+    const Vec2 want = tr.bounded ? tr.entry : c;
+    const Vec2 got = target_landing_point(s, m);
+    EXPECT_EQ(got.x, want.x) << sense;
+    EXPECT_EQ(got.y, want.y) << sense;
+    if (!tr.bounded) {
+      EXPECT_EQ(hedged_landing_point(s, m, 0.25), c) << sense;
+    }
+  }
+}
+
 // ---- hedged landing point, algorithm.md §15 rule 3
 
 // The hedged point lies on the path through c, a fraction `hedge` of the way from x_d to c: going
