@@ -41,7 +41,9 @@ int Planner::order_support_groups(LegArray<int>& order) const noexcept {
   for (int g = 0; g < gait_.group_count; ++g) {
     if ((legs[g] & returning_) != 0) continue;
     double k = kInf;
-    for (LegMask m = legs[g]; m != 0; m &= m - 1) k = std::min(k, time_to_limit(std::countr_zero(m), 1.0));
+    for (LegMask m = legs[g]; m != 0; m &= m - 1) {
+      k = std::min(k, time_to_limit(std::countr_zero(m), 1.0));
+    }
     detail::insert_in_order(key, order, n++, k, g);
   }
   return n;

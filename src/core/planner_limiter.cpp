@@ -109,8 +109,8 @@ double Planner::above_chain_extra(Twist u) const noexcept {
 }
 
 // The last cycle's limited command u' as a scale of u, where u' lies along u (the command has
-// not changed, or only its size): the guess from which the improved rules' root searches of the
-// cycle's limit start (outlook_scale, eq. (13)'s chain). -1 where there is none.
+// not changed, or only its size): the guess from which the root searches of the cycle's limit
+// start (outlook_scale; with the improved rules also eq. (13)'s chain). -1 where there is none.
 double Planner::last_scale(Twist u) const noexcept {
   const double s = std::abs(u.v) >= std::abs(u.w) ? executed_.v / u.v : executed_.w / u.w;
   if (!(s > 0 && s < 1)) return -1.0;
@@ -335,17 +335,17 @@ double Planner::gait_limit_scale(Twist u, int& limiting_leg) const noexcept {
   LegArray<LegMask> group_legs{};
   LegArray<int> leg_at{}, end{};
   LegArray<double> rem_at{}, rate_at{};
-  int m = 0;
+  int later = 0;  // legs of the later groups so far
   for (int k = 0; k < n; ++k) {
     for (int i = 0; i < n_; ++i) {
       if (gait_.group_of_leg[i] != order[k]) continue;
       group_legs[k] |= leg_bit(i);
       if (k == 0) continue;
-      leg_at[m] = i;
-      rem_at[m] = remaining(i);
-      rate_at[m++] = geo_[i].rate;
+      leg_at[later] = i;
+      rem_at[later] = remaining(i);
+      rate_at[later++] = geo_[i].rate;
     }
-    end[k] = m;
+    end[k] = later;
   }
   // creep, eq. (13): the later support groups; their predicted lift-off points depend on the
   // limited speed itself (algorithm.md §4, convention), so solve for the largest feasible s

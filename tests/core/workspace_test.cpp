@@ -908,9 +908,9 @@ TEST(TargetLandingPoint, TheWalkBackwardAloneFindsTheWholeTrajectorysEntry) {
   for (int n = 0; n < 3000; ++n) {
     Twist u{v(rng), w(rng)};
     const int k = kind(rng);
-    if (k == 0) u.w = 0;                  // straight
-    if (k == 1) u.v = 0;                  // a spin in place
-    if (k == 2) u.w = tiny(rng) * u.v;    // a turning radius of a kilometre or more
+    if (k == 0) u.w = 0;                // straight
+    if (k == 1) u.v = 0;                // a spin in place
+    if (k == 2) u.w = tiny(rng) * u.v;  // a turning radius of a kilometre or more
     for (int leg = 0; leg < kChariotLegs; ++leg) {
       const Sector s = sector_of(leg);
       const Vec2 c = s.reference_point();

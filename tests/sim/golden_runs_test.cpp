@@ -206,7 +206,9 @@ TEST_P(ImprovedRuns, LogIsUnchanged) {
 
 // creep, trot and pace were taken again when the improved rules' eq. (13) search and their chain
 // over every group started from the last cycle's scale: the roots move within the searches' widths
-// (the same events in every cycle of seeds 3, 7, 11 and 19, the scales within 1e-9)
+// (the same events in every cycle of seeds 3, 7, 11 and 19, the scales within 1e-9; a review's
+// 4.6 million cycles on every robot without gait changes: the same events, the scales within
+// 2.2e-9)
 INSTANTIATE_TEST_SUITE_P(
     Default, ImprovedRuns,
     ::testing::Values(GoldenImproved{"creep", "", 0x41f02368e0bb2f12ull},
