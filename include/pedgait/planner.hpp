@@ -222,7 +222,9 @@ class Planner final : public GaitPlanner {
   // return-time chain (planner_chain.cpp)
   double remaining(int leg) const noexcept;
   double time_to_limit(int leg, double s) const noexcept;
-  int order_support_groups(LegArray<int>& order) const noexcept;
+  // `legs_in_line`, when given: the legs of each group in line, in the same order
+  int order_support_groups(LegArray<int>& order,
+                           LegArray<LegMask>* legs_in_line = nullptr) const noexcept;
   // `legs`: the legs of the group (GaitSpec::group_legs)
   double chain_step(LegMask legs, double t_prev, Twist u) const noexcept;
   // first_leg: the leg of that group with the smallest t_m

@@ -33,7 +33,8 @@ double Planner::time_to_limit(int leg, double s) const noexcept {
 
 // Support groups ordered by increasing t_m (the order does not depend on the scale); returns
 // their number.
-int Planner::order_support_groups(LegArray<int>& order) const noexcept {
+int Planner::order_support_groups(LegArray<int>& order,
+                                  LegArray<LegMask>* legs_in_line) const noexcept {
   LegArray<LegMask> legs{};
   for (int i = 0; i < n_; ++i) legs[gait_.group_of_leg[i]] |= leg_bit(i);
   LegArray<double> key{};
@@ -45,6 +46,9 @@ int Planner::order_support_groups(LegArray<int>& order) const noexcept {
       k = std::min(k, time_to_limit(std::countr_zero(m), 1.0));
     }
     detail::insert_in_order(key, order, n++, k, g);
+  }
+  if (legs_in_line != nullptr) {
+    for (int k = 0; k < n; ++k) (*legs_in_line)[k] = legs[order[k]];
   }
   return n;
 }
@@ -118,14 +122,15 @@ double Planner::placing_touchdown_time(int leg) const noexcept {
 
 bool Planner::lift_condition(Twist u_lim, double s, int* trigger) const noexcept {
   LegArray<int> order{};
-  const int n = order_support_groups(order);
+  LegArray<LegMask> legs{};
+  const int n = order_support_groups(order, &legs);
   const double tol = cfg().lift_tolerance;
   double t = shortest_putdown_time();
   for (int k = 0; k < n; ++k) {
     double tm = kInf;
     int leg = -1;
-    for (int i = 0; i < n_; ++i) {
-      if (gait_.group_of_leg[i] != order[k]) continue;
+    for (LegMask m = legs[k]; m != 0; m &= m - 1) {
+      const int i = std::countr_zero(m);
       const double ti = time_to_limit(i, s);
       if (leg < 0 || ti < tm) {
         tm = ti;
@@ -136,7 +141,7 @@ bool Planner::lift_condition(Twist u_lim, double s, int* trigger) const noexcept
       if (trigger != nullptr) *trigger = leg;
       return true;
     }
-    if (k + 1 < n) t = chain_step(gait_.group_legs(order[k]), t, u_lim);
+    if (k + 1 < n) t = chain_step(legs[k], t, u_lim);
   }
   return false;
 }

@@ -1,6 +1,7 @@
 // Velocity limitation (algorithm.md §5, §10): the acceleration ramp, the gait's limit of eqs.
 // (8)-(13) and (18)-(21), and the cycle's cap that keeps every standing foot inside its sector.
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -288,7 +289,8 @@ double Planner::gait_limit_scale(Twist u, int& limiting_leg) const noexcept {
   if (!every && returning_ == 0) return 1.0;  // every leg in support: no limitation
 
   LegArray<int> order{};
-  const int n = order_support_groups(order);
+  LegArray<LegMask> group_legs{};
+  const int n = order_support_groups(order, &group_legs);
   const double t0 = complete_return_time();
 
   // eqs. (12), (20), (21): t_m >= t'_r(0) bounds s in closed form for the first support group
@@ -330,17 +332,14 @@ double Planner::gait_limit_scale(Twist u, int& limiting_leg) const noexcept {
   if (s < 1e-9) s = 0.0;  // a speed of nanometres per second is a stop
   if (!every || n < 2) return s;
 
-  // the legs of the groups in line and, for the later groups, their way left and rate: the same
-  // in every evaluation of the slack
-  LegArray<LegMask> group_legs{};
+  // the later groups' legs with their way left and rate: the same in every evaluation of the
+  // slack
   LegArray<int> leg_at{}, end{};
   LegArray<double> rem_at{}, rate_at{};
   int later = 0;  // legs of the later groups so far
-  for (int k = 0; k < n; ++k) {
-    for (int i = 0; i < n_; ++i) {
-      if (gait_.group_of_leg[i] != order[k]) continue;
-      group_legs[k] |= leg_bit(i);
-      if (k == 0) continue;
+  for (int k = 1; k < n; ++k) {
+    for (LegMask m = group_legs[k]; m != 0; m &= m - 1) {
+      const int i = std::countr_zero(m);
       leg_at[later] = i;
       rem_at[later] = remaining(i);
       rate_at[later++] = geo_[i].rate;
