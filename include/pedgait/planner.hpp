@@ -343,6 +343,9 @@ class Planner final : public GaitPlanner {
   std::shared_ptr<const PlannerModel> model_;
   int n_ = 0;      // legs
   GaitSpec gait_;  // in force
+  // the legs of each of gait_'s groups (GaitSpec::group_legs), derived when the gait is set
+  LegArray<LegMask> group_mask_{};
+  void derive_group_masks() noexcept;
   LegArray<LegState> legs_;
   LegArray<LegGeometry> geo_;
   FootMotion motion_;           // direction of the current command

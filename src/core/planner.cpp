@@ -131,7 +131,13 @@ Planner::Planner(const PlannerConfig& config)
 
 Planner::Planner(std::shared_ptr<const PlannerModel> model)
     : model_(std::move(model)), n_(model_->leg_count()), gait_(model_->initial_gait()) {
+  derive_group_masks();
   reset();
+}
+
+void Planner::derive_group_masks() noexcept {
+  group_mask_ = {};
+  for (int i = 0; i < n_; ++i) group_mask_[gait_.group_of_leg[i]] |= leg_bit(i);
 }
 
 void Planner::reset() noexcept {
@@ -169,7 +175,7 @@ bool Planner::returning_on_ground() const noexcept {
 int Planner::returning_group() const noexcept {
   if (returning_ == 0) return -1;
   for (int g = 0; g < gait_.group_count; ++g) {
-    if (gait_.group_legs(g) == returning_) return g;
+    if (group_mask_[g] == returning_) return g;
   }
   return -1;
 }

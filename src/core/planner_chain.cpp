@@ -35,8 +35,7 @@ double Planner::time_to_limit(int leg, double s) const noexcept {
 // their number.
 int Planner::order_support_groups(LegArray<int>& order,
                                   LegArray<LegMask>* legs_in_line) const noexcept {
-  LegArray<LegMask> legs{};
-  for (int i = 0; i < n_; ++i) legs[gait_.group_of_leg[i]] |= leg_bit(i);
+  const LegArray<LegMask>& legs = group_mask_;
   LegArray<double> key{};
   int n = 0;
   for (int g = 0; g < gait_.group_count; ++g) {

@@ -283,6 +283,7 @@ bool Planner::touchdown_from_contact(const PlannerInput& in, PlannerOutput& out)
 // cycle free of allocation (the old gait waits in pending_gait_ until the next request).
 bool Planner::apply_pending_gait() noexcept {
   std::swap(gait_, pending_gait_);
+  derive_group_masks();
   gait_pending_ = false;
   return true;
 }

@@ -286,8 +286,8 @@ double Planner::outlook_slack(const Outlook& o, Twist u, double s, int* failing,
   LegArray<int> order{};
   for (int g = 0; g < groups; ++g) {
     double k = kInf;
-    for (int i = 0; i < n_; ++i) {
-      if (gait_.group_of_leg[i] == g) k = std::min(k, o.limit_time(i, s));
+    for (LegMask m = group_mask_[g]; m != 0; m &= m - 1) {
+      k = std::min(k, o.limit_time(std::countr_zero(m), s));
     }
     detail::insert_in_order(key, order, g, k, g);
   }
@@ -296,8 +296,8 @@ double Planner::outlook_slack(const Outlook& o, Twist u, double s, int* failing,
   FixedPointMotions motion(us);  // the body's motion until a foot lifts
   for (int k = 0; k < groups; ++k) {
     double after = t;
-    for (int i = 0; i < n_; ++i) {
-      if (gait_.group_of_leg[i] != order[k]) continue;
+    for (LegMask m = group_mask_[order[k]]; m != 0; m &= m - 1) {
+      const int i = std::countr_zero(m);
       const double standing = t - o.since[i];
       detail::keep_worst(o.slack_at(i, s, held_until(o, i, t)), i, worst, failing);
       if (sign_only && worst < 0) return worst;

@@ -87,12 +87,13 @@ bool Planner::idle_lift_one_by_one(PlannerOutput& out) noexcept {
 // The legs that lift now: the group first in line (smallest t_m).
 LegMask Planner::first_return_set(int* first_leg) const noexcept {
   LegArray<int> order{};
-  if (order_support_groups(order) == 0) return 0;
+  LegArray<LegMask> legs{};
+  if (order_support_groups(order, &legs) == 0) return 0;
   if (first_leg != nullptr) {
     // the group's leg with the smallest t_m: the one that put the group first
     double tm = kInf;
-    for (int i = 0; i < n_; ++i) {
-      if (gait_.group_of_leg[i] != order[0]) continue;
+    for (LegMask m = legs[0]; m != 0; m &= m - 1) {
+      const int i = std::countr_zero(m);
       const double ti = time_to_limit(i, 1.0);
       if (*first_leg < 0 || ti < tm) {
         tm = ti;
@@ -100,7 +101,7 @@ LegMask Planner::first_return_set(int* first_leg) const noexcept {
       }
     }
   }
-  return gait_.group_legs(order[0]);
+  return legs[0];
 }
 
 // Whether the feet in support other than `lifted`, where they are, and the wheels hold the centre

@@ -45,7 +45,7 @@ void Planner::set_state(const PlannerState& s) {
       "must be the robot's " + std::to_string(n_) + " legs, not " + std::to_string(s.leg_count));
   bool is_group = s.returning == 0;
   for (int g = 0; g < gait_.group_count; ++g) {
-    is_group = is_group || gait_.group_legs(g) == s.returning;
+    is_group = is_group || group_mask_[g] == s.returning;
   }
   // the free gait returns any allowed set of legs together (algorithm.md §16)
   is_group = is_group || (gait_.free && legs_in(s.returning) <= gait_.max_returning &&
