@@ -209,6 +209,56 @@ TEST(PlannerState, AHandMadeStateIsWhereThePlannerStarts) {
   EXPECT_LT(k, 200);
 }
 
+// After a change from creep to pace, the groups are pace's: a lift takes both legs of a side and
+// reports its group (pace_gait: FL, HL in group 0, FR, HR in group 1), and a state with one leg
+// in the air, which creep allowed, is refused while a pace pair is accepted.
+TEST(PlannerState, AfterAGaitChangeTheGroupsAreTheNewGaits) {
+  Planner p(PlannerConfig{chariot3(), creep_gait()});
+  p.request_gait(pace_gait());
+  PlannerOutput out;
+  int k = 0;
+  bool changed = false;
+  while (k++ < 400) {
+    p.update({{0.15, 0}}, out);
+    changed = changed || out.gait_changed;
+    if (changed && out.returning_group >= 0) break;
+  }
+  ASSERT_TRUE(changed);
+  ASSERT_GE(out.returning_group, 0) << "no lift in 400 cycles";
+  const int lifted_side = out.legs[FL].phase != Phase::kSupport ? 0 : 1;
+  EXPECT_EQ(out.returning_group, lifted_side);
+  const int a = lifted_side == 0 ? FL : FR, b = lifted_side == 0 ? HL : HR;
+  EXPECT_NE(out.legs[a].phase, Phase::kSupport);
+  EXPECT_NE(out.legs[b].phase, Phase::kSupport);
+  EXPECT_EQ(out.legs[lifted_side == 0 ? FR : FL].phase, Phase::kSupport);
+  EXPECT_EQ(out.legs[lifted_side == 0 ? HR : HL].phase, Phase::kSupport);
+
+  Planner q(PlannerConfig{chariot3(), creep_gait()});
+  q.request_gait(pace_gait());
+  q.update({{0, 0}}, out);  // every leg down: the change takes effect at once
+  ASSERT_TRUE(out.gait_changed);
+  PlannerState s = q.state();
+  s.returning = leg_bit(FL);
+  s.legs[FL].phase = Phase::kSwinging;
+  s.legs[FL].height = 0.15;
+  try {
+    q.set_state(s);
+    ADD_FAILURE() << "accepted one leg in the air in pace";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "state.returning") << e.what();
+  }
+  s.returning = leg_bit(FR) | leg_bit(HR);
+  s.legs[FL].phase = Phase::kSupport;
+  s.legs[FL].height = 0;
+  for (int i : {FR, HR}) {
+    s.legs[i].phase = Phase::kSwinging;
+    s.legs[i].height = 0.15;
+  }
+  q.set_state(s);
+  q.update({{0.1, 0}}, out);
+  EXPECT_EQ(out.returning_group, 1);
+}
+
 }  // namespace
 }  // namespace pedgait
 
