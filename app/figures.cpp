@@ -1,5 +1,11 @@
 #include "figures.hpp"
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -11,6 +17,43 @@
 namespace pedgait::cli {
 
 namespace fs = std::filesystem;
+
+std::string gnuplot_string(std::string_view text) {
+  std::string s = "'";
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\'') {
+      s += "''";
+    } else {
+      s += u < 0x20 || u == 0x7f ? ' ' : c;
+    }
+  }
+  return s + "'";
+}
+
+int run_gnuplot(const fs::path& dir, const fs::path& script, const fs::path& err) {
+  posix_spawn_file_actions_t actions;
+  if (posix_spawn_file_actions_init(&actions) != 0) return -1;
+  const std::string dir_s = dir.string(), script_s = script.string();
+  const std::string err_s = err.empty() ? std::string("/dev/null") : err.string();
+  int rc = posix_spawn_file_actions_addchdir_np(&actions, dir_s.c_str());
+  if (rc == 0) {
+    rc = posix_spawn_file_actions_addopen(&actions, 2, err_s.c_str(),
+                                          O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  }
+  pid_t pid = -1;
+  if (rc == 0) {
+    char* argv[] = {const_cast<char*>("gnuplot"), const_cast<char*>(script_s.c_str()), nullptr};
+    rc = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
+  }
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) return rc == ENOENT ? 127 : -1;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return -1;
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
 
 void NormalizedPositions::add(const CycleRecord& r, int legs, LegArray<double>& out) {
   for (int i = 0; i < legs; ++i) {
@@ -78,7 +121,7 @@ const char* count_word(int n) {
 std::string support_panel(const std::vector<std::string>& legs) {
   const int n = static_cast<int>(legs.size());
   std::string tics;
-  for (int i = 0; i < n; ++i) tics += (i ? ", '" : "'") + legs[i] + "' " + num(n - i);
+  for (int i = 0; i < n; ++i) tics += (i ? ", " : "") + gnuplot_string(legs[i]) + " " + num(n - i);
   const std::string ns = std::to_string(n);
   return "  set ylabel ''\n  set yrange [0.4:" + num(n + 0.6) + "]\n  set ytics (" + tics +
          ")\n  plot 'data.txt' u ($1-dt/2):($8>0 ? " + num((n + 1) / 2.0) +
@@ -96,11 +139,11 @@ std::string foot_panel(const std::vector<std::string>& legs, const std::string& 
   const int n = static_cast<int>(legs.size());
   std::string tics;
   for (int i = n - 1; i >= 0; --i) {
-    tics += (i < n - 1 ? ", '" : "'") + legs[i] + "' " + num((n - 1 - i) * 1.25);
+    tics += (i < n - 1 ? ", " : "") + gnuplot_string(legs[i]) + " " + num((n - 1 - i) * 1.25);
   }
   const std::string ns = std::to_string(n);
   return "  set yrange [-0.1:" + num((n - 1) * 1.25 + 1.15) + "]\n  set ytics (" + tics +
-         ")\n  plot for [i=1:" + ns + "] '" + data + "' u 1:((" + ns +
+         ")\n  plot for [i=1:" + ns + "] " + gnuplot_string(data) + " u 1:((" + ns +
          "-i)*1.25 + column(7+3*i)) w l lw " + lw + " t legname(i), for [i=1:" + ns +
          "] '' u 1:((" + ns +
          "-i)*1.25 + column(8+3*i)) w l lw 1 dt 3 lc rgb '#555555' t (i==1 ? 'C_{rt}' : '')\n"
@@ -128,12 +171,12 @@ std::string script(const RunLog& log, double dt, std::size_t data_rows) {
   s += "set grid\nset key outside right top\n";
   const std::vector<std::string> legs = log.robot.leg_names();
   const std::string kSupportPanel = support_panel(legs), kFootPanel = foot_panel(legs);
-  s += "legname(i) = word('" + legname_words(legs) + "', i)\n";
+  s += "legname(i) = word(" + gnuplot_string(legname_words(legs)) + ", i)\n";
   s += "do for [ext in 'png svg'] {\n";
   s += terminal(1200, 420);
   // (a) velocity
   s += "  set output 'velocity.'.ext\n";
-  s += "  set title '" + title + ": command and limited twist'\n";
+  s += "  set title " + gnuplot_string(title + ": command and limited twist") + "\n";
   s += "  set xlabel 't [s]'\n  set ylabel 'v [m/s]'\n  set y2label 'w [rad/s]'\n  set y2tics\n";
   s += "  plot 'data.txt' u 1:2 w l lw 1 dt 2 lc rgb '#1f77b4' t 'command v', "
        "'' u 1:3 w l lw 2 lc rgb '#1f77b4' t 'limited v', "
@@ -142,19 +185,21 @@ std::string script(const RunLog& log, double dt, std::size_t data_rows) {
   s += "  unset y2tics\n  unset y2label\n";
   // (b) support pattern
   s += "  set output 'support.'.ext\n";
-  s += "  set title '" + title +
-       ": support pattern (bar: leg in support; shaded: " + count_word(log.robot.leg_count()) +
-       "-leg support)'\n";
+  s += "  set title " +
+       gnuplot_string(title + ": support pattern (bar: leg in support; shaded: " +
+                      count_word(log.robot.leg_count()) + "-leg support)") +
+       "\n";
   s += kSupportPanel;
   // (c) normalized foot positions
   s += "  set output 'foot.'.ext\n";
-  s += "  set title '" + title +
-       ": normalized foot position l/l_max (support rises, return falls)'\n";
+  s += "  set title " +
+       gnuplot_string(title + ": normalized foot position l/l_max (support rises, return falls)") +
+       "\n";
   s += kFootPanel;
   // (d) body path
   s += terminal(700, 700);
   s += "  set output 'path.'.ext\n";
-  s += "  set title '" + title + ": body path'\n";
+  s += "  set title " + gnuplot_string(title + ": body path") + "\n";
   s += "  set size ratio -1\n  set xlabel 'x [m]'\n  set ylabel 'y [m]'\n";
   s +=
       "  plot 'data.txt' u 6:7 w l lw 2 t 'path', '' every ::0::0 u 6:7 w p pt 7 ps 1.5 t 'start', "
@@ -166,7 +211,7 @@ std::string script(const RunLog& log, double dt, std::size_t data_rows) {
   s += "  set output 'overview.'.ext\n";
   // the same plot width in every panel, so that their time axes line up
   s += "  set lmargin at screen 0.07\n  set rmargin at screen 0.85\n";
-  s += "  set multiplot layout 4,1 title '" + title + "'\n";
+  s += "  set multiplot layout 4,1 title " + gnuplot_string(title) + "\n";
   s += "  set xlabel ''\n  set title 'speed'\n  set ylabel 'v [m/s]'\n";
   s += "  plot 'data.txt' u 1:2 w l dt 2 lc rgb '#1f77b4' t 'command', '' u 1:3 w l lw 2 lc rgb "
        "'#1f77b4' t 'limited'\n";
@@ -267,12 +312,7 @@ FiguresResult FigureWriter::finish(const RunLog& run, std::string& message) {
         fig.string();
     return FiguresResult::kNoGnuplot;
   }
-  // the folder in single quotes for the shell, a quote in it as '\''
-  std::string quoted;
-  for (const char ch : staged.string())
-    quoted += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
-  const std::string cmd = "cd '" + quoted + "' && gnuplot plot.gp 2> gnuplot.err";
-  if (std::system(cmd.c_str()) != 0) {
+  if (run_gnuplot(staged, "plot.gp", staged / "gnuplot.err") != 0) {
     return failed(fig.string() + ": gnuplot failed: figures not written");
   }
   // gnuplot does not always fail on a full disk: every figure must be there and not empty
@@ -309,21 +349,20 @@ bool write_window_figure(const fs::path& run_dir, const std::vector<std::string>
   {
     std::ofstream f(script);
     f << "set terminal pngcairo size 1100,700 font 'Sans,10'\n"
-      << "set output '" << fs::absolute(png).string() << "'\n"
+      << "set output " << gnuplot_string(fs::absolute(png).string()) << "\n"
       << "set datafile commentschars '#'\nset grid\nset key outside right top\n"
       << "set xrange [" << t0 << ":" << t1 << "]\n"
-      << "set multiplot layout 2,1 title '" << title << "'\n"
+      << "set multiplot layout 2,1 title " << gnuplot_string(title) << "\n"
       << "set ylabel 'v [m/s], w [rad/s]'\n"
-      << "plot '" << data.string() << "' u 1:2 w l dt 2 lc rgb '#1f77b4' t 'command v', "
+      << "plot " << gnuplot_string(data.string()) << " u 1:2 w l dt 2 lc rgb '#1f77b4' t 'command v', "
       << "'' u 1:3 w l lw 2 lc rgb '#1f77b4' t 'limited v', "
       << "'' u 1:4 w l dt 2 lc rgb '#d62728' t 'command w', "
       << "'' u 1:5 w l lw 2 lc rgb '#d62728' t 'limited w'\n"
       << "set xlabel 't [s]'\nset ylabel 'l/l_{max} (offset per leg), C_{rt}'\n"
-      << "legname(i) = word('" << legname_words(legs) << "', i)\n"
+      << "legname(i) = word(" << gnuplot_string(legname_words(legs)) << ", i)\n"
       << foot_panel(legs, data.string(), "2") << "unset multiplot\n";
   }
-  const std::string cmd = "gnuplot '" + script.string() + "' 2>/dev/null";
-  if (std::system(cmd.c_str()) != 0) {
+  if (run_gnuplot(script.parent_path(), script.filename(), {}) != 0) {
     message = "gnuplot failed on " + script.string();
     return false;
   }
@@ -336,12 +375,14 @@ bool write_speed_figure(const fs::path& data, const fs::path& png, const std::st
   {
     std::ofstream f(script);
     f << "set terminal pngcairo size 1000,700 font 'Sans,10'\n"
-      << "set output '" << png.string() << "'\n"
+      << "set output " << gnuplot_string(png.string()) << "\n"
       << "set datafile commentschars '#'\nset grid\nset key outside right top\n"
-      << "set multiplot layout 2,1 title 'free gait on " << robot_name
-      << " under a slowly rising straight command (paper-fig11)'\n"
+      << "set multiplot layout 2,1 title "
+      << gnuplot_string("free gait on " + robot_name +
+                        " under a slowly rising straight command (paper-fig11)")
+      << "\n"
       << "set ylabel 'share of cycles'\nset yrange [0:1.05]\n"
-      << "plot '" << data.string() << "' index 0 u 1:3 w p pt 7 ps 0.8 t 'no leg in the air', "
+      << "plot " << gnuplot_string(data.string()) << " index 0 u 1:3 w p pt 7 ps 0.8 t 'no leg in the air', "
       << "'' index 0 u 1:4 w p pt 7 ps 0.8 t 'one leg', '' index 0 u 1:5 w p pt 7 ps 0.8 "
          "t 'two legs'\n"
       << "set xlabel 'limited speed |v| [m/s]'\nset ylabel 'duty factor {/Symbol b}'\n"
@@ -358,8 +399,7 @@ bool write_speed_figure(const fs::path& data, const fs::path& png, const std::st
     message = "gnuplot not found (apt-get install gnuplot-nox)";
     return false;
   }
-  const std::string cmd = "gnuplot '" + script.string() + "' 2>/dev/null";
-  if (std::system(cmd.c_str()) != 0) {
+  if (run_gnuplot(fs::absolute(script).parent_path(), script.filename(), {}) != 0) {
     message = "gnuplot failed on " + script.string();
     return false;
   }

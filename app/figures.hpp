@@ -4,12 +4,24 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <string_view>
 
 #include "pedgait/sim/run_log.hpp"
 
 namespace pedgait::cli {
 
 enum class FiguresResult { kWritten, kNoGnuplot, kFailed };
+
+// `text` as a single-quoted gnuplot string: a quote in it doubled and a control character (a line
+// break would end gnuplot's command) written as a space, so that no name or path can end the
+// string; in single quotes gnuplot substitutes no backquoted command.
+std::string gnuplot_string(std::string_view text);
+
+// Runs `gnuplot SCRIPT` in DIR, with no shell between (no name or path is ever parsed as a
+// command), its standard error written to ERR (discarded when ERR is empty). Returns gnuplot's
+// exit status; 127 when gnuplot is not found, -1 when it could not be run or did not exit.
+int run_gnuplot(const std::filesystem::path& dir, const std::filesystem::path& script,
+                const std::filesystem::path& err);
 
 // Writes DIR/figures/{velocity,support,foot,path,overview}.{png,svg} and the data and script
 // that drew them, all in a folder next to DIR/figures that replaces it once complete. kNoGnuplot

@@ -18,6 +18,7 @@
 #include <sstream>
 #include <string>
 
+#include "figures.hpp"
 #include "output_files.hpp"
 #include "pedgait/errors.hpp"
 #include "temp_file.hpp"
@@ -201,6 +202,47 @@ TEST(Outputs, ARunWritesTheLogAndASummaryOfValidJsonAndNoTemporaryFile) {
   for (const auto& entry : fs::directory_iterator(dir.path() / "out")) {
     EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
   }
+}
+
+// A name or a path goes into gnuplot's script as a single-quoted string: a quote doubled and a
+// line break (which would end gnuplot's command) a space, by gnuplot's quoting rules.
+TEST(Figures, NamesAndPathsAreQuotedForGnuplot) {
+  EXPECT_EQ(gnuplot_string("trot on a"), "'trot on a'");
+  EXPECT_EQ(gnuplot_string("x' . system('id') . '"), "'x'' . system(''id'') . '''");
+  EXPECT_EQ(gnuplot_string("a\nb\rc\td"), "'a b c d'");
+  EXPECT_EQ(gnuplot_string("`id` \\ \""), "'`id` \\ \"'");
+  EXPECT_EQ(gnuplot_string(""), "''");
+}
+
+// A scenario, a gait file and an output folder whose names would run a command if pasted into
+// gnuplot's script or a shell's command line run nothing: the figures are drawn and no file of
+// the commands appears.
+TEST(Figures, NamesThatHoldCommandsRunNothing) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "gnuplot not installed";
+  }
+  const TempDir dir;
+  const fs::path marker = dir.path() / "ran";
+  const std::string call = "' . system('touch " + marker.string() + "') . '";
+  const std::string shell = "'$(touch " + marker.string() + ")'";
+  const std::string scenario =
+      dir.write("a.yaml", "name: \"s" + call + "\"\n" + std::string(kShortCommands));
+  RunRequest rq = request(scenario, dir.path() / ("out" + shell));
+  rq.gait = dir.write("g.yaml", "name: \"g" + call +
+                                    "\"\ngroups: [[FL, HR], [FR, HL]]\nlimiter: while-returning\n");
+  rq.figures = true;
+  execute_run(rq);
+  EXPECT_TRUE(fs::is_regular_file(rq.out / "figures" / "overview.svg"));
+  EXPECT_FALSE(fs::exists(marker));
+  // the close-up's title and paths (its script is named after its PNG)
+  std::string message;
+  const fs::path png = rq.out / ("w" + shell + ".png");
+  fs::create_directories(png.parent_path());  // the marker's path holds slashes
+  EXPECT_TRUE(write_window_figure(rq.out, {"FL", "FR", "HL", "HR"}, 0, 0.5, png, "t" + call,
+                                  message))
+      << message;
+  EXPECT_TRUE(fs::is_regular_file(png));
+  EXPECT_FALSE(fs::exists(marker));
 }
 
 // summary.json names the rules of a PEDM gait (the improved ones unless asked otherwise); the
