@@ -303,6 +303,49 @@ bool walk(const Sector& sec, const Path& path, const std::array<Crossing, 8>& a,
   return !path.m.turning;
 }
 
+// The ends of the way through the foot (algorithm.md §2): the entry point Q and the exit R, the
+// movable limit, each with its path parameter (0: the way ends at the foot itself); set only for
+// the ends asked for (walk_ends).
+struct Ends {
+  double u_entry, u_exit;
+  Vec2 entry, exit;
+};
+
+// The way through a moving foot (rho > 0 on a circle) from its crossings with the sector's edges
+// and circles, walking from the foot backward to the entry and forward to the exit: false where it
+// has no movable limit. Only the ends asked for are set, and only the walks they need are ordered
+// and walked. On a line every walk leaves the sector (it runs on to infinity). On a circle the
+// forward walk decides, for the entry too, whether the path leaves it: the two walks can disagree
+// where near-duplicate crossings lie either side of the point opposite the foot (a circle tangent
+// to an edge at a corner), as they are dropped in the order of each walk. So the entry alone
+// (entry_of) is the whole trajectory's to the bit, and the exit alone (remaining_way), walking
+// forward only, may find a way where the whole trajectory finds no limit.
+template <bool with_entry, bool with_exit>
+bool walk_ends(const Sector& sec, const Path& path, Ends& ends) {
+  static_assert(with_entry || with_exit);
+  const bool forward = with_exit || path.m.turning;
+  Crossings c;
+  gather_crossings(sec, path, c);
+  Walks w;
+  if (forward) {
+    order_crossings<true, with_entry>(c, path, w);
+  } else {
+    order_crossings<false, with_entry>(c, path, w);
+  }
+  int k_entry = -1, k_exit = -1;
+  if (with_entry && !walk(sec, path, w.bwd, w.nb, -1.0, k_entry)) return false;
+  if (forward && !walk(sec, path, w.fwd, w.nf, +1.0, k_exit)) return false;
+  if constexpr (with_entry) {
+    ends.u_entry = k_entry < 0 ? 0.0 : w.bwd[k_entry].u;
+    ends.entry = k_entry < 0 ? path.point(0.0) : w.bwd[k_entry].x();
+  }
+  if constexpr (with_exit) {
+    ends.u_exit = k_exit < 0 ? 0.0 : w.fwd[k_exit].u;
+    ends.exit = k_exit < 0 ? path.point(0.0) : w.fwd[k_exit].x();
+  }
+  return true;
+}
+
 }  // namespace
 
 Trajectory instantaneous_trajectory(const Sector& sec, const FootMotion& m, Vec2 p) {
@@ -313,14 +356,8 @@ Trajectory instantaneous_trajectory(const Sector& sec, const FootMotion& m, Vec2
   const Path path(m, p);
   if (m.turning && path.rho == 0) return tr;  // a foot on the turning centre does not move
 
-  Crossings c;
-  gather_crossings(sec, path, c);
-  Walks w;
-  order_crossings<true, true>(c, path, w);
-  int k_exit = -1, k_entry = -1;
-  const bool closed_fwd = walk(sec, path, w.fwd, w.nf, +1.0, k_exit);
-  const bool closed_bwd = walk(sec, path, w.bwd, w.nb, -1.0, k_entry);
-  if (!closed_fwd || !closed_bwd) {
+  Ends ends;
+  if (!walk_ends<true, true>(sec, path, ends)) {
     // the whole circle lies inside: no movable limit (algorithm.md §2, special cases)
     tr.bounded = false;
     tr.l = 0;
@@ -328,60 +365,42 @@ Trajectory instantaneous_trajectory(const Sector& sec, const FootMotion& m, Vec2
     return tr;
   }
   // a way ended by the foot itself (parameter 0) has length 0 and ends at the foot
-  const double u_exit = k_exit < 0 ? 0.0 : w.fwd[k_exit].u;
-  const double u_entry = k_entry < 0 ? 0.0 : w.bwd[k_entry].u;
   tr.bounded = true;
-  tr.l = u_entry == 0 ? 0.0 : path.length(u_entry, -1.0);
-  tr.l_max = tr.l + (u_exit == 0 ? 0.0 : path.length(u_exit, +1.0));
-  tr.entry = k_entry < 0 ? path.point(0.0) : w.bwd[k_entry].x();
-  tr.exit = k_exit < 0 ? path.point(0.0) : w.fwd[k_exit].x();
+  tr.l = ends.u_entry == 0 ? 0.0 : path.length(ends.u_entry, -1.0);
+  tr.l_max = tr.l + (ends.u_exit == 0 ? 0.0 : path.length(ends.u_exit, +1.0));
+  tr.entry = ends.entry;
+  tr.exit = ends.exit;
   return tr;
 }
 
 // The walk forward alone: the way is bounded when the forward walk leaves the sector (a line
 // always leaves). On a circle the backward walk leaves it too, but where near-duplicate crossings
 // lie either side of the point opposite the foot (a circle tangent to an edge at a corner; see
-// entry_of) the whole trajectory may find no limit where this finds a way.
+// walk_ends) the whole trajectory may find no limit where this finds a way.
 double remaining_way(const Sector& sec, const FootMotion& m, Vec2 p) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   if (!sec.contains(p, kInsideTol)) return 0.0;
   if (!m.moving) return kInf;  // as a trajectory with no movable limit
   const Path path(m, p);
   if (m.turning && path.rho == 0) return kInf;
-  Crossings c;
-  gather_crossings(sec, path, c);
-  Walks w;
-  order_crossings<true, false>(c, path, w);
-  int k_exit = -1;
-  if (!walk(sec, path, w.fwd, w.nf, +1.0, k_exit)) return kInf;
-  return k_exit < 0 ? 0.0 : path.length(w.fwd[k_exit].u, +1.0);
+  Ends ends;
+  if (!walk_ends<false, true>(sec, path, ends)) return kInf;
+  return ends.u_exit == 0 ? 0.0 : path.length(ends.u_exit, +1.0);
 }
 
 namespace {
 
 // The entry point Q of a moving foot at p and, with `l`, the way from Q to p, by the same
-// operations as instantaneous_trajectory; false where that trajectory has no movable limit. The
-// exit R and l_max are not computed. On a circle the forward walk still decides whether the path
-// leaves the sector: the two walks can disagree where near-duplicate crossings lie either side of
-// the point opposite the foot (a circle tangent to an edge at a corner), as they are dropped in
-// the order of each walk.
+// operations as instantaneous_trajectory (walk_ends, the exit R and l_max left out); false where
+// that trajectory has no movable limit. On a circle the forward walk still decides whether the
+// path leaves the sector (walk_ends).
 bool entry_of(const Sector& sec, const FootMotion& m, Vec2 p, Vec2& entry, double* l) {
   const Path path(m, p);
   if (m.turning && path.rho == 0) return false;
-  Crossings c;
-  gather_crossings(sec, path, c);
-  Walks w;
-  if (m.turning) {
-    order_crossings<true, true>(c, path, w);
-  } else {
-    order_crossings<false, true>(c, path, w);
-  }
-  int k_exit = -1, k_entry = -1;
-  if (!walk(sec, path, w.bwd, w.nb, -1.0, k_entry)) return false;
-  if (m.turning && !walk(sec, path, w.fwd, w.nf, +1.0, k_exit)) return false;
-  const double u_entry = k_entry < 0 ? 0.0 : w.bwd[k_entry].u;
-  if (l != nullptr) *l = u_entry == 0 ? 0.0 : path.length(u_entry, -1.0);
-  entry = k_entry < 0 ? path.point(0.0) : w.bwd[k_entry].x();
+  Ends ends;
+  if (!walk_ends<true, false>(sec, path, ends)) return false;
+  if (l != nullptr) *l = ends.u_entry == 0 ? 0.0 : path.length(ends.u_entry, -1.0);
+  entry = ends.entry;
   return true;
 }
 
