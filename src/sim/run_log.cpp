@@ -340,9 +340,14 @@ RunLog read_log(const std::string& path, bool keep, std::size_t& rows) {
     }
     first_extra += kWhyColumns.size();
   }
-  // the gait of each cycle, by name, in the last column
-  const bool has_gait = header.size() > first_extra && header.back() == "gait";
-  const std::size_t end_extra = header.size() - (has_gait ? 1 : 0);
+  // the gait of each cycle, by name, after the simulator's columns; columns after it are of a
+  // later version (interfaces.md: new columns come at the end) and are not read
+  const auto gait_column = std::find(header.begin() + static_cast<std::ptrdiff_t>(
+                                         std::min(first_extra, header.size())),
+                                     header.end(), "gait");
+  const bool has_gait = gait_column != header.end();
+  const std::size_t end_extra =
+      has_gait ? static_cast<std::size_t>(gait_column - header.begin()) : header.size();
   for (std::size_t k = first_extra; k < end_extra; ++k) log.extra_columns.push_back(header[k]);
 
   int line_no = 1;
@@ -411,7 +416,11 @@ RunLog read_log(const std::string& path, bool keep, std::size_t& rows) {
       r.out.scale = finite(index.at("scale"));
     }
     if (has_why) {
-      (void)num(index.at("margin"));  // recomputed from the feet when needed
+      // recomputed from the feet when needed; -inf where fewer than three points support
+      const double margin = num(index.at("margin"));
+      if (std::isnan(margin) || margin == INFINITY) {
+        throw InputError(path, line_no, "margin", "must be a number or -inf");
+      }
       // the legs that lifted, by name: their lift events
       const std::string& lifted = f[index.at("lifted")];
       for (std::size_t a = 0; !lifted.empty() && a <= lifted.size();) {
@@ -441,7 +450,7 @@ RunLog read_log(const std::string& path, bool keep, std::size_t& rows) {
     }
     for (std::size_t k = first_extra; k < end_extra; ++k) r.extra.push_back(num(k));
     if (has_gait) {
-      const std::string& g = f.back();
+      const std::string& g = f[end_extra];
       if (g.empty() || !text_problem(g).empty()) {
         throw InputError(path, line_no, "gait", "must name the gait of the cycle");
       }

@@ -424,6 +424,36 @@ TEST(RunLogReader, TheWhyColumnsNameLegsAndRules) {
   expect_error(dir.write("e.csv", with_field("margin", 2, "wide")), 2, "margin");
 }
 
+// The stability margin is a number, or -inf where fewer than three points support the body; a
+// NaN there reached view.html
+TEST(RunLogReader, TheMarginIsANumberOrMinusInfinity) {
+  TempDir dir;
+  expect_error(dir.write("a.csv", with_field("margin", 2, "nan")), 2, "margin");
+  expect_error(dir.write("b.csv", with_field("margin", 3, "inf")), 3, "margin");
+  EXPECT_EQ(read_log_csv(dir.write("c.csv", with_field("margin", 2, "-inf"))).rows.size(), 3u);
+}
+
+// Columns after the gait's, as a later version may add (interfaces.md: new columns come at the
+// end), are not read: the gait of each row and the simulator's columns are as written.
+TEST(RunLogReader, ColumnsAfterTheGaitsAreLeftUnread) {
+  RunLog log = sample_log();
+  log.gaits = {"trot", "pace"};
+  log.rows[2].gait = 1;
+  std::vector<std::string> lines = split(written(log), '\n');
+  ASSERT_TRUE(lines[0].ends_with(",gait")) << lines[0];
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    if (!lines[k].empty()) lines[k] += k == 0 ? ",future,notes" : ",x,a note";
+  }
+  TempDir dir;
+  const RunLog back = read_log_csv(dir.write("later.csv", join(lines, '\n')));
+  ASSERT_EQ(back.rows.size(), 3u);
+  EXPECT_EQ(back.extra_columns, log.extra_columns);
+  ASSERT_EQ(back.gaits.size(), 2u);
+  EXPECT_EQ(back.gaits[static_cast<std::size_t>(back.rows[0].gait)], "trot");
+  EXPECT_EQ(back.gaits[static_cast<std::size_t>(back.rows[2].gait)], "pace");
+  EXPECT_EQ(back.rows[1].extra, log.rows[1].extra);
+}
+
 TEST(RunLogReader, TimesFiniteAndIncreasingTheTwistFinite) {
   // issue 11: compare gave K_s = 0 for a log whose times were NaN
   TempDir dir;
