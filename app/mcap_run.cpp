@@ -443,6 +443,7 @@ void write_run_mcap(const RunLog& log, const std::filesystem::path& file) {
 
 #include <iostream>
 
+#include "json_depth.hpp"
 #include "registry.hpp"
 #include "run_support.hpp"
 
@@ -478,9 +479,13 @@ void export_mcap(const ExportRequest& rq) {
   }
   log.robot = robot;
   // the run's names from its summary, when it has one
-  std::ifstream in(dir / "summary.json");
-  if (in) {
-    const nlohmann::json s = nlohmann::json::parse(in, nullptr, false);
+  std::ifstream in(dir / "summary.json", std::ios::binary);
+  std::ostringstream summary_text;
+  if (in) summary_text << in.rdbuf();
+  // a summary nested too deep for the parser's result to be used safely is left out, as a
+  // missing or broken one is
+  if (in && json_nests_within(summary_text.view())) {
+    const nlohmann::json s = nlohmann::json::parse(summary_text.view(), nullptr, false);
     if (s.is_object()) {
       if (s.contains("gait") && s["gait"].is_string()) log.gait = s["gait"];
       if (s.contains("scenario") && s["scenario"].is_string()) log.scenario = s["scenario"];

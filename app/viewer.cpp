@@ -8,6 +8,7 @@
 #include <memory>
 #include <sstream>
 
+#include "json_depth.hpp"
 #include "output_files.hpp"
 #include "pedgait/sim/run_log.hpp"
 #include "registry.hpp"
@@ -212,6 +213,11 @@ bool write_view_html(const std::filesystem::path& run_dir, std::string& message)
     }
   }
   nlohmann::json summary;
+  if (!json_nests_within(summary_text)) {
+    message = (run_dir / "summary.json").string() + ": nested deeper than " +
+              std::to_string(kMaxJsonDepth) + " levels (written by `pedgait run`?)";
+    return false;
+  }
   try {
     summary = nlohmann::json::parse(summary_text);
   } catch (const nlohmann::json::parse_error& e) {
@@ -261,8 +267,9 @@ const Registration view_command(51, [](CLI::App& app) {
       // a log.csv that is not a run's: as export-mcap says it, nothing written
       throw CLI::RuntimeError(report_error(e));
     }
-    (ok ? std::cout : std::cerr) << message << '\n';
-    if (!ok) throw CLI::RuntimeError(1);
+    // a failure is reported as every command reports one: "pedgait: ..." and exit code 2
+    if (!ok) throw CLI::RuntimeError(report_error(std::runtime_error(message)));
+    std::cout << message << '\n';
   });
 });
 

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "command_line.hpp"
+#include "json_depth.hpp"
 #include "pedgait/errors.hpp"
 #include "registry.hpp"
 #include "run_support.hpp"
@@ -141,6 +142,42 @@ TEST(ViewCommand, ALogThatIsNoRunsIsRefusedAndNothingIsWritten) {
       EXPECT_EQ(f.path().filename().string().find(".tmp"), std::string::npos) << f.path();
     }
   }
+  ::unsetenv("PEDGAIT_VIEWER_HTML");
+}
+
+// How deep a JSON text nests, brackets in strings not counted
+TEST(JsonDepth, CountsTheBracketsOutsideStrings) {
+  EXPECT_TRUE(json_nests_within("{\"a\": [1, {\"b\": []}]}", 4));
+  EXPECT_FALSE(json_nests_within("{\"a\": [1, {\"b\": []}]}", 3));
+  EXPECT_TRUE(json_nests_within("[\"[[[[\", \"\\\"[[[\"]", 1));
+  EXPECT_TRUE(json_nests_within("", 0));
+  EXPECT_FALSE(json_nests_within(std::string(100000, '[') + std::string(100000, ']')));
+  EXPECT_TRUE(json_nests_within(std::string(kMaxJsonDepth, '{')));
+}
+
+// A summary.json nested 100 000 deep (200 kB) crashed `pedgait view` (the JSON library's
+// dump() recurses once per level): it is refused, the file named, like any broken summary,
+// with the exit code of every command's error and no page written.
+TEST(ViewCommand, ASummaryNestedTooDeepIsRefused) {
+  const TempDir dir;
+  const std::string page = dir.write(
+      "viewer.html", R"(<html><script type="application/json" id="pedgait-data">null</script>)");
+  ::setenv("PEDGAIT_VIEWER_HTML", page.c_str(), 1);
+  const fs::path run = short_run(dir);
+  const fs::path view = run / "view.html";
+  std::ofstream(run / "summary.json", std::ios::binary | std::ios::trunc)
+      << std::string(100000, '[') << std::string(100000, ']');
+  fs::remove(view);
+  std::string message;
+  EXPECT_FALSE(write_view_html(run, message));
+  EXPECT_EQ(message.rfind((run / "summary.json").string() + ": nested deeper than 64", 0), 0u)
+      << message;
+  EXPECT_EQ(view_command(run), 2);
+  EXPECT_FALSE(fs::exists(view));
+  // a summary that is not JSON: the same exit code
+  std::ofstream(run / "summary.json", std::ios::binary | std::ios::trunc) << "{";
+  EXPECT_EQ(view_command(run), 2);
+  EXPECT_FALSE(fs::exists(view));
   ::unsetenv("PEDGAIT_VIEWER_HTML");
 }
 
