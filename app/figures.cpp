@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -31,16 +32,37 @@ std::string gnuplot_string(std::string_view text) {
   return s + "'";
 }
 
+bool figure_complete(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
+  if (!in) return false;
+  const std::streamoff size = in.tellg();
+  constexpr std::streamoff kTail = 64;
+  if (size <= 0) return false;
+  const std::streamoff from = std::max<std::streamoff>(0, size - kTail);
+  std::string tail(static_cast<std::size_t>(size - from), '\0');
+  in.seekg(from);
+  if (!in.read(tail.data(), static_cast<std::streamsize>(tail.size()))) return false;
+  if (file.extension() == ".png") {
+    // the IEND chunk: length 0, type, CRC (the PNG specification's last 12 bytes)
+    static const std::string kEnd("\x00\x00\x00\x00IEND\xae\x42\x60\x82", 12);
+    return tail.ends_with(kEnd);
+  }
+  while (!tail.empty() && (tail.back() == '\n' || tail.back() == '\r' || tail.back() == ' ')) {
+    tail.pop_back();
+  }
+  return tail.ends_with("</svg>");
+}
+
 int run_gnuplot(const fs::path& dir, const fs::path& script, const fs::path& err) {
   posix_spawn_file_actions_t actions;
   if (posix_spawn_file_actions_init(&actions) != 0) return -1;
   const std::string dir_s = dir.string(), script_s = script.string();
   const std::string err_s = err.empty() ? std::string("/dev/null") : err.string();
-  int rc = posix_spawn_file_actions_addchdir_np(&actions, dir_s.c_str());
-  if (rc == 0) {
-    rc = posix_spawn_file_actions_addopen(&actions, 2, err_s.c_str(),
-                                          O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  }
+  // the actions run in order: ERR is opened before the change of folder, so that a path
+  // relative to the caller's folder means the same file
+  int rc = posix_spawn_file_actions_addopen(&actions, 2, err_s.c_str(),
+                                            O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (rc == 0) rc = posix_spawn_file_actions_addchdir_np(&actions, dir_s.c_str());
   pid_t pid = -1;
   if (rc == 0) {
     char* argv[] = {const_cast<char*>("gnuplot"), const_cast<char*>(script_s.c_str()), nullptr};
@@ -315,11 +337,11 @@ FiguresResult FigureWriter::finish(const RunLog& run, std::string& message) {
   if (run_gnuplot(staged, "plot.gp", staged / "gnuplot.err") != 0) {
     return failed(fig.string() + ": gnuplot failed: figures not written");
   }
-  // gnuplot does not always fail on a full disk: every figure must be there and not empty
+  // gnuplot does not always fail on a full disk: every figure must be there and whole
   for (const char* name : {"velocity", "support", "foot", "path", "overview"}) {
     for (const char* ext : {".png", ".svg"}) {
       const fs::path file = staged / (std::string(name) + ext);
-      if (!fs::is_regular_file(file, ec) || fs::file_size(file, ec) == 0 || ec) {
+      if (!figure_complete(file)) {
         return failed((fig / file.filename()).string() +
                       ": not written by gnuplot (a full disk?): figures not written");
       }

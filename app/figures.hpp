@@ -17,6 +17,10 @@ enum class FiguresResult { kWritten, kNoGnuplot, kFailed };
 // string; in single quotes gnuplot substitutes no backquoted command.
 std::string gnuplot_string(std::string_view text);
 
+// Whether a PNG or SVG file that gnuplot wrote is whole: a PNG ends with its IEND chunk, an SVG
+// with its closing tag (gnuplot does not always fail when the disk fills under it).
+bool figure_complete(const std::filesystem::path& file);
+
 // Runs `gnuplot SCRIPT` in DIR, with no shell between (no name or path is ever parsed as a
 // command), its standard error written to ERR (discarded when ERR is empty). Returns gnuplot's
 // exit status; 127 when gnuplot is not found, -1 when it could not be run or did not exit.

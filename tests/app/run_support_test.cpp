@@ -245,6 +245,46 @@ TEST(Figures, NamesThatHoldCommandsRunNothing) {
   EXPECT_FALSE(fs::exists(marker));
 }
 
+// A figure cut short (the disk filled under gnuplot, which then did not always fail) is told from
+// a whole one: a PNG ends with its IEND chunk, an SVG with its closing tag.
+TEST(Figures, AFigureCutShortIsToldFromAWholeOne) {
+  const TempDir dir;
+  const std::string iend("\x00\x00\x00\x00IEND\xae\x42\x60\x82", 12);
+  const std::string png = std::string("\x89PNG\r\n\x1a\n", 8) + std::string(100, 'x');
+  EXPECT_TRUE(figure_complete(dir.write("a.png", png + iend)));
+  EXPECT_FALSE(figure_complete(dir.write("b.png", png + iend.substr(0, 8))));
+  EXPECT_FALSE(figure_complete(dir.write("c.png", png)));
+  EXPECT_TRUE(figure_complete(dir.write("a.svg", "<svg>\n<g>\n</g>\n</svg>\n\n")));
+  EXPECT_FALSE(figure_complete(dir.write("b.svg", "<svg>\n<g>\n</g>\n</sv")));
+  EXPECT_FALSE(figure_complete(dir.write("c.svg", "")));
+  EXPECT_FALSE(figure_complete(dir.path() / "missing.svg"));
+}
+
+// The figures of a run into a folder named relative to the working folder are drawn (gnuplot
+// runs in the figures' folder; its error file was once opened after that change of folder)
+TEST(Figures, ARelativeOutputFolderGetsItsFigures) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "gnuplot not installed";
+  }
+  const TempDir dir;
+  const std::string scenario = dir.write("a.yaml", std::string(kShortCommands));
+  const fs::path before = fs::current_path();
+  fs::current_path(dir.path());
+  RunRequest rq = request(scenario, "rel/run");
+  rq.gait = "trot";
+  rq.figures = true;
+  std::string error;
+  try {
+    execute_run(rq);
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  fs::current_path(before);
+  EXPECT_EQ(error, "");
+  EXPECT_TRUE(figure_complete(dir.path() / "rel/run/figures/overview.svg"));
+  EXPECT_TRUE(figure_complete(dir.path() / "rel/run/figures/path.png"));
+}
+
 // summary.json names the rules of a PEDM gait (the improved ones unless asked otherwise); the
 // paper's rules give the paper's run, the improved ones another on a command that changes
 TEST(Outputs, TheSummaryNamesTheRules) {
