@@ -42,6 +42,17 @@ std::string xml_text(const std::string& s) {
   return out;
 }
 
+// text for an XML comment: XML allows no "--" in one, nor a '-' just before its end
+std::string xml_comment_text(const std::string& s) {
+  std::string out;
+  for (const char c : xml_text(s)) {
+    if (c == '-' && !out.empty() && out.back() == '-') out += ' ';
+    out += c;
+  }
+  if (!out.empty() && out.back() == '-') out += ' ';
+  return out;
+}
+
 // inertia tensor entries ixx iyy izz ixy ixz iyz
 using Inertia = std::array<double, 6>;
 
@@ -88,7 +99,7 @@ std::string robot_urdf(const Robot& robot, const OdeModelParams& params) {
   const ModelSpec spec = build_model_spec(robot, params, reference_stance(robot));
   std::ostringstream o;
   o << "<?xml version=\"1.0\"?>\n"
-    << "<!-- " << xml_text(robot.name)
+    << "<!-- " << xml_comment_text(robot.name)
     << ": written by `pedgait urdf` from the physics model (docs/tools.md). base_link is the "
        "body frame on the ground under the body's centre; a joint's position is the planner's "
        "joint angle (log.csv's joint columns have the joints' names). -->\n"

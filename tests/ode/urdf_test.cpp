@@ -127,6 +127,24 @@ TEST(Urdf, MatchesThePhysicsModelOfTheHexapods) {
   }
 }
 
+// A robot named "Mk--2-" gave a comment with "--" in it, which XML forbids (xmllint and Python's
+// parser refused the file): the comment spaces the hyphens, the robot's name attribute keeps
+// them.
+TEST(Urdf, ANameWithHyphensGivesAWellFormedComment) {
+  Robot r = chariot3();
+  r.name = "Mk--2-";
+  const std::string urdf = robot_urdf(r, OdeModelParams{});
+  const std::size_t open = urdf.find("<!--");
+  ASSERT_NE(open, std::string::npos);
+  const std::size_t close = urdf.find("-->", open + 4);
+  ASSERT_NE(close, std::string::npos);
+  const std::string inside = urdf.substr(open + 4, close - open - 4);
+  EXPECT_EQ(inside.find("--"), std::string::npos) << inside;
+  EXPECT_NE(inside.back(), '-');
+  EXPECT_EQ(inside.rfind(" Mk- -2- :", 0), 0u) << inside;
+  EXPECT_NE(urdf.find("<robot name=\"Mk--2-\">"), std::string::npos);
+}
+
 TEST(Urdf, JointNamesAreStable) {
   const Robot r = chariot3();
   EXPECT_EQ(joint_name(r, 0, 0), "FL_hip_yaw");
