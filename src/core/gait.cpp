@@ -202,9 +202,14 @@ void validate(const GaitSpec& gait) {
   if (!gait.name.empty() && !text_problem(gait.name).empty()) {
     throw ConfigError("gait.name", text_problem(gait.name));
   }
-  // the name is a cell of log.csv's last column
+  // the name is a cell of log.csv's gait column, written as it is: a comma would end the cell
+  // and a double quote would be read as CSV quoting
   if (gait.name.find(',') != std::string::npos) {
     throw ConfigError("gait.name", "must not contain a comma (it names the gait in log.csv)");
+  }
+  if (gait.name.find('"') != std::string::npos) {
+    throw ConfigError("gait.name",
+                      "must not contain a double quote (it names the gait in log.csv)");
   }
 }
 

@@ -124,7 +124,14 @@ INSTANTIATE_TEST_SUITE_P(
                 "gait.groups.2"},
         BadGait{"empty group among three",
                 {"x", 4, 3, {0, 2, 0, 2}, LimiterPolicy::kEverySupportGroup},
-                "gait.groups.2"}),
+                "gait.groups.2"},
+        // the name is a cell of log.csv
+        BadGait{"comma in the name",
+                {"a,b", 4, 2, {0, 1, 1, 0}, LimiterPolicy::kWhileReturning},
+                "gait.name"},
+        BadGait{"double quote in the name",
+                {"\"a", 4, 2, {0, 1, 1, 0}, LimiterPolicy::kWhileReturning},
+                "gait.name"}),
     [](const ::testing::TestParamInfo<BadGait>& info) {
       std::string name;
       for (const char* c = info.param.what; *c; ++c) name += (*c == ' ') ? '_' : *c;
