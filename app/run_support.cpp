@@ -8,6 +8,7 @@
 #include <new>
 #include <optional>
 #include <system_error>
+#include <yaml-cpp/yaml.h>
 
 #include "figures.hpp"
 #include "mcap_run.hpp"
@@ -403,6 +404,26 @@ Robot resolve_robot(const RunRequest& rq, const Scenario& scenario) {
 
 namespace {
 
+// Throws a ConfigError about a field of the run's robot as an InputError at the field's line of the
+// robot's file (the file's first line when the field is not written there: its default was
+// taken); of the built-in Chariot III, a runtime error naming it.
+[[noreturn]] void throw_robot_file_error(const std::string& path, const ConfigError& e,
+                                         const std::string& simulator) {
+  const std::string what = std::string(e.what()).substr(e.field().size() + 2);
+  if (path.empty()) {
+    throw std::runtime_error("the built-in Chariot III: " + e.field() + ": " + what + " (--sim " +
+                             simulator + ")");
+  }
+  int line = 1;
+  try {
+    const YAML::Node root = YAML::LoadFile(path);
+    if (root.IsMap() && root[e.field()]) line = root[e.field()].Mark().line + 1;
+  } catch (const YAML::Exception&) {
+    // the file loaded as a robot already: its first line then
+  }
+  throw InputError(path, line, e.field(), what + " (--sim " + simulator + ")");
+}
+
 // a run made ready: every name, file and option checked, the output folder too when asked
 struct PreparedRun {
   RunOptions options;
@@ -441,7 +462,13 @@ PreparedRun prepare_run(const RunRequest& rq, bool check_out) {
   }
   if (check_out) prepare_output_dir(rq.out, "--out");
   p.planner = std::move(run_gait.planner);
-  p.simulator = sim.make(p.planner->robot(), p.options);
+  try {
+    p.simulator = sim.make(p.planner->robot(), p.options);
+  } catch (const ConfigError& e) {
+    // a robot the simulator cannot model (the physics simulation's steps): named in its file
+    throw_robot_file_error(rq.robot.empty() ? scenario_robot_path(p.scenario) : rq.robot, e,
+                           rq.simulator);
+  }
   return p;
 }
 

@@ -5,6 +5,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "pedgait/errors.hpp"
+#include "pedgait/sim/run_log.hpp"
 #include "pedgait/sim_ode/checks.hpp"
 #include "vec3_ops.hpp"
 
@@ -12,12 +14,14 @@ namespace pedgait::ode {
 
 namespace {
 
-// n such that n * small = large, or throw
-int whole_ratio(double large, double small, const char* what) {
+// n such that n * small = large, or a ConfigError naming the robot's `field` (the larger one)
+int whole_ratio(double large, double small, const char* field, const char* of_what) {
   const double r = large / small;
   const long n = std::lround(r);
   if (n < 1 || std::abs(r - static_cast<double>(n)) > 1e-6) {
-    throw std::invalid_argument(std::string(what) + " must be a whole multiple");
+    throw ConfigError(field, "must be a whole number of " + std::string(of_what) + " (" +
+                                 format_number(small) + " s) for the physics simulation, not " +
+                                 format_number(large) + " s");
   }
   return static_cast<int>(n);
 }
@@ -82,9 +86,9 @@ OdeSimulator::OdeSimulator(const Robot& robot, const OdeOptions& options)
     throw std::invalid_argument("load_feedforward_time must be finite and >= 0");
   }
   hardware_cycles_ =
-      whole_ratio(robot_.cycle_time, robot_.hardware_cycle, "cycle_time over hardware_cycle");
+      whole_ratio(robot_.cycle_time, robot_.hardware_cycle, "cycle_time", "hardware cycles");
   physics_steps_ =
-      whole_ratio(robot_.hardware_cycle, options.world.step, "hardware_cycle over physics step");
+      whole_ratio(robot_.hardware_cycle, options.world.step, "hardware_cycle", "physics steps");
   const LegArray<Vec3> stance = reference_stance(robot_);
   spec_ = build_model_spec(robot_, options.model, stance);
   world_ = std::make_unique<OdeWorld>(robot_, spec_, options.terrain, options.world);

@@ -189,6 +189,34 @@ TEST(RunChecks, AnUnwritableOutputFolderIsRefusedBeforeTheRun) {
   EXPECT_EQ(what.rfind("--out: '/proc/self' is not writable", 0), 0u) << what;
 }
 
+#ifdef PEDGAIT_HAVE_SIM_ODE
+// A robot whose hardware cycle is no whole number of the physics simulation's 1 ms steps is an
+// error at the line of its file that sets it (it was a message naming neither file nor field)
+TEST(RunChecks, ARobotThePhysicsCannotStepIsNamedAtItsLine) {
+  const TempDir dir;
+  const std::string robot = dir.write(
+      "r.yaml", "name: Odd\ncycle_time: 0.03\nhardware_cycle: 0.0015\n");
+  const std::string scenario = dir.write("a.yaml", std::string("gait: trot\n") + kShortCommands);
+  RunRequest rq = request(scenario, dir.path() / "out");
+  rq.robot = robot;
+  rq.simulator = "ode";
+  try {
+    (void)simulate_run(rq);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), robot);
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.field(), "hardware_cycle");
+    EXPECT_NE(std::string(e.what()).find("whole number of physics steps (0.001 s)"),
+              std::string::npos)
+        << e.what();
+  }
+  // the kinematic simulation has no such steps
+  rq.simulator = "kinematic";
+  EXPECT_NO_THROW((void)simulate_run(rq));
+}
+#endif
+
 // ---- outputs complete or absent
 
 TEST(Outputs, ARunWritesTheLogAndASummaryOfValidJsonAndNoTemporaryFile) {
