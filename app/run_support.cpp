@@ -333,6 +333,21 @@ struct RunGait {
   std::string name;  // as the run names it: the registered name or the PEDM gait's name
   std::unique_ptr<GaitPlanner> planner;
 };
+// A planner setting that one of the command line's options gives, refused for this robot (a
+// touchdown depth at or below the hips): named by its option, not by the gait it was built for.
+void throw_if_an_options_error(const ConfigError& e, const RunOptions& options, const Robot& robot) {
+  const std::string what = std::string(e.what()).substr(e.field().size() + 2);
+  if (e.field() == "touchdown_depth") {
+    throw std::runtime_error("--touchdown-depth: " + format_number(options.touchdown_depth) +
+                             " m is too deep for " + robot.name + ": " + what + ", hip_height " +
+                             format_number(robot.hip_height) + " m");
+  }
+  for (const auto& [field, flag] : {std::pair{"max_acceleration", "--max-acceleration"},
+                                    std::pair{"max_yaw_acceleration", "--max-yaw-acceleration"}}) {
+    if (e.field() == field) throw std::runtime_error(std::string(flag) + ": " + what);
+  }
+}
+
 RunGait resolve_run_gait(const RunRequest& rq, const RunOptions& options, Scenario& scenario,
                          const Robot& robot) {
   const auto make = [&](const std::string& g) -> RunGait {
@@ -351,6 +366,7 @@ RunGait resolve_run_gait(const RunRequest& rq, const RunOptions& options, Scenar
     try {
       return make(rq.gait);
     } catch (const ConfigError& e) {
+      throw_if_an_options_error(e, options, robot);
       // a gait that does not fit the robot: named by the flag that gave it (the robot by name
       // in the message)
       if (e.field() != "gait") throw std::runtime_error("--gait " + rq.gait + ": " + e.what());
@@ -362,6 +378,7 @@ RunGait resolve_run_gait(const RunRequest& rq, const RunOptions& options, Scenar
     try {
       return make(scenario_gait_path(scenario, at_start->gait));
     } catch (const ConfigError& e) {
+      throw_if_an_options_error(e, options, robot);
       const SourceLine& at = at_start->source;
       throw InputError(
           at.file, at.line, at.field.empty() ? "gait" : at.field,
@@ -377,6 +394,7 @@ RunGait resolve_run_gait(const RunRequest& rq, const RunOptions& options, Scenar
   try {
     return make(scenario_gait_path(scenario, *scenario.gait));
   } catch (const ConfigError& e) {
+    throw_if_an_options_error(e, options, robot);
     const SourceLine& at = scenario.gait_source;
     throw InputError(
         at.file, at.line, "gait",

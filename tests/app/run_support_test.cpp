@@ -217,6 +217,24 @@ TEST(RunChecks, ARobotThePhysicsCannotStepIsNamedAtItsLine) {
 }
 #endif
 
+#ifdef PEDGAIT_HAVE_SIM_ODE
+// A touchdown depth at or below the hips is named by its option, with the robot's hip height (it
+// was blamed on the gait: "--gait trot: touchdown_depth: ...")
+TEST(RunChecks, ATouchdownDepthTooDeepIsNamedByItsOption) {
+  const TempDir dir;
+  const std::string scenario = dir.write("a.yaml", std::string("gait: trot\n") + kShortCommands);
+  for (const std::string gait : {"trot", ""}) {
+    RunRequest rq = request(scenario, dir.path() / "out");
+    rq.gait = gait;  // from the command line, or the scenario's
+    rq.simulator = "ode";
+    rq.options.touchdown_depth = 0.5;
+    EXPECT_EQ(run_error(rq),
+              "--touchdown-depth: 0.5 m is too deep for Chariot III: must be a finite number in "
+              "[0, hip_height), hip_height 0.3 m");
+  }
+}
+#endif
+
 // ---- outputs complete or absent
 
 TEST(Outputs, ARunWritesTheLogAndASummaryOfValidJsonAndNoTemporaryFile) {
