@@ -360,10 +360,11 @@ std::optional<Refusal> Gate::on_head(Connection& c) {
   if (std::optional<Refusal> r =
           parse_request_head(std::string_view(c.in.data(), c.head_size), head))
     return r;
-  // Host and Origin first, then the size and form of the body
+  // Host and Origin first, then the size and form of the body, then the ranges asked for
   if (std::optional<Refusal> r = impl_.admit(head)) return r;
   BodyPlan body;
   if (std::optional<Refusal> r = plan_body(head, limits_.max_body_bytes, body)) return r;
+  if (std::optional<Refusal> r = check_ranges(head)) return r;
   c.lane = impl_.lane_for(head.path);
   if (!c.lane) return Refusal{404, "not found\n"};
   c.request_size = c.head_size + body.bytes;

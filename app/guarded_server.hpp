@@ -8,7 +8,8 @@
 //   and then does not extend it); an idle connection waits keep_alive_timeout for its next one.
 // - the checks come before a byte of the body is read: the admission callback (Host, Origin),
 //   then a body larger than max_body_bytes (413), one without Content-Length or in chunks (411),
-//   a compressed one (415). Bodies are never decompressed.
+//   a compressed one (415), then more than one range asked for (416: httplib would build the
+//   multipart answer in memory). Bodies are never decompressed.
 // - only a complete, admitted request goes to a worker, of the lane its path belongs to, so that
 //   the short requests of one lane (commands, status) never wait behind another's page downloads
 //   or event streams. A lane whose workers are busy and whose queue is full answers 503 at once.

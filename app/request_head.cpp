@@ -40,6 +40,8 @@ const char* reason_phrase(int status) {
       return "Content Too Large";
     case 415:
       return "Unsupported Media Type";
+    case 416:
+      return "Range Not Satisfiable";
     case 417:
       return "Expectation Failed";
     case 431:
@@ -115,9 +117,9 @@ std::optional<Refusal> parse_request_head(std::string_view text, RequestHead& he
     while (!value.empty() && (value.front() == ' ' || value.front() == '\t'))
       value.remove_prefix(1);
     while (!value.empty() && (value.back() == ' ' || value.back() == '\t')) value.remove_suffix(1);
-    // a header that decides where the request goes or how long it is: once
-    static constexpr std::array<std::string_view, 5> kOnce = {
-        "host", "origin", "content-length", "transfer-encoding", "content-encoding"};
+    // a header that decides where the request goes or how long it or its answer is: once
+    static constexpr std::array<std::string_view, 6> kOnce = {
+        "host", "origin", "range", "content-length", "transfer-encoding", "content-encoding"};
     if (std::find(kOnce.begin(), kOnce.end(), name) != kOnce.end() && head.header(name))
       return bad_request(name + " twice");
     head.headers.emplace_back(std::move(name), value);
@@ -152,6 +154,14 @@ std::optional<Refusal> plan_body(const RequestHead& head, std::size_t max_body_b
     if (!iequals(*expect, "100-continue")) return Refusal{417, "unknown Expect\n"};
     plan.send_continue = bytes > 0;
   }
+  return std::nullopt;
+}
+
+std::optional<Refusal> check_ranges(const RequestHead& head) {
+  // httplib reads the ranges as a list split at commas: without one, at most one range
+  const std::string* range = head.header("range");
+  if (range && range->find(',') != std::string::npos)
+    return Refusal{416, "one range at most (Range: bytes=first-last)\n"};
   return std::nullopt;
 }
 

@@ -31,8 +31,13 @@ struct Refusal {
 
 // Parses a request head (up to and including the blank line); a refusal (400) when it is not
 // HTTP/1.x as this server reads it: CRLF line ends, no folded lines, a path without escapes,
-// Host, Origin and the body's headers at most once.
+// Host, Origin, Range and the body's headers at most once.
 std::optional<Refusal> parse_request_head(std::string_view text, RequestHead& head);
+
+// The check of a head's Range: at most one range (else 416). httplib answers several ranges with
+// a multipart body it builds in memory, a copy of the bytes of each range: 1000 ranges of the
+// whole page (672 KB) in a 3 KB request made a 672 MB answer. The page never asks for ranges.
+std::optional<Refusal> check_ranges(const RequestHead& head);
 
 // How much body follows a head.
 struct BodyPlan {

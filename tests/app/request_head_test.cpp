@@ -33,6 +33,7 @@ TEST(ParseRequestHead, RefusesWhatTheRouterCouldReadOtherwise) {
       "GET /api/status HTTP/2.0\r\nHost: a\r\n\r\n",
       "GET /api/status HTTP/1.1\r\nHost: a\r\nHost: b\r\n\r\n",  // Host twice
       "POST /api/command HTTP/1.1\r\nHost: a\r\nContent-Length: 2\r\ncontent-length: 2\r\n\r\n",
+      "GET / HTTP/1.1\r\nHost: a\r\nRange: bytes=0-9\r\nRange: bytes=0-,0-\r\n\r\n",  // Range twice
       "GET /api/status HTTP/1.1\r\nHost : a\r\n\r\n",  // space before the colon
       "GET /api/status HTTP/1.1\r\n: a\r\n\r\n",
       "GET /api/status HTTP/1.1\r\nHost: a\r\n",  // no empty line
@@ -90,6 +91,35 @@ TEST(PlanBody, AdmitsSmallBodies) {
   BodyPlan none;
   EXPECT_EQ(body_status("GET /api/status HTTP/1.1\r\nHost: a\r\n\r\n", none), 0);
   EXPECT_EQ(none.bytes, 0u);
+}
+
+// The status a head's Range gets from check_ranges (0: admitted).
+int range_status(const std::string& range) {
+  RequestHead head;
+  const std::string text = "GET / HTTP/1.1\r\nHost: a\r\nRange: " + range + "\r\n\r\n";
+  EXPECT_FALSE(parse_request_head(text, head)) << text;
+  const std::optional<Refusal> refusal = check_ranges(head);
+  return refusal ? refusal->status : 0;
+}
+
+// httplib would answer each with a multipart body built in memory, a copy of the page per range
+TEST(CheckRanges, RefusesMoreThanOneRange) {
+  std::string thousand = "bytes=0-";
+  for (int i = 1; i < 1000; ++i) thousand += ",0-";
+  for (const std::string& range : {std::string("bytes=0-9,20-29"), std::string("bytes=0-, 0-"),
+                                   std::string("bytes=-5,0-"), thousand}) {
+    EXPECT_EQ(range_status(range), 416) << range;
+  }
+  EXPECT_EQ(refusal_response({416, "x\n"}).rfind("HTTP/1.1 416 Range Not Satisfiable\r\n", 0), 0u);
+}
+
+TEST(CheckRanges, AdmitsOneRangeOrNone) {
+  for (const char* range : {"bytes=0-9", "bytes=100-", "bytes=-500", "bytes=abc"}) {
+    EXPECT_EQ(range_status(range), 0) << range;  // httplib answers 206, or 416 for "abc"
+  }
+  RequestHead head;
+  EXPECT_FALSE(parse_request_head("GET / HTTP/1.1\r\nHost: a\r\n\r\n", head));
+  EXPECT_FALSE(check_ranges(head));
 }
 
 TEST(RefusalResponse, ClosesTheConnection) {

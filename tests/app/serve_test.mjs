@@ -75,23 +75,28 @@ function head(requestLine, headers = {}) {
 const statusOf = (text) => Number(/^HTTP\/1\.[01] (\d{3})/.exec(text)?.[1] ?? 0);
 
 // One exchange on a new connection: sends `data`, collects what the server sends until it closes
-// (or timeoutMs). Resolves { status, text, ms, closedByServer }.
-function exchange(data, { timeoutMs = 3000 } = {}) {
+// (or timeoutMs, or more than maxBytes). Resolves { status, text, bytes, ms, closedByServer }.
+function exchange(data, { timeoutMs = 3000, maxBytes = Infinity } = {}) {
   return new Promise((resolve) => {
     const sock = net.connect({ host: HOST, port });
     const started = performance.now();
     let text = "";
+    let bytes = 0;
     let done = false;
     const finish = (closedByServer) => {
       if (done) return;
       done = true;
       clearTimeout(timer);
       sock.destroy();
-      resolve({ status: statusOf(text), text, ms: performance.now() - started, closedByServer });
+      resolve({ status: statusOf(text), text, bytes, ms: performance.now() - started, closedByServer });
     };
     const timer = setTimeout(() => finish(false), timeoutMs);
     sock.on("connect", () => sock.write(data));
-    sock.on("data", (d) => (text += d.toString("latin1")));
+    sock.on("data", (d) => {
+      bytes += d.length;
+      if (bytes > maxBytes) return finish(false);
+      text += d.toString("latin1");
+    });
     sock.on("end", () => finish(true));
     sock.on("close", () => finish(true));
     sock.on("error", () => finish(true));
@@ -405,6 +410,32 @@ test("compressed bodies are refused, not expanded", { skip }, async (t) => {
   // the server still takes commands
   const ok = await fetch(`${base}api/command`, { method: "POST", body: '{"v": 0, "w": 0}' });
   assert.equal(ok.status, 204);
+});
+
+// 1000 ranges of the whole page in a 3 KB request: httplib answered 206 with a multipart body it
+// built in memory, a copy of the page per range (672 MB; the server's peak went from 13 MB to
+// 700 MB, and 64 connections could ask at once). One range is served as before.
+test("several ranges are refused, not built into a multipart answer", { skip }, async (t) => {
+  const thousand = "bytes=" + Array(1000).fill("0-").join(",");
+  const many = await exchange(head("GET / HTTP/1.1", { Range: thousand }), { maxBytes: 1 << 20 });
+  assert.equal(many.status, 416, `${many.bytes} bytes: ${many.text.slice(0, 80)}`);
+  assert.ok(many.bytes < 1024 && many.closedByServer, `${many.bytes} bytes`);
+  const two = await exchange(head("GET /api/status HTTP/1.1", { Range: "bytes=0-3, 5-8" }));
+  assert.equal(two.status, 416);
+  // a second Range (httplib would take the first): 400
+  const twice = await exchange(
+    head("GET / HTTP/1.1", { Range: "bytes=0-9" }).slice(0, -2) + `Range: ${thousand}\r\n\r\n`,
+  );
+  assert.equal(twice.status, 400);
+  const page = await fetch(base, { signal: AbortSignal.timeout(3000) });
+  assert.equal(page.status, 200);
+  const full = Buffer.from(await page.arrayBuffer());
+  const one = await fetch(base, { headers: { Range: "bytes=0-99" }, signal: AbortSignal.timeout(3000) });
+  assert.equal(one.status, 206);
+  assert.deepEqual(Buffer.from(await one.arrayBuffer()), full.subarray(0, 100));
+  const m = memory();
+  t.diagnostic(`1000 ranges (${thousand.length} B): ${many.status}, ${many.bytes} B answered in ${ms(many.ms)}; the page ${full.length} B; memory ${JSON.stringify(m)} MB`);
+  assert.ok(m.rss < memoryBound && m.peak < memoryBound, JSON.stringify(m));
 });
 
 test("other sites cannot take the event stream", { skip }, async (t) => {
