@@ -474,6 +474,12 @@ void Gate::run() {
 GuardedServer::GuardedServer(const ServerLimits& limits, std::vector<LaneSpec> lanes,
                              Admission admit, Notice notice) {
   new_task_queue = [] { return new guarded::InlineQueue; };
+  // SO_REUSEADDR only: httplib's default, SO_REUSEPORT, let a second server bind the same port
+  // and the kernel split the connections between the two (two robots behind one address)
+  set_socket_options([](socket_t sock) {
+    const int on = 1;
+    ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &on, sizeof on);
+  });
   set_keep_alive_max_count(static_cast<std::size_t>(limits.keep_alive_max));
   set_keep_alive_timeout(static_cast<time_t>(std::ceil(limits.keep_alive_timeout)));
   set_payload_max_length(limits.max_body_bytes);
@@ -489,15 +495,17 @@ void GuardedServer::shutdown() {
   impl_->shutdown();
 }
 
-bool GuardedServer::bind_with_backlog(const std::string& host, int port, int backlog) {
-  if (!bind_to_port(host, port)) return false;
+int GuardedServer::bind_with_backlog(const std::string& host, int port, int backlog) {
+  // httplib's bind_to_port leaves the errno of the bind that failed
+  errno = 0;
+  if (!bind_to_port(host, port)) return errno != 0 ? errno : EADDRNOTAVAIL;
   // what a client may have sent and the gate not read yet, in the kernel (inherited by every
   // connection; Linux's default grows to tcp_rmem's maximum, 32 MB here)
   const int receive_buffer =
       static_cast<int>(4 * (impl_->limits().max_head_bytes + impl_->limits().max_body_bytes));
   ::setsockopt(svr_sock_, SOL_SOCKET, SO_RCVBUF, &receive_buffer, sizeof receive_buffer);
   // httplib listens with a backlog of 5: a burst of connections would wait for SYN retries
-  return ::listen(svr_sock_, backlog) == 0;
+  return ::listen(svr_sock_, backlog) == 0 ? 0 : errno;
 }
 
 bool GuardedServer::process_and_close_socket(socket_t sock) {

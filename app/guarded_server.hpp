@@ -22,6 +22,8 @@
 //   stream_stall_timeout, through a send buffer of stream_send_buffer bytes, and a viewer that
 //   stays more than stream_unread_bytes behind (what it was sent and has not read: its advertised
 //   TCP window closed by as much) for stream_unread_timeout is dropped.
+// - the listening socket has SO_REUSEADDR and not httplib's SO_REUSEPORT: a second server cannot
+//   bind its port and take a share of its connections.
 #pragma once
 
 #if PEDGAIT_HAVE_HTTPLIB
@@ -81,8 +83,10 @@ class GuardedServer : public httplib::Server {
   GuardedServer(const GuardedServer&) = delete;
   GuardedServer& operator=(const GuardedServer&) = delete;
 
-  // bind_to_port, then a listen backlog of `backlog` (httplib's is 5).
-  bool bind_with_backlog(const std::string& host, int port, int backlog = 128);
+  // bind_to_port, then a listen backlog of `backlog` (httplib's is 5): 0 once listening, else the
+  // errno of the bind or listen that failed (EADDRINUSE: the port has a server already; the
+  // socket allows no other to share it), EADDRNOTAVAIL when httplib left none.
+  int bind_with_backlog(const std::string& host, int port, int backlog = 128);
 
   // After listen_after_bind has returned (stop()): closes every connection, joins the threads.
   // Called by the destructor too.

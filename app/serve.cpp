@@ -7,10 +7,12 @@
 // Safety: the robot is commanded to zero when no command came for command_timeout seconds, or
 // when no viewer is connected (spec: a stopped or disconnected client stops the robot).
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <csignal>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -549,9 +551,12 @@ int serve(const ServeOptions& opt) {
       [port](const RequestHead& head) { return foreign_request(head, port); },
       [](const std::string& notice) { std::cout << "pedgait serve: " << notice << std::endl; });
   add_routes(svr, session, info);
-  if (!svr.bind_with_backlog("127.0.0.1", opt.port)) {
-    std::cerr << "pedgait serve: cannot listen on 127.0.0.1:" << opt.port
-              << " (in use? try --port)\n";
+  if (const int error = svr.bind_with_backlog("127.0.0.1", opt.port); error != 0) {
+    const std::string reason = std::strerror(error);
+    std::cerr << "pedgait serve: cannot listen on 127.0.0.1:" << opt.port << ": "
+              << (error == EADDRINUSE ? "the port is in use (" + reason + "); try another --port"
+                                      : reason)
+              << '\n';
     return 1;
   }
   std::atomic<bool> listen_returned{false};

@@ -532,6 +532,34 @@ test("a session that ends at once exits", { skip }, async () => {
   }
 });
 
+// A second server on the port of the first: with httplib's SO_REUSEPORT it bound the port too,
+// and the kernel split the connections between the two robots. It exits at once, saying why.
+test("a second server on the same port exits with the reason", { skip }, async () => {
+  const second = spawn(pedgaitBin, ["serve", "--port", String(port), "--gait", "pace", "--duration", "3"], {
+    stdio: ["ignore", "ignore", "pipe"],
+  });
+  let err = "";
+  second.stderr.on("data", (d) => (err += d));
+  const code = await new Promise((resolve) => {
+    const timer = setTimeout(() => {
+      second.kill("SIGKILL");
+      resolve("hung");
+    }, 10000);
+    second.once("close", (c) => {
+      clearTimeout(timer);
+      resolve(c);
+    });
+  });
+  assert.equal(code, 1, err);
+  assert.match(err, new RegExp(`^pedgait serve: cannot listen on 127\\.0\\.0\\.1:${port}: the port is in use \\(`));
+  // every new connection still reaches the first
+  for (let i = 0; i < 8; ++i) {
+    const r = await exchange(head("GET /api/status HTTP/1.1", { Connection: "close" }));
+    assert.equal(r.status, 200);
+    assert.match(r.text, /"gait":"trot"/);
+  }
+});
+
 test("memory stays small through all of it", { skip }, async (t) => {
   const m = memory();
   t.diagnostic(`VmRSS ${m.rss.toFixed(1)} MB, peak (VmHWM) ${m.peak.toFixed(1)} MB`);
