@@ -278,7 +278,24 @@ TEST(OdeSim, StepsThatDoNotDivideTheCyclesAreRejected) {
   Planner p = contact_planner("trot");
   OdeOptions o;
   o.world.step = 0.0007;
-  EXPECT_THROW(OdeSimulator(p.robot(), o), std::invalid_argument);
+  // Chariot III's hardware cycle is 5 ms: 7.14 steps of 0.7 ms
+  try {
+    OdeSimulator sim(p.robot(), o);
+    ADD_FAILURE() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "hardware_cycle");
+    EXPECT_NE(std::string(e.what()).find("physics steps (7e-04 s)"), std::string::npos)
+        << e.what();
+  }
+  Robot r = p.robot();
+  r.hardware_cycle = 0.007;  // 0.03 s is 4.29 hardware cycles
+  o.world.step = 0.001;
+  try {
+    OdeSimulator sim(r, o);
+    ADD_FAILURE() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "cycle_time");
+  }
 }
 
 }  // namespace

@@ -70,8 +70,9 @@ PlannerConfig physics_planner_config(const Robot& robot, const GaitSpec& gait);
 class OdeSimulator final : public Simulator {
  public:
   // Builds the world for the robot (2 to kMaxLegs legs, with or without wheels) with the feet at
-  // the planner's reset stance and lets it settle. Throws std::invalid_argument when the physics
-  // step does not divide the hardware cycle or the hardware cycle does not divide the gait cycle.
+  // the planner's reset stance and lets it settle. Throws ConfigError naming the robot's field
+  // when the physics step does not divide its hardware_cycle or the hardware cycle its
+  // cycle_time, and std::invalid_argument for other options out of range.
   OdeSimulator(const Robot& robot, const OdeOptions& options);
   ~OdeSimulator() override;
   OdeSimulator(const OdeSimulator&) = delete;
