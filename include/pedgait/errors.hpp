@@ -35,9 +35,9 @@ class InputError : public std::runtime_error {
   std::string field_;
 };
 
-// Throws InputError(path, 0, "file", ...) when path is a folder: a stream opens one and then fails
-// at its first read ("read error" on line 0). `expected` names what the file should be ("a
-// scenario file").
+// Throws InputError(path, 0, "file", ...) when path is a folder (a stream opens one and then
+// fails at its first read, "read error" on line 0), a named pipe (its opening would wait for a
+// writer forever) or a socket. `expected` names what the file should be ("a scenario file").
 void refuse_folder(const std::string& path, const std::string& expected);
 
 // The whole text of an input file (a robot, gait or scenario YAML file): refuse_folder, then

@@ -68,8 +68,13 @@ InputError::InputError(std::string file, int line, std::string field, const std:
 
 void refuse_folder(const std::string& path, const std::string& expected) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(st)) {
     throw InputError(path, 0, "file", "is a folder, not " + expected);
+  }
+  // a named pipe blocks the opening until something writes to it: the run would wait forever
+  if (std::filesystem::is_fifo(st) || std::filesystem::is_socket(st)) {
+    throw InputError(path, 0, "file", "is a pipe or a socket, not " + expected);
   }
 }
 

@@ -3,6 +3,7 @@
 #include "pedgait/sim/scenario.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <filesystem>
@@ -14,6 +15,8 @@
 #include <vector>
 
 #include "pedgait/errors.hpp"
+#include "pedgait/gait.hpp"
+#include "pedgait/robot_yaml.hpp"
 #include "temp_file.hpp"
 
 namespace pedgait {
@@ -484,6 +487,24 @@ TEST(LoadScenario, AFolderIsNamedAsOneWithoutALine) {
   const std::string scenario = dir.write("c.yaml", "# c\ntable: scenarios\n");
   expect_input_error([&] { load_scenario(scenario); }, scenario,
                      {"", 2, "table", "is a folder, not a CSV command table"});
+}
+
+// A named pipe as a scenario, a scenario's table, a gait or a robot file is refused at once (the
+// opening waited for a writer forever: the run hung)
+TEST(LoadScenario, ANamedPipeIsRefusedNotWaitedFor) {
+  const TempDir dir;
+  const std::string fifo = (dir.path() / "pipe.yaml").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  expect_input_error([&] { load_scenario(fifo); }, fifo,
+                     {"", 0, "file", "is a pipe or a socket, not a YAML scenario"});
+  const std::string csv = (dir.path() / "pipe.csv").string();
+  ASSERT_EQ(::mkfifo(csv.c_str(), 0600), 0);
+  expect_input_error([&] { load_scenario(csv); }, csv, {"", 0, "file", "is a pipe or a socket"});
+  const std::string scenario = dir.write("c.yaml", "# c\ntable: pipe.csv\n");
+  expect_input_error([&] { load_scenario(scenario); }, scenario,
+                     {"", 2, "table", "is a pipe or a socket, not a CSV command table"});
+  EXPECT_THROW(load_robot_yaml(fifo), InputError);
+  EXPECT_THROW(load_gait_yaml(fifo, chariot3()), InputError);
 }
 
 TEST(LoadScenario, YamlErrorsNameThePath) {
