@@ -447,9 +447,13 @@ Comparison compare_runs(const RunLog& a, const RunLog& b) {
   for (const auto& w : windows) {
     c.k_r += w[2] * ratio(integral_speed(a, w[0], w[1], true), integral_speed(b, w[0], w[1], true));
   }
+  // the means over each run's own length (the runs may differ in length): integral over time
   const double ta = a.rows.empty() ? 0 : a.rows.back().t, tb = b.rows.empty() ? 0 : b.rows.back().t;
-  c.mean_speed_ratio = ratio(integral_speed(a, 0, ta, false), integral_speed(b, 0, tb, false));
-  c.mean_yaw_ratio = ratio(integral_speed(a, 0, ta, true), integral_speed(b, 0, tb, true));
+  const auto mean = [](const RunLog& log, double t, bool yaw) {
+    return t > 0 ? integral_speed(log, 0, t, yaw) / t : 0.0;
+  };
+  c.mean_speed_ratio = ratio(mean(a, ta, false), mean(b, tb, false));
+  c.mean_yaw_ratio = ratio(mean(a, ta, true), mean(b, tb, true));
   return c;
 }
 

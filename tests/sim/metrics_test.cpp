@@ -745,6 +745,18 @@ TEST(CompareRuns, AgainstARunThatNeverMovesTheRatiosAreUndefined) {
   EXPECT_EQ(back.k_r, 0.0);
 }
 
+// Runs of different lengths: the whole run's ratios are of the means over each run's own length
+// (a ratio of the integrals gave a run half as long as the other at the same speed 0.5, not 1)
+TEST(CompareRuns, TheWholeRunsRatiosAreOfMeansOverEachRunsLength) {
+  // a: 35 s at (0.3, 0.6); b: 70 s at (0.1, 0.3): means 0.3 / 0.1 = 3 and 0.6 / 0.3 = 2
+  const RunLog a = make_log(280, 0.125, [](int, CycleRecord& r) { r.out.limited = {0.3, 0.6}; });
+  const RunLog b = make_log(560, 0.125, [](int, CycleRecord& r) { r.out.limited = {0.1, 0.3}; });
+  const Comparison c = compare_runs(a, b);
+  EXPECT_NEAR(c.mean_speed_ratio, 3.0, 1e-12);
+  EXPECT_NEAR(c.mean_yaw_ratio, 2.0, 1e-12);
+  EXPECT_NEAR(compare_runs(b, a).mean_speed_ratio, 1.0 / 3, 1e-12);
+}
+
 TEST(CompareRuns, OnlyThePapersWindowsCount) {
   // dt = 1/8 s, 280 cycles (35 s); row k (1-based) holds over ((k-1)/8, k/8].
   // a: v' = 0.3, w' = 0.6 throughout.
