@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <limits>
 #include <thread>
 
 #include "bench_options.hpp"
@@ -71,6 +72,13 @@ baselines::BenchOptions bench_options(const BenchRequest& rq) {
                              format_number(rq.duration) + " s, less than one planner cycle of " +
                              robot->name + " (" + format_number(robot->cycle_time) +
                              " s): nothing to simulate");
+  }
+  // the seeds seed, seed + 1, ..., seed + count - 1 must not wrap around past 2^64 - 1
+  if (rq.count > 0 &&
+      rq.seed > std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(rq.count - 1)) {
+    throw std::runtime_error("--seed: " + std::to_string(rq.seed) + " leaves no room for " +
+                             std::to_string(rq.count) +
+                             " sequences (seed + count - 1 passes 18446744073709551615)");
   }
   baselines::BenchOptions o;
   o.count = rq.count;

@@ -126,6 +126,8 @@ BenchTable pool_bench(const BenchOptions& o, const BenchPlan& plan,
   table.seed = o.seed;
   table.duration = o.duration;
   for (int s = 0; s < static_cast<int>(sets.size()); ++s) {
+    // no random sequence asked for (--count 0): no random section, not one of zeros
+    if (s == 0 && o.count == 0) continue;
     BenchSection sec;
     if (s == 0) {
       sec.name = "random";

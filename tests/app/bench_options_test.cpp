@@ -198,6 +198,14 @@ TEST(BenchOptions, RandomSequencesShorterThanOneCycleAreRefused) {
   // no random sequence: the duration is not used
   rq.count = 0;
   EXPECT_NO_THROW((void)bench_options(rq));
+  // the seeds must not wrap around past 2^64 - 1 (the table said "seeds 18446744073709551615 to 1")
+  rq.duration = 10;
+  rq.count = 3;
+  rq.seed = 18446744073709551613u;  // the last three seeds
+  EXPECT_NO_THROW((void)bench_options(rq));
+  rq.seed = 18446744073709551614u;
+  EXPECT_EQ(options_error(rq).rfind("--seed: 18446744073709551614 leaves no room for 3", 0), 0u)
+      << options_error(rq);
 }
 
 TEST(BenchGaitsCommand, BadInputWritesNothing) {

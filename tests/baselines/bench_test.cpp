@@ -34,6 +34,18 @@ std::string csv_of(const BenchTable& t) {
   return s.str();
 }
 
+// No random sequence (count 0): the table has the scenarios' sections alone (it had a random
+// section of zeros, "0 seeded random command sequences ... (seeds 11 to 11)")
+TEST(RunBench, NoRandomSequenceGivesNoRandomSection) {
+  BenchOptions o = small_options(1);
+  o.count = 0;
+  const BenchTable t = run_bench(o);
+  ASSERT_EQ(t.sections.size(), 1u);
+  EXPECT_EQ(t.sections[0].name, "straight");
+  EXPECT_EQ(t.sections[0].rows[0].runs, 1);
+  EXPECT_EQ(csv_of(t).find("random,"), std::string::npos);
+}
+
 TEST(RunBench, OneSectionPerSetAndOneRowPerGaitInOrder) {
   const BenchTable t = run_bench(small_options(2));
   ASSERT_EQ(t.sections.size(), 2u);
