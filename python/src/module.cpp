@@ -469,6 +469,20 @@ PyRun run(const std::optional<std::filesystem::path>& gait, const std::filesyste
           const std::string& terrain, std::uint64_t seed, double bump_height,
           const std::optional<double>& max_acceleration,
           const std::optional<double>& max_yaw_acceleration) {
+  // the keywords in the ranges of the command line's options (pedgait run --help): a value out
+  // of them is a ConfigError naming the keyword, never a run with it
+  const auto within = [](const char* name, double x, double hi, const char* unit) {
+    if (!std::isfinite(x) || x < 0 || x > hi) {
+      throw ConfigError(name, "must be a finite number from 0 to " + format_number(hi) + " " +
+                                  unit + ", not " + format_number(x));
+    }
+  };
+  if (terrain != "flat" && terrain != "rough") {
+    throw ConfigError("terrain", "must be 'flat' or 'rough'");
+  }
+  within("bump_height", bump_height, 1.0, "m");
+  if (max_acceleration) within("max_acceleration", *max_acceleration, 100.0, "m/s^2");
+  if (max_yaw_acceleration) within("max_yaw_acceleration", *max_yaw_acceleration, 100.0, "rad/s^2");
   cli::RunRequest rq;
   rq.gait = gait ? gait->string() : "";
   rq.scenario = scenario.string();

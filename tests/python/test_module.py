@@ -274,6 +274,24 @@ def test_run_log_is_log_csv_cell_for_cell(tmp_path):
     assert np.array_equal(mem.log["x"], run.log["x"])
 
 
+def test_run_refuses_options_out_of_the_command_lines_ranges():
+    # they were accepted (a negative bound taken as none, an unknown terrain, a NaN bump)
+    fig12 = str(SOURCE / "scenarios" / "paper-fig12.yaml")
+    for kw, field in [({"max_acceleration": -1.0}, "max_acceleration"),
+                      ({"max_acceleration": 1e9}, "max_acceleration"),
+                      ({"max_yaw_acceleration": float("nan")}, "max_yaw_acceleration"),
+                      ({"terrain": "nope"}, "terrain"),
+                      ({"bump_height": float("nan")}, "bump_height"),
+                      ({"bump_height": -1.0}, "bump_height")]:
+        with pytest.raises(pedgait.ConfigError) as e:
+            pedgait.run(gait="trot", scenario=fig12, **kw)
+        assert e.value.field == field, kw
+        assert isinstance(e.value, ValueError)
+    # the ends of the ranges are taken
+    run = pedgait.run(gait="trot", scenario=fig12, max_acceleration=100.0, bump_height=1.0)
+    assert run.summary["gait"] == "trot"
+
+
 def test_run_paper_rules_and_the_physics_simulation(tmp_path):
     fig12 = str(SOURCE / "scenarios" / "paper-fig12.yaml")
     paper = pedgait.run(gait="trot", scenario=fig12, rules="paper")
