@@ -490,6 +490,18 @@ void export_mcap(const ExportRequest& rq) {
       if (s.contains("gait") && s["gait"].is_string()) log.gait = s["gait"];
       if (s.contains("scenario") && s["scenario"].is_string()) log.scenario = s["scenario"];
       if (s.contains("simulator") && s["simulator"].is_string()) log.simulator = s["simulator"];
+      // a robot with the same legs that is not the run's would describe another machine in the
+      // MCAP's metadata and URDF
+      const auto run_robot = s.find("robot");
+      if (run_robot != s.end() && run_robot->is_object() && run_robot->contains("name") &&
+          (*run_robot)["name"].is_string() &&
+          (*run_robot)["name"].get<std::string>() != robot.name) {
+        throw std::runtime_error(
+            (dir / "summary.json").string() + ": the run's robot is " +
+            dump_json((*run_robot)["name"]) + ", not " + robot.name +
+            (rq.robot.empty() ? " (the built-in robot)" : " (--robot " + rq.robot + ")") +
+            "; name the run's robot with --robot");
+      }
     }
   }
   write_run_mcap(log, out);

@@ -38,6 +38,27 @@ TEST(ExportMcap, OutNamingTheRunsOwnFilesIsRefused) {
   EXPECT_TRUE(fs::exists(dir.path() / "x.mcap"));
 }
 
+// A robot with the run's legs that is not the run's robot (summary.json names it) is refused: the
+// MCAP's metadata and URDF would describe another machine
+TEST(ExportMcap, ARobotThatIsNotTheRunsIsRefused) {
+  const TempDir dir;
+  const fs::path run = short_run(dir);  // Chariot III
+  const std::string other = (fs::path(PEDGAIT_SOURCE_DIR) / "robots" / "chariot3.yaml").string();
+  std::string text = read_text(other);  // the same legs, another name
+  text.replace(text.find("name: Chariot III"), 17, "name: Chariot IV");
+  const std::string renamed = dir.write("renamed.yaml", text);
+  const fs::path out = dir.path() / "x.mcap";
+  ::testing::internal::CaptureStderr();
+  EXPECT_NE(export_command(run.string() + " --robot " + renamed + " --out " + out.string()), 0);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("the run's robot is \"Chariot III\", not Chariot IV"), std::string::npos)
+      << err;
+  EXPECT_FALSE(fs::exists(out));
+  // the run's own robot, by file, is taken
+  EXPECT_EQ(export_command(run.string() + " --robot " + other + " --out " + out.string()), 0);
+  EXPECT_TRUE(fs::exists(out));
+}
+
 // `export-mcap RUN --out /dev/stdout` (a pipe, a device): the note "wrote ..." goes to stderr, so
 // that the stream holds the MCAP alone; beside a file it goes to stdout as before
 TEST(ExportMcap, TheNoteStaysOutOfAStreamTheOutputGoesTo) {
