@@ -397,14 +397,14 @@ bool write_speed_figure(const fs::path& data, const fs::path& png, const std::st
   {
     std::ofstream f(script);
     f << "set terminal pngcairo size 1000,700 font 'Sans,10'\n"
-      << "set output " << gnuplot_string(png.string()) << "\n"
+      << "set output " << gnuplot_string(fs::absolute(png).string()) << "\n"
       << "set datafile commentschars '#'\nset grid\nset key outside right top\n"
       << "set multiplot layout 2,1 title "
       << gnuplot_string("free gait on " + robot_name +
                         " under a slowly rising straight command (paper-fig11)")
       << "\n"
       << "set ylabel 'share of cycles'\nset yrange [0:1.05]\n"
-      << "plot " << gnuplot_string(data.string()) << " index 0 u 1:3 w p pt 7 ps 0.8 t 'no leg in the air', "
+      << "plot " << gnuplot_string(fs::absolute(data).string()) << " index 0 u 1:3 w p pt 7 ps 0.8 t 'no leg in the air', "
       << "'' index 0 u 1:4 w p pt 7 ps 0.8 t 'one leg', '' index 0 u 1:5 w p pt 7 ps 0.8 "
          "t 'two legs'\n"
       << "set xlabel 'limited speed |v| [m/s]'\nset ylabel 'duty factor {/Symbol b}'\n"
@@ -421,6 +421,7 @@ bool write_speed_figure(const fs::path& data, const fs::path& png, const std::st
     message = "gnuplot not found (apt-get install gnuplot-nox)";
     return false;
   }
+  // the script names its files by absolute paths: gnuplot runs in the script's folder
   if (run_gnuplot(fs::absolute(script).parent_path(), script.filename(), {}) != 0) {
     message = "gnuplot failed on " + script.string();
     return false;

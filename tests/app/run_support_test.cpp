@@ -331,6 +331,26 @@ TEST(Figures, ARelativeOutputFolderGetsItsFigures) {
   EXPECT_TRUE(figure_complete(dir.path() / "rel/run/figures/path.png"));
 }
 
+// The speed figure named by paths relative to the working folder is drawn (gnuplot runs in the
+// script's folder, so the script names its files by absolute paths)
+TEST(Figures, TheSpeedFigureTakesRelativePaths) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "gnuplot not installed";
+  }
+  const TempDir dir;
+  // three sets (free, creep, trot) of speed, _, shares of none, one and two legs, duty factor
+  (void)dir.write("figs/speed.txt",
+                  "0.1 0 0.5 0.5 0 0.8\n0.2 0 0.4 0.6 0 0.7\n\n\n0.1 0 0 0 0 0.9\n0.2 0 0 0 0 "
+                  "0.85\n\n\n0.1 0 0 0 0 0.6\n0.2 0 0 0 0 0.55\n");
+  const fs::path before = fs::current_path();
+  fs::current_path(dir.path());
+  std::string message;
+  const bool drawn = write_speed_figure("figs/speed.txt", "figs/speed.png", "R", message);
+  fs::current_path(before);
+  EXPECT_TRUE(drawn) << message;
+  EXPECT_TRUE(figure_complete(dir.path() / "figs" / "speed.png"));
+}
+
 // summary.json names the rules of a PEDM gait (the improved ones unless asked otherwise); the
 // paper's rules give the paper's run, the improved ones another on a command that changes
 TEST(Outputs, TheSummaryNamesTheRules) {
