@@ -56,8 +56,9 @@ test("markup in the run's data stays data", { skip }, async () => {
 test("without a viewer build: a clear message, and the run still succeeds", { skip }, () => {
   const env = { PEDGAIT_VIEWER_HTML: path.join(dir, "no-such-viewer.html") };
   const view = pedgait(["view", dir], env);
-  assert.equal(view.status, 1);
-  assert.match(view.stderr, /viewer not built: run `npm ci && npm run build` in .*viewer/);
+  // as every command's error: "pedgait: ..." and exit code 2
+  assert.equal(view.status, 2);
+  assert.match(view.stderr, /^pedgait: viewer not built: run `npm ci && npm run build` in .*viewer/);
 
   const out = path.join(dir, "run-without-viewer");
   const run = pedgait(["run", "--gait", "trot", "--scenario", scenario, "--out", out], env);
