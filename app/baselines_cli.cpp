@@ -63,6 +63,17 @@ int BenchRequest::default_threads() {
 }
 
 baselines::BenchOptions bench_options(const BenchRequest& rq) {
+  const auto within = [](const OptionRange& r, double x) {
+    if (!(x >= r.lo && x <= r.hi)) {
+      throw ConfigError(r.field, "must be from " + format_number(r.lo) + " to " +
+                                     format_number(r.hi) + " " + r.unit + ", not " +
+                                     format_number(x));
+    }
+  };
+  within(kCountRange, rq.count);
+  within(kDurationRange, rq.duration);
+  within(kTerrainSeedsRange, rq.terrain_seeds);
+  check_run_options(rq.world);
   const auto robot = std::make_shared<const Robot>(load_robot_or_default(rq.robot));
   // a run of the random set shorter than one planner cycle has nothing to simulate (as in `run`)
   Scenario random;
@@ -236,13 +247,13 @@ void add_bench(CLI::App& app) {
       "every gait over the same seeded random commands and the paper scenarios: one table");
   sub->add_option("--count", rq->count, "random command sequences")
       ->capture_default_str()
-      ->check(CLI::Range(0, 1000000));
+      ->check(CLI::Range(static_cast<int>(kCountRange.lo), static_cast<int>(kCountRange.hi)));
   sub->add_option("--seed", rq->seed, "seed of the first sequence (then seed + 1, ...)")
       ->check(unsigned_decimal())
       ->capture_default_str();
   sub->add_option("--duration", rq->duration, "length of each random sequence [s]")
       ->capture_default_str()
-      ->check(finite_range(0.001, kMaxScenarioDuration, "s"));
+      ->check(finite_range(kDurationRange.lo, kDurationRange.hi, kDurationRange.unit));
   sub->add_option("--out", rq->out, "output folder (bench.csv, bench.md)")->capture_default_str();
   sub->add_option("--scenarios", rq->scenarios,
                   "folder of paper-fig11.yaml and paper-fig12.yaml (default: the source tree's)");
@@ -262,7 +273,8 @@ void add_bench(CLI::App& app) {
   sub->add_option("--terrain-seeds", rq->terrain_seeds,
                   "rough terrain: every run on this many terrain seeds (--terrain-seed, + 1, "
                   "...), pooled in its row")
-      ->check(CLI::Range(1, 10000))
+      ->check(CLI::Range(static_cast<int>(kTerrainSeedsRange.lo),
+                         static_cast<int>(kTerrainSeedsRange.hi)))
       ->capture_default_str();
   sub->add_option("--rules", rq->rules,
                   "rules of the PEDM gaits: both (rows 'NAME' with the improved rules and "

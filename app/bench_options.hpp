@@ -30,9 +30,15 @@ struct BenchRequest {
   static int default_threads();
 };
 
+// The ranges of bench-gaits' own numbers (its flags and the Python Bench's keywords)
+inline constexpr OptionRange kCountRange{"count", 0, 1000000, "random sequences"};
+inline constexpr OptionRange kDurationRange{"duration", 0.001, kMaxScenarioDuration, "s"};
+inline constexpr OptionRange kTerrainSeedsRange{"terrain_seeds", 1, 10000, "seeds"};
+
 // The benchmark of a request: the gaits (each PEDM gait with the rules asked for, checked against
 // the registry), the seeded random set and the paper scenarios, the registry's planners and
-// simulator (with the planner options that go with it, as in `run`), in each terrain seed's world. Throws std::runtime_error for an unknown gait, InputError for a bad file.
+// simulator (with the planner options that go with it, as in `run`), in each terrain seed's world. Throws ConfigError for a number out of its range (check_run_options
+// for the world), std::runtime_error for an unknown gait, InputError for a bad file.
 baselines::BenchOptions bench_options(const BenchRequest& request);
 
 }  // namespace pedgait::cli

@@ -47,6 +47,11 @@ std::string joined(const std::vector<std::string>& names, const char* separator 
   return s;
 }
 
+// a flag's check by the range of its run option
+CLI::Validator finite_range(const OptionRange& r) {
+  return cli::finite_range(r.lo, r.hi, r.unit);
+}
+
 // pedgait run --gait G --scenario FILE [--robot FILE] [--sim S] [--out DIR]
 void add_run(CLI::App& app) {
   auto rq = std::make_shared<RunRequest>();
@@ -64,17 +69,19 @@ void add_run(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--out", rq->out, "output folder")->required();
   add_world_options(*sub, rq->options, "--seed");
+  // given, the bounds replace the simulator's (RunOptions: none until given)
+  auto bounds = std::make_shared<std::pair<double, double>>();
   auto* accel =
       sub->add_option(
-             "--max-acceleration", rq->options.max_acceleration,
+             "--max-acceleration", bounds->first,
              "bound on the planner's speed change [m/s^2]; 0: none of its own (default: 0 with "
              "--sim kinematic, the paper's planner; 1 with --sim ode, docs/physics.md)")
-          ->check(finite_range(0.0, 100.0, "m/s^2"));
+          ->check(finite_range(kMaxAccelerationRange));
   auto* yaw_accel =
-      sub->add_option("--max-yaw-acceleration", rq->options.max_yaw_acceleration,
+      sub->add_option("--max-yaw-acceleration", bounds->second,
                       "bound on the planner's yaw-rate change [rad/s^2]; 0: none (default: 0 "
                       "kinematic, 2 ode)")
-          ->check(finite_range(0.0, 100.0, "rad/s^2"));
+          ->check(finite_range(kMaxYawAccelerationRange));
   add_rules_option(*sub, rq->options.rules);
   sub->add_flag(
       "--no-figures", [rq](std::int64_t) { rq->figures = false; }, "skip the figures");
@@ -85,7 +92,9 @@ void add_run(CLI::App& app) {
       "--strict", [rq](std::int64_t) { rq->strict = true; },
       "exit non-zero when the run breaks a check of its simulator (physics: tilt, path, stuck, "
       "slip, foot depth, sectors; all written to summary.json)");
-  sub->callback([rq, sub, accel, yaw_accel] {
+  sub->callback([rq, sub, accel, yaw_accel, bounds] {
+    if (accel->count() > 0) rq->options.max_acceleration = bounds->first;
+    if (yaw_accel->count() > 0) rq->options.max_yaw_acceleration = bounds->second;
     // the PEDM gaits of the core; a gait named by the scenario is checked by execute_run
     rq->acceleration_bounds_given = accel->count() > 0 || yaw_accel->count() > 0;
     const bool pedm = rq->gait.empty() || !is_registered_gait(rq->gait);
@@ -211,16 +220,17 @@ void add_world_options(CLI::App& sub, RunOptions& options, const std::string& se
         ->capture_default_str();
   }
   sub.add_option("--bump", options.bump_height, "rough terrain bump height [m]")
-      ->check(finite_range(0.0, 1.0, "m"))
+      ->check(finite_range(kBumpHeightRange))
       ->capture_default_str();
   sub.add_option("--touchdown-depth", options.touchdown_depth,
                  "margin depth d below the ground for touchdown from contact [m]")
-      ->check(finite_range(0.0, 0.5, "m"))
+      ->check(finite_range(kTouchdownDepthRange))
       ->capture_default_str();
   sub.add_option("--solver-iterations", options.solver_iterations,
                  "physics solver iterations per step: fewer run faster, feet slip more "
                  "(docs/physics.md)")
-      ->check(CLI::Range(1, 1000))
+      ->check(CLI::Range(static_cast<int>(kSolverIterationsRange.lo),
+                         static_cast<int>(kSolverIterationsRange.hi)))
       ->capture_default_str();
 }
 

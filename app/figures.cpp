@@ -53,6 +53,19 @@ bool figure_complete(const fs::path& file) {
   return tail.ends_with("</svg>");
 }
 
+bool gnuplot_found() {
+  const char* path = std::getenv("PATH");
+  std::string_view dirs = path ? path : "/bin:/usr/bin";  // posix_spawnp's default
+  while (true) {
+    const std::size_t colon = dirs.find(':');
+    const std::string_view dir = dirs.substr(0, colon);
+    const fs::path file = fs::path(dir.empty() ? "." : std::string(dir)) / "gnuplot";
+    if (access(file.c_str(), X_OK) == 0 && !fs::is_directory(file)) return true;
+    if (colon == std::string_view::npos) return false;
+    dirs.remove_prefix(colon + 1);
+  }
+}
+
 int run_gnuplot(const fs::path& dir, const fs::path& script, const fs::path& err) {
   posix_spawn_file_actions_t actions;
   if (posix_spawn_file_actions_init(&actions) != 0) return -1;
@@ -323,7 +336,9 @@ FiguresResult FigureWriter::finish(const RunLog& run, std::string& message) {
   }
   const fs::path& staged = staged_;
   const fs::path& fig = fig_;
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+  if (const int rc = run_gnuplot(staged, "plot.gp", staged / "gnuplot.err"); rc == 127) {
+    // no gnuplot: the data and the script are kept, to be drawn later
+    fs::remove(staged / "gnuplot.err", ec);
     try {
       replace_dir(staged, fig);
     } catch (const std::runtime_error& e) {
@@ -333,8 +348,7 @@ FiguresResult FigureWriter::finish(const RunLog& run, std::string& message) {
         "gnuplot not found (apt-get install gnuplot-nox): figures skipped, data and script in " +
         fig.string();
     return FiguresResult::kNoGnuplot;
-  }
-  if (run_gnuplot(staged, "plot.gp", staged / "gnuplot.err") != 0) {
+  } else if (rc != 0) {
     return failed(fig.string() + ": gnuplot failed: figures not written");
   }
   // gnuplot does not always fail on a full disk: every figure must be there and whole
@@ -417,13 +431,11 @@ bool write_speed_figure(const fs::path& data, const fs::path& png, const std::st
       return false;
     }
   }
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
-    message = "gnuplot not found (apt-get install gnuplot-nox)";
-    return false;
-  }
   // the script names its files by absolute paths: gnuplot runs in the script's folder
-  if (run_gnuplot(fs::absolute(script).parent_path(), script.filename(), {}) != 0) {
-    message = "gnuplot failed on " + script.string();
+  if (const int rc = run_gnuplot(fs::absolute(script).parent_path(), script.filename(), {});
+      rc != 0) {
+    message = rc == 127 ? "gnuplot not found (apt-get install gnuplot-nox)"
+                        : "gnuplot failed on " + script.string();
     return false;
   }
   return true;

@@ -21,6 +21,10 @@ std::string gnuplot_string(std::string_view text);
 // with its closing tag (gnuplot does not always fail when the disk fills under it).
 bool figure_complete(const std::filesystem::path& file);
 
+// Whether an executable gnuplot is on PATH (as posix_spawnp looks for it); for callers that
+// must know before they write anything (run_gnuplot itself returns 127 without it).
+bool gnuplot_found();
+
 // Runs `gnuplot SCRIPT` in DIR, with no shell between (no name or path is ever parsed as a
 // command), its standard error written to ERR (discarded when ERR is empty). Returns gnuplot's
 // exit status; 127 when gnuplot is not found, -1 when it could not be run or did not exit.

@@ -443,7 +443,6 @@ void write_run_mcap(const RunLog& log, const std::filesystem::path& file) {
 
 #include <iostream>
 
-#include "json_depth.hpp"
 #include "registry.hpp"
 #include "run_support.hpp"
 
@@ -478,14 +477,11 @@ void export_mcap(const ExportRequest& rq) {
                              known_names(robot.leg_names()) + "); name the run's robot with --robot");
   }
   log.robot = robot;
-  // the run's names from its summary, when it has one
-  std::ifstream in(dir / "summary.json", std::ios::binary);
-  std::ostringstream summary_text;
-  if (in) summary_text << in.rdbuf();
-  // a summary nested too deep for the parser's result to be used safely is left out, as a
-  // missing or broken one is
-  if (in && json_nests_within(summary_text.view())) {
-    const nlohmann::json s = nlohmann::json::parse(summary_text.view(), nullptr, false);
+  // the run's names from its summary, when it has one: a missing one, one nested too deep or
+  // one that is not JSON is left out
+  std::string problem;
+  if (const std::optional<nlohmann::json> summary = read_summary_json(dir, problem)) {
+    const nlohmann::json& s = *summary;
     if (s.is_object()) {
       if (s.contains("gait") && s["gait"].is_string()) log.gait = s["gait"];
       if (s.contains("scenario") && s["scenario"].is_string()) log.scenario = s["scenario"];

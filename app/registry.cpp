@@ -1,6 +1,7 @@
 #include "registry.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 
@@ -41,16 +42,19 @@ std::vector<std::string> gait_names(const Robot& robot) {
 bool is_registered_gait(const std::string& name) {
   return gaits().count(name) > 0;
 }
-std::unique_ptr<GaitPlanner> make_pedm(const GaitSpec& gait, const Robot& robot,
-                                       const RunOptions& options) {
+PlannerConfig planner_config(const GaitSpec& gait, const Robot& robot, const RunOptions& options) {
   PlannerConfig config{robot, gait};
   config.touchdown_from_contact = options.touchdown_from_contact;
   config.touchdown_depth = options.touchdown_depth;
-  // negative: no default was applied (no bound); anything else, NaN included, is validated
-  config.max_acceleration = options.max_acceleration < 0 ? 0 : options.max_acceleration;
-  config.max_yaw_acceleration = options.max_yaw_acceleration < 0 ? 0 : options.max_yaw_acceleration;
+  // none: no default was applied (no bound); anything else, NaN included, is validated
+  config.max_acceleration = options.max_acceleration.value_or(0.0);
+  config.max_yaw_acceleration = options.max_yaw_acceleration.value_or(0.0);
   config.rules = options.rules;
-  return std::make_unique<Planner>(config);
+  return config;
+}
+std::unique_ptr<GaitPlanner> make_pedm(const GaitSpec& gait, const Robot& robot,
+                                       const RunOptions& options) {
+  return std::make_unique<Planner>(planner_config(gait, robot, options));
 }
 std::vector<std::string> simulator_names() {
   std::vector<std::string> names;
@@ -84,9 +88,26 @@ const SimulatorInfo& require_simulator(const std::string& name) {
 }
 void apply_planner_options(RunOptions& options, const SimulatorInfo& simulator) {
   options.touchdown_from_contact = simulator.touchdown_from_contact;
-  if (options.max_acceleration < 0) options.max_acceleration = simulator.max_acceleration;
-  if (options.max_yaw_acceleration < 0) {
-    options.max_yaw_acceleration = simulator.max_yaw_acceleration;
+  if (!options.max_acceleration) options.max_acceleration = simulator.max_acceleration;
+  if (!options.max_yaw_acceleration) options.max_yaw_acceleration = simulator.max_yaw_acceleration;
+}
+void check_run_options(const RunOptions& options) {
+  const auto within = [](const OptionRange& r, double x) {
+    if (!std::isfinite(x) || x < r.lo || x > r.hi) {
+      throw ConfigError(r.field, "must be a finite number from " + format_number(r.lo) + " to " +
+                                     format_number(r.hi) + (*r.unit ? " " : "") + r.unit +
+                                     ", not " + format_number(x));
+    }
+  };
+  if (options.terrain != "flat" && options.terrain != "rough") {
+    throw ConfigError("terrain", "must be 'flat' or 'rough', not '" + options.terrain + "'");
+  }
+  within(kBumpHeightRange, options.bump_height);
+  within(kTouchdownDepthRange, options.touchdown_depth);
+  within(kSolverIterationsRange, options.solver_iterations);
+  if (options.max_acceleration) within(kMaxAccelerationRange, *options.max_acceleration);
+  if (options.max_yaw_acceleration) {
+    within(kMaxYawAccelerationRange, *options.max_yaw_acceleration);
   }
 }
 void add_all_commands(CLI::App& app) {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,11 +25,28 @@ struct RunOptions {
   double touchdown_depth = 0.03;        // margin depth d [m] (physics simulation)
   int solver_iterations = 10;           // ODE QuickStep iterations per physics step
   bool touchdown_from_contact = false;  // set from the simulator (apply_planner_options)
-  // PlannerConfig::max_acceleration, max_yaw_acceleration; negative: the simulator's default
-  double max_acceleration = -1;                  // [m/s^2]
-  double max_yaw_acceleration = -1;              // [rad/s^2]
+  // PlannerConfig::max_acceleration, max_yaw_acceleration; none: the simulator's default
+  std::optional<double> max_acceleration;        // [m/s^2]
+  std::optional<double> max_yaw_acceleration;    // [rad/s^2]
   PlannerRules rules = PlannerRules::kImproved;  // the PEDM gaits' rules (algorithm.md §15)
 };
+
+// The range of a number among the run options: the command line's flags and the Python module's
+// keywords take these, and check_run_options refuses a value outside them.
+struct OptionRange {
+  const char* field;  // the RunOptions field (Python's keyword)
+  double lo, hi;
+  const char* unit;
+};
+inline constexpr OptionRange kBumpHeightRange{"bump_height", 0.0, 1.0, "m"};
+inline constexpr OptionRange kTouchdownDepthRange{"touchdown_depth", 0.0, 0.5, "m"};
+inline constexpr OptionRange kSolverIterationsRange{"solver_iterations", 1, 1000, ""};
+inline constexpr OptionRange kMaxAccelerationRange{"max_acceleration", 0.0, 100.0, "m/s^2"};
+inline constexpr OptionRange kMaxYawAccelerationRange{"max_yaw_acceleration", 0.0, 100.0,
+                                                      "rad/s^2"};
+// Throws ConfigError naming the field of an option outside its range, or a terrain other than
+// flat and rough: every run (the command line, the Python module, the server) goes through it.
+void check_run_options(const RunOptions& options);
 
 using GaitFactory =
     std::function<std::unique_ptr<GaitPlanner>(const Robot& robot, const RunOptions& options)>;
@@ -70,6 +88,8 @@ std::vector<std::string> simulator_names();
 // (resolve_gait). Throws ConfigError or InputError for an unknown name or a bad gait file.
 std::unique_ptr<GaitPlanner> make_gait(const std::string& name, const Robot& robot,
                                        const RunOptions& options);
+// The configuration of a PEDM planner of a gait with a run's options (not validated).
+PlannerConfig planner_config(const GaitSpec& gait, const Robot& robot, const RunOptions& options);
 // The PEDM planner of a gait with a run's options.
 std::unique_ptr<GaitPlanner> make_pedm(const GaitSpec& gait, const Robot& robot,
                                        const RunOptions& options);

@@ -7,10 +7,12 @@
 #include <iostream>
 #include <new>
 #include <optional>
+#include <sstream>
 #include <system_error>
 #include <yaml-cpp/yaml.h>
 
 #include "figures.hpp"
+#include "json_depth.hpp"
 #include "mcap_run.hpp"
 #include "output_files.hpp"
 #include "pedgait/robot_yaml.hpp"
@@ -63,6 +65,27 @@ void check_run_log(const fs::path& run_dir) {
 
 Robot load_robot_or_default(const std::string& path) {
   return path.empty() ? chariot3() : load_robot_yaml(path);
+}
+
+std::optional<nlohmann::json> read_summary_json(const fs::path& run_dir, std::string& problem) {
+  const fs::path path = run_dir / "summary.json";
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  if (in) text << in.rdbuf();
+  if (!in || in.bad()) {
+    problem = "cannot read " + path.string();
+    return std::nullopt;
+  }
+  if (!json_nests_within(text.view())) {
+    problem = path.string() + ": nested deeper than " + std::to_string(kMaxJsonDepth) + " levels";
+    return std::nullopt;
+  }
+  try {
+    return nlohmann::json::parse(text.view());
+  } catch (const nlohmann::json::parse_error& e) {
+    problem = path.string() + ": not valid JSON at byte " + std::to_string(e.byte);
+    return std::nullopt;
+  }
 }
 
 int report_error(const std::exception& e) {
@@ -333,18 +356,18 @@ struct RunGait {
   std::string name;  // as the run names it: the registered name or the PEDM gait's name
   std::unique_ptr<GaitPlanner> planner;
 };
-// A planner setting that one of the command line's options gives, refused for this robot (a
-// touchdown depth at or below the hips): named by its option, not by the gait it was built for.
-void throw_if_an_options_error(const ConfigError& e, const RunOptions& options, const Robot& robot) {
-  const std::string what = std::string(e.what()).substr(e.field().size() + 2);
-  if (e.field() == "touchdown_depth") {
+// The planner settings that the run's options give (touchdown depth against the robot's hips;
+// the bounds, in their ranges by check_run_options), checked once before any gait is made: an
+// error is named by its option, not blamed on the gait it would have been built for.
+void check_planner_options(const RunOptions& options, const Robot& robot) {
+  try {
+    validate_settings(planner_config(GaitSpec{}, robot, options));
+  } catch (const ConfigError& e) {
+    if (e.field() != "touchdown_depth") throw;
     throw std::runtime_error("--touchdown-depth: " + format_number(options.touchdown_depth) +
-                             " m is too deep for " + robot.name + ": " + what + ", hip_height " +
+                             " m is too deep for " + robot.name + ": " +
+                             std::string(e.what()).substr(e.field().size() + 2) + ", hip_height " +
                              format_number(robot.hip_height) + " m");
-  }
-  for (const auto& [field, flag] : {std::pair{"max_acceleration", "--max-acceleration"},
-                                    std::pair{"max_yaw_acceleration", "--max-yaw-acceleration"}}) {
-    if (e.field() == field) throw std::runtime_error(std::string(flag) + ": " + what);
   }
 }
 
@@ -366,7 +389,6 @@ RunGait resolve_run_gait(const RunRequest& rq, const RunOptions& options, Scenar
     try {
       return make(rq.gait);
     } catch (const ConfigError& e) {
-      throw_if_an_options_error(e, options, robot);
       // a gait that does not fit the robot: named by the flag that gave it (the robot by name
       // in the message)
       if (e.field() != "gait") throw std::runtime_error("--gait " + rq.gait + ": " + e.what());
@@ -378,7 +400,6 @@ RunGait resolve_run_gait(const RunRequest& rq, const RunOptions& options, Scenar
     try {
       return make(scenario_gait_path(scenario, at_start->gait));
     } catch (const ConfigError& e) {
-      throw_if_an_options_error(e, options, robot);
       const SourceLine& at = at_start->source;
       throw InputError(
           at.file, at.line, at.field.empty() ? "gait" : at.field,
@@ -394,7 +415,6 @@ RunGait resolve_run_gait(const RunRequest& rq, const RunOptions& options, Scenar
   try {
     return make(scenario_gait_path(scenario, *scenario.gait));
   } catch (const ConfigError& e) {
-    throw_if_an_options_error(e, options, robot);
     const SourceLine& at = scenario.gait_source;
     throw InputError(
         at.file, at.line, "gait",
@@ -455,11 +475,13 @@ struct PreparedRun {
 PreparedRun prepare_run(const RunRequest& rq, bool check_out) {
   // names first, then files, then the output folder: all before the run
   const SimulatorInfo& sim = require_simulator(rq.simulator);
+  check_run_options(rq.options);
   PreparedRun p;
   p.options = rq.options;
   apply_planner_options(p.options, sim);
   p.scenario = load_scenario(rq.scenario);
   const Robot robot = resolve_robot(rq, p.scenario);
+  check_planner_options(p.options, robot);
   RunGait run_gait = resolve_run_gait(rq, p.options, p.scenario, robot);
   p.gait = run_gait.name;
   if (rq.acceleration_bounds_given && is_registered_gait(p.gait)) {

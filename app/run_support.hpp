@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "pedgait/sim/metrics.hpp"
@@ -55,6 +56,12 @@ RunOutcome execute_run(const RunRequest& request);
 RunLog read_run_log(const std::filesystem::path& run_dir);
 // The same checks without keeping the rows (constant memory, for `view` of a run of any length).
 void check_run_log(const std::filesystem::path& run_dir);
+
+// A run folder's summary.json parsed, for the commands that take a finished run. Empty when it
+// cannot be read, nests deeper than kMaxJsonDepth (parsing it could overflow the stack) or is not
+// JSON; `problem` then says which, naming the file ("DIR/summary.json: not valid JSON at byte 7").
+std::optional<nlohmann::json> read_summary_json(const std::filesystem::path& run_dir,
+                                                std::string& problem);
 
 // The robot of a request: the file, or the built-in Chariot III.
 Robot load_robot_or_default(const std::string& path);

@@ -8,7 +8,6 @@
 #include <memory>
 #include <sstream>
 
-#include "json_depth.hpp"
 #include "output_files.hpp"
 #include "pedgait/sim/run_log.hpp"
 #include "registry.hpp"
@@ -204,25 +203,16 @@ bool write_view_html(const std::filesystem::path& run_dir, std::string& message)
     message = writer.message();
     return false;
   }
-  std::string summary_text, log_text;
-  for (const auto& [name, text] :
-       {std::pair{"summary.json", &summary_text}, std::pair{"log.csv", &log_text}}) {
-    if (!read_file(run_dir / name, *text)) {
-      message = "cannot read " + (run_dir / name).string();
-      return false;
-    }
-  }
-  nlohmann::json summary;
-  if (!json_nests_within(summary_text)) {
-    message = (run_dir / "summary.json").string() + ": nested deeper than " +
-              std::to_string(kMaxJsonDepth) + " levels (written by `pedgait run`?)";
+  std::string problem;
+  const std::optional<nlohmann::json> read = read_summary_json(run_dir, problem);
+  if (!read) {
+    message = problem + (problem.starts_with("cannot") ? "" : " (written by `pedgait run`?)");
     return false;
   }
-  try {
-    summary = nlohmann::json::parse(summary_text);
-  } catch (const nlohmann::json::parse_error& e) {
-    message = (run_dir / "summary.json").string() + ": not valid JSON at byte " +
-              std::to_string(e.byte) + " (written by `pedgait run`?)";
+  const nlohmann::json& summary = *read;
+  std::string log_text;
+  if (!read_file(run_dir / "log.csv", log_text)) {
+    message = "cannot read " + (run_dir / "log.csv").string();
     return false;
   }
   // a long run's page carries its log rounded, as `pedgait run` writes it

@@ -35,6 +35,10 @@ class InputError : public std::runtime_error {
   std::string field_;
 };
 
+// Why path cannot be read as an input file: "is a folder" or "is a pipe or a socket"; empty when
+// it can be opened as one (or does not exist: the opening then says so).
+std::string input_file_problem(const std::string& path);
+
 // Throws InputError(path, 0, "file", ...) when path is a folder (a stream opens one and then
 // fails at its first read, "read error" on line 0), a named pipe (its opening would wait for a
 // writer forever) or a socket. `expected` names what the file should be ("a scenario file").

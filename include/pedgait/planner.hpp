@@ -66,6 +66,9 @@ struct PlannerConfig {
 
 // Throws ConfigError naming the field.
 void validate(const PlannerConfig& config);
+// The same for the settings alone, the robot and the gait taken as valid (a tool checks the
+// settings its options give before it makes any gait).
+void validate_settings(const PlannerConfig& config);
 
 // The planner's model (model and state apart, as MuJoCo's mjModel and mjData): the checked
 // configuration and what is derived from it once, immutable, so that planners can share it.

@@ -469,20 +469,6 @@ PyRun run(const std::optional<std::filesystem::path>& gait, const std::filesyste
           const std::string& terrain, std::uint64_t seed, double bump_height,
           const std::optional<double>& max_acceleration,
           const std::optional<double>& max_yaw_acceleration) {
-  // the keywords in the ranges of the command line's options (pedgait run --help): a value out
-  // of them is a ConfigError naming the keyword, never a run with it
-  const auto within = [](const char* name, double x, double hi, const char* unit) {
-    if (!std::isfinite(x) || x < 0 || x > hi) {
-      throw ConfigError(name, "must be a finite number from 0 to " + format_number(hi) + " " +
-                                  unit + ", not " + format_number(x));
-    }
-  };
-  if (terrain != "flat" && terrain != "rough") {
-    throw ConfigError("terrain", "must be 'flat' or 'rough'");
-  }
-  within("bump_height", bump_height, 1.0, "m");
-  if (max_acceleration) within("max_acceleration", *max_acceleration, 100.0, "m/s^2");
-  if (max_yaw_acceleration) within("max_yaw_acceleration", *max_yaw_acceleration, 100.0, "rad/s^2");
   cli::RunRequest rq;
   rq.gait = gait ? gait->string() : "";
   rq.scenario = scenario.string();
@@ -494,8 +480,9 @@ PyRun run(const std::optional<std::filesystem::path>& gait, const std::filesyste
   rq.options.terrain = terrain;
   rq.options.seed = seed;
   rq.options.bump_height = bump_height;
-  if (max_acceleration) rq.options.max_acceleration = *max_acceleration;
-  if (max_yaw_acceleration) rq.options.max_yaw_acceleration = *max_yaw_acceleration;
+  // the keywords in the command line's ranges, checked with them (check_run_options)
+  rq.options.max_acceleration = max_acceleration;
+  rq.options.max_yaw_acceleration = max_yaw_acceleration;
   rq.acceleration_bounds_given = max_acceleration.has_value() || max_yaw_acceleration.has_value();
   cli::RunOutcome o;
   std::string text;
@@ -545,28 +532,11 @@ class PyBench {
     if (rules != "both" && rules != "improved" && rules != "paper") {
       raise_config("rules: both, improved or paper, not '" + rules + "'", "", 0, "rules");
     }
-    // the ranges of bench-gaits' flags: a bench is planned whole when it is made
-    if (count < 0 || count > 1000000) {
-      throw py::value_error("count: from 0 to 1000000 random sequences");
-    }
-    if (!(duration >= 0.001 && duration <= kMaxScenarioDuration)) {
-      throw py::value_error("duration: from 0.001 to 86400 s");
-    }
-    if (world_.terrain != "flat" && world_.terrain != "rough") {
-      raise_config("terrain: flat or rough, not '" + world_.terrain + "'", "", 0, "terrain");
-    }
-    if (world_.terrain_seeds < 1 || world_.terrain_seeds > 10000) {
-      throw py::value_error("terrain_seeds: from 1 to 10000");
-    }
+    // the ranges of bench-gaits' flags are checked by bench_options: a bench is planned whole
+    // when it is made
     if (world_.sim != "ode" && (world_.terrain != "flat" || world_.terrain_seeds != 1)) {
       raise_config("terrain, terrain_seeds: apply to sim='ode' only, not to '" + world_.sim + "'",
                    "", 0, "sim");
-    }
-    if (!(world_.bump_height >= 0 && world_.bump_height <= 1)) {
-      throw py::value_error("bump_height: from 0 to 1 m");
-    }
-    if (world_.solver_iterations < 1 || world_.solver_iterations > 1000) {
-      throw py::value_error("solver_iterations: from 1 to 1000");
     }
     cli::BenchRequest rq;
     rq.simulator = world_.sim;

@@ -66,15 +66,18 @@ InputError::InputError(std::string file, int line, std::string field, const std:
       line_(line),
       field_(std::move(field)) {}
 
-void refuse_folder(const std::string& path, const std::string& expected) {
+std::string input_file_problem(const std::string& path) {
   std::error_code ec;
   const std::filesystem::file_status st = std::filesystem::status(path, ec);
-  if (std::filesystem::is_directory(st)) {
-    throw InputError(path, 0, "file", "is a folder, not " + expected);
-  }
+  if (std::filesystem::is_directory(st)) return "is a folder";
   // a named pipe blocks the opening until something writes to it: the run would wait forever
-  if (std::filesystem::is_fifo(st) || std::filesystem::is_socket(st)) {
-    throw InputError(path, 0, "file", "is a pipe or a socket, not " + expected);
+  if (std::filesystem::is_fifo(st) || std::filesystem::is_socket(st)) return "is a pipe or a socket";
+  return {};
+}
+
+void refuse_folder(const std::string& path, const std::string& expected) {
+  if (const std::string problem = input_file_problem(path); !problem.empty()) {
+    throw InputError(path, 0, "file", problem + ", not " + expected);
   }
 }
 

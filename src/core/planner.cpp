@@ -71,11 +71,15 @@ bool parse_rules(std::string_view text, PlannerRules& rules) noexcept {
 }
 
 void validate(const PlannerConfig& config) {
+  validate(config.robot);
+  validate(config.gait, config.robot);
+  validate_settings(config);
+}
+
+void validate_settings(const PlannerConfig& config) {
   if (config.rules != PlannerRules::kPaper && config.rules != PlannerRules::kImproved) {
     throw ConfigError("rules", "must be paper or improved");
   }
-  validate(config.robot);
-  validate(config.gait, config.robot);
   if (!std::isfinite(config.touchdown_depth) || config.touchdown_depth < 0 ||
       config.touchdown_depth >= config.robot.hip_height) {
     throw ConfigError("touchdown_depth", "must be a finite number in [0, hip_height)");

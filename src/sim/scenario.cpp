@@ -343,13 +343,8 @@ Scenario read_scenario(YamlReader& r, const YAML::Node& root, const std::string&
     // a CSV command table, relative to the YAML file; its errors name the CSV file
     const YAML::Node table = root["table"];
     const auto path = std::filesystem::path(file_name).parent_path() / r.string(table, "table");
-    std::error_code ec;
-    const std::filesystem::file_status st = std::filesystem::status(path, ec);
-    if (std::filesystem::is_directory(st)) {
-      r.fail(table, "table", "'" + path.string() + "' is a folder, not a CSV command table");
-    }
-    if (std::filesystem::is_fifo(st) || std::filesystem::is_socket(st)) {
-      r.fail(table, "table", "'" + path.string() + "' is a pipe or a socket, not a CSV command table");
+    if (const std::string problem = input_file_problem(path.string()); !problem.empty()) {
+      r.fail(table, "table", "'" + path.string() + "' " + problem + ", not a CSV command table");
     }
     std::ifstream in(path);
     if (!in) r.fail(table, "table", "cannot open '" + path.string() + "'");

@@ -14,9 +14,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "figures.hpp"
 #include "output_files.hpp"
@@ -217,6 +221,47 @@ TEST(RunChecks, ARobotThePhysicsCannotStepIsNamedAtItsLine) {
 }
 #endif
 
+// Every run (the command line, Python, the server) checks its options against the command line's
+// ranges (pedgait run --help): a value outside is a ConfigError naming the field, and nothing is
+// written; the ends of the ranges are taken.
+TEST(RunChecks, OptionsOutsideTheCommandLinesRangesAreRefusedNamingTheField) {
+  const TempDir dir;
+  const std::string scenario = dir.write("a.yaml", std::string("gait: trot\n") + kShortCommands);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<std::pair<std::function<void(RunOptions&)>, std::string>> cases = {
+      {[](RunOptions& o) { o.terrain = "hilly"; }, "terrain"},
+      {[](RunOptions& o) { o.bump_height = -0.01; }, "bump_height"},
+      {[](RunOptions& o) { o.bump_height = 1.01; }, "bump_height"},
+      {[nan](RunOptions& o) { o.bump_height = nan; }, "bump_height"},
+      {[](RunOptions& o) { o.touchdown_depth = 0.51; }, "touchdown_depth"},
+      {[](RunOptions& o) { o.solver_iterations = 0; }, "solver_iterations"},
+      {[](RunOptions& o) { o.solver_iterations = 1001; }, "solver_iterations"},
+      {[](RunOptions& o) { o.max_acceleration = -1.0; }, "max_acceleration"},
+      {[](RunOptions& o) { o.max_acceleration = 100.5; }, "max_acceleration"},
+      {[](RunOptions& o) {
+         o.max_yaw_acceleration = std::numeric_limits<double>::infinity();
+       },
+       "max_yaw_acceleration"},
+  };
+  for (const auto& [set, field] : cases) {
+    RunRequest rq = request(scenario, dir.path() / "out");
+    set(rq.options);
+    try {
+      execute_run(rq);
+      ADD_FAILURE() << "accepted a bad " << field;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.field(), field);
+    }
+    EXPECT_FALSE(fs::exists(dir.path() / "out")) << field;
+  }
+  RunRequest ends = request(scenario, dir.path() / "ends");
+  ends.options.bump_height = 1.0;
+  ends.options.solver_iterations = 1000;
+  ends.options.max_acceleration = 100.0;
+  ends.options.max_yaw_acceleration = 0.0;
+  EXPECT_EQ(execute_run(ends).cycles, 20u);
+}
+
 #ifdef PEDGAIT_HAVE_SIM_ODE
 // A touchdown depth at or below the hips is named by its option, with the robot's hip height (it
 // was blamed on the gait: "--gait trot: touchdown_depth: ...")
@@ -264,7 +309,7 @@ TEST(Figures, NamesAndPathsAreQuotedForGnuplot) {
 // gnuplot's script or a shell's command line run nothing: the figures are drawn and no file of
 // the commands appears.
 TEST(Figures, NamesThatHoldCommandsRunNothing) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+  if (!gnuplot_found()) {
     GTEST_SKIP() << "gnuplot not installed";
   }
   const TempDir dir;
@@ -309,24 +354,16 @@ TEST(Figures, AFigureCutShortIsToldFromAWholeOne) {
 // The figures of a run into a folder named relative to the working folder are drawn (gnuplot
 // runs in the figures' folder; its error file was once opened after that change of folder)
 TEST(Figures, ARelativeOutputFolderGetsItsFigures) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+  if (!gnuplot_found()) {
     GTEST_SKIP() << "gnuplot not installed";
   }
   const TempDir dir;
   const std::string scenario = dir.write("a.yaml", std::string(kShortCommands));
-  const fs::path before = fs::current_path();
-  fs::current_path(dir.path());
+  const ScopedCwd cwd(dir.path());
   RunRequest rq = request(scenario, "rel/run");
   rq.gait = "trot";
   rq.figures = true;
-  std::string error;
-  try {
-    execute_run(rq);
-  } catch (const std::exception& e) {
-    error = e.what();
-  }
-  fs::current_path(before);
-  EXPECT_EQ(error, "");
+  EXPECT_NO_THROW(execute_run(rq));
   EXPECT_TRUE(figure_complete(dir.path() / "rel/run/figures/overview.svg"));
   EXPECT_TRUE(figure_complete(dir.path() / "rel/run/figures/path.png"));
 }
@@ -334,7 +371,7 @@ TEST(Figures, ARelativeOutputFolderGetsItsFigures) {
 // The speed figure named by paths relative to the working folder is drawn (gnuplot runs in the
 // script's folder, so the script names its files by absolute paths)
 TEST(Figures, TheSpeedFigureTakesRelativePaths) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+  if (!gnuplot_found()) {
     GTEST_SKIP() << "gnuplot not installed";
   }
   const TempDir dir;
@@ -342,13 +379,33 @@ TEST(Figures, TheSpeedFigureTakesRelativePaths) {
   (void)dir.write("figs/speed.txt",
                   "0.1 0 0.5 0.5 0 0.8\n0.2 0 0.4 0.6 0 0.7\n\n\n0.1 0 0 0 0 0.9\n0.2 0 0 0 0 "
                   "0.85\n\n\n0.1 0 0 0 0 0.6\n0.2 0 0 0 0 0.55\n");
-  const fs::path before = fs::current_path();
-  fs::current_path(dir.path());
+  const ScopedCwd cwd(dir.path());
   std::string message;
-  const bool drawn = write_speed_figure("figs/speed.txt", "figs/speed.png", "R", message);
-  fs::current_path(before);
-  EXPECT_TRUE(drawn) << message;
+  EXPECT_TRUE(write_speed_figure("figs/speed.txt", "figs/speed.png", "R", message)) << message;
   EXPECT_TRUE(figure_complete(dir.path() / "figs" / "speed.png"));
+}
+
+// Without gnuplot on PATH a run keeps its figures' data and script (to be drawn later) and says
+// so; nothing of gnuplot's is left behind, and the speed figure says gnuplot is missing.
+TEST(Figures, WithoutGnuplotTheDataAndScriptAreKept) {
+  const TempDir dir;
+  const std::string scenario = dir.write("a.yaml", std::string(kShortCommands));
+  fs::create_directories(dir.path() / "empty-bin");
+  const ScopedEnv path("PATH", (dir.path() / "empty-bin").c_str());
+  ASSERT_FALSE(gnuplot_found());
+  RunRequest rq = request(scenario, dir.path() / "run");
+  rq.gait = "trot";
+  rq.figures = true;
+  EXPECT_NO_THROW(execute_run(rq));
+  const fs::path figs = dir.path() / "run" / "figures";
+  EXPECT_TRUE(fs::is_regular_file(figs / "plot.gp"));
+  EXPECT_FALSE(fs::exists(figs / "gnuplot.err"));
+  EXPECT_FALSE(fs::exists(figs / "overview.svg"));
+  EXPECT_TRUE(fs::is_regular_file(dir.path() / "run" / "log.csv"));
+  (void)dir.write("speed.txt", "0.1 0 0.5 0.5 0 0.8\n");
+  std::string message;
+  EXPECT_FALSE(write_speed_figure(dir.path() / "speed.txt", dir.path() / "speed.png", "R", message));
+  EXPECT_EQ(message, "gnuplot not found (apt-get install gnuplot-nox)");
 }
 
 // summary.json names the rules of a PEDM gait (the improved ones unless asked otherwise); the

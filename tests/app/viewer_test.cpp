@@ -96,12 +96,23 @@ int view_command(const fs::path& dir) {
   return 0;
 }
 
+// A viewer page of our own (the data element is all the command needs), named by
+// PEDGAIT_VIEWER_HTML while it lives.
+class OwnViewerPage {
+ public:
+  explicit OwnViewerPage(const TempDir& dir)
+      : page_(dir.write("viewer.html",
+                        R"(<html><script type="application/json" id="pedgait-data">null</script>)")),
+        env_("PEDGAIT_VIEWER_HTML", page_.c_str()) {}
+
+ private:
+  std::string page_;
+  ScopedEnv env_;
+};
+
 TEST(ViewCommand, ALogThatIsNoRunsIsRefusedAndNothingIsWritten) {
   const TempDir dir;
-  // a viewer page of our own: the data element is all the command needs
-  const std::string page = dir.write(
-      "viewer.html", R"(<html><script type="application/json" id="pedgait-data">null</script>)");
-  ::setenv("PEDGAIT_VIEWER_HTML", page.c_str(), 1);
+  const OwnViewerPage page(dir);
   const fs::path run = short_run(dir);
   const fs::path log = run / "log.csv", view = run / "view.html";
   std::string text;
@@ -142,7 +153,6 @@ TEST(ViewCommand, ALogThatIsNoRunsIsRefusedAndNothingIsWritten) {
       EXPECT_EQ(f.path().filename().string().find(".tmp"), std::string::npos) << f.path();
     }
   }
-  ::unsetenv("PEDGAIT_VIEWER_HTML");
 }
 
 // How deep a JSON text nests, brackets in strings not counted
@@ -160,9 +170,7 @@ TEST(JsonDepth, CountsTheBracketsOutsideStrings) {
 // with the exit code of every command's error and no page written.
 TEST(ViewCommand, ASummaryNestedTooDeepIsRefused) {
   const TempDir dir;
-  const std::string page = dir.write(
-      "viewer.html", R"(<html><script type="application/json" id="pedgait-data">null</script>)");
-  ::setenv("PEDGAIT_VIEWER_HTML", page.c_str(), 1);
+  const OwnViewerPage page(dir);
   const fs::path run = short_run(dir);
   const fs::path view = run / "view.html";
   std::ofstream(run / "summary.json", std::ios::binary | std::ios::trunc)
@@ -174,11 +182,13 @@ TEST(ViewCommand, ASummaryNestedTooDeepIsRefused) {
       << message;
   EXPECT_EQ(view_command(run), 2);
   EXPECT_FALSE(fs::exists(view));
-  // a summary that is not JSON: the same exit code
+  // a summary that is not JSON: named with the byte, the same exit code
   std::ofstream(run / "summary.json", std::ios::binary | std::ios::trunc) << "{";
+  EXPECT_FALSE(write_view_html(run, message));
+  EXPECT_EQ(message, (run / "summary.json").string() +
+                         ": not valid JSON at byte 2 (written by `pedgait run`?)");
   EXPECT_EQ(view_command(run), 2);
   EXPECT_FALSE(fs::exists(view));
-  ::unsetenv("PEDGAIT_VIEWER_HTML");
 }
 
 }  // namespace
