@@ -112,6 +112,16 @@ struct PlannerLegState {
   // purpose (rule 2, the lift rule) since the direction of motion last turned
   bool lifted_again = false;
   bool put_down_short = false;
+  // A support foot's trajectory as the planner carries it from cycle to cycle: found when the
+  // foot touched down or the direction of motion changed, then its l advanced by the way walked
+  // (algorithm.md §6, step 6). A planner restored with it continues bit for bit as the one it
+  // came from; found anew from the foot it may differ in the last bits, and the free gait's
+  // choices can part from there. has_trajectory false (a state made by hand), a leg off the
+  // ground, or a trajectory that is not the foot's within kTrajectoryTolerance (the foot or
+  // last_direction edited): found anew.
+  bool has_trajectory = false;
+  Trajectory trajectory;
+  static constexpr double kTrajectoryTolerance = 1e-7;  // [m]
 };
 
 struct PlannerState {

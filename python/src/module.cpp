@@ -840,6 +840,8 @@ PYBIND11_MODULE(_pedgait, m) {
       .def_readwrite("swing_elapsed", &PlannerLegState::swing_elapsed)
       .def_readwrite("lifted_again", &PlannerLegState::lifted_again,
                      "the free gait: this return went back up from placing (once in a return)")
+      .def_readonly("has_trajectory", &PlannerLegState::has_trajectory,
+                    "the support foot's trajectory as the planner carries it is part of the state")
       .def_readwrite("put_down_short", &PlannerLegState::put_down_short,
                      "the free gait: put down short of its target on purpose since the direction "
                      "last turned")

@@ -11,9 +11,19 @@ PlannerState Planner::state() const noexcept {
   PlannerState s;
   s.leg_count = n_;
   for (int i = 0; i < n_; ++i) {
-    s.legs[i] = {legs_[i].phase,         legs_[i].p,     legs_[i].z,
-                 legs_[i].swing_factor,  legs_[i].swung, legs_[i].lifted_again,
-                 legs_[i].put_down_short};
+    PlannerLegState& leg = s.legs[i];
+    leg.phase = legs_[i].phase;
+    leg.foot = legs_[i].p;
+    leg.height = legs_[i].z;
+    leg.swing_speed_factor = legs_[i].swing_factor;
+    leg.swing_elapsed = legs_[i].swung;
+    leg.lifted_again = legs_[i].lifted_again;
+    leg.put_down_short = legs_[i].put_down_short;
+    // the trajectory the next cycle starts from (without geometry, every one is found anew)
+    if (has_geometry_ && legs_[i].phase == Phase::kSupport && geo_[i].valid) {
+      leg.has_trajectory = true;
+      leg.trajectory = geo_[i].traj;
+    }
   }
   s.returning = returning_;
   s.lift_pending = lift_pending_;
@@ -33,6 +43,20 @@ void require(bool ok, const std::string& field, const std::string& what) {
 
 bool finite(Twist u) {
   return std::isfinite(u.v) && std::isfinite(u.w);
+}
+
+// Whether two lengths or coordinates agree within tol (infinities only with themselves).
+bool near(double a, double b, double tol) {
+  if (std::isinf(a) || std::isinf(b)) return a == b;
+  return std::abs(a - b) <= tol;
+}
+
+// Whether a carried trajectory is the one of the foot it goes with, within tol.
+bool same_trajectory(const Trajectory& a, const Trajectory& b, double tol) {
+  return a.inside == b.inside && a.bounded == b.bounded && near(a.l, b.l, tol) &&
+         near(a.l_max, b.l_max, tol) && near(a.entry.x, b.entry.x, tol) &&
+         near(a.entry.y, b.entry.y, tol) && near(a.exit.x, b.exit.x, tol) &&
+         near(a.exit.y, b.exit.y, tol);
 }
 
 }  // namespace
@@ -129,12 +153,21 @@ void Planner::set_state(const PlannerState& s) {
               s.since_turn <= PlannerState::kTurnClockMax,
           "since_turn", "must be in [0, 3600] s");
 
+  // the direction of the last cycle, for the trajectories carried (as update_geometry has it)
+  const FootMotion motion = foot_motion(s.last_direction);
+  bool carried = false;
   for (int i = 0; i < n_; ++i) {
     const PlannerLegState& leg = s.legs[i];
     legs_[i] =
         LegState{leg.phase,         leg.foot,         leg.height,        leg.swing_speed_factor,
                  leg.swing_elapsed, leg.lifted_again, leg.put_down_short};
-    geo_[i].valid = false;
+    // a carried trajectory is taken only where it is the foot's (NaN never is)
+    geo_[i].valid = leg.has_trajectory && leg.phase == Phase::kSupport &&
+                    same_trajectory(leg.trajectory,
+                                    instantaneous_trajectory(model_->sector(i), motion, leg.foot),
+                                    PlannerLegState::kTrajectoryTolerance);
+    if (geo_[i].valid) geo_[i].traj = leg.trajectory;
+    carried = carried || geo_[i].valid;
   }
   returning_ = s.returning;
   lift_pending_ = s.lift_pending;
@@ -144,9 +177,10 @@ void Planner::set_state(const PlannerState& s) {
   hedge_left_ = s.hedge_left;
   since_turn_ = s.since_turn;
   // the geometry of the cycle is computed anew from the state
-  motion_ = foot_motion(last_direction_);
+  motion_ = motion;
   forget_trajectories();
-  has_geometry_ = false;
+  // carried trajectories hold for the same direction, as from the last cycle
+  has_geometry_ = carried;
   has_targets_ = false;
 }
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <random>
@@ -12,67 +13,140 @@
 
 #include "chariot_legs.hpp"
 #include "pedgait/planner.hpp"
+#include "pedgait/robot_yaml.hpp"
 
 namespace pedgait {
 using namespace pedgait::testing_support;  // Chariot III's legs by name
 namespace {
 
-void expect_same(const PlannerOutput& a, const PlannerOutput& b, int k) {
+// The same output, bit for bit: a restored planner is the planner it came from.
+void expect_same(const PlannerOutput& a, const PlannerOutput& b, int n, int k) {
   ASSERT_EQ(a.result, b.result) << "cycle " << k;
-  EXPECT_NEAR(a.limited.v, b.limited.v, 1e-9) << "cycle " << k;
-  EXPECT_NEAR(a.limited.w, b.limited.w, 1e-9) << "cycle " << k;
-  for (int i = 0; i < kChariotLegs; ++i) {
-    ASSERT_EQ(a.legs[i].phase, b.legs[i].phase) << "cycle " << k << " leg " << kChariotLegNames[i];
-    EXPECT_NEAR(a.legs[i].foot.x, b.legs[i].foot.x, 1e-9) << "cycle " << k;
-    EXPECT_NEAR(a.legs[i].foot.y, b.legs[i].foot.y, 1e-9) << "cycle " << k;
-    EXPECT_NEAR(a.legs[i].foot.z, b.legs[i].foot.z, 1e-9) << "cycle " << k;
+  EXPECT_EQ(a.limited.v, b.limited.v) << "cycle " << k;
+  EXPECT_EQ(a.limited.w, b.limited.w) << "cycle " << k;
+  EXPECT_EQ(a.scale, b.scale) << "cycle " << k;
+  EXPECT_EQ(a.limiting_leg, b.limiting_leg) << "cycle " << k;
+  EXPECT_EQ(a.lift_trigger, b.lift_trigger) << "cycle " << k;
+  for (int i = 0; i < n; ++i) {
+    ASSERT_EQ(a.legs[i].phase, b.legs[i].phase) << "cycle " << k << " leg " << i;
+    EXPECT_EQ(a.legs[i].events, b.legs[i].events) << "cycle " << k << " leg " << i;
+    EXPECT_EQ(a.legs[i].foot.x, b.legs[i].foot.x) << "cycle " << k << " leg " << i;
+    EXPECT_EQ(a.legs[i].foot.y, b.legs[i].foot.y) << "cycle " << k << " leg " << i;
+    EXPECT_EQ(a.legs[i].foot.z, b.legs[i].foot.z) << "cycle " << k << " leg " << i;
+    EXPECT_EQ(a.legs[i].time_to_limit, b.legs[i].time_to_limit) << "cycle " << k << " leg " << i;
   }
 }
 
-// Run a planner 1000 cycles on random commands, copy its state into a fresh planner at every
-// 97th cycle (in any phase), and run both on: they agree on every later cycle, in every gait and
-// mode.
-TEST(PlannerState, APlannerStartedFromAStateGoesOnAsTheOriginal) {
-  // commands held for 30 cycles, and for 250 (7.5 s: beyond the window of rule 3's hedge)
-  for (const int hold : {30, 250}) {
-    for (const char* gait : {"creep", "trot", "pace", "free"}) {
-      for (bool contact : {false, true}) {
-        PlannerConfig c{chariot3(), *builtin_gait(gait, chariot3())};
-        c.touchdown_from_contact = contact;
-        c.max_acceleration = contact ? 1.0 : 0.0;
-        c.max_yaw_acceleration = contact ? 2.0 : 0.0;
-        Planner a(c);
-        std::mt19937_64 rng(21);
-        std::uniform_real_distribution<double> v(-0.6, 0.6), w(-1.2, 1.2), unit(0, 1);
-        PlannerInput in;
-        PlannerOutput oa, ob;
-        Twist u{0.3, 0};
-        for (int k = 0; k < 1000; ++k) {
-          if (k % hold == 0) u = {v(rng), w(rng)};
-          in.command = u;
-          for (int i = 0; i < kChariotLegs; ++i) in.contact[i] = unit(rng) < 0.3;
-          a.update(in, oa);
-          if (k % 97 != 50) continue;
-          Planner b(c);
-          b.set_state(a.state());
-          const PlannerState sa = a.state(), sb = b.state();
-          EXPECT_EQ(sb.returning, sa.returning);
-          EXPECT_EQ(sb.lift_pending, sa.lift_pending);
-          for (int i = 0; i < kChariotLegs; ++i) EXPECT_EQ(sb.legs[i].foot, sa.legs[i].foot);
-          // both go on for 300 cycles under the same inputs
-          Planner a2 = a;
-          std::mt19937_64 rng2(k);
-          for (int j = 0; j < 300; ++j) {
-            if (j % (hold - 5) == 0) u = {v(rng2), w(rng2)};
-            in.command = u;
-            for (bool& f : in.contact) f = unit(rng2) < 0.3;
-            a2.update(in, oa);
-            b.update(in, ob);
-            expect_same(oa, ob, j);
-            if (::testing::Test::HasFailure()) return;
+Robot robot_file(const std::string& name) {
+  return load_robot_yaml(std::string(PEDGAIT_SOURCE_DIR) + "/robots/" + name);
+}
+
+// Run a planner on random commands (held for 30 cycles, and for 250: beyond the window of rule
+// 3's hedge; stops and reversals among them), copy its state into a fresh planner every 197th
+// cycle (in any phase), and run both on under the same inputs: they agree bit for bit on every
+// later cycle, for every robot, gait (the free gait's choices part at the slightest difference),
+// rules and mode. The support feet's trajectories are part of the state: found anew from the
+// foot they differ in the last bits, and the free gait's restored planners once lifted other
+// legs within a few cycles.
+TEST(PlannerState, APlannerStartedFromAStateGoesOnAsTheOriginalBitForBit) {
+  for (const Robot& robot :
+       {chariot3(), robot_file("hexapod-walker.yaml"), robot_file("hexapod-wheeled.yaml")}) {
+    const int n = robot.leg_count();
+    for (const std::string& gait : builtin_gait_names(robot)) {
+      for (const PlannerRules rules : {PlannerRules::kPaper, PlannerRules::kImproved}) {
+        for (const bool contact : {false, true}) {
+          for (const int hold : {30, 250}) {
+            SCOPED_TRACE(robot.name + " " + gait + (rules == PlannerRules::kPaper ? " paper" : "") +
+                         (contact ? " contact" : "") + " hold " + std::to_string(hold));
+            PlannerConfig c{robot, *builtin_gait(gait, robot)};
+            c.rules = rules;
+            c.touchdown_from_contact = contact;
+            c.max_acceleration = contact ? 1.0 : 0.0;
+            c.max_yaw_acceleration = contact ? 2.0 : 0.0;
+            Planner a(c);
+            std::mt19937_64 rng(21);
+            std::uniform_real_distribution<double> v(-0.6, 0.6), w(-1.2, 1.2), unit(0, 1);
+            const auto command = [&](std::mt19937_64& r) {
+              const double pick = unit(r);
+              // a stop now and then: l, l_max at rest come from the last direction
+              return pick < 0.1 ? Twist{0, 0} : Twist{v(r), w(r)};
+            };
+            PlannerInput in;
+            PlannerOutput oa, ob;
+            Twist u{0.3, 0};
+            for (int k = 0; k < 1000; ++k) {
+              if (k % hold == 0) u = command(rng);
+              in.command = u;
+              for (int i = 0; i < n; ++i) in.contact[i] = unit(rng) < 0.3;
+              a.update(in, oa);
+              if (k % 197 != 73) continue;
+              Planner b(c);
+              b.set_state(a.state());
+              Planner a2 = a;
+              std::mt19937_64 rng2(k);
+              Twist u2 = u;
+              for (int j = 0; j < 600; ++j) {
+                // the command of the restore held on for a while: a change of direction finds
+                // every trajectory anew
+                if ((j + hold / 2) % hold == 0) u2 = command(rng2);
+                in.command = u2;
+                for (int i = 0; i < n; ++i) in.contact[i] = unit(rng2) < 0.3;
+                a2.update(in, oa);
+                b.update(in, ob);
+                expect_same(oa, ob, n, j);
+                if (::testing::Test::HasFailure()) return;
+              }
+            }
           }
         }
       }
+    }
+  }
+}
+
+// The trajectory a state carries is a hint that holds only for its foot: a state whose foot was
+// moved, or whose trajectory is not the foot's (NaN, another length), is taken with the
+// trajectory found anew from the foot, as from a state made by hand.
+TEST(PlannerState, ACarriedTrajectoryThatIsNotTheFootsIsFoundAnew) {
+  const PlannerConfig c{chariot3(), *builtin_gait("trot", chariot3())};
+  Planner a(c);
+  PlannerInput in;
+  in.command = {0.2, 0};
+  PlannerOutput oa, ob;
+  for (int k = 0; k < 15; ++k) a.update(in, oa);
+  const PlannerState sa = a.state();
+  int leg = 0;  // a support foot
+  while (leg < kChariotLegs && sa.legs[leg].phase != Phase::kSupport) ++leg;
+  ASSERT_LT(leg, kChariotLegs);
+  ASSERT_TRUE(sa.legs[leg].has_trajectory);
+  // a hand-made state without trajectories starts from the trajectories of its feet: the ones
+  // carried agree with them within the tolerance
+  PlannerState bare = sa;
+  for (int i = 0; i < kChariotLegs; ++i) bare.legs[i].has_trajectory = false;
+  Planner fresh(c);
+  fresh.set_state(bare);
+  const PlannerState sf = fresh.state();
+  EXPECT_FALSE(sf.legs[leg].has_trajectory);  // no cycle yet: found at the next one
+  for (int which = 0; which < 3; ++which) {
+    PlannerState edited = sa;
+    Trajectory& t = edited.legs[leg].trajectory;
+    if (which == 0) t.l = std::numeric_limits<double>::quiet_NaN();
+    if (which == 1) t.l += 0.01;
+    if (which == 2) edited.legs[leg].foot.x += 0.001;  // the foot moved: its own trajectory
+    SCOPED_TRACE(which);
+    Planner b(c);
+    ASSERT_NO_THROW(b.set_state(edited));
+    Planner by_hand(c);
+    PlannerState made = edited;
+    made.legs[leg].has_trajectory = false;
+    by_hand.set_state(made);
+    // the edited leg's trajectory is found anew: the planner goes on as one given none for it
+    for (int j = 0; j < 200; ++j) {
+      by_hand.update(in, oa);
+      b.update(in, ob);
+      expect_same(oa, ob, kChariotLegs, j);
+      ASSERT_FALSE(std::isnan(ob.legs[leg].l)) << j;
+      if (::testing::Test::HasFailure()) return;
     }
   }
 }

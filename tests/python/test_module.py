@@ -127,6 +127,26 @@ def test_state_round_trip_and_set_state_errors():
     assert "state.legs.FL.foot" in str(e.value)
 
 
+def test_a_free_gait_planner_restored_from_a_state_goes_on_bit_for_bit():
+    # commands held for 40 cycles: the support feet's trajectories are carried across cycles, and
+    # a state without them made the free gait's restored planner part from the original
+    robot = pedgait.chariot3()
+    rng = np.random.default_rng(5)
+    cmds = np.repeat(np.column_stack([rng.uniform(-0.4, 0.4, 40), rng.uniform(-0.6, 0.6, 40)]),
+                     40, axis=0)
+    for cut in (517, 893, 1201):
+        a = pedgait.Planner(robot, "free")
+        a.run_commands(cmds[:cut])
+        s = a.state()
+        assert any(leg.has_trajectory for leg in s.legs)
+        assert all(leg.has_trajectory == (leg.phase == "support") for leg in s.legs)
+        b = pedgait.Planner(robot, "free")
+        b.set_state(s)
+        ra, rb = a.run_commands(cmds[cut:]), b.run_commands(cmds[cut:])
+        for k in ra:
+            assert np.array_equal(ra[k], rb[k], equal_nan=True), (cut, k)
+
+
 def test_hedged_landings_options_and_state():
     robot = pedgait.chariot3()
     p = pedgait.Planner(robot, "trot", hedge_fraction=0.3, hedge_window=2.0)
