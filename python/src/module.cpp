@@ -558,20 +558,28 @@ class PyBench {
   }
 
   std::size_t job_count() const { return plan_.jobs.size(); }
+  // job j of the plan; an IndexError naming the range for any other
+  const baselines::BenchJob& job_at(std::size_t j) const {
+    if (j >= plan_.jobs.size()) {
+      throw py::index_error("job " + std::to_string(j) + ": the bench has " +
+                            std::to_string(plan_.jobs.size()) + " jobs (0 to job_count - 1)");
+    }
+    return plan_.jobs[j];
+  }
   const std::vector<std::string>& gaits() const { return options_.gaits; }
   // (gait row, set name, scenario name) of a job
   std::tuple<std::string, std::string, std::string> job(std::size_t j) const {
-    const baselines::BenchJob& b = plan_.jobs.at(j);
+    const baselines::BenchJob& b = job_at(j);
     const Scenario& sc = plan_.sets[static_cast<std::size_t>(b.set)][static_cast<std::size_t>(b.scenario)];
     return {options_.gaits[static_cast<std::size_t>(b.gait)], b.set == 0 ? "random" : sc.name,
             sc.name};
   }
   // the terrain seed of a job
   std::uint64_t job_terrain_seed(std::size_t j) const {
-    return options_.terrain_seed + static_cast<std::uint64_t>(plan_.jobs.at(j).terrain);
+    return options_.terrain_seed + static_cast<std::uint64_t>(job_at(j).terrain);
   }
   baselines::RunSummary run_job(std::size_t j) const {
-    if (j >= plan_.jobs.size()) throw py::index_error("job " + std::to_string(j));
+    (void)job_at(j);
     py::gil_scoped_release release;
     return baselines::run_bench_job(options_, plan_, j);
   }

@@ -171,6 +171,10 @@ void validate(const GaitSpec& gait) {
     throw ConfigError("gait.groups", "needs 2 to " + std::to_string(gait.leg_count) +
                                          " groups, got " + std::to_string(gait.group_count));
   }
+  if (gait.limiter != LimiterPolicy::kEverySupportGroup &&
+      gait.limiter != LimiterPolicy::kWhileReturning) {
+    throw ConfigError("gait.limiter", "must be every-support-group or while-returning");
+  }
   LegArray<int> members{};
   for (int i = 0; i < gait.leg_count; ++i) {
     const int g = gait.group_of_leg[i];
@@ -258,8 +262,15 @@ void validate(const GaitSpec& gait, const Robot& robot) {
                       "lifting {" + legs + "} " + buf + "; the gait needs a stability margin of " +
                           need + " (not statically stable)");
   }
-  // the free gait's sets: none larger than max_returning, none that tips the robot
+  // the free gait's sets: each leg alone (a leg that may not return would stand at its limit for
+  // ever, and the robot with it), none larger than max_returning, none that tips the robot
   if (gait.free) {
+    for (int i = 0; i < gait.leg_count; ++i) {
+      if (!gait.may_lift(leg_bit(i))) {
+        throw ConfigError("gait.allowed", "must allow " + robot.legs[i].name +
+                                              " to return alone (set_allowed_sets fills it)");
+      }
+    }
     const LegMask all = (1u << gait.leg_count) - 1;
     for (LegMask m = 1; m <= all; ++m) {
       if (!gait.may_lift(m)) continue;

@@ -94,8 +94,11 @@ void validate_settings(const PlannerConfig& config) {
   if (!std::isfinite(config.max_yaw_acceleration) || config.max_yaw_acceleration < 0) {
     throw ConfigError("max_yaw_acceleration", "must be a finite number >= 0 (0: no bound)");
   }
-  if (!std::isfinite(config.max_swing_time) || config.max_swing_time < 0) {
-    throw ConfigError("max_swing_time", "must be a finite number >= 0 (0: automatic)");
+  // a bound below a millisecond would put every foot down where it lifted; one above an hour
+  // would let a return last for ever in all but name
+  if (!(config.max_swing_time == 0 ||
+        (config.max_swing_time >= 1e-3 && config.max_swing_time <= 3600))) {
+    throw ConfigError("max_swing_time", "must be 0 (automatic) or from 0.001 to 3600 s");
   }
   if (!std::isfinite(config.hedge_fraction) || config.hedge_fraction < 0 ||
       config.hedge_fraction >= 1) {

@@ -131,7 +131,11 @@ INSTANTIATE_TEST_SUITE_P(
                 "gait.name"},
         BadGait{"double quote in the name",
                 {"\"a", 4, 2, {0, 1, 1, 0}, LimiterPolicy::kWhileReturning},
-                "gait.name"}),
+                "gait.name"},
+        // an enum from a cast: neither of the two limiters
+        BadGait{"limiter out of range",
+                {"x", 4, 2, {0, 1, 1, 0}, static_cast<LimiterPolicy>(7)},
+                "gait.limiter"}),
     [](const ::testing::TestParamInfo<BadGait>& info) {
       std::string name;
       for (const char* c = info.param.what; *c; ++c) name += (*c == ' ') ? '_' : *c;
@@ -152,6 +156,24 @@ Robot chariot_without_wheels() {
   Robot r = chariot3();
   r.wheels.present = false;
   return r;
+}
+
+// A free gait whose allowed sets leave out a leg alone would never return that leg (the robot
+// would stand at its limit): refused, naming the leg; filled by set_allowed_sets it is taken.
+TEST(FreeGait, EveryLegMayReturnAlone) {
+  const Robot r = chariot3();
+  GaitSpec g = free_gait(r);
+  EXPECT_NO_THROW(validate(g, r));
+  g.allowed.fill(0);
+  try {
+    validate(g, r);
+    FAIL() << "a free gait that allows no set was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "gait.allowed");
+    EXPECT_NE(std::string(e.what()).find("FL"), std::string::npos) << e.what();
+  }
+  set_allowed_sets(g, r);
+  EXPECT_NO_THROW(validate(g, r));
 }
 
 // The built-in gaits come from where the legs are: Chariot III's are gait_by_name's; the

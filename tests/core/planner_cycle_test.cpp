@@ -425,8 +425,15 @@ TEST(PlannerCycle, ReturnTimeBoundByHand) {
   EXPECT_NEAR(Planner(c).return_time_bound(), 0.3 + swing + 0.3 + 0.06, 1e-12);
   c.max_swing_time = 0.5;
   EXPECT_NEAR(Planner(c).return_time_bound(), 0.3 + 0.5 + 0.3 + 0.06, 1e-12);
-  c.max_swing_time = -1;
-  EXPECT_THROW(Planner{c}, ConfigError);
+  // 0 (automatic) or from a millisecond to an hour
+  for (const double bad : {-1.0, 1e-300, 1e-4, 3600.5, 1e300}) {
+    c.max_swing_time = bad;
+    EXPECT_THROW(Planner{c}, ConfigError) << bad;
+  }
+  for (const double good : {1e-3, 3600.0}) {
+    c.max_swing_time = good;
+    EXPECT_NO_THROW(Planner{c}) << good;
+  }
 }
 
 // A swing that has not reached its target at the swing bound is put down where it is: with a

@@ -480,3 +480,12 @@ def test_physics_bench_options_are_checked():
     for duration in (0.0, -1.0, float("nan"), float("inf"), 86401.0):
         with pytest.raises(ValueError, match="duration"):
             pedgait.Bench(count=0, duration=duration)
+
+
+def test_a_job_outside_the_bench_is_an_index_error_naming_the_range():
+    bench = pedgait.Bench(count=1, duration=1.0, gaits=["trot"])
+    n = bench.job_count
+    for call in (bench.job, bench.job_terrain_seed, bench.run_job):
+        with pytest.raises(IndexError, match=f"job {10**6}: the bench has {n} jobs"):
+            call(10**6)
+    assert bench.job(n - 1)[0].startswith("trot")
