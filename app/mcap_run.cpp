@@ -40,7 +40,9 @@ json vec3(double x, double y, double z) {
 }
 
 json color(const char* hex, double alpha = 1) {
-  const auto part = [&](int k) { return std::stoi(std::string(hex + 1 + 2 * k, 2), nullptr, 16) / 255.0; };
+  const auto part = [&](int k) {
+    return std::stoi(std::string(hex + 1 + 2 * k, 2), nullptr, 16) / 255.0;
+  };
   return {{"r", part(0)}, {"g", part(1)}, {"b", part(2)}, {"a", alpha}};
 }
 
@@ -64,7 +66,8 @@ const char* kTimeSchema =
     R"({"type":"object","properties":{"sec":{"type":"integer","minimum":0},"nsec":{"type":"integer","minimum":0,"maximum":999999999}}})";
 
 std::string frame_transforms_schema() {
-  return std::string(R"({"title":"foxglove.FrameTransforms","description":"An array of FrameTransform messages","type":"object","properties":{"transforms":{"type":"array","items":{"title":"foxglove.FrameTransform","type":"object","properties":{"timestamp":)") +
+  return std::string(
+             R"({"title":"foxglove.FrameTransforms","description":"An array of FrameTransform messages","type":"object","properties":{"transforms":{"type":"array","items":{"title":"foxglove.FrameTransform","type":"object","properties":{"timestamp":)") +
          kTimeSchema +
          R"(,"parent_frame_id":{"type":"string"},"child_frame_id":{"type":"string"},"translation":{"type":"object","properties":{"x":{"type":"number"},"y":{"type":"number"},"z":{"type":"number"}}},"rotation":{"type":"object","properties":{"x":{"type":"number"},"y":{"type":"number"},"z":{"type":"number"},"w":{"type":"number"}}}}}}}})";
 }
@@ -77,11 +80,10 @@ std::string scene_update_schema() {
       R"(,"size":{"type":"object"},"color":{"type":"object"}}}})";
   return std::string(
              R"({"title":"foxglove.SceneUpdate","description":"An update to the entities displayed in a 3D scene","type":"object","properties":{"deletions":{"type":"array"},"entities":{"type":"array","items":{"title":"foxglove.SceneEntity","type":"object","properties":{"timestamp":)") +
+         kTimeSchema + R"(,"frame_id":{"type":"string"},"id":{"type":"string"},"lifetime":)" +
          kTimeSchema +
-         R"(,"frame_id":{"type":"string"},"id":{"type":"string"},"lifetime":)" + kTimeSchema +
          R"(,"frame_locked":{"type":"boolean"},"metadata":{"type":"array"},"arrows":{"type":"array"},"cubes":)" +
-         primitive + R"(,"spheres":)" + primitive +
-         R"(,"cylinders":)" + primitive +
+         primitive + R"(,"spheres":)" + primitive + R"(,"cylinders":)" + primitive +
          R"(,"lines":{"type":"array"},"triangles":{"type":"array"},"texts":{"type":"array"},"models":{"type":"array"}}}}}})";
 }
 
@@ -101,8 +103,8 @@ const json kString = {{"type", "string"}};
 const json kNullableString = {{"type", {"string", "null"}}};
 
 json entity(std::uint64_t ns, const std::string& id, const char* frame) {
-  return {{"timestamp", timestamp(ns)}, {"frame_id", frame},  {"id", id},
-          {"lifetime", timestamp(0)},   {"frame_locked", true}, {"metadata", json::array()},
+  return {{"timestamp", timestamp(ns)}, {"frame_id", frame},      {"id", id},
+          {"lifetime", timestamp(0)},   {"frame_locked", true},   {"metadata", json::array()},
           {"arrows", json::array()},    {"cubes", json::array()}, {"spheres", json::array()},
           {"cylinders", json::array()}, {"lines", json::array()}, {"triangles", json::array()},
           {"texts", json::array()},     {"models", json::array()}};
@@ -117,12 +119,14 @@ json workspace_line(const Sector& s, const LegSpec& leg) {
   json points = json::array();
   constexpr int kSteps = 6;  // segments of each arc
   for (int k = 0; k <= kSteps; ++k) {
-    const double phi = leg.workspace.angle_min + (leg.workspace.angle_max - leg.workspace.angle_min) * k / kSteps;
+    const double phi =
+        leg.workspace.angle_min + (leg.workspace.angle_max - leg.workspace.angle_min) * k / kSteps;
     const Vec2 p = s.point_at(s.outer_radius(), phi);
     points.push_back(vec3(p.x, p.y, 0.001));
   }
   for (int k = kSteps; k >= 0; --k) {
-    const double phi = leg.workspace.angle_min + (leg.workspace.angle_max - leg.workspace.angle_min) * k / kSteps;
+    const double phi =
+        leg.workspace.angle_min + (leg.workspace.angle_max - leg.workspace.angle_min) * k / kSteps;
     const Vec2 p = s.point_at(s.inner_radius(), phi);
     points.push_back(vec3(p.x, p.y, 0.001));
   }
@@ -162,50 +166,63 @@ class JsonText {
 
 }  // namespace
 
-void write_run_mcap(const RunLog& log, const std::filesystem::path& file) {
-  const Robot& robot = log.robot;
-  const int n = robot.leg_count();
-  const std::vector<std::string> legs = robot.leg_names();
-  write_file_atomically(file, [&](std::ostream& out) {
-    McapWriter w(out, "", "pedgait");
+// The MCAP of a run as it goes: the schemas, channels, URDF and metadata when it is made, one
+// message per channel per cycle as the cycles come (constant memory), the summary at commit.
+class RunMcapStream::Impl {
+ public:
+  Impl(const RunLog& log, const std::filesystem::path& path)
+      : file(path),
+        w(file.stream(), "", "pedgait"),
+        robot(log.robot),
+        n(robot.leg_count()),
+        legs(robot.leg_names()) {
     const auto own = [&](const std::string& name, const std::string& description,
                          const json& properties) {
       return w.add_schema(name, "jsonschema", own_schema(name, description, properties));
     };
-    const std::uint16_t tf = w.add_channel(
+    tf = w.add_channel(
         w.add_schema("foxglove.FrameTransforms", "jsonschema", frame_transforms_schema()), "/tf",
         "json");
-    const std::uint16_t scene = w.add_channel(
-        w.add_schema("foxglove.SceneUpdate", "jsonschema", scene_update_schema()), "/scene",
-        "json");
-    const std::uint16_t command = w.add_channel(
+    scene = w.add_channel(w.add_schema("foxglove.SceneUpdate", "jsonschema", scene_update_schema()),
+                          "/scene", "json");
+    command = w.add_channel(
         own("pedgait.Command", "The operator's command of the cycle (log.csv cmd_v, cmd_w)",
             {{"t", kNumber}, {"v", kNumber}, {"w", kNumber}}),
         "/command", "json");
-    const std::uint16_t limited = w.add_channel(
+    limited = w.add_channel(
         own("pedgait.Limited",
             "The limited twist executed in the cycle and the limiter's scale s (log.csv v, w, "
             "scale) and the body pose (x, y, yaw)",
-            {{"t", kNumber}, {"v", kNumber}, {"w", kNumber}, {"scale", kNullableNumber},
-             {"x", kNumber}, {"y", kNumber}, {"yaw", kNumber}}),
+            {{"t", kNumber},
+             {"v", kNumber},
+             {"w", kNumber},
+             {"scale", kNullableNumber},
+             {"x", kNumber},
+             {"y", kNumber},
+             {"yaw", kNumber}}),
         "/limited", "json");
-    const json leg_props = {
-        {"name", kString},          {"phase", kString},
-        {"x", kNumber},             {"y", kNumber},
-        {"z", kNumber},             {"lnorm", kNullableNumber},
-        {"tm", kNullableNumber},    {"crt", kNullableNumber},
-        {"target_x", kNumber},      {"target_y", kNumber},
-        {"joints", {{"type", "object"}}}};
-    const std::uint16_t legs_ch = w.add_channel(
+    const json leg_props = {{"name", kString},
+                            {"phase", kString},
+                            {"x", kNumber},
+                            {"y", kNumber},
+                            {"z", kNumber},
+                            {"lnorm", kNullableNumber},
+                            {"tm", kNullableNumber},
+                            {"crt", kNullableNumber},
+                            {"target_x", kNumber},
+                            {"target_y", kNumber},
+                            {"joints", {{"type", "object"}}}};
+    legs_ch = w.add_channel(
         own("pedgait.Legs",
             "Per leg: phase, foot target (body frame), l/l_max and t_m in support (null in the "
             "air; t_m null without a limit), C_rt, target landing point, joint angles by joint "
             "name; the support's stability margin",
             {{"t", kNumber},
              {"margin", kNullableNumber},
-             {"legs", {{"type", "array"}, {"items", {{"type", "object"}, {"properties", leg_props}}}}}}),
+             {"legs",
+              {{"type", "array"}, {"items", {{"type", "object"}, {"properties", leg_props}}}}}}),
         "/legs", "json");
-    const std::uint16_t events = w.add_channel(
+    events = w.add_channel(
         own("pedgait.Events",
             "The cycle's lift (the legs, the leg that set it off and the rule, log.csv lifted, "
             "lift_by, lift_why), the legs whose phase changed, and the gait in force",
@@ -216,20 +233,18 @@ void write_run_mcap(const RunLog& log, const std::filesystem::path& file) {
              {"phase_changes", {{"type", "array"}}},
              {"gait", kNullableString}}),
         "/events", "json");
-    std::uint16_t physics = 0;
     if (!log.extra_columns.empty()) {
       json props = {{"t", kNumber}};
       for (const std::string& c : log.extra_columns) props[c] = kNullableNumber;
-      physics = w.add_channel(own("pedgait.Physics",
-                                  "The " + log.simulator + " simulation's own columns of log.csv",
-                                  props),
-                              "/physics", "json");
+      physics =
+          w.add_channel(own("pedgait.Physics",
+                            "The " + log.simulator + " simulation's own columns of log.csv", props),
+                        "/physics", "json");
     }
 
     // the leg links' frames from the physics model (joint anchors and axes at zero angles)
-    std::vector<std::array<Vec3, 4>> offsets(static_cast<std::size_t>(n));
-    std::vector<std::array<Vec3, 3>> axes(static_cast<std::size_t>(n));
-    bool links = false;
+    offsets.resize(static_cast<std::size_t>(n));
+    axes.resize(static_cast<std::size_t>(n));
 #ifdef PEDGAIT_HAVE_SIM_ODE
     try {
       const ode::OdeModelParams params;
@@ -238,8 +253,10 @@ void write_run_mcap(const RunLog& log, const std::filesystem::path& file) {
         Vec3 at{0, 0, 0};
         for (int j = 0; j < 3; ++j) {
           const Vec3 a = m.joints[static_cast<std::size_t>(j)].anchor;
-          offsets[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = {a.x - at.x, a.y - at.y, a.z - at.z};
-          axes[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = m.joints[static_cast<std::size_t>(j)].axis;
+          offsets[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = {
+              a.x - at.x, a.y - at.y, a.z - at.z};
+          axes[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] =
+              m.joints[static_cast<std::size_t>(j)].axis;
           at = a;
         }
         offsets[static_cast<std::size_t>(i)][3] = {m.foot_centre.x - at.x, m.foot_centre.y - at.y,
@@ -269,9 +286,7 @@ void write_run_mcap(const RunLog& log, const std::filesystem::path& file) {
       reach_x = std::max(reach_x, std::abs(leg.base.x));
       reach_y = std::max(reach_y, std::abs(leg.base.y));
     }
-    const char* link_suffix[4] = {"_hip", "_thigh", "_shank", "_foot"};
     // the constant part of the scene (body, wheels, workspaces in base_link), written once
-    std::string constant;
     {
       json body = entity(0, "body", "base_link");
       body["cubes"].push_back({{"pose", pose_at(0, 0, robot.hip_height)},
@@ -281,8 +296,9 @@ void write_run_mcap(const RunLog& log, const std::filesystem::path& file) {
         const auto wheels = robot.wheel_contacts();
         for (int s = 0; s < robot.wheel_count(); ++s) {
           body["cylinders"].push_back(
-              {{"pose", {{"position", vec3(wheels[s].x, wheels[s].y, robot.wheels.diameter / 2)},
-                         {"orientation", quaternion_about({1, 0, 0}, std::numbers::pi / 2)}}},
+              {{"pose",
+                {{"position", vec3(wheels[s].x, wheels[s].y, robot.wheels.diameter / 2)},
+                 {"orientation", quaternion_about({1, 0, 0}, std::numbers::pi / 2)}}},
                {"size", vec3(robot.wheels.diameter, robot.wheels.diameter, 0.06)},
                {"bottom_scale", 1},
                {"top_scale", 1},
@@ -297,144 +313,181 @@ void write_run_mcap(const RunLog& log, const std::filesystem::path& file) {
       constant = body.dump();  // {"arrows":...}: the timestamp goes in front, per cycle
       constant.erase(0, 1);
     }
-    // the messages of a cycle, written as text: numbers in log.csv's shortest round-trip form
-    // (inf and nan as null), so that they read back as the log's values
-    JsonText j;
-    const CycleRecord* prev = nullptr;
-    for (const CycleRecord& r : log.rows) {
-      const auto ns = static_cast<std::uint64_t>(std::llround(r.t * 1e9));
-      const std::string stamp = "{\"sec\":" + std::to_string(ns / 1000000000u) +
-                                ",\"nsec\":" + std::to_string(ns % 1000000000u) + "}";
-      // /tf: world -> base_link, and the leg links from the joint angles
-      j.clear();
-      j.raw("{\"transforms\":[");
-      const auto transform = [&](const std::string& parent, const std::string& child, Vec3 at,
-                                 Vec3 axis, double angle, bool first) {
-        if (!first) j.raw(",");
-        const double sn = std::sin(angle / 2), cs = std::cos(angle / 2);
-        j.raw("{\"timestamp\":" + stamp + ",\"parent_frame_id\":\"");
-        j.raw(parent);
-        j.raw("\",\"child_frame_id\":\"");
-        j.raw(child);
-        j.raw("\",\"translation\":{\"x\":").num(at.x).raw(",\"y\":").num(at.y).raw(",\"z\":").num(at.z);
-        j.raw("},\"rotation\":{\"x\":").num(axis.x * sn).raw(",\"y\":").num(axis.y * sn);
-        j.raw(",\"z\":").num(axis.z * sn).raw(",\"w\":").num(cs).raw("}}");
-      };
-      transform("world", "base_link", {r.pose.x, r.pose.y, 0}, {0, 0, 1}, r.pose.yaw, true);
-      if (links) {
-        for (int i = 0; i < n; ++i) {
-          const auto k = static_cast<std::size_t>(i);
-          std::string parent = "base_link";
-          for (int q = 0; q < 4; ++q) {
-            const std::string child = legs[k] + link_suffix[q];
-            transform(parent, child, offsets[k][static_cast<std::size_t>(q)],
-                      q < 3 ? axes[k][static_cast<std::size_t>(q)] : Vec3{0, 0, 1},
-                      q < 3 ? r.out.legs[k].joints[static_cast<std::size_t>(q)] : 0.0, false);
-            parent = child;
-          }
-        }
-      }
-      j.raw("]}");
-      w.add_message(tf, ns, ns, j.text());
+  }
 
-      // /scene: body, wheels and workspaces, feet by phase, target landing points
-      j.clear();
-      j.raw("{\"deletions\":[],\"entities\":[{\"timestamp\":" + stamp + ",");
-      j.raw(constant);
-      const auto spheres = [&](const char* id, bool feet) {
-        j.raw(",{\"timestamp\":" + stamp + ",\"frame_id\":\"base_link\",\"id\":\"");
-        j.raw(id);
-        j.raw("\",\"lifetime\":{\"sec\":0,\"nsec\":0},\"frame_locked\":true,\"metadata\":[],"
-              "\"arrows\":[],\"cubes\":[],\"spheres\":[");
-        for (int i = 0; i < n; ++i) {
-          const LegOutput& leg = r.out.legs[static_cast<std::size_t>(i)];
-          if (i > 0) j.raw(",");
-          const Vec3 p = feet ? leg.foot
-                              : Vec3{leg.target_landing_point.x, leg.target_landing_point.y, 0.005};
-          j.raw("{\"pose\":{\"position\":{\"x\":").num(p.x).raw(",\"y\":").num(p.y);
-          j.raw(",\"z\":").num(p.z).raw("},\"orientation\":{\"x\":0,\"y\":0,\"z\":0,\"w\":1}},");
-          j.raw(feet ? "\"size\":{\"x\":0.06,\"y\":0.06,\"z\":0.06},\"color\":"
-                     : "\"size\":{\"x\":0.04,\"y\":0.04,\"z\":0.01},\"color\":");
-          j.raw(feet ? color(phase_color(leg.phase)).dump() : color("#d62728", 0.5).dump());
-          j.raw("}");
-        }
-        j.raw("],\"cylinders\":[],\"lines\":[],\"triangles\":[],\"texts\":[],\"models\":[]}");
-      };
-      spheres("feet", true);
-      spheres("targets", false);
-      j.raw("]}");
-      w.add_message(scene, ns, ns, j.text());
-
-      j.clear();
-      j.raw("{\"t\":").num(r.t).raw(",\"v\":").num(r.command.v).raw(",\"w\":").num(r.command.w);
-      j.raw("}");
-      w.add_message(command, ns, ns, j.text());
-      j.clear();
-      j.raw("{\"t\":").num(r.t).raw(",\"v\":").num(r.out.limited.v).raw(",\"w\":");
-      j.num(r.out.limited.w).raw(",\"scale\":").num(r.out.scale).raw(",\"x\":").num(r.pose.x);
-      j.raw(",\"y\":").num(r.pose.y).raw(",\"yaw\":").num(r.pose.yaw).raw("}");
-      w.add_message(limited, ns, ns, j.text());
-
-      j.clear();
-      j.raw("{\"t\":").num(r.t).raw(",\"margin\":").num(stability_margin(robot, r.out));
-      j.raw(",\"legs\":[");
-      std::string lifted = "[", changes = "[";
+  void add(const RunLog& log, const CycleRecord& r) {
+    const auto ns = static_cast<std::uint64_t>(std::llround(r.t * 1e9));
+    const std::string stamp = "{\"sec\":" + std::to_string(ns / 1000000000u) +
+                              ",\"nsec\":" + std::to_string(ns % 1000000000u) + "}";
+    // /tf: world -> base_link, and the leg links from the joint angles
+    j.clear();
+    j.raw("{\"transforms\":[");
+    const auto transform = [&](const std::string& parent, const std::string& child, Vec3 at,
+                               Vec3 axis, double angle, bool first) {
+      if (!first) j.raw(",");
+      const double sn = std::sin(angle / 2), cs = std::cos(angle / 2);
+      j.raw("{\"timestamp\":" + stamp + ",\"parent_frame_id\":\"");
+      j.raw(parent);
+      j.raw("\",\"child_frame_id\":\"");
+      j.raw(child);
+      j.raw("\",\"translation\":{\"x\":")
+          .num(at.x)
+          .raw(",\"y\":")
+          .num(at.y)
+          .raw(",\"z\":")
+          .num(at.z);
+      j.raw("},\"rotation\":{\"x\":").num(axis.x * sn).raw(",\"y\":").num(axis.y * sn);
+      j.raw(",\"z\":").num(axis.z * sn).raw(",\"w\":").num(cs).raw("}}");
+    };
+    transform("world", "base_link", {r.pose.x, r.pose.y, 0}, {0, 0, 1}, r.pose.yaw, true);
+    if (links) {
       for (int i = 0; i < n; ++i) {
         const auto k = static_cast<std::size_t>(i);
-        const LegOutput& leg = r.out.legs[k];
-        const bool support = leg.phase == Phase::kSupport;
-        if (i > 0) j.raw(",");
-        j.raw("{\"name\":\"");
-        j.raw(legs[k]);
-        j.raw("\",\"phase\":\"");
-        j.raw(phase_name(leg.phase));
-        j.raw("\",\"x\":").num(leg.foot.x).raw(",\"y\":").num(leg.foot.y).raw(",\"z\":");
-        j.num(leg.foot.z).raw(",\"lnorm\":").num(support ? leg.normalized_position : NAN);
-        j.raw(",\"tm\":").num(support ? leg.time_to_limit : NAN).raw(",\"crt\":");
-        j.num(leg.swing_speed_factor).raw(",\"target_x\":").num(leg.target_landing_point.x);
-        j.raw(",\"target_y\":").num(leg.target_landing_point.y).raw(",\"joints\":{");
-        for (int q = 0; q < 3; ++q) {
-          j.raw(q ? ",\"" : "\"");
-          j.raw(joint_name(robot, i, q));
-          j.raw("\":").num(leg.joints[static_cast<std::size_t>(q)]);
-        }
-        j.raw("}}");
-        if (leg.events & kEventLift) lifted += (lifted.size() > 1 ? ",\"" : "\"") + legs[k] + "\"";
-        const Phase before = prev ? prev->out.legs[k].phase : Phase::kSupport;
-        if (before != leg.phase) {
-          changes += std::string(changes.size() > 1 ? "," : "") + "{\"leg\":\"" + legs[k] +
-                     "\",\"from\":\"" + phase_name(before) + "\",\"to\":\"" +
-                     phase_name(leg.phase) + "\"}";
+        std::string parent = "base_link";
+        for (int q = 0; q < 4; ++q) {
+          const std::string child = legs[k] + link_suffix[q];
+          transform(parent, child, offsets[k][static_cast<std::size_t>(q)],
+                    q < 3 ? axes[k][static_cast<std::size_t>(q)] : Vec3{0, 0, 1},
+                    q < 3 ? r.out.legs[k].joints[static_cast<std::size_t>(q)] : 0.0, false);
+          parent = child;
         }
       }
-      j.raw("]}");
-      w.add_message(legs_ch, ns, ns, j.text());
-      const int by = r.out.lift_trigger;
-      j.clear();
-      j.raw("{\"t\":").num(r.t).raw(",\"lifted\":").raw(lifted + "]");
-      j.raw(",\"lift_by\":");
-      j.raw(by >= 0 && by < n ? json(legs[static_cast<std::size_t>(by)]).dump() : "null");
-      j.raw(",\"lift_why\":");
-      j.raw(r.out.lift_reason == LiftReason::kNone
-                ? std::string("null")
-                : "\"" + std::string(lift_reason_name(r.out.lift_reason)) + "\"");
-      j.raw(",\"phase_changes\":").raw(changes + "]").raw(",\"gait\":");
-      j.raw(json(log.gaits.empty() ? log.gait : log.gaits[static_cast<std::size_t>(r.gait)]).dump());
-      j.raw("}");
-      w.add_message(events, ns, ns, j.text());
-      if (physics != 0) {
-        j.clear();
-        j.raw("{\"t\":").num(r.t);
-        for (std::size_t c = 0; c < log.extra_columns.size() && c < r.extra.size(); ++c) {
-          j.raw(",").raw(json(log.extra_columns[c]).dump()).raw(":").num(r.extra[c]);
-        }
-        j.raw("}");
-        w.add_message(physics, ns, ns, j.text());
-      }
-      prev = &r;
     }
-    w.finish();
-  });
+    j.raw("]}");
+    w.add_message(tf, ns, ns, j.text());
+
+    // /scene: body, wheels and workspaces, feet by phase, target landing points
+    j.clear();
+    j.raw("{\"deletions\":[],\"entities\":[{\"timestamp\":" + stamp + ",");
+    j.raw(constant);
+    const auto spheres = [&](const char* id, bool feet) {
+      j.raw(",{\"timestamp\":" + stamp + ",\"frame_id\":\"base_link\",\"id\":\"");
+      j.raw(id);
+      j.raw(
+          "\",\"lifetime\":{\"sec\":0,\"nsec\":0},\"frame_locked\":true,\"metadata\":[],"
+          "\"arrows\":[],\"cubes\":[],\"spheres\":[");
+      for (int i = 0; i < n; ++i) {
+        const LegOutput& leg = r.out.legs[static_cast<std::size_t>(i)];
+        if (i > 0) j.raw(",");
+        const Vec3 p =
+            feet ? leg.foot : Vec3{leg.target_landing_point.x, leg.target_landing_point.y, 0.005};
+        j.raw("{\"pose\":{\"position\":{\"x\":").num(p.x).raw(",\"y\":").num(p.y);
+        j.raw(",\"z\":").num(p.z).raw("},\"orientation\":{\"x\":0,\"y\":0,\"z\":0,\"w\":1}},");
+        j.raw(feet ? "\"size\":{\"x\":0.06,\"y\":0.06,\"z\":0.06},\"color\":"
+                   : "\"size\":{\"x\":0.04,\"y\":0.04,\"z\":0.01},\"color\":");
+        j.raw(feet ? color(phase_color(leg.phase)).dump() : color("#d62728", 0.5).dump());
+        j.raw("}");
+      }
+      j.raw("],\"cylinders\":[],\"lines\":[],\"triangles\":[],\"texts\":[],\"models\":[]}");
+    };
+    spheres("feet", true);
+    spheres("targets", false);
+    j.raw("]}");
+    w.add_message(scene, ns, ns, j.text());
+
+    j.clear();
+    j.raw("{\"t\":").num(r.t).raw(",\"v\":").num(r.command.v).raw(",\"w\":").num(r.command.w);
+    j.raw("}");
+    w.add_message(command, ns, ns, j.text());
+    j.clear();
+    j.raw("{\"t\":").num(r.t).raw(",\"v\":").num(r.out.limited.v).raw(",\"w\":");
+    j.num(r.out.limited.w).raw(",\"scale\":").num(r.out.scale).raw(",\"x\":").num(r.pose.x);
+    j.raw(",\"y\":").num(r.pose.y).raw(",\"yaw\":").num(r.pose.yaw).raw("}");
+    w.add_message(limited, ns, ns, j.text());
+
+    j.clear();
+    j.raw("{\"t\":").num(r.t).raw(",\"margin\":").num(stability_margin(robot, r.out));
+    j.raw(",\"legs\":[");
+    std::string lifted = "[", changes = "[";
+    for (int i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const LegOutput& leg = r.out.legs[k];
+      const bool support = leg.phase == Phase::kSupport;
+      if (i > 0) j.raw(",");
+      j.raw("{\"name\":\"");
+      j.raw(legs[k]);
+      j.raw("\",\"phase\":\"");
+      j.raw(phase_name(leg.phase));
+      j.raw("\",\"x\":").num(leg.foot.x).raw(",\"y\":").num(leg.foot.y).raw(",\"z\":");
+      j.num(leg.foot.z).raw(",\"lnorm\":").num(support ? leg.normalized_position : NAN);
+      j.raw(",\"tm\":").num(support ? leg.time_to_limit : NAN).raw(",\"crt\":");
+      j.num(leg.swing_speed_factor).raw(",\"target_x\":").num(leg.target_landing_point.x);
+      j.raw(",\"target_y\":").num(leg.target_landing_point.y).raw(",\"joints\":{");
+      for (int q = 0; q < 3; ++q) {
+        j.raw(q ? ",\"" : "\"");
+        j.raw(joint_name(robot, i, q));
+        j.raw("\":").num(leg.joints[static_cast<std::size_t>(q)]);
+      }
+      j.raw("}}");
+      if (leg.events & kEventLift) lifted += (lifted.size() > 1 ? ",\"" : "\"") + legs[k] + "\"";
+      const Phase before = before_[k];
+      before_[k] = leg.phase;
+      if (before != leg.phase) {
+        changes += std::string(changes.size() > 1 ? "," : "") + "{\"leg\":\"" + legs[k] +
+                   "\",\"from\":\"" + phase_name(before) + "\",\"to\":\"" + phase_name(leg.phase) +
+                   "\"}";
+      }
+    }
+    j.raw("]}");
+    w.add_message(legs_ch, ns, ns, j.text());
+    const int by = r.out.lift_trigger;
+    j.clear();
+    j.raw("{\"t\":").num(r.t).raw(",\"lifted\":").raw(lifted + "]");
+    j.raw(",\"lift_by\":");
+    j.raw(by >= 0 && by < n ? json(legs[static_cast<std::size_t>(by)]).dump() : "null");
+    j.raw(",\"lift_why\":");
+    j.raw(r.out.lift_reason == LiftReason::kNone
+              ? std::string("null")
+              : "\"" + std::string(lift_reason_name(r.out.lift_reason)) + "\"");
+    j.raw(",\"phase_changes\":").raw(changes + "]").raw(",\"gait\":");
+    j.raw(json(log.gaits.empty() ? log.gait : log.gaits[static_cast<std::size_t>(r.gait)]).dump());
+    j.raw("}");
+    w.add_message(events, ns, ns, j.text());
+    if (physics != 0) {
+      j.clear();
+      j.raw("{\"t\":").num(r.t);
+      for (std::size_t c = 0; c < log.extra_columns.size() && c < r.extra.size(); ++c) {
+        j.raw(",").raw(json(log.extra_columns[c]).dump()).raw(":").num(r.extra[c]);
+      }
+      j.raw("}");
+      w.add_message(physics, ns, ns, j.text());
+    }
+    // a full disk shows early rather than after a long run
+    if ((++cycles & 1023U) == 0) file.check();
+  }
+
+  AtomicFile file;
+  McapWriter w;
+  const Robot robot;
+  const int n;
+  const std::vector<std::string> legs;
+  std::uint16_t tf = 0, scene = 0, command = 0, limited = 0, legs_ch = 0, events = 0, physics = 0;
+  // the leg links' frames from the physics model (joint anchors and axes at zero angles)
+  std::vector<std::array<Vec3, 4>> offsets;
+  std::vector<std::array<Vec3, 3>> axes;
+  bool links = false;
+  static constexpr const char* link_suffix[4] = {"_hip", "_thigh", "_shank", "_foot"};
+  std::string constant;  // the constant part of the scene
+  JsonText j;
+  LegArray<Phase> before_{};  // the phases of the cycle before (support before the first)
+  std::size_t cycles = 0;
+};
+
+RunMcapStream::RunMcapStream(const RunLog& run, const std::filesystem::path& file)
+    : impl_(std::make_unique<Impl>(run, file)) {}
+RunMcapStream::~RunMcapStream() = default;
+void RunMcapStream::add(const RunLog& run, const CycleRecord& r) {
+  impl_->add(run, r);
+}
+void RunMcapStream::commit() {
+  impl_->w.finish();
+  impl_->file.commit();
+}
+
+void write_run_mcap(const RunLog& log, const std::filesystem::path& file) {
+  RunMcapStream mcap(log, file);
+  for (const CycleRecord& r : log.rows) mcap.add(log, r);
+  mcap.commit();
 }
 
 }  // namespace pedgait::cli
@@ -474,7 +527,8 @@ void export_mcap(const ExportRequest& rq) {
   if (robot.leg_names() != names) {
     throw std::runtime_error(log_path.string() + ": its legs (" + known_names(names) +
                              ") are not those of " + robot.name + " (" +
-                             known_names(robot.leg_names()) + "); name the run's robot with --robot");
+                             known_names(robot.leg_names()) +
+                             "); name the run's robot with --robot");
   }
   log.robot = robot;
   // the run's names from its summary, when it has one: a missing one, one nested too deep or

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 
 #include "pedgait/sim/run_log.hpp"
 
@@ -11,5 +12,23 @@ namespace pedgait::cli {
 // the physics simulation, /physics; one message per cycle per channel at the run's time; the
 // robot's URDF as an attachment.
 void write_run_mcap(const RunLog& log, const std::filesystem::path& file);
+
+// The same as the run goes, in constant memory: made once the run's header (robot, gait,
+// scenario, simulator, extra columns) is known, one add() per cycle, commit() at the end; the
+// file is complete or absent (a stream dropped before commit() leaves none).
+class RunMcapStream {
+ public:
+  RunMcapStream(const RunLog& run, const std::filesystem::path& file);
+  ~RunMcapStream();
+  RunMcapStream(const RunMcapStream&) = delete;
+  RunMcapStream& operator=(const RunMcapStream&) = delete;
+  // `run` is the run of the cycle (its gait names, extra columns)
+  void add(const RunLog& run, const CycleRecord& r);
+  void commit();
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace pedgait::cli

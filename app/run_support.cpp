@@ -532,6 +532,7 @@ class OutputSink final : public RunSink {
  public:
   OutputSink(const RunRequest& rq, const Robot& robot, long cycles)
       : log_csv_(rq.out / "log.csv"), metrics_(robot) {
+    if (rq.mcap) mcap_path_ = rq.out / "run.mcap";
     if (rq.figures) figures_ = std::make_unique<FigureWriter>(rq.out, robot, cycles);
 #ifdef PEDGAIT_HAVE_VIEWER
     view_ = std::make_unique<ViewWriter>(rq.out);
@@ -546,7 +547,9 @@ class OutputSink final : public RunSink {
       // the header once the first cycle's gait is known (the `gait` column)
       line_ = log_header(run) + '\n';
       put_text(line_);
+      start_mcap(run);
     }
+    if (mcap_) mcap_->add(run, r);
     line_.clear();
     append_log_row(line_, run, r);
 #ifdef PEDGAIT_HAVE_VIEWER
@@ -571,8 +574,13 @@ class OutputSink final : public RunSink {
 
   // A run of no cycle: log.csv and the page still have the header (as write_log_csv writes it).
   void finish_empty(const RunLog& run) {
-    if (cycles_ == 0) put_text(log_header(run) + '\n');
+    if (cycles_ == 0) {
+      put_text(log_header(run) + '\n');
+      start_mcap(run);
+    }
   }
+  // run.mcap, with --mcap
+  RunMcapStream* mcap() { return mcap_.get(); }
   AtomicFile& log_csv() { return log_csv_; }
   MetricsBuilder& metrics() { return metrics_; }
   FigureWriter* figures() { return figures_.get(); }
@@ -590,7 +598,13 @@ class OutputSink final : public RunSink {
 #endif
   }
 
+  void start_mcap(const RunLog& run) {
+    if (!mcap_path_.empty() && !mcap_) mcap_ = std::make_unique<RunMcapStream>(run, mcap_path_);
+  }
+
   AtomicFile log_csv_;
+  fs::path mcap_path_;  // empty: no MCAP
+  std::unique_ptr<RunMcapStream> mcap_;
   MetricsBuilder metrics_;
   std::unique_ptr<FigureWriter> figures_;
 #ifdef PEDGAIT_HAVE_VIEWER
@@ -629,9 +643,8 @@ RunOutcome execute_run(const RunRequest& rq) {
   OutputSink sink(rq, p.planner->robot(), p.cycles);
   {
     Progress progress(p.gait + " " + p.scenario.name, !rq.quiet);
-    // the MCAP writer reads the whole run: with --mcap the rows are kept
     o.log = run_simulation(*p.planner, *p.simulator, p.scenario, p.gait, sink,
-                           [&progress](double f) { progress(f); }, rq.keep_rows || rq.mcap);
+                           [&progress](double f) { progress(f); }, rq.keep_rows);
   }
   o.cycles = sink.cycles();
   o.rejected = sink.rejected();
@@ -643,8 +656,8 @@ RunOutcome execute_run(const RunRequest& rq) {
   const std::string summary = dump_json(o.summary);
   write_file_atomically(o.dir / "summary.json", [&](std::ostream& f) { f << summary << '\n'; });
   std::string notes;
-  if (rq.mcap) {
-    write_run_mcap(o.log, o.dir / "run.mcap");
+  if (RunMcapStream* mcap = sink.mcap()) {
+    mcap->commit();
     notes += ", run.mcap";
   }
   std::string failures;  // outputs that could not be written; the run is then an error

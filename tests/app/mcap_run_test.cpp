@@ -18,6 +18,32 @@ namespace fs = std::filesystem;
 
 int export_command(const std::string& args) { return run_command("export-mcap " + args); }
 
+// `run --mcap` writes the MCAP as the run goes (the rows are not kept): it is byte for byte the
+// MCAP that export-mcap writes from the run's log.csv read back, through a gait change (the
+// events name the gait in force) and the cycle of the change, with no temporary file left.
+TEST(RunMcap, StreamedAsTheRunGoesItIsTheMcapOfTheLog) {
+  const TempDir dir;
+  RunRequest rq;
+  rq.scenario = dir.write("a.csv", "t,v,w,gait\n0,0.2,0,creep\n1.5,0.2,0.1,trot\n3,0.1,0.1,\n");
+  rq.out = dir.path() / "run";
+  rq.figures = false;
+  rq.quiet = true;
+  rq.mcap = true;
+  rq.keep_rows = false;
+  const RunOutcome o = execute_run(rq);
+  EXPECT_TRUE(o.log.rows.empty());
+  EXPECT_EQ(o.cycles, 100u);
+  const std::string streamed = read_text(rq.out / "run.mcap");
+  ASSERT_GT(streamed.size(), 1000u);
+  EXPECT_NE(streamed.find("\"gait\":\"creep\""), std::string::npos);
+  EXPECT_NE(streamed.find("\"gait\":\"trot\""), std::string::npos);
+  EXPECT_EQ(export_command(rq.out.string() + " --out " + (dir.path() / "x.mcap").string()), 0);
+  EXPECT_EQ(read_text(dir.path() / "x.mcap"), streamed);
+  for (const auto& f : fs::directory_iterator(rq.out)) {
+    EXPECT_EQ(f.path().filename().string().find(".tmp"), std::string::npos) << f.path();
+  }
+}
+
 // `export-mcap RUN --out RUN/log.csv` wrote the MCAP over the log it had read
 TEST(ExportMcap, OutNamingTheRunsOwnFilesIsRefused) {
   const TempDir dir;
