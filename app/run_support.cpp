@@ -533,6 +533,7 @@ class OutputSink final : public RunSink {
   OutputSink(const RunRequest& rq, const Robot& robot, long cycles)
       : log_csv_(rq.out / "log.csv"), metrics_(robot) {
     if (rq.mcap) mcap_path_ = rq.out / "run.mcap";
+    also_ = rq.also;
     if (rq.figures) figures_ = std::make_unique<FigureWriter>(rq.out, robot, cycles);
 #ifdef PEDGAIT_HAVE_VIEWER
     view_ = std::make_unique<ViewWriter>(rq.out);
@@ -565,6 +566,7 @@ class OutputSink final : public RunSink {
     put_text(line_);
 #endif
     metrics_.add(r);
+    if (also_) also_->add(run, r);
     if (figures_) figures_->add(r);
     ++cycles_;
     rejected_ += r.out.result != Result::kOk ? 1 : 0;
@@ -605,6 +607,7 @@ class OutputSink final : public RunSink {
   AtomicFile log_csv_;
   fs::path mcap_path_;  // empty: no MCAP
   std::unique_ptr<RunMcapStream> mcap_;
+  RunSink* also_ = nullptr;
   MetricsBuilder metrics_;
   std::unique_ptr<FigureWriter> figures_;
 #ifdef PEDGAIT_HAVE_VIEWER
@@ -621,16 +624,33 @@ class OutputSink final : public RunSink {
 
 RunOutcome simulate_run(const RunRequest& rq, bool check_out) {
   PreparedRun p = prepare_run(rq, check_out);
+  // the metrics and counts on the fly, the rows kept when asked
+  class MemorySink final : public RunSink {
+   public:
+    MemorySink(const Robot& robot, RunSink* also) : metrics(robot), also_(also) {}
+    void add(const RunLog& run, const CycleRecord& r) override {
+      metrics.add(r);
+      ++cycles;
+      rejected += r.out.result != Result::kOk ? 1 : 0;
+      if (also_) also_->add(run, r);
+    }
+    MetricsBuilder metrics;
+    std::size_t cycles = 0;
+    int rejected = 0;
+
+   private:
+    RunSink* also_;
+  } sink(p.planner->robot(), rq.also);
   RunOutcome o;
   {
     Progress progress(p.gait + " " + p.scenario.name, !rq.quiet);
-    o.log = run_simulation(*p.planner, *p.simulator, p.scenario, p.gait,
-                           [&progress](double f) { progress(f); });
+    o.log = run_simulation(*p.planner, *p.simulator, p.scenario, p.gait, sink,
+                           [&progress](double f) { progress(f); }, rq.keep_rows);
   }
-  o.cycles = o.log.rows.size();
-  o.rejected = count_rejected_cycles(o.log);
+  o.cycles = sink.cycles;
+  o.rejected = sink.rejected;
   check_not_all_rejected(rq, o.cycles, o.rejected);
-  o.metrics = compute_metrics(o.log);
+  o.metrics = sink.metrics.finish();
   finish_summary(o, p);
   return o;
 }

@@ -27,6 +27,8 @@ struct RunRequest {
   // execute_run: keep the rows in RunOutcome::log (the command line does not: its outputs are
   // written as the run goes, and memory does not grow with the run)
   bool keep_rows = true;
+  // given every cycle as well, as the run goes (the Python module's columns); not owned
+  RunSink* also = nullptr;
 };
 
 struct RunOutcome {

@@ -378,77 +378,111 @@ double cell_number(const std::string& s) {
   return x;
 }
 
-// The text of a log.csv (already checked by the reader, or just written) as columns.
-py::dict log_dict(const std::string& text) {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> numbers;
-  std::vector<py::list> texts;
-  std::vector<int> slot;  // per column: index into numbers (>= 0) or texts (-1 - k)
-  std::size_t pos = 0;
-  bool first = true;
-  std::string cell;
-  while (pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string::npos) end = text.size();
-    std::string_view line(text.data() + pos, end - pos);
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    pos = end + 1;
-    if (line.empty()) continue;
+// log.csv's columns, line by line: numbers as doubles, a text column's cells as indices into its
+// distinct values (a few: phases, gaits, leg names), so that a run's columns take about 8 bytes a
+// cell. It needs no GIL until dict(): a run feeds it as a sink with the GIL released.
+class LogColumns final : public RunSink {
+ public:
+  // one line of log.csv: the header first, then the rows
+  void add_line(std::string_view line) {
+    while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.remove_suffix(1);
+    if (line.empty()) return;
+    const bool first = header_.empty();
     std::size_t k = 0, a = 0;
     while (true) {
       const std::size_t b = std::min(line.find(',', a), line.size());
-      cell.assign(line.substr(a, b - a));
+      cell_.assign(line.substr(a, b - a));
       if (first) {
-        header.push_back(cell);
-        if (text_column(cell)) {
-          slot.push_back(-1 - static_cast<int>(texts.size()));
-          texts.emplace_back();
+        header_.push_back(cell_);
+        if (text_column(cell_)) {
+          slot_.push_back(-1 - static_cast<int>(texts_.size()));
+          texts_.emplace_back();
         } else {
-          slot.push_back(static_cast<int>(numbers.size()));
-          numbers.emplace_back();
+          slot_.push_back(static_cast<int>(numbers_.size()));
+          numbers_.emplace_back();
         }
-      } else if (k < slot.size()) {
-        if (slot[k] >= 0) {
-          numbers[static_cast<std::size_t>(slot[k])].push_back(cell_number(cell));
+      } else if (k < slot_.size()) {
+        if (slot_[k] >= 0) {
+          numbers_[static_cast<std::size_t>(slot_[k])].push_back(cell_number(cell_));
         } else {
-          texts[static_cast<std::size_t>(-1 - slot[k])].append(py::str(cell));
+          texts_[static_cast<std::size_t>(-1 - slot_[k])].add(cell_);
         }
       }
       ++k;
       if (b >= line.size()) break;
       a = b + 1;
     }
-    first = false;
   }
-  py::module_ np = py::module_::import("numpy");
-  py::dict d;
-  for (std::size_t k = 0; k < header.size(); ++k) {
-    if (slot[k] >= 0) {
-      const std::vector<double>& col = numbers[static_cast<std::size_t>(slot[k])];
-      py::array_t<double> arr(static_cast<py::ssize_t>(col.size()));
-      std::copy(col.begin(), col.end(), arr.mutable_data());
-      d[py::str(header[k])] = arr;
-    } else {
-      d[py::str(header[k])] = np.attr("array")(texts[static_cast<std::size_t>(-1 - slot[k])],
-                                                "dtype"_a = "str");
-    }
+  // a cycle of a run, as `pedgait run` writes it to log.csv
+  void add(const RunLog& run, const CycleRecord& r) override {
+    if (header_.empty()) add_line(log_header(run));
+    line_.clear();
+    append_log_row(line_, run, r);
+    add_line(line_);
   }
-  return d;
-}
+  bool has_header() const { return !header_.empty(); }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+  // the columns as NumPy arrays; each column's own copy is freed once copied (the peak is the
+  // arrays and one column)
+  py::dict dict() {
+    py::module_ np = py::module_::import("numpy");
+    py::dict d;
+    for (std::size_t k = 0; k < header_.size(); ++k) {
+      if (slot_[k] >= 0) {
+        std::vector<double>& col = numbers_[static_cast<std::size_t>(slot_[k])];
+        py::array_t<double> arr(static_cast<py::ssize_t>(col.size()));
+        std::copy(col.begin(), col.end(), arr.mutable_data());
+        d[py::str(header_[k])] = arr;
+        std::vector<double>().swap(col);
+      } else {
+        TextColumn& col = texts_[static_cast<std::size_t>(-1 - slot_[k])];
+        // the distinct values as an array, taken by index: no Python string per cell
+        py::list values;
+        for (const std::string& v : col.values) values.append(py::str(v));
+        py::array_t<std::int64_t> index(static_cast<py::ssize_t>(col.cells.size()));
+        std::copy(col.cells.begin(), col.cells.end(), index.mutable_data());
+        std::vector<std::uint32_t>().swap(col.cells);
+        d[py::str(header_[k])] =
+            np.attr("array")(values, "dtype"_a = "str").attr("take")(index);
+      }
+    }
+    return d;
+  }
+
+ private:
+  struct TextColumn {
+    std::vector<std::string> values;  // distinct, in order of first sight
+    std::vector<std::uint32_t> cells;
+    void add(const std::string& v) {
+      // the last value is the likely one (a phase lasts many cycles)
+      if (!cells.empty() && values[cells.back()] == v) {
+        cells.push_back(cells.back());
+        return;
+      }
+      const auto at = static_cast<std::size_t>(std::find(values.begin(), values.end(), v) -
+                                               values.begin());
+      if (at == values.size()) values.push_back(v);
+      cells.push_back(static_cast<std::uint32_t>(at));
+    }
+  };
+  std::vector<std::string> header_;
+  std::vector<std::vector<double>> numbers_;
+  std::vector<TextColumn> texts_;
+  std::vector<int> slot_;  // per column: index into numbers_ (>= 0) or texts_ (-1 - k)
+  std::string cell_, line_;
+};
+
 
 py::dict read_log(const std::string& path) {
   namespace fs = std::filesystem;
   std::string file = path;
   if (fs::is_directory(path)) file = (fs::path(path) / "log.csv").string();
   (void)read_log_csv(file);  // the reader's checks: InputError naming file, line and column
-  return log_dict(read_text(file));
+  LogColumns columns;
+  std::ifstream in(file, std::ios::binary);
+  std::string line;
+  while (std::getline(in, line)) columns.add_line(line);
+  return columns.dict();
 }
 
 py::object json_to_python(const nlohmann::json& j) {
@@ -484,8 +518,12 @@ PyRun run(const std::optional<std::filesystem::path>& gait, const std::filesyste
   rq.options.max_acceleration = max_acceleration;
   rq.options.max_yaw_acceleration = max_yaw_acceleration;
   rq.acceleration_bounds_given = max_acceleration.has_value() || max_yaw_acceleration.has_value();
+  // the log's columns as the run goes: the run keeps no rows (about 8 bytes a cell, not the
+  // cycle's record and its text)
+  LogColumns columns;
+  rq.keep_rows = false;
+  rq.also = &columns;
   cli::RunOutcome o;
-  std::string text;
   {
     py::gil_scoped_release release;
     if (out) {
@@ -494,12 +532,10 @@ PyRun run(const std::optional<std::filesystem::path>& gait, const std::filesyste
     } else {
       o = cli::simulate_run(rq);
     }
-    std::ostringstream csv;
-    write_log_csv(csv, o.log);
-    text = csv.str();
   }
+  if (!columns.has_header()) columns.add_line(log_header(o.log));
   PyRun r;
-  r.log = log_dict(text);
+  r.log = columns.dict();
   r.summary = json_to_python(o.summary);
   r.gait = o.log.gait;
   r.scenario = o.log.scenario;
