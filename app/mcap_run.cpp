@@ -263,6 +263,11 @@ class RunMcapStream::Impl {
                                                    m.foot_centre.z - at.z};
       }
       links = true;
+      // the wheels on their continuous joints (the URDF's wheel_left, wheel_right)
+      for (const ode::WheelModel& wheel :
+           ode::build_model_spec(robot, params, ode::reference_stance(robot)).wheels) {
+        wheels.push_back({wheel.centre, wheel.radius, 0.0});
+      }
       const std::string urdf = ode::robot_urdf(robot, params);
       w.add_attachment("robot.urdf", "application/xml", 0, 0, urdf);
     } catch (const ConfigError&) {
@@ -352,6 +357,14 @@ class RunMcapStream::Impl {
           parent = child;
         }
       }
+    }
+    // the wheels' spin: rolling without slip at the cycle's limited twist, the wheel's point
+    // on the axle moving at v - w y
+    for (std::size_t s = 0; s < wheels.size(); ++s) {
+      Wheel& wh = wheels[s];
+      wh.angle += (r.out.limited.v - r.out.limited.w * wh.centre.y) * robot.cycle_time / wh.radius;
+      transform("base_link", s == 0 ? "wheel_left" : "wheel_right", wh.centre, {0, 1, 0},
+                wh.angle, false);
     }
     j.raw("]}");
     w.add_message(tf, ns, ns, j.text());
@@ -466,6 +479,12 @@ class RunMcapStream::Impl {
   std::vector<std::array<Vec3, 4>> offsets;
   std::vector<std::array<Vec3, 3>> axes;
   bool links = false;
+  struct Wheel {
+    Vec3 centre;  // base_link
+    double radius = 0;
+    double angle = 0;  // [rad] about +y since the run's start
+  };
+  std::vector<Wheel> wheels;
   static constexpr const char* link_suffix[4] = {"_hip", "_thigh", "_shank", "_foot"};
   std::string constant;  // the constant part of the scene
   JsonText j;

@@ -74,6 +74,16 @@ async function checkRun(dir, legs) {
   assert.match(urdfText, /<robot name=/);
   for (const leg of legs) assert.ok(urdfText.includes(`name="${leg}_hip_yaw"`), leg);
 
+  // the wheels' joints of the URDF: their axle offset and radius, for the spin on /tf
+  const wheels = ["wheel_left", "wheel_right"].flatMap((name) => {
+    const joint = urdfText.match(new RegExp(`<joint name="${name}_joint"[\\s\\S]*?<origin xyz="([^"]+)"`));
+    const link = urdfText.match(new RegExp(`<link name="${name}">[\\s\\S]*?<cylinder radius="([^"]+)"`));
+    if (!joint || !link) return [];
+    return [{ name, at: joint[1].split(" ").map(Number), radius: Number(link[1]) }];
+  });
+  const cycleTime = Number(log.rows[1][col("t")]) - Number(log.rows[0][col("t")]);
+  const spin = wheels.map(() => 0);
+
   const limited = await messages(reader, "/limited");
   const command = await messages(reader, "/command");
   const legMsgs = await messages(reader, "/legs");
@@ -117,7 +127,21 @@ async function checkRun(dir, legs) {
     // and every leg's links from its joint angles
     const children = new Set(tf[k].value.transforms.map((f) => f.child_frame_id));
     for (const n of legs) for (const l of ["hip", "thigh", "shank", "foot"]) assert.ok(children.has(`${n}_${l}`));
+    // and the wheels, turned by rolling without slip at the cycle's limited twist (the point of
+    // the axle under the wheel moving at v - w y)
+    wheels.forEach((wheel, s) => {
+      spin[s] += (Number(row[col("v")]) - Number(row[col("w")]) * wheel.at[1]) * cycleTime / wheel.radius;
+      const f = tf[k].value.transforms.find((x) => x.child_frame_id === wheel.name);
+      assert.ok(f, `no transform of ${wheel.name}`);
+      assert.equal(f.parent_frame_id, "base_link");
+      for (const [a, i] of [["x", 0], ["y", 1], ["z", 2]]) assert.ok(Math.abs(f.translation[a] - wheel.at[i]) < 1e-9);
+      // a rotation about +y by the spin: (0, sin(spin / 2), 0, cos(spin / 2))
+      assert.ok(Math.abs(f.rotation.y - Math.sin(spin[s] / 2)) < 1e-6, `${wheel.name} row ${k}`);
+      assert.ok(Math.abs(f.rotation.w - Math.cos(spin[s] / 2)) < 1e-6, `${wheel.name} row ${k}`);
+      assert.equal(f.rotation.x, 0);
+    });
   }
+  assert.equal(wheels.length, legs.length === 4 ? 2 : wheels.length);
   const scene = await messages(reader, "/scene");
   assert.equal(scene.length, rows);
   const feet = scene[rows - 1].value.entities.find((e) => e.id === "feet");
