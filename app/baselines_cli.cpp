@@ -79,17 +79,17 @@ baselines::BenchOptions bench_options(const BenchRequest& rq) {
   Scenario random;
   random.duration = rq.duration;
   if (rq.count > 0 && run_cycles(random, robot->cycle_time) == 0) {
-    throw std::runtime_error("--duration: the random sequences last " +
-                             format_number(rq.duration) + " s, less than one planner cycle of " +
-                             robot->name + " (" + format_number(robot->cycle_time) +
-                             " s): nothing to simulate");
+    throw OptionError("--duration", "the random sequences last " + format_number(rq.duration) +
+                                        " s, less than one planner cycle of " + robot->name +
+                                        " (" + format_number(robot->cycle_time) +
+                                        " s): nothing to simulate");
   }
   // the seeds seed, seed + 1, ..., seed + count - 1 must not wrap around past 2^64 - 1
   if (rq.count > 0 &&
       rq.seed > std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(rq.count - 1)) {
-    throw std::runtime_error("--seed: " + std::to_string(rq.seed) + " leaves no room for " +
-                             std::to_string(rq.count) +
-                             " sequences (seed + count - 1 passes 18446744073709551615)");
+    throw OptionError("--seed", std::to_string(rq.seed) + " leaves no room for " +
+                                    std::to_string(rq.count) +
+                                    " sequences (seed + count - 1 passes 18446744073709551615)");
   }
   baselines::BenchOptions o;
   o.count = rq.count;
@@ -118,9 +118,9 @@ baselines::BenchOptions bench_options(const BenchRequest& rq) {
           files->count(spec.name) > 0 || spec.name.find('@') != std::string::npos ||
           spec.name.ends_with(kPaperSuffix);
       if (taken) {
-        throw std::runtime_error("--gaits: " + g + ": its gait's name '" + spec.name +
-                                 "' names another gait of the table (give the file another "
-                                 "'name:')");
+        throw OptionError("--gaits", g + ": its gait's name '" + spec.name +
+                                         "' names another gait of the table (give the file "
+                                         "another 'name:')");
       }
       g = spec.name;
       files->emplace(spec.name, std::move(spec));
@@ -128,8 +128,8 @@ baselines::BenchOptions bench_options(const BenchRequest& rq) {
     // each gait once: the rows of a gait given twice could not be told apart
     for (auto g = o.gaits.begin(); g != o.gaits.end(); ++g) {
       if (std::find(o.gaits.begin(), g, *g) != g) {
-        throw std::runtime_error("--gaits: '" + *g +
-                                 "' is given twice (each gait is one row of the table)");
+        throw OptionError("--gaits",
+                          "'" + *g + "' is given twice (each gait is one row of the table)");
       }
     }
   }
@@ -149,13 +149,13 @@ baselines::BenchOptions bench_options(const BenchRequest& rq) {
     const std::string g = gait_of_row(name);
     if (g.find('@') == std::string::npos && files->count(g) == 0 &&
         std::find(registered.begin(), registered.end(), g) == registered.end()) {
-      throw std::runtime_error("--gaits: unknown gait '" + g + "' (known: " +
-                               known_names(registered) + "; or a gait file .yaml)");
+      throw OptionError("--gaits", "unknown gait '" + g + "' (known: " + known_names(registered) +
+                                       "; or a gait file .yaml)");
     }
   }
   // the simulator, and the planner options that go with it (the factories own copies)
   const SimulatorInfo& sim = require_simulator(rq.simulator);
-  if (rq.terrain_seeds < 1) throw std::runtime_error("--terrain-seeds: must be at least 1");
+  if (rq.terrain_seeds < 1) throw OptionError("--terrain-seeds", "must be at least 1");
   RunOptions options = rq.world;
   apply_planner_options(options, sim);
   o.simulator = [&sim, options](const Robot& r, std::uint64_t terrain_seed) {
@@ -200,10 +200,11 @@ baselines::BenchOptions bench_options(const BenchRequest& rq) {
     try {
       (void)o.make(name);
     } catch (const ConfigError& e) {
-      throw std::runtime_error("--gaits " + gait_of_row(name) + ": " + e.what() +
-                               (rq.gaits.empty() && !rq.sweep
-                                    ? " (a gait of the default list; choose others with --gaits)"
-                                    : ""));
+      throw OptionError("--gaits " + gait_of_row(name),
+                        e.what() + std::string(rq.gaits.empty() && !rq.sweep
+                                                   ? " (a gait of the default list; choose "
+                                                     "others with --gaits)"
+                                                   : ""));
     }
   }
   // the paper scenarios (not in the sweep, which chooses parameters on the random set only)

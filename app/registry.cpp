@@ -78,11 +78,10 @@ const SimulatorInfo& require_simulator(const std::string& name) {
   for (const std::string& n : simulator_names()) available += (available.empty() ? "" : ", ") + n;
   const SimulatorInfo* info = find_simulator(name);
   if (!info) {
-    throw std::runtime_error("--sim: unknown simulator '" + name + "' (available: " + available +
-                             ")");
+    throw OptionError("--sim", "unknown simulator '" + name + "' (available: " + available + ")");
   }
   if (!info->missing.empty()) {
-    throw std::runtime_error("--sim " + name + ": " + info->missing + "; available: " + available);
+    throw OptionError("--sim " + name, info->missing + "; available: " + available);
   }
   return *info;
 }

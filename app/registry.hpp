@@ -3,10 +3,12 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -47,6 +49,36 @@ inline constexpr OptionRange kMaxYawAccelerationRange{"max_yaw_acceleration", 0.
 // Throws ConfigError naming the field of an option outside its range, or a terrain other than
 // flat and rough: every run (the command line, the Python module, the server) goes through it.
 void check_run_options(const RunOptions& options);
+
+// An error in an option of a run or a bench, in the command line's words: the message names the
+// flag ("--gait: unknown gait 'x'...", "--gait trot: ..."); keyword() is the option's name as the
+// Python module's keyword ("gait"), and keyword_message() the message with it in the flag's place,
+// so that the module raises a ConfigError naming its keyword.
+class OptionError : public std::runtime_error {
+ public:
+  OptionError(const std::string& flag, const std::string& message)
+      : std::runtime_error(flag + ": " + message) {
+    // each "--flag-name" of `flag` as "flag_name"; the rest (a gait's name) as it is
+    std::string named;
+    bool in_flag = false;
+    for (std::size_t i = 0; i < flag.size(); ++i) {
+      if (flag.compare(i, 2, "--") == 0 && (i == 0 || flag[i - 1] == ' ')) {
+        in_flag = true;
+        ++i;
+        continue;
+      }
+      if (flag[i] == ' ' || flag[i] == ',') in_flag = false;
+      named += in_flag && flag[i] == '-' ? '_' : flag[i];
+    }
+    keyword_ = named.substr(0, named.find_first_of(" ,"));
+    keyword_message_ = named + ": " + message;
+  }
+  const std::string& keyword() const { return keyword_; }
+  const std::string& keyword_message() const { return keyword_message_; }
+
+ private:
+  std::string keyword_, keyword_message_;
+};
 
 using GaitFactory =
     std::function<std::unique_ptr<GaitPlanner>(const Robot& robot, const RunOptions& options)>;

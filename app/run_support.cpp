@@ -364,10 +364,10 @@ void check_planner_options(const RunOptions& options, const Robot& robot) {
     validate_settings(planner_config(GaitSpec{}, robot, options));
   } catch (const ConfigError& e) {
     if (e.field() != "touchdown_depth") throw;
-    throw std::runtime_error("--touchdown-depth: " + format_number(options.touchdown_depth) +
-                             " m is too deep for " + robot.name + ": " +
-                             std::string(e.what()).substr(e.field().size() + 2) + ", hip_height " +
-                             format_number(robot.hip_height) + " m");
+    throw OptionError("--touchdown-depth",
+                      format_number(options.touchdown_depth) + " m is too deep for " + robot.name +
+                          ": " + std::string(e.what()).substr(e.field().size() + 2) +
+                          ", hip_height " + format_number(robot.hip_height) + " m");
   }
 }
 
@@ -391,9 +391,9 @@ RunGait resolve_run_gait(const RunRequest& rq, const RunOptions& options, Scenar
     } catch (const ConfigError& e) {
       // a gait that does not fit the robot: named by the flag that gave it (the robot by name
       // in the message)
-      if (e.field() != "gait") throw std::runtime_error("--gait " + rq.gait + ": " + e.what());
-      throw std::runtime_error("--gait: " + std::string(e.what()).substr(6) +
-                               "; registered: " + known_names(gait_names(robot)));
+      if (e.field() != "gait") throw OptionError("--gait " + rq.gait, e.what());
+      throw OptionError("--gait", std::string(e.what()).substr(6) +
+                                      "; registered: " + known_names(gait_names(robot)));
     }
   }
   if (at_start) {
@@ -408,9 +408,9 @@ RunGait resolve_run_gait(const RunRequest& rq, const RunOptions& options, Scenar
     }
   }
   if (!scenario.gait) {
-    throw std::runtime_error("--gait: required (the scenario " + rq.scenario +
-                             " names no gait: give --gait, 'gait:' in the scenario or a gait in "
-                             "its first row, at t = 0)");
+    throw OptionError("--gait", "required (the scenario " + rq.scenario +
+                                    " names no gait: give --gait, 'gait:' in the scenario or a "
+                                    "gait in its first row, at t = 0)");
   }
   try {
     return make(scenario_gait_path(scenario, *scenario.gait));
@@ -485,10 +485,9 @@ PreparedRun prepare_run(const RunRequest& rq, bool check_out) {
   RunGait run_gait = resolve_run_gait(rq, p.options, p.scenario, robot);
   p.gait = run_gait.name;
   if (rq.acceleration_bounds_given && is_registered_gait(p.gait)) {
-    throw std::runtime_error(
-        "--max-acceleration, --max-yaw-acceleration: apply to the PEDM gaits (built in or from a "
-        "file) only, not to '" +
-        p.gait + "'");
+    throw OptionError("--max-acceleration, --max-yaw-acceleration",
+                      "apply to the PEDM gaits (built in or from a file) only, not to '" + p.gait +
+                          "'");
   }
   p.cycles = run_cycles(p.scenario, robot.cycle_time);  // a run too long is an input error
   if (p.cycles == 0) {

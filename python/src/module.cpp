@@ -745,6 +745,9 @@ PYBIND11_MODULE(_pedgait, m) {
       raise_config(e.what(), e.file(), e.line(), e.field());
     } catch (const ConfigError& e) {
       raise_config(e.what(), "", 0, e.field());
+    } catch (const cli::OptionError& e) {
+      // an option of run() or Bench named by its keyword, as the command line names its flag
+      raise_config(e.keyword_message(), "", 0, e.keyword());
     }
   });
 

@@ -324,8 +324,8 @@ def test_run_paper_rules_and_the_physics_simulation(tmp_path):
     short.write_text("name: short\nduration: 4\ncommands:\n  - [0, 0.2, 0.1]\n  - [4, 0.2, 0.1]\n")
     try:
         ode = pedgait.run(gait="trot", scenario=str(short), sim="ode")
-    except RuntimeError as e:
-        assert "ode" in str(e)
+    except pedgait.ConfigError as e:
+        assert e.field == "sim" and "ode" in str(e)
         pytest.skip(f"no physics simulation in this build: {e}")
     assert ode.simulator == "ode"
     out = tmp_path / "cli-ode"
@@ -489,3 +489,19 @@ def test_a_job_outside_the_bench_is_an_index_error_naming_the_range():
         with pytest.raises(IndexError, match=f"job {10**6}: the bench has {n} jobs"):
             call(10**6)
     assert bench.job(n - 1)[0].startswith("trot")
+
+
+def test_run_and_bench_option_errors_name_the_keyword():
+    # they were RuntimeErrors in the command line's words ("--gait: ...")
+    fig12 = str(SOURCE / "scenarios" / "paper-fig12.yaml")
+    for call, field in [(lambda: pedgait.run(gait="gallop", scenario=fig12), "gait"),
+                        (lambda: pedgait.run(gait="trot", scenario=fig12, sim="nope"), "sim"),
+                        (lambda: pedgait.run(gait="simple-trot", scenario=fig12,
+                                             max_acceleration=1.0), "max_acceleration"),
+                        (lambda: pedgait.Bench(count=1, gaits=["gallop"]), "gaits"),
+                        (lambda: pedgait.Bench(count=1, gaits=["trot", "trot"]), "gaits")]:
+        with pytest.raises(pedgait.ConfigError) as e:
+            call()
+        assert e.value.field == field
+        assert str(e.value).startswith(field), str(e.value)
+        assert "--" not in str(e.value).split(":")[0]
