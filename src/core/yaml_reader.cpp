@@ -56,8 +56,12 @@ class DocumentCheck : public YAML::EventHandler {
     int line = 0;
     std::string field;
   };
+  explicit DocumentCheck(std::string_view text) : text_(text) {}
   std::vector<YAML::Mark> starts;
   std::optional<Duplicate> duplicate;
+  // the first quoted scalar with no closing quote: the parser takes the rest of the file into it
+  // (a missing '"' swallowed the keys after it) where it should refuse the text
+  std::optional<YAML::Mark> unclosed;
 
   void OnDocumentStart(const YAML::Mark& mark) override {
     starts.push_back(mark);
@@ -66,8 +70,9 @@ class DocumentCheck : public YAML::EventHandler {
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { begin_node(nullptr, mark); }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { begin_node(nullptr, mark); }
-  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+  void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t,
                 const std::string& value) override {
+    if (tag == "!" && !unclosed && !closed_quote(mark)) unclosed = mark;
     begin_node(&value, mark);
   }
   void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
@@ -126,6 +131,28 @@ class DocumentCheck : public YAML::EventHandler {
     return p.empty() || p.front() != '.' ? p : p.substr(1);
   }
 
+  // Whether a scalar starting at `mark` with a quote has its closing quote ('\"' escapes a double
+  // quote, "''" is a single quote inside single quotes); one that starts otherwise is not quoted.
+  bool closed_quote(const YAML::Mark& mark) const {
+    const auto at = static_cast<std::size_t>(mark.pos);
+    if (mark.pos < 0 || at >= text_.size()) return true;
+    const char q = text_[at];
+    if (q != '"' && q != '\'') return true;
+    for (std::size_t i = at + 1; i < text_.size(); ++i) {
+      if (q == '"' && text_[i] == '\\') {
+        ++i;
+      } else if (text_[i] == q) {
+        if (q == '\'' && i + 1 < text_.size() && text_[i + 1] == '\'') {
+          ++i;
+        } else {
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  std::string_view text_;
   std::vector<Frame> frames_;
 };
 
@@ -165,7 +192,7 @@ YAML::Node load_one_document(const std::string& text, const std::string& file_na
   // leading ',') the parser hands out one empty document after another without reading on, and
   // LoadAll never returns
   std::istringstream in(text);
-  DocumentCheck check;
+  DocumentCheck check(text);
   try {
     YAML::Parser parser(in);
     while (check.starts.size() < 2 && parser.HandleNextDocument(check)) {
@@ -177,6 +204,11 @@ YAML::Node load_one_document(const std::string& text, const std::string& file_na
     }
   } catch (const YAML::Exception& e) {
     throw syntax_error(e);
+  }
+  if (check.unclosed) {
+    throw InputError(file_name, check.unclosed->line + 1, "yaml",
+                     "not valid YAML at column " + std::to_string(check.unclosed->column + 1) +
+                         ": a quoted string is not closed");
   }
   if (check.starts.size() >= 2) {
     throw InputError(file_name, check.starts[1].line + 1, "yaml",

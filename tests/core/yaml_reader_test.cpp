@@ -135,6 +135,22 @@ TEST(LoadOneDocument, SyntaxErrorsInTheProjectsWords) {
   expect_error([] { load(",ass\nma\x86\x86\x86\x1c\n"); }, 1, "yaml", "not valid YAML");
 }
 
+// A quoted value with no closing quote: the parser took the rest of the file into it (a robot
+// named "Light mass: 40" and no mass), and in a scenario reported the next key missing. It is
+// refused where the quote opens; closed quotes, escaped and doubled ones included, are taken.
+TEST(LoadOneDocument, AQuotedStringThatIsNotClosedIsRefusedWhereItOpens) {
+  expect_error([] { load("name: \"Light\nmass: 40\n"); }, 1, "yaml",
+               "not valid YAML at column 7: a quoted string is not closed");
+  expect_error([] { load("a: 1\nname: 'Light\nmass: 40\n"); }, 2, "yaml",
+               "not valid YAML at column 7: a quoted string is not closed");
+  // in a flow list the parser finds the list unclosed itself
+  expect_error([] { load("list: [\"a\", \"b]\n"); }, 2, "yaml", "not closed");
+  EXPECT_EQ(load("name: \"a \\\" b\"\nmass: 40\n")["name"].as<std::string>(), "a \" b");
+  EXPECT_EQ(load("name: 'it''s'\nmass: 40\n")["name"].as<std::string>(), "it's");
+  EXPECT_EQ(load("name: \"two\n  lines\"\nmass: 40\n")["name"].as<std::string>(), "two lines");
+  EXPECT_EQ(load("name: it's\n")["name"].as<std::string>(), "it's");  // no quote: plain
+}
+
 TEST(YamlSyntaxMessage, NamesWhatIsNotClosedAndTheColumn) {
   EXPECT_EQ(yaml_syntax_message("end of sequence flow not found", 11),
             "not valid YAML at column 12: a list '[ ... ]' is not closed");
