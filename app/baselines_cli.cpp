@@ -63,16 +63,9 @@ int BenchRequest::default_threads() {
 }
 
 baselines::BenchOptions bench_options(const BenchRequest& rq) {
-  const auto within = [](const OptionRange& r, double x) {
-    if (!(x >= r.lo && x <= r.hi)) {
-      throw ConfigError(r.field, "must be from " + format_number(r.lo) + " to " +
-                                     format_number(r.hi) + " " + r.unit + ", not " +
-                                     format_number(x));
-    }
-  };
-  within(kCountRange, rq.count);
-  within(kDurationRange, rq.duration);
-  within(kTerrainSeedsRange, rq.terrain_seeds);
+  check_range(kCountRange, rq.count);
+  check_range(kDurationRange, rq.duration);
+  check_range(kTerrainSeedsRange, rq.terrain_seeds);
   check_run_options(rq.world);
   const auto robot = std::make_shared<const Robot>(load_robot_or_default(rq.robot));
   // a run of the random set shorter than one planner cycle has nothing to simulate (as in `run`)
@@ -155,7 +148,6 @@ baselines::BenchOptions bench_options(const BenchRequest& rq) {
   }
   // the simulator, and the planner options that go with it (the factories own copies)
   const SimulatorInfo& sim = require_simulator(rq.simulator);
-  if (rq.terrain_seeds < 1) throw OptionError("--terrain-seeds", "must be at least 1");
   RunOptions options = rq.world;
   apply_planner_options(options, sim);
   o.simulator = [&sim, options](const Robot& r, std::uint64_t terrain_seed) {

@@ -336,7 +336,8 @@ FiguresResult FigureWriter::finish(const RunLog& run, std::string& message) {
   }
   const fs::path& staged = staged_;
   const fs::path& fig = fig_;
-  if (const int rc = run_gnuplot(staged, "plot.gp", staged / "gnuplot.err"); rc == 127) {
+  if (const int rc = run_gnuplot(staged, "plot.gp", staged / "gnuplot.err");
+      rc == 127 && !gnuplot_found()) {
     // no gnuplot: the data and the script are kept, to be drawn later
     fs::remove(staged / "gnuplot.err", ec);
     try {
@@ -434,7 +435,7 @@ bool write_speed_figure(const fs::path& data, const fs::path& png, const std::st
   // the script names its files by absolute paths: gnuplot runs in the script's folder
   if (const int rc = run_gnuplot(fs::absolute(script).parent_path(), script.filename(), {});
       rc != 0) {
-    message = rc == 127 ? "gnuplot not found (apt-get install gnuplot-nox)"
+    message = rc == 127 && !gnuplot_found() ? "gnuplot not found (apt-get install gnuplot-nox)"
                         : "gnuplot failed on " + script.string();
     return false;
   }

@@ -90,14 +90,20 @@ void apply_planner_options(RunOptions& options, const SimulatorInfo& simulator) 
   if (!options.max_acceleration) options.max_acceleration = simulator.max_acceleration;
   if (!options.max_yaw_acceleration) options.max_yaw_acceleration = simulator.max_yaw_acceleration;
 }
-void check_run_options(const RunOptions& options) {
-  const auto within = [](const OptionRange& r, double x) {
-    if (!std::isfinite(x) || x < r.lo || x > r.hi) {
-      throw ConfigError(r.field, "must be a finite number from " + format_number(r.lo) + " to " +
-                                     format_number(r.hi) + (*r.unit ? " " : "") + r.unit +
-                                     ", not " + format_number(x));
-    }
+void check_range(const OptionRange& r, double x) {
+  // 1000000, not 1e+06
+  const auto text = [](double y) {
+    return std::isfinite(y) && y == std::trunc(y) && std::abs(y) < 1e15
+               ? std::to_string(static_cast<long long>(y))
+               : format_number(y);
   };
+  if (!std::isfinite(x) || x < r.lo || x > r.hi) {
+    throw ConfigError(r.field, "must be a finite number from " + text(r.lo) + " to " + text(r.hi) +
+                                   (*r.unit ? " " : "") + r.unit + ", not " + text(x));
+  }
+}
+void check_run_options(const RunOptions& options) {
+  const auto within = check_range;
   if (options.terrain != "flat" && options.terrain != "rough") {
     throw ConfigError("terrain", "must be 'flat' or 'rough', not '" + options.terrain + "'");
   }

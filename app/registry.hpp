@@ -47,8 +47,13 @@ inline constexpr OptionRange kMaxAccelerationRange{"max_acceleration", 0.0, 100.
 inline constexpr OptionRange kMaxYawAccelerationRange{"max_yaw_acceleration", 0.0, 100.0,
                                                       "rad/s^2"};
 // Throws ConfigError naming the field of an option outside its range, or a terrain other than
-// flat and rough: every run (the command line, the Python module, the server) goes through it.
+// flat and rough: every run (`pedgait run`, reproduce, Python's run()) and every bench (the
+// command line's and Python's) goes through it. (`serve` runs the kinematic simulator alone and
+// takes none of these options.)
 void check_run_options(const RunOptions& options);
+// The same check of one number: ConfigError(r.field, "must be a finite number from LO to HI UNIT,
+// not X"), whole numbers written as such.
+void check_range(const OptionRange& r, double x);
 
 // An error in an option of a run or a bench, in the command line's words: the message names the
 // flag ("--gait: unknown gait 'x'...", "--gait trot: ..."); keyword() is the option's name as the

@@ -477,7 +477,8 @@ py::dict read_log(const std::string& path) {
   namespace fs = std::filesystem;
   std::string file = path;
   if (fs::is_directory(path)) file = (fs::path(path) / "log.csv").string();
-  (void)read_log_csv(file);  // the reader's checks: InputError naming file, line and column
+  (void)check_log_csv(file);  // the reader's checks (InputError naming file, line and column),
+                              // in constant memory
   LogColumns columns;
   std::ifstream in(file, std::ios::binary);
   std::string line;

@@ -71,6 +71,10 @@ bool parse_rules(std::string_view text, PlannerRules& rules) noexcept {
 }
 
 void validate(const PlannerConfig& config) {
+  // the rules first, as before the settings had a check of their own
+  if (config.rules != PlannerRules::kPaper && config.rules != PlannerRules::kImproved) {
+    validate_settings(config);  // throws for the rules
+  }
   validate(config.robot);
   validate(config.gait, config.robot);
   validate_settings(config);

@@ -70,9 +70,9 @@ class DocumentCheck : public YAML::EventHandler {
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { begin_node(nullptr, mark); }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { begin_node(nullptr, mark); }
-  void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t,
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
                 const std::string& value) override {
-    if (tag == "!" && !unclosed && !closed_quote(mark)) unclosed = mark;
+    if (!unclosed && !closed_quote(mark)) unclosed = mark;
     begin_node(&value, mark);
   }
   void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
@@ -133,9 +133,19 @@ class DocumentCheck : public YAML::EventHandler {
 
   // Whether a scalar starting at `mark` with a quote has its closing quote ('\"' escapes a double
   // quote, "''" is a single quote inside single quotes); one that starts otherwise is not quoted.
+  // The mark counts from after a byte-order mark, and stands on the node's anchor or tag when it
+  // has one ("&a", "!!str"): the value starts after them.
   bool closed_quote(const YAML::Mark& mark) const {
-    const auto at = static_cast<std::size_t>(mark.pos);
-    if (mark.pos < 0 || at >= text_.size()) return true;
+    if (mark.pos < 0) return true;
+    std::size_t at = static_cast<std::size_t>(mark.pos) + (text_.starts_with("\xEF\xBB\xBF") ? 3 : 0);
+    while (at < text_.size() && (text_[at] == '&' || text_[at] == '!')) {
+      while (at < text_.size() && text_[at] != ' ' && text_[at] != '\t' && text_[at] != '\n' &&
+             text_[at] != '\r') {
+        ++at;
+      }
+      while (at < text_.size() && (text_[at] == ' ' || text_[at] == '\t')) ++at;
+    }
+    if (at >= text_.size()) return true;
     const char q = text_[at];
     if (q != '"' && q != '\'') return true;
     for (std::size_t i = at + 1; i < text_.size(); ++i) {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -206,6 +207,30 @@ TEST(RunCommand, BumpsHigherThanTheTouchdownDepthAreRefused) {
                         ::testing::TempDir() + "pedgait-bump"));
 }
 #endif
+
+// A number out of its option's range names the field, the range and the value, whole numbers as
+// such (it read "0 to 1e+06 random sequences, not 2e+06"); the ends are in it.
+TEST(OptionRanges, AValueOutsideIsAConfigErrorNamingTheRange) {
+  const OptionRange count{"count", 0, 1000000, "random sequences"};
+  try {
+    check_range(count, 2000000);
+    FAIL() << "accepted 2000000";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "count");
+    EXPECT_STREQ(e.what(),
+                 "count: must be a finite number from 0 to 1000000 random sequences, not 2000000");
+  }
+  try {
+    check_range(kBumpHeightRange, 1.5);
+    FAIL() << "accepted 1.5";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "bump_height: must be a finite number from 0 to 1 m, not 1.5");
+  }
+  EXPECT_THROW(check_range(kBumpHeightRange, std::numeric_limits<double>::quiet_NaN()),
+               ConfigError);
+  EXPECT_NO_THROW(check_range(count, 0));
+  EXPECT_NO_THROW(check_range(count, 1000000));
+}
 
 }  // namespace
 }  // namespace pedgait::cli

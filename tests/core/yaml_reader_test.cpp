@@ -149,6 +149,14 @@ TEST(LoadOneDocument, AQuotedStringThatIsNotClosedIsRefusedWhereItOpens) {
   EXPECT_EQ(load("name: 'it''s'\nmass: 40\n")["name"].as<std::string>(), "it's");
   EXPECT_EQ(load("name: \"two\n  lines\"\nmass: 40\n")["name"].as<std::string>(), "two lines");
   EXPECT_EQ(load("name: it's\n")["name"].as<std::string>(), "it's");  // no quote: plain
+  // after a byte-order mark, an anchor or a tag (the parser's mark stands elsewhere)
+  expect_error([] { load("\xEF\xBB\xBFname: \"Light\nmass: 40\n"); }, 1, "yaml", "not closed");
+  expect_error([] { load("name: &a \"Light\nmass: 40\n"); }, 1, "yaml", "not closed");
+  expect_error([] { load("name: !!str \"Light\nmass: 40\n"); }, 1, "yaml", "not closed");
+  expect_error([] { load("name: !!str 'Light\nmass: 40\n"); }, 1, "yaml", "not closed");
+  EXPECT_EQ(load("\xEF\xBB\xBFname: \"a\"\nb: 'c'\n")["b"].as<std::string>(), "c");
+  EXPECT_EQ(load("name: &a !!str \"x\"\nb: *a\n")["b"].as<std::string>(), "x");
+  EXPECT_EQ(load("- !!str \"x\"\n- 'y'\n")[1].as<std::string>(), "y");
 }
 
 TEST(YamlSyntaxMessage, NamesWhatIsNotClosedAndTheColumn) {

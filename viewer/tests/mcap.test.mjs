@@ -40,7 +40,7 @@ async function messages(reader, topic) {
 // a log.csv cell as a JSON value of the MCAP: empty and inf are null there
 const cell = (text) => (text === "" || text === "inf" || text === "-inf" || text === "nan" ? null : Number(text));
 
-async function checkRun(dir, legs) {
+async function checkRun(dir, legs, wheelCount) {
   const reader = await open(path.join(dir, "run.mcap"));
   const log = readCsv(path.join(dir, "log.csv"));
   const col = (name) => {
@@ -141,7 +141,7 @@ async function checkRun(dir, legs) {
       assert.equal(f.rotation.x, 0);
     });
   }
-  assert.equal(wheels.length, legs.length === 4 ? 2 : wheels.length);
+  assert.equal(wheels.length, wheelCount, "the URDF's wheels");
   const scene = await messages(reader, "/scene");
   assert.equal(scene.length, rows);
   const feet = scene[rows - 1].value.entities.find((e) => e.id === "feet");
@@ -151,12 +151,12 @@ async function checkRun(dir, legs) {
 
 test("paper-fig12 with trot: channels, schemas, one message per cycle, values of log.csv", { skip }, async () => {
   const dir = run("mcap-fig12", ["--gait", "trot", "--scenario", path.join(repoDir, "scenarios", "paper-fig12.yaml")]);
-  await checkRun(dir, ["FL", "FR", "HL", "HR"]);
+  await checkRun(dir, ["FL", "FR", "HL", "HR"], 2);
 });
 
 test("a six-legged run names its legs", { skip }, async () => {
   const dir = run("mcap-hexapod", ["--scenario", path.join(repoDir, "scenarios", "hexapod-walker.yaml")]);
-  await checkRun(dir, ["L1", "R1", "L2", "R2", "L3", "R3"]);
+  await checkRun(dir, ["L1", "R1", "L2", "R2", "L3", "R3"], 0);  // a walker: no wheels
 });
 
 test("export-mcap writes the same channels for a run folder; bad input gets one line", { skip }, async () => {
@@ -165,7 +165,7 @@ test("export-mcap writes the same channels for a run folder; bad input gets one 
   execFileSync(pedgaitBin, ["run", "--gait", "pace", "--scenario", path.join(repoDir, "scenarios", "paper-fig12.yaml"),
     "--out", dir, "--no-figures"], { stdio: "ignore" });
   execFileSync(pedgaitBin, ["export-mcap", dir], { stdio: "ignore" });
-  await checkRun(dir, ["FL", "FR", "HL", "HR"]);
+  await checkRun(dir, ["FL", "FR", "HL", "HR"], 2);
   // a folder without a log
   const empty = path.join(artifactsDir, "mcap-empty");
   fs.mkdirSync(empty, { recursive: true });
