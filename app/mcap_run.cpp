@@ -498,6 +498,7 @@ RunMcapStream::~RunMcapStream() = default;
 void RunMcapStream::add(const RunLog& run, const CycleRecord& r) {
   impl_->add(run, r);
 }
+std::uint64_t RunMcapStream::size() const { return impl_->w.size(); }
 void RunMcapStream::commit() {
   impl_->w.finish();
   impl_->file.commit();

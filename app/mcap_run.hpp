@@ -25,6 +25,8 @@ class RunMcapStream {
   // `run` is the run of the cycle (its gait names, extra columns)
   void add(const RunLog& run, const CycleRecord& r);
   void commit();
+  // bytes written so far (about, before the summary)
+  std::uint64_t size() const;
 
  private:
   class Impl;

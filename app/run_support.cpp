@@ -530,7 +530,7 @@ void finish_summary(RunOutcome& o, const PreparedRun& p) {
 class OutputSink final : public RunSink {
  public:
   OutputSink(const RunRequest& rq, const Robot& robot, long cycles)
-      : log_csv_(rq.out / "log.csv"), metrics_(robot) {
+      : log_csv_(rq.out / "log.csv"), metrics_(robot), total_cycles_(cycles), quiet_(rq.quiet) {
     if (rq.mcap) mcap_path_ = rq.out / "run.mcap";
     also_ = rq.also;
     if (rq.figures) figures_ = std::make_unique<FigureWriter>(rq.out, robot, cycles);
@@ -549,7 +549,10 @@ class OutputSink final : public RunSink {
       put_text(line_);
       start_mcap(run);
     }
-    if (mcap_) mcap_->add(run, r);
+    if (mcap_) {
+      mcap_->add(run, r);
+      if (cycles_ + 1 == kMcapProbe) check_mcap_room();
+    }
     line_.clear();
     append_log_row(line_, run, r);
 #ifdef PEDGAIT_HAVE_VIEWER
@@ -599,6 +602,35 @@ class OutputSink final : public RunSink {
 #endif
   }
 
+  // A run's MCAP grows by about 14 kB a cycle: from its first cycles, the whole file is
+  // foreseen; one that the disk cannot hold stops the run now (nothing written), rather than
+  // hours later, and a large one is announced.
+  static constexpr std::size_t kMcapProbe = 1024;
+  void check_mcap_room() const {
+    if (total_cycles_ <= static_cast<long>(2 * kMcapProbe)) return;
+    const double per_cycle = static_cast<double>(mcap_->size()) / kMcapProbe;
+    const double whole = per_cycle * static_cast<double>(total_cycles_);
+    const auto gb = [](double bytes) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.2f GB", bytes / 1e9);
+      return std::string(buf);
+    };
+    std::error_code ec;
+    const fs::space_info space = fs::space(mcap_path_.parent_path(), ec);
+    const double left = whole - static_cast<double>(mcap_->size());
+    if (!ec && left > static_cast<double>(space.available)) {
+      throw std::runtime_error(mcap_path_.string() + ": would need about " + gb(whole) + " (" +
+                               std::to_string(total_cycles_) + " cycles), and the disk has " +
+                               gb(static_cast<double>(space.available)) +
+                               " free: nothing written (drop --mcap, or export-mcap a shorter "
+                               "run)");
+    }
+    if (whole > 1e9 && !quiet_) {
+      std::fprintf(stderr, "pedgait: %s will be about %s (%ld cycles)\n", mcap_path_.c_str(),
+                   gb(whole).c_str(), total_cycles_);
+    }
+  }
+
   void start_mcap(const RunLog& run) {
     if (!mcap_path_.empty() && !mcap_) mcap_ = std::make_unique<RunMcapStream>(run, mcap_path_);
   }
@@ -608,6 +640,8 @@ class OutputSink final : public RunSink {
   std::unique_ptr<RunMcapStream> mcap_;
   RunSink* also_ = nullptr;
   MetricsBuilder metrics_;
+  long total_cycles_ = 0;
+  bool quiet_ = false;
   std::unique_ptr<FigureWriter> figures_;
 #ifdef PEDGAIT_HAVE_VIEWER
   std::unique_ptr<ViewWriter> view_;

@@ -569,6 +569,31 @@ TEST(Outputs, AFullDiskIsAnErrorAndLeavesNoPartialFile) {
   ::umount(mnt.c_str());
 }
 
+// A run whose MCAP the disk cannot hold stops once its first cycles have shown the file's size
+// (a 10-minute trot: about 270 MB, on a tmpfs of 40 MB), with an error naming run.mcap and the
+// sizes, and leaves nothing; a short run on the same disk is written.
+TEST(Outputs, AnMcapTheDiskCannotHoldStopsTheRunEarly) {
+  const TempDir dir;
+  const fs::path mnt = dir.path() / "small";
+  fs::create_directories(mnt);
+  if (::mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=40m") != 0) {
+    GTEST_SKIP() << "cannot mount a tmpfs here (not root?)";
+  }
+  RunRequest rq = request(dir.write("a.yaml", "gait: trot\nduration: 600\ncommands: [[0, 0.3, 0]]\n"),
+                          mnt / "run");
+  rq.mcap = true;
+  rq.keep_rows = false;
+  const std::string what = run_error(rq);
+  EXPECT_EQ(what.rfind((mnt / "run" / "run.mcap").string() + ": would need about 0.2", 0), 0u)
+      << what;
+  EXPECT_NE(what.find("(20000 cycles), and the disk has 0.0"), std::string::npos) << what;
+  EXPECT_TRUE(fs::is_empty(mnt / "run"));
+  rq.scenario = dir.write("b.yaml", "gait: trot\nduration: 60\ncommands: [[0, 0.3, 0]]\n");
+  EXPECT_EQ(execute_run(rq).cycles, 2000u);
+  EXPECT_TRUE(fs::is_regular_file(mnt / "run" / "run.mcap"));
+  ::umount(mnt.c_str());
+}
+
 // ---- errors in the project's words
 
 TEST(ReportError, ALibrarysTextNeverReachesTheUser) {

@@ -36,6 +36,8 @@ class McapWriter {
   void add_metadata(std::string_view name, const std::map<std::string, std::string>& metadata);
   // Flushes the last chunk and writes the data end, the summary and the footer.
   void finish();
+  // bytes of the file so far, the open chunk's records included
+  std::uint64_t size() const noexcept { return offset_ + chunk_.size(); }
 
   // records of a chunk before it is closed (about 1 MiB)
   static constexpr std::size_t kChunkSize = 1 << 20;
