@@ -84,6 +84,15 @@ baselines::BenchOptions bench_options(const BenchRequest& rq) {
                                     std::to_string(rq.count) +
                                     " sequences (seed + count - 1 passes 18446744073709551615)");
   }
+  // the terrain seeds likewise (rough terrain: terrain-seed, + 1, ...)
+  if (rq.world.seed > std::numeric_limits<std::uint64_t>::max() -
+                          static_cast<std::uint64_t>(rq.terrain_seeds - 1)) {
+    throw OptionError("--terrain-seed",
+                      std::to_string(rq.world.seed) + " leaves no room for " +
+                          std::to_string(rq.terrain_seeds) +
+                          " terrain seeds (terrain-seed + terrain-seeds - 1 passes "
+                          "18446744073709551615)");
+  }
   baselines::BenchOptions o;
   o.count = rq.count;
   o.seed = rq.seed;

@@ -1,4 +1,5 @@
 #include "output_files.hpp"
+#include "registry.hpp"
 
 #include <unistd.h>
 
@@ -99,23 +100,23 @@ std::ostream& note_stream(const fs::path& path) {
 }
 
 void prepare_output_dir(const fs::path& dir, const std::string& flag) {
-  const std::string name = flag + ": '" + dir.string() + "'";
-  if (dir.empty()) throw std::runtime_error(flag + ": an output folder is required");
+  const std::string name = "'" + dir.string() + "'";
+  if (dir.empty()) throw OptionError(flag, "an output folder is required");
   std::error_code ec;
   const fs::file_status status = fs::status(dir, ec);
   if (fs::exists(status) && !fs::is_directory(status)) {
-    throw std::runtime_error(name + " is not a folder");
+    throw OptionError(flag, name + " is not a folder");
   }
   if (!fs::exists(status)) {
     fs::create_directories(dir, ec);
-    if (ec) throw std::runtime_error(name + " cannot be created" + reason(ec.value()));
+    if (ec) throw OptionError(flag, name + " cannot be created" + reason(ec.value()));
   }
   // a file must be creatable in it (permissions, a read-only file system)
   const fs::path probe = temporary_path(dir / "write-check");
   errno = 0;
   {
     std::ofstream f(probe, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error(name + " is not writable" + reason(errno));
+    if (!f) throw OptionError(flag, name + " is not writable" + reason(errno));
   }
   fs::remove(probe, ec);
 }

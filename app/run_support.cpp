@@ -462,6 +462,32 @@ namespace {
   throw InputError(path, line, e.field(), what + " (--sim " + simulator + ")");
 }
 
+// The files a run writes in its folder: a pipe, a device or a socket of that name would take the
+// file as it is written (a pipe with no reader holds the run for ever), a folder could not be
+// replaced, and one of the run's inputs there would be written over: refused before the run.
+void check_output_files(const RunRequest& rq,
+                        const std::vector<std::pair<std::string, std::string>>& inputs) {
+  std::vector<std::string> names = {"log.csv", "summary.json", "view.html"};
+  if (rq.mcap) names.emplace_back("run.mcap");
+  for (const std::string& name : names) {
+    const fs::path out = rq.out / name;
+    std::error_code ec;
+    const fs::file_status st = fs::status(out, ec);
+    if (fs::exists(st) && !fs::is_regular_file(st)) {
+      throw OptionError("--out", "'" + out.string() + "' is " +
+                                     (fs::is_directory(st) ? "a folder"
+                                                           : "a pipe, a device or a socket") +
+                                     ", not a file the run may replace");
+    }
+    for (const auto& [what, in] : inputs) {
+      if (fs::equivalent(in, out, ec)) {
+        throw OptionError("--out", "'" + out.string() + "' is the run's " + what + " (" + in +
+                                       "): the run would write over it");
+      }
+    }
+  }
+}
+
 // a run made ready: every name, file and option checked, the output folder too when asked
 struct PreparedRun {
   RunOptions options;
@@ -499,7 +525,15 @@ PreparedRun prepare_run(const RunRequest& rq, bool check_out) {
                          " s, less than one planner cycle (" + format_number(robot.cycle_time) +
                          " s): nothing to simulate");
   }
-  if (check_out) prepare_output_dir(rq.out, "--out");
+  if (check_out) {
+    prepare_output_dir(rq.out, "--out");
+    // the run's inputs, which no output may write over
+    std::vector<std::pair<std::string, std::string>> inputs = {{"scenario", rq.scenario}};
+    const std::string robot_file = rq.robot.empty() ? scenario_robot_path(p.scenario) : rq.robot;
+    if (!robot_file.empty()) inputs.emplace_back("robot file", robot_file);
+    if (names_gait_file(rq.gait)) inputs.emplace_back("gait file", rq.gait);
+    check_output_files(rq, inputs);
+  }
   p.planner = std::move(run_gait.planner);
   try {
     p.simulator = sim.make(p.planner->robot(), p.options);
@@ -705,14 +739,16 @@ RunOutcome execute_run(const RunRequest& rq) {
   o.metrics = sink.metrics().finish();
   finish_summary(o, p);
   sink.finish_empty(o.log);
-  sink.log_csv().commit();
-  const std::string summary = dump_json(o.summary);
-  write_file_atomically(o.dir / "summary.json", [&](std::ostream& f) { f << summary << '\n'; });
+  // the MCAP first: its summary is the last write that may fail for want of room, and a run
+  // whose MCAP fails leaves neither it nor the log and summary of the run
   std::string notes;
   if (RunMcapStream* mcap = sink.mcap()) {
     mcap->commit();
     notes += ", run.mcap";
   }
+  sink.log_csv().commit();
+  const std::string summary = dump_json(o.summary);
+  write_file_atomically(o.dir / "summary.json", [&](std::ostream& f) { f << summary << '\n'; });
   std::string failures;  // outputs that could not be written; the run is then an error
   if (FigureWriter* figures = sink.figures()) {
     std::string msg;

@@ -131,10 +131,13 @@ class DocumentCheck : public YAML::EventHandler {
     return p.empty() || p.front() != '.' ? p : p.substr(1);
   }
 
-  // Whether a scalar starting at `mark` with a quote has its closing quote ('\"' escapes a double
-  // quote, "''" is a single quote inside single quotes); one that starts otherwise is not quoted.
+  // Whether a scalar starting at `mark` with a quote has its closing quote on the same line ('\"'
+  // escapes a double quote, "''" is a single quote inside single quotes); one that starts
+  // otherwise is not quoted. A quoted string over several lines is valid YAML, but no value of
+  // the project's files is one, and a quote left open takes the keys after it up to the next
+  // quote of the file (a comment's, say) into the string: refused as not closed.
   // The mark counts from after a byte-order mark, and stands on the node's anchor or tag when it
-  // has one ("&a", "!!str"): the value starts after them.
+  // has one ("&a", "!!str"): the value starts after them, on that line or a later one.
   bool closed_quote(const YAML::Mark& mark) const {
     if (mark.pos < 0) return true;
     std::size_t at = static_cast<std::size_t>(mark.pos) + (text_.starts_with("\xEF\xBB\xBF") ? 3 : 0);
@@ -143,12 +146,16 @@ class DocumentCheck : public YAML::EventHandler {
              text_[at] != '\r') {
         ++at;
       }
-      while (at < text_.size() && (text_[at] == ' ' || text_[at] == '\t')) ++at;
+      while (at < text_.size() &&
+             (text_[at] == ' ' || text_[at] == '\t' || text_[at] == '\n' || text_[at] == '\r')) {
+        ++at;
+      }
     }
     if (at >= text_.size()) return true;
     const char q = text_[at];
     if (q != '"' && q != '\'') return true;
     for (std::size_t i = at + 1; i < text_.size(); ++i) {
+      if (text_[i] == '\n' || text_[i] == '\r') return false;
       if (q == '"' && text_[i] == '\\') {
         ++i;
       } else if (text_[i] == q) {
@@ -201,6 +208,14 @@ YAML::Node load_one_document(const std::string& text, const std::string& file_na
   // the events of the first two documents. YAML::LoadAll is not used: on some malformed text (a
   // leading ',') the parser hands out one empty document after another without reading on, and
   // LoadAll never returns
+  // the positions of the checks are the text's bytes: a file in UTF-16 or UTF-32 (the parser would
+  // decode it) is refused by its byte-order mark
+  for (const std::string_view bom : {std::string_view("\xFF\xFE", 2), std::string_view("\xFE\xFF", 2),
+                                     std::string_view("\x00\x00\xFE\xFF", 4)}) {
+    if (std::string_view(text).starts_with(bom)) {
+      throw InputError(file_name, 1, "yaml", "the file is UTF-16 or UTF-32: save it as UTF-8");
+    }
+  }
   std::istringstream in(text);
   DocumentCheck check(text);
   try {
@@ -218,7 +233,7 @@ YAML::Node load_one_document(const std::string& text, const std::string& file_na
   if (check.unclosed) {
     throw InputError(file_name, check.unclosed->line + 1, "yaml",
                      "not valid YAML at column " + std::to_string(check.unclosed->column + 1) +
-                         ": a quoted string is not closed");
+                         ": a quoted string is not closed on its line");
   }
   if (check.starts.size() >= 2) {
     throw InputError(file_name, check.starts[1].line + 1, "yaml",

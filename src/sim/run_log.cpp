@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <ostream>
@@ -253,6 +254,14 @@ std::vector<std::string> split(const std::string& line) {
 // number.
 RunLog read_log(const std::string& path, bool keep, std::size_t& rows) {
   refuse_folder(path, "a run log (log.csv)");
+  // a device never ends (/dev/zero) and a log may be of any length: refused, not read for ever
+  {
+    std::error_code ec;
+    const std::filesystem::file_status st = std::filesystem::status(path, ec);
+    if (std::filesystem::is_character_file(st) || std::filesystem::is_block_file(st)) {
+      throw InputError(path, 0, "file", "is a device, not a run log (log.csv)");
+    }
+  }
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "file", "cannot be opened");
   RunLog log;

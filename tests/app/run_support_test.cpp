@@ -594,6 +594,40 @@ TEST(Outputs, AnMcapTheDiskCannotHoldStopsTheRunEarly) {
   ::umount(mnt.c_str());
 }
 
+// The files a run writes in its folder: a pipe of that name held the run for ever (no reader),
+// and a scenario there was written over by the log; each is refused before the run, naming the
+// file, and the folder keeps what it had.
+TEST(Outputs, ARunsOwnFilesThatArePipesFoldersOrItsInputsAreRefused) {
+  const TempDir dir;
+  const std::string scenario = dir.write("a.yaml", std::string("gait: trot\n") + kShortCommands);
+  const fs::path out = dir.path() / "out";
+  fs::create_directories(out);
+  ASSERT_EQ(::mkfifo((out / "log.csv").c_str(), 0644), 0);
+  EXPECT_EQ(run_error(request(scenario, out)),
+            "--out: '" + (out / "log.csv").string() +
+                "' is a pipe, a device or a socket, not a file the run may replace");
+  fs::remove(out / "log.csv");
+  fs::create_directories(out / "view.html");
+  EXPECT_EQ(run_error(request(scenario, out)),
+            "--out: '" + (out / "view.html").string() +
+                "' is a folder, not a file the run may replace");
+  fs::remove(out / "view.html");
+  // run.mcap only with --mcap
+  ASSERT_EQ(::mkfifo((out / "run.mcap").c_str(), 0644), 0);
+  RunRequest mcap = request(scenario, out);
+  mcap.mcap = true;
+  EXPECT_NE(run_error(mcap).find("run.mcap' is a pipe"), std::string::npos);
+  EXPECT_EQ(execute_run(request(scenario, out)).cycles, 20u);
+  fs::remove(out / "run.mcap");
+  // the scenario as the log's name
+  const std::string table = dir.write("out2/log.csv", "t,v,w,gait\n0,0.1,0,trot\n0.6,0.1,0,\n");
+  const std::string before = read(table);
+  EXPECT_EQ(run_error(request(table, dir.path() / "out2")),
+            "--out: '" + (dir.path() / "out2" / "log.csv").string() + "' is the run's scenario (" +
+                table + "): the run would write over it");
+  EXPECT_EQ(read(table), before);
+}
+
 // ---- errors in the project's words
 
 TEST(ReportError, ALibrarysTextNeverReachesTheUser) {

@@ -147,7 +147,15 @@ TEST(LoadOneDocument, AQuotedStringThatIsNotClosedIsRefusedWhereItOpens) {
   expect_error([] { load("list: [\"a\", \"b]\n"); }, 2, "yaml", "not closed");
   EXPECT_EQ(load("name: \"a \\\" b\"\nmass: 40\n")["name"].as<std::string>(), "a \" b");
   EXPECT_EQ(load("name: 'it''s'\nmass: 40\n")["name"].as<std::string>(), "it's");
-  EXPECT_EQ(load("name: \"two\n  lines\"\nmass: 40\n")["name"].as<std::string>(), "two lines");
+  // a quoted string over two lines is valid YAML, but a later quote (a comment's) would close
+  // one left open: refused
+  expect_error([] { load("name: \"two\n  lines\"\nmass: 40\n"); }, 1, "yaml", "not closed");
+  expect_error([] { load("name: \"Light\nmass: 40 # end \"\n"); }, 1, "yaml", "not closed");
+  // an anchor or a tag with the quote on the next line (named where the node starts)
+  expect_error([] { load("name: &a\n  \"Light\nmass: 40\n"); }, 1, "yaml", "not closed");
+  expect_error([] { load("name: !!str\n  'Light\nmass: 40\n"); }, 1, "yaml", "not closed");
+  // UTF-16 (the checks' positions are bytes)
+  expect_error([] { load(std::string("\xFF\xFEn\0a\0", 6)); }, 1, "yaml", "UTF-16");
   EXPECT_EQ(load("name: it's\n")["name"].as<std::string>(), "it's");  // no quote: plain
   // after a byte-order mark, an anchor or a tag (the parser's mark stands elsewhere)
   expect_error([] { load("\xEF\xBB\xBFname: \"Light\nmass: 40\n"); }, 1, "yaml", "not closed");

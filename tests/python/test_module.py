@@ -499,7 +499,11 @@ def test_run_and_bench_option_errors_name_the_keyword():
                         (lambda: pedgait.run(gait="simple-trot", scenario=fig12,
                                              max_acceleration=1.0), "max_acceleration"),
                         (lambda: pedgait.Bench(count=1, gaits=["gallop"]), "gaits"),
-                        (lambda: pedgait.Bench(count=1, gaits=["trot", "trot"]), "gaits")]:
+                        (lambda: pedgait.Bench(count=1, gaits=["trot", "trot"]), "gaits"),
+                        (lambda: pedgait.run(gait="trot", scenario=fig12, out=fig12), "out"),
+                        (lambda: pedgait.Bench(count=1, sim="ode", terrain="rough",
+                                               terrain_seed=2**64 - 2, terrain_seeds=3),
+                         "terrain_seed")]:
         with pytest.raises(pedgait.ConfigError) as e:
             call()
         assert e.value.field == field

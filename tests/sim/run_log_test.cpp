@@ -559,6 +559,23 @@ TEST(RunLogReader, BadHeaderEmptyAndMissingFiles) {
     EXPECT_EQ(e.file(), missing);
     EXPECT_EQ(e.line(), 0);
   }
+  // a device never ends: refused at once (it was read until memory ran out), checked or read
+  const std::string endless = dir.write("log.csv", "");
+  fs::remove(endless);
+  fs::create_symlink("/dev/zero", endless);
+  for (const bool keep : {true, false}) {
+    try {
+      if (keep) {
+        (void)read_log_csv(endless);
+      } else {
+        (void)check_log_csv(endless);
+      }
+      ADD_FAILURE() << "accepted /dev/zero";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), endless);
+      EXPECT_EQ(std::string(e.what()), endless + ": file: is a device, not a run log (log.csv)");
+    }
+  }
 }
 
 }  // namespace
