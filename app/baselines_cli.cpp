@@ -259,7 +259,8 @@ void add_bench(CLI::App& app) {
   sub->add_option("--out", rq->out, "output folder (bench.csv, bench.md)")->capture_default_str();
   sub->add_option("--scenarios", rq->scenarios,
                   "folder of paper-fig11.yaml and paper-fig12.yaml (default: the source tree's)");
-  sub->add_option("--robot", rq->robot, "YAML robot file (default: built-in Chariot III)");
+  sub->add_option("--robot", rq->robot, "YAML robot file (default: built-in Chariot III)")
+      ->check(non_empty());
   sub->add_option("--gaits", rq->gaits,
                   "gaits to run: names or gait files, a file's rows named by its gait's name "
                   "(default: the robot's built-in gaits and the baselines)")

@@ -60,11 +60,13 @@ void add_run(CLI::App& app) {
                   "gait: " + joined(gait_names(chariot3())) +
                       ", a gait built in for the robot, or a gait file (default: the scenario's "
                       "gait at t = 0, a table's first row, else its 'gait:'; given, it overrides "
-                      "both, and later gait changes still apply)");
+                      "both, and later gait changes still apply)")
+      ->check(non_empty());
   sub->add_option("--scenario", rq->scenario, "YAML scenario or CSV command table")->required();
   sub->add_option("--robot", rq->robot,
                   "YAML robot file (default: the scenario's 'robot:', else the built-in Chariot "
-                  "III)");
+                  "III)")
+      ->check(non_empty());
   sub->add_option("--sim", rq->simulator, "simulator: " + joined(simulator_names()))
       ->capture_default_str();
   sub->add_option("--out", rq->out, "output folder")->required();

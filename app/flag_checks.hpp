@@ -32,6 +32,15 @@ inline CLI::Validator finite_range(double lo, double hi, const std::string& unit
       description);
 }
 
+// a value that is not empty (`--robot ""` would have meant the default robot without a word)
+inline CLI::Validator non_empty() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        return text.empty() ? "must not be empty (leave the flag out for the default)" : "";
+      },
+      "");
+}
+
 // a whole number 0 .. 2^64 - 1 written in decimal digits (no sign: "-1" is not 2^64 - 1)
 inline CLI::Validator unsigned_decimal() {
   return CLI::Validator(

@@ -516,6 +516,7 @@ void write_run_mcap(const RunLog& log, const std::filesystem::path& file) {
 
 #include <iostream>
 
+#include "flag_checks.hpp"
 #include "registry.hpp"
 #include "run_support.hpp"
 
@@ -582,7 +583,8 @@ void add_export(CLI::App& app) {
   auto rq = std::make_shared<ExportRequest>();
   auto* sub = app.add_subcommand("export-mcap", "an existing run folder's log as MCAP");
   sub->add_option("dir", rq->dir, "the run folder (with log.csv)")->required();
-  sub->add_option("--robot", rq->robot, "the run's robot file (default: built-in Chariot III)");
+  sub->add_option("--robot", rq->robot, "the run's robot file (default: built-in Chariot III)")
+      ->check(non_empty());
   sub->add_option("--out", rq->out, "the MCAP file (default: DIR/run.mcap)");
   sub->callback([rq] {
     try {

@@ -16,6 +16,7 @@
 #include "pedgait/sim/metrics.hpp"
 #include "pedgait/sim/scenario.hpp"
 #include "pedgait/workspace.hpp"
+#include "flag_checks.hpp"
 #include "registry.hpp"
 #include "reproduce.hpp"
 #include "run_support.hpp"
@@ -564,7 +565,8 @@ void add_reproduce(CLI::App& app) {
                   "random sequences of the free gait's section (0: paper-fig12 and fig11 only)")
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
-  sub->add_option("--robot", opt->robot, "YAML robot file (default: built-in Chariot III)");
+  sub->add_option("--robot", opt->robot, "YAML robot file (default: built-in Chariot III)")
+      ->check(non_empty());
   sub->add_option("--scenarios", opt->scenarios, "folder of the paper scenarios");
   sub->callback([opt] {
     try {

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "output_files.hpp"
+#include "flag_checks.hpp"
 #include "registry.hpp"
 #include "run_support.hpp"
 
@@ -21,7 +22,8 @@ struct UrdfRequest {
 void add_urdf(CLI::App& app) {
   auto rq = std::make_shared<UrdfRequest>();
   auto* sub = app.add_subcommand("urdf", "the robot's physics model as URDF");
-  sub->add_option("--robot", rq->robot, "YAML robot file (default: built-in Chariot III)");
+  sub->add_option("--robot", rq->robot, "YAML robot file (default: built-in Chariot III)")
+      ->check(non_empty());
   sub->add_option("--out", rq->out, "the URDF file (default: standard output)");
   sub->callback([rq] {
     try {

@@ -504,6 +504,14 @@ PyRun run(const std::optional<std::filesystem::path>& gait, const std::filesyste
           const std::string& terrain, std::uint64_t seed, double bump_height,
           const std::optional<double>& max_acceleration,
           const std::optional<double>& max_yaw_acceleration) {
+  // an empty path would mean the default without a word (the command line refuses it too)
+  for (const auto& [name, path] : {std::pair{"gait", &gait}, std::pair{"robot", &robot},
+                                   std::pair{"out", &out}}) {
+    if (*path && (*path)->empty()) {
+      throw ConfigError(name, "must not be empty (None for the default)");
+    }
+  }
+  if (scenario.empty()) throw ConfigError("scenario", "must not be empty");
   cli::RunRequest rq;
   rq.gait = gait ? gait->string() : "";
   rq.scenario = scenario.string();

@@ -9,6 +9,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #ifdef PEDGAIT_HAVE_SIM_ODE
 #include "pedgait/robot_yaml.hpp"
@@ -148,6 +149,25 @@ TEST(RunCommand, FlagsOfAnotherSimulatorAreRefusedNamingTheFlag) {
   }
 }
 #endif
+
+// `--robot ""` and `--gait ""` meant the default robot and the scenario's gait without a word
+TEST(RunCommand, AnEmptyRobotOrGaitIsRefusedNamingTheFlag) {
+  for (const std::string flag : {"--robot", "--gait"}) {
+    try {
+      // as the shell passes them (a command line string drops the empty argument)
+      std::vector<std::string> args = {"run",  "--gait", "trot", "--scenario", "none.yaml",
+                                       "--out", "none",   flag,   ""};
+      std::reverse(args.begin(), args.end());  // CLI11 takes them last first
+      CLI::App app;
+      add_all_commands(app);
+      app.parse(args);
+      FAIL() << "accepted " << flag << " \"\"";
+    } catch (const CLI::ValidationError& e) {
+      EXPECT_NE(std::string(e.what()).find(flag + ": must not be empty"), std::string::npos)
+          << e.what();
+    }
+  }
+}
 
 TEST(RunCommand, NegativeBoundsAreRefused) {
   EXPECT_THROW(parse("run --gait trot --scenario none.yaml --out none --max-acceleration -1"),

@@ -501,6 +501,8 @@ def test_run_and_bench_option_errors_name_the_keyword():
                         (lambda: pedgait.Bench(count=1, gaits=["gallop"]), "gaits"),
                         (lambda: pedgait.Bench(count=1, gaits=["trot", "trot"]), "gaits"),
                         (lambda: pedgait.run(gait="trot", scenario=fig12, out=fig12), "out"),
+                        (lambda: pedgait.run(scenario=fig12, robot=""), "robot"),
+                        (lambda: pedgait.run(scenario=fig12, gait=""), "gait"),
                         (lambda: pedgait.Bench(count=1, sim="ode", terrain="rough",
                                                terrain_seed=2**64 - 2, terrain_seeds=3),
                          "terrain_seed")]:
