@@ -84,8 +84,9 @@ baselines::BenchOptions bench_options(const BenchRequest& rq) {
                                     std::to_string(rq.count) +
                                     " sequences (seed + count - 1 passes 18446744073709551615)");
   }
-  // the terrain seeds likewise (rough terrain: terrain-seed, + 1, ...)
-  if (rq.world.seed > std::numeric_limits<std::uint64_t>::max() -
+  // the terrain seeds likewise (rough terrain: terrain-seed, + 1, ...; flat ground has one world)
+  if (rq.world.terrain == "rough" &&
+      rq.world.seed > std::numeric_limits<std::uint64_t>::max() -
                           static_cast<std::uint64_t>(rq.terrain_seeds - 1)) {
     throw OptionError("--terrain-seed",
                       std::to_string(rq.world.seed) + " leaves no room for " +
@@ -256,9 +257,12 @@ void add_bench(CLI::App& app) {
   sub->add_option("--duration", rq->duration, "length of each random sequence [s]")
       ->capture_default_str()
       ->check(finite_range(kDurationRange.lo, kDurationRange.hi, kDurationRange.unit));
-  sub->add_option("--out", rq->out, "output folder (bench.csv, bench.md)")->capture_default_str();
+  sub->add_option("--out", rq->out, "output folder (bench.csv, bench.md)")
+      ->capture_default_str()
+      ->check(non_empty());
   sub->add_option("--scenarios", rq->scenarios,
-                  "folder of paper-fig11.yaml and paper-fig12.yaml (default: the source tree's)");
+                  "folder of paper-fig11.yaml and paper-fig12.yaml (default: the source tree's)")
+      ->check(non_empty());
   sub->add_option("--robot", rq->robot, "YAML robot file (default: built-in Chariot III)")
       ->check(non_empty());
   sub->add_option("--gaits", rq->gaits,

@@ -62,14 +62,16 @@ void add_run(CLI::App& app) {
                       "gait at t = 0, a table's first row, else its 'gait:'; given, it overrides "
                       "both, and later gait changes still apply)")
       ->check(non_empty());
-  sub->add_option("--scenario", rq->scenario, "YAML scenario or CSV command table")->required();
+  sub->add_option("--scenario", rq->scenario, "YAML scenario or CSV command table")
+      ->required()
+      ->check(non_empty());
   sub->add_option("--robot", rq->robot,
                   "YAML robot file (default: the scenario's 'robot:', else the built-in Chariot "
                   "III)")
       ->check(non_empty());
   sub->add_option("--sim", rq->simulator, "simulator: " + joined(simulator_names()))
       ->capture_default_str();
-  sub->add_option("--out", rq->out, "output folder")->required();
+  sub->add_option("--out", rq->out, "output folder")->required()->check(non_empty());
   add_world_options(*sub, rq->options, "--seed");
   // given, the bounds replace the simulator's (RunOptions: none until given)
   auto bounds = std::make_shared<std::pair<double, double>>();

@@ -585,7 +585,7 @@ void add_export(CLI::App& app) {
   sub->add_option("dir", rq->dir, "the run folder (with log.csv)")->required();
   sub->add_option("--robot", rq->robot, "the run's robot file (default: built-in Chariot III)")
       ->check(non_empty());
-  sub->add_option("--out", rq->out, "the MCAP file (default: DIR/run.mcap)");
+  sub->add_option("--out", rq->out, "the MCAP file (default: DIR/run.mcap)")->check(non_empty());
   sub->callback([rq] {
     try {
       export_mcap(*rq);

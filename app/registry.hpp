@@ -48,8 +48,8 @@ inline constexpr OptionRange kMaxYawAccelerationRange{"max_yaw_acceleration", 0.
                                                       "rad/s^2"};
 // Throws ConfigError naming the field of an option outside its range, or a terrain other than
 // flat and rough: every run (`pedgait run`, reproduce, Python's run()) and every bench (the
-// command line's and Python's) goes through it. (`serve` runs the kinematic simulator alone and
-// takes none of these options.)
+// command line's and Python's) goes through it. (`serve` takes none of these options: its
+// simulators run with their defaults.)
 void check_run_options(const RunOptions& options);
 // The same check of one number: ConfigError(r.field, "must be a finite number from LO to HI UNIT,
 // not X"), whole numbers written as such.

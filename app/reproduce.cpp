@@ -555,8 +555,9 @@ namespace {
 void add_reproduce(CLI::App& app) {
   auto opt = std::make_shared<ReproduceOptions>();
   auto* sub = app.add_subcommand("reproduce", "the paper's runs, figures and report");
-  sub->add_option("--out", opt->out, "output folder")->capture_default_str();
-  sub->add_option("--report", opt->report, "the Markdown report (default OUT/reproduction.md)");
+  sub->add_option("--out", opt->out, "output folder")->capture_default_str()->check(non_empty());
+  sub->add_option("--report", opt->report, "the Markdown report (default OUT/reproduction.md)")
+      ->check(non_empty());
   sub->add_option("--bench-count", opt->bench_count,
                   "random sequences of the side-by-side comparison (0: leave it out)")
       ->check(CLI::Range(0, 100000))
@@ -567,7 +568,8 @@ void add_reproduce(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--robot", opt->robot, "YAML robot file (default: built-in Chariot III)")
       ->check(non_empty());
-  sub->add_option("--scenarios", opt->scenarios, "folder of the paper scenarios");
+  sub->add_option("--scenarios", opt->scenarios, "folder of the paper scenarios")
+      ->check(non_empty());
   sub->callback([opt] {
     try {
       reproduce(*opt);

@@ -486,6 +486,25 @@ void check_output_files(const RunRequest& rq,
       }
     }
   }
+  // the figures' folder is replaced whole: no input may lie in it, and it must be a folder
+  if (!rq.figures) return;
+  const fs::path figures = rq.out / "figures";
+  std::error_code ec;
+  const fs::file_status st = fs::status(figures, ec);
+  if (fs::exists(st) && !fs::is_directory(st)) {
+    throw OptionError("--out", "'" + figures.string() +
+                                   "' is not a folder: the run's figures would replace it");
+  }
+  const fs::path inside = fs::weakly_canonical(figures, ec);
+  for (const auto& [what, in] : inputs) {
+    const fs::path at = fs::weakly_canonical(in, ec);
+    if (ec || inside.empty()) continue;
+    const auto [end, rest] = std::mismatch(inside.begin(), inside.end(), at.begin(), at.end());
+    if (end == inside.end()) {
+      throw OptionError("--out", "the run's " + what + " (" + in + ") lies in '" +
+                                     figures.string() + "', which the run's figures replace");
+    }
+  }
 }
 
 // a run made ready: every name, file and option checked, the output folder too when asked
@@ -506,6 +525,21 @@ PreparedRun prepare_run(const RunRequest& rq, bool check_out) {
   p.options = rq.options;
   apply_planner_options(p.options, sim);
   p.scenario = load_scenario(rq.scenario);
+  // the run's input files, which no output may write over (before the gait changes at t = 0 are
+  // taken out of the scenario)
+  std::vector<std::pair<std::string, std::string>> inputs = {{"scenario", rq.scenario}};
+  if (!p.scenario.table_file.empty()) inputs.emplace_back("command table", p.scenario.table_file);
+  const std::string robot_file = rq.robot.empty() ? scenario_robot_path(p.scenario) : rq.robot;
+  if (!robot_file.empty()) inputs.emplace_back("robot file", robot_file);
+  if (names_gait_file(rq.gait)) inputs.emplace_back("gait file", rq.gait);
+  if (p.scenario.gait && names_gait_file(*p.scenario.gait)) {
+    inputs.emplace_back("gait file", scenario_gait_path(p.scenario, *p.scenario.gait));
+  }
+  for (const GaitChange& c : p.scenario.gait_changes) {
+    if (names_gait_file(c.gait)) {
+      inputs.emplace_back("gait file", scenario_gait_path(p.scenario, c.gait));
+    }
+  }
   const Robot robot = resolve_robot(rq, p.scenario);
   check_planner_options(p.options, robot);
   RunGait run_gait = resolve_run_gait(rq, p.options, p.scenario, robot);
@@ -527,11 +561,6 @@ PreparedRun prepare_run(const RunRequest& rq, bool check_out) {
   }
   if (check_out) {
     prepare_output_dir(rq.out, "--out");
-    // the run's inputs, which no output may write over
-    std::vector<std::pair<std::string, std::string>> inputs = {{"scenario", rq.scenario}};
-    const std::string robot_file = rq.robot.empty() ? scenario_robot_path(p.scenario) : rq.robot;
-    if (!robot_file.empty()) inputs.emplace_back("robot file", robot_file);
-    if (names_gait_file(rq.gait)) inputs.emplace_back("gait file", rq.gait);
     check_output_files(rq, inputs);
   }
   p.planner = std::move(run_gait.planner);
@@ -740,7 +769,8 @@ RunOutcome execute_run(const RunRequest& rq) {
   finish_summary(o, p);
   sink.finish_empty(o.log);
   // the MCAP first: its summary is the last write that may fail for want of room, and a run
-  // whose MCAP fails leaves neither it nor the log and summary of the run
+  // whose MCAP fails leaves neither it nor the log and summary of the run (the log's commit
+  // failing after it would leave the new run.mcap beside an older run's files)
   std::string notes;
   if (RunMcapStream* mcap = sink.mcap()) {
     mcap->commit();

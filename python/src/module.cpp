@@ -505,10 +505,11 @@ PyRun run(const std::optional<std::filesystem::path>& gait, const std::filesyste
           const std::optional<double>& max_acceleration,
           const std::optional<double>& max_yaw_acceleration) {
   // an empty path would mean the default without a word (the command line refuses it too)
-  for (const auto& [name, path] : {std::pair{"gait", &gait}, std::pair{"robot", &robot},
-                                   std::pair{"out", &out}}) {
+  for (const auto& [name, path, none] :
+       {std::tuple{"gait", &gait, "the scenario's gait"}, std::tuple{"robot", &robot, "the scenario's robot, else Chariot III"},
+        std::tuple{"out", &out, "the run stays in memory"}}) {
     if (*path && (*path)->empty()) {
-      throw ConfigError(name, "must not be empty (None for the default)");
+      throw ConfigError(name, std::string("must not be empty (None: ") + none + ")");
     }
   }
   if (scenario.empty()) throw ConfigError("scenario", "must not be empty");

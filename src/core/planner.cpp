@@ -70,20 +70,23 @@ bool parse_rules(std::string_view text, PlannerRules& rules) noexcept {
   return true;
 }
 
-void validate(const PlannerConfig& config) {
-  // the rules first, as before the settings had a check of their own
-  if (config.rules != PlannerRules::kPaper && config.rules != PlannerRules::kImproved) {
-    validate_settings(config);  // throws for the rules
+namespace {
+void validate_rules(PlannerRules rules) {
+  if (rules != PlannerRules::kPaper && rules != PlannerRules::kImproved) {
+    throw ConfigError("rules", "must be paper or improved");
   }
+}
+}  // namespace
+
+void validate(const PlannerConfig& config) {
+  validate_rules(config.rules);  // first, as before the settings had a check of their own
   validate(config.robot);
   validate(config.gait, config.robot);
   validate_settings(config);
 }
 
 void validate_settings(const PlannerConfig& config) {
-  if (config.rules != PlannerRules::kPaper && config.rules != PlannerRules::kImproved) {
-    throw ConfigError("rules", "must be paper or improved");
-  }
+  validate_rules(config.rules);
   if (!std::isfinite(config.touchdown_depth) || config.touchdown_depth < 0 ||
       config.touchdown_depth >= config.robot.hip_height) {
     throw ConfigError("touchdown_depth", "must be a finite number in [0, hip_height)");

@@ -59,9 +59,10 @@ class DocumentCheck : public YAML::EventHandler {
   explicit DocumentCheck(std::string_view text) : text_(text) {}
   std::vector<YAML::Mark> starts;
   std::optional<Duplicate> duplicate;
-  // the first quoted scalar with no closing quote: the parser takes the rest of the file into it
-  // (a missing '"' swallowed the keys after it) where it should refuse the text
-  std::optional<YAML::Mark> unclosed;
+  // where the first quoted scalar with no closing quote on its line opens (a byte of the text):
+  // the parser takes the rest of the file into one left open (a missing '"' swallowed the keys
+  // after it, up to the next quote of the file)
+  std::optional<std::size_t> unclosed;
 
   void OnDocumentStart(const YAML::Mark& mark) override {
     starts.push_back(mark);
@@ -72,7 +73,9 @@ class DocumentCheck : public YAML::EventHandler {
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { begin_node(nullptr, mark); }
   void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
                 const std::string& value) override {
-    if (!unclosed && !closed_quote(mark)) unclosed = mark;
+    if (!unclosed) {
+      if (const std::size_t at = open_quote(mark); at != std::string_view::npos) unclosed = at;
+    }
     begin_node(&value, mark);
   }
   void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
@@ -138,8 +141,10 @@ class DocumentCheck : public YAML::EventHandler {
   // quote of the file (a comment's, say) into the string: refused as not closed.
   // The mark counts from after a byte-order mark, and stands on the node's anchor or tag when it
   // has one ("&a", "!!str"): the value starts after them, on that line or a later one.
-  bool closed_quote(const YAML::Mark& mark) const {
-    if (mark.pos < 0) return true;
+  // The byte of the text where a quote opens that does not close on its line, else npos.
+  std::size_t open_quote(const YAML::Mark& mark) const {
+    constexpr std::size_t kNone = std::string_view::npos;
+    if (mark.pos < 0) return kNone;
     std::size_t at = static_cast<std::size_t>(mark.pos) + (text_.starts_with("\xEF\xBB\xBF") ? 3 : 0);
     while (at < text_.size() && (text_[at] == '&' || text_[at] == '!')) {
       while (at < text_.size() && text_[at] != ' ' && text_[at] != '\t' && text_[at] != '\n' &&
@@ -151,22 +156,22 @@ class DocumentCheck : public YAML::EventHandler {
         ++at;
       }
     }
-    if (at >= text_.size()) return true;
+    if (at >= text_.size()) return kNone;
     const char q = text_[at];
-    if (q != '"' && q != '\'') return true;
+    if (q != '"' && q != '\'') return kNone;
     for (std::size_t i = at + 1; i < text_.size(); ++i) {
-      if (text_[i] == '\n' || text_[i] == '\r') return false;
+      if (text_[i] == '\n' || text_[i] == '\r') return at;
       if (q == '"' && text_[i] == '\\') {
         ++i;
       } else if (text_[i] == q) {
         if (q == '\'' && i + 1 < text_.size() && text_[i + 1] == '\'') {
           ++i;
         } else {
-          return true;
+          return kNone;
         }
       }
     }
-    return false;
+    return at;
   }
 
   std::string_view text_;
@@ -231,9 +236,16 @@ YAML::Node load_one_document(const std::string& text, const std::string& file_na
     throw syntax_error(e);
   }
   if (check.unclosed) {
-    throw InputError(file_name, check.unclosed->line + 1, "yaml",
-                     "not valid YAML at column " + std::to_string(check.unclosed->column + 1) +
-                         ": a quoted string is not closed on its line");
+    // the quote's line and column (bytes) in the text
+    const std::string_view before = std::string_view(text).substr(0, *check.unclosed);
+    const std::size_t line_start = before.find_last_of('\n');
+    const int line = 1 + static_cast<int>(std::count(before.begin(), before.end(), '\n'));
+    const std::size_t column =
+        *check.unclosed - (line_start == std::string_view::npos ? 0 : line_start + 1) + 1;
+    throw InputError(file_name, line, "yaml",
+                     "a quoted string opened at column " + std::to_string(column) +
+                         " does not close on its line (a closing quote missing? pedgait's "
+                         "files take no quoted string over several lines)");
   }
   if (check.starts.size() >= 2) {
     throw InputError(file_name, check.starts[1].line + 1, "yaml",

@@ -349,6 +349,7 @@ Scenario read_scenario(YamlReader& r, const YAML::Node& root, const std::string&
     std::ifstream in(path);
     if (!in) r.fail(table, "table", "cannot open '" + path.string() + "'");
     Scenario csv = read_command_table(in, path.string(), !given_duration);
+    s.table_file = path.string();
     s.table = std::move(csv.table);
     s.gait_changes = std::move(csv.gait_changes);
     table_duration_source = csv.duration_source;

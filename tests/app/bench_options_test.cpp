@@ -206,6 +206,18 @@ TEST(BenchOptions, RandomSequencesShorterThanOneCycleAreRefused) {
   rq.seed = 18446744073709551614u;
   EXPECT_EQ(options_error(rq).rfind("--seed: 18446744073709551614 leaves no room for 3", 0), 0u)
       << options_error(rq);
+  // the terrain seeds of rough ground likewise; flat ground is one world, whatever its seed
+  rq.seed = 1;
+  rq.world.seed = 18446744073709551614u;
+  rq.terrain_seeds = 3;
+  rq.world.terrain = "flat";
+  EXPECT_NO_THROW((void)bench_options(rq));
+  rq.world.terrain = "rough";
+  EXPECT_EQ(options_error(rq).rfind("--terrain-seed: 18446744073709551614 leaves no room for 3", 0),
+            0u)
+      << options_error(rq);
+  rq.terrain_seeds = 2;  // the last two
+  EXPECT_NO_THROW((void)bench_options(rq));
 }
 
 TEST(BenchGaitsCommand, BadInputWritesNothing) {

@@ -626,6 +626,20 @@ TEST(Outputs, ARunsOwnFilesThatArePipesFoldersOrItsInputsAreRefused) {
             "--out: '" + (dir.path() / "out2" / "log.csv").string() + "' is the run's scenario (" +
                 table + "): the run would write over it");
   EXPECT_EQ(read(table), before);
+  // the same through a YAML scenario's `table:`
+  const std::string yaml = dir.write("out2/s.yaml", "gait: trot\ntable: log.csv\n");
+  EXPECT_EQ(run_error(request(yaml, dir.path() / "out2")),
+            "--out: '" + (dir.path() / "out2" / "log.csv").string() +
+                "' is the run's command table (" + table + "): the run would write over it");
+  EXPECT_EQ(read(table), before);
+  // an input in the figures' folder, which the run's figures replace whole
+  const std::string inside = dir.write("out3/figures/s.yaml", std::string("gait: trot\n") + kShortCommands);
+  RunRequest figures = request(inside, dir.path() / "out3");
+  figures.figures = true;
+  EXPECT_EQ(run_error(figures), "--out: the run's scenario (" + inside + ") lies in '" +
+                                    (dir.path() / "out3" / "figures").string() +
+                                    "', which the run's figures replace");
+  EXPECT_TRUE(fs::exists(inside));
 }
 
 // ---- errors in the project's words

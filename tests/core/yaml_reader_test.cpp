@@ -140,28 +140,30 @@ TEST(LoadOneDocument, SyntaxErrorsInTheProjectsWords) {
 // refused where the quote opens; closed quotes, escaped and doubled ones included, are taken.
 TEST(LoadOneDocument, AQuotedStringThatIsNotClosedIsRefusedWhereItOpens) {
   expect_error([] { load("name: \"Light\nmass: 40\n"); }, 1, "yaml",
-               "not valid YAML at column 7: a quoted string is not closed");
+               "a quoted string opened at column 7 does not close on its line");
   expect_error([] { load("a: 1\nname: 'Light\nmass: 40\n"); }, 2, "yaml",
-               "not valid YAML at column 7: a quoted string is not closed");
+               "a quoted string opened at column 7 does not close on its line");
   // in a flow list the parser finds the list unclosed itself
   expect_error([] { load("list: [\"a\", \"b]\n"); }, 2, "yaml", "not closed");
   EXPECT_EQ(load("name: \"a \\\" b\"\nmass: 40\n")["name"].as<std::string>(), "a \" b");
   EXPECT_EQ(load("name: 'it''s'\nmass: 40\n")["name"].as<std::string>(), "it's");
   // a quoted string over two lines is valid YAML, but a later quote (a comment's) would close
   // one left open: refused
-  expect_error([] { load("name: \"two\n  lines\"\nmass: 40\n"); }, 1, "yaml", "not closed");
-  expect_error([] { load("name: \"Light\nmass: 40 # end \"\n"); }, 1, "yaml", "not closed");
-  // an anchor or a tag with the quote on the next line (named where the node starts)
-  expect_error([] { load("name: &a\n  \"Light\nmass: 40\n"); }, 1, "yaml", "not closed");
-  expect_error([] { load("name: !!str\n  'Light\nmass: 40\n"); }, 1, "yaml", "not closed");
+  expect_error([] { load("name: \"two\n  lines\"\nmass: 40\n"); }, 1, "yaml", "does not close");
+  expect_error([] { load("name: \"Light\nmass: 40 # end \"\n"); }, 1, "yaml", "does not close");
+  // an anchor or a tag with the quote on the next line (named where the quote opens)
+  expect_error([] { load("name: &a\n  \"Light\nmass: 40\n"); }, 2, "yaml",
+               "opened at column 3 does not close");
+  expect_error([] { load("name: !!str\n  'Light\nmass: 40\n"); }, 2, "yaml",
+               "opened at column 3 does not close");
   // UTF-16 (the checks' positions are bytes)
   expect_error([] { load(std::string("\xFF\xFEn\0a\0", 6)); }, 1, "yaml", "UTF-16");
   EXPECT_EQ(load("name: it's\n")["name"].as<std::string>(), "it's");  // no quote: plain
   // after a byte-order mark, an anchor or a tag (the parser's mark stands elsewhere)
-  expect_error([] { load("\xEF\xBB\xBFname: \"Light\nmass: 40\n"); }, 1, "yaml", "not closed");
-  expect_error([] { load("name: &a \"Light\nmass: 40\n"); }, 1, "yaml", "not closed");
-  expect_error([] { load("name: !!str \"Light\nmass: 40\n"); }, 1, "yaml", "not closed");
-  expect_error([] { load("name: !!str 'Light\nmass: 40\n"); }, 1, "yaml", "not closed");
+  expect_error([] { load("\xEF\xBB\xBFname: \"Light\nmass: 40\n"); }, 1, "yaml", "does not close");
+  expect_error([] { load("name: &a \"Light\nmass: 40\n"); }, 1, "yaml", "does not close");
+  expect_error([] { load("name: !!str \"Light\nmass: 40\n"); }, 1, "yaml", "does not close");
+  expect_error([] { load("name: !!str 'Light\nmass: 40\n"); }, 1, "yaml", "does not close");
   EXPECT_EQ(load("\xEF\xBB\xBFname: \"a\"\nb: 'c'\n")["b"].as<std::string>(), "c");
   EXPECT_EQ(load("name: &a !!str \"x\"\nb: *a\n")["b"].as<std::string>(), "x");
   EXPECT_EQ(load("- !!str \"x\"\n- 'y'\n")[1].as<std::string>(), "y");

@@ -47,6 +47,7 @@ struct Scenario {
   std::optional<std::string> gait;        // optional default gait of the scenario
   std::optional<std::string> robot_file;  // optional robot file (relative to the scenario)
   std::string file;                       // the file it was read from (empty: made in code)
+  std::string table_file;                 // the CSV command table a YAML scenario's `table:` names
   SourceLine duration_source;             // where the duration comes from
   SourceLine gait_source, robot_source;   // where gait and robot_file were written
   std::vector<GaitChange> gait_changes;   // in time order
