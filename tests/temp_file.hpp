@@ -2,6 +2,7 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <sys/mount.h>
 #include <unistd.h>
 
 #include <cctype>
@@ -90,6 +91,28 @@ class ScopedEnv {
  private:
   std::string name_;
   std::optional<std::string> before_;
+};
+
+// A tmpfs of `size` (mount(8)'s size=, e.g. "200k") mounted on the folder `dir` (made if needed)
+// for a scope, unmounted when the scope ends (a failed assertion included). Mounting needs root:
+// mounted() says whether it could be, for the test to skip where not.
+class ScopedTmpfs {
+ public:
+  ScopedTmpfs(const std::filesystem::path& dir, const std::string& size) : dir_(dir) {
+    std::filesystem::create_directories(dir_);
+    mounted_ = ::mount("tmpfs", dir_.c_str(), "tmpfs", 0, ("size=" + size).c_str()) == 0;
+  }
+  ~ScopedTmpfs() {
+    if (mounted_) ::umount(dir_.c_str());
+  }
+  ScopedTmpfs(const ScopedTmpfs&) = delete;
+  ScopedTmpfs& operator=(const ScopedTmpfs&) = delete;
+
+  bool mounted() const { return mounted_; }
+
+ private:
+  std::filesystem::path dir_;
+  bool mounted_ = false;
 };
 
 // The whole text of a file, as it is ("" when it cannot be read).

@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 #include <fcntl.h>
-#include <sys/mount.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -552,10 +551,8 @@ TEST(Outputs, AFifoOrADeviceIsWrittenInPlaceNotReplaced) {
 TEST(Outputs, AFullDiskIsAnErrorAndLeavesNoPartialFile) {
   const TempDir dir;
   const fs::path mnt = dir.path() / "small";
-  fs::create_directories(mnt);
-  if (::mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=200k") != 0) {
-    GTEST_SKIP() << "cannot mount a tmpfs here (not root?)";
-  }
+  const ScopedTmpfs disk(mnt, "200k");
+  if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here (not root?)";
   const std::string scenario =
       dir.write("a.yaml", "gait: trot\nduration: 40\ncommands: [[0, 0.3, 0]]\n");
   const std::string what = run_error(request(scenario, mnt / "run"));
@@ -566,7 +563,6 @@ TEST(Outputs, AFullDiskIsAnErrorAndLeavesNoPartialFile) {
     left.push_back(entry.path().filename().string());
   }
   EXPECT_TRUE(left.empty()) << left.front();
-  ::umount(mnt.c_str());
 }
 
 // A run whose MCAP the disk cannot hold stops once its first cycles have shown the file's size
@@ -575,10 +571,8 @@ TEST(Outputs, AFullDiskIsAnErrorAndLeavesNoPartialFile) {
 TEST(Outputs, AnMcapTheDiskCannotHoldStopsTheRunEarly) {
   const TempDir dir;
   const fs::path mnt = dir.path() / "small";
-  fs::create_directories(mnt);
-  if (::mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=40m") != 0) {
-    GTEST_SKIP() << "cannot mount a tmpfs here (not root?)";
-  }
+  const ScopedTmpfs disk(mnt, "40m");
+  if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here (not root?)";
   RunRequest rq = request(dir.write("a.yaml", "gait: trot\nduration: 600\ncommands: [[0, 0.3, 0]]\n"),
                           mnt / "run");
   rq.mcap = true;
@@ -591,7 +585,6 @@ TEST(Outputs, AnMcapTheDiskCannotHoldStopsTheRunEarly) {
   rq.scenario = dir.write("b.yaml", "gait: trot\nduration: 60\ncommands: [[0, 0.3, 0]]\n");
   EXPECT_EQ(execute_run(rq).cycles, 2000u);
   EXPECT_TRUE(fs::is_regular_file(mnt / "run" / "run.mcap"));
-  ::umount(mnt.c_str());
 }
 
 // The files a run writes in its folder: a pipe of that name held the run for ever (no reader),

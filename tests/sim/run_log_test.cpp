@@ -3,7 +3,6 @@
 #include "pedgait/sim/run_log.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -21,6 +20,7 @@
 
 #include "chariot_legs.hpp"
 #include "pedgait/robot_yaml.hpp"
+#include "temp_file.hpp"
 
 namespace pedgait {
 using namespace pedgait::testing_support;  // Chariot III's legs by name
@@ -36,28 +36,6 @@ const std::string kStandardHeader =
     "FR_phase,FR_x,FR_y,FR_z,FR_lnorm,FR_tm,"
     "HL_phase,HL_x,HL_y,HL_z,HL_lnorm,HL_tm,"
     "HR_phase,HR_x,HR_y,HR_z,HR_lnorm,HR_tm";
-
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("pedgait_run_log_test_" + std::string(info->name()) + "_" +
-                                         std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path p = path_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
-  }
-
- private:
-  fs::path path_;
-};
 
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> out;
