@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "pedgait/errors.hpp"
+
 namespace pedgait::cli {
 
 namespace fs = std::filesystem;
@@ -33,9 +35,8 @@ fs::path temporary_path(const fs::path& path) {
 AtomicFile::AtomicFile(fs::path path) : path_(std::move(path)), tmp_(temporary_path(path_)) {
   // a device, a FIFO or a socket (`--out /dev/null`, `/dev/stdout`) is written as it is: the
   // rename would put a regular file in its place (in /dev, as root), and it holds no half file
-  std::error_code ec;
-  const fs::file_status status = fs::status(path_, ec);
-  direct_ = fs::exists(status) && !fs::is_regular_file(status) && !fs::is_directory(status);
+  const SpecialFile kind = special_file_kind(path_.string());
+  direct_ = kind == SpecialFile::kPipeOrSocket || kind == SpecialFile::kDevice;
   if (direct_) tmp_ = path_;
   errno = 0;
   out_ = std::make_unique<std::ofstream>(tmp_, std::ios::binary | std::ios::trunc);

@@ -103,16 +103,15 @@ void check_range(const OptionRange& r, double x) {
   }
 }
 void check_run_options(const RunOptions& options) {
-  const auto within = check_range;
   if (options.terrain != "flat" && options.terrain != "rough") {
     throw ConfigError("terrain", "must be 'flat' or 'rough', not '" + options.terrain + "'");
   }
-  within(kBumpHeightRange, options.bump_height);
-  within(kTouchdownDepthRange, options.touchdown_depth);
-  within(kSolverIterationsRange, options.solver_iterations);
-  if (options.max_acceleration) within(kMaxAccelerationRange, *options.max_acceleration);
+  check_range(kBumpHeightRange, options.bump_height);
+  check_range(kTouchdownDepthRange, options.touchdown_depth);
+  check_range(kSolverIterationsRange, options.solver_iterations);
+  if (options.max_acceleration) check_range(kMaxAccelerationRange, *options.max_acceleration);
   if (options.max_yaw_acceleration) {
-    within(kMaxYawAccelerationRange, *options.max_yaw_acceleration);
+    check_range(kMaxYawAccelerationRange, *options.max_yaw_acceleration);
   }
 }
 void add_all_commands(CLI::App& app) {

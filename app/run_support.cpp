@@ -15,6 +15,7 @@
 #include "json_depth.hpp"
 #include "mcap_run.hpp"
 #include "output_files.hpp"
+#include "pedgait/errors.hpp"
 #include "pedgait/robot_yaml.hpp"
 #include "pedgait/sim/scenario.hpp"
 #if __has_include("viewer.hpp")
@@ -471,14 +472,11 @@ void check_output_files(const RunRequest& rq,
   if (rq.mcap) names.emplace_back("run.mcap");
   for (const std::string& name : names) {
     const fs::path out = rq.out / name;
-    std::error_code ec;
-    const fs::file_status st = fs::status(out, ec);
-    if (fs::exists(st) && !fs::is_regular_file(st)) {
-      throw OptionError("--out", "'" + out.string() + "' is " +
-                                     (fs::is_directory(st) ? "a folder"
-                                                           : "a pipe, a device or a socket") +
+    if (const SpecialFile kind = special_file_kind(out.string()); kind != SpecialFile::kNone) {
+      throw OptionError("--out", "'" + out.string() + "' is " + special_file_name(kind) +
                                      ", not a file the run may replace");
     }
+    std::error_code ec;
     for (const auto& [what, in] : inputs) {
       if (fs::equivalent(in, out, ec)) {
         throw OptionError("--out", "'" + out.string() + "' is the run's " + what + " (" + in +
@@ -517,6 +515,24 @@ struct PreparedRun {
   std::unique_ptr<Simulator> simulator;
 };
 
+// The input files of a run (what each is, its path): its scenario, the scenario's command
+// table, the robot file and the gait files of the run and of the scenario's gait changes.
+std::vector<std::pair<std::string, std::string>> run_inputs(const RunRequest& rq,
+                                                            const Scenario& scenario) {
+  std::vector<std::pair<std::string, std::string>> inputs = {{"scenario", rq.scenario}};
+  if (!scenario.table_file.empty()) inputs.emplace_back("command table", scenario.table_file);
+  const std::string robot_file = rq.robot.empty() ? scenario_robot_path(scenario) : rq.robot;
+  if (!robot_file.empty()) inputs.emplace_back("robot file", robot_file);
+  if (names_gait_file(rq.gait)) inputs.emplace_back("gait file", rq.gait);
+  if (scenario.gait && names_gait_file(*scenario.gait)) {
+    inputs.emplace_back("gait file", scenario_gait_path(scenario, *scenario.gait));
+  }
+  for (const GaitChange& c : scenario.gait_changes) {
+    if (names_gait_file(c.gait)) inputs.emplace_back("gait file", scenario_gait_path(scenario, c.gait));
+  }
+  return inputs;
+}
+
 PreparedRun prepare_run(const RunRequest& rq, bool check_out) {
   // names first, then files, then the output folder: all before the run
   const SimulatorInfo& sim = require_simulator(rq.simulator);
@@ -525,21 +541,10 @@ PreparedRun prepare_run(const RunRequest& rq, bool check_out) {
   p.options = rq.options;
   apply_planner_options(p.options, sim);
   p.scenario = load_scenario(rq.scenario);
-  // the run's input files, which no output may write over (before the gait changes at t = 0 are
-  // taken out of the scenario)
-  std::vector<std::pair<std::string, std::string>> inputs = {{"scenario", rq.scenario}};
-  if (!p.scenario.table_file.empty()) inputs.emplace_back("command table", p.scenario.table_file);
-  const std::string robot_file = rq.robot.empty() ? scenario_robot_path(p.scenario) : rq.robot;
-  if (!robot_file.empty()) inputs.emplace_back("robot file", robot_file);
-  if (names_gait_file(rq.gait)) inputs.emplace_back("gait file", rq.gait);
-  if (p.scenario.gait && names_gait_file(*p.scenario.gait)) {
-    inputs.emplace_back("gait file", scenario_gait_path(p.scenario, *p.scenario.gait));
-  }
-  for (const GaitChange& c : p.scenario.gait_changes) {
-    if (names_gait_file(c.gait)) {
-      inputs.emplace_back("gait file", scenario_gait_path(p.scenario, c.gait));
-    }
-  }
+  // the run's input files, which no output may write over: gathered for a run that checks its
+  // outputs, before the gait changes at t = 0 are taken out of the scenario
+  const std::vector<std::pair<std::string, std::string>> inputs =
+      check_out ? run_inputs(rq, p.scenario) : std::vector<std::pair<std::string, std::string>>{};
   const Robot robot = resolve_robot(rq, p.scenario);
   check_planner_options(p.options, robot);
   RunGait run_gait = resolve_run_gait(rq, p.options, p.scenario, robot);

@@ -35,6 +35,16 @@ class InputError : public std::runtime_error {
   std::string field_;
 };
 
+// What a path is when it is neither a regular file nor absent: the tests of the readers and
+// writers that must not treat it as a file (a folder cannot be read or replaced, a named pipe
+// blocks its opening until the other end is opened, a device may never end).
+enum class SpecialFile { kNone, kFolder, kPipeOrSocket, kDevice };
+// kNone for a regular file, a path that does not exist or cannot be looked at (its opening then
+// says why); symbolic links are followed.
+SpecialFile special_file_kind(const std::string& path) noexcept;
+// "a folder", "a pipe or a socket", "a device" ("" for kNone).
+const char* special_file_name(SpecialFile kind) noexcept;
+
 // Why path cannot be read as an input file: "is a folder" or "is a pipe or a socket"; empty when
 // it can be opened as one (or does not exist: the opening then says so).
 std::string input_file_problem(const std::string& path);

@@ -66,12 +66,37 @@ InputError::InputError(std::string file, int line, std::string field, const std:
       line_(line),
       field_(std::move(field)) {}
 
-std::string input_file_problem(const std::string& path) {
+SpecialFile special_file_kind(const std::string& path) noexcept {
+  namespace fs = std::filesystem;
   std::error_code ec;
-  const std::filesystem::file_status st = std::filesystem::status(path, ec);
-  if (std::filesystem::is_directory(st)) return "is a folder";
-  // a named pipe blocks the opening until something writes to it: the run would wait forever
-  if (std::filesystem::is_fifo(st) || std::filesystem::is_socket(st)) return "is a pipe or a socket";
+  const fs::file_status st = fs::status(path, ec);
+  if (fs::is_directory(st)) return SpecialFile::kFolder;
+  if (fs::is_fifo(st) || fs::is_socket(st)) return SpecialFile::kPipeOrSocket;
+  if (fs::is_character_file(st) || fs::is_block_file(st)) return SpecialFile::kDevice;
+  return SpecialFile::kNone;
+}
+
+const char* special_file_name(SpecialFile kind) noexcept {
+  switch (kind) {
+    case SpecialFile::kFolder:
+      return "a folder";
+    case SpecialFile::kPipeOrSocket:
+      return "a pipe or a socket";
+    case SpecialFile::kDevice:
+      return "a device";
+    case SpecialFile::kNone:
+      break;
+  }
+  return "";
+}
+
+std::string input_file_problem(const std::string& path) {
+  // a named pipe blocks the opening until something writes to it: the run would wait forever;
+  // a device is read up to the readers' limits (kMaxInputFileBytes)
+  const SpecialFile kind = special_file_kind(path);
+  if (kind == SpecialFile::kFolder || kind == SpecialFile::kPipeOrSocket) {
+    return std::string("is ") + special_file_name(kind);
+  }
   return {};
 }
 

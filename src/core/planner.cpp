@@ -76,17 +76,25 @@ void validate_rules(PlannerRules rules) {
     throw ConfigError("rules", "must be paper or improved");
   }
 }
+
+// The settings other than the rules.
+void validate_other_settings(const PlannerConfig& config);
 }  // namespace
 
 void validate(const PlannerConfig& config) {
   validate_rules(config.rules);  // first, as before the settings had a check of their own
   validate(config.robot);
   validate(config.gait, config.robot);
-  validate_settings(config);
+  validate_other_settings(config);
 }
 
 void validate_settings(const PlannerConfig& config) {
   validate_rules(config.rules);
+  validate_other_settings(config);
+}
+
+namespace {
+void validate_other_settings(const PlannerConfig& config) {
   if (!std::isfinite(config.touchdown_depth) || config.touchdown_depth < 0 ||
       config.touchdown_depth >= config.robot.hip_height) {
     throw ConfigError("touchdown_depth", "must be a finite number in [0, hip_height)");
@@ -121,6 +129,7 @@ void validate_settings(const PlannerConfig& config) {
     throw ConfigError("hedge_window", "must be a finite number of seconds in [0, 3600]");
   }
 }
+}  // namespace
 
 PlannerModel::PlannerModel(const PlannerConfig& config) : config_(config) {
   validate(config_);

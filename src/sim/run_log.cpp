@@ -11,6 +11,7 @@
 #include <span>
 #include <sstream>
 
+#include "pedgait/errors.hpp"
 #include "pedgait/robot_yaml.hpp"
 #include "pedgait/support.hpp"
 
@@ -255,12 +256,8 @@ std::vector<std::string> split(const std::string& line) {
 RunLog read_log(const std::string& path, bool keep, std::size_t& rows) {
   refuse_folder(path, "a run log (log.csv)");
   // a device never ends (/dev/zero) and a log may be of any length: refused, not read for ever
-  {
-    std::error_code ec;
-    const std::filesystem::file_status st = std::filesystem::status(path, ec);
-    if (std::filesystem::is_character_file(st) || std::filesystem::is_block_file(st)) {
-      throw InputError(path, 0, "file", "is a device, not a run log (log.csv)");
-    }
+  if (special_file_kind(path) == SpecialFile::kDevice) {
+    throw InputError(path, 0, "file", "is a device, not a run log (log.csv)");
   }
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "file", "cannot be opened");

@@ -598,7 +598,7 @@ TEST(Outputs, ARunsOwnFilesThatArePipesFoldersOrItsInputsAreRefused) {
   ASSERT_EQ(::mkfifo((out / "log.csv").c_str(), 0644), 0);
   EXPECT_EQ(run_error(request(scenario, out)),
             "--out: '" + (out / "log.csv").string() +
-                "' is a pipe, a device or a socket, not a file the run may replace");
+                "' is a pipe or a socket, not a file the run may replace");
   fs::remove(out / "log.csv");
   fs::create_directories(out / "view.html");
   EXPECT_EQ(run_error(request(scenario, out)),
