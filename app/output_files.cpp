@@ -32,20 +32,53 @@ fs::path temporary_path(const fs::path& path) {
   return path.parent_path() / name;
 }
 
+void AtomicFile::ReasonBuf::keep(bool failed) {
+  if (failed && error == 0) error = errno;
+}
+AtomicFile::ReasonBuf::int_type AtomicFile::ReasonBuf::overflow(int_type c) {
+  errno = 0;
+  const int_type r = std::filebuf::overflow(c);
+  keep(traits_type::eq_int_type(r, traits_type::eof()) &&
+       !traits_type::eq_int_type(c, traits_type::eof()));
+  return r;
+}
+std::streamsize AtomicFile::ReasonBuf::xsputn(const char* s, std::streamsize n) {
+  errno = 0;
+  const std::streamsize r = std::filebuf::xsputn(s, n);
+  keep(r < n);
+  return r;
+}
+int AtomicFile::ReasonBuf::sync() {
+  errno = 0;
+  const int r = std::filebuf::sync();
+  keep(r != 0);
+  return r;
+}
+AtomicFile::ReasonBuf* AtomicFile::ReasonBuf::close_keeping_reason() {
+  if (!is_open()) return this;
+  errno = 0;
+  const bool closed = close() != nullptr;
+  keep(!closed);
+  return closed ? this : nullptr;
+}
+
 AtomicFile::AtomicFile(fs::path path) : path_(std::move(path)), tmp_(temporary_path(path_)) {
   // a device, a FIFO or a socket (`--out /dev/null`, `/dev/stdout`) is written as it is: the
   // rename would put a regular file in its place (in /dev, as root), and it holds no half file
   const SpecialFile kind = special_file_kind(path_.string());
   direct_ = kind == SpecialFile::kPipeOrSocket || kind == SpecialFile::kDevice;
   if (direct_) tmp_ = path_;
+  out_ = std::make_unique<std::ostream>(&buf_);
   errno = 0;
-  out_ = std::make_unique<std::ofstream>(tmp_, std::ios::binary | std::ios::trunc);
-  if (!*out_) fail(errno);
+  if (!buf_.open(tmp_, std::ios::out | std::ios::binary | std::ios::trunc)) {
+    out_->setstate(std::ios::failbit);
+    fail(errno);
+  }
 }
 
 AtomicFile::~AtomicFile() {
   if (done_) return;
-  out_->close();
+  buf_.close();
   std::error_code ignored;
   if (!direct_) fs::remove(tmp_, ignored);
 }
@@ -55,19 +88,16 @@ std::ostream& AtomicFile::stream() {
 }
 
 void AtomicFile::write(std::string_view text) {
-  errno = 0;
   out_->write(text.data(), static_cast<std::streamsize>(text.size()));
-  // the reason of the first failed write (errno changes after it)
-  if (out_->fail() && error_ == 0) error_ = errno;
 }
 
 void AtomicFile::check() {
-  if (out_->fail()) fail(error_);
+  if (out_->fail()) fail(buf_.error);
 }
 
 void AtomicFile::fail(int error) {
   done_ = true;
-  out_->close();
+  buf_.close();
   std::error_code ignored;
   if (!direct_) fs::remove(tmp_, ignored);
   throw std::runtime_error(path_.string() + ": cannot be written" + reason(error));
@@ -75,10 +105,9 @@ void AtomicFile::fail(int error) {
 
 void AtomicFile::commit() {
   // the data reaches the file at flush and close; a full disk shows there
-  errno = 0;
   out_->flush();
-  out_->close();
-  if (out_->fail()) fail(errno);
+  if (!buf_.close_keeping_reason()) out_->setstate(std::ios::failbit);
+  if (out_->fail()) fail(buf_.error);
   if (direct_) {
     done_ = true;
     return;

@@ -40,10 +40,26 @@ class AtomicFile {
   const std::filesystem::path& path() const { return path_; }
 
  private:
+  // A file buffer that keeps the errno of its first failed write, flush or close: a writer of
+  // stream() (the MCAP writer) sees only the stream's failbit, and errno changes after it.
+  class ReasonBuf : public std::filebuf {
+   public:
+    int error = 0;
+    ReasonBuf* close_keeping_reason();
+
+   protected:
+    int_type overflow(int_type c) override;
+    std::streamsize xsputn(const char* s, std::streamsize n) override;
+    int sync() override;
+
+   private:
+    void keep(bool failed);
+  };
+
   [[noreturn]] void fail(int error);
   std::filesystem::path path_, tmp_;
-  std::unique_ptr<std::ofstream> out_;
-  int error_ = 0;  // errno of the first failed write
+  ReasonBuf buf_;
+  std::unique_ptr<std::ostream> out_;
   bool done_ = false;
   bool direct_ = false;  // path is a device, FIFO or socket: written in place, never renamed
 };

@@ -8,6 +8,7 @@
 #include <array>
 #include <cctype>
 #include <charconv>
+#include <cstdio>
 #include <set>
 #include <sstream>
 #include <string_view>
@@ -178,6 +179,16 @@ class DocumentCheck : public YAML::EventHandler {
   std::vector<Frame> frames_;
 };
 
+// The first byte of text that YAML does not allow as it is (C0 controls but tab, line feed and
+// carriage return, and DEL); npos when there is none.
+std::size_t first_control_character(std::string_view text) noexcept {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F) return i;
+  }
+  return std::string_view::npos;
+}
+
 }  // namespace
 
 std::string yaml_syntax_message(const std::string& m, int column) {
@@ -206,6 +217,21 @@ YAML::Node load_one_document(const std::string& text, const std::string& file_na
       return InputError(file_name, e.mark.line + 1, "yaml",
                         "not valid YAML: lists and maps nested more than " +
                             std::to_string(deep->depth()) + " deep");
+    }
+    // a raw control character (a NUL byte, say) where the parser stopped or before it is the
+    // cause, whatever the parser's words ("unknown escape" for a NUL in a list)
+    if (const std::size_t c = first_control_character(text);
+        c != std::string::npos && (e.mark.pos < 0 || c <= static_cast<std::size_t>(e.mark.pos))) {
+      const std::string_view before = std::string_view(text).substr(0, c);
+      const std::size_t line_start = before.find_last_of('\n');
+      const int line = 1 + static_cast<int>(std::count(before.begin(), before.end(), '\n'));
+      const std::size_t column = c - (line_start == std::string_view::npos ? 0 : line_start + 1) + 1;
+      char code[8];
+      std::snprintf(code, sizeof code, "0x%02X", static_cast<unsigned char>(text[c]));
+      return InputError(file_name, line, "yaml",
+                        "not valid YAML at column " + std::to_string(column) +
+                            ": a control character (" + code +
+                            "); YAML text allows tab, line feed and carriage return only");
     }
     return InputError(file_name, e.mark.line + 1, "yaml",
                       yaml_syntax_message(e.msg, e.mark.column));

@@ -587,6 +587,23 @@ TEST(Outputs, AnMcapTheDiskCannotHoldStopsTheRunEarly) {
   EXPECT_TRUE(fs::is_regular_file(mnt / "run" / "run.mcap"));
 }
 
+// A disk that fills before the run has foreseen its MCAP's size (a tmpfs of 2 MB; the MCAP takes
+// about 14 kB a cycle, so the disk is full after some 150 cycles, before the 1024th): the error
+// names run.mcap and says why, and nothing is left.
+TEST(Outputs, AnMcapThatFillsTheDiskSaysWhy) {
+  const TempDir dir;
+  const fs::path mnt = dir.path() / "small";
+  const ScopedTmpfs disk(mnt, "2m");
+  if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here (not root?)";
+  RunRequest rq = request(dir.write("a.yaml", "gait: trot\nduration: 60\ncommands: [[0, 0.3, 0]]\n"),
+                          mnt / "run");
+  rq.mcap = true;
+  rq.keep_rows = false;
+  EXPECT_EQ(run_error(rq),
+            (mnt / "run" / "run.mcap").string() + ": cannot be written (No space left on device)");
+  EXPECT_TRUE(fs::is_empty(mnt / "run"));
+}
+
 // The files a run writes in its folder: a pipe of that name held the run for ever (no reader),
 // and a scenario there was written over by the log; each is refused before the run, naming the
 // file, and the folder keeps what it had.

@@ -135,6 +135,20 @@ TEST(LoadOneDocument, SyntaxErrorsInTheProjectsWords) {
   expect_error([] { load(",ass\nma\x86\x86\x86\x1c\n"); }, 1, "yaml", "not valid YAML");
 }
 
+// A raw control character (a NUL byte) where the parser stops was reported in the parser's words,
+// "an unknown escape in a quoted string", in a file with no quote: it is named with its line,
+// column and code. One after the parser's error leaves that error as it is.
+TEST(LoadOneDocument, AControlCharacterWhereTheParserStopsIsNamed) {
+  // "commands: [[0, 0.3, 0" is 21 bytes: the NUL is the 22nd
+  expect_error([] { load(std::string("a: 1\ncommands: [[0, 0.3, 0\0]]\n", 31)); }, 2, "yaml",
+               "not valid YAML at column 22: a control character (0x00)");
+  // one the parser takes into a plain value is left to the value's reader (YamlReader::string
+  // names the field)
+  EXPECT_EQ(load("a: [1, 2\x01]\n")["a"][1].as<std::string>(), "2\x01");
+  // a quote left open and a NUL after the parser's stop: the parser's error
+  expect_error([] { load(std::string("a: [1,\n,,]] 2\0\n", 15)); }, 2, "yaml", "not valid YAML");
+}
+
 // A quoted value with no closing quote: the parser took the rest of the file into it (a robot
 // named "Light mass: 40" and no mass), and in a scenario reported the next key missing. It is
 // refused where the quote opens; closed quotes, escaped and doubled ones included, are taken.
