@@ -44,13 +44,65 @@ PyObject* g_config_error = nullptr;
 
 [[noreturn]] void raise_config(const std::string& message, const std::string& file, int line,
                                const std::string& field) {
+  // a path's bytes that are not UTF-8 (os.fsencode of a name with surrogates) are kept as
+  // os.fsdecode keeps them in the file, and shown escaped in the message
+  const auto text = [](const std::string& t, const char* errors) {
+    PyObject* o = PyUnicode_DecodeUTF8(t.data(), static_cast<Py_ssize_t>(t.size()), errors);
+    if (!o) throw py::error_already_set();
+    return py::reinterpret_steal<py::object>(o);
+  };
   py::object type = py::reinterpret_borrow<py::object>(g_config_error);
-  py::object e = type(message);
-  e.attr("file") = file.empty() ? py::object(py::none()) : py::object(py::str(file));
+  py::object e = type(text(message, "backslashreplace"));
+  e.attr("file") = file.empty() ? py::object(py::none()) : text(file, "surrogateescape");
   e.attr("line") = line > 0 ? py::object(py::int_(line)) : py::object(py::none());
-  e.attr("field") = field.empty() ? py::object(py::none()) : py::object(py::str(field));
+  e.attr("field") = field.empty() ? py::object(py::none()) : text(field, "backslashreplace");
   PyErr_SetObject(g_config_error, e.ptr());
   throw py::error_already_set();
+}
+
+// The digits of a Python int; Python refuses the text of one past 4300 digits.
+std::string int_text(const py::int_& v) {
+  PyObject* text = PyObject_Str(v.ptr());
+  if (!text) {
+    PyErr_Clear();
+    return "a number of more than 4300 digits";
+  }
+  return py::reinterpret_steal<py::str>(text).cast<std::string>();
+}
+
+// A Python int given for `field` as the C++ integer T. One that T cannot hold is a ConfigError
+// naming the field (pybind11 would raise a TypeError, "incompatible function arguments"): with
+// `range`, the command line's message for the flag's range, else T's range.
+template <class T>
+T whole_number(const py::int_& v, const char* field, const cli::OptionRange* range = nullptr) {
+  static_assert(std::is_integral_v<T>);
+  if constexpr (std::is_signed_v<T>) {
+    int overflow = 0;
+    const long long x = PyLong_AsLongLongAndOverflow(v.ptr(), &overflow);
+    if (overflow == 0 && !PyErr_Occurred() && x >= std::numeric_limits<T>::min() &&
+        x <= std::numeric_limits<T>::max()) {
+      return static_cast<T>(x);
+    }
+  } else if (PyObject_RichCompareBool(v.ptr(), py::int_(0).ptr(), Py_GE) == 1) {
+    const unsigned long long x = PyLong_AsUnsignedLongLong(v.ptr());
+    if (!PyErr_Occurred() && x <= std::numeric_limits<T>::max()) return static_cast<T>(x);
+  }
+  PyErr_Clear();
+  if (range) {
+    // past a double's range: +-inf
+    double x = PyLong_AsDouble(v.ptr());
+    if (PyErr_Occurred()) {
+      PyErr_Clear();
+      x = PyObject_RichCompareBool(v.ptr(), py::int_(0).ptr(), Py_LT) == 1
+              ? -std::numeric_limits<double>::infinity()
+              : std::numeric_limits<double>::infinity();
+    }
+    cli::check_range(*range, x);
+  }
+  throw ConfigError(field, "must be a whole number from " +
+                               std::to_string(std::numeric_limits<T>::min()) + " to " +
+                               std::to_string(std::numeric_limits<T>::max()) + ", not " +
+                               int_text(v));
 }
 
 std::vector<std::string> names_of(const Robot& robot) {
@@ -501,7 +553,7 @@ struct PyRun {
 PyRun run(const std::optional<std::filesystem::path>& gait, const std::filesystem::path& scenario,
           const std::string& sim, const std::optional<std::filesystem::path>& robot,
           const std::string& rules, const std::optional<std::filesystem::path>& out, bool figures,
-          const std::string& terrain, std::uint64_t seed, double bump_height,
+          const std::string& terrain, const py::int_& seed, double bump_height,
           const std::optional<double>& max_acceleration,
           const std::optional<double>& max_yaw_acceleration) {
   // an empty path would mean the default without a word (the command line refuses it too)
@@ -522,7 +574,7 @@ PyRun run(const std::optional<std::filesystem::path>& gait, const std::filesyste
   rq.figures = figures;
   rq.options.rules = rules_from(rules);
   rq.options.terrain = terrain;
-  rq.options.seed = seed;
+  rq.options.seed = whole_number<std::uint64_t>(seed, "seed");
   rq.options.bump_height = bump_height;
   // the keywords in the command line's ranges, checked with them (check_run_options)
   rq.options.max_acceleration = max_acceleration;
@@ -605,29 +657,32 @@ class PyBench {
 
   std::size_t job_count() const { return plan_.jobs.size(); }
   // job j of the plan; an IndexError naming the range for any other
-  const baselines::BenchJob& job_at(std::size_t j) const {
-    if (j >= plan_.jobs.size()) {
-      throw py::index_error("job " + std::to_string(j) + ": the bench has " +
+  const baselines::BenchJob& job_at(const py::int_& j) const {
+    const py::int_ jobs(plan_.jobs.size());
+    if (PyObject_RichCompareBool(j.ptr(), py::int_(0).ptr(), Py_LT) == 1 ||
+        PyObject_RichCompareBool(j.ptr(), jobs.ptr(), Py_GE) == 1) {
+      throw py::index_error("job " + int_text(j) + ": the bench has " +
                             std::to_string(plan_.jobs.size()) + " jobs (0 to job_count - 1)");
     }
-    return plan_.jobs[j];
+    return plan_.jobs[j.cast<std::size_t>()];
   }
   const std::vector<std::string>& gaits() const { return options_.gaits; }
   // (gait row, set name, scenario name) of a job
-  std::tuple<std::string, std::string, std::string> job(std::size_t j) const {
+  std::tuple<std::string, std::string, std::string> job(const py::int_& j) const {
     const baselines::BenchJob& b = job_at(j);
     const Scenario& sc = plan_.sets[static_cast<std::size_t>(b.set)][static_cast<std::size_t>(b.scenario)];
     return {options_.gaits[static_cast<std::size_t>(b.gait)], b.set == 0 ? "random" : sc.name,
             sc.name};
   }
   // the terrain seed of a job
-  std::uint64_t job_terrain_seed(std::size_t j) const {
+  std::uint64_t job_terrain_seed(const py::int_& j) const {
     return options_.terrain_seed + static_cast<std::uint64_t>(job_at(j).terrain);
   }
-  baselines::RunSummary run_job(std::size_t j) const {
+  baselines::RunSummary run_job(const py::int_& j) const {
     (void)job_at(j);
+    const auto k = j.cast<std::size_t>();
     py::gil_scoped_release release;
-    return baselines::run_bench_job(options_, plan_, j);
+    return baselines::run_bench_job(options_, plan_, k);
   }
   std::string markdown(const std::vector<baselines::RunSummary>& results) const {
     std::ostringstream out;
@@ -1062,17 +1117,22 @@ PYBIND11_MODULE(_pedgait, m) {
   py::class_<PyBench>(m, "Bench",
                       "`pedgait bench-gaits` in pieces: the same options make the same jobs in "
                       "every process; run_job(j) runs one, markdown(results) pools the table.")
-      .def(py::init([](const std::optional<std::vector<std::string>>& gaits, int count,
-                       std::uint64_t seed, double duration, const std::string& rules,
-                       const std::optional<std::string>& robot,
+      .def(py::init([](const std::optional<std::vector<std::string>>& gaits,
+                       const py::int_& count, const py::int_& seed, double duration,
+                       const std::string& rules, const std::optional<std::string>& robot,
                        const std::optional<std::string>& scenarios, bool paper_scenarios,
                        const std::string& sim, const std::string& terrain,
-                       std::uint64_t terrain_seed, int terrain_seeds, double bump_height,
-                       int solver_iterations) {
-             return PyBench(gaits, count, seed, duration, rules, robot, scenarios,
-                            paper_scenarios,
-                            {sim, terrain, terrain_seed, terrain_seeds, bump_height,
-                             solver_iterations});
+                       const py::int_& terrain_seed, const py::int_& terrain_seeds,
+                       double bump_height, const py::int_& solver_iterations) {
+             return PyBench(
+                 gaits, whole_number<int>(count, "count", &cli::kCountRange),
+                 whole_number<std::uint64_t>(seed, "seed"), duration, rules, robot, scenarios,
+                 paper_scenarios,
+                 {sim, terrain, whole_number<std::uint64_t>(terrain_seed, "terrain_seed"),
+                  whole_number<int>(terrain_seeds, "terrain_seeds", &cli::kTerrainSeedsRange),
+                  bump_height,
+                  whole_number<int>(solver_iterations, "solver_iterations",
+                                    &cli::kSolverIterationsRange)});
            }),
            py::kw_only(), "gaits"_a = py::none(), "count"_a = 100, "seed"_a = 1,
            "duration"_a = 60.0, "rules"_a = "both", "robot"_a = py::none(),

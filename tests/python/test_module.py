@@ -488,7 +488,49 @@ def test_a_job_outside_the_bench_is_an_index_error_naming_the_range():
     for call in (bench.job, bench.job_terrain_seed, bench.run_job):
         with pytest.raises(IndexError, match=f"job {10**6}: the bench has {n} jobs"):
             call(10**6)
+        # past a C++ size_t, or negative: the same IndexError (they were pybind11's TypeErrors)
+        for j in (-1, 10**30):
+            with pytest.raises(IndexError, match=f"job {j}: the bench has {n} jobs"):
+                call(j)
     assert bench.job(n - 1)[0].startswith("trot")
+
+
+def test_whole_numbers_a_cpp_integer_cannot_hold_are_config_errors_naming_the_keyword():
+    # they were pybind11's TypeErrors ("incompatible function arguments"): a count past an int
+    # gets the command line's range, a seed outside 0 .. 2^64 - 1 the seed's
+    for count, shown in [(10**12, "not 1000000000000"), (-(2**40), "not -1099511627776"),
+                         (10**5000, "not inf")]:
+        with pytest.raises(pedgait.ConfigError, match="from 0 to 1000000 random sequences, " + shown) as e:
+            pedgait.Bench(count=count)
+        assert e.value.field == "count"
+    for kw in ("seed", "terrain_seed"):
+        for seed in (-1, 2**64):
+            with pytest.raises(pedgait.ConfigError,
+                               match=f"must be a whole number from 0 to {2**64 - 1}, not {seed}$") as e:
+                pedgait.Bench(count=1, **{kw: seed})
+            assert e.value.field == kw
+    assert pedgait.Bench(count=1, seed=2**64 - 1).job_count > 0
+    with pytest.raises(pedgait.ConfigError, match="solver_iterations: must be a finite number from 1 to 1000"):
+        pedgait.Bench(count=1, sim="ode", solver_iterations=2**40)
+    fig12 = str(SOURCE / "scenarios" / "paper-fig12.yaml")
+    with pytest.raises(pedgait.ConfigError, match="seed: must be a whole number") as e:
+        pedgait.run(gait="trot", scenario=fig12, seed=-5)
+    assert e.value.field == "seed"
+    with pytest.raises(TypeError):  # not an int at all: still pybind11's TypeError
+        pedgait.Bench(count=3.0)
+
+
+def test_a_path_that_is_not_utf8_gives_a_config_error_with_the_path_as_given(tmp_path):
+    # a name with a lone surrogate (os.fsdecode of bytes that are not UTF-8) raised
+    # UnicodeDecodeError while the error was made: the file keeps the name as given, the message
+    # shows the byte escaped
+    missing = str(tmp_path) + "/\udc80.yaml"
+    with pytest.raises(pedgait.ConfigError, match=r"\\x80\.yaml: file: cannot be opened") as e:
+        pedgait.run(gait="trot", scenario=missing)
+    assert e.value.file == missing
+    with pytest.raises(pedgait.ConfigError, match=r"unknown gait '\\x80'") as e:
+        pedgait.run(gait="\udc80", scenario=str(SOURCE / "scenarios" / "paper-fig12.yaml"))
+    assert e.value.field == "gait"
 
 
 def test_run_and_bench_option_errors_name_the_keyword():
