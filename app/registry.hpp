@@ -63,25 +63,32 @@ class OptionError : public std::runtime_error {
  public:
   OptionError(const std::string& flag, const std::string& message)
       : std::runtime_error(flag + ": " + message) {
-    // each "--flag-name" of `flag` as "flag_name"; the rest (a gait's name) as it is
-    std::string named;
-    bool in_flag = false;
-    for (std::size_t i = 0; i < flag.size(); ++i) {
-      if (flag.compare(i, 2, "--") == 0 && (i == 0 || flag[i - 1] == ' ')) {
-        in_flag = true;
-        ++i;
-        continue;
-      }
-      if (flag[i] == ' ' || flag[i] == ',') in_flag = false;
-      named += in_flag && flag[i] == '-' ? '_' : flag[i];
-    }
+    const std::string named = as_keywords(flag);
     keyword_ = named.substr(0, named.find_first_of(" ,"));
-    keyword_message_ = named + ": " + message;
+    // flags named in the message ("give --gait") are keywords too
+    keyword_message_ = named + ": " + as_keywords(message);
   }
   const std::string& keyword() const { return keyword_; }
   const std::string& keyword_message() const { return keyword_message_; }
 
  private:
+  // each "--flag-name" of `text` (at its start or after a space or '(') as "flag_name"; the rest
+  // (a gait's name) as it is
+  static std::string as_keywords(const std::string& text) {
+    std::string named;
+    bool in_flag = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+      if (text.compare(i, 2, "--") == 0 && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '(') &&
+          i + 2 < text.size() && text[i + 2] >= 'a' && text[i + 2] <= 'z') {
+        in_flag = true;
+        ++i;
+        continue;
+      }
+      if (text[i] == ' ' || text[i] == ',' || text[i] == ')') in_flag = false;
+      named += in_flag && text[i] == '-' ? '_' : text[i];
+    }
+    return named;
+  }
   std::string keyword_, keyword_message_;
 };
 

@@ -553,3 +553,9 @@ def test_run_and_bench_option_errors_name_the_keyword():
         assert e.value.field == field
         assert str(e.value).startswith(field), str(e.value)
         assert "--" not in str(e.value).split(":")[0]
+    # a flag named inside the message is the keyword too (it said "give --gait")
+    with pytest.raises(pedgait.ConfigError) as e:
+        pedgait.run(scenario=fig12)
+    assert e.value.field == "gait"
+    assert "names no gait: give gait, 'gait:' in the scenario" in str(e.value)
+    assert "--" not in str(e.value)
