@@ -37,9 +37,9 @@ void AtomicFile::ReasonBuf::keep(bool failed) {
 }
 AtomicFile::ReasonBuf::int_type AtomicFile::ReasonBuf::overflow(int_type c) {
   errno = 0;
+  // eof is the failure whatever c is (a flush, overflow(eof), that succeeds returns not_eof)
   const int_type r = std::filebuf::overflow(c);
-  keep(traits_type::eq_int_type(r, traits_type::eof()) &&
-       !traits_type::eq_int_type(c, traits_type::eof()));
+  keep(traits_type::eq_int_type(r, traits_type::eof()));
   return r;
 }
 std::streamsize AtomicFile::ReasonBuf::xsputn(const char* s, std::streamsize n) {

@@ -70,12 +70,25 @@ std::string int_text(const py::int_& v) {
   return py::reinterpret_steal<py::str>(text).cast<std::string>();
 }
 
+// An argument for `field` that must be a whole number: a Python int, or any object with
+// __index__ (a NumPy integer); anything else is a TypeError naming the field.
+py::int_ index_arg(const py::object& v, const char* field) {
+  if (!PyIndex_Check(v.ptr())) {
+    throw py::type_error(std::string(field) + ": must be an int, not " +
+                         py::str(py::type::handle_of(v).attr("__name__")).cast<std::string>());
+  }
+  PyObject* i = PyNumber_Index(v.ptr());
+  if (!i) throw py::error_already_set();
+  return py::reinterpret_steal<py::int_>(i);
+}
+
 // A Python int given for `field` as the C++ integer T. One that T cannot hold is a ConfigError
 // naming the field (pybind11 would raise a TypeError, "incompatible function arguments"): with
 // `range`, the command line's message for the flag's range, else T's range.
 template <class T>
-T whole_number(const py::int_& v, const char* field, const cli::OptionRange* range = nullptr) {
+T whole_number(const py::object& arg, const char* field, const cli::OptionRange* range = nullptr) {
   static_assert(std::is_integral_v<T>);
+  const py::int_ v = index_arg(arg, field);
   if constexpr (std::is_signed_v<T>) {
     int overflow = 0;
     const long long x = PyLong_AsLongLongAndOverflow(v.ptr(), &overflow);
@@ -553,7 +566,7 @@ struct PyRun {
 PyRun run(const std::optional<std::filesystem::path>& gait, const std::filesystem::path& scenario,
           const std::string& sim, const std::optional<std::filesystem::path>& robot,
           const std::string& rules, const std::optional<std::filesystem::path>& out, bool figures,
-          const std::string& terrain, const py::int_& seed, double bump_height,
+          const std::string& terrain, const py::object& seed, double bump_height,
           const std::optional<double>& max_acceleration,
           const std::optional<double>& max_yaw_acceleration) {
   // an empty path would mean the default without a word (the command line refuses it too)
@@ -657,7 +670,8 @@ class PyBench {
 
   std::size_t job_count() const { return plan_.jobs.size(); }
   // job j of the plan; an IndexError naming the range for any other
-  const baselines::BenchJob& job_at(const py::int_& j) const {
+  const baselines::BenchJob& job_at(const py::object& arg) const {
+    const py::int_ j = index_arg(arg, "j");
     const py::int_ jobs(plan_.jobs.size());
     if (PyObject_RichCompareBool(j.ptr(), py::int_(0).ptr(), Py_LT) == 1 ||
         PyObject_RichCompareBool(j.ptr(), jobs.ptr(), Py_GE) == 1) {
@@ -668,19 +682,18 @@ class PyBench {
   }
   const std::vector<std::string>& gaits() const { return options_.gaits; }
   // (gait row, set name, scenario name) of a job
-  std::tuple<std::string, std::string, std::string> job(const py::int_& j) const {
+  std::tuple<std::string, std::string, std::string> job(const py::object& j) const {
     const baselines::BenchJob& b = job_at(j);
     const Scenario& sc = plan_.sets[static_cast<std::size_t>(b.set)][static_cast<std::size_t>(b.scenario)];
     return {options_.gaits[static_cast<std::size_t>(b.gait)], b.set == 0 ? "random" : sc.name,
             sc.name};
   }
   // the terrain seed of a job
-  std::uint64_t job_terrain_seed(const py::int_& j) const {
+  std::uint64_t job_terrain_seed(const py::object& j) const {
     return options_.terrain_seed + static_cast<std::uint64_t>(job_at(j).terrain);
   }
-  baselines::RunSummary run_job(const py::int_& j) const {
-    (void)job_at(j);
-    const auto k = j.cast<std::size_t>();
+  baselines::RunSummary run_job(const py::object& j) const {
+    const auto k = static_cast<std::size_t>(&job_at(j) - plan_.jobs.data());
     py::gil_scoped_release release;
     return baselines::run_bench_job(options_, plan_, k);
   }
@@ -813,6 +826,26 @@ PYBIND11_MODULE(_pedgait, m) {
     } catch (const cli::OptionError& e) {
       // an option of run() or Bench named by its keyword, as the command line names its flag
       raise_config(e.keyword_message(), "", 0, e.keyword());
+    } catch (const py::error_already_set&) {
+      throw;
+    } catch (const py::builtin_exception&) {
+      throw;
+    } catch (const std::exception& e) {
+      // pybind11 would give a RuntimeError with no text for a message that is not UTF-8 (a path
+      // named so): its bytes escaped instead; a UTF-8 one goes on to pybind11's translation
+      const std::string_view what = e.what();
+      PyObject* text = PyUnicode_DecodeUTF8(what.data(), static_cast<Py_ssize_t>(what.size()),
+                                            "strict");
+      if (text) {
+        Py_DECREF(text);
+        throw;
+      }
+      PyErr_Clear();
+      text = PyUnicode_DecodeUTF8(what.data(), static_cast<Py_ssize_t>(what.size()),
+                                  "backslashreplace");
+      if (!text) throw;
+      PyErr_SetObject(PyExc_RuntimeError, text);
+      Py_DECREF(text);
     }
   });
 
@@ -1118,12 +1151,12 @@ PYBIND11_MODULE(_pedgait, m) {
                       "`pedgait bench-gaits` in pieces: the same options make the same jobs in "
                       "every process; run_job(j) runs one, markdown(results) pools the table.")
       .def(py::init([](const std::optional<std::vector<std::string>>& gaits,
-                       const py::int_& count, const py::int_& seed, double duration,
+                       const py::object& count, const py::object& seed, double duration,
                        const std::string& rules, const std::optional<std::string>& robot,
                        const std::optional<std::string>& scenarios, bool paper_scenarios,
                        const std::string& sim, const std::string& terrain,
-                       const py::int_& terrain_seed, const py::int_& terrain_seeds,
-                       double bump_height, const py::int_& solver_iterations) {
+                       const py::object& terrain_seed, const py::object& terrain_seeds,
+                       double bump_height, const py::object& solver_iterations) {
              return PyBench(
                  gaits, whole_number<int>(count, "count", &cli::kCountRange),
                  whole_number<std::uint64_t>(seed, "seed"), duration, rules, robot, scenarios,

@@ -218,20 +218,27 @@ YAML::Node load_one_document(const std::string& text, const std::string& file_na
                         "not valid YAML: lists and maps nested more than " +
                             std::to_string(deep->depth()) + " deep");
     }
-    // a raw control character (a NUL byte, say) where the parser stopped or before it is the
-    // cause, whatever the parser's words ("unknown escape" for a NUL in a list)
-    if (const std::size_t c = first_control_character(text);
-        c != std::string::npos && (e.mark.pos < 0 || c <= static_cast<std::size_t>(e.mark.pos))) {
-      const std::string_view before = std::string_view(text).substr(0, c);
+    // a raw control character (a NUL byte, say) on the line where the parser stopped, before its
+    // stop, is the cause, whatever the parser's words ("unknown escape" for a NUL in a list); one
+    // the parser took into a value or a comment is left to the value's reader. The parser's
+    // positions do not count a UTF-8 byte-order mark; the column is the file's bytes, as the
+    // unclosed quote's.
+    const std::size_t bom = std::string_view(text).starts_with("\xEF\xBB\xBF") ? 3 : 0;
+    if (const std::size_t c = first_control_character(std::string_view(text).substr(bom));
+        c != std::string::npos && e.mark.pos >= 0 && c <= static_cast<std::size_t>(e.mark.pos)) {
+      const std::string_view before = std::string_view(text).substr(0, bom + c);
       const std::size_t line_start = before.find_last_of('\n');
       const int line = 1 + static_cast<int>(std::count(before.begin(), before.end(), '\n'));
-      const std::size_t column = c - (line_start == std::string_view::npos ? 0 : line_start + 1) + 1;
-      char code[8];
-      std::snprintf(code, sizeof code, "0x%02X", static_cast<unsigned char>(text[c]));
-      return InputError(file_name, line, "yaml",
-                        "not valid YAML at column " + std::to_string(column) +
-                            ": a control character (" + code +
-                            "); YAML text allows tab, line feed and carriage return only");
+      if (line == e.mark.line + 1) {
+        const std::size_t column =
+            before.size() - (line_start == std::string_view::npos ? 0 : line_start + 1) + 1;
+        char code[8];
+        std::snprintf(code, sizeof code, "0x%02X", static_cast<unsigned char>(text[bom + c]));
+        return InputError(file_name, line, "yaml",
+                          "not valid YAML at column " + std::to_string(column) +
+                              ": a control character (" + code +
+                              "); YAML text allows tab, line feed and carriage return only");
+      }
     }
     return InputError(file_name, e.mark.line + 1, "yaml",
                       yaml_syntax_message(e.msg, e.mark.column));

@@ -546,6 +546,45 @@ TEST(Outputs, AFifoOrADeviceIsWrittenInPlaceNotReplaced) {
   EXPECT_FALSE(fs::exists(temporary_path(fifo)));
 }
 
+// A write that fails says why, whoever writes the stream: /dev/full (a device, written in place)
+// refuses every write with ENOSPC, for any user. The MCAP writer writes the stream itself, and
+// its error had no reason.
+TEST(Outputs, AFailedWriteSaysWhyWhoeverWritesTheStream) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full here";
+  const std::string why = "/dev/full: cannot be written (No space left on device)";
+  const std::string big(1 << 20, 'x');  // past the stream's buffer: written before commit()
+  const auto message = [](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message([&] {
+              AtomicFile file("/dev/full");
+              file.stream() << big;
+              file.check();
+            }),
+            why);
+  EXPECT_EQ(message([&] {
+              AtomicFile file("/dev/full");
+              file.write(big);
+              file.check();
+            }),
+            why);
+  // a short text fails at the flush of commit()
+  EXPECT_EQ(message([&] {
+              AtomicFile file("/dev/full");
+              file.stream() << "short";
+              file.check();
+              file.commit();
+            }),
+            why);
+  EXPECT_EQ(message([&] { write_file_atomically("/dev/full", [](std::ostream& o) { o << "x"; }); }),
+            why);
+}
+
 // A full disk: a tmpfs of 200 kB (mounting needs root; skipped otherwise). The run's log of 40 s
 // is about 1.5 MB: the run is an error naming log.csv, and no file is left half written.
 TEST(Outputs, AFullDiskIsAnErrorAndLeavesNoPartialFile) {
@@ -622,6 +661,12 @@ TEST(Outputs, ARunsOwnFilesThatArePipesFoldersOrItsInputsAreRefused) {
             "--out: '" + (out / "view.html").string() +
                 "' is a folder, not a file the run may replace");
   fs::remove(out / "view.html");
+  // a device (through a link: /dev/null itself is never written over)
+  fs::create_symlink("/dev/null", out / "summary.json");
+  EXPECT_EQ(run_error(request(scenario, out)),
+            "--out: '" + (out / "summary.json").string() +
+                "' is a device, not a file the run may replace");
+  fs::remove(out / "summary.json");
   // run.mcap only with --mcap
   ASSERT_EQ(::mkfifo((out / "run.mcap").c_str(), 0644), 0);
   RunRequest mcap = request(scenario, out);

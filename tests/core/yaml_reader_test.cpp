@@ -145,8 +145,20 @@ TEST(LoadOneDocument, AControlCharacterWhereTheParserStopsIsNamed) {
   // one the parser takes into a plain value is left to the value's reader (YamlReader::string
   // names the field)
   EXPECT_EQ(load("a: [1, 2\x01]\n")["a"][1].as<std::string>(), "2\x01");
-  // a quote left open and a NUL after the parser's stop: the parser's error
-  expect_error([] { load(std::string("a: [1,\n,,]] 2\0\n", 15)); }, 2, "yaml", "not valid YAML");
+  // after a UTF-8 byte-order mark (which the parser's positions do not count): the column is
+  // the file's bytes
+  expect_error([] { load(std::string("\xEF\xBB\xBF" "a: [1\0]\n", 11)); }, 1, "yaml",
+               "at column 9: a control character (0x00)");
+  // a NUL after the parser's stop: the parser's error
+  expect_error([] { load(std::string("a: [1,\n,,]] 2\0\n", 15)); }, 2, "yaml",
+               "at column 4: the text does not parse");
+  // one the parser took, on a line before its stop: the parser's error (the list not closed)
+  for (const std::string text : {std::string("a: [1, 2\x01]\nb: [3\n"),
+                                 std::string("# a bell \x07\nb: {3\n")}) {
+    const InputError e = error_of([&] { load(text); });
+    EXPECT_EQ(std::string(e.what()).find("control character"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not closed"), std::string::npos) << e.what();
+  }
 }
 
 // A quoted value with no closing quote: the parser took the rest of the file into it (a robot

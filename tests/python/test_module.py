@@ -520,6 +520,41 @@ def test_whole_numbers_a_cpp_integer_cannot_hold_are_config_errors_naming_the_ke
         pedgait.Bench(count=3.0)
 
 
+def test_numpy_integers_are_whole_numbers_too():
+    # any int with __index__ (NumPy's, as Dask hands out job numbers) is taken as an int; a
+    # float is a TypeError naming the keyword
+    bench = pedgait.Bench(count=np.int64(2), seed=np.uint64(5), duration=1.0, gaits=["trot"])
+    same = pedgait.Bench(count=2, seed=5, duration=1.0, gaits=["trot"])
+    assert bench.job_count == same.job_count
+    assert bench.job(np.int64(1)) == same.job(1)
+    assert bench.job_terrain_seed(np.int32(1)) == same.job_terrain_seed(1)
+    assert bench.run_job(np.int64(1)).as_dict() == same.run_job(1).as_dict()
+    with pytest.raises(IndexError, match="job -1: the bench has"):
+        bench.job(np.int64(-1))
+    with pytest.raises(TypeError, match="j: must be an int, not float"):
+        bench.job(1.0)
+    with pytest.raises(TypeError, match="count: must be an int, not float"):
+        pedgait.Bench(count=2.5)
+
+
+def test_a_run_error_about_a_path_that_is_not_utf8_keeps_its_text(tmp_path):
+    # a full disk (a tmpfs of 100 kB; mounting needs root) under a folder whose name is not
+    # UTF-8: the RuntimeError had no text at all
+    small = tmp_path / "small"
+    small.mkdir()
+    if subprocess.run(["mount", "-t", "tmpfs", "-o", "size=100k", "tmpfs", str(small)],
+                      capture_output=True).returncode != 0:
+        pytest.skip("cannot mount a tmpfs here (not root?)")
+    try:
+        scenario = tmp_path / "a.yaml"
+        scenario.write_text("gait: trot\nduration: 40\ncommands: [[0, 0.3, 0]]\n")
+        with pytest.raises(RuntimeError) as e:
+            pedgait.run(scenario=scenario, out=str(small) + "/\udc80", figures=False)
+        assert str(e.value).endswith("\\x80/log.csv: cannot be written (No space left on device)")
+    finally:
+        subprocess.run(["umount", str(small)], check=False)
+
+
 def test_a_path_that_is_not_utf8_gives_a_config_error_with_the_path_as_given(tmp_path):
     # a name with a lone surrogate (os.fsdecode of bytes that are not UTF-8) raised
     # UnicodeDecodeError while the error was made: the file keeps the name as given, the message
