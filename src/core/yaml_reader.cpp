@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string_view>
 #include <system_error>
+#include <utility>
 
 #include "pedgait/number_text.hpp"
 #include "pedgait/robot.hpp"
@@ -179,6 +180,14 @@ class DocumentCheck : public YAML::EventHandler {
   std::vector<Frame> frames_;
 };
 
+// The line and column (both from 1; the column in bytes) of the byte at `pos` of text.
+std::pair<int, std::size_t> line_and_column(std::string_view text, std::size_t pos) noexcept {
+  const std::string_view before = text.substr(0, pos);
+  const std::size_t line_start = before.find_last_of('\n');
+  const int line = 1 + static_cast<int>(std::count(before.begin(), before.end(), '\n'));
+  return {line, pos - (line_start == std::string_view::npos ? 0 : line_start + 1) + 1};
+}
+
 // The first byte of text that YAML does not allow as it is (C0 controls but tab, line feed and
 // carriage return, and DEL); npos when there is none.
 std::size_t first_control_character(std::string_view text) noexcept {
@@ -226,12 +235,8 @@ YAML::Node load_one_document(const std::string& text, const std::string& file_na
     const std::size_t bom = std::string_view(text).starts_with("\xEF\xBB\xBF") ? 3 : 0;
     if (const std::size_t c = first_control_character(std::string_view(text).substr(bom));
         c != std::string::npos && e.mark.pos >= 0 && c <= static_cast<std::size_t>(e.mark.pos)) {
-      const std::string_view before = std::string_view(text).substr(0, bom + c);
-      const std::size_t line_start = before.find_last_of('\n');
-      const int line = 1 + static_cast<int>(std::count(before.begin(), before.end(), '\n'));
+      const auto [line, column] = line_and_column(text, bom + c);
       if (line == e.mark.line + 1) {
-        const std::size_t column =
-            before.size() - (line_start == std::string_view::npos ? 0 : line_start + 1) + 1;
         char code[8];
         std::snprintf(code, sizeof code, "0x%02X", static_cast<unsigned char>(text[bom + c]));
         return InputError(file_name, line, "yaml",
@@ -269,12 +274,7 @@ YAML::Node load_one_document(const std::string& text, const std::string& file_na
     throw syntax_error(e);
   }
   if (check.unclosed) {
-    // the quote's line and column (bytes) in the text
-    const std::string_view before = std::string_view(text).substr(0, *check.unclosed);
-    const std::size_t line_start = before.find_last_of('\n');
-    const int line = 1 + static_cast<int>(std::count(before.begin(), before.end(), '\n'));
-    const std::size_t column =
-        *check.unclosed - (line_start == std::string_view::npos ? 0 : line_start + 1) + 1;
+    const auto [line, column] = line_and_column(text, *check.unclosed);
     throw InputError(file_name, line, "yaml",
                      "a quoted string opened at column " + std::to_string(column) +
                          " does not close on its line (a closing quote missing? pedgait's "
