@@ -6,6 +6,8 @@ Run by ctest with the rest of tests/python (PYTHONPATH=build/python).
 
 import gc
 import os
+import subprocess
+import sys
 import threading
 import time
 from pathlib import Path
@@ -272,3 +274,42 @@ def test_paths_may_be_path_objects(tmp_path):
     assert np.array_equal(pedgait.read_log(out)["v"], pedgait.read_log(str(out))["v"])
     w = pedgait.run(gait=ripple, robot=robot_file, scenario=scenario)
     assert w.gait == pedgait.gait(ripple, hexapod).name
+
+
+# ---- pickling: protocols 0 and 1 aborted the interpreter
+
+
+def test_every_pickle_protocol_gives_a_copy_or_a_type_error():
+    # protocols 0 and 1, and a bare __reduce__(), went through pybind11's base class, whose
+    # making aborted the interpreter (std::terminate): run in a process of its own, so that an
+    # abort fails this test instead of ending the test run
+    script = """
+import copy, pickle, pedgait as pg
+robot = pg.chariot3()
+planner = pg.Planner(robot, "trot")
+out = planner.update(0.2, 0.1)
+bench = pg.Bench(count=1, duration=1.0, gaits=["trot"])
+result = bench.run_job(0)
+copies = {"Bench": lambda b: b.job_count, "JobResult": lambda r: r.as_dict(), "Result": int}
+for obj in (robot, planner, out, planner.state(), pg.gait("trot", robot), bench, result,
+            pg.Result.OK):
+    name = type(obj).__name__
+    for protocol in range(pickle.HIGHEST_PROTOCOL + 1):
+        try:
+            again = pickle.loads(pickle.dumps(obj, protocol=protocol))
+        except TypeError:
+            assert name not in copies, (name, protocol)
+        else:
+            assert copies[name](again) == copies[name](obj), (name, protocol)
+    for make in (lambda o: o.__reduce__(), copy.copy):
+        try:
+            make(obj)
+        except TypeError:
+            assert name not in copies, name
+print("done")
+"""
+    env = dict(os.environ)
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=env,
+                          timeout=120)
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert done.stdout.strip() == "done"
