@@ -1,6 +1,11 @@
 // pedgait: plan, simulate and compare gaits of leg-wheel robots (interfaces.md).
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <exception>
+#include <iostream>
+#include <string>
 
 #include "cli_errors.hpp"
 #include "registry.hpp"
@@ -18,6 +23,18 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     // the commands report their own errors; this is the last resort for anything else
     return pedgait::cli::report_error(e);
+  }
+  // what a command wrote to standard output (urdf, compare) reaches it here at the latest: a
+  // stream that could not take it (a full disk, /dev/full, a closed pipe) is an error, not a
+  // silent exit 0
+  errno = 0;
+  std::cout.flush();
+  if (std::fflush(stdout) != 0 || std::ferror(stdout) != 0 || !std::cout) {
+    const int error = errno;
+    std::cerr << "pedgait: standard output: cannot be written"
+              << (error != 0 ? std::string(" (") + std::strerror(error) + ")" : std::string())
+              << '\n';
+    return 2;
   }
   return 0;
 }

@@ -28,6 +28,14 @@ if(TARGET pedgait_cli)
   pedgait_add_tests(app pedgait_cli)
 endif()
 
+# the tool itself: a standard output that cannot be written is an error (app/main.cpp)
+if(TARGET pedgait_tool)
+  add_test(NAME cli_full_standard_output
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app/full_stdout_test.sh $<TARGET_FILE:pedgait_tool>
+            ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli_full_standard_output PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+
 # `pedgait serve` under the attacks of issue 11 (tests/app/serve_test.mjs: node's test runner, no
 # npm packages), when the tool has the server and node is installed
 find_program(PEDGAIT_NODE node)
