@@ -226,6 +226,14 @@ void run_bench_command(const BenchRequest& rq) {
   // the inputs first (gaits, files, duration), then the output folder: nothing made for bad input
   baselines::BenchOptions o = bench_options(rq);
   prepare_output_dir(out, "--out");
+  const std::string stem = rq.sweep ? "sweep" : "bench";
+  InputFiles inputs = {{"robot file", rq.robot}};
+  for (const std::string& g : rq.gaits) {
+    if (names_gait_file(g)) inputs.emplace_back("gait file", g);
+  }
+  for (const char* ext : {".csv", ".md"}) {
+    refuse_writing_over(out / (stem + ext), inputs, "--out", "the bench's", "the bench");
+  }
   o.progress = [](double f) {
     std::fprintf(stderr, "\rbench-gaits: %3.0f %%", 100 * f);
     if (f >= 1) std::fprintf(stderr, "\n");
@@ -233,7 +241,6 @@ void run_bench_command(const BenchRequest& rq) {
   const baselines::BenchTable table = baselines::run_bench(o);
 
   baselines::write_bench_markdown(std::cout, table);
-  const std::string stem = rq.sweep ? "sweep" : "bench";
   write_file_atomically(out / (stem + ".csv"),
                         [&](std::ostream& f) { baselines::write_bench_csv(f, table); });
   write_file_atomically(out / (stem + ".md"),

@@ -542,6 +542,7 @@ void export_mcap(const ExportRequest& rq) {
                                input.filename().string() + " (name another file)");
     }
   }
+  refuse_writing_over(out, {{"robot file", rq.robot}}, "--out", "the", "the MCAP");
   RunLog log = read_run_log(dir);
   const std::vector<std::string> names = log.robot.leg_names();
   const Robot robot = load_robot_or_default(rq.robot);

@@ -124,6 +124,17 @@ void write_file_atomically(const fs::path& path, const std::function<void(std::o
   file.commit();
 }
 
+void refuse_writing_over(const fs::path& out, const InputFiles& inputs, const std::string& flag,
+                         const std::string& whose, const std::string& writer) {
+  for (const auto& [what, in] : inputs) {
+    std::error_code ec;
+    if (!in.empty() && fs::equivalent(in, out, ec)) {
+      throw OptionError(flag, "'" + out.string() + "' is " + whose + " " + what + " (" + in +
+                                  "): " + writer + " would write over it");
+    }
+  }
+}
+
 std::ostream& note_stream(const fs::path& path) {
   std::error_code ec;
   return fs::is_regular_file(path, ec) ? std::cout : std::cerr;

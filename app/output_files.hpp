@@ -9,6 +9,8 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace pedgait::cli {
 
@@ -63,6 +65,16 @@ class AtomicFile {
   bool done_ = false;
   bool direct_ = false;  // path is a device, FIFO or socket: written in place, never renamed
 };
+
+// The input files of a command (what each is, its path), which none of its outputs may write over.
+using InputFiles = std::vector<std::pair<std::string, std::string>>;
+
+// Throws OptionError(flag, "'OUT' is WHOSE WHAT (PATH): ... would write over it") when the output
+// `out` is one of `inputs` (the same file, a link or a hard link included). `whose` names the
+// command's own ("the run's"), `writer` what writes ("the run").
+void refuse_writing_over(const std::filesystem::path& out, const InputFiles& inputs,
+                         const std::string& flag, const std::string& whose,
+                         const std::string& writer);
 
 // Where the note "wrote PATH" goes: stdout beside a file, stderr where `path` is a device or a
 // pipe (`--out /dev/stdout`), so that the stream holds the output alone.

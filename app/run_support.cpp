@@ -466,8 +466,7 @@ namespace {
 // The files a run writes in its folder: a pipe, a device or a socket of that name would take the
 // file as it is written (a pipe with no reader holds the run for ever), a folder could not be
 // replaced, and one of the run's inputs there would be written over: refused before the run.
-void check_output_files(const RunRequest& rq,
-                        const std::vector<std::pair<std::string, std::string>>& inputs) {
+void check_output_files(const RunRequest& rq, const InputFiles& inputs) {
   std::vector<std::string> names = {"log.csv", "summary.json", "view.html"};
   if (rq.mcap) names.emplace_back("run.mcap");
   for (const std::string& name : names) {
@@ -476,13 +475,7 @@ void check_output_files(const RunRequest& rq,
       throw OptionError("--out", "'" + out.string() + "' is " + special_file_name(kind) +
                                      ", not a file the run may replace");
     }
-    std::error_code ec;
-    for (const auto& [what, in] : inputs) {
-      if (fs::equivalent(in, out, ec)) {
-        throw OptionError("--out", "'" + out.string() + "' is the run's " + what + " (" + in +
-                                       "): the run would write over it");
-      }
-    }
+    refuse_writing_over(out, inputs, "--out", "the run's", "the run");
   }
   // the figures' folder is replaced whole: no input may lie in it, and it must be a folder
   if (!rq.figures) return;
@@ -517,9 +510,8 @@ struct PreparedRun {
 
 // The input files of a run (what each is, its path): its scenario, the scenario's command
 // table, the robot file and the gait files of the run and of the scenario's gait changes.
-std::vector<std::pair<std::string, std::string>> run_inputs(const RunRequest& rq,
-                                                            const Scenario& scenario) {
-  std::vector<std::pair<std::string, std::string>> inputs = {{"scenario", rq.scenario}};
+InputFiles run_inputs(const RunRequest& rq, const Scenario& scenario) {
+  InputFiles inputs = {{"scenario", rq.scenario}};
   if (!scenario.table_file.empty()) inputs.emplace_back("command table", scenario.table_file);
   const std::string robot_file = rq.robot.empty() ? scenario_robot_path(scenario) : rq.robot;
   if (!robot_file.empty()) inputs.emplace_back("robot file", robot_file);
@@ -543,8 +535,7 @@ PreparedRun prepare_run(const RunRequest& rq, bool check_out) {
   p.scenario = load_scenario(rq.scenario);
   // the run's input files, which no output may write over: gathered for a run that checks its
   // outputs, before the gait changes at t = 0 are taken out of the scenario
-  const std::vector<std::pair<std::string, std::string>> inputs =
-      check_out ? run_inputs(rq, p.scenario) : std::vector<std::pair<std::string, std::string>>{};
+  const InputFiles inputs = check_out ? run_inputs(rq, p.scenario) : InputFiles{};
   const Robot robot = resolve_robot(rq, p.scenario);
   check_planner_options(p.options, robot);
   RunGait run_gait = resolve_run_gait(rq, p.options, p.scenario, robot);

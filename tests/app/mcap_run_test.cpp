@@ -111,3 +111,45 @@ TEST(ExportMcap, TheNoteStaysOutOfAStreamTheOutputGoesTo) {
 
 }  // namespace
 }  // namespace pedgait::cli
+
+namespace pedgait::cli {
+namespace {
+
+// The commands that write one named output (urdf, export-mcap) or a folder's table (bench-gaits)
+// refuse an output that is one of their inputs: each wrote over its robot file (urdf's and
+// export-mcap's --out r.yaml left URDF or MCAP in the robot's place), or a gait file given to
+// bench-gaits, and said "wrote". The input is left as it was.
+TEST(Outputs, NoCommandWritesOverItsInputs) {
+  const TempDir dir;
+  const fs::path run = short_run(dir);
+  const std::string robot_text = read_text(std::string(PEDGAIT_SOURCE_DIR) + "/robots/chariot3.yaml");
+  const std::string robot = dir.write("r.yaml", robot_text);
+  const std::string hexapod =
+      dir.write("bench/bench.md", read_text(std::string(PEDGAIT_SOURCE_DIR) + "/robots/hexapod-walker.yaml"));
+  const std::string tripod = dir.write(
+      "bench/bench.csv", read_text(std::string(PEDGAIT_SOURCE_DIR) + "/gaits/tripod-by-names.yaml"));
+  const auto unchanged = [&] {
+    EXPECT_EQ(read_text(robot), robot_text);
+    EXPECT_EQ(read_text(tripod).rfind("# ", 0), 0u);
+  };
+  // urdf needs the physics model in the build: with one, --out is checked before it is written
+  const int urdf = run_command("urdf --robot " + robot + " --out " + robot);
+  EXPECT_NE(urdf, 0);
+  unchanged();
+  EXPECT_NE(export_command(run.string() + " --robot " + robot + " --out " + robot), 0);
+  unchanged();
+  // a gait file and the robot file as bench-gaits' tables, with hard links too
+  EXPECT_NE(run_command("bench-gaits --count 0 --duration 1 --robot " + hexapod + " --gaits " +
+                        tripod + " --out " + (dir.path() / "bench").string()),
+            0);
+  unchanged();
+  fs::create_directories(dir.path() / "sweep");
+  fs::create_hard_link(robot, dir.path() / "sweep" / "sweep.md");
+  EXPECT_NE(run_command("bench-gaits --count 0 --duration 1 --sweep --robot " + robot +
+                        " --gaits trot --out " + (dir.path() / "sweep").string()),
+            0);
+  unchanged();
+}
+
+}  // namespace
+}  // namespace pedgait::cli
