@@ -71,7 +71,13 @@ baselines::BenchOptions bench_options(const BenchRequest& rq) {
   // a run of the random set shorter than one planner cycle has nothing to simulate (as in `run`)
   Scenario random;
   random.duration = rq.duration;
-  if (rq.count > 0 && run_cycles(random, robot->cycle_time) == 0) {
+  long cycles = 1;
+  try {
+    if (rq.count > 0) cycles = run_cycles(random, robot->cycle_time);
+  } catch (const InputError& e) {
+    throw OptionError("--duration", e.reason());  // too many cycles: no file names it
+  }
+  if (cycles == 0) {
     throw OptionError("--duration", "the random sequences last " + format_number(rq.duration) +
                                         " s, less than one planner cycle of " + robot->name +
                                         " (" + format_number(robot->cycle_time) +

@@ -28,11 +28,13 @@ class InputError : public std::runtime_error {
   const std::string& file() const { return file_; }
   int line() const { return line_; }  // 1-based; 0 when unknown
   const std::string& field() const { return field_; }
+  const std::string& reason() const { return reason_; }  // the message without file and field
 
  private:
   std::string file_;
   int line_;
   std::string field_;
+  std::string reason_;
 };
 
 // What a path is when it is neither a regular file nor absent: the tests of the readers and

@@ -64,7 +64,8 @@ InputError::InputError(std::string file, int line, std::string field, const std:
     : std::runtime_error(one_line(where(file, line) + ": " + field + ": " + what)),
       file_(std::move(file)),
       line_(line),
-      field_(std::move(field)) {}
+      field_(std::move(field)),
+      reason_(what) {}
 
 SpecialFile special_file_kind(const std::string& path) noexcept {
   namespace fs = std::filesystem;

@@ -480,6 +480,10 @@ def test_physics_bench_options_are_checked():
     for duration in (0.0, -1.0, float("nan"), float("inf"), 86401.0):
         with pytest.raises(ValueError, match="duration"):
             pedgait.Bench(count=0, duration=duration)
+    # in range, but more cycles than a run may have: the message began with ": duration: "
+    with pytest.raises(pedgait.ConfigError, match=r"^duration: a run of 86400 s at a cycle time") as e:
+        pedgait.Bench(count=1, duration=86400.0)
+    assert e.value.field == "duration"
 
 
 def test_a_job_outside_the_bench_is_an_index_error_naming_the_range():
