@@ -166,6 +166,7 @@ baselines::BenchOptions bench_options(const BenchRequest& rq) {
   const SimulatorInfo& sim = require_simulator(rq.simulator);
   RunOptions options = rq.world;
   apply_planner_options(options, sim);
+  if (sim.check) sim.check(options);  // before any run, not in the first job
   o.simulator = [&sim, options](const Robot& r, std::uint64_t terrain_seed) {
     RunOptions world = options;
     world.seed = terrain_seed;

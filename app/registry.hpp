@@ -68,6 +68,11 @@ class OptionError : public std::runtime_error {
     // flags named in the message ("give --gait") are keywords too
     keyword_message_ = named + ": " + as_keywords(message);
   }
+  // A flag whose keyword is not its name ("--bump" and "bump_height").
+  OptionError(const std::string& flag, const std::string& message, const std::string& keyword)
+      : std::runtime_error(flag + ": " + message),
+        keyword_(keyword),
+        keyword_message_(keyword + ": " + as_keywords(message)) {}
   const std::string& keyword() const { return keyword_; }
   const std::string& keyword_message() const { return keyword_message_; }
 
@@ -111,6 +116,9 @@ struct SimulatorInfo {
   // other simulators read is refused with it.
   std::vector<std::string> options;
   SimulatorFactory make;
+  // Checks the options it reads against each other before any run (OptionError naming the
+  // flag); make() checks them again. Empty: nothing to check.
+  std::function<void(const RunOptions&)> check;
   // Why this build cannot run it (a part that was not built); empty when it can.
   std::string missing;
 };

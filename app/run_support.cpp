@@ -532,6 +532,7 @@ PreparedRun prepare_run(const RunRequest& rq, bool check_out) {
   PreparedRun p;
   p.options = rq.options;
   apply_planner_options(p.options, sim);
+  if (sim.check) sim.check(p.options);
   p.scenario = load_scenario(rq.scenario);
   // the run's input files, which no output may write over: gathered for a run that checks its
   // outputs, before the gait changes at t = 0 are taken out of the scenario

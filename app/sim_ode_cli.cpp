@@ -27,12 +27,13 @@ ode::OdeOptions ode_options(const RunOptions& options) {
 // honour").
 void check_terrain(const RunOptions& options) {
   if (options.terrain != "rough" || options.bump_height <= options.touchdown_depth) return;
-  throw CLI::ValidationError(
+  throw OptionError(
       "--bump",
       "a bump height of " + format_number(options.bump_height) +
           " m is more than the touchdown depth d = " + format_number(options.touchdown_depth) +
           " m (--touchdown-depth): with the wheels or the other feet on a bump a foot in a "
-          "hollow would not reach the ground; at most d");
+          "hollow would not reach the ground; at most d",
+      "bump_height");
 }
 
 // touchdown from contact, the bounds of the drives of a 65 kg robot (docs/physics.md), the
@@ -43,6 +44,7 @@ SimulatorInfo ode_info() {
   s.max_acceleration = ode::kDriveAcceleration;
   s.max_yaw_acceleration = ode::kDriveYawAcceleration;
   s.options = {"--terrain", "--seed", "--bump", "--touchdown-depth", "--solver-iterations"};
+  s.check = check_terrain;
   s.make = [](const Robot& robot, const RunOptions& options) -> std::unique_ptr<Simulator> {
     check_terrain(options);
     return std::make_unique<ode::OdeSimulator>(robot, ode_options(options));

@@ -587,6 +587,10 @@ PyRun run(const std::optional<std::filesystem::path>& gait, const std::filesyste
   rq.figures = figures;
   rq.options.rules = rules_from(rules);
   rq.options.terrain = terrain;
+  // rough ground is the physics simulation's (as --terrain is ode's flag, and as Bench says)
+  if (sim != "ode" && terrain != "flat") {
+    throw ConfigError("terrain", "applies to sim='ode' only, not to '" + sim + "'");
+  }
   rq.options.seed = whole_number<std::uint64_t>(seed, "seed");
   rq.options.bump_height = bump_height;
   // the keywords in the command line's ranges, checked with them (check_run_options)

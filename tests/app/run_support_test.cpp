@@ -193,6 +193,25 @@ TEST(RunChecks, AnUnwritableOutputFolderIsRefusedBeforeTheRun) {
 }
 
 #ifdef PEDGAIT_HAVE_SIM_ODE
+// Bumps higher than the touchdown depth d (a foot in a hollow would never find the ground) are
+// refused before the run, with the flags and d named, and no output folder is made; at d they
+// are run (d = 0.03 m, the physics simulation's default).
+TEST(RunChecks, BumpsHigherThanTheTouchdownDepthAreRefusedBeforeTheRun) {
+  const TempDir dir;
+  const std::string scenario = dir.write("a.yaml", std::string("gait: trot\n") + kShortCommands);
+  RunRequest rq = request(scenario, dir.path() / "out");
+  rq.simulator = "ode";
+  rq.options.terrain = "rough";
+  rq.options.bump_height = 0.031;
+  EXPECT_EQ(run_error(rq),
+            "--bump: a bump height of 0.031 m is more than the touchdown depth d = 0.03 m "
+            "(--touchdown-depth): with the wheels or the other feet on a bump a foot in a hollow "
+            "would not reach the ground; at most d");
+  EXPECT_FALSE(fs::exists(dir.path() / "out"));
+  rq.options.bump_height = 0.03;
+  EXPECT_EQ(execute_run(rq).cycles, 20u);
+}
+
 // A robot whose hardware cycle is no whole number of the physics simulation's 1 ms steps is an
 // error at the line of its file that sets it (it was a message naming neither file nor field)
 TEST(RunChecks, ARobotThePhysicsCannotStepIsNamedAtItsLine) {

@@ -486,6 +486,30 @@ def test_physics_bench_options_are_checked():
     assert e.value.field == "duration"
 
 
+def test_bumps_higher_than_the_touchdown_depth_are_refused_before_any_run(tmp_path):
+    # a RuntimeError in the command line's words ("--bump: ..."), and from Bench only in its
+    # first job: a ConfigError naming bump_height, when the run or the bench is made; nothing
+    # is written
+    fig12 = str(SOURCE / "scenarios" / "paper-fig12.yaml")
+    with pytest.raises(pedgait.ConfigError) as e:
+        pedgait.run(gait="trot", scenario=fig12, sim="ode", terrain="rough", bump_height=0.05)
+    if e.value.field == "sim":
+        pytest.skip(f"no physics simulation in this build: {e.value}")
+    with pytest.raises(pedgait.ConfigError, match=r"^bump_height: a bump height of 0.05 m is more than "
+                       r"the touchdown depth d = 0.03 m \(touchdown_depth\)") as e:
+        pedgait.run(gait="trot", scenario=fig12, sim="ode", terrain="rough", bump_height=0.05,
+                    out=tmp_path / "out")
+    assert e.value.field == "bump_height"
+    assert not (tmp_path / "out").exists()
+    with pytest.raises(pedgait.ConfigError, match="^bump_height: a bump height of 0.5 m") as e:
+        pedgait.Bench(count=1, sim="ode", terrain="rough", bump_height=0.5)
+    assert e.value.field == "bump_height"
+    # rough ground with the kinematic simulator was run on flat ground without a word
+    with pytest.raises(pedgait.ConfigError, match="^terrain: applies to sim='ode' only") as e:
+        pedgait.run(gait="trot", scenario=fig12, terrain="rough")
+    assert e.value.field == "terrain"
+
+
 def test_a_job_outside_the_bench_is_an_index_error_naming_the_range():
     bench = pedgait.Bench(count=1, duration=1.0, gaits=["trot"])
     n = bench.job_count
