@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "pedgait/workspace.hpp"
@@ -99,6 +100,32 @@ LegModel leg_model(const Robot& robot, const OdeModelParams& params, int i, cons
 ModelSpec build_model_spec(const Robot& robot, const OdeModelParams& params,
                            const LegArray<Vec3>& stance) {
   ModelSpec m;
+  // a body whose chassis (it spans the hips) or wheels reach farther than kMaxPhysicsReach covers
+  // much of the rough ground (a 48 m square): its collisions with the height field took minutes
+  // a step
+  const auto text = [](double x) {
+    std::ostringstream out;
+    out << x;
+    return out.str();
+  };
+  double reach = 0;
+  for (const LegSpec& leg : robot.legs) {
+    reach = std::max({reach, std::abs(leg.base.x), std::abs(leg.base.y)});
+  }
+  if (reach > kMaxPhysicsReach) {
+    throw ConfigError("legs", "a hip lies " + text(reach) +
+                                  " m from the body's centre along x or y: the physics "
+                                  "simulation models robots whose hips lie within " +
+                                  text(kMaxPhysicsReach) + " m of it");
+  }
+  if (robot.wheels.present &&
+      std::max({std::abs(robot.wheels.axle_x) + robot.wheels.diameter / 2,
+                robot.wheels.tread / 2 + robot.wheels.diameter / 2}) > kMaxPhysicsReach) {
+    throw ConfigError("wheels", "the wheels reach farther than " +
+                                    text(kMaxPhysicsReach) +
+                                    " m from the body's centre: the physics simulation models "
+                                    "robots within that reach");
+  }
   // without wheels the legs alone carry the body: no axle
   const double radius = robot.wheels.present ? robot.wheels.diameter / 2 : 0.0;
   m.axle_height = radius;

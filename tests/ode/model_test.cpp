@@ -71,6 +71,30 @@ TEST(OdeModel, TooLightARobotIsAConfigError) {
   }
 }
 
+// A hip or a wheel beyond kMaxPhysicsReach (5 m): a hip at 100 m made a chassis of 200 m, whose
+// collisions with the rough ground's height field took minutes a step. Up to it the model is
+// built.
+TEST(OdeModel, ARobotReachingBeyondTheModelsReachIsAConfigError) {
+  const auto field_of = [](const Robot& r) {
+    try {
+      build_model_spec(r, OdeModelParams{}, reference_stance(r));
+    } catch (const ConfigError& e) {
+      return e.field();
+    }
+    return std::string("built");
+  };
+  Robot r = chariot3();
+  EXPECT_EQ(field_of(r), "built");
+  r.legs[0].base.x = 5.01;
+  EXPECT_EQ(field_of(r), "legs");
+  r = chariot3();
+  r.legs[2].base.y = -100;
+  EXPECT_EQ(field_of(r), "legs");
+  r = chariot3();
+  r.wheels.tread = 2 * (5.0 - r.wheels.diameter / 2) + 0.01;
+  EXPECT_EQ(field_of(r), "wheels");
+}
+
 TEST(OdeModel, CentreOfMassProjectsOnTheRobots) {
   Robot r = chariot3();
   r.center_of_mass = {0.05, -0.02};

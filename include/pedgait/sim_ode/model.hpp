@@ -123,6 +123,10 @@ Vec3 foot_point(const Robot& robot, const OdeModelParams& params, int leg, const
 // that the wheels and legs leave, placed so that the whole robot's centre of mass projects on
 // robot.center_of_mass. Throws ConfigError when the parts weigh more than the robot.
 // `stance` holds the first robot.leg_count() feet.
+// How far from the body's centre (along x or y) its hips and wheels may reach in the physics
+// model [m]; build_model_spec refuses a robot beyond it (ConfigError, field "legs" or "wheels").
+inline constexpr double kMaxPhysicsReach = 5.0;
+
 ModelSpec build_model_spec(const Robot& robot, const OdeModelParams& params,
                            const LegArray<Vec3>& stance);
 
