@@ -805,8 +805,28 @@ RunOutcome execute_run(const RunRequest& rq) {
 #endif
   if (!rq.keep_rows) o.log.rows.clear();
   if (!failures.empty()) {
+    // the outputs of an earlier run in the folder that this one did not write are not of its
+    // log: removed, so that the folder holds one run
+    std::vector<std::string> removed;
+    std::error_code ec;
+    for (const char* name : {"figures", "view.html", "run.mcap"}) {
+      const std::string ours = std::string(", ") + name + (name[0] == 'f' ? "/" : "");
+      const fs::file_status st = fs::symlink_status(o.dir / name, ec);
+      const bool earlier = name[0] == 'f' ? fs::is_directory(st) : fs::is_regular_file(st);
+      if (notes.find(ours) != std::string::npos || !earlier) continue;
+      if (fs::remove_all(o.dir / name, ec) > 0 && !ec) {
+        removed.push_back(std::string(name) + (name[0] == 'f' ? "/" : ""));
+      }
+    }
+    std::string earlier;
+    for (std::size_t k = 0; k < removed.size(); ++k) {
+      earlier += (k == 0 ? "" : k + 1 == removed.size() ? " and " : ", ") + removed[k];
+    }
     throw std::runtime_error(failures + " (" + (o.dir / "log.csv").string() +
-                             " and summary.json were written)");
+                             " and summary.json were written" +
+                             (earlier.empty() ? "" : "; the earlier run's " + earlier +
+                                                         " were removed: they were not of this run") +
+                             ")");
   }
   if (!rq.quiet) print_summary(o, notes);
   if (rq.strict && !o.log.problems.empty()) {

@@ -623,6 +623,36 @@ TEST(Outputs, AFullDiskIsAnErrorAndLeavesNoPartialFile) {
   EXPECT_TRUE(left.empty()) << left.front();
 }
 
+// A run that writes its log and summary and then fails (its figures: a gnuplot that fails) into
+// the folder of an earlier run removes that run's figures and view.html: they were left beside
+// the new log, of another run.
+TEST(Outputs, ARunThatFailsAfterItsLogLeavesNoOutputOfAnEarlierRun) {
+  if (!gnuplot_found()) GTEST_SKIP() << "no gnuplot: the figures are not written";
+  const TempDir dir;
+  RunRequest rq = request(dir.write("short.yaml", std::string("gait: trot\n") + kShortCommands),
+                          dir.path() / "run");
+  rq.figures = true;
+  (void)execute_run(rq);
+  ASSERT_TRUE(fs::is_directory(dir.path() / "run" / "figures"));
+  const bool viewer = fs::is_regular_file(dir.path() / "run" / "view.html");
+  // a gnuplot that writes nothing
+  const std::string fake = dir.write("bin/gnuplot", "#!/bin/sh\nexit 1\n");
+  fs::permissions(fake, fs::perms::owner_all);
+  const ScopedEnv path("PATH", (dir.path() / "bin").c_str());
+  const std::string what = run_error(rq);
+  EXPECT_NE(what.find(std::string("summary.json were written; the earlier run's figures/") +
+                      (viewer ? " and view.html" : "") +
+                      " were removed: they were not of this run)"),
+            std::string::npos)
+      << what;
+  std::vector<std::string> left;
+  for (const auto& entry : fs::directory_iterator(dir.path() / "run")) {
+    left.push_back(entry.path().filename().string());
+  }
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"log.csv", "summary.json"}));
+}
+
 // A run whose MCAP the disk cannot hold stops once its first cycles have shown the file's size
 // (a 10-minute trot: about 270 MB, on a tmpfs of 40 MB), with an error naming run.mcap and the
 // sizes, and leaves nothing; a short run on the same disk is written.
