@@ -234,8 +234,13 @@ Robot read_robot(YamlReader& rd, const YAML::Node& root) {
   double front_back = 0.92, left_right = 0.40;
   optional(root, "", "leg_bases", [&](auto& n, auto& field) {
     rd.check_keys(n, field, {"front_back", "left_right"});
-    optional(n, field, "front_back", [&](auto& x, auto& f) { front_back = rd.number(x, f); });
-    optional(n, field, "left_right", [&](auto& x, auto& f) { left_right = rd.number(x, f); });
+    // the hips stand at half these from the centre, within the +-1000 m of every hip: checked
+    // here, where the file's key and value are known (validate names each leg's base)
+    const NumberBounds within{.at_least = -2000.0, .at_most = 2000.0};
+    optional(n, field, "front_back",
+             [&](auto& x, auto& f) { front_back = rd.number(x, f, within); });
+    optional(n, field, "left_right",
+             [&](auto& x, auto& f) { left_right = rd.number(x, f, within); });
   });
   SectorSpec shared;
   optional(root, "", "workspace",

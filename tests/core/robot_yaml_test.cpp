@@ -314,6 +314,18 @@ TEST(RobotYamlErrors, KeysOfAnyNodeTypeDuplicatesAndASecondDocument) {
   EXPECT_EQ(std::string(e.what()).find("conversion"), std::string::npos) << e.what();
 }
 
+// leg_bases past the hips' range was named "base" with half the value and no line: the key as
+// written, on its line
+TEST(RobotYamlErrors, LegBasesPastTheHipsRangeAreNamedAsWritten) {
+  TempDir dir;
+  expect_error(dir.write("fb.yaml", "mass: 60\nleg_bases:\n  front_back: 2500\n"), 3,
+               "leg_bases.front_back");
+  expect_error(dir.write("lr.yaml", "leg_bases: {front_back: 0.9, left_right: -2001}\n"), 1,
+               "leg_bases.left_right");
+  const InputError e = load_error(dir.write("fb2.yaml", "leg_bases:\n  front_back: 2500\n"));
+  EXPECT_NE(std::string(e.what()).find("must be <= 2000"), std::string::npos) << e.what();
+}
+
 TEST(RobotYamlErrors, ANameThatIsNotUtf8IsRefusedOnItsLine) {
   TempDir dir;
   expect_error(dir.write("name.yaml", "mass: 60\nname: Chariot\xff\n"), 2, "name");
