@@ -210,6 +210,23 @@ class SpikeFinder {
 
 }  // namespace
 
+namespace {
+// integral_speed summed in long double, for compare_runs: the sum of a log's finite speeds (up
+// to 1.8e308 each) over a run does not overflow, so that its ratios stay defined
+long double wide_integral_speed(const RunLog& log, double t0, double t1, bool yaw) {
+  const double dt = cycle_of(log);
+  long double sum = 0;
+  for (const CycleRecord& r : log.rows) {
+    // the twist of a row holds over (t - dt, t]
+    const double a = std::max(t0, r.t - dt), b = std::min(t1, r.t);
+    if (b > a) {
+      sum += static_cast<long double>(std::abs(yaw ? r.out.limited.w : r.out.limited.v)) * (b - a);
+    }
+  }
+  return sum;
+}
+}  // namespace
+
 double integral_speed(const RunLog& log, double t0, double t1, bool yaw) {
   const double dt = cycle_of(log);
   double sum = 0;
@@ -435,22 +452,26 @@ RunMetrics compute_metrics(const RunLog& log) {
 
 Comparison compare_runs(const RunLog& a, const RunLog& b) {
   Comparison c;
-  // a ratio against a run that neither moves nor turns in the window is undefined (NaN), not 0
-  const auto ratio = [](double x, double y) {
-    return y > 0 ? x / y : std::numeric_limits<double>::quiet_NaN();
+  // a ratio against a run that neither moves nor turns in the window is undefined (NaN), not 0;
+  // the integrals in long double, so that huge finite speeds give a ratio, not inf / inf
+  const auto ratio = [](long double x, long double y) {
+    return y > 0 ? static_cast<double>(x / y) : std::numeric_limits<double>::quiet_NaN();
+  };
+  const auto integral = [](const RunLog& log, double t0, double t1, bool yaw) {
+    return wide_integral_speed(log, t0, t1, yaw);
   };
   // eq. (23): straight speed over 0-10 s and 15-33 s
-  c.k_s = ratio(integral_speed(a, 0, 10, false) + integral_speed(a, 15, 33, false),
-                integral_speed(b, 0, 10, false) + integral_speed(b, 15, 33, false));
+  c.k_s = ratio(integral(a, 0, 10, false) + integral(a, 15, 33, false),
+                integral(b, 0, 10, false) + integral(b, 15, 33, false));
   // eq. (24): yaw rate over 10-15, 20-25, 30-33 s, weighted 5/13, 5/13, 3/13
   const double windows[3][3] = {{10, 15, 5.0 / 13}, {20, 25, 5.0 / 13}, {30, 33, 3.0 / 13}};
   for (const auto& w : windows) {
-    c.k_r += w[2] * ratio(integral_speed(a, w[0], w[1], true), integral_speed(b, w[0], w[1], true));
+    c.k_r += w[2] * ratio(integral(a, w[0], w[1], true), integral(b, w[0], w[1], true));
   }
   // the means over each run's own length (the runs may differ in length): integral over time
   const double ta = a.rows.empty() ? 0 : a.rows.back().t, tb = b.rows.empty() ? 0 : b.rows.back().t;
-  const auto mean = [](const RunLog& log, double t, bool yaw) {
-    return t > 0 ? integral_speed(log, 0, t, yaw) / t : 0.0;
+  const auto mean = [&](const RunLog& log, double t, bool yaw) {
+    return t > 0 ? integral(log, 0, t, yaw) / t : 0.0L;
   };
   c.mean_speed_ratio = ratio(mean(a, ta, false), mean(b, tb, false));
   c.mean_yaw_ratio = ratio(mean(a, ta, true), mean(b, tb, true));

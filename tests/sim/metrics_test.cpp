@@ -724,6 +724,20 @@ TEST(CompareRuns, ConstantSpeedsGiveTheSpeedRatio) {
   EXPECT_NEAR(compare_runs(b, a).k_s, 1.0 / 3, 1e-12);
 }
 
+// Speeds near the largest double (1e308, finite, read from a log as they are): the integrals
+// overflowed to inf, and K_s was inf against a normal run and "undefined" against itself. The
+// ratios are those of the speeds.
+TEST(CompareRuns, HugeFiniteSpeedsGiveTheirRatio) {
+  const RunLog huge = make_log(280, 0.125, [](int, CycleRecord& r) { r.out.limited = {1e308, 1e308}; });
+  const RunLog half = make_log(280, 0.125, [](int, CycleRecord& r) { r.out.limited = {5e307, 5e307}; });
+  const Comparison self = compare_runs(huge, huge);
+  EXPECT_NEAR(self.k_s, 1.0, 1e-12);
+  EXPECT_NEAR(self.k_r, 1.0, 1e-12);
+  EXPECT_NEAR(self.mean_speed_ratio, 1.0, 1e-12);
+  EXPECT_NEAR(compare_runs(huge, half).k_s, 2.0, 1e-12);
+  EXPECT_NEAR(compare_runs(half, huge).mean_yaw_ratio, 0.5, 1e-12);
+}
+
 TEST(CompareRuns, AgainstARunThatNeverMovesTheRatiosAreUndefined) {
   // b stands still for 35 s, then moves straight on: K_s and the whole run's speed ratio are
   // defined, but b never turns, so K_r and the yaw ratio are undefined (NaN), not 0; against a
