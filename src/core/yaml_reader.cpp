@@ -259,6 +259,14 @@ YAML::Node load_one_document(const std::string& text, const std::string& file_na
       throw InputError(file_name, 1, "yaml", "the file is UTF-16 or UTF-32: save it as UTF-8");
     }
   }
+  // a line ended by a carriage return alone (an old Mac text file): the parser reads the whole
+  // file as one line and finds a ':' where none can stand
+  for (std::size_t cr = text.find('\r'); cr != std::string::npos; cr = text.find('\r', cr + 1)) {
+    if (cr + 1 < text.size() && text[cr + 1] == '\n') continue;
+    throw InputError(file_name, line_and_column(text, cr).first, "yaml",
+                     "a line ends in a carriage return alone (an old Mac text file): save the "
+                     "file with line feeds (LF or CRLF)");
+  }
   std::istringstream in(text);
   DocumentCheck check(text);
   try {

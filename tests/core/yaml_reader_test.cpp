@@ -135,6 +135,17 @@ TEST(LoadOneDocument, SyntaxErrorsInTheProjectsWords) {
   expect_error([] { load(",ass\nma\x86\x86\x86\x1c\n"); }, 1, "yaml", "not valid YAML");
 }
 
+// Lines ended by a carriage return alone were read as one line: "a ':' where no value can
+// stand". CRLF is read as it was.
+TEST(LoadOneDocument, LinesEndedByACarriageReturnAloneAreRefused) {
+  expect_error([] { load("gait: trot\rduration: 3\r"); }, 1, "yaml",
+               "a line ends in a carriage return alone (an old Mac text file)");
+  expect_error([] { load("a: 1\r\nb: 2\rc: 3\r\n"); }, 2, "yaml", "carriage return alone");
+  EXPECT_EQ(load("a: 1\r\nb: 2\r\n")["b"].as<int>(), 2);
+  // and at the very end
+  expect_error([] { load("a: 1\nb: 2\r"); }, 2, "yaml", "carriage return alone");
+}
+
 // A raw control character (a NUL byte) where the parser stops was reported in the parser's words,
 // "an unknown escape in a quoted string", in a file with no quote: it is named with its line,
 // column and code. One after the parser's error leaves that error as it is.
