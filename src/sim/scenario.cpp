@@ -232,6 +232,12 @@ Scenario read_command_table(std::istream& in, const std::string& file_name, bool
     // a UTF-8 byte-order mark before the first line (spreadsheets write one) is not content
     if (line_number == 1 && line.starts_with("\xEF\xBB\xBF")) line.erase(0, 3);
     const std::string_view content = trim(line);
+    // lines ended by a carriage return alone (an old Mac text file) read as one
+    if (content.find('\r') != std::string_view::npos) {
+      throw InputError(file_name, line_number, have_header ? "row" : "header",
+                       "a line ends in a carriage return alone (an old Mac text file): save the "
+                       "file with line feeds (LF or CRLF)");
+    }
     if (content.empty() || content.front() == '#') continue;
     const auto fields = split_fields(content);
     // the header comes first: exactly t,v,w, or t,v,w,gait

@@ -183,6 +183,9 @@ TEST(ParseCommandTable, ErrorsNameFileLineAndField) {
       {"v,t,w\n", 1, "header", "not a command table"},
       {"0,0.5,0\n", 1, "header", "expected the header 't,v,w'"},
       {"t,v,w\n", 1, "t", "no command rows"},
+      // lines ended by a carriage return alone (read as one line); CRLF is read
+      {"t,v,w\r0,0.3,0\r3,0.3,0\r", 1, "header", "a line ends in a carriage return alone"},
+      {"t,v,w\r\n0,0.3,0\r3,0.3,0\r\n", 2, "row", "a line ends in a carriage return alone"},
       {"t,v,w\n# c\n", 2, "t", "no command rows"},
       {"t,v,w\n0,0.5,0\n1,abc,0\n", 3, "v", "not a number 'abc'"},
       {"t,v,w\nx,0.5,0\n", 2, "t", "not a number 'x'"},
