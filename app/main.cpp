@@ -25,8 +25,8 @@ int main(int argc, char** argv) {
     return pedgait::cli::report_error(e);
   }
   // what a command wrote to standard output (urdf, compare) reaches it here at the latest: a
-  // stream that could not take it (a full disk, /dev/full, a closed pipe) is an error, not a
-  // silent exit 0
+  // stream that could not take it (a full disk, /dev/full) is an error, not a silent exit 0 (a
+  // closed pipe ends the tool by SIGPIPE before)
   errno = 0;
   std::cout.flush();
   if (std::fflush(stdout) != 0 || std::ferror(stdout) != 0 || !std::cout) {

@@ -777,21 +777,26 @@ RunOutcome execute_run(const RunRequest& rq) {
   const std::string summary = dump_json(o.summary);
   write_file_atomically(o.dir / "summary.json", [&](std::ostream& f) { f << summary << '\n'; });
   std::string failures;  // outputs that could not be written; the run is then an error
+  // the outputs this run should have written and did not (failed, or not reached after a
+  // failure): an earlier run's of those names are not of this run
+  bool figures_stale = false, view_stale = false;
   if (FigureWriter* figures = sink.figures()) {
     std::string msg;
     switch (figures->finish(o.log, msg)) {
       case FiguresResult::kWritten:
         notes += ", figures/";
         break;
-      case FiguresResult::kNoGnuplot:
+      case FiguresResult::kNoGnuplot:  // this run's data and script are there
         std::fprintf(stderr, "pedgait: %s\n", msg.c_str());
         break;
       case FiguresResult::kFailed:
         failures = msg;
+        figures_stale = true;
         break;
     }
   }
 #ifdef PEDGAIT_HAVE_VIEWER
+  if (!find_viewer_html().empty()) view_stale = !failures.empty();  // not reached
   if (failures.empty()) {
     std::string msg;
     if (sink.view().finish(o.summary, msg)) {
@@ -800,23 +805,24 @@ RunOutcome execute_run(const RunRequest& rq) {
       if (!rq.quiet) std::fprintf(stderr, "pedgait: %s\n", msg.c_str());
     } else {
       failures = msg;
+      view_stale = true;
     }
   }
 #endif
   if (!rq.keep_rows) o.log.rows.clear();
   if (!failures.empty()) {
-    // the outputs of an earlier run in the folder that this one did not write are not of its
-    // log: removed, so that the folder holds one run
+    // the outputs of an earlier run in the folder that this one should have replaced and did
+    // not are not of its log: removed, so that the folder holds one run (a run.mcap asked for
+    // is written before the log)
     std::vector<std::string> removed;
     std::error_code ec;
-    for (const char* name : {"figures", "view.html", "run.mcap"}) {
-      const std::string ours = std::string(", ") + name + (name[0] == 'f' ? "/" : "");
-      const fs::file_status st = fs::symlink_status(o.dir / name, ec);
-      const bool earlier = name[0] == 'f' ? fs::is_directory(st) : fs::is_regular_file(st);
-      if (notes.find(ours) != std::string::npos || !earlier) continue;
-      if (fs::remove_all(o.dir / name, ec) > 0 && !ec) {
-        removed.push_back(std::string(name) + (name[0] == 'f' ? "/" : ""));
-      }
+    if (figures_stale && fs::is_directory(fs::symlink_status(o.dir / "figures", ec)) &&
+        fs::remove_all(o.dir / "figures", ec) > 0 && !ec) {
+      removed.emplace_back("figures/");
+    }
+    if (view_stale && fs::is_regular_file(fs::symlink_status(o.dir / "view.html", ec)) &&
+        fs::remove(o.dir / "view.html", ec) && !ec) {
+      removed.emplace_back("view.html");
     }
     std::string earlier;
     for (std::size_t k = 0; k < removed.size(); ++k) {

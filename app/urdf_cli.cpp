@@ -30,12 +30,10 @@ void add_urdf(CLI::App& app) {
 #ifdef PEDGAIT_HAVE_SIM_ODE
       const Robot robot = load_robot_or_default(rq->robot);
       const std::string text = ode::robot_urdf(robot);
-      if (!rq->out.empty()) {
-        refuse_writing_over(rq->out, {{"robot file", rq->robot}}, "--out", "the", "the URDF");
-      }
       if (rq->out.empty()) {
         std::cout << text;
       } else {
+        refuse_writing_over(rq->out, {{"robot file", rq->robot}}, "--out", "the", "the URDF");
         write_file_atomically(rq->out, [&](std::ostream& f) { f << text; });
         note_stream(rq->out) << "wrote " << rq->out << '\n';
       }

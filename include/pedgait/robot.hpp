@@ -95,6 +95,9 @@ struct ActuatorSpec {
   double wheel_power = 40.0;
 };
 
+// The largest length of a robot file (a link, a hip's coordinate) [m] (validate).
+inline constexpr double kMaxRobotLength = 1e3;
+
 struct Robot {
   std::string name = "Chariot III";
   std::vector<LegSpec> legs;  // 2 to kMaxLegs legs

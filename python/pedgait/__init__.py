@@ -78,8 +78,9 @@ def _reduce_ex(self, protocol):
 def _reduce(self):
     # protocol 2's reduction (object.__reduce_ex__ would call this __reduce__ again)
     cls = type(self)
-    if cls.__getstate__ is object.__getstate__:
-        raise TypeError(f"cannot pickle {cls.__module__}.{cls.__qualname__!r} object")
+    # object.__getstate__ is there from Python 3.11 on
+    if getattr(cls, "__getstate__", None) is getattr(object, "__getstate__", None):
+        raise TypeError(f"cannot pickle '{cls.__module__}.{cls.__qualname__}' object")
     return copyreg.__newobj__, (cls,), self.__getstate__()
 
 

@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <optional>
@@ -587,9 +588,13 @@ PyRun run(const std::optional<std::filesystem::path>& gait, const std::filesyste
   rq.figures = figures;
   rq.options.rules = rules_from(rules);
   rq.options.terrain = terrain;
-  // rough ground is the physics simulation's (as --terrain is ode's flag, and as Bench says)
-  if (sim != "ode" && terrain != "flat") {
-    throw ConfigError("terrain", "applies to sim='ode' only, not to '" + sim + "'");
+  // rough ground only for a simulator that reads --terrain (the command line refuses the flag
+  // for the others, and so does Bench)
+  const cli::SimulatorInfo& info = cli::require_simulator(sim);
+  if (terrain != "flat" &&
+      std::find(info.options.begin(), info.options.end(), "--terrain") == info.options.end()) {
+    throw ConfigError("terrain", "applies to a simulator with terrain (sim='ode'), not to '" +
+                                     sim + "'");
   }
   rq.options.seed = whole_number<std::uint64_t>(seed, "seed");
   rq.options.bump_height = bump_height;

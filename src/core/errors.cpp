@@ -65,7 +65,7 @@ InputError::InputError(std::string file, int line, std::string field, const std:
       file_(std::move(file)),
       line_(line),
       field_(std::move(field)),
-      reason_(what) {}
+      reason_(one_line(what)) {}
 
 SpecialFile special_file_kind(const std::string& path) noexcept {
   namespace fs = std::filesystem;

@@ -100,7 +100,7 @@ void for_sector_samples(const Sector& s, const SectorSpec& w, F&& f) {
 // length over a speed below 1e6 s, and the reach, sector and return computations cannot
 // overflow or divide by a number near zero (a thigh of 1e200 m would make the inverse
 // kinematics NaN and pass every comparison).
-constexpr double kMinLength = 1e-3, kMaxLength = 1e3;  // [m]
+constexpr double kMinLength = 1e-3, kMaxLength = kMaxRobotLength;  // [m]
 constexpr double kMinSpeed = 1e-3, kMaxSpeed = 1e3;    // [m/s], [rad/s]
 constexpr double kMinCycle = 1e-4, kMaxCycle = 10;     // cycle times [s]
 constexpr double kMaxMarginTime = 1e3;                 // [s]

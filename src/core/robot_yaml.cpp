@@ -236,7 +236,7 @@ Robot read_robot(YamlReader& rd, const YAML::Node& root) {
     rd.check_keys(n, field, {"front_back", "left_right"});
     // the hips stand at half these from the centre, within the +-1000 m of every hip: checked
     // here, where the file's key and value are known (validate names each leg's base)
-    const NumberBounds within{.at_least = -2000.0, .at_most = 2000.0};
+    const NumberBounds within{.at_least = -2 * kMaxRobotLength, .at_most = 2 * kMaxRobotLength};
     optional(n, field, "front_back",
              [&](auto& x, auto& f) { front_back = rd.number(x, f, within); });
     optional(n, field, "left_right",

@@ -97,12 +97,7 @@ LegModel leg_model(const Robot& robot, const OdeModelParams& params, int i, cons
 
 
 
-ModelSpec build_model_spec(const Robot& robot, const OdeModelParams& params,
-                           const LegArray<Vec3>& stance) {
-  ModelSpec m;
-  // a body whose chassis (it spans the hips) or wheels reach farther than kMaxPhysicsReach covers
-  // much of the rough ground (a 48 m square): its collisions with the height field took minutes
-  // a step
+void check_physics_reach(const Robot& robot) {
   const auto text = [](double x) {
     std::ostringstream out;
     out << x;
@@ -121,11 +116,15 @@ ModelSpec build_model_spec(const Robot& robot, const OdeModelParams& params,
   if (robot.wheels.present &&
       std::max({std::abs(robot.wheels.axle_x) + robot.wheels.diameter / 2,
                 robot.wheels.tread / 2 + robot.wheels.diameter / 2}) > kMaxPhysicsReach) {
-    throw ConfigError("wheels", "the wheels reach farther than " +
-                                    text(kMaxPhysicsReach) +
+    throw ConfigError("wheels", "the wheels reach farther than " + text(kMaxPhysicsReach) +
                                     " m from the body's centre: the physics simulation models "
                                     "robots within that reach");
   }
+}
+
+ModelSpec build_model_spec(const Robot& robot, const OdeModelParams& params,
+                           const LegArray<Vec3>& stance) {
+  ModelSpec m;
   // without wheels the legs alone carry the body: no axle
   const double radius = robot.wheels.present ? robot.wheels.diameter / 2 : 0.0;
   m.axle_height = radius;

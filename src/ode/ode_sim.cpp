@@ -76,6 +76,7 @@ OdeSimulator::OdeSimulator(const Robot& robot, const OdeOptions& options)
       wheels_(robot_.wheels.present),
       holds_load_(!wheels_ && options.load_feedforward_time > 0),
       stance_force_(options.stance_force * (4.0 / legs_)) {
+  check_physics_reach(robot_);
   if (!(options.stance_force >= 0) || !(options.stance_force_gain >= 0) ||
       !(options.stance_trim_max >= 0) ||
       !std::isfinite(options.stance_force + options.stance_force_gain + options.stance_trim_max)) {

@@ -210,30 +210,13 @@ class SpikeFinder {
 
 }  // namespace
 
-namespace {
-// integral_speed summed in long double, for compare_runs: the sum of a log's finite speeds (up
-// to 1.8e308 each) over a run does not overflow, so that its ratios stay defined
-long double wide_integral_speed(const RunLog& log, double t0, double t1, bool yaw) {
-  const double dt = cycle_of(log);
-  long double sum = 0;
-  for (const CycleRecord& r : log.rows) {
-    // the twist of a row holds over (t - dt, t]
-    const double a = std::max(t0, r.t - dt), b = std::min(t1, r.t);
-    if (b > a) {
-      sum += static_cast<long double>(std::abs(yaw ? r.out.limited.w : r.out.limited.v)) * (b - a);
-    }
-  }
-  return sum;
-}
-}  // namespace
-
-double integral_speed(const RunLog& log, double t0, double t1, bool yaw) {
+double integral_speed(const RunLog& log, double t0, double t1, bool yaw, double unit) {
   const double dt = cycle_of(log);
   double sum = 0;
   for (const CycleRecord& r : log.rows) {
     // the twist of a row holds over (t - dt, t]
     const double a = std::max(t0, r.t - dt), b = std::min(t1, r.t);
-    if (b > a) sum += std::abs(yaw ? r.out.limited.w : r.out.limited.v) * (b - a);
+    if (b > a) sum += std::abs(yaw ? r.out.limited.w : r.out.limited.v) / unit * (b - a);
   }
   return sum;
 }
@@ -452,13 +435,21 @@ RunMetrics compute_metrics(const RunLog& log) {
 
 Comparison compare_runs(const RunLog& a, const RunLog& b) {
   Comparison c;
-  // a ratio against a run that neither moves nor turns in the window is undefined (NaN), not 0;
-  // the integrals in long double, so that huge finite speeds give a ratio, not inf / inf
-  const auto ratio = [](long double x, long double y) {
-    return y > 0 ? static_cast<double>(x / y) : std::numeric_limits<double>::quiet_NaN();
+  // a ratio against a run that neither moves nor turns in the window is undefined (NaN), not 0
+  const auto ratio = [](double x, double y) {
+    return y > 0 ? x / y : std::numeric_limits<double>::quiet_NaN();
   };
-  const auto integral = [](const RunLog& log, double t0, double t1, bool yaw) {
-    return wide_integral_speed(log, t0, t1, yaw);
+  // the speeds in units of the largest of both runs' where that is above 1: huge finite speeds
+  // (1e308, read from a log as they are) then give their ratio, where their sums overflowed
+  double top_v = 1, top_w = 1;
+  for (const RunLog* log : {&a, &b}) {
+    for (const CycleRecord& r : log->rows) {
+      top_v = std::max(top_v, std::abs(r.out.limited.v));
+      top_w = std::max(top_w, std::abs(r.out.limited.w));
+    }
+  }
+  const auto integral = [&](const RunLog& log, double t0, double t1, bool yaw) {
+    return integral_speed(log, t0, t1, yaw, yaw ? top_w : top_v);
   };
   // eq. (23): straight speed over 0-10 s and 15-33 s
   c.k_s = ratio(integral(a, 0, 10, false) + integral(a, 15, 33, false),
@@ -471,7 +462,7 @@ Comparison compare_runs(const RunLog& a, const RunLog& b) {
   // the means over each run's own length (the runs may differ in length): integral over time
   const double ta = a.rows.empty() ? 0 : a.rows.back().t, tb = b.rows.empty() ? 0 : b.rows.back().t;
   const auto mean = [&](const RunLog& log, double t, bool yaw) {
-    return t > 0 ? integral(log, 0, t, yaw) / t : 0.0L;
+    return t > 0 ? integral(log, 0, t, yaw) / t : 0.0;
   };
   c.mean_speed_ratio = ratio(mean(a, ta, false), mean(b, tb, false));
   c.mean_yaw_ratio = ratio(mean(a, ta, true), mean(b, tb, true));

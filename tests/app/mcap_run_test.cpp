@@ -132,22 +132,33 @@ TEST(Outputs, NoCommandWritesOverItsInputs) {
     EXPECT_EQ(read_text(robot), robot_text);
     EXPECT_EQ(read_text(tripod).rfind("# ", 0), 0u);
   };
+  // the command refused, saying what it would write over
+  const auto refused = [](const std::string& args, const std::string& message) {
+    ::testing::internal::CaptureStderr();
+    const int code = run_command(args);
+    const std::string err = ::testing::internal::GetCapturedStderr();
+    EXPECT_NE(code, 0) << args;
+    EXPECT_NE(err.find(message), std::string::npos) << args << ": " << err;
+  };
   // urdf needs the physics model in the build: with one, --out is checked before it is written
-  const int urdf = run_command("urdf --robot " + robot + " --out " + robot);
-  EXPECT_NE(urdf, 0);
+#ifdef PEDGAIT_HAVE_SIM_ODE
+  refused("urdf --robot " + robot + " --out " + robot,
+          "is the robot file (" + robot + "): the URDF would write over it");
   unchanged();
-  EXPECT_NE(export_command(run.string() + " --robot " + robot + " --out " + robot), 0);
+#endif
+  refused("export-mcap " + run.string() + " --robot " + robot + " --out " + robot,
+          "is the robot file (" + robot + "): the MCAP would write over it");
   unchanged();
   // a gait file and the robot file as bench-gaits' tables, with hard links too
-  EXPECT_NE(run_command("bench-gaits --count 0 --duration 1 --robot " + hexapod + " --gaits " +
-                        tripod + " --out " + (dir.path() / "bench").string()),
-            0);
+  refused("bench-gaits --count 0 --duration 1 --robot " + hexapod + " --gaits " + tripod +
+              " --out " + (dir.path() / "bench").string(),
+          "is the bench's gait file (" + tripod + "): the bench would write over it");
   unchanged();
   fs::create_directories(dir.path() / "sweep");
   fs::create_hard_link(robot, dir.path() / "sweep" / "sweep.md");
-  EXPECT_NE(run_command("bench-gaits --count 0 --duration 1 --sweep --robot " + robot +
-                        " --gaits trot --out " + (dir.path() / "sweep").string()),
-            0);
+  refused("bench-gaits --count 0 --duration 1 --sweep --robot " + robot + " --gaits trot --out " +
+              (dir.path() / "sweep").string(),
+          "is the bench's robot file (" + robot + "): the bench would write over it");
   unchanged();
 }
 

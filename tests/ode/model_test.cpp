@@ -1,6 +1,7 @@
 // Tests of src/ode/model.cpp: masses, joint placement and axes, limits and torque bounds taken
 // from the robot (also from a robot YAML); six-legged robots with and without wheels.
 #include "pedgait/sim_ode/model.hpp"
+#include "pedgait/sim_ode/ode_sim.hpp"
 
 #include <gtest/gtest.h>
 
@@ -72,27 +73,31 @@ TEST(OdeModel, TooLightARobotIsAConfigError) {
 }
 
 // A hip or a wheel beyond kMaxPhysicsReach (5 m): a hip at 100 m made a chassis of 200 m, whose
-// collisions with the rough ground's height field took minutes a step. Up to it the model is
-// built.
-TEST(OdeModel, ARobotReachingBeyondTheModelsReachIsAConfigError) {
+// collisions with the rough ground's height field took minutes a step. Up to it the simulation
+// is made; the model itself (for a URDF) is built whatever the reach.
+TEST(OdeModel, ARobotReachingBeyondTheSimulationsReachIsAConfigError) {
   const auto field_of = [](const Robot& r) {
     try {
-      build_model_spec(r, OdeModelParams{}, reference_stance(r));
+      check_physics_reach(r);
     } catch (const ConfigError& e) {
       return e.field();
     }
-    return std::string("built");
+    return std::string("held");
   };
   Robot r = chariot3();
-  EXPECT_EQ(field_of(r), "built");
+  EXPECT_EQ(field_of(r), "held");
   r.legs[0].base.x = 5.01;
   EXPECT_EQ(field_of(r), "legs");
+  EXPECT_NO_THROW(build_model_spec(r, OdeModelParams{}, reference_stance(r)));
+  EXPECT_THROW(OdeSimulator(r, OdeOptions{}), ConfigError);
   r = chariot3();
   r.legs[2].base.y = -100;
   EXPECT_EQ(field_of(r), "legs");
   r = chariot3();
   r.wheels.tread = 2 * (5.0 - r.wheels.diameter / 2) + 0.01;
   EXPECT_EQ(field_of(r), "wheels");
+  r.wheels.tread -= 0.02;
+  EXPECT_EQ(field_of(r), "held");
 }
 
 TEST(OdeModel, CentreOfMassProjectsOnTheRobots) {

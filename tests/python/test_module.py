@@ -505,9 +505,13 @@ def test_bumps_higher_than_the_touchdown_depth_are_refused_before_any_run(tmp_pa
         pedgait.Bench(count=1, sim="ode", terrain="rough", bump_height=0.5)
     assert e.value.field == "bump_height"
     # rough ground with the kinematic simulator was run on flat ground without a word
-    with pytest.raises(pedgait.ConfigError, match="^terrain: applies to sim='ode' only") as e:
+    with pytest.raises(pedgait.ConfigError, match="^terrain: applies to a simulator with terrain") as e:
         pedgait.run(gait="trot", scenario=fig12, terrain="rough")
     assert e.value.field == "terrain"
+    # an unknown simulator is named as such first
+    with pytest.raises(pedgait.ConfigError) as e:
+        pedgait.run(gait="trot", scenario=fig12, sim="odee", terrain="rough")
+    assert e.value.field == "sim"
 
 
 def test_a_job_outside_the_bench_is_an_index_error_naming_the_range():

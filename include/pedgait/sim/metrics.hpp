@@ -123,6 +123,7 @@ struct Comparison {
 Comparison compare_runs(const RunLog& a, const RunLog& b);
 
 // Time integral of |v'| (or |w'|) over [t0, t1].
-double integral_speed(const RunLog& log, double t0, double t1, bool yaw);
+// With `unit`, of |v'| / unit (compare_runs: huge finite speeds do not overflow the sum).
+double integral_speed(const RunLog& log, double t0, double t1, bool yaw, double unit = 1.0);
 
 }  // namespace pedgait

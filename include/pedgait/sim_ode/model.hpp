@@ -123,12 +123,16 @@ Vec3 foot_point(const Robot& robot, const OdeModelParams& params, int leg, const
 // that the wheels and legs leave, placed so that the whole robot's centre of mass projects on
 // robot.center_of_mass. Throws ConfigError when the parts weigh more than the robot.
 // `stance` holds the first robot.leg_count() feet.
-// How far from the body's centre (along x or y) its hips and wheels may reach in the physics
-// model [m]; build_model_spec refuses a robot beyond it (ConfigError, field "legs" or "wheels").
-inline constexpr double kMaxPhysicsReach = 5.0;
-
 ModelSpec build_model_spec(const Robot& robot, const OdeModelParams& params,
                            const LegArray<Vec3>& stance);
+
+// How far from the body's centre (along x or y) its hips and wheels may reach in the physics
+// simulation [m]. The rough ground is a 48 m square: a chassis spanning hips farther out covers
+// much of it, and a hip at 100 m made its collisions with the height field take minutes a step.
+inline constexpr double kMaxPhysicsReach = 5.0;
+// Throws ConfigError (field "legs" or "wheels") for a robot beyond kMaxPhysicsReach; the
+// simulator checks it (a URDF or an MCAP of the model is made for any robot).
+void check_physics_reach(const Robot& robot);
 
 // The links and joints of leg `leg` at joint angles q (kinematics.hpp conventions), in B.
 LegModel leg_model(const Robot& robot, const OdeModelParams& params, int leg, const JointAngles& q);
