@@ -671,6 +671,11 @@ class PyBench {
     rq.rules = rules;
     rq.robot = robot.value_or("");
     rq.scenarios = scenarios.value_or("");
+    // an empty list would mean every gait, as None does: refused (the command line's --gaits
+    // takes one name at least)
+    if (gaits && gaits->empty()) {
+      throw ConfigError("gaits", "must name at least one gait (None: every gait)");
+    }
     if (gaits) rq.gaits = *gaits;
     options_ = cli::bench_options(rq);
     if (!paper_scenarios) options_.scenarios.clear();

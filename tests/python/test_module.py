@@ -552,6 +552,14 @@ def test_whole_numbers_a_cpp_integer_cannot_hold_are_config_errors_naming_the_ke
         pedgait.Bench(count=3.0)
 
 
+def test_an_empty_gait_list_is_refused():
+    # it meant every gait, as None does
+    with pytest.raises(pedgait.ConfigError, match=r"^gaits: must name at least one gait") as e:
+        pedgait.Bench(count=1, gaits=[])
+    assert e.value.field == "gaits"
+    assert len(pedgait.Bench(count=1, duration=1.0).gaits) > 1
+
+
 def test_numpy_integers_are_whole_numbers_too():
     # any int with __index__ (NumPy's, as Dask hands out job numbers) is taken as an int; a
     # float is a TypeError naming the keyword
