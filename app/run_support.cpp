@@ -796,7 +796,8 @@ RunOutcome execute_run(const RunRequest& rq) {
     }
   }
 #ifdef PEDGAIT_HAVE_VIEWER
-  if (!find_viewer_html().empty()) view_stale = !failures.empty();  // not reached
+  // the page not reached after a failure, where the build can write one
+  if (!failures.empty()) view_stale = !find_viewer_html().empty();
   if (failures.empty()) {
     std::string msg;
     if (sink.view().finish(o.summary, msg)) {
