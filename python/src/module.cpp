@@ -18,6 +18,7 @@
 #include <mutex>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <tuple>
 #include <vector>
 
@@ -43,12 +44,24 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // pedgait.ConfigError (a ValueError): bad input, with the CLI's message (file, line, field)
 PyObject* g_config_error = nullptr;
 
+// Text from C++ as a Python str, its bytes decoded as UTF-8 with the error handler `errors`
+// ("strict", "surrogateescape", "backslashreplace"): a new reference, or null with the Python
+// error set where they do not decode.
+PyObject* decode_utf8(std::string_view text, const char* errors) {
+  return PyUnicode_DecodeUTF8(text.data(), static_cast<Py_ssize_t>(text.size()), errors);
+}
+
+// a < b for Python ints (false where the comparison fails)
+bool int_below(const py::int_& a, const py::int_& b) {
+  return PyObject_RichCompareBool(a.ptr(), b.ptr(), Py_LT) == 1;
+}
+
 [[noreturn]] void raise_config(const std::string& message, const std::string& file, int line,
                                const std::string& field) {
   // a path's bytes that are not UTF-8 (os.fsencode of a name with surrogates) are kept as
   // os.fsdecode keeps them in the file, and shown escaped in the message
   const auto text = [](const std::string& t, const char* errors) {
-    PyObject* o = PyUnicode_DecodeUTF8(t.data(), static_cast<Py_ssize_t>(t.size()), errors);
+    PyObject* o = decode_utf8(t, errors);
     if (!o) throw py::error_already_set();
     return py::reinterpret_steal<py::object>(o);
   };
@@ -97,7 +110,7 @@ T whole_number(const py::object& arg, const char* field, const cli::OptionRange*
         x <= std::numeric_limits<T>::max()) {
       return static_cast<T>(x);
     }
-  } else if (PyObject_RichCompareBool(v.ptr(), py::int_(0).ptr(), Py_GE) == 1) {
+  } else if (!int_below(v, py::int_(0))) {
     const unsigned long long x = PyLong_AsUnsignedLongLong(v.ptr());
     if (!PyErr_Occurred() && x <= std::numeric_limits<T>::max()) return static_cast<T>(x);
   }
@@ -107,9 +120,8 @@ T whole_number(const py::object& arg, const char* field, const cli::OptionRange*
     double x = PyLong_AsDouble(v.ptr());
     if (PyErr_Occurred()) {
       PyErr_Clear();
-      x = PyObject_RichCompareBool(v.ptr(), py::int_(0).ptr(), Py_LT) == 1
-              ? -std::numeric_limits<double>::infinity()
-              : std::numeric_limits<double>::infinity();
+      x = int_below(v, py::int_(0)) ? -std::numeric_limits<double>::infinity()
+                                     : std::numeric_limits<double>::infinity();
     }
     cli::check_range(*range, x);
   }
@@ -687,8 +699,7 @@ class PyBench {
   const baselines::BenchJob& job_at(const py::object& arg) const {
     const py::int_ j = index_arg(arg, "j");
     const py::int_ jobs(plan_.jobs.size());
-    if (PyObject_RichCompareBool(j.ptr(), py::int_(0).ptr(), Py_LT) == 1 ||
-        PyObject_RichCompareBool(j.ptr(), jobs.ptr(), Py_GE) == 1) {
+    if (int_below(j, py::int_(0)) || !int_below(j, jobs)) {
       throw py::index_error("job " + int_text(j) + ": the bench has " +
                             std::to_string(plan_.jobs.size()) + " jobs (0 to job_count - 1)");
     }
@@ -848,15 +859,13 @@ PYBIND11_MODULE(_pedgait, m) {
       // pybind11 would give a RuntimeError with no text for a message that is not UTF-8 (a path
       // named so): its bytes escaped instead; a UTF-8 one goes on to pybind11's translation
       const std::string_view what = e.what();
-      PyObject* text = PyUnicode_DecodeUTF8(what.data(), static_cast<Py_ssize_t>(what.size()),
-                                            "strict");
+      PyObject* text = decode_utf8(what, "strict");
       if (text) {
         Py_DECREF(text);
         throw;
       }
       PyErr_Clear();
-      text = PyUnicode_DecodeUTF8(what.data(), static_cast<Py_ssize_t>(what.size()),
-                                  "backslashreplace");
+      text = decode_utf8(what, "backslashreplace");
       if (!text) throw;
       PyErr_SetObject(PyExc_RuntimeError, text);
       Py_DECREF(text);
