@@ -535,13 +535,9 @@ void export_mcap(const ExportRequest& rq) {
   const fs::path log_path = dir / "log.csv";
   // --out naming the run's own log or summary would put the MCAP in its place: the run is lost
   const fs::path out = rq.out.empty() ? dir / "run.mcap" : fs::path(rq.out);
-  for (const fs::path& input : {log_path, dir / "summary.json"}) {
-    std::error_code ec;
-    if (fs::equivalent(out, input, ec)) {
-      throw std::runtime_error("--out: '" + out.string() + "' is the run's " +
-                               input.filename().string() + " (name another file)");
-    }
-  }
+  refuse_writing_over(
+      out, {{"log.csv", log_path.string()}, {"summary.json", (dir / "summary.json").string()}},
+      "--out", "the run's", "the MCAP");
   refuse_writing_over(out, {{"robot file", rq.robot}}, "--out", "the", "the MCAP");
   RunLog log = read_run_log(dir);
   const std::vector<std::string> names = log.robot.leg_names();

@@ -55,7 +55,8 @@ TEST(ExportMcap, OutNamingTheRunsOwnFilesIsRefused) {
     EXPECT_NE(export_command(run.string() + " --out " + own.string()), 0) << own;
     const std::string err = ::testing::internal::GetCapturedStderr();
     EXPECT_EQ(err, "pedgait: --out: '" + own.string() + "' is the run's " +
-                       own.filename().string() + " (name another file)\n");
+                       own.filename().string() + " (" + own.string() +
+                       "): the MCAP would write over it\n");
   }
   EXPECT_EQ(read_text(run / "log.csv"), log);
   EXPECT_EQ(read_text(run / "summary.json"), summary);
