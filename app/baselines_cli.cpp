@@ -232,7 +232,6 @@ void run_bench_command(const BenchRequest& rq) {
   const fs::path out(rq.out);
   // the inputs first (gaits, files, duration), then the output folder: nothing made for bad input
   baselines::BenchOptions o = bench_options(rq);
-  prepare_output_dir(out, "--out");
   const std::string stem = rq.sweep ? "sweep" : "bench";
   InputFiles inputs = {{"robot file", rq.robot}};
   for (const std::string& g : rq.gaits) {
@@ -241,6 +240,7 @@ void run_bench_command(const BenchRequest& rq) {
   for (const char* ext : {".csv", ".md"}) {
     refuse_writing_over(out / (stem + ext), inputs, "--out", "the bench's", "the bench");
   }
+  prepare_output_dir(out, "--out");
   o.progress = [](double f) {
     std::fprintf(stderr, "\rbench-gaits: %3.0f %%", 100 * f);
     if (f >= 1) std::fprintf(stderr, "\n");
