@@ -62,6 +62,12 @@ struct PlannerConfig {
   double hedge_fraction = 0.25;
   double hedge_fraction_by_turns = 0.15;
   double hedge_window = 6.0;  // [s]
+  // The free gait's landings at a slow command (algorithm.md §16, "Slow commands"), with the
+  // improved rules: while the fastest foot, at its c_i, moves slower than slow_hedge_speed [m/s]
+  // under the command, the landings are hedged toward c_i by 1 - that speed / slow_hedge_speed
+  // (c_i itself as the command goes to zero, as with no command), or by hedge_fraction_by_turns
+  // where that is more. 0: never.
+  double slow_hedge_speed = 0.15;
 };
 
 // Throws ConfigError naming the field.
@@ -222,6 +228,7 @@ class Planner final : public GaitPlanner {
   // cycle (planner_cycle.cpp)
   void update_geometry(Twist u, bool commanded) noexcept;
   double hedge_fraction() const noexcept;
+  double slow_hedge(const FootMotion& m, Twist u) const noexcept;
   // The trajectory of leg `leg`'s foot at p under motion_. The last few points asked for each leg
   // since the direction last changed are remembered (a foot placing, lifting or landing at its
   // target is asked about the same point in every cycle, and a cycle with an event asks its

@@ -222,7 +222,8 @@ class PyPlanner {
   PyPlanner(const Robot& robot, const py::object& gait, const std::string& rules,
             bool touchdown_from_contact, double touchdown_depth, double lift_tolerance,
             double max_acceleration, double max_yaw_acceleration, double max_swing_time,
-            double hedge_fraction, double hedge_fraction_by_turns, double hedge_window) {
+            double hedge_fraction, double hedge_fraction_by_turns, double hedge_window,
+            double slow_hedge_speed) {
     PlannerConfig c;
     c.robot = robot;
     c.gait = gait_from(gait, robot);
@@ -236,6 +237,7 @@ class PyPlanner {
     c.hedge_fraction = hedge_fraction;
     c.hedge_fraction_by_turns = hedge_fraction_by_turns;
     c.hedge_window = hedge_window;
+    c.slow_hedge_speed = slow_hedge_speed;
     planner_ = std::make_unique<Planner>(c);
     names_ = std::make_shared<const std::vector<std::string>>(names_of(robot));
   }
@@ -1119,12 +1121,13 @@ PYBIND11_MODULE(_pedgait, m) {
                         "The PEDM planner of a robot and gait; update() once per cycle. Threads "
                         "may share one: its calls take turns (waiting with the GIL released).")
       .def(py::init<const Robot&, const py::object&, const std::string&, bool, double, double,
-                    double, double, double, double, double, double>(),
+                    double, double, double, double, double, double, double>(),
            "robot"_a, "gait"_a, py::kw_only(), "rules"_a = "improved",
            "touchdown_from_contact"_a = false, "touchdown_depth"_a = 0.03,
            "lift_tolerance"_a = 1e-7, "max_acceleration"_a = 0.0, "max_yaw_acceleration"_a = 0.0,
            "max_swing_time"_a = 0.0, "hedge_fraction"_a = 0.25,
            "hedge_fraction_by_turns"_a = 0.15, "hedge_window"_a = 6.0,
+           "slow_hedge_speed"_a = 0.15,
            "gait: a Gait or a name/file; the options are PlannerConfig's (ConfigError when bad).")
       .def("update", &PyPlanner::update, "v"_a, "w"_a, "contact"_a = py::none(),
            "One cycle at the command (v [m/s], w [rad/s]); contact: one flag per leg "

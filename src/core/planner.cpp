@@ -128,6 +128,10 @@ void validate_other_settings(const PlannerConfig& config) {
       config.hedge_window > 3600) {
     throw ConfigError("hedge_window", "must be a finite number of seconds in [0, 3600]");
   }
+  if (!std::isfinite(config.slow_hedge_speed) || config.slow_hedge_speed < 0 ||
+      config.slow_hedge_speed > 1000) {
+    throw ConfigError("slow_hedge_speed", "must be a finite speed in [0, 1000] m/s (0: never)");
+  }
 }
 }  // namespace
 

@@ -29,6 +29,21 @@ double Planner::hedge_fraction() const noexcept {
              : cfg().hedge_fraction_by_turns;
 }
 
+// The free gait's hedge at a slow command (algorithm.md §16, "Slow commands"): a command under
+// which the feet barely move says little about the direction of the next, and a foot landed at
+// the entry of its trajectory for it may stand at the exit of the next one. So the slower the
+// fastest foot moves at its c_i, the nearer c_i the landings: 1 - speed / slow_hedge_speed, which
+// reaches c_i itself (a fraction of 1) as the command goes to zero, where no command lands there.
+double Planner::slow_hedge(const FootMotion& m, Twist u) const noexcept {
+  const double slow = cfg().slow_hedge_speed;
+  if (!gait_.free || cfg().rules != PlannerRules::kImproved || slow <= 0) return 0.0;
+  double fastest = 0;
+  for (int i = 0; i < n_; ++i) {
+    fastest = std::max(fastest, foot_speed(m, u, model_->sector(i).reference_point()));
+  }
+  return std::clamp(1.0 - fastest / slow, 0.0, 1.0);
+}
+
 namespace {
 
 // A change of direction for rule 3: another kind of motion or sense, or a turning centre that
@@ -94,7 +109,7 @@ void Planner::update_geometry(Twist u, bool commanded) noexcept {
   }
   motion_ = m;
   if (!same) forget_trajectories();
-  const double hedge = commanded ? hedge_fraction() : 0.0;
+  const double hedge = commanded ? std::max(hedge_fraction(), slow_hedge(m, u)) : 0.0;
   // x_d depends only on the direction of motion and on the hedge: recompute when either changes
   // (algorithm.md §2.1, §15; the hedge also changes with the gait in force)
   if (!same || !has_targets_ || commanded != targets_commanded_ || hedge != targets_hedge_) {

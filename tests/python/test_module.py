@@ -164,10 +164,29 @@ def test_hedged_landings_options_and_state():
     with pytest.raises(pedgait.ConfigError) as e:
         p.set_state(s)
     assert e.value.field == "state.hedge_left"
-    for bad in ({"hedge_fraction": 1.0}, {"hedge_fraction_by_turns": -0.1}, {"hedge_window": -1.0}):
+    for bad in ({"hedge_fraction": 1.0}, {"hedge_fraction_by_turns": -0.1}, {"hedge_window": -1.0},
+                {"slow_hedge_speed": -0.1}, {"slow_hedge_speed": math.nan}):
         with pytest.raises(pedgait.ConfigError) as e:
             pedgait.Planner(robot, "trot", **bad)
         assert e.value.field == next(iter(bad))
+
+
+def test_the_free_gait_at_a_slow_command_lands_nearer_the_centre():
+    # straight ahead at 0.03 m/s, a fifth of slow_hedge_speed: every foot moves at 0.03 m/s, so the
+    # targets lie a fifth of x_d's distance from c_i (algorithm.md §16, "Slow commands"); with
+    # slow_hedge_speed=0 they are x_d, and with no command c_i
+    robot = pedgait.chariot3()
+    def targets(v, **options):
+        p = pedgait.Planner(robot, "free", **options)
+        for _ in range(5):
+            out = p.update(v, 0.0)
+        return [leg.target for leg in out.legs]
+    hedged, plain, centre = targets(0.03), targets(0.03, slow_hedge_speed=0.0), targets(0.0)
+    for h, x, c in zip(hedged, plain, centre):
+        d = math.dist(x, c)
+        assert d > 0.01
+        assert abs(math.dist(h, c) - 0.2 * d) < 1e-12
+        assert abs(math.dist(h, x) - 0.8 * d) < 1e-12
 
 
 def test_request_gait_takes_over_once_the_legs_are_down():
