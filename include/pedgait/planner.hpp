@@ -65,8 +65,9 @@ struct PlannerConfig {
   // The free gait's landings at a slow command (algorithm.md §16, "Slow commands"), with the
   // improved rules: while the fastest foot, at its c_i, moves slower than slow_hedge_speed [m/s]
   // under the command, the landings are hedged toward c_i by 1 - that speed / slow_hedge_speed
-  // (c_i itself as the command goes to zero, as with no command), or by hedge_fraction_by_turns
-  // where that is more. 0: never.
+  // (c_i itself as the command goes to zero, as with no command), or within rule 3's window by
+  // hedge_fraction_by_turns where that is more. The command is the cycle's, after the
+  // acceleration bounds and before the workspace's limit. 0: never.
   double slow_hedge_speed = 0.15;
 };
 
@@ -144,7 +145,8 @@ struct PlannerState {
   // [s] time left of rule 3's window since the command's direction of motion last changed (at
   // most PlannerConfig::hedge_window). It counts down whatever the rules and the gait; the
   // landings are hedged while it is above 0 with the improved rules, a gait of fixed groups and
-  // its hedge fraction above 0.
+  // its hedge fraction above 0 (the free gait's also at slow commands,
+  // PlannerConfig::slow_hedge_speed, whatever the window).
   double hedge_left = 0;
   // [s] time since the direction of motion of some leg's reference point last turned by more than
   // 0.03 rad from one cycle to the next, at most kTurnClockMax: the free gait does not put down

@@ -218,6 +218,7 @@ class Planner:
         hedge_fraction: float = 0.25,
         hedge_fraction_by_turns: float = 0.15,
         hedge_window: float = 6.0,
+        slow_hedge_speed: float = 0.15,
     ) -> None: ...
     def update(self, v: float, w: float, contact: Optional[Sequence[bool]] = None) -> Output:
         """One cycle; a non-finite command returns Result.NON_FINITE_COMMAND."""

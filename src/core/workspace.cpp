@@ -415,7 +415,7 @@ Vec2 target_landing_point(const Sector& s, const FootMotion& m) {
 
 Vec2 hedged_landing_point(const Sector& s, const FootMotion& m, double hedge) {
   const Vec2 c = s.reference_point();
-  if (!m.moving) return c;
+  if (!m.moving || hedge >= 1) return c;  // the whole way: c_i itself, not its rounding
   Vec2 entry;
   double l = 0;
   if (!entry_of(s, m, c, entry, &l)) return c;

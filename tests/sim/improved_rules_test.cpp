@@ -198,6 +198,61 @@ TEST(HedgedLandings, TheFreeGaitAtASlowCommandLandsNearerItsCentre) {
           << "v " << v << " leg " << i << ": on the segment from x_d to c_i";
     }
   }
+  // the paper's rules: x_d
+  {
+    PlannerConfig c{robot, *builtin_gait("free", robot), PlannerRules::kPaper};
+    Planner p(c);
+    PlannerOutput out;
+    for (int n = 0; n < 20; ++n) p.update({{0.03, 0}}, out);
+    for (int i = 0; i < robot.leg_count(); ++i) {
+      const Sector s(robot.legs[i]);
+      EXPECT_EQ(out.legs[i].target_landing_point, target_landing_point(s, foot_motion({0.03, 0})))
+          << "paper rules, leg " << i;
+    }
+  }
+}
+
+// On a curve the feet move at different speeds, |w| times their distance from the turning
+// centre: the fraction is set by the fastest foot's speed at its c_i, found here from the
+// geometry. Rule 3's window after a change of direction keeps its own fraction where that is more.
+TEST(HedgedLandings, AtASlowCurveTheFastestFootSetsTheFraction) {
+  const Robot robot = chariot3();
+  const auto targets_are_hedged = [&](const PlannerOutput& out, Twist u, double hedge) {
+    for (int i = 0; i < robot.leg_count(); ++i) {
+      const Sector s(robot.legs[i]);
+      if (out.legs[i].target_landing_point != hedged_landing_point(s, foot_motion(u), hedge)) {
+        return false;
+      }
+    }
+    return true;
+  };
+  const Twist curve{0.01, 0.1};  // turning about (0, 0.1)
+  double fastest = 0;
+  for (int i = 0; i < robot.leg_count(); ++i) {
+    fastest = std::max(fastest, 0.1 * norm(Sector(robot.legs[i]).reference_point() - Vec2{0, 0.1}));
+  }
+  ASSERT_LT(fastest, 0.15);  // the case: a slow command
+  PlannerConfig c{robot, *builtin_gait("free", robot), PlannerRules::kImproved};
+  c.hedge_window = 0;  // rule 3 off
+  {
+    Planner p(c);
+    PlannerOutput out;
+    p.update({curve}, out);
+    EXPECT_TRUE(targets_are_hedged(out, curve, 1 - fastest / 0.15)) << fastest;
+  }
+  // rule 3 after a reversal: 0.15 where the slow hedge is less, the slow hedge where it is more
+  c.hedge_window = 6;
+  for (const double v : {-0.14, -0.10}) {
+    Planner p(c);
+    PlannerOutput out;
+    p.update({{0.3, 0}}, out);
+    p.update({{v, 0}}, out);  // the direction reverses: rule 3's window starts
+    ASSERT_GT(p.state().hedge_left, 0.0);
+    const double slow = 1 - std::abs(v) / 0.15;
+    const double want = std::max(0.15, slow);
+    EXPECT_TRUE(targets_are_hedged(out, {v, 0}, want)) << v << ": " << want;
+    EXPECT_FALSE(targets_are_hedged(out, {v, 0}, std::min(0.15, slow))) << v;
+  }
 }
 
 // Under acceleration bounds the ramped command wanders by ulps from cycle to cycle while the
@@ -242,6 +297,7 @@ TEST(HedgedLandings, BadSettingsAreRefusedNamingTheField) {
   refused([](PlannerConfig& c) { c.slow_hedge_speed = -0.1; }, "slow_hedge_speed");
   refused([](PlannerConfig& c) { c.slow_hedge_speed = std::nan(""); }, "slow_hedge_speed");
   refused([](PlannerConfig& c) { c.slow_hedge_speed = INFINITY; }, "slow_hedge_speed");
+  refused([](PlannerConfig& c) { c.slow_hedge_speed = 1001; }, "slow_hedge_speed");
   Planner p(PlannerConfig{chariot3(), *gait_by_name("trot")});
   for (const double bad : {-0.5, 6.5, std::nan("")}) {
     PlannerState s = p.state();

@@ -109,6 +109,10 @@ class InvariantChecker {
       for (double q : leg.joints) {
         if (!std::isfinite(q)) fail("NaN joint angle");
       }
+      // x_d, hedged or not, is a point of the trajectory through c_i inside the sector
+      if (sectors_[i].distance_outside(leg.target_landing_point) > 1e-9) {
+        fail("the target of leg " + name(i) + " lies outside its sector");
+      }
       if (!leg.joints_reachable) fail("unreachable foot target");
       if (leg.phase == Phase::kSupport) {
         const double out_by = sectors_[i].distance_outside({leg.foot.x, leg.foot.y});

@@ -41,7 +41,8 @@ struct Case {
   bool switches = false;
   const char* robot = nullptr;  // a file of robots/, else Chariot III
   PlannerRules rules = PlannerRules::kImproved;
-  double margin = -1;  // the free gait's min_stability_margin [m], -1: its default
+  double margin = -1;      // the free gait's min_stability_margin [m], -1: its default
+  double slow_hedge = -1;  // PlannerConfig::slow_hedge_speed [m/s], -1: its default
 };
 
 Robot robot_of(const Case& c) {
@@ -55,6 +56,7 @@ void PrintTo(const Case& c, std::ostream* os) {
       << (c.switches ? ", random gait changes" : "") << (c.robot ? ", robot " : "")
       << (c.robot ? c.robot : "") << ", " << rules_name(c.rules) << " rules";
   if (c.margin >= 0) *os << ", stability margin " << c.margin << " m";
+  if (c.slow_hedge >= 0) *os << ", slow_hedge_speed " << c.slow_hedge << " m/s";
 }
 
 class RandomCommands : public ::testing::TestWithParam<Case> {};
@@ -73,6 +75,7 @@ TEST_P(RandomCommands, InvariantsHoldEveryCycle) {
   config.touchdown_from_contact = tc.contact;
   config.max_acceleration = tc.accel;
   config.max_yaw_acceleration = tc.yaw_accel;
+  if (tc.slow_hedge >= 0) config.slow_hedge_speed = tc.slow_hedge;
   Planner planner(config);
   InvariantChecker check(planner);
   std::mt19937_64 rng(seed0 * 7919 + (tc.contact ? 1 : 0));
@@ -175,7 +178,11 @@ std::string case_name(const ::testing::TestParamInfo<Case>& info) {
   }
   const std::string margin =
       c.margin >= 0 ? "_margin_" + std::to_string(static_cast<int>(c.margin * 100)) + "cm" : "";
-  return robot + c.gait + margin + (c.rules == PlannerRules::kPaper ? "_paper_rules" : "") +
+  const std::string slow =
+      c.slow_hedge >= 0
+          ? "_slow_hedge_" + std::to_string(static_cast<int>(c.slow_hedge * 100)) + "cm_s"
+          : "";
+  return robot + c.gait + margin + slow + (c.rules == PlannerRules::kPaper ? "_paper_rules" : "") +
          (c.switches ? "_switching" : "") + (c.contact ? "_contact" : "") +
          (c.accel > 0 && c.yaw_accel > 0 ? "_accel_bounded"
           : c.yaw_accel > 0              ? "_yaw_accel_bounded"
@@ -221,21 +228,21 @@ INSTANTIATE_TEST_SUITE_P(
     case_name);
 
 // The free gait (algorithm.md §16) on Chariot III and both hexapods, in every mode.
-INSTANTIATE_TEST_SUITE_P(FreeGait, RandomCommands,
-                         ::testing::Values(Case{"free", false, 0, 0}, Case{"free", true, 0, 0},
-                                           Case{"free", false, 1, 2, true},
-                                           Case{"free", true, 0.5, 1, true},
-                                           Case{"free", false, 0, 0, false, nullptr, kPaper},
-                                           Case{"free", false, 0, 0, false, "hexapod-walker.yaml"},
-                                           Case{"free", true, 1, 2, false, "hexapod-walker.yaml"},
-                                           Case{"free", false, 0, 0, true, "hexapod-wheeled.yaml"},
-                                           // a margin above the default: lifts that must wait
-                                           // for the feet, and returns that make room
-                                           Case{"free", true, 0, 0, false, nullptr,
-                                                PlannerRules::kImproved, 0.1},
-                                           Case{"free", false, 1, 2, false, "hexapod-wheeled.yaml",
-                                                PlannerRules::kImproved, 0.2}),
-                         case_name);
+INSTANTIATE_TEST_SUITE_P(
+    FreeGait, RandomCommands,
+    ::testing::Values(
+        Case{"free", false, 0, 0}, Case{"free", true, 0, 0}, Case{"free", false, 1, 2, true},
+        Case{"free", true, 0.5, 1, true}, Case{"free", false, 0, 0, false, nullptr, kPaper},
+        Case{"free", false, 0, 0, false, "hexapod-walker.yaml"},
+        Case{"free", true, 1, 2, false, "hexapod-walker.yaml"},
+        Case{"free", false, 0, 0, true, "hexapod-wheeled.yaml"},
+        // a margin above the default: lifts that must wait for the feet, and returns that make room
+        Case{"free", true, 0, 0, false, nullptr, PlannerRules::kImproved, 0.1},
+        Case{"free", false, 1, 2, false, "hexapod-wheeled.yaml", PlannerRules::kImproved, 0.2},
+        // landings at slow commands (algorithm.md §16): hedged toward c_i below 10 m/s, and never
+        Case{"free", true, 1, 2, false, nullptr, PlannerRules::kImproved, -1, 10.0},
+        Case{"free", false, 0, 0, true, "hexapod-wheeled.yaml", PlannerRules::kImproved, -1, 0.0}),
+    case_name);
 
 }  // namespace
 }  // namespace pedgait
