@@ -209,12 +209,12 @@ TEST_P(ImprovedRuns, LogIsUnchanged) {
 // (the same events in every cycle of seeds 3, 7, 11 and 19, the scales within 1e-9; a review's
 // 4.6 million cycles on every robot without gait changes: the same events, the scales within
 // 2.2e-9); the free gait's when its landings at a slow command were hedged toward c_i
-// (algorithm.md §16, "Slow commands")
+// (algorithm.md §16, "Slow commands"), trot's and pace's when theirs were too
 INSTANTIATE_TEST_SUITE_P(
     Default, ImprovedRuns,
     ::testing::Values(GoldenImproved{"creep", "", 0x41f02368e0bb2f12ull},
-                      GoldenImproved{"trot", "", 0x64c20dee239f391bull},
-                      GoldenImproved{"pace", "", 0x980415d357d2dd57ull},
+                      GoldenImproved{"trot", "", 0x3449485ddcdc4e73ull},
+                      GoldenImproved{"pace", "", 0x488a36f58ddd9f4cull},
                       GoldenImproved{"free", "", 0x2878fe2b486f7387ull},
                       GoldenImproved{"free", "paper-fig12.yaml", 0xcb5e7811c8dcb605ull}),
     [](const ::testing::TestParamInfo<GoldenImproved>& info) {

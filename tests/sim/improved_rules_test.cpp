@@ -164,12 +164,13 @@ TEST(HedgedLandings, FollowTheGaitInForce) {
   EXPECT_TRUE(targets_are_hedged(0.15)) << "trot inside the window is hedged";
 }
 
-// The free gait at a slow command (algorithm.md §16, "Slow commands"): the slower the fastest foot
-// moves at its c_i, the nearer c_i the targets, by 1 - speed / slow_hedge_speed of the way from
-// x_d. On a straight line every foot moves at the command's speed and the trajectory through c_i
-// is the line through it: the target lies on the segment from x_d to c_i, at (speed /
-// slow_hedge_speed) of x_d's distance from c_i. Not for the other gaits, nor with a speed of 0.
-TEST(HedgedLandings, TheFreeGaitAtASlowCommandLandsNearerItsCentre) {
+// The free gait, trot and pace at a slow command (algorithm.md §16, "Slow commands"): the slower
+// the fastest foot moves at its c_i, the nearer c_i the targets, by 1 - speed / slow_hedge_speed
+// of the way from x_d. On a straight line every foot moves at the command's speed and the
+// trajectory through c_i is the line through it: the target lies on the segment from x_d to c_i,
+// at (speed / slow_hedge_speed) of x_d's distance from c_i. Not for creep (one leg at a time),
+// nor with a speed of 0.
+TEST(HedgedLandings, AtASlowCommandTheLandingsAreNearerTheCentre) {
   const Robot robot = chariot3();
   const auto targets_after = [&](const char* gait, double slow, Twist u) {
     PlannerConfig c{robot, *builtin_gait(gait, robot), PlannerRules::kImproved};
@@ -183,19 +184,22 @@ TEST(HedgedLandings, TheFreeGaitAtASlowCommandLandsNearerItsCentre) {
   };
   for (const double v : {0.2, 0.15, 0.12, 0.03, 1e-4}) {
     const Twist u{v, 0};
-    const LegArray<Vec2> free = targets_after("free", 0.15, u);
     const LegArray<Vec2> off = targets_after("free", 0.0, u);
     const LegArray<Vec2> creep = targets_after("creep", 0.15, u);
     const double share = std::min(1.0, v / 0.15);  // of x_d's distance from c_i
-    for (int i = 0; i < robot.leg_count(); ++i) {
-      const Sector s(robot.legs[i]);
-      const Vec2 c = s.reference_point(), xd = target_landing_point(s, foot_motion(u));
-      ASSERT_GT(norm(xd - c), 0.01) << i;  // the case: x_d is not c_i
-      EXPECT_EQ(off[i], xd) << "v " << v << " leg " << i << ": slow_hedge_speed 0";
-      EXPECT_EQ(creep[i], xd) << "v " << v << " leg " << i << ": creep";
-      EXPECT_NEAR(norm(free[i] - c), share * norm(xd - c), 1e-12) << "v " << v << " leg " << i;
-      EXPECT_NEAR(norm(free[i] - xd) + norm(free[i] - c), norm(xd - c), 1e-12)
-          << "v " << v << " leg " << i << ": on the segment from x_d to c_i";
+    for (const char* gait : {"free", "trot", "pace"}) {
+      const LegArray<Vec2> at = targets_after(gait, 0.15, u);
+      for (int i = 0; i < robot.leg_count(); ++i) {
+        const Sector s(robot.legs[i]);
+        const Vec2 c = s.reference_point(), xd = target_landing_point(s, foot_motion(u));
+        ASSERT_GT(norm(xd - c), 0.01) << i;  // the case: x_d is not c_i
+        EXPECT_EQ(off[i], xd) << "v " << v << " leg " << i << ": slow_hedge_speed 0";
+        EXPECT_EQ(creep[i], xd) << "v " << v << " leg " << i << ": creep";
+        EXPECT_NEAR(norm(at[i] - c), share * norm(xd - c), 1e-12)
+            << gait << " v " << v << " leg " << i;
+        EXPECT_NEAR(norm(at[i] - xd) + norm(at[i] - c), norm(xd - c), 1e-12)
+            << gait << " v " << v << " leg " << i << ": on the segment from x_d to c_i";
+      }
     }
   }
   // the paper's rules: x_d
