@@ -62,8 +62,8 @@ struct PlannerConfig {
   double hedge_fraction = 0.25;
   double hedge_fraction_by_turns = 0.15;
   double hedge_window = 6.0;  // [s]
-  // The landings at a slow command of the free gait and of the gaits with groups in the air by
-  // turns (trot, pace, tripod; algorithm.md §16, "Slow commands"), with the improved rules:
+  // The landings at a slow command of the free gait and of the gaits with the while-returning
+  // limiter (trot, pace, tripod; algorithm.md §16, "Slow commands"), with the improved rules:
   // while the fastest foot, at its c_i, moves slower than slow_hedge_speed [m/s]
   // under the command, the landings are hedged toward c_i by 1 - that speed / slow_hedge_speed
   // (c_i itself as the command goes to zero, as with no command), or within rule 3's window by
@@ -145,9 +145,9 @@ struct PlannerState {
   Twist last_direction{1, 0};  // the last non-zero command (l, l_max at rest)
   // [s] time left of rule 3's window since the command's direction of motion last changed (at
   // most PlannerConfig::hedge_window). It counts down whatever the rules and the gait; the
-  // landings are hedged while it is above 0 with the improved rules, a gait of fixed groups and
-  // its hedge fraction above 0 (also at slow commands, whatever the window, for the free gait and
-  // the gaits with groups in the air by turns: PlannerConfig::slow_hedge_speed).
+  // landings are hedged while it is above 0 with the improved rules and the gait's hedge fraction
+  // above 0 (also at slow commands, inside or outside the window, for the free gait and the gaits
+  // with the while-returning limiter: PlannerConfig::slow_hedge_speed).
   double hedge_left = 0;
   // [s] time since the direction of motion of some leg's reference point last turned by more than
   // 0.03 rad from one cycle to the next, at most kTurnClockMax: the free gait does not put down

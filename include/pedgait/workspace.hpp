@@ -88,9 +88,10 @@ double remaining_way(const Sector& s, const FootMotion& m, Vec2 p);
 // c_i itself for a zero twist or a path with no entry point.
 Vec2 target_landing_point(const Sector& s, const FootMotion& m);
 
-// The target landing point hedged toward c_i (algorithm.md §15, rule 3): the point of the
-// trajectory through c_i a fraction `hedge` in [0, 1] of the way from its entry point to c_i,
-// along the path (0: target_landing_point, 1: c_i); c_i itself where x_d is.
+// The target landing point hedged toward c_i (algorithm.md §15, rule 3, and §16, "Slow
+// commands"): the point of the trajectory through c_i a fraction `hedge` in [0, 1] of the way
+// from its entry point to c_i, along the path (0: target_landing_point, 1: c_i); c_i itself where
+// x_d is.
 Vec2 hedged_landing_point(const Sector& s, const FootMotion& m, double hedge);
 
 }  // namespace pedgait

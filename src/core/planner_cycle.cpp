@@ -29,16 +29,17 @@ double Planner::hedge_fraction() const noexcept {
              : cfg().hedge_fraction_by_turns;
 }
 
-// The hedge at a slow command of the free gait and of the gaits with groups in the air by turns
-// (algorithm.md §16, "Slow commands"; creep's stops did not change with it): a command under
+// The hedge at a slow command of the free gait and of the gaits with the while-returning limiter
+// (trot, pace, tripod; algorithm.md §16, "Slow commands"; creep's stops did not change with it,
+// and the gaits of one leg at a time are left out): a command under
 // which the feet barely move says little about the direction of the next, and a foot landed at
 // the entry of its trajectory for it may stand at the exit of the next one. So the slower the
 // fastest foot moves at its c_i, the nearer c_i the landings: 1 - speed / slow_hedge_speed, which
 // reaches c_i itself (a fraction of 1) as the command goes to zero, where no command lands there.
 double Planner::slow_hedge(const FootMotion& m, Twist u) const noexcept {
   const double slow = cfg().slow_hedge_speed;
-  const bool by_turns = gait_.free || gait_.limiter == LimiterPolicy::kWhileReturning;
-  if (!by_turns || cfg().rules != PlannerRules::kImproved || slow <= 0) return 0.0;
+  const bool hedges = gait_.free || gait_.limiter == LimiterPolicy::kWhileReturning;
+  if (!hedges || cfg().rules != PlannerRules::kImproved || slow <= 0) return 0.0;
   double fastest = 0;
   for (int i = 0; i < n_; ++i) {
     fastest = std::max(fastest, foot_speed(m, u, model_->sector(i).reference_point()));

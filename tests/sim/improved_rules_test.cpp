@@ -169,8 +169,22 @@ TEST(HedgedLandings, FollowTheGaitInForce) {
 // of the way from x_d. On a straight line every foot moves at the command's speed and the
 // trajectory through c_i is the line through it: the target lies on the segment from x_d to c_i,
 // at (speed / slow_hedge_speed) of x_d's distance from c_i. Not for creep (one leg at a time),
-// nor with a speed of 0.
+// nor with a speed of 0; on the six-legged walker, for the tripod and not for the wave.
 TEST(HedgedLandings, AtASlowCommandTheLandingsAreNearerTheCentre) {
+  const Robot walker =
+      load_robot_yaml(std::string(PEDGAIT_SOURCE_DIR) + "/robots/hexapod-walker.yaml");
+  for (const auto& [gait, hedged] : {std::pair{"tripod", true}, std::pair{"wave", false}}) {
+    Planner p(PlannerConfig{walker, *builtin_gait(gait, walker), PlannerRules::kImproved});
+    PlannerOutput out;
+    for (int n = 0; n < 20; ++n) p.update({{0.03, 0}}, out);
+    for (int i = 0; i < walker.leg_count(); ++i) {
+      const Sector s(walker.legs[i]);
+      const Vec2 c = s.reference_point(), xd = target_landing_point(s, foot_motion({0.03, 0}));
+      ASSERT_GT(norm(xd - c), 0.01) << gait << " leg " << i;
+      const Vec2 at = out.legs[i].target_landing_point;
+      EXPECT_NEAR(norm(at - c), (hedged ? 0.2 : 1.0) * norm(xd - c), 1e-12) << gait << " leg " << i;
+    }
+  }
   const Robot robot = chariot3();
   const auto targets_after = [&](const char* gait, double slow, Twist u) {
     PlannerConfig c{robot, *builtin_gait(gait, robot), PlannerRules::kImproved};

@@ -198,7 +198,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"trot", true, 0, 0}, Case{"pace", true, 0, 0}, Case{"creep", true, 1, 2},
                       Case{"trot", true, 1, 2}, Case{"pace", true, 0.5, 1},
                       Case{"creep", false, 0, 0, true}, Case{"trot", true, 0, 0, true},
-                      Case{"pace", false, 1, 2, true}, Case{"trot", true, 0.5, 1, true}),
+                      Case{"pace", false, 1, 2, true}, Case{"trot", true, 0.5, 1, true},
+                      // landings at slow commands (algorithm.md §16) hedged below 10 m/s
+                      Case{"trot", false, 1, 2, false, nullptr, PlannerRules::kImproved, -1, 10.0}),
     case_name);
 
 // The paper's rules (the cases above run the improved rules, the default): every gait, touchdown
@@ -224,7 +226,10 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"wave", false, 0, 0, false, "hexapod-walker.yaml"},
                       Case{"wave", true, 0, 0, false, "hexapod-walker.yaml"},
                       Case{"tripod", true, 0, 0, true, "hexapod-walker.yaml"},
-                      Case{"wave", false, 0.5, 1, true, "hexapod-wheeled.yaml"}),
+                      Case{"wave", false, 0.5, 1, true, "hexapod-wheeled.yaml"},
+                      // landings at slow commands (algorithm.md §16) hedged below 10 m/s
+                      Case{"tripod", true, 0, 0, false, "hexapod-walker.yaml",
+                           PlannerRules::kImproved, -1, 10.0}),
     case_name);
 
 // The free gait (algorithm.md §16) on Chariot III and both hexapods, in every mode.
