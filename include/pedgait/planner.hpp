@@ -231,6 +231,7 @@ class Planner final : public GaitPlanner {
   // cycle (planner_cycle.cpp)
   void update_geometry(Twist u, bool commanded) noexcept;
   double hedge_fraction() const noexcept;
+  bool returns_by_turns() const noexcept;
   double slow_hedge(const FootMotion& m, Twist u) const noexcept;
   // The trajectory of leg `leg`'s foot at p under motion_. The last few points asked for each leg
   // since the direction last changed are remembered (a foot placing, lifting or landing at its

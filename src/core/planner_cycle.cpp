@@ -24,9 +24,13 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // tripod) and in the free gait, whose returns at speed are pairs: their strides are long.
 double Planner::hedge_fraction() const noexcept {
   if (cfg().rules != PlannerRules::kImproved || hedge_left_ <= 0) return 0.0;
-  return gait_.limiter == LimiterPolicy::kEverySupportGroup && !gait_.free
-             ? cfg().hedge_fraction
-             : cfg().hedge_fraction_by_turns;
+  return returns_by_turns() ? cfg().hedge_fraction_by_turns : cfg().hedge_fraction;
+}
+
+// Groups in the air by turns (the while-returning limiter: trot, pace, tripod) or the free gait,
+// whose returns at speed are pairs; not one leg after another (creep, wave).
+bool Planner::returns_by_turns() const noexcept {
+  return gait_.free || gait_.limiter == LimiterPolicy::kWhileReturning;
 }
 
 // The hedge at a slow command of the free gait and of the gaits with the while-returning limiter
@@ -38,8 +42,7 @@ double Planner::hedge_fraction() const noexcept {
 // reaches c_i itself (a fraction of 1) as the command goes to zero, where no command lands there.
 double Planner::slow_hedge(const FootMotion& m, Twist u) const noexcept {
   const double slow = cfg().slow_hedge_speed;
-  const bool hedges = gait_.free || gait_.limiter == LimiterPolicy::kWhileReturning;
-  if (!hedges || cfg().rules != PlannerRules::kImproved || slow <= 0) return 0.0;
+  if (!returns_by_turns() || cfg().rules != PlannerRules::kImproved || slow <= 0) return 0.0;
   double fastest = 0;
   for (int i = 0; i < n_; ++i) {
     fastest = std::max(fastest, foot_speed(m, u, model_->sector(i).reference_point()));

@@ -235,15 +235,6 @@ TEST(HedgedLandings, AtASlowCommandTheLandingsAreNearerTheCentre) {
 // geometry. Rule 3's window after a change of direction keeps its own fraction where that is more.
 TEST(HedgedLandings, AtASlowCurveTheFastestFootSetsTheFraction) {
   const Robot robot = chariot3();
-  const auto targets_are_hedged = [&](const PlannerOutput& out, Twist u, double hedge) {
-    for (int i = 0; i < robot.leg_count(); ++i) {
-      const Sector s(robot.legs[i]);
-      if (out.legs[i].target_landing_point != hedged_landing_point(s, foot_motion(u), hedge)) {
-        return false;
-      }
-    }
-    return true;
-  };
   const Twist curve{0.01, 0.1};  // turning about (0, 0.1)
   double fastest = 0;
   for (int i = 0; i < robot.leg_count(); ++i) {
@@ -256,7 +247,7 @@ TEST(HedgedLandings, AtASlowCurveTheFastestFootSetsTheFraction) {
     Planner p(c);
     PlannerOutput out;
     p.update({curve}, out);
-    EXPECT_TRUE(targets_are_hedged(out, curve, 1 - fastest / 0.15)) << fastest;
+    EXPECT_TRUE(targets_are(p, out, curve, 1 - fastest / 0.15)) << fastest;
   }
   // rule 3 after a reversal: 0.15 where the slow hedge is less, the slow hedge where it is more
   c.hedge_window = 6;
@@ -268,8 +259,8 @@ TEST(HedgedLandings, AtASlowCurveTheFastestFootSetsTheFraction) {
     ASSERT_GT(p.state().hedge_left, 0.0);
     const double slow = 1 - std::abs(v) / 0.15;
     const double want = std::max(0.15, slow);
-    EXPECT_TRUE(targets_are_hedged(out, {v, 0}, want)) << v << ": " << want;
-    EXPECT_FALSE(targets_are_hedged(out, {v, 0}, std::min(0.15, slow))) << v;
+    EXPECT_TRUE(targets_are(p, out, {v, 0}, want)) << v << ": " << want;
+    EXPECT_FALSE(targets_are(p, out, {v, 0}, std::min(0.15, slow))) << v;
   }
 }
 
